@@ -1,0 +1,2 @@
+//! gimbal: a terminal tutor for 3D transformations and quaternions.
+pub mod math;

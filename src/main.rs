@@ -1,0 +1,3 @@
+fn main() {
+    println!("gimbal: the tutor is not built yet");
+}

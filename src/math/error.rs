@@ -1,0 +1,50 @@
+//! The one error type of the math layer: degenerate input, worded for a student.
+
+use thiserror::Error;
+
+/// Why a transformation could not be computed. Every variant is an input the
+/// formula has no answer for (it would otherwise produce NaN or infinity).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MathError {
+    /// A rotation axis or direction of (near) zero length.
+    #[error("{what} is a zero vector, so it has no direction")]
+    ZeroVector { what: &'static str },
+    /// The inverse or normalisation of the zero quaternion.
+    #[error("the zero quaternion <0, 0, 0, 0> has no {what}")]
+    ZeroQuaternion { what: &'static str },
+    /// A matrix whose determinant is (near) zero.
+    #[error("the matrix is singular (determinant {det:e}), so it has no inverse")]
+    SingularMatrix { det: f64 },
+    /// A scale factor of zero squashes space flat; it cannot be undone.
+    #[error("scale factor {axis} is zero, so the scale cannot be undone")]
+    ZeroScale { axis: char },
+    /// The identity rotation turns by 0 about every axis.
+    #[error("the identity rotation has no axis (every axis works for angle 0)")]
+    IdentityHasNoAxis,
+    /// `log` is defined here for unit quaternions only.
+    #[error("log needs a unit quaternion, but |q| = {norm}; normalise it first")]
+    NotUnit { norm: f64 },
+    /// A matrix that is not orthonormal with determinant 1.
+    #[error("the matrix is not a rotation (its columns are not orthonormal with det 1)")]
+    NotRotation,
+    /// The raw SLERP of q and −q: the great circle between them is not unique.
+    #[error(
+        "the keys are antipodal (q1·q2 = {dot}): SLERP has no unique path; negate one key or use slerp_short"
+    )]
+    AntipodalKeys { dot: f64 },
+    /// A spline needs at least one key.
+    #[error("an interpolation needs at least one key orientation")]
+    NoKeys,
+    /// `cot θ` is undefined where `sin θ = 0`.
+    #[error("cot θ is undefined at θ = {theta} (sin θ = 0): the shear is infinite")]
+    ShearUndefined { theta: f64 },
+}
+
+/// Result of a math-layer operation.
+pub type MathResult<T> = Result<T, MathError>;
+
+/// Below this length a vector counts as zero.
+pub const ZERO_LENGTH: f64 = 1e-12;
+
+/// How far `|q|` may be from 1 for `log` to accept `q` as a unit quaternion.
+pub const UNIT_TOLERANCE: f64 = 1e-6;

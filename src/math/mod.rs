@@ -1,0 +1,19 @@
+//! The core math library: every transformation of the lecture on glam f64.
+//!
+//! Conventions: column vectors (`p' = M p`), points `[x, y, z, 1]` and directions
+//! `[x, y, z, 0]`, right-handed axes, radians, quaternions `<x, y, z, w>` with the
+//! Hamilton product, Euler angles `R = Rz(θz) Ry(θy) Rx(θx)`.
+//! Degenerate input returns [`MathError`], never NaN.
+
+// `!(x > limit)` is deliberate throughout: it is true for NaN as well, so a NaN input
+// is rejected as degenerate instead of slipping through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod affine;
+pub mod axis;
+pub mod error;
+pub mod interp;
+pub mod quat;
+pub mod rotation;
+
+pub use error::{MathError, MathResult};
