@@ -13,6 +13,7 @@ pub mod affine;
 pub mod axis;
 pub mod error;
 pub mod interp;
+pub mod matrix;
 pub mod quat;
 pub mod rotation;
 

@@ -1,0 +1,89 @@
+//! The syntax tree of an expression, every node with the span it came from.
+
+use super::error::Span;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BinOp {
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Pow,
+    /// `==`: equal within tolerance.
+    Eq,
+}
+
+impl BinOp {
+    pub fn symbol(self) -> &'static str {
+        match self {
+            BinOp::Add => "+",
+            BinOp::Sub => "-",
+            BinOp::Mul => "*",
+            BinOp::Div => "/",
+            BinOp::Pow => "^",
+            BinOp::Eq => "==",
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExprKind {
+    /// A literal; `text` as typed (for precision), `degrees` when marked `deg`/`°`
+    /// (then `value` is already in radians).
+    Number {
+        value: f64,
+        text: String,
+        degrees: bool,
+    },
+    Var(String),
+    Neg(Box<Expr>),
+    Binary(BinOp, Box<Expr>, Box<Expr>),
+    Call {
+        name: String,
+        name_span: Span,
+        args: Vec<Expr>,
+    },
+    /// `[a, b, c]`: a vector, or a matrix when its items are rows.
+    List(Vec<Expr>),
+    /// `e.x`, `e.y`, `e.z`, `e.w`.
+    Field(Box<Expr>, String),
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expr {
+    pub kind: ExprKind,
+    pub span: Span,
+}
+
+impl Expr {
+    /// Every variable name the expression reads, in order of first appearance.
+    pub fn variables(&self) -> Vec<(String, Span)> {
+        let mut out: Vec<(String, Span)> = Vec::new();
+        self.walk(&mut |e| {
+            if let ExprKind::Var(n) = &e.kind
+                && !out.iter().any(|(m, _)| m == n)
+            {
+                out.push((n.clone(), e.span));
+            }
+        });
+        out
+    }
+
+    /// Visit this node and all below it, parents first.
+    pub fn walk(&self, f: &mut impl FnMut(&Expr)) {
+        f(self);
+        match &self.kind {
+            ExprKind::Number { .. } | ExprKind::Var(_) => {}
+            ExprKind::Neg(e) | ExprKind::Field(e, _) => e.walk(f),
+            ExprKind::Binary(_, a, b) => {
+                a.walk(f);
+                b.walk(f);
+            }
+            ExprKind::Call { args, .. } | ExprKind::List(args) => {
+                for a in args {
+                    a.walk(f);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,424 @@
+//! Evaluating a syntax tree to a value. Every operation that could produce NaN or
+//! infinity is caught and named; nothing panics.
+
+use glam::{DMat3, DMat4, DQuat};
+
+use super::args::Args;
+use super::ast::{BinOp, Expr, ExprKind};
+use super::env::{CONSTANTS, Env};
+use super::error::{ExprError, Span};
+use super::functions::{Function, all_names, lookup};
+use super::suggest::closest;
+use super::value::{ABS_TOL, REL_TOL, Type, Value};
+use crate::math::{matrix, quat};
+
+/// Evaluate `e` with the variables of `env`.
+pub fn eval(e: &Expr, env: &Env) -> Result<Value, ExprError> {
+    let v = match &e.kind {
+        ExprKind::Number { value, .. } => Value::Scalar(*value),
+        ExprKind::Var(name) => variable(name, e.span, env)?,
+        ExprKind::Neg(inner) => negate(eval(inner, env)?).map_err(|m| ExprError::new(m, e.span))?,
+        ExprKind::Binary(op, a, b) => {
+            let (x, y) = (eval(a, env)?, eval(b, env)?);
+            binary(*op, x, y).map_err(|m| ExprError::new(m, e.span))?
+        }
+        ExprKind::Call {
+            name,
+            name_span,
+            args,
+        } => {
+            let f = function(name, *name_span, env)?;
+            let values = args
+                .iter()
+                .map(|a| eval(a, env))
+                .collect::<Result<Vec<_>, _>>()?;
+            call(f, &values, args, e.span)?
+        }
+        ExprKind::List(items) => list(items, env, e.span)?,
+        ExprKind::Field(inner, field) => {
+            component(eval(inner, env)?, field).map_err(|m| ExprError::new(m, e.span))?
+        }
+    };
+    if !v.is_finite() {
+        return Err(ExprError::new(overflow_message(e), e.span));
+    }
+    Ok(v)
+}
+
+fn overflow_message(e: &Expr) -> String {
+    match &e.kind {
+        ExprKind::Binary(op, ..) => {
+            format!("'{}' gives a result too large to represent", op.symbol())
+        }
+        ExprKind::Call { name, .. } => format!("{name} gives a result too large to represent"),
+        _ => "the result is too large to represent".into(),
+    }
+}
+
+fn variable(name: &str, span: Span, env: &Env) -> Result<Value, ExprError> {
+    if let Some(v) = env.get(name) {
+        return Ok(v);
+    }
+    if lookup(name).is_some() {
+        return Err(ExprError::new(
+            format!("'{name}' is a function: write {name}(…)"),
+            span,
+        ));
+    }
+    let known = env.names().chain(CONSTANTS.iter().copied());
+    let hint = match closest(name, known) {
+        Some(c) => format!(" — did you mean {c}?"),
+        None => {
+            let names: Vec<&str> = env.names().collect();
+            if names.is_empty() {
+                String::new()
+            } else {
+                format!(" (the variables here are {})", names.join(", "))
+            }
+        }
+    };
+    Err(ExprError::new(
+        format!("variable '{name}' is not defined here{hint}"),
+        span,
+    ))
+}
+
+fn function(name: &str, span: Span, env: &Env) -> Result<&'static Function, ExprError> {
+    if let Some(f) = lookup(name) {
+        return Ok(f);
+    }
+    if env.get(name).is_some() {
+        return Err(ExprError::new(
+            format!("'{name}' is a variable, not a function: missing `*`? write {name} * (…)"),
+            span,
+        ));
+    }
+    let hint = closest(name, all_names())
+        .map(|c| format!(" — did you mean {c}?"))
+        .unwrap_or_default();
+    Err(ExprError::new(
+        format!("unknown function '{name}'{hint}"),
+        span,
+    ))
+}
+
+fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Value, ExprError> {
+    let types: Vec<Type> = values.iter().map(Value::ty).collect();
+    if let Some(o) = f.overloads.iter().find(|o| {
+        o.params.len() == types.len() && o.params.iter().zip(&types).all(|(p, t)| p.ty == *t)
+    }) {
+        return (o.call)(&Args(values))
+            .map_err(|m| ExprError::new(format!("{}: {m}", f.name), span));
+    }
+    let same_arity: Vec<_> = f
+        .overloads
+        .iter()
+        .filter(|o| o.params.len() == types.len())
+        .collect();
+    if same_arity.is_empty() {
+        let counts: Vec<String> = f
+            .overloads
+            .iter()
+            .map(|o| o.params.len().to_string())
+            .collect();
+        let plural = |n: &str| if n == "1" { "argument" } else { "arguments" };
+        let takes = counts.join(" or ");
+        let last = counts.last().map_or("", |s| s.as_str());
+        return Err(ExprError::new(
+            format!(
+                "{} takes {takes} {}, got {} ({})",
+                f.name,
+                plural(last),
+                values.len(),
+                f.signature()
+            ),
+            span,
+        ));
+    }
+    // The first argument position where no overload of this arity accepts the type.
+    let pos = (0..types.len())
+        .find(|&i| !same_arity.iter().any(|o| o.params[i].ty == types[i]))
+        .unwrap_or(0);
+    let mut wanted: Vec<&str> = Vec::new();
+    for o in &same_arity {
+        if !wanted.contains(&o.params[pos].what) {
+            wanted.push(o.params[pos].what);
+        }
+    }
+    let wanted = match wanted.as_slice() {
+        [one] => one.to_string(),
+        [init @ .., last] => format!("{} or {last}", init.join(", ")),
+        [] => "something else".into(),
+    };
+    let at = if types.len() > 1 {
+        format!(" as argument {}", pos + 1)
+    } else {
+        String::new()
+    };
+    let arg_span = args.get(pos).map_or(span, |a| a.span);
+    Err(ExprError::new(
+        format!(
+            "{} expects {wanted}{at}, got {}",
+            f.name,
+            types[pos].with_article()
+        ),
+        arg_span,
+    ))
+}
+
+fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
+    let rows: Vec<&Vec<Expr>> = items
+        .iter()
+        .filter_map(|i| match &i.kind {
+            ExprKind::List(r) => Some(r),
+            _ => None,
+        })
+        .collect();
+    if rows.len() == items.len() {
+        // A matrix literal: check the shape before the entries.
+        let n = rows[0].len();
+        if let Some((k, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != n) {
+            return Err(ExprError::new(
+                format!(
+                    "matrix rows differ in length (row 1 has {n} entries, row {} has {})",
+                    k + 1,
+                    r.len()
+                ),
+                items[k].span,
+            ));
+        }
+        if !(n == 3 || n == 4) || rows.len() != n {
+            return Err(ExprError::new(
+                format!("a matrix is 3x3 or 4x4; this one is {}x{n}", rows.len()),
+                span,
+            ));
+        }
+    }
+    let values = items
+        .iter()
+        .map(|i| eval(i, env))
+        .collect::<Result<Vec<_>, _>>()?;
+    let nums: Option<Vec<f64>> = values
+        .iter()
+        .map(|v| {
+            if let Value::Scalar(x) = v {
+                Some(*x)
+            } else {
+                None
+            }
+        })
+        .collect();
+    if let Some(n) = nums {
+        return match n.as_slice() {
+            [x, y, z] => Ok(Value::Vec3(glam::DVec3::new(*x, *y, *z))),
+            [x, y, z, w] => Ok(Value::Vec4(glam::DVec4::new(*x, *y, *z, *w))),
+            _ => Err(ExprError::new(
+                format!("a vector has 3 or 4 entries; this one has {}", n.len()),
+                span,
+            )),
+        };
+    }
+    let rows3: Option<Vec<glam::DVec3>> = values
+        .iter()
+        .map(|v| {
+            if let Value::Vec3(r) = v {
+                Some(*r)
+            } else {
+                None
+            }
+        })
+        .collect();
+    if let Some(r) = rows3.filter(|r| r.len() == 3) {
+        return Ok(Value::Mat3(DMat3::from_cols(r[0], r[1], r[2]).transpose()));
+    }
+    let rows4: Option<Vec<glam::DVec4>> = values
+        .iter()
+        .map(|v| {
+            if let Value::Vec4(r) = v {
+                Some(*r)
+            } else {
+                None
+            }
+        })
+        .collect();
+    if let Some(r) = rows4.filter(|r| r.len() == 4) {
+        return Ok(Value::Mat4(
+            DMat4::from_cols(r[0], r[1], r[2], r[3]).transpose(),
+        ));
+    }
+    let (k, bad) = values
+        .iter()
+        .enumerate()
+        .find(|(_, v)| v.ty() != values[0].ty())
+        .unwrap_or((0, &values[0]));
+    Err(ExprError::new(
+        format!(
+            "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry {} is {}",
+            k + 1,
+            bad.ty().with_article()
+        ),
+        items.get(k).map_or(span, |i| i.span),
+    ))
+}
+
+fn component(v: Value, field: &str) -> Result<Value, String> {
+    let idx = match field {
+        "x" => 0,
+        "y" => 1,
+        "z" => 2,
+        "w" => 3,
+        _ => {
+            return Err(format!(
+                "unknown component '.{field}' (use .x, .y, .z or .w)"
+            ));
+        }
+    };
+    let c = match v {
+        Value::Vec3(_) if idx < 3 => v.components()[idx],
+        Value::Vec4(_) | Value::Quat(_) => v.components()[idx],
+        other => {
+            return Err(format!(
+                "{} has no component .{field}",
+                other.ty().with_article()
+            ));
+        }
+    };
+    Ok(Value::Scalar(c))
+}
+
+fn negate(v: Value) -> Result<Value, String> {
+    Ok(match v {
+        Value::Scalar(x) => Value::Scalar(-x),
+        Value::Vec3(x) => Value::Vec3(-x),
+        Value::Vec4(x) => Value::Vec4(-x),
+        Value::Mat3(x) => Value::Mat3(-x),
+        Value::Mat4(x) => Value::Mat4(-x),
+        Value::Quat(q) => Value::Quat(quat::neg(q)),
+        Value::Bool(_) => return Err("cannot negate a bool".into()),
+    })
+}
+
+fn scale(v: Value, k: f64) -> Option<Value> {
+    Some(match v {
+        Value::Scalar(x) => Value::Scalar(x * k),
+        Value::Vec3(x) => Value::Vec3(x * k),
+        Value::Vec4(x) => Value::Vec4(x * k),
+        Value::Mat3(x) => Value::Mat3(x * k),
+        Value::Mat4(x) => Value::Mat4(x * k),
+        Value::Quat(q) => Value::Quat(quat::scale(q, k)),
+        Value::Bool(_) => return None,
+    })
+}
+
+fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
+    use Value::*;
+    let (ta, tb) = (a.ty().with_article(), b.ty().with_article());
+    match op {
+        BinOp::Add | BinOp::Sub => {
+            let b = if op == BinOp::Sub { negate(b)? } else { b };
+            Ok(match (a, b) {
+                (Scalar(x), Scalar(y)) => Scalar(x + y),
+                (Vec3(x), Vec3(y)) => Vec3(x + y),
+                (Vec4(x), Vec4(y)) => Vec4(x + y),
+                (Mat3(x), Mat3(y)) => Mat3(x + y),
+                (Mat4(x), Mat4(y)) => Mat4(x + y),
+                (Quat(x), Quat(y)) => Quat(quat::add(x, y)),
+                _ => {
+                    let verb = if op == BinOp::Add { "add" } else { "subtract" };
+                    return Err(format!("cannot {verb} {ta} and {tb}"));
+                }
+            })
+        }
+        BinOp::Mul => match (a, b) {
+            (Scalar(k), v) | (v, Scalar(k)) if v.ty() != Type::Bool => {
+                scale(v, k).ok_or_else(|| "cannot multiply a bool".into())
+            }
+            (Mat3(x), Mat3(y)) => Ok(Mat3(x * y)),
+            (Mat4(x), Mat4(y)) => Ok(Mat4(x * y)),
+            (Mat3(m), Vec3(v)) => Ok(Vec3(m * v)),
+            (Mat4(m), Vec4(v)) => Ok(Vec4(m * v)),
+            (Quat(p), Quat(q)) => Ok(Quat(quat::mul(p, q))),
+            (Mat4(_), Vec3(_)) => {
+                Err("a mat4 multiplies a vec4: write point(x, y, z) or vector(x, y, z)".into())
+            }
+            (Mat3(_), Vec4(_)) => Err("a mat3 multiplies a vec3 (use vec3(v) to drop w)".into()),
+            (Mat3(_), Mat4(_)) | (Mat4(_), Mat3(_)) => Err(format!(
+                "cannot multiply {ta} by {tb}: the sizes differ (use mat4(M) or mat3(M))"
+            )),
+            (Vec3(_) | Vec4(_), Vec3(_) | Vec4(_)) => {
+                Err("cannot multiply two vectors: use dot(a, b) or cross(a, b)".into())
+            }
+            (Quat(_), Vec3(_)) => {
+                Err("to turn a vector by a quaternion, write rotate(q, v)".into())
+            }
+            _ => Err(format!("cannot multiply {ta} by {tb}")),
+        },
+        BinOp::Div => match b {
+            Scalar(0.0) => Err("division by zero".into()),
+            Scalar(k) => scale(a, 1.0 / k).ok_or_else(|| "cannot divide a bool".into()),
+            _ => Err(format!(
+                "cannot divide {ta} by {tb}: only division by a number is defined"
+            )),
+        },
+        BinOp::Pow => power(a, b),
+        BinOp::Eq => {
+            if a.ty() != b.ty() {
+                return Err(format!("cannot compare {ta} with {tb}"));
+            }
+            Ok(Bool(a.approx_eq(&b, REL_TOL, ABS_TOL)))
+        }
+    }
+}
+
+/// Largest integer power of a matrix or quaternion.
+const MAX_POWER: f64 = 64.0;
+
+fn power(a: Value, b: Value) -> Result<Value, String> {
+    let Value::Scalar(n) = b else {
+        return Err(format!(
+            "the exponent of '^' is a number, got {}",
+            b.ty().with_article()
+        ));
+    };
+    if let Value::Scalar(x) = a {
+        let r = x.powf(n);
+        if r.is_nan() {
+            return Err("'^': a negative number to a fractional power is undefined".into());
+        }
+        if x == 0.0 && n < 0.0 {
+            return Err("division by zero (0 to a negative power)".into());
+        }
+        return Ok(Value::Scalar(r));
+    }
+    if n.fract() != 0.0 || n.abs() > MAX_POWER {
+        return Err(format!(
+            "{} can only be raised to a whole power between -{MAX_POWER} and {MAX_POWER}",
+            a.ty().with_article()
+        ));
+    }
+    let k = n.abs() as u32;
+    match a {
+        Value::Mat3(m) => {
+            let base = if n < 0.0 { matrix::inverse3(m)? } else { m };
+            Ok(Value::Mat3(
+                (0..k).fold(DMat3::IDENTITY, |acc, _| acc * base),
+            ))
+        }
+        Value::Mat4(m) => {
+            let base = if n < 0.0 { matrix::inverse4(m)? } else { m };
+            Ok(Value::Mat4(
+                (0..k).fold(DMat4::IDENTITY, |acc, _| acc * base),
+            ))
+        }
+        Value::Quat(q) => {
+            let base = if n < 0.0 { quat::inverse(q)? } else { q };
+            Ok(Value::Quat(
+                (0..k).fold(DQuat::IDENTITY, |acc, _| quat::mul(acc, base)),
+            ))
+        }
+        other => Err(format!(
+            "cannot raise {} to a power",
+            other.ty().with_article()
+        )),
+    }
+}

@@ -1,0 +1,236 @@
+//! The function table: every name the expression language knows, each calling the core
+//! math library. A new function is one entry here.
+
+use glam::{DMat3, DMat4, DVec3, DVec4};
+
+use super::args::{ANGLE, AXIS, Args, MAT3, MAT4, NUM, POINT3, POINT4, Param, QUAT, VEC3, VEC4};
+use super::value::Value;
+use crate::math::{MathError, affine, axis, interp, matrix, quat, rotation};
+
+impl From<MathError> for String {
+    fn from(e: MathError) -> String {
+        e.to_string()
+    }
+}
+
+type Call = fn(&Args) -> Result<Value, String>;
+
+/// One accepted list of parameter types and what it computes.
+pub struct Overload {
+    pub params: &'static [Param],
+    pub call: Call,
+}
+
+/// A named function with its aliases, a one-line description, and its overloads
+/// (the first whose parameter types match the arguments is called).
+pub struct Function {
+    pub name: &'static str,
+    pub aliases: &'static [&'static str],
+    pub doc: &'static str,
+    pub overloads: &'static [Overload],
+}
+
+impl Function {
+    /// `rot_z(angle)` or `inverse(mat3) | inverse(mat4) | inverse(quat)`.
+    pub fn signature(&self) -> String {
+        self.overloads
+            .iter()
+            .map(|o| {
+                let ps: Vec<&str> = o.params.iter().map(|p| p.ty.name()).collect();
+                format!("{}({})", self.name, ps.join(", "))
+            })
+            .collect::<Vec<_>>()
+            .join(" | ")
+    }
+}
+
+macro_rules! func {
+    ($name:literal, [$($alias:literal),*], $doc:literal, $([$($p:expr),*] => $call:expr),+ $(,)?) => {
+        Function {
+            name: $name,
+            aliases: &[$($alias),*],
+            doc: $doc,
+            overloads: &[$(Overload { params: &[$($p),*], call: $call }),+],
+        }
+    };
+}
+
+fn s(v: f64) -> Result<Value, String> {
+    Ok(Value::Scalar(v))
+}
+
+fn domain(name: &str, x: f64, ok: bool, why: &str) -> Result<f64, String> {
+    if ok {
+        Ok(x)
+    } else {
+        Err(format!(
+            "{name} of {} is undefined ({why})",
+            super::value::fmt_num(x)
+        ))
+    }
+}
+
+/// `asin`/`acos` accept rounding just outside [−1, 1] and clamp it.
+fn unit_interval(name: &str, x: f64) -> Result<f64, String> {
+    domain(
+        name,
+        x,
+        x.abs() <= 1.0 + 1e-12,
+        "it needs a number in [-1, 1]",
+    )
+    .map(|x| x.clamp(-1.0, 1.0))
+}
+
+fn identity(n: f64) -> Result<Value, String> {
+    match n {
+        3.0 => Ok(Value::Mat3(DMat3::IDENTITY)),
+        4.0 => Ok(Value::Mat4(DMat4::IDENTITY)),
+        _ => Err(format!(
+            "identity(n) needs n = 3 or 4, got {}",
+            super::value::fmt_num(n)
+        )),
+    }
+}
+
+fn xyz(p: DVec4) -> DVec3 {
+    p.truncate()
+}
+
+/// Every function, in the order `help` lists them.
+pub static FUNCTIONS: &[Function] = &[
+    // Numbers and angles.
+    func!("sin", [], "sine of an angle (radians)", [ANGLE] => |a| s(a.num(0)?.sin())),
+    func!("cos", [], "cosine of an angle (radians)", [ANGLE] => |a| s(a.num(0)?.cos())),
+    func!("tan", [], "tangent of an angle (radians)", [ANGLE] => |a| s(a.num(0)?.tan())),
+    func!("cot", [], "cotangent cos/sin; undefined where sin = 0", [ANGLE] => |a| s(affine::cot(a.num(0)?)?)),
+    func!("asin", ["arcsin"], "inverse sine, in [-π/2, π/2]", [NUM] => |a| s(unit_interval("asin", a.num(0)?)?.asin())),
+    func!("acos", ["arccos"], "inverse cosine, in [0, π]", [NUM] => |a| s(unit_interval("acos", a.num(0)?)?.acos())),
+    func!("atan", ["arctan"], "inverse tangent, in (-π/2, π/2)", [NUM] => |a| s(a.num(0)?.atan())),
+    func!("atan2", [], "atan2(y, x): the angle of the point (x, y)", [NUM, NUM] => |a| s(a.num(0)?.atan2(a.num(1)?))),
+    func!("sqrt", [], "square root of a number ≥ 0", [NUM] => |a| {
+        let x = a.num(0)?;
+        s(domain("sqrt", x, x >= 0.0, "it needs a number ≥ 0")?.sqrt())
+    }),
+    func!("abs", [], "absolute value", [NUM] => |a| s(a.num(0)?.abs())),
+    func!("deg", ["degrees"], "radians to degrees", [NUM] => |a| s(a.num(0)?.to_degrees())),
+    func!("rad", ["radians"], "degrees to radians (30deg is the same as rad(30))", [NUM] => |a| s(a.num(0)?.to_radians())),
+    // Vectors and matrices.
+    func!("point", [], "the point [x, y, z, 1]", [NUM, NUM, NUM] => |a| Ok(Value::Vec4(DVec4::new(a.num(0)?, a.num(1)?, a.num(2)?, 1.0)))),
+    func!("vector", [], "the direction [x, y, z, 0]", [NUM, NUM, NUM] => |a| Ok(Value::Vec4(DVec4::new(a.num(0)?, a.num(1)?, a.num(2)?, 0.0)))),
+    func!("vec3", [], "the vector [x, y, z]; vec3(v) drops w of a vec4", [NUM, NUM, NUM] => |a| Ok(Value::Vec3(DVec3::new(a.num(0)?, a.num(1)?, a.num(2)?))),
+        [VEC4] => |a| Ok(Value::Vec3(xyz(a.v4(0)?)))),
+    func!("dot", [], "dot product of two vectors or two quaternions",
+        [VEC3, VEC3] => |a| s(a.v3(0)?.dot(a.v3(1)?)),
+        [VEC4, VEC4] => |a| s(a.v4(0)?.dot(a.v4(1)?)),
+        [QUAT, QUAT] => |a| s(quat::dot(a.q(0)?, a.q(1)?))),
+    func!("cross", [], "cross product a × b", [VEC3, VEC3] => |a| Ok(Value::Vec3(a.v3(0)?.cross(a.v3(1)?)))),
+    func!("norm", ["length", "magnitude"], "length of a vector, |q| of a quaternion",
+        [VEC3] => |a| s(a.v3(0)?.length()),
+        [VEC4] => |a| s(a.v4(0)?.length()),
+        [QUAT] => |a| s(quat::norm(a.q(0)?))),
+    func!("normalize", ["normalise", "unit"], "the same direction with length 1",
+        [VEC3] => |a| Ok(Value::Vec3(axis::unit(a.v3(0)?, "the vector")?)),
+        [VEC4] => |a| {
+            let v = a.v4(0)?;
+            let n = v.length();
+            if n > crate::math::error::ZERO_LENGTH { Ok(Value::Vec4(v / n)) } else { Err("the vector is a zero vector, so it has no direction".into()) }
+        },
+        [QUAT] => |a| Ok(Value::Quat(quat::normalize(a.q(0)?)?))),
+    func!("transpose", [], "the transpose Mᵀ",
+        [MAT3] => |a| Ok(Value::Mat3(a.m3(0)?.transpose())),
+        [MAT4] => |a| Ok(Value::Mat4(a.m4(0)?.transpose()))),
+    func!("inverse", ["inv"], "M⁻¹ of a matrix, q⁻¹ = q*/|q|² of a quaternion",
+        [MAT3] => |a| Ok(Value::Mat3(matrix::inverse3(a.m3(0)?)?)),
+        [MAT4] => |a| Ok(Value::Mat4(matrix::inverse4(a.m4(0)?)?)),
+        [QUAT] => |a| Ok(Value::Quat(quat::inverse(a.q(0)?)?))),
+    func!("det", ["determinant"], "the determinant",
+        [MAT3] => |a| s(a.m3(0)?.determinant()),
+        [MAT4] => |a| s(a.m4(0)?.determinant())),
+    func!("identity", ["I"], "identity(3) or identity(4)", [NUM] => |a| identity(a.num(0)?)),
+    func!("mat3", ["linear"], "the upper-left 3x3 block of a 4x4 matrix", [MAT4] => |a| Ok(Value::Mat3(rotation::linear(a.m4(0)?)))),
+    func!("mat4", ["homogeneous"], "a 3x3 matrix as a 4x4 homogeneous matrix", [MAT3] => |a| Ok(Value::Mat4(rotation::homogeneous(a.m3(0)?)))),
+    // Transformations (4x4 homogeneous).
+    func!("translate", ["T", "translation"], "T(d): translation by (dx, dy, dz)",
+        [NUM, NUM, NUM] => |a| Ok(Value::Mat4(affine::translation(DVec3::new(a.num(0)?, a.num(1)?, a.num(2)?)))),
+        [VEC3] => |a| Ok(Value::Mat4(affine::translation(a.v3(0)?)))),
+    func!("scale", ["S"], "S(s): scale by (sx, sy, sz), or by one factor",
+        [NUM, NUM, NUM] => |a| Ok(Value::Mat4(affine::scale(DVec3::new(a.num(0)?, a.num(1)?, a.num(2)?)))),
+        [VEC3] => |a| Ok(Value::Mat4(affine::scale(a.v3(0)?))),
+        [NUM] => |a| Ok(Value::Mat4(affine::scale(DVec3::splat(a.num(0)?))))),
+    func!("shear_xy", ["H_xy", "Hxy"], "H_xy(θ): x' = x + y·cot θ", [ANGLE] => |a| Ok(Value::Mat4(affine::shear_xy(a.num(0)?)?))),
+    func!("shear", [], "shear(xy, xz, yx, yz, zx, zy): x' = x + xy·y + xz·z, …", [NUM, NUM, NUM, NUM, NUM, NUM] => |a| {
+        Ok(Value::Mat4(affine::shear(affine::Shear { xy: a.num(0)?, xz: a.num(1)?, yx: a.num(2)?, yz: a.num(3)?, zx: a.num(4)?, zy: a.num(5)? })))
+    }),
+    func!("rot_x", ["Rx", "R_x"], "Rx(θ): rotation about the x axis", [ANGLE] => |a| Ok(Value::Mat4(rotation::rot_x(a.num(0)?)))),
+    func!("rot_y", ["Ry", "R_y"], "Ry(θ): rotation about the y axis", [ANGLE] => |a| Ok(Value::Mat4(rotation::rot_y(a.num(0)?)))),
+    func!("rot_z", ["Rz", "R_z"], "Rz(θ): rotation about the z axis", [ANGLE] => |a| Ok(Value::Mat4(rotation::rot_z(a.num(0)?)))),
+    func!("euler", ["R"], "euler(θx, θy, θz) = Rz(θz) Ry(θy) Rx(θx)",
+        [ANGLE, ANGLE, ANGLE] => |a| Ok(Value::Mat4(rotation::euler(DVec3::new(a.num(0)?, a.num(1)?, a.num(2)?)))),
+        [VEC3] => |a| Ok(Value::Mat4(rotation::euler(a.v3(0)?)))),
+    func!("to_euler", [], "Euler angles [θx, θy, θz] of a rotation matrix (θx = 0 at gimbal lock)",
+        [MAT3] => |a| Ok(Value::Vec3(rotation::to_euler(a.m3(0)?))),
+        [MAT4] => |a| Ok(Value::Vec3(rotation::to_euler(rotation::linear(a.m4(0)?))))),
+    func!("about", ["pivot"], "about(p, M) = T(p) M T(−p): M about the pivot p",
+        [POINT3, MAT4] => |a| Ok(Value::Mat4(affine::about_pivot(a.v3(0)?, a.m4(1)?))),
+        [POINT4, MAT4] => |a| Ok(Value::Mat4(affine::about_pivot(xyz(a.v4(0)?), a.m4(1)?)))),
+    func!("align", [], "Ry(θy) Rx(θx): the rotation taking a direction to +z", [AXIS] => |a| Ok(Value::Mat4(axis::align(a.v3(0)?)?))),
+    func!("align_theta_x", [], "θx of the alignment: turns the direction into the xz-plane", [AXIS] => |a| s(axis::alignment_angles(a.v3(0)?)?.0)),
+    func!("align_theta_y", [], "θy of the alignment: then turns it onto +z", [AXIS] => |a| s(axis::alignment_angles(a.v3(0)?)?.1)),
+    func!("rot_axis", [], "rot_axis(p0, p1, θ): rotation about the line p0→p1, by alignment", [POINT3, POINT3, ANGLE] => |a| {
+        Ok(Value::Mat4(axis::rot_axis(a.v3(0)?, a.v3(1)?, a.num(2)?)?))
+    }),
+    func!("rodrigues", [], "rodrigues(a, θ) = I cos θ + sym(a)(1 − cos θ) + skew(a) sin θ (3x3)", [AXIS, ANGLE] => |a| {
+        Ok(Value::Mat3(axis::rodrigues(a.v3(0)?, a.num(1)?)?))
+    }),
+    func!("sym", ["Sym", "symmetric"], "sym(a) = a aᵀ", [VEC3] => |a| Ok(Value::Mat3(axis::sym(a.v3(0)?)))),
+    func!("skew", ["Skew"], "skew(a): skew(a) x = a × x", [VEC3] => |a| Ok(Value::Mat3(axis::skew(a.v3(0)?)))),
+    // Quaternions.
+    func!("quat", ["q"], "quat(x, y, z, w) = <x, y, z, w>; quat(v, s) = <v, s>",
+        [NUM, NUM, NUM, NUM] => |a| Ok(Value::Quat(quat::quat(a.num(0)?, a.num(1)?, a.num(2)?, a.num(3)?))),
+        [VEC3, NUM] => |a| { let v = a.v3(0)?; Ok(Value::Quat(quat::quat(v.x, v.y, v.z, a.num(1)?))) }),
+    func!("quat_axis_angle", ["quat_axis"], "<a sin(θ/2), cos(θ/2)>", [AXIS, ANGLE] => |a| Ok(Value::Quat(quat::from_axis_angle(a.v3(0)?, a.num(1)?)?))),
+    func!("quat_euler", [], "the quaternion of euler(θx, θy, θz) = qz qy qx",
+        [ANGLE, ANGLE, ANGLE] => |a| Ok(Value::Quat(quat::from_euler(DVec3::new(a.num(0)?, a.num(1)?, a.num(2)?)))),
+        [VEC3] => |a| Ok(Value::Quat(quat::from_euler(a.v3(0)?)))),
+    func!("to_matrix", ["to_mat3"], "the 3x3 rotation matrix of q (any non-zero q)", [QUAT] => |a| Ok(Value::Mat3(quat::to_mat3(a.q(0)?)?))),
+    func!("to_matrix4", ["to_mat4"], "the 4x4 rotation matrix of q", [QUAT] => |a| Ok(Value::Mat4(rotation::homogeneous(quat::to_mat3(a.q(0)?)?)))),
+    func!("to_matrix_general", [], "the lecture's general form (= |q|² R; diagonal x²−y²−z²+w², …)", [QUAT] => |a| Ok(Value::Mat3(quat::to_mat3_homogeneous(a.q(0)?)))),
+    func!("to_matrix_unit", [], "the unit-quaternion reduction (diagonal 1 − 2y² − 2z², …)", [QUAT] => |a| Ok(Value::Mat3(quat::to_mat3_reduced(a.q(0)?)))),
+    func!("quat_from_matrix", ["from_matrix"], "the unit quaternion (w ≥ 0) of a rotation matrix",
+        [MAT3] => |a| Ok(Value::Quat(quat::from_mat3(a.m3(0)?)?)),
+        [MAT4] => |a| Ok(Value::Quat(quat::from_mat3(rotation::linear(a.m4(0)?))?))),
+    func!("axis", [], "the unit rotation axis v/|v| of q (none for the identity)", [QUAT] => |a| Ok(Value::Vec3(quat::to_axis_angle(a.q(0)?)?.0))),
+    func!("angle", [], "the rotation angle 2·atan2(|v|, w) of q, in [0, 2π]", [QUAT] => |a| s(quat::angle(a.q(0)?))),
+    func!("conj", ["conjugate"], "q* = <−v, s>", [QUAT] => |a| Ok(Value::Quat(quat::conj(a.q(0)?)))),
+    func!("exp", [], "exp(<a θ, 0>) = <a sin θ, cos θ>", [QUAT] => |a| Ok(Value::Quat(quat::exp(a.q(0)?))),
+        [NUM] => |a| s(a.num(0)?.exp())),
+    func!("log", ["ln"], "log(<a sin θ, cos θ>) = <a θ, 0> (unit q only)", [QUAT] => |a| Ok(Value::Quat(quat::log(a.q(0)?)?)),
+        [NUM] => |a| { let x = a.num(0)?; s(domain("log", x, x > 0.0, "it needs a number > 0")?.ln()) }),
+    func!("rotate", [], "rotate(q, v): the vector part of q <v, 0> q⁻¹", [QUAT, VEC3] => |a| Ok(Value::Vec3(quat::rotate(a.q(0)?, a.v3(1)?)?))),
+    // Interpolation.
+    func!("lerp", [], "(1 − t) q1 + t q2, not normalised", [QUAT, QUAT, NUM] => |a| Ok(Value::Quat(interp::lerp(a.q(0)?, a.q(1)?, a.num(2)?)))),
+    func!("nlerp", [], "lerp, then normalised", [QUAT, QUAT, NUM] => |a| Ok(Value::Quat(interp::nlerp(a.q(0)?, a.q(1)?, a.num(2)?)?))),
+    func!("slerp", [], "sin((1−t)θ)/sin θ q1 + sin(tθ)/sin θ q2, θ = acos(q1·q2); no flip", [QUAT, QUAT, NUM] => |a| Ok(Value::Quat(interp::slerp(a.q(0)?, a.q(1)?, a.num(2)?)?))),
+    func!("slerp_short", [], "slerp along the shorter arc (q2 negated when q1·q2 < 0)", [QUAT, QUAT, NUM] => |a| Ok(Value::Quat(interp::slerp_short(a.q(0)?, a.q(1)?, a.num(2)?)?))),
+    func!("squad", [], "squad(q1, q2, a1, a2, t) = slerp(slerp(q1,q2,t), slerp(a1,a2,t), 2t(1−t))", [QUAT, QUAT, QUAT, QUAT, NUM] => |a| {
+        Ok(Value::Quat(interp::squad(a.q(0)?, a.q(1)?, a.q(2)?, a.q(3)?, a.num(4)?)?))
+    }),
+    func!("squad_tangent", [], "q exp(−(log(q⁻¹ q_next) + log(q⁻¹ q_prev))/4)", [QUAT, QUAT, QUAT] => |a| {
+        Ok(Value::Quat(interp::squad_tangent(a.q(0)?, a.q(1)?, a.q(2)?)?))
+    }),
+    func!("angle_between", [], "the angle θ = acos(q1·q2) between unit quaternions", [QUAT, QUAT] => |a| s(interp::angle_between(a.q(0)?, a.q(1)?))),
+];
+
+/// The function called `name` (or one of its aliases).
+pub fn lookup(name: &str) -> Option<&'static Function> {
+    FUNCTIONS
+        .iter()
+        .find(|f| f.name == name || f.aliases.contains(&name))
+}
+
+/// Every name and alias, for suggestions.
+pub fn all_names() -> impl Iterator<Item = &'static str> {
+    FUNCTIONS
+        .iter()
+        .flat_map(|f| std::iter::once(f.name).chain(f.aliases.iter().copied()))
+}

@@ -1,0 +1,301 @@
+//! Turning source text into tokens, each with its byte span.
+
+use super::error::{ExprError, Span};
+
+/// Longest input accepted, in bytes.
+pub const MAX_INPUT_BYTES: usize = 4096;
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Tok {
+    /// A number literal; `degrees` when written `30deg` or `30°`. `text` is the digits as typed.
+    Number {
+        value: f64,
+        text: String,
+        degrees: bool,
+    },
+    /// A name, with Greek letters spelled out (`θ` → `theta`).
+    Ident(String),
+    Plus,
+    Minus,
+    Star,
+    Slash,
+    Caret,
+    LParen,
+    RParen,
+    LBracket,
+    RBracket,
+    Comma,
+    Dot,
+    EqEq,
+}
+
+impl Tok {
+    /// How the token reads in an error message.
+    pub fn describe(&self) -> String {
+        match self {
+            Tok::Number { text, .. } => format!("'{text}'"),
+            Tok::Ident(n) => format!("'{n}'"),
+            Tok::Plus => "'+'".into(),
+            Tok::Minus => "'-'".into(),
+            Tok::Star => "'*'".into(),
+            Tok::Slash => "'/'".into(),
+            Tok::Caret => "'^'".into(),
+            Tok::LParen => "'('".into(),
+            Tok::RParen => "')'".into(),
+            Tok::LBracket => "'['".into(),
+            Tok::RBracket => "']'".into(),
+            Tok::Comma => "','".into(),
+            Tok::Dot => "'.'".into(),
+            Tok::EqEq => "'=='".into(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Token {
+    pub tok: Tok,
+    pub span: Span,
+}
+
+/// Greek letters students type, and the ASCII names they stand for.
+const GREEK: &[(char, &str)] = &[
+    ('α', "alpha"),
+    ('β', "beta"),
+    ('γ', "gamma"),
+    ('δ', "delta"),
+    ('θ', "theta"),
+    ('φ', "phi"),
+    ('ϕ', "phi"),
+    ('ψ', "psi"),
+    ('ω', "omega"),
+    ('π', "pi"),
+];
+
+/// The Greek letter for an ASCII name, for pretty-printing (`theta` → `θ`).
+pub fn greek_for(name: &str) -> Option<char> {
+    GREEK.iter().find(|(_, n)| *n == name).map(|(c, _)| *c)
+}
+
+fn is_ident_start(c: char) -> bool {
+    c.is_ascii_alphabetic() || c == '_' || GREEK.iter().any(|(g, _)| *g == c)
+}
+
+fn is_ident_continue(c: char) -> bool {
+    is_ident_start(c) || c.is_ascii_digit()
+}
+
+/// Split `src` into tokens. Errors: input too long, a character that belongs to no token,
+/// a malformed number.
+pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
+    if src.len() > MAX_INPUT_BYTES {
+        return Err(ExprError::new(
+            format!(
+                "the input is too long ({} bytes; at most {MAX_INPUT_BYTES})",
+                src.len()
+            ),
+            Span::new(MAX_INPUT_BYTES, src.len()),
+        ));
+    }
+    let mut out = Vec::new();
+    let mut chars = src.char_indices().peekable();
+    while let Some(&(i, c)) = chars.peek() {
+        if c.is_whitespace() {
+            chars.next();
+            continue;
+        }
+        let single = |t: Tok| Token {
+            tok: t,
+            span: Span::new(i, i + c.len_utf8()),
+        };
+        let tok = match c {
+            '+' => single(Tok::Plus),
+            '-' | '−' => single(Tok::Minus),
+            '*' | '·' | '×' => single(Tok::Star),
+            '/' => single(Tok::Slash),
+            '^' => single(Tok::Caret),
+            '(' => single(Tok::LParen),
+            ')' => single(Tok::RParen),
+            '[' => single(Tok::LBracket),
+            ']' => single(Tok::RBracket),
+            ',' => single(Tok::Comma),
+            '=' => {
+                chars.next();
+                if chars.peek().map(|&(_, c)| c) == Some('=') {
+                    chars.next();
+                    out.push(Token {
+                        tok: Tok::EqEq,
+                        span: Span::new(i, i + 2),
+                    });
+                    continue;
+                }
+                return Err(ExprError::new(
+                    "a single '=' is not an operator here; write '==' to compare",
+                    Span::new(i, i + 1),
+                ));
+            }
+            '.' if !src[i + 1..].starts_with(|c: char| c.is_ascii_digit()) => single(Tok::Dot),
+            c if c.is_ascii_digit() || c == '.' => {
+                let token = lex_number(src, i)?;
+                while chars.peek().is_some_and(|&(j, _)| j < token.span.end) {
+                    chars.next();
+                }
+                out.push(token);
+                continue;
+            }
+            c if is_ident_start(c) => {
+                let mut name = String::new();
+                let mut end = i;
+                while let Some(&(j, c)) = chars.peek() {
+                    if !is_ident_continue(c) {
+                        break;
+                    }
+                    match GREEK.iter().find(|(g, _)| *g == c) {
+                        Some((_, n)) => name.push_str(n),
+                        None => name.push(c),
+                    }
+                    end = j + c.len_utf8();
+                    chars.next();
+                }
+                out.push(Token {
+                    tok: Tok::Ident(name),
+                    span: Span::new(i, end),
+                });
+                continue;
+            }
+            c => {
+                let shown = if c.is_control() || c.is_whitespace() {
+                    format!("U+{:04X}", c as u32)
+                } else {
+                    format!("'{c}'")
+                };
+                return Err(ExprError::new(
+                    format!("unexpected character {shown}"),
+                    Span::new(i, i + c.len_utf8()),
+                ));
+            }
+        };
+        chars.next();
+        out.push(tok);
+    }
+    Ok(out)
+}
+
+/// A number starting at byte `start`: digits, an optional fraction, an optional exponent,
+/// and an optional degree mark (`deg` not followed by a name character, or `°`).
+fn lex_number(src: &str, start: usize) -> Result<Token, ExprError> {
+    let bytes = src.as_bytes();
+    let mut i = start;
+    let digits = |i: &mut usize| {
+        while *i < bytes.len() && bytes[*i].is_ascii_digit() {
+            *i += 1;
+        }
+    };
+    digits(&mut i);
+    if i < bytes.len() && bytes[i] == b'.' {
+        i += 1;
+        digits(&mut i);
+    }
+    if i < bytes.len() && (bytes[i] == b'e' || bytes[i] == b'E') {
+        let mut j = i + 1;
+        if j < bytes.len() && (bytes[j] == b'+' || bytes[j] == b'-') {
+            j += 1;
+        }
+        if j < bytes.len() && bytes[j].is_ascii_digit() {
+            i = j;
+            digits(&mut i);
+        }
+    }
+    let text = &src[start..i];
+    let value: f64 = text
+        .parse()
+        .map_err(|_| ExprError::new(format!("'{text}' is not a number"), Span::new(start, i)))?;
+    if !value.is_finite() {
+        return Err(ExprError::new(
+            format!("the number '{text}' is too large"),
+            Span::new(start, i),
+        ));
+    }
+    let rest = &src[i..];
+    let (degrees, end) = if let Some(after) = rest.strip_prefix("deg") {
+        if after.starts_with(is_ident_continue) {
+            (false, i)
+        } else {
+            (true, i + 3)
+        }
+    } else if rest.starts_with('°') {
+        (true, i + '°'.len_utf8())
+    } else {
+        (false, i)
+    };
+    Ok(Token {
+        tok: Tok::Number {
+            value,
+            text: text.to_string(),
+            degrees,
+        },
+        span: Span::new(start, end),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn toks(s: &str) -> Vec<Tok> {
+        lex(s).unwrap().into_iter().map(|t| t.tok).collect()
+    }
+
+    #[test]
+    fn numbers_degrees_and_greek() {
+        assert_eq!(
+            toks("30deg 1.5e-3 θ_x .5°"),
+            vec![
+                Tok::Number {
+                    value: 30.0,
+                    text: "30".into(),
+                    degrees: true
+                },
+                Tok::Number {
+                    value: 1.5e-3,
+                    text: "1.5e-3".into(),
+                    degrees: false
+                },
+                Tok::Ident("theta_x".into()),
+                Tok::Number {
+                    value: 0.5,
+                    text: ".5".into(),
+                    degrees: true
+                },
+            ]
+        );
+        assert_eq!(toks("2degx")[1], Tok::Ident("degx".into()));
+    }
+
+    #[test]
+    fn operators_and_spans() {
+        let t = lex("a.x == -b").unwrap();
+        assert_eq!(t[2].tok, Tok::Ident("x".into()));
+        assert_eq!(t[3].tok, Tok::EqEq);
+        assert_eq!(t[3].span, Span::new(4, 6));
+    }
+
+    #[test]
+    fn bad_characters_are_named() {
+        assert_eq!(
+            lex("1 $ 2").unwrap_err().message,
+            "unexpected character '$'"
+        );
+        assert_eq!(
+            lex("\u{7}").unwrap_err().message,
+            "unexpected character U+0007"
+        );
+        assert!(lex("x = 1").unwrap_err().message.contains("'=='"));
+        assert!(
+            lex(&"1".repeat(5000))
+                .unwrap_err()
+                .message
+                .contains("too long")
+        );
+        assert!(lex("1e999").unwrap_err().message.contains("too large"));
+    }
+}

@@ -1,0 +1,486 @@
+//! A recursive-descent parser with precedence climbing and a nesting limit.
+//!
+//! ```text
+//! expr    := sum ('==' sum)?
+//! sum     := product (('+' | '-') product)*
+//! product := unary (('*' | '/') unary)*
+//! unary   := '-' unary | power
+//! power   := postfix ('^' unary)?          (right-associative; -x^2 = -(x^2))
+//! postfix := primary ('.' name)*
+//! primary := number | name | name '(' args ')' | '(' expr ')' | '[' args ']'
+//! ```
+//! Two operands side by side (`2x`, `x cos(t)`) are an error that asks "missing `*`?".
+
+use super::ast::{BinOp, Expr, ExprKind};
+use super::error::{ExprError, Span};
+use super::lexer::{Tok, Token, lex};
+
+/// Deepest nesting of parentheses, brackets, calls and operators accepted.
+pub const MAX_DEPTH: usize = 64;
+
+/// Parse a whole expression.
+pub fn parse(src: &str) -> Result<Expr, ExprError> {
+    let tokens = lex(src)?;
+    if tokens.is_empty() {
+        return Err(ExprError::new(
+            "the input is empty",
+            Span::new(0, src.len()),
+        ));
+    }
+    let mut p = Parser {
+        src,
+        tokens,
+        pos: 0,
+        depth: 0,
+    };
+    let e = p.expr()?;
+    if let Some(t) = p.peek() {
+        let t = t.clone();
+        return Err(p.trailing(&e, &t));
+    }
+    Ok(e)
+}
+
+struct Parser<'a> {
+    src: &'a str,
+    tokens: Vec<Token>,
+    pos: usize,
+    depth: usize,
+}
+
+impl Parser<'_> {
+    fn peek(&self) -> Option<&Token> {
+        self.tokens.get(self.pos)
+    }
+
+    fn peek_tok(&self) -> Option<&Tok> {
+        self.peek().map(|t| &t.tok)
+    }
+
+    fn next(&mut self) -> Option<Token> {
+        let t = self.tokens.get(self.pos).cloned();
+        self.pos += 1;
+        t
+    }
+
+    fn end_span(&self) -> Span {
+        Span::new(self.src.len(), self.src.len())
+    }
+
+    /// The source text of a span, shortened for a message.
+    fn snippet(&self, span: Span) -> String {
+        let text = self.src.get(span.start..span.end).unwrap_or("the value");
+        if text.chars().count() > 24 {
+            let head: String = text.chars().take(20).collect();
+            format!("'{head}…'")
+        } else {
+            format!("'{text}'")
+        }
+    }
+
+    /// "missing `*`?" for two operands side by side.
+    fn missing_star(&self, before: Span, next: &Token, or_comma: bool) -> ExprError {
+        let ask = if or_comma {
+            "missing `*` or ','?"
+        } else {
+            "missing `*`?"
+        };
+        ExprError::new(
+            format!(
+                "{ask} {} is followed directly by {}",
+                self.snippet(before),
+                next.tok.describe()
+            ),
+            before.to(next.span),
+        )
+    }
+
+    fn enter(&mut self, span: Span) -> Result<(), ExprError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(ExprError::new(
+                format!("the expression is nested too deeply (more than {MAX_DEPTH} levels)"),
+                span,
+            ));
+        }
+        Ok(())
+    }
+
+    fn leave(&mut self) {
+        self.depth -= 1;
+    }
+
+    /// The error for a token left over after a complete expression.
+    fn trailing(&self, before: &Expr, t: &Token) -> ExprError {
+        match &t.tok {
+            Tok::Number { .. } | Tok::Ident(_) | Tok::LParen | Tok::LBracket => {
+                self.missing_star(before.span, t, false)
+            }
+            Tok::RParen => ExprError::new("unmatched ')'", t.span),
+            Tok::RBracket => ExprError::new("unmatched ']'", t.span),
+            other => ExprError::new(format!("unexpected {}", other.describe()), t.span),
+        }
+    }
+
+    fn expr(&mut self) -> Result<Expr, ExprError> {
+        let lhs = self.sum()?;
+        if self.peek_tok() == Some(&Tok::EqEq) {
+            let op = self.next();
+            let rhs = self.operand_after(op, Self::sum)?;
+            if self.peek_tok() == Some(&Tok::EqEq) {
+                let span = self.peek().map_or(self.end_span(), |t| t.span);
+                return Err(ExprError::new(
+                    "'==' cannot be chained; compare two sides only",
+                    span,
+                ));
+            }
+            return Ok(binary(BinOp::Eq, lhs, rhs));
+        }
+        Ok(lhs)
+    }
+
+    /// Parse the right operand of the operator token `op`, naming it when missing.
+    fn operand_after(
+        &mut self,
+        op: Option<Token>,
+        rule: fn(&mut Self) -> Result<Expr, ExprError>,
+    ) -> Result<Expr, ExprError> {
+        let op_span = op.as_ref().map_or(self.end_span(), |t| t.span);
+        let missing = matches!(
+            self.peek_tok(),
+            None | Some(
+                Tok::RParen
+                    | Tok::RBracket
+                    | Tok::Comma
+                    | Tok::EqEq
+                    | Tok::Plus
+                    | Tok::Star
+                    | Tok::Slash
+                    | Tok::Caret
+            )
+        );
+        if missing {
+            let what = op.map_or("operator".to_string(), |t| t.tok.describe());
+            return Err(ExprError::new(
+                format!("missing operand after {what}"),
+                op_span,
+            ));
+        }
+        rule(self)
+    }
+
+    fn sum(&mut self) -> Result<Expr, ExprError> {
+        let mut lhs = self.product()?;
+        while let Some(op) = match self.peek_tok() {
+            Some(Tok::Plus) => Some(BinOp::Add),
+            Some(Tok::Minus) => Some(BinOp::Sub),
+            _ => None,
+        } {
+            let t = self.next();
+            let rhs = self.operand_after(t, Self::product)?;
+            lhs = binary(op, lhs, rhs);
+        }
+        Ok(lhs)
+    }
+
+    fn product(&mut self) -> Result<Expr, ExprError> {
+        let mut lhs = self.unary()?;
+        while let Some(op) = match self.peek_tok() {
+            Some(Tok::Star) => Some(BinOp::Mul),
+            Some(Tok::Slash) => Some(BinOp::Div),
+            _ => None,
+        } {
+            let t = self.next();
+            let rhs = self.operand_after(t, Self::unary)?;
+            lhs = binary(op, lhs, rhs);
+        }
+        Ok(lhs)
+    }
+
+    fn unary(&mut self) -> Result<Expr, ExprError> {
+        if self.peek_tok() == Some(&Tok::Minus) {
+            let t = self.next();
+            let span = t.as_ref().map_or(self.end_span(), |t| t.span);
+            self.enter(span)?;
+            let inner = self.operand_after(t, Self::unary)?;
+            self.leave();
+            let span = span.to(inner.span);
+            return Ok(Expr {
+                kind: ExprKind::Neg(Box::new(inner)),
+                span,
+            });
+        }
+        self.power()
+    }
+
+    fn power(&mut self) -> Result<Expr, ExprError> {
+        let base = self.postfix()?;
+        if self.peek_tok() == Some(&Tok::Caret) {
+            let t = self.next();
+            self.enter(base.span)?;
+            let exp = self.operand_after(t, Self::unary)?;
+            self.leave();
+            return Ok(binary(BinOp::Pow, base, exp));
+        }
+        Ok(base)
+    }
+
+    fn postfix(&mut self) -> Result<Expr, ExprError> {
+        let mut e = self.primary()?;
+        while self.peek_tok() == Some(&Tok::Dot) {
+            let dot = self.next().map_or(self.end_span(), |t| t.span);
+            match self.next() {
+                Some(Token {
+                    tok: Tok::Ident(name),
+                    span,
+                }) => {
+                    let span = e.span.to(span);
+                    e = Expr {
+                        kind: ExprKind::Field(Box::new(e), name),
+                        span,
+                    };
+                }
+                _ => {
+                    return Err(ExprError::new(
+                        "expected a component name after '.' (x, y, z or w)",
+                        dot,
+                    ));
+                }
+            }
+        }
+        Ok(e)
+    }
+
+    fn primary(&mut self) -> Result<Expr, ExprError> {
+        let Some(t) = self.next() else {
+            return Err(ExprError::new(
+                "the expression ends too early",
+                self.end_span(),
+            ));
+        };
+        match t.tok {
+            Tok::Number {
+                value,
+                text,
+                degrees,
+            } => {
+                let value = if degrees { value.to_radians() } else { value };
+                Ok(Expr {
+                    kind: ExprKind::Number {
+                        value,
+                        text,
+                        degrees,
+                    },
+                    span: t.span,
+                })
+            }
+            Tok::Ident(name) => {
+                if self.peek_tok() == Some(&Tok::LParen) {
+                    self.next();
+                    self.enter(t.span)?;
+                    let (args, close) = self.items(Tok::RParen, "')'", t.span)?;
+                    self.leave();
+                    return Ok(Expr {
+                        kind: ExprKind::Call {
+                            name,
+                            name_span: t.span,
+                            args,
+                        },
+                        span: t.span.to(close),
+                    });
+                }
+                Ok(Expr {
+                    kind: ExprKind::Var(name),
+                    span: t.span,
+                })
+            }
+            Tok::LParen => {
+                self.enter(t.span)?;
+                if self.peek_tok() == Some(&Tok::RParen) {
+                    return Err(ExprError::new("empty parentheses", t.span));
+                }
+                let inner = self.expr()?;
+                self.leave();
+                match self.next() {
+                    Some(Token {
+                        tok: Tok::RParen,
+                        span,
+                    }) => Ok(Expr {
+                        kind: inner.kind,
+                        span: t.span.to(span),
+                    }),
+                    Some(other) if starts_operand(&other.tok) => {
+                        Err(self.missing_star(inner.span, &other, false))
+                    }
+                    _ => Err(ExprError::new("unclosed '(': missing ')'", t.span)),
+                }
+            }
+            Tok::LBracket => {
+                self.enter(t.span)?;
+                let (items, close) = self.items(Tok::RBracket, "']'", t.span)?;
+                self.leave();
+                if items.is_empty() {
+                    return Err(ExprError::new("an empty vector '[]'", t.span.to(close)));
+                }
+                Ok(Expr {
+                    kind: ExprKind::List(items),
+                    span: t.span.to(close),
+                })
+            }
+            Tok::RParen => Err(ExprError::new("unmatched ')'", t.span)),
+            Tok::RBracket => Err(ExprError::new("unmatched ']'", t.span)),
+            Tok::Comma => Err(ExprError::new("unexpected ','", t.span)),
+            ref other => Err(ExprError::new(
+                format!("missing operand before {}", other.describe()),
+                t.span,
+            )),
+        }
+    }
+
+    /// Comma-separated expressions up to the closing token; returns them and its span.
+    fn items(
+        &mut self,
+        close: Tok,
+        close_name: &str,
+        open: Span,
+    ) -> Result<(Vec<Expr>, Span), ExprError> {
+        let mut items = Vec::new();
+        if self.peek_tok() == Some(&close) {
+            let span = self.next().map_or(open, |t| t.span);
+            return Ok((items, span));
+        }
+        loop {
+            if self.peek_tok() == Some(&Tok::Comma) {
+                let span = self.peek().map_or(open, |t| t.span);
+                return Err(ExprError::new("missing item before ','", span));
+            }
+            items.push(self.expr()?);
+            match self.next() {
+                Some(Token {
+                    tok: Tok::Comma, ..
+                }) => {
+                    if self.peek_tok() == Some(&close) {
+                        let span = self.peek().map_or(open, |t| t.span);
+                        return Err(ExprError::new(
+                            format!("missing item before {close_name}"),
+                            span,
+                        ));
+                    }
+                }
+                Some(Token { tok, span }) if tok == close => return Ok((items, span)),
+                Some(other) if starts_operand(&other.tok) => {
+                    let last = items.last().map_or(open, |e: &Expr| e.span);
+                    return Err(self.missing_star(last, &other, true));
+                }
+                Some(other) => {
+                    return Err(ExprError::new(
+                        format!(
+                            "expected ',' or {close_name}, found {}",
+                            other.tok.describe()
+                        ),
+                        other.span,
+                    ));
+                }
+                None => {
+                    let opener = if close == Tok::RParen { "'('" } else { "'['" };
+                    return Err(ExprError::new(
+                        format!("unclosed {opener}: missing {close_name}"),
+                        open,
+                    ));
+                }
+            }
+        }
+    }
+}
+
+fn starts_operand(t: &Tok) -> bool {
+    matches!(
+        t,
+        Tok::Number { .. } | Tok::Ident(_) | Tok::LParen | Tok::LBracket
+    )
+}
+
+fn binary(op: BinOp, lhs: Expr, rhs: Expr) -> Expr {
+    let span = lhs.span.to(rhs.span);
+    Expr {
+        kind: ExprKind::Binary(op, Box::new(lhs), Box::new(rhs)),
+        span,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn err(s: &str) -> String {
+        parse(s).unwrap_err().message
+    }
+
+    #[test]
+    fn precedence_and_associativity() {
+        let e = parse("-x^2").unwrap();
+        assert!(matches!(e.kind, ExprKind::Neg(_)));
+        let e = parse("2^3^2").unwrap();
+        let ExprKind::Binary(BinOp::Pow, _, rhs) = e.kind else {
+            panic!()
+        };
+        assert!(matches!(rhs.kind, ExprKind::Binary(BinOp::Pow, _, _)));
+        let e = parse("1 - 2 - 3").unwrap();
+        let ExprKind::Binary(BinOp::Sub, lhs, _) = e.kind else {
+            panic!()
+        };
+        assert!(matches!(lhs.kind, ExprKind::Binary(BinOp::Sub, _, _)));
+        assert!(matches!(
+            parse("a + b == c").unwrap().kind,
+            ExprKind::Binary(BinOp::Eq, _, _)
+        ));
+    }
+
+    #[test]
+    fn calls_lists_fields() {
+        let e = parse("rot_z(30deg) * [1, 2, 3, 1]").unwrap();
+        let ExprKind::Binary(BinOp::Mul, a, b) = e.kind else {
+            panic!()
+        };
+        assert!(matches!(a.kind, ExprKind::Call { ref name, .. } if name == "rot_z"));
+        assert!(matches!(b.kind, ExprKind::List(ref v) if v.len() == 4));
+        assert!(matches!(parse("q.w").unwrap().kind, ExprKind::Field(_, ref f) if f == "w"));
+        assert!(
+            matches!(parse("f()").unwrap().kind, ExprKind::Call { ref args, .. } if args.is_empty())
+        );
+    }
+
+    #[test]
+    fn precise_messages() {
+        assert_eq!(err("1 +"), "missing operand after '+'");
+        assert_eq!(err("1 + * 2"), "missing operand after '+'");
+        assert_eq!(err("(1 + 2"), "unclosed '(': missing ')'");
+        assert_eq!(err("1 + 2)"), "unmatched ')'");
+        assert_eq!(err(""), "the input is empty");
+        assert_eq!(err("   "), "the input is empty");
+        assert_eq!(err("2x"), "missing `*`? '2' is followed directly by 'x'");
+        assert!(err("x cos(t)").starts_with("missing `*`?"));
+        assert!(err("2(x+1)").starts_with("missing `*`?"));
+        assert!(err("[1 2, 3]").starts_with("missing `*` or ','?"));
+        assert_eq!(err("[1, , 2]"), "missing item before ','");
+        assert_eq!(err("[1, 2,]"), "missing item before ']'");
+        assert_eq!(
+            err("a == b == c"),
+            "'==' cannot be chained; compare two sides only"
+        );
+        assert_eq!(err("* 2"), "missing operand before '*'");
+        assert!(err(&"(".repeat(100_000)).contains("too long"));
+        assert!(
+            err(&format!("{}1{}", "(".repeat(100), ")".repeat(100))).contains("nested too deeply")
+        );
+        assert!(err(&"-".repeat(200)).contains("nested too deeply"));
+    }
+
+    #[test]
+    fn spans_point_at_the_problem() {
+        let e = parse("1 + 2 +").unwrap_err();
+        assert_eq!(e.span, Span::new(6, 7));
+        let e = parse("sin(x").unwrap_err();
+        assert_eq!(e.span, Span::new(0, 3));
+    }
+}
