@@ -1,0 +1,272 @@
+//! Built-in diagnoses: common mistakes recognised from the expected answer alone, with no
+//! lesson text. Each has a stable code.
+
+use crate::expr::functions::lookup;
+use crate::expr::{BinOp, Env, Expr, ExprKind, Value, eval};
+use crate::math::{matrix, quat};
+
+use super::args_angle::is_angle_param;
+
+/// A recognised mistake.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Diagnosis {
+    ScalarFirst,
+    Negated,
+    Conjugate,
+    Sign,
+    Inverse,
+    Transpose,
+    ReversedOrder,
+    HalfAngle,
+    DegreesAsRadians,
+    RadiansAsDegrees,
+    ScalarMultiple,
+}
+
+/// The order diagnoses are tried in: the more specific first.
+pub const ALL: &[Diagnosis] = &[
+    Diagnosis::ScalarFirst,
+    Diagnosis::Negated,
+    Diagnosis::Conjugate,
+    Diagnosis::Sign,
+    Diagnosis::Inverse,
+    Diagnosis::Transpose,
+    Diagnosis::ReversedOrder,
+    Diagnosis::HalfAngle,
+    Diagnosis::DegreesAsRadians,
+    Diagnosis::RadiansAsDegrees,
+    Diagnosis::ScalarMultiple,
+];
+
+impl Diagnosis {
+    /// The stable code (JSON, lesson tests).
+    pub fn code(self) -> &'static str {
+        match self {
+            Diagnosis::ScalarFirst => "scalar_first",
+            Diagnosis::Negated => "negated",
+            Diagnosis::Conjugate => "conjugate",
+            Diagnosis::Sign => "sign",
+            Diagnosis::Inverse => "inverse",
+            Diagnosis::Transpose => "transpose",
+            Diagnosis::ReversedOrder => "reversed_order",
+            Diagnosis::HalfAngle => "half_angle",
+            Diagnosis::DegreesAsRadians => "degrees_as_radians",
+            Diagnosis::RadiansAsDegrees => "radians_as_degrees",
+            Diagnosis::ScalarMultiple => "scalar_multiple",
+        }
+    }
+
+    pub fn from_code(code: &str) -> Option<Self> {
+        ALL.iter().copied().find(|d| d.code() == code)
+    }
+
+    /// What the student is told.
+    pub fn message(self) -> &'static str {
+        match self {
+            Diagnosis::ScalarFirst => {
+                "The components are in the order w, x, y, z; gimbal writes quaternions <x, y, z, w>, scalar last."
+            }
+            Diagnosis::Negated => "This is the negative of the answer: every sign is flipped.",
+            Diagnosis::Conjugate => {
+                "This is the conjugate q* of the answer: the vector part has the wrong sign."
+            }
+            Diagnosis::Sign => "The signs of the sines are flipped: this turns by −θ instead of θ.",
+            Diagnosis::Inverse => {
+                "This is the inverse of the answer (for a rotation: the turn by −θ, which is also its transpose)."
+            }
+            Diagnosis::Transpose => {
+                "This is the transpose of the answer: rows and columns are swapped."
+            }
+            Diagnosis::ReversedOrder => {
+                "The factors are in the reverse order: products of matrices and of quaternions do not commute."
+            }
+            Diagnosis::HalfAngle => {
+                "The angle is off by a factor of 2: a quaternion turning by θ is <a sin(θ/2), cos(θ/2)>."
+            }
+            Diagnosis::DegreesAsRadians => {
+                "An angle in degrees was used as radians: write 30deg (or 30°) for 30 degrees."
+            }
+            Diagnosis::RadiansAsDegrees => {
+                "An angle in radians was read as degrees: drop the deg mark."
+            }
+            Diagnosis::ScalarMultiple => {
+                "Right direction, wrong length: this is a multiple of the answer. Did you forget to normalise?"
+            }
+        }
+    }
+
+    /// Values the typed answer would have if it made this mistake, at one point.
+    /// `typed` is the student's value there (for the scalar multiple).
+    pub fn candidates(
+        self,
+        expected: &Expr,
+        value: &Value,
+        typed: &Value,
+        env: &Env,
+    ) -> Vec<Value> {
+        let re = |e: Expr| eval(&e, env).ok().into_iter().collect::<Vec<_>>();
+        match (self, value) {
+            (Diagnosis::ScalarFirst, Value::Quat(q)) => {
+                vec![Value::Quat(quat::quat(q.w, q.x, q.y, q.z))]
+            }
+            (Diagnosis::Negated, v) if v.ty() != crate::expr::Type::Bool => {
+                vec![scaled(v, -1.0)].into_iter().flatten().collect()
+            }
+            (Diagnosis::Conjugate, Value::Quat(q)) => vec![Value::Quat(quat::conj(*q))],
+            (Diagnosis::Sign, _) => re(map_angles(expected, &|a| neg(a))),
+            (Diagnosis::Inverse, Value::Mat3(m)) => {
+                matrix::inverse3(*m).map(Value::Mat3).into_iter().collect()
+            }
+            (Diagnosis::Inverse, Value::Mat4(m)) => {
+                matrix::inverse4(*m).map(Value::Mat4).into_iter().collect()
+            }
+            (Diagnosis::Inverse, Value::Quat(q)) => {
+                quat::inverse(*q).map(Value::Quat).into_iter().collect()
+            }
+            (Diagnosis::Transpose, Value::Mat3(m)) => vec![Value::Mat3(m.transpose())],
+            (Diagnosis::Transpose, Value::Mat4(m)) => vec![Value::Mat4(m.transpose())],
+            (Diagnosis::ReversedOrder, _) => reversed_product(expected).map(re).unwrap_or_default(),
+            (Diagnosis::HalfAngle, Value::Quat(q)) => match quat::to_axis_angle(*q) {
+                Ok((axis, angle)) => [2.0, 0.5]
+                    .iter()
+                    .filter_map(|k| quat::from_axis_angle(axis, angle * k).ok())
+                    .map(|c| Value::Quat(quat::scale(c, quat::norm(*q))))
+                    .collect(),
+                Err(_) => vec![],
+            },
+            (Diagnosis::DegreesAsRadians, v) => {
+                let mut c = re(map_angles(expected, &|a| {
+                    times(a, 180.0 / std::f64::consts::PI)
+                }));
+                if let Value::Scalar(x) = v {
+                    c.push(Value::Scalar(x.to_degrees()));
+                }
+                c
+            }
+            (Diagnosis::RadiansAsDegrees, v) => {
+                let mut c = re(map_angles(expected, &|a| {
+                    times(a, std::f64::consts::PI / 180.0)
+                }));
+                if let Value::Scalar(x) = v {
+                    c.push(Value::Scalar(x.to_radians()));
+                }
+                c
+            }
+            (Diagnosis::ScalarMultiple, v)
+                if v.ty() == typed.ty() && !matches!(v, Value::Scalar(_) | Value::Bool(_)) =>
+            {
+                let (e, t) = (v.components(), typed.components());
+                let ee: f64 = e.iter().map(|x| x * x).sum();
+                let k = e.iter().zip(&t).map(|(a, b)| a * b).sum::<f64>() / ee;
+                if ee > 0.0
+                    && k.is_finite()
+                    && (k - 1.0).abs() > 1e-6
+                    && (k + 1.0).abs() > 1e-6
+                    && k.abs() > 1e-9
+                {
+                    scaled(v, k).into_iter().collect()
+                } else {
+                    vec![]
+                }
+            }
+            _ => vec![],
+        }
+    }
+}
+
+fn scaled(v: &Value, k: f64) -> Option<Value> {
+    Some(match v {
+        Value::Scalar(x) => Value::Scalar(x * k),
+        Value::Vec3(x) => Value::Vec3(*x * k),
+        Value::Vec4(x) => Value::Vec4(*x * k),
+        Value::Mat3(x) => Value::Mat3(*x * k),
+        Value::Mat4(x) => Value::Mat4(*x * k),
+        Value::Quat(q) => Value::Quat(quat::scale(*q, k)),
+        Value::Bool(_) => return None,
+    })
+}
+
+fn neg(e: &Expr) -> Expr {
+    Expr {
+        kind: ExprKind::Neg(Box::new(e.clone())),
+        span: e.span,
+    }
+}
+
+fn times(e: &Expr, k: f64) -> Expr {
+    let n = Expr {
+        kind: ExprKind::Number {
+            value: k,
+            text: k.to_string(),
+            degrees: false,
+        },
+        span: e.span,
+    };
+    Expr {
+        kind: ExprKind::Binary(BinOp::Mul, Box::new(e.clone()), Box::new(n)),
+        span: e.span,
+    }
+}
+
+/// A copy of `e` with `f` applied to every argument that a function takes as an angle.
+fn map_angles(e: &Expr, f: &dyn Fn(&Expr) -> Expr) -> Expr {
+    let kind = match &e.kind {
+        ExprKind::Call {
+            name,
+            name_span,
+            args,
+        } => {
+            let args = args
+                .iter()
+                .enumerate()
+                .map(|(i, a)| {
+                    let inner = map_angles(a, f);
+                    match lookup(name) {
+                        Some(func) if is_angle_param(func, args.len(), i) => f(&inner),
+                        _ => inner,
+                    }
+                })
+                .collect();
+            ExprKind::Call {
+                name: name.clone(),
+                name_span: *name_span,
+                args,
+            }
+        }
+        ExprKind::Neg(a) => ExprKind::Neg(Box::new(map_angles(a, f))),
+        ExprKind::Binary(op, a, b) => {
+            ExprKind::Binary(*op, Box::new(map_angles(a, f)), Box::new(map_angles(b, f)))
+        }
+        ExprKind::List(items) => ExprKind::List(items.iter().map(|i| map_angles(i, f)).collect()),
+        ExprKind::Field(a, n) => ExprKind::Field(Box::new(map_angles(a, f)), n.clone()),
+        other => other.clone(),
+    };
+    Expr { kind, span: e.span }
+}
+
+/// The factors of a top-level product `a * b * c`, in order.
+fn factors(e: &Expr, out: &mut Vec<Expr>) {
+    match &e.kind {
+        ExprKind::Binary(BinOp::Mul, a, b) => {
+            factors(a, out);
+            factors(b, out);
+        }
+        _ => out.push(e.clone()),
+    }
+}
+
+/// `c * b * a` for an expected `a * b * c`; None when it is not a product.
+fn reversed_product(e: &Expr) -> Option<Expr> {
+    let mut fs = Vec::new();
+    factors(e, &mut fs);
+    if fs.len() < 2 {
+        return None;
+    }
+    fs.reverse();
+    let mut it = fs.into_iter();
+    let first = it.next()?;
+    Some(it.fold(first, |acc, f| Expr {
+        span: acc.span.to(f.span),
+        kind: ExprKind::Binary(BinOp::Mul, Box::new(acc), Box::new(f)),
+    }))
+}

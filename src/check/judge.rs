@@ -1,0 +1,300 @@
+//! `judge`: one typed answer against the expected expression.
+
+use crate::expr::value::{ABS_TOL, REL_TOL};
+use crate::expr::{Env, Expr, ExprError, Value, eval, parse, print};
+use crate::math::{quat, rotation};
+
+use super::compare::{Comparison, compare, describe_entries, more_exactly};
+use super::diagnose::ALL;
+use super::options::{AnswerKind, JudgeOptions, MIN_POINTS, Tolerance};
+use super::precision::{Literal, typed_literals};
+use super::sample::{describe_point, points};
+use super::verdict::{Status, Verdict};
+
+/// One evaluation point: its environment, the expected value and the typed one.
+struct Pair {
+    env: Env,
+    expected: Value,
+    typed: Value,
+}
+
+/// Judge `typed` against `expected`. `Err` means the *expected* answer could not be
+/// evaluated — a fault of the exercise, not of the student.
+pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdict, ExprError> {
+    let ast = match parse(typed) {
+        Ok(a) => a,
+        Err(e) => return Ok(Verdict::new(Status::Invalid, None, e.render(typed))),
+    };
+    let shown = Some(print(&ast));
+    let invalid = |msg: String| Ok(Verdict::new(Status::Invalid, shown.clone(), msg));
+    if opts.kind == AnswerKind::Formula {
+        let known: Vec<&str> = opts.vars.iter().map(|v| v.name.as_str()).collect();
+        for (name, _) in ast.variables() {
+            if !known.contains(&name.as_str()) && opts.env.get(&name).is_none() {
+                let list: Vec<String> = known
+                    .iter()
+                    .map(|n| crate::expr::print::display_name(n))
+                    .collect();
+                return invalid(format!(
+                    "'{}' is not a variable of this exercise (its variables are {})",
+                    crate::expr::print::display_name(&name),
+                    list.join(", ")
+                ));
+            }
+        }
+    }
+    let literals = if opts.kind == AnswerKind::Formula {
+        Vec::new()
+    } else {
+        typed_literals(&ast)
+    };
+    let sampled = opts.kind == AnswerKind::Formula || !opts.vars.is_empty();
+    let mut pairs: Vec<Pair> = Vec::new();
+    for env in candidate_points(opts, sampled) {
+        if sampled && pairs.len() >= opts.points.max(MIN_POINTS) {
+            break;
+        }
+        let expected_value = match eval(expected, &env) {
+            Ok(v) => v,
+            Err(_) if sampled => continue,
+            Err(e) => return Err(e),
+        };
+        let typed_value = match eval(&ast, &env) {
+            Ok(v) => v,
+            Err(e) if sampled => {
+                let mut v = Verdict::new(
+                    Status::Incorrect,
+                    shown.clone(),
+                    format!(
+                        "Your formula is undefined at {} ({}), where the answer is defined.",
+                        describe_point(&env, &opts.vars),
+                        e.message
+                    ),
+                );
+                v.wrong_entries = vec![(0, 0)];
+                return Ok(v);
+            }
+            Err(e) => return invalid(e.render(typed)),
+        };
+        match reconcile(typed_value, expected_value, opts.kind) {
+            Ok((typed, expected)) => pairs.push(Pair {
+                env,
+                expected,
+                typed,
+            }),
+            Err(msg) => return invalid(msg),
+        }
+    }
+    if sampled && pairs.len() < MIN_POINTS / 2 {
+        return Err(ExprError::new(
+            format!(
+                "the expected formula is undefined at most sample points ({} of them usable)",
+                pairs.len()
+            ),
+            expected.span,
+        ));
+    }
+    let Some(first) = pairs.first() else {
+        return Err(ExprError::new(
+            "the expected answer could not be evaluated",
+            expected.span,
+        ));
+    };
+    let first_expected = first.expected;
+
+    let mut rounded = false;
+    let mut negated = false;
+    let mut failure: Option<(&Pair, Vec<(usize, usize)>)> = None;
+    for p in &pairs {
+        match compare_rotation_aware(&p.typed, &p.expected, &literals, opts) {
+            (Comparison::Equal { rounded: r }, neg) => {
+                rounded |= r;
+                negated |= neg;
+            }
+            (Comparison::MoreDigits { min_significant }, _) => {
+                return invalid(format!(
+                    "Give at least {min_significant} significant digits (or an exact form like sqrt(3)/2)."
+                ));
+            }
+            (Comparison::Wrong { entries }, _) => {
+                failure = Some((p, entries));
+                break;
+            }
+        }
+    }
+    let Some((at, entries)) = failure else {
+        let mut v = Verdict::new(Status::Correct, shown, "Correct.");
+        if negated {
+            v.notes
+                .push("−q is the same rotation as q: both are right.".into());
+        }
+        if rounded {
+            v.notes.push(more_exactly(&first_expected));
+        }
+        return Ok(v);
+    };
+
+    let mut message = match sampled {
+        true => format!(
+            "Your formula differs from the answer at {}: yours gives {} there.",
+            describe_point(&at.env, &opts.vars),
+            at.typed.inline()
+        ),
+        false => {
+            let which = describe_entries(&entries, &at.expected);
+            if which.is_empty() {
+                "Not right.".to_string()
+            } else {
+                let verb = if entries.len() == 1 { "is" } else { "are" };
+                format!("Not right: {which} {verb} wrong.")
+            }
+        }
+    };
+    let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
+    verdict.wrong_entries = entries;
+    let matches = |typed: &Value, candidate: &Value| {
+        typed.ty() == candidate.ty()
+            && matches!(
+                compare_rotation_aware(typed, candidate, &literals, opts).0,
+                Comparison::Equal { .. } | Comparison::MoreDigits { .. }
+            )
+    };
+    let rule = opts.feedback.iter().position(|r| {
+        pairs
+            .iter()
+            .all(|p| eval(&r.when, &p.env).is_ok_and(|c| matches(&p.typed, &c)))
+    });
+    if let Some(i) = rule {
+        verdict.rule = Some(i);
+        message = format!("{message} {}", opts.feedback[i].message);
+    } else if let Some(d) = ALL.iter().copied().find(|d| {
+        // The mistake explains the answer at every point, and differs from the right
+        // answer at one point at least (a formula may agree with it at θ = 0).
+        let mut differs = false;
+        let explains = pairs.iter().all(|p| {
+            d.candidates(expected, &p.expected, &p.typed, &p.env)
+                .iter()
+                .any(|c| {
+                    differs |= !c.approx_eq(&p.expected, REL_TOL, ABS_TOL);
+                    matches(&p.typed, c)
+                })
+        });
+        explains && differs
+    }) {
+        verdict.diagnosis = Some(d);
+        message = format!("{message} {}", d.message());
+    }
+    verdict.message = message;
+    Ok(verdict)
+}
+
+/// The environments to evaluate at: the fixed one, or (a formula, or any answer over
+/// variables) sample points, three times as many as needed so undefined ones can be skipped.
+fn candidate_points(opts: &JudgeOptions, sampled: bool) -> Vec<Env> {
+    if sampled {
+        points(
+            &opts.env,
+            &opts.vars,
+            3 * opts.points.max(MIN_POINTS),
+            opts.seed,
+        )
+    } else {
+        vec![opts.env.clone()]
+    }
+}
+
+/// Compare; for a rotation answer a quaternion's negative also counts (the bool says so).
+fn compare_rotation_aware(
+    typed: &Value,
+    expected: &Value,
+    literals: &[Option<Literal>],
+    opts: &JudgeOptions,
+) -> (Comparison, bool) {
+    let tolerance = match (opts.kind, opts.tolerance) {
+        (AnswerKind::Formula, Tolerance::Digits { .. }) => Tolerance::Relative {
+            rel: REL_TOL,
+            abs: ABS_TOL,
+        },
+        (_, t) => t,
+    };
+    let direct = compare(typed, expected, literals, tolerance, opts.period);
+    if let (AnswerKind::Rotation, Comparison::Wrong { .. }, Value::Quat(q)) =
+        (opts.kind, &direct, typed)
+    {
+        let flipped: Vec<Option<Literal>> = literals
+            .iter()
+            .map(|l| {
+                l.map(|l| Literal {
+                    value: -l.value,
+                    ..l
+                })
+            })
+            .collect();
+        let other = compare(
+            &Value::Quat(quat::neg(*q)),
+            expected,
+            &flipped,
+            tolerance,
+            opts.period,
+        );
+        if !matches!(other, Comparison::Wrong { .. }) {
+            return (other, true);
+        }
+    }
+    (direct, false)
+}
+
+/// Bring the typed and expected values to one type, or say why they cannot be compared.
+fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, Value), String> {
+    use Value::*;
+    if typed.ty() == expected.ty() {
+        return Ok((typed, expected));
+    }
+    let rotation_matrix = |q| quat::to_mat3(q).map_err(|e| e.to_string());
+    match (typed, expected) {
+        (Vec4(v), Quat(_)) => Ok((Quat(glam::DQuat::from_vec4(v)), expected)),
+        (Mat3(_), Quat(q)) if kind == AnswerKind::Rotation => {
+            Ok((typed, Mat3(rotation_matrix(q)?)))
+        }
+        (Mat4(_), Quat(q)) if kind == AnswerKind::Rotation => {
+            Ok((typed, Mat4(rotation::homogeneous(rotation_matrix(q)?))))
+        }
+        (Quat(q), Mat3(_)) if kind == AnswerKind::Rotation => {
+            Ok((Mat3(rotation_matrix(q)?), expected))
+        }
+        (Quat(q), Mat4(_)) if kind == AnswerKind::Rotation => {
+            Ok((Mat4(rotation::homogeneous(rotation_matrix(q)?)), expected))
+        }
+        (Mat3(m), Mat4(full)) => {
+            let block = Mat3(rotation::linear(full));
+            let extra = if full.col(3) == glam::DVec4::W && full.row(3) == glam::DVec4::W {
+                "add the row and column [0, 0, 0, 1]"
+            } else {
+                "add the fourth row and column, with the translation"
+            };
+            Err(
+                match compare(&Mat3(m), &block, &[], Tolerance::default(), None) {
+                    Comparison::Wrong { entries } => format!(
+                        "This asks for the 4x4 homogeneous matrix and you typed a 3x3 one; its 3x3 block is also wrong ({}).",
+                        describe_entries(&entries, &block)
+                    ),
+                    _ => format!(
+                        "Your 3x3 block is right, but this asks for the 4x4 homogeneous matrix: {extra}."
+                    ),
+                },
+            )
+        }
+        (t, e) => {
+            let looks = match t {
+                Scalar(_) => " (it looks like a number)",
+                Bool(_) => " (it is a comparison; drop the '==')",
+                _ => "",
+            };
+            Err(format!(
+                "The answer should be {}; yours is {}{looks}.",
+                e.ty().with_article(),
+                t.ty().with_article()
+            ))
+        }
+    }
+}

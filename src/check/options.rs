@@ -1,0 +1,81 @@
+//! What an exercise asks for and how strictly an answer is compared.
+
+use crate::expr::{Env, Expr};
+
+use super::sample::VarSpec;
+
+/// What kind of answer an exercise asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AnswerKind {
+    /// A value at the current parameters (a number, vector, matrix, quaternion).
+    #[default]
+    Value,
+    /// A formula in the exercise's variables, compared at random points.
+    Formula,
+    /// A rotation: `q` and `−q` are both right, and a quaternion and its matrix are the same answer.
+    Rotation,
+}
+
+impl AnswerKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            AnswerKind::Value => "value",
+            AnswerKind::Formula => "formula",
+            AnswerKind::Rotation => "rotation",
+        }
+    }
+
+    pub fn from_name(s: &str) -> Option<Self> {
+        match s {
+            "value" => Some(AnswerKind::Value),
+            "formula" => Some(AnswerKind::Formula),
+            "rotation" => Some(AnswerKind::Rotation),
+            _ => None,
+        }
+    }
+}
+
+/// How close a number must be to the expected one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Tolerance {
+    /// The default: a number typed with decimals is judged to the digits typed (rounded or
+    /// truncated), and needs at least `min_significant` significant digits unless it is exact;
+    /// everything else is compared at relative 1e-9 with an absolute floor of 1e-12.
+    Digits { min_significant: u32 },
+    /// `|typed − expected| ≤ rel · scale + abs` for every entry.
+    Relative { rel: f64, abs: f64 },
+}
+
+impl Default for Tolerance {
+    fn default() -> Self {
+        Tolerance::Digits { min_significant: 3 }
+    }
+}
+
+/// A lesson's own feedback rule: when the typed answer equals `when`, say `message`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeedbackRule {
+    pub when: Expr,
+    pub message: String,
+}
+
+/// Everything `judge` needs besides the two answers.
+#[derive(Debug, Clone, Default)]
+pub struct JudgeOptions {
+    pub kind: AnswerKind,
+    /// The fixed names (lesson parameters at their current values, `let`s).
+    pub env: Env,
+    /// The formula variables and the ranges they are sampled from (formula answers).
+    pub vars: Vec<VarSpec>,
+    pub tolerance: Tolerance,
+    /// Compare scalars modulo this period (e.g. 2π for angles).
+    pub period: Option<f64>,
+    /// Random points a formula is compared at (at least 12 are used).
+    pub points: usize,
+    pub seed: u64,
+    /// Tried before the built-in diagnoses; the first match wins.
+    pub feedback: Vec<FeedbackRule>,
+}
+
+/// Fewest random points a formula is compared at.
+pub const MIN_POINTS: usize = 12;

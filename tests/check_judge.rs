@@ -1,0 +1,405 @@
+//! The checker: verdicts, precision, rotations, formulas, shapes and every diagnosis code.
+
+use gimbal::check::{
+    AnswerKind, Domain, FeedbackRule, JudgeOptions, Status, VarSpec, Verdict, judge,
+};
+use gimbal::expr::{Env, Value, parse};
+
+fn opts(kind: AnswerKind) -> JudgeOptions {
+    JudgeOptions {
+        kind,
+        seed: 1,
+        points: 16,
+        ..JudgeOptions::default()
+    }
+}
+
+fn with_theta(kind: AnswerKind, theta: f64) -> JudgeOptions {
+    JudgeOptions {
+        env: Env::new().with("theta", Value::Scalar(theta)),
+        ..opts(kind)
+    }
+}
+
+fn formula(vars: &[(&str, Domain)]) -> JudgeOptions {
+    JudgeOptions {
+        vars: vars
+            .iter()
+            .map(|(n, d)| VarSpec {
+                name: n.to_string(),
+                domain: *d,
+            })
+            .collect(),
+        ..opts(AnswerKind::Formula)
+    }
+}
+
+fn run(typed: &str, expected: &str, o: &JudgeOptions) -> Verdict {
+    judge(typed, &parse(expected).unwrap(), o).unwrap()
+}
+
+fn code(v: &Verdict) -> Option<&'static str> {
+    v.diagnosis.map(|d| d.code())
+}
+
+const ANGLE: Domain = Domain::Scalar { lo: -3.0, hi: 3.0 };
+
+#[test]
+fn numbers_to_the_digits_typed() {
+    let o = opts(AnswerKind::Value);
+    let v = run("0.866", "cos(30deg)", &o);
+    assert_eq!(v.status, Status::Correct);
+    assert_eq!(
+        v.notes,
+        vec!["right to the digits you typed; more exactly 0.866025".to_string()]
+    );
+    assert_eq!(run("sqrt(3)/2", "cos(30deg)", &o).status, Status::Correct);
+    assert_eq!(
+        run("cos(pi/6)", "cos(30deg)", &o).notes,
+        Vec::<String>::new()
+    );
+    let few = run("0.87", "cos(30deg)", &o);
+    assert_eq!(few.status, Status::Invalid);
+    assert!(
+        few.message
+            .starts_with("Give at least 3 significant digits")
+    );
+    assert_eq!(
+        run("0.5", "sin(30deg)", &o).status,
+        Status::Correct,
+        "exact short answers are fine"
+    );
+    assert_eq!(run("0.867", "cos(30deg)", &o).status, Status::Incorrect);
+    assert_eq!(run("0.8660254", "cos(30deg)", &o).status, Status::Correct);
+    assert_eq!(run("0.8661", "cos(30deg)", &o).status, Status::Incorrect);
+    assert_eq!(run("0.86603", "cos(30deg)", &o).status, Status::Correct);
+}
+
+#[test]
+fn matrices_name_their_wrong_entries() {
+    let o = opts(AnswerKind::Value);
+    let v = run(
+        "[[0.866, 0.5, 0, 0], [0.5, 0.866, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]",
+        "rot_z(30deg)",
+        &o,
+    );
+    assert_eq!(v.status, Status::Incorrect);
+    assert_eq!(v.wrong_entries, vec![(0, 1)]);
+    assert!(
+        v.message.starts_with("Not right: entry (1, 2) is wrong."),
+        "{}",
+        v.message
+    );
+    let ok = run(
+        "[[0.866, -0.5, 0, 0], [0.5, 0.866, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]",
+        "rot_z(30deg)",
+        &o,
+    );
+    assert_eq!(ok.status, Status::Correct);
+    let v = run("[1, 2, 4]", "[1, 2, 3]", &o);
+    assert!(v.message.starts_with("Not right: component 3 is wrong."));
+}
+
+#[test]
+fn a_3x3_for_a_4x4_is_recognised() {
+    let o = opts(AnswerKind::Value);
+    let right = run("mat3(rot_x(1))", "rot_x(1)", &o);
+    assert_eq!(right.status, Status::Invalid);
+    assert_eq!(
+        right.message,
+        "Your 3x3 block is right, but this asks for the 4x4 homogeneous matrix: add the row and column [0, 0, 0, 1]."
+    );
+    let wrong = run("mat3(rot_x(-1))", "rot_x(1)", &o);
+    assert!(
+        wrong
+            .message
+            .contains("its 3x3 block is also wrong (entries (2, 3) and (3, 2))"),
+        "{}",
+        wrong.message
+    );
+    let t = run("identity(3)", "translate(1, 2, 3)", &o);
+    assert!(t.message.contains("with the translation"));
+}
+
+#[test]
+fn wrong_types_are_invalid_and_say_so() {
+    let o = opts(AnswerKind::Value);
+    let v = run("2", "[1, 2, 3]", &o);
+    assert_eq!(v.status, Status::Invalid);
+    assert_eq!(
+        v.message,
+        "The answer should be a vec3; yours is a scalar (it looks like a number)."
+    );
+    let p = run("1 +", "1", &o);
+    assert_eq!(p.status, Status::Invalid);
+    assert_eq!(p.interpreted, None);
+    assert!(p.message.ends_with("^ missing operand after '+'"));
+    assert_eq!(run("1/0", "1", &o).status, Status::Invalid);
+    assert_eq!(
+        run("[0.1, 0.2, 0.3, 0.9]", "quat(0.1, 0.2, 0.3, 0.9)", &o).status,
+        Status::Correct
+    );
+}
+
+#[test]
+fn interpreted_as_is_always_echoed() {
+    let v = run(
+        "rot_z( 30deg )*point(1,0,0)",
+        "rot_z(30deg) * point(1, 0, 0)",
+        &opts(AnswerKind::Value),
+    );
+    assert_eq!(
+        v.interpreted.as_deref(),
+        Some("rot_z(30°) * point(1, 0, 0)")
+    );
+    assert_eq!(v.status, Status::Correct);
+}
+
+#[test]
+fn rotations_accept_q_and_minus_q_and_matrices() {
+    let o = opts(AnswerKind::Rotation);
+    let e = "quat_axis_angle([0, 0, 1], 90deg)";
+    let v = run("-quat_axis_angle([0, 0, 1], 90deg)", e, &o);
+    assert_eq!(v.status, Status::Correct);
+    assert_eq!(
+        v.notes,
+        vec!["−q is the same rotation as q: both are right.".to_string()]
+    );
+    assert_eq!(
+        run("quat(0, 0, -0.7071, -0.7071)", e, &o).status,
+        Status::Correct
+    );
+    assert_eq!(run("rot_z(90deg)", e, &o).status, Status::Correct);
+    assert_eq!(run("mat3(rot_z(90deg))", e, &o).status, Status::Correct);
+    assert_eq!(
+        run("quat_axis_angle([0, 0, 1], 90deg)", "rot_z(90deg)", &o).status,
+        Status::Correct
+    );
+    // As a plain value, −q is the negation.
+    let val = run(
+        "-quat_axis_angle([0, 0, 1], 90deg)",
+        e,
+        &opts(AnswerKind::Value),
+    );
+    assert_eq!(
+        (val.status, code(&val)),
+        (Status::Incorrect, Some("negated"))
+    );
+}
+
+#[test]
+fn formulas_are_compared_at_random_points() {
+    let o = formula(&[("theta", ANGLE)]);
+    assert_eq!(
+        run("1 - 2*sin(theta/2)^2", "cos(theta)", &o).status,
+        Status::Correct
+    );
+    assert_eq!(run("cos(θ)", "cos(theta)", &o).status, Status::Correct);
+    let wrong = run("sin(theta)", "cos(theta)", &o);
+    assert_eq!(wrong.status, Status::Incorrect);
+    assert!(
+        wrong
+            .message
+            .starts_with("Your formula differs from the answer at θ = "),
+        "{}",
+        wrong.message
+    );
+    let unknown = run("cos(y)", "cos(theta)", &o);
+    assert_eq!(unknown.status, Status::Invalid);
+    assert_eq!(
+        unknown.message,
+        "'y' is not a variable of this exercise (its variables are θ)"
+    );
+    let star = run("2theta", "2*theta", &o);
+    assert_eq!(star.status, Status::Invalid);
+    assert!(star.message.contains("missing `*`?"));
+    let m = formula(&[("theta", ANGLE)]);
+    assert_eq!(
+        run(
+            "[[cos(theta), -sin(theta), 0], [sin(theta), cos(theta), 0], [0, 0, 1]]",
+            "mat3(rot_z(theta))",
+            &m
+        )
+        .status,
+        Status::Correct
+    );
+    // Points where the expected value is undefined are skipped.
+    let cot = formula(&[("theta", Domain::Scalar { lo: -1.0, hi: 1.0 })]);
+    assert_eq!(
+        run("cos(theta)/sin(theta)", "cot(theta)", &cot).status,
+        Status::Correct
+    );
+    // A typed formula undefined where the answer is defined is wrong there.
+    let undefined = run("sqrt(theta)", "theta", &formula(&[("theta", ANGLE)]));
+    assert_eq!(undefined.status, Status::Incorrect);
+    assert!(
+        undefined
+            .message
+            .starts_with("Your formula is undefined at θ = ")
+    );
+}
+
+#[test]
+fn lesson_feedback_rules_come_first() {
+    let mut o = with_theta(AnswerKind::Value, 0.7);
+    o.feedback = vec![
+        FeedbackRule {
+            when: parse("mat3(rot_z(theta))").unwrap(),
+            message: "Use the 4x4 form.".into(),
+        },
+        FeedbackRule {
+            when: parse("rot_z(-theta)").unwrap(),
+            message: "Check the sign of sin θ.".into(),
+        },
+    ];
+    let v = run("rot_z(-theta)", "rot_z(theta)", &o);
+    assert_eq!(v.rule, Some(1));
+    assert!(v.message.ends_with("Check the sign of sin θ."));
+    assert_eq!(v.diagnosis, None);
+}
+
+fn diag(typed: &str, expected: &str, o: &JudgeOptions) -> Option<&'static str> {
+    let v = run(typed, expected, o);
+    assert_eq!(v.status, Status::Incorrect, "{typed}: {}", v.message);
+    code(&v)
+}
+
+#[test]
+fn every_built_in_diagnosis() {
+    let v = opts(AnswerKind::Value);
+    let r = opts(AnswerKind::Rotation);
+    let m = "[[1, 2, 3], [0, 1, 4], [5, 6, 0]]";
+    assert_eq!(
+        diag("transpose([[1, 2, 3], [0, 1, 4], [5, 6, 0]])", m, &v),
+        Some("transpose")
+    );
+    assert_eq!(
+        diag("inverse([[1, 2, 3], [0, 1, 4], [5, 6, 0]])", m, &v),
+        Some("inverse")
+    );
+    assert_eq!(
+        diag("inverse(translate(1, 2, 3))", "translate(1, 2, 3)", &v),
+        Some("inverse")
+    );
+    assert_eq!(
+        diag("conj(quat(1, 2, 3, 4))", "quat(1, 2, 3, 4)", &v),
+        Some("conjugate")
+    );
+    assert_eq!(
+        diag("-quat(1, 2, 3, 4)", "quat(1, 2, 3, 4)", &v),
+        Some("negated")
+    );
+    assert_eq!(diag("-[1, 2, 3]", "[1, 2, 3]", &v), Some("negated"));
+    assert_eq!(diag("rot_z(-30deg)", "rot_z(30deg)", &v), Some("sign"));
+    assert_eq!(
+        diag(
+            "about([1, 2, 0], rot_z(-0.5))",
+            "about([1, 2, 0], rot_z(0.5))",
+            &v
+        ),
+        Some("sign")
+    );
+    assert_eq!(
+        diag("rot_z(30)", "rot_z(30deg)", &v),
+        Some("degrees_as_radians")
+    );
+    assert_eq!(diag("60", "pi/3", &v), Some("degrees_as_radians"));
+    assert_eq!(
+        diag("rot_x(0.5deg)", "rot_x(0.5)", &v),
+        Some("radians_as_degrees")
+    );
+    assert_eq!(
+        diag("[3, 4, 0]", "normalize([3, 4, 0])", &v),
+        Some("scalar_multiple")
+    );
+    assert_eq!(
+        diag("quat(0, 0, 2, 2)", "quat_axis_angle([0, 0, 1], 90deg)", &r),
+        Some("scalar_multiple")
+    );
+    assert_eq!(
+        diag("rot_x(1) * rot_z(1)", "rot_z(1) * rot_x(1)", &v),
+        Some("reversed_order")
+    );
+    assert_eq!(
+        diag(
+            "quat_axis_angle([1, 0, 0], 1) * quat_axis_angle([0, 1, 0], 2)",
+            "quat_axis_angle([0, 1, 0], 2) * quat_axis_angle([1, 0, 0], 1)",
+            &r
+        ),
+        Some("reversed_order")
+    );
+    assert_eq!(
+        diag(
+            "quat_axis_angle([0, 1, 0], 1)",
+            "quat_axis_angle([0, 1, 0], 0.5)",
+            &r
+        ),
+        Some("half_angle")
+    );
+    assert_eq!(
+        diag(
+            "quat_axis_angle([0, 1, 0], 0.25)",
+            "quat_axis_angle([0, 1, 0], 0.5)",
+            &r
+        ),
+        Some("half_angle")
+    );
+    assert_eq!(
+        diag("quat(0.9, 0.1, 0.2, 0.3)", "quat(0.1, 0.2, 0.3, 0.9)", &v),
+        Some("scalar_first")
+    );
+    assert_eq!(
+        diag("[1, 2, 5]", "[1, 2, 3]", &v),
+        None,
+        "an arbitrary mistake has no diagnosis"
+    );
+}
+
+#[test]
+fn diagnoses_work_on_formulas_too() {
+    let o = formula(&[("theta", ANGLE)]);
+    assert_eq!(diag("rot_z(-theta)", "rot_z(theta)", &o), Some("sign"));
+    assert_eq!(
+        diag(
+            "rot_y(theta) * rot_x(theta)",
+            "rot_x(theta) * rot_y(theta)",
+            &o
+        ),
+        Some("reversed_order")
+    );
+    let q = formula(&[("theta", Domain::Scalar { lo: 0.1, hi: 3.0 })]);
+    let r = JudgeOptions {
+        kind: AnswerKind::Rotation,
+        ..q
+    };
+    assert_eq!(
+        diag(
+            "quat([0, 0, sin(theta)], cos(theta))",
+            "quat_axis_angle([0, 0, 1], theta)",
+            &r
+        ),
+        Some("half_angle")
+    );
+}
+
+#[test]
+fn angles_modulo_a_period() {
+    let mut o = opts(AnswerKind::Value);
+    assert_eq!(run("-pi/2", "3*pi/2", &o).status, Status::Incorrect);
+    o.period = Some(std::f64::consts::TAU);
+    assert_eq!(run("-pi/2", "3*pi/2", &o).status, Status::Correct);
+    assert_eq!(run("-1.571", "3*pi/2", &o).status, Status::Correct);
+}
+
+#[test]
+fn a_broken_expected_answer_is_an_error_not_a_verdict() {
+    assert!(judge("1", &parse("1/0").unwrap(), &opts(AnswerKind::Value)).is_err());
+    assert!(
+        judge(
+            "1",
+            &parse("sqrt(theta - 10)").unwrap(),
+            &formula(&[("theta", ANGLE)])
+        )
+        .is_err()
+    );
+}
