@@ -1,0 +1,18 @@
+//! A wireframe view of a model under a transform, with axes, ghost, rotation axis and pivot.
+//!
+//! The pieces, each pure: [`model`] (line models), [`camera`] (orbit camera, projection,
+//! cell aspect), [`raster`] (Braille/ASCII canvas and layers), [`palette`] (styles),
+//! [`scene`] (what is drawn) and the [`Wireframe`] widget that ties them together.
+
+pub mod camera;
+pub mod model;
+pub mod palette;
+pub mod raster;
+pub mod scene;
+pub mod widget;
+
+pub use camera::{OrbitCamera, Viewport};
+pub use model::{MODEL_NAMES, Model};
+pub use raster::{Canvas, Layer, Mode, Pen};
+pub use scene::Scene;
+pub use widget::Wireframe;

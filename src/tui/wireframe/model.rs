@@ -1,0 +1,198 @@
+//! Named line models in model space: vertices plus edges (pairs of vertex indices).
+//!
+//! Model space is the world's frame before the scene's transform: right-handed,
+//! `y` up, every model about one unit across and centred near the origin.
+
+use glam::DVec3;
+
+/// A wireframe: points in model space and the edges joining them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    /// The name [`Model::by_name`] finds it under.
+    pub name: &'static str,
+    /// The vertices in model space.
+    pub vertices: Vec<DVec3>,
+    /// The edges as pairs of indices into `vertices`; an index out of range is skipped when drawn.
+    pub edges: Vec<(usize, usize)>,
+}
+
+/// The names [`Model::by_name`] knows, in the order an error message should list them.
+pub const MODEL_NAMES: [&str; 4] = ["cube", "plane", "letter_f", "axes_only"];
+
+/// The unit cube `[-0.5, 0.5]³`: vertex `i` has `x` from bit 0, `y` from bit 1, `z` from bit 2.
+const CUBE_VERTICES: [[f64; 3]; 8] = [
+    [-0.5, -0.5, -0.5],
+    [0.5, -0.5, -0.5],
+    [-0.5, 0.5, -0.5],
+    [0.5, 0.5, -0.5],
+    [-0.5, -0.5, 0.5],
+    [0.5, -0.5, 0.5],
+    [-0.5, 0.5, 0.5],
+    [0.5, 0.5, 0.5],
+];
+const CUBE_EDGES: [(usize, usize); 12] = [
+    (0, 1),
+    (2, 3),
+    (4, 5),
+    (6, 7),
+    (0, 2),
+    (1, 3),
+    (4, 6),
+    (5, 7),
+    (0, 4),
+    (1, 5),
+    (2, 6),
+    (3, 7),
+];
+
+/// A paper airplane: nose along `+x`, wings flat in the `xz` plane, a fin up `+y` at the tail.
+/// No proper rotation but the identity maps it onto itself.
+const PLANE_VERTICES: [[f64; 3]; 7] = [
+    [1.0, 0.0, 0.0],    // 0 nose
+    [-0.6, 0.0, -0.7],  // 1 wing tip, -z side
+    [-0.6, 0.0, 0.7],   // 2 wing tip, +z side
+    [-0.6, 0.0, 0.0],   // 3 tail
+    [-0.7, 0.45, 0.0],  // 4 fin top
+    [-0.25, 0.0, 0.0],  // 5 fin root
+    [-0.6, -0.15, 0.0], // 6 keel below the tail
+];
+const PLANE_EDGES: [(usize, usize); 9] = [
+    (0, 1),
+    (0, 2),
+    (1, 3),
+    (2, 3),
+    (0, 3),
+    (3, 4),
+    (4, 5),
+    (0, 6),
+    (3, 6),
+];
+
+/// The outline of a capital F in the `xy` plane (counter-clockwise), on a grid of
+/// quarter units; [`letter_f`] centres it and extrudes it along `z`.
+const F_OUTLINE: [[f64; 2]; 10] = [
+    [0.0, 0.0],
+    [1.0, 0.0],
+    [1.0, 2.0],
+    [2.0, 2.0],
+    [2.0, 3.0],
+    [1.0, 3.0],
+    [1.0, 4.0],
+    [3.0, 4.0],
+    [3.0, 5.0],
+    [0.0, 5.0],
+];
+/// Grid step of [`F_OUTLINE`] and the centre it is moved to the origin from.
+const F_STEP: f64 = 0.25;
+const F_CENTRE: [f64; 2] = [1.5, 2.5];
+/// Half the thickness of the extruded F along `z`.
+const F_HALF_DEPTH: f64 = 0.15;
+
+fn from_table(name: &'static str, vertices: &[[f64; 3]], edges: &[(usize, usize)]) -> Model {
+    Model {
+        name,
+        vertices: vertices.iter().map(|&v| DVec3::from_array(v)).collect(),
+        edges: edges.to_vec(),
+    }
+}
+
+/// The F: front outline at `z = +F_HALF_DEPTH` (vertices `0..n`), back outline at
+/// `z = -F_HALF_DEPTH` (`n..2n`), and one edge joining each front vertex to its back twin.
+fn letter_f() -> Model {
+    let n = F_OUTLINE.len();
+    let at = |[x, y]: [f64; 2], z: f64| {
+        DVec3::new((x - F_CENTRE[0]) * F_STEP, (y - F_CENTRE[1]) * F_STEP, z)
+    };
+    let front = F_OUTLINE.iter().map(|&p| at(p, F_HALF_DEPTH));
+    let back = F_OUTLINE.iter().map(|&p| at(p, -F_HALF_DEPTH));
+    let ring = |offset: usize| (0..n).map(move |i| (offset + i, offset + (i + 1) % n));
+    Model {
+        name: "letter_f",
+        vertices: front.chain(back).collect(),
+        edges: ring(0)
+            .chain(ring(n))
+            .chain((0..n).map(|i| (i, i + n)))
+            .collect(),
+    }
+}
+
+impl Model {
+    /// The model called `name` (one of [`MODEL_NAMES`]), or `None`.
+    pub fn by_name(name: &str) -> Option<Model> {
+        match name {
+            "cube" => Some(from_table("cube", &CUBE_VERTICES, &CUBE_EDGES)),
+            "plane" => Some(from_table("plane", &PLANE_VERTICES, &PLANE_EDGES)),
+            "letter_f" => Some(letter_f()),
+            "axes_only" => Some(from_table("axes_only", &[], &[])),
+            _ => None,
+        }
+    }
+
+    /// The edges whose both indices are in range, as pairs of model-space points.
+    pub fn segments(&self) -> impl Iterator<Item = (DVec3, DVec3)> + '_ {
+        self.edges
+            .iter()
+            .filter_map(|&(a, b)| Some((*self.vertices.get(a)?, *self.vertices.get(b)?)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_listed_name_is_found_and_edges_are_in_range() {
+        for name in MODEL_NAMES {
+            let model = Model::by_name(name).expect(name);
+            assert_eq!(model.name, name);
+            for &(a, b) in &model.edges {
+                assert!(
+                    a < model.vertices.len() && b < model.vertices.len(),
+                    "{name}"
+                );
+                assert_ne!(a, b, "{name}: degenerate edge");
+            }
+            assert_eq!(model.segments().count(), model.edges.len());
+        }
+        assert!(Model::by_name("box").is_none());
+    }
+
+    #[test]
+    fn cube_is_the_unit_cube_centred_at_the_origin() {
+        let cube = Model::by_name("cube").unwrap();
+        assert_eq!(cube.vertices.len(), 8);
+        assert_eq!(cube.edges.len(), 12);
+        let centre = cube.vertices.iter().sum::<DVec3>() / 8.0;
+        assert!(centre.length() < 1e-12);
+        for (a, b) in cube.segments() {
+            assert!(((a - b).length() - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn letter_f_is_extruded_and_not_mirror_symmetric() {
+        let f = Model::by_name("letter_f").unwrap();
+        assert_eq!(f.vertices.len(), 20);
+        assert_eq!(f.edges.len(), 30);
+        // The arms point to +x: mirroring x would not map the vertex set onto itself.
+        let mirrored_has_all = f.vertices.iter().all(|v| {
+            let m = DVec3::new(-v.x, v.y, v.z);
+            f.vertices.iter().any(|w| (*w - m).length() < 1e-12)
+        });
+        assert!(!mirrored_has_all);
+    }
+
+    #[test]
+    fn axes_only_is_empty() {
+        let empty = Model::by_name("axes_only").unwrap();
+        assert!(empty.vertices.is_empty() && empty.edges.is_empty());
+        assert_eq!(empty.segments().count(), 0);
+    }
+
+    #[test]
+    fn removed_vertices_make_edges_skipped_not_panic() {
+        let mut cube = Model::by_name("cube").unwrap();
+        cube.vertices.truncate(4);
+        assert_eq!(cube.segments().count(), 4);
+    }
+}

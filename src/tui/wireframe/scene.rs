@@ -1,0 +1,138 @@
+//! What a wireframe shows, and how it is drawn onto a [`Canvas`].
+//!
+//! Everything in a [`Scene`] is in world space except the model, which is in model space
+//! and placed by `transform` (column vectors, `p' = M p` with `p = [x, y, z, 1]`, divided by
+//! `w` if the matrix is projective). The ghost is the model with the identity transform.
+
+use glam::{DMat4, DVec2, DVec3};
+
+use super::{
+    camera::OrbitCamera,
+    model::Model,
+    palette::{Axis, Part},
+    raster::{Canvas, Mode},
+};
+use crate::math::axis::unit;
+
+/// Length of each drawn world axis, from the origin to its labelled tip.
+pub const AXIS_LENGTH: f64 = 1.5;
+/// A rotation axis is drawn this far beyond each of its two points.
+pub const ROTATION_AXIS_OVERHANG: f64 = 3.0;
+
+/// The contents of a wireframe view.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    /// The model, in model space.
+    pub model: Model,
+    /// Model to world: `p' = M p`.
+    pub transform: DMat4,
+    /// Draw the world axes `x y z` (positive halves, labelled at the tips).
+    pub axes: bool,
+    /// Draw the untransformed model faintly, to compare.
+    pub ghost: bool,
+    /// A rotation axis through two world points, drawn long and dashed.
+    pub rotation_axis: Option<(DVec3, DVec3)>,
+    /// A pivot point in world space, drawn as a marker glyph.
+    pub pivot: Option<DVec3>,
+}
+
+/// `M p` for a point, divided by `w`; `None` if that is not a finite point.
+fn apply(m: &DMat4, p: DVec3) -> Option<DVec3> {
+    let h = *m * p.extend(1.0);
+    let q = h.truncate() / h.w;
+    (h.w != 0.0 && q.is_finite()).then_some(q)
+}
+
+/// The glyph marking the pivot.
+fn pivot_glyph(mode: Mode) -> char {
+    match mode {
+        Mode::Braille => '●',
+        Mode::Ascii => '@',
+    }
+}
+
+impl Scene {
+    /// `model` with the identity transform and nothing else shown.
+    pub fn new(model: Model) -> Self {
+        Scene {
+            model,
+            transform: DMat4::IDENTITY,
+            axes: false,
+            ghost: false,
+            rotation_axis: None,
+            pivot: None,
+        }
+    }
+
+    /// Draws every part of the scene as `camera` sees it; the canvas's layers decide
+    /// which part shows where they overlap, whatever the order here.
+    pub fn draw(&self, camera: &OrbitCamera, canvas: &mut Canvas, colors: bool) {
+        let viewport = canvas.viewport();
+        let (w, h) = canvas.samples();
+        let segment = |canvas: &mut Canvas, a: DVec3, b: DVec3, part: Part| {
+            let (p, q) = camera.project_segment(a, b)?;
+            let pen = part.pen(colors);
+            canvas.line(viewport.to_samples(p), viewport.to_samples(q), pen)
+        };
+
+        if self.axes {
+            for axis in Axis::ALL {
+                let tip = axis.unit() * AXIS_LENGTH;
+                if let Some((_, end)) = segment(canvas, DVec3::ZERO, tip, Part::Axis(axis)) {
+                    // The clipped end lies on the canvas edge at worst: keep it inside.
+                    let inside = DVec2::new(f64::from(w) - 0.5, f64::from(h) - 0.5);
+                    let at = end.clamp(DVec2::ZERO, inside.max(DVec2::ZERO));
+                    canvas.glyph(at, axis.label(), Part::AxisLabel(axis).pen(colors));
+                }
+            }
+        }
+        if self.ghost {
+            for (a, b) in self.model.segments() {
+                segment(canvas, a, b, Part::Ghost);
+            }
+        }
+        if let Some((p0, p1)) = self.rotation_axis
+            && let Ok(dir) = unit(p1 - p0, "rotation axis")
+        {
+            let (a, b) = (
+                p0 - dir * ROTATION_AXIS_OVERHANG,
+                p1 + dir * ROTATION_AXIS_OVERHANG,
+            );
+            segment(canvas, a, b, Part::RotationAxis);
+        }
+        for (a, b) in self.model.segments() {
+            if let (Some(a), Some(b)) = (apply(&self.transform, a), apply(&self.transform, b)) {
+                segment(canvas, a, b, Part::Object);
+            }
+        }
+        if let Some(uv) = self.pivot.and_then(|p| camera.project(p)) {
+            let glyph = pivot_glyph(canvas.mode());
+            canvas.glyph(viewport.to_samples(uv), glyph, Part::Pivot.pen(colors));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn apply_divides_by_w_and_rejects_points_at_infinity() {
+        let m = DMat4::from_translation(DVec3::new(1.0, 2.0, 3.0));
+        assert_eq!(apply(&m, DVec3::ONE), Some(DVec3::new(2.0, 3.0, 4.0)));
+        let mut projective = DMat4::IDENTITY;
+        projective.w_axis.w = 2.0;
+        assert_eq!(apply(&projective, DVec3::ONE), Some(DVec3::splat(0.5)));
+        projective.w_axis.w = 0.0;
+        assert_eq!(apply(&projective, DVec3::ONE), None);
+        assert_eq!(apply(&DMat4::NAN, DVec3::ONE), None);
+    }
+
+    #[test]
+    fn a_new_scene_is_the_bare_untransformed_model() {
+        let scene = Scene::new(Model::by_name("cube").unwrap());
+        assert_eq!(scene.transform, DMat4::IDENTITY);
+        assert!(!scene.axes && !scene.ghost);
+        assert!(scene.rotation_axis.is_none() && scene.pivot.is_none());
+    }
+}
