@@ -1,2 +1,3 @@
 //! The terminal UI.
+pub mod matrix_view;
 pub mod wireframe;

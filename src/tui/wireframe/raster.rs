@@ -49,8 +49,9 @@ pub enum Layer {
     Marker,
 }
 
-/// How a line of a layer is broken up, by the index `k` of the step along it.
 impl Layer {
+    /// Whether step `k` along a line of this layer is inked: ghosts are dotted in
+    /// Braille, rotation axes dashed in both modes, everything else solid.
     fn keeps(self, k: u64, mode: Mode) -> bool {
         match (self, mode) {
             (Layer::Ghost, Mode::Braille) => k.is_multiple_of(2),
