@@ -2,3 +2,4 @@
 pub mod check;
 pub mod expr;
 pub mod math;
+pub mod tui;
