@@ -1,2 +1,3 @@
 //! gimbal: a terminal tutor for 3D transformations and quaternions.
 pub mod math;
+pub mod progress;

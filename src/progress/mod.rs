@@ -1,0 +1,78 @@
+//! Per-student progress, kept on disk so that no kill and no second session loses it.
+//!
+//! The layer is split in two:
+//! - [`Progress`] is pure data with pure methods (record an attempt, a hint, a reveal,
+//!   a position, a finished step, a reset). It knows nothing about files.
+//! - [`Store`] owns the file. Every change made through it is applied to the view at
+//!   once and also kept in a log of this session's unsaved changes; [`Store::save`]
+//!   persists them. The app calls `save` after every change.
+//!
+//! # The file
+//! A small TOML file at the path given by [`resolve_path`]: `--progress FILE`, else
+//! `GIMBAL_PROGRESS`, else the platform data directory
+//! (`~/.local/share/gimbal/progress.toml` on Linux). Times are UNIX seconds (UTC). It
+//! starts with `format_version` and ends with a fixed last line, so that a file cut
+//! short is noticed:
+//!
+//! ```toml
+//! # gimbal progress: ...
+//! format_version = 1
+//! last_lesson = "quaternions"
+//!
+//! [lessons.quaternions]
+//! step = 3
+//! started = 1767225600
+//! steps_done = ["hamilton", "intro"]
+//!
+//! [lessons.quaternions.exercises.q1]
+//! attempts = 3
+//! hints = 1
+//! solved = true
+//! revealed = false
+//! first_attempt = 1767225660
+//! last_attempt = 1767225900
+//! # end of gimbal progress
+//! ```
+//!
+//! # Rules
+//! - **Atomic writes**: a save writes a temporary file beside the target, fsyncs it,
+//!   renames it over the target and fsyncs the directory. A kill at any moment leaves
+//!   the old file or the new one, never a torn one.
+//! - **Merge by replay**: a save takes an exclusive lock on the sidecar file
+//!   `<file>.lock`, re-reads the file, replays this session's unsaved changes on top
+//!   of what it read, writes the result and adopts it as the new view. So attempts and
+//!   hints of two sessions add up exactly, steps done are the union, solved and
+//!   revealed are or-ed, first times are the earliest and last times the latest, and
+//!   the position and last lesson are those of the session that saved last. A reset
+//!   clears what is on disk when it is saved, including what another session had
+//!   saved before; changes saved after it survive.
+//! - **Never overwrite what cannot be read**: a file that is not valid TOML, has wrong
+//!   types, is cut short, or has a `format_version` newer than [`FORMAT_VERSION`] is
+//!   renamed aside (`<file>.corrupt-<unix seconds>` or `<file>.newer-<unix seconds>`),
+//!   a [`Warning`] naming it is returned, and the session goes on from fresh progress
+//!   (on open) or from its own last known state (on save).
+//! - **Missing is fresh**: a missing file or directory is empty progress; the
+//!   directory is created by the first save.
+//! - **Errors are values**: an unreadable or unwritable location is an [`Error`];
+//!   nothing in this layer panics on any file content.
+
+mod aside;
+mod atomic;
+mod change;
+mod clock;
+mod codec;
+mod error;
+mod load;
+mod lock;
+mod model;
+mod path;
+mod store;
+mod summary;
+
+pub use clock::{Timestamp, now};
+pub use codec::FORMAT_VERSION;
+pub use error::{Error, Warning};
+pub use model::{ExerciseRecord, LessonRecord, LessonStatus, Progress, Score};
+pub use path::{ENV_VAR, default_path, locate, resolve_path};
+pub use store::Store;
+pub use summary::{LessonOutline, summary};

@@ -1,0 +1,334 @@
+//! The progress data itself, pure: what the file holds and how each event changes it.
+//!
+//! Every method here is one event of the tutor. The same methods replay a session's
+//! unsaved events on top of the file when two sessions share it, so each rule below
+//! is also a merge rule (see the module documentation of `progress`).
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::fmt;
+
+use serde::{Deserialize, Serialize};
+
+use super::clock::Timestamp;
+
+/// All progress of one student: one record per lesson id, and the lesson to resume.
+/// (The file adds `format_version`; reading it is the codec's business.)
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+pub struct Progress {
+    /// The lesson whose position was set last: where "resume" goes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub last_lesson: Option<String>,
+    /// Per lesson id. A lesson without a record has not been started.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub lessons: BTreeMap<String, LessonRecord>,
+}
+
+/// One lesson's progress. Created by the first event in the lesson.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LessonRecord {
+    /// Index of the step to resume at.
+    #[serde(default)]
+    pub step: u32,
+    /// Time of the earliest event in the lesson.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub started: Option<Timestamp>,
+    /// Time the lesson was first finished; `None` while it is not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub finished: Option<Timestamp>,
+    /// Ids of the steps done.
+    #[serde(default, skip_serializing_if = "BTreeSet::is_empty")]
+    pub steps_done: BTreeSet<String>,
+    /// Per exercise id.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub exercises: BTreeMap<String, ExerciseRecord>,
+}
+
+/// One exercise's record.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExerciseRecord {
+    /// Graded attempts, right or wrong. Input that could not be graded (a syntax
+    /// error, say) is not an attempt: the app does not record it.
+    #[serde(default)]
+    pub attempts: u32,
+    /// Hints shown.
+    #[serde(default)]
+    pub hints: u32,
+    /// Some graded attempt was right.
+    #[serde(default)]
+    pub solved: bool,
+    /// The solution was shown.
+    #[serde(default)]
+    pub revealed: bool,
+    /// Time of the earliest graded attempt.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first_attempt: Option<Timestamp>,
+    /// Time of the latest graded attempt.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub last_attempt: Option<Timestamp>,
+}
+
+/// Where a student stands in a lesson, as `gimbal list` shows it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LessonStatus {
+    /// No record: nothing happened in the lesson (or it was reset).
+    NotStarted,
+    /// A record without a finish time.
+    InProgress,
+    /// The lesson was finished at least once.
+    Done,
+}
+
+impl fmt::Display for LessonStatus {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(match self {
+            Self::NotStarted => "not started",
+            Self::InProgress => "in progress",
+            Self::Done => "done",
+        })
+    }
+}
+
+/// Solved exercises out of the lesson's total.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Score {
+    /// Exercises solved, at most `total`.
+    pub solved: u32,
+    /// Exercises in the lesson, as its definition says.
+    pub total: u32,
+}
+
+impl Score {
+    /// `solved / total` in `0..=1`; `None` for a lesson without exercises.
+    pub fn fraction(self) -> Option<f64> {
+        (self.total > 0).then(|| f64::from(self.solved) / f64::from(self.total))
+    }
+}
+
+impl fmt::Display for Score {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.pad(&format!("{}/{}", self.solved, self.total))
+    }
+}
+
+impl Progress {
+    /// The record of `lesson`, if it was started.
+    pub fn lesson(&self, lesson: &str) -> Option<&LessonRecord> {
+        self.lessons.get(lesson)
+    }
+
+    /// The record of one exercise, if it was touched.
+    pub fn exercise(&self, lesson: &str, exercise: &str) -> Option<&ExerciseRecord> {
+        self.lesson(lesson)?.exercises.get(exercise)
+    }
+
+    /// The step index to resume `lesson` at: 0 for a lesson not started.
+    pub fn resume_step(&self, lesson: &str) -> u32 {
+        self.lesson(lesson).map_or(0, |record| record.step)
+    }
+
+    /// Not started without a record, done once finished, in progress otherwise.
+    pub fn status(&self, lesson: &str) -> LessonStatus {
+        match self.lesson(lesson) {
+            None => LessonStatus::NotStarted,
+            Some(record) if record.finished.is_some() => LessonStatus::Done,
+            Some(_) => LessonStatus::InProgress,
+        }
+    }
+
+    /// A graded attempt: counts one attempt; a right one also marks the exercise
+    /// solved (for good). The first attempt time is the earliest seen, the last the
+    /// latest.
+    pub fn record_attempt(&mut self, lesson: &str, exercise: &str, correct: bool, now: Timestamp) {
+        let record = self.exercise_mut(lesson, exercise, now);
+        record.attempts = record.attempts.saturating_add(1);
+        record.solved |= correct;
+        record.first_attempt = Some(record.first_attempt.map_or(now, |t| t.min(now)));
+        record.last_attempt = Some(record.last_attempt.map_or(now, |t| t.max(now)));
+    }
+
+    /// A hint shown: counts one hint.
+    pub fn record_hint(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
+        let record = self.exercise_mut(lesson, exercise, now);
+        record.hints = record.hints.saturating_add(1);
+    }
+
+    /// The solution shown: marks the exercise revealed (for good).
+    pub fn record_reveal(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
+        self.exercise_mut(lesson, exercise, now).revealed = true;
+    }
+
+    /// The student is at step index `step` of `lesson`: that is where the lesson
+    /// resumes, and `lesson` becomes the last lesson.
+    pub fn set_position(&mut self, lesson: &str, step: u32, now: Timestamp) {
+        self.lesson_mut(lesson, now).step = step;
+        self.last_lesson = Some(lesson.to_owned());
+    }
+
+    /// Step `step` (its id) of `lesson` is done. Done steps stay done.
+    pub fn mark_step_done(&mut self, lesson: &str, step: &str, now: Timestamp) {
+        self.lesson_mut(lesson, now)
+            .steps_done
+            .insert(step.to_owned());
+    }
+
+    /// The student reached the end of `lesson`. The finish time kept is the earliest.
+    pub fn finish_lesson(&mut self, lesson: &str, now: Timestamp) {
+        let record = self.lesson_mut(lesson, now);
+        record.finished = Some(record.finished.map_or(now, |t| t.min(now)));
+    }
+
+    /// Forgets everything about `lesson`: it is not started again. The last lesson
+    /// is kept, so "resume" opens it at its first step.
+    pub fn reset_lesson(&mut self, lesson: &str) {
+        self.lessons.remove(lesson);
+    }
+
+    /// Forgets everything.
+    pub fn reset_all(&mut self) {
+        *self = Self::default();
+    }
+
+    /// The record of `lesson`, created at `now` if missing; `started` is the
+    /// earliest time of any event in it.
+    fn lesson_mut(&mut self, lesson: &str, now: Timestamp) -> &mut LessonRecord {
+        let record = self.lessons.entry(lesson.to_owned()).or_default();
+        record.started = Some(record.started.map_or(now, |t| t.min(now)));
+        record
+    }
+
+    fn exercise_mut(
+        &mut self,
+        lesson: &str,
+        exercise: &str,
+        now: Timestamp,
+    ) -> &mut ExerciseRecord {
+        self.lesson_mut(lesson, now)
+            .exercises
+            .entry(exercise.to_owned())
+            .or_default()
+    }
+}
+
+impl LessonRecord {
+    /// Exercises solved out of `total_exercises` (the lesson definition's count).
+    /// Exercise ids the definition no longer has cannot push it above the total.
+    pub fn score(&self, total_exercises: u32) -> Score {
+        let solved = count(self.exercises.values().filter(|e| e.solved));
+        Score {
+            solved: solved.min(total_exercises),
+            total: total_exercises,
+        }
+    }
+
+    /// Exercises whose solution was shown.
+    pub fn revealed(&self) -> u32 {
+        count(self.exercises.values().filter(|e| e.revealed))
+    }
+}
+
+fn count<T>(items: impl Iterator<Item = T>) -> u32 {
+    u32::try_from(items.count()).unwrap_or(u32::MAX)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn attempts_count_and_a_right_one_solves_for_good() {
+        let mut p = Progress::default();
+        p.record_attempt("l", "e", false, 20);
+        p.record_attempt("l", "e", true, 10);
+        p.record_attempt("l", "e", false, 30);
+        let e = p.exercise("l", "e").cloned().unwrap_or_default();
+        assert_eq!(e.attempts, 3);
+        assert!(e.solved);
+        assert_eq!((e.first_attempt, e.last_attempt), (Some(10), Some(30)));
+        assert_eq!(p.lesson("l").and_then(|l| l.started), Some(10));
+    }
+
+    #[test]
+    fn hints_and_reveals_are_not_attempts() {
+        let mut p = Progress::default();
+        p.record_hint("l", "e", 1);
+        p.record_hint("l", "e", 2);
+        p.record_reveal("l", "e", 3);
+        let e = p.exercise("l", "e").cloned().unwrap_or_default();
+        assert_eq!(
+            (e.attempts, e.hints, e.revealed, e.solved),
+            (0, 2, true, false)
+        );
+        assert_eq!(e.first_attempt, None);
+    }
+
+    #[test]
+    fn status_follows_the_record() {
+        let mut p = Progress::default();
+        assert_eq!(p.status("l"), LessonStatus::NotStarted);
+        p.set_position("l", 2, 5);
+        assert_eq!(p.status("l"), LessonStatus::InProgress);
+        assert_eq!(p.resume_step("l"), 2);
+        assert_eq!(p.last_lesson.as_deref(), Some("l"));
+        p.finish_lesson("l", 9);
+        p.finish_lesson("l", 12);
+        assert_eq!(p.status("l"), LessonStatus::Done);
+        assert_eq!(p.lesson("l").and_then(|l| l.finished), Some(9));
+        p.reset_lesson("l");
+        assert_eq!(p.status("l"), LessonStatus::NotStarted);
+        assert_eq!(p.resume_step("l"), 0);
+    }
+
+    #[test]
+    fn score_counts_solved_and_is_capped_by_the_total() {
+        let mut p = Progress::default();
+        for (ex, ok) in [("a", true), ("b", false), ("c", true)] {
+            p.record_attempt("l", ex, ok, 1);
+        }
+        p.record_reveal("l", "b", 2);
+        let record = p.lesson("l").cloned().unwrap_or_default();
+        assert_eq!(
+            record.score(4),
+            Score {
+                solved: 2,
+                total: 4
+            }
+        );
+        assert_eq!(record.score(4).fraction(), Some(0.5));
+        assert_eq!(
+            record.score(1),
+            Score {
+                solved: 1,
+                total: 1
+            }
+        );
+        assert_eq!(record.score(0).fraction(), None);
+        assert_eq!(record.revealed(), 1);
+        assert_eq!(record.score(4).to_string(), "2/4");
+    }
+
+    #[test]
+    fn counters_saturate_instead_of_overflowing() {
+        let mut p = Progress::default();
+        p.record_attempt("l", "e", false, 0);
+        if let Some(e) = p
+            .lessons
+            .get_mut("l")
+            .and_then(|l| l.exercises.get_mut("e"))
+        {
+            e.attempts = u32::MAX;
+        }
+        p.record_attempt("l", "e", false, 0);
+        assert_eq!(p.exercise("l", "e").map(|e| e.attempts), Some(u32::MAX));
+    }
+
+    #[test]
+    fn reset_all_forgets_everything() {
+        let mut p = Progress::default();
+        p.set_position("l", 1, 1);
+        p.mark_step_done("l", "s", 1);
+        p.reset_all();
+        assert_eq!(p, Progress::default());
+    }
+}

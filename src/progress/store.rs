@@ -1,0 +1,189 @@
+//! The progress of one session, bound to its file: record events, then save.
+
+use std::fs;
+use std::io;
+use std::path::{Path, PathBuf};
+
+use super::atomic;
+use super::change::Change;
+use super::clock::Timestamp;
+use super::codec::encode;
+use super::error::{Error, Warning};
+use super::load::load;
+use super::lock;
+use super::model::Progress;
+use super::path::parent_dir;
+
+/// One session's progress and the file it is kept in.
+///
+/// Recording methods change the in-memory [`progress`](Store::progress) at once and
+/// log the event; [`save`](Store::save) persists the log. The app calls `save` after
+/// every change, so a kill loses at most the event being recorded. If a save fails
+/// the log is kept and the next save writes it, so nothing is counted twice and
+/// nothing is dropped while the process lives.
+#[derive(Debug)]
+pub struct Store {
+    path: PathBuf,
+    /// The file's progress as this session last read or wrote it.
+    synced: Progress,
+    /// `synced` with `pending` applied: what the student sees.
+    view: Progress,
+    /// Events recorded since the last successful save, in order.
+    pending: Vec<Change>,
+    /// Warnings from a save that then failed, handed out by the next save.
+    unreported: Vec<Warning>,
+}
+
+impl Store {
+    /// Opens the progress kept at `path`.
+    ///
+    /// A missing file or directory gives empty progress and creates nothing (the
+    /// first save creates the directory). An unusable file is renamed aside and
+    /// reported in the [`Warning`]; the store then starts empty. Errors are I/O
+    /// failures only: a file that exists but cannot be read or locked, or cannot be
+    /// renamed aside.
+    pub fn open(path: impl Into<PathBuf>) -> Result<(Self, Option<Warning>), Error> {
+        let path = path.into();
+        let empty = Progress::default();
+        let (synced, warning) = match fs::metadata(&path) {
+            Err(e) if e.kind() == io::ErrorKind::NotFound => (empty, None),
+            Err(source) => return Err(Error::Read { path, source }),
+            Ok(_) => {
+                let _lock = lock::acquire(&path, lock::TIMEOUT)?;
+                load(&path, &empty)?
+            }
+        };
+        let store = Self {
+            path,
+            view: synced.clone(),
+            synced,
+            pending: Vec::new(),
+            unreported: Vec::new(),
+        };
+        Ok((store, warning))
+    }
+
+    /// The file this store reads and writes.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// The current progress: the file as of the last open or save, plus this
+    /// session's events since.
+    pub fn progress(&self) -> &Progress {
+        &self.view
+    }
+
+    /// Whether every recorded event has been saved.
+    pub fn is_saved(&self) -> bool {
+        self.pending.is_empty()
+    }
+
+    /// Records a graded attempt (see [`Progress::record_attempt`]).
+    pub fn record_attempt(&mut self, lesson: &str, exercise: &str, correct: bool, now: Timestamp) {
+        self.record(Change::Attempt {
+            lesson: lesson.into(),
+            exercise: exercise.into(),
+            correct,
+            at: now,
+        });
+    }
+
+    /// Records a hint shown (see [`Progress::record_hint`]).
+    pub fn record_hint(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
+        self.record(Change::Hint {
+            lesson: lesson.into(),
+            exercise: exercise.into(),
+            at: now,
+        });
+    }
+
+    /// Records a solution shown (see [`Progress::record_reveal`]).
+    pub fn record_reveal(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
+        self.record(Change::Reveal {
+            lesson: lesson.into(),
+            exercise: exercise.into(),
+            at: now,
+        });
+    }
+
+    /// Records where the student is (see [`Progress::set_position`]).
+    pub fn set_position(&mut self, lesson: &str, step: u32, now: Timestamp) {
+        self.record(Change::Position {
+            lesson: lesson.into(),
+            step,
+            at: now,
+        });
+    }
+
+    /// Records a step done (see [`Progress::mark_step_done`]).
+    pub fn mark_step_done(&mut self, lesson: &str, step: &str, now: Timestamp) {
+        self.record(Change::StepDone {
+            lesson: lesson.into(),
+            step: step.into(),
+            at: now,
+        });
+    }
+
+    /// Records the end of a lesson reached (see [`Progress::finish_lesson`]).
+    pub fn finish_lesson(&mut self, lesson: &str, now: Timestamp) {
+        self.record(Change::Finish {
+            lesson: lesson.into(),
+            at: now,
+        });
+    }
+
+    /// Forgets a lesson (see [`Progress::reset_lesson`]). Once saved, this also
+    /// clears what other sessions had saved for it before.
+    pub fn reset_lesson(&mut self, lesson: &str) {
+        self.record(Change::ResetLesson {
+            lesson: lesson.into(),
+        });
+    }
+
+    /// Forgets everything (see [`Progress::reset_all`]), with the same reach as
+    /// [`reset_lesson`](Store::reset_lesson).
+    pub fn reset_all(&mut self) {
+        self.record(Change::ResetAll);
+    }
+
+    /// Writes this session's events to the file, merged with what other sessions
+    /// saved meanwhile, and adopts the result as the current progress.
+    ///
+    /// Creates the directory if needed, then under the lock: re-reads the file (a
+    /// missing or unusable one is replaced by this session's last known state, an
+    /// unusable one being renamed aside first), replays this session's unsaved
+    /// events on it in order, and replaces the file atomically. With nothing to save
+    /// it still does all this, so the view picks up what other sessions saved.
+    /// Returns the warnings about files kept aside, usually none.
+    ///
+    /// On error the file is as before and the events stay unsaved, to be written by
+    /// the next save.
+    pub fn save(&mut self) -> Result<Vec<Warning>, Error> {
+        let dir = parent_dir(&self.path);
+        fs::create_dir_all(dir).map_err(|source| Error::CreateDir {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+        let _lock = lock::acquire(&self.path, lock::TIMEOUT)?;
+        let (mut merged, warning) = load(&self.path, &self.synced)?;
+        self.unreported.extend(warning);
+        for change in &self.pending {
+            change.apply_to(&mut merged);
+        }
+        let text = encode(&merged)?;
+        atomic::replace(&self.path, text.as_bytes()).map_err(|source| Error::Write {
+            path: self.path.clone(),
+            source,
+        })?;
+        self.pending.clear();
+        self.synced = merged.clone();
+        self.view = merged;
+        Ok(std::mem::take(&mut self.unreported))
+    }
+
+    fn record(&mut self, change: Change) {
+        change.apply_to(&mut self.view);
+        self.pending.push(change);
+    }
+}
