@@ -134,21 +134,18 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         return Ok(v);
     };
 
-    let mut message = match sampled {
-        true => format!(
+    let which = describe_entries(&entries, &at.expected);
+    let mut message = if sampled {
+        format!(
             "Your formula differs from the answer at {}: yours gives {} there.",
             describe_point(&at.env, &opts.vars),
             at.typed.inline()
-        ),
-        false => {
-            let which = describe_entries(&entries, &at.expected);
-            if which.is_empty() {
-                "Not right.".to_string()
-            } else {
-                let verb = if entries.len() == 1 { "is" } else { "are" };
-                format!("Not right: {which} {verb} wrong.")
-            }
-        }
+        )
+    } else if which.is_empty() {
+        "Not right.".to_string()
+    } else {
+        let verb = if entries.len() == 1 { "is" } else { "are" };
+        format!("Not right: {which} {verb} wrong.")
     };
     let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
     verdict.wrong_entries = entries;
