@@ -2,8 +2,14 @@
 //!
 //! Layers, each depending only on those above it in this list: `math` → `expr` → `check`
 //! → `lesson` → `tui`, plus `progress`.
+// `!(x > limit)` is deliberate throughout: it is also true for NaN (TOML can spell `nan`),
+// so a NaN input is rejected as invalid instead of slipping through a comparison.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod check;
+pub mod cli;
 pub mod expr;
+pub mod lesson;
 pub mod math;
 pub mod progress;
 pub mod tui;

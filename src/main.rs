@@ -1,3 +1,7 @@
-fn main() {
-    println!("gimbal: the tutor is not built yet");
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    gimbal::cli::run(gimbal::cli::Cli::parse())
 }

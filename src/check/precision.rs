@@ -79,7 +79,7 @@ pub fn typed_literals(e: &Expr) -> Vec<Option<Literal>> {
             }
             out
         }
-        ExprKind::Call { name, args, .. } if matches!(name.as_str(), "quat" | "q" | "vec3") => {
+        ExprKind::Call { name, args, .. } if matches!(name.as_str(), "quat" | "vec3") => {
             args.iter().map(leaf).collect()
         }
         _ => Vec::new(),

@@ -164,7 +164,7 @@ pub static FUNCTIONS: &[Function] = &[
     func!("rot_x", ["Rx", "R_x"], "Rx(θ): rotation about the x axis", [ANGLE] => |a| Ok(Value::Mat4(rotation::rot_x(a.num(0)?)))),
     func!("rot_y", ["Ry", "R_y"], "Ry(θ): rotation about the y axis", [ANGLE] => |a| Ok(Value::Mat4(rotation::rot_y(a.num(0)?)))),
     func!("rot_z", ["Rz", "R_z"], "Rz(θ): rotation about the z axis", [ANGLE] => |a| Ok(Value::Mat4(rotation::rot_z(a.num(0)?)))),
-    func!("euler", ["R"], "euler(θx, θy, θz) = Rz(θz) Ry(θy) Rx(θx)",
+    func!("euler", [], "euler(θx, θy, θz) = Rz(θz) Ry(θy) Rx(θx)",
         [ANGLE, ANGLE, ANGLE] => |a| Ok(Value::Mat4(rotation::euler(DVec3::new(a.num(0)?, a.num(1)?, a.num(2)?)))),
         [VEC3] => |a| Ok(Value::Mat4(rotation::euler(a.v3(0)?)))),
     func!("to_euler", [], "Euler angles [θx, θy, θz] of a rotation matrix (θx = 0 at gimbal lock)",
@@ -185,7 +185,7 @@ pub static FUNCTIONS: &[Function] = &[
     func!("sym", ["Sym", "symmetric"], "sym(a) = a aᵀ", [VEC3] => |a| Ok(Value::Mat3(axis::sym(a.v3(0)?)))),
     func!("skew", ["Skew"], "skew(a): skew(a) x = a × x", [VEC3] => |a| Ok(Value::Mat3(axis::skew(a.v3(0)?)))),
     // Quaternions.
-    func!("quat", ["q"], "quat(x, y, z, w) = <x, y, z, w>; quat(v, s) = <v, s>",
+    func!("quat", [], "quat(x, y, z, w) = <x, y, z, w>; quat(v, s) = <v, s>",
         [NUM, NUM, NUM, NUM] => |a| Ok(Value::Quat(quat::quat(a.num(0)?, a.num(1)?, a.num(2)?, a.num(3)?))),
         [VEC3, NUM] => |a| { let v = a.v3(0)?; Ok(Value::Quat(quat::quat(v.x, v.y, v.z, a.num(1)?))) }),
     func!("quat_axis_angle", ["quat_axis"], "<a sin(θ/2), cos(θ/2)>", [AXIS, ANGLE] => |a| Ok(Value::Quat(quat::from_axis_angle(a.v3(0)?, a.num(1)?)?))),

@@ -5,10 +5,6 @@
 //! Hamilton product, Euler angles `R = Rz(θz) Ry(θy) Rx(θx)`.
 //! Degenerate input returns [`MathError`], never NaN.
 
-// `!(x > limit)` is deliberate throughout: it is true for NaN as well, so a NaN input
-// is rejected as degenerate instead of slipping through.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
-
 pub mod affine;
 pub mod axis;
 pub mod error;

@@ -1,0 +1,88 @@
+//! `gimbal eval EXPR [--let NAME=VALUE]... [--json]`, and `gimbal eval -` for one expression per line.
+
+use std::io::BufRead;
+use std::process::ExitCode;
+
+use serde_json::json;
+
+use crate::expr::{Env, ExprError, evaluate};
+
+/// Parse `NAME=EXPR` bindings into an environment (each may use the earlier ones).
+pub fn bindings(lets: &[String]) -> Result<Env, String> {
+    let mut env = Env::new();
+    for l in lets {
+        let Some((name, src)) = l.split_once('=') else {
+            return Err(format!("--let {l}: expected NAME=VALUE"));
+        };
+        let name = name.trim();
+        let value = evaluate(src, &env).map_err(|e| format!("--let {name}: {}", e.render(src)))?;
+        let canonical = match crate::expr::parse(name).map(|e| e.kind) {
+            Ok(crate::expr::ExprKind::Var(n)) => n,
+            _ => return Err(format!("--let {name}: '{name}' is not a variable name")),
+        };
+        env.set(canonical, value);
+    }
+    Ok(env)
+}
+
+fn error_json(e: &ExprError) -> serde_json::Value {
+    json!({ "error": e.message, "span": [e.span.start, e.span.end] })
+}
+
+pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
+    let env = match bindings(lets) {
+        Ok(env) => env,
+        Err(m) => {
+            eprintln!("gimbal eval: {m}");
+            return ExitCode::from(2);
+        }
+    };
+    if expr == "-" {
+        return run_lines(&env, as_json);
+    }
+    match evaluate(expr, &env) {
+        Ok(v) if as_json => {
+            println!("{}", v.to_json());
+            ExitCode::SUCCESS
+        }
+        Ok(v) => {
+            println!("{}", v.pretty());
+            ExitCode::SUCCESS
+        }
+        Err(e) if as_json => {
+            println!("{}", error_json(&e));
+            ExitCode::FAILURE
+        }
+        Err(e) => {
+            eprintln!("{}", e.render(expr));
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// One expression per stdin line, one result per line, continuing past errors.
+fn run_lines(env: &Env, as_json: bool) -> ExitCode {
+    let mut failed = false;
+    for line in std::io::stdin().lock().lines() {
+        let line = match line {
+            Ok(l) => l,
+            Err(e) => {
+                eprintln!("gimbal eval: cannot read stdin: {e}");
+                return ExitCode::FAILURE;
+            }
+        };
+        let result = evaluate(&line, env);
+        failed |= result.is_err();
+        match (result, as_json) {
+            (Ok(v), true) => println!("{}", v.to_json()),
+            (Ok(v), false) => println!("{}", v.inline()),
+            (Err(e), true) => println!("{}", error_json(&e)),
+            (Err(e), false) => println!("error: {}", e.render(&line).replace('\n', "\n       ")),
+        }
+    }
+    if failed {
+        ExitCode::FAILURE
+    } else {
+        ExitCode::SUCCESS
+    }
+}

@@ -1,0 +1,104 @@
+//! `gimbal check`, `gimbal test` and `gimbal new`.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use super::Format;
+use crate::lesson::load::{embedded, from_paths, parse_all};
+use crate::lesson::{Diagnostic, Source, report, runner, skeleton, validate};
+
+/// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else the shipped ones.
+fn sources(paths: &[PathBuf], dir: Option<&Path>) -> Result<Vec<Source>, Diagnostic> {
+    if !paths.is_empty() {
+        from_paths(paths)
+    } else if let Some(d) = dir {
+        from_paths(&[d.to_path_buf()])
+    } else {
+        Ok(embedded())
+    }
+}
+
+pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
+    let sources = match sources(paths, dir) {
+        Ok(s) => s,
+        Err(d) => {
+            eprintln!("{d}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let count = sources.len();
+    let (loaded, mut problems) = parse_all(sources);
+    problems.extend(validate::check_all(&loaded));
+    for p in &problems {
+        eprintln!("{p}");
+    }
+    if problems.is_empty() {
+        println!("{count} lessons checked, no problems");
+        ExitCode::SUCCESS
+    } else {
+        eprintln!("{} problems in {count} lessons", problems.len());
+        ExitCode::FAILURE
+    }
+}
+
+pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
+    let sources = match sources(paths, dir) {
+        Ok(s) => s,
+        Err(d) => {
+            eprintln!("{d}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let (loaded, problems) = parse_all(sources);
+    for p in &problems {
+        eprintln!("{p}");
+    }
+    let outcomes: Vec<_> = loaded.iter().flat_map(runner::run).collect();
+    let out = match format {
+        Format::Text => report::text(&outcomes),
+        Format::Json => report::json(&outcomes),
+        Format::Junit => report::junit(&outcomes),
+    };
+    print!("{out}");
+    if format != Format::Text {
+        println!();
+    }
+    if problems.is_empty() && outcomes.iter().all(|o| o.passed) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
+}
+
+pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
+    if id.is_empty()
+        || !id
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+    {
+        eprintln!("gimbal new: the id must be lowercase letters, digits and '-', e.g. my-lesson");
+        return ExitCode::from(2);
+    }
+    let path = output.unwrap_or_else(|| PathBuf::from(format!("{id}.toml")));
+    if path.exists() {
+        eprintln!(
+            "gimbal new: {} already exists; not overwriting it",
+            path.display()
+        );
+        return ExitCode::FAILURE;
+    }
+    match std::fs::write(&path, skeleton::lesson(id)) {
+        Ok(()) => {
+            println!(
+                "wrote {}; check it with: gimbal check {}",
+                path.display(),
+                path.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("gimbal new: cannot write {}: {e}", path.display());
+            ExitCode::FAILURE
+        }
+    }
+}

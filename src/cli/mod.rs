@@ -1,0 +1,123 @@
+//! The command line: `gimbal` (the tutor) and its subcommands. Wiring only; the work is
+//! done by the layers below.
+
+mod evaluate;
+mod judging;
+mod lessons;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "gimbal",
+    version,
+    about = "A terminal tutor for 3D transformations and quaternions"
+)]
+pub struct Cli {
+    /// Load lessons from this directory instead of the shipped ones (also GIMBAL_LESSONS).
+    #[arg(long, global = true, value_name = "DIR")]
+    pub lessons: Option<PathBuf>,
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Evaluate an expression and print its value.
+    Eval {
+        /// The expression, or `-` to read one per line from stdin.
+        expr: String,
+        /// Set a variable: NAME=EXPR (repeatable).
+        #[arg(long = "let", value_name = "NAME=VALUE")]
+        lets: Vec<String>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Judge one answer as a lesson exercise would.
+    Judge {
+        /// The typed answer.
+        answer: String,
+        /// The expected answer (an expression).
+        #[arg(long)]
+        expect: String,
+        #[arg(long, value_enum, default_value_t = KindArg::Value)]
+        kind: KindArg,
+        /// A formula variable and its range: NAME=LO..HI (repeatable).
+        #[arg(long = "var", value_name = "NAME=LO..HI")]
+        vars: Vec<String>,
+        /// Set a variable: NAME=EXPR (repeatable).
+        #[arg(long = "let", value_name = "NAME=VALUE")]
+        lets: Vec<String>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Validate lessons: schema, expressions, claims, exercises and their tests.
+    Check {
+        /// Lesson files or directories (default: the shipped lessons).
+        paths: Vec<PathBuf>,
+    },
+    /// Run every lesson's scripted tests through the checker.
+    Test {
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+    },
+    /// Write a commented lesson skeleton that passes `gimbal check`.
+    New {
+        /// The lesson id (lowercase, digits, '-').
+        id: String,
+        /// Where to write it (default: ID.toml).
+        #[arg(long)]
+        output: Option<PathBuf>,
+    },
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum KindArg {
+    Value,
+    Formula,
+    Rotation,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    Text,
+    Json,
+    Junit,
+}
+
+/// Run the command line; the exit code says whether it succeeded.
+pub fn run(cli: Cli) -> ExitCode {
+    let lessons_dir = cli
+        .lessons
+        .clone()
+        .or_else(|| std::env::var_os("GIMBAL_LESSONS").map(PathBuf::from));
+    match cli.command {
+        Some(Command::Eval { expr, lets, json }) => evaluate::run(&expr, &lets, json),
+        Some(Command::Judge {
+            answer,
+            expect,
+            kind,
+            vars,
+            lets,
+            json,
+        }) => judging::run(&answer, &expect, kind, &vars, &lets, json),
+        Some(Command::Check { paths }) => lessons::check(&paths, lessons_dir.as_deref()),
+        Some(Command::Test { paths, format }) => {
+            lessons::test(&paths, lessons_dir.as_deref(), format)
+        }
+        Some(Command::New { id, output }) => lessons::new(&id, output),
+        None => {
+            eprintln!("gimbal: the interactive tutor is not available in this build yet.");
+            eprintln!(
+                "Try: gimbal eval, gimbal judge, gimbal check, gimbal test (see gimbal --help)."
+            );
+            ExitCode::from(2)
+        }
+    }
+}

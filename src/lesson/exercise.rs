@@ -1,0 +1,136 @@
+//! From an exercise in a lesson to the checker's options, and judging one typed answer —
+//! the one path used by the tutor, `gimbal test` and `gimbal check`.
+
+use crate::check::{AnswerKind, FeedbackRule, JudgeOptions, Tolerance, Verdict, judge};
+use crate::expr::{Env, Expr, ExprError, Value, eval};
+
+use super::context::{Defs, variables_named};
+use super::schema::{Exercise, Kind, Lesson};
+
+/// The seed formula answers are sampled with: fixed, so a verdict never depends on luck.
+pub const JUDGE_SEED: u64 = 0x6a6d_6261_6c21;
+
+/// An exercise ready to judge answers: its expected expression (defs expanded) and options.
+#[derive(Debug, Clone)]
+pub struct Prepared {
+    pub expected: Expr,
+    pub options: JudgeOptions,
+}
+
+/// What can be wrong with an exercise itself (not with an answer).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExerciseError {
+    /// A formula (answer, period, rule) does not parse or evaluate; `what` names it.
+    Formula { what: String, error: ExprError },
+}
+
+impl std::fmt::Display for ExerciseError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ExerciseError::Formula { what, error } => write!(f, "{what}: {}", error.message),
+        }
+    }
+}
+
+fn kind(k: Kind) -> AnswerKind {
+    match k {
+        Kind::Value => AnswerKind::Value,
+        Kind::Formula => AnswerKind::Formula,
+        Kind::Rotation => AnswerKind::Rotation,
+    }
+}
+
+/// Prepare `ex` with the params as in `env` (the values the student sees).
+pub fn prepare(
+    lesson: &Lesson,
+    defs: &Defs,
+    ex: &Exercise,
+    env: &Env,
+    lang: &str,
+) -> Result<Prepared, ExerciseError> {
+    let formula = |what: &str, f: &super::formula::Formula| {
+        defs.formula(f).map_err(|error| ExerciseError::Formula {
+            what: what.to_string(),
+            error,
+        })
+    };
+    let expected = formula("the answer", &ex.answer)?;
+    let period = match &ex.period {
+        Some(p) => {
+            let e = formula("the period", p)?;
+            match eval(&e, env) {
+                Ok(Value::Scalar(x)) if x > 0.0 => Some(x),
+                Ok(other) => {
+                    return Err(ExerciseError::Formula {
+                        what: "the period".into(),
+                        error: ExprError::new(
+                            format!("must be a positive number, got {}", other.inline()),
+                            e.span,
+                        ),
+                    });
+                }
+                Err(error) => {
+                    return Err(ExerciseError::Formula {
+                        what: "the period".into(),
+                        error,
+                    });
+                }
+            }
+        }
+        None => None,
+    };
+    let feedback = ex
+        .feedback
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            Ok(FeedbackRule {
+                when: formula(&format!("feedback rule {}", i + 1), &r.when)?,
+                message: r.message.get(lang).to_string(),
+            })
+        })
+        .collect::<Result<Vec<_>, ExerciseError>>()?;
+    let tolerance = match (ex.tolerance, ex.digits) {
+        (Some(rel), _) => Tolerance::Relative {
+            rel,
+            abs: rel * 1e-3,
+        },
+        (None, Some(d)) => Tolerance::Digits { min_significant: d },
+        (None, None) => Tolerance::default(),
+    };
+    let mut env = env.clone();
+    let vars = variables_named(lesson, &ex.variables);
+    // A formula's variables are sampled; they must not also be fixed.
+    let mut fixed = Env::new();
+    for name in env.names().map(str::to_string).collect::<Vec<_>>() {
+        if !vars.iter().any(|v| v.name == name)
+            && let Some(v) = env.get(&name)
+        {
+            fixed.set(name, v);
+        }
+    }
+    env = fixed;
+    Ok(Prepared {
+        expected,
+        options: JudgeOptions {
+            kind: kind(ex.kind),
+            env,
+            vars,
+            tolerance,
+            period,
+            points: 16,
+            seed: JUDGE_SEED,
+            feedback,
+        },
+    })
+}
+
+impl Prepared {
+    /// Judge one typed answer. `Err` is a fault of the exercise (its answer is undefined here).
+    pub fn judge(&self, typed: &str) -> Result<Verdict, ExerciseError> {
+        judge(typed, &self.expected, &self.options).map_err(|error| ExerciseError::Formula {
+            what: "the answer".into(),
+            error,
+        })
+    }
+}

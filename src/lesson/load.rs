@@ -1,0 +1,183 @@
+//! Reading lesson files: the ones embedded in the binary, or files and directories on disk.
+
+use std::path::{Path, PathBuf};
+
+use super::diagnostic::Diagnostic;
+use super::schema::{FORMAT_VERSION, Lesson};
+use crate::expr::suggest::closest;
+
+/// A lesson file's text and the name messages use for it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Source {
+    pub path: String,
+    pub text: String,
+}
+
+/// A parsed lesson with the source it came from.
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    pub source: Source,
+    pub lesson: Lesson,
+}
+
+mod embedded_files {
+    include!(concat!(env!("OUT_DIR"), "/embedded_lessons.rs"));
+}
+
+/// The lessons shipped in `lessons/`, compiled into the binary.
+pub fn embedded() -> Vec<Source> {
+    embedded_files::LESSONS
+        .iter()
+        .map(|(name, text)| Source {
+            path: format!("lessons/{name}"),
+            text: text.to_string(),
+        })
+        .collect()
+}
+
+/// The `.toml` files named, and those directly inside the directories named, in name order
+/// per directory.
+pub fn from_paths(paths: &[PathBuf]) -> Result<Vec<Source>, Diagnostic> {
+    let mut files: Vec<PathBuf> = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            let entries = std::fs::read_dir(p).map_err(|e| {
+                Diagnostic::file(
+                    &p.display().to_string(),
+                    format!("cannot read the directory: {e}"),
+                )
+            })?;
+            let mut found: Vec<PathBuf> = entries
+                .filter_map(Result::ok)
+                .map(|e| e.path())
+                .filter(|f| f.extension().is_some_and(|x| x == "toml"))
+                .collect();
+            found.sort();
+            files.extend(found);
+        } else {
+            files.push(p.clone());
+        }
+    }
+    files.iter().map(|f| read(f)).collect()
+}
+
+fn read(path: &Path) -> Result<Source, Diagnostic> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path)
+        .map_err(|e| Diagnostic::file(&name, format!("cannot read the file: {e}")))?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        Diagnostic::file(
+            &name,
+            format!(
+                "the file is not UTF-8 text (byte {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })?;
+    Ok(Source { path: name, text })
+}
+
+/// Parse one lesson file. TOML and schema errors carry the file, line and column.
+pub fn parse(source: &Source) -> Result<Lesson, Diagnostic> {
+    match toml::from_str::<Lesson>(&source.text) {
+        Ok(lesson) if lesson.format_version > FORMAT_VERSION => Err(Diagnostic::file(
+            &source.path,
+            format!(
+                "format_version {} is newer than this gimbal understands ({FORMAT_VERSION}); update gimbal",
+                lesson.format_version
+            ),
+        )),
+        Ok(lesson) => Ok(lesson),
+        Err(e) => {
+            let offset = e.span().map_or(0, |s| s.start);
+            Err(Diagnostic::at(
+                &source.path,
+                &source.text,
+                offset,
+                explain(e.message()),
+            ))
+        }
+    }
+}
+
+/// serde's message, with "did you mean …?" added for an unknown key.
+fn explain(message: &str) -> String {
+    let message = message.trim_end();
+    let Some(rest) = message.strip_prefix("unknown field `") else {
+        return message.to_string();
+    };
+    let Some((key, expected)) = rest.split_once('`') else {
+        return message.to_string();
+    };
+    let choices: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+    match closest(key, choices.iter().copied()) {
+        Some(c) => format!(
+            "unknown key `{key}` — did you mean `{c}`? (expected one of {})",
+            choices.join(", ")
+        ),
+        None => format!(
+            "unknown key `{key}` (expected one of {})",
+            choices.join(", ")
+        ),
+    }
+}
+
+/// Parse every source; the lessons that parsed, and a diagnostic for each that did not.
+pub fn parse_all(sources: Vec<Source>) -> (Vec<Loaded>, Vec<Diagnostic>) {
+    let mut loaded = Vec::new();
+    let mut errors = Vec::new();
+    for source in sources {
+        match parse(&source) {
+            Ok(lesson) => loaded.push(Loaded { source, lesson }),
+            Err(d) => errors.push(d),
+        }
+    }
+    loaded.sort_by_key(|l| l.lesson.order);
+    (loaded, errors)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn src(text: &str) -> Source {
+        Source {
+            path: "t.toml".into(),
+            text: text.into(),
+        }
+    }
+
+    #[test]
+    fn unknown_keys_suggest_the_right_one() {
+        let d = parse(&src(
+            "format_version = 1\nid = \"x\"\ntitel = \"X\"\norder = 1\nsteps = []\n",
+        ))
+        .unwrap_err();
+        assert_eq!((d.line, d.col), (3, 1));
+        assert!(
+            d.message
+                .starts_with("unknown key `titel` — did you mean `title`?"),
+            "{}",
+            d.message
+        );
+    }
+
+    #[test]
+    fn newer_formats_are_refused() {
+        let d = parse(&src(
+            "format_version = 99\nid = \"x\"\ntitle = \"X\"\norder = 1\nsteps = []\n",
+        ))
+        .unwrap_err();
+        assert!(d.message.contains("newer than this gimbal understands"));
+    }
+
+    #[test]
+    fn embedded_lessons_are_present() {
+        assert!(!embedded().is_empty());
+        assert!(
+            embedded()
+                .iter()
+                .all(|s| s.path.starts_with("lessons/") && s.path.ends_with(".toml"))
+        );
+    }
+}

@@ -1,0 +1,18 @@
+//! Lessons as TOML data: the schema, loading (embedded or from disk), validation
+//! (`gimbal check`) and the lessons' scripted tests (`gimbal test`).
+
+pub mod context;
+pub mod diagnostic;
+pub mod exercise;
+pub mod formula;
+pub mod load;
+pub mod report;
+pub mod runner;
+pub mod schema;
+pub mod skeleton;
+pub mod text;
+pub mod validate;
+
+pub use diagnostic::Diagnostic;
+pub use load::{Loaded, Source};
+pub use schema::Lesson;

@@ -1,0 +1,272 @@
+//! The lesson file format (TOML). Unknown keys are errors, so a typo never drops content.
+//!
+//! ```toml
+//! format_version = 1
+//! id = "rotation-z"
+//! title = "Rotation about z"            # or { en = "…", ko = "…" }
+//! order = 5
+//! summary = "…"
+//! prerequisites = ["scale"]
+//!
+//! [[params]]                            # live values the student turns
+//! name = "theta"
+//! label = "θ"
+//! value = 30
+//! min = -180
+//! max = 180
+//! step = 15
+//! fine_step = 1
+//! unit = "deg"                          # the value is in degrees; expressions see radians
+//!
+//! [vars]                                # sampled symbols for claims and formula answers
+//! t = { range = [0, 1] }
+//! a = { kind = "unit_vec3" }
+//!
+//! [defs]                                # named expressions over params, vars and other defs
+//! R = "rot_z(theta)"
+//!
+//! [[steps]]
+//! id = "matrix"
+//! title = "The matrix"
+//! text = "Prose with $inline formulas$."
+//! show = [{ label = "Rz(θ)", expr = "R", symbolic = "…" }]
+//! claims = [{ claim = "R * point(1, 0, 0) == point(cos(theta), sin(theta), 0)" }]
+//! wireframe = { model = "plane", transform = "R", axes = true, ghost = true }
+//! [steps.exercise]
+//! …
+//! ```
+
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+use super::formula::Formula;
+use super::text::Text;
+
+/// The format version this build reads.
+pub const FORMAT_VERSION: u32 = 1;
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Lesson {
+    pub format_version: u32,
+    pub id: String,
+    pub title: Text,
+    pub order: u32,
+    #[serde(default)]
+    pub summary: Text,
+    #[serde(default)]
+    pub prerequisites: Vec<String>,
+    #[serde(default)]
+    pub params: Vec<Param>,
+    #[serde(default)]
+    pub vars: BTreeMap<String, VarDef>,
+    #[serde(default)]
+    pub defs: BTreeMap<String, Formula>,
+    pub steps: Vec<Step>,
+}
+
+/// The unit a parameter is shown and turned in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Unit {
+    /// Plain number (also radians shown as radians).
+    #[default]
+    #[serde(rename = "")]
+    None,
+    /// Degrees on screen; expressions see radians.
+    Deg,
+    Rad,
+}
+
+/// A live value the student turns with keys.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Param {
+    pub name: String,
+    #[serde(default)]
+    pub label: Option<String>,
+    pub value: f64,
+    pub min: f64,
+    pub max: f64,
+    pub step: f64,
+    #[serde(default)]
+    pub fine_step: Option<f64>,
+    #[serde(default)]
+    pub unit: Unit,
+}
+
+impl Param {
+    /// The value expressions see for a shown value (degrees become radians).
+    pub fn to_expr_value(&self, shown: f64) -> f64 {
+        if self.unit == Unit::Deg {
+            shown.to_radians()
+        } else {
+            shown
+        }
+    }
+
+    /// The label on screen (the name when no label is given).
+    pub fn label(&self) -> &str {
+        self.label.as_deref().unwrap_or(&self.name)
+    }
+
+    /// The fine step (a tenth of the step when not given).
+    pub fn fine(&self) -> f64 {
+        self.fine_step.unwrap_or(self.step / 10.0)
+    }
+}
+
+/// What a variable is sampled from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum VarKind {
+    #[default]
+    Scalar,
+    Vec3,
+    UnitVec3,
+    UnitQuat,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VarDef {
+    #[serde(default)]
+    pub kind: VarKind,
+    /// `[lo, hi]` for scalars and vec3 coordinates.
+    #[serde(default)]
+    pub range: Option<[f64; 2]>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Step {
+    pub id: String,
+    pub title: Text,
+    pub text: Text,
+    /// Params this step lets the student turn (default: all).
+    #[serde(default)]
+    pub params: Option<Vec<String>>,
+    #[serde(default)]
+    pub show: Vec<Show>,
+    #[serde(default)]
+    pub wireframe: Option<Wireframe>,
+    #[serde(default)]
+    pub claims: Vec<Claim>,
+    #[serde(default)]
+    pub exercise: Option<Exercise>,
+}
+
+/// A live value shown beside the prose.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Show {
+    pub label: String,
+    pub expr: Formula,
+    /// The symbolic form, shown when the student toggles numbers off.
+    #[serde(default)]
+    pub symbolic: Option<String>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Wireframe {
+    pub model: String,
+    pub transform: Formula,
+    #[serde(default)]
+    pub axes: bool,
+    #[serde(default)]
+    pub ghost: bool,
+    /// Two points (vec3) the rotation axis passes through.
+    #[serde(default)]
+    pub rotation_axis: Option<[Formula; 2]>,
+    #[serde(default)]
+    pub pivot: Option<Formula>,
+}
+
+/// A statement `lhs == rhs` that `gimbal check` proves at random samples.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Claim {
+    pub claim: Formula,
+    /// Why it holds, shown with the claim.
+    #[serde(default)]
+    pub because: Option<Text>,
+}
+
+/// What kind of answer is asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    #[default]
+    Value,
+    Formula,
+    Rotation,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Exercise {
+    pub id: String,
+    pub prompt: Text,
+    #[serde(default)]
+    pub kind: Kind,
+    /// The expected answer, computed by the core library.
+    pub answer: Formula,
+    /// For formula answers: the params and vars the formula is in (sampled when judging).
+    #[serde(default)]
+    pub variables: Vec<String>,
+    /// Significant digits a typed decimal needs (default 3).
+    #[serde(default)]
+    pub digits: Option<u32>,
+    /// Relative tolerance instead of the digits rule.
+    #[serde(default)]
+    pub tolerance: Option<f64>,
+    /// Compare modulo this period (e.g. `"2*pi"` for angles).
+    #[serde(default)]
+    pub period: Option<Formula>,
+    #[serde(default)]
+    pub hints: Vec<Text>,
+    /// Wrong attempts after which the solution may be shown (default 3).
+    #[serde(default)]
+    pub reveal_after: Option<u32>,
+    /// Worked solution shown on reveal (the answer expression is always shown).
+    #[serde(default)]
+    pub solution: Option<Text>,
+    #[serde(default)]
+    pub feedback: Vec<FeedbackRule>,
+    #[serde(default)]
+    pub tests: Vec<TestCase>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FeedbackRule {
+    pub when: Formula,
+    pub message: Text,
+}
+
+/// The outcome a scripted test expects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Expect {
+    Correct,
+    Incorrect,
+    Invalid,
+}
+
+/// A typed input and the verdict it must get.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TestCase {
+    pub input: String,
+    pub expect: Expect,
+    /// The built-in diagnosis code it must get (e.g. "sign").
+    #[serde(default)]
+    pub diagnosis: Option<String>,
+    /// Text the verdict's message must contain (e.g. part of a feedback rule's message).
+    #[serde(default)]
+    pub message: Option<String>,
+}
+
+/// Wrong attempts before the solution may be shown, when the exercise does not say.
+pub const DEFAULT_REVEAL_AFTER: u32 = 3;
