@@ -28,10 +28,11 @@ pub fn scale(s: DVec3) -> DMat4 {
     DMat4::from_scale(s)
 }
 
-/// `S(s)⁻¹ = S(1/sx, 1/sy, 1/sz)`. A zero factor is an error.
+/// `S(s)⁻¹ = S(1/sx, 1/sy, 1/sz)`. A zero factor is an error, and so is one below
+/// `f64::MIN_POSITIVE` (≈ 2.2e-308, a subnormal number) in size, whose reciprocal overflows.
 pub fn scale_inverse(s: DVec3) -> MathResult<DMat4> {
     for (axis, v) in [('x', s.x), ('y', s.y), ('z', s.z)] {
-        if v == 0.0 {
+        if !(v.abs() >= f64::MIN_POSITIVE) {
             return Err(MathError::ZeroScale { axis });
         }
     }
@@ -144,6 +145,18 @@ mod tests {
             scale_inverse(DVec3::new(1.0, 0.0, 1.0)),
             Err(MathError::ZeroScale { axis: 'y' })
         );
+    }
+
+    #[test]
+    fn scale_inverse_rejects_factors_whose_reciprocal_overflows() {
+        // Regression: only exact zero was rejected, so a subnormal factor gave an infinite
+        // entry. Found by tests/math_properties (degenerate).
+        assert_eq!(
+            scale_inverse(DVec3::new(1.0, -1e-310, 1.0)),
+            Err(MathError::ZeroScale { axis: 'y' })
+        );
+        let tiny = scale_inverse(DVec3::splat(f64::MIN_POSITIVE)).unwrap();
+        assert!(tiny.is_finite());
     }
 
     #[test]

@@ -23,11 +23,13 @@ pub fn unit(v: DVec3, what: &'static str) -> MathResult<DVec3> {
 /// `cos θx = αz / d`, `sin θx = αy / d`, `cos θy = d`, `sin θy = −αx`.
 /// (The lecture prints `cos θx = αx / d`, `d = √(αx² + αz²)` for the second angle and
 /// `sin θy = αx`; those are wrong — its matrices are right.)
-/// When `v` lies on the x axis (`d = 0`), θx is 0 and `θy = ∓90°`.
+/// When `v` lies exactly on the x axis (`d = 0`), θx is 0 and `θy = ∓90°`. However small
+/// a non-zero `d` is, `θx = atan2(αy, αz)` is still taken from it (it is exact to rounding),
+/// so `Rx(θx)` really lands `v` on `+d` in the xz-plane and `align(v) v̂ = +z` holds to rounding.
 pub fn alignment_angles(v: DVec3) -> MathResult<(f64, f64)> {
     let a = unit(v, "the axis direction")?;
     let d = a.y.hypot(a.z);
-    let theta_x = if d < ZERO_LENGTH { 0.0 } else { a.y.atan2(a.z) };
+    let theta_x = if d == 0.0 { 0.0 } else { a.y.atan2(a.z) };
     let theta_y = (-a.x).atan2(d);
     Ok((theta_x, theta_y))
 }
@@ -113,6 +115,24 @@ mod tests {
             let m = align(v).unwrap();
             let z = m * v.normalize().extend(0.0);
             assert!(z.abs_diff_eq(DVec4::Z, 1e-12), "{v} went to {z}");
+        }
+    }
+
+    #[test]
+    fn align_is_exact_for_directions_within_1e12_of_the_x_axis() {
+        // Regression: θx used to be forced to 0 for d < 1e-12, leaving v at z = −d instead of
+        // +d after Rx, so align(v) v̂ missed +z by 2d (1.2e-12 here) and rot_axis disagreed with
+        // Rodrigues by as much. Found by tests/math_properties (arbitrary_axis).
+        for v in [
+            DVec3::new(1.0, 0.0, -6.047904584060596e-13),
+            DVec3::new(-1.0, 3e-13, -4e-13),
+            DVec3::new(1.0, -1e-300, 0.0),
+        ] {
+            let z = align(v).unwrap() * v.normalize().extend(0.0);
+            assert!(z.abs_diff_eq(DVec4::Z, 1e-15), "{v} went to {z}");
+            let by_alignment = linear(rot_axis(DVec3::ZERO, v, 4.8).unwrap());
+            let by_rodrigues = rodrigues(v, 4.8).unwrap();
+            assert!(by_alignment.abs_diff_eq(by_rodrigues, 1e-15), "{v}");
         }
     }
 

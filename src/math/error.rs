@@ -15,8 +15,11 @@ pub enum MathError {
     /// A matrix whose determinant is (near) zero.
     #[error("the matrix is singular (determinant {det:e}), so it has no inverse")]
     SingularMatrix { det: f64 },
-    /// A scale factor of zero squashes space flat; it cannot be undone.
-    #[error("scale factor {axis} is zero, so the scale cannot be undone")]
+    /// A scale factor of zero squashes space flat; it cannot be undone. A factor too close
+    /// to zero for `1 / s` to be a finite f64 counts as zero.
+    #[error(
+        "scale factor {axis} is zero (or too close to zero to invert), so the scale cannot be undone"
+    )]
     ZeroScale { axis: char },
     /// The identity rotation turns by 0 about every axis.
     #[error("the identity rotation has no axis (every axis works for angle 0)")]
@@ -24,6 +27,9 @@ pub enum MathError {
     /// `log` is defined here for unit quaternions only.
     #[error("log needs a unit quaternion, but |q| = {norm}; normalise it first")]
     NotUnit { norm: f64 },
+    /// `log(−1)` has no single answer: `exp(<a π, 0>) = −1` for every unit axis a.
+    #[error("log of <0, 0, 0, −1> is not unique: <a π, 0> works for every unit axis a")]
+    LogOfMinusOne,
     /// A matrix that is not orthonormal with determinant 1.
     #[error("the matrix is not a rotation (its columns are not orthonormal with det 1)")]
     NotRotation,

@@ -120,21 +120,35 @@ pub fn exp(q: DQuat) -> DQuat {
 }
 
 /// `log(q)` of a unit quaternion `q = <a sin θ, cos θ>`: the pure quaternion `<a θ, 0>`,
-/// with `θ = atan2(|v|, w)` in [0, π].
+/// with `a = v / |v|` and `θ = atan2(|v|, w)` in [0, π].
 ///
 /// It does not normalise: a q further than 1e-6 from unit length is an error, because
 /// `log` of a non-unit quaternion has a non-zero scalar part `ln|q|` that the lecture's
 /// formula drops. Within the tolerance the result is that of `q / |q|`.
+///
+/// `log(1) = <0, 0, 0, 0>`. `log(−1)` is an error: `exp(<a π, 0>) = −1` for every unit
+/// axis a, so no answer is the right one. Any q with a non-zero vector part, however near
+/// −1, has its own axis and gets `θ` close to π.
 pub fn log(q: DQuat) -> MathResult<DQuat> {
     let n = norm(q);
     if !((n - 1.0).abs() <= UNIT_TOLERANCE) {
         return Err(MathError::NotUnit { norm: n });
     }
-    let v = vector_part(q) / n;
-    let len = v.length();
-    let theta = len.atan2(q.w / n);
-    let k = if len < 1e-8 { 1.0 } else { theta / len };
-    Ok(from_parts(v * k, 0.0))
+    let (v, w) = (vector_part(q) / n, q.w / n);
+    // |v| and a = v / |v| taken from v scaled by its largest component, so that neither
+    // underflows for a tiny v; then `a θ` (θ / |v| itself would overflow near −1).
+    let largest = v.abs().max_element();
+    if largest == 0.0 {
+        return if w > 0.0 {
+            Ok(quat(0.0, 0.0, 0.0, 0.0))
+        } else {
+            Err(MathError::LogOfMinusOne)
+        };
+    }
+    let scaled = v / largest;
+    let len = largest * scaled.length();
+    let theta = len.atan2(w);
+    Ok(from_parts(scaled.normalize() * theta, 0.0))
 }
 
 /// The rotation matrix of q, `x ↦ q <x, 0> q⁻¹`, for any non-zero q:
@@ -382,6 +396,25 @@ mod tests {
             exp(quat(0., 0., FRAC_PI_2, 0.)),
             quat(0., 0., 1., 0.)
         ));
+    }
+
+    #[test]
+    fn log_near_minus_one_keeps_the_angle_near_pi() {
+        // Regression: log used θ/|v| ≈ 1 whenever |v| < 1e-8, which is only right near +1;
+        // near −1 (θ ≈ π) it returned v itself, and exp(log q) came back as ≈ +1.
+        // Found by tests/math_properties (exp_log).
+        for q in [
+            quat(0.0, 0.0, -1.0106430996148604e-15, -1.0),
+            exp(quat(0.0, 0.0, PI - 1.1e-11, 0.0)),
+            from_axis_angle(DVec3::new(1.0, 2.0, 3.0), 2.0 * PI - 1e-9).unwrap(),
+            quat(1e-320, 0.0, 0.0, -1.0),
+        ] {
+            let l = log(q).unwrap();
+            assert!((vector_part(l).length() - PI).abs() < 1e-8, "log {q} = {l}");
+            assert!(q_close(exp(l), q), "exp(log {q}) = {}", exp(l));
+        }
+        assert_eq!(log(neg(DQuat::IDENTITY)), Err(MathError::LogOfMinusOne));
+        assert_eq!(log(DQuat::IDENTITY), Ok(quat(0.0, 0.0, 0.0, 0.0)));
     }
 
     #[test]

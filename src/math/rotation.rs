@@ -63,8 +63,10 @@ pub fn euler(angles: DVec3) -> DMat4 {
     rot_z(angles.z) * rot_y(angles.y) * rot_x(angles.x)
 }
 
-/// Below this `cos θy` the extraction treats the matrix as gimbal-locked.
-pub const GIMBAL_LOCK_COS: f64 = 1e-12;
+/// Below this `cos θy` the extraction treats the matrix as gimbal-locked. It is a few hundred
+/// ulps of 1: only where `r21`, `r22` (both `cos θy` times something) are down at rounding
+/// noise is θx left undetermined; ignoring them costs at most `2 cos θy < 2e-14` per entry.
+pub const GIMBAL_LOCK_COS: f64 = 1e-14;
 
 /// Euler angles `(θx, θy, θz)` with `R = Rz(θz) Ry(θy) Rx(θx)`, for a rotation matrix `r`.
 ///
@@ -73,7 +75,7 @@ pub const GIMBAL_LOCK_COS: f64 = 1e-12;
 /// (`θz = atan2(sin θx·r02 − cos θx·r01, cos θx·r11 − sin θx·r12)`), so `euler(to_euler(R)) = R`
 /// holds to rounding even near gimbal lock.
 ///
-/// At gimbal lock (`cos θy < 1e-12`, θy = ±90°) only `θz ∓ θx` is determined; the documented
+/// At gimbal lock (`cos θy < 1e-14`, θy = ±90°) only `θz ∓ θx` is determined; the documented
 /// choice is `θx = 0`, with the whole turn about the vertical put into θz.
 pub fn to_euler(r: DMat3) -> DVec3 {
     // glam indexes [column][row]; name entries by (row, column).
@@ -123,6 +125,26 @@ mod tests {
     fn to_euler_inverts_euler_away_from_lock() {
         let a = DVec3::new(0.3, -0.4, 1.1);
         assert!(to_euler(linear(euler(a))).abs_diff_eq(a, 1e-12));
+    }
+
+    #[test]
+    fn to_euler_reproduces_matrices_just_past_gimbal_lock() {
+        // Regression: with the lock threshold at cos θy < 1e-12, θy = 90° + 5.8e-13 (cos θy < 0)
+        // was forced to θx = 0 and came back as θy = 90° − 5.8e-13, so euler(to_euler(R))
+        // missed R by 2 |cos θy| ≈ 1.2e-12. Found by tests/math_properties (euler).
+        for y in [
+            FRAC_PI_2 + 5.8e-13,
+            FRAC_PI_2 - 5e-13,
+            -FRAC_PI_2 + 9e-13,
+            -FRAC_PI_2 - 3e-13,
+        ] {
+            let r = linear(euler(DVec3::new(0.7, y, -0.3)));
+            let back = to_euler(r);
+            assert!(
+                linear(euler(back)).abs_diff_eq(r, 1e-15),
+                "θy = {y}: {back}"
+            );
+        }
     }
 
     #[test]
