@@ -23,20 +23,31 @@ pub const SLERP_PARALLEL_SIN: f64 = 1e-9;
 /// The angle θ between two unit quaternions, `θ = arccos(q1 · q2)`, computed as
 /// `2 atan2(|q1 − q2|, |q1 + q2|)`, which keeps its precision near 0 and π.
 pub fn angle_between(q1: DQuat, q2: DQuat) -> f64 {
-    2.0 * norm(add(q1, neg(q2))).atan2(norm(add(q1, q2)))
+    let (chord, span) = chord_and_span(q1, q2);
+    2.0 * chord.atan2(span)
+}
+
+/// `(|q1 − q2|, |q1 + q2|)`: the half-angle θ/2 has these as opposite and adjacent sides.
+fn chord_and_span(q1: DQuat, q2: DQuat) -> (f64, f64) {
+    (norm(add(q1, neg(q2))), norm(add(q1, q2)))
 }
 
 /// The lecture's SLERP, without a hemisphere flip:
 ///
 /// `slerp(q1, q2, t) = sin((1 − t)θ)/sin θ · q1 + sin(tθ)/sin θ · q2`, `θ = arccos(q1 · q2)`.
 ///
+/// θ is [`angle_between`]'s `2 atan2(c, d)` with `c = |q1 − q2|`, `d = |q1 + q2|`, and
+/// `sin θ = 2 sin(θ/2) cos(θ/2) = 2cd / (c² + d²)` comes from the same two lengths.
+///
 /// When θ is tiny (`sin θ < 1e-9`, the keys equal) it falls back to LERP, so
 /// `slerp(q, q, t) = q` and never NaN. Antipodal keys (`q1 · q2 < 0` with `sin θ < 1e-9`)
 /// have no unique great circle: an error. Keys are expected to be unit quaternions.
 pub fn slerp(q1: DQuat, q2: DQuat, t: f64) -> MathResult<DQuat> {
-    let theta = angle_between(q1, q2);
-    let s = theta.sin();
-    if s < SLERP_PARALLEL_SIN {
+    let (chord, span) = chord_and_span(q1, q2);
+    let theta = 2.0 * chord.atan2(span);
+    // NaN (both keys zero, c = d = 0) takes the LERP branch too.
+    let s = 2.0 * chord * span / (chord * chord + span * span);
+    if !(s >= SLERP_PARALLEL_SIN) {
         if dot(q1, q2) < 0.0 {
             return Err(MathError::AntipodalKeys { dot: dot(q1, q2) });
         }
