@@ -67,6 +67,8 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Print the JSON Schema of the lesson format (the repository keeps it in lesson.schema.json).
+    Schema,
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {
         /// The lesson id (lowercase, digits, '-').
@@ -112,6 +114,10 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons::test(&paths, lessons_dir.as_deref(), format)
         }
         Some(Command::New { id, output }) => lessons::new(&id, output),
+        Some(Command::Schema) => {
+            print!("{}", crate::lesson::json_schema::lesson_schema());
+            ExitCode::SUCCESS
+        }
         None => {
             eprintln!("gimbal: the interactive tutor is not available in this build yet.");
             eprintln!(

@@ -171,12 +171,16 @@ impl Value {
     }
 }
 
-/// A number for display: up to 6 significant decimals, no trailing zeros, `-0` as `0`.
+/// Below this magnitude a displayed number is rounding noise (cos 90° = 6e-17) and shows as 0.
+pub const DISPLAY_ZERO: f64 = 1e-12;
+
+/// A number for display: up to 6 decimals, no trailing zeros, `-0` and rounding noise as `0`.
+/// (JSON output keeps the full f64.)
 pub fn fmt_num(x: f64) -> String {
     if !x.is_finite() {
         return "undefined".into();
     }
-    if x == 0.0 {
+    if x.abs() < DISPLAY_ZERO {
         return "0".into();
     }
     let mag = x.abs();
@@ -212,7 +216,9 @@ mod tests {
     #[test]
     fn formatting() {
         assert_eq!(fmt_num(0.5), "0.5");
-        assert_eq!(fmt_num(-1e-20), "-1.0000e-20");
+        assert_eq!(fmt_num(-1e-20), "0");
+        assert_eq!(fmt_num(6.123e-17), "0");
+        assert_eq!(fmt_num(2e-9), "2.0000e-9");
         assert_eq!(fmt_num(-0.0), "0");
         assert_eq!(fmt_num(2.0f64.sqrt()), "1.414214");
         assert_eq!(Value::Quat(DQuat::IDENTITY).inline(), "<0, 0, 0, 1>");

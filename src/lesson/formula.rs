@@ -45,3 +45,16 @@ impl<'de> Deserialize<'de> for Formula {
         Ok(Formula { text, span, parsed })
     }
 }
+
+impl schemars::JsonSchema for Formula {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Formula".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "type": "string",
+            "description": "An expression in gimbal's expression language, e.g. \"rot_z(theta) * point(1, 0, 0)\""
+        })
+    }
+}

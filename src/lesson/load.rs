@@ -90,14 +90,27 @@ pub fn parse(source: &Source) -> Result<Lesson, Diagnostic> {
         Ok(lesson) => Ok(lesson),
         Err(e) => {
             let offset = e.span().map_or(0, |s| s.start);
-            Err(Diagnostic::at(
-                &source.path,
-                &source.text,
-                offset,
-                explain(e.message()),
-            ))
+            let mut message = explain(e.message());
+            if message.starts_with("invalid ")
+                && let Some(key) = key_before(&source.text, offset)
+            {
+                message = format!("`{key}`: {message}");
+            }
+            Err(Diagnostic::at(&source.path, &source.text, offset, message))
         }
     }
+}
+
+/// The key whose value starts at byte `offset`: the last `name =` before it on its line.
+fn key_before(text: &str, offset: usize) -> Option<&str> {
+    let line_start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
+    let before = text.get(line_start..offset)?.trim_end();
+    let before = before.strip_suffix('=')?.trim_end();
+    let start = before
+        .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '-'))
+        .map_or(0, |i| i + 1);
+    let key = &before[start..];
+    (!key.is_empty()).then_some(key)
 }
 
 /// serde's message, with "did you mean …?" added for an unknown key.
@@ -160,6 +173,22 @@ mod tests {
             "{}",
             d.message
         );
+    }
+
+    #[test]
+    fn type_errors_name_the_key() {
+        let d = parse(&src(
+            "format_version = 1\nid = \"x\"\ntitle = \"X\"\norder = \"one\"\nsteps = []\n",
+        ))
+        .unwrap_err();
+        assert_eq!((d.line, d.col), (4, 9));
+        assert!(
+            d.message
+                .starts_with("`order`: invalid type: string \"one\""),
+            "{}",
+            d.message
+        );
+        assert_eq!(key_before("a = { b = 1, cc = 2 }", 18), Some("cc"));
     }
 
     #[test]

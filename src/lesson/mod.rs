@@ -5,6 +5,7 @@ pub mod context;
 pub mod diagnostic;
 pub mod exercise;
 pub mod formula;
+pub mod json_schema;
 pub mod load;
 pub mod report;
 pub mod runner;

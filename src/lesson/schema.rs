@@ -36,6 +36,7 @@
 //! …
 //! ```
 
+use schemars::JsonSchema;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
@@ -45,7 +46,7 @@ use super::text::Text;
 /// The format version this build reads.
 pub const FORMAT_VERSION: u32 = 1;
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Lesson {
     pub format_version: u32,
@@ -66,7 +67,7 @@ pub struct Lesson {
 }
 
 /// The unit a parameter is shown and turned in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Unit {
     /// Plain number (also radians shown as radians).
@@ -79,7 +80,7 @@ pub enum Unit {
 }
 
 /// A live value the student turns with keys.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Param {
     pub name: String,
@@ -117,7 +118,7 @@ impl Param {
 }
 
 /// What a variable is sampled from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum VarKind {
     #[default]
@@ -127,7 +128,7 @@ pub enum VarKind {
     UnitQuat,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VarDef {
     #[serde(default)]
@@ -137,7 +138,7 @@ pub struct VarDef {
     pub range: Option<[f64; 2]>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Step {
     pub id: String,
@@ -157,7 +158,7 @@ pub struct Step {
 }
 
 /// A live value shown beside the prose.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Show {
     pub label: String,
@@ -167,7 +168,7 @@ pub struct Show {
     pub symbolic: Option<String>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Wireframe {
     pub model: String,
@@ -184,7 +185,7 @@ pub struct Wireframe {
 }
 
 /// A statement `lhs == rhs` that `gimbal check` proves at random samples.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Claim {
     pub claim: Formula,
@@ -194,7 +195,7 @@ pub struct Claim {
 }
 
 /// What kind of answer is asked for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Kind {
     #[default]
@@ -203,7 +204,7 @@ pub enum Kind {
     Rotation,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Exercise {
     pub id: String,
@@ -238,7 +239,7 @@ pub struct Exercise {
     pub tests: Vec<TestCase>,
 }
 
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FeedbackRule {
     pub when: Formula,
@@ -246,7 +247,7 @@ pub struct FeedbackRule {
 }
 
 /// The outcome a scripted test expects.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Expect {
     Correct,
@@ -255,7 +256,7 @@ pub enum Expect {
 }
 
 /// A typed input and the verdict it must get.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TestCase {
     pub input: String,

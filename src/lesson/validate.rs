@@ -7,7 +7,8 @@ use std::collections::BTreeSet;
 use crate::check::sample::{describe_point, points};
 use crate::check::{Diagnosis, Status};
 use crate::expr::env::CONSTANTS;
-use crate::expr::functions::lookup;
+use crate::expr::functions::{all_names, lookup};
+use crate::expr::suggest::closest;
 use crate::expr::{BinOp, Env, ExprKind, Value, eval, parse};
 
 use super::context::{Defs, all_variables, extremes, param_domain};
@@ -79,6 +80,10 @@ struct Checker<'a> {
     lesson: &'a Lesson,
     defs: Defs,
     out: Vec<Diagnostic>,
+    /// False in the first pass (names and text only), true in the second.
+    evaluate: bool,
+    /// Exercises whose answer cannot be evaluated (their tests are not reported again).
+    broken: BTreeSet<String>,
 }
 
 /// Check one lesson.
@@ -97,44 +102,59 @@ pub fn check_lesson(loaded: &Loaded) -> Vec<Diagnostic> {
             )];
         }
     };
+    // First pass: names, functions, text; evaluation only when those are all right, so one
+    // misspelt name is reported once, not again at every use.
     let mut c = Checker {
         loaded,
         lesson,
         defs,
         out: Vec::new(),
+        evaluate: false,
+        broken: BTreeSet::new(),
     };
-    c.metadata();
-    c.names();
-    for (name, f) in &lesson.defs {
-        c.known_names(f, &format!("def '{name}'"), true);
+    c.walk();
+    if c.out.is_empty() {
+        c.evaluate = true;
+        c.walk();
+        c.tests();
     }
-    let mut step_ids = BTreeSet::new();
-    let mut exercise_ids = BTreeSet::new();
-    for step in &lesson.steps {
-        if !step_ids.insert(step.id.as_str()) {
-            c.text_error(
-                &format!("\"{}\"", step.id),
-                format!("step id '{}' is used twice", step.id),
-            );
-        }
-        if let Some(ex) = &step.exercise
-            && !exercise_ids.insert(ex.id.as_str())
-        {
-            c.text_error(
-                &format!("\"{}\"", ex.id),
-                format!("exercise id '{}' is used twice", ex.id),
-            );
-        }
-        c.step(step);
-    }
-    if lesson.steps.is_empty() {
-        c.text_error("steps", "a lesson needs at least one step".into());
-    }
-    c.tests();
     c.out
 }
 
 impl Checker<'_> {
+    /// Every check over the lesson (evaluating only when `self.evaluate`).
+    fn walk(&mut self) {
+        let lesson = self.lesson;
+        let c = self;
+        c.metadata();
+        c.names();
+        for (name, f) in &lesson.defs {
+            c.known_names(f, &format!("def '{name}'"), true);
+        }
+        let mut step_ids = BTreeSet::new();
+        let mut exercise_ids = BTreeSet::new();
+        for step in &lesson.steps {
+            if !step_ids.insert(step.id.as_str()) {
+                c.text_error(
+                    &format!("\"{}\"", step.id),
+                    format!("step id '{}' is used twice", step.id),
+                );
+            }
+            if let Some(ex) = &step.exercise
+                && !exercise_ids.insert(ex.id.as_str())
+            {
+                c.text_error(
+                    &format!("\"{}\"", ex.id),
+                    format!("exercise id '{}' is used twice", ex.id),
+                );
+            }
+            c.step(step);
+        }
+        if lesson.steps.is_empty() {
+            c.text_error("steps", "a lesson needs at least one step".into());
+        }
+    }
+
     fn error_at(&mut self, offset: usize, message: String) {
         self.out.push(Diagnostic::at(
             &self.loaded.source.path,
@@ -277,6 +297,27 @@ impl Checker<'_> {
             }
             return false;
         };
+        let mut unknown = None;
+        e.walk(&mut |node| {
+            if let ExprKind::Call {
+                name, name_span, ..
+            } = &node.kind
+                && unknown.is_none()
+                && lookup(name).is_none()
+            {
+                unknown = Some((name.clone(), *name_span));
+            }
+        });
+        if let Some((name, span)) = unknown {
+            let hint = closest(&name, all_names())
+                .map(|c| format!(" — did you mean {c}?"))
+                .unwrap_or_default();
+            self.error_at(
+                f.file_offset(span.start),
+                format!("{what}: unknown function '{name}'{hint}"),
+            );
+            return false;
+        }
         let l = self.lesson;
         for (name, _) in e.variables() {
             let is_param = l.params.iter().any(|p| p.name == name);
@@ -327,11 +368,16 @@ impl Checker<'_> {
     }
 
     /// A live expression: known names, evaluates everywhere to an accepted type.
-    fn live(&mut self, f: &Formula, what: &str, accept: &[crate::expr::Type]) {
+    fn live(&mut self, f: &Formula, what: &str, accept: &[crate::expr::Type]) -> bool {
         if !self.known_names(f, what, false) {
-            return;
+            return false;
         }
-        let Ok(e) = self.defs.formula(f) else { return };
+        if !self.evaluate {
+            return true;
+        }
+        let Ok(e) = self.defs.formula(f) else {
+            return false;
+        };
         for env in self.param_envs() {
             match eval(&e, &env) {
                 Ok(v) if accept.is_empty() || accept.contains(&v.ty()) => {}
@@ -346,7 +392,7 @@ impl Checker<'_> {
                             v.ty().with_article()
                         ),
                     );
-                    return;
+                    return false;
                 }
                 Err(err) => {
                     let at = describe_point(&env, &all_variables(self.lesson));
@@ -355,10 +401,11 @@ impl Checker<'_> {
                         what,
                         format!("cannot be evaluated at {at}: {}", err.message),
                     );
-                    return;
+                    return false;
                 }
             }
         }
+        true
     }
 
     fn step(&mut self, step: &Step) {
@@ -424,7 +471,7 @@ impl Checker<'_> {
 
     /// A claim is `lhs == rhs` and holds at every one of ≥ 32 samples of params and vars.
     fn claim(&mut self, f: &Formula, what: &str) {
-        if !self.known_names(f, what, true) {
+        if !self.known_names(f, what, true) || !self.evaluate {
             return;
         }
         let Ok(e) = self.defs.formula(f) else { return };
@@ -530,8 +577,8 @@ impl Checker<'_> {
                 &format!("{what} feedback rule {} message", i + 1),
             );
         }
-        if !vars_allowed {
-            self.live(&ex.answer, &format!("{what} answer"), &[]);
+        if !vars_allowed && !self.live(&ex.answer, &format!("{what} answer"), &[]) {
+            self.broken.insert(ex.id.clone());
         }
         let has = |s: super::schema::Expect| ex.tests.iter().any(|t| t.expect == s);
         if !has(super::schema::Expect::Correct) || !has(super::schema::Expect::Incorrect) {
@@ -557,6 +604,19 @@ impl Checker<'_> {
     fn tests(&mut self) {
         let outcomes = runner::run(self.loaded);
         for o in outcomes.iter().filter(|o| !o.passed) {
+            if o.verdict.is_none() {
+                // The exercise itself cannot judge: say so once.
+                if self.broken.insert(o.exercise.clone()) {
+                    self.text_error(
+                        &format!("{:?}", o.input),
+                        format!(
+                            "step '{}' exercise '{}': cannot judge answers: {}",
+                            o.step, o.exercise, o.message
+                        ),
+                    );
+                }
+                continue;
+            }
             self.text_error(
                 &format!("{:?}", o.input),
                 format!(
@@ -566,7 +626,13 @@ impl Checker<'_> {
             );
         }
         for step in &self.lesson.steps {
-            let Some(ex) = &step.exercise else { continue };
+            let Some(ex) = step
+                .exercise
+                .as_ref()
+                .filter(|ex| !self.broken.contains(&ex.id))
+            else {
+                continue;
+            };
             for (i, r) in ex.feedback.iter().enumerate() {
                 let triggered = outcomes.iter().any(|o| {
                     o.exercise == ex.id

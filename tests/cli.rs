@@ -1,0 +1,233 @@
+//! The command line, run as a student, an instructor or CI would: output and exit codes.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn gimbal(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(args)
+        .env_remove("GIMBAL_LESSONS")
+        .env_remove("TERM")
+        .stdin(Stdio::null())
+        .output()
+        .expect("gimbal runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn eval_prints_values_readably_and_as_json() {
+    let o = gimbal(&["eval", "rot_z(90deg) * point(1, 0, 0)"]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o), "[0, 1, 0, 1]\n");
+    let o = gimbal(&["eval", "identity(3)"]);
+    assert_eq!(stdout(&o), "⎡ 1  0  0 ⎤\n⎢ 0  1  0 ⎥\n⎣ 0  0  1 ⎦\n");
+    let o = gimbal(&["eval", "--json", "translate(1, 2, 3)"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["type"], "mat4");
+    assert_eq!(v["value"][0][3], 1.0);
+    assert_eq!(v["value"][2][3], 3.0);
+    let o = gimbal(&["eval", "--json", "quat_axis_angle([0, 0, 1], pi)"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["type"], "quat");
+    assert_eq!(v["value"][3], (std::f64::consts::FRAC_PI_2).cos());
+    let o = gimbal(&["eval", "--let", "theta=30deg", "sin(theta)"]);
+    assert_eq!(stdout(&o), "0.5\n");
+}
+
+#[test]
+fn eval_errors_show_a_caret_and_fail() {
+    let o = gimbal(&["eval", "1 + * 2"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        String::from_utf8_lossy(&o.stderr),
+        "1 + * 2\n  ^ missing operand after '+'\n"
+    );
+    let o = gimbal(&["eval", "--json", "1/0"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(
+        stdout(&o),
+        "{\"error\":\"division by zero\",\"span\":[0,3]}\n"
+    );
+}
+
+#[test]
+fn eval_reads_lines_from_stdin_and_continues_past_errors() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(["eval", "--json", "-"])
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"1 + 1\nroz(1)\ndot([1, 0, 0], [0.5, 0, 0])\n")
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(1), "one line failed");
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3);
+    assert_eq!(lines[0]["value"], 2.0);
+    assert_eq!(
+        lines[1]["error"],
+        "unknown function 'roz' — did you mean rot_z?"
+    );
+    assert_eq!(lines[2]["value"], 0.5);
+}
+
+#[test]
+fn judge_reports_verdict_interpretation_and_diagnosis() {
+    let o = gimbal(&[
+        "judge",
+        "--expect",
+        "rot_z(30deg)",
+        "--json",
+        "rot_z(-30deg)",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["status"], "incorrect");
+    assert_eq!(v["interpreted"], "rot_z(-30°)");
+    assert_eq!(v["diagnosis"], "sign");
+    assert_eq!(v["wrong_entries"], serde_json::json!([[0, 1], [1, 0]]));
+    let o = gimbal(&[
+        "judge",
+        "--expect",
+        "cos(theta)",
+        "--kind",
+        "formula",
+        "--var",
+        "theta=-3..3",
+        "1 - 2*sin(theta/2)^2",
+    ]);
+    assert!(o.status.success());
+    assert!(stdout(&o).starts_with("correct\ninterpreted as: 1 - 2 * sin(θ / 2) ^ 2\n"));
+    let o = gimbal(&[
+        "judge",
+        "--expect",
+        "quat(0, 0, 0.6, 0.8)",
+        "--kind",
+        "rotation",
+        "quat(0, 0, -0.6, -0.8)",
+    ]);
+    assert!(o.status.success());
+    let o = gimbal(&["judge", "--expect", "1 +", "2"]);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "a broken --expect is a usage error"
+    );
+}
+
+#[test]
+fn check_and_test_pass_on_the_shipped_lessons() {
+    let o = gimbal(&["check"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = gimbal(&["test"]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    let last = out.lines().last().unwrap();
+    assert!(last.ends_with(" passed, 0 failed"), "{last}");
+}
+
+#[test]
+fn check_fails_with_compiler_style_output_on_broken_lessons() {
+    let o = gimbal(&["check", "tests/broken_lessons"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains(
+        "tests/broken_lessons/false_claim.toml:39:21: step 'first' claim 1: claim does not hold"
+    ));
+    assert!(
+        err.lines()
+            .last()
+            .unwrap()
+            .ends_with("problems in 7 lessons")
+    );
+}
+
+#[test]
+fn test_reports_failures_in_text_json_and_junit() {
+    let o = gimbal(&["test", "tests/broken_lessons/wrong_verdict.toml"]);
+    assert_eq!(o.status.code(), Some(1));
+    let out = stdout(&o);
+    assert!(out.contains("wrong-verdict/first/first-exercise: input `vector(1, 0, 0)`: expected incorrect, got correct"));
+    assert_eq!(out.lines().last(), Some("2 passed, 1 failed"));
+    let o = gimbal(&[
+        "test",
+        "--format",
+        "json",
+        "tests/broken_lessons/wrong_verdict.toml",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["status"], "fail");
+    assert_eq!(v["failed"], 1);
+    let failed: Vec<_> = v["tests"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|t| t["status"] == "fail")
+        .collect();
+    assert_eq!(failed[0]["input"], "vector(1, 0, 0)");
+    assert_eq!(failed[0]["expected"], "incorrect");
+    assert_eq!(failed[0]["got"], "correct");
+    let o = gimbal(&[
+        "test",
+        "--format",
+        "junit",
+        "tests/broken_lessons/wrong_verdict.toml",
+    ]);
+    let x = stdout(&o);
+    assert!(x.starts_with("<?xml"));
+    assert!(x.contains("<testsuites name=\"gimbal\" tests=\"3\" failures=\"1\">"));
+    assert!(x.contains("<failure message="));
+}
+
+#[test]
+fn new_writes_a_skeleton_that_passes_check() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("my-topic.toml");
+    let p = path.to_str().unwrap();
+    let o = gimbal(&["new", "my-topic", "--output", p]);
+    assert!(o.status.success());
+    let o = gimbal(&["check", p]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let again = gimbal(&["new", "my-topic", "--output", p]);
+    assert_eq!(again.status.code(), Some(1), "never overwrites");
+    assert_eq!(gimbal(&["new", "Bad Id"]).status.code(), Some(2));
+}
+
+#[test]
+fn the_committed_json_schema_is_current() {
+    let o = gimbal(&["schema"]);
+    let committed = std::fs::read_to_string("lesson.schema.json").unwrap();
+    assert_eq!(
+        stdout(&o),
+        committed,
+        "regenerate with: cargo run -- schema > lesson.schema.json"
+    );
+    let v: serde_json::Value = serde_json::from_str(&committed).unwrap();
+    assert_eq!(
+        v["additionalProperties"], false,
+        "unknown keys are rejected by editors too"
+    );
+}
+
+#[test]
+fn lessons_can_come_from_a_directory() {
+    let o = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(["check"])
+        .env("GIMBAL_LESSONS", "tests/broken_lessons")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let o = gimbal(&["--lessons", "lessons", "check"]);
+    assert!(o.status.success());
+}
