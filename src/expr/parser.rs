@@ -10,6 +10,11 @@
 //! primary := number | name | name '(' args ')' | '(' expr ')' | '[' args ']'
 //! ```
 //! Two operands side by side (`2x`, `x cos(t)`) are an error that asks "missing `*`?".
+//!
+//! The syntax tree is at most [`MAX_DEPTH`] levels deep: every bracket, call, unary minus
+//! and `^` is a level, and so is every operator of a chain (`a + b + c` is `(a + b) + c`)
+//! and every `.x` access, so that evaluating, printing or dropping a tree never runs out
+//! of stack however the 4096 bytes of input are spent.
 
 use super::ast::{BinOp, Expr, ExprKind};
 use super::error::{ExprError, Span};
@@ -110,6 +115,20 @@ impl Parser<'_> {
         self.depth -= 1;
     }
 
+    /// One more operator of a chain (`+`, `*`, `.x`, …): a level of the tree, like a bracket.
+    fn enter_chain(&mut self, span: Span) -> Result<(), ExprError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(ExprError::new(
+                format!(
+                    "the expression is too long: more than {MAX_DEPTH} operations chained or nested"
+                ),
+                span,
+            ));
+        }
+        Ok(())
+    }
+
     /// The error for a token left over after a complete expression.
     fn trailing(&self, before: &Expr, t: &Token) -> ExprError {
         match &t.tok {
@@ -171,29 +190,37 @@ impl Parser<'_> {
 
     fn sum(&mut self) -> Result<Expr, ExprError> {
         let mut lhs = self.product()?;
+        let mut chain = 0;
         while let Some(op) = match self.peek_tok() {
             Some(Tok::Plus) => Some(BinOp::Add),
             Some(Tok::Minus) => Some(BinOp::Sub),
             _ => None,
         } {
             let t = self.next();
+            self.enter_chain(t.as_ref().map_or(self.end_span(), |t| t.span))?;
+            chain += 1;
             let rhs = self.operand_after(t, Self::product)?;
             lhs = binary(op, lhs, rhs);
         }
+        self.depth -= chain;
         Ok(lhs)
     }
 
     fn product(&mut self) -> Result<Expr, ExprError> {
         let mut lhs = self.unary()?;
+        let mut chain = 0;
         while let Some(op) = match self.peek_tok() {
             Some(Tok::Star) => Some(BinOp::Mul),
             Some(Tok::Slash) => Some(BinOp::Div),
             _ => None,
         } {
             let t = self.next();
+            self.enter_chain(t.as_ref().map_or(self.end_span(), |t| t.span))?;
+            chain += 1;
             let rhs = self.operand_after(t, Self::unary)?;
             lhs = binary(op, lhs, rhs);
         }
+        self.depth -= chain;
         Ok(lhs)
     }
 
@@ -227,8 +254,11 @@ impl Parser<'_> {
 
     fn postfix(&mut self) -> Result<Expr, ExprError> {
         let mut e = self.primary()?;
+        let mut chain = 0;
         while self.peek_tok() == Some(&Tok::Dot) {
             let dot = self.next().map_or(self.end_span(), |t| t.span);
+            self.enter_chain(dot)?;
+            chain += 1;
             match self.next() {
                 Some(Token {
                     tok: Tok::Ident(name),
@@ -248,6 +278,7 @@ impl Parser<'_> {
                 }
             }
         }
+        self.depth -= chain;
         Ok(e)
     }
 
