@@ -51,8 +51,13 @@ pub fn print(e: &Expr) -> String {
             let p = precedence(e);
             let (lmin, rmin) = match op {
                 BinOp::Pow => (p + 1, p - 1), // right-associative; -x as exponent is fine
-                BinOp::Sub | BinOp::Div => (p, p + 1),
-                _ => (p, p),
+                // `==` does not chain: both sides of a comparison in a comparison keep
+                // their parentheses.
+                BinOp::Eq => (p + 1, p + 1),
+                // Left-associative: a right operand of the same precedence keeps its
+                // parentheses, so `a * (b * c)` is not echoed as `(a * b) * c` (which
+                // rounds differently, and fails differently for `v * (M * v)`).
+                _ => (p, p + 1),
             };
             format!("{} {} {}", wrap(a, lmin), op.symbol(), wrap(b, rmin))
         }
@@ -64,7 +69,11 @@ pub fn print(e: &Expr) -> String {
             let a: Vec<String> = items.iter().map(print).collect();
             format!("[{}]", a.join(", "))
         }
-        ExprKind::Field(inner, f) => format!("{}.{f}", wrap(inner, 6)),
+        // A number keeps its parentheses: `(1).x` printed as `1.x` would read as `1.` then `x`.
+        ExprKind::Field(inner, f) => match inner.kind {
+            ExprKind::Number { .. } => format!("({}).{f}", print(inner)),
+            _ => format!("{}.{f}", wrap(inner, 6)),
+        },
     }
 }
 
@@ -89,5 +98,12 @@ mod tests {
         assert_eq!(round("rot_z(30deg)*[1,0,0,1]"), "rot_z(30°) * [1, 0, 0, 1]");
         assert_eq!(round("cos(θ)+theta_x"), "cos(θ) + θ_x");
         assert_eq!(round("(a+b).x"), "(a + b).x");
+        assert_eq!(round("a+(b+c)"), "a + (b + c)");
+        assert_eq!(round("a*(b*c)"), "a * (b * c)");
+        assert_eq!(round("a*(b/c)"), "a * (b / c)");
+        assert_eq!(round("a*b*c"), "a * b * c");
+        assert_eq!(round("(a==b)==(c==d)"), "(a == b) == (c == d)");
+        assert_eq!(round("(1).x"), "(1).x");
+        assert_eq!(round("(30deg).x"), "(30°).x");
     }
 }
