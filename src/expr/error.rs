@@ -70,6 +70,17 @@ impl ExprError {
     }
 }
 
+/// `'text'` for a message, shortened to its first 20 characters and `…` when it is
+/// longer than 24 (a 4000-letter name does not make a 4000-letter message).
+pub fn quote(text: &str) -> String {
+    if text.chars().count() > 24 {
+        let head: String = text.chars().take(20).collect();
+        format!("'{head}…'")
+    } else {
+        format!("'{text}'")
+    }
+}
+
 fn floor_char_boundary(s: &str, mut i: usize) -> usize {
     while i > 0 && !s.is_char_boundary(i) {
         i -= 1;

@@ -6,7 +6,7 @@ use glam::{DMat3, DMat4, DQuat};
 use super::args::Args;
 use super::ast::{BinOp, Expr, ExprKind};
 use super::env::{CONSTANTS, Env};
-use super::error::{ExprError, Span};
+use super::error::{ExprError, Span, quote};
 use super::functions::{Function, all_names, lookup};
 use super::suggest::closest;
 use super::value::{ABS_TOL, REL_TOL, Type, Value};
@@ -78,7 +78,7 @@ fn variable(name: &str, span: Span, env: &Env) -> Result<Value, ExprError> {
         }
     };
     Err(ExprError::new(
-        format!("variable '{name}' is not defined here{hint}"),
+        format!("variable {} is not defined here{hint}", quote(name)),
         span,
     ))
 }
@@ -97,7 +97,7 @@ fn function(name: &str, span: Span, env: &Env) -> Result<&'static Function, Expr
         .map(|c| format!(" — did you mean {c}?"))
         .unwrap_or_default();
     Err(ExprError::new(
-        format!("unknown function '{name}'{hint}"),
+        format!("unknown function {}{hint}", quote(name)),
         span,
     ))
 }
@@ -269,7 +269,8 @@ fn component(v: Value, field: &str) -> Result<Value, String> {
         "w" => 3,
         _ => {
             return Err(format!(
-                "unknown component '.{field}' (use .x, .y, .z or .w)"
+                "unknown component {} (use .x, .y, .z or .w)",
+                quote(&format!(".{field}"))
             ));
         }
     };

@@ -1,6 +1,6 @@
 //! Turning source text into tokens, each with its byte span.
 
-use super::error::{ExprError, Span};
+use super::error::{ExprError, Span, quote};
 
 /// Longest input accepted, in bytes.
 pub const MAX_INPUT_BYTES: usize = 4096;
@@ -33,8 +33,8 @@ impl Tok {
     /// How the token reads in an error message.
     pub fn describe(&self) -> String {
         match self {
-            Tok::Number { text, .. } => format!("'{text}'"),
-            Tok::Ident(n) => format!("'{n}'"),
+            Tok::Number { text, .. } => quote(text),
+            Tok::Ident(n) => quote(n),
             Tok::Plus => "'+'".into(),
             Tok::Minus => "'-'".into(),
             Tok::Star => "'*'".into(),
@@ -206,12 +206,15 @@ fn lex_number(src: &str, start: usize) -> Result<Token, ExprError> {
         }
     }
     let text = &src[start..i];
-    let value: f64 = text
-        .parse()
-        .map_err(|_| ExprError::new(format!("'{text}' is not a number"), Span::new(start, i)))?;
+    let value: f64 = text.parse().map_err(|_| {
+        ExprError::new(
+            format!("{} is not a number", quote(text)),
+            Span::new(start, i),
+        )
+    })?;
     if !value.is_finite() {
         return Err(ExprError::new(
-            format!("the number '{text}' is too large"),
+            format!("the number {} is too large", quote(text)),
             Span::new(start, i),
         ));
     }

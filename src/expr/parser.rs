@@ -17,7 +17,7 @@
 //! of stack however the 4096 bytes of input are spent.
 
 use super::ast::{BinOp, Expr, ExprKind};
-use super::error::{ExprError, Span};
+use super::error::{ExprError, Span, quote};
 use super::lexer::{Tok, Token, lex};
 
 /// Deepest nesting of parentheses, brackets, calls and operators accepted.
@@ -74,13 +74,7 @@ impl Parser<'_> {
 
     /// The source text of a span, shortened for a message.
     fn snippet(&self, span: Span) -> String {
-        let text = self.src.get(span.start..span.end).unwrap_or("the value");
-        if text.chars().count() > 24 {
-            let head: String = text.chars().take(20).collect();
-            format!("'{head}…'")
-        } else {
-            format!("'{text}'")
-        }
+        quote(self.src.get(span.start..span.end).unwrap_or("the value"))
     }
 
     /// "missing `*`?" for two operands side by side.
