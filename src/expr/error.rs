@@ -3,6 +3,8 @@
 
 use std::fmt;
 
+use unicode_width::UnicodeWidthChar;
+
 /// A half-open byte range `[start, end)` into the source text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Span {
@@ -42,27 +44,54 @@ impl ExprError {
     /// 1 + * 2
     ///     ^ missing operand after '+'
     /// ```
-    /// Long inputs are shown as a window around the span; control characters as `?`.
+    /// Long inputs are shown as a window around the span, and a long span by its first
+    /// 40 characters. Characters that would not show as themselves (control characters,
+    /// zero-width and direction marks, combining marks) are shown as `?`, and the carets
+    /// are placed by display width, so they stay under the span after wide characters
+    /// (CJK, full-width digits, emoji).
     pub fn render(&self, source: &str) -> String {
-        const WINDOW: usize = 60;
+        const WINDOW: usize = 30;
+        const MARK: usize = 40;
         let start = floor_char_boundary(source, self.span.start.min(source.len()));
         let end = floor_char_boundary(source, self.span.end.clamp(start, source.len()));
-        let from = floor_char_boundary(source, start.saturating_sub(WINDOW / 2));
-        let to = floor_char_boundary(source, (end + WINDOW / 2).min(source.len()));
-        let shown = |s: &str| -> String {
-            s.chars()
-                .map(|c| if c.is_control() { '?' } else { c })
-                .collect()
+        // A long span shows its first MARK characters, then '…'.
+        let (end, clipped) = match source[start..end].char_indices().nth(MARK) {
+            Some((k, _)) => (start + k, true),
+            None => (end, false),
+        };
+        let from = floor_char_boundary(source, start.saturating_sub(WINDOW));
+        let to = if clipped {
+            end
+        } else {
+            floor_char_boundary(source, (end + WINDOW).min(source.len()))
+        };
+        // Each character as shown, with its width in columns.
+        let shown = |s: &str| -> (String, usize) {
+            let mut out = String::new();
+            let mut width = 0;
+            for c in s.chars() {
+                match c.width() {
+                    Some(w) if w > 0 && !c.is_control() => {
+                        out.push(c);
+                        width += w;
+                    }
+                    _ => {
+                        out.push('?');
+                        width += 1;
+                    }
+                }
+            }
+            (out, width)
         };
         let prefix = if from > 0 { "…" } else { "" };
         let suffix = if to < source.len() { "…" } else { "" };
-        let before = shown(&source[from..start]);
-        let marked = shown(&source[start..end]);
-        let pad = prefix.chars().count() + before.chars().count();
-        let width = marked.chars().count().max(1);
+        let (before, before_width) = shown(&source[from..start]);
+        let (marked, marked_width) = shown(&source[start..end]);
+        let (after, _) = shown(&source[end..to]);
+        let pad = prefix.chars().count() + before_width;
+        let width = (marked_width + usize::from(clipped)).max(1);
         format!(
-            "{prefix}{before}{marked}{}{suffix}\n{}{} {}",
-            shown(&source[end..to]),
+            "{prefix}{before}{marked}{after}{suffix}\n{}{} {}",
             " ".repeat(pad),
             "^".repeat(width),
             self.message
@@ -113,5 +142,18 @@ mod tests {
         assert!(r.contains('^'));
         let long = "a".repeat(1000);
         assert!(ExprError::new("x", Span::new(500, 501)).render(&long).len() < 200);
+        assert!(ExprError::new("x", Span::new(10, 1000)).render(&long).len() < 200);
+    }
+
+    #[test]
+    fn carets_follow_display_width() {
+        // '１' is two columns wide: the caret under '+' sits after four columns.
+        let e = ExprError::new("m", Span::new(7, 8));
+        assert_eq!(e.render("１２ + "), "１２ + \n     ^ m");
+        // A zero-width joiner and a right-to-left override show as '?'.
+        let e = ExprError::new("m", Span::new(1, 4));
+        assert_eq!(e.render("a\u{200d}b"), "a?b\n ^ m");
+        let e = ExprError::new("m", Span::new(0, 3));
+        assert_eq!(e.render("\u{202e}1+2"), "?1+2\n^ m");
     }
 }
