@@ -1,5 +1,7 @@
 //! Turning source text into tokens, each with its byte span.
 
+use unicode_width::UnicodeWidthChar;
+
 use super::error::{ExprError, Span, quote};
 
 /// Longest input accepted, in bytes.
@@ -93,7 +95,7 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                 "the input is too long ({} bytes; at most {MAX_INPUT_BYTES})",
                 src.len()
             ),
-            Span::new(MAX_INPUT_BYTES, src.len()),
+            Span::new(src.floor_char_boundary(MAX_INPUT_BYTES), src.len()),
         ));
     }
     let mut out = Vec::new();
@@ -122,6 +124,12 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                 chars.next();
                 if chars.peek().map(|&(_, c)| c) == Some('=') {
                     chars.next();
+                    if chars.peek().map(|&(_, c)| c) == Some('=') {
+                        return Err(ExprError::new(
+                            "'===' is not an operator here; write '==' to compare",
+                            Span::new(i, i + 3),
+                        ));
+                    }
                     out.push(Token {
                         tok: Tok::EqEq,
                         span: Span::new(i, i + 2),
@@ -162,11 +170,25 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                 });
                 continue;
             }
+            '°' => {
+                return Err(ExprError::new(
+                    "a degree sign '°' goes right after a number, as in 30°",
+                    Span::new(i, i + c.len_utf8()),
+                ));
+            }
             c => {
-                let shown = if c.is_control() || c.is_whitespace() {
-                    format!("U+{:04X}", c as u32)
-                } else {
-                    format!("'{c}'")
+                // A character that does not show as itself (control, zero-width, a
+                // combining mark) is named by its code point; a full-width form of an
+                // ASCII character (１, ＋) by the character to type instead.
+                let invisible = c.is_control() || c.width().unwrap_or(0) == 0;
+                let ascii = ('\u{FF01}'..='\u{FF5E}')
+                    .contains(&c)
+                    .then(|| char::from_u32(c as u32 - 0xFEE0))
+                    .flatten();
+                let shown = match ascii {
+                    _ if invisible || c.is_whitespace() => format!("U+{:04X}", c as u32),
+                    Some(a) => format!("'{c}' (full-width; type '{a}' instead)"),
+                    None => format!("'{c}'"),
                 };
                 return Err(ExprError::new(
                     format!("unexpected character {shown}"),
@@ -195,15 +217,48 @@ fn lex_number(src: &str, start: usize) -> Result<Token, ExprError> {
         i += 1;
         digits(&mut i);
     }
+    let point = src[start..i].contains('.');
+    let mut exponent = false;
     if i < bytes.len() && (bytes[i] == b'e' || bytes[i] == b'E') {
         let mut j = i + 1;
-        if j < bytes.len() && (bytes[j] == b'+' || bytes[j] == b'-') {
+        let signed = j < bytes.len() && (bytes[j] == b'+' || bytes[j] == b'-');
+        if signed {
             j += 1;
         }
         if j < bytes.len() && bytes[j].is_ascii_digit() {
             i = j;
             digits(&mut i);
+            exponent = true;
+        } else if signed || !src[i + 1..].starts_with(is_ident_continue) {
+            // `1e`, `1e+`, `2E)`: an exponent without digits. (`2ex` is 2 then the name `ex`.)
+            return Err(ExprError::new(
+                format!(
+                    "{} is not a number: the exponent after 'e' has no digits (as in 1e3)",
+                    quote(&src[start..j])
+                ),
+                Span::new(start, j),
+            ));
         }
+    }
+    // `1..2`, `1.2.3`, `1e5.5`: a second '.' not followed by a component name.
+    if (point || exponent)
+        && i < bytes.len()
+        && bytes[i] == b'.'
+        && !src[i + 1..].starts_with(is_ident_start)
+    {
+        let mut j = i;
+        while j < bytes.len() && (bytes[j] == b'.' || bytes[j].is_ascii_digit()) {
+            j += 1;
+        }
+        let why = if exponent {
+            "an exponent is a whole number"
+        } else {
+            "it has more than one decimal point"
+        };
+        return Err(ExprError::new(
+            format!("{} is not a number: {why}", quote(&src[start..j])),
+            Span::new(start, j),
+        ));
     }
     let text = &src[start..i];
     let value: f64 = text.parse().map_err(|_| {
@@ -300,5 +355,55 @@ mod tests {
                 .contains("too long")
         );
         assert!(lex("1e999").unwrap_err().message.contains("too large"));
+    }
+
+    fn msg(s: &str) -> String {
+        lex(s).unwrap_err().message
+    }
+
+    #[test]
+    fn malformed_numbers_are_named() {
+        assert_eq!(
+            msg("1e"),
+            "'1e' is not a number: the exponent after 'e' has no digits (as in 1e3)"
+        );
+        assert_eq!(
+            msg("2 * 1.5E-"),
+            "'1.5E-' is not a number: the exponent after 'e' has no digits (as in 1e3)"
+        );
+        assert_eq!(
+            msg("1..2"),
+            "'1..2' is not a number: it has more than one decimal point"
+        );
+        assert_eq!(lex("1..2").unwrap_err().span, Span::new(0, 4));
+        assert_eq!(
+            msg("1e5.5"),
+            "'1e5.5' is not a number: an exponent is a whole number"
+        );
+        // Still names and fields: `2ex` is 2 then `ex`, `1.5.x` is a component of 1.5.
+        assert_eq!(toks("2ex")[1], Tok::Ident("ex".into()));
+        assert_eq!(toks("1.5.x")[1], Tok::Dot);
+    }
+
+    #[test]
+    fn odd_characters_are_named_clearly() {
+        assert_eq!(
+            msg("１２"),
+            "unexpected character '１' (full-width; type '1' instead)"
+        );
+        assert_eq!(msg("a\u{200d}b"), "unexpected character U+200D");
+        assert_eq!(msg("e\u{301}"), "unexpected character U+0301");
+        assert_eq!(
+            msg("a === b"),
+            "'===' is not an operator here; write '==' to compare"
+        );
+        assert_eq!(
+            msg("°"),
+            "a degree sign '°' goes right after a number, as in 30°"
+        );
+        // The span of an over-long input starts on a character boundary.
+        let long = format!("a{}", "θ".repeat(2100));
+        let e = lex(&long).unwrap_err();
+        assert!(long.is_char_boundary(e.span.start));
     }
 }
