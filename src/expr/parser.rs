@@ -18,6 +18,7 @@
 
 use super::ast::{BinOp, Expr, ExprKind};
 use super::error::{ExprError, Span, quote};
+use super::functions::lookup;
 use super::lexer::{Tok, Token, lex};
 
 /// Deepest nesting of parentheses, brackets, calls and operators accepted.
@@ -77,8 +78,44 @@ impl Parser<'_> {
         quote(self.src.get(span.start..span.end).unwrap_or("the value"))
     }
 
-    /// "missing `*`?" for two operands side by side.
-    fn missing_star(&self, before: Span, next: &Token, or_comma: bool) -> ExprError {
+    /// "missing `*`?" for two operands side by side; "missing parentheses?" when the
+    /// first is a function name (`sin x`), and "no space" for `30 deg`.
+    fn missing_star(&self, before: &Expr, next: &Token, or_comma: bool) -> ExprError {
+        let span = before.span.to(next.span);
+        let typed = |s: Span| {
+            self.src
+                .get(s.start..s.end)
+                .filter(|t| t.chars().count() <= 24)
+        };
+        let after_next = self
+            .tokens
+            .iter()
+            .position(|t| t.span == next.span)
+            .and_then(|k| self.tokens.get(k + 1))
+            .map(|t| &t.tok);
+        let called = after_next == Some(&Tok::LParen);
+        match (&before.kind, &next.tok) {
+            (ExprKind::Var(name), _) if is_function_name(name) => {
+                let arg = match next.tok {
+                    Tok::Number { .. } | Tok::Ident(_) if !called => {
+                        typed(next.span).unwrap_or("…")
+                    }
+                    _ => "…",
+                };
+                return ExprError::new(
+                    format!("missing parentheses? '{name}' is a function: write {name}({arg})"),
+                    span,
+                );
+            }
+            (ExprKind::Number { degrees: false, .. }, Tok::Ident(d)) if d == "deg" && !called => {
+                let n = typed(before.span).unwrap_or("30");
+                return ExprError::new(
+                    format!("for degrees write {n}deg, with no space before 'deg'"),
+                    span,
+                );
+            }
+            _ => {}
+        }
         let ask = if or_comma {
             "missing `*` or ','?"
         } else {
@@ -87,10 +124,10 @@ impl Parser<'_> {
         ExprError::new(
             format!(
                 "{ask} {} is followed directly by {}",
-                self.snippet(before),
-                next.tok.describe()
+                self.snippet(before.span),
+                self.snippet(next.span)
             ),
-            before.to(next.span),
+            span,
         )
     }
 
@@ -127,10 +164,14 @@ impl Parser<'_> {
     fn trailing(&self, before: &Expr, t: &Token) -> ExprError {
         match &t.tok {
             Tok::Number { .. } | Tok::Ident(_) | Tok::LParen | Tok::LBracket => {
-                self.missing_star(before.span, t, false)
+                self.missing_star(before, t, false)
             }
             Tok::RParen => ExprError::new("unmatched ')'", t.span),
             Tok::RBracket => ExprError::new("unmatched ']'", t.span),
+            Tok::Comma => ExprError::new(
+                "unexpected ',': write a vector in brackets, as [1, 2, 3]",
+                t.span,
+            ),
             other => ExprError::new(format!("unexpected {}", other.describe()), t.span),
         }
     }
@@ -321,8 +362,10 @@ impl Parser<'_> {
             }
             Tok::LParen => {
                 self.enter(t.span)?;
-                if self.peek_tok() == Some(&Tok::RParen) {
-                    return Err(ExprError::new("empty parentheses", t.span));
+                match self.peek_tok() {
+                    Some(Tok::RParen) => return Err(ExprError::new("empty parentheses", t.span)),
+                    None => return Err(ExprError::new("unclosed '(': missing ')'", t.span)),
+                    _ => {}
                 }
                 let inner = self.expr()?;
                 self.leave();
@@ -335,9 +378,20 @@ impl Parser<'_> {
                         span: t.span.to(span),
                     }),
                     Some(other) if starts_operand(&other.tok) => {
-                        Err(self.missing_star(inner.span, &other, false))
+                        Err(self.missing_star(&inner, &other, false))
                     }
-                    _ => Err(ExprError::new("unclosed '(': missing ')'", t.span)),
+                    Some(Token {
+                        tok: Tok::Comma,
+                        span,
+                    }) => Err(ExprError::new(
+                        "unexpected ',' inside '( )': write a vector in brackets, as [1, 2, 3]",
+                        span,
+                    )),
+                    Some(other) => Err(ExprError::new(
+                        format!("unclosed '(': expected ')', found {}", other.tok.describe()),
+                        other.span,
+                    )),
+                    None => Err(ExprError::new("unclosed '(': missing ')'", t.span)),
                 }
             }
             Tok::LBracket => {
@@ -374,7 +428,14 @@ impl Parser<'_> {
             let span = self.next().map_or(open, |t| t.span);
             return Ok((items, span));
         }
+        let opener = if close == Tok::RParen { "'('" } else { "'['" };
         loop {
+            if self.peek().is_none() {
+                return Err(ExprError::new(
+                    format!("unclosed {opener}: missing {close_name}"),
+                    open,
+                ));
+            }
             if self.peek_tok() == Some(&Tok::Comma) {
                 let span = self.peek().map_or(open, |t| t.span);
                 return Err(ExprError::new("missing item before ','", span));
@@ -394,8 +455,10 @@ impl Parser<'_> {
                 }
                 Some(Token { tok, span }) if tok == close => return Ok((items, span)),
                 Some(other) if starts_operand(&other.tok) => {
-                    let last = items.last().map_or(open, |e: &Expr| e.span);
-                    return Err(self.missing_star(last, &other, true));
+                    return Err(match items.last() {
+                        Some(last) => self.missing_star(last, &other, true),
+                        None => ExprError::new("unexpected item", other.span),
+                    });
                 }
                 Some(other) => {
                     return Err(ExprError::new(
@@ -407,7 +470,6 @@ impl Parser<'_> {
                     ));
                 }
                 None => {
-                    let opener = if close == Tok::RParen { "'('" } else { "'['" };
                     return Err(ExprError::new(
                         format!("unclosed {opener}: missing {close_name}"),
                         open,
@@ -416,6 +478,12 @@ impl Parser<'_> {
             }
         }
     }
+}
+
+/// A function's own name or a longer alias (not the one-letter aliases `T`, `S`, `R`, `I`,
+/// `q`, which are as likely to be a lesson's variables).
+fn is_function_name(name: &str) -> bool {
+    name.len() > 1 && lookup(name).is_some()
 }
 
 fn starts_operand(t: &Tok) -> bool {
@@ -494,6 +562,36 @@ mod tests {
             "'==' cannot be chained; compare two sides only"
         );
         assert_eq!(err("* 2"), "missing operand before '*'");
+        assert_eq!(
+            err("sin x"),
+            "missing parentheses? 'sin' is a function: write sin(x)"
+        );
+        assert_eq!(
+            err("(cos 30deg)"),
+            "missing parentheses? 'cos' is a function: write cos(30deg)"
+        );
+        assert_eq!(
+            err("30 deg"),
+            "for degrees write 30deg, with no space before 'deg'"
+        );
+        assert!(err("30 deg(1)").starts_with("missing `*`?"));
+        assert_eq!(
+            err("sin cos(t)"),
+            "missing parentheses? 'sin' is a function: write sin(…)"
+        );
+        assert_eq!(err("2π"), "missing `*`? '2' is followed directly by 'π'");
+        assert_eq!(err("("), "unclosed '(': missing ')'");
+        assert_eq!(err("sin("), "unclosed '(': missing ')'");
+        assert_eq!(err("[1,"), "unclosed '[': missing ']'");
+        assert_eq!(err("(1]"), "unclosed '(': expected ')', found ']'");
+        assert_eq!(
+            err("(1, 2)"),
+            "unexpected ',' inside '( )': write a vector in brackets, as [1, 2, 3]"
+        );
+        assert_eq!(
+            err("1, 2"),
+            "unexpected ',': write a vector in brackets, as [1, 2, 3]"
+        );
         assert!(err(&"(".repeat(100_000)).contains("too long"));
         assert!(
             err(&format!("{}1{}", "(".repeat(100), ")".repeat(100))).contains("nested too deeply")
