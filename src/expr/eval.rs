@@ -116,11 +116,10 @@ fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Val
         .filter(|o| o.params.len() == types.len())
         .collect();
     if same_arity.is_empty() {
-        let counts: Vec<String> = f
-            .overloads
-            .iter()
-            .map(|o| o.params.len().to_string())
-            .collect();
+        let mut arities: Vec<usize> = f.overloads.iter().map(|o| o.params.len()).collect();
+        arities.sort_unstable();
+        arities.dedup();
+        let counts: Vec<String> = arities.iter().map(usize::to_string).collect();
         let plural = |n: &str| if n == "1" { "argument" } else { "arguments" };
         let takes = counts.join(" or ");
         let last = counts.last().map_or("", |s| s.as_str());
@@ -135,12 +134,24 @@ fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Val
             span,
         ));
     }
-    // The first argument position where no overload of this arity accepts the type.
-    let pos = (0..types.len())
-        .find(|&i| !same_arity.iter().any(|o| o.params[i].ty == types[i]))
-        .unwrap_or(0);
+    // The first argument position where no overload that accepts the arguments before it
+    // accepts this one: dot([1, 2, 3], [1, 2, 3, 4]) wants a vec3 as argument 2.
+    let mut fitting = same_arity;
+    let mut pos = 0;
+    for (i, t) in types.iter().enumerate() {
+        let next: Vec<_> = fitting
+            .iter()
+            .copied()
+            .filter(|o| o.params[i].ty == *t)
+            .collect();
+        if next.is_empty() {
+            pos = i;
+            break;
+        }
+        fitting = next;
+    }
     let mut wanted: Vec<&str> = Vec::new();
-    for o in &same_arity {
+    for o in &fitting {
         if !wanted.contains(&o.params[pos].what) {
             wanted.push(o.params[pos].what);
         }
@@ -251,6 +262,17 @@ fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
         .enumerate()
         .find(|(_, v)| v.ty() != values[0].ty())
         .unwrap_or((0, &values[0]));
+    if k == 0 && matches!(bad, Value::Vec3(_) | Value::Vec4(_)) {
+        // Rows of one length, but not as many rows as columns: `[v, v]`.
+        return Err(ExprError::new(
+            format!(
+                "a matrix is 3x3 or 4x4; this one is {}x{}",
+                values.len(),
+                bad.shape().0
+            ),
+            span,
+        ));
+    }
     Err(ExprError::new(
         format!(
             "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry {} is {}",
@@ -315,21 +337,24 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
     use Value::*;
     let (ta, tb) = (a.ty().with_article(), b.ty().with_article());
     match op {
-        BinOp::Add | BinOp::Sub => {
-            let b = if op == BinOp::Sub { negate(b)? } else { b };
-            Ok(match (a, b) {
-                (Scalar(x), Scalar(y)) => Scalar(x + y),
-                (Vec3(x), Vec3(y)) => Vec3(x + y),
-                (Vec4(x), Vec4(y)) => Vec4(x + y),
-                (Mat3(x), Mat3(y)) => Mat3(x + y),
-                (Mat4(x), Mat4(y)) => Mat4(x + y),
-                (Quat(x), Quat(y)) => Quat(quat::add(x, y)),
-                _ => {
-                    let verb = if op == BinOp::Add { "add" } else { "subtract" };
-                    return Err(format!("cannot {verb} {ta} and {tb}"));
-                }
-            })
-        }
+        BinOp::Add => Ok(match (a, b) {
+            (Scalar(x), Scalar(y)) => Scalar(x + y),
+            (Vec3(x), Vec3(y)) => Vec3(x + y),
+            (Vec4(x), Vec4(y)) => Vec4(x + y),
+            (Mat3(x), Mat3(y)) => Mat3(x + y),
+            (Mat4(x), Mat4(y)) => Mat4(x + y),
+            (Quat(x), Quat(y)) => Quat(quat::add(x, y)),
+            _ => return Err(format!("cannot add {ta} and {tb}")),
+        }),
+        BinOp::Sub => Ok(match (a, b) {
+            (Scalar(x), Scalar(y)) => Scalar(x - y),
+            (Vec3(x), Vec3(y)) => Vec3(x - y),
+            (Vec4(x), Vec4(y)) => Vec4(x - y),
+            (Mat3(x), Mat3(y)) => Mat3(x - y),
+            (Mat4(x), Mat4(y)) => Mat4(x - y),
+            (Quat(x), Quat(y)) => Quat(quat::add(x, quat::neg(y))),
+            _ => return Err(format!("cannot subtract {tb} from {ta}")),
+        }),
         BinOp::Mul => match (a, b) {
             (Scalar(k), v) | (v, Scalar(k)) if v.ty() != Type::Bool => {
                 scale(v, k).ok_or_else(|| "cannot multiply a bool".into())
@@ -390,6 +415,9 @@ fn power(a: Value, b: Value) -> Result<Value, String> {
             return Err("division by zero (0 to a negative power)".into());
         }
         return Ok(Value::Scalar(r));
+    }
+    if !matches!(a, Value::Mat3(_) | Value::Mat4(_) | Value::Quat(_)) {
+        return Err(format!("cannot raise {} to a power", a.ty().with_article()));
     }
     if n.fract() != 0.0 || n.abs() > MAX_POWER {
         return Err(format!(
