@@ -333,6 +333,20 @@ fn scale(v: Value, k: f64) -> Option<Value> {
     })
 }
 
+/// `v / k`, dividing each component (not multiplying by `1 / k`, which overflows for
+/// a tiny k: `1e-300 / 1e-310` is 1e10, but `1 / 1e-310` is infinite).
+fn divide(v: Value, k: f64) -> Option<Value> {
+    Some(match v {
+        Value::Scalar(x) => Value::Scalar(x / k),
+        Value::Vec3(x) => Value::Vec3(x / k),
+        Value::Vec4(x) => Value::Vec4(x / k),
+        Value::Mat3(x) => Value::Mat3(x / k),
+        Value::Mat4(x) => Value::Mat4(x / k),
+        Value::Quat(q) => Value::Quat(DQuat::from_vec4(glam::DVec4::from(q) / k)),
+        Value::Bool(_) => return None,
+    })
+}
+
 fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
     use Value::*;
     let (ta, tb) = (a.ty().with_article(), b.ty().with_article());
@@ -381,7 +395,7 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
         },
         BinOp::Div => match b {
             Scalar(0.0) => Err("division by zero".into()),
-            Scalar(k) => scale(a, 1.0 / k).ok_or_else(|| "cannot divide a bool".into()),
+            Scalar(k) => divide(a, k).ok_or_else(|| "cannot divide a bool".into()),
             _ => Err(format!(
                 "cannot divide {ta} by {tb}: only division by a number is defined"
             )),
