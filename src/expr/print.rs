@@ -69,9 +69,14 @@ pub fn print(e: &Expr) -> String {
             let a: Vec<String> = items.iter().map(print).collect();
             format!("[{}]", a.join(", "))
         }
-        // A number keeps its parentheses: `(1).x` printed as `1.x` would read as `1.` then `x`.
-        ExprKind::Field(inner, f) => match inner.kind {
-            ExprKind::Number { .. } => format!("({}).{f}", print(inner)),
+        // A whole number keeps its parentheses: `(1).x` printed as `1.x` would read as `1.`
+        // then `x`. (`1.5.x`, `1..x`, `1e5.x` and `30°.x` read back as they are.)
+        ExprKind::Field(inner, f) => match &inner.kind {
+            ExprKind::Number {
+                text,
+                degrees: false,
+                ..
+            } if text.bytes().all(|b| b.is_ascii_digit()) => format!("({text}).{f}"),
             _ => format!("{}.{f}", wrap(inner, 6)),
         },
     }
@@ -104,6 +109,8 @@ mod tests {
         assert_eq!(round("a*b*c"), "a * b * c");
         assert_eq!(round("(a==b)==(c==d)"), "(a == b) == (c == d)");
         assert_eq!(round("(1).x"), "(1).x");
-        assert_eq!(round("(30deg).x"), "(30°).x");
+        assert_eq!(round("(30deg).x"), "30°.x");
+        assert_eq!(round("(1.5).x"), "1.5.x");
+        assert_eq!(round("1..x"), "1..x");
     }
 }
