@@ -228,6 +228,16 @@ fn cases() -> Vec<Case> {
             "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry 2 is a vec3",
             "v",
         ),
+        err_at(
+            "[1 == 1, 1, 1]",
+            "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry 1 is a bool",
+            "1 == 1",
+        ),
+        err_at(
+            "[point(1, 2, 3), v, v]",
+            "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry 1 is a vec4",
+            "point(1, 2, 3)",
+        ),
         // Wrong types.
         err_at("rot_z(v)", "rot_z expects an angle, got a vec3", "v"),
         err("sin(M)", "sin expects an angle, got a mat3"),

@@ -257,22 +257,43 @@ fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
             DMat4::from_cols(r[0], r[1], r[2], r[3]).transpose(),
         ));
     }
-    let (k, bad) = values
-        .iter()
-        .enumerate()
-        .find(|(_, v)| v.ty() != values[0].ty())
-        .unwrap_or((0, &values[0]));
-    if k == 0 && matches!(bad, Value::Vec3(_) | Value::Vec4(_)) {
+    if let Some(ty) = values.first().map(Value::ty)
+        && matches!(ty, Type::Vec3 | Type::Vec4)
+        && values.iter().all(|v| v.ty() == ty)
+    {
         // Rows of one length, but not as many rows as columns: `[v, v]`.
         return Err(ExprError::new(
             format!(
                 "a matrix is 3x3 or 4x4; this one is {}x{}",
                 values.len(),
-                bad.shape().0
+                values[0].shape().0
             ),
             span,
         ));
     }
+    // The entry that does not fit: among numbers, the first that is not a number; among
+    // rows, the first that is not a vector, or not of the length most rows have.
+    let scalars = values.iter().any(|v| v.ty() == Type::Scalar);
+    let not_row = values
+        .iter()
+        .position(|v| !matches!(v.ty(), Type::Vec3 | Type::Vec4));
+    let k = if scalars {
+        values.iter().position(|v| v.ty() != Type::Scalar)
+    } else if not_row.is_some() {
+        not_row
+    } else {
+        let threes = values.iter().filter(|v| v.ty() == Type::Vec3).count();
+        let usual = if 2 * threes > values.len()
+            || (2 * threes == values.len() && values[0].ty() == Type::Vec3)
+        {
+            Type::Vec3
+        } else {
+            Type::Vec4
+        };
+        values.iter().position(|v| v.ty() != usual)
+    }
+    .unwrap_or(0);
+    let bad = &values[k];
     Err(ExprError::new(
         format!(
             "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry {} is {}",
