@@ -6,7 +6,7 @@ use glam::{DMat3, DMat4, DQuat};
 use super::args::Args;
 use super::ast::{BinOp, Expr, ExprKind};
 use super::env::{CONSTANTS, Env};
-use super::error::{ExprError, Span};
+use super::error::{ExprError, Span, quote};
 use super::functions::{Function, all_names, lookup};
 use super::suggest::closest;
 use super::value::{ABS_TOL, REL_TOL, Type, Value};
@@ -78,7 +78,7 @@ fn variable(name: &str, span: Span, env: &Env) -> Result<Value, ExprError> {
         }
     };
     Err(ExprError::new(
-        format!("variable '{name}' is not defined here{hint}"),
+        format!("variable {} is not defined here{hint}", quote(name)),
         span,
     ))
 }
@@ -97,7 +97,7 @@ fn function(name: &str, span: Span, env: &Env) -> Result<&'static Function, Expr
         .map(|c| format!(" — did you mean {c}?"))
         .unwrap_or_default();
     Err(ExprError::new(
-        format!("unknown function '{name}'{hint}"),
+        format!("unknown function {}{hint}", quote(name)),
         span,
     ))
 }
@@ -116,11 +116,10 @@ fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Val
         .filter(|o| o.params.len() == types.len())
         .collect();
     if same_arity.is_empty() {
-        let counts: Vec<String> = f
-            .overloads
-            .iter()
-            .map(|o| o.params.len().to_string())
-            .collect();
+        let mut arities: Vec<usize> = f.overloads.iter().map(|o| o.params.len()).collect();
+        arities.sort_unstable();
+        arities.dedup();
+        let counts: Vec<String> = arities.iter().map(usize::to_string).collect();
         let plural = |n: &str| if n == "1" { "argument" } else { "arguments" };
         let takes = counts.join(" or ");
         let last = counts.last().map_or("", |s| s.as_str());
@@ -135,12 +134,24 @@ fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Val
             span,
         ));
     }
-    // The first argument position where no overload of this arity accepts the type.
-    let pos = (0..types.len())
-        .find(|&i| !same_arity.iter().any(|o| o.params[i].ty == types[i]))
-        .unwrap_or(0);
+    // The first argument position where no overload that accepts the arguments before it
+    // accepts this one: dot([1, 2, 3], [1, 2, 3, 4]) wants a vec3 as argument 2.
+    let mut fitting = same_arity;
+    let mut pos = 0;
+    for (i, t) in types.iter().enumerate() {
+        let next: Vec<_> = fitting
+            .iter()
+            .copied()
+            .filter(|o| o.params[i].ty == *t)
+            .collect();
+        if next.is_empty() {
+            pos = i;
+            break;
+        }
+        fitting = next;
+    }
     let mut wanted: Vec<&str> = Vec::new();
-    for o in &same_arity {
+    for o in &fitting {
         if !wanted.contains(&o.params[pos].what) {
             wanted.push(o.params[pos].what);
         }
@@ -246,11 +257,43 @@ fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
             DMat4::from_cols(r[0], r[1], r[2], r[3]).transpose(),
         ));
     }
-    let (k, bad) = values
+    if let Some(ty) = values.first().map(Value::ty)
+        && matches!(ty, Type::Vec3 | Type::Vec4)
+        && values.iter().all(|v| v.ty() == ty)
+    {
+        // Rows of one length, but not as many rows as columns: `[v, v]`.
+        return Err(ExprError::new(
+            format!(
+                "a matrix is 3x3 or 4x4; this one is {}x{}",
+                values.len(),
+                values[0].shape().0
+            ),
+            span,
+        ));
+    }
+    // The entry that does not fit: among numbers, the first that is not a number; among
+    // rows, the first that is not a vector, or not of the length most rows have.
+    let scalars = values.iter().any(|v| v.ty() == Type::Scalar);
+    let not_row = values
         .iter()
-        .enumerate()
-        .find(|(_, v)| v.ty() != values[0].ty())
-        .unwrap_or((0, &values[0]));
+        .position(|v| !matches!(v.ty(), Type::Vec3 | Type::Vec4));
+    let k = if scalars {
+        values.iter().position(|v| v.ty() != Type::Scalar)
+    } else if not_row.is_some() {
+        not_row
+    } else {
+        let threes = values.iter().filter(|v| v.ty() == Type::Vec3).count();
+        let usual = if 2 * threes > values.len()
+            || (2 * threes == values.len() && values[0].ty() == Type::Vec3)
+        {
+            Type::Vec3
+        } else {
+            Type::Vec4
+        };
+        values.iter().position(|v| v.ty() != usual)
+    }
+    .unwrap_or(0);
+    let bad = &values[k];
     Err(ExprError::new(
         format!(
             "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry {} is {}",
@@ -269,7 +312,8 @@ fn component(v: Value, field: &str) -> Result<Value, String> {
         "w" => 3,
         _ => {
             return Err(format!(
-                "unknown component '.{field}' (use .x, .y, .z or .w)"
+                "unknown component {} (use .x, .y, .z or .w)",
+                quote(&format!(".{field}"))
             ));
         }
     };
@@ -310,25 +354,42 @@ fn scale(v: Value, k: f64) -> Option<Value> {
     })
 }
 
+/// `v / k`, dividing each component (not multiplying by `1 / k`, which overflows for
+/// a tiny k: `1e-300 / 1e-310` is 1e10, but `1 / 1e-310` is infinite).
+fn divide(v: Value, k: f64) -> Option<Value> {
+    Some(match v {
+        Value::Scalar(x) => Value::Scalar(x / k),
+        Value::Vec3(x) => Value::Vec3(x / k),
+        Value::Vec4(x) => Value::Vec4(x / k),
+        Value::Mat3(x) => Value::Mat3(x / k),
+        Value::Mat4(x) => Value::Mat4(x / k),
+        Value::Quat(q) => Value::Quat(DQuat::from_vec4(glam::DVec4::from(q) / k)),
+        Value::Bool(_) => return None,
+    })
+}
+
 fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
     use Value::*;
     let (ta, tb) = (a.ty().with_article(), b.ty().with_article());
     match op {
-        BinOp::Add | BinOp::Sub => {
-            let b = if op == BinOp::Sub { negate(b)? } else { b };
-            Ok(match (a, b) {
-                (Scalar(x), Scalar(y)) => Scalar(x + y),
-                (Vec3(x), Vec3(y)) => Vec3(x + y),
-                (Vec4(x), Vec4(y)) => Vec4(x + y),
-                (Mat3(x), Mat3(y)) => Mat3(x + y),
-                (Mat4(x), Mat4(y)) => Mat4(x + y),
-                (Quat(x), Quat(y)) => Quat(quat::add(x, y)),
-                _ => {
-                    let verb = if op == BinOp::Add { "add" } else { "subtract" };
-                    return Err(format!("cannot {verb} {ta} and {tb}"));
-                }
-            })
-        }
+        BinOp::Add => Ok(match (a, b) {
+            (Scalar(x), Scalar(y)) => Scalar(x + y),
+            (Vec3(x), Vec3(y)) => Vec3(x + y),
+            (Vec4(x), Vec4(y)) => Vec4(x + y),
+            (Mat3(x), Mat3(y)) => Mat3(x + y),
+            (Mat4(x), Mat4(y)) => Mat4(x + y),
+            (Quat(x), Quat(y)) => Quat(quat::add(x, y)),
+            _ => return Err(format!("cannot add {ta} and {tb}")),
+        }),
+        BinOp::Sub => Ok(match (a, b) {
+            (Scalar(x), Scalar(y)) => Scalar(x - y),
+            (Vec3(x), Vec3(y)) => Vec3(x - y),
+            (Vec4(x), Vec4(y)) => Vec4(x - y),
+            (Mat3(x), Mat3(y)) => Mat3(x - y),
+            (Mat4(x), Mat4(y)) => Mat4(x - y),
+            (Quat(x), Quat(y)) => Quat(quat::add(x, quat::neg(y))),
+            _ => return Err(format!("cannot subtract {tb} from {ta}")),
+        }),
         BinOp::Mul => match (a, b) {
             (Scalar(k), v) | (v, Scalar(k)) if v.ty() != Type::Bool => {
                 scale(v, k).ok_or_else(|| "cannot multiply a bool".into())
@@ -355,7 +416,7 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
         },
         BinOp::Div => match b {
             Scalar(0.0) => Err("division by zero".into()),
-            Scalar(k) => scale(a, 1.0 / k).ok_or_else(|| "cannot divide a bool".into()),
+            Scalar(k) => divide(a, k).ok_or_else(|| "cannot divide a bool".into()),
             _ => Err(format!(
                 "cannot divide {ta} by {tb}: only division by a number is defined"
             )),
@@ -389,6 +450,9 @@ fn power(a: Value, b: Value) -> Result<Value, String> {
             return Err("division by zero (0 to a negative power)".into());
         }
         return Ok(Value::Scalar(r));
+    }
+    if !matches!(a, Value::Mat3(_) | Value::Mat4(_) | Value::Quat(_)) {
+        return Err(format!("cannot raise {} to a power", a.ty().with_article()));
     }
     if n.fract() != 0.0 || n.abs() > MAX_POWER {
         return Err(format!(
