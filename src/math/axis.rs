@@ -8,12 +8,21 @@ use super::error::{MathError, MathResult, ZERO_LENGTH};
 use super::rotation::{rot_x, rot_y, rot_z};
 
 /// `v / |v|`, or an error naming `what` when `v` has (near) zero length.
+///
+/// The vector is first divided by its largest component, so `|v|` cannot overflow
+/// (`[1e200, 1e200, 0]` has a direction). Zero means `|v| ≤ 1e-12`; a vector with an
+/// infinite or NaN component has no direction either.
 pub fn unit(v: DVec3, what: &'static str) -> MathResult<DVec3> {
-    let len = v.length();
-    if !(len > ZERO_LENGTH) {
+    let largest = v.abs().max_element();
+    if !(largest > 0.0) || !largest.is_finite() {
         return Err(MathError::ZeroVector { what });
     }
-    Ok(v / len)
+    let w = v / largest;
+    let scaled = w.length();
+    if !(largest * scaled > ZERO_LENGTH) {
+        return Err(MathError::ZeroVector { what });
+    }
+    Ok(w / scaled)
 }
 
 /// The two alignment angles `(θx, θy)` for the direction `v` (normalised first):
@@ -191,6 +200,13 @@ mod tests {
                 what: "the rotation axis"
             })
         );
+    }
+
+    #[test]
+    fn huge_vectors_keep_their_direction() {
+        let u = unit(DVec3::new(1e200, 1e200, 0.0), "v").unwrap();
+        assert!(u.abs_diff_eq(DVec3::new(1.0, 1.0, 0.0).normalize(), 1e-15));
+        assert!(unit(DVec3::new(f64::INFINITY, 0.0, 0.0), "v").is_err());
     }
 
     #[test]

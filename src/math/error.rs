@@ -13,7 +13,7 @@ pub enum MathError {
     #[error("the zero quaternion <0, 0, 0, 0> has no {what}")]
     ZeroQuaternion { what: &'static str },
     /// A matrix whose determinant is (near) zero.
-    #[error("the matrix is singular (determinant {det:e}), so it has no inverse")]
+    #[error("the matrix is singular (determinant {}), so it has no inverse", short(*.det))]
     SingularMatrix { det: f64 },
     /// A scale factor of zero squashes space flat; it cannot be undone. A factor too close
     /// to zero for `1 / s` to be a finite f64 counts as zero.
@@ -44,6 +44,15 @@ pub enum MathError {
     /// `cot θ` is undefined where `sin θ = 0`.
     #[error("cot θ is undefined at θ = {theta} (sin θ = 0): the shear is infinite")]
     ShearUndefined { theta: f64 },
+}
+
+/// A number in a message: `0`, `1.5e-14`, `2`.
+fn short(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        format!("{}", (x * 1e6).round() / 1e6)
+    } else {
+        format!("{x:.2e}")
+    }
 }
 
 /// Result of a math-layer operation.
