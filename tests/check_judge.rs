@@ -237,6 +237,25 @@ fn formulas_are_compared_at_random_points() {
             .message
             .starts_with("Your formula is undefined at θ = ")
     );
+    // A formula that evaluates nowhere (wrong arguments, wrong types) is invalid, not wrong.
+    let f = formula(&[("theta", ANGLE)]);
+    let arity = run(
+        "point(cos(theta), sin(theta))",
+        "point(cos(theta), sin(theta), 0)",
+        &f,
+    );
+    assert_eq!(arity.status, Status::Invalid);
+    assert!(
+        arity.message.contains("takes 3 arguments"),
+        "{}",
+        arity.message
+    );
+    let types = run(
+        "point(theta, 0, 0) * point(theta, 0, 0)",
+        "point(theta, 0, 0)",
+        &f,
+    );
+    assert_eq!(types.status, Status::Invalid);
 }
 
 #[test]

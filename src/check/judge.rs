@@ -62,6 +62,14 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         let typed_value = match eval(&ast, &env) {
             Ok(v) => v,
             Err(e) if sampled => {
+                // A formula that evaluates at no sample point at all (a wrong number of
+                // arguments, a type error) is not an answer to judge: invalid, like a value.
+                let anywhere = candidate_points(opts, sampled)
+                    .iter()
+                    .any(|p| eval(&ast, p).is_ok());
+                if !anywhere {
+                    return invalid(e.render(typed));
+                }
                 let mut v = Verdict::new(
                     Status::Incorrect,
                     shown.clone(),
