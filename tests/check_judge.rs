@@ -119,6 +119,27 @@ fn a_3x3_for_a_4x4_is_recognised() {
     );
     let t = run("identity(3)", "translate(1, 2, 3)", &o);
     assert!(t.message.contains("with the translation"));
+    // The block's decimals are judged to the digits typed, as in a 4x4 answer.
+    let typed = run(
+        "[[0.866, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.866]]",
+        "rot_y(30deg)",
+        &o,
+    );
+    assert!(
+        typed.message.starts_with("Your 3x3 block is right"),
+        "{}",
+        typed.message
+    );
+    let off = run(
+        "[[0.867, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.866]]",
+        "rot_y(30deg)",
+        &o,
+    );
+    assert!(
+        off.message.contains("also wrong (entry (1, 1))"),
+        "{}",
+        off.message
+    );
 }
 
 #[test]

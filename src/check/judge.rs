@@ -84,7 +84,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
             }
             Err(e) => return invalid(e.render(typed)),
         };
-        match reconcile(typed_value, expected_value, opts.kind) {
+        match reconcile(typed_value, expected_value, opts, &literals) {
             Ok((typed, expected)) => pairs.push(Pair {
                 env,
                 expected,
@@ -250,8 +250,15 @@ fn compare_rotation_aware(
 }
 
 /// Bring the typed and expected values to one type, or say why they cannot be compared.
-fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, Value), String> {
+/// `literals` are the decimals typed, so a 3x3 block typed as `0.866` is judged to its digits.
+fn reconcile(
+    typed: Value,
+    expected: Value,
+    opts: &JudgeOptions,
+    literals: &[Option<Literal>],
+) -> Result<(Value, Value), String> {
     use Value::*;
+    let kind = opts.kind;
     if typed.ty() == expected.ty() {
         return Ok((typed, expected));
     }
@@ -278,7 +285,7 @@ fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, 
                 "add the fourth row and column, with the translation"
             };
             Err(
-                match compare(&Mat3(m), &block, &[], Tolerance::default(), None) {
+                match compare(&Mat3(m), &block, literals, opts.tolerance, None) {
                     Comparison::Wrong { entries } => format!(
                         "This asks for the 4x4 homogeneous matrix and you typed a 3x3 one; its 3x3 block is also wrong ({}).",
                         describe_entries(&entries, &block)
