@@ -119,6 +119,27 @@ fn a_3x3_for_a_4x4_is_recognised() {
     );
     let t = run("identity(3)", "translate(1, 2, 3)", &o);
     assert!(t.message.contains("with the translation"));
+    // The block's decimals are judged to the digits typed, as in a 4x4 answer.
+    let typed = run(
+        "[[0.866, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.866]]",
+        "rot_y(30deg)",
+        &o,
+    );
+    assert!(
+        typed.message.starts_with("Your 3x3 block is right"),
+        "{}",
+        typed.message
+    );
+    let off = run(
+        "[[0.867, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.866]]",
+        "rot_y(30deg)",
+        &o,
+    );
+    assert!(
+        off.message.contains("also wrong (entry (1, 1))"),
+        "{}",
+        off.message
+    );
 }
 
 #[test]
@@ -237,6 +258,25 @@ fn formulas_are_compared_at_random_points() {
             .message
             .starts_with("Your formula is undefined at θ = ")
     );
+    // A formula that evaluates nowhere (wrong arguments, wrong types) is invalid, not wrong.
+    let f = formula(&[("theta", ANGLE)]);
+    let arity = run(
+        "point(cos(theta), sin(theta))",
+        "point(cos(theta), sin(theta), 0)",
+        &f,
+    );
+    assert_eq!(arity.status, Status::Invalid);
+    assert!(
+        arity.message.contains("takes 3 arguments"),
+        "{}",
+        arity.message
+    );
+    let types = run(
+        "point(theta, 0, 0) * point(theta, 0, 0)",
+        "point(theta, 0, 0)",
+        &f,
+    );
+    assert_eq!(types.status, Status::Invalid);
 }
 
 #[test]
