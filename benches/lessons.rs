@@ -13,7 +13,7 @@ fn lessons(c: &mut Criterion) {
     });
     let (loaded, _) = parse_all(embedded());
     c.bench_function("check all shipped lessons", |b| {
-        b.iter(|| check_all(black_box(&loaded)))
+        b.iter(|| check_all(black_box(&loaded), &[]))
     });
     c.bench_function("run all lesson tests", |b| {
         b.iter(|| {

@@ -77,6 +77,8 @@ fn vectors_and_matrices() {
     holds("identity(3) == [[1, 0, 0], [0, 1, 0], [0, 0, 1]]");
     holds("mat3(rot_z(1)) == rodrigues([0, 0, 1], 1)");
     holds("mat4(identity(3)) == identity(4)");
+    holds("entry(translate(7, 8, 9), 2, 4) == 8");
+    holds("entry(mat3(rot_z(30deg)), 1, 2) == -0.5");
     holds("[[1, 2, 3], [4, 5, 6], [7, 8, 10]] * [1, 0, 0] == [1, 4, 7]");
     holds("[1, 2, 3].y == 2");
     holds("point(1, 2, 3).w == 1");

@@ -11,7 +11,7 @@ fn diagnostics(file: &str) -> Vec<String> {
     let path = PathBuf::from("tests/broken_lessons").join(file);
     let sources = from_paths(&[path]).expect("readable");
     let (loaded, mut problems) = parse_all(sources);
-    problems.extend(check_all(&loaded));
+    problems.extend(check_all(&loaded, &[]));
     problems.iter().map(ToString::to_string).collect()
 }
 
@@ -62,7 +62,10 @@ fn every_broken_lesson_gets_its_diagnostic() {
 fn the_shipped_lessons_pass_check() {
     let (loaded, problems) = parse_all(embedded());
     assert_eq!(problems, vec![]);
-    let found: Vec<String> = check_all(&loaded).iter().map(ToString::to_string).collect();
+    let found: Vec<String> = check_all(&loaded, &[])
+        .iter()
+        .map(ToString::to_string)
+        .collect();
     assert_eq!(found, Vec::<String>::new());
 }
 
@@ -91,7 +94,7 @@ proptest! {
         }
         let text = String::from_utf8_lossy(&bytes).into_owned();
         let (loaded, problems) = parse_all(vec![Source { path: original.path.clone(), text }]);
-        let diagnostics = check_all(&loaded);
+        let diagnostics = check_all(&loaded, &[]);
         for d in problems.iter().chain(&diagnostics) {
             prop_assert!(!d.message.is_empty());
             prop_assert!(d.to_string().starts_with(&original.path));

@@ -70,7 +70,9 @@ impl Diagnosis {
             Diagnosis::Conjugate => {
                 "This is the conjugate q* of the answer: the vector part has the wrong sign."
             }
-            Diagnosis::Sign => "The signs of the sines are flipped: this turns by −θ instead of θ.",
+            Diagnosis::Sign => {
+                "This is the answer with every angle negated (θ → −θ): for a rotation, the signs of the sines are flipped and it turns the wrong way."
+            }
             Diagnosis::Inverse => {
                 "This is the inverse of the answer (for a rotation: the turn by −θ, which is also its transpose)."
             }

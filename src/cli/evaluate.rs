@@ -1,5 +1,6 @@
 //! `gimbal eval EXPR [--let NAME=VALUE]... [--json]`, and `gimbal eval -` for one expression per line.
 
+use super::output::say;
 use std::io::BufRead;
 use std::process::ExitCode;
 
@@ -42,15 +43,15 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     }
     match evaluate(expr, &env) {
         Ok(v) if as_json => {
-            println!("{}", v.to_json());
+            say(format!("{}", v.to_json()));
             ExitCode::SUCCESS
         }
         Ok(v) => {
-            println!("{}", v.pretty());
+            say(format!("{}", v.pretty()));
             ExitCode::SUCCESS
         }
         Err(e) if as_json => {
-            println!("{}", error_json(&e));
+            say(format!("{}", error_json(&e)));
             ExitCode::FAILURE
         }
         Err(e) => {
@@ -74,10 +75,13 @@ fn run_lines(env: &Env, as_json: bool) -> ExitCode {
         let result = evaluate(&line, env);
         failed |= result.is_err();
         match (result, as_json) {
-            (Ok(v), true) => println!("{}", v.to_json()),
-            (Ok(v), false) => println!("{}", v.inline()),
-            (Err(e), true) => println!("{}", error_json(&e)),
-            (Err(e), false) => println!("error: {}", e.render(&line).replace('\n', "\n       ")),
+            (Ok(v), true) => say(format!("{}", v.to_json())),
+            (Ok(v), false) => say(format!("{}", v.inline())),
+            (Err(e), true) => say(format!("{}", error_json(&e))),
+            (Err(e), false) => say(format!(
+                "error: {}",
+                e.render(&line).replace('\n', "\n       ")
+            )),
         }
     }
     if failed {

@@ -1,5 +1,6 @@
 //! `gimbal judge --expect EXPR [--kind …] [--var NAME=LO..HI]... [--let NAME=VALUE]... [--json] ANSWER`.
 
+use super::output::say;
 use std::process::ExitCode;
 
 use super::KindArg;
@@ -82,18 +83,18 @@ pub fn run(
         }
     };
     if as_json {
-        println!("{}", verdict.to_json());
+        say(format!("{}", verdict.to_json()));
     } else {
-        println!("{}", verdict.status.name());
+        say(format!("{}", verdict.status.name()));
         if let Some(i) = &verdict.interpreted {
-            println!("interpreted as: {i}");
+            say(format!("interpreted as: {i}"));
         }
-        println!("{}", verdict.message);
+        say(format!("{}", verdict.message));
         for n in &verdict.notes {
-            println!("note: {n}");
+            say(format!("note: {n}"));
         }
         if let Some(d) = verdict.diagnosis {
-            println!("diagnosis: {}", d.code());
+            say(format!("diagnosis: {}", d.code()));
         }
     }
     // The exit code tells a script the verdict: 0 correct, 1 incorrect or invalid.

@@ -1,5 +1,6 @@
 //! `gimbal check`, `gimbal test` and `gimbal new`.
 
+use super::output::{put, say};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -18,6 +19,21 @@ fn sources(paths: &[PathBuf], dir: Option<&Path>) -> Result<Vec<Source>, Diagnos
     }
 }
 
+/// Ids of lessons that prerequisites may name besides the ones checked: the shipped
+/// lessons, and the other lesson files in the directory of each file named.
+fn known_ids(paths: &[PathBuf]) -> Vec<String> {
+    let mut sources = embedded();
+    for p in paths.iter().filter(|p| p.is_file()) {
+        let dir = p
+            .parent()
+            .filter(|d| !d.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        sources.extend(from_paths(&[dir.to_path_buf()]).unwrap_or_default());
+    }
+    let (loaded, _) = parse_all(sources);
+    loaded.into_iter().map(|l| l.lesson.id).collect()
+}
+
 pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     let sources = match sources(paths, dir) {
         Ok(s) => s,
@@ -27,13 +43,14 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
         }
     };
     let count = sources.len();
+    let known = known_ids(paths);
     let (loaded, mut problems) = parse_all(sources);
-    problems.extend(validate::check_all(&loaded));
+    problems.extend(validate::check_all(&loaded, &known));
     for p in &problems {
         eprintln!("{p}");
     }
     if problems.is_empty() {
-        println!("{count} lessons checked, no problems");
+        say(format!("{count} lessons checked, no problems"));
         ExitCode::SUCCESS
     } else {
         eprintln!("{} problems in {count} lessons", problems.len());
@@ -59,9 +76,9 @@ pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
         Format::Json => report::json(&outcomes),
         Format::Junit => report::junit(&outcomes),
     };
-    print!("{out}");
+    put(format!("{out}"));
     if format != Format::Text {
-        println!();
+        say("");
     }
     if problems.is_empty() && outcomes.iter().all(|o| o.passed) {
         ExitCode::SUCCESS
@@ -89,11 +106,11 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
     }
     match std::fs::write(&path, skeleton::lesson(id)) {
         Ok(()) => {
-            println!(
+            say(format!(
                 "wrote {}; check it with: gimbal check {}",
                 path.display(),
                 path.display()
-            );
+            ));
             ExitCode::SUCCESS
         }
         Err(e) => {

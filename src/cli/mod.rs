@@ -4,7 +4,9 @@
 mod evaluate;
 mod judging;
 mod lessons;
+mod output;
 
+use output::put;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -115,7 +117,7 @@ pub fn run(cli: Cli) -> ExitCode {
         }
         Some(Command::New { id, output }) => lessons::new(&id, output),
         Some(Command::Schema) => {
-            print!("{}", crate::lesson::json_schema::lesson_schema());
+            put(format!("{}", crate::lesson::json_schema::lesson_schema()));
             ExitCode::SUCCESS
         }
         None => {

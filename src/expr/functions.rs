@@ -92,6 +92,23 @@ fn identity(n: f64) -> Result<Value, String> {
     }
 }
 
+/// Row `i`, column `j` (1-based, as a textbook counts) of a matrix value.
+fn entry(m: Value, i: f64, j: f64) -> Result<Value, String> {
+    let n = m.shape().0;
+    let index = |k: f64, what: &str| {
+        if k.fract() == 0.0 && k >= 1.0 && k <= n as f64 {
+            Ok(k as usize - 1)
+        } else {
+            Err(format!(
+                "the {what} must be a whole number from 1 to {n}, got {}",
+                super::value::fmt_num(k)
+            ))
+        }
+    };
+    let (r, c) = (index(i, "row")?, index(j, "column")?);
+    Ok(Value::Scalar(m.components()[r * n + c]))
+}
+
 fn xyz(p: DVec4) -> DVec3 {
     p.truncate()
 }
@@ -147,6 +164,9 @@ pub static FUNCTIONS: &[Function] = &[
         [MAT3] => |a| s(a.m3(0)?.determinant()),
         [MAT4] => |a| s(a.m4(0)?.determinant())),
     func!("identity", ["I"], "identity(3) or identity(4)", [NUM] => |a| identity(a.num(0)?)),
+    func!("entry", [], "entry(M, i, j): the entry in row i, column j, counted from 1",
+        [MAT3, NUM, NUM] => |a| entry(Value::Mat3(a.m3(0)?), a.num(1)?, a.num(2)?),
+        [MAT4, NUM, NUM] => |a| entry(Value::Mat4(a.m4(0)?), a.num(1)?, a.num(2)?)),
     func!("mat3", ["linear"], "the upper-left 3x3 block of a 4x4 matrix", [MAT4] => |a| Ok(Value::Mat3(rotation::linear(a.m4(0)?)))),
     func!("mat4", ["homogeneous"], "a 3x3 matrix as a 4x4 homogeneous matrix", [MAT3] => |a| Ok(Value::Mat4(rotation::homogeneous(a.m3(0)?)))),
     // Transformations (4x4 homogeneous).

@@ -76,6 +76,6 @@ mod tests {
         let (loaded, errors) = parse_all(vec![src]);
         assert_eq!(errors, vec![]);
         assert_eq!(loaded[0].lesson.id, "my-lesson");
-        assert_eq!(check_all(&loaded), vec![]);
+        assert_eq!(check_all(&loaded, &[]), vec![]);
     }
 }

@@ -31,7 +31,9 @@ const SEED: u64 = 0x636c_6169_6d73;
 pub const MODELS: &[&str] = &["cube", "plane", "letter_f", "axes_only"];
 
 /// Check every lesson, and the set as a whole (unique ids and orders, prerequisites).
-pub fn check_all(lessons: &[Loaded]) -> Vec<Diagnostic> {
+/// A prerequisite may name one of `lessons` or one of `also_known` (lessons not checked
+/// now, such as the shipped ones or the other files of the directory a file is in).
+pub fn check_all(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
     let mut out = Vec::new();
     for l in lessons {
         out.extend(check_lesson(l));
@@ -55,7 +57,7 @@ pub fn check_all(lessons: &[Loaded]) -> Vec<Diagnostic> {
             ));
         }
         for p in &lesson.prerequisites {
-            if !lessons.iter().any(|o| &o.lesson.id == p) {
+            if !lessons.iter().any(|o| &o.lesson.id == p) && !also_known.contains(p) {
                 out.push(at_text(
                     l,
                     &format!("\"{p}\""),
@@ -67,10 +69,19 @@ pub fn check_all(lessons: &[Loaded]) -> Vec<Diagnostic> {
     out
 }
 
-/// A diagnostic at the first occurrence of `needle` in the file (or the file itself).
+/// A diagnostic at the first occurrence of `needle` outside a comment (or the file itself).
 fn at_text(l: &Loaded, needle: &str, message: String) -> Diagnostic {
-    match l.source.text.find(needle) {
-        Some(i) => Diagnostic::at(&l.source.path, &l.source.text, i, message),
+    let text = &l.source.text;
+    let in_comment = |i: usize| {
+        let line_start = text[..i].rfind('\n').map_or(0, |n| n + 1);
+        text[line_start..i].trim_start().starts_with('#')
+    };
+    match text
+        .match_indices(needle)
+        .map(|(i, _)| i)
+        .find(|&i| !in_comment(i))
+    {
+        Some(i) => Diagnostic::at(&l.source.path, text, i, message),
         None => Diagnostic::file(&l.source.path, message),
     }
 }
