@@ -43,15 +43,15 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     }
     match evaluate(expr, &env) {
         Ok(v) if as_json => {
-            say(format!("{}", v.to_json()));
+            say(v.to_json());
             ExitCode::SUCCESS
         }
         Ok(v) => {
-            say(format!("{}", v.pretty()));
+            say(v.pretty());
             ExitCode::SUCCESS
         }
         Err(e) if as_json => {
-            say(format!("{}", error_json(&e)));
+            say(error_json(&e));
             ExitCode::FAILURE
         }
         Err(e) => {
@@ -75,9 +75,9 @@ fn run_lines(env: &Env, as_json: bool) -> ExitCode {
         let result = evaluate(&line, env);
         failed |= result.is_err();
         match (result, as_json) {
-            (Ok(v), true) => say(format!("{}", v.to_json())),
-            (Ok(v), false) => say(format!("{}", v.inline())),
-            (Err(e), true) => say(format!("{}", error_json(&e))),
+            (Ok(v), true) => say(v.to_json()),
+            (Ok(v), false) => say(v.inline()),
+            (Err(e), true) => say(error_json(&e)),
             (Err(e), false) => say(format!(
                 "error: {}",
                 e.render(&line).replace('\n', "\n       ")

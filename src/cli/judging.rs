@@ -83,13 +83,13 @@ pub fn run(
         }
     };
     if as_json {
-        say(format!("{}", verdict.to_json()));
+        say(verdict.to_json());
     } else {
-        say(format!("{}", verdict.status.name()));
+        say(verdict.status.name());
         if let Some(i) = &verdict.interpreted {
             say(format!("interpreted as: {i}"));
         }
-        say(format!("{}", verdict.message));
+        say(verdict.message);
         for n in &verdict.notes {
             say(format!("note: {n}"));
         }

@@ -76,7 +76,7 @@ pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
         Format::Json => report::json(&outcomes),
         Format::Junit => report::junit(&outcomes),
     };
-    put(format!("{out}"));
+    put(out);
     if format != Format::Text {
         say("");
     }

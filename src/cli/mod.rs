@@ -117,7 +117,7 @@ pub fn run(cli: Cli) -> ExitCode {
         }
         Some(Command::New { id, output }) => lessons::new(&id, output),
         Some(Command::Schema) => {
-            put(format!("{}", crate::lesson::json_schema::lesson_schema()));
+            put(crate::lesson::json_schema::lesson_schema());
             ExitCode::SUCCESS
         }
         None => {
