@@ -8,28 +8,23 @@ use super::error::{MathError, MathResult};
 /// (n the dimension, ‖M‖ the largest entry), so the test does not depend on units.
 pub const SINGULAR_DET: f64 = 1e-12;
 
-fn max_abs(entries: &[f64]) -> f64 {
-    entries.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+/// `Ok(())` unless `|det| < 1e-12 · ‖M‖ⁿ` for a matrix with these `entries` (n = 3 or 4).
+fn regular(det: f64, entries: &[f64], n: i32) -> MathResult<()> {
+    let largest = entries.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if !(det.abs() > SINGULAR_DET * largest.powi(n)) {
+        return Err(MathError::SingularMatrix { det });
+    }
+    Ok(())
 }
 
 /// `M⁻¹` of a 3x3 matrix; singular matrices (det ≈ 0 relative to the entries) are an error.
 pub fn inverse3(m: DMat3) -> MathResult<DMat3> {
-    let det = m.determinant();
-    let scale = max_abs(&m.to_cols_array()).powi(3);
-    if !(det.abs() > SINGULAR_DET * scale) {
-        return Err(MathError::SingularMatrix { det });
-    }
-    Ok(m.inverse())
+    regular(m.determinant(), &m.to_cols_array(), 3).map(|()| m.inverse())
 }
 
 /// `M⁻¹` of a 4x4 matrix; singular matrices (det ≈ 0 relative to the entries) are an error.
 pub fn inverse4(m: DMat4) -> MathResult<DMat4> {
-    let det = m.determinant();
-    let scale = max_abs(&m.to_cols_array()).powi(4);
-    if !(det.abs() > SINGULAR_DET * scale) {
-        return Err(MathError::SingularMatrix { det });
-    }
-    Ok(m.inverse())
+    regular(m.determinant(), &m.to_cols_array(), 4).map(|()| m.inverse())
 }
 
 #[cfg(test)]
