@@ -258,6 +258,28 @@ fn lesson_feedback_rules_come_first() {
     assert_eq!(v.diagnosis, None);
 }
 
+#[test]
+fn quaternion_mistakes_explain_matrix_answers_to_a_rotation() {
+    let mut o = opts(AnswerKind::Rotation);
+    o.feedback = vec![FeedbackRule {
+        when: parse("quat_axis_angle([0, 0, 1], 1) * quat_axis_angle([1, 0, 0], 1)").unwrap(),
+        message: "Wrong order.".into(),
+    }];
+    let expected = "quat_axis_angle([1, 0, 0], 1) * quat_axis_angle([0, 0, 1], 1)";
+    for typed in ["rot_z(1) * rot_x(1)", "mat3(rot_z(1) * rot_x(1))"] {
+        let v = run(typed, expected, &o);
+        assert_eq!(v.status, Status::Incorrect, "{typed}");
+        assert_eq!(v.rule, Some(0), "{typed}");
+    }
+    o.feedback.clear();
+    let v = run("rot_z(1) * rot_x(1)", expected, &o);
+    assert_eq!(code(&v), Some("reversed_order"));
+    assert_eq!(
+        run("rot_x(1) * rot_z(1)", expected, &o).status,
+        Status::Correct
+    );
+}
+
 fn diag(typed: &str, expected: &str, o: &JudgeOptions) -> Option<&'static str> {
     let v = run(typed, expected, o);
     assert_eq!(v.status, Status::Incorrect, "{typed}: {}", v.message);

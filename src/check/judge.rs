@@ -150,6 +150,21 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
     verdict.wrong_entries = entries;
     let matches = |typed: &Value, candidate: &Value| {
+        // For a rotation, a quaternion mistake (a rule's `when`, a reversed product) also
+        // explains a matrix answer: compare it as that matrix.
+        let converted;
+        let candidate = match (opts.kind, typed, candidate) {
+            (AnswerKind::Rotation, Value::Mat3(_) | Value::Mat4(_), Value::Quat(_)) => {
+                match reconcile(*typed, *candidate, opts.kind) {
+                    Ok((_, c)) => {
+                        converted = c;
+                        &converted
+                    }
+                    Err(_) => return false,
+                }
+            }
+            _ => candidate,
+        };
         typed.ty() == candidate.ty()
             && matches!(
                 compare_rotation_aware(typed, candidate, &literals, opts).0,
