@@ -237,6 +237,18 @@ fn formulas_are_compared_at_random_points() {
             .message
             .starts_with("Your formula is undefined at θ = ")
     );
+    // One undefined nowhere is not a formula: a wrong type is invalid, as for a value.
+    let wrong_type = run(
+        "about([1, 0, 0], quat_axis_angle([0, 0, 1], theta))",
+        "rot_z(theta)",
+        &formula(&[("theta", ANGLE)]),
+    );
+    assert_eq!(wrong_type.status, Status::Invalid);
+    assert!(
+        wrong_type.message.contains("about expects a mat4"),
+        "{}",
+        wrong_type.message
+    );
 }
 
 #[test]

@@ -50,7 +50,9 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     };
     let sampled = opts.kind == AnswerKind::Formula || !opts.vars.is_empty();
     let mut pairs: Vec<Pair> = Vec::new();
-    for env in candidate_points(opts, sampled) {
+    let envs = candidate_points(opts, sampled);
+    for env in &envs {
+        let env = env.clone();
         if sampled && pairs.len() >= opts.points.max(MIN_POINTS) {
             break;
         }
@@ -62,6 +64,10 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         let typed_value = match eval(&ast, &env) {
             Ok(v) => v,
             Err(e) if sampled => {
+                // Undefined everywhere (a wrong type, a wrong argument): not a formula at all.
+                if !envs.iter().any(|other| eval(&ast, other).is_ok()) {
+                    return invalid(e.render(typed));
+                }
                 let mut v = Verdict::new(
                     Status::Incorrect,
                     shown.clone(),
