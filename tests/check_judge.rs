@@ -292,6 +292,41 @@ fn quaternion_mistakes_explain_matrix_answers_to_a_rotation() {
     );
 }
 
+#[test]
+fn a_decimal_quaternion_is_judged_to_its_digits_against_a_matrix_rotation() {
+    let mut o = opts(AnswerKind::Rotation);
+    for typed in ["quat(-0.2588, 0, 0, 0.9659)", "quat(0.2588, 0, 0, -0.9659)"] {
+        assert_eq!(
+            run(typed, "rot_x(-30deg)", &o).status,
+            Status::Correct,
+            "{typed}"
+        );
+        assert_eq!(
+            run(typed, "mat3(rot_x(-30deg))", &o).status,
+            Status::Correct,
+            "{typed}"
+        );
+    }
+    assert_eq!(
+        run("quat(0.2588, 0, 0, 0.9659)", "rot_x(-30deg)", &o).status,
+        Status::Incorrect
+    );
+    // A matrix mistake still explains a quaternion answer.
+    o.feedback = vec![FeedbackRule {
+        when: parse("rot_x(30deg)").unwrap(),
+        message: "Other way.".into(),
+    }];
+    assert_eq!(
+        run("quat(0.2588, 0, 0, 0.9659)", "rot_x(-30deg)", &o).rule,
+        Some(0)
+    );
+    // A matrix with a translation is no quaternion: compared as matrices, and wrong.
+    assert_eq!(
+        run("quat(0, 0, 0, 1)", "translate(1, 0, 0)", &o).status,
+        Status::Incorrect
+    );
+}
+
 fn diag(typed: &str, expected: &str, o: &JudgeOptions) -> Option<&'static str> {
     let v = run(typed, expected, o);
     assert_eq!(v.status, Status::Incorrect, "{typed}: {}", v.message);

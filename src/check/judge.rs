@@ -157,7 +157,8 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     verdict.wrong_entries = entries;
     let matches = |typed: &Value, candidate: &Value| {
         // For a rotation, a quaternion mistake (a rule's `when`, a reversed product) also
-        // explains a matrix answer: compare it as that matrix.
+        // explains a matrix answer, and a matrix mistake a quaternion answer: compare them
+        // in the typed form.
         let converted;
         let candidate = match (opts.kind, typed, candidate) {
             (AnswerKind::Rotation, Value::Mat3(_) | Value::Mat4(_), Value::Quat(_)) => {
@@ -167,6 +168,15 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
                         &converted
                     }
                     Err(_) => return false,
+                }
+            }
+            (AnswerKind::Rotation, Value::Quat(_), Value::Mat3(_) | Value::Mat4(_)) => {
+                match rotation_quat(candidate) {
+                    Some(q) => {
+                        converted = Value::Quat(q);
+                        &converted
+                    }
+                    None => return false,
                 }
             }
             _ => candidate,
@@ -262,6 +272,17 @@ fn compare_rotation_aware(
     (direct, false)
 }
 
+/// The unit quaternion of a rotation matrix (a 4x4 one without translation), if it is one.
+fn rotation_quat(m: &Value) -> Option<glam::DQuat> {
+    match m {
+        Value::Mat3(m) => quat::from_mat3(*m).ok(),
+        Value::Mat4(m) if m.col(3) == glam::DVec4::W && m.row(3) == glam::DVec4::W => {
+            quat::from_mat3(rotation::linear(*m)).ok()
+        }
+        _ => None,
+    }
+}
+
 /// Bring the typed and expected values to one type, or say why they cannot be compared.
 fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, Value), String> {
     use Value::*;
@@ -276,6 +297,13 @@ fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, 
         }
         (Mat4(_), Quat(q)) if kind == AnswerKind::Rotation => {
             Ok((typed, Mat4(rotation::homogeneous(rotation_matrix(q)?))))
+        }
+        // A typed quaternion is compared as a quaternion, so its typed digits apply to its
+        // own components (the expected rotation matrix is turned into a quaternion).
+        (Quat(_), Mat3(_) | Mat4(_))
+            if kind == AnswerKind::Rotation && rotation_quat(&expected).is_some() =>
+        {
+            Ok((typed, rotation_quat(&expected).map_or(expected, Quat)))
         }
         (Quat(q), Mat3(_)) if kind == AnswerKind::Rotation => {
             Ok((Mat3(rotation_matrix(q)?), expected))
