@@ -277,6 +277,19 @@ fn formulas_are_compared_at_random_points() {
         &f,
     );
     assert_eq!(types.status, Status::Invalid);
+
+    // One undefined nowhere is not a formula: a wrong type is invalid, as for a value.
+    let wrong_type = run(
+        "about([1, 0, 0], quat_axis_angle([0, 0, 1], theta))",
+        "rot_z(theta)",
+        &formula(&[("theta", ANGLE)]),
+    );
+    assert_eq!(wrong_type.status, Status::Invalid);
+    assert!(
+        wrong_type.message.contains("about expects a mat4"),
+        "{}",
+        wrong_type.message
+    );
 }
 
 #[test]
@@ -296,6 +309,63 @@ fn lesson_feedback_rules_come_first() {
     assert_eq!(v.rule, Some(1));
     assert!(v.message.ends_with("Check the sign of sin θ."));
     assert_eq!(v.diagnosis, None);
+}
+
+#[test]
+fn quaternion_mistakes_explain_matrix_answers_to_a_rotation() {
+    let mut o = opts(AnswerKind::Rotation);
+    o.feedback = vec![FeedbackRule {
+        when: parse("quat_axis_angle([0, 0, 1], 1) * quat_axis_angle([1, 0, 0], 1)").unwrap(),
+        message: "Wrong order.".into(),
+    }];
+    let expected = "quat_axis_angle([1, 0, 0], 1) * quat_axis_angle([0, 0, 1], 1)";
+    for typed in ["rot_z(1) * rot_x(1)", "mat3(rot_z(1) * rot_x(1))"] {
+        let v = run(typed, expected, &o);
+        assert_eq!(v.status, Status::Incorrect, "{typed}");
+        assert_eq!(v.rule, Some(0), "{typed}");
+    }
+    o.feedback.clear();
+    let v = run("rot_z(1) * rot_x(1)", expected, &o);
+    assert_eq!(code(&v), Some("reversed_order"));
+    assert_eq!(
+        run("rot_x(1) * rot_z(1)", expected, &o).status,
+        Status::Correct
+    );
+}
+
+#[test]
+fn a_decimal_quaternion_is_judged_to_its_digits_against_a_matrix_rotation() {
+    let mut o = opts(AnswerKind::Rotation);
+    for typed in ["quat(-0.2588, 0, 0, 0.9659)", "quat(0.2588, 0, 0, -0.9659)"] {
+        assert_eq!(
+            run(typed, "rot_x(-30deg)", &o).status,
+            Status::Correct,
+            "{typed}"
+        );
+        assert_eq!(
+            run(typed, "mat3(rot_x(-30deg))", &o).status,
+            Status::Correct,
+            "{typed}"
+        );
+    }
+    assert_eq!(
+        run("quat(0.2588, 0, 0, 0.9659)", "rot_x(-30deg)", &o).status,
+        Status::Incorrect
+    );
+    // A matrix mistake still explains a quaternion answer.
+    o.feedback = vec![FeedbackRule {
+        when: parse("rot_x(30deg)").unwrap(),
+        message: "Other way.".into(),
+    }];
+    assert_eq!(
+        run("quat(0.2588, 0, 0, 0.9659)", "rot_x(-30deg)", &o).rule,
+        Some(0)
+    );
+    // A matrix with a translation is no quaternion: compared as matrices, and wrong.
+    assert_eq!(
+        run("quat(0, 0, 0, 1)", "translate(1, 0, 0)", &o).status,
+        Status::Incorrect
+    );
 }
 
 fn diag(typed: &str, expected: &str, o: &JudgeOptions) -> Option<&'static str> {

@@ -50,7 +50,9 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     };
     let sampled = opts.kind == AnswerKind::Formula || !opts.vars.is_empty();
     let mut pairs: Vec<Pair> = Vec::new();
-    for env in candidate_points(opts, sampled) {
+    let envs = candidate_points(opts, sampled);
+    for env in &envs {
+        let env = env.clone();
         if sampled && pairs.len() >= opts.points.max(MIN_POINTS) {
             break;
         }
@@ -62,12 +64,8 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         let typed_value = match eval(&ast, &env) {
             Ok(v) => v,
             Err(e) if sampled => {
-                // A formula that evaluates at no sample point at all (a wrong number of
-                // arguments, a type error) is not an answer to judge: invalid, like a value.
-                let anywhere = candidate_points(opts, sampled)
-                    .iter()
-                    .any(|p| eval(&ast, p).is_ok());
-                if !anywhere {
+                // Undefined everywhere (a wrong type, a wrong argument): not a formula at all.
+                if !envs.iter().any(|other| eval(&ast, other).is_ok()) {
                     return invalid(e.render(typed));
                 }
                 let mut v = Verdict::new(
@@ -158,6 +156,31 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
     verdict.wrong_entries = entries;
     let matches = |typed: &Value, candidate: &Value| {
+        // For a rotation, a quaternion mistake (a rule's `when`, a reversed product) also
+        // explains a matrix answer, and a matrix mistake a quaternion answer: compare them
+        // in the typed form.
+        let converted;
+        let candidate = match (opts.kind, typed, candidate) {
+            (AnswerKind::Rotation, Value::Mat3(_) | Value::Mat4(_), Value::Quat(_)) => {
+                match reconcile(*typed, *candidate, opts, &literals) {
+                    Ok((_, c)) => {
+                        converted = c;
+                        &converted
+                    }
+                    Err(_) => return false,
+                }
+            }
+            (AnswerKind::Rotation, Value::Quat(_), Value::Mat3(_) | Value::Mat4(_)) => {
+                match rotation_quat(candidate) {
+                    Some(q) => {
+                        converted = Value::Quat(q);
+                        &converted
+                    }
+                    None => return false,
+                }
+            }
+            _ => candidate,
+        };
         typed.ty() == candidate.ty()
             && matches!(
                 compare_rotation_aware(typed, candidate, &literals, opts).0,
@@ -249,6 +272,17 @@ fn compare_rotation_aware(
     (direct, false)
 }
 
+/// The unit quaternion of a rotation matrix (a 4x4 one without translation), if it is one.
+fn rotation_quat(m: &Value) -> Option<glam::DQuat> {
+    match m {
+        Value::Mat3(m) => quat::from_mat3(*m).ok(),
+        Value::Mat4(m) if m.col(3) == glam::DVec4::W && m.row(3) == glam::DVec4::W => {
+            quat::from_mat3(rotation::linear(*m)).ok()
+        }
+        _ => None,
+    }
+}
+
 /// Bring the typed and expected values to one type, or say why they cannot be compared.
 /// `literals` are the decimals typed, so a 3x3 block typed as `0.866` is judged to its digits.
 fn reconcile(
@@ -270,6 +304,13 @@ fn reconcile(
         }
         (Mat4(_), Quat(q)) if kind == AnswerKind::Rotation => {
             Ok((typed, Mat4(rotation::homogeneous(rotation_matrix(q)?))))
+        }
+        // A typed quaternion is compared as a quaternion, so its typed digits apply to its
+        // own components (the expected rotation matrix is turned into a quaternion).
+        (Quat(_), Mat3(_) | Mat4(_))
+            if kind == AnswerKind::Rotation && rotation_quat(&expected).is_some() =>
+        {
+            Ok((typed, rotation_quat(&expected).map_or(expected, Quat)))
         }
         (Quat(q), Mat3(_)) if kind == AnswerKind::Rotation => {
             Ok((Mat3(rotation_matrix(q)?), expected))
