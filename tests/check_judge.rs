@@ -76,6 +76,23 @@ fn numbers_to_the_digits_typed() {
 }
 
 #[test]
+fn points_and_quaternion_parts_are_judged_to_their_digits() {
+    let o = opts(AnswerKind::Value);
+    let p = "rot_z(30deg) * point(1.5, 0.5, 0)";
+    assert_eq!(run("point(1.049, 1.183, 0)", p, &o).status, Status::Correct);
+    assert_eq!(run("point(1.0, 1.2, 0)", p, &o).status, Status::Invalid);
+    assert_eq!(
+        run("point(1.049, 1.184, 0)", p, &o).status,
+        Status::Incorrect
+    );
+    let q = "quat_axis_angle([0, 0, 1], 60deg)";
+    assert_eq!(
+        run("quat([0, 0, 0.5], 0.866)", q, &o).status,
+        Status::Correct
+    );
+}
+
+#[test]
 fn matrices_name_their_wrong_entries() {
     let o = opts(AnswerKind::Value);
     let v = run(
@@ -174,6 +191,24 @@ fn rotations_accept_q_and_minus_q_and_matrices() {
     assert_eq!(
         run("quat_axis_angle([0, 0, 1], 90deg)", "rot_z(90deg)", &o).status,
         Status::Correct
+    );
+    // A 3x3 and a 4x4 rotation matrix are the same answer; a translation is not.
+    assert_eq!(
+        run("mat3(rot_x(1))", "rot_x(1)", &o).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run("rot_x(1)", "rodrigues([1, 0, 0], 1)", &o).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run(
+            "translate(1, 0, 0) * rot_x(1)",
+            "rodrigues([1, 0, 0], 1)",
+            &o
+        )
+        .status,
+        Status::Incorrect
     );
     // As a plain value, −q is the negation.
     let val = run(

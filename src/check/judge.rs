@@ -262,9 +262,17 @@ fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, 
         (Quat(q), Mat4(_)) if kind == AnswerKind::Rotation => {
             Ok((Mat4(rotation::homogeneous(rotation_matrix(q)?)), expected))
         }
+        // A rotation may be typed as a 3x3 or a 4x4 matrix when the expected one is a pure
+        // rotation (no translation): compare in the typed size, so typed digits line up.
+        (Mat3(_), Mat4(full)) if kind == AnswerKind::Rotation && is_linear(full) => {
+            Ok((typed, Mat3(rotation::linear(full))))
+        }
+        (Mat4(_), Mat3(m)) if kind == AnswerKind::Rotation => {
+            Ok((typed, Mat4(rotation::homogeneous(m))))
+        }
         (Mat3(m), Mat4(full)) => {
             let block = Mat3(rotation::linear(full));
-            let extra = if full.col(3) == glam::DVec4::W && full.row(3) == glam::DVec4::W {
+            let extra = if is_linear(full) {
                 "add the row and column [0, 0, 0, 1]"
             } else {
                 "add the fourth row and column, with the translation"
@@ -294,4 +302,9 @@ fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, 
             ))
         }
     }
+}
+
+/// True when a 4x4 matrix has no translation and the last row [0, 0, 0, 1].
+fn is_linear(m: glam::DMat4) -> bool {
+    m.col(3) == glam::DVec4::W && m.row(3) == glam::DVec4::W
 }

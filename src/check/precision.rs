@@ -79,8 +79,19 @@ pub fn typed_literals(e: &Expr) -> Vec<Option<Literal>> {
             }
             out
         }
-        ExprKind::Call { name, args, .. } if matches!(name.as_str(), "quat" | "vec3") => {
-            args.iter().map(leaf).collect()
+        // `point(x, y, z)` and `vector(x, y, z)` start with their arguments (w has no
+        // literal); `quat(v, s)` and `vec3([x, y, z, w])` take the entries of a vector argument.
+        ExprKind::Call { name, args, .. }
+            if matches!(name.as_str(), "quat" | "vec3" | "point" | "vector") =>
+        {
+            let mut out = Vec::new();
+            for a in args {
+                match &a.kind {
+                    ExprKind::List(items) => out.extend(items.iter().map(leaf)),
+                    _ => out.push(leaf(a)),
+                }
+            }
+            out
         }
         _ => Vec::new(),
     }
@@ -128,5 +139,9 @@ mod tests {
             typed_literals(&parse("quat(0, 0, 0.707, 0.707)").unwrap()).len(),
             4
         );
+        let p = typed_literals(&parse("point(1.049, -0.317, 0)").unwrap());
+        assert!(p.len() == 3 && p[1].is_some_and(|x| x.value == -0.317));
+        let q = typed_literals(&parse("quat([0.5, 0.25, 0.125], 0.866)").unwrap());
+        assert!(q.len() == 4 && q[3].is_some_and(|x| x.value == 0.866));
     }
 }
