@@ -275,6 +275,48 @@ fn formulas_are_compared_at_random_points() {
 }
 
 #[test]
+fn rotation_rules_match_in_any_form_and_typed_quaternions_keep_their_digits() {
+    let mut o = with_theta(AnswerKind::Rotation, 1.0);
+    o.feedback = vec![FeedbackRule {
+        when: parse("quat_axis_angle([0, 0, 1], theta)").unwrap(),
+        message: "Turns about z.".into(),
+    }];
+    let expected = "rodrigues([1, 0, 0], theta)";
+    for typed in [
+        "rot_z(theta)",
+        "mat3(rot_z(theta))",
+        "-quat_axis_angle([0, 0, 1], theta)",
+    ] {
+        let v = run(typed, expected, &o);
+        assert_eq!(v.status, Status::Incorrect, "{typed}");
+        assert_eq!(v.rule, Some(0), "{typed}: {}", v.message);
+    }
+    let r = opts(AnswerKind::Rotation);
+    assert_eq!(
+        run("quat(0, 0, 0.5, 0.866)", "rot_z(60deg)", &r).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run("quat(0, 0, -0.5, -0.866)", "mat3(rot_z(60deg))", &r).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run("quat(0, 0, 0.5, 0.867)", "rot_z(60deg)", &r).status,
+        Status::Incorrect
+    );
+    let block = run(
+        "[[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]]",
+        "rot_z(30deg)",
+        &opts(AnswerKind::Value),
+    );
+    assert!(
+        block.message.starts_with("Your 3x3 block is right"),
+        "{}",
+        block.message
+    );
+}
+
+#[test]
 fn lesson_feedback_rules_come_first() {
     let mut o = with_theta(AnswerKind::Value, 0.7);
     o.feedback = vec![

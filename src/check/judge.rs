@@ -76,7 +76,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
             }
             Err(e) => return invalid(e.render(typed)),
         };
-        match reconcile(typed_value, expected_value, opts.kind) {
+        match reconcile(typed_value, expected_value, opts.kind, &literals) {
             Ok((typed, expected)) => pairs.push(Pair {
                 env,
                 expected,
@@ -150,6 +150,15 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
     verdict.wrong_entries = entries;
     let matches = |typed: &Value, candidate: &Value| {
+        // A rotation rule may be written as a quaternion or a matrix of either size.
+        let converted;
+        let candidate = match opts.kind {
+            AnswerKind::Rotation => {
+                converted = as_rotation_like(candidate, typed);
+                converted.as_ref().unwrap_or(candidate)
+            }
+            _ => candidate,
+        };
         typed.ty() == candidate.ty()
             && matches!(
                 compare_rotation_aware(typed, candidate, &literals, opts).0,
@@ -242,7 +251,13 @@ fn compare_rotation_aware(
 }
 
 /// Bring the typed and expected values to one type, or say why they cannot be compared.
-fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, Value), String> {
+/// The typed value keeps its own form wherever it can, so that its typed digits line up.
+fn reconcile(
+    typed: Value,
+    expected: Value,
+    kind: AnswerKind,
+    literals: &[Option<Literal>],
+) -> Result<(Value, Value), String> {
     use Value::*;
     if typed.ty() == expected.ty() {
         return Ok((typed, expected));
@@ -255,6 +270,19 @@ fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, 
         }
         (Mat4(_), Quat(q)) if kind == AnswerKind::Rotation => {
             Ok((typed, Mat4(rotation::homogeneous(rotation_matrix(q)?))))
+        }
+        // A typed quaternion is compared as a quaternion with the expected matrix's one
+        // (up to sign), so its typed decimals are judged to their digits.
+        (Quat(_), Mat3(m)) if kind == AnswerKind::Rotation && quat::from_mat3(m).is_ok() => {
+            Ok((typed, Quat(quat::from_mat3(m).map_err(|e| e.to_string())?)))
+        }
+        (Quat(_), Mat4(full))
+            if kind == AnswerKind::Rotation
+                && is_linear(full)
+                && quat::from_mat3(rotation::linear(full)).is_ok() =>
+        {
+            let q = quat::from_mat3(rotation::linear(full)).map_err(|e| e.to_string())?;
+            Ok((typed, Quat(q)))
         }
         (Quat(q), Mat3(_)) if kind == AnswerKind::Rotation => {
             Ok((Mat3(rotation_matrix(q)?), expected))
@@ -278,7 +306,7 @@ fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, 
                 "add the fourth row and column, with the translation"
             };
             Err(
-                match compare(&Mat3(m), &block, &[], Tolerance::default(), None) {
+                match compare(&Mat3(m), &block, literals, Tolerance::default(), None) {
                     Comparison::Wrong { entries } => format!(
                         "This asks for the 4x4 homogeneous matrix and you typed a 3x3 one; its 3x3 block is also wrong ({}).",
                         describe_entries(&entries, &block)
@@ -307,4 +335,20 @@ fn reconcile(typed: Value, expected: Value, kind: AnswerKind) -> Result<(Value, 
 /// True when a 4x4 matrix has no translation and the last row [0, 0, 0, 1].
 fn is_linear(m: glam::DMat4) -> bool {
     m.col(3) == glam::DVec4::W && m.row(3) == glam::DVec4::W
+}
+
+/// A rotation `v` in the form of `like` (quaternion, 3x3 or 4x4 matrix), when it converts.
+fn as_rotation_like(v: &Value, like: &Value) -> Option<Value> {
+    use Value::*;
+    match (v, like) {
+        (Quat(q), Mat3(_)) => quat::to_mat3(*q).ok().map(Mat3),
+        (Quat(q), Mat4(_)) => quat::to_mat3(*q)
+            .ok()
+            .map(|m| Mat4(rotation::homogeneous(m))),
+        (Mat3(m), Mat4(_)) => Some(Mat4(rotation::homogeneous(*m))),
+        (Mat4(m), Mat3(_)) if is_linear(*m) => Some(Mat3(rotation::linear(*m))),
+        (Mat3(m), Quat(_)) => quat::from_mat3(*m).ok().map(Quat),
+        (Mat4(m), Quat(_)) if is_linear(*m) => quat::from_mat3(rotation::linear(*m)).ok().map(Quat),
+        _ => None,
+    }
 }
