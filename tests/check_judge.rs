@@ -264,6 +264,14 @@ fn formulas_are_compared_at_random_points() {
         run("cos(theta)/sin(theta)", "cot(theta)", &cot).status,
         Status::Correct
     );
+    // A typed formula undefined at every point is malformed, not wrong.
+    let never = run(
+        "cos(theta) * [1, 0, 0] * [0, 1, 0]",
+        "cos(theta)",
+        &formula(&[("theta", ANGLE)]),
+    );
+    assert_eq!(never.status, Status::Invalid, "{}", never.message);
+    assert!(never.message.contains("cannot multiply two vectors"));
     // A typed formula undefined where the answer is defined is wrong there.
     let undefined = run("sqrt(theta)", "theta", &formula(&[("theta", ANGLE)]));
     assert_eq!(undefined.status, Status::Incorrect);

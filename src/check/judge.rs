@@ -50,7 +50,9 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     };
     let sampled = opts.kind == AnswerKind::Formula || !opts.vars.is_empty();
     let mut pairs: Vec<Pair> = Vec::new();
-    for env in candidate_points(opts, sampled) {
+    let envs = candidate_points(opts, sampled);
+    for env in &envs {
+        let env = env.clone();
         if sampled && pairs.len() >= opts.points.max(MIN_POINTS) {
             break;
         }
@@ -61,6 +63,11 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         };
         let typed_value = match eval(&ast, &env) {
             Ok(v) => v,
+            // Undefined everywhere (e.g. a product of two vectors) is a malformed answer,
+            // not a wrong one; undefined only somewhere is wrong there.
+            Err(e) if sampled && envs.iter().all(|other| eval(&ast, other).is_err()) => {
+                return invalid(e.render(typed));
+            }
             Err(e) if sampled => {
                 let mut v = Verdict::new(
                     Status::Incorrect,
