@@ -125,6 +125,9 @@ fn quaternions() {
     holds("i * i == quat(0, 0, 0, -1)");
     holds("i * j * k == quat(0, 0, 0, -1)");
     holds("quat([1, 2, 3], 4) == quat(1, 2, 3, 4)");
+    holds("4 + i + 2*j + 3*k == quat(1, 2, 3, 4)");
+    holds("i - 1 == quat(1, 0, 0, -1)");
+    holds("1 - i == quat(-1, 0, 0, 1)");
     holds("quat_axis_angle([0, 0, 1], 90deg) == quat(0, 0, sin(45deg), cos(45deg))");
     holds(
         "quat_euler(0.1, 0.2, 0.3) == quat_axis_angle([0, 0, 1], 0.3) * quat_axis_angle([0, 1, 0], 0.2) * quat_axis_angle([1, 0, 0], 0.1)",

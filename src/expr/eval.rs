@@ -323,6 +323,10 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
                 (Mat3(x), Mat3(y)) => Mat3(x + y),
                 (Mat4(x), Mat4(y)) => Mat4(x + y),
                 (Quat(x), Quat(y)) => Quat(quat::add(x, y)),
+                // A number is the real quaternion <0, 0, 0, s>: `1 + 2*i + 3*j + 4*k`.
+                (Scalar(s), Quat(q)) | (Quat(q), Scalar(s)) => {
+                    Quat(quat::add(q, quat::quat(0.0, 0.0, 0.0, s)))
+                }
                 _ => {
                     let verb = if op == BinOp::Add { "add" } else { "subtract" };
                     return Err(format!("cannot {verb} {ta} and {tb}"));
