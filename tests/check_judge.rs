@@ -465,6 +465,16 @@ fn diagnoses_work_on_formulas_too() {
         ),
         Some("half_angle")
     );
+    // Also over a range through θ = 0, where both are the identity.
+    let through_zero = formula(&[("theta", Domain::Scalar { lo: -3.0, hi: 3.0 })]);
+    assert_eq!(
+        diag(
+            "quat([0, 0, sin(theta)], cos(theta))",
+            "quat_axis_angle([0, 0, 1], theta)",
+            &through_zero
+        ),
+        Some("half_angle")
+    );
 }
 
 #[test]

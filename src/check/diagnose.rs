@@ -3,7 +3,7 @@
 
 use crate::expr::functions::lookup;
 use crate::expr::{BinOp, Env, Expr, ExprKind, Value, eval};
-use crate::math::{matrix, quat};
+use crate::math::{MathError, matrix, quat};
 
 use super::args_angle::is_angle_param;
 
@@ -132,6 +132,11 @@ impl Diagnosis {
                     .filter_map(|k| quat::from_axis_angle(axis, angle * k).ok())
                     .map(|c| Value::Quat(quat::scale(c, quat::norm(*q))))
                     .collect(),
+                // The identity (angle 0, or 2π for w < 0) doubled is the identity <0, 0, 0, |q|>:
+                // a formula with the wrong angle still agrees with the answer at θ = 0.
+                Err(MathError::IdentityHasNoAxis) => {
+                    vec![Value::Quat(quat::quat(0.0, 0.0, 0.0, q.w.abs()))]
+                }
                 Err(_) => vec![],
             },
             (Diagnosis::DegreesAsRadians, v) => {
