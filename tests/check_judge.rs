@@ -312,6 +312,11 @@ fn rotation_rules_match_in_any_form_and_typed_quaternions_keep_their_digits() {
         run("quat(0, 0, 0.5, 0.867)", "rot_z(60deg)", &r).status,
         Status::Incorrect
     );
+    // Any non-zero multiple of q is the same rotation as its matrix.
+    assert_eq!(
+        run("quat(0, 0, 1, sqrt(3))", "rot_z(60deg)", &r).status,
+        Status::Correct
+    );
     let block = run(
         "[[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]]",
         "rot_z(30deg)",

@@ -279,17 +279,19 @@ fn reconcile(
             Ok((typed, Mat4(rotation::homogeneous(rotation_matrix(q)?))))
         }
         // A typed quaternion is compared as a quaternion with the expected matrix's one
-        // (up to sign), so its typed decimals are judged to their digits.
-        (Quat(_), Mat3(m)) if kind == AnswerKind::Rotation && quat::from_mat3(m).is_ok() => {
-            Ok((typed, Quat(quat::from_mat3(m).map_err(|e| e.to_string())?)))
+        // (up to sign, and scaled to the typed length: every non-zero multiple of q is the
+        // same rotation), so its typed decimals are judged to their digits.
+        (Quat(t), Mat3(m)) if kind == AnswerKind::Rotation && quat::from_mat3(m).is_ok() => {
+            let q = quat::from_mat3(m).map_err(|e| e.to_string())?;
+            Ok((typed, Quat(to_length_of(q, t))))
         }
-        (Quat(_), Mat4(full))
+        (Quat(t), Mat4(full))
             if kind == AnswerKind::Rotation
                 && is_linear(full)
                 && quat::from_mat3(rotation::linear(full)).is_ok() =>
         {
             let q = quat::from_mat3(rotation::linear(full)).map_err(|e| e.to_string())?;
-            Ok((typed, Quat(q)))
+            Ok((typed, Quat(to_length_of(q, t))))
         }
         (Quat(q), Mat3(_)) if kind == AnswerKind::Rotation => {
             Ok((Mat3(rotation_matrix(q)?), expected))
@@ -357,5 +359,16 @@ fn as_rotation_like(v: &Value, like: &Value) -> Option<Value> {
         (Mat3(m), Quat(_)) => quat::from_mat3(*m).ok().map(Quat),
         (Mat4(m), Quat(_)) if is_linear(*m) => quat::from_mat3(rotation::linear(*m)).ok().map(Quat),
         _ => None,
+    }
+}
+
+/// The unit quaternion `q` scaled to the length of `typed` — unless `typed` is a unit
+/// quaternion typed to a few digits (length within 1%), which is compared as unit.
+fn to_length_of(q: glam::DQuat, typed: glam::DQuat) -> glam::DQuat {
+    let n = quat::norm(typed);
+    if (n - 1.0).abs() <= 1e-2 {
+        q
+    } else {
+        quat::scale(q, n)
     }
 }
