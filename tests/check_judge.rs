@@ -76,6 +76,23 @@ fn numbers_to_the_digits_typed() {
 }
 
 #[test]
+fn points_and_quaternion_parts_are_judged_to_their_digits() {
+    let o = opts(AnswerKind::Value);
+    let p = "rot_z(30deg) * point(1.5, 0.5, 0)";
+    assert_eq!(run("point(1.049, 1.183, 0)", p, &o).status, Status::Correct);
+    assert_eq!(run("point(1.0, 1.2, 0)", p, &o).status, Status::Invalid);
+    assert_eq!(
+        run("point(1.049, 1.184, 0)", p, &o).status,
+        Status::Incorrect
+    );
+    let q = "quat_axis_angle([0, 0, 1], 60deg)";
+    assert_eq!(
+        run("quat([0, 0, 0.5], 0.866)", q, &o).status,
+        Status::Correct
+    );
+}
+
+#[test]
 fn matrices_name_their_wrong_entries() {
     let o = opts(AnswerKind::Value);
     let v = run(
@@ -196,6 +213,24 @@ fn rotations_accept_q_and_minus_q_and_matrices() {
         run("quat_axis_angle([0, 0, 1], 90deg)", "rot_z(90deg)", &o).status,
         Status::Correct
     );
+    // A 3x3 and a 4x4 rotation matrix are the same answer; a translation is not.
+    assert_eq!(
+        run("mat3(rot_x(1))", "rot_x(1)", &o).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run("rot_x(1)", "rodrigues([1, 0, 0], 1)", &o).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run(
+            "translate(1, 0, 0) * rot_x(1)",
+            "rodrigues([1, 0, 0], 1)",
+            &o
+        )
+        .status,
+        Status::Incorrect
+    );
     // As a plain value, −q is the negation.
     let val = run(
         "-quat_axis_angle([0, 0, 1], 90deg)",
@@ -250,6 +285,14 @@ fn formulas_are_compared_at_random_points() {
         run("cos(theta)/sin(theta)", "cot(theta)", &cot).status,
         Status::Correct
     );
+    // A typed formula undefined at every point is malformed, not wrong.
+    let never = run(
+        "cos(theta) * [1, 0, 0] * [0, 1, 0]",
+        "cos(theta)",
+        &formula(&[("theta", ANGLE)]),
+    );
+    assert_eq!(never.status, Status::Invalid, "{}", never.message);
+    assert!(never.message.contains("cannot multiply two vectors"));
     // A typed formula undefined where the answer is defined is wrong there.
     let undefined = run("sqrt(theta)", "theta", &formula(&[("theta", ANGLE)]));
     assert_eq!(undefined.status, Status::Incorrect);
@@ -289,6 +332,53 @@ fn formulas_are_compared_at_random_points() {
         wrong_type.message.contains("about expects a mat4"),
         "{}",
         wrong_type.message
+    );
+}
+
+#[test]
+fn rotation_rules_match_in_any_form_and_typed_quaternions_keep_their_digits() {
+    let mut o = with_theta(AnswerKind::Rotation, 1.0);
+    o.feedback = vec![FeedbackRule {
+        when: parse("quat_axis_angle([0, 0, 1], theta)").unwrap(),
+        message: "Turns about z.".into(),
+    }];
+    let expected = "rodrigues([1, 0, 0], theta)";
+    for typed in [
+        "rot_z(theta)",
+        "mat3(rot_z(theta))",
+        "-quat_axis_angle([0, 0, 1], theta)",
+    ] {
+        let v = run(typed, expected, &o);
+        assert_eq!(v.status, Status::Incorrect, "{typed}");
+        assert_eq!(v.rule, Some(0), "{typed}: {}", v.message);
+    }
+    let r = opts(AnswerKind::Rotation);
+    assert_eq!(
+        run("quat(0, 0, 0.5, 0.866)", "rot_z(60deg)", &r).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run("quat(0, 0, -0.5, -0.866)", "mat3(rot_z(60deg))", &r).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run("quat(0, 0, 0.5, 0.867)", "rot_z(60deg)", &r).status,
+        Status::Incorrect
+    );
+    // Any non-zero multiple of q is the same rotation as its matrix.
+    assert_eq!(
+        run("quat(0, 0, 1, sqrt(3))", "rot_z(60deg)", &r).status,
+        Status::Correct
+    );
+    let block = run(
+        "[[0.866, -0.5, 0], [0.5, 0.866, 0], [0, 0, 1]]",
+        "rot_z(30deg)",
+        &opts(AnswerKind::Value),
+    );
+    assert!(
+        block.message.starts_with("Your 3x3 block is right"),
+        "{}",
+        block.message
     );
 }
 
@@ -487,6 +577,16 @@ fn diagnoses_work_on_formulas_too() {
             "quat([0, 0, sin(theta)], cos(theta))",
             "quat_axis_angle([0, 0, 1], theta)",
             &r
+        ),
+        Some("half_angle")
+    );
+    // Also over a range through θ = 0, where both are the identity.
+    let through_zero = formula(&[("theta", Domain::Scalar { lo: -3.0, hi: 3.0 })]);
+    assert_eq!(
+        diag(
+            "quat([0, 0, sin(theta)], cos(theta))",
+            "quat_axis_angle([0, 0, 1], theta)",
+            &through_zero
         ),
         Some("half_angle")
     );

@@ -127,6 +127,9 @@ fn quaternions() {
     holds("i * i == quat(0, 0, 0, -1)");
     holds("i * j * k == quat(0, 0, 0, -1)");
     holds("quat([1, 2, 3], 4) == quat(1, 2, 3, 4)");
+    holds("4 + i + 2*j + 3*k == quat(1, 2, 3, 4)");
+    holds("i - 1 == quat(1, 0, 0, -1)");
+    holds("1 - i == quat(-1, 0, 0, 1)");
     holds("quat_axis_angle([0, 0, 1], 90deg) == quat(0, 0, sin(45deg), cos(45deg))");
     holds(
         "quat_euler(0.1, 0.2, 0.3) == quat_axis_angle([0, 0, 1], 0.3) * quat_axis_angle([0, 1, 0], 0.2) * quat_axis_angle([1, 0, 0], 0.1)",
@@ -150,6 +153,9 @@ fn quaternions() {
     holds("rotate(quat_axis_angle([0, 0, 1], 90deg), [1, 0, 0]) == [0, 1, 0]");
     holds("quat(1, 2, 3, 4).w == 4");
     holds("-quat(1, 2, 3, 4) == quat(-1, -2, -3, -4)");
+    holds("6 + 2*i + 4*j + 5*k == quat(2, 4, 5, 6)");
+    holds("quat(1, 2, 3, 4) - 1 == quat(1, 2, 3, 3)");
+    holds("1 - quat(1, 2, 3, 4) == quat(-1, -2, -3, -3)");
     holds("quat(1, 2, 3, 4) + quat(1, 1, 1, 1) == quat(2, 3, 4, 5)");
     holds("quat(1, 2, 3, 4) ^ -1 == inverse(quat(1, 2, 3, 4))");
 }

@@ -63,11 +63,12 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         };
         let typed_value = match eval(&ast, &env) {
             Ok(v) => v,
+            // Undefined everywhere (e.g. a product of two vectors) is a malformed answer,
+            // not a wrong one; undefined only somewhere is wrong there.
+            Err(e) if sampled && envs.iter().all(|other| eval(&ast, other).is_err()) => {
+                return invalid(e.render(typed));
+            }
             Err(e) if sampled => {
-                // Undefined everywhere (a wrong type, a wrong argument): not a formula at all.
-                if !envs.iter().any(|other| eval(&ast, other).is_ok()) {
-                    return invalid(e.render(typed));
-                }
                 let mut v = Verdict::new(
                     Status::Incorrect,
                     shown.clone(),
@@ -82,7 +83,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
             }
             Err(e) => return invalid(e.render(typed)),
         };
-        match reconcile(typed_value, expected_value, opts, &literals) {
+        match reconcile(typed_value, expected_value, opts.kind, &literals) {
             Ok((typed, expected)) => pairs.push(Pair {
                 env,
                 expected,
@@ -156,28 +157,12 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
     verdict.wrong_entries = entries;
     let matches = |typed: &Value, candidate: &Value| {
-        // For a rotation, a quaternion mistake (a rule's `when`, a reversed product) also
-        // explains a matrix answer, and a matrix mistake a quaternion answer: compare them
-        // in the typed form.
+        // A rotation rule may be written as a quaternion or a matrix of either size.
         let converted;
-        let candidate = match (opts.kind, typed, candidate) {
-            (AnswerKind::Rotation, Value::Mat3(_) | Value::Mat4(_), Value::Quat(_)) => {
-                match reconcile(*typed, *candidate, opts, &literals) {
-                    Ok((_, c)) => {
-                        converted = c;
-                        &converted
-                    }
-                    Err(_) => return false,
-                }
-            }
-            (AnswerKind::Rotation, Value::Quat(_), Value::Mat3(_) | Value::Mat4(_)) => {
-                match rotation_quat(candidate) {
-                    Some(q) => {
-                        converted = Value::Quat(q);
-                        &converted
-                    }
-                    None => return false,
-                }
+        let candidate = match opts.kind {
+            AnswerKind::Rotation => {
+                converted = as_rotation_like(candidate, typed);
+                converted.as_ref().unwrap_or(candidate)
             }
             _ => candidate,
         };
@@ -272,27 +257,15 @@ fn compare_rotation_aware(
     (direct, false)
 }
 
-/// The unit quaternion of a rotation matrix (a 4x4 one without translation), if it is one.
-fn rotation_quat(m: &Value) -> Option<glam::DQuat> {
-    match m {
-        Value::Mat3(m) => quat::from_mat3(*m).ok(),
-        Value::Mat4(m) if m.col(3) == glam::DVec4::W && m.row(3) == glam::DVec4::W => {
-            quat::from_mat3(rotation::linear(*m)).ok()
-        }
-        _ => None,
-    }
-}
-
 /// Bring the typed and expected values to one type, or say why they cannot be compared.
-/// `literals` are the decimals typed, so a 3x3 block typed as `0.866` is judged to its digits.
+/// The typed value keeps its own form wherever it can, so that its typed digits line up.
 fn reconcile(
     typed: Value,
     expected: Value,
-    opts: &JudgeOptions,
+    kind: AnswerKind,
     literals: &[Option<Literal>],
 ) -> Result<(Value, Value), String> {
     use Value::*;
-    let kind = opts.kind;
     if typed.ty() == expected.ty() {
         return Ok((typed, expected));
     }
@@ -305,12 +278,20 @@ fn reconcile(
         (Mat4(_), Quat(q)) if kind == AnswerKind::Rotation => {
             Ok((typed, Mat4(rotation::homogeneous(rotation_matrix(q)?))))
         }
-        // A typed quaternion is compared as a quaternion, so its typed digits apply to its
-        // own components (the expected rotation matrix is turned into a quaternion).
-        (Quat(_), Mat3(_) | Mat4(_))
-            if kind == AnswerKind::Rotation && rotation_quat(&expected).is_some() =>
+        // A typed quaternion is compared as a quaternion with the expected matrix's one
+        // (up to sign, and scaled to the typed length: every non-zero multiple of q is the
+        // same rotation), so its typed decimals are judged to their digits.
+        (Quat(t), Mat3(m)) if kind == AnswerKind::Rotation && quat::from_mat3(m).is_ok() => {
+            let q = quat::from_mat3(m).map_err(|e| e.to_string())?;
+            Ok((typed, Quat(to_length_of(q, t))))
+        }
+        (Quat(t), Mat4(full))
+            if kind == AnswerKind::Rotation
+                && is_linear(full)
+                && quat::from_mat3(rotation::linear(full)).is_ok() =>
         {
-            Ok((typed, rotation_quat(&expected).map_or(expected, Quat)))
+            let q = quat::from_mat3(rotation::linear(full)).map_err(|e| e.to_string())?;
+            Ok((typed, Quat(to_length_of(q, t))))
         }
         (Quat(q), Mat3(_)) if kind == AnswerKind::Rotation => {
             Ok((Mat3(rotation_matrix(q)?), expected))
@@ -318,15 +299,23 @@ fn reconcile(
         (Quat(q), Mat4(_)) if kind == AnswerKind::Rotation => {
             Ok((Mat4(rotation::homogeneous(rotation_matrix(q)?)), expected))
         }
+        // A rotation may be typed as a 3x3 or a 4x4 matrix when the expected one is a pure
+        // rotation (no translation): compare in the typed size, so typed digits line up.
+        (Mat3(_), Mat4(full)) if kind == AnswerKind::Rotation && is_linear(full) => {
+            Ok((typed, Mat3(rotation::linear(full))))
+        }
+        (Mat4(_), Mat3(m)) if kind == AnswerKind::Rotation => {
+            Ok((typed, Mat4(rotation::homogeneous(m))))
+        }
         (Mat3(m), Mat4(full)) => {
             let block = Mat3(rotation::linear(full));
-            let extra = if full.col(3) == glam::DVec4::W && full.row(3) == glam::DVec4::W {
+            let extra = if is_linear(full) {
                 "add the row and column [0, 0, 0, 1]"
             } else {
                 "add the fourth row and column, with the translation"
             };
             Err(
-                match compare(&Mat3(m), &block, literals, opts.tolerance, None) {
+                match compare(&Mat3(m), &block, literals, Tolerance::default(), None) {
                     Comparison::Wrong { entries } => format!(
                         "This asks for the 4x4 homogeneous matrix and you typed a 3x3 one; its 3x3 block is also wrong ({}).",
                         describe_entries(&entries, &block)
@@ -349,5 +338,37 @@ fn reconcile(
                 t.ty().with_article()
             ))
         }
+    }
+}
+
+/// True when a 4x4 matrix has no translation and the last row [0, 0, 0, 1].
+fn is_linear(m: glam::DMat4) -> bool {
+    m.col(3) == glam::DVec4::W && m.row(3) == glam::DVec4::W
+}
+
+/// A rotation `v` in the form of `like` (quaternion, 3x3 or 4x4 matrix), when it converts.
+fn as_rotation_like(v: &Value, like: &Value) -> Option<Value> {
+    use Value::*;
+    match (v, like) {
+        (Quat(q), Mat3(_)) => quat::to_mat3(*q).ok().map(Mat3),
+        (Quat(q), Mat4(_)) => quat::to_mat3(*q)
+            .ok()
+            .map(|m| Mat4(rotation::homogeneous(m))),
+        (Mat3(m), Mat4(_)) => Some(Mat4(rotation::homogeneous(*m))),
+        (Mat4(m), Mat3(_)) if is_linear(*m) => Some(Mat3(rotation::linear(*m))),
+        (Mat3(m), Quat(_)) => quat::from_mat3(*m).ok().map(Quat),
+        (Mat4(m), Quat(_)) if is_linear(*m) => quat::from_mat3(rotation::linear(*m)).ok().map(Quat),
+        _ => None,
+    }
+}
+
+/// The unit quaternion `q` scaled to the length of `typed` — unless `typed` is a unit
+/// quaternion typed to a few digits (length within 1%), which is compared as unit.
+fn to_length_of(q: glam::DQuat, typed: glam::DQuat) -> glam::DQuat {
+    let n = quat::norm(typed);
+    if (n - 1.0).abs() <= 1e-2 {
+        q
+    } else {
+        quat::scale(q, n)
     }
 }

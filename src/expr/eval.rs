@@ -379,6 +379,10 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
             (Mat3(x), Mat3(y)) => Mat3(x + y),
             (Mat4(x), Mat4(y)) => Mat4(x + y),
             (Quat(x), Quat(y)) => Quat(quat::add(x, y)),
+            // A number is the real quaternion <0, 0, 0, s>: `1 + 2*i + 3*j + 4*k`.
+            (Scalar(s), Quat(q)) | (Quat(q), Scalar(s)) => {
+                Quat(quat::add(q, quat::quat(0.0, 0.0, 0.0, s)))
+            }
             _ => return Err(format!("cannot add {ta} and {tb}")),
         }),
         BinOp::Sub => Ok(match (a, b) {
@@ -388,6 +392,8 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
             (Mat3(x), Mat3(y)) => Mat3(x - y),
             (Mat4(x), Mat4(y)) => Mat4(x - y),
             (Quat(x), Quat(y)) => Quat(quat::add(x, quat::neg(y))),
+            (Quat(q), Scalar(s)) => Quat(quat::add(q, quat::quat(0.0, 0.0, 0.0, -s))),
+            (Scalar(s), Quat(q)) => Quat(quat::add(quat::neg(q), quat::quat(0.0, 0.0, 0.0, s))),
             _ => return Err(format!("cannot subtract {tb} from {ta}")),
         }),
         BinOp::Mul => match (a, b) {
