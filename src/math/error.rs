@@ -38,6 +38,23 @@ pub enum MathError {
         "the keys are antipodal (q1·q2 = {dot}): SLERP has no unique path; negate one key or use slerp_short"
     )]
     AntipodalKeys { dot: f64 },
+    /// An interpolation method over a chain of keys needs this many keys.
+    #[error("{method} needs at least {needed} key orientations, but there are {got}")]
+    TooFewKeys {
+        method: &'static str,
+        needed: usize,
+        got: usize,
+    },
+    /// Keys `index` and `index + 1` of a chain are `q` and `−q`, used as given.
+    #[error(
+        "keys {index} and {} are antipodal (q·q' = {}): the same rotation, with no shorter way between them (LERP passes through zero, SLERP has no unique arc); negate one or enforce the shortest path",
+        .index + 1,
+        short(*.dot)
+    )]
+    AntipodalNeighbours { index: usize, dot: f64 },
+    /// A NaN or infinite input.
+    #[error("{what} is not a finite number")]
+    NotFinite { what: &'static str },
     /// A spline needs at least one key.
     #[error("an interpolation needs at least one key orientation")]
     NoKeys,

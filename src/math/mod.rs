@@ -9,6 +9,8 @@ pub mod affine;
 pub mod axis;
 pub mod error;
 pub mod interp;
+pub mod interp_path;
+pub mod interp_sample;
 pub mod matrix;
 pub mod quat;
 pub mod rotation;

@@ -1,0 +1,153 @@
+//! Sampling a [`Spline`] for the explorer: the angular speed of its orientation, the path
+//! of a marked point, and curves of speed and `|q|` against `s`.
+//!
+//! The angle between two unit orientations is [`angle_between`],
+//! `θ = 2 atan2(|q1 − q2|, |q1 + q2|)` — the angle on the unit sphere of quaternions. The
+//! object itself turns by twice it, so its turning rate is `2 dθ/ds`.
+
+use glam::DVec3;
+
+use super::error::MathResult;
+use super::interp::angle_between;
+use super::interp_path::{Spline, unit_key};
+use super::quat::{norm, rotate};
+
+/// The half-width `h` of the central differences, in units of `t`.
+pub const SPEED_STEP: f64 = 1e-3;
+
+/// The angular speed `dθ/dt` of segment `i`'s orientation at local `t` (per unit of `s`,
+/// which is the same). With `q̂` the unit orientation on that segment's own formula (see
+/// [`Spline::on_segment`]: a key's speed is the one of the segment it belongs to),
+///
+/// `D(h) = angle(q̂(t − h), q̂(t + h)) / 2h` and the estimate `(4 D(h/2) − D(h)) / 3`
+///
+/// (Richardson: `D(h) = v + c h² + O(h⁴)`, so the `h²` terms cancel).
+pub fn segment_speed(spline: &Spline, i: usize, t: f64) -> MathResult<f64> {
+    let difference = |h: f64| -> MathResult<f64> {
+        let before = unit_key(spline.on_segment(i, t - h)?)?;
+        let after = unit_key(spline.on_segment(i, t + h)?)?;
+        Ok(angle_between(before, after) / (2.0 * h))
+    };
+    let coarse = difference(SPEED_STEP)?;
+    let fine = difference(SPEED_STEP / 2.0)?;
+    Ok((4.0 * fine - coarse) / 3.0)
+}
+
+/// The angular speed `dθ/ds` at `s` (see [`segment_speed`]).
+pub fn angular_speed(spline: &Spline, s: f64) -> MathResult<f64> {
+    let (i, t) = spline.locate(s)?;
+    segment_speed(spline, i, t)
+}
+
+/// `count` evenly spaced values of s from 0 to `end`, both included (`[0]` for one).
+pub fn parameters(end: f64, count: usize) -> Vec<f64> {
+    match count {
+        0 => Vec::new(),
+        1 => vec![0.0],
+        _ => {
+            let last = (count - 1) as f64;
+            (0..count).map(|k| end * k as f64 / last).collect()
+        }
+    }
+}
+
+/// The path of the marked point `p` turned by the orientation: `(s, q̂(s) p q̂(s)⁻¹)` at
+/// `count` evenly spaced `s` over the whole chain.
+pub fn point_path(spline: &Spline, p: DVec3, count: usize) -> MathResult<Vec<(f64, DVec3)>> {
+    parameters(spline.end(), count)
+        .into_iter()
+        .map(|s| Ok((s, rotate(spline.orientation(s)?, p)?)))
+        .collect()
+}
+
+/// `(s, dθ/ds)` at `per_segment` evenly spaced `t` on each segment, both ends included, so
+/// each inner key appears twice: once as the end of the segment before it, once as the
+/// start of the one after. A jump in speed at a key shows as a vertical step.
+pub fn speed_curve(spline: &Spline, per_segment: usize) -> MathResult<Vec<(f64, f64)>> {
+    segment_curve(spline, per_segment, |i, t| segment_speed(spline, i, t))
+}
+
+/// `(s, |q(s)|)` like [`speed_curve`]: LERP's length dips between keys, the others stay 1.
+pub fn norm_curve(spline: &Spline, per_segment: usize) -> MathResult<Vec<(f64, f64)>> {
+    segment_curve(spline, per_segment, |i, t| {
+        Ok(norm(spline.on_segment(i, t)?))
+    })
+}
+
+/// `f(i, t)` at `max(per_segment, 2)` evenly spaced `t ∈ [0, 1]` of every segment `i`.
+fn segment_curve(
+    spline: &Spline,
+    per_segment: usize,
+    f: impl Fn(usize, f64) -> MathResult<f64>,
+) -> MathResult<Vec<(f64, f64)>> {
+    let ts = parameters(1.0, per_segment.max(2));
+    let mut out = Vec::with_capacity(ts.len() * spline.segments());
+    for i in 0..spline.segments() {
+        for &t in &ts {
+            out.push((i as f64 + t, f(i, t)?));
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::interp::lerp;
+    use crate::math::interp_path::Method;
+    use crate::math::quat::{dot, from_axis_angle, mul};
+    use glam::DQuat;
+
+    fn z(a: f64) -> DQuat {
+        from_axis_angle(DVec3::Z, a).unwrap()
+    }
+
+    #[test]
+    fn slerp_speed_is_the_segment_angle() {
+        let spline = Spline::new(&[z(0.0), z(1.0), z(3.0)], Method::Slerp, true).unwrap();
+        // θ between turns about one axis is half the difference of their angles.
+        for (s, v) in [(0.0, 0.5), (0.7, 0.5), (1.0, 1.0), (1.9, 1.0), (2.0, 1.0)] {
+            let got = angular_speed(&spline, s).unwrap();
+            assert!((got - v).abs() < 1e-11, "s = {s}: {got}");
+        }
+    }
+
+    #[test]
+    fn lerp_speed_matches_its_derivative() {
+        // The angle from q1 is atan2(t sin θ, 1 − t + t cos θ); its derivative is sin θ / |lerp|².
+        let (q1, q2) = (z(0.0), mul(from_axis_angle(DVec3::X, 2.5).unwrap(), z(1.0)));
+        let spline = Spline::new(&[q1, q2], Method::Lerp, false).unwrap();
+        let theta = angle_between(q1, q2);
+        for t in [0.0, 0.1, 0.5, 0.93, 1.0] {
+            let exact = theta.sin() / dot(lerp(q1, q2, t), lerp(q1, q2, t));
+            let got = angular_speed(&spline, t).unwrap();
+            assert!(
+                (got - exact).abs() < 1e-11 * exact,
+                "t = {t}: {got} vs {exact}"
+            );
+        }
+    }
+
+    #[test]
+    fn curves_list_each_inner_key_twice() {
+        let spline = Spline::new(&[z(0.0), z(1.0), z(3.0)], Method::Slerp, true).unwrap();
+        let c = speed_curve(&spline, 3).unwrap();
+        let s: Vec<f64> = c.iter().map(|p| p.0).collect();
+        assert_eq!(s, vec![0.0, 0.5, 1.0, 1.0, 1.5, 2.0]);
+        assert!((c[2].1 - 0.5).abs() < 1e-11 && (c[3].1 - 1.0).abs() < 1e-11);
+        let n = norm_curve(&spline, 2).unwrap();
+        assert!(n.iter().all(|p| (p.1 - 1.0).abs() < 1e-12));
+        assert_eq!(parameters(2.0, 0), Vec::<f64>::new());
+        assert_eq!(parameters(2.0, 1), vec![0.0]);
+        assert_eq!(parameters(2.0, 3), vec![0.0, 1.0, 2.0]);
+    }
+
+    #[test]
+    fn the_marked_point_turns_with_the_object() {
+        let spline = Spline::new(&[z(0.0), z(std::f64::consts::PI)], Method::Slerp, true).unwrap();
+        let path = point_path(&spline, DVec3::X, 3).unwrap();
+        assert!(path[1].1.abs_diff_eq(DVec3::Y, 1e-12));
+        assert!(path[2].1.abs_diff_eq(-DVec3::X, 1e-12));
+        assert_eq!(path[2].0, 1.0);
+    }
+}
