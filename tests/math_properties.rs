@@ -32,5 +32,8 @@ mod euler;
 #[path = "math_properties/interpolation.rs"]
 mod interpolation;
 
+#[path = "math_properties/interp_path.rs"]
+mod interp_path;
+
 #[path = "math_properties/degenerate.rs"]
 mod degenerate;

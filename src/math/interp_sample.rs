@@ -1,36 +1,42 @@
 //! Sampling a [`Spline`] for the explorer: the angular speed of its orientation, the path
 //! of a marked point, and curves of speed and `|q|` against `s`.
 //!
-//! The angle between two unit orientations is [`angle_between`],
+//! The angle between two unit orientations is the one of
+//! [`angle_between`](super::interp::angle_between),
 //! `θ = 2 atan2(|q1 − q2|, |q1 + q2|)` — the angle on the unit sphere of quaternions. The
 //! object itself turns by twice it, so its turning rate is `2 dθ/ds`.
 
-use glam::DVec3;
+use glam::{DVec3, DVec4};
 
 use super::error::MathResult;
-use super::interp::angle_between;
 use super::interp_path::{Spline, unit_key};
 use super::quat::{norm, rotate};
 
-/// The half-width `h` of the central differences, in units of `t`.
+/// The half-width `h` of the central differences, in units of `t`, for speeds up to 1;
+/// faster motion (LERP between nearly antipodal keys) uses `h / speed`, so that `h` stays small
+/// against the width of the speed's peak.
 pub const SPEED_STEP: f64 = 1e-3;
 
 /// The angular speed `dθ/dt` of segment `i`'s orientation at local `t` (per unit of `s`,
-/// which is the same). With `q̂` the unit orientation on that segment's own formula (see
-/// [`Spline::on_segment`]: a key's speed is the one of the segment it belongs to),
+/// which is the same). For a unit quaternion path `q̂(t)`, the angle between consecutive
+/// orientations, `θ = 2 atan2(|q̂1 − q̂2|, |q̂1 + q̂2|) = |q̂1 − q̂2| (1 + O(|q̂1 − q̂2|²))`,
+/// so `dθ/dt = |dq̂/dt|`. The velocity comes from central differences on the segment's own
+/// formula (see [`Spline::on_segment`]: a key's speed is the one of the segment it belongs to),
 ///
-/// `D(h) = angle(q̂(t − h), q̂(t + h)) / 2h` and the estimate `(4 D(h/2) − D(h)) / 3`
+/// `V(h) = (q̂(t + h) − q̂(t − h)) / 2h`, estimate `|(4 V(h/2) − V(h)) / 3|`
 ///
-/// (Richardson: `D(h) = v + c h² + O(h⁴)`, so the `h²` terms cancel).
+/// (Richardson: `V(h) = q̂' + c h² + O(h⁴)`, so the `h²` terms cancel; the differences are of
+/// vectors, not of angles, so a speed near 0 is not pushed below it).
 pub fn segment_speed(spline: &Spline, i: usize, t: f64) -> MathResult<f64> {
-    let difference = |h: f64| -> MathResult<f64> {
-        let before = unit_key(spline.on_segment(i, t - h)?)?;
-        let after = unit_key(spline.on_segment(i, t + h)?)?;
-        Ok(angle_between(before, after) / (2.0 * h))
+    let velocity = |h: f64| -> MathResult<DVec4> {
+        let before = DVec4::from(unit_key(spline.on_segment(i, t - h)?)?);
+        let after = DVec4::from(unit_key(spline.on_segment(i, t + h)?)?);
+        Ok((after - before) / (2.0 * h))
     };
-    let coarse = difference(SPEED_STEP)?;
-    let fine = difference(SPEED_STEP / 2.0)?;
-    Ok((4.0 * fine - coarse) / 3.0)
+    let rough = velocity(SPEED_STEP)?.length();
+    let h = SPEED_STEP / rough.max(1.0);
+    let fine = (4.0 * velocity(h / 2.0)? - velocity(h)?) / 3.0;
+    Ok(fine.length())
 }
 
 /// The angular speed `dθ/ds` at `s` (see [`segment_speed`]).
@@ -93,7 +99,7 @@ fn segment_curve(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::interp::lerp;
+    use crate::math::interp::{angle_between, lerp};
     use crate::math::interp_path::Method;
     use crate::math::quat::{dot, from_axis_angle, mul};
     use glam::DQuat;
