@@ -175,6 +175,13 @@ fn interpolation() {
         "squad_tangent(quat_axis_angle([1, 0, 0], 0), quat_axis_angle([1, 0, 0], 1), quat_axis_angle([1, 0, 0], 2)) == quat_axis_angle([1, 0, 0], 1)",
     );
     holds("squad(quat(0, 0, 0, 1), k, quat(0, 0, 0, 1), k, 0) == quat(0, 0, 0, 1)");
+    // Keys π/2 apart on the sphere: sin θ = 1 at the ends, 2 tan(θ/2) = 2 halfway.
+    holds("lerp_speed(quat(0, 0, 0, 1), quat(1, 0, 0, 0), 0) == 1");
+    holds("lerp_speed(quat(0, 0, 0, 1), quat(1, 0, 0, 0), 0.5) == 2");
+    holds(
+        "lerp_speed(quat(0, 0, 0, 1), quat(1, 0, 0, 0), 0.25) == 1/norm(lerp(quat(0, 0, 0, 1), quat(1, 0, 0, 0), 0.25))^2",
+    );
+    holds("lerp_speed(quat(0, 0, 0, 1), quat(0, 0, 0, 1), 0.3) == 0");
 }
 
 #[test]
@@ -280,6 +287,10 @@ fn degenerate_operations_are_named_not_nan() {
     assert!(
         err("slerp(quat(0, 0, 0, 1), quat(0, 0, 0, -1), 0.5)")
             .starts_with("slerp: the keys are antipodal")
+    );
+    assert!(
+        err("lerp_speed(quat(0, 0, 0, 1), quat(0, 0, 0, -1), 0.5)")
+            .starts_with("lerp_speed: keys 0 and 1 are antipodal")
     );
     assert!(err("cot(0)").starts_with("cot: cot θ is undefined"));
     assert_eq!(

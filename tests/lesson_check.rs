@@ -43,6 +43,14 @@ fn every_broken_lesson_gets_its_diagnostic() {
             "tests/broken_lessons/undefined_answer.toml:47:10: step 'first' exercise 'first-exercise' answer: cannot be evaluated at θ = 0.785398: division by zero",
         ),
         (
+            "explorer_keys.toml",
+            "tests/broken_lessons/explorer_keys.toml:41:79: step 'first' explorer: SQUAD needs at least 4 keys, there are 3",
+        ),
+        (
+            "explorer_zero_key.toml",
+            "tests/broken_lessons/explorer_zero_key.toml:41:116: step 'first' explorer key 4: at θ = 0.785398: the zero quaternion <0, 0, 0, 0> has no orientation",
+        ),
+        (
             "wrong_verdict.toml",
             "tests/broken_lessons/wrong_verdict.toml:51:13: step 'first' exercise 'first-exercise': test `vector(1, 0, 0)`: expected incorrect, got correct (message: Correct.)",
         ),

@@ -5,7 +5,8 @@ use glam::{DMat3, DMat4, DVec3, DVec4};
 
 use super::args::{ANGLE, AXIS, Args, MAT3, MAT4, NUM, POINT3, POINT4, Param, QUAT, VEC3, VEC4};
 use super::value::Value;
-use crate::math::{MathError, affine, axis, interp, matrix, quat, rotation};
+use crate::math::interp_path::{Method, Spline};
+use crate::math::{MathError, affine, axis, interp, interp_sample, matrix, quat, rotation};
 
 impl From<MathError> for String {
     fn from(e: MathError) -> String {
@@ -237,6 +238,10 @@ pub static FUNCTIONS: &[Function] = &[
     }),
     func!("squad_tangent", [], "q exp(−(log(q⁻¹ q_next) + log(q⁻¹ q_prev))/4)", [QUAT, QUAT, QUAT] => |a| {
         Ok(Value::Quat(interp::squad_tangent(a.q(0)?, a.q(1)?, a.q(2)?)?))
+    }),
+    func!("lerp_speed", [], "dθ/dt of LERP's orientation lerp/|lerp| at t ∈ [0, 1] (keys as given): sin θ / |lerp|²", [QUAT, QUAT, NUM] => |a| {
+        let spline = Spline::new(&[a.q(0)?, a.q(1)?], Method::Lerp, false)?;
+        s(interp_sample::angular_speed(&spline, a.num(2)?)?)
     }),
     func!("angle_between", [], "the angle θ = acos(q1·q2) between unit quaternions", [QUAT, QUAT] => |a| s(interp::angle_between(a.q(0)?, a.q(1)?))),
 ];

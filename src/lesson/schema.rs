@@ -32,6 +32,9 @@
 //! show = [{ label = "Rz(θ)", expr = "R", symbolic = "…" }]
 //! claims = [{ claim = "R * point(1, 0, 0) == point(cos(theta), sin(theta), 0)" }]
 //! wireframe = { model = "plane", transform = "R", axes = true, ghost = true }
+//! # or, instead of a wireframe, the interpolation explorer (keys are quaternions over params):
+//! # explorer = { keys = ["quat(0, 0, 0, 1)", "quat_axis_angle([0, 0, 1], theta)"],
+//! #              point = "[1, 0.2, 0]", methods = ["lerp", "slerp"], shortest = true }
 //! [steps.exercise]
 //! …
 //! ```
@@ -42,6 +45,7 @@ use std::collections::BTreeMap;
 
 use super::formula::Formula;
 use super::text::Text;
+use crate::math::interp_path::Method;
 
 /// The format version this build reads.
 pub const FORMAT_VERSION: u32 = 1;
@@ -152,6 +156,8 @@ pub struct Step {
     #[serde(default)]
     pub wireframe: Option<Wireframe>,
     #[serde(default)]
+    pub explorer: Option<Explorer>,
+    #[serde(default)]
     pub claims: Vec<Claim>,
     #[serde(default)]
     pub exercise: Option<Exercise>,
@@ -182,6 +188,61 @@ pub struct Wireframe {
     pub rotation_axis: Option<[Formula; 2]>,
     #[serde(default)]
     pub pivot: Option<Formula>,
+}
+
+/// The interpolation explorer: an object turned through a chain of key orientations by
+/// several methods side by side, with the path of a marked point for each method and a
+/// plot of angular speed (and LERP's |q|) against the global parameter s ∈ [0, n − 1].
+/// It takes the place of the step's wireframe.
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Explorer {
+    /// The key orientations in order, each a quaternion formula over params (normalised when
+    /// used): at least 2, at least 4 when the methods include squad.
+    pub keys: Vec<Formula>,
+    /// The marked point (a vec3) whose path is drawn for each method.
+    pub point: Formula,
+    /// The methods shown side by side (default: all three).
+    #[serde(default = "all_methods")]
+    pub methods: Vec<InterpMethod>,
+    /// Whether the shortest path is enforced when the step opens (default true): each key
+    /// negated where its dot with the key before is negative. The student can toggle it.
+    #[serde(default = "enforced")]
+    pub shortest: bool,
+    /// The model that turns (default "letter_f").
+    #[serde(default = "explorer_model")]
+    pub model: String,
+}
+
+/// An interpolation method of the explorer.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Deserialize, JsonSchema)]
+#[serde(rename_all = "lowercase")]
+pub enum InterpMethod {
+    Lerp,
+    Slerp,
+    Squad,
+}
+
+impl From<InterpMethod> for Method {
+    fn from(m: InterpMethod) -> Method {
+        match m {
+            InterpMethod::Lerp => Method::Lerp,
+            InterpMethod::Slerp => Method::Slerp,
+            InterpMethod::Squad => Method::Squad,
+        }
+    }
+}
+
+fn all_methods() -> Vec<InterpMethod> {
+    vec![InterpMethod::Lerp, InterpMethod::Slerp, InterpMethod::Squad]
+}
+
+fn enforced() -> bool {
+    true
+}
+
+fn explorer_model() -> String {
+    "letter_f".into()
 }
 
 /// A statement `lhs == rhs` that `gimbal check` proves at random samples.

@@ -169,7 +169,7 @@ impl Spline {
 }
 
 /// `q / |q|` for a key or a sample: not finite or (near) zero is an error.
-pub(super) fn unit_key(q: DQuat) -> MathResult<DQuat> {
+pub fn unit_key(q: DQuat) -> MathResult<DQuat> {
     if !q.is_finite() {
         return Err(MathError::NotFinite {
             what: "a key orientation",
