@@ -149,7 +149,7 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 7 lessons")
+            .ends_with("problems in 9 lessons")
     );
 }
 
