@@ -46,6 +46,10 @@ show = [{ label = "Rx(θ)", expr = "R" }]
 claims = [{ claim = "rot_x(t) * vector(1, 0, 0) == vector(1, 0, 0)", because = "the axis does not move" }]
 # Models: cube, plane, letter_f, axes_only.
 wireframe = { model = "plane", transform = "R", axes = true, ghost = true }
+# Instead of a wireframe, a step may show the interpolation explorer: key quaternions over
+# params (at least 2, at least 4 with squad), a marked point whose path is drawn, the methods
+# shown side by side (default all three), whether the shortest path starts enforced:
+# explorer = { keys = ["quat(0, 0, 0, 1)", "quat_euler(0, 0, theta)"], point = "[1, 0.2, 0]", methods = ["lerp", "slerp"], shortest = true }
 
 [steps.exercise]
 id = "first-exercise"
