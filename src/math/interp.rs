@@ -43,6 +43,13 @@ fn chord_and_span(q1: DQuat, q2: DQuat) -> (f64, f64) {
 /// `slerp(q, q, t) = q` and never NaN. Antipodal keys (`q1 · q2 < 0` with `sin θ < 1e-9`)
 /// have no unique great circle: an error. Keys are expected to be unit quaternions.
 pub fn slerp(q1: DQuat, q2: DQuat, t: f64) -> MathResult<DQuat> {
+    let (w1, w2) = slerp_weights(q1, q2, t)?;
+    Ok(add(scale(q1, w1), scale(q2, w2)))
+}
+
+/// The weights [`slerp`] gives its keys, `(sin((1 − t)θ)/sin θ, sin(tθ)/sin θ)`, or LERP's
+/// `(1 − t, t)` when the keys are equal; antipodal keys are an error.
+pub fn slerp_weights(q1: DQuat, q2: DQuat, t: f64) -> MathResult<(f64, f64)> {
     let (chord, span) = chord_and_span(q1, q2);
     let theta = 2.0 * chord.atan2(span);
     // NaN (both keys zero, c = d = 0) takes the LERP branch too.
@@ -51,12 +58,9 @@ pub fn slerp(q1: DQuat, q2: DQuat, t: f64) -> MathResult<DQuat> {
         if dot(q1, q2) < 0.0 {
             return Err(MathError::AntipodalKeys { dot: dot(q1, q2) });
         }
-        return Ok(lerp(q1, q2, t));
+        return Ok((1.0 - t, t));
     }
-    Ok(add(
-        scale(q1, ((1.0 - t) * theta).sin() / s),
-        scale(q2, (t * theta).sin() / s),
-    ))
+    Ok((((1.0 - t) * theta).sin() / s, (t * theta).sin() / s))
 }
 
 /// SLERP along the shorter arc: when `q1 · q2 < 0`, `q2` is replaced by `−q2` (the same
@@ -72,7 +76,12 @@ pub fn slerp_short(q1: DQuat, q2: DQuat, t: f64) -> MathResult<DQuat> {
 ///
 /// It passes through q1 at t = 0 and q2 at t = 1.
 pub fn squad(q1: DQuat, q2: DQuat, a1: DQuat, a2: DQuat, t: f64) -> MathResult<DQuat> {
-    slerp(slerp(q1, q2, t)?, slerp(a1, a2, t)?, 2.0 * t * (1.0 - t))
+    slerp(slerp(q1, q2, t)?, slerp(a1, a2, t)?, squad_blend(t))
+}
+
+/// The weight of SQUAD's outer SLERP, `h = 2t(1 − t)`: 0 at the keys, ½ halfway.
+pub fn squad_blend(t: f64) -> f64 {
+    2.0 * t * (1.0 - t)
 }
 
 /// The SQUAD tangent at key `q` between `prev` and `next` (Shoemake):

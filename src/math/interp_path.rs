@@ -10,7 +10,10 @@
 use glam::DQuat;
 
 use super::error::{MathError, MathResult, ZERO_LENGTH};
-use super::interp::{SLERP_PARALLEL_SIN, align_hemispheres, lerp, slerp, squad, squad_tangents};
+use super::interp::{
+    SLERP_PARALLEL_SIN, align_hemispheres, angle_between, lerp, slerp, slerp_weights, squad,
+    squad_blend, squad_tangents,
+};
 use super::quat::{add, dot, norm, scale};
 
 /// An interpolation method between consecutive keys.
@@ -168,6 +171,72 @@ impl Spline {
     }
 }
 
+/// The numbers in a method's formula at one `s`, to show the formula with its values put in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Terms {
+    /// The segment `i` and the local `t`.
+    pub segment: usize,
+    pub t: f64,
+    /// The segment's keys `(q_i, q_{i+1})` as the method uses them.
+    pub keys: (DQuat, DQuat),
+    /// `θ = angle_between(q_i, q_{i+1})`.
+    pub theta: f64,
+    /// The weights of the two keys: `(1 − t, t)` for LERP; [`slerp_weights`] for SLERP and
+    /// for SQUAD's inner SLERP between the keys.
+    pub weights: (f64, f64),
+    /// SQUAD's further terms.
+    pub squad: Option<SquadTerms>,
+    /// `q(s)` as the method computes it.
+    pub value: DQuat,
+}
+
+/// SQUAD's terms beyond the keys: `slerp(p, r, h)` with `p = slerp(q_i, q_{i+1}, t)`,
+/// `r = slerp(a_i, a_{i+1}, t)` and `h = 2t(1 − t)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SquadTerms {
+    /// The tangents `(a_i, a_{i+1})`.
+    pub tangents: (DQuat, DQuat),
+    /// `p`, between the keys.
+    pub between_keys: DQuat,
+    /// `r`, between the tangents.
+    pub between_tangents: DQuat,
+    /// `h = 2t(1 − t)`.
+    pub blend: f64,
+}
+
+impl Spline {
+    /// The terms of the formula at `s` (see [`Terms`]).
+    pub fn terms(&self, s: f64) -> MathResult<Terms> {
+        let (i, t) = self.locate(s)?;
+        let keys = (self.keys[i], self.keys[i + 1]);
+        let weights = match self.method {
+            Method::Lerp => (1.0 - t, t),
+            Method::Slerp | Method::Squad => slerp_weights(keys.0, keys.1, t)?,
+        };
+        let squad = match self.method {
+            Method::Squad => {
+                let tangents = (self.tangents[i], self.tangents[i + 1]);
+                Some(SquadTerms {
+                    tangents,
+                    between_keys: slerp(keys.0, keys.1, t)?,
+                    between_tangents: slerp(tangents.0, tangents.1, t)?,
+                    blend: squad_blend(t),
+                })
+            }
+            Method::Lerp | Method::Slerp => None,
+        };
+        Ok(Terms {
+            segment: i,
+            t,
+            keys,
+            theta: angle_between(keys.0, keys.1),
+            weights,
+            squad,
+            value: self.on_segment(i, t)?,
+        })
+    }
+}
+
 /// `q / |q|` for a key or a sample: not finite or (near) zero is an error.
 pub fn unit_key(q: DQuat) -> MathResult<DQuat> {
     if !q.is_finite() {
@@ -281,6 +350,31 @@ mod tests {
         let mid = raw.orientation(0.5).unwrap();
         assert!(q_close(mid, z((1.0 - std::f64::consts::TAU) / 2.0)));
         assert!(q_close(short.orientation(0.5).unwrap(), z(0.5)));
+    }
+
+    #[test]
+    fn terms_rebuild_the_value() {
+        let keys = [
+            z(0.0),
+            z(1.0),
+            mul(from_axis_angle(DVec3::X, 0.7).unwrap(), z(2.0)),
+            z(3.0),
+        ];
+        for m in Method::ALL {
+            let spline = Spline::new(&keys, m, true).unwrap();
+            let terms = spline.terms(1.25).unwrap();
+            assert_eq!((terms.segment, terms.t), (1, 0.25));
+            let (w1, w2) = terms.weights;
+            let between = add(scale(terms.keys.0, w1), scale(terms.keys.1, w2));
+            match terms.squad {
+                None => assert!(q_close(between, terms.value)),
+                Some(sq) => {
+                    assert!(q_close(between, sq.between_keys));
+                    let outer = slerp(sq.between_keys, sq.between_tangents, sq.blend).unwrap();
+                    assert!(q_close(outer, terms.value));
+                }
+            }
+        }
     }
 
     #[test]
