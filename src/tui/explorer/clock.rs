@@ -1,0 +1,153 @@
+//! The explorer's virtual clock. Time is the global parameter `s ∈ [0, end]` of the key
+//! chain, and it moves only by actions — a tick while playing, a frame step, a scrub — never
+//! by wall time, so a replay of the same actions shows the same frames.
+
+/// Playback speeds, in units of s (segments) per second of animation.
+pub const SPEEDS: [f64; 7] = [0.0625, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0];
+/// The speed a new clock plays at: half a segment per second.
+pub const DEFAULT_SPEED: usize = 3;
+/// How far one scrub moves s: a fiftieth of a segment.
+pub const SCRUB_STEP: f64 = 0.02;
+/// The frame rate when none is given (`--fps`).
+pub const DEFAULT_FPS: u32 = 30;
+/// The frame rates `--fps` accepts.
+pub const FPS_RANGE: std::ops::RangeInclusive<u32> = 1..=120;
+
+/// Where the animation is and how it moves.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clock {
+    /// The current s, in `[0, end]`.
+    pub s: f64,
+    /// The last s: the number of segments.
+    pub end: f64,
+    /// Ticks advance s.
+    pub playing: bool,
+    /// Index into [`SPEEDS`].
+    pub speed: usize,
+    /// Frames (ticks) per second of animation.
+    pub fps: u32,
+}
+
+impl Clock {
+    /// Paused at s = 0.
+    pub fn new(end: f64, fps: u32) -> Self {
+        Clock {
+            s: 0.0,
+            end: end.max(0.0),
+            playing: false,
+            speed: DEFAULT_SPEED,
+            fps: fps.clamp(*FPS_RANGE.start(), *FPS_RANGE.end()),
+        }
+    }
+
+    /// How far s moves in one frame: speed / fps.
+    pub fn frame_step(&self) -> f64 {
+        SPEEDS[self.speed.min(SPEEDS.len() - 1)] / f64::from(self.fps.max(1))
+    }
+
+    /// One frame of playing: s moves on by [`Clock::frame_step`]; at the end it stops there
+    /// and pauses. Paused, a tick changes nothing.
+    pub fn tick(&mut self) {
+        if !self.playing {
+            return;
+        }
+        self.s += self.frame_step();
+        if self.s >= self.end {
+            self.s = self.end;
+            self.playing = false;
+        }
+    }
+
+    /// Play or pause; playing from the end starts again at 0.
+    pub fn toggle(&mut self) {
+        self.playing = !self.playing;
+        if self.playing && self.s >= self.end {
+            self.s = 0.0;
+        }
+    }
+
+    /// One frame forwards (`1`) or back (`-1`), paused.
+    pub fn step_frame(&mut self, dir: i32) {
+        self.playing = false;
+        self.move_by(f64::from(dir.signum()) * self.frame_step());
+    }
+
+    /// Scrub forwards (`1`) or back (`-1`) by [`SCRUB_STEP`], paused.
+    pub fn scrub(&mut self, dir: i32) {
+        self.playing = false;
+        self.move_by(f64::from(dir.signum()) * SCRUB_STEP);
+    }
+
+    /// To the start (`false`) or the end (`true`), paused.
+    pub fn jump(&mut self, to_end: bool) {
+        self.playing = false;
+        self.s = if to_end { self.end } else { 0.0 };
+    }
+
+    /// Faster (`1`) or slower (`-1`), within [`SPEEDS`].
+    pub fn change_speed(&mut self, dir: i32) {
+        let top = SPEEDS.len() - 1;
+        self.speed = match dir.signum() {
+            1 => (self.speed + 1).min(top),
+            -1 => self.speed.saturating_sub(1),
+            _ => self.speed,
+        };
+    }
+
+    /// A new number of segments: s stays where it was, within the new range.
+    pub fn set_end(&mut self, end: f64) {
+        self.end = end.max(0.0);
+        self.s = self.s.clamp(0.0, self.end);
+    }
+
+    /// The playback speed in segments per second.
+    pub fn speed_value(&self) -> f64 {
+        SPEEDS[self.speed.min(SPEEDS.len() - 1)]
+    }
+
+    fn move_by(&mut self, ds: f64) {
+        self.s = (self.s + ds).clamp(0.0, self.end);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_move_only_while_playing_and_stop_at_the_end() {
+        let mut c = Clock::new(1.0, 10);
+        c.tick();
+        assert_eq!(c.s, 0.0);
+        c.toggle();
+        c.tick();
+        assert!((c.s - 0.05).abs() < 1e-15);
+        for _ in 0..100 {
+            c.tick();
+        }
+        assert_eq!((c.s, c.playing), (1.0, false));
+        c.toggle();
+        assert_eq!((c.s, c.playing), (0.0, true));
+    }
+
+    #[test]
+    fn frames_scrubs_and_speeds_stay_in_range() {
+        let mut c = Clock::new(3.0, 30);
+        c.toggle();
+        c.step_frame(-1);
+        assert_eq!((c.s, c.playing), (0.0, false));
+        c.scrub(1);
+        assert!((c.s - SCRUB_STEP).abs() < 1e-15);
+        for _ in 0..20 {
+            c.change_speed(1);
+        }
+        assert_eq!(c.speed_value(), 4.0);
+        c.jump(true);
+        c.step_frame(1);
+        assert_eq!(c.s, 3.0);
+        c.set_end(1.0);
+        assert_eq!(c.s, 1.0);
+        assert_eq!(Clock::new(1.0, 0).fps, 1);
+        assert_eq!(Clock::new(-2.0, 500).end, 0.0);
+    }
+}

@@ -1,0 +1,167 @@
+//! The explorer's wireframe: the object turned by the selected method at the current s,
+//! the world axes, each method's path of the marked point (its glyph at equal steps of s,
+//! so crowded glyphs mean slow and sparse ones fast), the keys' numbers where the marked
+//! point is at each key, and each method's letter where its point is now.
+
+use glam::{DMat4, DVec3};
+use ratatui::{buffer::Buffer, layout::Rect, style::Style, widgets::Widget};
+
+use super::style;
+use super::tracks::Tracks;
+use crate::math::interp_path::Method;
+use crate::math::quat::{rotate, to_mat3};
+use crate::math::rotation::homogeneous;
+use crate::tui::wireframe::{Canvas, Layer, Mode, Model, OrbitCamera, Pen, Scene};
+
+/// The explorer's wireframe at one s.
+#[derive(Debug, Clone, Copy)]
+pub struct ExplorerScene<'a> {
+    pub model: &'a Model,
+    pub tracks: &'a Tracks,
+    /// The current s.
+    pub s: f64,
+    /// The method that turns the object.
+    pub selected: Method,
+    pub camera: &'a OrbitCamera,
+    pub mode: Mode,
+    pub colors: bool,
+}
+
+fn marker(style: Style) -> Pen {
+    Pen {
+        layer: Layer::Marker,
+        style,
+    }
+}
+
+impl ExplorerScene<'_> {
+    /// The object's transform: the selected method's orientation at s, if it has one.
+    fn transform(&self) -> Option<DMat4> {
+        let sampled = self.tracks.get(self.selected)?.sampled.as_ref().ok()?;
+        let q = sampled.spline.orientation(self.s).ok()?;
+        Some(homogeneous(to_mat3(q).ok()?))
+    }
+
+    /// Every method's marked point at s.
+    fn current_points(&self) -> Vec<(Method, DVec3)> {
+        self.tracks
+            .tracks
+            .iter()
+            .filter_map(|t| {
+                let sampled = t.sampled.as_ref().ok()?;
+                let q = sampled.spline.orientation(self.s).ok()?;
+                Some((t.method, rotate(q, self.tracks.point).ok()?))
+            })
+            .collect()
+    }
+}
+
+impl Widget for &ExplorerScene<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let area = area.intersection(*buf.area());
+        if area.is_empty() {
+            return;
+        }
+        let mut canvas = Canvas::new(area.width, area.height, self.mode);
+        let mut scene = Scene::new(self.model.clone());
+        scene.axes = true;
+        match self.transform() {
+            Some(m) => scene.transform = m,
+            None => scene.model.edges.clear(),
+        }
+        scene.draw(self.camera, &mut canvas, self.colors);
+        let viewport = canvas.viewport();
+        let put = |canvas: &mut Canvas, p: DVec3, ch: char, style: Style| {
+            if let Some(uv) = self.camera.project(p) {
+                canvas.glyph(viewport.to_samples(uv), ch, marker(style));
+            }
+        };
+        // LERP last: its glyphs share SLERP's arc (at another pace) and would be hidden.
+        for track in self.tracks.tracks.iter().rev() {
+            if let Ok(sampled) = &track.sampled {
+                let st = style::line(track.method, self.colors);
+                for &(_, p) in &sampled.path {
+                    put(&mut canvas, p, style::glyph(track.method), st);
+                }
+            }
+        }
+        for (i, p) in self.tracks.key_points.iter().enumerate() {
+            if let Some(p) = p {
+                put(&mut canvas, *p, style::key_mark(i), style::key(self.colors));
+            }
+        }
+        // The selected method last, so that its letter is on top.
+        let mut now = self.current_points();
+        now.sort_by_key(|(m, _)| *m == self.selected);
+        for (m, p) in now {
+            let st = style::current(m, m == self.selected, self.colors);
+            put(&mut canvas, p, style::letter(m), st);
+        }
+        canvas.render(area, buf);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::quat::from_axis_angle;
+    use glam::DQuat;
+
+    fn text(buf: &Buffer) -> String {
+        buf.content().iter().map(|c| c.symbol()).collect()
+    }
+
+    fn render(tracks: &Tracks, s: f64, selected: Method, mode: Mode, (w, h): (u16, u16)) -> Buffer {
+        let model = Model::by_name("letter_f").unwrap();
+        let camera = OrbitCamera::new(0.5, 0.4, 4.0);
+        let area = Rect::new(0, 0, w, h);
+        let mut buf = Buffer::empty(area);
+        let scene = ExplorerScene {
+            model: &model,
+            tracks,
+            s,
+            selected,
+            camera: &camera,
+            mode,
+            colors: false,
+        };
+        (&scene).render(area, &mut buf);
+        buf
+    }
+
+    /// Four keys that do not lie about one axis, so that SQUAD leaves SLERP's arcs.
+    fn keys() -> Vec<DQuat> {
+        let y = |a: f64| from_axis_angle(DVec3::Y, a).unwrap();
+        let x = |a: f64| from_axis_angle(DVec3::X, a).unwrap();
+        vec![y(0.0), y(0.9), x(0.9) * y(1.8), y(2.7)]
+    }
+
+    #[test]
+    fn paths_keys_and_current_points_are_all_marked() {
+        let tracks = Tracks::compute(&keys(), &Method::ALL, true, DVec3::new(1.0, 0.2, 0.0));
+        for mode in [Mode::Ascii, Mode::Braille] {
+            for selected in Method::ALL {
+                let t = text(&render(&tracks, 1.2, selected, mode, (60, 24)));
+                // The method turning the object has its letter on top of the others'.
+                let letter = style::letter(selected);
+                for c in ['=', 'o', '*', '0', '1', '2', '3', letter] {
+                    assert!(t.contains(c), "{mode:?}: no {c:?} in {t}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn any_size_and_broken_keys_draw_without_panicking() {
+        let zero = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        let broken = Tracks::compute(&[zero, zero], &Method::ALL, false, DVec3::X);
+        let good = Tracks::compute(&keys(), &Method::ALL, true, DVec3::X);
+        for tracks in [&broken, &good] {
+            for (w, h) in [(0, 0), (1, 1), (3, 2), (200, 80)] {
+                for s in [f64::NAN, -1.0, 0.0, 2.5, 99.0] {
+                    render(tracks, s, Method::Lerp, Mode::Braille, (w, h));
+                }
+            }
+        }
+    }
+}
