@@ -1,3 +1,19 @@
-//! The terminal UI.
+//! The terminal UI: app state, actions, the pure `update`, views, the event loop and
+//! the headless replay. It computes no mathematics itself: it asks `expr`, `check`
+//! and `lesson`, and shows what they computed.
+
+pub mod action;
+pub mod answer;
+pub mod app;
+pub mod ascii;
+pub mod course;
+pub mod editor;
+pub mod formula;
+pub mod history;
+pub mod keys;
+pub mod live;
 pub mod matrix_view;
+pub mod symbolic;
+pub mod update;
+pub mod view;
 pub mod wireframe;

@@ -1,0 +1,335 @@
+//! The answer being typed: one line, or a grid of cells for a matrix answer; its live
+//! interpretation ("interpreted as …"), and what became of the last submission.
+
+use super::editor::{EditOp, Editor};
+use super::formula::{Glyphs, block, bracket_rows, inline};
+use crate::check::Verdict;
+use crate::expr::{ExprKind, parse};
+
+/// A grid of cells, each holding one entry's expression.
+#[derive(Debug, Clone)]
+pub struct Grid {
+    /// Rows of the matrix.
+    pub rows: usize,
+    /// Columns of the matrix.
+    pub cols: usize,
+    /// The cells, row by row.
+    pub cells: Vec<Editor>,
+    /// The cell being typed in.
+    pub current: usize,
+}
+
+impl Grid {
+    /// An empty `rows x cols` grid.
+    pub fn new(rows: usize, cols: usize) -> Self {
+        Grid {
+            rows,
+            cols,
+            cells: vec![Editor::new(); rows * cols],
+            current: 0,
+        }
+    }
+
+    /// Moves `by` cells in reading order, wrapping around.
+    pub fn step(&mut self, by: i32) {
+        let n = self.cells.len().max(1) as i64;
+        self.current = (self.current as i64 + i64::from(by)).rem_euclid(n) as usize;
+    }
+
+    /// Moves `by` rows, staying in the column, wrapping around.
+    pub fn step_row(&mut self, by: i32) {
+        let cols = self.cols.max(1) as i64;
+        self.step((i64::from(by) * cols).clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32);
+    }
+
+    /// The cell being typed in.
+    pub fn current_mut(&mut self) -> Option<&mut Editor> {
+        self.cells.get_mut(self.current)
+    }
+
+    /// The matrix as one expression, or the first empty cell as (row, column).
+    pub fn text(&self) -> Result<String, (usize, usize)> {
+        let mut rows = Vec::new();
+        for r in 0..self.rows {
+            let mut row = Vec::new();
+            for c in 0..self.cols {
+                let cell = self
+                    .cells
+                    .get(r * self.cols + c)
+                    .map_or("", Editor::value)
+                    .trim();
+                if cell.is_empty() {
+                    return Err((r, c));
+                }
+                row.push(cell.to_string());
+            }
+            rows.push(format!("[{}]", row.join(", ")));
+        }
+        Ok(format!("[{}]", rows.join(", ")))
+    }
+
+    /// Fills the cells from a typed matrix of the grid's shape; false if it is not one.
+    pub fn fill_from(&mut self, text: &str) -> bool {
+        let Ok(e) = parse(text) else { return false };
+        let ExprKind::List(rows) = &e.kind else {
+            return false;
+        };
+        let mut cells = Vec::new();
+        for row in rows {
+            let ExprKind::List(items) = &row.kind else {
+                return false;
+            };
+            if items.len() != self.cols {
+                return false;
+            }
+            for item in items {
+                cells.push(
+                    text.get(item.span.start..item.span.end)
+                        .unwrap_or("")
+                        .to_string(),
+                );
+            }
+        }
+        if rows.len() != self.rows {
+            return false;
+        }
+        for (cell, t) in self.cells.iter_mut().zip(cells) {
+            cell.set(&t);
+        }
+        true
+    }
+}
+
+/// What the answer typed so far reads as.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Interpretation {
+    /// Nothing typed.
+    Empty,
+    /// The parse, printed for a reader (several lines for a matrix).
+    Parsed(Vec<String>),
+    /// Why it does not parse.
+    Error(String),
+}
+
+/// The state of one exercise's answer entry.
+#[derive(Debug, Clone)]
+pub struct Answer {
+    /// The grid, when the expected answer is a matrix.
+    pub grid: Option<Grid>,
+    /// Typing in the grid (else on one line).
+    pub use_grid: bool,
+    /// The one-line answer.
+    pub line: Editor,
+    /// The live reading of what is typed.
+    pub interpretation: Interpretation,
+    /// Per grid cell: it does not parse.
+    pub cell_errors: Vec<bool>,
+    /// The verdict on the last submission.
+    pub verdict: Option<Verdict>,
+    /// How many hints are shown.
+    pub hints_shown: usize,
+    /// The solution is shown.
+    pub solution_shown: bool,
+}
+
+impl Answer {
+    /// A fresh answer; `grid` is the matrix shape when the answer is a matrix.
+    pub fn new(grid: Option<(usize, usize)>) -> Self {
+        Answer {
+            grid: grid.map(|(r, c)| Grid::new(r, c)),
+            use_grid: grid.is_some(),
+            line: Editor::new(),
+            interpretation: Interpretation::Empty,
+            cell_errors: Vec::new(),
+            verdict: None,
+            hints_shown: 0,
+            solution_shown: false,
+        }
+    }
+
+    /// The editor keys go to: the current cell, or the line.
+    pub fn editor_mut(&mut self) -> &mut Editor {
+        match (&mut self.grid, self.use_grid) {
+            (Some(g), true) if !g.cells.is_empty() => {
+                let i = g.current.min(g.cells.len() - 1);
+                &mut g.cells[i]
+            }
+            _ => &mut self.line,
+        }
+    }
+
+    /// Applies an edit and refreshes the interpretation.
+    pub fn edit(&mut self, op: EditOp, glyphs: Glyphs) {
+        self.editor_mut().apply(op);
+        self.refresh(glyphs);
+    }
+
+    /// Switches between the grid and the line, carrying what was typed across when it fits.
+    pub fn toggle_grid(&mut self, glyphs: Glyphs) {
+        let Some(grid) = &mut self.grid else { return };
+        if self.use_grid {
+            if let Ok(text) = grid.text() {
+                self.line.set(&text);
+            }
+        } else {
+            grid.fill_from(self.line.value());
+        }
+        self.use_grid = !self.use_grid;
+        self.refresh(glyphs);
+    }
+
+    /// The text to judge, or why there is nothing to judge yet.
+    pub fn submission(&self) -> Result<String, String> {
+        match (&self.grid, self.use_grid) {
+            (Some(g), true) => g.text().map_err(|(r, c)| {
+                format!(
+                    "row {}, column {} is empty: fill every cell (Tab moves on)",
+                    r + 1,
+                    c + 1
+                )
+            }),
+            _ if self.line.value().trim().is_empty() => Err("type an answer first".into()),
+            _ => Ok(self.line.value().to_string()),
+        }
+    }
+
+    /// Recomputes the interpretation and the cells in error from what is typed.
+    pub fn refresh(&mut self, glyphs: Glyphs) {
+        match (&self.grid, self.use_grid) {
+            (Some(g), true) => {
+                let (interp, errors) = grid_interpretation(g, glyphs);
+                self.interpretation = interp;
+                self.cell_errors = errors;
+            }
+            _ => {
+                self.cell_errors.clear();
+                let text = self.line.value();
+                self.interpretation = if text.trim().is_empty() {
+                    Interpretation::Empty
+                } else {
+                    match parse(text) {
+                        Ok(e) => Interpretation::Parsed(block(&e, glyphs)),
+                        Err(e) => Interpretation::Error(format!(
+                            "{} (at character {})",
+                            e.message,
+                            text.get(..e.span.start).map_or(0, |s| s.chars().count()) + 1
+                        )),
+                    }
+                };
+            }
+        }
+    }
+}
+
+fn grid_interpretation(g: &Grid, glyphs: Glyphs) -> (Interpretation, Vec<bool>) {
+    let mut errors = vec![false; g.cells.len()];
+    let mut first_error = None;
+    let mut printed = Vec::new();
+    for (i, cell) in g.cells.iter().enumerate() {
+        let text = cell.value().trim();
+        if text.is_empty() {
+            printed.push("?".to_string());
+            continue;
+        }
+        match parse(text) {
+            Ok(e) => printed.push(inline(&e, glyphs)),
+            Err(e) => {
+                errors[i] = true;
+                printed.push("?".to_string());
+                let cols = g.cols.max(1);
+                first_error.get_or_insert(format!(
+                    "row {}, column {}: {}",
+                    i / cols + 1,
+                    i % cols + 1,
+                    e.message
+                ));
+            }
+        }
+    }
+    if let Some(message) = first_error {
+        return (Interpretation::Error(message), errors);
+    }
+    if g.cells.iter().all(|c| c.value().trim().is_empty()) {
+        return (Interpretation::Empty, errors);
+    }
+    let rows: Vec<Vec<String>> = printed
+        .chunks(g.cols.max(1))
+        .map(<[String]>::to_vec)
+        .collect();
+    (Interpretation::Parsed(bracket_rows(&rows, glyphs)), errors)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn typed(a: &mut Answer, s: &str) {
+        for c in s.chars() {
+            a.edit(EditOp::Insert(c), Glyphs::Unicode);
+        }
+    }
+
+    #[test]
+    fn a_line_is_echoed_as_it_is_read() {
+        let mut a = Answer::new(None);
+        assert_eq!(a.submission(), Err("type an answer first".into()));
+        typed(&mut a, "2*theta^2");
+        assert_eq!(a.interpretation, Interpretation::Parsed(vec!["2θ²".into()]));
+        typed(&mut a, " +");
+        assert!(
+            matches!(&a.interpretation, Interpretation::Error(m) if m.contains("at character"))
+        );
+        assert_eq!(a.submission(), Ok("2*theta^2 +".into()));
+    }
+
+    #[test]
+    fn a_grid_collects_cells_and_names_the_empty_one() {
+        let mut a = Answer::new(Some((2, 2)));
+        typed(&mut a, "cos(30deg)");
+        for s in ["-1/2", "1/2"] {
+            if let Some(g) = &mut a.grid {
+                g.step(1);
+            }
+            typed(&mut a, s);
+        }
+        assert_eq!(
+            a.submission(),
+            Err("row 2, column 2 is empty: fill every cell (Tab moves on)".into())
+        );
+        let Interpretation::Parsed(lines) = &a.interpretation else {
+            panic!("parsed")
+        };
+        assert_eq!(lines, &["⎡ cos(30°)  −1/2 ⎤", "⎣      1/2     ? ⎦"]);
+        if let Some(g) = &mut a.grid {
+            g.step(1);
+        }
+        typed(&mut a, "0.866+");
+        assert_eq!(a.cell_errors, vec![false, false, false, true]);
+        a.edit(EditOp::Backspace, Glyphs::Unicode);
+        assert_eq!(
+            a.submission(),
+            Ok("[[cos(30deg), -1/2], [1/2, 0.866]]".into())
+        );
+        a.toggle_grid(Glyphs::Unicode);
+        assert!(!a.use_grid);
+        assert_eq!(a.line.value(), "[[cos(30deg), -1/2], [1/2, 0.866]]");
+        a.line.set("[[1, 2], [3, 4]]");
+        a.toggle_grid(Glyphs::Unicode);
+        assert_eq!(a.submission(), Ok("[[1, 2], [3, 4]]".into()));
+    }
+
+    #[test]
+    fn grid_moves_wrap_around() {
+        let mut g = Grid::new(4, 4);
+        g.step(-1);
+        assert_eq!(g.current, 15);
+        g.step_row(1);
+        assert_eq!(g.current, 3);
+        g.step_row(-1);
+        assert_eq!(g.current, 15);
+        let mut empty = Grid::new(0, 0);
+        empty.step(3);
+        empty.step_row(-2);
+        assert!(empty.current_mut().is_none());
+    }
+}

@@ -1,0 +1,303 @@
+//! The tutor's whole state. `update` changes it, the views only read it.
+
+use super::answer::Answer;
+use super::course::Course;
+use super::editor::Editor;
+use super::formula::Glyphs;
+use super::history::History;
+use super::live::{Live, compute, evaluate};
+use super::matrix_view::Shown;
+use super::wireframe::{Mode, OrbitCamera};
+use crate::expr::Value;
+use crate::lesson::context::default_values;
+use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
+use crate::progress::{Store, Timestamp, Warning};
+
+/// How the tutor draws and what it counts time with.
+#[derive(Debug, Clone)]
+pub struct Config {
+    /// Unicode or plain ASCII text, brackets and borders.
+    pub glyphs: Glyphs,
+    /// Braille or ASCII wireframes.
+    pub wireframe: Mode,
+    /// Colours on (off for `NO_COLOR`): meaning is also carried by symbols and bold.
+    pub colors: bool,
+    /// The language of lesson texts (English when a text has no such language).
+    pub lang: String,
+    /// The clock progress events are stamped with.
+    pub clock: fn() -> Timestamp,
+}
+
+/// The screen under any overlay.
+#[derive(Debug, Clone)]
+pub enum Screen {
+    /// The list of lessons.
+    Map,
+    /// A lesson, at one step.
+    Lesson(Box<LessonView>),
+}
+
+/// The lesson map's selection.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct MapState {
+    /// The selected lesson.
+    pub selected: usize,
+    /// The keys move in the selected lesson's steps (else in the lessons).
+    pub in_steps: bool,
+    /// The selected step of the selected lesson.
+    pub step: usize,
+    /// Asking whether to reset the selected lesson.
+    pub confirm_reset: bool,
+}
+
+/// A window over the current screen.
+#[derive(Debug, Clone)]
+pub enum Overlay {
+    /// The keys of the context it was opened from.
+    Help {
+        /// The context whose keys are listed.
+        context: super::keys::Context,
+        /// Rows scrolled.
+        scroll: usize,
+    },
+    /// The calculator.
+    Scratch(Scratch),
+}
+
+/// The calculator: a line and the results so far.
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    /// The line being typed.
+    pub editor: Editor,
+    /// Each evaluated line and its result lines (or the error).
+    pub log: Vec<(String, Result<Vec<String>, String>)>,
+}
+
+/// Which panel of the lesson view takes the arrow keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Focus {
+    /// Choose and turn parameters.
+    Params,
+    /// Orbit the wireframe camera.
+    Camera,
+    /// Type the answer.
+    Answer,
+}
+
+/// A lesson open at one step.
+#[derive(Debug, Clone)]
+pub struct LessonView {
+    /// Index of the course.
+    pub course: usize,
+    /// Index of the step.
+    pub step: usize,
+    /// Every lesson param's value as shown (degrees for `unit = "deg"`).
+    pub values: Vec<f64>,
+    /// Index into the step's params of the one the keys turn.
+    pub param: usize,
+    /// The panel taking the keys.
+    pub focus: Focus,
+    /// The wireframe camera.
+    pub camera: OrbitCamera,
+    /// Symbolic forms instead of numbers.
+    pub symbolic: bool,
+    /// The step's values and scene at `values`.
+    pub live: Live,
+    /// The values shown before the last keystroke, to highlight what changed.
+    pub previous: Vec<Option<Shown>>,
+    /// The exercise's answer entry, when the step has an exercise.
+    pub answer: Option<Answer>,
+    /// First value shown in the value panel.
+    pub values_scroll: usize,
+    /// Lines of prose scrolled.
+    pub prose_scroll: usize,
+}
+
+/// A line for the status bar.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Notice {
+    /// What to say.
+    pub text: String,
+    /// A problem (shown with a warning mark) rather than information.
+    pub warning: bool,
+}
+
+/// Everything the tutor knows.
+#[derive(Debug)]
+pub struct App {
+    /// Drawing and clock settings.
+    pub config: Config,
+    /// The lessons, in order.
+    pub courses: Vec<Course>,
+    /// Lesson files that could not be loaded.
+    pub load_errors: Vec<String>,
+    /// The student's progress and its file.
+    pub store: Store,
+    /// What is on screen.
+    pub screen: Screen,
+    /// The map's selection (kept while a lesson is open).
+    pub map: MapState,
+    /// A window over the screen.
+    pub overlay: Option<Overlay>,
+    /// The status line's message, cleared by the next key.
+    pub notice: Option<Notice>,
+    /// A warning from opening the progress file, shown on the map until a lesson opens.
+    pub startup_warning: Option<String>,
+    /// Submitted answers.
+    pub answers: History,
+    /// Calculator lines.
+    pub calculations: History,
+    /// The tutor should end.
+    pub quit: bool,
+}
+
+impl App {
+    /// The tutor on the map, the lesson to resume selected.
+    pub fn new(
+        courses: Vec<Course>,
+        load_errors: Vec<String>,
+        store: Store,
+        warning: Option<Warning>,
+        config: Config,
+    ) -> Self {
+        let last = store.progress().last_lesson.clone();
+        let selected = last
+            .and_then(|id| courses.iter().position(|c| c.lesson.id == id))
+            .unwrap_or(0);
+        App {
+            config,
+            courses,
+            load_errors,
+            store,
+            screen: Screen::Map,
+            map: MapState {
+                selected,
+                ..MapState::default()
+            },
+            overlay: None,
+            notice: None,
+            startup_warning: warning.map(|w| w.to_string()),
+            answers: History::default(),
+            calculations: History::default(),
+            quit: false,
+        }
+    }
+
+    /// The current time, from the configured clock.
+    pub fn now(&self) -> Timestamp {
+        (self.config.clock)()
+    }
+
+    /// The open lesson, if one is open.
+    pub fn lesson(&self) -> Option<&LessonView> {
+        match &self.screen {
+            Screen::Lesson(l) => Some(l),
+            Screen::Map => None,
+        }
+    }
+}
+
+impl LessonView {
+    /// `course` open at `step` with the params at their starting values.
+    pub fn open(course_index: usize, course: &Course, step: usize, store: &Store) -> Self {
+        let step = step.min(course.lesson.steps.len().saturating_sub(1));
+        let mut view = LessonView {
+            course: course_index,
+            step,
+            values: default_values(&course.lesson),
+            param: 0,
+            focus: Focus::Params,
+            camera: OrbitCamera::default(),
+            symbolic: false,
+            live: Live {
+                values: Vec::new(),
+                scene: None,
+            },
+            previous: Vec::new(),
+            answer: None,
+            values_scroll: 0,
+            prose_scroll: 0,
+        };
+        view.enter_step(course, step, store);
+        view
+    }
+
+    /// Moves to `step`: recomputes what it shows and starts a fresh answer.
+    pub fn enter_step(&mut self, course: &Course, step: usize, store: &Store) {
+        self.step = step;
+        self.param = 0;
+        self.focus = Focus::Params;
+        self.values_scroll = 0;
+        self.prose_scroll = 0;
+        self.recompute(course);
+        self.previous = self.current_shown();
+        self.answer = self
+            .step_of(course)
+            .and_then(|s| s.exercise.as_ref())
+            .map(|ex| {
+                let mut answer = Answer::new(grid_shape(course, ex, &self.values));
+                let record = store.progress().exercise(&course.lesson.id, &ex.id);
+                let hints = record.map_or(0, |r| r.hints as usize);
+                answer.hints_shown = hints.min(ex.hints.len());
+                answer.solution_shown = record.is_some_and(|r| r.revealed);
+                answer
+            });
+    }
+
+    /// The step definition.
+    pub fn step_of<'a>(&self, course: &'a Course) -> Option<&'a Step> {
+        course.lesson.steps.get(self.step)
+    }
+
+    /// Recomputes the live values and scene at the current param values.
+    pub fn recompute(&mut self, course: &Course) {
+        if let Some(step) = course.lesson.steps.get(self.step) {
+            self.live = compute(course, step, &self.values);
+        }
+    }
+
+    /// The values now shown, for highlighting changes after the next keystroke.
+    pub fn current_shown(&self) -> Vec<Option<Shown>> {
+        self.live
+            .values
+            .iter()
+            .map(|v| v.value.clone().ok())
+            .collect()
+    }
+
+    /// The indices into the lesson's params of those this step lets the student turn.
+    pub fn step_params(&self, course: &Course) -> Vec<usize> {
+        let all = &course.lesson.params;
+        match self.step_of(course).and_then(|s| s.params.as_ref()) {
+            Some(names) => names
+                .iter()
+                .filter_map(|n| all.iter().position(|p| &p.name == n))
+                .collect(),
+            None => (0..all.len()).collect(),
+        }
+    }
+}
+
+/// The grid shape of an exercise's expected answer at `values`: 4x4 or 3x3 for a matrix.
+fn grid_shape(course: &Course, ex: &Exercise, values: &[f64]) -> Option<(usize, usize)> {
+    match evaluate(course, &ex.answer, values) {
+        Ok(Value::Mat4(_)) => Some((4, 4)),
+        Ok(Value::Mat3(_)) => Some((3, 3)),
+        _ => None,
+    }
+}
+
+/// Wrong attempts after which an exercise's solution may be shown.
+pub fn reveal_after(ex: &Exercise) -> u32 {
+    ex.reveal_after.unwrap_or(DEFAULT_REVEAL_AFTER)
+}
+
+/// A param's value as shown, with its unit: `30°`, `0.5 rad`, `1.5`.
+pub fn param_text(p: &Param, value: f64) -> String {
+    let n = crate::expr::value::fmt_num(value);
+    match p.unit {
+        crate::lesson::schema::Unit::Deg => format!("{n}°"),
+        crate::lesson::schema::Unit::Rad => format!("{n} rad"),
+        crate::lesson::schema::Unit::None => n,
+    }
+}

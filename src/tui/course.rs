@@ -1,0 +1,103 @@
+//! The lessons the tutor offers: each parsed lesson with its defs expanded once.
+
+use std::path::Path;
+
+use crate::lesson::context::Defs;
+use crate::lesson::load::{embedded, from_paths, parse_all};
+use crate::lesson::{Lesson, Loaded};
+use crate::progress::LessonOutline;
+
+/// One lesson as the tutor uses it.
+#[derive(Debug, Clone)]
+pub struct Course {
+    /// The lesson as loaded.
+    pub lesson: Lesson,
+    /// Its defs, expanded; the message when they cannot be (a cycle, a parse error).
+    pub defs: Result<Defs, String>,
+}
+
+impl Course {
+    /// A loaded lesson, its defs expanded.
+    pub fn new(loaded: Loaded) -> Self {
+        let defs =
+            Defs::new(&loaded.lesson.defs).map_err(|(name, msg)| format!("def '{name}': {msg}"));
+        Course {
+            lesson: loaded.lesson,
+            defs,
+        }
+    }
+
+    /// How many steps have an exercise: the score's denominator.
+    pub fn exercises(&self) -> u32 {
+        let n = self
+            .lesson
+            .steps
+            .iter()
+            .filter(|s| s.exercise.is_some())
+            .count();
+        u32::try_from(n).unwrap_or(u32::MAX)
+    }
+
+    /// The lesson's title in `lang` (English when it has none in `lang`).
+    pub fn title(&self, lang: &str) -> &str {
+        self.lesson.title.get(lang)
+    }
+
+    /// What `gimbal list` needs to know of the lesson.
+    pub fn outline(&self, lang: &str) -> LessonOutline<'_> {
+        LessonOutline {
+            id: &self.lesson.id,
+            title: self.title(lang),
+            exercises: self.exercises(),
+            steps: u32::try_from(self.lesson.steps.len()).unwrap_or(u32::MAX),
+        }
+    }
+}
+
+/// The lessons in `dir` (or the shipped ones), in their order, and a message for each
+/// file that could not be read or parsed. Lessons without steps are left out.
+pub fn load(dir: Option<&Path>) -> (Vec<Course>, Vec<String>) {
+    let sources = match dir {
+        Some(d) => match from_paths(&[d.to_path_buf()]) {
+            Ok(s) => s,
+            Err(e) => return (Vec::new(), vec![e.to_string()]),
+        },
+        None => embedded(),
+    };
+    let (loaded, problems) = parse_all(sources);
+    let mut errors: Vec<String> = problems.iter().map(ToString::to_string).collect();
+    let mut courses = Vec::new();
+    for l in loaded {
+        if l.lesson.steps.is_empty() {
+            errors.push(format!("{}: the lesson has no steps", l.source.path));
+        } else {
+            courses.push(Course::new(l));
+        }
+    }
+    (courses, errors)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_lessons_load() {
+        let (courses, errors) = load(None);
+        assert!(errors.is_empty(), "{errors:?}");
+        let z = courses
+            .iter()
+            .find(|c| c.lesson.id == "rotation-z")
+            .expect("rotation-z ships");
+        assert!(z.defs.is_ok());
+        assert_eq!(z.exercises(), 4);
+        assert_eq!(z.outline("ko").title, "z축 회전");
+    }
+
+    #[test]
+    fn a_missing_directory_is_a_message() {
+        let (courses, errors) = load(Some(Path::new("/nonexistent/gimbal-lessons")));
+        assert!(courses.is_empty());
+        assert_eq!(errors.len(), 1);
+    }
+}

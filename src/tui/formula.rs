@@ -1,0 +1,346 @@
+//! The Unicode formula printer: an expression's syntax tree as a reader would write it.
+//!
+//! `theta` is `θ`, `x^2` is `x²`, `inverse(R)` is `R⁻¹`, `transpose(R)` is `Rᵀ`,
+//! `sqrt(x)` is `√x`, `a * b` is `a·b` (`2θ` for a number times a name), `a - b` is
+//! `a − b`, `a / b` is `a/b`, `30deg` is `30°`, and a matrix literal prints on several
+//! lines in aligned brackets ([`block`]). With [`Glyphs::Ascii`] the same trees print in
+//! plain ASCII (`theta`, `x^2`, `sqrt(x)`, `*`), for terminals without Unicode.
+
+use crate::expr::print::display_name;
+use crate::expr::{BinOp, Expr, ExprKind};
+
+/// Which characters formulas are written with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Glyphs {
+    /// θ, ², √, ·, −, ⎡ ⎤.
+    Unicode,
+    /// Plain ASCII only.
+    Ascii,
+}
+
+fn precedence(e: &Expr) -> u8 {
+    match &e.kind {
+        ExprKind::Binary(BinOp::Eq, ..) => 1,
+        ExprKind::Binary(BinOp::Add | BinOp::Sub, ..) => 2,
+        ExprKind::Binary(BinOp::Mul | BinOp::Div, ..) => 3,
+        ExprKind::Neg(_) => 4,
+        ExprKind::Binary(BinOp::Pow, ..) => 5,
+        ExprKind::Call { name, args, .. } if postfix(name, args.len()).is_some() => 5,
+        ExprKind::Call { name, args, .. } if name == "sqrt" && args.len() == 1 => 5,
+        _ => 6,
+    }
+}
+
+/// Calls written as a postfix mark on their argument: `Rᵀ`, `R⁻¹`.
+fn postfix(name: &str, arity: usize) -> Option<(&'static str, &'static str)> {
+    match (name, arity) {
+        ("transpose", 1) => Some(("ᵀ", "^T")),
+        ("inverse", 1) => Some(("⁻¹", "^-1")),
+        _ => None,
+    }
+}
+
+/// The superscript form of an integer exponent's text, if every character has one.
+fn superscript(text: &str) -> Option<String> {
+    text.chars()
+        .map(|c| match c {
+            '0' => Some('⁰'),
+            '1' => Some('¹'),
+            '2' => Some('²'),
+            '3' => Some('³'),
+            '4' => Some('⁴'),
+            '5' => Some('⁵'),
+            '6' => Some('⁶'),
+            '7' => Some('⁷'),
+            '8' => Some('⁸'),
+            '9' => Some('⁹'),
+            '-' => Some('⁻'),
+            'n' => Some('ⁿ'),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The exponent's text when it is a whole number, `-n`, or the name `n`.
+fn simple_exponent(e: &Expr) -> Option<String> {
+    match &e.kind {
+        ExprKind::Number {
+            text,
+            degrees: false,
+            ..
+        } if text.chars().all(|c| c.is_ascii_digit()) => Some(text.clone()),
+        ExprKind::Neg(inner) => simple_exponent(inner)
+            .filter(|t| t != "n")
+            .map(|t| format!("-{t}")),
+        ExprKind::Var(n) if n == "n" => Some("n".into()),
+        _ => None,
+    }
+}
+
+/// `θ` or `θ²`: what a number can stand right before (`2θ`, `2θ²`).
+fn is_name_or_power_of_one(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Var(_) => true,
+        ExprKind::Binary(BinOp::Pow, base, _) => matches!(base.kind, ExprKind::Var(_)),
+        _ => false,
+    }
+}
+
+/// The expression on one line.
+pub fn inline(e: &Expr, glyphs: Glyphs) -> String {
+    Printer { glyphs }.expr(e)
+}
+
+/// The expression for a display: a matrix literal (a list of equally long lists) as
+/// rows in aligned brackets, anything else as one line.
+pub fn block(e: &Expr, glyphs: Glyphs) -> Vec<String> {
+    let p = Printer { glyphs };
+    match matrix_rows(e) {
+        Some(rows) => {
+            let cells: Vec<Vec<String>> = rows
+                .iter()
+                .map(|r| r.iter().map(|c| p.expr(c)).collect())
+                .collect();
+            bracket_rows(&cells, glyphs)
+        }
+        None => vec![p.expr(e)],
+    }
+}
+
+/// The rows of a matrix literal: at least two rows, all lists of the same length ≥ 1.
+fn matrix_rows(e: &Expr) -> Option<Vec<&[Expr]>> {
+    let ExprKind::List(rows) = &e.kind else {
+        return None;
+    };
+    let rows: Vec<&[Expr]> = rows
+        .iter()
+        .map(|r| match &r.kind {
+            ExprKind::List(items) => Some(items.as_slice()),
+            _ => None,
+        })
+        .collect::<Option<_>>()?;
+    let cols = rows.first()?.len();
+    (rows.len() >= 2 && cols >= 1 && rows.iter().all(|r| r.len() == cols)).then_some(rows)
+}
+
+/// Cells laid out in right-aligned columns between bracket pieces, one string per row.
+pub fn bracket_rows(cells: &[Vec<String>], glyphs: Glyphs) -> Vec<String> {
+    let cols = cells.iter().map(Vec::len).max().unwrap_or(0);
+    let width = |s: &str| unicode_width::UnicodeWidthStr::width(s);
+    let widths: Vec<usize> = (0..cols)
+        .map(|c| {
+            cells
+                .iter()
+                .filter_map(|r| r.get(c))
+                .map(|s| width(s))
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let last = cells.len().saturating_sub(1);
+    cells
+        .iter()
+        .enumerate()
+        .map(|(i, row)| {
+            let (open, close) = bracket_pieces(i, last, glyphs);
+            let body: Vec<String> = widths
+                .iter()
+                .enumerate()
+                .map(|(c, w)| {
+                    let s = row.get(c).map_or("", String::as_str);
+                    format!("{}{s}", " ".repeat(w.saturating_sub(width(s))))
+                })
+                .collect();
+            format!("{open} {} {close}", body.join("  "))
+        })
+        .collect()
+}
+
+/// The bracket characters for row `i` of rows `0..=last`.
+pub fn bracket_pieces(i: usize, last: usize, glyphs: Glyphs) -> (&'static str, &'static str) {
+    match (glyphs, i) {
+        (Glyphs::Unicode, 0) if last == 0 => ("[", "]"),
+        (Glyphs::Unicode, 0) => ("⎡", "⎤"),
+        (Glyphs::Unicode, i) if i == last => ("⎣", "⎦"),
+        (Glyphs::Unicode, _) => ("⎢", "⎥"),
+        (Glyphs::Ascii, i) if i == 0 || i == last => ("[", "]"),
+        (Glyphs::Ascii, _) => ("|", "|"),
+    }
+}
+
+struct Printer {
+    glyphs: Glyphs,
+}
+
+impl Printer {
+    fn pick<'a>(&self, unicode: &'a str, ascii: &'a str) -> &'a str {
+        match self.glyphs {
+            Glyphs::Unicode => unicode,
+            Glyphs::Ascii => ascii,
+        }
+    }
+
+    fn wrap(&self, child: &Expr, min: u8) -> String {
+        if precedence(child) < min {
+            format!("({})", self.expr(child))
+        } else {
+            self.expr(child)
+        }
+    }
+
+    fn name(&self, n: &str) -> String {
+        match self.glyphs {
+            Glyphs::Unicode => display_name(n),
+            Glyphs::Ascii => n.to_string(),
+        }
+    }
+
+    fn expr(&self, e: &Expr) -> String {
+        match &e.kind {
+            ExprKind::Number { text, degrees, .. } => {
+                if *degrees {
+                    format!("{text}{}", self.pick("°", "deg"))
+                } else {
+                    text.clone()
+                }
+            }
+            ExprKind::Var(n) => self.name(n),
+            ExprKind::Neg(inner) => format!("{}{}", self.pick("−", "-"), self.wrap(inner, 4)),
+            ExprKind::Binary(op, a, b) => self.binary(e, *op, a, b),
+            ExprKind::Call { name, args, .. } => self.call(name, args),
+            ExprKind::List(items) => {
+                let a: Vec<String> = items.iter().map(|i| self.expr(i)).collect();
+                format!("[{}]", a.join(", "))
+            }
+            ExprKind::Field(inner, f) => format!("{}.{f}", self.wrap(inner, 6)),
+        }
+    }
+
+    fn binary(&self, e: &Expr, op: BinOp, a: &Expr, b: &Expr) -> String {
+        let p = precedence(e);
+        match op {
+            BinOp::Pow => {
+                let base = self.wrap(a, 6);
+                match (
+                    self.glyphs,
+                    simple_exponent(b).and_then(|t| superscript(&t)),
+                ) {
+                    (Glyphs::Unicode, Some(sup)) => format!("{base}{sup}"),
+                    _ => format!("{base}^{}", self.wrap(b, 6)),
+                }
+            }
+            BinOp::Mul => {
+                let left = self.wrap(a, p);
+                let right = self.wrap(b, p + 1);
+                let juxtapose = matches!(a.kind, ExprKind::Number { degrees: false, .. })
+                    && is_name_or_power_of_one(b)
+                    && self.glyphs == Glyphs::Unicode;
+                if juxtapose {
+                    format!("{left}{right}")
+                } else {
+                    format!("{left}{}{right}", self.pick("·", "*"))
+                }
+            }
+            BinOp::Div => format!("{}/{}", self.wrap(a, p), self.wrap(b, p + 1)),
+            BinOp::Add => format!("{} + {}", self.wrap(a, p), self.wrap(b, p)),
+            BinOp::Sub => format!(
+                "{} {} {}",
+                self.wrap(a, p),
+                self.pick("−", "-"),
+                self.wrap(b, p + 1)
+            ),
+            BinOp::Eq => format!("{} = {}", self.wrap(a, 2), self.wrap(b, 2)),
+        }
+    }
+
+    fn call(&self, name: &str, args: &[Expr]) -> String {
+        if let (Some((uni, ascii)), [arg]) = (postfix(name, args.len()), args) {
+            return format!("{}{}", self.wrap(arg, 6), self.pick(uni, ascii));
+        }
+        match (name, args, self.glyphs) {
+            ("sqrt", [arg], Glyphs::Unicode) => format!("√{}", self.wrap(arg, 6)),
+            ("abs", [arg], _) => format!("|{}|", self.expr(arg)),
+            ("norm" | "length", [arg], Glyphs::Unicode) => format!("‖{}‖", self.expr(arg)),
+            _ => {
+                let a: Vec<String> = args.iter().map(|x| self.expr(x)).collect();
+                format!("{name}({})", a.join(", "))
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::parse;
+
+    fn uni(s: &str) -> String {
+        inline(&parse(s).unwrap(), Glyphs::Unicode)
+    }
+
+    fn ascii(s: &str) -> String {
+        inline(&parse(s).unwrap(), Glyphs::Ascii)
+    }
+
+    #[test]
+    fn greek_superscripts_roots_and_products() {
+        assert_eq!(uni("x*cos(theta) - y*sin(theta)"), "x·cos(θ) − y·sin(θ)");
+        assert_eq!(uni("x^2 + y^-1"), "x² + y⁻¹");
+        assert_eq!(uni("(a+b)^2"), "(a + b)²");
+        assert_eq!(uni("x^(1/2)"), "x^(1/2)");
+        assert_eq!(uni("sqrt(2)/2"), "√2/2");
+        assert_eq!(uni("sqrt(x + 1)"), "√(x + 1)");
+        assert_eq!(uni("2*theta"), "2θ");
+        assert_eq!(uni("2*(a+b)"), "2·(a + b)");
+        assert_eq!(uni("(a + b)/(c - d)"), "(a + b)/(c − d)");
+        assert_eq!(uni("-theta"), "−θ");
+        assert_eq!(uni("rot_z(30deg)"), "rot_z(30°)");
+        assert_eq!(uni("inverse(rot_z(theta))"), "rot_z(θ)⁻¹");
+        assert_eq!(uni("transpose(R) * R"), "Rᵀ·R");
+        assert_eq!(uni("norm(v) + abs(x)"), "‖v‖ + |x|");
+        assert_eq!(uni("a == b"), "a = b");
+        assert_eq!(uni("a - (b - c)"), "a − (b − c)");
+        assert_eq!(uni("x^n"), "xⁿ");
+    }
+
+    #[test]
+    fn ascii_stays_ascii() {
+        for s in [
+            "x*cos(theta) - y*sin(theta)",
+            "x^2 + sqrt(y)",
+            "inverse(R) * transpose(R)",
+            "30deg",
+            "norm(v)",
+        ] {
+            let out = ascii(s);
+            assert!(out.is_ascii(), "{out}");
+        }
+        assert_eq!(ascii("x^2 + sqrt(y)"), "x^2 + sqrt(y)");
+        assert_eq!(ascii("inverse(R)"), "R^-1");
+        assert_eq!(ascii("2*theta"), "2*theta");
+    }
+
+    #[test]
+    fn matrices_print_in_aligned_brackets() {
+        let e = parse("[[cos(theta), -sin(theta)], [sin(theta), cos(theta)]]").unwrap();
+        assert_eq!(
+            block(&e, Glyphs::Unicode),
+            ["⎡ cos(θ)  −sin(θ) ⎤", "⎣ sin(θ)   cos(θ) ⎦"]
+        );
+        assert_eq!(
+            block(
+                &parse("[[1, 0, 0], [0, 1, 0], [0, 0, 1]]").unwrap(),
+                Glyphs::Ascii
+            ),
+            ["[ 1  0  0 ]", "| 0  1  0 |", "[ 0  0  1 ]"]
+        );
+        assert_eq!(
+            block(&parse("[1, 2, 3]").unwrap(), Glyphs::Unicode),
+            ["[1, 2, 3]"]
+        );
+        assert_eq!(
+            block(&parse("[[1, 2], [3]]").unwrap(), Glyphs::Unicode),
+            ["[[1, 2], [3]]"]
+        );
+    }
+}

@@ -1,0 +1,157 @@
+//! What a step shows at the current parameter values: its `show` values and its
+//! wireframe scene, computed through the lesson's defs and the expression language.
+
+use glam::DMat4;
+
+use super::course::Course;
+use super::matrix_view::Shown;
+use super::wireframe::{Model, Scene};
+use crate::expr::{Value, eval};
+use crate::lesson::context::param_env;
+use crate::lesson::formula::Formula;
+use crate::lesson::schema::{Step, Wireframe};
+use crate::math::{quat, rotation};
+
+/// One `show` entry, evaluated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LiveValue {
+    /// The label the lesson gives it.
+    pub label: String,
+    /// The value, or why it cannot be computed here.
+    pub value: Result<Shown, String>,
+    /// The lesson's symbolic form, if it gives one.
+    pub symbolic: Option<String>,
+}
+
+/// Everything live on a step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Live {
+    /// The step's `show` values, in order.
+    pub values: Vec<LiveValue>,
+    /// The wireframe, if the step has one, or why it cannot be drawn.
+    pub scene: Option<Result<Scene, String>>,
+}
+
+/// The panel form of a value.
+pub fn shown(v: Value) -> Shown {
+    match v {
+        Value::Scalar(x) => Shown::Scalar(x),
+        Value::Vec3(x) => Shown::Vec3(x),
+        Value::Vec4(x) => Shown::Vec4(x),
+        Value::Mat3(x) => Shown::Mat3(x),
+        Value::Mat4(x) => Shown::Mat4(x),
+        Value::Quat(x) => Shown::Quat(x),
+        Value::Bool(x) => Shown::Bool(x),
+    }
+}
+
+/// Evaluates `f` with the course's defs at the shown param values.
+pub fn evaluate(course: &Course, f: &Formula, values: &[f64]) -> Result<Value, String> {
+    let defs = course.defs.as_ref().map_err(Clone::clone)?;
+    let e = defs.formula(f).map_err(|e| e.message)?;
+    let env = param_env(&course.lesson.params, values);
+    eval(&e, &env).map_err(|e| e.message)
+}
+
+/// The step's live values and scene at `values` (one per lesson param, as shown).
+pub fn compute(course: &Course, step: &Step, values: &[f64]) -> Live {
+    let values_shown = step
+        .show
+        .iter()
+        .map(|s| LiveValue {
+            label: s.label.clone(),
+            value: evaluate(course, &s.expr, values).map(shown),
+            symbolic: s.symbolic.clone(),
+        })
+        .collect();
+    Live {
+        values: values_shown,
+        scene: step.wireframe.as_ref().map(|w| scene(course, w, values)),
+    }
+}
+
+/// A transform value as a 4x4 matrix: mat4 as is, mat3 and quaternions as rotations.
+pub fn transform_matrix(v: Value) -> Result<DMat4, String> {
+    match v {
+        Value::Mat4(m) => Ok(m),
+        Value::Mat3(m) => Ok(rotation::homogeneous(m)),
+        Value::Quat(q) => quat::to_mat3(q)
+            .map(rotation::homogeneous)
+            .map_err(|e| e.to_string()),
+        other => Err(format!(
+            "the transform is {}, not a mat4, mat3 or quat",
+            other.ty().with_article()
+        )),
+    }
+}
+
+fn point(course: &Course, f: &Formula, values: &[f64], what: &str) -> Result<glam::DVec3, String> {
+    match evaluate(course, f, values)? {
+        Value::Vec3(p) => Ok(p),
+        other => Err(format!(
+            "the {what} is {}, not a vec3",
+            other.ty().with_article()
+        )),
+    }
+}
+
+fn scene(course: &Course, w: &Wireframe, values: &[f64]) -> Result<Scene, String> {
+    let model =
+        Model::by_name(&w.model).ok_or_else(|| format!("there is no model '{}'", w.model))?;
+    let transform = transform_matrix(evaluate(course, &w.transform, values)?)?;
+    let rotation_axis = match &w.rotation_axis {
+        Some([a, b]) => Some((
+            point(course, a, values, "rotation axis point")?,
+            point(course, b, values, "rotation axis point")?,
+        )),
+        None => None,
+    };
+    let pivot = match &w.pivot {
+        Some(p) => Some(point(course, p, values, "pivot")?),
+        None => None,
+    };
+    Ok(Scene {
+        transform,
+        axes: w.axes,
+        ghost: w.ghost,
+        rotation_axis,
+        pivot,
+        ..Scene::new(model)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tui::course::load;
+
+    #[test]
+    fn the_reference_lesson_computes_every_step() {
+        let (courses, _) = load(None);
+        let c = courses
+            .iter()
+            .find(|c| c.lesson.id == "rotation-z")
+            .expect("ships");
+        let values = crate::lesson::context::default_values(&c.lesson);
+        for step in &c.lesson.steps {
+            let live = compute(c, step, &values);
+            assert!(live.values.iter().all(|v| v.value.is_ok()), "{}", step.id);
+            if let Some(s) = &live.scene {
+                assert!(s.is_ok(), "{}", step.id);
+            }
+        }
+        let first = compute(c, &c.lesson.steps[0], &values);
+        let Some(Ok(scene)) = &first.scene else {
+            panic!("a scene")
+        };
+        assert!(scene.pivot.is_some() && scene.rotation_axis.is_some() && scene.ghost);
+    }
+
+    #[test]
+    fn transforms_of_every_kind_become_matrices() {
+        assert!(transform_matrix(Value::Quat(glam::DQuat::IDENTITY)).is_ok());
+        assert!(transform_matrix(Value::Quat(glam::DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0))).is_err());
+        assert!(transform_matrix(Value::Mat3(glam::DMat3::IDENTITY)).is_ok());
+        assert!(transform_matrix(Value::Scalar(1.0)).is_err());
+    }
+}

@@ -1,0 +1,66 @@
+//! The one place the state changes: `update(app, action)` applies an action and returns
+//! the effects the outside world must carry out (save the progress file, quit). It does
+//! no I/O itself, so tests drive it with plain lists of actions.
+
+mod answer;
+mod lesson;
+mod map;
+mod overlay;
+
+use super::action::{Action, Effect};
+use super::app::{App, Notice, Overlay, Screen};
+use super::keys;
+
+/// Applies `action`; the effects say what to do next (in order).
+pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
+    let mut fx = Vec::new();
+    app.notice = None;
+    if let Screen::Lesson(l) = &mut app.screen {
+        // Highlights show what the last keystroke changed, so each key starts afresh.
+        l.previous = l.current_shown();
+    }
+    match action {
+        Action::Quit => {
+            app.quit = true;
+            fx.push(Effect::Quit);
+        }
+        Action::Help if app.overlay.is_none() => {
+            app.overlay = Some(Overlay::Help {
+                context: keys::context(app),
+                scroll: 0,
+            });
+        }
+        Action::Scratchpad if app.overlay.is_none() => {
+            app.overlay = Some(Overlay::Scratch(Default::default()));
+        }
+        action => match (&app.overlay, &app.screen) {
+            (Some(Overlay::Help { .. }), _) => overlay::help(app, action),
+            (Some(Overlay::Scratch(_)), _) => overlay::scratch(app, action),
+            (None, Screen::Map) => map::update(app, action, &mut fx),
+            (None, Screen::Lesson(_)) => lesson::update(app, action, &mut fx),
+        },
+    }
+    fx
+}
+
+/// Sets the status line.
+fn tell(app: &mut App, text: impl Into<String>) {
+    app.notice = Some(Notice {
+        text: text.into(),
+        warning: false,
+    });
+}
+
+/// Sets the status line to a problem.
+fn warn(app: &mut App, text: impl Into<String>) {
+    app.notice = Some(Notice {
+        text: text.into(),
+        warning: true,
+    });
+}
+
+/// `index + by`, kept in `0..len` (0 when empty).
+fn moved(index: usize, by: i32, len: usize) -> usize {
+    let target = index as i64 + i64::from(by);
+    target.clamp(0, len.saturating_sub(1) as i64) as usize
+}

@@ -1,0 +1,181 @@
+//! Answering an exercise: typing, submitting (judged by the lesson layer), hints and
+//! the solution. Graded attempts, hints and reveals are recorded; invalid input is not.
+
+use super::tell;
+use crate::check::{Status, Verdict};
+use crate::lesson::context::param_env;
+use crate::lesson::exercise::prepare;
+use crate::tui::action::{Action, Effect};
+use crate::tui::app::{App, Focus, Screen, reveal_after};
+
+pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
+    let glyphs = app.config.glyphs;
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    let Some(answer) = &mut view.answer else {
+        view.focus = crate::tui::app::Focus::Params;
+        return;
+    };
+    match action {
+        Action::Back => view.focus = Focus::Params,
+        Action::Edit(op) => answer.edit(op, glyphs),
+        Action::Paste(text) => {
+            answer.editor_mut().paste(&text);
+            answer.refresh(glyphs);
+        }
+        Action::History(by) if !answer.use_grid => {
+            let current = answer.line.value().to_string();
+            let entry = if by < 0 {
+                app.answers.prev(&current)
+            } else {
+                app.answers.next()
+            };
+            if let Some(text) = entry.map(str::to_string) {
+                answer.line.set(&text);
+                answer.refresh(glyphs);
+            }
+        }
+        Action::Cell(by) => {
+            if let Some(g) = &mut answer.grid {
+                g.step(by);
+            }
+        }
+        Action::CellRow(by) => {
+            if let Some(g) = &mut answer.grid {
+                g.step_row(by);
+            }
+        }
+        Action::ToggleGrid => {
+            if answer.grid.is_some() {
+                answer.toggle_grid(glyphs);
+            } else {
+                tell(app, "This answer is not a matrix: it is typed on one line.");
+            }
+        }
+        Action::Hint => hint(app, fx),
+        Action::Reveal => reveal(app, fx),
+        Action::Submit => submit(app, fx),
+        _ => {}
+    }
+}
+
+/// Judges what is typed; records a graded attempt (and the step done when right).
+fn submit(app: &mut App, fx: &mut Vec<Effect>) {
+    let now = app.now();
+    let lang = app.config.lang.clone();
+    let App {
+        courses,
+        screen,
+        store,
+        answers,
+        ..
+    } = app;
+    let Screen::Lesson(view) = screen else { return };
+    let Some(course) = courses.get(view.course) else {
+        return;
+    };
+    let Some(step) = course.lesson.steps.get(view.step) else {
+        return;
+    };
+    let (Some(ex), Some(answer)) = (&step.exercise, &mut view.answer) else {
+        return;
+    };
+    let text = match answer.submission() {
+        Ok(t) => t,
+        Err(why) => {
+            answer.verdict = Some(Verdict::new(Status::Invalid, None, why));
+            return;
+        }
+    };
+    answers.push(&text);
+    let env = param_env(&course.lesson.params, &view.values);
+    let judged = match &course.defs {
+        Ok(defs) => prepare(&course.lesson, defs, ex, &env, &lang)
+            .and_then(|p| p.judge(&text))
+            .map_err(|e| e.to_string()),
+        Err(e) => Err(e.clone()),
+    };
+    let verdict = judged.unwrap_or_else(|e| {
+        Verdict::new(
+            Status::Invalid,
+            None,
+            format!("This exercise cannot be judged here ({e}); nothing was counted. Please tell the lesson's author."),
+        )
+    });
+    if verdict.status != Status::Invalid {
+        let correct = verdict.status == Status::Correct;
+        store.record_attempt(&course.lesson.id, &ex.id, correct, now);
+        if correct {
+            store.mark_step_done(&course.lesson.id, &step.id, now);
+            view.focus = Focus::Params;
+        }
+        fx.push(Effect::Save);
+    }
+    answer.verdict = Some(verdict);
+}
+
+/// Shows the next hint and records it.
+pub(super) fn hint(app: &mut App, fx: &mut Vec<Effect>) {
+    let now = app.now();
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    let ex = view.step_of(course).and_then(|s| s.exercise.as_ref());
+    let (Some(ex), Some(answer)) = (ex, &mut view.answer) else {
+        tell(app, "This step has no exercise, so no hints.");
+        return;
+    };
+    if answer.hints_shown >= ex.hints.len() {
+        let msg = if ex.hints.is_empty() {
+            "This exercise has no hints."
+        } else {
+            "That was the last hint."
+        };
+        tell(app, msg);
+        return;
+    }
+    answer.hints_shown += 1;
+    app.store.record_hint(&course.lesson.id, &ex.id, now);
+    fx.push(Effect::Save);
+}
+
+/// Shows the solution when the lesson allows it, and records that it was shown.
+pub(super) fn reveal(app: &mut App, fx: &mut Vec<Effect>) {
+    let now = app.now();
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    let ex = view.step_of(course).and_then(|s| s.exercise.as_ref());
+    let (Some(ex), Some(answer)) = (ex, &mut view.answer) else {
+        tell(app, "This step has no exercise.");
+        return;
+    };
+    if answer.solution_shown {
+        return;
+    }
+    let record = app.store.progress().exercise(&course.lesson.id, &ex.id);
+    let attempts = record.map_or(0, |r| r.attempts);
+    let solved = record.is_some_and(|r| r.solved);
+    let needed = reveal_after(ex);
+    if attempts < needed && !solved {
+        let left = needed - attempts;
+        let tries = if left == 1 { "try" } else { "tries" };
+        tell(
+            app,
+            format!(
+                "The solution shows after {needed} graded tries; {left} more {tries} first (t gives a hint)."
+            ),
+        );
+        return;
+    }
+    answer.solution_shown = true;
+    app.store.record_reveal(&course.lesson.id, &ex.id, now);
+    fx.push(Effect::Save);
+}

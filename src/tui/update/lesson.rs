@@ -1,0 +1,183 @@
+//! The lesson view: steps, parameters, camera, panels.
+
+use super::{answer, moved, tell, warn};
+use crate::tui::action::{Action, Effect};
+use crate::tui::app::{App, Focus, Screen, param_text};
+
+/// Camera turn per key, in radians.
+const ORBIT_STEP: f64 = 15.0 * std::f64::consts::PI / 180.0;
+/// Camera zoom per key.
+const ZOOM_FACTOR: f64 = 1.25;
+/// The most lines the prose can be scrolled.
+const MAX_PROSE_SCROLL: usize = 500;
+
+pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    if view.focus == Focus::Answer {
+        answer::update(app, action, fx);
+        return;
+    }
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    match action {
+        Action::Back => {
+            app.map.selected = view.course;
+            app.map.step = view.step;
+            app.screen = Screen::Map;
+        }
+        Action::Step(by) => step(app, by, fx),
+        Action::SelectParam(by) => {
+            let n = view.step_params(course).len();
+            view.param = moved(view.param, by, n);
+        }
+        Action::Turn { dir, fine } => turn(app, dir, fine),
+        Action::Orbit { yaw, pitch } => view
+            .camera
+            .orbit(f64::from(yaw) * ORBIT_STEP, f64::from(pitch) * ORBIT_STEP),
+        Action::Zoom(closer) => view.camera.zoom(if closer {
+            ZOOM_FACTOR
+        } else {
+            1.0 / ZOOM_FACTOR
+        }),
+        Action::ResetCamera => view.camera = Default::default(),
+        Action::ToggleSymbolic => {
+            if view.live.values.iter().any(|v| v.symbolic.is_some()) {
+                view.symbolic = !view.symbolic;
+            } else {
+                tell(
+                    app,
+                    "This step gives no symbolic form: the numbers are all there is.",
+                );
+            }
+        }
+        Action::Focus(forward) => {
+            let mut order = vec![Focus::Params];
+            if view.live.scene.is_some() {
+                order.push(Focus::Camera);
+            }
+            if view.answer.is_some() {
+                order.push(Focus::Answer);
+            }
+            let at = order.iter().position(|f| *f == view.focus).unwrap_or(0);
+            let n = order.len();
+            let next = if forward {
+                (at + 1) % n
+            } else {
+                (at + n - 1) % n
+            };
+            view.focus = order[next];
+        }
+        Action::Answer => {
+            if view.answer.is_some() {
+                view.focus = Focus::Answer;
+            } else {
+                tell(app, "This step has no exercise: press n for the next step.");
+            }
+        }
+        Action::Paste(text) => {
+            if view.answer.is_some() {
+                view.focus = Focus::Answer;
+                answer::update(app, Action::Paste(text), fx);
+            }
+        }
+        Action::Hint => answer::hint(app, fx),
+        Action::Reveal => answer::reveal(app, fx),
+        Action::ScrollValues(by) => {
+            view.values_scroll = moved(view.values_scroll, by, view.live.values.len());
+        }
+        Action::ScrollProse(by) => {
+            view.prose_scroll = moved(view.prose_scroll, by, MAX_PROSE_SCROLL + 1);
+        }
+        _ => {}
+    }
+}
+
+/// Turns the selected parameter by one step (or fine step) in `dir`, within its range.
+fn turn(app: &mut App, dir: i32, fine: bool) {
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    let Some(&index) = view.step_params(course).get(view.param) else {
+        tell(app, "This step has no parameters to turn.");
+        return;
+    };
+    let (Some(p), Some(value)) = (
+        course.lesson.params.get(index),
+        view.values.get(index).copied(),
+    ) else {
+        return;
+    };
+    let by = if fine { p.fine() } else { p.step };
+    let (lo, hi) = (p.min.min(p.max), p.max.max(p.min));
+    let target = value + f64::from(dir.signum()) * by;
+    let next = if target.is_finite() {
+        ((target.clamp(lo, hi)) * 1e9).round() / 1e9
+    } else {
+        value
+    };
+    let at_limit = next == value;
+    let label = p.label().to_string();
+    let shown = param_text(p, next);
+    if let Some(v) = view.values.get_mut(index) {
+        *v = next;
+    }
+    view.recompute(course);
+    if at_limit {
+        let end = if dir < 0 { "lowest" } else { "highest" };
+        tell(app, format!("{label} is at its {end} value, {shown}."));
+    }
+}
+
+/// Moves `by` steps; past the last step the lesson is finished and the map shows again.
+fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
+    let now = app.now();
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    let id = course.lesson.id.clone();
+    let steps = course.lesson.steps.len();
+    let Some(current) = view.step_of(course) else {
+        return;
+    };
+    if by > 0 {
+        if current.exercise.is_none() {
+            app.store.mark_step_done(&id, &current.id, now);
+            fx.push(Effect::Save);
+        }
+        if view.step + 1 >= steps {
+            app.store.finish_lesson(&id, now);
+            fx.push(Effect::Save);
+            let title = course.title(&app.config.lang).to_string();
+            app.map.selected = view.course;
+            app.map.step = view.step;
+            app.screen = Screen::Map;
+            tell(app, format!("You reached the end of “{title}”. Well done!"));
+            return;
+        }
+    } else if view.step == 0 {
+        tell(app, "This is the first step.");
+        return;
+    }
+    let target = moved(view.step, by, steps);
+    view.enter_step(course, target, &app.store);
+    app.store
+        .set_position(&id, u32::try_from(target).unwrap_or(0), now);
+    fx.push(Effect::Save);
+    if let Screen::Lesson(view) = &app.screen
+        && view.live.values.iter().any(|v| v.value.is_err())
+    {
+        warn(
+            app,
+            "Some values of this step cannot be computed; the lesson may need fixing (gimbal check).",
+        );
+    }
+}

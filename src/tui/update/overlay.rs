@@ -1,0 +1,115 @@
+//! The help window and the scratchpad.
+
+use super::moved;
+use crate::expr::{Env, ExprError, eval, parse};
+use crate::lesson::context::param_env;
+use crate::tui::action::Action;
+use crate::tui::app::{App, Overlay, Screen};
+use crate::tui::ascii::ascii;
+use crate::tui::formula::Glyphs;
+
+/// The most help rows that can be scrolled.
+const MAX_HELP_SCROLL: usize = 200;
+/// Calculator results kept.
+const LOG_LIMIT: usize = 50;
+
+pub(super) fn help(app: &mut App, action: Action) {
+    let Some(Overlay::Help { scroll, .. }) = &mut app.overlay else {
+        return;
+    };
+    match action {
+        Action::Select(by) => *scroll = moved(*scroll, by, MAX_HELP_SCROLL + 1),
+        Action::Back => app.overlay = None,
+        _ => {}
+    }
+}
+
+pub(super) fn scratch(app: &mut App, action: Action) {
+    let glyphs = app.config.glyphs;
+    let env = matches!(action, Action::Submit).then(|| lesson_env(app));
+    let App {
+        overlay,
+        calculations,
+        ..
+    } = app;
+    let Some(Overlay::Scratch(s)) = overlay else {
+        return;
+    };
+    match action {
+        Action::Back => *overlay = None,
+        Action::Edit(op) => s.editor.apply(op),
+        Action::Paste(text) => s.editor.paste(&text),
+        Action::History(by) => {
+            let current = s.editor.value().to_string();
+            let entry = if by < 0 {
+                calculations.prev(&current)
+            } else {
+                calculations.next()
+            };
+            if let Some(text) = entry.map(str::to_string) {
+                s.editor.set(&text);
+            }
+        }
+        Action::Submit => {
+            let line = s.editor.value().trim().to_string();
+            let Some(env) = &env else { return };
+            if line.is_empty() {
+                return;
+            }
+            calculations.push(&line);
+            let result = calculate(&line, env).map(|v| {
+                let text = v.pretty();
+                let text = match glyphs {
+                    Glyphs::Unicode => text,
+                    Glyphs::Ascii => ascii(&text),
+                };
+                text.lines().map(str::to_string).collect()
+            });
+            if s.log.len() == LOG_LIMIT {
+                s.log.drain(..1);
+            }
+            s.log.push((line, result));
+            s.editor.clear();
+        }
+        _ => {}
+    }
+}
+
+/// The names a calculation can use: the open lesson's params (at their values) and defs.
+struct LessonEnv {
+    env: Env,
+    defs: Option<crate::lesson::context::Defs>,
+}
+
+fn lesson_env(app: &App) -> LessonEnv {
+    match &app.screen {
+        Screen::Lesson(view) => match app.courses.get(view.course) {
+            Some(c) => LessonEnv {
+                env: param_env(&c.lesson.params, &view.values),
+                defs: c.defs.as_ref().ok().cloned(),
+            },
+            None => LessonEnv {
+                env: Env::new(),
+                defs: None,
+            },
+        },
+        Screen::Map => LessonEnv {
+            env: Env::new(),
+            defs: None,
+        },
+    }
+}
+
+fn calculate(line: &str, env: &LessonEnv) -> Result<crate::expr::Value, String> {
+    let render = |e: ExprError| e.render(line);
+    let parsed = parse(line).map_err(render)?;
+    let (expanded, uses_defs) = match &env.defs {
+        Some(d) => (
+            d.expand(&parsed),
+            parsed.variables().iter().any(|(n, _)| d.contains(n)),
+        ),
+        None => (parsed, false),
+    };
+    // An error inside a def's expansion has no place in the typed line: no caret then.
+    eval(&expanded, &env.env).map_err(|e| if uses_defs { e.message } else { render(e) })
+}

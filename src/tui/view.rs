@@ -1,0 +1,118 @@
+//! Drawing the app: a title bar, the screen (map or lesson), any window over it, and
+//! the status bar. Views only read the state; one widget per file below.
+
+mod confirm;
+mod exercise;
+mod help;
+mod lesson;
+mod map;
+mod params;
+mod prose;
+mod scene;
+mod scratch;
+mod section;
+mod status;
+mod theme;
+mod too_small;
+mod values;
+mod window;
+mod wrap;
+
+pub use theme::Theme;
+
+use ratatui::Frame;
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Position, Rect};
+use ratatui::text::{Line, Span};
+
+use super::app::{App, Overlay, Screen};
+use super::keys::context;
+
+/// The smallest terminal the tutor draws in; below it a message says so.
+pub const MIN_SIZE: (u16, u16) = (60, 18);
+
+/// Draws the whole app into the frame, placing the cursor when typing.
+pub fn draw(app: &App, frame: &mut Frame<'_>) {
+    let area = frame.area();
+    if let Some(p) = render(app, area, frame.buffer_mut()) {
+        frame.set_cursor_position(p);
+    }
+}
+
+/// Draws the app into `buf` over `area`; returns where the text cursor goes, if anywhere.
+pub fn render(app: &App, area: Rect, buf: &mut Buffer) -> Option<Position> {
+    let theme = Theme {
+        colors: app.config.colors,
+        glyphs: app.config.glyphs,
+    };
+    if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
+        too_small::render(MIN_SIZE, &theme, area, buf);
+        return None;
+    }
+    let title_area = Rect { height: 1, ..area };
+    let body = Rect {
+        y: area.y + 1,
+        height: area.height - 2,
+        ..area
+    };
+    let status_area = Rect {
+        y: area.bottom() - 1,
+        height: 1,
+        ..area
+    };
+    let (title, mut cursor) = match &app.screen {
+        Screen::Map => {
+            map::render(app, &theme, body, buf);
+            if app.map.confirm_reset
+                && let Some(c) = app.courses.get(app.map.selected)
+            {
+                confirm::render(c.title(&app.config.lang), &theme, body, buf);
+            }
+            ("Lesson map".to_string(), None)
+        }
+        Screen::Lesson(view) => {
+            let cursor = lesson::render(app, view, &theme, body, buf);
+            let title = app
+                .courses
+                .get(view.course)
+                .map_or_else(String::new, |c| lesson::title(view, c, app, &theme));
+            (title, cursor)
+        }
+    };
+    title_bar(&title, &theme, title_area, buf);
+    match &app.overlay {
+        Some(Overlay::Help { context, scroll }) => {
+            help::render(*context, *scroll, &theme, body, buf);
+            cursor = None;
+        }
+        Some(Overlay::Scratch(s)) => {
+            cursor = scratch::render(
+                s,
+                matches!(app.screen, Screen::Lesson(_)),
+                &theme,
+                body,
+                buf,
+            );
+        }
+        None => {}
+    }
+    status::render(app, context(app), &theme, status_area, buf);
+    cursor
+}
+
+fn title_bar(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let right = " ? help ";
+    let left = format!(" gimbal {} {title}", theme.pick("│", "|"));
+    let room = usize::from(area.width).saturating_sub(right.len());
+    let left: String = left.chars().take(room).collect();
+    let pad = room.saturating_sub(Span::raw(left.as_str()).width());
+    let line = Line::from(vec![
+        Span::styled(
+            left,
+            theme.bar().add_modifier(ratatui::style::Modifier::BOLD),
+        ),
+        Span::styled(" ".repeat(pad), theme.bar()),
+        Span::styled(right, theme.bar()),
+    ]);
+    buf.set_line(area.x, area.y, &line, area.width);
+}

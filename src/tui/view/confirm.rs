@@ -1,0 +1,31 @@
+//! The question before a lesson's progress is reset.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::Line;
+
+use super::theme::Theme;
+use super::window::window;
+use super::wrap::wrap_plain;
+
+/// Draws the question about resetting the lesson titled `title`.
+pub fn render(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let text = format!(
+        "Forget all progress of “{}”: steps done, tries, hints and solutions shown? This cannot be undone.",
+        theme.text(title)
+    );
+    let w = area.width.saturating_sub(4).min(60);
+    let body = wrap_plain(
+        &theme.text(&text),
+        theme.plain(),
+        usize::from(w.saturating_sub(4)),
+    );
+    let h = u16::try_from(body.len() + 4).unwrap_or(u16::MAX);
+    let inner = window(area, w, h, "Reset the lesson?", theme, buf);
+    let mut lines = body;
+    lines.push(Line::from(""));
+    lines.push(Line::styled("y: reset    n or Esc: keep it", theme.key()));
+    for (y, line) in (inner.y..inner.bottom()).zip(&lines) {
+        buf.set_line(inner.x + 1, y, line, inner.width.saturating_sub(1));
+    }
+}

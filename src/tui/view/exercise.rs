@@ -1,0 +1,382 @@
+//! The exercise panel: the prompt, the answer being typed (a line or a grid of cells),
+//! its live interpretation, the verdict, the hints shown and, once allowed, the solution.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Position, Rect};
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use unicode_width::UnicodeWidthStr;
+
+use super::section::heading;
+use super::theme::Theme;
+use super::wrap::wrap_plain;
+use crate::check::{Status, Verdict};
+use crate::expr::parse;
+use crate::lesson::schema::Exercise;
+use crate::progress::ExerciseRecord;
+use crate::tui::answer::{Answer, Grid, Interpretation};
+use crate::tui::app::{Focus, LessonView, reveal_after};
+use crate::tui::course::Course;
+use crate::tui::editor::Editor;
+use crate::tui::formula::{bracket_pieces, inline};
+
+/// The panel's lines for a width, and where the text cursor goes (column, line).
+pub struct Panel {
+    /// Lines below the heading.
+    pub lines: Vec<Line<'static>>,
+    /// The text cursor, when typing.
+    pub cursor: Option<(u16, usize)>,
+    /// The heading's note: attempts, hints, solved.
+    pub note: String,
+}
+
+/// Everything the panel draws from.
+pub struct Input<'a> {
+    /// The course the exercise is in.
+    pub course: &'a Course,
+    /// The exercise.
+    pub exercise: &'a Exercise,
+    /// Its answer entry.
+    pub answer: &'a Answer,
+    /// What the progress file says of it.
+    pub record: Option<&'a ExerciseRecord>,
+    /// The answer entry takes the keys.
+    pub focused: bool,
+    /// The language of the lesson's texts.
+    pub lang: &'a str,
+}
+
+/// The exercise of the open step, if any, with what the panel needs.
+pub fn input<'a>(
+    view: &'a LessonView,
+    course: &'a Course,
+    record: Option<&'a ExerciseRecord>,
+    lang: &'a str,
+) -> Option<Input<'a>> {
+    let exercise = view.step_of(course)?.exercise.as_ref()?;
+    Some(Input {
+        course,
+        exercise,
+        answer: view.answer.as_ref()?,
+        record,
+        focused: view.focus == Focus::Answer,
+        lang,
+    })
+}
+
+/// Lays the panel out for `width` cells.
+pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
+    let w = usize::from(width.max(1));
+    let a = inp.answer;
+    let mut lines = wrap_plain(
+        &theme.text(inp.exercise.prompt.get(inp.lang)),
+        theme.plain(),
+        w,
+    );
+    let mut cursor = None;
+    let typed = match (&a.grid, a.use_grid) {
+        (Some(g), true) => g.cells.iter().any(|c| !c.value().is_empty()),
+        _ => !a.line.value().is_empty(),
+    };
+    match (&a.grid, a.use_grid) {
+        (Some(g), true) if inp.focused || typed => {
+            let wrong = wrong_cells(a.verdict.as_ref());
+            let (grid_lines, at) = grid(g, &a.cell_errors, &wrong, inp.focused, theme, w);
+            if let Some((x, row)) = at {
+                cursor = Some((x, lines.len() + row));
+            }
+            lines.extend(grid_lines);
+        }
+        _ if inp.focused || typed => {
+            let (line, x) = editor_line(&a.line, theme, w);
+            if inp.focused {
+                cursor = Some((x, lines.len()));
+            }
+            lines.push(line);
+        }
+        _ => {}
+    }
+    if inp.focused || typed {
+        lines.extend(interpretation(a, theme, w));
+    } else if a.verdict.is_none() {
+        lines.push(Line::styled(
+            "Enter: type your answer · t: a hint · ? all keys",
+            theme.dim(),
+        ));
+    }
+    if let Some(v) = &a.verdict {
+        lines.extend(verdict(v, a.use_grid && a.grid.is_some(), theme, w));
+    }
+    for (i, hint) in inp.exercise.hints.iter().take(a.hints_shown).enumerate() {
+        let text = format!(
+            "Hint {}/{}: {}",
+            i + 1,
+            inp.exercise.hints.len(),
+            theme.text(hint.get(inp.lang))
+        );
+        lines.extend(wrap_plain(&text, theme.hint(), w));
+    }
+    if a.solution_shown {
+        lines.extend(solution(inp, theme, w));
+    }
+    Panel {
+        lines,
+        cursor,
+        note: note(inp, theme),
+    }
+}
+
+fn note(inp: &Input<'_>, theme: &Theme) -> String {
+    let attempts = inp.record.map_or(0, |r| r.attempts);
+    let mut parts = Vec::new();
+    if inp.record.is_some_and(|r| r.solved) {
+        parts.push(format!("solved {}", theme.check()));
+    }
+    parts.push(match attempts {
+        1 => "1 try".to_string(),
+        n => format!("{n} tries"),
+    });
+    if !inp.exercise.hints.is_empty() {
+        parts.push(format!(
+            "hints {}/{}",
+            inp.answer.hints_shown,
+            inp.exercise.hints.len()
+        ));
+    }
+    let needed = reveal_after(inp.exercise);
+    if !inp.answer.solution_shown && attempts < needed && !inp.record.is_some_and(|r| r.solved) {
+        parts.push(format!("solution after {needed} tries"));
+    } else if !inp.answer.solution_shown {
+        parts.push("S: solution".into());
+    }
+    parts.join(" · ")
+}
+
+/// The text of an editor in `width` cells after a `> ` prompt, and the cursor column.
+fn editor_line(e: &Editor, theme: &Theme, width: usize) -> (Line<'static>, u16) {
+    let (shown, at) = e.window(width.saturating_sub(3).max(1));
+    let x = 2 + at;
+    let line = Line::from(vec![
+        Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
+        Span::raw(theme.text(&shown).into_owned()),
+    ]);
+    (line, u16::try_from(x).unwrap_or(u16::MAX))
+}
+
+/// The cells a verdict marks wrong, as (row, column).
+fn wrong_cells(v: Option<&Verdict>) -> Vec<(usize, usize)> {
+    v.filter(|v| v.status == Status::Incorrect)
+        .map_or_else(Vec::new, |v| v.wrong_entries.clone())
+}
+
+/// The grid as lines in brackets, each cell marked: `✗` wrong, `!` does not parse.
+fn grid(
+    g: &Grid,
+    errors: &[bool],
+    wrong: &[(usize, usize)],
+    focused: bool,
+    theme: &Theme,
+    width: usize,
+) -> (Vec<Line<'static>>, Option<(u16, usize)>) {
+    let cols = g.cols.max(1);
+    // "⎡ " + cells (mark + text) joined by two spaces + " ⎤"
+    let cell_w = (width.saturating_sub(4 + 2 * (cols - 1)) / cols)
+        .saturating_sub(1)
+        .clamp(3, 16);
+    let mut out = Vec::new();
+    let mut cursor = None;
+    for r in 0..g.rows {
+        let (open, close) = bracket_pieces(r, g.rows.saturating_sub(1), theme.glyphs);
+        let mut spans = vec![Span::raw(format!("{open} "))];
+        let mut x = 2;
+        for c in 0..cols {
+            let i = r * cols + c;
+            let Some(cell) = g.cells.get(i) else { continue };
+            if c > 0 {
+                spans.push(Span::raw("  "));
+                x += 2;
+            }
+            let is_current = focused && i == g.current;
+            let (mark, style) = if errors.get(i).copied().unwrap_or(false) {
+                (theme.pick("⚠", "!"), theme.caution())
+            } else if wrong.contains(&(r, c)) {
+                (theme.cross(), theme.bad())
+            } else if is_current {
+                (theme.pick("▸", ">"), theme.key())
+            } else {
+                (" ", theme.plain())
+            };
+            spans.push(Span::styled(mark.to_string(), style));
+            x += 1;
+            let (text, at) = cell.window(cell_w);
+            let text = theme.text(&text).into_owned();
+            let body = if text.is_empty() && !is_current {
+                Span::styled(format!("{:<cell_w$}", theme.pick("·", ".")), theme.dim())
+            } else {
+                let pad = cell_w.saturating_sub(text.width());
+                let s = if is_current {
+                    style.add_modifier(Modifier::UNDERLINED)
+                } else {
+                    style.remove_modifier(Modifier::BOLD)
+                };
+                Span::styled(format!("{text}{}", " ".repeat(pad)), s)
+            };
+            if is_current {
+                cursor = Some((u16::try_from(x + at).unwrap_or(u16::MAX), r));
+            }
+            spans.push(body);
+            x += cell_w;
+        }
+        spans.push(Span::raw(format!(" {close}")));
+        out.push(Line::from(spans));
+    }
+    (out, cursor)
+}
+
+/// "interpreted as …" or why it does not parse; for a grid, how the current cell reads.
+fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let ok = |s: String| {
+        Line::from(vec![
+            Span::styled("interpreted as ", theme.dim()),
+            Span::styled(s, theme.formula()),
+        ])
+    };
+    match (&a.interpretation, &a.grid, a.use_grid) {
+        (Interpretation::Error(m), ..) => wrap_plain(
+            &format!("{} {} (not counted)", theme.warning(), theme.text(m)),
+            theme.caution(),
+            width,
+        ),
+        (Interpretation::Empty, ..) => vec![Line::styled(
+            "type an expression; it is echoed here as it is read",
+            theme.dim(),
+        )],
+        (Interpretation::Parsed(_), Some(g), true) => {
+            let cols = g.cols.max(1);
+            let cell = g.cells.get(g.current).map_or("", Editor::value);
+            match parse(cell) {
+                Ok(e) => vec![Line::from(vec![
+                    Span::styled(
+                        format!(
+                            "row {}, column {} reads as ",
+                            g.current / cols + 1,
+                            g.current % cols + 1
+                        ),
+                        theme.dim(),
+                    ),
+                    Span::styled(inline(&e, theme.glyphs), theme.formula()),
+                ])],
+                Err(_) => vec![Line::styled(
+                    "Tab: next cell · Ctrl-G: type it on one line",
+                    theme.dim(),
+                )],
+            }
+        }
+        (Interpretation::Parsed(rows), ..) => {
+            let mut out = Vec::new();
+            for (i, r) in rows.iter().enumerate() {
+                if i == 0 {
+                    out.push(ok(r.clone()));
+                } else {
+                    out.push(Line::from(vec![
+                        Span::raw(" ".repeat("interpreted as ".len())),
+                        Span::styled(r.clone(), theme.formula()),
+                    ]));
+                }
+            }
+            out
+        }
+    }
+}
+
+fn verdict(v: &Verdict, grid: bool, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let mut out = Vec::new();
+    match v.status {
+        Status::Correct => {
+            let text = format!(
+                "{} {} (n: next step)",
+                theme.check(),
+                theme.text(&v.message)
+            );
+            out.extend(wrap_plain(&text, theme.good(), width));
+        }
+        Status::Incorrect => {
+            let text = format!("{} {}", theme.cross(), theme.text(&v.message));
+            out.extend(wrap_plain(&text, theme.bad(), width));
+            if !grid && !v.wrong_entries.is_empty() {
+                let cells: Vec<String> = v
+                    .wrong_entries
+                    .iter()
+                    .map(|(r, c)| format!("({}, {})", r + 1, c + 1))
+                    .collect();
+                out.extend(wrap_plain(
+                    &format!("wrong entries (row, column): {}", cells.join(" ")),
+                    theme.bad().remove_modifier(Modifier::BOLD),
+                    width,
+                ));
+            }
+        }
+        Status::Invalid => {
+            out.push(Line::styled(
+                format!("{} Not graded, not counted:", theme.warning()),
+                theme.caution(),
+            ));
+            // A parse error's message is a caret display: keep its lines as they are.
+            for line in v.message.lines() {
+                out.push(Line::styled(
+                    format!("  {}", theme.text(line)),
+                    theme.caution().remove_modifier(Modifier::BOLD),
+                ));
+            }
+        }
+    }
+    for n in &v.notes {
+        out.extend(wrap_plain(
+            &format!("{} {}", theme.pick("•", "*"), theme.text(n)),
+            theme.dim(),
+            width,
+        ));
+    }
+    out
+}
+
+fn solution(inp: &Input<'_>, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let answer = match &inp.course.defs {
+        Ok(d) => d.formula(&inp.exercise.answer).ok(),
+        Err(_) => inp.exercise.answer.parsed.clone().ok(),
+    };
+    let shown = answer.map_or_else(
+        || inp.exercise.answer.text.clone(),
+        |e| inline(&e, theme.glyphs),
+    );
+    let mut text = format!("Solution: {shown}");
+    if let Some(s) = &inp.exercise.solution {
+        text.push_str(&format!(" — {}", s.get(inp.lang)));
+    }
+    wrap_plain(
+        &theme.text(&text),
+        theme.hint().add_modifier(Modifier::BOLD),
+        width,
+    )
+}
+
+/// Draws the panel in `area`; returns the cursor position when typing.
+pub fn render(inp: &Input<'_>, theme: &Theme, area: Rect, buf: &mut Buffer) -> Option<Position> {
+    if area.is_empty() {
+        return None;
+    }
+    let p = panel(inp, theme, area.width);
+    let inner = heading(buf, area, "Exercise", &p.note, inp.focused, theme);
+    // When the panel does not fit, the prompt's first lines give way to the answer.
+    let overflow = p.lines.len().saturating_sub(usize::from(inner.height));
+    for (y, line) in (inner.y..inner.bottom()).zip(p.lines.iter().skip(overflow)) {
+        buf.set_line(inner.x, y, line, inner.width);
+    }
+    let (x, row) = p.cursor?;
+    let y = inner.y + u16::try_from(row.checked_sub(overflow)?).ok()?;
+    let x = inner
+        .x
+        .saturating_add(x)
+        .min(inner.right().saturating_sub(1));
+    (y < inner.bottom()).then_some(Position::new(x, y))
+}

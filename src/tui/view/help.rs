@@ -1,0 +1,48 @@
+//! The help window: every key of the context it was opened from, from the key table.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+
+use super::theme::Theme;
+use super::window::window;
+use crate::tui::keys::{Context, help};
+
+/// The help's lines for `ctx`.
+pub fn lines(ctx: Context, theme: &Theme) -> Vec<Line<'static>> {
+    let sections = help(ctx, theme.glyphs);
+    let key_width = sections
+        .iter()
+        .flat_map(|(_, l)| l.iter().map(|(k, _)| Span::raw(k.as_str()).width()))
+        .max()
+        .unwrap_or(0)
+        .min(24);
+    let mut out = Vec::new();
+    for (title, entries) in sections {
+        if !out.is_empty() {
+            out.push(Line::from(""));
+        }
+        out.push(Line::styled(title.to_string(), theme.heading()));
+        for (keys, what) in entries {
+            let pad = key_width.saturating_sub(Span::raw(keys.as_str()).width());
+            out.push(Line::from(vec![
+                Span::styled(format!("  {keys}{}", " ".repeat(pad)), theme.key()),
+                Span::raw(format!("  {what}")),
+            ]));
+        }
+    }
+    out
+}
+
+/// Draws the help over `area`, scrolled by `scroll` rows.
+pub fn render(ctx: Context, scroll: usize, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let lines = lines(ctx, theme);
+    let widest = lines.iter().map(Line::width).max().unwrap_or(0);
+    let w = u16::try_from(widest + 4).unwrap_or(u16::MAX).max(40);
+    let h = u16::try_from(lines.len() + 2).unwrap_or(u16::MAX);
+    let inner = window(area, w, h, &format!("Keys: {}", ctx.title()), theme, buf);
+    let first = scroll.min(lines.len().saturating_sub(usize::from(inner.height)));
+    for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first)) {
+        buf.set_line(inner.x + 1, y, line, inner.width.saturating_sub(1));
+    }
+}

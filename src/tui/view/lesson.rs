@@ -1,0 +1,164 @@
+//! The lesson view's layout: prose, live values and parameters on the left, the
+//! wireframe on the right, the exercise across the bottom. It adapts to the size: the
+//! wireframe gives way below a width, the prose scrolls when it does not fit.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Position, Rect};
+use ratatui::text::Line;
+
+use super::theme::Theme;
+use super::wrap::wrap;
+use super::{exercise, params, prose, scene, values};
+use crate::tui::app::{App, LessonView};
+use crate::tui::course::Course;
+
+/// The narrowest wireframe worth drawing beside the text.
+const MIN_WIREFRAME_WIDTH: u16 = 20;
+/// The narrowest text column.
+const MIN_TEXT_WIDTH: u16 = 30;
+/// Rows always left above the exercise panel.
+const MIN_TOP_ROWS: u16 = 6;
+
+/// The title bar's text for a lesson at a step.
+pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> String {
+    let lang = &app.config.lang;
+    let n = course.lesson.steps.len();
+    let step_title = view.step_of(course).map_or("", |s| s.title.get(lang));
+    let sep = theme.pick("│", "|");
+    theme
+        .text(&format!(
+            "{} {sep} Step {}/{n} · {step_title}",
+            course.title(lang),
+            view.step + 1
+        ))
+        .into_owned()
+}
+
+/// Draws the lesson in `area`; returns where the text cursor goes when typing.
+pub fn render(
+    app: &App,
+    view: &LessonView,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) -> Option<Position> {
+    let course = app.courses.get(view.course)?;
+    let step = view.step_of(course)?;
+    let lang = &app.config.lang;
+
+    let record = step
+        .exercise
+        .as_ref()
+        .and_then(|ex| app.store.progress().exercise(&course.lesson.id, &ex.id));
+    let ex = exercise::input(view, course, record, lang);
+    let ex_height = ex.as_ref().map_or(0, |inp| {
+        let p = exercise::panel(inp, theme, area.width);
+        u16::try_from(p.lines.len() + 1).unwrap_or(u16::MAX)
+    });
+    let ex_height = ex_height.min(
+        area.height
+            .saturating_sub(MIN_TOP_ROWS)
+            .max(area.height / 2),
+    );
+    let top = Rect {
+        height: area.height - ex_height,
+        ..area
+    };
+    let bottom = Rect {
+        y: area.y + top.height,
+        height: ex_height,
+        ..area
+    };
+
+    // Left column wide enough for the values; the wireframe gets the rest, if it is enough.
+    let values_width = values::width(view, theme).saturating_add(1);
+    let wanted = values_width
+        .max(area.width.saturating_mul(11) / 20)
+        .max(MIN_TEXT_WIDTH);
+    let has_scene = view.live.scene.is_some();
+    let (left, right) = if has_scene && top.width >= wanted.min(top.width) + MIN_WIREFRAME_WIDTH {
+        let left_w = wanted.min(top.width - MIN_WIREFRAME_WIDTH);
+        (
+            Rect {
+                width: left_w,
+                ..top
+            },
+            Some(Rect {
+                x: top.x + left_w + 1,
+                width: top.width - left_w - 1,
+                ..top
+            }),
+        )
+    } else {
+        (top, None)
+    };
+
+    // Left column: prose, then values, then parameters.
+    let prose_lines = wrap(
+        &prose::spans(step.text.get(lang), theme),
+        usize::from(left.width),
+    );
+    let params_h = params::height(view, course).min(left.height);
+    let rest = left.height - params_h;
+    let values_full = values::height(view, theme);
+    let prose_need = u16::try_from(prose_lines.len() + 1).unwrap_or(u16::MAX);
+    let prose_h = prose_need.min(rest.saturating_sub(values_full).max(prose_need.min(3)));
+    let prose_h = prose_h.min(rest);
+    let values_h = rest - prose_h;
+    let prose_area = Rect {
+        height: prose_h,
+        ..left
+    };
+    draw_prose(view, &prose_lines, theme, prose_area, buf);
+    let values_area = Rect {
+        y: left.y + prose_h,
+        height: values_h.min(values_full.max(1)),
+        ..left
+    };
+    values::render(view, theme, values_area, buf);
+    let params_area = Rect {
+        y: values_area.bottom(),
+        height: params_h,
+        ..left
+    };
+    params::render(view, course, theme, params_area, buf);
+    if let Some(r) = right {
+        scene::render(view, app.config.wireframe, theme, r, buf);
+    }
+    ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf))
+}
+
+/// The prose from the scrolled line; a notice on the last row when more follows.
+fn draw_prose(
+    view: &LessonView,
+    lines: &[Line<'static>],
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    if area.is_empty() {
+        return;
+    }
+    let rows = usize::from(area.height);
+    // The last row of the area stays blank as a gap, unless the text needs it.
+    let usable = if lines.len() < rows {
+        rows
+    } else {
+        rows.saturating_sub(1).max(1)
+    };
+    let first = view.prose_scroll.min(lines.len().saturating_sub(usable));
+    let cut = lines.len() > first + usable;
+    for (y, line) in (area.y..area.bottom()).zip(lines.iter().skip(first).take(usable)) {
+        buf.set_line(area.x, y, line, area.width);
+    }
+    if cut || first > 0 {
+        let msg = match (first > 0, cut) {
+            (true, true) => "{ } scroll the text",
+            (true, false) => "{ scrolls back",
+            _ => "} shows more text",
+        };
+        let y = area.bottom() - 1;
+        let msg = format!("{} {msg}", theme.pick("…", "..."));
+        buf.set_line(area.x, y, &Line::styled(msg, theme.dim()), area.width);
+    }
+}

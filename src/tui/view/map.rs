@@ -1,0 +1,208 @@
+//! The lesson map: every lesson with its status and score on the left; the selected
+//! lesson's summary and steps (done, where it resumes) on the right.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+
+use super::section::heading;
+use super::theme::Theme;
+use super::wrap::wrap_plain;
+use crate::progress::LessonStatus;
+use crate::tui::app::App;
+
+/// The mark and the word of a status.
+fn status(s: LessonStatus, theme: &Theme) -> (&'static str, &'static str, Style) {
+    match s {
+        LessonStatus::Done => (theme.check(), "done", theme.good()),
+        LessonStatus::InProgress => (theme.pick("◐", "~"), "in progress", theme.caution()),
+        LessonStatus::NotStarted => (theme.pick("○", "."), "not started", theme.plain()),
+    }
+}
+
+/// Draws the map in `area`.
+pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    if area.is_empty() {
+        return;
+    }
+    let (list, detail) = if area.width >= 70 {
+        let w = (area.width * 9 / 20).max(34);
+        (
+            Rect { width: w, ..area },
+            Some(Rect {
+                x: area.x + w + 1,
+                width: area.width - w - 1,
+                ..area
+            }),
+        )
+    } else {
+        (area, None)
+    };
+    lessons(app, theme, list, buf);
+    if let Some(d) = detail {
+        details(app, theme, d, buf);
+    }
+}
+
+fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let inner = heading(buf, area, "Lessons", "", !app.map.in_steps, theme);
+    let progress = app.store.progress();
+    let mut y = inner.y;
+    let mut notes: Vec<Line> = Vec::new();
+    if let Some(w) = &app.startup_warning {
+        notes.extend(wrap_plain(
+            &format!("{} {}", theme.warning(), theme.text(w)),
+            theme.caution(),
+            usize::from(inner.width),
+        ));
+    }
+    if !app.load_errors.is_empty() {
+        let msg = format!(
+            "{} {} lesson file(s) could not be loaded (gimbal check shows why).",
+            theme.warning(),
+            app.load_errors.len()
+        );
+        notes.extend(wrap_plain(&msg, theme.caution(), usize::from(inner.width)));
+    }
+    if app.courses.is_empty() {
+        notes.extend(wrap_plain(
+            "There are no lessons to show.",
+            theme.plain(),
+            usize::from(inner.width),
+        ));
+    }
+    // Scroll so the selection shows, leaving room for the notes below.
+    let rows = usize::from(inner.height).saturating_sub(notes.len()).max(1);
+    let first = app.map.selected.saturating_sub(rows - 1);
+    for (i, c) in app.courses.iter().enumerate().skip(first).take(rows) {
+        if y >= inner.bottom() {
+            break;
+        }
+        let id = &c.lesson.id;
+        let (mark, word, style) = status(progress.status(id), theme);
+        let score = match (c.exercises(), progress.lesson(id)) {
+            (0, _) => String::new(),
+            (n, Some(r)) => format!("{}", r.score(n)),
+            (n, None) => format!("0/{n}"),
+        };
+        let title = theme.text(c.title(&app.config.lang)).into_owned();
+        let selected = i == app.map.selected;
+        let pointer = if selected { theme.pointer() } else { " " };
+        let right = format!(" {word:>11} {score:>5}");
+        let room = usize::from(inner.width).saturating_sub(right.len() + 5);
+        let title: String = title.chars().take(room).collect();
+        let pad = room.saturating_sub(Span::raw(title.as_str()).width());
+        let line = Line::from(vec![
+            Span::raw(format!("{pointer} ")),
+            Span::styled(format!("{mark} "), style),
+            Span::styled(
+                format!("{title}{}", " ".repeat(pad)),
+                if selected {
+                    theme.heading()
+                } else {
+                    theme.plain()
+                },
+            ),
+            Span::styled(right, theme.dim()),
+        ]);
+        let line = if selected && !app.map.in_steps {
+            line.style(theme.selected())
+        } else {
+            line
+        };
+        buf.set_line(inner.x, y, &line, inner.width);
+        y += 1;
+    }
+    let y = inner
+        .bottom()
+        .saturating_sub(u16::try_from(notes.len()).unwrap_or(0))
+        .max(y);
+    for (y, line) in (y..inner.bottom()).zip(notes) {
+        buf.set_line(inner.x, y, &line, inner.width);
+    }
+}
+
+fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let Some(c) = app.courses.get(app.map.selected) else {
+        return;
+    };
+    let lang = &app.config.lang;
+    let progress = app.store.progress();
+    let id = &c.lesson.id;
+    let inner = heading(
+        buf,
+        area,
+        &theme.text(c.title(lang)),
+        "",
+        app.map.in_steps,
+        theme,
+    );
+    let w = usize::from(inner.width);
+    let mut lines: Vec<Line> =
+        wrap_plain(&theme.text(c.lesson.summary.get(lang)), theme.plain(), w);
+    let resume = progress.resume_step(id) as usize;
+    let record = progress.lesson(id);
+    let (_, word, style) = status(progress.status(id), theme);
+    let mut state = vec![Span::styled(word.to_string(), style)];
+    if c.exercises() > 0 {
+        let score = record.map_or_else(
+            || format!("0/{}", c.exercises()),
+            |r| r.score(c.exercises()).to_string(),
+        );
+        state.push(Span::raw(format!(" · score {score}")));
+    }
+    if let Some(r) = record.filter(|r| r.revealed() > 0) {
+        state.push(Span::raw(format!(" · {} solution(s) shown", r.revealed())));
+    }
+    lines.push(Line::from(""));
+    lines.push(Line::from(state));
+    lines.push(Line::from(""));
+    let steps_top = lines.len();
+    for (i, s) in c.lesson.steps.iter().enumerate() {
+        let done = record.is_some_and(|r| r.steps_done.contains(&s.id));
+        let mark = if done {
+            theme.check()
+        } else {
+            theme.pick("·", ".")
+        };
+        let here = if record.is_some() && i == resume {
+            format!(" {} resume here", theme.pick("←", "<-"))
+        } else {
+            String::new()
+        };
+        let ex = if s.exercise.is_some() {
+            " (exercise)"
+        } else {
+            ""
+        };
+        let chosen = app.map.in_steps && i == app.map.step;
+        let pointer = if chosen { theme.pointer() } else { " " };
+        let line = Line::from(vec![
+            Span::raw(format!("{pointer} ")),
+            Span::styled(
+                format!("{mark} "),
+                if done { theme.good() } else { theme.dim() },
+            ),
+            Span::raw(format!("{}. {}", i + 1, theme.text(s.title.get(lang)))),
+            Span::styled(format!("{ex}{here}"), theme.dim()),
+        ]);
+        lines.push(if chosen {
+            line.style(theme.selected())
+        } else {
+            line
+        });
+    }
+    // Keep the chosen step in view.
+    let rows = usize::from(inner.height);
+    let chosen_row = steps_top
+        + if app.map.in_steps {
+            app.map.step
+        } else {
+            resume
+        };
+    let first = (chosen_row + 1).saturating_sub(rows);
+    for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first)) {
+        buf.set_line(inner.x, y, line, inner.width);
+    }
+}

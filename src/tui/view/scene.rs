@@ -1,0 +1,50 @@
+//! The wireframe panel: the step's model under its transform, seen by the orbit camera.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::Line;
+use ratatui::widgets::Widget;
+
+use super::section::heading;
+use super::theme::Theme;
+use super::wrap::wrap_plain;
+use crate::tui::app::{Focus, LessonView};
+use crate::tui::wireframe::{Mode, Wireframe};
+
+/// Draws the panel, or why the scene cannot be drawn.
+pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let Some(scene) = &view.live.scene else {
+        return;
+    };
+    if area.is_empty() {
+        return;
+    }
+    let focused = view.focus == Focus::Camera;
+    let note = if focused {
+        "←→↑↓ orbit, +/- zoom"
+    } else {
+        "Tab: camera"
+    };
+    let inner = heading(buf, area, "Wireframe", &theme.text(note), focused, theme);
+    match scene {
+        Ok(scene) => {
+            let widget = Wireframe {
+                scene,
+                camera: &view.camera,
+                mode,
+                colors: theme.colors,
+            };
+            (&widget).render(inner, buf);
+        }
+        Err(e) => {
+            let msg = format!("{} cannot draw: {}", theme.warning(), theme.text(e));
+            for (y, line) in (inner.y..inner.bottom()).zip(wrap_plain(
+                &msg,
+                theme.caution(),
+                usize::from(inner.width),
+            )) {
+                buf.set_line(inner.x, y, &Line::from(line), inner.width);
+            }
+        }
+    }
+}

@@ -1,0 +1,72 @@
+//! The scratchpad window: a calculator on the expression language.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Position, Rect};
+use ratatui::text::{Line, Span};
+
+use super::theme::Theme;
+use super::window::window;
+use crate::tui::app::Scratch;
+
+/// Draws the scratchpad over the lower part of `area`; returns the cursor position.
+pub fn render(
+    s: &Scratch,
+    in_lesson: bool,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) -> Option<Position> {
+    let h = (area.height * 2 / 3).max(6);
+    let inner = window(
+        area,
+        area.width.saturating_sub(4).max(20),
+        h,
+        "Scratchpad",
+        theme,
+        buf,
+    );
+    if inner.is_empty() {
+        return None;
+    }
+    let mut lines: Vec<Line> = vec![Line::styled(
+        if in_lesson {
+            "Any expression; the lesson's parameters and defs are known, e.g. R * point(1, 0, 0)."
+        } else {
+            "Any expression, e.g. rot_z(30deg) * point(1, 0, 0) or quat_axis_angle([0, 0, 1], pi/2)."
+        },
+        theme.dim(),
+    )];
+    for (input, result) in &s.log {
+        lines.push(Line::from(vec![
+            Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
+            Span::raw(theme.text(input).into_owned()),
+        ]));
+        match result {
+            Ok(rows) => lines.extend(
+                rows.iter()
+                    .map(|r| Line::styled(format!("  {r}"), theme.formula())),
+            ),
+            Err(e) => lines.extend(
+                e.lines()
+                    .map(|r| Line::styled(format!("  {}", theme.text(r)), theme.caution())),
+            ),
+        }
+    }
+    // The input line stays at the bottom; the log scrolls up above it.
+    let log_rows = usize::from(inner.height - 1);
+    let first = lines.len().saturating_sub(log_rows);
+    for (y, line) in (inner.y..inner.bottom() - 1).zip(lines.iter().skip(first)) {
+        buf.set_line(inner.x, y, line, inner.width);
+    }
+    let y = inner.bottom() - 1;
+    let (text, at) = s
+        .editor
+        .window(usize::from(inner.width).saturating_sub(3).max(1));
+    let prompt = Line::from(vec![
+        Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
+        Span::raw(theme.text(&text).into_owned()),
+    ]);
+    buf.set_line(inner.x, y, &prompt, inner.width);
+    let x = inner.x + u16::try_from(2 + at).unwrap_or(0);
+    Some(Position::new(x.min(inner.right().saturating_sub(1)), y))
+}

@@ -1,0 +1,89 @@
+//! The status bar: the last notice, or the most useful keys of the context.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+
+use super::theme::Theme;
+use crate::tui::app::App;
+use crate::tui::keys::Context;
+
+/// A few keys per context, the full list being one `?` away.
+fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
+    match ctx {
+        Context::Map => &[
+            ("Enter", "open"),
+            ("↑↓", "choose"),
+            ("→", "steps"),
+            ("r", "reset"),
+            ("?", "help"),
+            ("q", "quit"),
+        ],
+        Context::MapSteps => &[
+            ("Enter", "open at step"),
+            ("↑↓", "choose"),
+            ("←", "lessons"),
+            ("?", "help"),
+        ],
+        Context::ConfirmReset => &[("y", "reset"), ("n", "keep")],
+        Context::Params => &[
+            ("←→", "turn"),
+            ("↑↓", "parameter"),
+            ("n/p", "step"),
+            ("Enter", "answer"),
+            ("Tab", "panel"),
+            ("?", "help"),
+            ("Esc", "map"),
+        ],
+        Context::Camera => &[
+            ("←→↑↓", "orbit"),
+            ("+/-", "zoom"),
+            ("0", "reset"),
+            ("n/p", "step"),
+            ("Tab", "panel"),
+            ("?", "help"),
+        ],
+        Context::Answer => &[
+            ("Enter", "submit"),
+            ("↑↓", "history"),
+            ("Ctrl-T", "hint"),
+            ("Esc", "stop typing"),
+            ("?", "help"),
+        ],
+        Context::Grid => &[
+            ("Tab", "next cell"),
+            ("Enter", "submit"),
+            ("Ctrl-G", "one line"),
+            ("Ctrl-T", "hint"),
+            ("Esc", "stop"),
+        ],
+        Context::Help => &[("↑↓", "scroll"), ("Esc", "close")],
+        Context::Scratch => &[("Enter", "evaluate"), ("↑↓", "history"), ("Esc", "close")],
+    }
+}
+
+/// Draws the status bar on `area`'s first row.
+pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    if area.is_empty() {
+        return;
+    }
+    let line = match &app.notice {
+        Some(n) if n.warning => Line::styled(
+            format!("{} {}", theme.warning(), theme.text(&n.text)),
+            theme.caution(),
+        ),
+        Some(n) => Line::styled(
+            format!("{} {}", theme.pick("•", "*"), theme.text(&n.text)),
+            theme.heading(),
+        ),
+        None => {
+            let mut spans = Vec::new();
+            for (k, what) in hints(ctx) {
+                spans.push(Span::styled(theme.text(k).into_owned(), theme.key()));
+                spans.push(Span::styled(format!(" {what}  "), theme.dim()));
+            }
+            Line::from(spans)
+        }
+    };
+    buf.set_line(area.x, area.y, &line, area.width);
+}

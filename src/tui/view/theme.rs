@@ -1,0 +1,147 @@
+//! Styles and symbols. Colours are the 16 basic ones, never a fixed background or
+//! foreground for plain text, so they read on dark and light terminals; without colours
+//! (`NO_COLOR`) every meaning is still carried by a symbol or bold.
+
+use std::borrow::Cow;
+
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::symbols::border;
+
+use crate::tui::ascii::ascii;
+use crate::tui::formula::Glyphs;
+
+/// How the app draws text.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Theme {
+    /// Colours allowed.
+    pub colors: bool,
+    /// Unicode or ASCII.
+    pub glyphs: Glyphs,
+}
+
+/// Borders in plain ASCII.
+const ASCII_BORDER: border::Set = border::Set {
+    top_left: "+",
+    top_right: "+",
+    bottom_left: "+",
+    bottom_right: "+",
+    vertical_left: "|",
+    vertical_right: "|",
+    horizontal_top: "-",
+    horizontal_bottom: "-",
+};
+
+impl Theme {
+    fn color(&self, c: Color, base: Style) -> Style {
+        if self.colors { base.fg(c) } else { base }
+    }
+
+    /// Plain text.
+    pub fn plain(&self) -> Style {
+        Style::new()
+    }
+
+    /// The title bar: reversed.
+    pub fn bar(&self) -> Style {
+        Style::new().add_modifier(Modifier::REVERSED)
+    }
+
+    /// A section heading.
+    pub fn heading(&self) -> Style {
+        Style::new().add_modifier(Modifier::BOLD)
+    }
+
+    /// The heading of the panel that takes the keys.
+    pub fn focused(&self) -> Style {
+        self.color(Color::Cyan, Style::new().add_modifier(Modifier::BOLD))
+    }
+
+    /// Secondary text.
+    pub fn dim(&self) -> Style {
+        Style::new().add_modifier(Modifier::DIM)
+    }
+
+    /// A formula in prose.
+    pub fn formula(&self) -> Style {
+        self.color(Color::Cyan, Style::new())
+    }
+
+    /// Right, done.
+    pub fn good(&self) -> Style {
+        self.color(Color::Green, Style::new().add_modifier(Modifier::BOLD))
+    }
+
+    /// Wrong.
+    pub fn bad(&self) -> Style {
+        self.color(Color::Red, Style::new().add_modifier(Modifier::BOLD))
+    }
+
+    /// Not graded, a warning.
+    pub fn caution(&self) -> Style {
+        self.color(Color::Yellow, Style::new().add_modifier(Modifier::BOLD))
+    }
+
+    /// A key name in hints.
+    pub fn key(&self) -> Style {
+        self.color(Color::Cyan, Style::new().add_modifier(Modifier::BOLD))
+    }
+
+    /// The selected row of a list.
+    pub fn selected(&self) -> Style {
+        Style::new().add_modifier(Modifier::REVERSED)
+    }
+
+    /// A hint or the solution.
+    pub fn hint(&self) -> Style {
+        self.color(Color::Magenta, Style::new())
+    }
+
+    /// Borders of windows.
+    pub fn border(&self) -> border::Set<'static> {
+        match self.glyphs {
+            Glyphs::Unicode => border::PLAIN,
+            Glyphs::Ascii => ASCII_BORDER,
+        }
+    }
+
+    /// The horizontal rule of section headings.
+    pub fn rule(&self) -> &'static str {
+        self.pick("─", "-")
+    }
+
+    /// `unicode` or `ascii`, by the glyphs in use.
+    pub fn pick(&self, unicode: &'static str, ascii: &'static str) -> &'static str {
+        match self.glyphs {
+            Glyphs::Unicode => unicode,
+            Glyphs::Ascii => ascii,
+        }
+    }
+
+    /// Text from a lesson, in ASCII when the terminal needs it.
+    pub fn text<'a>(&self, s: &'a str) -> Cow<'a, str> {
+        match self.glyphs {
+            Glyphs::Ascii if !s.is_ascii() => Cow::Owned(ascii(s)),
+            _ => Cow::Borrowed(s),
+        }
+    }
+
+    /// Marks a selection or the focus: `▶` / `>`.
+    pub fn pointer(&self) -> &'static str {
+        self.pick("▶", ">")
+    }
+
+    /// Right / done: `✓` / `+`.
+    pub fn check(&self) -> &'static str {
+        self.pick("✓", "+")
+    }
+
+    /// Wrong: `✗` / `x`.
+    pub fn cross(&self) -> &'static str {
+        self.pick("✗", "x")
+    }
+
+    /// Warning: `⚠` / `!`.
+    pub fn warning(&self) -> &'static str {
+        self.pick("⚠", "!")
+    }
+}

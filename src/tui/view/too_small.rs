@@ -1,0 +1,26 @@
+//! What shows when the terminal is smaller than the tutor needs.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+
+use super::theme::Theme;
+use super::wrap::wrap_plain;
+
+/// Draws the message, centred, in whatever room there is (even 1x1).
+pub fn render(min: (u16, u16), theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let text = format!(
+        "The terminal is {}x{}; gimbal needs at least {}x{}. Make the window larger (or the font smaller). Ctrl-C quits.",
+        area.width, area.height, min.0, min.1
+    );
+    let lines = wrap_plain(&text, theme.heading(), usize::from(area.width));
+    let top = area
+        .height
+        .saturating_sub(u16::try_from(lines.len()).unwrap_or(u16::MAX))
+        / 2;
+    for (y, line) in (area.y + top..area.bottom()).zip(&lines) {
+        let w = u16::try_from(line.width())
+            .unwrap_or(u16::MAX)
+            .min(area.width);
+        buf.set_line(area.x + (area.width - w) / 2, y, line, area.width);
+    }
+}

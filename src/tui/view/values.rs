@@ -1,0 +1,143 @@
+//! The live value panel: each `show` value at the current parameters, changed entries
+//! highlighted, or the lesson's symbolic forms.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+
+use super::section::heading;
+use super::theme::Theme;
+use crate::tui::app::LessonView;
+use crate::tui::formula::Glyphs;
+use crate::tui::live::LiveValue;
+use crate::tui::matrix_view::{Brackets, MatrixView, Shown};
+use crate::tui::symbolic;
+
+/// The lines of one value: numbers (with changes since `previous` highlighted), the
+/// symbolic form when asked and given, or why it cannot be computed.
+pub fn value_lines(
+    v: &LiveValue,
+    previous: Option<&Shown>,
+    symbolic_form: bool,
+    theme: &Theme,
+) -> Vec<Line<'static>> {
+    let label = theme.text(&v.label).into_owned();
+    if let (true, Some(sym)) = (symbolic_form, &v.symbolic) {
+        let rows = symbolic::lines(&theme.text(sym), theme.glyphs);
+        let prefix = format!("{label} = ");
+        let indent = " ".repeat(Span::raw(prefix.as_str()).width());
+        let middle = rows.len().saturating_sub(1) / 2;
+        return rows
+            .into_iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let lead = if i == middle {
+                    prefix.clone()
+                } else {
+                    indent.clone()
+                };
+                Line::from(vec![Span::raw(lead), Span::styled(r, theme.formula())])
+            })
+            .collect();
+    }
+    match &v.value {
+        Ok(shown) => MatrixView {
+            label: &label,
+            value: shown,
+            previous,
+            brackets: match theme.glyphs {
+                Glyphs::Unicode => Brackets::Unicode,
+                Glyphs::Ascii => Brackets::Ascii,
+            },
+            colors: theme.colors,
+        }
+        .lines(),
+        Err(e) => vec![Line::from(vec![
+            Span::raw(format!("{label} = ")),
+            Span::styled(
+                format!("{} {}", theme.warning(), theme.text(e)),
+                theme.caution(),
+            ),
+        ])],
+    }
+}
+
+/// The widest value of the step, in cells (for the layout).
+pub fn width(view: &LessonView, theme: &Theme) -> u16 {
+    view.live
+        .values
+        .iter()
+        .flat_map(|v| value_lines(v, None, view.symbolic, theme))
+        .map(|l| u16::try_from(l.width()).unwrap_or(u16::MAX))
+        .max()
+        .unwrap_or(0)
+}
+
+/// Rows the panel needs to show every value: heading, values, blank lines between.
+pub fn height(view: &LessonView, theme: &Theme) -> u16 {
+    if view.live.values.is_empty() {
+        return 0;
+    }
+    let rows: usize = view
+        .live
+        .values
+        .iter()
+        .map(|v| value_lines(v, None, view.symbolic, theme).len())
+        .sum();
+    u16::try_from(1 + rows + view.live.values.len() - 1).unwrap_or(u16::MAX)
+}
+
+/// Draws the panel in `area`, from the value scrolled to; what does not fit is announced.
+pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    if view.live.values.is_empty() || area.is_empty() {
+        return;
+    }
+    let any_symbolic = view.live.values.iter().any(|v| v.symbolic.is_some());
+    let note = match (any_symbolic, view.symbolic) {
+        (false, _) => "",
+        (true, false) => "numbers (s: symbolic)",
+        (true, true) => "symbolic (s: numbers)",
+    };
+    let inner = heading(buf, area, "Values", note, false, theme);
+    let mut y = inner.y;
+    let bottom = inner.bottom();
+    let total = view.live.values.len();
+    let first = view.values_scroll.min(total.saturating_sub(1));
+    for (i, v) in view.live.values.iter().enumerate().skip(first) {
+        let lines = value_lines(
+            v,
+            view.previous.get(i).and_then(Option::as_ref),
+            view.symbolic,
+            theme,
+        );
+        let needed = u16::try_from(lines.len()).unwrap_or(u16::MAX);
+        let more_after = total - i - 1;
+        // Keep a row for the "more" notice unless this is the last value.
+        let reserve = u16::from(more_after > 0);
+        if y + needed + reserve > bottom && i > first {
+            let hidden = total - i;
+            let msg = format!("{} {hidden} more below: ] scrolls", theme.pick("↓", "v"));
+            if y < bottom {
+                buf.set_line(inner.x, y, &Line::styled(msg, theme.dim()), inner.width);
+            }
+            return;
+        }
+        for line in lines {
+            if y >= bottom {
+                return;
+            }
+            buf.set_line(inner.x, y, &line, inner.width);
+            y += 1;
+        }
+        y += 1;
+    }
+    if first > 0 && y < bottom {
+        let msg = format!("{} {first} more above: [ scrolls", theme.pick("↑", "^"));
+        buf.set_line(
+            inner.x,
+            y.saturating_sub(1).max(inner.y),
+            &Line::styled(msg, theme.dim()),
+            inner.width,
+        );
+    }
+}
