@@ -4,6 +4,7 @@
 mod evaluate;
 mod judging;
 mod lessons;
+mod tutor;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -20,6 +21,12 @@ pub struct Cli {
     /// Load lessons from this directory instead of the shipped ones (also GIMBAL_LESSONS).
     #[arg(long, global = true, value_name = "DIR")]
     pub lessons: Option<PathBuf>,
+    /// Keep progress in this file (also GIMBAL_PROGRESS; default: the platform data directory).
+    #[arg(long, global = true, value_name = "FILE")]
+    pub progress: Option<PathBuf>,
+    /// Draw with ASCII only (automatic when the locale is not UTF-8).
+    #[arg(long, global = true)]
+    pub ascii: bool,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -67,6 +74,25 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
+    /// Print every lesson with your progress: status, steps done, score.
+    List,
+    /// Forget the progress of one lesson, or of all lessons (asks nothing).
+    Reset {
+        /// The lesson id (default: all lessons).
+        id: Option<String>,
+    },
+    /// Run the tutor headless on a test terminal, fed keys from a script (see README).
+    Replay {
+        /// The terminal size, WIDTHxHEIGHT.
+        #[arg(long, default_value = "80x24")]
+        size: String,
+        /// The key script, or `-` for standard input.
+        #[arg(long, value_name = "FILE")]
+        keys: PathBuf,
+        /// Print the screen after every key, not only the last.
+        #[arg(long)]
+        every: bool,
+    },
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {
         /// The lesson id (lowercase, digits, '-').
@@ -112,12 +138,20 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons::test(&paths, lessons_dir.as_deref(), format)
         }
         Some(Command::New { id, output }) => lessons::new(&id, output),
-        None => {
-            eprintln!("gimbal: the interactive tutor is not available in this build yet.");
-            eprintln!(
-                "Try: gimbal eval, gimbal judge, gimbal check, gimbal test (see gimbal --help)."
-            );
-            ExitCode::from(2)
+        Some(Command::List) => tutor::list(lessons_dir.as_deref(), cli.progress.as_deref()),
+        Some(Command::Reset { id }) => {
+            tutor::reset(lessons_dir.as_deref(), cli.progress.as_deref(), id.as_deref())
         }
+        Some(Command::Replay { size, keys, every }) => tutor::replay(
+            lessons_dir.as_deref(),
+            cli.progress.as_deref(),
+            &tutor::ReplayArgs {
+                size: &size,
+                keys: &keys,
+                every,
+                ascii: cli.ascii,
+            },
+        ),
+        None => tutor::tutor(lessons_dir.as_deref(), cli.progress.as_deref(), cli.ascii),
     }
 }

@@ -158,9 +158,39 @@ impl Answer {
         }
     }
 
-    /// Applies an edit and refreshes the interpretation.
+    /// Whether a grid is shown and every cell is empty.
+    fn grid_is_empty(&self) -> bool {
+        self.use_grid
+            && self
+                .grid
+                .as_ref()
+                .is_some_and(|g| g.cells.iter().all(|c| c.value().is_empty()))
+    }
+
+    /// Applies an edit and refreshes the interpretation. A `[` typed into an empty grid
+    /// starts a whole matrix on one line instead (a cell holds a number, never a list).
     pub fn edit(&mut self, op: EditOp, glyphs: Glyphs) {
+        if op == EditOp::Insert('[') && self.grid_is_empty() {
+            self.use_grid = false;
+        }
         self.editor_mut().apply(op);
+        self.refresh(glyphs);
+    }
+
+    /// Inserts pasted text. A whole matrix of the grid's shape pasted into the grid fills
+    /// its cells; other text starting with `[` pasted into an empty grid goes on one line.
+    pub fn paste(&mut self, text: &str, glyphs: Glyphs) {
+        let empty = self.grid_is_empty();
+        if let (Some(g), true) = (&mut self.grid, self.use_grid) {
+            if g.fill_from(text) {
+                self.refresh(glyphs);
+                return;
+            }
+            if empty && text.trim_start().starts_with('[') {
+                self.use_grid = false;
+            }
+        }
+        self.editor_mut().paste(text);
         self.refresh(glyphs);
     }
 
@@ -316,6 +346,21 @@ mod tests {
         a.line.set("[[1, 2], [3, 4]]");
         a.toggle_grid(Glyphs::Unicode);
         assert_eq!(a.submission(), Ok("[[1, 2], [3, 4]]".into()));
+    }
+
+    #[test]
+    fn a_whole_matrix_can_be_typed_or_pasted_into_the_grid() {
+        let mut a = Answer::new(Some((2, 2)));
+        a.paste("[[1, 2], [3, 4]]", Glyphs::Unicode);
+        assert!(a.use_grid);
+        assert_eq!(a.submission(), Ok("[[1, 2], [3, 4]]".into()));
+        let mut a = Answer::new(Some((2, 2)));
+        typed(&mut a, "[[1, 2], [3, 4]]");
+        assert!(!a.use_grid);
+        assert_eq!(a.submission(), Ok("[[1, 2], [3, 4]]".into()));
+        let mut a = Answer::new(Some((2, 2)));
+        a.paste("[[1, 2, 3]]", Glyphs::Unicode);
+        assert!(!a.use_grid, "a matrix of another shape goes on one line");
     }
 
     #[test]

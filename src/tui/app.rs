@@ -207,7 +207,7 @@ impl LessonView {
             values: default_values(&course.lesson),
             param: 0,
             focus: Focus::Params,
-            camera: OrbitCamera::default(),
+            camera: default_camera(),
             symbolic: false,
             live: Live {
                 values: Vec::new(),
@@ -276,6 +276,12 @@ impl LessonView {
             None => (0..all.len()).collect(),
         }
     }
+}
+
+/// The lesson view's starting camera: a three-quarter view close enough for the
+/// unit-sized models and the axes to fill the panel.
+pub fn default_camera() -> OrbitCamera {
+    OrbitCamera::new(30f64.to_radians(), 20f64.to_radians(), 4.0)
 }
 
 /// The grid shape of an exercise's expected answer at `values`: 4x4 or 3x3 for a matrix.

@@ -20,10 +20,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     match action {
         Action::Back => view.focus = Focus::Params,
         Action::Edit(op) => answer.edit(op, glyphs),
-        Action::Paste(text) => {
-            answer.editor_mut().paste(&text);
-            answer.refresh(glyphs);
-        }
+        Action::Paste(text) => answer.paste(&text, glyphs),
         Action::History(by) if !answer.use_grid => {
             let current = answer.line.value().to_string();
             let entry = if by < 0 {

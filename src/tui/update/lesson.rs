@@ -42,7 +42,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         } else {
             1.0 / ZOOM_FACTOR
         }),
-        Action::ResetCamera => view.camera = Default::default(),
+        Action::ResetCamera => view.camera = crate::tui::app::default_camera(),
         Action::ToggleSymbolic => {
             if view.live.values.iter().any(|v| v.symbolic.is_some()) {
                 view.symbolic = !view.symbolic;

@@ -12,7 +12,7 @@ use crate::tui::app::{Focus, LessonView, param_text};
 use crate::tui::course::Course;
 
 /// Cells of the range slider.
-const SLIDER: usize = 11;
+const SLIDER: usize = 9;
 
 /// Rows the panel needs: a heading and a row per parameter (none without parameters).
 pub fn height(view: &LessonView, course: &Course) -> u16 {
@@ -62,6 +62,12 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
         .map(|l| Span::raw(l.as_str()).width())
         .max()
         .unwrap_or(0);
+    let value_width = indices
+        .iter()
+        .filter_map(|&i| Some(param_text(course.lesson.params.get(i)?, *view.values.get(i)?)))
+        .map(|t| Span::raw(t).width())
+        .max()
+        .unwrap_or(0);
     for (row, (&i, label)) in indices.iter().zip(&labels).enumerate() {
         let y = inner.y + u16::try_from(row).unwrap_or(u16::MAX);
         if y >= inner.bottom() {
@@ -88,7 +94,7 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
             .into_owned();
         let line = Line::from(vec![
             Span::styled(format!("{mark} {label}{pad} = "), style),
-            Span::styled(format!("{value:>8}"), style),
+            Span::styled(format!("{value:>value_width$}"), style),
             Span::raw("  "),
             Span::styled(slider(p, v, theme), theme.dim()),
             Span::styled(format!("  {range}"), theme.dim()),

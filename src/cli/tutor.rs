@@ -1,0 +1,217 @@
+//! The tutor and its companions: `gimbal` (interactive), `gimbal list`, `gimbal reset`,
+//! `gimbal replay`.
+
+use std::io::{self, Read, Write};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use crate::expr::suggest::closest;
+use crate::progress::{Store, locate, summary};
+use crate::tui::caps::Caps;
+use crate::tui::course::load;
+use crate::tui::{keysyntax, replay, runtime, session};
+
+/// Where the progress file is, or the message saying why there is none.
+fn progress_path(cli: Option<&Path>) -> Result<PathBuf, ExitCode> {
+    locate(cli).map_err(|e| {
+        eprintln!("gimbal: {e}");
+        ExitCode::FAILURE
+    })
+}
+
+/// `gimbal`: the interactive tutor.
+pub fn tutor(lessons: Option<&Path>, progress: Option<&Path>, ascii: bool) -> ExitCode {
+    if let Some(why) = runtime::unusable_terminal() {
+        let _ = writeln!(io::stderr(), "{why}");
+        return ExitCode::from(2);
+    }
+    let path = match progress_path(progress) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let caps = Caps::from_env(ascii);
+    match session::open(lessons, path, session::config(&caps)) {
+        Ok(app) => ExitCode::from(runtime::run(app)),
+        Err(e) => {
+            eprintln!("gimbal: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// `gimbal list`: every lesson with the student's status, steps and score.
+pub fn list(lessons: Option<&Path>, progress: Option<&Path>) -> ExitCode {
+    let path = match progress_path(progress) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let (courses, errors) = load(lessons);
+    for e in &errors {
+        eprintln!("gimbal: {e}");
+    }
+    let store = match Store::open(&path) {
+        Ok((store, warning)) => {
+            if let Some(w) = warning {
+                eprintln!("gimbal: {w}");
+            }
+            store
+        }
+        Err(e) => {
+            eprintln!("gimbal: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let outlines: Vec<_> = courses.iter().map(|c| c.outline("en")).collect();
+    let mut out = io::stdout().lock();
+    let _ = writeln!(out, "progress file: {}", path.display());
+    for line in summary(store.progress(), &outlines) {
+        let _ = writeln!(out, "{line}");
+    }
+    ExitCode::SUCCESS
+}
+
+/// `gimbal reset [ID]`: forget one lesson's progress, or all of it.
+pub fn reset(lessons: Option<&Path>, progress: Option<&Path>, id: Option<&str>) -> ExitCode {
+    let path = match progress_path(progress) {
+        Ok(p) => p,
+        Err(code) => return code,
+    };
+    let (mut store, warning) = match Store::open(&path) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("gimbal: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    if let Some(w) = warning {
+        eprintln!("gimbal: {w}");
+    }
+    match id {
+        Some(id) => {
+            let (courses, _) = load(lessons);
+            let known = courses.iter().any(|c| c.lesson.id == id) || store.progress().lesson(id).is_some();
+            if !known {
+                let ids = courses.iter().map(|c| c.lesson.id.as_str());
+                match closest(id, ids) {
+                    Some(c) => eprintln!("gimbal reset: there is no lesson '{id}'; did you mean '{c}'?"),
+                    None => eprintln!("gimbal reset: there is no lesson '{id}' (gimbal list shows them)"),
+                }
+                return ExitCode::from(2);
+            }
+            store.reset_lesson(id);
+        }
+        None => store.reset_all(),
+    }
+    match store.save() {
+        Ok(_) => {
+            match id {
+                Some(id) => println!("reset the progress of '{id}' in {}", path.display()),
+                None => println!("reset all progress in {}", path.display()),
+            }
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("gimbal reset: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// Options of `gimbal replay`.
+pub struct ReplayArgs<'a> {
+    /// `WxH`.
+    pub size: &'a str,
+    /// The key file, or `-` for standard input.
+    pub keys: &'a Path,
+    /// Print every screen.
+    pub every: bool,
+    /// ASCII only.
+    pub ascii: bool,
+}
+
+/// A temporary progress file that is removed (with its lock file) when dropped.
+struct TempProgress(PathBuf);
+
+impl Drop for TempProgress {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+        let mut lock = self.0.clone().into_os_string();
+        lock.push(".lock");
+        let _ = std::fs::remove_file(lock);
+    }
+}
+
+fn parse_size(s: &str) -> Option<(u16, u16)> {
+    let (w, h) = s.split_once(['x', 'X'])?;
+    let (w, h) = (w.trim().parse().ok()?, h.trim().parse().ok()?);
+    (w > 0 && h > 0).then_some((w, h))
+}
+
+/// `gimbal replay`: the tutor on a test terminal, driven by a key script.
+pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs<'_>) -> ExitCode {
+    let Some(size) = parse_size(args.size) else {
+        eprintln!("gimbal replay: --size must be WIDTHxHEIGHT, e.g. 80x24 (got '{}')", args.size);
+        return ExitCode::from(2);
+    };
+    let mut src = String::new();
+    let read = if args.keys == Path::new("-") {
+        io::stdin().read_to_string(&mut src).map(|_| ())
+    } else {
+        std::fs::read_to_string(args.keys).map(|s| src = s)
+    };
+    if let Err(e) = read {
+        eprintln!("gimbal replay: cannot read {}: {e}", args.keys.display());
+        return ExitCode::FAILURE;
+    }
+    let script = match keysyntax::parse(&src) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("gimbal replay: {}: {e}", args.keys.display());
+            return ExitCode::from(2);
+        }
+    };
+    let (path, _temp) = match progress {
+        Some(p) => (p.to_path_buf(), None),
+        None => {
+            let nanos = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.subsec_nanos());
+            let p = std::env::temp_dir().join(format!("gimbal-replay-{}-{nanos}.toml", std::process::id()));
+            (p.clone(), Some(TempProgress(p)))
+        }
+    };
+    let caps = Caps {
+        unicode: !args.ascii,
+        colors: true,
+        lang: "en".into(),
+    };
+    let mut app = match session::open(lessons, path, session::config(&caps)) {
+        Ok(app) => app,
+        Err(e) => {
+            eprintln!("gimbal replay: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let mut out = io::stdout().lock();
+    match replay::run(&mut app, &script, size, args.every, &mut out) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            let _ = writeln!(io::stderr(), "gimbal replay: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_size;
+
+    #[test]
+    fn sizes() {
+        assert_eq!(parse_size("80x24"), Some((80, 24)));
+        assert_eq!(parse_size("200X60"), Some((200, 60)));
+        assert_eq!(parse_size("0x24"), None);
+        assert_eq!(parse_size("80"), None);
+    }
+}

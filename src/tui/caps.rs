@@ -1,0 +1,115 @@
+//! What the terminal and the environment allow, decided from plain values so that it
+//! can be tested: UTF-8 or not, colours or not, a usable terminal or not.
+
+use super::formula::Glyphs;
+use super::wireframe::Mode;
+
+/// How the tutor should draw, from the environment.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Caps {
+    /// Unicode text and Braille wireframes (else ASCII only).
+    pub unicode: bool,
+    /// Colours (off when `NO_COLOR` is set to anything non-empty).
+    pub colors: bool,
+    /// The language of lesson texts, from the locale (`en` when unknown).
+    pub lang: String,
+}
+
+/// The locale that decides the character set: the first non-empty of `LC_ALL`,
+/// `LC_CTYPE`, `LANG` (POSIX order); `None` means the "C" locale.
+pub fn locale(lc_all: Option<&str>, lc_ctype: Option<&str>, lang: Option<&str>) -> Option<String> {
+    [lc_all, lc_ctype, lang]
+        .into_iter()
+        .flatten()
+        .find(|v| !v.is_empty())
+        .map(str::to_string)
+}
+
+/// Whether a locale name says UTF-8 (`en_US.UTF-8`, `C.utf8`).
+pub fn is_utf8(locale: Option<&str>) -> bool {
+    locale.is_some_and(|l| {
+        let l = l.to_ascii_lowercase();
+        l.contains("utf-8") || l.contains("utf8")
+    })
+}
+
+/// The language part of a locale name: `ko_KR.UTF-8` → `ko`; `en` for `C`, `POSIX` or none.
+pub fn language(locale: Option<&str>) -> String {
+    let head: String = locale
+        .unwrap_or("")
+        .chars()
+        .take_while(char::is_ascii_alphabetic)
+        .collect::<String>()
+        .to_ascii_lowercase();
+    if head.len() == 2 || head.len() == 3 {
+        head
+    } else {
+        "en".into()
+    }
+}
+
+/// Whether `TERM` names a terminal the tutor cannot draw on.
+pub fn is_dumb(term: Option<&str>) -> bool {
+    matches!(term, Some("dumb"))
+}
+
+impl Caps {
+    /// From the values of the environment variables; `ascii` forces ASCII.
+    pub fn decide(ascii: bool, no_color: Option<&str>, locale: Option<&str>) -> Self {
+        Caps {
+            unicode: !ascii && is_utf8(locale),
+            colors: no_color.is_none_or(str::is_empty),
+            lang: language(locale),
+        }
+    }
+
+    /// From this process's environment.
+    pub fn from_env(ascii: bool) -> Self {
+        let var = |n: &str| std::env::var(n).ok();
+        let (all, ctype, lang) = (var("LC_ALL"), var("LC_CTYPE"), var("LANG"));
+        let loc = locale(all.as_deref(), ctype.as_deref(), lang.as_deref());
+        Caps::decide(ascii, var("NO_COLOR").as_deref(), loc.as_deref())
+    }
+
+    /// The glyphs for text.
+    pub fn glyphs(&self) -> Glyphs {
+        if self.unicode { Glyphs::Unicode } else { Glyphs::Ascii }
+    }
+
+    /// The wireframe renderer.
+    pub fn wireframe(&self) -> Mode {
+        if self.unicode { Mode::Braille } else { Mode::Ascii }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_locale_decides_unicode() {
+        let l = locale(None, Some(""), Some("de_DE.UTF-8"));
+        assert_eq!(l.as_deref(), Some("de_DE.UTF-8"));
+        assert!(is_utf8(l.as_deref()));
+        let c = locale(Some("C"), None, Some("en_US.UTF-8"));
+        assert!(!is_utf8(c.as_deref()), "LC_ALL wins");
+        assert!(!is_utf8(None));
+        assert!(is_utf8(Some("C.utf8")));
+        let caps = Caps::decide(false, None, Some("ko_KR.UTF-8"));
+        assert_eq!((caps.unicode, caps.colors, caps.lang.as_str()), (true, true, "ko"));
+        assert_eq!(caps.wireframe(), Mode::Braille);
+        let caps = Caps::decide(true, Some("1"), Some("en_US.UTF-8"));
+        assert!(!caps.unicode && !caps.colors);
+        assert_eq!(caps.glyphs(), Glyphs::Ascii);
+        assert!(Caps::decide(false, Some(""), None).colors, "an empty NO_COLOR is unset");
+        assert_eq!(language(Some("POSIX")), "en");
+        assert_eq!(language(Some("C.UTF-8")), "en");
+    }
+
+    #[test]
+    fn dumb_terminals() {
+        assert!(is_dumb(Some("dumb")));
+        assert!(!is_dumb(Some("xterm-256color")));
+        assert!(!is_dumb(None));
+    }
+}

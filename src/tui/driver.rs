@@ -1,0 +1,57 @@
+//! From terminal events to actions, and from effects to I/O: the part of the loop that
+//! the real terminal, the headless replay and the tests share.
+
+use crossterm::event::Event;
+
+use super::action::{Action, Effect};
+use super::app::{App, Notice};
+use super::keys::{action, context};
+use super::update::update;
+
+/// Handles one terminal event; true when the screen should be drawn again.
+pub fn handle(app: &mut App, event: Event) -> bool {
+    let act = match event {
+        Event::Key(k) => action(context(app), k),
+        Event::Paste(text) => Some(Action::Paste(text)),
+        Event::Resize(..) => return true,
+        _ => None,
+    };
+    match act {
+        Some(a) => {
+            let fx = update(app, a);
+            apply(app, &fx);
+            true
+        }
+        None => false,
+    }
+}
+
+/// Carries out the effects of an action.
+pub fn apply(app: &mut App, effects: &[Effect]) {
+    for e in effects {
+        match e {
+            Effect::Save => save(app),
+            Effect::Quit => app.quit = true,
+        }
+    }
+}
+
+/// Saves the progress; a failure or a file kept aside shows in the status bar.
+pub fn save(app: &mut App) {
+    match app.store.save() {
+        Ok(warnings) => {
+            if let Some(w) = warnings.first() {
+                app.notice = Some(Notice {
+                    text: w.to_string(),
+                    warning: true,
+                });
+            }
+        }
+        Err(e) => {
+            app.notice = Some(Notice {
+                text: format!("Progress not saved yet (it is kept and tried again): {e}"),
+                warning: true,
+            });
+        }
+    }
+}
