@@ -139,9 +139,11 @@ pub fn run(cli: Cli) -> ExitCode {
         }
         Some(Command::New { id, output }) => lessons::new(&id, output),
         Some(Command::List) => tutor::list(lessons_dir.as_deref(), cli.progress.as_deref()),
-        Some(Command::Reset { id }) => {
-            tutor::reset(lessons_dir.as_deref(), cli.progress.as_deref(), id.as_deref())
-        }
+        Some(Command::Reset { id }) => tutor::reset(
+            lessons_dir.as_deref(),
+            cli.progress.as_deref(),
+            id.as_deref(),
+        ),
         Some(Command::Replay { size, keys, every }) => tutor::replay(
             lessons_dir.as_deref(),
             cli.progress.as_deref(),

@@ -89,12 +89,17 @@ pub fn reset(lessons: Option<&Path>, progress: Option<&Path>, id: Option<&str>) 
     match id {
         Some(id) => {
             let (courses, _) = load(lessons);
-            let known = courses.iter().any(|c| c.lesson.id == id) || store.progress().lesson(id).is_some();
+            let known =
+                courses.iter().any(|c| c.lesson.id == id) || store.progress().lesson(id).is_some();
             if !known {
                 let ids = courses.iter().map(|c| c.lesson.id.as_str());
                 match closest(id, ids) {
-                    Some(c) => eprintln!("gimbal reset: there is no lesson '{id}'; did you mean '{c}'?"),
-                    None => eprintln!("gimbal reset: there is no lesson '{id}' (gimbal list shows them)"),
+                    Some(c) => {
+                        eprintln!("gimbal reset: there is no lesson '{id}'; did you mean '{c}'?")
+                    }
+                    None => eprintln!(
+                        "gimbal reset: there is no lesson '{id}' (gimbal list shows them)"
+                    ),
                 }
                 return ExitCode::from(2);
             }
@@ -150,7 +155,10 @@ fn parse_size(s: &str) -> Option<(u16, u16)> {
 /// `gimbal replay`: the tutor on a test terminal, driven by a key script.
 pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs<'_>) -> ExitCode {
     let Some(size) = parse_size(args.size) else {
-        eprintln!("gimbal replay: --size must be WIDTHxHEIGHT, e.g. 80x24 (got '{}')", args.size);
+        eprintln!(
+            "gimbal replay: --size must be WIDTHxHEIGHT, e.g. 80x24 (got '{}')",
+            args.size
+        );
         return ExitCode::from(2);
     };
     let mut src = String::new();
@@ -176,7 +184,8 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
             let nanos = std::time::SystemTime::now()
                 .duration_since(std::time::UNIX_EPOCH)
                 .map_or(0, |d| d.subsec_nanos());
-            let p = std::env::temp_dir().join(format!("gimbal-replay-{}-{nanos}.toml", std::process::id()));
+            let p = std::env::temp_dir()
+                .join(format!("gimbal-replay-{}-{nanos}.toml", std::process::id()));
             (p.clone(), Some(TempProgress(p)))
         }
     };

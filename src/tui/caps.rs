@@ -73,12 +73,20 @@ impl Caps {
 
     /// The glyphs for text.
     pub fn glyphs(&self) -> Glyphs {
-        if self.unicode { Glyphs::Unicode } else { Glyphs::Ascii }
+        if self.unicode {
+            Glyphs::Unicode
+        } else {
+            Glyphs::Ascii
+        }
     }
 
     /// The wireframe renderer.
     pub fn wireframe(&self) -> Mode {
-        if self.unicode { Mode::Braille } else { Mode::Ascii }
+        if self.unicode {
+            Mode::Braille
+        } else {
+            Mode::Ascii
+        }
     }
 }
 
@@ -96,12 +104,18 @@ mod tests {
         assert!(!is_utf8(None));
         assert!(is_utf8(Some("C.utf8")));
         let caps = Caps::decide(false, None, Some("ko_KR.UTF-8"));
-        assert_eq!((caps.unicode, caps.colors, caps.lang.as_str()), (true, true, "ko"));
+        assert_eq!(
+            (caps.unicode, caps.colors, caps.lang.as_str()),
+            (true, true, "ko")
+        );
         assert_eq!(caps.wireframe(), Mode::Braille);
         let caps = Caps::decide(true, Some("1"), Some("en_US.UTF-8"));
         assert!(!caps.unicode && !caps.colors);
         assert_eq!(caps.glyphs(), Glyphs::Ascii);
-        assert!(Caps::decide(false, Some(""), None).colors, "an empty NO_COLOR is unset");
+        assert!(
+            Caps::decide(false, Some(""), None).colors,
+            "an empty NO_COLOR is unset"
+        );
         assert_eq!(language(Some("POSIX")), "en");
         assert_eq!(language(Some("C.UTF-8")), "en");
     }

@@ -54,10 +54,11 @@ impl Course {
     }
 }
 
-/// The lessons in `dir` (or the shipped ones), in their order, and a message for each
-/// file that could not be read or parsed. Lessons without steps are left out.
-pub fn load(dir: Option<&Path>) -> (Vec<Course>, Vec<String>) {
-    let sources = match dir {
+/// The lessons in `path` (a lesson file or a directory of them; the shipped lessons when
+/// `None`), in their order, and a message for each file that could not be read or
+/// parsed. Lessons without steps are left out.
+pub fn load(path: Option<&Path>) -> (Vec<Course>, Vec<String>) {
+    let sources = match path {
         Some(d) => match from_paths(&[d.to_path_buf()]) {
             Ok(s) => s,
             Err(e) => return (Vec::new(), vec![e.to_string()]),

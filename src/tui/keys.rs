@@ -313,6 +313,11 @@ const CAMERA: &[Binding] = &[
 
 const ANSWER: &[Binding] = &[
     bind(
+        &[key(F(1))],
+        Action::Help,
+        "this help (? types a question mark)",
+    ),
+    bind(
         &[key(Enter)],
         Action::Submit,
         "submit the answer (invalid input costs nothing)",
@@ -338,6 +343,11 @@ const ANSWER: &[Binding] = &[
 ];
 
 const GRID: &[Binding] = &[
+    bind(
+        &[key(F(1))],
+        Action::Help,
+        "this help (? types a question mark)",
+    ),
     bind(
         &[key(Enter)],
         Action::Submit,

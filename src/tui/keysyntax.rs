@@ -56,7 +56,11 @@ pub struct SyntaxError {
 
 impl std::fmt::Display for SyntaxError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "line {}, column {}: {}", self.line, self.col, self.message)
+        write!(
+            f,
+            "line {}, column {}: {}",
+            self.line, self.col, self.message
+        )
     }
 }
 
@@ -82,7 +86,9 @@ fn key_code(name: &str) -> Result<KeyCode, String> {
     let choices = NAMES.iter().map(|(n, _)| *n);
     Err(match closest(&lower, choices) {
         Some(c) => format!("unknown key '{name}' (did you mean {c}?)"),
-        None => format!("unknown key '{name}' (a single character, a key name like Enter, or <C-x>)"),
+        None => {
+            format!("unknown key '{name}' (a single character, a key name like Enter, or <C-x>)")
+        }
     })
 }
 
@@ -120,7 +126,11 @@ fn bracketed(inner: &str) -> Result<Vec<Event>, String> {
             .trim()
             .split_once('x')
             .ok_or("write a size as <resize WxH>, e.g. <resize 100x30>")?;
-        let parse = |s: &str| s.trim().parse::<u16>().map_err(|_| format!("'{s}' is not a size"));
+        let parse = |s: &str| {
+            s.trim()
+                .parse::<u16>()
+                .map_err(|_| format!("'{s}' is not a size"))
+        };
         return Ok(vec![Event::Resize(parse(w)?, parse(h)?)]);
     }
     if let Some(rest) = inner.strip_prefix("paste") {
@@ -177,7 +187,11 @@ pub fn parse(src: &str) -> Result<Script, SyntaxError> {
                 break;
             }
             let start = i;
-            let token_end = |from: usize| (from..chars.len()).find(|&j| chars[j].is_whitespace()).unwrap_or(chars.len());
+            let token_end = |from: usize| {
+                (from..chars.len())
+                    .find(|&j| chars[j].is_whitespace())
+                    .unwrap_or(chars.len())
+            };
             if c == '"' {
                 let (text, used) = quoted(&chars[i + 1..]).map_err(|m| err(start, m))?;
                 for ch in text.chars() {
@@ -234,7 +248,9 @@ mod tests {
 
     #[test]
     fn keys_text_modifiers_resizes_and_pastes() {
-        let e = events("j Enter \"0.5\" <C-c> <S-Tab> # a comment\n<resize 100x30> <paste \"a > b\"> < >");
+        let e = events(
+            "j Enter \"0.5\" <C-c> <S-Tab> # a comment\n<resize 100x30> <paste \"a > b\"> < >",
+        );
         assert_eq!(
             e,
             vec![
@@ -251,16 +267,22 @@ mod tests {
                 press(KeyCode::Char('>'), KeyModifiers::NONE),
             ]
         );
-        assert_eq!(events("\"a\\\"\\n\""), vec![
-            press(KeyCode::Char('a'), KeyModifiers::NONE),
-            press(KeyCode::Char('"'), KeyModifiers::NONE),
-            press(KeyCode::Enter, KeyModifiers::NONE),
-        ]);
-        assert_eq!(events("PGDN f3 <A-Left>"), vec![
-            press(KeyCode::PageDown, KeyModifiers::NONE),
-            press(KeyCode::F(3), KeyModifiers::NONE),
-            press(KeyCode::Left, KeyModifiers::ALT),
-        ]);
+        assert_eq!(
+            events("\"a\\\"\\n\""),
+            vec![
+                press(KeyCode::Char('a'), KeyModifiers::NONE),
+                press(KeyCode::Char('"'), KeyModifiers::NONE),
+                press(KeyCode::Enter, KeyModifiers::NONE),
+            ]
+        );
+        assert_eq!(
+            events("PGDN f3 <A-Left>"),
+            vec![
+                press(KeyCode::PageDown, KeyModifiers::NONE),
+                press(KeyCode::F(3), KeyModifiers::NONE),
+                press(KeyCode::Left, KeyModifiers::ALT),
+            ]
+        );
     }
 
     #[test]
@@ -269,7 +291,12 @@ mod tests {
         assert_eq!((e.line, e.col), (2, 3));
         assert!(e.message.contains("did you mean enter?"), "{}", e.message);
         assert!(parse("\"open").unwrap_err().message.contains("closing"));
-        assert!(parse("<C-c").unwrap_err().message.contains("without its '>'"));
+        assert!(
+            parse("<C-c")
+                .unwrap_err()
+                .message
+                .contains("without its '>'")
+        );
         assert!(parse("<resize 10>").unwrap_err().message.contains("WxH"));
         assert!(parse("<resize axb>").is_err());
     }

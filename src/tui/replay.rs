@@ -39,7 +39,13 @@ pub fn frame_text(terminal: &mut Terminal<TestBackend>, app: &App) -> String {
 /// Runs `script` through `app` on a `width x height` test terminal, writing the final
 /// screen to `out` (each screen, after the key that led to it, with `every`). Stops early
 /// when the app quits.
-pub fn run(app: &mut App, script: &Script, size: (u16, u16), every: bool, out: &mut impl Write) -> io::Result<()> {
+pub fn run(
+    app: &mut App,
+    script: &Script,
+    size: (u16, u16),
+    every: bool,
+    out: &mut impl Write,
+) -> io::Result<()> {
     let mut terminal = match Terminal::new(TestBackend::new(size.0, size.1)) {
         Ok(t) => t,
         Err(never) => match never {},

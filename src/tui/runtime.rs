@@ -48,7 +48,12 @@ enum Msg {
 /// Leaves raw mode and the alternate screen; errors are ignored (the terminal may be gone).
 fn restore() {
     let _ = disable_raw_mode();
-    let _ = execute!(io::stdout(), DisableBracketedPaste, LeaveAlternateScreen, cursor::Show);
+    let _ = execute!(
+        io::stdout(),
+        DisableBracketedPaste,
+        LeaveAlternateScreen,
+        cursor::Show
+    );
 }
 
 fn draw_frame(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::Result<()> {
@@ -134,8 +139,15 @@ pub fn run(mut app: App) -> u8 {
     restore();
     let _ = std::panic::take_hook();
     if !gone {
-        let unsaved = if app.store.is_saved() { "" } else { " (some of it could not be saved!)" };
-        let _ = writeln!(io::stdout(), "gimbal: your progress is in {path}{unsaved}. See you soon.");
+        let unsaved = if app.store.is_saved() {
+            ""
+        } else {
+            " (some of it could not be saved!)"
+        };
+        let _ = writeln!(
+            io::stdout(),
+            "gimbal: your progress is in {path}{unsaved}. See you soon."
+        );
     }
     code
 }

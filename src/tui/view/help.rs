@@ -41,8 +41,20 @@ pub fn render(ctx: Context, scroll: usize, theme: &Theme, area: Rect, buf: &mut 
     let w = u16::try_from(widest + 4).unwrap_or(u16::MAX).max(40);
     let h = u16::try_from(lines.len() + 2).unwrap_or(u16::MAX);
     let inner = window(area, w, h, &format!("Keys: {}", ctx.title()), theme, buf);
-    let first = scroll.min(lines.len().saturating_sub(usize::from(inner.height)));
+    let rows = usize::from(inner.height);
+    let first = scroll.min(lines.len().saturating_sub(rows));
     for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first)) {
         buf.set_line(inner.x + 1, y, line, inner.width.saturating_sub(1));
+    }
+    if lines.len() > first + rows && !inner.is_empty() {
+        let more = lines.len() - first - rows + 1;
+        let msg = format!("{} {more} more lines: ↓ or j", theme.pick("↓", "v"));
+        let msg = theme.text(&msg).into_owned();
+        buf.set_line(
+            inner.x + 1,
+            inner.bottom() - 1,
+            &Line::styled(msg, theme.dim()),
+            inner.width.saturating_sub(1),
+        );
     }
 }

@@ -80,7 +80,7 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             break;
         }
         let id = &c.lesson.id;
-        let (mark, word, style) = status(progress.status(id), theme);
+        let (mark, _, style) = status(progress.status(id), theme);
         let score = match (c.exercises(), progress.lesson(id)) {
             (0, _) => String::new(),
             (n, Some(r)) => format!("{}", r.score(n)),
@@ -89,7 +89,7 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         let title = theme.text(c.title(&app.config.lang)).into_owned();
         let selected = i == app.map.selected;
         let pointer = if selected { theme.pointer() } else { " " };
-        let right = format!(" {word:>11} {score:>5}");
+        let right = format!(" {score:>5}");
         let room = usize::from(inner.width).saturating_sub(right.len() + 5);
         let title: String = title.chars().take(room).collect();
         let pad = room.saturating_sub(Span::raw(title.as_str()).width());

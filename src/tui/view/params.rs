@@ -64,7 +64,12 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
         .unwrap_or(0);
     let value_width = indices
         .iter()
-        .filter_map(|&i| Some(param_text(course.lesson.params.get(i)?, *view.values.get(i)?)))
+        .filter_map(|&i| {
+            Some(param_text(
+                course.lesson.params.get(i)?,
+                *view.values.get(i)?,
+            ))
+        })
         .map(|t| Span::raw(t).width())
         .max()
         .unwrap_or(0);

@@ -1,0 +1,68 @@
+//! Helpers shared by the tutor's integration tests: the app over the reference lesson
+//! with a progress file of its own, keys in the replay syntax, screens as text.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+use gimbal::progress::Store;
+use gimbal::tui::app::{App, Config};
+use gimbal::tui::course::{Course, load};
+use gimbal::tui::formula::Glyphs;
+use gimbal::tui::replay::frame_text;
+use gimbal::tui::wireframe::Mode;
+use gimbal::tui::{driver, keysyntax};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+
+/// The reference lesson file.
+pub fn reference_lesson() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("lessons/05-rotation-z.toml")
+}
+
+/// The reference lesson, loaded.
+pub fn courses() -> Vec<Course> {
+    let (courses, errors) = load(Some(&reference_lesson()));
+    assert!(errors.is_empty(), "{errors:?}");
+    courses
+}
+
+/// A fixed clock, so that progress files are the same on every run.
+pub fn clock() -> i64 {
+    1_767_225_600
+}
+
+/// Unicode, Braille, colours, English, the fixed clock.
+pub fn config() -> Config {
+    Config {
+        glyphs: Glyphs::Unicode,
+        wireframe: Mode::Braille,
+        colors: true,
+        lang: "en".into(),
+        clock,
+    }
+}
+
+/// The app over `courses` with its progress in `progress`.
+pub fn app_with(courses: Vec<Course>, progress: &Path, config: Config) -> App {
+    let (store, warning) = Store::open(progress).expect("the progress file opens");
+    App::new(courses, Vec::new(), store, warning, config)
+}
+
+/// The app over the reference lesson with its progress in `progress`.
+pub fn app(progress: &Path) -> App {
+    app_with(courses(), progress, config())
+}
+
+/// Feeds keys in the replay syntax.
+pub fn keys(app: &mut App, script: &str) {
+    for (_, event) in keysyntax::parse(script).expect("a valid key script") {
+        driver::handle(app, event);
+    }
+}
+
+/// The screen at `width x height`, as text.
+pub fn screen(app: &App, width: u16, height: u16) -> String {
+    let mut terminal = Terminal::new(TestBackend::new(width, height)).expect("a test terminal");
+    frame_text(&mut terminal, app)
+}

@@ -1,0 +1,66 @@
+//! Snapshots of the tutor's main screens at 80x24 and 120x40, over the reference lesson.
+
+mod common;
+
+use common::{app, keys, screen};
+
+/// Each screen: a name and the keys that lead to it from the start.
+const SCREENS: &[(&str, &str)] = &[
+    ("map", ""),
+    ("map_steps", "l j"),
+    ("lesson_matrix", "l j Enter l"),
+    ("lesson_plane_camera", "Enter Tab l k +"),
+    ("lesson_symbolic", "l j Enter s"),
+    (
+        "answer_wrong_grid",
+        r#"l j Enter a "0.866" Tab "0.5" Tab "0" Tab "0" Tab "-0.5" Tab "0.866" Tab "0" Tab "0" Tab "0" Tab "0" Tab "1" Tab "0" Tab "0" Tab "0" Tab "0" Tab "1" Enter"#,
+    ),
+    (
+        "answer_invalid_line",
+        r#"l j Enter a "[[0.87, -0.5, 0, 0], [0.5, 0.87, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]" Enter"#,
+    ),
+    (
+        "answer_typing_line",
+        r#"l j j Enter a "point(cos(theta), sin(theta)""#,
+    ),
+    (
+        "answer_right_with_hint",
+        r#"l j j Enter t a "point(cos(theta), sin(theta), 0)" Enter"#,
+    ),
+    ("help_params", "Enter ?"),
+    ("help_grid", "l j Enter a F1"),
+    ("help_params_scrolled", "Enter ? j j j j j j j j j j j j"),
+    (
+        "scratchpad",
+        r#"l j Enter : "R * point(1, 0, 0)" Enter "2*theta^2" Enter "1 +" Enter"#,
+    ),
+    ("confirm_reset", "r"),
+];
+
+fn check(size: (u16, u16)) {
+    for (name, script) in SCREENS {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let mut a = app(&dir.path().join("progress.toml"));
+        keys(&mut a, script);
+        let shot = screen(&a, size.0, size.1);
+        insta::assert_snapshot!(format!("{name}_{}x{}", size.0, size.1), shot);
+    }
+}
+
+#[test]
+fn screens_at_80x24() {
+    check((80, 24));
+}
+
+#[test]
+fn screens_at_120x40() {
+    check((120, 40));
+}
+
+#[test]
+fn too_small() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let a = app(&dir.path().join("progress.toml"));
+    insta::assert_snapshot!("too_small_50x15", screen(&a, 50, 15));
+    insta::assert_snapshot!("too_small_1x1", screen(&a, 1, 1));
+}

@@ -1,0 +1,317 @@
+//! Whole lesson walks through the app's actions, checking what is shown and what the
+//! progress file records (graded attempts, hints, reveals, positions, steps done).
+
+mod common;
+
+use std::path::Path;
+
+use gimbal::check::Status;
+use gimbal::progress::{LessonStatus, Store};
+use gimbal::tui::action::{Action, Effect};
+use gimbal::tui::app::{App, Focus, Overlay, Screen};
+use gimbal::tui::driver::apply;
+use gimbal::tui::editor::EditOp;
+use gimbal::tui::matrix_view::Shown;
+use gimbal::tui::update::update;
+
+const LESSON: &str = "rotation-z";
+
+/// Applies the actions in order, carrying out their effects; returns all effects.
+fn act(app: &mut App, actions: &[Action]) -> Vec<Effect> {
+    let mut all = Vec::new();
+    for a in actions {
+        let fx = update(app, a.clone());
+        apply(app, &fx);
+        all.extend(fx);
+    }
+    all
+}
+
+fn typed(text: &str) -> Vec<Action> {
+    text.chars()
+        .map(|c| Action::Edit(EditOp::Insert(c)))
+        .collect()
+}
+
+/// The progress as the file on disk has it.
+fn on_disk(path: &Path) -> gimbal::progress::Progress {
+    let (store, warning) = Store::open(path).expect("the progress file opens");
+    assert!(warning.is_none(), "{warning:?}");
+    store.progress().clone()
+}
+
+fn view(app: &App) -> &gimbal::tui::app::LessonView {
+    app.lesson().expect("a lesson is open")
+}
+
+fn verdict(app: &App) -> Status {
+    view(app)
+        .answer
+        .as_ref()
+        .and_then(|a| a.verdict.as_ref())
+        .map(|v| v.status)
+        .expect("a verdict")
+}
+
+#[test]
+fn turning_theta_updates_the_values_and_highlights_the_change() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut app = common::app(&dir.path().join("p.toml"));
+    act(&mut app, &[Action::Open, Action::Step(1)]);
+    assert_eq!(view(&app).step, 1);
+    let before = view(&app).live.values[0].value.clone();
+    act(
+        &mut app,
+        &[Action::Turn {
+            dir: 1,
+            fine: false,
+        }],
+    );
+    let now = view(&app).live.values[0]
+        .value
+        .clone()
+        .expect("Rz is computed");
+    let Shown::Mat4(m) = now else {
+        panic!("a mat4")
+    };
+    assert!((m.col(0).x - 45f64.to_radians().cos()).abs() < 1e-12);
+    // The entries that changed since the last keystroke are the cos and sin ones.
+    let changed = now.changed_entries(view(&app).previous[0].as_ref());
+    assert_eq!(changed.iter().filter(|c| **c).count(), 4);
+    assert_ne!(Some(now), before.ok());
+    // Any other key clears the highlight.
+    act(&mut app, &[Action::Orbit { yaw: 1, pitch: 0 }]);
+    let changed = now.changed_entries(view(&app).previous[0].as_ref());
+    assert!(changed.iter().all(|c| !c));
+    // Fine steps and the range's end.
+    act(
+        &mut app,
+        &[Action::Turn {
+            dir: -1,
+            fine: true,
+        }],
+    );
+    assert_eq!(view(&app).values[0], 44.0);
+    for _ in 0..30 {
+        act(
+            &mut app,
+            &[Action::Turn {
+                dir: 1,
+                fine: false,
+            }],
+        );
+    }
+    assert_eq!(view(&app).values[0], 180.0);
+    assert!(
+        app.notice
+            .as_ref()
+            .is_some_and(|n| n.text.contains("highest"))
+    );
+}
+
+#[test]
+fn answering_wrong_then_right_records_attempts_hints_and_the_reveal() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let path = dir.path().join("p.toml");
+    let mut app = common::app(&path);
+    act(&mut app, &[Action::Open, Action::Step(1), Action::Answer]);
+    assert_eq!(view(&app).focus, Focus::Answer);
+    assert!(
+        view(&app).answer.as_ref().is_some_and(|a| a.use_grid),
+        "a matrix answer starts as a grid"
+    );
+
+    // Submitting an empty grid, and too few digits, costs nothing.
+    act(&mut app, &[Action::Submit]);
+    assert_eq!(verdict(&app), Status::Invalid);
+    act(
+        &mut app,
+        &[Action::Paste(
+            "[[0.87, -0.5, 0, 0], [0.5, 0.87, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]".into(),
+        )],
+    );
+    act(&mut app, &[Action::Submit]);
+    assert_eq!(verdict(&app), Status::Invalid);
+    assert!(on_disk(&path).exercise(LESSON, "rz-matrix").is_none());
+
+    // A wrong answer (the transpose) is graded and marks the wrong entries.
+    let transposed = "[[0.866, 0.5, 0, 0], [-0.5, 0.866, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]";
+    act(&mut app, &[Action::Paste(transposed.into())]);
+    let fx = act(&mut app, &[Action::Submit]);
+    assert_eq!(fx, vec![Effect::Save]);
+    assert_eq!(verdict(&app), Status::Incorrect);
+    let wrong = view(&app)
+        .answer
+        .as_ref()
+        .and_then(|a| a.verdict.clone())
+        .map(|v| v.wrong_entries);
+    assert_eq!(wrong, Some(vec![(0, 1), (1, 0)]));
+    assert_eq!(
+        on_disk(&path)
+            .exercise(LESSON, "rz-matrix")
+            .map(|e| e.attempts),
+        Some(1)
+    );
+
+    // Hints escalate and are recorded; the solution waits for the third try.
+    act(&mut app, &[Action::Hint, Action::Hint, Action::Hint]);
+    assert_eq!(view(&app).answer.as_ref().map(|a| a.hints_shown), Some(2));
+    assert_eq!(
+        on_disk(&path)
+            .exercise(LESSON, "rz-matrix")
+            .map(|e| e.hints),
+        Some(2)
+    );
+    act(&mut app, &[Action::Reveal]);
+    assert!(!view(&app).answer.as_ref().is_some_and(|a| a.solution_shown));
+    act(&mut app, &[Action::Submit, Action::Submit]);
+    act(&mut app, &[Action::Reveal]);
+    assert!(view(&app).answer.as_ref().is_some_and(|a| a.solution_shown));
+    let record = on_disk(&path)
+        .exercise(LESSON, "rz-matrix")
+        .cloned()
+        .unwrap_or_default();
+    assert_eq!(
+        (record.attempts, record.revealed, record.solved),
+        (3, true, false)
+    );
+
+    // On one line, an exact form is right: the step is done, the keys go back to the params.
+    act(&mut app, &[Action::ToggleGrid]);
+    let clear: Vec<Action> = vec![
+        Action::Edit(EditOp::End),
+        Action::Edit(EditOp::DeleteToStart),
+    ];
+    act(&mut app, &clear);
+    act(&mut app, &typed("rot_z(theta)"));
+    act(&mut app, &[Action::Submit]);
+    assert_eq!(verdict(&app), Status::Correct);
+    assert_eq!(view(&app).focus, Focus::Params);
+    let p = on_disk(&path);
+    assert!(
+        p.exercise(LESSON, "rz-matrix")
+            .is_some_and(|e| e.solved && e.attempts == 4)
+    );
+    assert!(
+        p.lesson(LESSON)
+            .is_some_and(|l| l.steps_done.contains("matrix"))
+    );
+}
+
+#[test]
+fn a_formula_answer_and_the_history() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut app = common::app(&dir.path().join("p.toml"));
+    act(
+        &mut app,
+        &[
+            Action::Open,
+            Action::Step(1),
+            Action::Step(1),
+            Action::Answer,
+        ],
+    );
+    assert_eq!(view(&app).step, 2);
+    act(&mut app, &typed("point(sin(theta), cos(theta), 0)"));
+    act(&mut app, &[Action::Submit]);
+    assert_eq!(verdict(&app), Status::Incorrect);
+    let message = view(&app)
+        .answer
+        .as_ref()
+        .and_then(|a| a.verdict.clone())
+        .map(|v| v.message);
+    assert!(message.is_some_and(|m| m.contains("The x coordinate is cos θ")));
+    // ↑ brings the last answer back.
+    act(
+        &mut app,
+        &[Action::Edit(EditOp::DeleteToStart), Action::History(-1)],
+    );
+    let line = view(&app)
+        .answer
+        .as_ref()
+        .map(|a| a.line.value().to_string());
+    assert_eq!(line.as_deref(), Some("point(sin(theta), cos(theta), 0)"));
+    act(&mut app, &[Action::Edit(EditOp::DeleteToStart)]);
+    act(&mut app, &typed("point(cos(θ), sin(θ), 0)"));
+    act(&mut app, &[Action::Submit]);
+    assert_eq!(verdict(&app), Status::Correct);
+}
+
+#[test]
+fn walking_to_the_end_finishes_the_lesson_and_resume_returns_to_it() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let path = dir.path().join("p.toml");
+    let mut app = common::app(&path);
+    act(&mut app, &[Action::Open, Action::Step(1), Action::Step(1)]);
+    assert_eq!(on_disk(&path).resume_step(LESSON), 2);
+    drop(app);
+
+    // A new session selects the lesson and opens it where it was left.
+    let mut app = common::app(&path);
+    act(&mut app, &[Action::Open]);
+    assert_eq!(view(&app).step, 2);
+    act(
+        &mut app,
+        &[
+            Action::Step(-1),
+            Action::Step(1),
+            Action::Step(1),
+            Action::Step(1),
+            Action::Step(1),
+        ],
+    );
+    assert!(matches!(app.screen, Screen::Map));
+    let p = on_disk(&path);
+    assert_eq!(p.status(LESSON), LessonStatus::Done);
+    assert!(
+        p.lesson(LESSON)
+            .is_some_and(|l| l.steps_done.contains("plane"))
+    );
+
+    // Jump to a step from the map.
+    act(
+        &mut app,
+        &[
+            Action::StepList(true),
+            Action::Select(-10),
+            Action::Select(3),
+            Action::Open,
+        ],
+    );
+    assert_eq!(view(&app).step, 3);
+
+    // Reset, with confirmation.
+    act(
+        &mut app,
+        &[Action::Back, Action::AskReset, Action::ConfirmReset(false)],
+    );
+    assert_eq!(on_disk(&path).status(LESSON), LessonStatus::Done);
+    act(&mut app, &[Action::AskReset, Action::ConfirmReset(true)]);
+    assert_eq!(on_disk(&path).status(LESSON), LessonStatus::NotStarted);
+}
+
+#[test]
+fn the_scratchpad_knows_the_params_and_defs() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut app = common::app(&dir.path().join("p.toml"));
+    act(&mut app, &[Action::Open, Action::Scratchpad]);
+    act(&mut app, &typed("R * point(1, 0, 0)"));
+    act(&mut app, &[Action::Submit]);
+    act(&mut app, &typed("nope(1)"));
+    act(&mut app, &[Action::Submit]);
+    let Some(Overlay::Scratch(s)) = &app.overlay else {
+        panic!("the scratchpad is open")
+    };
+    assert_eq!(s.log[0].1, Ok(vec!["[0.866025, 0.5, 0, 1]".to_string()]));
+    assert!(s.log[1].1.as_ref().is_err_and(|e| e.contains('^')));
+    act(&mut app, &[Action::Back]);
+    assert!(app.overlay.is_none());
+}
+
+#[test]
+fn quitting_saves_and_says_so() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut app = common::app(&dir.path().join("p.toml"));
+    assert_eq!(act(&mut app, &[Action::Quit]), vec![Effect::Quit]);
+    assert!(app.quit);
+}
