@@ -208,9 +208,13 @@ impl Answer {
         self.refresh(glyphs);
     }
 
-    /// The text to judge, or why there is nothing to judge yet.
+    /// The text to judge, or why there is nothing to judge yet. A grid with only its
+    /// first cell filled holds a whole answer (`rot_z(theta)`, a matrix, a quaternion).
     pub fn submission(&self) -> Result<String, String> {
         match (&self.grid, self.use_grid) {
+            (Some(g), true) if only_first_cell(g) => {
+                Ok(g.cells.first().map_or("", Editor::value).trim().to_string())
+            }
             (Some(g), true) => g.text().map_err(|(r, c)| {
                 format!(
                     "row {}, column {} is empty: fill every cell (Tab moves on)",
@@ -249,6 +253,12 @@ impl Answer {
             }
         }
     }
+}
+
+/// Whether the first cell alone holds text.
+fn only_first_cell(g: &Grid) -> bool {
+    let mut cells = g.cells.iter().map(|c| c.value().trim().is_empty());
+    cells.next() == Some(false) && cells.all(|empty| empty)
 }
 
 fn grid_interpretation(g: &Grid, glyphs: Glyphs) -> (Interpretation, Vec<bool>) {
@@ -315,6 +325,13 @@ mod tests {
     #[test]
     fn a_grid_collects_cells_and_names_the_empty_one() {
         let mut a = Answer::new(Some((2, 2)));
+        typed(&mut a, "rot_z(30deg)");
+        assert_eq!(
+            a.submission(),
+            Ok("rot_z(30deg)".into()),
+            "a whole answer in the first cell"
+        );
+        a.edit(EditOp::DeleteToStart, Glyphs::Unicode);
         typed(&mut a, "cos(30deg)");
         for s in ["-1/2", "1/2"] {
             if let Some(g) = &mut a.grid {

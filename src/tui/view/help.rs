@@ -50,6 +50,14 @@ pub fn render(ctx: Context, scroll: usize, theme: &Theme, area: Rect, buf: &mut 
         let more = lines.len() - first - rows + 1;
         let msg = format!("{} {more} more lines: ↓ or j", theme.pick("↓", "v"));
         let msg = theme.text(&msg).into_owned();
+        let width = usize::from(inner.width.saturating_sub(1));
+        buf.set_stringn(
+            inner.x + 1,
+            inner.bottom() - 1,
+            " ".repeat(width),
+            width,
+            theme.plain(),
+        );
         buf.set_line(
             inner.x + 1,
             inner.bottom() - 1,

@@ -1,0 +1,170 @@
+//! The tutor's command line: no terminal, `replay`, `list`, `reset`.
+
+use std::io::Write;
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
+
+fn gimbal(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(args)
+        .env_remove("GIMBAL_PROGRESS")
+        .env_remove("GIMBAL_LESSONS")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("gimbal runs");
+    if let Some(mut input) = child.stdin.take() {
+        input
+            .write_all(stdin.as_bytes())
+            .expect("stdin takes the keys");
+    }
+    child.wait_with_output().expect("gimbal ends")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+fn lesson() -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("lessons/05-rotation-z.toml")
+        .display()
+        .to_string()
+}
+
+#[test]
+fn without_a_terminal_the_tutor_points_to_the_other_commands() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let progress = dir.path().join("p.toml").display().to_string();
+    let out = gimbal(&["--progress", &progress], "");
+    assert_eq!(out.status.code(), Some(2));
+    let err = text(&out.stderr);
+    for word in ["not a terminal", "list", "eval", "check", "test", "replay"] {
+        assert!(err.contains(word), "{word}: {err}");
+    }
+    assert!(!dir.path().join("p.toml").exists(), "nothing is written");
+}
+
+#[test]
+fn replay_prints_the_final_screen() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let keys = dir.path().join("walk.keys");
+    std::fs::write(&keys, "# open the lesson, next step, turn θ\nEnter n l\n")
+        .expect("the key file is written");
+    let out = gimbal(
+        &[
+            "--lessons",
+            &lesson(),
+            "replay",
+            "--size",
+            "80x24",
+            "--keys",
+            &keys.display().to_string(),
+        ],
+        "",
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let screen = text(&out.stdout);
+    assert_eq!(screen.lines().count(), 24);
+    assert!(screen.contains("Step 2/5 · The matrix Rz(θ)"), "{screen}");
+    assert!(screen.contains("θ = 45°"), "{screen}");
+
+    // Keys from stdin, every screen, and a resize.
+    let out = gimbal(
+        &[
+            "--lessons",
+            &lesson(),
+            "replay",
+            "--size",
+            "100x30",
+            "--keys",
+            "-",
+            "--every",
+        ],
+        "Enter <resize 40x10>",
+    );
+    assert!(out.status.success());
+    let all = text(&out.stdout);
+    assert!(
+        all.contains("--- start ---") && all.contains("--- 2 after <resize 40x10> ---"),
+        "{all}"
+    );
+    assert!(
+        all.contains("The terminal is 40x10") && all.contains("60x18"),
+        "{all}"
+    );
+
+    // A mistake in the script says where.
+    let out = gimbal(&["replay", "--keys", "-"], "Enter Entr");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        text(&out.stderr).contains("line 1, column 7"),
+        "{}",
+        text(&out.stderr)
+    );
+}
+
+#[test]
+fn list_and_reset_use_the_progress_file() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let progress = dir.path().join("p.toml").display().to_string();
+    let l = lesson();
+    let base = ["--lessons", l.as_str(), "--progress", progress.as_str()];
+    let run = |extra: &[&str], stdin: &str| {
+        let args: Vec<&str> = base.iter().copied().chain(extra.iter().copied()).collect();
+        gimbal(&args, stdin)
+    };
+
+    let out = run(&["list"], "");
+    assert!(out.status.success());
+    assert!(
+        text(&out.stdout)
+            .contains("rotation-z  Rotation about z  not started  steps 0/5  score 0/4")
+    );
+
+    // Walk into the lesson with a replay that keeps its progress.
+    let out = run(
+        &["replay", "--keys", "-"],
+        "Enter n a \"rot_z(theta)\" Enter",
+    );
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let listed = text(&run(&["list"], "").stdout);
+    assert!(
+        listed.contains("in progress  steps 2/5  score 1/4  resume here"),
+        "{listed}"
+    );
+
+    let out = run(&["reset", "rotation-x"], "");
+    assert_eq!(out.status.code(), Some(2));
+    assert!(text(&out.stderr).contains("did you mean 'rotation-z'"));
+
+    let out = run(&["reset", "rotation-z"], "");
+    assert!(out.status.success());
+    assert!(text(&run(&["list"], "").stdout).contains("not started"));
+
+    run(&["replay", "--keys", "-"], "Enter");
+    let out = run(&["reset"], "");
+    assert!(out.status.success());
+    assert!(text(&out.stdout).contains("reset all progress"));
+    assert!(text(&run(&["list"], "").stdout).contains("not started"));
+}
+
+#[test]
+fn replay_without_progress_leaves_no_file_behind() {
+    let tmp = tempfile::tempdir().expect("a temporary directory");
+    let out = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(["--lessons", &lesson(), "replay", "--keys", "-"])
+        .env("TMPDIR", tmp.path())
+        .env_remove("GIMBAL_PROGRESS")
+        .stdin(Stdio::null())
+        .output()
+        .expect("gimbal runs");
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let left: Vec<_> = std::fs::read_dir(tmp.path())
+        .expect("readable")
+        .filter_map(Result::ok)
+        .map(|e| e.file_name())
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
+}
