@@ -28,7 +28,7 @@ impl History {
     }
 
     /// The entry before the one shown (`current` is the line being edited).
-    pub fn prev(&mut self, current: &str) -> Option<&str> {
+    pub fn older(&mut self, current: &str) -> Option<&str> {
         let pos = match self.pos {
             None if self.entries.is_empty() => return None,
             None => {
@@ -42,7 +42,7 @@ impl History {
     }
 
     /// The entry after the one shown, or the draft past the newest.
-    pub fn next(&mut self) -> Option<&str> {
+    pub fn newer(&mut self) -> Option<&str> {
         let p = self.pos?;
         if p + 1 < self.entries.len() {
             self.pos = Some(p + 1);
@@ -61,16 +61,16 @@ mod tests {
     #[test]
     fn walks_back_and_forth_and_restores_the_draft() {
         let mut h = History::default();
-        assert_eq!(h.prev("x"), None);
+        assert_eq!(h.older("x"), None);
         h.push("a");
         h.push("b");
         h.push("b");
         h.push("  ");
-        assert_eq!(h.prev("draft"), Some("b"));
-        assert_eq!(h.prev("ignored"), Some("a"));
-        assert_eq!(h.prev("ignored"), Some("a"));
-        assert_eq!(h.next(), Some("b"));
-        assert_eq!(h.next(), Some("draft"));
-        assert_eq!(h.next(), None);
+        assert_eq!(h.older("draft"), Some("b"));
+        assert_eq!(h.older("ignored"), Some("a"));
+        assert_eq!(h.older("ignored"), Some("a"));
+        assert_eq!(h.newer(), Some("b"));
+        assert_eq!(h.newer(), Some("draft"));
+        assert_eq!(h.newer(), None);
     }
 }

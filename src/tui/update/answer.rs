@@ -24,9 +24,9 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::History(by) if !answer.use_grid => {
             let current = answer.line.value().to_string();
             let entry = if by < 0 {
-                app.answers.prev(&current)
+                app.answers.older(&current)
             } else {
-                app.answers.next()
+                app.answers.newer()
             };
             if let Some(text) = entry.map(str::to_string) {
                 answer.line.set(&text);

@@ -77,11 +77,9 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
                 tell(app, "This step has no exercise: press n for the next step.");
             }
         }
-        Action::Paste(text) => {
-            if view.answer.is_some() {
-                view.focus = Focus::Answer;
-                answer::update(app, Action::Paste(text), fx);
-            }
+        Action::Paste(text) if view.answer.is_some() => {
+            view.focus = Focus::Answer;
+            answer::update(app, Action::Paste(text), fx);
         }
         Action::Hint => answer::hint(app, fx),
         Action::Reveal => answer::reveal(app, fx),

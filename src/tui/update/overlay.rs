@@ -42,9 +42,9 @@ pub(super) fn scratch(app: &mut App, action: Action) {
         Action::History(by) => {
             let current = s.editor.value().to_string();
             let entry = if by < 0 {
-                calculations.prev(&current)
+                calculations.older(&current)
             } else {
-                calculations.next()
+                calculations.newer()
             };
             if let Some(text) = entry.map(str::to_string) {
                 s.editor.set(&text);

@@ -2,7 +2,6 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::text::Line;
 use ratatui::widgets::Widget;
 
 use super::section::heading;
@@ -43,7 +42,7 @@ pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mu
                 theme.caution(),
                 usize::from(inner.width),
             )) {
-                buf.set_line(inner.x, y, &Line::from(line), inner.width);
+                buf.set_line(inner.x, y, &line, inner.width);
             }
         }
     }

@@ -1,0 +1,204 @@
+//! Benchmarks of the terminal tutor (issue 6): a full frame of the lesson view (values
+//! and wireframe) at 80x24 and 200x60, start-up to the first frame, a parameter
+//! keystroke with its redraw; and, printed before them, the bytes a parameter keystroke
+//! writes through the real crossterm backend compared with a full repaint, and the
+//! process's peak memory.
+//!
+//! Run: `cargo bench --bench tui`.
+
+use std::cell::Cell;
+use std::hint::black_box;
+use std::io::Write;
+use std::rc::Rc;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use crossterm::terminal::{BeginSynchronizedUpdate, EndSynchronizedUpdate};
+use crossterm::{execute, queue};
+use gimbal::progress::Store;
+use gimbal::tui::action::Action;
+use gimbal::tui::app::{App, Config};
+use gimbal::tui::course::{Course, load};
+use gimbal::tui::driver::apply;
+use gimbal::tui::formula::Glyphs;
+use gimbal::tui::update::update;
+use gimbal::tui::view::{draw, render};
+use gimbal::tui::wireframe::Mode;
+use ratatui::backend::CrosstermBackend;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::{Terminal, TerminalOptions, Viewport};
+
+const SIZES: [(u16, u16); 2] = [(80, 24), (200, 60)];
+
+fn config() -> Config {
+    Config {
+        glyphs: Glyphs::Unicode,
+        wireframe: Mode::Braille,
+        colors: true,
+        lang: "en".into(),
+        clock: || 1_767_225_600,
+    }
+}
+
+fn reference() -> Vec<Course> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("lessons/05-rotation-z.toml");
+    load(Some(&path)).0
+}
+
+/// The app open at `step` of the reference lesson (0: the plane with ghost, pivot and
+/// rotation axis and two vectors; 1: the matrix Rz(θ) with an exercise).
+fn lesson_app(dir: &std::path::Path, step: i32) -> App {
+    let (store, _) = Store::open(dir.join("progress.toml")).expect("progress opens");
+    let mut app = App::new(reference(), Vec::new(), store, None, config());
+    for a in [Action::Open]
+        .into_iter()
+        .chain((0..step).map(|_| Action::Step(1)))
+    {
+        let fx = update(&mut app, a);
+        apply(&mut app, &fx);
+    }
+    app
+}
+
+/// Bytes written to it, kept in a `Vec<u8>` whose length is shared with the bench.
+#[derive(Default)]
+struct Sink {
+    bytes: Vec<u8>,
+    written: Rc<Cell<usize>>,
+}
+
+impl Write for Sink {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.bytes.clear();
+        self.bytes.extend_from_slice(buf);
+        self.written.set(self.written.get() + buf.len());
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+type ByteTerminal = (Terminal<CrosstermBackend<Sink>>, Rc<Cell<usize>>);
+
+/// A terminal writing through the real crossterm backend into memory.
+fn byte_terminal(w: u16, h: u16) -> ByteTerminal {
+    let options = TerminalOptions {
+        viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
+    };
+    let sink = Sink::default();
+    let written = sink.written.clone();
+    let t =
+        Terminal::with_options(CrosstermBackend::new(sink), options).expect("a terminal in memory");
+    (t, written)
+}
+
+/// Bytes of one draw as the tutor does it (inside a synchronized update).
+fn draw_bytes((t, written): &mut ByteTerminal, app: &App) -> usize {
+    written.set(0);
+    queue!(t.backend_mut(), BeginSynchronizedUpdate).expect("in memory");
+    t.draw(|f| draw(app, f)).expect("in memory");
+    execute!(t.backend_mut(), EndSynchronizedUpdate).expect("in memory");
+    written.get()
+}
+
+fn peak_rss_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+/// Prints bytes per parameter keystroke against a full repaint, per step and size.
+fn bytes_per_keystroke() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    println!("bytes written per θ keystroke (+15°, through CrosstermBackend into a Vec<u8>):");
+    for step in [0, 1] {
+        for (w, h) in SIZES {
+            let mut app = lesson_app(dir.path(), step);
+            let mut t = byte_terminal(w, h);
+            let full = draw_bytes(&mut t, &app);
+            let mut total = 0;
+            let keys = 12;
+            for _ in 0..keys {
+                let fx = update(
+                    &mut app,
+                    Action::Turn {
+                        dir: 1,
+                        fine: false,
+                    },
+                );
+                apply(&mut app, &fx);
+                total += draw_bytes(&mut t, &app);
+            }
+            let per_key = total / keys;
+            println!(
+                "  step {} at {w}x{h}: full repaint {full} B, per keystroke {per_key} B ({:.1}%)",
+                step + 1,
+                100.0 * per_key as f64 / full as f64
+            );
+        }
+    }
+    if let Some(kib) = peak_rss_kib() {
+        println!("peak RSS of this benchmark process so far: {kib} KiB");
+    }
+}
+
+fn frames(c: &mut Criterion) {
+    bytes_per_keystroke();
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    for step in [0, 1] {
+        let app = lesson_app(dir.path(), step);
+        for (w, h) in SIZES {
+            let area = Rect::new(0, 0, w, h);
+            let mut buf = Buffer::empty(area);
+            c.bench_function(&format!("frame/step{}/{w}x{h}", step + 1), |b| {
+                b.iter(|| {
+                    buf.reset();
+                    black_box(render(&app, area, &mut buf));
+                })
+            });
+        }
+    }
+}
+
+fn keystroke(c: &mut Criterion) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    for (w, h) in SIZES {
+        let mut app = lesson_app(dir.path(), 0);
+        let mut t = byte_terminal(w, h);
+        let mut dir_sign = 1;
+        c.bench_function(&format!("keystroke_and_draw/step1/{w}x{h}"), |b| {
+            b.iter(|| {
+                // Back and forth inside the range, so every key changes the picture.
+                dir_sign = -dir_sign;
+                let fx = update(
+                    &mut app,
+                    Action::Turn {
+                        dir: dir_sign,
+                        fine: false,
+                    },
+                );
+                apply(&mut app, &fx);
+                black_box(draw_bytes(&mut t, &app));
+            })
+        });
+    }
+}
+
+fn startup(c: &mut Criterion) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let path = dir.path().join("progress.toml");
+    c.bench_function("startup_to_first_frame/80x24", |b| {
+        b.iter(|| {
+            let (courses, _) = load(None);
+            let (store, warning) = Store::open(&path).expect("progress opens");
+            let app = App::new(courses, Vec::new(), store, warning, config());
+            let mut t = byte_terminal(80, 24);
+            black_box(draw_bytes(&mut t, &app));
+        })
+    });
+}
+
+criterion_group!(benches, frames, keystroke, startup);
+criterion_main!(benches);
