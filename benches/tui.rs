@@ -117,6 +117,23 @@ fn bytes_per_keystroke() {
         for (w, h) in SIZES {
             let mut app = lesson_app(dir.path(), step);
             let mut t = byte_terminal(w, h);
+            // Every cell written: the frame drawn over a screen where every cell differs.
+            t.0.draw(|f| {
+                let area = f.area();
+                f.buffer_mut().set_style(area, ratatui::style::Style::new());
+                for y in area.top()..area.bottom() {
+                    f.buffer_mut().set_string(
+                        0,
+                        y,
+                        "#".repeat(usize::from(w)),
+                        ratatui::style::Style::new(),
+                    );
+                }
+            })
+            .expect("in memory");
+            let every_cell = draw_bytes(&mut t, &app);
+            // On a fresh (blank) screen, as after a clear: blank cells are not written.
+            let mut t = byte_terminal(w, h);
             let full = draw_bytes(&mut t, &app);
             let mut total = 0;
             let keys = 12;
@@ -133,9 +150,10 @@ fn bytes_per_keystroke() {
             }
             let per_key = total / keys;
             println!(
-                "  step {} at {w}x{h}: full repaint {full} B, per keystroke {per_key} B ({:.1}%)",
+                "  step {} at {w}x{h}: per keystroke {per_key} B = {:.1}% of a repaint on a cleared screen ({full} B), {:.1}% of a repaint of every cell ({every_cell} B)",
                 step + 1,
-                100.0 * per_key as f64 / full as f64
+                100.0 * per_key as f64 / full as f64,
+                100.0 * per_key as f64 / every_cell as f64
             );
         }
     }

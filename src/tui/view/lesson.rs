@@ -16,6 +16,8 @@ use crate::tui::course::Course;
 const MIN_WIREFRAME_WIDTH: u16 = 20;
 /// The narrowest text column.
 const MIN_TEXT_WIDTH: u16 = 30;
+/// The widest text column: longer lines are hard to read.
+const MAX_TEXT_WIDTH: u16 = 80;
 /// Rows always left above the exercise panel.
 const MIN_TOP_ROWS: u16 = 6;
 
@@ -72,9 +74,9 @@ pub fn render(
 
     // Left column wide enough for the values; the wireframe gets the rest, if it is enough.
     let values_width = values::width(view, theme).saturating_add(1);
-    let wanted = values_width
-        .max(area.width.saturating_mul(11) / 20)
-        .max(MIN_TEXT_WIDTH);
+    // About half the width, but prose lines of at most MAX_TEXT_WIDTH read best.
+    let half = (area.width.saturating_mul(9) / 20).min(MAX_TEXT_WIDTH);
+    let wanted = values_width.max(half).max(MIN_TEXT_WIDTH);
     let has_scene = view.live.scene.is_some();
     let (left, right) = if has_scene && top.width >= wanted.min(top.width) + MIN_WIREFRAME_WIDTH {
         let left_w = wanted.min(top.width - MIN_WIREFRAME_WIDTH);

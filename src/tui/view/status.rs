@@ -48,7 +48,7 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
             ("↑↓", "history"),
             ("Ctrl-T", "hint"),
             ("Esc", "stop typing"),
-            ("?", "help"),
+            ("F1", "help"),
         ],
         Context::Grid => &[
             ("Tab", "next cell"),
@@ -56,6 +56,7 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
             ("Ctrl-G", "one line"),
             ("Ctrl-T", "hint"),
             ("Esc", "stop"),
+            ("F1", "help"),
         ],
         Context::Help => &[("↑↓", "scroll"), ("Esc", "close")],
         Context::Scratch => &[("Enter", "evaluate"), ("↑↓", "history"), ("Esc", "close")],
