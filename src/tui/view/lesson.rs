@@ -73,7 +73,9 @@ pub fn render(
     };
 
     // Left column wide enough for the values; the wireframe gets the rest, if it is enough.
-    let values_width = values::width(view, theme).saturating_add(1);
+    let values_width = values::width(view, theme)
+        .max(params::width(view, course, theme))
+        .saturating_add(1);
     // About half the width, but prose lines of at most MAX_TEXT_WIDTH read best.
     let half = (area.width.saturating_mul(9) / 20).min(MAX_TEXT_WIDTH);
     let wanted = values_width.max(half).max(MIN_TEXT_WIDTH);

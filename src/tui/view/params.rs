@@ -39,29 +39,16 @@ fn slider(p: &Param, value: f64, theme: &Theme) -> String {
         .collect()
 }
 
-/// Draws the panel.
-pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf: &mut Buffer) {
+/// The panel's rows, one per parameter the step turns.
+fn lines(view: &LessonView, course: &Course, theme: &Theme) -> Vec<Line<'static>> {
     let indices = view.step_params(course);
-    if indices.is_empty() || area.is_empty() {
-        return;
-    }
-    let focused = view.focus == Focus::Params;
-    let note = if focused {
-        "←→ turn, ↑↓ choose"
-    } else {
-        "Tab: turn them"
-    };
-    let inner = heading(buf, area, "Parameters", &theme.text(note), focused, theme);
     let labels: Vec<String> = indices
         .iter()
         .filter_map(|&i| course.lesson.params.get(i))
         .map(|p| theme.text(p.label()).into_owned())
         .collect();
-    let label_width = labels
-        .iter()
-        .map(|l| Span::raw(l.as_str()).width())
-        .max()
-        .unwrap_or(0);
+    let width = |s: &str| Span::raw(s).width();
+    let label_width = labels.iter().map(|l| width(l)).max().unwrap_or(0);
     let value_width = indices
         .iter()
         .filter_map(|&i| {
@@ -70,14 +57,11 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
                 *view.values.get(i)?,
             ))
         })
-        .map(|t| Span::raw(t).width())
+        .map(|t| width(&t))
         .max()
         .unwrap_or(0);
+    let mut out = Vec::new();
     for (row, (&i, label)) in indices.iter().zip(&labels).enumerate() {
-        let y = inner.y + u16::try_from(row).unwrap_or(u16::MAX);
-        if y >= inner.bottom() {
-            break;
-        }
         let (Some(p), Some(&v)) = (course.lesson.params.get(i), view.values.get(i)) else {
             continue;
         };
@@ -88,22 +72,45 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
         } else {
             theme.plain()
         };
-        let pad = " ".repeat(label_width.saturating_sub(Span::raw(label.as_str()).width()));
+        let pad = " ".repeat(label_width.saturating_sub(width(label)));
         let value = theme.text(&param_text(p, v)).into_owned();
-        let range = theme
-            .text(&format!(
-                "{} … {}",
-                param_text(p, p.min),
-                param_text(p, p.max)
-            ))
-            .into_owned();
-        let line = Line::from(vec![
+        let range = format!("{} … {}", param_text(p, p.min), param_text(p, p.max));
+        let range = theme.text(&range).into_owned();
+        out.push(Line::from(vec![
             Span::styled(format!("{mark} {label}{pad} = "), style),
             Span::styled(format!("{value:>value_width$}"), style),
             Span::raw("  "),
             Span::styled(slider(p, v, theme), theme.dim()),
             Span::styled(format!("  {range}"), theme.dim()),
-        ]);
-        buf.set_line(inner.x, y, &line, inner.width);
+        ]));
+    }
+    out
+}
+
+/// The width the panel needs, in cells.
+pub fn width(view: &LessonView, course: &Course, theme: &Theme) -> u16 {
+    let widest = lines(view, course, theme)
+        .iter()
+        .map(Line::width)
+        .max()
+        .unwrap_or(0);
+    u16::try_from(widest).unwrap_or(u16::MAX)
+}
+
+/// Draws the panel.
+pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    let rows = lines(view, course, theme);
+    if rows.is_empty() || area.is_empty() {
+        return;
+    }
+    let focused = view.focus == Focus::Params;
+    let note = if focused {
+        "←→ turn, ↑↓ choose"
+    } else {
+        "Tab: turn them"
+    };
+    let inner = heading(buf, area, "Parameters", &theme.text(note), focused, theme);
+    for (y, line) in (inner.y..inner.bottom()).zip(&rows) {
+        buf.set_line(inner.x, y, line, inner.width);
     }
 }
