@@ -100,7 +100,9 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         lines.extend(interpretation(a, theme, w));
     } else if a.verdict.is_none() {
         lines.push(Line::styled(
-            "Enter: type your answer · t: a hint · ? all keys",
+            theme
+                .text("Enter: type your answer · t: a hint · ? all keys")
+                .into_owned(),
             theme.dim(),
         ));
     }
@@ -267,7 +269,9 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
                     Span::styled(inline(&e, theme.glyphs), theme.formula()),
                 ])],
                 Err(_) => vec![Line::styled(
-                    "Tab: next cell · Ctrl-G: type it on one line",
+                    theme
+                        .text("Tab: next cell · Ctrl-G: type it on one line")
+                        .into_owned(),
                     theme.dim(),
                 )],
             }

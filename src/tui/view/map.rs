@@ -150,10 +150,17 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             || format!("0/{}", c.exercises()),
             |r| r.score(c.exercises()).to_string(),
         );
-        state.push(Span::raw(format!(" · score {score}")));
+        state.push(Span::raw(format!(
+            " {} score {score}",
+            theme.pick("·", "-")
+        )));
     }
     if let Some(r) = record.filter(|r| r.revealed() > 0) {
-        state.push(Span::raw(format!(" · {} solution(s) shown", r.revealed())));
+        state.push(Span::raw(format!(
+            " {} {} solution(s) shown",
+            theme.pick("·", "-"),
+            r.revealed()
+        )));
     }
     lines.push(Line::from(""));
     lines.push(Line::from(state));

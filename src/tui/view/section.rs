@@ -31,10 +31,14 @@ pub fn heading(
     };
     let mut spans = vec![
         Span::styled(format!("{rule} {mark}"), style),
-        Span::styled(title.to_string(), style),
+        Span::styled(theme.text(title).into_owned(), style),
     ];
     if !note.is_empty() {
-        spans.push(Span::styled(format!(" · {note}"), theme.dim()));
+        let note = theme.text(note);
+        spans.push(Span::styled(
+            format!(" {} {note}", theme.pick("·", "-")),
+            theme.dim(),
+        ));
     }
     spans.push(Span::raw(" "));
     let used = Line::from(spans.clone()).width();
