@@ -37,6 +37,7 @@ fn config() -> Config {
         colors: true,
         lang: "en".into(),
         clock: || 1_767_225_600,
+        fps: 30,
     }
 }
 

@@ -29,6 +29,11 @@ pub struct Cli {
     /// Draw with ASCII only (automatic when the locale is not UTF-8).
     #[arg(long, global = true)]
     pub ascii: bool,
+    /// Frames per second of the interpolation explorer's animation (1 to 120; lower it over
+    /// slow links). No frames are drawn while it is paused.
+    #[arg(long, global = true, value_name = "N", default_value_t = crate::tui::explorer::clock::DEFAULT_FPS,
+          value_parser = clap::value_parser!(u32).range(1..=120))]
+    pub fps: u32,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -160,8 +165,14 @@ pub fn run(cli: Cli) -> ExitCode {
                 keys: &keys,
                 every,
                 ascii: cli.ascii,
+                fps: cli.fps,
             },
         ),
-        None => tutor::tutor(lessons_dir.as_deref(), cli.progress.as_deref(), cli.ascii),
+        None => tutor::tutor(
+            lessons_dir.as_deref(),
+            cli.progress.as_deref(),
+            cli.ascii,
+            cli.fps,
+        ),
     }
 }

@@ -20,7 +20,7 @@ fn progress_path(cli: Option<&Path>) -> Result<PathBuf, ExitCode> {
 }
 
 /// `gimbal`: the interactive tutor.
-pub fn tutor(lessons: Option<&Path>, progress: Option<&Path>, ascii: bool) -> ExitCode {
+pub fn tutor(lessons: Option<&Path>, progress: Option<&Path>, ascii: bool, fps: u32) -> ExitCode {
     if let Some(why) = runtime::unusable_terminal() {
         let _ = writeln!(io::stderr(), "{why}");
         return ExitCode::from(2);
@@ -30,7 +30,7 @@ pub fn tutor(lessons: Option<&Path>, progress: Option<&Path>, ascii: bool) -> Ex
         Err(code) => return code,
     };
     let caps = Caps::from_env(ascii);
-    match session::open(lessons, path, session::config(&caps)) {
+    match session::open(lessons, path, session::config(&caps, fps)) {
         Ok(app) => ExitCode::from(runtime::run(app)),
         Err(e) => {
             eprintln!("gimbal: {e}");
@@ -132,6 +132,8 @@ pub struct ReplayArgs<'a> {
     pub every: bool,
     /// ASCII only.
     pub ascii: bool,
+    /// The explorer's frames per second (a `<tick>` moves its clock by one frame).
+    pub fps: u32,
 }
 
 /// A temporary progress file that is removed (with its lock file) when dropped.
@@ -194,7 +196,7 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         colors: true,
         lang: "en".into(),
     };
-    let mut app = match session::open(lessons, path, session::config(&caps)) {
+    let mut app = match session::open(lessons, path, session::config(&caps, args.fps)) {
         Ok(app) => app,
         Err(e) => {
             eprintln!("gimbal replay: {e}");

@@ -76,6 +76,29 @@ pub enum Action {
     ToggleGrid,
     /// Submit the answer, or evaluate the calculator line.
     Submit,
+    /// One frame of the explorer's clock: sent by the runtime at the frame rate while the
+    /// explorer plays (never while paused), and by `<tick>` in a replay script.
+    Tick,
+    /// Play or pause the explorer.
+    Play,
+    /// The explorer one frame forwards (`1`) or back (`-1`), paused.
+    Frame(i32),
+    /// Scrub the explorer forwards (`1`) or back (`-1`), paused.
+    Scrub(i32),
+    /// The explorer to its start (`false`) or its end (`true`).
+    Jump(bool),
+    /// Play faster (`1`) or slower (`-1`).
+    Speed(i32),
+    /// Enforce the shortest path between keys, or use the keys as given.
+    ToggleShortest,
+    /// The next method turns the object and shows its formula.
+    NextMethod,
+    /// In the map: open the free explorer.
+    FreeExplorer,
+    /// In the free explorer: add a key after the last (`true`) or remove the last one.
+    AddKey(bool),
+    /// In the free explorer: type a quaternion for the selected key.
+    TypeKey,
 }
 
 /// What `update` asks the outside world to do after an action.

@@ -3,6 +3,8 @@
 use super::answer::Answer;
 use super::course::Course;
 use super::editor::Editor;
+use super::explorer::free::FreeView;
+use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
 use super::history::History;
 use super::live::{Live, compute, evaluate};
@@ -26,6 +28,8 @@ pub struct Config {
     pub lang: String,
     /// The clock progress events are stamped with.
     pub clock: fn() -> Timestamp,
+    /// Frames per second of the explorer's animation (`--fps`).
+    pub fps: u32,
 }
 
 /// The screen under any overlay.
@@ -35,6 +39,8 @@ pub enum Screen {
     Map,
     /// A lesson, at one step.
     Lesson(Box<LessonView>),
+    /// The free interpolation explorer.
+    Explorer(Box<FreeView>),
 }
 
 /// The lesson map's selection.
@@ -78,6 +84,8 @@ pub struct Scratch {
 pub enum Focus {
     /// Choose and turn parameters.
     Params,
+    /// Play, pause and scrub the explorer.
+    Explorer,
     /// Orbit the wireframe camera.
     Camera,
     /// Type the answer.
@@ -103,6 +111,8 @@ pub struct LessonView {
     pub symbolic: bool,
     /// The step's values and scene at `values`.
     pub live: Live,
+    /// The step's interpolation explorer, if it has one.
+    pub explorer: Option<Explorer>,
     /// The values shown before the last keystroke, to highlight what changed.
     pub previous: Vec<Option<Shown>>,
     /// The exercise's answer entry, when the step has an exercise.
@@ -192,8 +202,22 @@ impl App {
     pub fn lesson(&self) -> Option<&LessonView> {
         match &self.screen {
             Screen::Lesson(l) => Some(l),
+            Screen::Map | Screen::Explorer(_) => None,
+        }
+    }
+
+    /// The explorer on screen, a lesson step's or the free one.
+    pub fn explorer(&self) -> Option<&Explorer> {
+        match &self.screen {
+            Screen::Lesson(l) => l.explorer.as_ref(),
+            Screen::Explorer(f) => Some(&f.explorer),
             Screen::Map => None,
         }
+    }
+
+    /// An explorer is playing: the runtime sends a tick each frame until it stops.
+    pub fn playing(&self) -> bool {
+        self.explorer().is_some_and(Explorer::playing)
     }
 }
 
@@ -213,6 +237,7 @@ impl LessonView {
                 values: Vec::new(),
                 scene: None,
             },
+            explorer: None,
             previous: Vec::new(),
             answer: None,
             values_scroll: 0,
@@ -230,6 +255,13 @@ impl LessonView {
         self.values_scroll = 0;
         self.prose_scroll = 0;
         self.recompute(course);
+        self.explorer = self
+            .step_of(course)
+            .and_then(|s| s.explorer.as_ref())
+            .map(|x| from_step::open(course, x, &self.values));
+        if self.explorer.is_some() {
+            self.focus = Focus::Explorer;
+        }
         self.previous = self.current_shown();
         self.answer = self
             .step_of(course)
@@ -249,10 +281,16 @@ impl LessonView {
         course.lesson.steps.get(self.step)
     }
 
-    /// Recomputes the live values and scene at the current param values.
+    /// Recomputes the live values, scene and explorer keys at the current param values.
     pub fn recompute(&mut self, course: &Course) {
         if let Some(step) = course.lesson.steps.get(self.step) {
             self.live = compute(course, step, &self.values);
+            if let (Some(x), Some(ex)) = (&step.explorer, &mut self.explorer) {
+                ex.set_inputs(
+                    from_step::keys(course, x, &self.values),
+                    from_step::point(course, x, &self.values),
+                );
+            }
         }
     }
 

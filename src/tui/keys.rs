@@ -6,6 +6,7 @@ use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use super::action::Action;
 use super::app::{App, Focus, Overlay, Screen};
 use super::editor::EditOp;
+use super::explorer::free::FreeFocus;
 use super::formula::Glyphs;
 
 /// Where the keys go.
@@ -19,8 +20,16 @@ pub enum Context {
     ConfirmReset,
     /// A lesson, turning parameters.
     Params,
+    /// A lesson, playing the explorer.
+    Explorer,
     /// A lesson, orbiting the camera.
     Camera,
+    /// The free explorer, setting the keys.
+    FreeKeys,
+    /// The free explorer, playing.
+    FreeClock,
+    /// The free explorer, typing a quaternion for a key.
+    KeyEntry,
     /// Typing an answer on one line.
     Answer,
     /// Typing a matrix answer cell by cell.
@@ -39,7 +48,11 @@ impl Context {
             Context::MapSteps => "Lesson map: steps",
             Context::ConfirmReset => "Reset a lesson",
             Context::Params => "Lesson: parameters",
+            Context::Explorer => "Lesson: explorer",
             Context::Camera => "Lesson: camera",
+            Context::FreeKeys => "Explorer: keys",
+            Context::FreeClock => "Explorer: playing",
+            Context::KeyEntry => "Explorer: typing a key",
             Context::Answer => "Answer",
             Context::Grid => "Answer: matrix grid",
             Context::Help => "Help",
@@ -49,7 +62,10 @@ impl Context {
 
     /// Whether printable keys type text here.
     pub fn is_typing(self) -> bool {
-        matches!(self, Context::Answer | Context::Grid | Context::Scratch)
+        matches!(
+            self,
+            Context::Answer | Context::Grid | Context::Scratch | Context::KeyEntry
+        )
     }
 }
 
@@ -64,8 +80,14 @@ pub fn context(app: &App) -> Context {
         Screen::Map if app.map.confirm_reset => Context::ConfirmReset,
         Screen::Map if app.map.in_steps => Context::MapSteps,
         Screen::Map => Context::Map,
+        Screen::Explorer(f) => match f.focus {
+            FreeFocus::Keys => Context::FreeKeys,
+            FreeFocus::Clock => Context::FreeClock,
+            FreeFocus::Typing => Context::KeyEntry,
+        },
         Screen::Lesson(l) => match l.focus {
             Focus::Params => Context::Params,
+            Focus::Explorer => Context::Explorer,
             Focus::Camera => Context::Camera,
             Focus::Answer => match &l.answer {
                 Some(a) if a.use_grid && a.grid.is_some() => Context::Grid,
@@ -160,6 +182,11 @@ const MAP: &[Binding] = &[
         &[ch('r')],
         Action::AskReset,
         "reset the lesson's progress (asks first)",
+    ),
+    bind(
+        &[ch('x')],
+        Action::FreeExplorer,
+        "the interpolation explorer: LERP, SLERP, SQUAD on your keys",
     ),
     bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
     bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
@@ -311,6 +338,106 @@ const CAMERA: &[Binding] = &[
     ),
 ];
 
+const EXPLORER: &[Binding] = &[
+    bind(&[ch(' ')], Action::Play, "play / pause"),
+    bind(&[key(Left), ch('h')], Action::Scrub(-1), "scrub back"),
+    bind(&[key(Right), ch('l')], Action::Scrub(1), "scrub forward"),
+    bind(
+        &[shift(Left), ch('H'), ch(',')],
+        Action::Frame(-1),
+        "one frame back",
+    ),
+    bind(
+        &[shift(Right), ch('L'), ch('.')],
+        Action::Frame(1),
+        "one frame forward",
+    ),
+    bind(&[key(Up), ch('k')], Action::Speed(1), "play faster"),
+    bind(&[key(Down), ch('j')], Action::Speed(-1), "play slower"),
+    bind(&[key(Home)], Action::Jump(false), "to the first key"),
+    bind(&[key(End)], Action::Jump(true), "to the last key"),
+    bind(
+        &[ch('f')],
+        Action::ToggleShortest,
+        "shortest path on / off (flip keys to the near hemisphere)",
+    ),
+    bind(
+        &[ch('m')],
+        Action::NextMethod,
+        "next method: turns the object, shows its formula",
+    ),
+];
+
+const FREE_KEYS: &[Binding] = &[
+    bind(
+        &[key(Up), ch('k')],
+        Action::SelectParam(-1),
+        "previous angle",
+    ),
+    bind(&[key(Down), ch('j')], Action::SelectParam(1), "next angle"),
+    bind(
+        &[key(Left), ch('h')],
+        Action::Turn {
+            dir: -1,
+            fine: false,
+        },
+        "turn the angle down by 15°",
+    ),
+    bind(
+        &[key(Right), ch('l')],
+        Action::Turn {
+            dir: 1,
+            fine: false,
+        },
+        "turn the angle up by 15°",
+    ),
+    bind(
+        &[shift(Left), ch('H'), ch(',')],
+        Action::Turn {
+            dir: -1,
+            fine: true,
+        },
+        "turn the angle down by 1°",
+    ),
+    bind(
+        &[shift(Right), ch('L'), ch('.')],
+        Action::Turn { dir: 1, fine: true },
+        "turn the angle up by 1°",
+    ),
+    bind(
+        &[key(Enter), ch('=')],
+        Action::TypeKey,
+        "type a quaternion for this key",
+    ),
+];
+
+const FREE: &[Binding] = &[
+    bind(
+        &[key(Tab), key(BackTab)],
+        Action::Focus(true),
+        "keys / playing",
+    ),
+    bind(&[ch('a')], Action::AddKey(true), "add a key at the end"),
+    bind(&[ch('d')], Action::AddKey(false), "drop the last key"),
+    bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
+    bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
+    bind(&[key(Esc), ch('q')], Action::Back, "back to the lesson map"),
+];
+
+const KEY_ENTRY: &[Binding] = &[
+    bind(
+        &[key(F(1))],
+        Action::Help,
+        "this help (? types a question mark)",
+    ),
+    bind(
+        &[key(Enter)],
+        Action::Submit,
+        "take the quaternion for the key",
+    ),
+    bind(&[key(Esc)], Action::Back, "stop typing (the key stays)"),
+];
+
 const ANSWER: &[Binding] = &[
     bind(
         &[key(F(1))],
@@ -446,7 +573,9 @@ const SCRATCH: &[Binding] = &[
     bind(&[key(Esc)], Action::Back, "close the scratchpad"),
 ];
 
-/// The binding tables of a context, most specific first, each with its help title.
+/// The binding tables of a context, most specific first, each with its help title. A key
+/// of an earlier table shadows the same key of a later one (Space plays the explorer
+/// rather than stepping on), in the key handling and in the help alike.
 pub fn tables(ctx: Context) -> Vec<(&'static str, &'static [Binding])> {
     let own = (
         ctx.title(),
@@ -455,7 +584,10 @@ pub fn tables(ctx: Context) -> Vec<(&'static str, &'static [Binding])> {
             Context::MapSteps => MAP_STEPS,
             Context::ConfirmReset => CONFIRM,
             Context::Params => PARAMS,
+            Context::Explorer | Context::FreeClock => EXPLORER,
             Context::Camera => CAMERA,
+            Context::FreeKeys => FREE_KEYS,
+            Context::KeyEntry => KEY_ENTRY,
             Context::Answer => ANSWER,
             Context::Grid => GRID,
             Context::Help => HELP,
@@ -463,8 +595,11 @@ pub fn tables(ctx: Context) -> Vec<(&'static str, &'static [Binding])> {
         },
     );
     let shared: &[(&'static str, &'static [Binding])] = match ctx {
-        Context::Params | Context::Camera => &[("Lesson", LESSON)],
-        Context::Answer | Context::Grid | Context::Scratch => &[("Editing", EDITING)],
+        Context::Params | Context::Explorer | Context::Camera => &[("Lesson", LESSON)],
+        Context::FreeKeys | Context::FreeClock => &[("Explorer", FREE)],
+        Context::Answer | Context::Grid | Context::Scratch | Context::KeyEntry => {
+            &[("Editing", EDITING)]
+        }
         _ => &[],
     };
     std::iter::once(own)
@@ -547,16 +682,23 @@ pub fn key_name(k: &Key, glyphs: Glyphs) -> String {
 
 /// The help of a context: a section title and its lines (keys, what they do) per table.
 pub fn help(ctx: Context, glyphs: Glyphs) -> Vec<(&'static str, Vec<(String, &'static str)>)> {
+    let mut seen: Vec<Key> = Vec::new();
     tables(ctx)
         .into_iter()
         .map(|(title, t)| {
             let lines = t
                 .iter()
-                .map(|b| {
-                    let keys: Vec<String> = b.keys.iter().map(|k| key_name(k, glyphs)).collect();
-                    (keys.join(" "), b.help)
+                .filter_map(|b| {
+                    let keys: Vec<String> = b
+                        .keys
+                        .iter()
+                        .filter(|k| !seen.contains(k))
+                        .map(|k| key_name(k, glyphs))
+                        .collect();
+                    (!keys.is_empty()).then(|| (keys.join(" "), b.help))
                 })
                 .collect();
+            seen.extend(t.iter().flat_map(|b| b.keys.iter().copied()));
             (title, lines)
         })
         .collect()
@@ -621,21 +763,27 @@ mod tests {
         assert_eq!(action(Context::Map, release), None);
     }
 
+    const CONTEXTS: [Context; 13] = [
+        Context::Map,
+        Context::MapSteps,
+        Context::ConfirmReset,
+        Context::Params,
+        Context::Explorer,
+        Context::Camera,
+        Context::FreeKeys,
+        Context::FreeClock,
+        Context::KeyEntry,
+        Context::Answer,
+        Context::Grid,
+        Context::Help,
+        Context::Scratch,
+    ];
+
     #[test]
-    fn no_key_is_bound_twice_in_one_context() {
-        for ctx in [
-            Context::Map,
-            Context::MapSteps,
-            Context::ConfirmReset,
-            Context::Params,
-            Context::Camera,
-            Context::Answer,
-            Context::Grid,
-            Context::Help,
-            Context::Scratch,
-        ] {
-            let mut seen = Vec::new();
+    fn no_key_is_bound_twice_in_one_table() {
+        for ctx in CONTEXTS {
             for (_, table) in tables(ctx) {
+                let mut seen = Vec::new();
                 for b in table {
                     for k in b.keys {
                         assert!(!seen.contains(k), "{ctx:?}: {k:?} twice");
@@ -644,6 +792,32 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Shadowing is rare and deliberate: only the explorer's Space over the lesson's.
+    #[test]
+    fn only_the_explorer_shadows_a_shared_key() {
+        for ctx in CONTEXTS {
+            let mut seen: Vec<Key> = Vec::new();
+            for (_, table) in tables(ctx) {
+                for b in table {
+                    for k in b.keys {
+                        if seen.contains(k) {
+                            assert_eq!((ctx, *k), (Context::Explorer, ch(' ')));
+                        }
+                    }
+                }
+                seen.extend(table.iter().flat_map(|b| b.keys.iter().copied()));
+            }
+        }
+        let space = press(KeyCode::Char(' '), KeyModifiers::NONE);
+        assert_eq!(action(Context::Explorer, space), Some(Action::Play));
+        assert_eq!(action(Context::Params, space), Some(Action::Step(1)));
+        let n = press(KeyCode::Char('n'), KeyModifiers::NONE);
+        assert_eq!(action(Context::Explorer, n), Some(Action::Step(1)));
+        let lesson = help(Context::Explorer, Glyphs::Ascii);
+        let step = lesson[1].1.iter().find(|(_, what)| *what == "next step");
+        assert_eq!(step.map(|(k, _)| k.as_str()), Some("n PgDn"));
     }
 
     #[test]

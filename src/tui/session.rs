@@ -5,16 +5,19 @@ use std::path::{Path, PathBuf};
 use super::app::{App, Config};
 use super::caps::Caps;
 use super::course::load;
+use super::explorer::clock::clamp_fps;
 use crate::progress::{Store, now};
 
-/// The configuration for drawing with `caps`, stamping events with the system clock.
-pub fn config(caps: &Caps) -> Config {
+/// The configuration for drawing with `caps`, stamping events with the system clock,
+/// animating at `fps` frames per second.
+pub fn config(caps: &Caps, fps: u32) -> Config {
     Config {
         glyphs: caps.glyphs(),
         wireframe: caps.wireframe(),
         colors: caps.colors,
         lang: caps.lang.clone(),
         clock: now,
+        fps: clamp_fps(fps),
     }
 }
 

@@ -3,6 +3,7 @@
 //! no I/O itself, so tests drive it with plain lists of actions.
 
 mod answer;
+mod explorer;
 mod lesson;
 mod map;
 mod overlay;
@@ -14,6 +15,11 @@ use super::keys;
 /// Applies `action`; the effects say what to do next (in order).
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     let mut fx = Vec::new();
+    if action == Action::Tick {
+        // A frame of animation, not a keystroke: notices and highlights stay.
+        explorer::tick(app);
+        return fx;
+    }
     app.notice = None;
     if let Screen::Lesson(l) = &mut app.screen {
         // Highlights show what the last keystroke changed, so each key starts afresh.
@@ -38,6 +44,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             (Some(Overlay::Scratch(_)), _) => overlay::scratch(app, action),
             (None, Screen::Map) => map::update(app, action, &mut fx),
             (None, Screen::Lesson(_)) => lesson::update(app, action, &mut fx),
+            (None, Screen::Explorer(_)) => explorer::update(app, action),
         },
     }
     fx

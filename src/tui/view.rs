@@ -3,11 +3,14 @@
 
 mod confirm;
 mod exercise;
+mod explorer;
+mod free;
 mod help;
 mod lesson;
 mod map;
 mod params;
 mod prose;
+mod readout;
 mod scene;
 mod scratch;
 mod section;
@@ -69,6 +72,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) -> Option<Position> {
                 confirm::render(c.title(&app.config.lang), &theme, body, buf);
             }
             ("Lesson map".to_string(), None)
+        }
+        Screen::Explorer(f) => {
+            let cursor = free::render(f, app.config.wireframe, &theme, body, buf);
+            ("Interpolation explorer".to_string(), cursor)
         }
         Screen::Lesson(view) => {
             let cursor = lesson::render(app, view, &theme, body, buf);

@@ -40,6 +40,7 @@ pub fn config() -> Config {
         colors: true,
         lang: "en".into(),
         clock,
+        fps: 30,
     }
 }
 

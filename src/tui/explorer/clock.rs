@@ -24,34 +24,36 @@ pub struct Clock {
     pub playing: bool,
     /// Index into [`SPEEDS`].
     pub speed: usize,
-    /// Frames (ticks) per second of animation.
-    pub fps: u32,
+}
+
+/// `fps` within [`FPS_RANGE`].
+pub fn clamp_fps(fps: u32) -> u32 {
+    fps.clamp(*FPS_RANGE.start(), *FPS_RANGE.end())
 }
 
 impl Clock {
     /// Paused at s = 0.
-    pub fn new(end: f64, fps: u32) -> Self {
+    pub fn new(end: f64) -> Self {
         Clock {
             s: 0.0,
             end: end.max(0.0),
             playing: false,
             speed: DEFAULT_SPEED,
-            fps: fps.clamp(*FPS_RANGE.start(), *FPS_RANGE.end()),
         }
     }
 
-    /// How far s moves in one frame: speed / fps.
-    pub fn frame_step(&self) -> f64 {
-        SPEEDS[self.speed.min(SPEEDS.len() - 1)] / f64::from(self.fps.max(1))
+    /// How far s moves in one frame at `fps` frames per second: speed / fps.
+    pub fn frame_step(&self, fps: u32) -> f64 {
+        self.speed_value() / f64::from(clamp_fps(fps))
     }
 
-    /// One frame of playing: s moves on by [`Clock::frame_step`]; at the end it stops there
-    /// and pauses. Paused, a tick changes nothing.
-    pub fn tick(&mut self) {
+    /// One frame of playing at `fps`: s moves on by [`Clock::frame_step`]; at the end it
+    /// stops there and pauses. Paused, a tick changes nothing.
+    pub fn tick(&mut self, fps: u32) {
         if !self.playing {
             return;
         }
-        self.s += self.frame_step();
+        self.s += self.frame_step(fps);
         if self.s >= self.end {
             self.s = self.end;
             self.playing = false;
@@ -66,10 +68,10 @@ impl Clock {
         }
     }
 
-    /// One frame forwards (`1`) or back (`-1`), paused.
-    pub fn step_frame(&mut self, dir: i32) {
+    /// One frame (at `fps`) forwards (`1`) or back (`-1`), paused.
+    pub fn step_frame(&mut self, dir: i32, fps: u32) {
         self.playing = false;
-        self.move_by(f64::from(dir.signum()) * self.frame_step());
+        self.move_by(f64::from(dir.signum()) * self.frame_step(fps));
     }
 
     /// Scrub forwards (`1`) or back (`-1`) by [`SCRUB_STEP`], paused.
@@ -116,14 +118,14 @@ mod tests {
 
     #[test]
     fn ticks_move_only_while_playing_and_stop_at_the_end() {
-        let mut c = Clock::new(1.0, 10);
-        c.tick();
+        let mut c = Clock::new(1.0);
+        c.tick(10);
         assert_eq!(c.s, 0.0);
         c.toggle();
-        c.tick();
+        c.tick(10);
         assert!((c.s - 0.05).abs() < 1e-15);
         for _ in 0..100 {
-            c.tick();
+            c.tick(10);
         }
         assert_eq!((c.s, c.playing), (1.0, false));
         c.toggle();
@@ -132,9 +134,9 @@ mod tests {
 
     #[test]
     fn frames_scrubs_and_speeds_stay_in_range() {
-        let mut c = Clock::new(3.0, 30);
+        let mut c = Clock::new(3.0);
         c.toggle();
-        c.step_frame(-1);
+        c.step_frame(-1, 30);
         assert_eq!((c.s, c.playing), (0.0, false));
         c.scrub(1);
         assert!((c.s - SCRUB_STEP).abs() < 1e-15);
@@ -143,11 +145,11 @@ mod tests {
         }
         assert_eq!(c.speed_value(), 4.0);
         c.jump(true);
-        c.step_frame(1);
+        c.step_frame(1, 30);
         assert_eq!(c.s, 3.0);
         c.set_end(1.0);
         assert_eq!(c.s, 1.0);
-        assert_eq!(Clock::new(1.0, 0).fps, 1);
-        assert_eq!(Clock::new(-2.0, 500).end, 0.0);
+        assert_eq!((clamp_fps(0), clamp_fps(500)), (1, 120));
+        assert_eq!(Clock::new(-2.0).end, 0.0);
     }
 }

@@ -3,7 +3,13 @@
 //! against s, and the current method's formula with its values put in. The numbers all
 //! come from the math layer (`interp_path`, `interp_sample`); these modules only show them.
 
+pub mod chart;
 pub mod clock;
+pub mod free;
+pub mod from_step;
 pub mod scene;
+pub mod state;
 pub mod style;
 pub mod tracks;
+
+pub use state::Explorer;

@@ -76,8 +76,9 @@ impl Widget for &ExplorerScene<'_> {
                 canvas.glyph(viewport.to_samples(uv), ch, marker(style));
             }
         };
-        // LERP last: its glyphs share SLERP's arc (at another pace) and would be hidden.
-        for track in self.tracks.tracks.iter().rev() {
+        // In the methods' order: LERP's path is SLERP's arc walked at another pace, so
+        // where their points share a cell SLERP's glyph shows; SQUAD's own path is on top.
+        for track in &self.tracks.tracks {
             if let Ok(sampled) = &track.sampled {
                 let st = style::line(track.method, self.colors);
                 for &(_, p) in &sampled.path {

@@ -55,7 +55,10 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         }
         Action::Focus(forward) => {
             let mut order = vec![Focus::Params];
-            if view.live.scene.is_some() {
+            if view.explorer.is_some() {
+                order.push(Focus::Explorer);
+            }
+            if view.live.scene.is_some() || view.explorer.is_some() {
                 order.push(Focus::Camera);
             }
             if view.answer.is_some() {
@@ -89,7 +92,11 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::ScrollProse(by) => {
             view.prose_scroll = moved(view.prose_scroll, by, MAX_PROSE_SCROLL + 1);
         }
-        _ => {}
+        action => {
+            if let Some(x) = &mut view.explorer {
+                x.act(&action, app.config.fps);
+            }
+        }
     }
 }
 

@@ -38,6 +38,10 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             open(app, index, resume_step(app, index), fx);
         }
         Action::AskReset if count > 0 => app.map.confirm_reset = true,
+        Action::FreeExplorer => {
+            app.startup_warning = None;
+            app.screen = Screen::Explorer(Box::default());
+        }
         Action::ConfirmReset(yes) => {
             app.map.confirm_reset = false;
             if let (true, Some(c)) = (yes, app.courses.get(app.map.selected)) {

@@ -93,6 +93,14 @@ fn lesson_env(app: &App) -> LessonEnv {
                 defs: None,
             },
         },
+        Screen::Explorer(f) => {
+            // The free explorer's keys, as q0, q1, …
+            let mut env = Env::new();
+            for (i, k) in f.keys.iter().enumerate() {
+                env.set(format!("q{i}"), crate::expr::Value::Quat(k.quat()));
+            }
+            LessonEnv { env, defs: None }
+        }
         Screen::Map => LessonEnv {
             env: Env::new(),
             defs: None,

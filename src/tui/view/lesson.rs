@@ -6,10 +6,11 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::Line;
 
+use super::explorer::PanelFocus;
 use super::theme::Theme;
 use super::wrap::wrap;
-use super::{exercise, params, prose, scene, values};
-use crate::tui::app::{App, LessonView};
+use super::{exercise, explorer, params, prose, readout, scene, values};
+use crate::tui::app::{App, Focus, LessonView};
 use crate::tui::course::Course;
 
 /// The narrowest wireframe worth drawing beside the text.
@@ -75,11 +76,16 @@ pub fn render(
     // Left column wide enough for the values; the wireframe gets the rest, if it is enough.
     let values_width = values::width(view, theme)
         .max(params::width(view, course, theme))
+        .max(
+            view.explorer
+                .as_ref()
+                .map_or(0, |x| readout::width(x, theme)),
+        )
         .saturating_add(1);
     // About half the width, but prose lines of at most MAX_TEXT_WIDTH read best.
     let half = (area.width.saturating_mul(9) / 20).min(MAX_TEXT_WIDTH);
     let wanted = values_width.max(half).max(MIN_TEXT_WIDTH);
-    let has_scene = view.live.scene.is_some();
+    let has_scene = view.live.scene.is_some() || view.explorer.is_some();
     let (left, right) = if has_scene && top.width >= wanted.min(top.width) + MIN_WIREFRAME_WIDTH {
         let left_w = wanted.min(top.width - MIN_WIREFRAME_WIDTH);
         (
@@ -104,8 +110,15 @@ pub fn render(
     );
     let params_h = params::height(view, course).min(left.height);
     let rest = left.height - params_h;
-    let values_full = values::height(view, theme);
     let prose_need = u16::try_from(prose_lines.len() + 1).unwrap_or(u16::MAX);
+    let values_full = match &view.explorer {
+        // The explorer's formula lines only where the prose still fits whole.
+        Some(x) => {
+            let (least, all) = readout::height(x, theme);
+            rest.saturating_sub(prose_need).clamp(least, all)
+        }
+        None => values::height(view, theme),
+    };
     let prose_h = prose_need.min(rest.saturating_sub(values_full).max(prose_need.min(3)));
     let prose_h = prose_h.min(rest);
     let values_h = rest - prose_h;
@@ -119,15 +132,27 @@ pub fn render(
         height: values_h.min(values_full.max(1)),
         ..left
     };
-    values::render(view, theme, values_area, buf);
+    match &view.explorer {
+        Some(x) => readout::render(x, theme, values_area, buf),
+        None => values::render(view, theme, values_area, buf),
+    }
     let params_area = Rect {
         y: values_area.bottom(),
         height: params_h,
         ..left
     };
     params::render(view, course, theme, params_area, buf);
-    if let Some(r) = right {
-        scene::render(view, app.config.wireframe, theme, r, buf);
+    match (right, &view.explorer) {
+        (Some(r), Some(x)) => {
+            let focus = match view.focus {
+                Focus::Explorer => PanelFocus::Clock,
+                Focus::Camera => PanelFocus::Camera,
+                Focus::Params | Focus::Answer => PanelFocus::None,
+            };
+            explorer::render(x, &view.camera, focus, app.config.wireframe, theme, r, buf);
+        }
+        (Some(r), None) => scene::render(view, app.config.wireframe, theme, r, buf),
+        (None, _) => {}
     }
     ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf))
 }

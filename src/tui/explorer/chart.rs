@@ -1,0 +1,133 @@
+//! The plot: each method's angular speed dθ/ds against s, LERP's |q(s)| on the same axis,
+//! and a vertical line at the current s. Each line is drawn with its method's glyph (and
+//! colour), so the lines differ without colour too.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::symbols::Marker;
+use ratatui::text::Line;
+use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Widget};
+
+use super::style;
+use super::tracks::Tracks;
+use crate::math::interp_path::Method;
+
+/// The y axis stops here: LERP between nearly antipodal keys can be arbitrarily fast, and
+/// SLERP never exceeds π; 2π keeps both readable.
+pub const MAX_SPEED_SHOWN: f64 = std::f64::consts::TAU;
+/// The glyph of the line at the current s.
+pub const CURSOR_GLYPH: char = '|';
+
+/// The plot at one s.
+#[derive(Debug, Clone, Copy)]
+pub struct SpeedChart<'a> {
+    pub tracks: &'a Tracks,
+    pub s: f64,
+    pub colors: bool,
+}
+
+impl SpeedChart<'_> {
+    /// The top of the y axis: a little above the largest value shown, at least 1 (|q|).
+    pub fn y_top(&self) -> f64 {
+        let most = self
+            .tracks
+            .tracks
+            .iter()
+            .filter_map(|t| t.sampled.as_ref().ok())
+            .flat_map(|s| s.speed.iter().chain(&s.norm).map(|p| p.1))
+            .filter(|v| v.is_finite())
+            .fold(1.0f64, f64::max);
+        (most * 1.1).min(MAX_SPEED_SHOWN)
+    }
+}
+
+impl Widget for &SpeedChart<'_> {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let area = area.intersection(*buf.area());
+        if area.width < 8 || area.height < 3 {
+            return;
+        }
+        let end = self.tracks.end.max(1e-9);
+        let top = self.y_top();
+        let cursor = [(self.s.clamp(0.0, end), 0.0), (self.s.clamp(0.0, end), top)];
+        let mut sets = vec![
+            Dataset::default()
+                .data(&cursor)
+                .marker(Marker::Custom(CURSOR_GLYPH))
+                .graph_type(GraphType::Line)
+                .style(Style::new().add_modifier(ratatui::style::Modifier::DIM)),
+        ];
+        for track in &self.tracks.tracks {
+            let Ok(sampled) = &track.sampled else {
+                continue;
+            };
+            if track.method == Method::Lerp {
+                sets.push(
+                    Dataset::default()
+                        .data(&sampled.norm)
+                        .marker(Marker::Custom(style::NORM_GLYPH))
+                        .graph_type(GraphType::Line)
+                        .style(style::norm(self.colors)),
+                );
+            }
+            sets.push(
+                Dataset::default()
+                    .data(&sampled.speed)
+                    .marker(Marker::Custom(style::glyph(track.method)))
+                    .graph_type(GraphType::Line)
+                    .style(style::line(track.method, self.colors)),
+            );
+        }
+        let keys = self.tracks.end.round().max(0.0) as usize;
+        let every = keys.div_ceil(usize::from(area.width / 6).max(1)).max(1);
+        let x_labels: Vec<Line> = (0..=keys)
+            .step_by(every)
+            .map(|k| Line::from(k.to_string()))
+            .collect();
+        let y_labels = vec![Line::from("0"), Line::from(format!("{top:.1}"))];
+        Chart::new(sets)
+            .x_axis(Axis::default().bounds([0.0, end]).labels(x_labels))
+            .y_axis(Axis::default().bounds([0.0, top]).labels(y_labels))
+            .legend_position(None)
+            .render(area, buf);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::quat::from_axis_angle;
+    use glam::{DQuat, DVec3};
+
+    #[test]
+    fn every_line_is_drawn_with_its_glyph() {
+        let keys: Vec<DQuat> = [0.0, 2.8, 5.6, 6.0]
+            .iter()
+            .map(|&a| from_axis_angle(DVec3::new(1.0, 2.0, 0.5), a).unwrap())
+            .collect();
+        let tracks = Tracks::compute(&keys, &Method::ALL, true, DVec3::X);
+        let area = Rect::new(0, 0, 60, 12);
+        let mut buf = Buffer::empty(area);
+        let chart = SpeedChart {
+            tracks: &tracks,
+            s: 1.5,
+            colors: false,
+        };
+        (&chart).render(area, &mut buf);
+        let text: String = buf.content().iter().map(|c| c.symbol()).collect();
+        for c in ['=', 'o', '*', '.', '|'] {
+            assert!(text.contains(c), "no {c:?} in {text}");
+        }
+        assert!(chart.y_top() >= 1.0 && chart.y_top() <= MAX_SPEED_SHOWN);
+        // Too small, or nothing to show: no panic.
+        (&chart).render(Rect::new(0, 0, 3, 2), &mut buf);
+        let none = Tracks::compute(&[], &Method::ALL, true, DVec3::X);
+        let empty = SpeedChart {
+            tracks: &none,
+            s: f64::NAN,
+            colors: true,
+        };
+        (&empty).render(area, &mut buf);
+    }
+}

@@ -1,0 +1,57 @@
+//! The explorer's actions: frames of its clock (in a lesson step or the free explorer),
+//! and the free explorer's own keys, focus and typed quaternions.
+
+use crate::tui::action::Action;
+use crate::tui::app::{App, Screen};
+use crate::tui::explorer::free::FreeFocus;
+
+/// One frame of whichever explorer is on screen.
+pub(super) fn tick(app: &mut App) {
+    let fps = app.config.fps;
+    match &mut app.screen {
+        Screen::Lesson(view) => {
+            if let Some(x) = &mut view.explorer {
+                x.act(&Action::Tick, fps);
+            }
+        }
+        Screen::Explorer(free) => {
+            free.explorer.act(&Action::Tick, fps);
+        }
+        Screen::Map => {}
+    }
+}
+
+/// The free explorer: typing a key, turning keys, or playing.
+pub(super) fn update(app: &mut App, action: Action) {
+    let fps = app.config.fps;
+    let Screen::Explorer(free) = &mut app.screen else {
+        return;
+    };
+    if free.focus == FreeFocus::Typing {
+        match action {
+            Action::Submit => free.submit(),
+            Action::Back => {
+                free.focus = FreeFocus::Keys;
+                free.error = None;
+            }
+            Action::Edit(op) => free.editor.apply(op),
+            Action::Paste(text) => free.editor.paste(&text),
+            _ => {}
+        }
+        return;
+    }
+    match action {
+        Action::Back => app.screen = Screen::Map,
+        Action::Focus(_) => {
+            free.focus = match free.focus {
+                FreeFocus::Keys => FreeFocus::Clock,
+                _ => FreeFocus::Keys,
+            };
+        }
+        action => {
+            if !free.act(&action) {
+                free.explorer.act(&action, fps);
+            }
+        }
+    }
+}

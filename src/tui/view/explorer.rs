@@ -1,0 +1,112 @@
+//! The explorer panel: a heading with the keys that drive it, the wireframe with every
+//! method's path, and under it the plot of angular speed with its legend.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::Widget;
+
+use super::section::heading;
+use super::theme::Theme;
+use crate::tui::explorer::chart::SpeedChart;
+use crate::tui::explorer::scene::ExplorerScene;
+use crate::tui::explorer::{Explorer, style};
+use crate::tui::wireframe::{Mode, OrbitCamera};
+
+/// Rows below which the plot is left out (the wireframe keeps them).
+const MIN_ROWS_FOR_PLOT: u16 = 12;
+
+/// The legend: each method's glyph and name in its style, and LERP's |q|.
+fn legend(x: &Explorer, theme: &Theme) -> Vec<Span<'static>> {
+    let mut spans = Vec::new();
+    for &m in &x.methods {
+        spans.push(Span::styled(
+            format!("{} {}  ", style::glyph(m), m.name()),
+            style::line(m, theme.colors),
+        ));
+    }
+    if x.methods.contains(&crate::math::interp_path::Method::Lerp) {
+        spans.push(Span::styled(
+            format!("{} |q| of LERP", style::NORM_GLYPH),
+            style::norm(theme.colors),
+        ));
+    }
+    spans
+}
+
+/// How the panel takes the keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PanelFocus {
+    /// It does not: Tab leads to it.
+    None,
+    /// Playing and scrubbing.
+    Clock,
+    /// Orbiting the camera.
+    Camera,
+}
+
+/// Draws the panel.
+pub fn render(
+    x: &Explorer,
+    camera: &OrbitCamera,
+    focus: PanelFocus,
+    mode: Mode,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    if area.is_empty() {
+        return;
+    }
+    let note = match focus {
+        PanelFocus::Clock => "Space play, ←→ scrub, f shortest, m method",
+        PanelFocus::Camera => "←→↑↓ orbit, +/- zoom",
+        PanelFocus::None => "Tab: explorer",
+    };
+    let focused = focus != PanelFocus::None;
+    let inner = heading(buf, area, "Explorer", note, focused, theme);
+    let (scene_area, plot_area) = if inner.height >= MIN_ROWS_FOR_PLOT {
+        let plot = (inner.height * 2 / 5).max(5);
+        let scene = Rect {
+            height: inner.height - plot,
+            ..inner
+        };
+        let plot = Rect {
+            y: scene.bottom(),
+            height: plot,
+            ..inner
+        };
+        (scene, Some(plot))
+    } else {
+        (inner, None)
+    };
+    let scene = ExplorerScene {
+        model: &x.model,
+        tracks: &x.tracks,
+        s: x.clock.s,
+        selected: x.selected,
+        camera,
+        mode,
+        colors: theme.colors,
+    };
+    (&scene).render(scene_area, buf);
+    if let Some(plot) = plot_area {
+        let mut spans = vec![Span::styled(
+            theme.text("dθ/ds ").into_owned(),
+            theme.heading(),
+        )];
+        spans.extend(legend(x, theme));
+        buf.set_line(plot.x, plot.y, &Line::from(spans), plot.width);
+        let chart = SpeedChart {
+            tracks: &x.tracks,
+            s: x.clock.s,
+            colors: theme.colors,
+        };
+        let rest = Rect {
+            y: plot.y + 1,
+            height: plot.height - 1,
+            ..plot
+        };
+        (&chart).render(rest, buf);
+    }
+}

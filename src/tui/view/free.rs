@@ -1,0 +1,138 @@
+//! The free explorer's screen: the keys (Euler angles, or a typed quaternion) and the
+//! readout on the left, the explorer panel on the right.
+
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Position, Rect};
+use ratatui::text::{Line, Span};
+
+use super::explorer::PanelFocus;
+use super::section::heading;
+use super::theme::Theme;
+use super::{explorer, readout};
+use crate::tui::explorer::free::{FreeFocus, FreeKey, FreeView, MAX_KEYS};
+use crate::tui::wireframe::Mode;
+
+/// The left column's share of the width, and its bounds.
+const MIN_LEFT: u16 = 30;
+const MAX_LEFT: u16 = 72;
+
+fn key_line(f: &FreeView, k: usize, key: &FreeKey, theme: &Theme) -> Line<'static> {
+    let selected = f.focus != FreeFocus::Clock && f.key() == k;
+    let mut spans = vec![Span::styled(
+        format!("{} q{k} ", if selected { theme.pointer() } else { " " }),
+        theme.heading(),
+    )];
+    match key {
+        FreeKey::Euler(angles) => {
+            for (axis, a) in ["x", "y", "z"].iter().zip(angles) {
+                let cell = format!(
+                    "{}{axis} {:>4}{}",
+                    theme.pick("θ", "t"),
+                    crate::expr::value::fmt_num(*a),
+                    theme.pick("°", "d")
+                );
+                let here = selected && f.focus == FreeFocus::Keys && f.row % 3 == axis_index(axis);
+                let style = if here {
+                    theme.selected()
+                } else {
+                    theme.plain()
+                };
+                spans.push(Span::styled(cell, style));
+                spans.push(Span::raw(" "));
+            }
+        }
+        FreeKey::Typed { text, .. } => {
+            spans.push(Span::styled(
+                format!("= {} (typed)", theme.text(text)),
+                theme.formula(),
+            ));
+        }
+    }
+    Line::from(spans)
+}
+
+fn axis_index(axis: &str) -> usize {
+    match axis {
+        "x" => 0,
+        "y" => 1,
+        _ => 2,
+    }
+}
+
+/// Draws the screen; returns the cursor's place while a quaternion is typed.
+pub fn render(
+    f: &FreeView,
+    mode: Mode,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) -> Option<Position> {
+    let left_w = (area.width * 9 / 20).clamp(MIN_LEFT.min(area.width), MAX_LEFT);
+    let left = Rect {
+        width: left_w.min(area.width),
+        ..area
+    };
+    let right = Rect {
+        x: area.x + left.width + 1,
+        width: area.width.saturating_sub(left.width + 1),
+        ..area
+    };
+    let focused = f.focus != FreeFocus::Clock;
+    let note = if focused {
+        "↑↓ angle, ←→ turn, Enter type q, a/d add/drop"
+    } else {
+        "Tab: keys"
+    };
+    let inner = heading(buf, left, "Keys (R = Rz Ry Rx)", note, focused, theme);
+    let mut y = inner.y;
+    let mut cursor = None;
+    for (k, key) in f.keys.iter().enumerate() {
+        if y >= inner.bottom() {
+            break;
+        }
+        buf.set_line(inner.x, y, &key_line(f, k, key, theme), inner.width);
+        y += 1;
+    }
+    if y < inner.bottom() {
+        let line = match (&f.focus, &f.error) {
+            (FreeFocus::Typing, _) => {
+                let prompt = format!("q{} = ", f.key());
+                let room = usize::from(inner.width).saturating_sub(prompt.len() + 1);
+                let (text, at) = f.editor.window(room);
+                let x = inner.x + u16::try_from(prompt.len() + at).unwrap_or(0);
+                cursor = Some(Position::new(x.min(inner.right().saturating_sub(1)), y));
+                Line::from(vec![
+                    Span::styled(prompt, theme.key()),
+                    Span::raw(theme.text(&text).into_owned()),
+                ])
+            }
+            (_, Some(e)) => Line::styled(
+                format!("{} {}", theme.warning(), theme.text(e)),
+                theme.caution(),
+            ),
+            _ => Line::styled(
+                format!("{} to {MAX_KEYS} keys; SQUAD needs 4", f.keys.len()),
+                theme.dim(),
+            ),
+        };
+        buf.set_line(inner.x, y, &line, inner.width);
+        y += 2;
+    }
+    if y < inner.bottom() {
+        let rest = Rect {
+            y,
+            height: inner.bottom() - y,
+            ..inner
+        };
+        readout::render(&f.explorer, theme, rest, buf);
+    }
+    if !right.is_empty() {
+        let focus = if f.focus == FreeFocus::Clock {
+            PanelFocus::Clock
+        } else {
+            PanelFocus::None
+        };
+        explorer::render(&f.explorer, &f.camera, focus, mode, theme, right, buf);
+    }
+    cursor
+}

@@ -1,0 +1,190 @@
+//! The explorer's numbers at the current s: where the clock is, each method's quaternion
+//! `q(s) = <x, y, z, w>` with its angular speed (and LERP's |q|), and the selected method's
+//! formula with its values put in. Every number comes from the math layer (`Spline::terms`,
+//! `interp_sample`); this only writes them.
+
+use glam::DQuat;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+
+use super::section::heading;
+use super::theme::Theme;
+use crate::math::interp_path::{Method, Terms};
+use crate::math::interp_sample::angular_speed;
+use crate::tui::explorer::{Explorer, style};
+use crate::tui::matrix_view::format_number as num;
+
+fn quat(q: DQuat) -> String {
+    format!("<{}, {}, {}, {}>", num(q.x), num(q.y), num(q.z), num(q.w))
+}
+
+/// The clock's line: `s 1.250 · q1 → q2, t 0.250 · ▶ 0.5 keys/s`.
+fn clock_line(x: &Explorer, theme: &Theme) -> Line<'static> {
+    let c = &x.clock;
+    let segments = x.tracks.end.max(1.0) as usize;
+    let i = (c.s.floor().max(0.0) as usize).min(segments - 1);
+    let t = c.s - i as f64;
+    let state = if c.playing {
+        theme.pick("▶ playing", "> playing")
+    } else {
+        theme.pick("❚❚ paused", "|| paused")
+    };
+    let text = format!(
+        "s {} {} q{i} {} q{}, t {} {} {state} {}/s",
+        num(c.s),
+        theme.pick("·", "-"),
+        theme.pick("→", "->"),
+        i + 1,
+        num(t),
+        theme.pick("·", "-"),
+        crate::expr::value::fmt_num(c.speed_value()),
+    );
+    Line::from(vec![Span::styled(text, theme.heading())])
+}
+
+/// One method's line: its glyph and name and `q(s)`, or why it cannot run on the keys.
+fn method_line(x: &Explorer, m: Method, theme: &Theme) -> Line<'static> {
+    let name = format!("{} {:<5} ", style::glyph(m), m.name());
+    let mark = Span::styled(name, style::line(m, theme.colors));
+    let text = match x.tracks.get(m).map(|t| &t.sampled) {
+        None => String::new(),
+        Some(Err(e)) => {
+            return Line::from(vec![
+                mark,
+                Span::styled(
+                    format!("{} {}", theme.warning(), theme.text(&e.to_string())),
+                    theme.caution(),
+                ),
+            ]);
+        }
+        Some(Ok(sampled)) => sampled
+            .spline
+            .value(x.clock.s)
+            .map(quat)
+            .unwrap_or_default(),
+    };
+    Line::from(vec![mark, Span::raw(text)])
+}
+
+/// The speeds: `dθ/ds = 0.500 o 0.524 * 0.262 |q| 1.000`, each after its method's glyph.
+fn speed_line(x: &Explorer, theme: &Theme) -> Line<'static> {
+    let mut spans = vec![Span::raw(theme.text("dθ/ds").into_owned())];
+    let mut norm = None;
+    for t in &x.tracks.tracks {
+        let Ok(sampled) = &t.sampled else { continue };
+        let speed = angular_speed(&sampled.spline, x.clock.s).map_or_else(|_| "-".into(), num);
+        spans.push(Span::styled(
+            format!(" {} {speed}", style::glyph(t.method)),
+            style::line(t.method, theme.colors),
+        ));
+        if t.method == Method::Lerp {
+            norm = sampled.spline.norm(x.clock.s).ok();
+        }
+    }
+    if let Some(n) = norm {
+        spans.push(Span::styled(
+            format!("  |q| {}", num(n)),
+            style::norm(theme.colors),
+        ));
+    }
+    Line::from(spans)
+}
+
+/// The selected method's formula, then the same with its numbers, one term a line.
+fn formula_lines(m: Method, terms: &Terms, theme: &Theme) -> Vec<String> {
+    let (i, j) = (terms.segment, terms.segment + 1);
+    let (w1, w2) = terms.weights;
+    let mut out = match m {
+        Method::Lerp => vec![
+            format!("LERP = (1 − t) q{i} + t q{j}"),
+            format!("  = {} q{i} + {} q{j}", num(w1), num(w2)),
+        ],
+        Method::Slerp => vec![
+            format!("SLERP = sin((1−t)θ)/sin θ q{i} + sin(tθ)/sin θ q{j}"),
+            format!(
+                "  θ = {}: = {} q{i} + {} q{j}",
+                num(terms.theta),
+                num(w1),
+                num(w2)
+            ),
+        ],
+        Method::Squad => match &terms.squad {
+            Some(sq) => vec![
+                format!("SQUAD = slerp(p, r, h), h = 2t(1 − t) = {}", num(sq.blend)),
+                format!("  p = slerp(q{i}, q{j}, t) = {}", quat(sq.between_keys)),
+                format!("  r = slerp(a{i}, a{j}, t) = {}", quat(sq.between_tangents)),
+                format!("  a{i} = {}", quat(sq.tangents.0)),
+                format!("  a{j} = {}", quat(sq.tangents.1)),
+            ],
+            None => Vec::new(),
+        },
+    };
+    out.push(format!("  q{i} = {}", quat(terms.keys.0)));
+    out.push(format!("  q{j} = {}", quat(terms.keys.1)));
+    out.push(format!("  {} = {}", m.name(), quat(terms.value)));
+    out.into_iter()
+        .map(|l| theme.text(&l).into_owned())
+        .collect()
+}
+
+/// Every line of the readout, most important first.
+pub fn lines(x: &Explorer, theme: &Theme) -> Vec<Line<'static>> {
+    let mut out = vec![clock_line(x, theme)];
+    if let Err(e) = &x.keys {
+        out.push(Line::styled(
+            format!("{} {}", theme.warning(), theme.text(e)),
+            theme.caution(),
+        ));
+        return out;
+    }
+    for &m in &x.methods {
+        out.push(method_line(x, m, theme));
+    }
+    out.push(speed_line(x, theme));
+    let terms = x
+        .tracks
+        .get(x.selected)
+        .and_then(|t| t.sampled.as_ref().ok())
+        .and_then(|s| s.spline.terms(x.clock.s).ok());
+    if let Some(terms) = terms {
+        for l in formula_lines(x.selected, &terms, theme) {
+            out.push(Line::styled(l, theme.formula()));
+        }
+    }
+    out
+}
+
+/// The widest of the clock, method and speed lines (the formula's lines may be cut).
+pub fn width(x: &Explorer, theme: &Theme) -> u16 {
+    let widest = lines(x, theme)
+        .iter()
+        .take(compact_lines(x))
+        .map(Line::width)
+        .max();
+    u16::try_from(widest.unwrap_or(0)).unwrap_or(u16::MAX)
+}
+
+/// The clock line, a line per method and the speeds: what the readout shows at least.
+fn compact_lines(x: &Explorer) -> usize {
+    2 + x.methods.len()
+}
+
+/// Rows the readout needs, its heading included: `(at least, everything)`.
+pub fn height(x: &Explorer, theme: &Theme) -> (u16, u16) {
+    let rows = |n: usize| u16::try_from(n + 1).unwrap_or(u16::MAX);
+    (rows(compact_lines(x)), rows(lines(x, theme).len()))
+}
+
+/// Draws the readout under a heading; lines that do not fit are left out.
+pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    if area.is_empty() {
+        return;
+    }
+    let shortest = if x.shortest { "on" } else { "off" };
+    let note = format!("shortest path {shortest}");
+    let inner = heading(buf, area, "Interpolation", &note, false, theme);
+    for (y, line) in (inner.y..inner.bottom()).zip(lines(x, theme)) {
+        buf.set_line(inner.x, y, &line, inner.width);
+    }
+}
