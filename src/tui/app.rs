@@ -303,6 +303,14 @@ impl LessonView {
             .collect()
     }
 
+    /// The camera the arrow keys orbit: the explorer's on an explorer step.
+    pub fn camera_mut(&mut self) -> &mut OrbitCamera {
+        match &mut self.explorer {
+            Some(x) => &mut x.camera,
+            None => &mut self.camera,
+        }
+    }
+
     /// The indices into the lesson's params of those this step lets the student turn.
     pub fn step_params(&self, course: &Course) -> Vec<usize> {
         let all = &course.lesson.params;

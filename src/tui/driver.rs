@@ -6,6 +6,7 @@ use crossterm::event::Event;
 use super::action::{Action, Effect};
 use super::app::{App, Notice};
 use super::keys::{action, context};
+use super::keysyntax::Input;
 use super::update::update;
 
 /// Handles one terminal event; true when the screen should be drawn again.
@@ -23,6 +24,22 @@ pub fn handle(app: &mut App, event: Event) -> bool {
             true
         }
         None => false,
+    }
+}
+
+/// One frame of the explorer's clock; true when it moved (the screen should be drawn).
+pub fn tick(app: &mut App) -> bool {
+    let playing = app.playing();
+    let fx = update(app, Action::Tick);
+    apply(app, &fx);
+    playing
+}
+
+/// One input of a script: an event, or a tick.
+pub fn feed(app: &mut App, input: Input) -> bool {
+    match input {
+        Input::Event(e) => handle(app, e),
+        Input::Tick => tick(app),
     }
 }
 

@@ -13,13 +13,26 @@
 //! - `"text"` types each character; `\"`, `\\`, `\n` (Enter) and `\t` (Tab) inside.
 //! - `<C-c>`, `<A-Left>`, `<S-Tab>`, `<C-A-x>`: a key with Ctrl, Alt, Shift.
 //! - `<resize WxH>` resizes the terminal; `<paste "text">` pastes text at once.
+//! - `<tick>` is one frame of the explorer's clock (what the tutor's timer sends while the
+//!   explorer plays); `<tick N>` is N frames. Nothing else moves the clock, so a script
+//!   always shows the same frames.
 
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 
 use crate::expr::suggest::closest;
 
-/// A parsed script: each event with the text it came from.
-pub type Script = Vec<(String, Event)>;
+/// One input of a script: a terminal event, or a frame of the explorer's clock.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Input {
+    Event(Event),
+    Tick,
+}
+
+/// A parsed script: each input with the text it came from.
+pub type Script = Vec<(String, Input)>;
+
+/// The most frames one `<tick N>` may ask for.
+pub const MAX_TICKS: u32 = 100_000;
 
 const NAMES: &[(&str, KeyCode)] = &[
     ("enter", KeyCode::Enter),
@@ -118,9 +131,23 @@ fn quoted(chars: &[char]) -> Result<(String, usize), String> {
     Err("the text has no closing '\"'".into())
 }
 
-/// The events of `<…>` (without the angle brackets).
-fn bracketed(inner: &str) -> Result<Vec<Event>, String> {
+/// The inputs of `<…>` (without the angle brackets).
+fn bracketed(inner: &str) -> Result<Vec<Input>, String> {
     let inner = inner.trim();
+    if let Some(n) = inner.strip_prefix("tick") {
+        let n = n.trim();
+        let count = if n.is_empty() {
+            1
+        } else {
+            n.parse::<u32>()
+                .ok()
+                .filter(|c| (1..=MAX_TICKS).contains(c))
+                .ok_or_else(|| {
+                    format!("write ticks as <tick> or <tick N>, N from 1 to {MAX_TICKS}")
+                })?
+        };
+        return Ok(vec![Input::Tick; count as usize]);
+    }
     if let Some(size) = inner.strip_prefix("resize") {
         let (w, h) = size
             .trim()
@@ -131,7 +158,7 @@ fn bracketed(inner: &str) -> Result<Vec<Event>, String> {
                 .parse::<u16>()
                 .map_err(|_| format!("'{s}' is not a size"))
         };
-        return Ok(vec![Event::Resize(parse(w)?, parse(h)?)]);
+        return Ok(vec![Input::Event(Event::Resize(parse(w)?, parse(h)?))]);
     }
     if let Some(rest) = inner.strip_prefix("paste") {
         let rest: Vec<char> = rest.trim().chars().collect();
@@ -142,7 +169,7 @@ fn bracketed(inner: &str) -> Result<Vec<Event>, String> {
         if used + 1 != rest.len() {
             return Err("nothing may follow the pasted text".into());
         }
-        return Ok(vec![Event::Paste(text)]);
+        return Ok(vec![Input::Event(Event::Paste(text))]);
     }
     let mut mods = KeyModifiers::NONE;
     let mut rest = inner;
@@ -163,7 +190,7 @@ fn bracketed(inner: &str) -> Result<Vec<Event>, String> {
     if code == KeyCode::Tab && mods.contains(KeyModifiers::SHIFT) {
         code = KeyCode::BackTab;
     }
-    Ok(vec![press(code, mods)])
+    Ok(vec![Input::Event(press(code, mods))])
 }
 
 /// Parses a script into events.
@@ -200,7 +227,7 @@ pub fn parse(src: &str) -> Result<Script, SyntaxError> {
                         '\t' => press(KeyCode::Tab, KeyModifiers::NONE),
                         c => press(KeyCode::Char(c), KeyModifiers::NONE),
                     };
-                    out.push((ch.to_string(), ev));
+                    out.push((ch.to_string(), Input::Event(ev)));
                 }
                 i += 1 + used;
                 continue;
@@ -231,7 +258,7 @@ pub fn parse(src: &str) -> Result<Script, SyntaxError> {
             let end = token_end(i);
             let token: String = chars[i..end].iter().collect();
             let code = key_code(&token).map_err(|m| err(start, m))?;
-            out.push((token, press(code, KeyModifiers::NONE)));
+            out.push((token, Input::Event(press(code, KeyModifiers::NONE))));
             i = end;
         }
     }
@@ -243,7 +270,24 @@ mod tests {
     use super::*;
 
     fn events(src: &str) -> Vec<Event> {
-        parse(src).unwrap().into_iter().map(|(_, e)| e).collect()
+        parse(src)
+            .unwrap()
+            .into_iter()
+            .filter_map(|(_, e)| match e {
+                Input::Event(e) => Some(e),
+                Input::Tick => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn ticks_are_frames_of_the_clock() {
+        let s = parse("<tick> Space <tick 3>").unwrap();
+        let ticks = s.iter().filter(|(_, i)| *i == Input::Tick).count();
+        assert_eq!((s.len(), ticks), (5, 4));
+        assert_eq!(s[2].0, "<tick 3>");
+        assert!(parse("<tick 0>").unwrap_err().message.contains("<tick N>"));
+        assert!(parse("<tick x>").is_err());
     }
 
     #[test]

@@ -9,8 +9,8 @@ use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 
 use super::app::App;
-use super::driver::handle;
-use super::keysyntax::Script;
+use super::driver::feed;
+use super::keysyntax::{Input, Script};
 use super::view::draw;
 
 /// The screen as text: one line per row, trailing spaces removed.
@@ -54,11 +54,11 @@ pub fn run(
         writeln!(out, "--- start ---")?;
         out.write_all(frame_text(&mut terminal, app).as_bytes())?;
     }
-    for (n, (label, event)) in script.iter().enumerate() {
-        if let Event::Resize(w, h) = event {
+    for (n, (label, input)) in script.iter().enumerate() {
+        if let Input::Event(Event::Resize(w, h)) = input {
             terminal.backend_mut().resize(*w, *h);
         }
-        handle(app, event.clone());
+        feed(app, input.clone());
         if every {
             writeln!(out, "--- {} after {label} ---", n + 1)?;
             out.write_all(frame_text(&mut terminal, app).as_bytes())?;

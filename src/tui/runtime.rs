@@ -1,10 +1,13 @@
 //! The tutor in a real terminal: set-up and restore (also on a panic), the event loop
-//! that blocks on one channel fed by an input thread and a signal thread (no busy
-//! tick: an idle tutor uses no CPU), and draws wrapped in synchronized updates.
+//! that blocks on one channel fed by an input thread and a signal thread, and draws
+//! wrapped in synchronized updates. Only while the explorer plays does the loop wake
+//! by itself, once per frame at `--fps`, to send a tick; paused (or anywhere else) it
+//! blocks until input arrives, so an idle tutor uses no CPU.
 
 use std::io::{self, IsTerminal, Stdout, Write};
-use std::sync::mpsc;
+use std::sync::mpsc::{self, RecvTimeoutError};
 use std::thread;
+use std::time::{Duration, Instant};
 
 use crossterm::event::{self, DisableBracketedPaste, EnableBracketedPaste, Event};
 use crossterm::terminal::{
@@ -19,7 +22,7 @@ use signal_hook::iterator::Signals;
 
 use super::app::App;
 use super::caps::is_dumb;
-use super::driver::{handle, save};
+use super::driver::{handle, save, tick};
 use super::view::draw;
 
 /// Why the tutor cannot start in this terminal, if it cannot.
@@ -120,8 +123,20 @@ pub fn run(mut app: App) -> u8 {
 
     let mut code = 0;
     let mut gone = draw_frame(&mut terminal, &app).is_err();
+    let frame = Duration::from_secs(1) / app.config.fps.max(1);
+    // When the next frame is due, while the explorer plays.
+    let mut next_frame: Option<Instant> = None;
     while !gone && !app.quit {
-        match rx.recv() {
+        next_frame = match (app.playing(), next_frame) {
+            (false, _) => None,
+            (true, None) => Some(Instant::now() + frame),
+            (true, due) => due,
+        };
+        let msg = match next_frame {
+            None => rx.recv().map_err(|_| RecvTimeoutError::Disconnected),
+            Some(due) => rx.recv_timeout(due.saturating_duration_since(Instant::now())),
+        };
+        match msg {
             Ok(Msg::Input(e)) => {
                 if handle(&mut app, e) && !app.quit {
                     gone = draw_frame(&mut terminal, &app).is_err();
@@ -131,7 +146,19 @@ pub fn run(mut app: App) -> u8 {
                 code = 128 + u8::try_from(s).unwrap_or(0);
                 break;
             }
-            Ok(Msg::InputGone) | Err(_) => gone = true,
+            Err(RecvTimeoutError::Timeout) => {
+                // The next frame is one period after this one was due; after a late frame
+                // it is one period from now, so frames never come faster than `--fps`.
+                let now = Instant::now();
+                next_frame = next_frame.map(|due| {
+                    let next = due + frame;
+                    if next < now { now + frame } else { next }
+                });
+                if tick(&mut app) {
+                    gone = draw_frame(&mut terminal, &app).is_err();
+                }
+            }
+            Ok(Msg::InputGone) | Err(RecvTimeoutError::Disconnected) => gone = true,
         }
     }
     // Everything was saved as it happened; this picks up anything a failed save left.

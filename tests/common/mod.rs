@@ -55,10 +55,10 @@ pub fn app(progress: &Path) -> App {
     app_with(courses(), progress, config())
 }
 
-/// Feeds keys in the replay syntax.
+/// Feeds keys (and `<tick>`s) in the replay syntax.
 pub fn keys(app: &mut App, script: &str) {
-    for (_, event) in keysyntax::parse(script).expect("a valid key script") {
-        driver::handle(app, event);
+    for (_, input) in keysyntax::parse(script).expect("a valid key script") {
+        driver::feed(app, input);
     }
 }
 

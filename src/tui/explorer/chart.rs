@@ -25,6 +25,25 @@ pub struct SpeedChart<'a> {
     pub tracks: &'a Tracks,
     pub s: f64,
     pub colors: bool,
+    /// Axes in ASCII (`|`, `-`, `+`) instead of box-drawing lines.
+    pub ascii: bool,
+}
+
+/// The box-drawing characters of the chart's axes, in ASCII.
+fn ascii_axes(area: Rect, buf: &mut Buffer) {
+    for y in area.top()..area.bottom() {
+        for x in area.left()..area.right() {
+            if let Some(cell) = buf.cell_mut((x, y)) {
+                let plain = match cell.symbol() {
+                    "│" => "|",
+                    "─" => "-",
+                    "└" => "+",
+                    _ => continue,
+                };
+                cell.set_symbol(plain);
+            }
+        }
+    }
 }
 
 impl SpeedChart<'_> {
@@ -50,7 +69,12 @@ impl Widget for &SpeedChart<'_> {
         }
         let end = self.tracks.end.max(1e-9);
         let top = self.y_top();
-        let cursor = [(self.s.clamp(0.0, end), 0.0), (self.s.clamp(0.0, end), top)];
+        let s = if self.s.is_finite() {
+            self.s.clamp(0.0, end)
+        } else {
+            0.0
+        };
+        let cursor = [(s, 0.0), (s, top)];
         let mut sets = vec![
             Dataset::default()
                 .data(&cursor)
@@ -91,6 +115,9 @@ impl Widget for &SpeedChart<'_> {
             .y_axis(Axis::default().bounds([0.0, top]).labels(y_labels))
             .legend_position(None)
             .render(area, buf);
+        if self.ascii {
+            ascii_axes(area, buf);
+        }
     }
 }
 
@@ -113,12 +140,14 @@ mod tests {
             tracks: &tracks,
             s: 1.5,
             colors: false,
+            ascii: true,
         };
         (&chart).render(area, &mut buf);
         let text: String = buf.content().iter().map(|c| c.symbol()).collect();
-        for c in ['=', 'o', '*', '.', '|'] {
+        for c in ['~', 'o', '*', '.', '|'] {
             assert!(text.contains(c), "no {c:?} in {text}");
         }
+        assert!(text.is_ascii(), "{text}");
         assert!(chart.y_top() >= 1.0 && chart.y_top() <= MAX_SPEED_SHOWN);
         // Too small, or nothing to show: no panic.
         (&chart).render(Rect::new(0, 0, 3, 2), &mut buf);
@@ -127,6 +156,7 @@ mod tests {
             tracks: &none,
             s: f64::NAN,
             colors: true,
+            ascii: false,
         };
         (&empty).render(area, &mut buf);
     }

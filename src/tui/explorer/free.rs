@@ -10,7 +10,7 @@ use crate::math::interp_path::Method;
 use crate::math::quat::from_euler;
 use crate::tui::action::Action;
 use crate::tui::editor::Editor;
-use crate::tui::wireframe::{Model, OrbitCamera};
+use crate::tui::wireframe::Model;
 
 /// The most keys the free explorer holds.
 pub const MAX_KEYS: usize = 8;
@@ -73,7 +73,6 @@ pub struct FreeView {
     /// Why the last typed quaternion was not taken.
     pub error: Option<String>,
     pub explorer: Explorer,
-    pub camera: OrbitCamera,
 }
 
 impl FreeView {
@@ -93,7 +92,6 @@ impl FreeView {
             editor: Editor::new(),
             error: None,
             explorer: Explorer::new(Ok(quats), Method::ALL.to_vec(), true, POINT, model),
-            camera: OrbitCamera::new(30f64.to_radians(), 20f64.to_radians(), 4.0),
         }
     }
 

@@ -7,7 +7,13 @@ use super::clock::Clock;
 use super::tracks::Tracks;
 use crate::math::interp_path::Method;
 use crate::tui::action::Action;
-use crate::tui::wireframe::Model;
+use crate::tui::wireframe::{Model, OrbitCamera};
+
+/// The explorer's starting view: closer than a lesson's wireframe, so that the paths of
+/// the marked point, which stay within about a unit of the origin, fill the panel.
+pub fn default_camera() -> OrbitCamera {
+    OrbitCamera::new(30f64.to_radians(), 20f64.to_radians(), 2.6)
+}
 
 /// One explorer, in a lesson step or on its own.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +28,7 @@ pub struct Explorer {
     pub point: DVec3,
     /// The object.
     pub model: Model,
+    pub camera: OrbitCamera,
     pub clock: Clock,
     /// The keys, or why they cannot be computed.
     pub keys: Result<Vec<DQuat>, String>,
@@ -47,6 +54,7 @@ impl Explorer {
             selected,
             point,
             model,
+            camera: default_camera(),
             keys,
             tracks,
         }

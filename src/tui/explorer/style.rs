@@ -10,7 +10,7 @@ use crate::math::interp_path::Method;
 /// The glyph of a method's path points and plot line.
 pub fn glyph(m: Method) -> char {
     match m {
-        Method::Lerp => '=',
+        Method::Lerp => '~',
         Method::Slerp => 'o',
         Method::Squad => '*',
     }

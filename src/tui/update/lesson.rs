@@ -34,15 +34,19 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             view.param = moved(view.param, by, n);
         }
         Action::Turn { dir, fine } => turn(app, dir, fine),
+        // An explorer step turns the explorer's own camera.
         Action::Orbit { yaw, pitch } => view
-            .camera
+            .camera_mut()
             .orbit(f64::from(yaw) * ORBIT_STEP, f64::from(pitch) * ORBIT_STEP),
-        Action::Zoom(closer) => view.camera.zoom(if closer {
+        Action::Zoom(closer) => view.camera_mut().zoom(if closer {
             ZOOM_FACTOR
         } else {
             1.0 / ZOOM_FACTOR
         }),
-        Action::ResetCamera => view.camera = crate::tui::app::default_camera(),
+        Action::ResetCamera => match &mut view.explorer {
+            Some(x) => x.camera = crate::tui::explorer::state::default_camera(),
+            None => view.camera = crate::tui::app::default_camera(),
+        },
         Action::ToggleSymbolic => {
             if view.live.values.iter().any(|v| v.symbolic.is_some()) {
                 view.symbolic = !view.symbolic;

@@ -11,7 +11,7 @@ use super::theme::Theme;
 use crate::tui::explorer::chart::SpeedChart;
 use crate::tui::explorer::scene::ExplorerScene;
 use crate::tui::explorer::{Explorer, style};
-use crate::tui::wireframe::{Mode, OrbitCamera};
+use crate::tui::wireframe::Mode;
 
 /// Rows below which the plot is left out (the wireframe keeps them).
 const MIN_ROWS_FOR_PLOT: u16 = 12;
@@ -48,7 +48,6 @@ pub enum PanelFocus {
 /// Draws the panel.
 pub fn render(
     x: &Explorer,
-    camera: &OrbitCamera,
     focus: PanelFocus,
     mode: Mode,
     theme: &Theme,
@@ -85,14 +84,14 @@ pub fn render(
         tracks: &x.tracks,
         s: x.clock.s,
         selected: x.selected,
-        camera,
+        camera: &x.camera,
         mode,
         colors: theme.colors,
     };
     (&scene).render(scene_area, buf);
     if let Some(plot) = plot_area {
         let mut spans = vec![Span::styled(
-            theme.text("dθ/ds ").into_owned(),
+            theme.text("dθ/ds: ").into_owned(),
             theme.heading(),
         )];
         spans.extend(legend(x, theme));
@@ -101,6 +100,7 @@ pub fn render(
             tracks: &x.tracks,
             s: x.clock.s,
             colors: theme.colors,
+            ascii: theme.glyphs == crate::tui::formula::Glyphs::Ascii,
         };
         let rest = Rect {
             y: plot.y + 1,

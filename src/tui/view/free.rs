@@ -12,9 +12,10 @@ use super::{explorer, readout};
 use crate::tui::explorer::free::{FreeFocus, FreeKey, FreeView, MAX_KEYS};
 use crate::tui::wireframe::Mode;
 
-/// The left column's share of the width, and its bounds.
-const MIN_LEFT: u16 = 30;
-const MAX_LEFT: u16 = 72;
+/// The left column's width: wide enough for the readout's lines, leaving the explorer
+/// at least `MIN_RIGHT`.
+const LEFT: u16 = 56;
+const MIN_RIGHT: u16 = 40;
 
 fn key_line(f: &FreeView, k: usize, key: &FreeKey, theme: &Theme) -> Line<'static> {
     let selected = f.focus != FreeFocus::Clock && f.key() == k;
@@ -67,7 +68,7 @@ pub fn render(
     area: Rect,
     buf: &mut Buffer,
 ) -> Option<Position> {
-    let left_w = (area.width * 9 / 20).clamp(MIN_LEFT.min(area.width), MAX_LEFT);
+    let left_w = LEFT.min(area.width.saturating_sub(MIN_RIGHT));
     let left = Rect {
         width: left_w.min(area.width),
         ..area
@@ -93,31 +94,35 @@ pub fn render(
         buf.set_line(inner.x, y, &key_line(f, k, key, theme), inner.width);
         y += 1;
     }
-    if y < inner.bottom() {
-        let line = match (&f.focus, &f.error) {
-            (FreeFocus::Typing, _) => {
-                let prompt = format!("q{} = ", f.key());
-                let room = usize::from(inner.width).saturating_sub(prompt.len() + 1);
-                let (text, at) = f.editor.window(room);
-                let x = inner.x + u16::try_from(prompt.len() + at).unwrap_or(0);
-                cursor = Some(Position::new(x.min(inner.right().saturating_sub(1)), y));
-                Line::from(vec![
-                    Span::styled(prompt, theme.key()),
-                    Span::raw(theme.text(&text).into_owned()),
-                ])
-            }
-            (_, Some(e)) => Line::styled(
-                format!("{} {}", theme.warning(), theme.text(e)),
-                theme.caution(),
-            ),
-            _ => Line::styled(
-                format!("{} to {MAX_KEYS} keys; SQUAD needs 4", f.keys.len()),
-                theme.dim(),
-            ),
-        };
-        buf.set_line(inner.x, y, &line, inner.width);
-        y += 2;
+    let mut below = Vec::new();
+    if f.focus == FreeFocus::Typing && y < inner.bottom() {
+        let prompt = format!("q{} = ", f.key());
+        let room = usize::from(inner.width).saturating_sub(prompt.len() + 1);
+        let (text, at) = f.editor.window(room);
+        let x = inner.x + u16::try_from(prompt.len() + at).unwrap_or(0);
+        cursor = Some(Position::new(x.min(inner.right().saturating_sub(1)), y));
+        below.push(Line::from(vec![
+            Span::styled(prompt, theme.key()),
+            Span::raw(theme.text(&text).into_owned()),
+        ]));
     }
+    below.push(match &f.error {
+        Some(e) => Line::styled(
+            format!("{} {}", theme.warning(), theme.text(e)),
+            theme.caution(),
+        ),
+        None => Line::styled(
+            format!("{} keys (2 to {MAX_KEYS}); SQUAD needs 4", f.keys.len()),
+            theme.dim(),
+        ),
+    });
+    for line in below {
+        if y < inner.bottom() {
+            buf.set_line(inner.x, y, &line, inner.width);
+        }
+        y += 1;
+    }
+    y += 1;
     if y < inner.bottom() {
         let rest = Rect {
             y,
@@ -132,7 +137,7 @@ pub fn render(
         } else {
             PanelFocus::None
         };
-        explorer::render(&f.explorer, &f.camera, focus, mode, theme, right, buf);
+        explorer::render(&f.explorer, focus, mode, theme, right, buf);
     }
     cursor
 }

@@ -15,6 +15,8 @@ use crate::tui::course::Course;
 
 /// The narrowest wireframe worth drawing beside the text.
 const MIN_WIREFRAME_WIDTH: u16 = 20;
+/// The narrowest explorer worth drawing beside the text.
+const MIN_EXPLORER_WIDTH: u16 = 30;
 /// The narrowest text column.
 const MIN_TEXT_WIDTH: u16 = 30;
 /// The widest text column: longer lines are hard to read.
@@ -86,8 +88,18 @@ pub fn render(
     let half = (area.width.saturating_mul(9) / 20).min(MAX_TEXT_WIDTH);
     let wanted = values_width.max(half).max(MIN_TEXT_WIDTH);
     let has_scene = view.live.scene.is_some() || view.explorer.is_some();
-    let (left, right) = if has_scene && top.width >= wanted.min(top.width) + MIN_WIREFRAME_WIDTH {
-        let left_w = wanted.min(top.width - MIN_WIREFRAME_WIDTH);
+    // The explorer is the point of its step: it keeps its width, and the text is cut.
+    let fits = match view.explorer {
+        Some(_) => top.width >= MIN_TEXT_WIDTH + MIN_EXPLORER_WIDTH,
+        None => top.width >= wanted.min(top.width) + MIN_WIREFRAME_WIDTH,
+    };
+    let min_right = if view.explorer.is_some() {
+        MIN_EXPLORER_WIDTH
+    } else {
+        MIN_WIREFRAME_WIDTH
+    };
+    let (left, right) = if has_scene && fits {
+        let left_w = wanted.min(top.width - min_right);
         (
             Rect {
                 width: left_w,
@@ -149,7 +161,7 @@ pub fn render(
                 Focus::Camera => PanelFocus::Camera,
                 Focus::Params | Focus::Answer => PanelFocus::None,
             };
-            explorer::render(x, &view.camera, focus, app.config.wireframe, theme, r, buf);
+            explorer::render(x, focus, app.config.wireframe, theme, r, buf);
         }
         (Some(r), None) => scene::render(view, app.config.wireframe, theme, r, buf),
         (None, _) => {}

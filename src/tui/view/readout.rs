@@ -67,9 +67,9 @@ fn method_line(x: &Explorer, m: Method, theme: &Theme) -> Line<'static> {
     Line::from(vec![mark, Span::raw(text)])
 }
 
-/// The speeds: `dθ/ds = 0.500 o 0.524 * 0.262 |q| 1.000`, each after its method's glyph.
+/// The speeds: `dθ/ds: ~ 0.500 o 0.524 * 0.262 |q| 1.000`, each after its method's glyph.
 fn speed_line(x: &Explorer, theme: &Theme) -> Line<'static> {
-    let mut spans = vec![Span::raw(theme.text("dθ/ds").into_owned())];
+    let mut spans = vec![Span::raw(theme.text("dθ/ds:").into_owned())];
     let mut norm = None;
     for t in &x.tracks.tracks {
         let Ok(sampled) = &t.sampled else { continue };
