@@ -1,0 +1,232 @@
+//! Benchmarks of the interpolation explorer (issue 7): one animation frame (a tick and the
+//! draw through the real crossterm backend) and the explorer's screen rendered into a
+//! buffer, at 80x24, 120x40 and 200x60; and, printed before them, the bytes an animation
+//! frame writes through `CrosstermBackend` into a `Vec<u8>` against a full repaint.
+//!
+//! Run: `cargo bench --bench explorer`.
+
+use std::cell::Cell;
+use std::hint::black_box;
+use std::io::Write;
+use std::rc::Rc;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use crossterm::terminal::{BeginSynchronizedUpdate, EndSynchronizedUpdate};
+use crossterm::{execute, queue};
+use gimbal::progress::Store;
+use gimbal::tui::action::Action;
+use gimbal::tui::app::{App, Config};
+use gimbal::tui::course::load;
+use gimbal::tui::driver::apply;
+use gimbal::tui::formula::Glyphs;
+use gimbal::tui::update::update;
+use gimbal::tui::view::{draw, render};
+use gimbal::tui::wireframe::Mode;
+use ratatui::backend::CrosstermBackend;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::{Terminal, TerminalOptions, Viewport};
+
+const SIZES: [(u16, u16); 3] = [(80, 24), (120, 40), (200, 60)];
+/// Frames averaged for the bytes: two seconds at 30 fps, s from 0 to 1.
+const FRAMES: usize = 60;
+
+fn config() -> Config {
+    Config {
+        glyphs: Glyphs::Unicode,
+        wireframe: Mode::Braille,
+        colors: true,
+        lang: "en".into(),
+        clock: || 1_767_225_600,
+        fps: 30,
+    }
+}
+
+/// Where the explorer is: the fixture lesson's four-key step, or the free explorer.
+#[derive(Clone, Copy)]
+enum Place {
+    Step,
+    Free,
+}
+
+impl Place {
+    fn name(self) -> &'static str {
+        match self {
+            Place::Step => "step",
+            Place::Free => "free",
+        }
+    }
+}
+
+/// The app with the explorer on screen, paused at s = 0.
+fn explorer_app(dir: &std::path::Path, place: Place) -> App {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/explorer.toml");
+    let (store, _) = Store::open(dir.join("progress.toml")).expect("progress opens");
+    let mut app = App::new(load(Some(&path)).0, Vec::new(), store, None, config());
+    let open = match place {
+        Place::Step => Action::Open,
+        Place::Free => Action::FreeExplorer,
+    };
+    let fx = update(&mut app, open);
+    apply(&mut app, &fx);
+    app
+}
+
+/// Play (again, from the start, once the end is reached).
+fn keep_playing(app: &mut App) {
+    if !app.playing() {
+        let fx = update(app, Action::Play);
+        apply(app, &fx);
+    }
+}
+
+/// Bytes written to it, counted in a shared cell; the last write kept in a `Vec<u8>`.
+#[derive(Default)]
+struct Sink {
+    bytes: Vec<u8>,
+    written: Rc<Cell<usize>>,
+}
+
+impl Write for Sink {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.bytes.clear();
+        self.bytes.extend_from_slice(buf);
+        self.written.set(self.written.get() + buf.len());
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+type ByteTerminal = (Terminal<CrosstermBackend<Sink>>, Rc<Cell<usize>>);
+
+fn byte_terminal(w: u16, h: u16) -> ByteTerminal {
+    let options = TerminalOptions {
+        viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
+    };
+    let sink = Sink::default();
+    let written = sink.written.clone();
+    let t =
+        Terminal::with_options(CrosstermBackend::new(sink), options).expect("a terminal in memory");
+    (t, written)
+}
+
+/// Bytes of one draw as the tutor does it (inside a synchronized update).
+fn draw_bytes((t, written): &mut ByteTerminal, app: &App) -> usize {
+    written.set(0);
+    queue!(t.backend_mut(), BeginSynchronizedUpdate).expect("in memory");
+    t.draw(|f| draw(app, f)).expect("in memory");
+    execute!(t.backend_mut(), EndSynchronizedUpdate).expect("in memory");
+    written.get()
+}
+
+/// A terminal on which every cell differs from anything the tutor draws.
+fn scribbled(w: u16, h: u16) -> ByteTerminal {
+    let mut t = byte_terminal(w, h);
+    t.0.draw(|f| {
+        let area = f.area();
+        for y in area.top()..area.bottom() {
+            f.buffer_mut().set_string(
+                0,
+                y,
+                "#".repeat(usize::from(w)),
+                ratatui::style::Style::new(),
+            );
+        }
+    })
+    .expect("in memory");
+    t
+}
+
+/// Prints bytes per animation frame against full repaints, per place and size.
+fn bytes_per_frame() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    println!(
+        "bytes written per animation frame (tick + draw through CrosstermBackend into a Vec<u8>, {FRAMES} frames at 30 fps, 0.5 keys/s):"
+    );
+    for place in [Place::Step, Place::Free] {
+        for (w, h) in SIZES {
+            let mut app = explorer_app(dir.path(), place);
+            let every_cell = draw_bytes(&mut scribbled(w, h), &app);
+            let mut t = byte_terminal(w, h);
+            let full = draw_bytes(&mut t, &app);
+            let fx = update(&mut app, Action::Play);
+            apply(&mut app, &fx);
+            draw_bytes(&mut t, &app);
+            let (mut total, mut most) = (0, 0);
+            for _ in 0..FRAMES {
+                let fx = update(&mut app, Action::Tick);
+                apply(&mut app, &fx);
+                let n = draw_bytes(&mut t, &app);
+                total += n;
+                most = most.max(n);
+            }
+            let per = total / FRAMES;
+            println!(
+                "  {} at {w}x{h}: per frame {per} B (largest {most} B) = {:.1}% of a repaint on a cleared screen ({full} B), {:.1}% of a repaint of every cell ({every_cell} B)",
+                place.name(),
+                100.0 * per as f64 / full as f64,
+                100.0 * per as f64 / every_cell as f64
+            );
+        }
+    }
+}
+
+fn frames(c: &mut Criterion) {
+    bytes_per_frame();
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    for place in [Place::Step, Place::Free] {
+        for (w, h) in SIZES {
+            let mut app = explorer_app(dir.path(), place);
+            let mut t = byte_terminal(w, h);
+            c.bench_function(
+                &format!("explorer_tick_and_draw/{}/{w}x{h}", place.name()),
+                |b| {
+                    b.iter(|| {
+                        keep_playing(&mut app);
+                        let fx = update(&mut app, Action::Tick);
+                        apply(&mut app, &fx);
+                        black_box(draw_bytes(&mut t, &app));
+                    })
+                },
+            );
+            let area = Rect::new(0, 0, w, h);
+            let mut buf = Buffer::empty(area);
+            c.bench_function(&format!("explorer_frame/{}/{w}x{h}", place.name()), |b| {
+                b.iter(|| {
+                    buf.reset();
+                    black_box(render(&app, area, &mut buf));
+                })
+            });
+        }
+    }
+}
+
+/// Changing a key resamples every method (paths, speed and |q| curves).
+fn resample(c: &mut Criterion) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut app = explorer_app(dir.path(), Place::Free);
+    let fx = update(&mut app, Action::Focus(true));
+    apply(&mut app, &fx);
+    let mut sign = 1;
+    c.bench_function("explorer_turn_a_key/free", |b| {
+        b.iter(|| {
+            sign = -sign;
+            let fx = update(
+                &mut app,
+                Action::Turn {
+                    dir: sign,
+                    fine: false,
+                },
+            );
+            apply(&mut app, &fx);
+            black_box(app.playing());
+        })
+    });
+}
+
+criterion_group!(benches, frames, resample);
+criterion_main!(benches);
