@@ -151,3 +151,87 @@ fn the_free_explorer_takes_typed_keys() {
     keys(&mut a, "Esc Esc");
     assert!(matches!(a.screen, Screen::Map));
 }
+
+mod random {
+    //! Random explorer keys, ticks and resizes: no panic, and the clock stays in range.
+
+    use super::*;
+    use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+    use gimbal::tui::driver::{handle, tick};
+    use gimbal::tui::replay::frame_text;
+    use proptest::prelude::*;
+    use ratatui::Terminal;
+    use ratatui::backend::TestBackend;
+
+    #[derive(Debug, Clone)]
+    enum Step {
+        Event(Event),
+        Tick(u8),
+    }
+
+    fn step() -> impl Strategy<Value = Step> {
+        let plain = prop::sample::select(" hlHLjkfmnpadx=q,.\"-1".chars().collect::<Vec<_>>())
+            .prop_map(|c| {
+                Step::Event(Event::Key(KeyEvent::new(
+                    KeyCode::Char(c),
+                    KeyModifiers::NONE,
+                )))
+            });
+        let special = prop::sample::select(vec![
+            KeyCode::Enter,
+            KeyCode::Esc,
+            KeyCode::Tab,
+            KeyCode::BackTab,
+            KeyCode::Up,
+            KeyCode::Down,
+            KeyCode::Left,
+            KeyCode::Right,
+            KeyCode::Home,
+            KeyCode::End,
+        ])
+        .prop_map(|c| Step::Event(Event::Key(KeyEvent::new(c, KeyModifiers::NONE))));
+        let resize = (1u16..140, 1u16..50).prop_map(|(w, h)| Step::Event(Event::Resize(w, h)));
+        prop_oneof![
+            6 => plain,
+            4 => special,
+            3 => (1u8..60).prop_map(Step::Tick),
+            1 => resize,
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 400, failure_persistence: None, ..ProptestConfig::default() })]
+
+        #[test]
+        fn random_explorer_sessions_never_panic(steps in prop::collection::vec(step(), 1..=40)) {
+            let dir = tempfile::tempdir().expect("a temporary directory");
+            let mut a = app_in(dir.path(), config());
+            let mut terminal = Terminal::new(TestBackend::new(100, 30)).expect("a test terminal");
+            for (i, s) in steps.into_iter().enumerate() {
+                match s {
+                    Step::Event(e) => {
+                        if let Event::Resize(w, h) = e {
+                            terminal.backend_mut().resize(w, h);
+                        }
+                        handle(&mut a, e);
+                    }
+                    Step::Tick(n) => {
+                        for _ in 0..n {
+                            tick(&mut a);
+                        }
+                    }
+                }
+                if let Some(x) = a.explorer() {
+                    prop_assert!((0.0..=x.clock.end).contains(&x.clock.s));
+                }
+                if i % 4 == 0 {
+                    frame_text(&mut terminal, &a);
+                }
+                if a.quit {
+                    break;
+                }
+            }
+            frame_text(&mut terminal, &a);
+        }
+    }
+}

@@ -54,3 +54,33 @@ pub fn open(course: &Course, x: &schema::Explorer, values: &[f64]) -> Explorer {
         model,
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::context::default_values;
+    use crate::tui::course::load;
+
+    #[test]
+    fn every_shipped_explorer_step_runs_every_method() {
+        let (courses, _) = load(None);
+        let mut seen = Vec::new();
+        for c in &courses {
+            let values = default_values(&c.lesson);
+            for step in &c.lesson.steps {
+                let Some(x) = &step.explorer else { continue };
+                let e = open(c, x, &values);
+                let id = format!("{}/{}", c.lesson.id, step.id);
+                assert!(e.keys.is_ok(), "{id}: {:?}", e.keys);
+                for t in &e.tracks.tracks {
+                    assert!(t.sampled.is_ok(), "{id} {:?}: {:?}", t.method, t.sampled);
+                }
+                seen.push(id);
+            }
+        }
+        // LERP, SLERP and SQUAD each have explorer steps.
+        for lesson in ["lerp/", "slerp/", "squad/"] {
+            assert!(seen.iter().any(|s| s.starts_with(lesson)), "{seen:?}");
+        }
+    }
+}

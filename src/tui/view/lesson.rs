@@ -126,7 +126,7 @@ pub fn render(
     let values_full = match &view.explorer {
         // The explorer's formula lines only where the prose still fits whole.
         Some(x) => {
-            let (least, all) = readout::height(x, theme);
+            let (least, all) = readout::height(x, theme, left.width);
             rest.saturating_sub(prose_need).clamp(least, all)
         }
         None => values::height(view, theme),

@@ -10,6 +10,7 @@ use ratatui::text::{Line, Span};
 
 use super::section::heading;
 use super::theme::Theme;
+use super::wrap::wrap_plain;
 use crate::math::interp_path::{Method, Terms};
 use crate::math::interp_sample::angular_speed;
 use crate::tui::explorer::{Explorer, style};
@@ -49,11 +50,11 @@ fn method_line(x: &Explorer, m: Method, theme: &Theme) -> Line<'static> {
     let mark = Span::styled(name, style::line(m, theme.colors));
     let text = match x.tracks.get(m).map(|t| &t.sampled) {
         None => String::new(),
-        Some(Err(e)) => {
+        Some(Err(_)) => {
             return Line::from(vec![
                 mark,
                 Span::styled(
-                    format!("{} {}", theme.warning(), theme.text(&e.to_string())),
+                    format!("{} no path on these keys (below)", theme.warning()),
                     theme.caution(),
                 ),
             ]);
@@ -128,8 +129,29 @@ fn formula_lines(m: Method, terms: &Terms, theme: &Theme) -> Vec<String> {
         .collect()
 }
 
-/// Every line of the readout, most important first.
-pub fn lines(x: &Explorer, theme: &Theme) -> Vec<Line<'static>> {
+/// Why methods cannot run, each reason once with the methods it stops, wrapped to `width`.
+fn error_lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let mut reasons: Vec<(String, Vec<&str>)> = Vec::new();
+    for t in &x.tracks.tracks {
+        if let Err(e) = &t.sampled {
+            let msg = e.to_string();
+            match reasons.iter_mut().find(|(m, _)| *m == msg) {
+                Some((_, names)) => names.push(t.method.name()),
+                None => reasons.push((msg, vec![t.method.name()])),
+            }
+        }
+    }
+    reasons
+        .into_iter()
+        .flat_map(|(msg, names)| {
+            let text = format!("{} {}: {}", theme.warning(), names.join(", "), msg);
+            wrap_plain(&theme.text(&text), theme.caution(), width)
+        })
+        .collect()
+}
+
+/// Every line of the readout at `width`, most important first.
+pub fn lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     let mut out = vec![clock_line(x, theme)];
     if let Err(e) = &x.keys {
         out.push(Line::styled(
@@ -142,6 +164,7 @@ pub fn lines(x: &Explorer, theme: &Theme) -> Vec<Line<'static>> {
         out.push(method_line(x, m, theme));
     }
     out.push(speed_line(x, theme));
+    out.extend(error_lines(x, theme, width));
     let terms = x
         .tracks
         .get(x.selected)
@@ -157,7 +180,7 @@ pub fn lines(x: &Explorer, theme: &Theme) -> Vec<Line<'static>> {
 
 /// The widest of the clock, method and speed lines (the formula's lines may be cut).
 pub fn width(x: &Explorer, theme: &Theme) -> u16 {
-    let widest = lines(x, theme)
+    let widest = lines(x, theme, usize::MAX)
         .iter()
         .take(compact_lines(x))
         .map(Line::width)
@@ -170,10 +193,11 @@ fn compact_lines(x: &Explorer) -> usize {
     2 + x.methods.len()
 }
 
-/// Rows the readout needs, its heading included: `(at least, everything)`.
-pub fn height(x: &Explorer, theme: &Theme) -> (u16, u16) {
+/// Rows the readout needs at `width`, its heading included: `(at least, everything)`.
+pub fn height(x: &Explorer, theme: &Theme, width: u16) -> (u16, u16) {
     let rows = |n: usize| u16::try_from(n + 1).unwrap_or(u16::MAX);
-    (rows(compact_lines(x)), rows(lines(x, theme).len()))
+    let all = lines(x, theme, usize::from(width)).len();
+    (rows(compact_lines(x)), rows(all))
 }
 
 /// Draws the readout under a heading; lines that do not fit are left out.
@@ -184,7 +208,8 @@ pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let shortest = if x.shortest { "on" } else { "off" };
     let note = format!("shortest path {shortest}");
     let inner = heading(buf, area, "Interpolation", &note, false, theme);
-    for (y, line) in (inner.y..inner.bottom()).zip(lines(x, theme)) {
+    let width = usize::from(inner.width);
+    for (y, line) in (inner.y..inner.bottom()).zip(lines(x, theme, width)) {
         buf.set_line(inner.x, y, &line, inner.width);
     }
 }
