@@ -168,3 +168,34 @@ fn replay_without_progress_leaves_no_file_behind() {
         .collect();
     assert!(left.is_empty(), "{left:?}");
 }
+
+#[test]
+fn replay_moves_the_explorer_by_ticks_at_the_frame_rate() {
+    let lesson = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/explorer.toml")
+        .display()
+        .to_string();
+    // 45 frames at half a key per second: s = 0.75 at 30 fps, 1.5 at 15 fps.
+    for (fps, s) in [("30", "s 0.750"), ("15", "s 1.500")] {
+        let out = gimbal(
+            &[
+                "--lessons",
+                &lesson,
+                "--fps",
+                fps,
+                "replay",
+                "--size",
+                "120x40",
+                "--keys",
+                "-",
+            ],
+            "Enter Space <tick 45> Space",
+        );
+        assert!(out.status.success(), "{}", text(&out.stderr));
+        let screen = text(&out.stdout);
+        assert!(screen.contains(s), "--fps {fps}: {screen}");
+        assert!(screen.contains("paused"), "{screen}");
+    }
+    let bad = gimbal(&["--fps", "0", "list"], "");
+    assert_eq!(bad.status.code(), Some(2));
+}

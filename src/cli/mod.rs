@@ -32,10 +32,16 @@ pub struct Cli {
     /// Frames per second of the interpolation explorer's animation (1 to 120; lower it over
     /// slow links). No frames are drawn while it is paused.
     #[arg(long, global = true, value_name = "N", default_value_t = crate::tui::explorer::clock::DEFAULT_FPS,
-          value_parser = clap::value_parser!(u32).range(1..=120))]
+          value_parser = clap::value_parser!(u32).range(fps_range()))]
     pub fps: u32,
     #[command(subcommand)]
     pub command: Option<Command>,
+}
+
+/// The frame rates `--fps` accepts, as clap takes a range.
+fn fps_range() -> std::ops::RangeInclusive<i64> {
+    let r = crate::tui::explorer::clock::FPS_RANGE;
+    i64::from(*r.start())..=i64::from(*r.end())
 }
 
 #[derive(Subcommand, Debug)]

@@ -100,10 +100,6 @@ impl Spline {
         })
     }
 
-    pub fn method(&self) -> Method {
-        self.method
-    }
-
     /// The keys as the method uses them: unit, and aligned when the shortest path is enforced.
     pub fn keys(&self) -> &[DQuat] {
         &self.keys
