@@ -1,0 +1,62 @@
+//! Every shipped lesson solved as a student would: `tests/replays/NN-id.keys` opens the
+//! lesson from the map, walks each step and types a correct answer to each exercise;
+//! `gimbal replay` runs it on the real app and the progress file must show every exercise
+//! solved at the first graded attempt.
+
+use std::path::Path;
+use std::process::Command;
+
+use gimbal::lesson::load::{embedded, parse_all};
+use gimbal::progress::Store;
+
+#[test]
+fn every_lesson_is_solved_by_its_replay_script() {
+    let (loaded, errors) = parse_all(embedded());
+    assert_eq!(errors, vec![]);
+    let dir = tempfile::tempdir().unwrap();
+    for l in &loaded {
+        let name = Path::new(&l.source.path)
+            .file_stem()
+            .unwrap()
+            .to_str()
+            .unwrap();
+        let keys = Path::new("tests/replays").join(format!("{name}.keys"));
+        assert!(
+            keys.exists(),
+            "{} has no replay script {}",
+            l.lesson.id,
+            keys.display()
+        );
+        let progress = dir.path().join(format!("{name}.toml"));
+        let out = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+            .args(["replay", "--size", "100x30", "--keys"])
+            .arg(&keys)
+            .arg("--progress")
+            .arg(&progress)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let screen = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            screen.contains(l.lesson.title.en()),
+            "{name}: not in the lesson at the end"
+        );
+        let (store, warning) = Store::open(&progress).unwrap();
+        assert!(warning.is_none(), "{name}: {warning:?}");
+        for step in &l.lesson.steps {
+            let Some(ex) = &step.exercise else { continue };
+            let record = store.progress().exercise(&l.lesson.id, &ex.id);
+            let record = record.unwrap_or_else(|| panic!("{name}/{}: never answered", ex.id));
+            assert!(record.solved, "{name}/{}: not solved", ex.id);
+            assert_eq!(
+                record.attempts, 1,
+                "{name}/{}: solved at the first try",
+                ex.id
+            );
+        }
+    }
+}
