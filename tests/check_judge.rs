@@ -613,3 +613,26 @@ fn a_broken_expected_answer_is_an_error_not_a_verdict() {
         .is_err()
     );
 }
+
+#[test]
+fn decimals_inside_expressions_are_judged_to_their_digits() {
+    let o = opts(AnswerKind::Value);
+    assert_eq!(run("2 * 0.866", "sqrt(3)", &o).status, Status::Correct);
+    assert_eq!(run("2 * 0.867", "sqrt(3)", &o).status, Status::Incorrect);
+    assert_eq!(run("2 * 0.87", "sqrt(3)", &o).status, Status::Invalid);
+    assert_eq!(
+        run("0.707 * [1, 0, 1]", "normalize([1, 0, 1])", &o).status,
+        Status::Correct
+    );
+    assert_eq!(
+        run("0.707 * [1, 0, -1]", "normalize([1, 0, 1])", &o).status,
+        Status::Incorrect
+    );
+    let q = run(
+        "conj(quat(1.4142, 1, 1, 1)) / 5",
+        "inverse(quat(sqrt(2), 1, 1, 1))",
+        &o,
+    );
+    assert_eq!(q.status, Status::Correct);
+    assert!(q.notes[0].starts_with("right to the digits you typed"));
+}

@@ -7,7 +7,7 @@ use crate::math::{quat, rotation};
 use super::compare::{Comparison, compare, describe_entries, more_exactly};
 use super::diagnose::ALL;
 use super::options::{AnswerKind, JudgeOptions, MIN_POINTS, Tolerance};
-use super::precision::{Literal, typed_literals};
+use super::precision::{Literal, propagated, typed_literals};
 use super::sample::{describe_point, points};
 use super::verdict::{Status, Verdict};
 
@@ -108,6 +108,26 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         ));
     };
     let first_expected = first.expected;
+    // A decimal typed inside an expression is judged to its digits too: where a component
+    // is not a literal, the precision the decimals carry through the expression applies.
+    let literals = match (sampled, pairs.as_slice()) {
+        (false, [p]) => match eval(&ast, &p.env) {
+            Ok(v) if v.ty() == p.typed.ty() => {
+                let carried = propagated(&ast, &p.env, &v);
+                (0..v.components().len())
+                    .map(|c| {
+                        literals
+                            .get(c)
+                            .copied()
+                            .flatten()
+                            .or(carried.get(c).copied().flatten())
+                    })
+                    .collect()
+            }
+            _ => literals,
+        },
+        _ => literals,
+    };
 
     let mut rounded = false;
     let mut negated = false;

@@ -2,9 +2,10 @@
 //!
 //! `0.866` for cos 30° = 0.8660254… is right (rounded to three decimals), so is the
 //! truncated `0.8660`; `0.867` is not. Integers and exact forms (`sqrt(3)/2`) are compared
-//! at relative 1e-9 instead.
+//! at relative 1e-9 instead. A decimal inside an expression (`2 * 0.866`, `0.707 * [1, 1, 0]`)
+//! carries its precision through it: see [`propagated`].
 
-use crate::expr::{Expr, ExprKind};
+use crate::expr::{Env, Expr, ExprKind, Value, eval};
 
 /// What a decimal literal says about its own precision.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -15,6 +16,9 @@ pub struct Literal {
     pub quantum: f64,
     /// Significant digits typed: `0.0500` → 3.
     pub significant: u32,
+    /// A typed number may be the expected one truncated as well as rounded; a precision
+    /// carried through an expression is a rounding interval only.
+    pub truncation: bool,
 }
 
 /// The precision of a number typed as `text`, when it has a decimal point
@@ -32,6 +36,7 @@ pub fn literal(text: &str, value: f64) -> Option<Literal> {
         value,
         quantum: 10f64.powi(-decimals),
         significant,
+        truncation: true,
     })
 }
 
@@ -39,7 +44,8 @@ pub fn literal(text: &str, value: f64) -> Option<Literal> {
 pub fn digits_match(lit: &Literal, expected: f64) -> bool {
     let slack = 1e-9 * lit.quantum;
     let rounded = (lit.value - expected).abs() <= 0.5 * lit.quantum + slack;
-    let truncated = lit.value * expected >= 0.0
+    let truncated = lit.truncation
+        && lit.value * expected >= 0.0
         && expected.abs() >= lit.value.abs() - slack
         && expected.abs() - lit.value.abs() < lit.quantum + slack;
     rounded || truncated
@@ -95,6 +101,104 @@ pub fn typed_literals(e: &Expr) -> Vec<Option<Literal>> {
         }
         _ => Vec::new(),
     }
+}
+
+/// The decimal literals of `e` (not degree literals), in walk order.
+fn decimals(e: &Expr) -> Vec<Literal> {
+    let mut out = Vec::new();
+    e.walk(&mut |n| {
+        if let ExprKind::Number {
+            value,
+            text,
+            degrees: false,
+        } = &n.kind
+            && let Some(l) = literal(text, *value)
+        {
+            out.push(l);
+        }
+    });
+    out
+}
+
+/// `e` with its `target`-th decimal literal (walk order) moved by `delta`.
+fn nudged(e: &Expr, target: usize, delta: f64) -> Expr {
+    fn go(e: &Expr, target: usize, delta: f64, seen: &mut usize) -> Expr {
+        let kind = match &e.kind {
+            ExprKind::Number {
+                value,
+                text,
+                degrees: false,
+            } if literal(text, *value).is_some() => {
+                let hit = *seen == target;
+                *seen += 1;
+                let value = if hit { value + delta } else { *value };
+                ExprKind::Number {
+                    value,
+                    text: text.clone(),
+                    degrees: false,
+                }
+            }
+            ExprKind::Neg(a) => ExprKind::Neg(Box::new(go(a, target, delta, seen))),
+            ExprKind::Binary(op, a, b) => {
+                let a = go(a, target, delta, seen);
+                ExprKind::Binary(*op, Box::new(a), Box::new(go(b, target, delta, seen)))
+            }
+            ExprKind::Call {
+                name,
+                name_span,
+                args,
+            } => ExprKind::Call {
+                name: name.clone(),
+                name_span: *name_span,
+                args: args.iter().map(|a| go(a, target, delta, seen)).collect(),
+            },
+            ExprKind::List(items) => {
+                ExprKind::List(items.iter().map(|i| go(i, target, delta, seen)).collect())
+            }
+            ExprKind::Field(a, f) => {
+                ExprKind::Field(Box::new(go(a, target, delta, seen)), f.clone())
+            }
+            other => other.clone(),
+        };
+        Expr { kind, span: e.span }
+    }
+    go(e, target, delta, &mut 0)
+}
+
+/// The precision the typed decimals give each component of `value` (the typed answer's
+/// value in `env`), by first-order error propagation: each decimal literal is moved by half
+/// a unit in its last place in turn, and a component may be off by the sum of how far it
+/// moves. `None` where no decimal reaches a component. Empty when `e` has no decimals.
+/// The significant digits are those of the least precise decimal.
+pub fn propagated(e: &Expr, env: &Env, value: &Value) -> Vec<Option<Literal>> {
+    let lits = decimals(e);
+    let Some(significant) = lits.iter().map(|l| l.significant).min() else {
+        return Vec::new();
+    };
+    let base = value.components();
+    let mut slack = vec![0.0f64; base.len()];
+    for (i, l) in lits.iter().enumerate() {
+        let Ok(moved) = eval(&nudged(e, i, l.quantum / 2.0), env) else {
+            continue;
+        };
+        if moved.ty() != value.ty() {
+            continue;
+        }
+        for (s, (m, b)) in slack.iter_mut().zip(moved.components().iter().zip(&base)) {
+            *s += (m - b).abs();
+        }
+    }
+    base.iter()
+        .zip(&slack)
+        .map(|(b, s)| {
+            (*s > 0.0 && s.is_finite()).then_some(Literal {
+                value: *b,
+                quantum: 2.0 * s,
+                significant,
+                truncation: false,
+            })
+        })
+        .collect()
 }
 
 #[cfg(test)]
