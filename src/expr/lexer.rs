@@ -78,8 +78,13 @@ pub fn greek_for(name: &str) -> Option<char> {
     GREEK.iter().find(|(_, n)| *n == name).map(|(c, _)| *c)
 }
 
+/// The ASCII name of a Greek letter students type (`θ` → `theta`).
+pub fn greek_name(c: char) -> Option<&'static str> {
+    GREEK.iter().find(|(g, _)| *g == c).map(|(_, n)| *n)
+}
+
 fn is_ident_start(c: char) -> bool {
-    c.is_ascii_alphabetic() || c == '_' || GREEK.iter().any(|(g, _)| *g == c)
+    c.is_ascii_alphabetic() || c == '_' || greek_name(c).is_some()
 }
 
 fn is_ident_continue(c: char) -> bool {
@@ -157,8 +162,8 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                     if !is_ident_continue(c) {
                         break;
                     }
-                    match GREEK.iter().find(|(g, _)| *g == c) {
-                        Some((_, n)) => name.push_str(n),
+                    match greek_name(c) {
+                        Some(n) => name.push_str(n),
                         None => name.push(c),
                     }
                     end = j + c.len_utf8();

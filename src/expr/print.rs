@@ -5,7 +5,8 @@
 use super::ast::{BinOp, Expr, ExprKind};
 use super::lexer::greek_for;
 
-fn precedence(e: &Expr) -> u8 {
+/// How tightly an expression binds when printed: 1 (`==`) … 6 (a primary).
+pub fn precedence(e: &Expr) -> u8 {
     match &e.kind {
         ExprKind::Binary(BinOp::Eq, ..) => 1,
         ExprKind::Binary(BinOp::Add | BinOp::Sub, ..) => 2,

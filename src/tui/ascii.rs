@@ -2,18 +2,11 @@
 //! locale is not UTF-8: `θ` becomes `theta`, `−` `-`, `²` `^2`; anything else not in
 //! ASCII becomes `?`, so nothing the terminal cannot show is ever written.
 
-/// Characters and their ASCII spelling.
+/// Characters and their ASCII spelling, besides the Greek letters of the expression
+/// language (`expr::lexer::greek_name`).
+use crate::expr::lexer::greek_name;
+
 const TABLE: &[(char, &str)] = &[
-    ('α', "alpha"),
-    ('β', "beta"),
-    ('γ', "gamma"),
-    ('δ', "delta"),
-    ('θ', "theta"),
-    ('φ', "phi"),
-    ('ϕ', "phi"),
-    ('ψ', "psi"),
-    ('ω', "omega"),
-    ('π', "pi"),
     ('−', "-"),
     ('–', "-"),
     ('—', "--"),
@@ -62,7 +55,9 @@ pub fn ascii(s: &str) -> String {
     for c in s.chars() {
         if c.is_ascii() {
             out.push(c);
-        } else if let Some((_, a)) = TABLE.iter().find(|(u, _)| *u == c) {
+        } else if let Some(a) =
+            greek_name(c).or_else(|| TABLE.iter().find(|(u, _)| *u == c).map(|(_, a)| *a))
+        {
             out.push_str(a);
         } else {
             out.push('?');

@@ -18,16 +18,12 @@ pub enum Glyphs {
     Ascii,
 }
 
+/// As in `expr::print`, except that postfix marks (`Rᵀ`) and `√x` bind like a power.
 fn precedence(e: &Expr) -> u8 {
     match &e.kind {
-        ExprKind::Binary(BinOp::Eq, ..) => 1,
-        ExprKind::Binary(BinOp::Add | BinOp::Sub, ..) => 2,
-        ExprKind::Binary(BinOp::Mul | BinOp::Div, ..) => 3,
-        ExprKind::Neg(_) => 4,
-        ExprKind::Binary(BinOp::Pow, ..) => 5,
         ExprKind::Call { name, args, .. } if postfix(name, args.len()).is_some() => 5,
         ExprKind::Call { name, args, .. } if name == "sqrt" && args.len() == 1 => 5,
-        _ => 6,
+        _ => crate::expr::print::precedence(e),
     }
 }
 
