@@ -217,38 +217,36 @@ fn times(e: &Expr, k: f64) -> Expr {
 
 /// A copy of `e` with `f` applied to every argument that a function takes as an angle.
 fn map_angles(e: &Expr, f: &dyn Fn(&Expr) -> Expr) -> Expr {
-    let kind = match &e.kind {
-        ExprKind::Call {
+    e.rewrite(&mut |n| {
+        let ExprKind::Call {
             name,
             name_span,
             args,
-        } => {
-            let args = args
-                .iter()
-                .enumerate()
-                .map(|(i, a)| {
-                    let inner = map_angles(a, f);
-                    match lookup(name) {
-                        Some(func) if is_angle_param(func, args.len(), i) => f(&inner),
-                        _ => inner,
-                    }
-                })
-                .collect();
-            ExprKind::Call {
+        } = &n.kind
+        else {
+            return None;
+        };
+        let func = lookup(name);
+        let args = args
+            .iter()
+            .enumerate()
+            .map(|(i, a)| {
+                let inner = map_angles(a, f);
+                match func {
+                    Some(func) if is_angle_param(func, args.len(), i) => f(&inner),
+                    _ => inner,
+                }
+            })
+            .collect();
+        Some(Expr {
+            kind: ExprKind::Call {
                 name: name.clone(),
                 name_span: *name_span,
                 args,
-            }
-        }
-        ExprKind::Neg(a) => ExprKind::Neg(Box::new(map_angles(a, f))),
-        ExprKind::Binary(op, a, b) => {
-            ExprKind::Binary(*op, Box::new(map_angles(a, f)), Box::new(map_angles(b, f)))
-        }
-        ExprKind::List(items) => ExprKind::List(items.iter().map(|i| map_angles(i, f)).collect()),
-        ExprKind::Field(a, n) => ExprKind::Field(Box::new(map_angles(a, f)), n.clone()),
-        other => other.clone(),
-    };
-    Expr { kind, span: e.span }
+            },
+            span: n.span,
+        })
+    })
 }
 
 /// The factors of a top-level product `a * b * c`, in order.

@@ -122,47 +122,25 @@ fn decimals(e: &Expr) -> Vec<Literal> {
 
 /// `e` with its `target`-th decimal literal (walk order) moved by `delta`.
 fn nudged(e: &Expr, target: usize, delta: f64) -> Expr {
-    fn go(e: &Expr, target: usize, delta: f64, seen: &mut usize) -> Expr {
-        let kind = match &e.kind {
-            ExprKind::Number {
-                value,
-                text,
-                degrees: false,
-            } if literal(text, *value).is_some() => {
-                let hit = *seen == target;
-                *seen += 1;
-                let value = if hit { value + delta } else { *value };
-                ExprKind::Number {
-                    value,
+    let mut seen = 0;
+    e.rewrite(&mut |n| match &n.kind {
+        ExprKind::Number {
+            value,
+            text,
+            degrees: false,
+        } if literal(text, *value).is_some() => {
+            seen += 1;
+            (seen - 1 == target).then(|| Expr {
+                kind: ExprKind::Number {
+                    value: value + delta,
                     text: text.clone(),
                     degrees: false,
-                }
-            }
-            ExprKind::Neg(a) => ExprKind::Neg(Box::new(go(a, target, delta, seen))),
-            ExprKind::Binary(op, a, b) => {
-                let a = go(a, target, delta, seen);
-                ExprKind::Binary(*op, Box::new(a), Box::new(go(b, target, delta, seen)))
-            }
-            ExprKind::Call {
-                name,
-                name_span,
-                args,
-            } => ExprKind::Call {
-                name: name.clone(),
-                name_span: *name_span,
-                args: args.iter().map(|a| go(a, target, delta, seen)).collect(),
-            },
-            ExprKind::List(items) => {
-                ExprKind::List(items.iter().map(|i| go(i, target, delta, seen)).collect())
-            }
-            ExprKind::Field(a, f) => {
-                ExprKind::Field(Box::new(go(a, target, delta, seen)), f.clone())
-            }
-            other => other.clone(),
-        };
-        Expr { kind, span: e.span }
-    }
-    go(e, target, delta, &mut 0)
+                },
+                span: n.span,
+            })
+        }
+        _ => None,
+    })
 }
 
 /// The precision the typed decimals give each component of `value` (the typed answer's

@@ -86,4 +86,36 @@ impl Expr {
             }
         }
     }
+
+    /// A copy of the tree in which each node that `f` maps to `Some(replacement)` is
+    /// replaced (and not visited further); every other node is copied with its children
+    /// rewritten. Nodes are offered parents first, in the order of [`Expr::walk`].
+    pub fn rewrite(&self, f: &mut impl FnMut(&Expr) -> Option<Expr>) -> Expr {
+        if let Some(r) = f(self) {
+            return r;
+        }
+        let kind = match &self.kind {
+            ExprKind::Number { .. } | ExprKind::Var(_) => self.kind.clone(),
+            ExprKind::Neg(e) => ExprKind::Neg(Box::new(e.rewrite(f))),
+            ExprKind::Field(e, name) => ExprKind::Field(Box::new(e.rewrite(f)), name.clone()),
+            ExprKind::Binary(op, a, b) => {
+                let a = a.rewrite(f);
+                ExprKind::Binary(*op, Box::new(a), Box::new(b.rewrite(f)))
+            }
+            ExprKind::Call {
+                name,
+                name_span,
+                args,
+            } => ExprKind::Call {
+                name: name.clone(),
+                name_span: *name_span,
+                args: args.iter().map(|a| a.rewrite(f)).collect(),
+            },
+            ExprKind::List(items) => ExprKind::List(items.iter().map(|i| i.rewrite(f)).collect()),
+        };
+        Expr {
+            kind,
+            span: self.span,
+        }
+    }
 }

@@ -90,29 +90,10 @@ impl Defs {
 
 /// A copy of `e` where each variable that `f` maps is replaced by what it returns.
 fn substitute(e: &Expr, f: &dyn Fn(&str) -> Option<Expr>) -> Expr {
-    let kind = match &e.kind {
-        ExprKind::Var(n) => match f(n) {
-            Some(r) => return r,
-            None => ExprKind::Var(n.clone()),
-        },
-        ExprKind::Number { .. } => e.kind.clone(),
-        ExprKind::Neg(a) => ExprKind::Neg(Box::new(substitute(a, f))),
-        ExprKind::Binary(op, a, b) => {
-            ExprKind::Binary(*op, Box::new(substitute(a, f)), Box::new(substitute(b, f)))
-        }
-        ExprKind::Call {
-            name,
-            name_span,
-            args,
-        } => ExprKind::Call {
-            name: name.clone(),
-            name_span: *name_span,
-            args: args.iter().map(|a| substitute(a, f)).collect(),
-        },
-        ExprKind::List(items) => ExprKind::List(items.iter().map(|i| substitute(i, f)).collect()),
-        ExprKind::Field(a, n) => ExprKind::Field(Box::new(substitute(a, f)), n.clone()),
-    };
-    Expr { kind, span: e.span }
+    e.rewrite(&mut |n| match &n.kind {
+        ExprKind::Var(name) => f(name),
+        _ => None,
+    })
 }
 
 /// The params at their starting values, as shown (degrees for `unit = "deg"`).
