@@ -6,12 +6,13 @@ mod common;
 use std::path::Path;
 
 use gimbal::check::Status;
+use gimbal::expr::Value;
 use gimbal::progress::{LessonStatus, Store};
 use gimbal::tui::action::{Action, Effect};
 use gimbal::tui::app::{App, Focus, Overlay, Screen};
 use gimbal::tui::driver::apply;
 use gimbal::tui::editor::EditOp;
-use gimbal::tui::matrix_view::Shown;
+use gimbal::tui::matrix_view::Layout;
 use gimbal::tui::update::update;
 
 const LESSON: &str = "rotation-z";
@@ -71,7 +72,7 @@ fn turning_theta_updates_the_values_and_highlights_the_change() {
         .value
         .clone()
         .expect("Rz is computed");
-    let Shown::Mat4(m) = now else {
+    let Value::Mat4(m) = now else {
         panic!("a mat4")
     };
     assert!((m.col(0).x - 45f64.to_radians().cos()).abs() < 1e-12);

@@ -8,7 +8,6 @@ use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
 use super::history::History;
 use super::live::{Live, compute, evaluate};
-use super::matrix_view::Shown;
 use super::wireframe::{Mode, OrbitCamera};
 use crate::expr::Value;
 use crate::lesson::context::default_values;
@@ -114,7 +113,7 @@ pub struct LessonView {
     /// The step's interpolation explorer, if it has one.
     pub explorer: Option<Explorer>,
     /// The values shown before the last keystroke, to highlight what changed.
-    pub previous: Vec<Option<Shown>>,
+    pub previous: Vec<Option<Value>>,
     /// The exercise's answer entry, when the step has an exercise.
     pub answer: Option<Answer>,
     /// First value shown in the value panel.
@@ -295,7 +294,7 @@ impl LessonView {
     }
 
     /// The values now shown, for highlighting changes after the next keystroke.
-    pub fn current_shown(&self) -> Vec<Option<Shown>> {
+    pub fn current_shown(&self) -> Vec<Option<Value>> {
         self.live
             .values
             .iter()

@@ -4,7 +4,6 @@
 use glam::DMat4;
 
 use super::course::Course;
-use super::matrix_view::Shown;
 use super::wireframe::{Model, Scene};
 use crate::expr::{Value, eval};
 use crate::lesson::context::param_env;
@@ -18,7 +17,7 @@ pub struct LiveValue {
     /// The label the lesson gives it.
     pub label: String,
     /// The value, or why it cannot be computed here.
-    pub value: Result<Shown, String>,
+    pub value: Result<Value, String>,
     /// The lesson's symbolic form, if it gives one.
     pub symbolic: Option<String>,
 }
@@ -30,19 +29,6 @@ pub struct Live {
     pub values: Vec<LiveValue>,
     /// The wireframe, if the step has one, or why it cannot be drawn.
     pub scene: Option<Result<Scene, String>>,
-}
-
-/// The panel form of a value.
-pub fn shown(v: Value) -> Shown {
-    match v {
-        Value::Scalar(x) => Shown::Scalar(x),
-        Value::Vec3(x) => Shown::Vec3(x),
-        Value::Vec4(x) => Shown::Vec4(x),
-        Value::Mat3(x) => Shown::Mat3(x),
-        Value::Mat4(x) => Shown::Mat4(x),
-        Value::Quat(x) => Shown::Quat(x),
-        Value::Bool(x) => Shown::Bool(x),
-    }
 }
 
 /// Evaluates `f` with the course's defs at the shown param values.
@@ -60,7 +46,7 @@ pub fn compute(course: &Course, step: &Step, values: &[f64]) -> Live {
         .iter()
         .map(|s| LiveValue {
             label: s.label.clone(),
-            value: evaluate(course, &s.expr, values).map(shown),
+            value: evaluate(course, &s.expr, values),
             symbolic: s.symbolic.clone(),
         })
         .collect();

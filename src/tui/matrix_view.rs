@@ -10,7 +10,9 @@ mod number;
 mod shown;
 
 pub use number::{CHANGE_EPSILON, DECIMALS, UNDEFINED, format_number, number_changed};
-pub use shown::{Entry, Shape, Shown};
+pub use shown::{Entry, Layout, Shape};
+
+use crate::expr::Value;
 
 use ratatui::{
     buffer::Buffer,
@@ -60,15 +62,15 @@ const COLUMN_GAP: &str = "  ";
 #[derive(Debug, Clone, Copy)]
 pub struct MatrixView<'a> {
     pub label: &'a str,
-    pub value: &'a Shown,
-    pub previous: Option<&'a Shown>,
+    pub value: &'a Value,
+    pub previous: Option<&'a Value>,
     pub brackets: Brackets,
     pub colors: bool,
 }
 
 impl<'a> MatrixView<'a> {
     /// `label = value` with Unicode brackets, colours, and nothing highlighted.
-    pub fn new(label: &'a str, value: &'a Shown) -> Self {
+    pub fn new(label: &'a str, value: &'a Value) -> Self {
         MatrixView {
             label,
             value,
@@ -98,7 +100,7 @@ impl<'a> MatrixView<'a> {
             format!("{} = ", self.label)
         };
 
-        match self.value.shape() {
+        match self.value.layout() {
             Shape::Single => {
                 let text = texts.into_iter().next().unwrap_or_default();
                 vec![Line::from(vec![Span::raw(prefix), span(0, text)])]
@@ -154,7 +156,7 @@ impl<'a> MatrixView<'a> {
 
     /// The number of rows the panel needs.
     pub fn height(&self) -> u16 {
-        match self.value.shape() {
+        match self.value.layout() {
             Shape::Single | Shape::Quat => 1,
             Shape::Grid { rows, .. } => u16::try_from(rows).unwrap_or(u16::MAX),
         }
@@ -198,7 +200,7 @@ mod tests {
 
     #[test]
     fn a_translation_shows_dx_in_row_0_column_3() {
-        let m = Shown::Mat4(translation(DVec3::new(2.0, -3.0, 4.5)));
+        let m = Value::Mat4(translation(DVec3::new(2.0, -3.0, 4.5)));
         let view = MatrixView::new("T", &m);
         assert_eq!(
             text(&view.lines()),
@@ -215,7 +217,7 @@ mod tests {
 
     #[test]
     fn columns_align_with_negative_numbers() {
-        let r = Shown::Mat3(crate::math::rotation::linear(rot_z(2.0)));
+        let r = Value::Mat3(crate::math::rotation::linear(rot_z(2.0)));
         let lines = text(&MatrixView::new("R", &r).lines());
         assert_eq!(lines[0], "    ⎡ -0.416  -0.909  0.000 ⎤");
         // Every row has its decimal points in the same places.
@@ -229,24 +231,24 @@ mod tests {
             assert_eq!(points(line), points(&lines[0]), "{line}");
         }
         // -0.000 is not shown.
-        let tiny = Shown::Vec3(DVec3::new(-1e-7, -0.0, 12.25));
+        let tiny = Value::Vec3(DVec3::new(-1e-7, -0.0, 12.25));
         let lines = text(&MatrixView::new("", &tiny).lines());
         assert_eq!(lines, ["⎡  0.000 ⎤", "⎢  0.000 ⎥", "⎣ 12.250 ⎦"]);
     }
 
     #[test]
     fn inline_values_quaternions_and_ascii_brackets() {
-        let q = Shown::Quat(quat(0.0, -0.0, 0.5, 0.866));
+        let q = Value::Quat(quat(0.0, -0.0, 0.5, 0.866));
         assert_eq!(
             text(&MatrixView::new("q", &q).lines()),
             ["q = <0.000, 0.000, 0.500, 0.866>"]
         );
-        let s = Shown::Scalar(-1.25);
+        let s = Value::Scalar(-1.25);
         assert_eq!(text(&MatrixView::new("s", &s).lines()), ["s = -1.250"]);
-        let b = Shown::Bool(true);
+        let b = Value::Bool(true);
         assert_eq!(text(&MatrixView::new("ok", &b).lines()), ["ok = true"]);
 
-        let v = Shown::Vec4(DVec4::new(1.0, 2.0, 3.0, 1.0));
+        let v = Value::Vec4(DVec4::new(1.0, 2.0, 3.0, 1.0));
         let view = MatrixView {
             brackets: Brackets::Ascii,
             ..MatrixView::new("p", &v)
@@ -266,7 +268,7 @@ mod tests {
 
     #[test]
     fn non_finite_entries_read_undefined() {
-        let m = Shown::Mat3(DMat3::from_cols(
+        let m = Value::Mat3(DMat3::from_cols(
             DVec3::new(f64::NAN, 0.0, 1.0),
             DVec3::new(1.0, f64::INFINITY, -2.0),
             DVec3::ONE,
@@ -274,14 +276,14 @@ mod tests {
         let lines = text(&MatrixView::new("M", &m).lines());
         assert_eq!(lines[0], "    ⎡ undefined      1.000  1.000 ⎤");
         assert_eq!(lines[1], "M = ⎢     0.000  undefined  1.000 ⎥");
-        let q = Shown::Quat(DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0));
+        let q = Value::Quat(DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0));
         assert!(text(&MatrixView::new("q", &q).lines())[0].contains("<undefined, "));
     }
 
     #[test]
     fn changed_entries_are_highlighted_in_the_buffer() {
-        let before = Shown::Mat4(DMat4::IDENTITY);
-        let now = Shown::Mat4(translation(DVec3::new(2.0, 0.0, 0.0)));
+        let before = Value::Mat4(DMat4::IDENTITY);
+        let now = Value::Mat4(translation(DVec3::new(2.0, 0.0, 0.0)));
         for colors in [true, false] {
             let view = MatrixView {
                 previous: Some(&before),
@@ -319,13 +321,13 @@ mod tests {
     #[test]
     fn narrow_and_short_areas_truncate_cleanly() {
         let values = [
-            Shown::Scalar(f64::NAN),
-            Shown::Vec3(DVec3::new(-1.0, 2.0, 3.0)),
-            Shown::Vec4(DVec4::ONE),
-            Shown::Mat3(DMat3::IDENTITY),
-            Shown::Mat4(translation(DVec3::splat(-7.0))),
-            Shown::Quat(DQuat::IDENTITY),
-            Shown::Bool(false),
+            Value::Scalar(f64::NAN),
+            Value::Vec3(DVec3::new(-1.0, 2.0, 3.0)),
+            Value::Vec4(DVec4::ONE),
+            Value::Mat3(DMat3::IDENTITY),
+            Value::Mat4(translation(DVec3::splat(-7.0))),
+            Value::Quat(DQuat::IDENTITY),
+            Value::Bool(false),
         ];
         for value in &values {
             for brackets in [Brackets::Unicode, Brackets::Ascii] {

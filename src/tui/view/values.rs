@@ -7,17 +7,18 @@ use ratatui::text::{Line, Span};
 
 use super::section::heading;
 use super::theme::Theme;
+use crate::expr::Value;
 use crate::tui::app::LessonView;
 use crate::tui::formula::Glyphs;
 use crate::tui::live::LiveValue;
-use crate::tui::matrix_view::{Brackets, MatrixView, Shown};
+use crate::tui::matrix_view::{Brackets, MatrixView};
 use crate::tui::symbolic;
 
 /// The lines of one value: numbers (with changes since `previous` highlighted), the
 /// symbolic form when asked and given, or why it cannot be computed.
 pub fn value_lines(
     v: &LiveValue,
-    previous: Option<&Shown>,
+    previous: Option<&Value>,
     symbolic_form: bool,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
