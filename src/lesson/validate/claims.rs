@@ -1,0 +1,77 @@
+//! Claims hold at 32 samples of the params and vars.
+
+use super::*;
+use crate::check::sample::{describe_point, points};
+use crate::expr::{BinOp, Env, ExprKind, Value, eval};
+use crate::lesson::context::all_variables;
+use crate::lesson::formula::Formula;
+
+impl Checker<'_> {
+    /// A claim is `lhs == rhs` and holds at every one of ≥ 32 samples of params and vars.
+    pub(super) fn claim(&mut self, f: &Formula, what: &str) {
+        if !self.known_names(f, what, true) || !self.evaluate {
+            return;
+        }
+        let Ok(e) = self.defs.formula(f) else { return };
+        let ExprKind::Binary(BinOp::Eq, lhs, rhs) = &e.kind else {
+            self.formula_error(f, what, "a claim is an equation `lhs == rhs`".into());
+            return;
+        };
+        let vars = all_variables(self.lesson);
+        let mut valid = 0;
+        let mut last_error = None;
+        for env in points(&Env::new(), &vars, CLAIM_ATTEMPTS, SEED) {
+            if valid >= CLAIM_SAMPLES {
+                break;
+            }
+            let (l, r) = match (eval(lhs, &env), eval(rhs, &env)) {
+                (Ok(l), Ok(r)) => (l, r),
+                (Err(err), _) | (_, Err(err)) => {
+                    last_error = Some(err.message);
+                    continue;
+                }
+            };
+            if l.ty() != r.ty() {
+                self.formula_error(
+                    f,
+                    what,
+                    format!(
+                        "compares {} with {}",
+                        l.ty().with_article(),
+                        r.ty().with_article()
+                    ),
+                );
+                return;
+            }
+            valid += 1;
+            if eval(&e, &env) != Ok(Value::Bool(true)) {
+                let at = describe_point(&env, &vars);
+                let at = if at.is_empty() {
+                    String::new()
+                } else {
+                    format!(" at {at}")
+                };
+                self.formula_error(
+                    f,
+                    what,
+                    format!(
+                        "claim does not hold{at}: left = {}, right = {}",
+                        l.inline(),
+                        r.inline()
+                    ),
+                );
+                return;
+            }
+        }
+        if valid < CLAIM_SAMPLES {
+            let why = last_error
+                .map(|m| format!(" (last: {m})"))
+                .unwrap_or_default();
+            self.formula_error(
+                f,
+                what,
+                format!("could be evaluated at only {valid} of {CLAIM_ATTEMPTS} samples; it needs {CLAIM_SAMPLES}{why}"),
+            );
+        }
+    }
+}

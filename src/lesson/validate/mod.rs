@@ -1,0 +1,241 @@
+//! `gimbal check`: everything that can be wrong with a lesson, found before a student
+//! sees it — schema, names, every expression, every claim at random samples, every
+//! exercise and its tests.
+
+use std::collections::BTreeSet;
+
+use crate::expr::parse;
+
+mod claims;
+mod exercises;
+mod explorer;
+mod live;
+mod names;
+
+use super::context::Defs;
+use super::diagnostic::Diagnostic;
+use super::formula::Formula;
+use super::load::Loaded;
+use super::text::{Text, formula_spans};
+use crate::lesson::schema::Lesson;
+
+/// Valid samples every claim must hold at.
+pub const CLAIM_SAMPLES: usize = 32;
+/// Samples tried to find them (samples where a side is undefined are skipped).
+const CLAIM_ATTEMPTS: usize = 128;
+/// Random parameter samples every shown expression is evaluated at, besides the extremes.
+const EXPRESSION_SAMPLES: usize = 16;
+const SEED: u64 = 0x636c_6169_6d73;
+
+/// Values of s at which every explorer method is sampled, per param sample.
+const EXPLORER_SAMPLES: usize = 33;
+
+/// The models a wireframe may name (the tutor draws exactly these).
+pub const MODELS: &[&str] = &["cube", "plane", "letter_f", "axes_only"];
+
+/// Check every lesson, and the set as a whole (unique ids and orders, prerequisites).
+/// A prerequisite may name one of `lessons` or one of `also_known` (lessons not checked
+/// now, such as the shipped ones or the other files of the directory a file is in).
+pub fn check_all(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    for l in lessons {
+        out.extend(check_lesson(l));
+    }
+    let mut ids = BTreeSet::new();
+    let mut orders = BTreeSet::new();
+    for l in lessons {
+        let lesson = &l.lesson;
+        if !ids.insert(lesson.id.as_str()) {
+            out.push(at_text(
+                l,
+                &format!("\"{}\"", lesson.id),
+                format!("lesson id '{}' is used by another lesson", lesson.id),
+            ));
+        }
+        if !orders.insert(lesson.order) {
+            out.push(at_text(
+                l,
+                "order",
+                format!("order {} is used by another lesson", lesson.order),
+            ));
+        }
+        for p in &lesson.prerequisites {
+            if !lessons.iter().any(|o| &o.lesson.id == p) && !also_known.contains(p) {
+                out.push(at_text(
+                    l,
+                    &format!("\"{p}\""),
+                    format!("prerequisite '{p}' is not a lesson here"),
+                ));
+            }
+        }
+    }
+    out
+}
+
+/// A diagnostic at the first occurrence of `needle` outside a comment (or the file itself).
+fn at_text(l: &Loaded, needle: &str, message: String) -> Diagnostic {
+    let text = &l.source.text;
+    let in_comment = |i: usize| {
+        let line_start = text[..i].rfind('\n').map_or(0, |n| n + 1);
+        text[line_start..i].trim_start().starts_with('#')
+    };
+    match text
+        .match_indices(needle)
+        .map(|(i, _)| i)
+        .find(|&i| !in_comment(i))
+    {
+        Some(i) => Diagnostic::at(&l.source.path, text, i, message),
+        None => Diagnostic::file(&l.source.path, message),
+    }
+}
+
+struct Checker<'a> {
+    loaded: &'a Loaded,
+    lesson: &'a Lesson,
+    defs: Defs,
+    out: Vec<Diagnostic>,
+    /// False in the first pass (names and text only), true in the second.
+    evaluate: bool,
+    /// Exercises whose answer cannot be evaluated (their tests are not reported again).
+    broken: BTreeSet<String>,
+}
+
+/// Check one lesson.
+pub fn check_lesson(loaded: &Loaded) -> Vec<Diagnostic> {
+    let lesson = &loaded.lesson;
+    let defs = match Defs::new(&lesson.defs) {
+        Ok(d) => d,
+        Err((name, msg)) => {
+            let f = lesson.defs.get(&name);
+            let offset = f.map_or(0, |f| f.span.start);
+            return vec![Diagnostic::at(
+                &loaded.source.path,
+                &loaded.source.text,
+                offset,
+                format!("def '{name}': {msg}"),
+            )];
+        }
+    };
+    // First pass: names, functions, text; evaluation only when those are all right, so one
+    // misspelt name is reported once, not again at every use.
+    let mut c = Checker {
+        loaded,
+        lesson,
+        defs,
+        out: Vec::new(),
+        evaluate: false,
+        broken: BTreeSet::new(),
+    };
+    c.walk();
+    if c.out.is_empty() {
+        c.evaluate = true;
+        c.walk();
+        c.tests();
+    }
+    c.out
+}
+
+impl Checker<'_> {
+    /// Every check over the lesson (evaluating only when `self.evaluate`).
+    fn walk(&mut self) {
+        let lesson = self.lesson;
+        let c = self;
+        c.metadata();
+        c.names();
+        for (name, f) in &lesson.defs {
+            c.known_names(f, &format!("def '{name}'"), true);
+        }
+        let mut step_ids = BTreeSet::new();
+        let mut exercise_ids = BTreeSet::new();
+        for step in &lesson.steps {
+            if !step_ids.insert(step.id.as_str()) {
+                c.text_error(
+                    &format!("\"{}\"", step.id),
+                    format!("step id '{}' is used twice", step.id),
+                );
+            }
+            if let Some(ex) = &step.exercise
+                && !exercise_ids.insert(ex.id.as_str())
+            {
+                c.text_error(
+                    &format!("\"{}\"", ex.id),
+                    format!("exercise id '{}' is used twice", ex.id),
+                );
+            }
+            c.step(step);
+        }
+        if lesson.steps.is_empty() {
+            c.text_error("steps", "a lesson needs at least one step".into());
+        }
+    }
+
+    fn error_at(&mut self, offset: usize, message: String) {
+        self.out.push(Diagnostic::at(
+            &self.loaded.source.path,
+            &self.loaded.source.text,
+            offset,
+            message,
+        ));
+    }
+
+    fn text_error(&mut self, needle: &str, message: String) {
+        self.out.push(at_text(self.loaded, needle, message));
+    }
+
+    fn formula_error(&mut self, f: &Formula, what: &str, message: String) {
+        self.error_at(f.span.start, format!("{what}: {message}"));
+    }
+
+    fn metadata(&mut self) {
+        let l = self.lesson;
+        if l.id.is_empty()
+            || !l
+                .id
+                .chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+        {
+            self.text_error(
+                "id",
+                format!(
+                    "lesson id '{}' must be lowercase letters, digits and '-'",
+                    l.id
+                ),
+            );
+        }
+        let texts: Vec<(&str, &Text)> = vec![("title", &l.title), ("summary", &l.summary)];
+        for (what, t) in texts {
+            self.text(t, what);
+        }
+        if l.title.en().trim().is_empty() {
+            self.text_error("title", "the title is empty".into());
+        }
+    }
+
+    /// Every language present, English required, and every `$formula$` parses.
+    fn text(&mut self, t: &Text, what: &str) {
+        if !t.has_english() {
+            self.text_error(what, format!("{what} has no English text (add en = \"…\")"));
+        }
+        for s in t.all() {
+            match formula_spans(s) {
+                Err(at) => self.text_error(
+                    s,
+                    format!(
+                        "{what}: unclosed '$' at character {}",
+                        s[..at].chars().count() + 1
+                    ),
+                ),
+                Ok(spans) => {
+                    for (_, f) in spans {
+                        if let Err(e) = parse(f) {
+                            self.text_error(
+                                s,
+                                format!("{what}: the formula ${f}$ does not parse: {}", e.message),
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

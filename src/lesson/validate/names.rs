@@ -1,0 +1,134 @@
+//! Names: params, vars and defs well formed, and every formula reading only names and functions that exist.
+
+use std::collections::BTreeSet;
+
+use super::*;
+use crate::expr::env::CONSTANTS;
+use crate::expr::functions::{all_names, lookup};
+use crate::expr::suggest::closest;
+use crate::expr::{ExprKind, parse};
+use crate::lesson::formula::Formula;
+
+impl Checker<'_> {
+    pub(super) fn names(&mut self) {
+        let l = self.lesson;
+        let mut seen = BTreeSet::new();
+        for p in &l.params {
+            if !seen.insert(p.name.as_str()) {
+                self.text_error(
+                    &format!("\"{}\"", p.name),
+                    format!("param '{}' is defined twice", p.name),
+                );
+            }
+            let ordered = p.min <= p.value && p.value <= p.max && p.step > 0.0;
+            if !ordered || p.fine_step.is_some_and(|f| !(f > 0.0)) {
+                self.text_error(
+                    &format!("\"{}\"", p.name),
+                    format!(
+                        "param '{}' needs min ≤ value ≤ max and a positive step",
+                        p.name
+                    ),
+                );
+            }
+        }
+        for (name, v) in &l.vars {
+            if !seen.insert(name.as_str()) {
+                self.text_error(name, format!("'{name}' is both a param and a var"));
+            }
+            if let Some([lo, hi]) = v.range
+                && !(lo < hi)
+            {
+                self.text_error(
+                    name,
+                    format!("var '{name}' needs a range [lo, hi] with lo < hi"),
+                );
+            }
+        }
+        for name in seen
+            .iter()
+            .copied()
+            .chain(l.defs.keys().map(String::as_str))
+            .collect::<Vec<_>>()
+        {
+            let valid =
+                parse(name).is_ok_and(|e| matches!(e.kind, ExprKind::Var(ref n) if n == name));
+            if !valid {
+                self.text_error(
+                    name,
+                    format!("'{name}' is not a valid name (letters, digits, '_')"),
+                );
+            } else if lookup(name).is_some() || CONSTANTS.contains(&name) {
+                self.text_error(
+                    name,
+                    format!(
+                        "'{name}' is already a function or constant of the expression language"
+                    ),
+                );
+            }
+        }
+        for name in l.defs.keys() {
+            if seen.contains(name.as_str()) {
+                self.text_error(name, format!("'{name}' is both a def and a param or var"));
+            }
+        }
+    }
+
+    /// Names a formula reads must be params, vars (when allowed), defs or constants.
+    pub(super) fn known_names(&mut self, f: &Formula, what: &str, vars_allowed: bool) -> bool {
+        let Ok(e) = &f.parsed else {
+            if let Err(err) = &f.parsed {
+                let offset = f.file_offset(err.span.start);
+                self.error_at(offset, format!("{what} does not parse: {}", err.message));
+            }
+            return false;
+        };
+        let mut unknown = None;
+        e.walk(&mut |node| {
+            if let ExprKind::Call {
+                name, name_span, ..
+            } = &node.kind
+                && unknown.is_none()
+                && lookup(name).is_none()
+            {
+                unknown = Some((name.clone(), *name_span));
+            }
+        });
+        if let Some((name, span)) = unknown {
+            let hint = closest(&name, all_names())
+                .map(|c| format!(" — did you mean {c}?"))
+                .unwrap_or_default();
+            self.error_at(
+                f.file_offset(span.start),
+                format!("{what}: unknown function '{name}'{hint}"),
+            );
+            return false;
+        }
+        let l = self.lesson;
+        for (name, _) in e.variables() {
+            let is_param = l.params.iter().any(|p| p.name == name);
+            let is_var = l.vars.contains_key(&name);
+            if is_param
+                || self.defs.contains(&name)
+                || CONSTANTS.contains(&name.as_str())
+                || (vars_allowed && is_var)
+            {
+                continue;
+            }
+            let why = if is_var {
+                " (a var is sampled for claims and formulas; live panels use params)"
+            } else {
+                ""
+            };
+            self.formula_error(
+                f,
+                what,
+                format!(
+                    "'{name}' is not a param{} or def of this lesson{why}",
+                    if vars_allowed { ", var" } else { "" }
+                ),
+            );
+            return false;
+        }
+        true
+    }
+}
