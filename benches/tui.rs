@@ -6,14 +6,13 @@
 //!
 //! Run: `cargo bench --bench tui`.
 
-use std::cell::Cell;
 use std::hint::black_box;
-use std::io::Write;
-use std::rc::Rc;
 
+#[path = "support/bytes.rs"]
+mod bytes;
+
+use bytes::{byte_terminal, draw_bytes};
 use criterion::{Criterion, criterion_group, criterion_main};
-use crossterm::terminal::{BeginSynchronizedUpdate, EndSynchronizedUpdate};
-use crossterm::{execute, queue};
 use gimbal::progress::Store;
 use gimbal::tui::action::Action;
 use gimbal::tui::app::{App, Config};
@@ -21,12 +20,10 @@ use gimbal::tui::course::{Course, load};
 use gimbal::tui::driver::apply;
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::update::update;
-use gimbal::tui::view::{draw, render};
+use gimbal::tui::view::render;
 use gimbal::tui::wireframe::Mode;
-use ratatui::backend::CrosstermBackend;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::{Terminal, TerminalOptions, Viewport};
 
 const SIZES: [(u16, u16); 2] = [(80, 24), (200, 60)];
 
@@ -60,49 +57,6 @@ fn lesson_app(dir: &std::path::Path, step: i32) -> App {
         apply(&mut app, &fx);
     }
     app
-}
-
-/// Bytes written to it, kept in a `Vec<u8>` whose length is shared with the bench.
-#[derive(Default)]
-struct Sink {
-    bytes: Vec<u8>,
-    written: Rc<Cell<usize>>,
-}
-
-impl Write for Sink {
-    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        self.bytes.clear();
-        self.bytes.extend_from_slice(buf);
-        self.written.set(self.written.get() + buf.len());
-        Ok(buf.len())
-    }
-
-    fn flush(&mut self) -> std::io::Result<()> {
-        Ok(())
-    }
-}
-
-type ByteTerminal = (Terminal<CrosstermBackend<Sink>>, Rc<Cell<usize>>);
-
-/// A terminal writing through the real crossterm backend into memory.
-fn byte_terminal(w: u16, h: u16) -> ByteTerminal {
-    let options = TerminalOptions {
-        viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
-    };
-    let sink = Sink::default();
-    let written = sink.written.clone();
-    let t =
-        Terminal::with_options(CrosstermBackend::new(sink), options).expect("a terminal in memory");
-    (t, written)
-}
-
-/// Bytes of one draw as the tutor does it (inside a synchronized update).
-fn draw_bytes((t, written): &mut ByteTerminal, app: &App) -> usize {
-    written.set(0);
-    queue!(t.backend_mut(), BeginSynchronizedUpdate).expect("in memory");
-    t.draw(|f| draw(app, f)).expect("in memory");
-    execute!(t.backend_mut(), EndSynchronizedUpdate).expect("in memory");
-    written.get()
 }
 
 fn peak_rss_kib() -> Option<u64> {
