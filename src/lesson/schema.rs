@@ -181,8 +181,13 @@ pub struct Wireframe {
     pub transform: Formula,
     #[serde(default)]
     pub axes: bool,
+    /// Draw a faint ghost of the model, to compare with.
     #[serde(default)]
     pub ghost: bool,
+    /// Where the ghost stands (a mat4, mat3 or quat, like `transform`); without it the
+    /// ghost is the untransformed model. Giving it shows the ghost.
+    #[serde(default)]
+    pub ghost_at: Option<Formula>,
     /// Two points (vec3) the rotation axis passes through.
     #[serde(default)]
     pub rotation_axis: Option<[Formula; 2]>,

@@ -44,7 +44,8 @@ text = "The matrix $rot_x(theta)$ turns about the x axis."
 show = [{ label = "Rx(θ)", expr = "R" }]
 # Each claim is `lhs == rhs` and must hold at 32 random samples of the params and vars.
 claims = [{ claim = "rot_x(t) * vector(1, 0, 0) == vector(1, 0, 0)", because = "the axis does not move" }]
-# Models: cube, plane, letter_f, axes_only.
+# Models: cube, plane, letter_f, axes_only. `ghost_at = "…"` places the ghost (default: the
+# untransformed model).
 wireframe = { model = "plane", transform = "R", axes = true, ghost = true }
 # Instead of a wireframe, a step may show the interpolation explorer: key quaternions over
 # params (at least 2, at least 4 with squad), a marked point whose path is drawn, the methods

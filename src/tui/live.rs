@@ -96,10 +96,15 @@ fn scene(course: &Course, w: &Wireframe, values: &[f64]) -> Result<Scene, String
         Some(p) => Some(point(course, p, values, "pivot")?),
         None => None,
     };
+    let ghost_transform = match &w.ghost_at {
+        Some(g) => transform_matrix(evaluate(course, g, values)?)?,
+        None => glam::DMat4::IDENTITY,
+    };
     Ok(Scene {
         transform,
         axes: w.axes,
-        ghost: w.ghost,
+        ghost: w.ghost || w.ghost_at.is_some(),
+        ghost_transform,
         rotation_axis,
         pivot,
         ..Scene::new(model)

@@ -103,6 +103,13 @@ impl Checker<'_> {
                 &format!("step '{sid}' wireframe transform"),
                 &[Type::Mat4, Type::Mat3, Type::Quat],
             );
+            if let Some(g) = &w.ghost_at {
+                self.live(
+                    g,
+                    &format!("step '{sid}' wireframe ghost_at"),
+                    &[Type::Mat4, Type::Mat3, Type::Quat],
+                );
+            }
             if let Some([a, b]) = &w.rotation_axis {
                 self.live(
                     a,

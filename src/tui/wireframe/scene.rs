@@ -2,7 +2,8 @@
 //!
 //! Everything in a [`Scene`] is in world space except the model, which is in model space
 //! and placed by `transform` (column vectors, `p' = M p` with `p = [x, y, z, 1]`, divided by
-//! `w` if the matrix is projective). The ghost is the model with the identity transform.
+//! `w` if the matrix is projective). The ghost is the model at its own transform (the
+//! identity unless the lesson places it).
 
 use glam::{DMat4, DVec2, DVec3};
 
@@ -28,8 +29,10 @@ pub struct Scene {
     pub transform: DMat4,
     /// Draw the world axes `x y z` (positive halves, labelled at the tips).
     pub axes: bool,
-    /// Draw the untransformed model faintly, to compare.
+    /// Draw the model faintly at `ghost_transform`, to compare.
     pub ghost: bool,
+    /// Where the ghost stands: the identity (the untransformed model) unless a lesson says.
+    pub ghost_transform: DMat4,
     /// A rotation axis through two world points, drawn long and dashed.
     pub rotation_axis: Option<(DVec3, DVec3)>,
     /// A pivot point in world space, drawn as a marker glyph.
@@ -59,6 +62,7 @@ impl Scene {
             transform: DMat4::IDENTITY,
             axes: false,
             ghost: false,
+            ghost_transform: DMat4::IDENTITY,
             rotation_axis: None,
             pivot: None,
         }
@@ -88,7 +92,10 @@ impl Scene {
         }
         if self.ghost {
             for (a, b) in self.model.segments() {
-                segment(canvas, a, b, Part::Ghost);
+                let g = &self.ghost_transform;
+                if let (Some(a), Some(b)) = (apply(g, a), apply(g, b)) {
+                    segment(canvas, a, b, Part::Ghost);
+                }
             }
         }
         if let Some((p0, p1)) = self.rotation_axis
@@ -115,6 +122,24 @@ impl Scene {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_ghost_stands_where_the_lesson_places_it() {
+        let model = Model::by_name("plane").expect("a model");
+        let draw = |ghost_transform: DMat4| {
+            let scene = Scene {
+                ghost: true,
+                ghost_transform,
+                ..Scene::new(model.clone())
+            };
+            let mut canvas = Canvas::new(40, 20, Mode::Ascii);
+            scene.draw(&OrbitCamera::default(), &mut canvas, false);
+            let mut buf = ratatui::buffer::Buffer::empty(ratatui::layout::Rect::new(0, 0, 40, 20));
+            canvas.render(buf.area, &mut buf);
+            buf
+        };
+        assert_ne!(draw(DMat4::IDENTITY), draw(DMat4::from_rotation_z(1.0)));
+    }
 
     #[test]
     fn apply_divides_by_w_and_rejects_points_at_infinity() {
