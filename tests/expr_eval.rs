@@ -53,6 +53,18 @@ fn trig_and_scalar_functions() {
     holds("deg(pi) == 180");
     holds("rad(180) == pi");
     holds("exp(0) == 1");
+    holds("norm(lerp(quat(0, 0, 0, 1), k, 0.5)) <= 1");
+    holds("cos(0) <= 1");
+    holds("sin(30deg) >= 0.5");
+    holds("1 < 2");
+    holds("2 > 1");
+    assert_eq!(
+        val("1 < 1 + 1e-15"),
+        Value::Bool(false),
+        "strictly less needs more than rounding"
+    );
+    assert_eq!(val("2 ≤ 1"), Value::Bool(false));
+    assert_eq!(val("3 ≥ 2"), Value::Bool(true));
     holds("log(exp(2)) == 2");
 }
 
@@ -246,6 +258,14 @@ fn type_errors_say_what_was_expected() {
         "cannot compare a mat3 with a mat4"
     );
     assert_eq!(err("identity(3).x"), "a mat3 has no component .x");
+    assert_eq!(
+        err("[1, 2, 3] < 4"),
+        "'<' compares two numbers, not a vec3 and a scalar"
+    );
+    assert_eq!(
+        err("1 < 2 < 3"),
+        "'<' cannot be chained; compare two sides only"
+    );
     assert_eq!(err("[1, 2, 3].w"), "a vec3 has no component .w");
     assert_eq!(err("sin"), "'sin' is a function: write sin(…)");
 }

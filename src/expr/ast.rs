@@ -11,9 +11,23 @@ pub enum BinOp {
     Pow,
     /// `==`: equal within tolerance.
     Eq,
+    /// `<`, `<=`, `>`, `>=` between numbers, within tolerance: `a <= b` holds when a is at
+    /// most b up to rounding, `a < b` when a is below b by more than rounding.
+    Less,
+    LessEq,
+    Greater,
+    GreaterEq,
 }
 
 impl BinOp {
+    /// True for `==` and the four orderings: the operators of a claim.
+    pub fn is_comparison(self) -> bool {
+        matches!(
+            self,
+            BinOp::Eq | BinOp::Less | BinOp::LessEq | BinOp::Greater | BinOp::GreaterEq
+        )
+    }
+
     pub fn symbol(self) -> &'static str {
         match self {
             BinOp::Add => "+",
@@ -22,6 +36,10 @@ impl BinOp {
             BinOp::Div => "/",
             BinOp::Pow => "^",
             BinOp::Eq => "==",
+            BinOp::Less => "<",
+            BinOp::LessEq => "<=",
+            BinOp::Greater => ">",
+            BinOp::GreaterEq => ">=",
         }
     }
 }

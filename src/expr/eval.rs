@@ -434,6 +434,22 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
             }
             Ok(Bool(a.approx_eq(&b, REL_TOL, ABS_TOL)))
         }
+        BinOp::Less | BinOp::LessEq | BinOp::Greater | BinOp::GreaterEq => {
+            let (Scalar(x), Scalar(y)) = (a, b) else {
+                return Err(format!(
+                    "'{}' compares two numbers, not {ta} and {tb}",
+                    op.symbol()
+                ));
+            };
+            // Rounding may put equal values either way: `<=` forgives it, `<` demands more.
+            let tol = REL_TOL * x.abs().max(y.abs()) + ABS_TOL;
+            Ok(Bool(match op {
+                BinOp::Less => x < y - tol,
+                BinOp::LessEq => x <= y + tol,
+                BinOp::Greater => x > y + tol,
+                _ => x >= y - tol,
+            }))
+        }
     }
 }
 

@@ -29,6 +29,11 @@ pub enum Tok {
     Comma,
     Dot,
     EqEq,
+    /// `<`, `<=` (or `≤`), `>`, `>=` (or `≥`): comparisons of two numbers.
+    Less,
+    LessEq,
+    Greater,
+    GreaterEq,
 }
 
 impl Tok {
@@ -49,6 +54,10 @@ impl Tok {
             Tok::Comma => "','".into(),
             Tok::Dot => "'.'".into(),
             Tok::EqEq => "'=='".into(),
+            Tok::Less => "'<'".into(),
+            Tok::LessEq => "'<='".into(),
+            Tok::Greater => "'>'".into(),
+            Tok::GreaterEq => "'>='".into(),
         }
     }
 }
@@ -125,6 +134,26 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
             '[' => single(Tok::LBracket),
             ']' => single(Tok::RBracket),
             ',' => single(Tok::Comma),
+            '≤' => single(Tok::LessEq),
+            '≥' => single(Tok::GreaterEq),
+            '<' | '>' => {
+                chars.next();
+                let eq = chars.peek().map(|&(_, c)| c) == Some('=');
+                if eq {
+                    chars.next();
+                }
+                let tok = match (c, eq) {
+                    ('<', false) => Tok::Less,
+                    ('<', true) => Tok::LessEq,
+                    (_, false) => Tok::Greater,
+                    (_, true) => Tok::GreaterEq,
+                };
+                out.push(Token {
+                    tok,
+                    span: Span::new(i, i + 1 + usize::from(eq)),
+                });
+                continue;
+            }
             '=' => {
                 chars.next();
                 if chars.peek().map(|&(_, c)| c) == Some('=') {

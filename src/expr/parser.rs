@@ -178,17 +178,20 @@ impl Parser<'_> {
 
     fn expr(&mut self) -> Result<Expr, ExprError> {
         let lhs = self.sum()?;
-        if self.peek_tok() == Some(&Tok::EqEq) {
-            let op = self.next();
-            let rhs = self.operand_after(op, Self::sum)?;
-            if self.peek_tok() == Some(&Tok::EqEq) {
+        if let Some(op) = self.peek_tok().and_then(comparison) {
+            let t = self.next();
+            let rhs = self.operand_after(t, Self::sum)?;
+            if self.peek_tok().and_then(comparison).is_some() {
                 let span = self.peek().map_or(self.end_span(), |t| t.span);
                 return Err(ExprError::new(
-                    "'==' cannot be chained; compare two sides only",
+                    format!(
+                        "'{}' cannot be chained; compare two sides only",
+                        op.symbol()
+                    ),
                     span,
                 ));
             }
-            return Ok(binary(BinOp::Eq, lhs, rhs));
+            return Ok(binary(op, lhs, rhs));
         }
         Ok(lhs)
     }
@@ -207,6 +210,10 @@ impl Parser<'_> {
                     | Tok::RBracket
                     | Tok::Comma
                     | Tok::EqEq
+                    | Tok::Less
+                    | Tok::LessEq
+                    | Tok::Greater
+                    | Tok::GreaterEq
                     | Tok::Plus
                     | Tok::Star
                     | Tok::Slash
@@ -484,6 +491,18 @@ impl Parser<'_> {
 /// `q`, which are as likely to be a lesson's variables).
 fn is_function_name(name: &str) -> bool {
     name.len() > 1 && lookup(name).is_some()
+}
+
+/// The comparison a token stands for.
+fn comparison(t: &Tok) -> Option<BinOp> {
+    Some(match t {
+        Tok::EqEq => BinOp::Eq,
+        Tok::Less => BinOp::Less,
+        Tok::LessEq => BinOp::LessEq,
+        Tok::Greater => BinOp::Greater,
+        Tok::GreaterEq => BinOp::GreaterEq,
+        _ => return None,
+    })
 }
 
 fn starts_operand(t: &Tok) -> bool {

@@ -8,7 +8,7 @@ use super::lexer::greek_for;
 /// How tightly an expression binds when printed: 1 (`==`) … 6 (a primary).
 pub fn precedence(e: &Expr) -> u8 {
     match &e.kind {
-        ExprKind::Binary(BinOp::Eq, ..) => 1,
+        ExprKind::Binary(op, ..) if op.is_comparison() => 1,
         ExprKind::Binary(BinOp::Add | BinOp::Sub, ..) => 2,
         ExprKind::Binary(BinOp::Mul | BinOp::Div, ..) => 3,
         ExprKind::Neg(_) => 4,

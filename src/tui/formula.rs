@@ -246,6 +246,24 @@ impl Printer {
                 self.wrap(b, p + 1)
             ),
             BinOp::Eq => format!("{} = {}", self.wrap(a, 2), self.wrap(b, 2)),
+            BinOp::Less => format!("{} < {}", self.wrap(a, 2), self.wrap(b, 2)),
+            BinOp::Greater => format!("{} > {}", self.wrap(a, 2), self.wrap(b, 2)),
+            BinOp::LessEq => {
+                format!(
+                    "{} {} {}",
+                    self.wrap(a, 2),
+                    self.pick("≤", "<="),
+                    self.wrap(b, 2)
+                )
+            }
+            BinOp::GreaterEq => {
+                format!(
+                    "{} {} {}",
+                    self.wrap(a, 2),
+                    self.pick("≥", ">="),
+                    self.wrap(b, 2)
+                )
+            }
         }
     }
 

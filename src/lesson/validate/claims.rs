@@ -2,9 +2,13 @@
 
 use super::*;
 use crate::check::sample::{describe_point, points};
-use crate::expr::{BinOp, Env, ExprKind, Value, eval};
+use crate::expr::{Env, ExprKind, Value, eval};
 use crate::lesson::context::all_variables;
 use crate::lesson::formula::Formula;
+
+/// What a claim must look like.
+const CLAIM_SHAPE: &str =
+    "a claim is an equation `lhs == rhs` or an inequality (`<`, `<=`, `>`, `>=`)";
 
 impl Checker<'_> {
     /// A claim is `lhs == rhs` and holds at every one of ≥ 32 samples of params and vars.
@@ -13,10 +17,14 @@ impl Checker<'_> {
             return;
         }
         let Ok(e) = self.defs.formula(f) else { return };
-        let ExprKind::Binary(BinOp::Eq, lhs, rhs) = &e.kind else {
-            self.formula_error(f, what, "a claim is an equation `lhs == rhs`".into());
+        let ExprKind::Binary(op, lhs, rhs) = &e.kind else {
+            self.formula_error(f, what, CLAIM_SHAPE.into());
             return;
         };
+        if !op.is_comparison() {
+            self.formula_error(f, what, CLAIM_SHAPE.into());
+            return;
+        }
         let vars = all_variables(self.lesson);
         let mut valid = 0;
         let mut last_error = None;
