@@ -109,3 +109,37 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_claim_must_be_a_comparison_and_may_be_an_inequality() {
+    let check = |claim: &str| -> Vec<String> {
+        let text = gimbal::lesson::skeleton::lesson("claims").replace(
+            "claim = \"rot_x(t) * vector(1, 0, 0) == vector(1, 0, 0)\"",
+            &format!("claim = {claim:?}"),
+        );
+        let (loaded, errors) = parse_all(vec![Source {
+            path: "c.toml".into(),
+            text,
+        }]);
+        assert_eq!(errors, vec![]);
+        check_all(&loaded, &[])
+            .iter()
+            .map(|d| d.message.clone())
+            .collect()
+    };
+    assert_eq!(
+        check("norm(vec3(rot_x(t) * vector(1, 2, 3))) <= 4"),
+        Vec::<String>::new()
+    );
+    assert_eq!(
+        check("1 + 1"),
+        vec!["step 'first' claim 1: a claim is an equation `lhs == rhs` or an inequality (`<`, `<=`, `>`, `>=`)".to_string()]
+    );
+    let wrong = check("cos(t) > 1");
+    assert_eq!(wrong.len(), 1);
+    assert!(
+        wrong[0].starts_with("step 'first' claim 1: claim does not hold at "),
+        "{}",
+        wrong[0]
+    );
+}
