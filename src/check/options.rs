@@ -16,25 +16,6 @@ pub enum AnswerKind {
     Rotation,
 }
 
-impl AnswerKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            AnswerKind::Value => "value",
-            AnswerKind::Formula => "formula",
-            AnswerKind::Rotation => "rotation",
-        }
-    }
-
-    pub fn from_name(s: &str) -> Option<Self> {
-        match s {
-            "value" => Some(AnswerKind::Value),
-            "formula" => Some(AnswerKind::Formula),
-            "rotation" => Some(AnswerKind::Rotation),
-            _ => None,
-        }
-    }
-}
-
 /// How close a number must be to the expected one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Tolerance {

@@ -20,15 +20,6 @@ impl Status {
             Status::Invalid => "invalid",
         }
     }
-
-    pub fn from_name(s: &str) -> Option<Self> {
-        match s {
-            "correct" => Some(Status::Correct),
-            "incorrect" => Some(Status::Incorrect),
-            "invalid" => Some(Status::Invalid),
-            _ => None,
-        }
-    }
 }
 
 /// A judged answer.

@@ -52,9 +52,4 @@ impl Env {
     pub fn names(&self) -> impl Iterator<Item = &str> {
         self.vars.keys().map(String::as_str)
     }
-
-    /// True when `name` is a set variable (not only a constant).
-    pub fn has_var(&self, name: &str) -> bool {
-        self.vars.contains_key(name)
-    }
 }

@@ -7,7 +7,7 @@ use crate::check::{Domain, VarSpec};
 use crate::expr::{Env, Expr, ExprError, ExprKind, Value};
 
 use super::formula::Formula;
-use super::schema::{Lesson, Param, Unit, VarDef, VarKind};
+use super::schema::{Lesson, Param, VarDef, VarKind};
 
 /// Longest chain of defs referring to defs.
 const MAX_DEF_DEPTH: usize = 16;
@@ -164,11 +164,6 @@ pub fn extremes(lesson: &Lesson) -> Vec<Env> {
         }
     }
     out
-}
-
-/// True when the param is shown in degrees.
-pub fn is_degrees(p: &Param) -> bool {
-    p.unit == Unit::Deg
 }
 
 #[cfg(test)]
