@@ -46,10 +46,14 @@ impl Brackets {
     }
 }
 
-/// The style of a changed entry: bold yellow, or (without colours) bold reversed.
+/// The style of a changed entry: bold black on yellow (it reads on dark and light
+/// backgrounds alike), or (without colours) bold reversed.
 pub fn highlight_style(colors: bool) -> Style {
     if colors {
-        Style::new().fg(Color::Yellow).add_modifier(Modifier::BOLD)
+        Style::new()
+            .fg(Color::Black)
+            .bg(Color::Yellow)
+            .add_modifier(Modifier::BOLD)
     } else {
         Style::new().add_modifier(Modifier::BOLD | Modifier::REVERSED)
     }
@@ -301,7 +305,10 @@ mod tests {
             assert!(changed.add_modifier.contains(Modifier::BOLD));
             assert!(!unchanged.add_modifier.contains(Modifier::BOLD));
             if colors {
-                assert_eq!(changed.fg, Some(Color::Yellow));
+                assert_eq!(
+                    (changed.fg, changed.bg),
+                    (Some(Color::Black), Some(Color::Yellow))
+                );
             } else {
                 assert!(changed.add_modifier.contains(Modifier::REVERSED));
                 assert!(buf.content().iter().all(|c| c.fg == Color::Reset));

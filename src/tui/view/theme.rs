@@ -76,9 +76,9 @@ impl Theme {
         self.color(Color::Red, Style::new().add_modifier(Modifier::BOLD))
     }
 
-    /// Not graded, a warning.
+    /// Not graded, a warning (magenta: yellow text fades on a light background).
     pub fn caution(&self) -> Style {
-        self.color(Color::Yellow, Style::new().add_modifier(Modifier::BOLD))
+        self.color(Color::Magenta, Style::new().add_modifier(Modifier::BOLD))
     }
 
     /// A key name in hints.
