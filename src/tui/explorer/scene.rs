@@ -11,6 +11,7 @@ use super::tracks::Tracks;
 use crate::math::interp_path::Method;
 use crate::math::quat::{rotate, to_mat3};
 use crate::math::rotation::homogeneous;
+use crate::tui::wireframe::raster::canvas_area;
 use crate::tui::wireframe::{Canvas, Layer, Mode, Model, OrbitCamera, Pen, Scene};
 
 /// The explorer's wireframe at one s.
@@ -58,7 +59,7 @@ impl ExplorerScene<'_> {
 
 impl Widget for &ExplorerScene<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let area = area.intersection(*buf.area());
+        let area = canvas_area(area.intersection(*buf.area()));
         if area.is_empty() {
             return;
         }

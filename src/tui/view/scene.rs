@@ -10,22 +10,6 @@ use super::wrap::wrap_plain;
 use crate::tui::app::{Focus, LessonView};
 use crate::tui::wireframe::{Mode, Wireframe};
 
-/// The largest wireframe canvas, in cells (a square in Braille dots: 2 dots per column,
-/// 4 per row). A larger one shows no more detail, and on a big terminal every parameter
-/// keystroke would rewrite more of it — bytes a slow SSH link has to carry.
-pub const MAX_CANVAS: (u16, u16) = (64, 32);
-
-/// `area` shrunk to at most `MAX_CANVAS`, centred.
-fn canvas(area: Rect) -> Rect {
-    let (w, h) = (area.width.min(MAX_CANVAS.0), area.height.min(MAX_CANVAS.1));
-    Rect {
-        x: area.x + (area.width - w) / 2,
-        y: area.y + (area.height - h) / 2,
-        width: w,
-        height: h,
-    }
-}
-
 /// Draws the panel, or why the scene cannot be drawn.
 pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let Some(scene) = &view.live.scene else {
@@ -49,7 +33,7 @@ pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mu
                 mode,
                 colors: theme.colors,
             };
-            (&widget).render(canvas(inner), buf);
+            (&widget).render(inner, buf);
         }
         Err(e) => {
             let msg = format!("{} cannot draw: {}", theme.warning(), theme.text(e));

@@ -305,6 +305,22 @@ impl Canvas {
     }
 }
 
+/// The largest canvas, in cells (a square in Braille dots: 2 dots per column, 4 per row).
+/// A larger one shows no more detail, and on a big terminal every parameter keystroke or
+/// animation frame would rewrite more of it — bytes a slow SSH link has to carry.
+pub const MAX_CANVAS: (u16, u16) = (64, 32);
+
+/// The part of `area` a canvas is drawn in: at most [`MAX_CANVAS`], centred.
+pub fn canvas_area(area: Rect) -> Rect {
+    let (w, h) = (area.width.min(MAX_CANVAS.0), area.height.min(MAX_CANVAS.1));
+    Rect {
+        x: area.x + (area.width - w) / 2,
+        y: area.y + (area.height - h) / 2,
+        width: w,
+        height: h,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -4,7 +4,7 @@ use ratatui::{buffer::Buffer, layout::Rect, widgets::Widget};
 
 use super::{
     camera::OrbitCamera,
-    raster::{Canvas, Mode},
+    raster::{Canvas, Mode, canvas_area},
     scene::Scene,
 };
 
@@ -21,7 +21,7 @@ pub struct Wireframe<'a> {
 
 impl Widget for &Wireframe<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
-        let area = area.intersection(*buf.area());
+        let area = canvas_area(area.intersection(*buf.area()));
         if area.is_empty() {
             return;
         }
