@@ -77,30 +77,73 @@ fn the_shipped_lessons_pass_check() {
     assert_eq!(found, Vec::<String>::new());
 }
 
-fn mutated_sources() -> impl Strategy<Value = (usize, usize, u8, bool)> {
+/// What is done to a shipped lesson before it is loaded.
+#[derive(Debug, Clone)]
+enum Damage {
+    /// The file ends at this byte (a copy cut short).
+    Cut(usize),
+    /// This byte is XOR-ed with a non-zero mask (a corrupted copy; invalid UTF-8 is
+    /// replaced by U+FFFD, as a reader of the file would see it).
+    Flip(usize, u8),
+    /// This text is inserted at the character boundary at or before this byte: TOML
+    /// punctuation, and the non-ASCII characters lessons use, next to keys and values.
+    Insert(usize, &'static str),
+}
+
+const INSERTS: [&str; 16] = [
+    "=", "\"", "'", "[", "]", "{", "}", ",", "\n", "#", "θ", "⁻¹", "·", "°", "π = 3", "= \"θ\"",
+];
+
+fn damage() -> impl Strategy<Value = (usize, Damage)> {
+    let at = any::<usize>();
     (
         0..embedded().len(),
-        any::<usize>(),
-        any::<u8>(),
-        any::<bool>(),
+        prop_oneof![
+            at.prop_map(Damage::Cut),
+            (at, 1..=u8::MAX).prop_map(|(at, mask)| Damage::Flip(at, mask)),
+            (at, proptest::sample::select(&INSERTS[..])).prop_map(|(at, s)| Damage::Insert(at, s)),
+        ],
     )
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(128))]
-
-    /// Cut a shipped lesson short, or flip one byte: loading and checking give errors, never a panic.
-    #[test]
-    fn damaged_lessons_are_errors_not_panics((which, at, byte, cut) in mutated_sources()) {
-        let original = &embedded()[which];
-        let mut bytes = original.text.as_bytes().to_vec();
-        let at = at % bytes.len().max(1);
-        if cut {
-            bytes.truncate(at);
-        } else if let Some(b) = bytes.get_mut(at) {
-            *b ^= byte.max(1);
+fn damaged(text: &str, damage: &Damage) -> String {
+    let len = text.len().max(1);
+    match *damage {
+        Damage::Cut(at) => String::from_utf8_lossy(&text.as_bytes()[..at % len]).into_owned(),
+        Damage::Flip(at, mask) => {
+            let mut bytes = text.as_bytes().to_vec();
+            if let Some(b) = bytes.get_mut(at % len) {
+                *b ^= mask;
+            }
+            String::from_utf8_lossy(&bytes).into_owned()
         }
-        let text = String::from_utf8_lossy(&bytes).into_owned();
+        Damage::Insert(at, inserted) => {
+            let mut at = at % len;
+            while !text.is_char_boundary(at) {
+                at -= 1;
+            }
+            format!("{}{inserted}{}", &text[..at], &text[at..])
+        }
+    }
+}
+
+/// Cases per run; `GIMBAL_FUZZ_CASES` runs a longer campaign (each case checks a whole lesson).
+fn fuzz_cases() -> u32 {
+    std::env::var("GIMBAL_FUZZ_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(160)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: fuzz_cases(), failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// Cut a shipped lesson short, flip one byte or insert text: loading and checking give
+    /// errors, never a panic. (A failure found here is pinned as a unit test where it was fixed.)
+    #[test]
+    fn damaged_lessons_are_errors_not_panics((which, damage) in damage()) {
+        let original = &embedded()[which];
+        let text = damaged(&original.text, &damage);
         let (loaded, problems) = parse_all(vec![Source { path: original.path.clone(), text }]);
         let diagnostics = check_all(&loaded, &[]);
         for d in problems.iter().chain(&diagnostics) {

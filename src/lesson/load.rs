@@ -107,8 +107,9 @@ fn key_before(text: &str, offset: usize) -> Option<&str> {
     let before = text.get(line_start..offset)?.trim_end();
     let before = before.strip_suffix('=')?.trim_end();
     let start = before
-        .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == '-'))
-        .map_or(0, |i| i + 1);
+        .char_indices()
+        .rfind(|&(_, c)| !(c.is_ascii_alphanumeric() || c == '_' || c == '-'))
+        .map_or(0, |(i, c)| i + c.len_utf8());
     let key = &before[start..];
     (!key.is_empty()).then_some(key)
 }
@@ -189,6 +190,22 @@ mod tests {
             d.message
         );
         assert_eq!(key_before("a = { b = 1, cc = 2 }", 18), Some("cc"));
+    }
+
+    #[test]
+    fn the_key_before_a_value_may_follow_non_ascii_text() {
+        // A damaged lesson once put `=` right after "⁻¹": slicing inside the character panicked.
+        assert_eq!(key_before("  \"(ABC)⁻¹ = 1", 16), None);
+        assert_eq!(key_before("θ·key = 1", 10), Some("key"));
+        let d = parse(&src(
+            "format_version = 1\nid = \"x\"\ntitle = \"(AB)⁻¹\"\norder = \"⁻¹\"\n",
+        ))
+        .unwrap_err();
+        assert!(
+            d.message.starts_with("`order`: invalid type"),
+            "{}",
+            d.message
+        );
     }
 
     #[test]
