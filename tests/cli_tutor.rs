@@ -68,7 +68,7 @@ fn replay_prints_the_final_screen() {
     let screen = text(&out.stdout);
     assert_eq!(screen.lines().count(), 24);
     assert!(screen.contains("Step 2/5 · The matrix Rz(θ)"), "{screen}");
-    assert!(screen.contains("θ = 45°"), "{screen}");
+    assert!(screen.contains("θ =   45°"), "{screen}");
 
     // Keys from stdin, every screen, and a resize.
     let out = gimbal(

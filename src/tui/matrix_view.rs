@@ -98,6 +98,15 @@ impl<'a> MatrixView<'a> {
             }
         };
         let texts: Vec<String> = entries.iter().map(Entry::text).collect();
+        self.lines_of(texts, &span)
+    }
+
+    /// The lines with `texts` as the entries, each drawn by `span(index, text)`.
+    fn lines_of(
+        &self,
+        texts: Vec<String>,
+        span: &dyn Fn(usize, String) -> Span<'static>,
+    ) -> Vec<Line<'static>> {
         let prefix = if self.label.is_empty() {
             String::new()
         } else {
@@ -150,6 +159,30 @@ impl<'a> MatrixView<'a> {
                     .collect()
             }
         }
+    }
+
+    /// The widest the panel gets as its entries change sign, in cells: its width with a
+    /// `-` before every entry that has none. The layout gives it this much, so a column
+    /// gaining a minus sign never moves what stands beside the panel.
+    pub fn room(&self) -> usize {
+        let signed = self
+            .value
+            .entries()
+            .iter()
+            .map(Entry::text)
+            .map(|t| {
+                if t.starts_with('-') {
+                    t
+                } else {
+                    format!("-{t}")
+                }
+            })
+            .collect();
+        self.lines_of(signed, &|_, t| Span::raw(t))
+            .iter()
+            .map(Line::width)
+            .max()
+            .unwrap_or(0)
     }
 
     /// The width in cells the panel needs to show without truncation.

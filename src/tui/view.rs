@@ -11,6 +11,7 @@ mod map;
 mod params;
 mod prose;
 mod readout;
+mod room;
 mod scene;
 mod scratch;
 mod section;

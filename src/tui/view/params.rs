@@ -49,13 +49,13 @@ fn lines(view: &LessonView, course: &Course, theme: &Theme) -> Vec<Line<'static>
         .collect();
     let width = |s: &str| Span::raw(s).width();
     let label_width = labels.iter().map(|l| width(l)).max().unwrap_or(0);
+    // Wide enough for the values a parameter takes as it turns (its ends and one step
+    // inside them), not only the current one: turning never moves the layout.
     let value_width = indices
         .iter()
-        .filter_map(|&i| {
-            Some(param_text(
-                course.lesson.params.get(i)?,
-                *view.values.get(i)?,
-            ))
+        .filter_map(|&i| Some((course.lesson.params.get(i)?, *view.values.get(i)?)))
+        .flat_map(|(p, v)| {
+            [v, p.min, p.max, p.min + p.step, p.max - p.step].map(|x| param_text(p, x))
         })
         .map(|t| width(&t))
         .max()

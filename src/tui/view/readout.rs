@@ -8,6 +8,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::room::room;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
@@ -183,7 +184,7 @@ pub fn width(x: &Explorer, theme: &Theme) -> u16 {
     let widest = lines(x, theme, usize::MAX)
         .iter()
         .take(compact_lines(x))
-        .map(Line::width)
+        .map(room)
         .max();
     u16::try_from(widest.unwrap_or(0)).unwrap_or(u16::MAX)
 }

@@ -42,17 +42,7 @@ pub fn value_lines(
             .collect();
     }
     match &v.value {
-        Ok(shown) => MatrixView {
-            label: &label,
-            value: shown,
-            previous,
-            brackets: match theme.glyphs {
-                Glyphs::Unicode => Brackets::Unicode,
-                Glyphs::Ascii => Brackets::Ascii,
-            },
-            colors: theme.colors,
-        }
-        .lines(),
+        Ok(shown) => matrix_view(&label, shown, previous, theme).lines(),
         Err(e) => vec![Line::from(vec![
             Span::raw(format!("{label} = ")),
             Span::styled(
@@ -63,13 +53,44 @@ pub fn value_lines(
     }
 }
 
+fn matrix_view<'a>(
+    label: &'a str,
+    value: &'a Value,
+    previous: Option<&'a Value>,
+    theme: &Theme,
+) -> MatrixView<'a> {
+    MatrixView {
+        label,
+        value,
+        previous,
+        brackets: match theme.glyphs {
+            Glyphs::Unicode => Brackets::Unicode,
+            Glyphs::Ascii => Brackets::Ascii,
+        },
+        colors: theme.colors,
+    }
+}
+
+/// The cells `v` may need as the parameters turn: a matrix's or vector's room for a sign
+/// on every entry (see `MatrixView::room`), or the width of its symbolic form or message.
+fn value_room(v: &LiveValue, symbolic_form: bool, theme: &Theme) -> usize {
+    match (&v.value, symbolic_form && v.symbolic.is_some()) {
+        (Ok(shown), false) => matrix_view(&theme.text(&v.label), shown, None, theme).room(),
+        _ => value_lines(v, None, symbolic_form, theme)
+            .iter()
+            .map(Line::width)
+            .max()
+            .unwrap_or(0),
+    }
+}
+
 /// The widest value of the step, in cells (for the layout).
 pub fn width(view: &LessonView, theme: &Theme) -> u16 {
     view.live
         .values
         .iter()
-        .flat_map(|v| value_lines(v, None, view.symbolic, theme))
-        .map(|l| u16::try_from(l.width()).unwrap_or(u16::MAX))
+        .map(|v| value_room(v, view.symbolic, theme))
+        .map(|w| u16::try_from(w).unwrap_or(u16::MAX))
         .max()
         .unwrap_or(0)
 }
