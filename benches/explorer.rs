@@ -10,7 +10,7 @@ use std::hint::black_box;
 #[path = "support/bytes.rs"]
 mod bytes;
 
-use bytes::{ByteTerminal, byte_terminal, draw_bytes};
+use bytes::{Measured, byte_terminal, draw_bytes, numbered, plain_byte_terminal};
 use criterion::{Criterion, criterion_group, criterion_main};
 use gimbal::progress::Store;
 use gimbal::tui::action::Action;
@@ -78,54 +78,24 @@ fn keep_playing(app: &mut App) {
     }
 }
 
-/// A terminal on which every cell differs from anything the tutor draws.
-fn scribbled(w: u16, h: u16) -> ByteTerminal {
-    let mut t = byte_terminal(w, h);
-    t.0.draw(|f| {
-        let area = f.area();
-        for y in area.top()..area.bottom() {
-            f.buffer_mut().set_string(
-                0,
-                y,
-                "#".repeat(usize::from(w)),
-                ratatui::style::Style::new(),
-            );
-        }
-    })
-    .expect("in memory");
-    t
-}
-
-/// Prints bytes per animation frame against full repaints, per place and size.
+/// Prints bytes per animation frame against full repaints, per place and size, as the
+/// tutor draws (`GapFilling`) and through plain `CrosstermBackend`.
 fn bytes_per_frame() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     println!(
         "bytes written per animation frame (tick + draw through CrosstermBackend into a Vec<u8>, {FRAMES} frames at 30 fps, 0.5 keys/s):"
     );
+    let ticks = vec![Action::Tick; FRAMES];
     for place in [Place::Step, Place::Free] {
-        for (w, h) in SIZES {
-            let mut app = explorer_app(dir.path(), place);
-            let every_cell = draw_bytes(&mut scribbled(w, h), &app);
-            let mut t = byte_terminal(w, h);
-            let full = draw_bytes(&mut t, &app);
-            let fx = update(&mut app, Action::Play);
-            apply(&mut app, &fx);
-            draw_bytes(&mut t, &app);
-            let (mut total, mut most) = (0, 0);
-            for _ in 0..FRAMES {
-                let fx = update(&mut app, Action::Tick);
-                apply(&mut app, &fx);
-                let n = draw_bytes(&mut t, &app);
-                total += n;
-                most = most.max(n);
-            }
-            let per = total / FRAMES;
-            println!(
-                "  {} at {w}x{h}: per frame {per} B (largest {most} B) = {:.1}% of a repaint on a cleared screen ({full} B), {:.1}% of a repaint of every cell ({every_cell} B)",
-                place.name(),
-                100.0 * per as f64 / full as f64,
-                100.0 * per as f64 / every_cell as f64
-            );
+        for size in SIZES {
+            let (w, h) = size;
+            // Each app on its own progress file: the first one's saves must not move the second.
+            let fresh = || explorer_app(&numbered(dir.path()), place);
+            let start = [Action::Play];
+            let tutor = Measured::run(byte_terminal, size, fresh, &start, &ticks);
+            let plain = Measured::run(plain_byte_terminal, size, fresh, &start, &ticks);
+            println!("  {} at {w}x{h}: {}", place.name(), tutor.describe("frame"));
+            println!("    plain CrosstermBackend: {}", plain.describe("frame"));
         }
     }
 }

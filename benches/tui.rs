@@ -11,7 +11,7 @@ use std::hint::black_box;
 #[path = "support/bytes.rs"]
 mod bytes;
 
-use bytes::{byte_terminal, draw_bytes};
+use bytes::{Measured, byte_terminal, draw_bytes, numbered, plain_byte_terminal};
 use criterion::{Criterion, criterion_group, criterion_main};
 use gimbal::progress::Store;
 use gimbal::tui::action::Action;
@@ -65,51 +65,33 @@ fn peak_rss_kib() -> Option<u64> {
     line.split_whitespace().nth(1)?.parse().ok()
 }
 
-/// Prints bytes per parameter keystroke against a full repaint, per step and size.
+/// Prints bytes per parameter keystroke against a full repaint, per step and size, as
+/// the tutor draws (`GapFilling`) and through plain `CrosstermBackend`.
 fn bytes_per_keystroke() {
     let dir = tempfile::tempdir().expect("a temporary directory");
-    println!("bytes written per θ keystroke (+15°, through CrosstermBackend into a Vec<u8>):");
+    println!(
+        "bytes written per θ keystroke (+15°, twelve, through CrosstermBackend into a Vec<u8>):"
+    );
+    let turn = Action::Turn {
+        dir: 1,
+        fine: false,
+    };
+    let keys = vec![turn; 12];
     for step in [0, 1] {
-        for (w, h) in SIZES {
-            let mut app = lesson_app(dir.path(), step);
-            let mut t = byte_terminal(w, h);
-            // Every cell written: the frame drawn over a screen where every cell differs.
-            t.0.draw(|f| {
-                let area = f.area();
-                f.buffer_mut().set_style(area, ratatui::style::Style::new());
-                for y in area.top()..area.bottom() {
-                    f.buffer_mut().set_string(
-                        0,
-                        y,
-                        "#".repeat(usize::from(w)),
-                        ratatui::style::Style::new(),
-                    );
-                }
-            })
-            .expect("in memory");
-            let every_cell = draw_bytes(&mut t, &app);
-            // On a fresh (blank) screen, as after a clear: blank cells are not written.
-            let mut t = byte_terminal(w, h);
-            let full = draw_bytes(&mut t, &app);
-            let mut total = 0;
-            let keys = 12;
-            for _ in 0..keys {
-                let fx = update(
-                    &mut app,
-                    Action::Turn {
-                        dir: 1,
-                        fine: false,
-                    },
-                );
-                apply(&mut app, &fx);
-                total += draw_bytes(&mut t, &app);
-            }
-            let per_key = total / keys;
+        for size in SIZES {
+            let (w, h) = size;
+            // Each app on its own progress file: the first one's saves must not move the second.
+            let fresh = || lesson_app(&numbered(dir.path()), step);
+            let tutor = Measured::run(byte_terminal, size, fresh, &[], &keys);
+            let plain = Measured::run(plain_byte_terminal, size, fresh, &[], &keys);
             println!(
-                "  step {} at {w}x{h}: per keystroke {per_key} B = {:.1}% of a repaint on a cleared screen ({full} B), {:.1}% of a repaint of every cell ({every_cell} B)",
+                "  step {} at {w}x{h}: {}",
                 step + 1,
-                100.0 * per_key as f64 / full as f64,
-                100.0 * per_key as f64 / every_cell as f64
+                tutor.describe("keystroke")
+            );
+            println!(
+                "    plain CrosstermBackend: {}",
+                plain.describe("keystroke")
             );
         }
     }

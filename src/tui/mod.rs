@@ -12,6 +12,7 @@ pub mod driver;
 pub mod editor;
 pub mod explorer;
 pub mod formula;
+pub mod gap_fill;
 pub mod history;
 pub mod keys;
 pub mod keysyntax;

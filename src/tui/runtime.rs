@@ -23,6 +23,7 @@ use signal_hook::iterator::Signals;
 use super::app::App;
 use super::caps::is_dumb;
 use super::driver::{handle, save, tick};
+use super::gap_fill::GapFilling;
 use super::view::draw;
 
 /// Why the tutor cannot start in this terminal, if it cannot.
@@ -59,7 +60,10 @@ fn restore() {
     );
 }
 
-fn draw_frame(terminal: &mut Terminal<CrosstermBackend<Stdout>>, app: &App) -> io::Result<()> {
+/// The tutor's terminal: crossterm on stdout, with short unchanged gaps written, not jumped.
+type Screen = Terminal<GapFilling<CrosstermBackend<Stdout>>>;
+
+fn draw_frame(terminal: &mut Screen, app: &App) -> io::Result<()> {
     queue!(terminal.backend_mut(), BeginSynchronizedUpdate)?;
     terminal.draw(|f| draw(app, f))?;
     execute!(terminal.backend_mut(), EndSynchronizedUpdate)
@@ -85,7 +89,7 @@ pub fn run(mut app: App) -> u8 {
         let _ = writeln!(io::stderr(), "gimbal: cannot set up the terminal: {e}");
         return 1;
     }
-    let mut terminal = match Terminal::new(CrosstermBackend::new(io::stdout())) {
+    let mut terminal = match Terminal::new(GapFilling::new(CrosstermBackend::new(io::stdout()))) {
         Ok(t) => t,
         Err(e) => {
             restore();
