@@ -316,3 +316,69 @@ fn quitting_saves_and_says_so() {
     assert_eq!(act(&mut app, &[Action::Quit]), vec![Effect::Quit]);
     assert!(app.quit);
 }
+
+/// The column where the right-hand panel (wireframe or explorer) starts on the top row.
+fn right_panel_column(screen: &str) -> Option<usize> {
+    let row = screen.lines().nth(1)?;
+    let at = row.find("Wireframe ·").or_else(|| row.find("Explorer ·"))?;
+    Some(row[..at].chars().count())
+}
+
+/// On to the step after `step`; false after the last one.
+fn next_step(app: &mut App, step: usize) -> bool {
+    act(app, &[Action::Step(1)]);
+    app.lesson().is_some_and(|v| v.step != step)
+}
+
+/// Turning a step's parameter over its whole range never moves the layout (which would
+/// rewrite every cell of the wireframe beside it), in every step of every shipped lesson.
+#[test]
+fn turning_a_parameter_never_moves_the_panels() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let (courses, errors) = gimbal::tui::course::load(None);
+    assert!(errors.is_empty(), "{errors:?}");
+    let mut steps_turned = 0;
+    for course in courses {
+        let id = course.lesson.id.clone();
+        let config = common::config();
+        let mut app =
+            common::app_with(vec![course], &dir.path().join(format!("{id}.toml")), config);
+        act(&mut app, &[Action::Open]);
+        loop {
+            let (course, lesson) = (&app.courses[0], view(&app));
+            let step = lesson.step;
+            let turns = lesson
+                .step_params(course)
+                .first()
+                .map(|&i| &course.lesson.params[i])
+                .map_or(0, |p| ((p.max - p.min) / p.step).ceil() as usize + 1);
+            // A step without a wireframe has no panel beside the text to move.
+            let Some(column) = right_panel_column(&common::screen(&app, 80, 24)) else {
+                if !next_step(&mut app, step) {
+                    break;
+                }
+                continue;
+            };
+            for dir in [1, -1] {
+                for _ in 0..turns {
+                    act(&mut app, &[Action::Turn { dir, fine: false }]);
+                    let screen = common::screen(&app, 80, 24);
+                    assert_eq!(
+                        right_panel_column(&screen),
+                        Some(column),
+                        "{id} step {}:\n{screen}",
+                        step + 1
+                    );
+                }
+            }
+            steps_turned += usize::from(turns > 0);
+            if !next_step(&mut app, step) {
+                break;
+            }
+        }
+    }
+    assert!(
+        steps_turned > 40,
+        "only {steps_turned} steps have a parameter to turn"
+    );
+}

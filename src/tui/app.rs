@@ -8,6 +8,7 @@ use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
 use super::history::History;
 use super::live::{Live, compute, evaluate};
+use super::reach;
 use super::wireframe::{Mode, OrbitCamera};
 use crate::expr::Value;
 use crate::lesson::context::default_values;
@@ -110,6 +111,9 @@ pub struct LessonView {
     pub symbolic: bool,
     /// The step's values and scene at `values`.
     pub live: Live,
+    /// The step's values sampled over its parameters' ranges when it opened (see
+    /// `reach`), one list per `show` value: the layout is sized for the widest.
+    pub reach: Vec<Vec<Value>>,
     /// The step's interpolation explorer, if it has one.
     pub explorer: Option<Explorer>,
     /// The values shown before the last keystroke, to highlight what changed.
@@ -236,6 +240,7 @@ impl LessonView {
                 values: Vec::new(),
                 scene: None,
             },
+            reach: Vec::new(),
             explorer: None,
             previous: Vec::new(),
             answer: None,
@@ -254,6 +259,12 @@ impl LessonView {
         self.values_scroll = 0;
         self.prose_scroll = 0;
         self.recompute(course);
+        let turned = self.step_params(course);
+        let points = reach::points(&course.lesson.params, &self.values, &turned);
+        self.reach = self
+            .step_of(course)
+            .map(|s| reach::values(course, s, &points))
+            .unwrap_or_default();
         self.explorer = self
             .step_of(course)
             .and_then(|s| s.explorer.as_ref())

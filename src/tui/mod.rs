@@ -18,6 +18,7 @@ pub mod keys;
 pub mod keysyntax;
 pub mod live;
 pub mod matrix_view;
+pub mod reach;
 pub mod replay;
 pub mod runtime;
 pub mod session;

@@ -84,12 +84,27 @@ fn value_room(v: &LiveValue, symbolic_form: bool, theme: &Theme) -> usize {
     }
 }
 
-/// The widest value of the step, in cells (for the layout).
+/// The cells the step's values need, now and anywhere its parameters can turn them (the
+/// values sampled in `LessonView::reach`): the layout, sized for this, does not move.
 pub fn width(view: &LessonView, theme: &Theme) -> u16 {
+    let reached = |i: usize, v: &LiveValue| -> usize {
+        if view.symbolic && v.symbolic.is_some() {
+            return 0;
+        }
+        let label = theme.text(&v.label);
+        view.reach.get(i).map_or(0, |values| {
+            values
+                .iter()
+                .map(|x| matrix_view(&label, x, None, theme).room())
+                .max()
+                .unwrap_or(0)
+        })
+    };
     view.live
         .values
         .iter()
-        .map(|v| value_room(v, view.symbolic, theme))
+        .enumerate()
+        .map(|(i, v)| value_room(v, view.symbolic, theme).max(reached(i, v)))
         .map(|w| u16::try_from(w).unwrap_or(u16::MAX))
         .max()
         .unwrap_or(0)
