@@ -142,6 +142,39 @@ fn keystroke(c: &mut Criterion) {
     }
 }
 
+/// Moving between steps 4 and 5 of the shipped quaternion lesson (step 4 turns four
+/// parameters): entering a step evaluates its values over the parameters' ranges to size
+/// the layout (`tui::reach`), saves the position, and draws.
+fn step_change(c: &mut Criterion) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let (store, _) = Store::open(dir.path().join("progress.toml")).expect("progress opens");
+    let courses: Vec<Course> = load(None)
+        .0
+        .into_iter()
+        .filter(|c| c.lesson.id == "quaternions")
+        .collect();
+    let mut app = App::new(courses, Vec::new(), store, None, config());
+    for a in [
+        Action::Open,
+        Action::Step(1),
+        Action::Step(1),
+        Action::Step(1),
+    ] {
+        let fx = update(&mut app, a);
+        apply(&mut app, &fx);
+    }
+    let mut t = byte_terminal(80, 24);
+    let mut by = -1;
+    c.bench_function("step_change_and_draw/quaternions/80x24", |b| {
+        b.iter(|| {
+            by = -by;
+            let fx = update(&mut app, Action::Step(by));
+            apply(&mut app, &fx);
+            black_box(draw_bytes(&mut t, &app));
+        })
+    });
+}
+
 fn startup(c: &mut Criterion) {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let path = dir.path().join("progress.toml");
@@ -156,5 +189,5 @@ fn startup(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, frames, keystroke, startup);
+criterion_group!(benches, frames, keystroke, step_change, startup);
 criterion_main!(benches);

@@ -330,8 +330,8 @@ fn next_step(app: &mut App, step: usize) -> bool {
     app.lesson().is_some_and(|v| v.step != step)
 }
 
-/// Turning a step's parameter over its whole range never moves the layout (which would
-/// rewrite every cell of the wireframe beside it), in every step of every shipped lesson.
+/// Turning each of a step's parameters over its whole range never moves the layout (which
+/// would rewrite every cell of the wireframe beside it), in every step of every shipped lesson.
 #[test]
 fn turning_a_parameter_never_moves_the_panels() {
     let dir = tempfile::tempdir().expect("a temporary directory");
@@ -347,11 +347,13 @@ fn turning_a_parameter_never_moves_the_panels() {
         loop {
             let (course, lesson) = (&app.courses[0], view(&app));
             let step = lesson.step;
-            let turns = lesson
+            // For each parameter in turn, the steps from one end of its range to the other.
+            let ranges: Vec<usize> = lesson
                 .step_params(course)
-                .first()
+                .iter()
                 .map(|&i| &course.lesson.params[i])
-                .map_or(0, |p| ((p.max - p.min) / p.step).ceil() as usize + 1);
+                .map(|p| ((p.max - p.min) / p.step).ceil() as usize + 1)
+                .collect();
             // A step without a wireframe has no panel beside the text to move.
             let Some(column) = right_panel_column(&common::screen(&app, 80, 24)) else {
                 if !next_step(&mut app, step) {
@@ -359,19 +361,25 @@ fn turning_a_parameter_never_moves_the_panels() {
                 }
                 continue;
             };
-            for dir in [1, -1] {
-                for _ in 0..turns {
-                    act(&mut app, &[Action::Turn { dir, fine: false }]);
-                    let screen = common::screen(&app, 80, 24);
-                    assert_eq!(
-                        right_panel_column(&screen),
-                        Some(column),
-                        "{id} step {}:\n{screen}",
-                        step + 1
-                    );
+            for (j, &turns) in ranges.iter().enumerate() {
+                if j > 0 {
+                    act(&mut app, &[Action::SelectParam(1)]);
+                }
+                for dir in [1, -1] {
+                    for _ in 0..turns {
+                        act(&mut app, &[Action::Turn { dir, fine: false }]);
+                        let screen = common::screen(&app, 80, 24);
+                        assert_eq!(
+                            right_panel_column(&screen),
+                            Some(column),
+                            "{id} step {}, parameter {}:\n{screen}",
+                            step + 1,
+                            j + 1
+                        );
+                    }
                 }
             }
-            steps_turned += usize::from(turns > 0);
+            steps_turned += usize::from(!ranges.is_empty());
             if !next_step(&mut app, step) {
                 break;
             }

@@ -111,9 +111,9 @@ pub struct LessonView {
     pub symbolic: bool,
     /// The step's values and scene at `values`.
     pub live: Live,
-    /// The step's values sampled over its parameters' ranges when it opened (see
-    /// `reach`), one list per `show` value: the layout is sized for the widest.
-    pub reach: Vec<Vec<Value>>,
+    /// For each `show` value, the widest each entry gets over the parameters' ranges,
+    /// sampled when the step opened (see `reach`): the layout is sized for it.
+    pub reach: Vec<Vec<usize>>,
     /// The step's interpolation explorer, if it has one.
     pub explorer: Option<Explorer>,
     /// The values shown before the last keystroke, to highlight what changed.
@@ -263,7 +263,7 @@ impl LessonView {
         let points = reach::points(&course.lesson.params, &self.values, &turned);
         self.reach = self
             .step_of(course)
-            .map(|s| reach::values(course, s, &points))
+            .map(|s| reach::widths(course, s, &points))
             .unwrap_or_default();
         self.explorer = self
             .step_of(course)

@@ -59,6 +59,18 @@ pub fn highlight_style(colors: bool) -> Style {
     }
 }
 
+/// Each entry's text length with room for a sign: `-0.5` is 4, `0.5` also 4.
+pub fn signed_widths(value: &Value) -> Vec<usize> {
+    value
+        .entries()
+        .iter()
+        .map(|e| {
+            let t = e.text();
+            t.len() + usize::from(!t.starts_with('-'))
+        })
+        .collect()
+}
+
 /// Space between the columns of a grid.
 const COLUMN_GAP: &str = "  ";
 
@@ -161,24 +173,23 @@ impl<'a> MatrixView<'a> {
         }
     }
 
-    /// The widest the panel gets as its entries change sign, in cells: its width with a
-    /// `-` before every entry that has none. The layout gives it this much, so a column
-    /// gaining a minus sign never moves what stands beside the panel.
-    pub fn room(&self) -> usize {
-        let signed = self
+    /// The widest the panel gets as its entries change, in cells: its width with every
+    /// entry given a `-` if it has none, and at least as wide as `reached` says (the widest
+    /// each entry was seen, see [`signed_widths`]). The layout gives the panel this much,
+    /// so an entry gaining a minus sign or a digit never moves what stands beside it.
+    pub fn room(&self, reached: &[usize]) -> usize {
+        let texts = self
             .value
             .entries()
             .iter()
-            .map(Entry::text)
-            .map(|t| {
-                if t.starts_with('-') {
-                    t
-                } else {
-                    format!("-{t}")
-                }
+            .zip(signed_widths(self.value))
+            .enumerate()
+            .map(|(i, (e, w))| {
+                let w = w.max(reached.get(i).copied().unwrap_or(0));
+                format!("{:>w$}", e.text())
             })
             .collect();
-        self.lines_of(signed, &|_, t| Span::raw(t))
+        self.lines_of(texts, &|_, t| Span::raw(t))
             .iter()
             .map(Line::width)
             .max()

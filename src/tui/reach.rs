@@ -3,8 +3,9 @@
 //! `-9.000` stood never widens the values panel and moves the wireframe beside it.
 
 use super::course::Course;
-use super::live::evaluate;
-use crate::expr::Value;
+use super::matrix_view::signed_widths;
+use crate::expr::eval;
+use crate::lesson::context::param_env;
 use crate::lesson::schema::{Param, Step};
 
 /// Parameters beyond which the corners of their ranges are not all tried (2^6 = 64).
@@ -64,15 +65,32 @@ pub fn points(params: &[Param], start: &[f64], turned: &[usize]) -> Vec<Vec<f64>
     out
 }
 
-/// Each of the step's `show` values at every point (those that evaluate there).
-pub fn values(course: &Course, step: &Step, points: &[Vec<f64>]) -> Vec<Vec<Value>> {
+/// For each of the step's `show` values, the widest each of its entries gets (with room
+/// for a sign, see `signed_widths`) over the points where it evaluates.
+pub fn widths(course: &Course, step: &Step, points: &[Vec<f64>]) -> Vec<Vec<usize>> {
+    let Ok(defs) = &course.defs else {
+        return Vec::new();
+    };
+    let params = &course.lesson.params;
+    let envs: Vec<_> = points.iter().map(|at| param_env(params, at)).collect();
     step.show
         .iter()
         .map(|s| {
-            points
-                .iter()
-                .filter_map(|at| evaluate(course, &s.expr, at).ok())
-                .collect()
+            let mut widest: Vec<usize> = Vec::new();
+            let Ok(expr) = defs.formula(&s.expr) else {
+                return widest;
+            };
+            for env in &envs {
+                let Ok(v) = eval(&expr, env) else { continue };
+                let w = signed_widths(&v);
+                if widest.len() < w.len() {
+                    widest.resize(w.len(), 0);
+                }
+                for (m, w) in widest.iter_mut().zip(w) {
+                    *m = (*m).max(w);
+                }
+            }
+            widest
         })
         .collect()
 }

@@ -71,11 +71,12 @@ fn matrix_view<'a>(
     }
 }
 
-/// The cells `v` may need as the parameters turn: a matrix's or vector's room for a sign
-/// on every entry (see `MatrixView::room`), or the width of its symbolic form or message.
-fn value_room(v: &LiveValue, symbolic_form: bool, theme: &Theme) -> usize {
+/// The cells `v` may need as the parameters turn: a matrix's or vector's room for the
+/// widest its entries get (`reached`, see `MatrixView::room`), or the width of its
+/// symbolic form or message.
+fn value_room(v: &LiveValue, reached: &[usize], symbolic_form: bool, theme: &Theme) -> usize {
     match (&v.value, symbolic_form && v.symbolic.is_some()) {
-        (Ok(shown), false) => matrix_view(&theme.text(&v.label), shown, None, theme).room(),
+        (Ok(shown), false) => matrix_view(&theme.text(&v.label), shown, None, theme).room(reached),
         _ => value_lines(v, None, symbolic_form, theme)
             .iter()
             .map(Line::width)
@@ -84,27 +85,17 @@ fn value_room(v: &LiveValue, symbolic_form: bool, theme: &Theme) -> usize {
     }
 }
 
-/// The cells the step's values need, now and anywhere its parameters can turn them (the
-/// values sampled in `LessonView::reach`): the layout, sized for this, does not move.
+/// The cells the step's values need, now and anywhere its parameters can turn them (see
+/// `LessonView::reach`): the layout, sized for this, does not move as they turn.
 pub fn width(view: &LessonView, theme: &Theme) -> u16 {
-    let reached = |i: usize, v: &LiveValue| -> usize {
-        if view.symbolic && v.symbolic.is_some() {
-            return 0;
-        }
-        let label = theme.text(&v.label);
-        view.reach.get(i).map_or(0, |values| {
-            values
-                .iter()
-                .map(|x| matrix_view(&label, x, None, theme).room())
-                .max()
-                .unwrap_or(0)
-        })
-    };
     view.live
         .values
         .iter()
         .enumerate()
-        .map(|(i, v)| value_room(v, view.symbolic, theme).max(reached(i, v)))
+        .map(|(i, v)| {
+            let reached = view.reach.get(i).map_or(&[][..], Vec::as_slice);
+            value_room(v, reached, view.symbolic, theme)
+        })
         .map(|w| u16::try_from(w).unwrap_or(u16::MAX))
         .max()
         .unwrap_or(0)
