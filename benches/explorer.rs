@@ -15,6 +15,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use gimbal::progress::Store;
 use gimbal::tui::action::Action;
 use gimbal::tui::app::{App, Config};
+use gimbal::tui::caps::Background;
 use gimbal::tui::course::load;
 use gimbal::tui::driver::apply;
 use gimbal::tui::formula::Glyphs;
@@ -36,6 +37,7 @@ fn config() -> Config {
         lang: "en".into(),
         clock: || 1_767_225_600,
         fps: 30,
+        background: Background::Dark,
     }
 }
 

@@ -64,3 +64,44 @@ fn too_small() {
     insta::assert_snapshot!("too_small_50x15", screen(&a, 50, 15));
     insta::assert_snapshot!("too_small_1x1", screen(&a, 1, 1));
 }
+
+/// Every colour drawn on a light background (`--background light`) is one that reads on
+/// it, and the screen says the same as on a dark one.
+#[test]
+fn a_light_background_gets_colours_that_read_on_it() {
+    use gimbal::tui::caps::Background;
+    use ratatui::style::Color;
+
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let light = gimbal::tui::app::Config {
+        background: Background::Light,
+        ..common::config()
+    };
+    let mut dark_app = app(&dir.path().join("dark.toml"));
+    let mut light_app = common::app_with(common::courses(), &dir.path().join("light.toml"), light);
+    let area = ratatui::layout::Rect::new(0, 0, 100, 30);
+    let mut seen = std::collections::BTreeSet::new();
+    for script in ["Enter", "Tab", "n"] {
+        keys(&mut dark_app, script);
+        keys(&mut light_app, script);
+        assert_eq!(screen(&dark_app, 100, 30), screen(&light_app, 100, 30));
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        gimbal::tui::view::render(&light_app, area, &mut buf);
+        seen.extend(buf.content().iter().map(|c| format!("{:?}", c.fg)));
+    }
+    let faint = [
+        Color::Cyan,
+        Color::LightCyan,
+        Color::LightBlue,
+        Color::LightYellow,
+        Color::White,
+        Color::Gray,
+    ];
+    for c in faint {
+        assert!(
+            !seen.contains(&format!("{c:?}")),
+            "{c:?} drawn on a light background: {seen:?}"
+        );
+    }
+    assert!(seen.contains(&format!("{:?}", Color::Blue)), "{seen:?}");
+}

@@ -13,6 +13,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+use crate::tui::caps::Background;
+
 #[derive(Parser, Debug)]
 #[command(
     name = "gimbal",
@@ -34,6 +36,10 @@ pub struct Cli {
     #[arg(long, global = true, value_name = "N", default_value_t = crate::tui::explorer::clock::DEFAULT_FPS,
           value_parser = clap::value_parser!(u32).range(fps_range()))]
     pub fps: u32,
+    /// The terminal's background, for colours that read on it (default: what COLORFGBG
+    /// says, else dark).
+    #[arg(long, global = true, value_name = "SHADE")]
+    pub background: Option<BackgroundArg>,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -126,6 +132,21 @@ pub enum KindArg {
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BackgroundArg {
+    Dark,
+    Light,
+}
+
+impl From<BackgroundArg> for Background {
+    fn from(b: BackgroundArg) -> Self {
+        match b {
+            BackgroundArg::Dark => Background::Dark,
+            BackgroundArg::Light => Background::Light,
+        }
+    }
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     Text,
     Json,
@@ -172,6 +193,7 @@ pub fn run(cli: Cli) -> ExitCode {
                 every,
                 ascii: cli.ascii,
                 fps: cli.fps,
+                background: cli.background.map(Background::from),
             },
         ),
         None => tutor::tutor(
@@ -179,6 +201,7 @@ pub fn run(cli: Cli) -> ExitCode {
             cli.progress.as_deref(),
             cli.ascii,
             cli.fps,
+            cli.background.map(Background::from),
         ),
     }
 }

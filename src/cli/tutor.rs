@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use crate::expr::suggest::closest;
 use crate::progress::{Store, locate, summary};
-use crate::tui::caps::Caps;
+use crate::tui::caps::{Background, Caps};
 use crate::tui::course::load;
 use crate::tui::{keysyntax, replay, runtime, session};
 
@@ -20,7 +20,13 @@ fn progress_path(cli: Option<&Path>) -> Result<PathBuf, ExitCode> {
 }
 
 /// `gimbal`: the interactive tutor.
-pub fn tutor(lessons: Option<&Path>, progress: Option<&Path>, ascii: bool, fps: u32) -> ExitCode {
+pub fn tutor(
+    lessons: Option<&Path>,
+    progress: Option<&Path>,
+    ascii: bool,
+    fps: u32,
+    background: Option<Background>,
+) -> ExitCode {
     if let Some(why) = runtime::unusable_terminal() {
         let _ = writeln!(io::stderr(), "{why}");
         return ExitCode::from(2);
@@ -29,7 +35,7 @@ pub fn tutor(lessons: Option<&Path>, progress: Option<&Path>, ascii: bool, fps: 
         Ok(p) => p,
         Err(code) => return code,
     };
-    let caps = Caps::from_env(ascii);
+    let caps = Caps::from_env(ascii, background);
     match session::open(lessons, path, session::config(&caps, fps)) {
         Ok(app) => ExitCode::from(runtime::run(app)),
         Err(e) => {
@@ -134,6 +140,8 @@ pub struct ReplayArgs<'a> {
     pub ascii: bool,
     /// The explorer's frames per second (a `<tick>` moves its clock by one frame).
     pub fps: u32,
+    /// The background to colour for (dark when not given: replays do not read the terminal).
+    pub background: Option<Background>,
 }
 
 /// A temporary progress file that is removed (with its lock file) when dropped.
@@ -195,6 +203,7 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         unicode: !args.ascii,
         colors: true,
         lang: "en".into(),
+        background: args.background.unwrap_or_default(),
     };
     let mut app = match session::open(lessons, path, session::config(&caps, args.fps)) {
         Ok(app) => app,

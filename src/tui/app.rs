@@ -1,6 +1,7 @@
 //! The tutor's whole state. `update` changes it, the views only read it.
 
 use super::answer::Answer;
+use super::caps::Background;
 use super::course::Course;
 use super::editor::Editor;
 use super::explorer::free::FreeView;
@@ -30,6 +31,8 @@ pub struct Config {
     pub clock: fn() -> Timestamp,
     /// Frames per second of the explorer's animation (`--fps`).
     pub fps: u32,
+    /// The terminal's background: colours are chosen to read on it.
+    pub background: Background,
 }
 
 /// The screen under any overlay.

@@ -13,6 +13,27 @@ pub struct Caps {
     pub colors: bool,
     /// The language of lesson texts, from the locale (`en` when unknown).
     pub lang: String,
+    /// The terminal's background, for colours that read on it.
+    pub background: Background,
+}
+
+/// A terminal's background: the palette is written for dark ones, and recoloured for
+/// light ones (see `view::theme::on_light`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Background {
+    #[default]
+    Dark,
+    Light,
+}
+
+/// The background `COLORFGBG` names (`"0;15"`, or `"0;default;15"`: its last field is the
+/// background's colour number): light for 7 (white) and 15 (bright white), else dark, and
+/// dark when it is unset or unreadable (most terminals do not set it).
+pub fn background(colorfgbg: Option<&str>) -> Background {
+    match colorfgbg.and_then(|v| v.rsplit(';').next()?.trim().parse::<u8>().ok()) {
+        Some(7 | 15) => Background::Light,
+        _ => Background::Dark,
+    }
 }
 
 /// The locale that decides the character set: the first non-empty of `LC_ALL`,
@@ -54,21 +75,27 @@ pub fn is_dumb(term: Option<&str>) -> bool {
 }
 
 impl Caps {
-    /// From the values of the environment variables; `ascii` forces ASCII.
+    /// From the values of the environment variables; `ascii` forces ASCII. The
+    /// background is dark (see [`Caps::from_env`]).
     pub fn decide(ascii: bool, no_color: Option<&str>, locale: Option<&str>) -> Self {
         Caps {
             unicode: !ascii && is_utf8(locale),
             colors: no_color.is_none_or(str::is_empty),
             lang: language(locale),
+            background: Background::Dark,
         }
     }
 
-    /// From this process's environment.
-    pub fn from_env(ascii: bool) -> Self {
+    /// From this process's environment; the background is `chosen` (`--background`), else
+    /// what `COLORFGBG` says.
+    pub fn from_env(ascii: bool, chosen: Option<Background>) -> Self {
         let var = |n: &str| std::env::var(n).ok();
         let (all, ctype, lang) = (var("LC_ALL"), var("LC_CTYPE"), var("LANG"));
         let loc = locale(all.as_deref(), ctype.as_deref(), lang.as_deref());
-        Caps::decide(ascii, var("NO_COLOR").as_deref(), loc.as_deref())
+        Caps {
+            background: chosen.unwrap_or_else(|| background(var("COLORFGBG").as_deref())),
+            ..Caps::decide(ascii, var("NO_COLOR").as_deref(), loc.as_deref())
+        }
     }
 
     /// The glyphs for text.
@@ -118,6 +145,16 @@ mod tests {
         );
         assert_eq!(language(Some("POSIX")), "en");
         assert_eq!(language(Some("C.UTF-8")), "en");
+    }
+
+    #[test]
+    fn colorfgbg_names_a_light_background() {
+        assert_eq!(background(Some("0;15")), Background::Light);
+        assert_eq!(background(Some("0;default;7")), Background::Light);
+        assert_eq!(background(Some("15;0")), Background::Dark);
+        assert_eq!(background(Some("default;default")), Background::Dark);
+        assert_eq!(background(Some("")), Background::Dark);
+        assert_eq!(background(None), Background::Dark);
     }
 
     #[test]

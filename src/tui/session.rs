@@ -18,6 +18,7 @@ pub fn config(caps: &Caps, fps: u32) -> Config {
         lang: caps.lang.clone(),
         clock: now,
         fps: clamp_fps(fps),
+        background: caps.background,
     }
 }
 

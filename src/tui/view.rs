@@ -30,6 +30,7 @@ use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
 use super::app::{App, Overlay, Screen};
+use super::caps::Background;
 use super::keys::context;
 
 /// The smallest terminal the tutor draws in; below it a message says so.
@@ -44,11 +45,26 @@ pub fn draw(app: &App, frame: &mut Frame<'_>) {
 }
 
 /// Draws the app into `buf` over `area`; returns where the text cursor goes, if anywhere.
+/// The palette is chosen for a dark background; on a light one, each colour is replaced
+/// by one that reads there (see `theme::on_light`).
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) -> Option<Position> {
     let theme = Theme {
         colors: app.config.colors,
         glyphs: app.config.glyphs,
     };
+    let cursor = render_screen(app, &theme, area, buf);
+    if theme.colors && app.config.background == Background::Light {
+        for p in area.positions() {
+            if let Some(cell) = buf.cell_mut(p) {
+                cell.fg = theme::on_light(cell.fg);
+            }
+        }
+    }
+    cursor
+}
+
+fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Option<Position> {
+    let theme = *theme;
     if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
         too_small::render(MIN_SIZE, &theme, area, buf);
         return None;

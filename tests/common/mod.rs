@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use gimbal::progress::Store;
 use gimbal::tui::app::{App, Config};
+use gimbal::tui::caps::Background;
 use gimbal::tui::course::{Course, load};
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::replay::frame_text;
@@ -41,6 +42,7 @@ pub fn config() -> Config {
         lang: "en".into(),
         clock,
         fps: 30,
+        background: Background::Dark,
     }
 }
 

@@ -1,5 +1,6 @@
 //! Styles and symbols. Colours are the 16 basic ones, never a fixed background or
-//! foreground for plain text, so they read on dark and light terminals; without colours
+//! foreground for plain text; they are chosen for a dark background and replaced for a
+//! light one (`on_light`, with `--background light` or `COLORFGBG`); without colours
 //! (`NO_COLOR`) every meaning is still carried by a symbol or bold.
 
 use std::borrow::Cow;
@@ -17,6 +18,23 @@ pub struct Theme {
     pub colors: bool,
     /// Unicode or ASCII.
     pub glyphs: Glyphs,
+}
+
+/// The colour that reads on a light background in place of `c`, which the palette chose
+/// for a dark one: each light (bright) colour becomes its normal one, cyan becomes blue
+/// (cyan on white is faint in most palettes), white and grey become black and dark grey.
+/// Backgrounds are left alone (the black-on-yellow of a changed entry reads on both).
+pub fn on_light(c: Color) -> Color {
+    match c {
+        Color::Cyan | Color::LightCyan | Color::LightBlue => Color::Blue,
+        Color::LightRed => Color::Red,
+        Color::LightGreen => Color::Green,
+        Color::LightYellow => Color::Yellow,
+        Color::LightMagenta => Color::Magenta,
+        Color::White => Color::Black,
+        Color::Gray => Color::DarkGray,
+        other => other,
+    }
 }
 
 /// Borders in plain ASCII.
@@ -143,5 +161,51 @@ impl Theme {
     /// Warning: `⚠` / `!`.
     pub fn warning(&self) -> &'static str {
         self.pick("⚠", "!")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn on_light_every_colour_is_a_dark_one() {
+        let all = [
+            Color::Reset,
+            Color::Black,
+            Color::Red,
+            Color::Green,
+            Color::Yellow,
+            Color::Blue,
+            Color::Magenta,
+            Color::Cyan,
+            Color::Gray,
+            Color::DarkGray,
+            Color::LightRed,
+            Color::LightGreen,
+            Color::LightYellow,
+            Color::LightBlue,
+            Color::LightMagenta,
+            Color::LightCyan,
+            Color::White,
+        ];
+        let reads_on_white = [
+            Color::Reset,
+            Color::Black,
+            Color::Red,
+            Color::Green,
+            Color::Yellow,
+            Color::Blue,
+            Color::Magenta,
+            Color::DarkGray,
+        ];
+        for c in all {
+            assert!(
+                reads_on_white.contains(&on_light(c)),
+                "{c:?} → {:?}",
+                on_light(c)
+            );
+        }
+        assert_eq!(on_light(Color::Cyan), Color::Blue);
     }
 }

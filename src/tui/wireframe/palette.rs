@@ -45,7 +45,7 @@ impl Axis {
         match self {
             Axis::X => Color::Red,
             Axis::Y => Color::Green,
-            Axis::Z => Color::Blue,
+            Axis::Z => Color::LightBlue,
         }
     }
 }
@@ -121,7 +121,7 @@ mod tests {
         let fg = |a| Part::Axis(a).pen(true).style.fg;
         assert_eq!(fg(Axis::X), Some(Color::Red));
         assert_eq!(fg(Axis::Y), Some(Color::Green));
-        assert_eq!(fg(Axis::Z), Some(Color::Blue));
+        assert_eq!(fg(Axis::Z), Some(Color::LightBlue));
         let labels: String = Axis::ALL.iter().map(|a| a.label()).collect();
         assert_eq!(labels, "xyz");
         assert_eq!(Axis::ALL.map(Axis::unit), [DVec3::X, DVec3::Y, DVec3::Z]);

@@ -233,7 +233,7 @@ mod tests {
         for color in [
             Color::Red,
             Color::Green,
-            Color::Blue,
+            Color::LightBlue,
             Color::DarkGray,
             Color::Magenta,
             Color::Yellow,
