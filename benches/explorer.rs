@@ -9,37 +9,25 @@ use std::hint::black_box;
 
 #[path = "support/bytes.rs"]
 mod bytes;
+#[path = "../tests/common/mod.rs"]
+mod common;
 
-use bytes::{Measured, byte_terminal, draw_bytes, numbered, plain_byte_terminal};
+use bytes::{Measured, byte_terminal, draw_bytes, plain_byte_terminal};
+use common::{config, numbered};
 use criterion::{Criterion, criterion_group, criterion_main};
 use gimbal::progress::Store;
 use gimbal::tui::action::Action;
-use gimbal::tui::app::{App, Config};
-use gimbal::tui::caps::Background;
+use gimbal::tui::app::App;
 use gimbal::tui::course::load;
 use gimbal::tui::driver::apply;
-use gimbal::tui::formula::Glyphs;
 use gimbal::tui::update::update;
 use gimbal::tui::view::render;
-use gimbal::tui::wireframe::Mode;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 
 const SIZES: [(u16, u16); 3] = [(80, 24), (120, 40), (200, 60)];
 /// Frames averaged for the bytes: two seconds at 30 fps, s from 0 to 1.
 const FRAMES: usize = 60;
-
-fn config() -> Config {
-    Config {
-        glyphs: Glyphs::Unicode,
-        wireframe: Mode::Braille,
-        colors: true,
-        lang: "en".into(),
-        clock: || 1_767_225_600,
-        fps: 30,
-        background: Background::Dark,
-    }
-}
 
 /// Where the explorer is: the fixture lesson's four-key step, or the free explorer.
 #[derive(Clone, Copy)]

@@ -3,21 +3,20 @@
 //! the same characters, and the same colours and attributes wherever they show (a blank's
 //! colour, bold, dim and italic do not).
 
+mod common;
+
 use std::cell::RefCell;
 use std::io::Write;
 use std::rc::Rc;
 
 use gimbal::progress::Store;
 use gimbal::tui::action::Action;
-use gimbal::tui::app::{App, Config};
-use gimbal::tui::caps::Background;
+use gimbal::tui::app::App;
 use gimbal::tui::course::load;
 use gimbal::tui::driver::apply;
-use gimbal::tui::formula::Glyphs;
 use gimbal::tui::gap_fill::GapFilling;
 use gimbal::tui::update::update;
 use gimbal::tui::view::draw;
-use gimbal::tui::wireframe::Mode;
 use proptest::prelude::*;
 use proptest::sample::select;
 use ratatui::backend::{Backend, CrosstermBackend};
@@ -244,18 +243,6 @@ proptest! {
     }
 }
 
-fn config() -> Config {
-    Config {
-        glyphs: Glyphs::Unicode,
-        wireframe: Mode::Braille,
-        colors: true,
-        lang: "en".into(),
-        clock: || 1_767_225_600,
-        fps: 30,
-        background: Background::Dark,
-    }
-}
-
 /// The explorer playing for two seconds, and then the lesson map and a lesson step: the
 /// same screen after every frame, in fewer bytes.
 #[test]
@@ -265,7 +252,13 @@ fn the_tutor_draws_the_same_screens_in_fewer_bytes() {
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/explorer.toml");
     for (w, h) in [(80, 24), (120, 40)] {
         let (store, _) = Store::open(dir.path().join(format!("p{w}.toml"))).expect("opens");
-        let mut app = App::new(load(Some(&path)).0, Vec::new(), store, None, config());
+        let mut app = App::new(
+            load(Some(&path)).0,
+            Vec::new(),
+            store,
+            None,
+            common::config(),
+        );
         let (mut plain, mut filled) = pair(w, h);
         let mut actions = vec![Action::Open, Action::Play];
         actions.extend(std::iter::repeat_n(Action::Tick, 60));

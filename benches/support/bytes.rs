@@ -91,13 +91,6 @@ fn scribbled<B: Backend>(mut t: ByteTerminal<B>) -> ByteTerminal<B> {
     t
 }
 
-/// A new directory under `dir`, for one app's progress file.
-pub fn numbered(dir: &std::path::Path) -> std::path::PathBuf {
-    tempfile::tempdir_in(dir)
-        .expect("a temporary directory")
-        .keep()
-}
-
 /// The bytes of a run of updates, against the two full repaints of the first screen.
 pub struct Measured {
     /// Mean bytes per update.

@@ -1,5 +1,6 @@
-//! Helpers shared by the tutor's integration tests: the app over the reference lesson
-//! with a progress file of its own, keys in the replay syntax, screens as text.
+//! Helpers shared by the tutor's integration tests and benchmarks: the app over the
+//! reference lesson with a progress file of its own, keys in the replay syntax, screens
+//! as text.
 
 #![allow(dead_code)]
 
@@ -44,6 +45,13 @@ pub fn config() -> Config {
         fps: 30,
         background: Background::Dark,
     }
+}
+
+/// A new directory under `dir`, for one app's progress file.
+pub fn numbered(dir: &Path) -> PathBuf {
+    tempfile::tempdir_in(dir)
+        .expect("a temporary directory")
+        .keep()
 }
 
 /// The app over `courses` with its progress in `progress`.
