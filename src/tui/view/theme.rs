@@ -169,43 +169,30 @@ mod tests {
     use super::*;
 
     #[test]
-    fn on_light_every_colour_is_a_dark_one() {
-        let all = [
-            Color::Reset,
-            Color::Black,
-            Color::Red,
-            Color::Green,
-            Color::Yellow,
-            Color::Blue,
-            Color::Magenta,
-            Color::Cyan,
-            Color::Gray,
-            Color::DarkGray,
-            Color::LightRed,
-            Color::LightGreen,
-            Color::LightYellow,
-            Color::LightBlue,
-            Color::LightMagenta,
-            Color::LightCyan,
-            Color::White,
+    fn on_light_the_faint_colours_are_replaced_and_the_rest_kept() {
+        use Color::*;
+        let reads_on_white = [Reset, Black, Red, Green, Yellow, Blue, Magenta, DarkGray];
+        for c in reads_on_white {
+            assert_eq!(on_light(c), c);
+        }
+        let faint = [
+            Cyan,
+            Gray,
+            White,
+            LightRed,
+            LightGreen,
+            LightYellow,
+            LightBlue,
+            LightMagenta,
+            LightCyan,
         ];
-        let reads_on_white = [
-            Color::Reset,
-            Color::Black,
-            Color::Red,
-            Color::Green,
-            Color::Yellow,
-            Color::Blue,
-            Color::Magenta,
-            Color::DarkGray,
-        ];
-        for c in all {
+        for c in faint {
             assert!(
                 reads_on_white.contains(&on_light(c)),
                 "{c:?} → {:?}",
                 on_light(c)
             );
         }
-        assert_eq!(on_light(Color::Cyan), Color::Blue);
+        assert_eq!(on_light(Cyan), Blue);
     }
 }
