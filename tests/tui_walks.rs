@@ -390,3 +390,21 @@ fn turning_a_parameter_never_moves_the_panels() {
         "only {steps_turned} steps have a parameter to turn"
     );
 }
+
+/// Ctrl-L asks the terminal for a whole new screen (the runtime clears it first) and
+/// changes nothing on it: the notice and the highlights of the last keystroke stay.
+#[test]
+fn ctrl_l_redraws_the_same_screen() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut app = common::app(&dir.path().join("p.toml"));
+    common::keys(&mut app, "Enter n l");
+    // Typing an answer, too: Ctrl-L is not a character to type.
+    for script in ["", "Enter 1"] {
+        common::keys(&mut app, script);
+        let before = common::screen(&app, 80, 24);
+        app.full_redraw = false;
+        common::keys(&mut app, "<C-l>");
+        assert!(app.full_redraw, "after {script:?}");
+        assert_eq!(common::screen(&app, 80, 24), before, "after {script:?}");
+    }
+}

@@ -8,6 +8,9 @@ use super::editor::EditOp;
 pub enum Action {
     /// Save and leave the tutor.
     Quit,
+    /// Clear the terminal and draw the whole screen again (after line noise or another
+    /// program wrote over it).
+    Redraw,
     /// Close the overlay, leave the answer, or go back to the lesson map.
     Back,
     /// Show the keys of the current context.
@@ -108,4 +111,6 @@ pub enum Effect {
     Save,
     /// The tutor should end.
     Quit,
+    /// The terminal should be cleared and the whole screen drawn again.
+    Redraw,
 }

@@ -165,6 +165,8 @@ pub struct App {
     pub calculations: History,
     /// The tutor should end.
     pub quit: bool,
+    /// The next draw should clear the terminal and write the whole screen (Ctrl-L).
+    pub full_redraw: bool,
 }
 
 impl App {
@@ -196,6 +198,7 @@ impl App {
             answers: History::default(),
             calculations: History::default(),
             quit: false,
+            full_redraw: false,
         }
     }
 

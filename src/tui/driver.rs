@@ -49,6 +49,7 @@ pub fn apply(app: &mut App, effects: &[Effect]) {
         match e {
             Effect::Save => save(app),
             Effect::Quit => app.quit = true,
+            Effect::Redraw => app.full_redraw = true,
         }
     }
 }

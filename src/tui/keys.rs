@@ -158,7 +158,14 @@ use KeyCode::{
     Up,
 };
 
-const GLOBAL: &[Binding] = &[bind(&[ctrl('c')], Action::Quit, "save and quit")];
+const GLOBAL: &[Binding] = &[
+    bind(&[ctrl('c')], Action::Quit, "save and quit"),
+    bind(
+        &[ctrl('l')],
+        Action::Redraw,
+        "draw the whole screen again (if it looks garbled)",
+    ),
+];
 
 const MAP: &[Binding] = &[
     bind(&[key(Up), ch('k')], Action::Select(-1), "previous lesson"),

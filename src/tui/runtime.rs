@@ -63,7 +63,11 @@ fn restore() {
 /// The tutor's terminal: crossterm on stdout, with short unchanged gaps written, not jumped.
 type Screen = Terminal<GapFilling<CrosstermBackend<Stdout>>>;
 
-fn draw_frame(terminal: &mut Screen, app: &App) -> io::Result<()> {
+/// Draws a frame; after Ctrl-L, on a cleared terminal, every cell written anew.
+fn draw_frame(terminal: &mut Screen, app: &mut App) -> io::Result<()> {
+    if std::mem::take(&mut app.full_redraw) {
+        terminal.clear()?;
+    }
     queue!(terminal.backend_mut(), BeginSynchronizedUpdate)?;
     terminal.draw(|f| draw(app, f))?;
     execute!(terminal.backend_mut(), EndSynchronizedUpdate)
@@ -126,7 +130,7 @@ pub fn run(mut app: App) -> u8 {
     }
 
     let mut code = 0;
-    let mut gone = draw_frame(&mut terminal, &app).is_err();
+    let mut gone = draw_frame(&mut terminal, &mut app).is_err();
     let frame = Duration::from_secs(1) / app.config.fps.max(1);
     // When the next frame is due, while the explorer plays.
     let mut next_frame: Option<Instant> = None;
@@ -143,7 +147,7 @@ pub fn run(mut app: App) -> u8 {
         match msg {
             Ok(Msg::Input(e)) => {
                 if handle(&mut app, e) && !app.quit {
-                    gone = draw_frame(&mut terminal, &app).is_err();
+                    gone = draw_frame(&mut terminal, &mut app).is_err();
                 }
             }
             Ok(Msg::Signal(s)) => {
@@ -159,7 +163,7 @@ pub fn run(mut app: App) -> u8 {
                     if next < now { now + frame } else { next }
                 });
                 if tick(&mut app) {
-                    gone = draw_frame(&mut terminal, &app).is_err();
+                    gone = draw_frame(&mut terminal, &mut app).is_err();
                 }
             }
             Ok(Msg::InputGone) | Err(RecvTimeoutError::Disconnected) => gone = true,

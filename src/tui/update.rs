@@ -1,5 +1,5 @@
 //! The one place the state changes: `update(app, action)` applies an action and returns
-//! the effects the outside world must carry out (save the progress file, quit). It does
+//! the effects the outside world must carry out (save the progress file, quit, redraw). It does
 //! no I/O itself, so tests drive it with plain lists of actions.
 
 mod answer;
@@ -18,6 +18,11 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     if action == Action::Tick {
         // A frame of animation, not a keystroke: notices and highlights stay.
         explorer::tick(app);
+        return fx;
+    }
+    if action == Action::Redraw {
+        // The same screen again, notices and highlights included.
+        fx.push(Effect::Redraw);
         return fx;
     }
     app.notice = None;
