@@ -73,20 +73,25 @@ fn draw_frame(terminal: &mut Screen, app: &mut App) -> io::Result<()> {
     execute!(terminal.backend_mut(), EndSynchronizedUpdate)
 }
 
-/// Runs the tutor until the student quits, a signal arrives or the terminal goes away.
-/// Returns the exit code: 0, or 128 + the signal's number.
-pub fn run(mut app: App) -> u8 {
-    let path = app.store.path().display().to_string();
-    let hook_path = path.clone();
+/// On a panic: the terminal restored (raw mode off, the main screen back, the cursor
+/// shown), then a short report on stderr saying where the progress is.
+pub fn install_panic_hook(progress_path: String) {
     std::panic::set_hook(Box::new(move |info| {
         restore();
         let _ = writeln!(
             io::stderr(),
             "gimbal stopped because of a bug: {info}\n\
-             Your progress up to your last action is saved in {hook_path}.\n\
+             Your progress up to your last action is saved in {progress_path}.\n\
              Please report this with what you were doing."
         );
     }));
+}
+
+/// Runs the tutor until the student quits, a signal arrives or the terminal goes away.
+/// Returns the exit code: 0, or 128 + the signal's number.
+pub fn run(mut app: App) -> u8 {
+    let path = app.store.path().display().to_string();
+    install_panic_hook(path.clone());
 
     if let Err(e) = setup() {
         restore();
