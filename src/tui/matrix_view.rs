@@ -59,16 +59,9 @@ pub fn highlight_style(colors: bool) -> Style {
     }
 }
 
-/// Each entry's text length with room for a sign: `-0.5` is 4, `0.5` also 4.
-pub fn signed_widths(value: &Value) -> Vec<usize> {
-    value
-        .entries()
-        .iter()
-        .map(|e| {
-            let t = e.text();
-            t.len() + usize::from(!t.starts_with('-'))
-        })
-        .collect()
+/// Each entry's text length: `-0.500` is 6, `0.500` is 5.
+pub fn text_widths(value: &Value) -> Vec<usize> {
+    value.entries().iter().map(|e| e.text().len()).collect()
 }
 
 /// Space between the columns of a grid.
@@ -99,6 +92,13 @@ impl<'a> MatrixView<'a> {
     /// The panel as lines, for a paragraph or for [`Widget::render`]. The label
     /// (`label = `) stands on the middle row of a grid; the other rows are indented to match.
     pub fn lines(&self) -> Vec<Line<'static>> {
+        self.lines_in(&[])
+    }
+
+    /// The lines with entry `i` at least `widths[i]` cells wide (right-aligned): given the
+    /// widest each entry gets as the parameters turn (see `tui::reach`), the columns keep
+    /// their places while the numbers change.
+    pub fn lines_in(&self, widths: &[usize]) -> Vec<Line<'static>> {
         let entries = self.value.entries();
         let changed = self.value.changed_entries(self.previous);
         let highlight = highlight_style(self.colors);
@@ -109,7 +109,14 @@ impl<'a> MatrixView<'a> {
                 Span::raw(text)
             }
         };
-        let texts: Vec<String> = entries.iter().map(Entry::text).collect();
+        let texts: Vec<String> = entries
+            .iter()
+            .enumerate()
+            .map(|(i, e)| {
+                let w = widths.get(i).copied().unwrap_or(0);
+                format!("{:>w$}", e.text())
+            })
+            .collect();
         self.lines_of(texts, &span)
     }
 
@@ -173,23 +180,23 @@ impl<'a> MatrixView<'a> {
         }
     }
 
-    /// The widest the panel gets as its entries change, in cells: its width with every
-    /// entry given a `-` if it has none, and at least as wide as `reached` says (the widest
-    /// each entry was seen, see [`signed_widths`]). The layout gives the panel this much,
-    /// so an entry gaining a minus sign or a digit never moves what stands beside it.
+    /// The widest the panel gets as its entries change, in cells: each entry as wide as
+    /// `reached` says (the widest it was seen, see [`text_widths`]) and as the entry now
+    /// with a `-` added. The layout gives the panel this much, so an entry gaining a minus
+    /// sign or a digit never moves what stands beside it.
     pub fn room(&self, reached: &[usize]) -> usize {
-        let texts = self
+        let widths: Vec<usize> = self
             .value
             .entries()
             .iter()
-            .zip(signed_widths(self.value))
+            .map(Entry::text)
             .enumerate()
-            .map(|(i, (e, w))| {
-                let w = w.max(reached.get(i).copied().unwrap_or(0));
-                format!("{:>w$}", e.text())
+            .map(|(i, t)| {
+                let signed = t.len() + usize::from(!t.starts_with('-'));
+                signed.max(reached.get(i).copied().unwrap_or(0))
             })
             .collect();
-        self.lines_of(texts, &|_, t| Span::raw(t))
+        self.lines_in(&widths)
             .iter()
             .map(Line::width)
             .max()

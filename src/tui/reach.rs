@@ -3,7 +3,7 @@
 //! `-9.000` stood never widens the values panel and moves the wireframe beside it.
 
 use super::course::Course;
-use super::matrix_view::signed_widths;
+use super::matrix_view::text_widths;
 use crate::expr::eval;
 use crate::lesson::context::param_env;
 use crate::lesson::schema::{Param, Step};
@@ -65,8 +65,8 @@ pub fn points(params: &[Param], start: &[f64], turned: &[usize]) -> Vec<Vec<f64>
     out
 }
 
-/// For each of the step's `show` values, the widest each of its entries gets (with room
-/// for a sign, see `signed_widths`) over the points where it evaluates.
+/// For each of the step's `show` values, the widest each of its entries gets (see
+/// `text_widths`) over the points where it evaluates.
 pub fn widths(course: &Course, step: &Step, points: &[Vec<f64>]) -> Vec<Vec<usize>> {
     let Ok(defs) = &course.defs else {
         return Vec::new();
@@ -82,7 +82,7 @@ pub fn widths(course: &Course, step: &Step, points: &[Vec<f64>]) -> Vec<Vec<usiz
             };
             for env in &envs {
                 let Ok(v) = eval(&expr, env) else { continue };
-                let w = signed_widths(&v);
+                let w = text_widths(&v);
                 if widest.len() < w.len() {
                     widest.resize(w.len(), 0);
                 }

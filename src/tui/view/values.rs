@@ -14,11 +14,13 @@ use crate::tui::live::LiveValue;
 use crate::tui::matrix_view::{Brackets, MatrixView};
 use crate::tui::symbolic;
 
-/// The lines of one value: numbers (with changes since `previous` highlighted), the
-/// symbolic form when asked and given, or why it cannot be computed.
+/// The lines of one value: numbers (with changes since `previous` highlighted, each entry
+/// as wide as it gets in `reached`), the symbolic form when asked and given, or why it
+/// cannot be computed.
 pub fn value_lines(
     v: &LiveValue,
     previous: Option<&Value>,
+    reached: &[usize],
     symbolic_form: bool,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
@@ -42,7 +44,7 @@ pub fn value_lines(
             .collect();
     }
     match &v.value {
-        Ok(shown) => matrix_view(&label, shown, previous, theme).lines(),
+        Ok(shown) => matrix_view(&label, shown, previous, theme).lines_in(reached),
         Err(e) => vec![Line::from(vec![
             Span::raw(format!("{label} = ")),
             Span::styled(
@@ -77,7 +79,7 @@ fn matrix_view<'a>(
 fn value_room(v: &LiveValue, reached: &[usize], symbolic_form: bool, theme: &Theme) -> usize {
     match (&v.value, symbolic_form && v.symbolic.is_some()) {
         (Ok(shown), false) => matrix_view(&theme.text(&v.label), shown, None, theme).room(reached),
-        _ => value_lines(v, None, symbolic_form, theme)
+        _ => value_lines(v, None, reached, symbolic_form, theme)
             .iter()
             .map(Line::width)
             .max()
@@ -110,7 +112,7 @@ pub fn height(view: &LessonView, theme: &Theme) -> u16 {
         .live
         .values
         .iter()
-        .map(|v| value_lines(v, None, view.symbolic, theme).len())
+        .map(|v| value_lines(v, None, &[], view.symbolic, theme).len())
         .sum();
     u16::try_from(1 + rows + view.live.values.len() - 1).unwrap_or(u16::MAX)
 }
@@ -135,6 +137,7 @@ pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
         let lines = value_lines(
             v,
             view.previous.get(i).and_then(Option::as_ref),
+            view.reach.get(i).map_or(&[][..], Vec::as_slice),
             view.symbolic,
             theme,
         );
