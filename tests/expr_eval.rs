@@ -65,6 +65,15 @@ fn trig_and_scalar_functions() {
     );
     assert_eq!(val("2 ≤ 1"), Value::Bool(false));
     assert_eq!(val("3 ≥ 2"), Value::Bool(true));
+    // Not equal: the negation of `==`, with the same tolerance and types.
+    holds("rot_x(30deg) * rot_y(30deg) != rot_y(30deg) * rot_x(30deg)");
+    holds("quat(1, 0, 0, 0) * quat(0, 1, 0, 0) ≠ quat(0, 1, 0, 0) * quat(1, 0, 0, 0)");
+    assert_eq!(
+        val("0.1 + 0.2 != 0.3"),
+        Value::Bool(false),
+        "rounding is not a difference"
+    );
+    assert_eq!(val("[1, 2, 3] != [1, 2, 4]"), Value::Bool(true));
     holds("log(exp(2)) == 2");
 }
 

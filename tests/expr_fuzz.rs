@@ -67,7 +67,7 @@ fn token() -> BoxedStrategy<String> {
         1 => "[0-9]{0,2}\\.[0-9]{0,2}",
         1 => "[0-9]{1,2}[eE][+-]?[0-9]{0,3}",
         1 => select(vec!["deg", "°", "1e308", "1e-320", "0", "0.0"]).prop_map(String::from),
-        3 => select(vec!["+", "-", "*", "/", "^", "==", "=", "−", "·", "×"]).prop_map(String::from),
+        3 => select(vec!["+", "-", "*", "/", "^", "==", "=", "!=", "!", "≠", "−", "·", "×"]).prop_map(String::from),
         3 => select(vec!["(", ")", "[", "]", ",", "."]).prop_map(String::from),
         3 => select(function_names()).prop_map(String::from),
         3 => select(VARIABLES.to_vec()).prop_map(String::from),
@@ -117,7 +117,7 @@ fn expression() -> BoxedStrategy<String> {
         prop_oneof![
             4 => (
                 inner.clone(),
-                select(vec!["+", "-", "*", "/", "^", "=="]),
+                select(vec!["+", "-", "*", "/", "^", "==", "!="]),
                 inner.clone()
             )
                 .prop_map(|(a, op, b)| format!("{a} {op} {b}")),

@@ -349,6 +349,15 @@ fn cases() -> Vec<Case> {
             "'===' is not an operator here; write '==' to compare",
             "===",
         ),
+        err_at(
+            "!a",
+            "'!' is not an operator here; write '!=' for 'differs from'",
+            "!",
+        ),
+        err(
+            "a != b != c",
+            "'!=' cannot be chained; compare two sides only",
+        ),
         err(
             "a == b == c",
             "'==' cannot be chained; compare two sides only",

@@ -244,21 +244,27 @@ proptest! {
 }
 
 /// The explorer playing for two seconds, and then the lesson map and a lesson step: the
-/// same screen after every frame, in fewer bytes.
+/// same screen after every frame, in fewer bytes; in Unicode with colours at two sizes,
+/// and in ASCII without colours (`--ascii`, `NO_COLOR`).
 #[test]
 fn the_tutor_draws_the_same_screens_in_fewer_bytes() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/explorer.toml");
-    for (w, h) in [(80, 24), (120, 40)] {
-        let (store, _) = Store::open(dir.path().join(format!("p{w}.toml"))).expect("opens");
-        let mut app = App::new(
-            load(Some(&path)).0,
-            Vec::new(),
-            store,
-            None,
-            common::config(),
-        );
+    let ascii_no_colour = gimbal::tui::app::Config {
+        glyphs: gimbal::tui::formula::Glyphs::Ascii,
+        wireframe: gimbal::tui::wireframe::Mode::Ascii,
+        colors: false,
+        ..common::config()
+    };
+    let runs = [
+        ((80, 24), common::config()),
+        ((120, 40), common::config()),
+        ((80, 24), ascii_no_colour),
+    ];
+    for (i, ((w, h), config)) in runs.into_iter().enumerate() {
+        let (store, _) = Store::open(dir.path().join(format!("p{i}.toml"))).expect("opens");
+        let mut app = App::new(load(Some(&path)).0, Vec::new(), store, None, config);
         let (mut plain, mut filled) = pair(w, h);
         let mut actions = vec![Action::Open, Action::Play];
         actions.extend(std::iter::repeat_n(Action::Tick, 60));

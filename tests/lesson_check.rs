@@ -176,7 +176,7 @@ fn a_claim_must_be_a_comparison_and_may_be_an_inequality() {
     );
     assert_eq!(
         check("1 + 1"),
-        vec!["step 'first' claim 1: a claim is an equation `lhs == rhs` or an inequality (`<`, `<=`, `>`, `>=`)".to_string()]
+        vec!["step 'first' claim 1: a claim is an equation `lhs == rhs` or an inequality (`!=`, `<`, `<=`, `>`, `>=`)".to_string()]
     );
     let wrong = check("cos(t) > 1");
     assert_eq!(wrong.len(), 1);

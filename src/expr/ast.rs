@@ -11,6 +11,8 @@ pub enum BinOp {
     Pow,
     /// `==`: equal within tolerance.
     Eq,
+    /// `!=`: not equal within tolerance (`a != b` is `not (a == b)`).
+    NotEq,
     /// `<`, `<=`, `>`, `>=` between numbers, within tolerance: `a <= b` holds when a is at
     /// most b up to rounding, `a < b` when a is below b by more than rounding.
     Less,
@@ -20,11 +22,16 @@ pub enum BinOp {
 }
 
 impl BinOp {
-    /// True for `==` and the four orderings: the operators of a claim.
+    /// True for `==`, `!=` and the four orderings: the operators of a claim.
     pub fn is_comparison(self) -> bool {
         matches!(
             self,
-            BinOp::Eq | BinOp::Less | BinOp::LessEq | BinOp::Greater | BinOp::GreaterEq
+            BinOp::Eq
+                | BinOp::NotEq
+                | BinOp::Less
+                | BinOp::LessEq
+                | BinOp::Greater
+                | BinOp::GreaterEq
         )
     }
 
@@ -36,6 +43,7 @@ impl BinOp {
             BinOp::Div => "/",
             BinOp::Pow => "^",
             BinOp::Eq => "==",
+            BinOp::NotEq => "!=",
             BinOp::Less => "<",
             BinOp::LessEq => "<=",
             BinOp::Greater => ">",

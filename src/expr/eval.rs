@@ -428,11 +428,12 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
             )),
         },
         BinOp::Pow => power(a, b),
-        BinOp::Eq => {
+        BinOp::Eq | BinOp::NotEq => {
             if a.ty() != b.ty() {
                 return Err(format!("cannot compare {ta} with {tb}"));
             }
-            Ok(Bool(a.approx_eq(&b, REL_TOL, ABS_TOL)))
+            let equal = a.approx_eq(&b, REL_TOL, ABS_TOL);
+            Ok(Bool(if op == BinOp::Eq { equal } else { !equal }))
         }
         BinOp::Less | BinOp::LessEq | BinOp::Greater | BinOp::GreaterEq => {
             let (Scalar(x), Scalar(y)) = (a, b) else {

@@ -29,6 +29,8 @@ pub enum Tok {
     Comma,
     Dot,
     EqEq,
+    /// `!=` (or `≠`).
+    NotEq,
     /// `<`, `<=` (or `≤`), `>`, `>=` (or `≥`): comparisons of two numbers.
     Less,
     LessEq,
@@ -54,6 +56,7 @@ impl Tok {
             Tok::Comma => "','".into(),
             Tok::Dot => "'.'".into(),
             Tok::EqEq => "'=='".into(),
+            Tok::NotEq => "'!='".into(),
             Tok::Less => "'<'".into(),
             Tok::LessEq => "'<='".into(),
             Tok::Greater => "'>'".into(),
@@ -135,6 +138,22 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
             ']' => single(Tok::RBracket),
             ',' => single(Tok::Comma),
             '≤' => single(Tok::LessEq),
+            '≠' => single(Tok::NotEq),
+            '!' => {
+                chars.next();
+                if chars.peek().map(|&(_, c)| c) != Some('=') {
+                    return Err(ExprError::new(
+                        "'!' is not an operator here; write '!=' for 'differs from'",
+                        Span::new(i, i + 1),
+                    ));
+                }
+                chars.next();
+                out.push(Token {
+                    tok: Tok::NotEq,
+                    span: Span::new(i, i + 2),
+                });
+                continue;
+            }
             '≥' => single(Tok::GreaterEq),
             '<' | '>' => {
                 chars.next();

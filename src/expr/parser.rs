@@ -210,6 +210,7 @@ impl Parser<'_> {
                     | Tok::RBracket
                     | Tok::Comma
                     | Tok::EqEq
+                    | Tok::NotEq
                     | Tok::Less
                     | Tok::LessEq
                     | Tok::Greater
@@ -497,6 +498,7 @@ fn is_function_name(name: &str) -> bool {
 fn comparison(t: &Tok) -> Option<BinOp> {
     Some(match t {
         Tok::EqEq => BinOp::Eq,
+        Tok::NotEq => BinOp::NotEq,
         Tok::Less => BinOp::Less,
         Tok::LessEq => BinOp::LessEq,
         Tok::Greater => BinOp::Greater,

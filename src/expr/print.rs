@@ -54,7 +54,7 @@ pub fn print(e: &Expr) -> String {
                 BinOp::Pow => (p + 1, p - 1), // right-associative; -x as exponent is fine
                 // `==` does not chain: both sides of a comparison in a comparison keep
                 // their parentheses.
-                BinOp::Eq => (p + 1, p + 1),
+                BinOp::Eq | BinOp::NotEq => (p + 1, p + 1),
                 // Left-associative: a right operand of the same precedence keeps its
                 // parentheses, so `a * (b * c)` is not echoed as `(a * b) * c` (which
                 // rounds differently, and fails differently for `v * (M * v)`).

@@ -250,7 +250,8 @@ fn explorer_model() -> String {
     "letter_f".into()
 }
 
-/// A statement `lhs == rhs` that `gimbal check` proves at random samples.
+/// A comparison that `gimbal check` proves at random samples: `lhs == rhs`, or `!=`, `<`,
+/// `<=`, `>`, `>=` (an inequality holds up to rounding).
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Claim {

@@ -264,6 +264,14 @@ impl Printer {
                     self.wrap(b, 2)
                 )
             }
+            BinOp::NotEq => {
+                format!(
+                    "{} {} {}",
+                    self.wrap(a, 2),
+                    self.pick("≠", "!="),
+                    self.wrap(b, 2)
+                )
+            }
         }
     }
 

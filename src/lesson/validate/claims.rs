@@ -8,7 +8,7 @@ use crate::lesson::formula::Formula;
 
 /// What a claim must look like.
 const CLAIM_SHAPE: &str =
-    "a claim is an equation `lhs == rhs` or an inequality (`<`, `<=`, `>`, `>=`)";
+    "a claim is an equation `lhs == rhs` or an inequality (`!=`, `<`, `<=`, `>`, `>=`)";
 
 impl Checker<'_> {
     /// A claim is `lhs == rhs` and holds at every one of ≥ 32 samples of params and vars.
