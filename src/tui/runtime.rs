@@ -17,6 +17,7 @@ use crossterm::terminal::{
 use crossterm::{cursor, execute, queue};
 use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
+use ratatui::layout::Rect;
 use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
 use signal_hook::iterator::Signals;
 
@@ -63,10 +64,13 @@ fn restore() {
 /// The tutor's terminal: crossterm on stdout, with short unchanged gaps written, not jumped.
 type Screen = Terminal<GapFilling<CrosstermBackend<Stdout>>>;
 
-/// Draws a frame; after Ctrl-L, on a cleared terminal, every cell written anew.
+/// Draws a frame; after Ctrl-L, on a cleared terminal, every cell written anew. (Not
+/// `Terminal::clear`: it asks the terminal where the cursor is, and the reply would wait
+/// behind the input thread's blocking read until the next key.)
 fn draw_frame(terminal: &mut Screen, app: &mut App) -> io::Result<()> {
     if std::mem::take(&mut app.full_redraw) {
-        terminal.clear()?;
+        let size = terminal.size()?;
+        terminal.resize(Rect::new(0, 0, size.width, size.height))?;
     }
     queue!(terminal.backend_mut(), BeginSynchronizedUpdate)?;
     terminal.draw(|f| draw(app, f))?;
