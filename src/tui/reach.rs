@@ -37,8 +37,9 @@ fn sweep(p: &Param, start: f64) -> Vec<f64> {
 pub fn points(params: &[Param], start: &[f64], turned: &[usize]) -> Vec<Vec<f64>> {
     let mut out = Vec::new();
     for &i in turned {
-        let Some(p) = params.get(i) else { continue };
-        let from = start.get(i).copied().unwrap_or(p.value);
+        let (Some(p), Some(&from)) = (params.get(i), start.get(i)) else {
+            continue;
+        };
         for v in sweep(p, from) {
             let mut at = start.to_vec();
             at[i] = v;
