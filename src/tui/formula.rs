@@ -245,30 +245,24 @@ impl Printer {
                 self.pick("−", "-"),
                 self.wrap(b, p + 1)
             ),
-            BinOp::Eq => format!("{} = {}", self.wrap(a, 2), self.wrap(b, 2)),
-            BinOp::Less => format!("{} < {}", self.wrap(a, 2), self.wrap(b, 2)),
-            BinOp::Greater => format!("{} > {}", self.wrap(a, 2), self.wrap(b, 2)),
-            BinOp::LessEq => {
+            BinOp::Eq
+            | BinOp::NotEq
+            | BinOp::Less
+            | BinOp::Greater
+            | BinOp::LessEq
+            | BinOp::GreaterEq => {
+                let (unicode, ascii) = match op {
+                    BinOp::Eq => ("=", "="),
+                    BinOp::NotEq => ("≠", "!="),
+                    BinOp::Less => ("<", "<"),
+                    BinOp::Greater => (">", ">"),
+                    BinOp::LessEq => ("≤", "<="),
+                    _ => ("≥", ">="),
+                };
                 format!(
                     "{} {} {}",
                     self.wrap(a, 2),
-                    self.pick("≤", "<="),
-                    self.wrap(b, 2)
-                )
-            }
-            BinOp::GreaterEq => {
-                format!(
-                    "{} {} {}",
-                    self.wrap(a, 2),
-                    self.pick("≥", ">="),
-                    self.wrap(b, 2)
-                )
-            }
-            BinOp::NotEq => {
-                format!(
-                    "{} {} {}",
-                    self.wrap(a, 2),
-                    self.pick("≠", "!="),
+                    self.pick(unicode, ascii),
                     self.wrap(b, 2)
                 )
             }
