@@ -315,6 +315,8 @@ mod tests {
         assert_eq!(uni("transpose(R) * R"), "Rᵀ·R");
         assert_eq!(uni("norm(v) + abs(x)"), "‖v‖ + |x|");
         assert_eq!(uni("a == b"), "a = b");
+        assert_eq!(uni("p*q != q*p"), "p·q ≠ q·p");
+        assert_eq!(uni("a <= b"), "a ≤ b");
         assert_eq!(uni("a - (b - c)"), "a − (b − c)");
         assert_eq!(uni("x^n"), "xⁿ");
     }
@@ -334,6 +336,8 @@ mod tests {
         assert_eq!(ascii("x^2 + sqrt(y)"), "x^2 + sqrt(y)");
         assert_eq!(ascii("inverse(R)"), "R^-1");
         assert_eq!(ascii("2*theta"), "2*theta");
+        assert_eq!(ascii("a != b"), "a != b");
+        assert_eq!(ascii("a >= b"), "a >= b");
     }
 
     #[test]
