@@ -6,16 +6,22 @@ use std::path::Path;
 
 fn main() {
     println!("cargo:rerun-if-changed=lessons");
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("lessons");
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .map(|entries| {
-            entries
-                .filter_map(Result::ok)
-                .filter_map(|e| e.file_name().into_string().ok())
-                .filter(|n| n.ends_with(".toml"))
-                .collect()
-        })
-        .unwrap_or_default();
+    // Read when the script runs, not when it was compiled: cargo may reuse a compiled
+    // build script for a checkout in another directory (a shared target directory).
+    let manifest = std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR");
+    let dir = Path::new(&manifest).join("lessons");
+    let entries = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("cannot read the lessons in {}: {e}", dir.display()));
+    let mut names: Vec<String> = entries
+        .filter_map(Result::ok)
+        .filter_map(|e| e.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".toml"))
+        .collect();
+    assert!(
+        !names.is_empty(),
+        "no lessons/*.toml in {}: the tutor would ship without lessons",
+        dir.display()
+    );
     names.sort();
     let mut code = String::from("pub static LESSONS: &[(&str, &str)] = &[\n");
     for n in &names {

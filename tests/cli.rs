@@ -130,11 +130,28 @@ fn judge_reports_verdict_interpretation_and_diagnosis() {
 fn check_and_test_pass_on_the_shipped_lessons() {
     let o = gimbal(&["check"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(stdout(&o).trim(), "18 lessons checked, no problems");
     let o = gimbal(&["test"]);
     assert!(o.status.success());
     let out = stdout(&o);
     let last = out.lines().last().unwrap();
     assert!(last.ends_with(" passed, 0 failed"), "{last}");
+}
+
+/// A CI step pointed at no lessons (an empty directory, a wrong path) fails: it must not
+/// pass on nothing.
+#[test]
+fn check_and_test_fail_when_there_are_no_lessons() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let empty = dir.path().display().to_string();
+    for command in ["check", "test"] {
+        let o = gimbal(&[command, &empty]);
+        assert_eq!(o.status.code(), Some(1), "{command}");
+        assert_eq!(
+            String::from_utf8_lossy(&o.stderr).trim(),
+            "gimbal: no lessons found in the paths given: nothing to check"
+        );
+    }
 }
 
 #[test]

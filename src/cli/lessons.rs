@@ -6,16 +6,28 @@ use std::process::ExitCode;
 
 use super::Format;
 use crate::lesson::load::{embedded, from_paths, parse_all};
-use crate::lesson::{Diagnostic, Source, report, runner, skeleton, validate};
+use crate::lesson::{Source, report, runner, skeleton, validate};
 
 /// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else the shipped ones.
-fn sources(paths: &[PathBuf], dir: Option<&Path>) -> Result<Vec<Source>, Diagnostic> {
-    if !paths.is_empty() {
-        from_paths(paths)
+/// The lessons to check or test; none at all is an error, so that a CI step that finds
+/// no lessons (a wrong path, an empty directory) fails instead of passing on nothing.
+fn sources(paths: &[PathBuf], dir: Option<&Path>) -> Result<Vec<Source>, String> {
+    let (found, place) = if !paths.is_empty() {
+        (from_paths(paths), "the paths given".to_string())
     } else if let Some(d) = dir {
-        from_paths(&[d.to_path_buf()])
+        (from_paths(&[d.to_path_buf()]), d.display().to_string())
     } else {
-        Ok(embedded())
+        (
+            Ok(embedded()),
+            "this build (no lessons were embedded)".to_string(),
+        )
+    };
+    match found {
+        Ok(s) if s.is_empty() => Err(format!(
+            "gimbal: no lessons found in {place}: nothing to check"
+        )),
+        Ok(s) => Ok(s),
+        Err(d) => Err(d.to_string()),
     }
 }
 
