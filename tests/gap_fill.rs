@@ -1,7 +1,7 @@
-//! `GapFilling` writes fewer bytes and the same screen: every draw, fed to a terminal
-//! emulator (vt100), leaves the screen exactly as plain `CrosstermBackend` leaves it —
-//! the same characters, and the same colours and attributes wherever they show (a blank's
-//! colour, bold, dim and italic do not).
+//! The tutor's backend (`GapFilling` over `ShortCodes`) writes fewer bytes and the same
+//! screen: every draw, fed to a terminal emulator (vt100), leaves the screen exactly as
+//! plain `CrosstermBackend` leaves it — the same characters, and the same colours and
+//! attributes wherever they show (a blank's colour, bold, dim and italic do not).
 
 mod common;
 
@@ -15,6 +15,7 @@ use gimbal::tui::app::App;
 use gimbal::tui::course::load;
 use gimbal::tui::driver::apply;
 use gimbal::tui::gap_fill::GapFilling;
+use gimbal::tui::short_codes::ShortCodes;
 use gimbal::tui::update::update;
 use gimbal::tui::view::draw;
 use proptest::prelude::*;
@@ -51,13 +52,12 @@ struct Emulated<B: Backend> {
 }
 
 impl<B: Backend> Emulated<B> {
-    fn new(make: impl FnOnce(CrosstermBackend<Sink>) -> B, w: u16, h: u16) -> Self {
+    fn new(make: impl FnOnce(Sink) -> B, w: u16, h: u16) -> Self {
         let sink = Sink::default();
         let options = TerminalOptions {
             viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
         };
-        let terminal = Terminal::with_options(make(CrosstermBackend::new(sink.clone())), options)
-            .expect("in memory");
+        let terminal = Terminal::with_options(make(sink.clone()), options).expect("in memory");
         Emulated {
             terminal,
             sink,
@@ -161,12 +161,12 @@ fn same_screen(
 }
 
 type Plain = Emulated<CrosstermBackend<Sink>>;
-type Filled = Emulated<GapFilling<CrosstermBackend<Sink>>>;
+type Filled = Emulated<GapFilling<ShortCodes<Sink>>>;
 
 fn pair(w: u16, h: u16) -> (Plain, Filled) {
     (
-        Emulated::new(|b| b, w, h),
-        Emulated::new(GapFilling::new, w, h),
+        Emulated::new(CrosstermBackend::new, w, h),
+        Emulated::new(|sink| GapFilling::new(ShortCodes::new(sink)), w, h),
     )
 }
 

@@ -1,5 +1,5 @@
 //! Counting the bytes a draw writes to a terminal, through ratatui's real
-//! `CrosstermBackend` writing into memory — wrapped in `GapFilling` as the tutor draws,
+//! backends writing into memory — `GapFilling` over `ShortCodes` as the tutor draws,
 //! or plain for comparison. Shared by the tutor and explorer benchmarks.
 
 use std::cell::Cell;
@@ -12,6 +12,7 @@ use gimbal::tui::action::Action;
 use gimbal::tui::app::App;
 use gimbal::tui::driver::apply;
 use gimbal::tui::gap_fill::GapFilling;
+use gimbal::tui::short_codes::ShortCodes;
 use gimbal::tui::update::update;
 use gimbal::tui::view::draw;
 use ratatui::backend::{Backend, CrosstermBackend};
@@ -39,32 +40,28 @@ impl Write for Sink {
 }
 
 /// The tutor's backend, writing into memory.
-pub type TutorBackend = GapFilling<CrosstermBackend<Sink>>;
+pub type TutorBackend = GapFilling<ShortCodes<Sink>>;
 pub type ByteTerminal<B = TutorBackend> = (Terminal<B>, Rc<Cell<usize>>);
 
-fn terminal<B: Backend>(
-    w: u16,
-    h: u16,
-    make: impl FnOnce(CrosstermBackend<Sink>) -> B,
-) -> ByteTerminal<B> {
+fn terminal<B: Backend>(w: u16, h: u16, make: impl FnOnce(Sink) -> B) -> ByteTerminal<B> {
     let options = TerminalOptions {
         viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
     };
     let sink = Sink::default();
     let written = sink.written.clone();
-    let t = Terminal::with_options(make(CrosstermBackend::new(sink)), options)
+    let t = Terminal::with_options(make(sink), options)
         .unwrap_or_else(|_| panic!("a terminal in memory"));
     (t, written)
 }
 
 /// A terminal in memory drawing as the tutor does.
 pub fn byte_terminal(w: u16, h: u16) -> ByteTerminal {
-    terminal(w, h, GapFilling::new)
+    terminal(w, h, |sink| GapFilling::new(ShortCodes::new(sink)))
 }
 
 /// A terminal in memory drawing through plain `CrosstermBackend`.
 pub fn plain_byte_terminal(w: u16, h: u16) -> ByteTerminal<CrosstermBackend<Sink>> {
-    terminal(w, h, |b| b)
+    terminal(w, h, CrosstermBackend::new)
 }
 
 /// Bytes of one draw as the tutor does it (inside a synchronized update).

@@ -1,8 +1,8 @@
 //! A backend wrapper that writes fewer bytes per update over slow links.
 //!
-//! ratatui sends the backend only the cells that changed; `CrosstermBackend` moves the
-//! cursor (`ESC [ row ; col H`, 6–10 bytes) before every cell that does not follow the
-//! last one written. When a number changes from `0.866` to `0.867`, or a Braille wireframe
+//! ratatui sends the backend only the cells that changed, and the cursor must move
+//! before every cell that does not follow the last one written (`ESC[nC` along a row,
+//! 3–5 bytes, see `ShortCodes`; `CrosstermBackend` writes `ESC[row;colH`, 6–10). When a number changes from `0.866` to `0.867`, or a Braille wireframe
 //! turns, the changed cells come in short runs with short unchanged gaps between them, and
 //! most of the bytes are cursor moves. This wrapper keeps a copy of what is on the screen
 //! (as ratatui believes it: blank after every clear, then every cell drawn) and, where a gap
@@ -63,10 +63,14 @@ impl Screen {
     }
 }
 
-/// Bytes of crossterm's `MoveTo(x, y)`: `ESC [ y+1 ; x+1 H`.
-fn move_bytes(x: u16, y: u16) -> usize {
-    let digits = |n: u32| n.to_string().len();
-    4 + digits(u32::from(y) + 1) + digits(u32::from(x) + 1)
+/// Bytes of the move over a gap of `cells` along a row, as `ShortCodes` writes it:
+/// `ESC[C`, or `ESC[nC`.
+fn move_bytes(cells: usize) -> usize {
+    if cells == 1 {
+        3
+    } else {
+        3 + cells.to_string().len()
+    }
 }
 
 /// A cell that takes exactly one column and is drawn as is.
@@ -98,12 +102,12 @@ fn as_written(cell: &Cell, last: &Cell) -> Cell {
 }
 
 /// Whether to write `gap` (the unchanged cells between `last`, written just before, and
-/// the next changed cell at `(to_x, y)`) rather than move the cursor over it: each cell
-/// one column wide and, as written, in `last`'s style, in fewer bytes than the move.
-fn worth_writing(last: &Cell, gap: &[&Cell], to_x: u16, y: u16) -> bool {
+/// the next changed cell) rather than move the cursor over it: each cell one column wide
+/// and, as written, in `last`'s style, in fewer bytes than the move.
+fn worth_writing(last: &Cell, gap: &[&Cell]) -> bool {
     let bytes: usize = gap.iter().map(|c| c.symbol().len()).sum();
     narrow(last)
-        && bytes < move_bytes(to_x, y)
+        && bytes < move_bytes(gap.len())
         && gap
             .iter()
             .all(|c| narrow(c) && as_written(c, last).style() == last.style())
@@ -122,7 +126,7 @@ fn gap_filled<'a>(
             && x > lx.saturating_add(1)
         {
             let gap: Vec<&Cell> = (lx + 1..x).map(|gx| screen.get(gx, y)).collect();
-            if worth_writing(last, &gap, x, y) {
+            if worth_writing(last, &gap) {
                 plan.extend((lx + 1..x).zip(gap).map(|(gx, c)| (gx, y, c)));
             }
         }
@@ -321,19 +325,22 @@ mod tests {
     }
 
     #[test]
-    fn a_move_is_four_bytes_and_the_digits() {
-        assert_eq!(move_bytes(0, 0), "\x1b[1;1H".len());
-        assert_eq!(move_bytes(119, 39), "\x1b[40;120H".len());
+    fn a_move_along_the_row_is_three_bytes_and_the_digits() {
+        assert_eq!(move_bytes(1), "\x1b[C".len());
+        assert_eq!(move_bytes(12), "\x1b[12C".len());
     }
 
     #[test]
     fn short_gaps_of_the_same_style_are_written() {
         let (a, b) = (cell("0"), cell("."));
-        assert!(worth_writing(&a, &[&b, &b], 10, 5));
-        // Three Braille cells are 9 bytes, more than `ESC[6;11H` (7).
+        assert!(worth_writing(&a, &[&b, &b, &b]));
+        assert!(
+            !worth_writing(&a, &[&b, &b, &b, &b]),
+            "4 bytes, and so is ESC[4C"
+        );
+        // One Braille cell is 3 bytes, as much as `ESC[C`.
         let braille = cell("⣿");
-        assert!(worth_writing(&a, &[&braille, &braille], 10, 5));
-        assert!(!worth_writing(&a, &[&braille, &braille, &braille], 10, 5));
+        assert!(!worth_writing(&a, &[&braille]));
     }
 
     #[test]
@@ -341,8 +348,8 @@ mod tests {
         let a = cell("0");
         let mut red = cell("1");
         red.set_style(Style::new().fg(Color::Red));
-        assert!(!worth_writing(&a, &[&red], 10, 5));
-        assert!(!worth_writing(&a, &[&cell("界")], 10, 5));
-        assert!(!worth_writing(&cell("界"), &[&a], 10, 5));
+        assert!(!worth_writing(&a, &[&red]));
+        assert!(!worth_writing(&a, &[&cell("界")]));
+        assert!(!worth_writing(&cell("界"), &[&a]));
     }
 }

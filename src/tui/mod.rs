@@ -22,6 +22,7 @@ pub mod reach;
 pub mod replay;
 pub mod runtime;
 pub mod session;
+pub mod short_codes;
 pub mod symbolic;
 pub mod update;
 pub mod view;

@@ -16,7 +16,6 @@ use crossterm::terminal::{
 };
 use crossterm::{cursor, execute, queue};
 use ratatui::Terminal;
-use ratatui::backend::CrosstermBackend;
 use ratatui::layout::Rect;
 use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
 use signal_hook::iterator::Signals;
@@ -25,6 +24,7 @@ use super::app::App;
 use super::caps::is_dumb;
 use super::driver::{handle, save, tick};
 use super::gap_fill::GapFilling;
+use super::short_codes::ShortCodes;
 use super::view::draw;
 
 /// Why the tutor cannot start in this terminal, if it cannot.
@@ -61,8 +61,9 @@ fn restore() {
     );
 }
 
-/// The tutor's terminal: crossterm on stdout, with short unchanged gaps written, not jumped.
-type Screen = Terminal<GapFilling<CrosstermBackend<Stdout>>>;
+/// The tutor's terminal: crossterm on stdout, with short unchanged gaps written, not
+/// jumped, and the shortest escape sequences.
+type Screen = Terminal<GapFilling<ShortCodes<Stdout>>>;
 
 /// Draws a frame; after Ctrl-L, on a cleared terminal, every cell written anew. (Not
 /// `Terminal::clear`: it asks the terminal where the cursor is, and the reply would wait
@@ -102,7 +103,7 @@ pub fn run(mut app: App) -> u8 {
         let _ = writeln!(io::stderr(), "gimbal: cannot set up the terminal: {e}");
         return 1;
     }
-    let mut terminal = match Terminal::new(GapFilling::new(CrosstermBackend::new(io::stdout()))) {
+    let mut terminal = match Terminal::new(GapFilling::new(ShortCodes::new(io::stdout()))) {
         Ok(t) => t,
         Err(e) => {
             restore();
