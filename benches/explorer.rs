@@ -73,7 +73,7 @@ fn keep_playing(app: &mut App) {
 fn bytes_per_frame() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     println!(
-        "bytes written per animation frame (tick + draw through CrosstermBackend into a Vec<u8>, {FRAMES} frames at 30 fps, 0.5 keys/s):"
+        "bytes written per animation frame (tick + draw through the tutor's backend into a Vec<u8>, {FRAMES} frames at 30 fps, 0.5 keys/s):"
     );
     let ticks = vec![Action::Tick; FRAMES];
     for place in [Place::Step, Place::Free] {

@@ -60,7 +60,7 @@ fn peak_rss_kib() -> Option<u64> {
 fn bytes_per_keystroke() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     println!(
-        "bytes written per θ keystroke (+15°, twelve, through CrosstermBackend into a Vec<u8>):"
+        "bytes written per θ keystroke (+15°, twelve, through the tutor's backend into a Vec<u8>):"
     );
     let turn = Action::Turn {
         dir: 1,
