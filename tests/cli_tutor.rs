@@ -106,6 +106,62 @@ fn replay_prints_the_final_screen() {
 }
 
 #[test]
+fn replay_opens_lessons_and_steps_by_id() {
+    let lessons = lesson();
+    let run = |keys: &str| {
+        gimbal(
+            &[
+                "--lessons",
+                &lessons,
+                "replay",
+                "--size",
+                "80x24",
+                "--keys",
+                "-",
+            ],
+            keys,
+        )
+    };
+    // By step id, by exercise id, and from inside another lesson's answer box.
+    for keys in [
+        "<open rotation-z/matrix>",
+        "<open rotation-z/rz-matrix>",
+        "<open rotation-z/angle> a \"1\" <open rotation-z/matrix>",
+    ] {
+        let out = run(keys);
+        assert!(out.status.success(), "{keys}: {}", text(&out.stderr));
+        let screen = text(&out.stdout);
+        assert!(
+            screen.contains("Step 2/5 · The matrix Rz(θ)"),
+            "{keys}: {screen}"
+        );
+    }
+    // Where the lesson was left, as Enter on the map.
+    let out = run("<open rotation-z>");
+    assert!(
+        text(&out.stdout).contains("Step 1/5"),
+        "{}",
+        text(&out.stdout)
+    );
+    // Unknown ids stop the replay with the closest ids.
+    for (keys, says) in [
+        (
+            "<open rotation-y>",
+            "no lesson 'rotation-y' (did you mean rotation-z?)",
+        ),
+        (
+            "<open rotation-z/matrx>",
+            "lesson 'rotation-z' has no step or exercise 'matrx' (did you mean matrix?)",
+        ),
+    ] {
+        let out = run(keys);
+        assert_eq!(out.status.code(), Some(1), "{keys}");
+        let err = text(&out.stderr);
+        assert!(err.contains(says) && err.contains(keys), "{keys}: {err}");
+    }
+}
+
+#[test]
 fn list_and_reset_use_the_progress_file() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let progress = dir.path().join("p.toml").display().to_string();

@@ -74,9 +74,58 @@ pub fn slerp_short(q1: DQuat, q2: DQuat, t: f64) -> MathResult<DQuat> {
 ///
 /// `squad(q1, q2, a1, a2, t) = slerp(slerp(q1, q2, t), slerp(a1, a2, t), 2t(1 − t))`.
 ///
-/// It passes through q1 at t = 0 and q2 at t = 1.
+/// It passes through q1 at t = 0 and q2 at t = 1. The keys' SLERP is the plain one (antipodal
+/// keys are an error, as for [`slerp`]); the two SLERPs that involve the tangents go through
+/// [`slerp_toward`] with the keys' sum as the direction, because keys that swing back and
+/// forth by half turns (`I, Rx(π), I, …`, which a student builds in a few key presses) give
+/// neighbouring tangents `a2 = −a1` exactly, and the tangents are not the student's to flip.
 pub fn squad(q1: DQuat, q2: DQuat, a1: DQuat, a2: DQuat, t: f64) -> MathResult<DQuat> {
-    slerp(slerp(q1, q2, t)?, slerp(a1, a2, t)?, squad_blend(t))
+    let (between_keys, between_tangents, blend) = squad_parts(q1, q2, a1, a2, t)?;
+    slerp_toward(between_keys, between_tangents, blend, add(q1, q2))
+}
+
+/// SQUAD's inner terms `(p, r, h)`: `p = slerp(q1, q2, t)`, `r = slerp(a1, a2, t)` (through
+/// [`slerp_toward`] the keys' sum when the tangents are antipodal) and `h = 2t(1 − t)`.
+pub fn squad_parts(
+    q1: DQuat,
+    q2: DQuat,
+    a1: DQuat,
+    a2: DQuat,
+    t: f64,
+) -> MathResult<(DQuat, DQuat, f64)> {
+    Ok((
+        slerp(q1, q2, t)?,
+        slerp_toward(a1, a2, t, add(q1, q2))?,
+        squad_blend(t),
+    ))
+}
+
+/// [`slerp`], except that antipodal ends (`q2 ≈ −q1`, where every great circle through q1
+/// reaches q2 and SLERP has no unique path) take the half circle through `toward`'s part
+/// orthogonal to q1, `u = (toward − (toward·q1) q1) / |…|`:
+///
+/// `normalize(cos(tπ) q1 + sin(tπ) u + t (q1 + q2))`,
+///
+/// which is q1 at t = 0 and exactly q2 at t = 1 (the last term is q2's rounding away from −q1).
+/// When `toward` is (nearly) parallel to q1, `u` is the fixed orthogonal `<−y, x, −w, z>` of q1.
+/// Used inside SQUAD, where the tangents follow from the keys and the keys' own plane is the
+/// natural choice (keys turning about x keep the path turning about x).
+pub fn slerp_toward(q1: DQuat, q2: DQuat, t: f64, toward: DQuat) -> MathResult<DQuat> {
+    match slerp(q1, q2, t) {
+        Err(MathError::AntipodalKeys { .. }) => {}
+        other => return other,
+    }
+    let across = add(toward, scale(q1, -dot(toward, q1)));
+    let u = if norm(across) > 1e-6 * norm(toward) {
+        normalize(across)?
+    } else {
+        DQuat::from_xyzw(-q1.y, q1.x, -q1.w, q1.z)
+    };
+    let (sin, cos) = (t * std::f64::consts::PI).sin_cos();
+    normalize(add(
+        add(scale(q1, cos), scale(u, sin)),
+        scale(add(q1, q2), t),
+    ))
 }
 
 /// The weight of SQUAD's outer SLERP, `h = 2t(1 − t)`: 0 at the keys, ½ halfway.
@@ -161,6 +210,57 @@ mod tests {
         assert!(q_close(lerp(q1, q2, 0.0), q1) && q_close(lerp(q1, q2, 1.0), q2));
         assert!((norm(nlerp(q1, q2, 0.5).unwrap()) - 1.0).abs() < 1e-15);
         assert!(nlerp(q1, neg(q1), 0.5).is_err());
+    }
+
+    #[test]
+    fn squad_joins_keys_that_swing_by_half_turns() {
+        // CI's failing chain (issue 13, 14b): I, Rx(π), −I, Rx(π) up to rounding. Aligned, the
+        // middle segment's tangents are exactly antipodal: a1 = i^(3/2), a2 = i^(−1/2).
+        let keys = [
+            DQuat::from_xyzw(0.0, 8.944833399007784e-12, 0.0, 1.0),
+            DQuat::from_xyzw(1.0, 0.0, 0.0, 6.123233995736766e-17),
+            DQuat::from_xyzw(-1.1668784136016363e-14, 0.0, 0.0, -1.0),
+            DQuat::from_xyzw(1.0, 0.0, 0.0, 6.123233995736766e-17),
+        ];
+        let aligned = align_hemispheres(&keys);
+        let a = squad_tangents(&aligned).unwrap();
+        assert!(norm(add(a[1], a[2])) < 1e-9, "antipodal tangents: {a:?}");
+        assert!(slerp(a[1], a[2], 0.5).is_err());
+        for k in 0..=20 {
+            let t = f64::from(k) / 20.0;
+            let q = squad(aligned[1], aligned[2], a[1], a[2], t).unwrap();
+            assert!((norm(q) - 1.0).abs() < 1e-12);
+            // The keys all turn about x: so does the path.
+            assert!(q.y.abs() < 1e-9 && q.z.abs() < 1e-9, "t = {t}: {q:?}");
+        }
+        assert!(q_close(
+            squad(aligned[1], aligned[2], a[1], a[2], 0.0).unwrap(),
+            aligned[1]
+        ));
+        assert!(q_close(
+            squad(aligned[1], aligned[2], a[1], a[2], 1.0).unwrap(),
+            aligned[2]
+        ));
+    }
+
+    #[test]
+    fn slerp_toward_is_slerp_unless_antipodal() {
+        let q1 = from_axis_angle(DVec3::new(1.0, 2.0, 3.0), 0.7).unwrap();
+        let q2 = from_axis_angle(DVec3::Y, 2.5).unwrap();
+        let toward = DQuat::from_xyzw(0.3, 0.1, -0.2, 0.9);
+        for t in [0.0, 0.4, 1.0] {
+            assert_eq!(
+                slerp_toward(q1, q2, t, toward).unwrap(),
+                slerp(q1, q2, t).unwrap()
+            );
+        }
+        // Antipodal, with `toward` parallel to q1: the fixed orthogonal is used.
+        let half = slerp_toward(q1, neg(q1), 0.5, q1).unwrap();
+        assert!(dot(half, q1).abs() < 1e-12 && (norm(half) - 1.0).abs() < 1e-12);
+        assert!(q_close(
+            slerp_toward(q1, neg(q1), 1.0, q1).unwrap(),
+            neg(q1)
+        ));
     }
 
     #[test]

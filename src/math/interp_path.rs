@@ -12,7 +12,7 @@ use glam::DQuat;
 use super::error::{MathError, MathResult, ZERO_LENGTH};
 use super::interp::{
     SLERP_PARALLEL_SIN, align_hemispheres, angle_between, lerp, slerp, slerp_weights, squad,
-    squad_blend, squad_tangents,
+    squad_parts, squad_tangents,
 };
 use super::quat::{add, dot, norm, scale};
 
@@ -187,7 +187,7 @@ pub struct Terms {
 }
 
 /// SQUAD's terms beyond the keys: `slerp(p, r, h)` with `p = slerp(q_i, q_{i+1}, t)`,
-/// `r = slerp(a_i, a_{i+1}, t)` and `h = 2t(1 − t)`.
+/// `r = slerp(a_i, a_{i+1}, t)` and `h = 2t(1 − t)` (see [`squad_parts`] for antipodal tangents).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SquadTerms {
     /// The tangents `(a_i, a_{i+1})`.
@@ -212,11 +212,13 @@ impl Spline {
         let squad = match self.method {
             Method::Squad => {
                 let tangents = (self.tangents[i], self.tangents[i + 1]);
+                let (between_keys, between_tangents, blend) =
+                    squad_parts(keys.0, keys.1, tangents.0, tangents.1, t)?;
                 Some(SquadTerms {
                     tangents,
-                    between_keys: slerp(keys.0, keys.1, t)?,
-                    between_tangents: slerp(tangents.0, tangents.1, t)?,
-                    blend: squad_blend(t),
+                    between_keys,
+                    between_tangents,
+                    blend,
                 })
             }
             Method::Lerp | Method::Slerp => None,

@@ -25,6 +25,9 @@ pub enum Action {
     Open,
     /// In the map: open the lesson the student was in last.
     Continue,
+    /// From anywhere: open lesson `lesson` (an index into the courses) at `step`, or where
+    /// it was left. Replay scripts ask for it by id (`<open LESSON/STEP>`).
+    OpenAt { lesson: usize, step: Option<usize> },
     /// In the map: ask to reset the selected lesson's progress.
     AskReset,
     /// Answer the reset question.

@@ -12,6 +12,7 @@ use super::live::{Live, compute, evaluate};
 use super::reach;
 use super::wireframe::{Mode, OrbitCamera};
 use crate::expr::Value;
+use crate::expr::suggest::closest;
 use crate::lesson::context::default_values;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
 use crate::progress::{Store, Timestamp, Warning};
@@ -221,6 +222,49 @@ impl App {
             Screen::Lesson(l) => l.explorer.as_ref(),
             Screen::Explorer(f) => Some(&f.explorer),
             Screen::Map => None,
+        }
+    }
+
+    /// The course with id `lesson` and, when `step` is given, the index of its step with
+    /// that id (or of the step whose exercise has that id). Unknown ids are an error that
+    /// names the closest ones.
+    pub fn locate(
+        &self,
+        lesson: &str,
+        step: Option<&str>,
+    ) -> Result<(usize, Option<usize>), String> {
+        let ids = || self.courses.iter().map(|c| c.lesson.id.as_str());
+        let Some(index) = ids().position(|id| id == lesson) else {
+            return Err(match closest(lesson, ids()) {
+                Some(c) => format!("no lesson '{lesson}' (did you mean {c}?)"),
+                None => format!(
+                    "no lesson '{lesson}'; the lessons are {}",
+                    ids().collect::<Vec<_>>().join(", ")
+                ),
+            });
+        };
+        let Some(step) = step else {
+            return Ok((index, None));
+        };
+        let steps = &self.courses[index].lesson.steps;
+        let found = steps.iter().position(|s| s.id == step).or_else(|| {
+            steps
+                .iter()
+                .position(|s| s.exercise.as_ref().is_some_and(|e| e.id == step))
+        });
+        match found {
+            Some(i) => Ok((index, Some(i))),
+            None => {
+                let names = steps.iter().flat_map(|s| {
+                    std::iter::once(s.id.as_str()).chain(s.exercise.as_ref().map(|e| e.id.as_str()))
+                });
+                Err(match closest(step, names) {
+                    Some(c) => format!(
+                        "lesson '{lesson}' has no step or exercise '{step}' (did you mean {c}?)"
+                    ),
+                    None => format!("lesson '{lesson}' has no step or exercise '{step}'"),
+                })
+            }
         }
     }
 

@@ -35,11 +35,18 @@ pub fn tick(app: &mut App) -> bool {
     playing
 }
 
-/// One input of a script: an event, or a tick.
-pub fn feed(app: &mut App, input: Input) -> bool {
+/// One input of a script: an event, a tick, or an opening by id (an error when the ids name
+/// no lesson or step, with the closest ids there are).
+pub fn feed(app: &mut App, input: Input) -> Result<bool, String> {
     match input {
-        Input::Event(e) => handle(app, e),
-        Input::Tick => tick(app),
+        Input::Event(e) => Ok(handle(app, e)),
+        Input::Tick => Ok(tick(app)),
+        Input::Open { lesson, step } => {
+            let (lesson, step) = app.locate(&lesson, step.as_deref())?;
+            let fx = update(app, Action::OpenAt { lesson, step });
+            apply(app, &fx);
+            Ok(true)
+        }
     }
 }
 

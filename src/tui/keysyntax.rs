@@ -16,6 +16,10 @@
 //! - `<tick>` is one frame of the explorer's clock (what the tutor's timer sends while the
 //!   explorer plays); `<tick N>` is N frames. Nothing else moves the clock, so a script
 //!   always shows the same frames.
+//! - `<open LESSON>` opens a lesson by its id where the student left it (as `Enter` on the
+//!   map does), from any screen; `<open LESSON/STEP>` opens it at a step, named by the step's
+//!   id or by the id of its exercise. A script that names what it opens keeps working when
+//!   lessons or steps are added before it.
 
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 
@@ -26,6 +30,11 @@ use crate::expr::suggest::closest;
 pub enum Input {
     Event(Event),
     Tick,
+    /// Open a lesson (by id) at a step (by step or exercise id), or where it was left.
+    Open {
+        lesson: String,
+        step: Option<String>,
+    },
 }
 
 /// A parsed script: each input with the text it came from.
@@ -147,6 +156,26 @@ fn bracketed(inner: &str) -> Result<Vec<Input>, String> {
                 })?
         };
         return Ok(vec![Input::Tick; count as usize]);
+    }
+    if let Some(target) = inner
+        .strip_prefix("open")
+        .filter(|t| t.is_empty() || t.starts_with(char::is_whitespace))
+    {
+        let (lesson, step) = match target.trim().split_once('/') {
+            Some((l, s)) => (l.trim(), Some(s.trim())),
+            None => (target.trim(), None),
+        };
+        let ok = |s: &str| !s.is_empty() && !s.contains(char::is_whitespace);
+        if !ok(lesson) || step.is_some_and(|s| !ok(s)) {
+            return Err(
+                "write an opening as <open LESSON> or <open LESSON/STEP>, ids without spaces"
+                    .into(),
+            );
+        }
+        return Ok(vec![Input::Open {
+            lesson: lesson.to_string(),
+            step: step.map(str::to_string),
+        }]);
     }
     if let Some(size) = inner.strip_prefix("resize") {
         let (w, h) = size
@@ -275,7 +304,7 @@ mod tests {
             .into_iter()
             .filter_map(|(_, e)| match e {
                 Input::Event(e) => Some(e),
-                Input::Tick => None,
+                Input::Tick | Input::Open { .. } => None,
             })
             .collect()
     }
@@ -327,6 +356,27 @@ mod tests {
                 press(KeyCode::Left, KeyModifiers::ALT),
             ]
         );
+    }
+
+    #[test]
+    fn openings_name_a_lesson_and_maybe_a_step() {
+        let s = parse("<open shear> <open shear/angle>").unwrap();
+        let open = |l: &str, st: Option<&str>| Input::Open {
+            lesson: l.into(),
+            step: st.map(Into::into),
+        };
+        assert_eq!(s[0], ("<open shear>".into(), open("shear", None)));
+        assert_eq!(s[1].1, open("shear", Some("angle")));
+        // `< open` is the key '<', then "open", which is not a key name.
+        assert!(parse("< open").is_err());
+        for bad in ["<open >", "<open a/>", "<open /b>", "<open a b>"] {
+            let e = parse(bad).unwrap_err();
+            assert!(
+                e.message.contains("<open LESSON/STEP>"),
+                "{bad}: {}",
+                e.message
+            );
+        }
     }
 
     #[test]

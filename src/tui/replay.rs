@@ -58,7 +58,8 @@ pub fn run(
         if let Input::Event(Event::Resize(w, h)) = input {
             terminal.backend_mut().resize(*w, *h);
         }
-        feed(app, input.clone());
+        feed(app, input.clone())
+            .map_err(|e| io::Error::new(io::ErrorKind::InvalidInput, format!("{label}: {e}")))?;
         if every {
             writeln!(out, "--- {} after {label} ---", n + 1)?;
             out.write_all(frame_text(&mut terminal, app).as_bytes())?;

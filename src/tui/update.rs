@@ -41,6 +41,11 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                 scroll: 0,
             });
         }
+        Action::OpenAt { lesson, step } => {
+            app.overlay = None;
+            let step = step.unwrap_or_else(|| map::resume_step(app, lesson));
+            map::open(app, lesson, step, &mut fx);
+        }
         Action::Scratchpad if app.overlay.is_none() => {
             app.overlay = Some(Overlay::Scratch(Default::default()));
         }

@@ -67,8 +67,10 @@ pub fn app(progress: &Path) -> App {
 
 /// Feeds keys (and `<tick>`s) in the replay syntax.
 pub fn keys(app: &mut App, script: &str) {
-    for (_, input) in keysyntax::parse(script).expect("a valid key script") {
-        driver::feed(app, input);
+    for (label, input) in keysyntax::parse(script).expect("a valid key script") {
+        if let Err(e) = driver::feed(app, input) {
+            panic!("{label}: {e}");
+        }
     }
 }
 

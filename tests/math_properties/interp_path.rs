@@ -14,7 +14,7 @@ use gimbal::math::interp_path::{Method, Spline};
 use gimbal::math::interp_sample::{angular_speed, point_path, segment_speed, speed_curve};
 use gimbal::math::quat::{dot, norm};
 
-use crate::strategies::{point, rough_quat, unit_quat};
+use crate::strategies::{axis, point, rough_quat, unit_quat};
 use crate::support::{all_finite, config, quat_near, vec3_near};
 
 /// Agreement asked of a finite-difference speed, scaled by `max(1, speed)`.
@@ -63,8 +63,9 @@ proptest! {
     #[test]
     fn squad_passes_through_the_keys_with_continuous_speed(keys in chain(4)) {
         let spline = Spline::new(&keys, Method::Squad, true).unwrap();
-        // Keys that swing back and forth can give neighbouring tangents a_i = −a_{i+1}: then
-        // the inner slerp(a_i, a_{i+1}, t) has no unique arc, an error (see `no_nan_anywhere`).
+        // Keys that swing back and forth can give neighbouring tangents a_i = −a_{i+1}: the
+        // inner slerp(a_i, a_{i+1}, t) then has no unique arc and SQUAD picks one (see
+        // `slerp_toward`), which keeps the path through the keys but not its speed at them.
         prop_assume!(spline.tangents().windows(2).all(|w| norm(w[0] + w[1]) > 1e-3));
         for (i, k) in spline.keys().iter().enumerate() {
             prop_assert!(quat_near(spline.value(i as f64).unwrap(), *k));
@@ -109,6 +110,37 @@ proptest! {
         let last = path.last().unwrap().1;
         let key = gimbal::math::quat::rotate(*keys.last().unwrap(), p).unwrap();
         prop_assert!(vec3_near(last, key), "{last} vs {key}");
+    }
+
+    /// Keys that swing back and forth by half turns about one axis (`I, R(π), I, R(π), …`, as
+    /// a student builds them in the free explorer), each given as q or −q and off by
+    /// rounding-sized noise: with the shortest path enforced every method takes them (SQUAD's
+    /// neighbouring tangents are then antipodal), and the marked point keeps its distance and
+    /// ends where the last key takes it. CI once drew such keys at random (issue 13, 14b).
+    #[test]
+    fn keys_swinging_by_half_turns_are_taken(
+        a in axis(),
+        n in 4usize..=6,
+        negate in prop::collection::vec(any::<bool>(), 6),
+        noise in prop::collection::vec(-1e-11..=1e-11f64, 6),
+        m in method(),
+        p in point(),
+    ) {
+        let half = DQuat::from_axis_angle(a.normalize(), std::f64::consts::PI);
+        let keys: Vec<DQuat> = (0..n)
+            .map(|i| {
+                let k = if i % 2 == 0 { DQuat::IDENTITY } else { half };
+                let k = DQuat::from_xyzw(k.x + noise[i], k.y, k.z - noise[i], k.w + noise[i]).normalize();
+                if negate[i] { -k } else { k }
+            })
+            .collect();
+        let spline = Spline::new(&keys, m, true).unwrap();
+        let path = point_path(&spline, p, 4 * spline.segments() + 1).unwrap();
+        for (_, x) in &path {
+            prop_assert!((x.length() - p.length()).abs() <= 1e-12 * 1f64.max(p.length()));
+        }
+        let key = gimbal::math::quat::rotate(*keys.last().unwrap(), p).unwrap();
+        prop_assert!(vec3_near(path.last().unwrap().1, key));
     }
 
     /// Keys full of zeros, tiny, subnormal and antipodal values, any method, either setting,

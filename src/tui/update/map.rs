@@ -58,7 +58,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
 }
 
 /// Where lesson `index` resumes.
-fn resume_step(app: &App, index: usize) -> usize {
+pub(super) fn resume_step(app: &App, index: usize) -> usize {
     app.courses.get(index).map_or(0, |c| {
         let step = app.store.progress().resume_step(&c.lesson.id) as usize;
         step.min(c.lesson.steps.len().saturating_sub(1))
