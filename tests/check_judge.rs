@@ -266,7 +266,9 @@ fn formulas_are_compared_at_random_points() {
         unknown.message,
         "'y' is not a variable of this exercise (its variables are θ)"
     );
-    let star = run("2theta", "2*theta", &o);
+    // A number right before a name is a product, as on paper; with a space it is not.
+    assert_eq!(run("2theta", "2*theta", &o).status, Status::Correct);
+    let star = run("2 theta", "2*theta", &o);
     assert_eq!(star.status, Status::Invalid);
     assert!(star.message.contains("missing `*`?"));
     let m = formula(&[("theta", ANGLE)]);

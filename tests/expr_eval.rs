@@ -236,7 +236,7 @@ fn type_errors_say_what_was_expected() {
     );
     assert_eq!(
         err("inverse([1, 2, 3])"),
-        "inverse expects a mat3, a mat4 or a quat, got a vec3"
+        "inverse expects a number, a mat3, a mat4 or a quat, got a vec3"
     );
     assert_eq!(
         err("rot_axis([0, 0, 0], point(1, 0, 0), 1)"),

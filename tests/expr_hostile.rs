@@ -164,9 +164,12 @@ fn cases() -> Vec<Case> {
             "inverse([[1,2,3],[4,5,6],[7,8,9]])",
             "inverse: the matrix is singular",
         ),
-        // tan(90°) is finite in floating point (90° in radians is not exactly π/2):
-        // about 1.633e16, the tangent of the double nearest π/2. Pinned as such.
-        near("tan(90deg)", 90f64.to_radians().tan()),
+        // tan(90°) is finite in floating point (90° in radians is not exactly π/2, its
+        // tangent about 1.633e16), but it is the pole: an error, as cot(0) is.
+        err(
+            "tan(90deg)",
+            "tan: tan θ is undefined at θ = 90° (cos θ = 0, a pole)",
+        ),
         // Dividing by a tiny number is not multiplying by its (infinite) reciprocal.
         ok("1e-300/1e-310", Value::Scalar(1e-300 / 1e-310)),
         err(
@@ -241,10 +244,8 @@ fn cases() -> Vec<Case> {
         // Wrong types.
         err_at("rot_z(v)", "rot_z expects an angle, got a vec3", "v"),
         err("sin(M)", "sin expects an angle, got a mat3"),
-        err(
-            "inverse(1)",
-            "inverse expects a mat3, a mat4 or a quat, got a scalar",
-        ),
+        ok("inverse(4)", Value::Scalar(0.25)),
+        err("inverse(0)", "inverse: 0 has no inverse (1/0)"),
         err_at(
             "cross(v, 1)",
             "cross expects a vec3 as argument 2, got a scalar",
@@ -323,13 +324,13 @@ fn cases() -> Vec<Case> {
             "'theta' is a variable, not a function: missing `*`? write theta * (…)",
         ),
         // Juxtaposition and other slips.
-        err_at("2x", "missing `*`? '2' is followed directly by 'x'", "2x"),
+        err_at("2 x", "missing `*`? '2' is followed directly by 'x'", "x"),
         err_at(
             "x cos(t)",
             "missing `*`? 'x' is followed directly by 'cos'",
-            "x cos",
+            "cos",
         ),
-        err_at("2π", "missing `*`? '2' is followed directly by 'π'", "2π"),
+        err_at("2 π", "missing `*`? '2' is followed directly by 'π'", "π"),
         err_at(
             "sin x",
             "missing parentheses? 'sin' is a function: write sin(x)",
@@ -340,13 +341,8 @@ fn cases() -> Vec<Case> {
             "for degrees write 30deg, with no space before 'deg'",
         ),
         err_at(
-            "a = b",
-            "a single '=' is not an operator here; write '==' to compare",
-            "=",
-        ),
-        err_at(
             "a === b",
-            "'===' is not an operator here; write '==' to compare",
+            "'===' is not an operator here; write '==' (or '=') to compare",
             "===",
         ),
         err_at(
@@ -382,11 +378,8 @@ fn cases() -> Vec<Case> {
             "1.2.3",
             "'1.2.3' is not a number: it has more than one decimal point",
         ),
-        err_at(
-            "1e",
-            "'1e' is not a number: the exponent after 'e' has no digits (as in 1e3)",
-            "1e",
-        ),
+        // `1e` is 1 times Euler's number, as `2x` is 2 times x.
+        ok("1e", Value::Scalar(std::f64::consts::E)),
         err_at(
             "1e+",
             "'1e+' is not a number: the exponent after 'e' has no digits (as in 1e3)",
@@ -418,11 +411,27 @@ fn cases() -> Vec<Case> {
 }
 
 #[test]
-fn tan_of_90_degrees_is_large_but_finite() {
-    let Ok(Value::Scalar(t)) = parse("tan(90deg)").and_then(|a| eval(&a, &env())) else {
-        panic!("tan(90deg) did not give a number")
+fn tan_has_a_pole_at_90_degrees_as_cot_has_at_0() {
+    for (input, says) in [
+        (
+            "tan(90deg)",
+            "tan θ is undefined at θ = 90° (cos θ = 0, a pole)",
+        ),
+        (
+            "tan(-pi/2)",
+            "tan θ is undefined at θ = -90° (cos θ = 0, a pole)",
+        ),
+        ("cot(0)", "cot θ is undefined at θ = 0° (sin θ = 0, a pole)"),
+    ] {
+        let e = parse(input).and_then(|a| eval(&a, &env())).unwrap_err();
+        assert!(e.message.contains(says), "{input}: {}", e.message);
+        assert!(!e.message.contains("shear"), "{input}: {}", e.message);
+    }
+    // Close to the pole is a (large) number.
+    let Ok(Value::Scalar(t)) = parse("tan(89.9999deg)").and_then(|a| eval(&a, &env())) else {
+        panic!("tan(89.9999deg) did not give a number")
     };
-    assert!(t.is_finite() && t > 1e15, "{t}");
+    assert!(t.is_finite() && t > 1e5, "{t}");
 }
 
 fn check_span(input: &str, e: &ExprError) {

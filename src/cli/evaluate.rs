@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use serde_json::json;
 
+use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, evaluate};
 
 /// Parse `NAME=EXPR` bindings into an environment (each may use the earlier ones).
@@ -40,6 +41,11 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     };
     if expr == "-" {
         return run_lines(&env, as_json);
+    }
+    if let Ok(parsed) = crate::expr::parse(expr) {
+        for note in radian_notes(&parsed) {
+            eprintln!("note: {note}");
+        }
     }
     match evaluate(expr, &env) {
         Ok(v) if as_json => {

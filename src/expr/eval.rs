@@ -8,7 +8,7 @@ use super::ast::{BinOp, Expr, ExprKind};
 use super::env::{CONSTANTS, Env};
 use super::error::{ExprError, Span, quote};
 use super::functions::{Function, all_names, lookup};
-use super::suggest::closest;
+use super::suggest::{closest, closest_fitting, split_names};
 use super::value::{ABS_TOL, REL_TOL, Type, Value};
 use crate::math::{matrix, quat};
 
@@ -19,7 +19,8 @@ pub fn eval(e: &Expr, env: &Env) -> Result<Value, ExprError> {
         ExprKind::Var(name) => variable(name, e.span, env)?,
         ExprKind::Neg(inner) => negate(eval(inner, env)?).map_err(|m| ExprError::new(m, e.span))?,
         ExprKind::Binary(op, a, b) => {
-            let (x, y) = (eval(a, env)?, eval(b, env)?);
+            let x = eval(a, env)?;
+            let y = eval(b, env).map_err(|err| split_product(*op, a, b, env).unwrap_or(err))?;
             binary(*op, x, y).map_err(|m| ExprError::new(m, e.span))?
         }
         ExprKind::Call {
@@ -27,7 +28,7 @@ pub fn eval(e: &Expr, env: &Env) -> Result<Value, ExprError> {
             name_span,
             args,
         } => {
-            let f = function(name, *name_span, env)?;
+            let f = function(name, *name_span, env, args)?;
             let values = args
                 .iter()
                 .map(|a| eval(a, env))
@@ -65,10 +66,17 @@ fn variable(name: &str, span: Span, env: &Env) -> Result<Value, ExprError> {
             span,
         ));
     }
-    let known = env.names().chain(CONSTANTS.iter().copied());
-    let hint = match closest(name, known) {
-        Some(c) => format!(" — did you mean {c}?"),
-        None => {
+    let known: Vec<&str> = env.names().chain(CONSTANTS.iter().copied()).collect();
+    let hint = match (
+        split_names(name, &known),
+        closest(name, known.iter().copied()),
+    ) {
+        (Some(parts), _) => format!(
+            " — did you mean {}? (names are never split: write the `*`)",
+            parts.join("*")
+        ),
+        (None, Some(c)) => format!(" — did you mean {c}?"),
+        (None, None) => {
             let names: Vec<&str> = env.names().collect();
             if names.is_empty() {
                 String::new()
@@ -83,7 +91,42 @@ fn variable(name: &str, span: Span, env: &Env) -> Result<Value, ExprError> {
     ))
 }
 
-fn function(name: &str, span: Span, env: &Env) -> Result<&'static Function, ExprError> {
+/// `2xz` where `xz` is not defined but `x` and `z` are: the error of the product, naming
+/// the whole `2*x*z`.
+fn split_product(op: BinOp, a: &Expr, b: &Expr, env: &Env) -> Option<ExprError> {
+    let (
+        BinOp::Mul,
+        ExprKind::Number {
+            text,
+            degrees: false,
+            ..
+        },
+        ExprKind::Var(name),
+    ) = (op, &a.kind, &b.kind)
+    else {
+        return None;
+    };
+    if env.get(name).is_some() {
+        return None;
+    }
+    let known: Vec<&str> = env.names().chain(CONSTANTS.iter().copied()).collect();
+    let parts = split_names(name, &known)?;
+    Some(ExprError::new(
+        format!(
+            "variable {} is not defined here — did you mean {text}*{}? (names are never split: write the `*`)",
+            quote(name),
+            parts.join("*")
+        ),
+        b.span,
+    ))
+}
+
+fn function(
+    name: &str,
+    span: Span,
+    env: &Env,
+    args: &[Expr],
+) -> Result<&'static Function, ExprError> {
     if let Some(f) = lookup(name) {
         return Ok(f);
     }
@@ -93,7 +136,24 @@ fn function(name: &str, span: Span, env: &Env) -> Result<&'static Function, Expr
             span,
         ));
     }
-    let hint = closest(name, all_names())
+    // The names that would take these arguments, when they evaluate.
+    let types: Option<Vec<Type>> = args
+        .iter()
+        .map(|a| eval(a, env).ok().map(|v| v.ty()))
+        .collect();
+    let fitting = types.map(|types| {
+        all_names().filter(move |n| {
+            lookup(n).is_some_and(|f| {
+                f.overloads.iter().any(|o| {
+                    o.params.len() == types.len()
+                        && o.params.iter().zip(&types).all(|(p, t)| p.ty == *t)
+                })
+            })
+        })
+    });
+    let hint = fitting
+        .and_then(|names| closest_fitting(name, names))
+        .or_else(|| closest(name, all_names()))
         .map(|c| format!(" — did you mean {c}?"))
         .unwrap_or_default();
     Err(ExprError::new(

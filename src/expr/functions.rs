@@ -119,7 +119,7 @@ pub static FUNCTIONS: &[Function] = &[
     // Numbers and angles.
     func!("sin", [], "sine of an angle (radians)", [ANGLE] => |a| s(a.num(0)?.sin())),
     func!("cos", [], "cosine of an angle (radians)", [ANGLE] => |a| s(a.num(0)?.cos())),
-    func!("tan", [], "tangent of an angle (radians)", [ANGLE] => |a| s(a.num(0)?.tan())),
+    func!("tan", [], "tangent of an angle (radians); undefined where cos = 0", [ANGLE] => |a| s(affine::tan(a.num(0)?)?)),
     func!("cot", [], "cotangent cos/sin; undefined where sin = 0", [ANGLE] => |a| s(affine::cot(a.num(0)?)?)),
     func!("asin", ["arcsin"], "inverse sine, in [-π/2, π/2]", [NUM] => |a| s(unit_interval("asin", a.num(0)?)?.asin())),
     func!("acos", ["arccos"], "inverse cosine, in [0, π]", [NUM] => |a| s(unit_interval("acos", a.num(0)?)?.acos())),
@@ -129,7 +129,11 @@ pub static FUNCTIONS: &[Function] = &[
         let x = a.num(0)?;
         s(domain("sqrt", x, x >= 0.0, "it needs a number ≥ 0")?.sqrt())
     }),
-    func!("abs", [], "absolute value", [NUM] => |a| s(a.num(0)?.abs())),
+    func!("abs", [], "|x|: the absolute value of a number, the length of a vector or quaternion",
+        [NUM] => |a| s(a.num(0)?.abs()),
+        [VEC3] => |a| s(a.v3(0)?.length()),
+        [VEC4] => |a| s(a.v4(0)?.length()),
+        [QUAT] => |a| s(quat::norm(a.q(0)?))),
     func!("deg", ["degrees"], "radians to degrees", [NUM] => |a| s(a.num(0)?.to_degrees())),
     func!("rad", ["radians"], "degrees to radians (30deg is the same as rad(30))", [NUM] => |a| s(a.num(0)?.to_radians())),
     // Vectors and matrices.
@@ -157,7 +161,11 @@ pub static FUNCTIONS: &[Function] = &[
     func!("transpose", [], "the transpose Mᵀ",
         [MAT3] => |a| Ok(Value::Mat3(a.m3(0)?.transpose())),
         [MAT4] => |a| Ok(Value::Mat4(a.m4(0)?.transpose()))),
-    func!("inverse", ["inv"], "M⁻¹ of a matrix, q⁻¹ = q*/|q|² of a quaternion",
+    func!("inverse", ["inv"], "M⁻¹ of a matrix, q⁻¹ = q*/|q|² of a quaternion, 1/x of a number",
+        [NUM] => |a| {
+            let x = a.num(0)?;
+            if x == 0.0 { Err("0 has no inverse (1/0)".into()) } else { s(1.0 / x) }
+        },
         [MAT3] => |a| Ok(Value::Mat3(matrix::inverse3(a.m3(0)?)?)),
         [MAT4] => |a| Ok(Value::Mat4(matrix::inverse4(a.m4(0)?)?)),
         [QUAT] => |a| Ok(Value::Quat(quat::inverse(a.q(0)?)?))),

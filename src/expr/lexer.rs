@@ -36,6 +36,16 @@ pub enum Tok {
     LessEq,
     Greater,
     GreaterEq,
+    /// `√`, the square root of the operand after it.
+    Root,
+    /// `|`, around a number (its absolute value) or a vector or quaternion (its length).
+    Bar,
+    /// `‖`, around a vector or quaternion (its length).
+    DoubleBar,
+    /// A superscript exponent as its ASCII text: `²` is `"2"`, `⁻¹` is `"-1"`, `ⁿ` is `"n"`.
+    Superscript(String),
+    /// `ᵀ`, the transpose of the operand before it.
+    Transpose,
 }
 
 impl Tok {
@@ -61,6 +71,11 @@ impl Tok {
             Tok::LessEq => "'<='".into(),
             Tok::Greater => "'>'".into(),
             Tok::GreaterEq => "'>='".into(),
+            Tok::Root => "'√'".into(),
+            Tok::Bar => "'|'".into(),
+            Tok::DoubleBar => "'‖'".into(),
+            Tok::Superscript(text) => format!("the exponent '{}'", superscript_of(text)),
+            Tok::Transpose => "'ᵀ'".into(),
         }
     }
 }
@@ -93,6 +108,46 @@ pub fn greek_for(name: &str) -> Option<char> {
 /// The ASCII name of a Greek letter students type (`θ` → `theta`).
 pub fn greek_name(c: char) -> Option<&'static str> {
     GREEK.iter().find(|(g, _)| *g == c).map(|(_, n)| *n)
+}
+
+/// Superscript characters and the ASCII they stand for, as the formula printer writes
+/// exponents (`x²`, `y⁻¹`, `xⁿ`).
+const SUPERSCRIPTS: &[(char, char)] = &[
+    ('⁰', '0'),
+    ('¹', '1'),
+    ('²', '2'),
+    ('³', '3'),
+    ('⁴', '4'),
+    ('⁵', '5'),
+    ('⁶', '6'),
+    ('⁷', '7'),
+    ('⁸', '8'),
+    ('⁹', '9'),
+    ('⁻', '-'),
+    ('ⁿ', 'n'),
+];
+
+/// The ASCII character a superscript character stands for.
+fn from_superscript(c: char) -> Option<char> {
+    SUPERSCRIPTS.iter().find(|(s, _)| *s == c).map(|(_, a)| *a)
+}
+
+/// The superscript spelling of an exponent's ASCII text (`"-1"` → `⁻¹`), where every
+/// character has one.
+pub fn superscript_of(text: &str) -> String {
+    text.chars()
+        .map(|a| {
+            SUPERSCRIPTS
+                .iter()
+                .find(|(_, b)| *b == a)
+                .map_or(a, |(s, _)| *s)
+        })
+        .collect()
+}
+
+/// A Hangul letter or syllable: typed when a Korean keyboard is still in Hangul mode.
+fn is_hangul(c: char) -> bool {
+    matches!(c, '\u{1100}'..='\u{11FF}' | '\u{3130}'..='\u{318F}' | '\u{AC00}'..='\u{D7A3}')
 }
 
 fn is_ident_start(c: char) -> bool {
@@ -137,6 +192,40 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
             '[' => single(Tok::LBracket),
             ']' => single(Tok::RBracket),
             ',' => single(Tok::Comma),
+            '√' => single(Tok::Root),
+            '|' => single(Tok::Bar),
+            '‖' => single(Tok::DoubleBar),
+            'ᵀ' => single(Tok::Transpose),
+            c if from_superscript(c).is_some() => {
+                let mut text = String::new();
+                let mut end = i;
+                while let Some(&(j, c)) = chars.peek() {
+                    let Some(a) = from_superscript(c) else { break };
+                    // One exponent: an optional minus, then digits or n.
+                    if a == '-' && !text.is_empty() {
+                        break;
+                    }
+                    text.push(a);
+                    end = j + c.len_utf8();
+                    chars.next();
+                }
+                let digits = text.strip_prefix('-').unwrap_or(&text);
+                let whole = !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit());
+                if !(whole || text == "n") {
+                    return Err(ExprError::new(
+                        format!(
+                            "'{}' is not an exponent: write a whole number or n as a superscript (x², y⁻¹, xⁿ), or use '^'",
+                            &src[i..end]
+                        ),
+                        Span::new(i, end),
+                    ));
+                }
+                out.push(Token {
+                    tok: Tok::Superscript(text),
+                    span: Span::new(i, end),
+                });
+                continue;
+            }
             '≤' => single(Tok::LessEq),
             '≠' => single(Tok::NotEq),
             '!' => {
@@ -173,26 +262,25 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                 });
                 continue;
             }
+            // `=` and `==` both compare, as the formulas on screen write `a = b`.
             '=' => {
                 chars.next();
+                let mut end = i + 1;
                 if chars.peek().map(|&(_, c)| c) == Some('=') {
                     chars.next();
+                    end += 1;
                     if chars.peek().map(|&(_, c)| c) == Some('=') {
                         return Err(ExprError::new(
-                            "'===' is not an operator here; write '==' to compare",
+                            "'===' is not an operator here; write '==' (or '=') to compare",
                             Span::new(i, i + 3),
                         ));
                     }
-                    out.push(Token {
-                        tok: Tok::EqEq,
-                        span: Span::new(i, i + 2),
-                    });
-                    continue;
                 }
-                return Err(ExprError::new(
-                    "a single '=' is not an operator here; write '==' to compare",
-                    Span::new(i, i + 1),
-                ));
+                out.push(Token {
+                    tok: Tok::EqEq,
+                    span: Span::new(i, end),
+                });
+                continue;
             }
             '.' if !src[i + 1..].starts_with(|c: char| c.is_ascii_digit()) => single(Tok::Dot),
             c if c.is_ascii_digit() || c == '.' => {
@@ -241,6 +329,9 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                 let shown = match ascii {
                     _ if invisible || c.is_whitespace() => format!("U+{:04X}", c as u32),
                     Some(a) => format!("'{c}' (full-width; type '{a}' instead)"),
+                    None if is_hangul(c) => format!(
+                        "'{c}': the keyboard is typing Hangul; switch to English input (한/영) and type it again"
+                    ),
                     None => format!("'{c}'"),
                 };
                 return Err(ExprError::new(
@@ -282,8 +373,9 @@ fn lex_number(src: &str, start: usize) -> Result<Token, ExprError> {
             i = j;
             digits(&mut i);
             exponent = true;
-        } else if signed || !src[i + 1..].starts_with(is_ident_continue) {
-            // `1e`, `1e+`, `2E)`: an exponent without digits. (`2ex` is 2 then the name `ex`.)
+        } else if signed {
+            // `1e+`, `2E-)`: an exponent without digits. (`2e` is 2 then the constant e,
+            // `2ex` is 2 then the name `ex`.)
             return Err(ExprError::new(
                 format!(
                     "{} is not a number: the exponent after 'e' has no digits (as in 1e3)",
@@ -383,6 +475,46 @@ mod tests {
     }
 
     #[test]
+    fn the_printers_notation() {
+        assert_eq!(
+            toks("√x |v| ‖q‖ Rᵀ x² y⁻¹ xⁿ a = b"),
+            vec![
+                Tok::Root,
+                Tok::Ident("x".into()),
+                Tok::Bar,
+                Tok::Ident("v".into()),
+                Tok::Bar,
+                Tok::DoubleBar,
+                Tok::Ident("q".into()),
+                Tok::DoubleBar,
+                Tok::Ident("R".into()),
+                Tok::Transpose,
+                Tok::Ident("x".into()),
+                Tok::Superscript("2".into()),
+                Tok::Ident("y".into()),
+                Tok::Superscript("-1".into()),
+                Tok::Ident("x".into()),
+                Tok::Superscript("n".into()),
+                Tok::Ident("a".into()),
+                Tok::EqEq,
+                Tok::Ident("b".into()),
+            ]
+        );
+        assert_eq!(toks("x¹²")[1], Tok::Superscript("12".into()));
+        assert_eq!(superscript_of("-12"), "⁻¹²");
+        assert!(msg("x⁻").contains("not an exponent"));
+        assert!(msg("x²ⁿ").contains("not an exponent"));
+        assert!(msg("x⁻⁻¹").contains("not an exponent"));
+    }
+
+    #[test]
+    fn hangul_input_is_named() {
+        let m = msg("ㅅ");
+        assert!(m.contains("Hangul") && m.contains("한/영"), "{m}");
+        assert!(msg("1 + 가").contains("Hangul"));
+    }
+
+    #[test]
     fn operators_and_spans() {
         let t = lex("a.x == -b").unwrap();
         assert_eq!(t[2].tok, Tok::Ident("x".into()));
@@ -400,7 +532,7 @@ mod tests {
             lex("\u{7}").unwrap_err().message,
             "unexpected character U+0007"
         );
-        assert!(lex("x = 1").unwrap_err().message.contains("'=='"));
+        assert_eq!(toks("x = 1")[1], Tok::EqEq);
         assert!(
             lex(&"1".repeat(5000))
                 .unwrap_err()
@@ -417,9 +549,12 @@ mod tests {
     #[test]
     fn malformed_numbers_are_named() {
         assert_eq!(
-            msg("1e"),
-            "'1e' is not a number: the exponent after 'e' has no digits (as in 1e3)"
+            msg("1e+"),
+            "'1e+' is not a number: the exponent after 'e' has no digits (as in 1e3)"
         );
+        // `2e` is 2 then the constant e; `2e-3` is still a number.
+        assert_eq!(toks("2e")[1], Tok::Ident("e".into()));
+        assert_eq!(toks("2e-3").len(), 1);
         assert_eq!(
             msg("2 * 1.5E-"),
             "'1.5E-' is not a number: the exponent after 'e' has no digits (as in 1e3)"
@@ -448,7 +583,7 @@ mod tests {
         assert_eq!(msg("e\u{301}"), "unexpected character U+0301");
         assert_eq!(
             msg("a === b"),
-            "'===' is not an operator here; write '==' to compare"
+            "'===' is not an operator here; write '==' (or '=') to compare"
         );
         assert_eq!(
             msg("°"),

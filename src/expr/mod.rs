@@ -9,6 +9,7 @@ pub mod error;
 pub mod eval;
 pub mod functions;
 pub mod lexer;
+pub mod notes;
 pub mod parser;
 pub mod print;
 pub mod suggest;

@@ -1,15 +1,22 @@
 //! A recursive-descent parser with precedence climbing and a nesting limit.
 //!
 //! ```text
-//! expr    := sum ('==' sum)?
+//! expr    := sum (('==' | '=' | '!=' | '<' | …) sum)?
 //! sum     := product (('+' | '-') product)*
-//! product := unary (('*' | '/') unary)*
+//! product := unary (('*' | '/') unary | unary)*   (the second: a number right before a
+//!                                                   name, '(' or '√': 2x, 3π/4, 2(x+1))
 //! unary   := '-' unary | power
-//! power   := postfix ('^' unary)?          (right-associative; -x^2 = -(x^2))
-//! postfix := primary ('.' name)*
+//! power   := root ('^' unary | '^T' | superscript)?  (right-associative; -x^2 = -(x^2))
+//! root    := '√' primary ('.' name)* | postfix
+//! postfix := primary ('.' name | 'ᵀ' | '⁻¹')*
 //! primary := number | name | name '(' args ')' | '(' expr ')' | '[' args ']'
+//!          | '|' expr '|' | '‖' expr '‖'
 //! ```
-//! Two operands side by side (`2x`, `x cos(t)`) are an error that asks "missing `*`?".
+//! This reads what the formula printer writes: `√x` is `sqrt(x)`, `Rᵀ` and `R^T` are
+//! `transpose(R)`, `R⁻¹` is `inverse(R)`, `x²` is `x^2`, `|x|` is `abs(x)` (the length of a
+//! vector or quaternion), `‖v‖` is `norm(v)`. Names are never split (`2xz` is `2·xz`). Other
+//! operands side by side (`x y`, `x cos(t)`, `2 x`) are an error that asks "missing `*`?";
+//! so is `√x²`, which reads two ways.
 //!
 //! The syntax tree is at most [`MAX_DEPTH`] levels deep: every bracket, call, unary minus
 //! and `^` is a level, and so is every operator of a chain (`a + b + c` is `(a + b) + c`)
@@ -38,6 +45,7 @@ pub fn parse(src: &str) -> Result<Expr, ExprError> {
         tokens,
         pos: 0,
         depth: 0,
+        bars: Bars::default(),
     };
     let e = p.expr()?;
     if let Some(t) = p.peek() {
@@ -52,6 +60,22 @@ struct Parser<'a> {
     tokens: Vec<Token>,
     pos: usize,
     depth: usize,
+    bars: Bars,
+}
+
+/// Which bars are open at the current bracket level: a `|` there closes `|…|` (and `‖`
+/// closes `‖…‖`). Parentheses, brackets and calls start a level with none open.
+#[derive(Debug, Clone, Copy, Default)]
+struct Bars {
+    single: bool,
+    double: bool,
+}
+
+impl Bars {
+    /// Whether `t` closes a bar that is open.
+    fn closes(self, t: &Tok) -> bool {
+        (self.single && *t == Tok::Bar) || (self.double && *t == Tok::DoubleBar)
+    }
 }
 
 impl Parser<'_> {
@@ -81,7 +105,10 @@ impl Parser<'_> {
     /// "missing `*`?" for two operands side by side; "missing parentheses?" when the
     /// first is a function name (`sin x`), and "no space" for `30 deg`.
     fn missing_star(&self, before: &Expr, next: &Token, or_comma: bool) -> ExprError {
+        // A function without parentheses (`sin x`) and `30 deg` are named whole; a missing
+        // `*` points at the gap: the operand that follows without an operator.
         let span = before.span.to(next.span);
+        let gap = next.span;
         let typed = |s: Span| {
             self.src
                 .get(s.start..s.end)
@@ -127,7 +154,7 @@ impl Parser<'_> {
                 self.snippet(before.span),
                 self.snippet(next.span)
             ),
-            span,
+            gap,
         )
     }
 
@@ -163,9 +190,21 @@ impl Parser<'_> {
     /// The error for a token left over after a complete expression.
     fn trailing(&self, before: &Expr, t: &Token) -> ExprError {
         match &t.tok {
-            Tok::Number { .. } | Tok::Ident(_) | Tok::LParen | Tok::LBracket => {
-                self.missing_star(before, t, false)
-            }
+            Tok::Number { .. }
+            | Tok::Ident(_)
+            | Tok::LParen
+            | Tok::LBracket
+            | Tok::Root
+            | Tok::Bar
+            | Tok::DoubleBar => self.missing_star(before, t, false),
+            Tok::Superscript(_) | Tok::Transpose => ExprError::new(
+                format!(
+                    "{} cannot follow {} here: put what it applies to in parentheses",
+                    t.tok.describe(),
+                    self.snippet(before.span)
+                ),
+                t.span,
+            ),
             Tok::RParen => ExprError::new("unmatched ')'", t.span),
             Tok::RBracket => ExprError::new("unmatched ']'", t.span),
             Tok::Comma => ExprError::new(
@@ -203,24 +242,39 @@ impl Parser<'_> {
         rule: fn(&mut Self) -> Result<Expr, ExprError>,
     ) -> Result<Expr, ExprError> {
         let op_span = op.as_ref().map_or(self.end_span(), |t| t.span);
-        let missing = matches!(
-            self.peek_tok(),
-            None | Some(
-                Tok::RParen
-                    | Tok::RBracket
-                    | Tok::Comma
-                    | Tok::EqEq
-                    | Tok::NotEq
-                    | Tok::Less
-                    | Tok::LessEq
-                    | Tok::Greater
-                    | Tok::GreaterEq
-                    | Tok::Plus
-                    | Tok::Star
-                    | Tok::Slash
-                    | Tok::Caret
-            )
-        );
+        let closing = self.peek_tok().is_some_and(|t| self.bars.closes(t));
+        let missing = closing
+            || matches!(
+                self.peek_tok(),
+                None | Some(
+                    Tok::RParen
+                        | Tok::RBracket
+                        | Tok::Comma
+                        | Tok::EqEq
+                        | Tok::NotEq
+                        | Tok::Less
+                        | Tok::LessEq
+                        | Tok::Greater
+                        | Tok::GreaterEq
+                        | Tok::Plus
+                        | Tok::Star
+                        | Tok::Slash
+                        | Tok::Caret
+                )
+            );
+        // `|a − |b||`: the bar after the operator opens a second pair, not the first's end.
+        let nested = closing
+            && self
+                .tokens
+                .get(self.pos + 1)
+                .is_some_and(|t| starts_operand(&t.tok) || matches!(t.tok, Tok::Minus));
+        if nested {
+            let bar = self.peek().map_or(op_span, |t| t.span);
+            return Err(ExprError::new(
+                "a bar inside bars: put the inner pair in parentheses, as |a − (|b|)|",
+                bar,
+            ));
+        }
         if missing {
             let what = op.map_or("operator".to_string(), |t| t.tok.describe());
             return Err(ExprError::new(
@@ -252,11 +306,20 @@ impl Parser<'_> {
     fn product(&mut self) -> Result<Expr, ExprError> {
         let mut lhs = self.unary()?;
         let mut chain = 0;
-        while let Some(op) = match self.peek_tok() {
-            Some(Tok::Star) => Some(BinOp::Mul),
-            Some(Tok::Slash) => Some(BinOp::Div),
-            _ => None,
-        } {
+        loop {
+            let op = match self.peek_tok() {
+                Some(Tok::Star) => BinOp::Mul,
+                Some(Tok::Slash) => BinOp::Div,
+                _ if self.implicit_product() => {
+                    let span = self.peek().map_or(self.end_span(), |t| t.span);
+                    self.enter_chain(span)?;
+                    chain += 1;
+                    let rhs = self.unary()?;
+                    lhs = binary(BinOp::Mul, lhs, rhs);
+                    continue;
+                }
+                _ => break,
+            };
             let t = self.next();
             self.enter_chain(t.as_ref().map_or(self.end_span(), |t| t.span))?;
             chain += 1;
@@ -265,6 +328,20 @@ impl Parser<'_> {
         }
         self.depth -= chain;
         Ok(lhs)
+    }
+
+    /// A number literal followed with no space by a name, `(` or `√` (`2x`, `3π`,
+    /// `2(x + 1)`, `2√3`): a product, as written on paper.
+    fn implicit_product(&self) -> bool {
+        let (Some(prev), Some(next)) = (
+            self.pos.checked_sub(1).and_then(|i| self.tokens.get(i)),
+            self.peek(),
+        ) else {
+            return false;
+        };
+        matches!(prev.tok, Tok::Number { .. })
+            && matches!(next.tok, Tok::Ident(_) | Tok::LParen | Tok::Root)
+            && prev.span.end == next.span.start
     }
 
     fn unary(&mut self) -> Result<Expr, ExprError> {
@@ -284,21 +361,104 @@ impl Parser<'_> {
     }
 
     fn power(&mut self) -> Result<Expr, ExprError> {
-        let base = self.postfix()?;
-        if self.peek_tok() == Some(&Tok::Caret) {
-            let t = self.next();
-            self.enter(base.span)?;
-            let exp = self.operand_after(t, Self::unary)?;
-            self.leave();
-            return Ok(binary(BinOp::Pow, base, exp));
+        let base = self.root()?;
+        match self.peek_tok() {
+            Some(Tok::Caret) => {
+                // `R^T`: the ASCII spelling of the transpose `Rᵀ`.
+                let transpose = matches!(
+                    (self.tokens.get(self.pos + 1), self.tokens.get(self.pos + 2)),
+                    (Some(Token { tok: Tok::Ident(t), .. }), next)
+                        if t == "T" && next.is_none_or(|n| n.tok != Tok::LParen)
+                );
+                let t = self.next();
+                if transpose {
+                    let mark = self.next().map_or(self.end_span(), |m| m.span);
+                    let span = t.map_or(mark, |t| t.span).to(mark);
+                    return Ok(mark_call("transpose", span, base));
+                }
+                self.enter(base.span)?;
+                let exp = self.operand_after(t, Self::unary)?;
+                self.leave();
+                Ok(binary(BinOp::Pow, base, exp))
+            }
+            Some(Tok::Superscript(text)) => {
+                let text = text.clone();
+                let span = self.next().map_or(self.end_span(), |t| t.span);
+                Ok(binary(BinOp::Pow, base, exponent(&text, span)))
+            }
+            _ => Ok(base),
         }
-        Ok(base)
+    }
+
+    /// `√x`, `√(x + 1)`, `√v.x`, or a postfix expression. A power or a postfix mark right
+    /// after the operand (`√x²`, `√Rᵀ`) reads two ways and is refused.
+    fn root(&mut self) -> Result<Expr, ExprError> {
+        if self.peek_tok() != Some(&Tok::Root) {
+            return self.postfix();
+        }
+        let t = self.next();
+        let span = t.as_ref().map_or(self.end_span(), |t| t.span);
+        if self.peek().is_none() {
+            return Err(ExprError::new("missing operand after '√'", span));
+        }
+        self.enter(span)?;
+        let operand = self.primary()?;
+        let operand = self.fields(operand, false)?;
+        self.leave();
+        if let Some(next) = self.peek()
+            && matches!(next.tok, Tok::Superscript(_) | Tok::Transpose | Tok::Caret)
+        {
+            let x = self
+                .src
+                .get(operand.span.start..operand.span.end)
+                .unwrap_or("x");
+            let mark = match next.tok {
+                Tok::Caret => "^…",
+                _ => self.src.get(next.span.start..next.span.end).unwrap_or("²"),
+            };
+            return Err(ExprError::new(
+                format!("'√{x}{mark}' reads two ways: write √({x}{mark}) or (√{x}){mark}"),
+                next.span,
+            ));
+        }
+        let full = span.to(operand.span);
+        Ok(Expr {
+            kind: ExprKind::Call {
+                name: "sqrt".into(),
+                name_span: span,
+                args: vec![operand],
+            },
+            span: full,
+        })
     }
 
     fn postfix(&mut self) -> Result<Expr, ExprError> {
-        let mut e = self.primary()?;
+        let e = self.primary()?;
+        self.fields(e, true)
+    }
+
+    /// `e.x`, and with `marks` also `eᵀ` and `e⁻¹`, chained left to right.
+    fn fields(&mut self, mut e: Expr, marks: bool) -> Result<Expr, ExprError> {
         let mut chain = 0;
-        while self.peek_tok() == Some(&Tok::Dot) {
+        loop {
+            match self.peek_tok() {
+                Some(Tok::Dot) => {}
+                Some(Tok::Transpose) if marks => {
+                    let mark = self.next().map_or(self.end_span(), |t| t.span);
+                    self.enter_chain(mark)?;
+                    chain += 1;
+                    e = mark_call("transpose", mark, e);
+                    continue;
+                }
+                Some(Tok::Superscript(text)) if marks && text == "-1" => {
+                    let mark = self.next().map_or(self.end_span(), |t| t.span);
+                    self.enter_chain(mark)?;
+                    chain += 1;
+                    e = mark_call("inverse", mark, e);
+                    continue;
+                }
+                _ => break,
+            }
             let dot = self.next().map_or(self.end_span(), |t| t.span);
             self.enter_chain(dot)?;
             chain += 1;
@@ -323,6 +483,73 @@ impl Parser<'_> {
         }
         self.depth -= chain;
         Ok(e)
+    }
+
+    /// `|e|` or `‖e‖` after its opening bar `open`: `abs` (a number's absolute value, a
+    /// vector's length) or `norm`.
+    fn bars(&mut self, open: Token) -> Result<Expr, ExprError> {
+        let (double, name, bar) = match open.tok {
+            Tok::DoubleBar => (true, "norm", "'‖'"),
+            _ => (false, "abs", "'|'"),
+        };
+        if self.peek_tok() == Some(&open.tok) {
+            return Err(ExprError::new(
+                "for a length write |v| or ‖v‖ (or norm(v)), with one bar on each side",
+                open.span,
+            ));
+        }
+        if self.peek().is_none() {
+            return Err(ExprError::new(
+                format!("unclosed {bar}: missing its closing {bar}"),
+                open.span,
+            ));
+        }
+        self.enter(open.span)?;
+        let outer = self.bars;
+        if double {
+            self.bars.double = true;
+        } else {
+            self.bars.single = true;
+        }
+        let inner = self.expr();
+        self.bars = outer;
+        let inner = inner?;
+        self.leave();
+        match self.next() {
+            Some(close) if close.tok == open.tok => Ok(Expr {
+                span: open.span.to(close.span),
+                kind: ExprKind::Call {
+                    name: name.into(),
+                    name_span: open.span,
+                    args: vec![inner],
+                },
+            }),
+            Some(other) if starts_operand(&other.tok) => {
+                Err(self.missing_star(&inner, &other, false))
+            }
+            Some(other) => Err(ExprError::new(
+                format!(
+                    "unclosed {bar}: expected {bar}, found {}",
+                    other.tok.describe()
+                ),
+                other.span,
+            )),
+            None => Err(ExprError::new(
+                format!("unclosed {bar}: missing its closing {bar}"),
+                open.span,
+            )),
+        }
+    }
+
+    /// Parses with no bars open (inside parentheses, brackets and calls), then restores them.
+    fn unbarred<T>(
+        &mut self,
+        f: impl FnOnce(&mut Self) -> Result<T, ExprError>,
+    ) -> Result<T, ExprError> {
+        let outer = std::mem::take(&mut self.bars);
+        let r = f(self);
+        self.bars = outer;
+        r
     }
 
     fn primary(&mut self) -> Result<Expr, ExprError> {
@@ -352,7 +579,7 @@ impl Parser<'_> {
                 if self.peek_tok() == Some(&Tok::LParen) {
                     self.next();
                     self.enter(t.span)?;
-                    let (args, close) = self.items(Tok::RParen, "')'", t.span)?;
+                    let (args, close) = self.unbarred(|p| p.items(Tok::RParen, "')'", t.span))?;
                     self.leave();
                     return Ok(Expr {
                         kind: ExprKind::Call {
@@ -375,7 +602,7 @@ impl Parser<'_> {
                     None => return Err(ExprError::new("unclosed '(': missing ')'", t.span)),
                     _ => {}
                 }
-                let inner = self.expr()?;
+                let inner = self.unbarred(Self::expr)?;
                 self.leave();
                 match self.next() {
                     Some(Token {
@@ -404,7 +631,7 @@ impl Parser<'_> {
             }
             Tok::LBracket => {
                 self.enter(t.span)?;
-                let (items, close) = self.items(Tok::RBracket, "']'", t.span)?;
+                let (items, close) = self.unbarred(|p| p.items(Tok::RBracket, "']'", t.span))?;
                 self.leave();
                 if items.is_empty() {
                     return Err(ExprError::new("an empty vector '[]'", t.span.to(close)));
@@ -414,6 +641,12 @@ impl Parser<'_> {
                     span: t.span.to(close),
                 })
             }
+            Tok::Bar | Tok::DoubleBar if self.bars.closes(&t.tok) => Err(ExprError::new(
+                "a bar inside bars: put the inner pair in parentheses, as |a − (|b|)|",
+                t.span,
+            )),
+            Tok::Bar | Tok::DoubleBar => self.bars(t),
+            Tok::Root => Err(ExprError::new("missing operand after '√'", t.span)),
             Tok::RParen => Err(ExprError::new("unmatched ')'", t.span)),
             Tok::RBracket => Err(ExprError::new("unmatched ']'", t.span)),
             Tok::Comma => Err(ExprError::new("unexpected ','", t.span)),
@@ -510,8 +743,43 @@ fn comparison(t: &Tok) -> Option<BinOp> {
 fn starts_operand(t: &Tok) -> bool {
     matches!(
         t,
-        Tok::Number { .. } | Tok::Ident(_) | Tok::LParen | Tok::LBracket
+        Tok::Number { .. } | Tok::Ident(_) | Tok::LParen | Tok::LBracket | Tok::Root
     )
+}
+
+/// A postfix mark (`ᵀ`, `⁻¹`, `^T`) as the call it stands for, spanning its operand and `mark`.
+fn mark_call(name: &str, mark: Span, operand: Expr) -> Expr {
+    let span = operand.span.to(mark);
+    Expr {
+        kind: ExprKind::Call {
+            name: name.into(),
+            name_span: mark,
+            args: vec![operand],
+        },
+        span,
+    }
+}
+
+/// A superscript exponent's text (`"2"`, `"-3"`, `"n"`) as the expression it stands for.
+fn exponent(text: &str, span: Span) -> Expr {
+    let leaf = |digits: &str| Expr {
+        kind: match digits.parse::<f64>() {
+            Ok(value) => ExprKind::Number {
+                value,
+                text: digits.to_string(),
+                degrees: false,
+            },
+            Err(_) => ExprKind::Var(digits.to_string()),
+        },
+        span,
+    };
+    match text.strip_prefix('-') {
+        Some(digits) => Expr {
+            kind: ExprKind::Neg(Box::new(leaf(digits))),
+            span,
+        },
+        None => leaf(text),
+    }
 }
 
 fn binary(op: BinOp, lhs: Expr, rhs: Expr) -> Expr {
@@ -572,9 +840,9 @@ mod tests {
         assert_eq!(err("1 + 2)"), "unmatched ')'");
         assert_eq!(err(""), "the input is empty");
         assert_eq!(err("   "), "the input is empty");
-        assert_eq!(err("2x"), "missing `*`? '2' is followed directly by 'x'");
+        assert_eq!(err("2 x"), "missing `*`? '2' is followed directly by 'x'");
+        assert_eq!(err("x y"), "missing `*`? 'x' is followed directly by 'y'");
         assert!(err("x cos(t)").starts_with("missing `*`?"));
-        assert!(err("2(x+1)").starts_with("missing `*`?"));
         assert!(err("[1 2, 3]").starts_with("missing `*` or ','?"));
         assert_eq!(err("[1, , 2]"), "missing item before ','");
         assert_eq!(err("[1, 2,]"), "missing item before ']'");
@@ -600,7 +868,7 @@ mod tests {
             err("sin cos(t)"),
             "missing parentheses? 'sin' is a function: write sin(…)"
         );
-        assert_eq!(err("2π"), "missing `*`? '2' is followed directly by 'π'");
+        assert_eq!(err("2 π"), "missing `*`? '2' is followed directly by 'π'");
         assert_eq!(err("("), "unclosed '(': missing ')'");
         assert_eq!(err("sin("), "unclosed '(': missing ')'");
         assert_eq!(err("[1,"), "unclosed '[': missing ']'");
@@ -618,6 +886,69 @@ mod tests {
             err(&format!("{}1{}", "(".repeat(100), ")".repeat(100))).contains("nested too deeply")
         );
         assert!(err(&"-".repeat(200)).contains("nested too deeply"));
+    }
+
+    /// The tree of `s` printed back canonically.
+    fn canon(s: &str) -> String {
+        crate::expr::print(&parse(s).unwrap())
+    }
+
+    #[test]
+    fn the_printers_notation_reads_back() {
+        for (typed, read) in [
+            ("√3/2", "sqrt(3) / 2"),
+            ("1/√3", "1 / sqrt(3)"),
+            ("√(x + 1)", "sqrt(x + 1)"),
+            ("√v.x", "sqrt(v.x)"),
+            ("-√x", "-sqrt(x)"),
+            ("2√3", "2 * sqrt(3)"),
+            ("Rᵀ", "transpose(R)"),
+            ("R^T * R", "transpose(R) * R"),
+            ("(a + b)ᵀ", "transpose(a + b)"),
+            ("M⁻¹", "inverse(M)"),
+            ("Rᵀ⁻¹", "inverse(transpose(R))"),
+            ("R⁻¹.x", "inverse(R).x"),
+            ("x²", "x ^ 2"),
+            ("x⁻²", "x ^ -2"),
+            ("xⁿ", "x ^ n"),
+            ("2θ²", "2 * θ ^ 2"),
+            ("(√x)²", "sqrt(x) ^ 2"),
+            ("|[3, 4, 0]|", "abs([3, 4, 0])"),
+            ("|a| + |b|", "abs(a) + abs(b)"),
+            ("|a − (|b|)|", "abs(a - abs(b))"),
+            ("|f(|x|)|", "abs(f(abs(x)))"),
+            ("‖v‖", "norm(v)"),
+            ("‖v − |x|·w‖", "norm(v - abs(x) * w)"),
+            ("3pi/4", "3 * π / 4"),
+            ("3π/4", "3 * π / 4"),
+            ("2x", "2 * x"),
+            ("2xz", "2 * xz"),
+            ("2(x + 1)", "2 * (x + 1)"),
+            ("-2x", "-2 * x"),
+            ("2x·z", "2 * x * z"),
+            ("30°x", "30° * x"),
+            ("2e", "2 * e"),
+            ("a = b", "a == b"),
+        ] {
+            assert_eq!(canon(typed), read, "{typed}");
+        }
+    }
+
+    #[test]
+    fn notation_mistakes_are_named() {
+        assert_eq!(err("√x²"), "'√x²' reads two ways: write √(x²) or (√x)²");
+        assert_eq!(err("√Rᵀ"), "'√Rᵀ' reads two ways: write √(Rᵀ) or (√R)ᵀ");
+        assert_eq!(err("√"), "missing operand after '√'");
+        assert!(err("|a − |b||").contains("put the inner pair in parentheses"));
+        assert!(err("||v||").contains("one bar on each side"));
+        assert_eq!(err("|x"), "unclosed '|': missing its closing '|'");
+        assert_eq!(err("|x + |"), "missing operand after '+'");
+        assert_eq!(err("‖v"), "unclosed '‖': missing its closing '‖'");
+        assert!(err("|x|y").starts_with("missing `*`?"));
+        assert_eq!(err("ᵀ"), "missing operand before 'ᵀ'");
+        // A missing `*` points at the operand after the gap, wherever it is.
+        let e = parse("a + b*c d").unwrap_err();
+        assert_eq!(e.span, Span::new(8, 9));
     }
 
     #[test]

@@ -39,13 +39,34 @@ pub fn scale_inverse(s: DVec3) -> MathResult<DMat4> {
     Ok(scale(DVec3::ONE / s))
 }
 
+/// Below this `|sin θ|` (for cot) or `|cos θ|` (for tan) θ counts as a pole: the float
+/// nearest to 90° has `cos = 6.1e-17`, where `tan` would return 1.6e16.
+pub const POLE: f64 = 1e-15;
+
 /// `cot θ = cos θ / sin θ`; an error where `sin θ = 0` (θ a multiple of π).
 pub fn cot(theta: f64) -> MathResult<f64> {
     let (s, c) = theta.sin_cos();
-    if s.abs() < 1e-15 {
-        return Err(MathError::ShearUndefined { theta });
+    if s.abs() < POLE {
+        return Err(MathError::Pole {
+            function: "cot",
+            theta,
+            zero: "sin θ",
+        });
     }
     Ok(c / s)
+}
+
+/// `tan θ = sin θ / cos θ`; an error where `cos θ = 0` (θ = 90° + a multiple of 180°).
+pub fn tan(theta: f64) -> MathResult<f64> {
+    let (s, c) = theta.sin_cos();
+    if c.abs() < POLE {
+        return Err(MathError::Pole {
+            function: "tan",
+            theta,
+            zero: "cos θ",
+        });
+    }
+    Ok(s / c)
 }
 
 /// The lecture's shear `H_xy(θ)`: `x' = x + y cot θ`, `y' = y`, `z' = z`.
@@ -61,7 +82,7 @@ pub fn cot(theta: f64) -> MathResult<f64> {
 /// ```
 pub fn shear_xy(theta: f64) -> MathResult<DMat4> {
     Ok(shear(Shear {
-        xy: cot(theta)?,
+        xy: cot(theta).map_err(|_| MathError::ShearUndefined { theta })?,
         ..Shear::default()
     }))
 }
@@ -176,6 +197,13 @@ mod tests {
             shear_xy(0.0),
             Err(MathError::ShearUndefined { .. })
         ));
+        // The general poles carry no shear words, and tan has one at 90° as cot has at 0.
+        let cot0 = cot(0.0).unwrap_err().to_string();
+        assert_eq!(cot0, "cot θ is undefined at θ = 0° (sin θ = 0, a pole)");
+        let tan90 = tan(90f64.to_radians()).unwrap_err().to_string();
+        assert_eq!(tan90, "tan θ is undefined at θ = 90° (cos θ = 0, a pole)");
+        assert!(tan(-270f64.to_radians()).is_err());
+        assert!((tan(45f64.to_radians()).unwrap() - 1.0).abs() < 1e-15);
     }
 
     #[test]

@@ -58,9 +58,16 @@ pub enum MathError {
     /// A spline needs at least one key.
     #[error("an interpolation needs at least one key orientation")]
     NoKeys,
-    /// `cot θ` is undefined where `sin θ = 0`.
-    #[error("cot θ is undefined at θ = {theta} (sin θ = 0): the shear is infinite")]
+    /// The lecture's shear `H_xy(θ)` needs `cot θ`, undefined where `sin θ = 0`.
+    #[error("H_xy(θ) is undefined at θ = {}° (cot θ has a pole where sin θ = 0): the shear is infinite", short(theta.to_degrees()))]
     ShearUndefined { theta: f64 },
+    /// `tan θ` where `cos θ = 0`, `cot θ` where `sin θ = 0`: a pole.
+    #[error("{function} θ is undefined at θ = {}° ({zero} = 0, a pole)", short(theta.to_degrees()))]
+    Pole {
+        function: &'static str,
+        theta: f64,
+        zero: &'static str,
+    },
 }
 
 /// A number in a message: `0`, `1.5e-14`, `2`.

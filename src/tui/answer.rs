@@ -2,7 +2,7 @@
 //! interpretation ("interpreted as …"), and what became of the last submission.
 
 use super::editor::{EditOp, Editor};
-use super::formula::{Glyphs, block, bracket_rows, inline};
+use super::formula::{Glyphs, bracket_rows, echo, echo_inline};
 use crate::check::Verdict;
 use crate::expr::{ExprKind, parse};
 
@@ -242,7 +242,7 @@ impl Answer {
                     Interpretation::Empty
                 } else {
                     match parse(text) {
-                        Ok(e) => Interpretation::Parsed(block(&e, glyphs)),
+                        Ok(e) => Interpretation::Parsed(echo(&e, glyphs)),
                         Err(e) => Interpretation::Error(format!(
                             "{} (at character {})",
                             e.message,
@@ -272,7 +272,7 @@ fn grid_interpretation(g: &Grid, glyphs: Glyphs) -> (Interpretation, Vec<bool>) 
             continue;
         }
         match parse(text) {
-            Ok(e) => printed.push(inline(&e, glyphs)),
+            Ok(e) => printed.push(echo_inline(&e, glyphs)),
             Err(e) => {
                 errors[i] = true;
                 printed.push("?".to_string());
@@ -314,7 +314,17 @@ mod tests {
         let mut a = Answer::new(None);
         assert_eq!(a.submission(), Err("type an answer first".into()));
         typed(&mut a, "2*theta^2");
-        assert_eq!(a.interpretation, Interpretation::Parsed(vec!["2θ²".into()]));
+        assert_eq!(
+            a.interpretation,
+            Interpretation::Parsed(vec!["2·θ²".into()])
+        );
+        // An implicit product is echoed with its `·`, as it was read.
+        let mut b = Answer::new(None);
+        typed(&mut b, "2xz + 3π/4");
+        assert_eq!(
+            b.interpretation,
+            Interpretation::Parsed(vec!["2·xz + 3·π/4".into()])
+        );
         typed(&mut a, " +");
         assert!(
             matches!(&a.interpretation, Interpretation::Error(m) if m.contains("at character"))

@@ -84,22 +84,55 @@ fn is_name_or_power_of_one(e: &Expr) -> bool {
 
 /// The expression on one line.
 pub fn inline(e: &Expr, glyphs: Glyphs) -> String {
-    Printer { glyphs }.expr(e)
+    Printer {
+        glyphs,
+        juxtapose: true,
+    }
+    .expr(e)
 }
 
 /// The expression for a display: a matrix literal (a list of equally long lists) as
 /// rows in aligned brackets, anything else as one line.
 pub fn block(e: &Expr, glyphs: Glyphs) -> Vec<String> {
-    let p = Printer { glyphs };
-    match matrix_rows(e) {
-        Some(rows) => {
-            let cells: Vec<Vec<String>> = rows
-                .iter()
-                .map(|r| r.iter().map(|c| p.expr(c)).collect())
-                .collect();
-            bracket_rows(&cells, glyphs)
+    Printer {
+        glyphs,
+        juxtapose: true,
+    }
+    .block(e)
+}
+
+/// What a typed answer was read as ("interpreted as …"): as [`block`], except that every
+/// product shows its `·`, so `2x` typed is echoed `2·x` and the student sees the product.
+pub fn echo(e: &Expr, glyphs: Glyphs) -> Vec<String> {
+    Printer {
+        glyphs,
+        juxtapose: false,
+    }
+    .block(e)
+}
+
+/// [`echo`] on one line (a cell of a matrix answer).
+pub fn echo_inline(e: &Expr, glyphs: Glyphs) -> String {
+    Printer {
+        glyphs,
+        juxtapose: false,
+    }
+    .expr(e)
+}
+
+impl Printer {
+    fn block(&self, e: &Expr) -> Vec<String> {
+        let p = self;
+        match matrix_rows(e) {
+            Some(rows) => {
+                let cells: Vec<Vec<String>> = rows
+                    .iter()
+                    .map(|r| r.iter().map(|c| p.expr(c)).collect())
+                    .collect();
+                bracket_rows(&cells, self.glyphs)
+            }
+            None => vec![p.expr(e)],
         }
-        None => vec![p.expr(e)],
     }
 }
 
@@ -166,6 +199,9 @@ pub fn bracket_pieces(i: usize, last: usize, glyphs: Glyphs) -> (&'static str, &
 
 struct Printer {
     glyphs: Glyphs,
+    /// A number right before a name is written `2θ` (formulas in the text), not `2·θ`
+    /// (the echo of what was typed).
+    juxtapose: bool,
 }
 
 impl Printer {
@@ -228,7 +264,8 @@ impl Printer {
             BinOp::Mul => {
                 let left = self.wrap(a, p);
                 let right = self.wrap(b, p + 1);
-                let juxtapose = matches!(a.kind, ExprKind::Number { degrees: false, .. })
+                let juxtapose = self.juxtapose
+                    && matches!(a.kind, ExprKind::Number { degrees: false, .. })
                     && is_name_or_power_of_one(b)
                     && self.glyphs == Glyphs::Unicode;
                 if juxtapose {

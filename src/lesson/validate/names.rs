@@ -3,7 +3,7 @@
 use std::collections::BTreeSet;
 
 use super::*;
-use crate::expr::env::CONSTANTS;
+use crate::expr::env::{CONSTANTS, is_reserved};
 use crate::expr::functions::{all_names, lookup};
 use crate::expr::suggest::closest;
 use crate::expr::{ExprKind, parse};
@@ -57,7 +57,7 @@ impl Checker<'_> {
                     name,
                     format!("'{name}' is not a valid name (letters, digits, '_')"),
                 );
-            } else if lookup(name).is_some() || CONSTANTS.contains(&name) {
+            } else if lookup(name).is_some() || is_reserved(name) {
                 self.text_error(
                     name,
                     format!(

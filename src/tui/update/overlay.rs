@@ -1,6 +1,7 @@
 //! The help window and the scratchpad.
 
 use super::moved;
+use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, eval, parse};
 use crate::lesson::context::param_env;
 use crate::tui::action::Action;
@@ -57,13 +58,14 @@ pub(super) fn scratch(app: &mut App, action: Action) {
                 return;
             }
             calculations.push(&line);
-            let result = calculate(&line, env).map(|v| {
+            let result = calculate(&line, env).map(|(v, notes)| {
                 let text = v.pretty();
-                let text = match glyphs {
-                    Glyphs::Unicode => text,
-                    Glyphs::Ascii => ascii(&text),
-                };
-                text.lines().map(str::to_string).collect()
+                let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+                lines.extend(notes.into_iter().map(|n| format!("note: {n}")));
+                match glyphs {
+                    Glyphs::Unicode => lines,
+                    Glyphs::Ascii => lines.iter().map(|l| ascii(l)).collect(),
+                }
             });
             if s.log.len() == LOG_LIMIT {
                 s.log.drain(..1);
@@ -108,9 +110,11 @@ fn lesson_env(app: &App) -> LessonEnv {
     }
 }
 
-fn calculate(line: &str, env: &LessonEnv) -> Result<crate::expr::Value, String> {
+/// The value of `line`, and notes on what it may not mean as typed (`rot_z(90)` in radians).
+fn calculate(line: &str, env: &LessonEnv) -> Result<(crate::expr::Value, Vec<String>), String> {
     let render = |e: ExprError| e.render(line);
     let parsed = parse(line).map_err(render)?;
+    let notes = radian_notes(&parsed);
     let (expanded, uses_defs) = match &env.defs {
         Some(d) => (
             d.expand(&parsed),
@@ -119,5 +123,7 @@ fn calculate(line: &str, env: &LessonEnv) -> Result<crate::expr::Value, String> 
         None => (parsed, false),
     };
     // An error inside a def's expansion has no place in the typed line: no caret then.
-    eval(&expanded, &env.env).map_err(|e| if uses_defs { e.message } else { render(e) })
+    eval(&expanded, &env.env)
+        .map(|v| (v, notes))
+        .map_err(|e| if uses_defs { e.message } else { render(e) })
 }
