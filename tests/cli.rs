@@ -248,3 +248,92 @@ fn lessons_can_come_from_a_directory() {
     let o = gimbal(&["--lessons", "lessons", "check"]);
     assert!(o.status.success());
 }
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn eval_and_judge_take_a_leading_minus_as_part_of_the_expression() {
+    let o = gimbal(&["eval", "-1+2"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "1\n");
+    let o = gimbal(&["eval", "-x", "--let", "x=2", "--json"]);
+    assert_eq!(stdout(&o), "{\"type\":\"scalar\",\"value\":-2.0}\n");
+    let o = gimbal(&[
+        "judge",
+        "-quat_axis_angle([0, 0, 1], 90deg)",
+        "--expect",
+        "quat_axis_angle([0, 0, 1], 90deg)",
+        "--kind",
+        "rotation",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = gimbal(&["judge", "--expect", "-1", "-1"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn eval_reads_the_notation_the_tutor_writes() {
+    for (typed, value) in [
+        ("√3/2", "0.866025"),
+        ("1/√3", "0.57735"),
+        ("|[3, 4, 0]|", "5"),
+        ("‖[1, 2, 2]‖", "3"),
+        ("3pi/4", "2.356194"),
+        ("3π/4", "2.356194"),
+        ("2(1 + 1)", "4"),
+        ("2⁻¹", "0.5"),
+        ("det(rot_z(1)ᵀ * rot_z(1)^T)", "1"),
+        ("det(rot_x(2)⁻¹)", "1"),
+        ("e", "2.718282"),
+        ("2e", "5.436564"),
+        ("1 = 1", "true"),
+    ] {
+        let o = gimbal(&["eval", typed]);
+        assert!(o.status.success(), "{typed}: {}", stderr(&o));
+        assert_eq!(stdout(&o), format!("{value}\n"), "{typed}");
+    }
+}
+
+#[test]
+fn eval_messages_name_the_likely_mistake() {
+    for (typed, says) in [
+        ("cros([1, 0, 0], [0, 1, 0])", "did you mean cross?"),
+        ("rotate_z(1)", "did you mean rot_z?"),
+        ("ㅅ", "switch to English input (한/영)"),
+        ("tan(90deg)", "tan θ is undefined at θ = 90°"),
+    ] {
+        let o = gimbal(&["eval", typed]);
+        assert_eq!(o.status.code(), Some(1), "{typed}");
+        assert!(stderr(&o).contains(says), "{typed}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("shear"), "{typed}: {}", stderr(&o));
+    }
+    let o = gimbal(&["eval", "--let", "x=1", "--let", "z=2", "2xz"]);
+    assert!(stderr(&o).contains("did you mean 2*x*z?"), "{}", stderr(&o));
+    // A bare whole number as an angle: the result, and a note on stderr.
+    let o = gimbal(&["eval", "rot_z(90) * point(1, 0, 0)"]);
+    assert!(o.status.success());
+    assert_eq!(stdout(&o), "[-0.448074, 0.893997, 0, 1]\n");
+    assert_eq!(
+        stderr(&o),
+        "note: 90 is read as radians; did you mean 90deg?\n"
+    );
+    let o = gimbal(&["eval", "rot_z(90deg) * point(1, 0, 0)"]);
+    assert_eq!(stderr(&o), "");
+}
+
+#[test]
+fn judge_says_what_is_missing_and_points_at_the_error() {
+    let o = gimbal(&["judge", "--kind", "formula", "x", "--expect", "cos(x)"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--kind formula needs the formula's variables: --var NAME=LO..HI"));
+    let o = gimbal(&["judge", "1", "--expect", "2 + * 3"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines[0], "gimbal judge: --expect does not parse:", "{err}");
+    // The caret stands under the '+' of the expression, on the line below it.
+    assert_eq!(lines[1], "2 + * 3");
+    assert_eq!(lines[2].find('^'), Some(2), "{err}");
+}

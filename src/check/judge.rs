@@ -35,10 +35,14 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
                     .iter()
                     .map(|n| crate::expr::print::display_name(n))
                     .collect();
+                let has = if list.is_empty() {
+                    "it has none: the answer is a constant".to_string()
+                } else {
+                    format!("its variables are {}", list.join(", "))
+                };
                 return invalid(format!(
-                    "'{}' is not a variable of this exercise (its variables are {})",
+                    "'{}' is not a variable of this exercise ({has})",
                     crate::expr::print::display_name(&name),
-                    list.join(", ")
                 ));
             }
         }

@@ -17,7 +17,7 @@ pub fn bindings(lets: &[String]) -> Result<Env, String> {
             return Err(format!("--let {l}: expected NAME=VALUE"));
         };
         let name = name.trim();
-        let value = evaluate(src, &env).map_err(|e| format!("--let {name}: {}", e.render(src)))?;
+        let value = evaluate(src, &env).map_err(|e| format!("--let {name}:\n{}", e.render(src)))?;
         let canonical = match crate::expr::parse(name).map(|e| e.kind) {
             Ok(crate::expr::ExprKind::Var(n)) => n,
             _ => return Err(format!("--let {name}: '{name}' is not a variable name")),

@@ -47,7 +47,15 @@ pub fn run(
             .iter()
             .map(|v| var_spec(v))
             .collect::<Result<Vec<_>, _>>()?;
-        let expected = parse(expect).map_err(|e| format!("--expect: {}", e.render(expect)))?;
+        if kind == KindArg::Formula && vars.is_empty() {
+            return Err(
+                "--kind formula needs the formula's variables: --var NAME=LO..HI (repeatable)"
+                    .into(),
+            );
+        }
+        // The rendered error starts on its own line, so that its caret stands under it.
+        let expected =
+            parse(expect).map_err(|e| format!("--expect does not parse:\n{}", e.render(expect)))?;
         let kind = match kind {
             KindArg::Value => AnswerKind::Value,
             KindArg::Formula => AnswerKind::Formula,
@@ -76,7 +84,7 @@ pub fn run(
         Ok(v) => v,
         Err(e) => {
             eprintln!(
-                "gimbal judge: the expected answer cannot be evaluated: {}",
+                "gimbal judge: the expected answer cannot be evaluated:\n{}",
                 e.render(expect)
             );
             return ExitCode::from(2);

@@ -54,7 +54,9 @@ fn fps_range() -> std::ops::RangeInclusive<i64> {
 pub enum Command {
     /// Evaluate an expression and print its value.
     Eval {
-        /// The expression, or `-` to read one per line from stdin.
+        /// The expression, or `-` to read one per line from stdin (a leading minus is
+        /// part of it: `gimbal eval -1+2`).
+        #[arg(allow_hyphen_values = true)]
         expr: String,
         /// Set a variable: NAME=EXPR (repeatable).
         #[arg(long = "let", value_name = "NAME=VALUE")]
@@ -65,10 +67,11 @@ pub enum Command {
     },
     /// Judge one answer as a lesson exercise would.
     Judge {
-        /// The typed answer.
+        /// The typed answer (a leading minus is part of it: `-quat(0, 0, 0, 1)`).
+        #[arg(allow_hyphen_values = true)]
         answer: String,
-        /// The expected answer (an expression).
-        #[arg(long)]
+        /// The expected answer (an expression; `--expect=-x` or `--expect -x`).
+        #[arg(long, allow_hyphen_values = true)]
         expect: String,
         #[arg(long, value_enum, default_value_t = KindArg::Value)]
         kind: KindArg,

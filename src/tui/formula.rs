@@ -6,6 +6,8 @@
 //! lines in aligned brackets ([`block`]). With [`Glyphs::Ascii`] the same trees print in
 //! plain ASCII (`theta`, `x^2`, `sqrt(x)`, `*`), for terminals without Unicode.
 
+use std::cell::Cell;
+
 use crate::expr::print::display_name;
 use crate::expr::{BinOp, Expr, ExprKind};
 
@@ -65,8 +67,9 @@ fn simple_exponent(e: &Expr) -> Option<String> {
             degrees: false,
             ..
         } if text.chars().all(|c| c.is_ascii_digit()) => Some(text.clone()),
+        // One minus only: `x^--2` stays `x^(−−2)` (it reads back one way).
         ExprKind::Neg(inner) => simple_exponent(inner)
-            .filter(|t| t != "n")
+            .filter(|t| t.bytes().all(|b| b.is_ascii_digit()))
             .map(|t| format!("-{t}")),
         ExprKind::Var(n) if n == "n" => Some("n".into()),
         _ => None,
@@ -87,6 +90,7 @@ pub fn inline(e: &Expr, glyphs: Glyphs) -> String {
     Printer {
         glyphs,
         juxtapose: true,
+        bars: Cell::default(),
     }
     .expr(e)
 }
@@ -97,6 +101,7 @@ pub fn block(e: &Expr, glyphs: Glyphs) -> Vec<String> {
     Printer {
         glyphs,
         juxtapose: true,
+        bars: Cell::default(),
     }
     .block(e)
 }
@@ -107,6 +112,7 @@ pub fn echo(e: &Expr, glyphs: Glyphs) -> Vec<String> {
     Printer {
         glyphs,
         juxtapose: false,
+        bars: Cell::default(),
     }
     .block(e)
 }
@@ -116,6 +122,7 @@ pub fn echo_inline(e: &Expr, glyphs: Glyphs) -> String {
     Printer {
         glyphs,
         juxtapose: false,
+        bars: Cell::default(),
     }
     .expr(e)
 }
@@ -202,6 +209,9 @@ struct Printer {
     /// A number right before a name is written `2θ` (formulas in the text), not `2·θ`
     /// (the echo of what was typed).
     juxtapose: bool,
+    /// The bars open at the current bracket level (`|`, `‖`): a second pair inside them
+    /// is written in parentheses, `|a − (|b|)|`, so that it reads back one way.
+    bars: Cell<(bool, bool)>,
 }
 
 impl Printer {
@@ -214,9 +224,36 @@ impl Printer {
 
     fn wrap(&self, child: &Expr, min: u8) -> String {
         if precedence(child) < min {
-            format!("({})", self.expr(child))
+            format!("({})", self.unbarred(|| self.expr(child)))
         } else {
             self.expr(child)
+        }
+    }
+
+    /// Prints inside brackets, where no bars are open.
+    fn unbarred(&self, f: impl FnOnce() -> String) -> String {
+        let outer = self.bars.replace((false, false));
+        let s = f();
+        self.bars.set(outer);
+        s
+    }
+
+    /// `arg` between bars (`double`: `‖`), in parentheses when the same bars are open.
+    fn barred(&self, arg: &Expr, double: bool) -> String {
+        let outer = self.bars.get();
+        let open = if double { outer.1 } else { outer.0 };
+        let bar = if double { "‖" } else { "|" };
+        self.bars.set(if double {
+            (outer.0, true)
+        } else {
+            (true, outer.1)
+        });
+        let inner = self.expr(arg);
+        self.bars.set(outer);
+        if open {
+            format!("({bar}{inner}{bar})")
+        } else {
+            format!("{bar}{inner}{bar}")
         }
     }
 
@@ -241,8 +278,14 @@ impl Printer {
             ExprKind::Binary(op, a, b) => self.binary(e, *op, a, b),
             ExprKind::Call { name, args, .. } => self.call(name, args),
             ExprKind::List(items) => {
-                let a: Vec<String> = items.iter().map(|i| self.expr(i)).collect();
-                format!("[{}]", a.join(", "))
+                let a = self.unbarred(|| {
+                    items
+                        .iter()
+                        .map(|i| self.expr(i))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                });
+                format!("[{a}]")
             }
             ExprKind::Field(inner, f) => format!("{}.{f}", self.wrap(inner, 6)),
         }
@@ -275,7 +318,9 @@ impl Printer {
                 }
             }
             BinOp::Div => format!("{}/{}", self.wrap(a, p), self.wrap(b, p + 1)),
-            BinOp::Add => format!("{} + {}", self.wrap(a, p), self.wrap(b, p)),
+            // Left-associative, as `expr::print`: `a + (b + c)` keeps its parentheses (it
+            // rounds differently from `(a + b) + c`, and reads back as written).
+            BinOp::Add => format!("{} + {}", self.wrap(a, p), self.wrap(b, p + 1)),
             BinOp::Sub => format!(
                 "{} {} {}",
                 self.wrap(a, p),
@@ -312,11 +357,16 @@ impl Printer {
         }
         match (name, args, self.glyphs) {
             ("sqrt", [arg], Glyphs::Unicode) => format!("√{}", self.wrap(arg, 6)),
-            ("abs", [arg], _) => format!("|{}|", self.expr(arg)),
-            ("norm" | "length", [arg], Glyphs::Unicode) => format!("‖{}‖", self.expr(arg)),
+            ("abs", [arg], _) => self.barred(arg, false),
+            ("norm" | "length", [arg], Glyphs::Unicode) => self.barred(arg, true),
             _ => {
-                let a: Vec<String> = args.iter().map(|x| self.expr(x)).collect();
-                format!("{name}({})", a.join(", "))
+                let a = self.unbarred(|| {
+                    args.iter()
+                        .map(|x| self.expr(x))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                });
+                format!("{name}({a})")
             }
         }
     }
@@ -351,6 +401,12 @@ mod tests {
         assert_eq!(uni("inverse(rot_z(theta))"), "rot_z(θ)⁻¹");
         assert_eq!(uni("transpose(R) * R"), "Rᵀ·R");
         assert_eq!(uni("norm(v) + abs(x)"), "‖v‖ + |x|");
+        // A pair of bars inside the same bars is put in parentheses (it reads back one way).
+        assert_eq!(uni("abs(a - abs(b))"), "|a − (|b|)|");
+        assert_eq!(uni("abs(abs(x))"), "|(|x|)|");
+        assert_eq!(uni("abs(f(abs(x)))"), "|f(|x|)|");
+        assert_eq!(uni("norm(v - abs(x) * w)"), "‖v − |x|·w‖");
+        assert_eq!(ascii("abs(a - abs(b))"), "|a - (|b|)|");
         assert_eq!(uni("a == b"), "a = b");
         assert_eq!(uni("p*q != q*p"), "p·q ≠ q·p");
         assert_eq!(uni("a <= b"), "a ≤ b");
