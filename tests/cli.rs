@@ -337,3 +337,36 @@ fn judge_says_what_is_missing_and_points_at_the_error() {
     assert_eq!(lines[1], "2 + * 3");
     assert_eq!(lines[2].find('^'), Some(2), "{err}");
 }
+
+#[test]
+fn each_subcommand_help_shows_only_its_own_options() {
+    let help = |cmd: &str| stdout(&gimbal(&[cmd, "--help"]));
+    let tutor_only = ["--fps", "--background", "--ascii"];
+    for cmd in [
+        "eval", "judge", "check", "test", "schema", "list", "reset", "new",
+    ] {
+        let h = help(cmd);
+        for flag in tutor_only {
+            assert!(!h.contains(flag), "{cmd} --help lists {flag}:\n{h}");
+        }
+    }
+    for cmd in ["eval", "judge", "check", "test", "schema", "new"] {
+        assert!(!help(cmd).contains("--progress"), "{cmd}");
+    }
+    for cmd in ["list", "reset", "replay"] {
+        assert!(help(cmd).contains("--progress"), "{cmd}");
+    }
+    for flag in tutor_only {
+        assert!(help("replay").contains(flag), "replay {flag}");
+        assert!(stdout(&gimbal(&["--help"])).contains(flag), "gimbal {flag}");
+    }
+    for cmd in ["check", "test"] {
+        assert!(
+            help(cmd).contains("Lesson files (.toml) or directories"),
+            "{cmd}"
+        );
+    }
+    // The tutor's options still stand before a subcommand, and one after it wins.
+    let o = gimbal(&["--lessons", "no-such-dir", "check", "--lessons", "lessons"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}

@@ -1,6 +1,7 @@
 //! The command line: `gimbal` (the tutor) and its subcommands. Wiring only; the work is
 //! done by the layers below.
 
+mod args;
 mod evaluate;
 mod judging;
 mod lessons;
@@ -13,7 +14,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
-use crate::tui::caps::Background;
+use args::{DrawingArgs, LessonsArg, ProgressArg};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -22,32 +23,14 @@ use crate::tui::caps::Background;
     about = "A terminal tutor for 3D transformations and quaternions"
 )]
 pub struct Cli {
-    /// Load lessons from this directory instead of the shipped ones (also GIMBAL_LESSONS).
-    #[arg(long, global = true, value_name = "DIR")]
-    pub lessons: Option<PathBuf>,
-    /// Keep progress in this file (also GIMBAL_PROGRESS; default: the platform data directory).
-    #[arg(long, global = true, value_name = "FILE")]
-    pub progress: Option<PathBuf>,
-    /// Draw with ASCII only (automatic when the locale is not UTF-8).
-    #[arg(long, global = true)]
-    pub ascii: bool,
-    /// Frames per second of the interpolation explorer's animation (1 to 120; lower it over
-    /// slow links). No frames are drawn while it is paused.
-    #[arg(long, global = true, value_name = "N", default_value_t = crate::tui::explorer::clock::DEFAULT_FPS,
-          value_parser = clap::value_parser!(u32).range(fps_range()))]
-    pub fps: u32,
-    /// The terminal's background, for colours that read on it (default: what COLORFGBG
-    /// says, else dark).
-    #[arg(long, global = true, value_name = "SHADE")]
-    pub background: Option<BackgroundArg>,
+    #[command(flatten)]
+    pub lessons: LessonsArg,
+    #[command(flatten)]
+    pub progress: ProgressArg,
+    #[command(flatten)]
+    pub drawing: DrawingArgs,
     #[command(subcommand)]
     pub command: Option<Command>,
-}
-
-/// The frame rates `--fps` accepts, as clap takes a range.
-fn fps_range() -> std::ops::RangeInclusive<i64> {
-    let r = crate::tui::explorer::clock::FPS_RANGE;
-    i64::from(*r.start())..=i64::from(*r.end())
 }
 
 #[derive(Subcommand, Debug)]
@@ -87,23 +70,40 @@ pub enum Command {
     },
     /// Validate lessons: schema, expressions, claims, exercises and their tests.
     Check {
-        /// Lesson files or directories (default: the shipped lessons).
+        /// Lesson files (.toml) or directories of them (default: --lessons DIR, else the
+        /// shipped lessons).
         paths: Vec<PathBuf>,
+        #[command(flatten)]
+        lessons: LessonsArg,
     },
     /// Run every lesson's scripted tests through the checker.
     Test {
+        /// Lesson files (.toml) or directories of them (default: --lessons DIR, else the
+        /// shipped lessons).
         paths: Vec<PathBuf>,
+        /// The report: text for people, json or junit (JUnit XML) for CI.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
+        #[command(flatten)]
+        lessons: LessonsArg,
     },
     /// Print the JSON Schema of the lesson format (the repository keeps it in lesson.schema.json).
     Schema,
     /// Print every lesson with your progress: status, steps done, score.
-    List,
+    List {
+        #[command(flatten)]
+        lessons: LessonsArg,
+        #[command(flatten)]
+        progress: ProgressArg,
+    },
     /// Forget the progress of one lesson, or of all lessons (asks nothing).
     Reset {
         /// The lesson id (default: all lessons).
         id: Option<String>,
+        #[command(flatten)]
+        lessons: LessonsArg,
+        #[command(flatten)]
+        progress: ProgressArg,
     },
     /// Run the tutor headless on a test terminal, fed keys from a script (see README).
     Replay {
@@ -116,6 +116,12 @@ pub enum Command {
         /// Print the screen after every key, not only the last.
         #[arg(long)]
         every: bool,
+        #[command(flatten)]
+        lessons: LessonsArg,
+        #[command(flatten)]
+        progress: ProgressArg,
+        #[command(flatten)]
+        drawing: DrawingArgs,
     },
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {
@@ -135,21 +141,6 @@ pub enum KindArg {
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BackgroundArg {
-    Dark,
-    Light,
-}
-
-impl From<BackgroundArg> for Background {
-    fn from(b: BackgroundArg) -> Self {
-        match b {
-            BackgroundArg::Dark => Background::Dark,
-            BackgroundArg::Light => Background::Light,
-        }
-    }
-}
-
-#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     Text,
     Json,
@@ -158,10 +149,7 @@ pub enum Format {
 
 /// Run the command line; the exit code says whether it succeeded.
 pub fn run(cli: Cli) -> ExitCode {
-    let lessons_dir = cli
-        .lessons
-        .clone()
-        .or_else(|| std::env::var_os("GIMBAL_LESSONS").map(PathBuf::from));
+    let top = (&cli.lessons, &cli.progress, &cli.drawing);
     match cli.command {
         Some(Command::Eval { expr, lets, json }) => evaluate::run(&expr, &lets, json),
         Some(Command::Judge {
@@ -172,39 +160,62 @@ pub fn run(cli: Cli) -> ExitCode {
             lets,
             json,
         }) => judging::run(&answer, &expect, kind, &vars, &lets, json),
-        Some(Command::Check { paths }) => lessons::check(&paths, lessons_dir.as_deref()),
-        Some(Command::Test { paths, format }) => {
-            lessons::test(&paths, lessons_dir.as_deref(), format)
+        Some(Command::Check { paths, lessons }) => {
+            lessons::check(&paths, lessons.or(top.0).as_deref())
         }
+        Some(Command::Test {
+            paths,
+            format,
+            lessons,
+        }) => lessons::test(&paths, lessons.or(top.0).as_deref(), format),
         Some(Command::New { id, output }) => lessons::new(&id, output),
         Some(Command::Schema) => {
             put(crate::lesson::json_schema::lesson_schema());
             ExitCode::SUCCESS
         }
-        Some(Command::List) => tutor::list(lessons_dir.as_deref(), cli.progress.as_deref()),
-        Some(Command::Reset { id }) => tutor::reset(
-            lessons_dir.as_deref(),
-            cli.progress.as_deref(),
+        Some(Command::List { lessons, progress }) => {
+            tutor::list(lessons.or(top.0).as_deref(), progress.or(top.1).as_deref())
+        }
+        Some(Command::Reset {
+            id,
+            lessons,
+            progress,
+        }) => tutor::reset(
+            lessons.or(top.0).as_deref(),
+            progress.or(top.1).as_deref(),
             id.as_deref(),
         ),
-        Some(Command::Replay { size, keys, every }) => tutor::replay(
-            lessons_dir.as_deref(),
-            cli.progress.as_deref(),
-            &tutor::ReplayArgs {
-                size: &size,
-                keys: &keys,
-                every,
-                ascii: cli.ascii,
-                fps: cli.fps,
-                background: cli.background.map(Background::from),
-            },
-        ),
-        None => tutor::tutor(
-            lessons_dir.as_deref(),
-            cli.progress.as_deref(),
-            cli.ascii,
-            cli.fps,
-            cli.background.map(Background::from),
-        ),
+        Some(Command::Replay {
+            size,
+            keys,
+            every,
+            lessons,
+            progress,
+            drawing,
+        }) => {
+            let drawing = drawing.or(top.2);
+            tutor::replay(
+                lessons.or(top.0).as_deref(),
+                progress.or(top.1).as_deref(),
+                &tutor::ReplayArgs {
+                    size: &size,
+                    keys: &keys,
+                    every,
+                    ascii: drawing.ascii,
+                    fps: drawing.fps,
+                    background: drawing.background,
+                },
+            )
+        }
+        None => {
+            let drawing = cli.drawing.or(&DrawingArgs::default());
+            tutor::tutor(
+                cli.lessons.or(&LessonsArg::default()).as_deref(),
+                cli.progress.progress.as_deref(),
+                drawing.ascii,
+                drawing.fps,
+                drawing.background,
+            )
+        }
     }
 }

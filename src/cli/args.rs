@@ -1,0 +1,99 @@
+//! The option groups of the command line, each flattened into the commands it applies to
+//! (so that `gimbal list --help` shows `--progress` but not `--fps`). The tutor's own
+//! options also stand before a subcommand (`gimbal --lessons DIR list`); one given after
+//! the subcommand wins.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+
+use crate::tui::caps::Background;
+use crate::tui::explorer::clock::{DEFAULT_FPS, FPS_RANGE};
+
+/// Where the lessons come from.
+#[derive(Args, Debug, Clone, Default)]
+pub struct LessonsArg {
+    /// Load lessons from this directory instead of the shipped ones (also GIMBAL_LESSONS).
+    #[arg(long, value_name = "DIR")]
+    pub lessons: Option<PathBuf>,
+}
+
+/// Where progress is kept.
+#[derive(Args, Debug, Clone, Default)]
+pub struct ProgressArg {
+    /// Keep progress in this file (also GIMBAL_PROGRESS; default: the platform data directory).
+    #[arg(long, value_name = "FILE")]
+    pub progress: Option<PathBuf>,
+}
+
+/// How the tutor draws.
+#[derive(Args, Debug, Clone, Default)]
+pub struct DrawingArgs {
+    /// Draw with ASCII only (automatic when the locale is not UTF-8).
+    #[arg(long)]
+    pub ascii: bool,
+    /// Frames per second of the interpolation explorer's animation (1 to 120, default 30;
+    /// lower it over slow links). No frames are drawn while it is paused.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(fps_range()))]
+    pub fps: Option<u32>,
+    /// The terminal's background, for colours that read on it (default: what COLORFGBG
+    /// says, else dark).
+    #[arg(long, value_name = "SHADE")]
+    pub background: Option<BackgroundArg>,
+}
+
+/// The frame rates `--fps` accepts, as clap takes a range.
+fn fps_range() -> std::ops::RangeInclusive<i64> {
+    i64::from(*FPS_RANGE.start())..=i64::from(*FPS_RANGE.end())
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BackgroundArg {
+    Dark,
+    Light,
+}
+
+impl From<BackgroundArg> for Background {
+    fn from(b: BackgroundArg) -> Self {
+        match b {
+            BackgroundArg::Dark => Background::Dark,
+            BackgroundArg::Light => Background::Light,
+        }
+    }
+}
+
+impl LessonsArg {
+    /// This directory, else the one before the subcommand, else `GIMBAL_LESSONS`.
+    pub fn or(&self, outer: &LessonsArg) -> Option<PathBuf> {
+        self.lessons
+            .clone()
+            .or_else(|| outer.lessons.clone())
+            .or_else(|| std::env::var_os("GIMBAL_LESSONS").map(PathBuf::from))
+    }
+}
+
+impl ProgressArg {
+    /// This file, else the one before the subcommand (the environment is read later).
+    pub fn or(&self, outer: &ProgressArg) -> Option<PathBuf> {
+        self.progress.clone().or_else(|| outer.progress.clone())
+    }
+}
+
+/// The drawing settings, resolved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Drawing {
+    pub ascii: bool,
+    pub fps: u32,
+    pub background: Option<Background>,
+}
+
+impl DrawingArgs {
+    /// These settings, each falling back to the one before the subcommand, then the default.
+    pub fn or(&self, outer: &DrawingArgs) -> Drawing {
+        Drawing {
+            ascii: self.ascii || outer.ascii,
+            fps: self.fps.or(outer.fps).unwrap_or(DEFAULT_FPS),
+            background: self.background.or(outer.background).map(Background::from),
+        }
+    }
+}
