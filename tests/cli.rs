@@ -287,6 +287,7 @@ fn eval_reads_the_notation_the_tutor_writes() {
         ("det(rot_z(1)ᵀ * rot_z(1)^T)", "1"),
         ("det(rot_x(2)⁻¹)", "1"),
         ("e", "2.718282"),
+        ("2e-3", "0.002"),
         ("2e", "5.436564"),
         ("1 = 1", "true"),
     ] {
@@ -309,6 +310,9 @@ fn eval_messages_name_the_likely_mistake() {
         assert!(stderr(&o).contains(says), "{typed}: {}", stderr(&o));
         assert!(!stderr(&o).contains("shear"), "{typed}: {}", stderr(&o));
     }
+    // A variable named e (lessons 14, 16 and 17 have one) shadows Euler's number.
+    let o = gimbal(&["eval", "--let", "e=2", "3e"]);
+    assert_eq!(stdout(&o), "6\n");
     let o = gimbal(&["eval", "--let", "x=1", "--let", "z=2", "2xz"]);
     assert!(stderr(&o).contains("did you mean 2*x*z?"), "{}", stderr(&o));
     // A bare whole number as an angle: the result, and a note on stderr.

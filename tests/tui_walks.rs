@@ -305,6 +305,19 @@ fn the_scratchpad_knows_the_params_and_defs() {
     };
     assert_eq!(s.log[0].1, Ok(vec!["[0.866025, 0.5, 0, 1]".to_string()]));
     assert!(s.log[1].1.as_ref().is_err_and(|e| e.contains('^')));
+    // A bare whole-number angle: the value, then a note.
+    act(&mut app, &typed("rot_z(90) * point(1, 0, 0)"));
+    act(&mut app, &[Action::Submit]);
+    let Some(Overlay::Scratch(s)) = &app.overlay else {
+        panic!("the scratchpad is open")
+    };
+    assert_eq!(
+        s.log[2].1,
+        Ok(vec![
+            "[-0.448074, 0.893997, 0, 1]".to_string(),
+            "note: 90 is read as radians; did you mean 90deg?".to_string()
+        ])
+    );
     act(&mut app, &[Action::Back]);
     assert!(app.overlay.is_none());
 }
