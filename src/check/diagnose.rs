@@ -21,6 +21,8 @@ pub enum Diagnosis {
     DegreesAsRadians,
     RadiansAsDegrees,
     ScalarMultiple,
+    /// A negative multiple (other than −1): the opposite direction.
+    OppositeMultiple,
 }
 
 /// The order diagnoses are tried in: the more specific first.
@@ -36,6 +38,7 @@ pub const ALL: &[Diagnosis] = &[
     Diagnosis::DegreesAsRadians,
     Diagnosis::RadiansAsDegrees,
     Diagnosis::ScalarMultiple,
+    Diagnosis::OppositeMultiple,
 ];
 
 impl Diagnosis {
@@ -53,6 +56,7 @@ impl Diagnosis {
             Diagnosis::DegreesAsRadians => "degrees_as_radians",
             Diagnosis::RadiansAsDegrees => "radians_as_degrees",
             Diagnosis::ScalarMultiple => "scalar_multiple",
+            Diagnosis::OppositeMultiple => "opposite_multiple",
         }
     }
 
@@ -93,6 +97,9 @@ impl Diagnosis {
             }
             Diagnosis::ScalarMultiple => {
                 "Right direction, wrong length: this is a multiple of the answer. Did you forget to normalise?"
+            }
+            Diagnosis::OppositeMultiple => {
+                "This points the opposite way: it is a negative multiple of the answer. Check the order of a cross product or a difference, and a sign."
             }
         }
     }
@@ -159,14 +166,20 @@ impl Diagnosis {
                 }
                 c
             }
-            (Diagnosis::ScalarMultiple, v)
+            (Diagnosis::ScalarMultiple | Diagnosis::OppositeMultiple, v)
                 if v.ty() == typed.ty() && !matches!(v, Value::Scalar(_) | Value::Bool(_)) =>
             {
                 let (e, t) = (v.components(), typed.components());
                 let ee: f64 = e.iter().map(|x| x * x).sum();
                 let k = e.iter().zip(&t).map(|(a, b)| a * b).sum::<f64>() / ee;
+                let side = if self == Diagnosis::ScalarMultiple {
+                    k > 0.0
+                } else {
+                    k < 0.0
+                };
                 if ee > 0.0
                     && k.is_finite()
+                    && side
                     && (k - 1.0).abs() > 1e-6
                     && (k + 1.0).abs() > 1e-6
                     && k.abs() > 1e-9
@@ -249,12 +262,50 @@ fn map_angles(e: &Expr, f: &dyn Fn(&Expr) -> Expr) -> Expr {
     })
 }
 
-/// The factors of a top-level product `a * b * c`, in order.
+/// The factors of a top-level product `a * b * c`, in order; a function that is itself a
+/// product is opened: `euler(x, y, z)` is `rot_z(z) · rot_y(y) · rot_x(x)` and
+/// `quat_euler(x, y, z)` is `q_z · q_y · q_x` (so their reversed order is recognised too).
 fn factors(e: &Expr, out: &mut Vec<Expr>) {
     match &e.kind {
         ExprKind::Binary(BinOp::Mul, a, b) => {
             factors(a, out);
             factors(b, out);
+        }
+        ExprKind::Call { name, args, .. } if args.len() == 3 && (name == "euler" || name == "quat_euler") => {
+            let call = |f: &str, args: Vec<Expr>| Expr {
+                kind: ExprKind::Call {
+                    name: f.into(),
+                    name_span: e.span,
+                    args,
+                },
+                span: e.span,
+            };
+            let axis = |v: [f64; 3]| Expr {
+                kind: ExprKind::List(
+                    v.iter()
+                        .map(|c| Expr {
+                            kind: ExprKind::Number {
+                                value: *c,
+                                text: c.to_string(),
+                                degrees: false,
+                            },
+                            span: e.span,
+                        })
+                        .collect(),
+                ),
+                span: e.span,
+            };
+            for (i, (rot, unit)) in [("rot_z", [0.0, 0.0, 1.0]), ("rot_y", [0.0, 1.0, 0.0]), ("rot_x", [1.0, 0.0, 0.0])]
+                .into_iter()
+                .enumerate()
+            {
+                let angle = args[2 - i].clone();
+                out.push(if name == "euler" {
+                    call(rot, vec![angle])
+                } else {
+                    call("quat_axis_angle", vec![axis(unit), angle])
+                });
+            }
         }
         _ => out.push(e.clone()),
     }

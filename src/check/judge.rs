@@ -8,7 +8,7 @@ use super::compare::{Comparison, compare, describe_entries, more_exactly};
 use super::diagnose::ALL;
 use super::options::{AnswerKind, JudgeOptions, MIN_POINTS, Tolerance};
 use super::precision::{Literal, propagated, typed_literals};
-use super::sample::{describe_point, points};
+use super::sample::{beside, describe_point, points};
 use super::verdict::{Status, Verdict};
 
 /// One evaluation point: its environment, the expected value and the typed one.
@@ -55,8 +55,13 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     let sampled = opts.kind == AnswerKind::Formula || !opts.vars.is_empty();
     let mut pairs: Vec<Pair> = Vec::new();
     let envs = candidate_points(opts, sampled);
-    for env in &envs {
-        let env = env.clone();
+    // Points where the typed formula alone is undefined but defined on both sides (a
+    // removable or isolated singularity, as `atan(t/(1 − t))` at t = 1): not counted
+    // against it; the points beside them are compared instead.
+    let mut isolated: Vec<String> = Vec::new();
+    let mut queue: Vec<Env> = envs.clone();
+    queue.reverse();
+    while let Some(env) = queue.pop() {
         if sampled && pairs.len() >= opts.points.max(MIN_POINTS) {
             break;
         }
@@ -71,6 +76,16 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
             // not a wrong one; undefined only somewhere is wrong there.
             Err(e) if sampled && envs.iter().all(|other| eval(&ast, other).is_err()) => {
                 return invalid(e.render(typed));
+            }
+            Err(_)
+                if sampled
+                    && isolated.len() < 2
+                    && beside(&env, &opts.vars)
+                        .is_some_and(|near| near.iter().all(|n| eval(&ast, n).is_ok())) =>
+            {
+                isolated.push(describe_point(&env, &opts.vars));
+                queue.extend(beside(&env, &opts.vars).unwrap_or_default());
+                continue;
             }
             Err(e) if sampled => {
                 let mut v = Verdict::new(
@@ -161,6 +176,13 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         }
         if rounded {
             v.notes.push(more_exactly(&first_expected));
+        }
+        if !isolated.is_empty() {
+            v.notes.push(format!(
+                "Your formula is undefined at {}, where the answer is defined; it agrees everywhere else (also right beside {}).",
+                isolated.join(" and "),
+                if isolated.len() == 1 { "it" } else { "them" }
+            ));
         }
         return Ok(v);
     };

@@ -105,6 +105,27 @@ pub fn points(base: &Env, vars: &[VarSpec], n: usize, seed: u64) -> Vec<Env> {
 }
 
 /// `name = value, …` of the sampled variables at one point, for messages.
+/// Two points beside `env`, every scalar variable of `vars` moved by ∓1e-6 of its size
+/// (both inside its range at an end of it); `None` when no variable is a scalar.
+pub fn beside(env: &Env, vars: &[VarSpec]) -> Option<Vec<Env>> {
+    let mut out = vec![env.clone(), env.clone()];
+    let mut any = false;
+    for v in vars {
+        let (Domain::Scalar { lo, hi }, Some(Value::Scalar(x))) = (v.domain, env.get(&v.name))
+        else {
+            continue;
+        };
+        any = true;
+        let step = 1e-6 * 1f64.max(x.abs()).max(hi - lo);
+        for (k, sign) in [-1.0, 1.0].into_iter().enumerate() {
+            let moved = (x + sign * step).clamp(lo, hi);
+            let moved = if moved == x { x - sign * step } else { moved };
+            out[k].set(v.name.clone(), Value::Scalar(moved));
+        }
+    }
+    any.then_some(out)
+}
+
 pub fn describe_point(env: &Env, vars: &[VarSpec]) -> String {
     vars.iter()
         .filter_map(|v| {
