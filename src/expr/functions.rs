@@ -247,6 +247,12 @@ pub static FUNCTIONS: &[Function] = &[
     func!("squad_tangent", [], "q exp(−(log(q⁻¹ q_next) + log(q⁻¹ q_prev))/4)", [QUAT, QUAT, QUAT] => |a| {
         Ok(Value::Quat(interp::squad_tangent(a.q(0)?, a.q(1)?, a.q(2)?)?))
     }),
+    func!("squad_tangent_printed", [], "the lecture's printed tangent q exp((−log(q⁻¹ q_prev) + log(q⁻¹ q_next))/4) (erratum E6)", [QUAT, QUAT, QUAT] => |a| {
+        Ok(Value::Quat(interp::squad_tangent_printed(a.q(0)?, a.q(1)?, a.q(2)?)?))
+    }),
+    func!("squad_velocity", [], "q(t)⁻¹ q'(t) of squad(q1, q2, a1, a2, t): its velocity seen from the orientation", [QUAT, QUAT, QUAT, QUAT, NUM] => |a| {
+        Ok(Value::Quat(interp_sample::squad_velocity(a.q(0)?, a.q(1)?, a.q(2)?, a.q(3)?, a.num(4)?)?))
+    }),
     func!("lerp_speed", [], "dθ/dt of LERP's orientation lerp/|lerp| at t ∈ [0, 1] (keys as given): sin θ / |lerp|²", [QUAT, QUAT, NUM] => |a| {
         let spline = Spline::new(&[a.q(0)?, a.q(1)?], Method::Lerp, false)?;
         s(interp_sample::angular_speed(&spline, a.num(2)?)?)

@@ -221,11 +221,13 @@ pub struct Explorer {
 
 /// An interpolation method of the explorer.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Deserialize, JsonSchema)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum InterpMethod {
     Lerp,
     Slerp,
     Squad,
+    /// SQUAD with the lecture's printed tangent (erratum E6), to watch the mistake.
+    SquadPrinted,
 }
 
 impl From<InterpMethod> for Method {
@@ -234,6 +236,7 @@ impl From<InterpMethod> for Method {
             InterpMethod::Lerp => Method::Lerp,
             InterpMethod::Slerp => Method::Slerp,
             InterpMethod::Squad => Method::Squad,
+            InterpMethod::SquadPrinted => Method::SquadPrinted,
         }
     }
 }

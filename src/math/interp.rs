@@ -146,6 +146,19 @@ pub fn squad_tangent(prev: DQuat, q: DQuat, next: DQuat) -> MathResult<DQuat> {
     Ok(mul(q, exp(scale(sum, -0.25))))
 }
 
+/// The SQUAD tangent as the lecture prints it, with the sign of the `next` term flipped:
+///
+/// `a = q · exp((−log(q⁻¹ prev) + log(q⁻¹ next)) / 4)` (erratum E6).
+///
+/// It still passes through every key, but it is not the value that makes the one-sided
+/// derivatives at a key agree: evenly spaced keys about one axis slow down across each
+/// segment instead of turning at one speed. Kept so the explorer can show that.
+pub fn squad_tangent_printed(prev: DQuat, q: DQuat, next: DQuat) -> MathResult<DQuat> {
+    let qi = inverse(q)?;
+    let sum = add(log(mul(qi, next))?, neg(log(mul(qi, prev))?));
+    Ok(mul(q, exp(scale(sum, 0.25))))
+}
+
 /// A copy of `keys` in which each key is negated where needed so that consecutive keys
 /// have `q_i · q_{i+1} ≥ 0` (each key still the same rotation); SQUAD then takes the short way.
 pub fn align_hemispheres(keys: &[DQuat]) -> Vec<DQuat> {
@@ -162,12 +175,25 @@ pub fn align_hemispheres(keys: &[DQuat]) -> Vec<DQuat> {
 
 /// The tangent of every key; an end key uses itself as its missing neighbour.
 pub fn squad_tangents(keys: &[DQuat]) -> MathResult<Vec<DQuat>> {
+    tangents_by(keys, squad_tangent)
+}
+
+/// [`squad_tangents`] with the lecture's printed tangent ([`squad_tangent_printed`]).
+pub fn squad_tangents_printed(keys: &[DQuat]) -> MathResult<Vec<DQuat>> {
+    tangents_by(keys, squad_tangent_printed)
+}
+
+/// The tangent `f(prev, key, next)` of every key, an end key its own missing neighbour.
+fn tangents_by(
+    keys: &[DQuat],
+    f: fn(DQuat, DQuat, DQuat) -> MathResult<DQuat>,
+) -> MathResult<Vec<DQuat>> {
     let n = keys.len();
     (0..n)
         .map(|i| {
             let prev = keys[i.saturating_sub(1)];
             let next = keys[(i + 1).min(n - 1)];
-            squad_tangent(prev, keys[i], next)
+            f(prev, keys[i], next)
         })
         .collect()
 }

@@ -12,7 +12,7 @@ use glam::DQuat;
 use super::error::{MathError, MathResult, ZERO_LENGTH};
 use super::interp::{
     SLERP_PARALLEL_SIN, align_hemispheres, angle_between, lerp, slerp, slerp_weights, squad,
-    squad_parts, squad_tangents,
+    squad_parts, squad_tangents, squad_tangents_printed,
 };
 use super::quat::{add, dot, norm, scale};
 
@@ -25,6 +25,9 @@ pub enum Method {
     Slerp,
     /// SQUAD on each segment, with Shoemake's tangents of all keys.
     Squad,
+    /// SQUAD with the tangent as the lecture prints it (erratum E6): not in [`Method::ALL`],
+    /// only where a lesson asks for it to show the mistake as motion.
+    SquadPrinted,
 }
 
 impl Method {
@@ -37,6 +40,7 @@ impl Method {
             Method::Lerp => "LERP",
             Method::Slerp => "SLERP",
             Method::Squad => "SQUAD",
+            Method::SquadPrinted => "SQUAD(lec)",
         }
     }
 
@@ -46,7 +50,7 @@ impl Method {
     pub fn min_keys(self) -> usize {
         match self {
             Method::Lerp | Method::Slerp => 2,
-            Method::Squad => 4,
+            Method::Squad | Method::SquadPrinted => 4,
         }
     }
 }
@@ -91,6 +95,7 @@ impl Spline {
         };
         let tangents = match method {
             Method::Squad => squad_tangents(&keys)?,
+            Method::SquadPrinted => squad_tangents_printed(&keys)?,
             Method::Lerp | Method::Slerp => Vec::new(),
         };
         Ok(Spline {
@@ -146,7 +151,9 @@ impl Spline {
         match self.method {
             Method::Lerp => Ok(lerp(a, b, t)),
             Method::Slerp => slerp(a, b, t),
-            Method::Squad => squad(a, b, self.tangents[i], self.tangents[i + 1], t),
+            Method::Squad | Method::SquadPrinted => {
+                squad(a, b, self.tangents[i], self.tangents[i + 1], t)
+            }
         }
     }
 
@@ -207,10 +214,12 @@ impl Spline {
         let keys = (self.keys[i], self.keys[i + 1]);
         let weights = match self.method {
             Method::Lerp => (1.0 - t, t),
-            Method::Slerp | Method::Squad => slerp_weights(keys.0, keys.1, t)?,
+            Method::Slerp | Method::Squad | Method::SquadPrinted => {
+                slerp_weights(keys.0, keys.1, t)?
+            }
         };
         let squad = match self.method {
-            Method::Squad => {
+            Method::Squad | Method::SquadPrinted => {
                 let tangents = (self.tangents[i], self.tangents[i + 1]);
                 let (between_keys, between_tangents, blend) =
                     squad_parts(keys.0, keys.1, tangents.0, tangents.1, t)?;

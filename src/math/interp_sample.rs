@@ -6,11 +6,12 @@
 //! `θ = 2 atan2(|q1 − q2|, |q1 + q2|)` — the angle on the unit sphere of quaternions. The
 //! object itself turns by twice it, so its turning rate is `2 dθ/ds`.
 
-use glam::{DVec3, DVec4};
+use glam::{DQuat, DVec3, DVec4};
 
 use super::error::MathResult;
+use super::interp::squad;
 use super::interp_path::{Spline, unit_key};
-use super::quat::{norm, rotate};
+use super::quat::{inverse, mul, norm, rotate};
 
 /// The half-width `h` of the central differences, in units of `t`, for speeds up to 1;
 /// faster motion (LERP between nearly antipodal keys) uses `h / speed`, so that `h` stays small
@@ -37,6 +38,25 @@ pub fn segment_speed(spline: &Spline, i: usize, t: f64) -> MathResult<f64> {
     let h = SPEED_STEP / rough.max(1.0);
     let fine = (4.0 * velocity(h / 2.0)? - velocity(h)?) / 3.0;
     Ok(fine.length())
+}
+
+/// SQUAD's velocity seen from its own orientation, `q(t)⁻¹ q'(t)` for
+/// `q(t) = squad(q1, q2, a1, a2, t)`: a pure quaternion, `<ω/2, 0>` for the angular velocity ω.
+/// At the ends it is exact in closed form — `log(q1⁻¹ q2) + 2 log(q1⁻¹ a1)` at t = 0 — which is
+/// what a lesson equates at a key to derive the tangent. Computed by central differences of
+/// the formula with two Richardson steps (`D(h)`, then `(4D(h/2) − D(h))/3`, then
+/// `(16R(h/2) − R(h))/15`, error O(h⁶)), with `h` shrunk for fast motion as in
+/// [`segment_speed`]; good to about 1e-12, so it holds for any t.
+pub fn squad_velocity(q1: DQuat, q2: DQuat, a1: DQuat, a2: DQuat, t: f64) -> MathResult<DQuat> {
+    let at = |t: f64| squad(q1, q2, a1, a2, t).map(DVec4::from);
+    let d = |h: f64| -> MathResult<DVec4> { Ok((at(t + h)? - at(t - h)?) / (2.0 * h)) };
+    let r = |h: f64| -> MathResult<DVec4> { Ok((4.0 * d(h / 2.0)? - d(h)?) / 3.0) };
+    let h = SPEED_STEP / d(SPEED_STEP)?.length().max(1.0);
+    let fine = (16.0 * r(h / 2.0)? - r(h)?) / 15.0;
+    Ok(mul(
+        inverse(squad(q1, q2, a1, a2, t)?)?,
+        DQuat::from_vec4(fine),
+    ))
 }
 
 /// The angular speed `dθ/ds` at `s` (see [`segment_speed`]).
@@ -155,5 +175,31 @@ mod tests {
         assert!(path[1].1.abs_diff_eq(DVec3::Y, 1e-12));
         assert!(path[2].1.abs_diff_eq(-DVec3::X, 1e-12));
         assert_eq!(path[2].0, 1.0);
+    }
+
+    #[test]
+    fn the_printed_tangent_slows_evenly_spaced_keys_across_a_segment() {
+        // Keys turning 120° apart about z (60° apart on the sphere of quaternions, where the
+        // speed is measured): Shoemake's SQUAD moves at 60° = 1.047 rad per unit s, the
+        // lecture's printed tangent starts each segment at twice that, 2.094, and stops at its end.
+        let keys: Vec<DQuat> = (0..4)
+            .map(|k| {
+                crate::math::quat::from_axis_angle(DVec3::Z, f64::from(k) * 120f64.to_radians())
+                    .unwrap()
+            })
+            .collect();
+        let right = Spline::new(&keys, Method::Squad, true).unwrap();
+        let printed = Spline::new(&keys, Method::SquadPrinted, true).unwrap();
+        for t in [0.0, 0.5, 1.0] {
+            let v = segment_speed(&right, 1, t).unwrap();
+            assert!((v - 60f64.to_radians()).abs() < 1e-6, "{v}");
+        }
+        let (start, end) = (
+            segment_speed(&printed, 1, 0.0).unwrap(),
+            segment_speed(&printed, 1, 1.0).unwrap(),
+        );
+        // Twice the even speed at the start of the segment, standing still at its end.
+        assert!((start - 2.0 * 60f64.to_radians()).abs() < 1e-6, "{start}");
+        assert!(end < 1e-6, "{end}");
     }
 }

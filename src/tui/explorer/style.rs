@@ -13,6 +13,7 @@ pub fn glyph(m: Method) -> char {
         Method::Lerp => '~',
         Method::Slerp => 'o',
         Method::Squad => '*',
+        Method::SquadPrinted => '%',
     }
 }
 
@@ -22,6 +23,7 @@ pub fn letter(m: Method) -> char {
         Method::Lerp => 'L',
         Method::Slerp => 'S',
         Method::Squad => 'Q',
+        Method::SquadPrinted => 'P',
     }
 }
 
@@ -40,6 +42,7 @@ fn color(m: Method) -> Color {
         Method::Lerp => Color::Yellow,
         Method::Slerp => Color::Cyan,
         Method::Squad => Color::Magenta,
+        Method::SquadPrinted => Color::Green,
     }
 }
 

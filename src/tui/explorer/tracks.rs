@@ -81,7 +81,7 @@ fn sample(
     let speed = speed_curve(&spline, CURVE_SAMPLES)?;
     let norm = match method {
         Method::Lerp => norm_curve(&spline, CURVE_SAMPLES)?,
-        Method::Slerp | Method::Squad => Vec::new(),
+        Method::Slerp | Method::Squad | Method::SquadPrinted => Vec::new(),
     };
     Ok(Sampled {
         spline,

@@ -111,7 +111,7 @@ fn formula_lines(m: Method, terms: &Terms, theme: &Theme) -> Vec<String> {
                 num(w2)
             ),
         ],
-        Method::Squad => match &terms.squad {
+        Method::Squad | Method::SquadPrinted => match &terms.squad {
             Some(sq) => vec![
                 format!("SQUAD = slerp(p, r, h), h = 2t(1 − t) = {}", num(sq.blend)),
                 format!("  p = slerp(q{i}, q{j}, t) = {}", quat(sq.between_keys)),
