@@ -1,69 +1,295 @@
-//! Plain-ASCII spellings of the Unicode a lesson's prose uses, for terminals whose
-//! locale is not UTF-8: `θ` becomes `theta`, `−` `-`, `²` `^2`; anything else not in
-//! ASCII becomes `?`, so nothing the terminal cannot show is ever written.
+//! Plain-ASCII spellings of the Unicode that lessons and the interface use, for
+//! terminals whose locale is not UTF-8 (and `--ascii`): `θx` becomes `theta_x`, `uᵢ`
+//! `u_i`, `x⊥` `x_perp`, `M⁻¹` `M^-1`, `±1` `+-1`, `½` `1/2`, `√3` `sqrt(3)`, `⎡`
+//! `[`. Every spelling lives in this file. A character with no spelling is written as
+//! its code point, `<U+2225>` — never `?`, so a `?` on an ASCII screen is always one
+//! the text itself has — and [`spell`] says which characters those were.
 
-/// Characters and their ASCII spelling, besides the Greek letters of the expression
-/// language (`expr::lexer::greek_name`).
 use crate::expr::lexer::greek_name;
 
+/// Characters spelled the same wherever they stand (Greek letters come from the
+/// expression language, `expr::lexer::greek_name`; the characters whose spelling
+/// depends on their neighbours are in [`in_context`]).
 const TABLE: &[(char, &str)] = &[
+    // Arithmetic and relations.
     ('−', "-"),
-    ('–', "-"),
-    ('—', "--"),
     ('·', "*"),
-    ('×', "x"),
-    ('²', "^2"),
-    ('³', "^3"),
-    ('⁻', "^-"),
-    ('¹', "1"),
-    ('ᵀ', "^T"),
-    ('√', "sqrt"),
-    ('°', "deg"),
+    ('÷', "/"),
+    ('±', "+-"),
+    ('∓', "-+"),
     ('≈', "~"),
     ('≤', "<="),
     ('≥', ">="),
     ('≠', "!="),
-    ('→', "->"),
-    ('←', "<-"),
-    ('↑', "^"),
-    ('↓', "v"),
-    ('▶', ">"),
-    ('●', "o"),
-    ('↦', "|->"),
+    ('≡', "=="),
+    ('∞', "infinity"),
+    ('°', "deg"),
     ('′', "'"),
+    ('″', "''"),
+    ('‖', "||"),
+    ('∈', " in "),
+    ('↦', "|->"),
+    ('⇒', "=>"),
+    ('ŷ', "y_hat"),
+    ('ẑ', "z_hat"),
+    // The combining circumflex of `x̂`: the letter before it is the base.
+    ('\u{302}', "_hat"),
+    // Punctuation.
+    ('–', "-"),
+    ('—', "--"),
+    ('…', "..."),
     ('’', "'"),
     ('‘', "'"),
     ('“', "\""),
     ('”', "\""),
-    ('‖', "||"),
-    ('…', "..."),
+    ('›', ">"),
+    ('‹', "<"),
+    ('•', "*"),
+    ('\u{a0}', " "),
+    // Arrows standing alone (a run of arrows names keys: see `arrow_keys`).
+    ('→', "->"),
+    ('←', "<-"),
+    ('↑', "^"),
+    ('↓', "v"),
+    // Matrix brackets, box drawing and the interface's marks.
     ('⎡', "["),
-    ('⎣', "["),
     ('⎢', "|"),
+    ('⎣', "["),
     ('⎤', "]"),
-    ('⎦', "]"),
     ('⎥', "|"),
-    ('₀', "0"),
-    ('₁', "1"),
-    ('₂', "2"),
-    ('₃', "3"),
+    ('⎦', "]"),
+    ('─', "-"),
+    ('│', "|"),
+    ('┌', "+"),
+    ('┐', "+"),
+    ('└', "+"),
+    ('┘', "+"),
+    ('├', "+"),
+    ('┤', "+"),
+    ('┬', "+"),
+    ('┴', "+"),
+    ('┼', "+"),
+    ('▶', ">"),
+    ('▸', ">"),
+    ('●', "o"),
+    ('○', "."),
+    ('◐', "~"),
+    ('✓', "+"),
+    ('✗', "x"),
+    ('⚠', "!"),
+    ('❚', "|"),
 ];
 
-/// `s` with every character outside ASCII spelled in ASCII (or `?`).
+/// Superscripts and the characters they raise; a run of them is written after one `^`
+/// (`⁻¹` → `^-1`).
+const SUPERSCRIPTS: &[(char, char)] = &[
+    ('⁰', '0'),
+    ('¹', '1'),
+    ('²', '2'),
+    ('³', '3'),
+    ('⁴', '4'),
+    ('⁵', '5'),
+    ('⁶', '6'),
+    ('⁷', '7'),
+    ('⁸', '8'),
+    ('⁹', '9'),
+    ('⁺', '+'),
+    ('⁻', '-'),
+    ('ⁿ', 'n'),
+    ('ⁱ', 'i'),
+    ('ᵀ', 'T'),
+];
+
+/// Subscripts and the characters they lower; a run of them is written after one `_`
+/// (`r₁₀` → `r_10`, `uᵢ` → `u_i`).
+const SUBSCRIPTS: &[(char, char)] = &[
+    ('₀', '0'),
+    ('₁', '1'),
+    ('₂', '2'),
+    ('₃', '3'),
+    ('₄', '4'),
+    ('₅', '5'),
+    ('₆', '6'),
+    ('₇', '7'),
+    ('₈', '8'),
+    ('₉', '9'),
+    ('₊', '+'),
+    ('₋', '-'),
+    ('ᵢ', 'i'),
+    ('ⱼ', 'j'),
+    ('ₖ', 'k'),
+    ('ₙ', 'n'),
+    ('ₓ', 'x'),
+];
+
+/// Vulgar fractions, written with a slash.
+const FRACTIONS: &[(char, &str)] = &[
+    ('½', "1/2"),
+    ('⅓', "1/3"),
+    ('⅔', "2/3"),
+    ('¼', "1/4"),
+    ('¾', "3/4"),
+];
+
+/// The arrow keys as key names, for a run of arrows (`←→` is `Left/Right`).
+const ARROW_KEYS: &[(char, &str)] = &[
+    ('←', "Left"),
+    ('→', "Right"),
+    ('↑', "Up"),
+    ('↓', "Down"),
+];
+
+/// The ASCII spelling of a text and the characters it had no spelling for.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Spelling {
+    /// The text in ASCII; a character without a spelling is there as `<U+XXXX>`.
+    pub text: String,
+    /// The characters without a spelling, in the order they came.
+    pub unknown: Vec<char>,
+}
+
+/// `s` with every character outside ASCII spelled in ASCII.
 pub fn ascii(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
+    spell(s).text
+}
+
+/// `s` spelled in ASCII, with the characters that have no spelling.
+pub fn spell(s: &str) -> Spelling {
+    let chars: Vec<char> = s.chars().collect();
+    let mut out = Spelling {
+        text: String::with_capacity(s.len()),
+        unknown: Vec::new(),
+    };
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
         if c.is_ascii() {
-            out.push(c);
-        } else if let Some(a) =
-            greek_name(c).or_else(|| TABLE.iter().find(|(u, _)| *u == c).map(|(_, a)| *a))
-        {
-            out.push_str(a);
+            out.text.push(c);
+            i += 1;
+        } else if let Some(n) = lowered_or_raised(&chars[i..], &mut out.text) {
+            i += n;
+        } else if let Some(n) = arrow_keys(&chars[i..], &mut out.text) {
+            i += n;
         } else {
-            out.push('?');
+            let before = i.checked_sub(1).map(|j| chars[j]);
+            let n = in_context(before, &chars[i..], &mut out.text).unwrap_or_else(|| {
+                match alone(c) {
+                    Some(a) => out.text.push_str(a),
+                    None => {
+                        out.text.push_str(&format!("<U+{:04X}>", u32::from(c)));
+                        out.unknown.push(c);
+                    }
+                }
+                1
+            });
+            i += n;
         }
     }
     out
+}
+
+/// A key name as the status bar and the panels' hints write it: a lone arrow is the
+/// key's name (`→` → `Right`), anything else as [`ascii`] spells it.
+pub fn key(s: &str) -> String {
+    match ARROW_KEYS.iter().find(|(a, _)| s.chars().eq([*a])) {
+        Some((_, name)) => (*name).to_string(),
+        None => ascii(s),
+    }
+}
+
+/// The spelling of a character that needs no context.
+fn alone(c: char) -> Option<&'static str> {
+    greek_name(c)
+        .or_else(|| TABLE.iter().find(|(u, _)| *u == c).map(|(_, a)| *a))
+        .or_else(|| FRACTIONS.iter().find(|(u, _)| *u == c).map(|(_, a)| *a))
+}
+
+/// A run of superscripts or subscripts at the start of `rest`, written to `out`; the
+/// number of characters taken.
+fn lowered_or_raised(rest: &[char], out: &mut String) -> Option<usize> {
+    for (table, mark) in [(SUPERSCRIPTS, '^'), (SUBSCRIPTS, '_')] {
+        let of = |c: &char| table.iter().find(|(u, _)| u == c).map(|(_, a)| *a);
+        let run: String = rest.iter().map_while(of).collect();
+        if !run.is_empty() {
+            out.push(mark);
+            out.push_str(&run);
+            return Some(run.chars().count());
+        }
+    }
+    None
+}
+
+/// Two or more arrows in a row, which name keys (`←→ turn`, `↑↓ choose`): written as
+/// the keys' names, `Left/Right`, or `arrows` for all four; the characters taken.
+fn arrow_keys(rest: &[char], out: &mut String) -> Option<usize> {
+    let name = |c: &char| ARROW_KEYS.iter().find(|(a, _)| a == c).map(|(_, n)| *n);
+    let names: Vec<&str> = rest.iter().map_while(name).collect();
+    match names.len() {
+        0 | 1 => None,
+        4 if ARROW_KEYS.iter().all(|(_, n)| names.contains(n)) => {
+            out.push_str("arrows");
+            Some(4)
+        }
+        n => {
+            out.push_str(&names.join("/"));
+            Some(n)
+        }
+    }
+}
+
+/// The characters whose spelling depends on the ones around them, written to `out`;
+/// the number of characters taken, or `None` when the first of `rest` is not one of
+/// them. `before` is the character before `rest`.
+fn in_context(before: Option<char>, rest: &[char], out: &mut String) -> Option<usize> {
+    let c = rest[0];
+    let after = rest.get(1).copied();
+    let letter_before = before.is_some_and(|b| b.is_ascii_alphabetic() || greek_name(b).is_some());
+    let word_before = before.is_some_and(|b| b.is_ascii_alphanumeric());
+    let digit_before = before.is_some_and(|b| b.is_ascii_digit());
+    match c {
+        // `θx` is `theta_x` (as the lessons' params are named), `dθ` is `d theta`.
+        _ if greek_name(c).is_some() => {
+            if letter_before {
+                out.push(' ');
+            }
+            out.push_str(greek_name(c)?);
+            if after.is_some_and(|a| a.is_ascii_alphanumeric()) {
+                out.push('_');
+            }
+        }
+        // `x⊥` and `x∥` are the parts of x; standing alone the signs read as words.
+        '⊥' => out.push_str(if word_before { "_perp" } else { "perp" }),
+        '∥' => out.push_str(if word_before { "_par" } else { "||" }),
+        // `3×3` is a size; elsewhere `×` is the cross product (an `x` would read as the
+        // variable in `a × x`).
+        '×' => {
+            let sized = digit_before && after.is_some_and(|a| a.is_ascii_digit());
+            out.push(if sized { 'x' } else { 'X' });
+        }
+        // `1½` must not read as `11/2`.
+        _ if digit_before && FRACTIONS.iter().any(|(f, _)| *f == c) => {
+            out.push(' ');
+            out.push_str(alone(c)?);
+        }
+        // `√3/2` is `sqrt(3)/2`, `√θ` `sqrt(theta)`, `√(…)` `sqrt(…)`.
+        '√' => {
+            out.push_str("sqrt");
+            let operand: String = rest[1..]
+                .iter()
+                .take_while(|a| a.is_ascii_alphanumeric() || **a == '.' || **a == '_')
+                .collect();
+            if !operand.is_empty() {
+                out.push_str(&format!("({operand})"));
+                return Some(1 + operand.chars().count());
+            }
+            if let Some(name) = after.and_then(greek_name) {
+                out.push_str(&format!("({name})"));
+                return Some(2);
+            }
+        }
+        _ => return None,
+    }
+    Some(1)
 }
 
 #[cfg(test)]
@@ -74,9 +300,52 @@ mod tests {
     fn lesson_unicode_reads_in_ascii() {
         assert_eq!(
             ascii("Rz(θ)ᵀ = Rz(−θ), r₁₀"),
-            "Rz(theta)^T = Rz(-theta), r10"
+            "Rz(theta)^T = Rz(-theta), r_10"
         );
-        assert_eq!(ascii("30° ≈ π/6 · 한"), "30deg ~ pi/6 * ?");
-        assert!(ascii("⎡ 1 ⎤ ✓ →").is_ascii());
+        assert_eq!(ascii("30° ≈ π/6 · 2"), "30deg ~ pi/6 * 2");
+        assert_eq!(ascii("plus 2 uᵢ uⱼ from sym"), "plus 2 u_i u_j from sym");
+        assert_eq!(ascii("x∥ + x⊥, u ⊥ q1"), "x_par + x_perp, u perp q1");
+        assert_eq!(ascii("θy = ±90°, w = ±1"), "theta_y = +-90deg, w = +-1");
+        assert_eq!(ascii("t = ½, 1½, 2·¼"), "t = 1/2, 1 1/2, 2*1/4");
+        assert_eq!(ascii("M⁻¹ x², q_i⁻¹"), "M^-1 x^2, q_i^-1");
+        assert_eq!(ascii("√3/2, √θ, √(1 + t)"), "sqrt(3)/2, sqrt(theta), sqrt(1 + t)");
+        assert_eq!(ascii("a × x, a 3×3 block"), "a X x, a 3x3 block");
+        assert_eq!(ascii("dθ/ds, sin(tθ)"), "d theta/ds, sin(t theta)");
+        assert_eq!(ascii("x̂ and ŷ"), "x_hat and y_hat");
+        assert_eq!(ascii("2 tan(θ/2) → ∞"), "2 tan(theta/2) -> infinity");
+        assert_eq!(ascii("axis–angle — done…"), "axis-angle -- done...");
+        assert!(ascii("⎡ 1 ⎤ ✓ → ─│└").is_ascii());
+    }
+
+    #[test]
+    fn runs_of_arrows_are_keys_and_a_lone_one_is_an_arrow() {
+        assert_eq!(ascii("←→ turn, ↑↓ choose"), "Left/Right turn, Up/Down choose");
+        assert_eq!(ascii("←→↑↓ orbit"), "arrows orbit");
+        assert_eq!(ascii("x → y"), "x -> y");
+        assert_eq!(key("→"), "Right");
+        assert_eq!(key("↑↓"), "Up/Down");
+        assert_eq!(key("Enter"), "Enter");
+    }
+
+    #[test]
+    fn a_character_without_a_spelling_is_named_and_reported_never_a_question_mark() {
+        let s = spell("한 x ∮ y?");
+        assert_eq!(s.text, "<U+D55C> x <U+222E> y?");
+        assert_eq!(s.unknown, ['한', '∮']);
+        assert!(spell("θ ⊥ ½").unknown.is_empty());
+    }
+
+    #[test]
+    fn every_table_entry_is_ascii_and_listed_once() {
+        let mut seen = std::collections::HashSet::new();
+        for (c, a) in TABLE.iter().chain(FRACTIONS).chain(ARROW_KEYS) {
+            assert!(a.is_ascii(), "{c}");
+            assert!(!c.is_ascii(), "{c}");
+            assert!(seen.insert((*c, *a)), "{c} twice");
+        }
+        for (c, a) in SUPERSCRIPTS.iter().chain(SUBSCRIPTS) {
+            assert!(a.is_ascii() && !c.is_ascii(), "{c}");
+            assert!(spell(&c.to_string()).unknown.is_empty());
+        }
     }
 }
