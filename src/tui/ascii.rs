@@ -132,12 +132,7 @@ const FRACTIONS: &[(char, &str)] = &[
 ];
 
 /// The arrow keys as key names, for a run of arrows (`←→` is `Left/Right`).
-const ARROW_KEYS: &[(char, &str)] = &[
-    ('←', "Left"),
-    ('→', "Right"),
-    ('↑', "Up"),
-    ('↓', "Down"),
-];
+const ARROW_KEYS: &[(char, &str)] = &[('←', "Left"), ('→', "Right"), ('↑', "Up"), ('↓', "Down")];
 
 /// The ASCII spelling of a text and the characters it had no spelling for.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -171,8 +166,8 @@ pub fn spell(s: &str) -> Spelling {
         } else if let Some(n) = arrow_keys(&chars[i..], &mut out.text) {
             i += n;
         } else {
-            let before = i.checked_sub(1).map(|j| chars[j]);
-            let n = in_context(before, &chars[i..], &mut out.text).unwrap_or_else(|| {
+            let at = |back: usize| i.checked_sub(back).map(|j| chars[j]);
+            let n = in_context(at(2), at(1), &chars[i..], &mut out.text).unwrap_or_else(|| {
                 match alone(c) {
                     Some(a) => out.text.push_str(a),
                     None => {
@@ -239,17 +234,24 @@ fn arrow_keys(rest: &[char], out: &mut String) -> Option<usize> {
 
 /// The characters whose spelling depends on the ones around them, written to `out`;
 /// the number of characters taken, or `None` when the first of `rest` is not one of
-/// them. `before` is the character before `rest`.
-fn in_context(before: Option<char>, rest: &[char], out: &mut String) -> Option<usize> {
+/// them. `before` is the character before `rest`, `before2` the one before that.
+fn in_context(
+    before2: Option<char>,
+    before: Option<char>,
+    rest: &[char],
+    out: &mut String,
+) -> Option<usize> {
     let c = rest[0];
     let after = rest.get(1).copied();
     let letter_before = before.is_some_and(|b| b.is_ascii_alphabetic() || greek_name(b).is_some());
+    let differential = before == Some('d') && !before2.is_some_and(|b| b.is_ascii_alphanumeric());
     let word_before = before.is_some_and(|b| b.is_ascii_alphanumeric());
     let digit_before = before.is_some_and(|b| b.is_ascii_digit());
     match c {
-        // `θx` is `theta_x` (as the lessons' params are named), `dθ` is `d theta`.
+        // `θx` is `theta_x` (as the lessons' params are named), `tθ` is `t theta`, but the
+        // differential `dθ` stays one word, `dtheta`.
         _ if greek_name(c).is_some() => {
-            if letter_before {
+            if letter_before && !differential {
                 out.push(' ');
             }
             out.push_str(greek_name(c)?);
@@ -308,9 +310,15 @@ mod tests {
         assert_eq!(ascii("θy = ±90°, w = ±1"), "theta_y = +-90deg, w = +-1");
         assert_eq!(ascii("t = ½, 1½, 2·¼"), "t = 1/2, 1 1/2, 2*1/4");
         assert_eq!(ascii("M⁻¹ x², q_i⁻¹"), "M^-1 x^2, q_i^-1");
-        assert_eq!(ascii("√3/2, √θ, √(1 + t)"), "sqrt(3)/2, sqrt(theta), sqrt(1 + t)");
+        assert_eq!(
+            ascii("√3/2, √θ, √(1 + t)"),
+            "sqrt(3)/2, sqrt(theta), sqrt(1 + t)"
+        );
         assert_eq!(ascii("a × x, a 3×3 block"), "a X x, a 3x3 block");
-        assert_eq!(ascii("dθ/ds, sin(tθ)"), "d theta/ds, sin(t theta)");
+        assert_eq!(
+            ascii("dθ/ds, sin(tθ), odθ"),
+            "dtheta/ds, sin(t theta), od theta"
+        );
         assert_eq!(ascii("x̂ and ŷ"), "x_hat and y_hat");
         assert_eq!(ascii("2 tan(θ/2) → ∞"), "2 tan(theta/2) -> infinity");
         assert_eq!(ascii("axis–angle — done…"), "axis-angle -- done...");
@@ -319,7 +327,10 @@ mod tests {
 
     #[test]
     fn runs_of_arrows_are_keys_and_a_lone_one_is_an_arrow() {
-        assert_eq!(ascii("←→ turn, ↑↓ choose"), "Left/Right turn, Up/Down choose");
+        assert_eq!(
+            ascii("←→ turn, ↑↓ choose"),
+            "Left/Right turn, Up/Down choose"
+        );
         assert_eq!(ascii("←→↑↓ orbit"), "arrows orbit");
         assert_eq!(ascii("x → y"), "x -> y");
         assert_eq!(key("→"), "Right");

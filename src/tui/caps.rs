@@ -11,7 +11,8 @@ pub struct Caps {
     pub unicode: bool,
     /// Colours (off when `NO_COLOR` is set to anything non-empty).
     pub colors: bool,
-    /// The language of lesson texts, from the locale (`en` when unknown).
+    /// The language of lesson texts, from the locale (`en` when unknown, and always `en` in
+    /// ASCII: other languages' scripts have no ASCII spelling).
     pub lang: String,
     /// The terminal's background, for colours that read on it.
     pub background: Background,
@@ -78,10 +79,15 @@ impl Caps {
     /// From the values of the environment variables; `ascii` forces ASCII. The
     /// background is dark (see [`Caps::from_env`]).
     pub fn decide(ascii: bool, no_color: Option<&str>, locale: Option<&str>) -> Self {
+        let unicode = !ascii && is_utf8(locale);
         Caps {
-            unicode: !ascii && is_utf8(locale),
+            unicode,
             colors: no_color.is_none_or(str::is_empty),
-            lang: language(locale),
+            lang: if unicode {
+                language(locale)
+            } else {
+                "en".into()
+            },
             background: Background::Dark,
         }
     }
@@ -139,6 +145,9 @@ mod tests {
         let caps = Caps::decide(true, Some("1"), Some("en_US.UTF-8"));
         assert!(!caps.unicode && !caps.colors);
         assert_eq!(caps.glyphs(), Glyphs::Ascii);
+        // ASCII mode shows the English texts, whatever the locale's language.
+        assert_eq!(Caps::decide(true, None, Some("ko_KR.UTF-8")).lang, "en");
+        assert_eq!(Caps::decide(false, None, Some("ko_KR.eucKR")).lang, "en");
         assert!(
             Caps::decide(false, Some(""), None).colors,
             "an empty NO_COLOR is unset"

@@ -100,9 +100,10 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         lines.extend(interpretation(a, theme, w));
     } else if a.verdict.is_none() {
         lines.push(Line::styled(
-            theme
-                .text("Enter: type your answer · t: a hint · ? all keys")
-                .into_owned(),
+            format!(
+                "Enter: type your answer {dot} t: a hint {dot} ? all keys",
+                dot = theme.dot()
+            ),
             theme.dim(),
         ));
     }
@@ -151,7 +152,7 @@ fn note(inp: &Input<'_>, theme: &Theme) -> String {
     } else if !inp.answer.solution_shown {
         parts.push("S: solution".into());
     }
-    parts.join(" · ")
+    parts.join(&format!(" {} ", theme.dot()))
 }
 
 /// The text of an editor in `width` cells after a `> ` prompt, and the cursor column.
@@ -269,9 +270,7 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
                     Span::styled(inline(&e, theme.glyphs), theme.formula()),
                 ])],
                 Err(_) => vec![Line::styled(
-                    theme
-                        .text("Tab: next cell · Ctrl-G: type it on one line")
-                        .into_owned(),
+                    format!("Tab: next cell {} Ctrl-G: type it on one line", theme.dot()),
                     theme.dim(),
                 )],
             }

@@ -29,10 +29,10 @@ pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> St
     let lang = &app.config.lang;
     let n = course.lesson.steps.len();
     let step_title = view.step_of(course).map_or("", |s| s.title.get(lang));
-    let sep = theme.pick("│", "|");
+    let (sep, dot) = (theme.pick("│", "|"), theme.dot());
     theme
         .text(&format!(
-            "{} {sep} Step {}/{n} · {step_title}",
+            "{} {sep} Step {}/{n} {dot} {step_title}",
             course.title(lang),
             view.step + 1
         ))

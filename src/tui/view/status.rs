@@ -99,7 +99,7 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
         None => {
             let mut spans = Vec::new();
             for (k, what) in hints(ctx) {
-                spans.push(Span::styled(theme.text(k).into_owned(), theme.key()));
+                spans.push(Span::styled(theme.key_name(k).into_owned(), theme.key()));
                 spans.push(Span::styled(format!(" {what}  "), theme.dim()));
             }
             Line::from(spans)

@@ -8,7 +8,7 @@ use std::borrow::Cow;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::border;
 
-use crate::tui::ascii::ascii;
+use crate::tui::ascii::{self, ascii};
 use crate::tui::formula::Glyphs;
 
 /// How the app draws text.
@@ -141,6 +141,19 @@ impl Theme {
             Glyphs::Ascii if !s.is_ascii() => Cow::Owned(ascii(s)),
             _ => Cow::Borrowed(s),
         }
+    }
+
+    /// A key's name in a hint: `→` / `Right` (see [`ascii::key`]).
+    pub fn key_name<'a>(&self, k: &'a str) -> Cow<'a, str> {
+        match self.glyphs {
+            Glyphs::Ascii if !k.is_ascii() => Cow::Owned(ascii::key(k)),
+            _ => Cow::Borrowed(k),
+        }
+    }
+
+    /// Between the items of one line (`1 try · hints 0/2`): `·` / `-`.
+    pub fn dot(&self) -> &'static str {
+        self.pick("·", "-")
     }
 
     /// Marks a selection or the focus: `▶` / `>`.
