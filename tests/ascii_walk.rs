@@ -205,7 +205,7 @@ fn walk_step(walk: &mut Walk, course: &Course, step: usize) {
     });
     walk.keys("?");
     walk.look("the help");
-    walk.keys("Esc : \"1/2 + sqrt(2)*pi\" Enter \"[1, 0, 0]\" Enter \"nope(\" Enter");
+    walk.keys("Esc : \"½ + √2·π\" Enter \"1/2 + sqrt(2)*pi\" Enter \"[1, 0, 0]\" Enter \"nope(\" Enter");
     walk.look("the scratchpad");
     walk.keys("Esc");
     // Every panel Tab leads to (parameters, explorer, camera), up to the answer.
@@ -256,8 +256,8 @@ fn walk_step(walk: &mut Walk, course: &Course, step: usize) {
     walk.keys("F1");
     walk.look("the help while typing");
     walk.keys("Esc");
-    walk.keys("<C-u> \"sqrt(\" ");
-    walk.look("an answer being typed");
+    walk.keys("<C-u> \"sqrt(θ·\" ");
+    walk.look("an answer being typed, with Unicode in it");
     for t in &ex.tests {
         walk.submit(&t.input);
         walk.look(&format!("the verdict on {:?}", t.input));

@@ -158,10 +158,11 @@ fn note(inp: &Input<'_>, theme: &Theme) -> String {
 /// The text of an editor in `width` cells after a `> ` prompt, and the cursor column.
 fn editor_line(e: &Editor, theme: &Theme, width: usize) -> (Line<'static>, u16) {
     let (shown, at) = e.window(width.saturating_sub(3).max(1));
-    let x = 2 + at;
+    let (shown, at) = theme.typed(&shown, at);
+    let x = 2 + at.min(width.saturating_sub(3));
     let line = Line::from(vec![
         Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
-        Span::raw(theme.text(&shown).into_owned()),
+        Span::raw(shown),
     ]);
     (line, u16::try_from(x).unwrap_or(u16::MAX))
 }
@@ -212,7 +213,7 @@ fn grid(
             spans.push(Span::styled(mark.to_string(), style));
             x += 1;
             let (text, at) = cell.window(cell_w);
-            let text = theme.text(&text).into_owned();
+            let (text, at) = theme.typed(&text, at);
             let body = if text.is_empty() && !is_current {
                 Span::styled(format!("{:<cell_w$}", theme.pick("·", ".")), theme.dim())
             } else {
@@ -225,7 +226,7 @@ fn grid(
                 Span::styled(format!("{text}{}", " ".repeat(pad)), s)
             };
             if is_current {
-                cursor = Some((u16::try_from(x + at).unwrap_or(u16::MAX), r));
+                cursor = Some((u16::try_from(x + at.min(cell_w)).unwrap_or(u16::MAX), r));
             }
             spans.push(body);
             x += cell_w;

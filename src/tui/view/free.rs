@@ -28,9 +28,9 @@ fn key_line(f: &FreeView, k: usize, key: &FreeKey, theme: &Theme) -> Line<'stati
             for (axis, a) in ["x", "y", "z"].iter().zip(angles) {
                 let cell = format!(
                     "{}{axis} {:>4}{}",
-                    theme.pick("θ", "t"),
+                    theme.pick("θ", ""),
                     crate::expr::value::fmt_num(*a),
-                    theme.pick("°", "d")
+                    theme.pick("°", "deg")
                 );
                 let here = selected && f.focus == FreeFocus::Keys && f.row % 3 == axis_index(axis);
                 let style = if here {
@@ -99,11 +99,12 @@ pub fn render(
         let prompt = format!("q{} = ", f.key());
         let room = usize::from(inner.width).saturating_sub(prompt.len() + 1);
         let (text, at) = f.editor.window(room);
+        let (text, at) = theme.typed(&text, at);
         let x = inner.x + u16::try_from(prompt.len() + at).unwrap_or(0);
         cursor = Some(Position::new(x.min(inner.right().saturating_sub(1)), y));
         below.push(Line::from(vec![
             Span::styled(prompt, theme.key()),
-            Span::raw(theme.text(&text).into_owned()),
+            Span::raw(text),
         ]));
     }
     below.push(match &f.error {

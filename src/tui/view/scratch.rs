@@ -62,9 +62,10 @@ pub fn render(
     let (text, at) = s
         .editor
         .window(usize::from(inner.width).saturating_sub(3).max(1));
+    let (text, at) = theme.typed(&text, at);
     let prompt = Line::from(vec![
         Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
-        Span::raw(theme.text(&text).into_owned()),
+        Span::raw(text),
     ]);
     buf.set_line(inner.x, y, &prompt, inner.width);
     let x = inner.x + u16::try_from(2 + at).unwrap_or(0);

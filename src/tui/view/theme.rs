@@ -7,6 +7,7 @@ use std::borrow::Cow;
 
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::border;
+use unicode_width::UnicodeWidthChar;
 
 use crate::tui::ascii::{self, ascii};
 use crate::tui::formula::Glyphs;
@@ -143,6 +144,26 @@ impl Theme {
         }
     }
 
+    /// What an editor shows as drawn, and the cursor's column in it, from the editor's
+    /// window (its text and the cursor's column there): in ASCII a pasted `θ` is drawn as
+    /// `theta`, and the cursor stays after what it was after.
+    pub fn typed(&self, shown: &str, at: usize) -> (String, usize) {
+        match self.glyphs {
+            Glyphs::Ascii if !shown.is_ascii() => {
+                let (mut col, mut end) = (0, 0);
+                for (i, c) in shown.char_indices() {
+                    if col >= at {
+                        break;
+                    }
+                    col += c.width().unwrap_or(0);
+                    end = i + c.len_utf8();
+                }
+                (ascii(shown), ascii(&shown[..end]).len())
+            }
+            _ => (shown.to_string(), at),
+        }
+    }
+
     /// A key's name in a hint: `→` / `Right` (see [`ascii::key`]).
     pub fn key_name<'a>(&self, k: &'a str) -> Cow<'a, str> {
         match self.glyphs {
@@ -180,6 +201,23 @@ impl Theme {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn in_ascii_the_cursor_stays_after_what_it_was_after() {
+        let ascii = Theme {
+            colors: false,
+            glyphs: Glyphs::Ascii,
+        };
+        assert_eq!(ascii.typed("2θ + x", 2), ("2theta + x".into(), 6));
+        assert_eq!(ascii.typed("2θ + x", 0), ("2theta + x".into(), 0));
+        assert_eq!(ascii.typed("2θ", 9), ("2theta".into(), 6));
+        assert_eq!(ascii.typed("ab", 1), ("ab".into(), 1));
+        let unicode = Theme {
+            colors: false,
+            glyphs: Glyphs::Unicode,
+        };
+        assert_eq!(unicode.typed("2θ", 1), ("2θ".into(), 1));
+    }
 
     #[test]
     fn on_light_the_faint_colours_are_replaced_and_the_rest_kept() {
