@@ -1,5 +1,6 @@
-//! ASCII mode (`--ascii`, or a locale that is not UTF-8) over every shipped lesson: every
-//! text of every lesson has an ASCII spelling, and every screen of every step — the step,
+//! ASCII mode (`--ascii`, or a locale that is not UTF-8) over every shipped lesson and the
+//! interface: every text of every lesson, and every character in the interface's string
+//! literals, has an ASCII spelling; and every screen of every step — the step,
 //! its symbolic form, the prose and values scrolled, the help, the scratchpad, the
 //! explorer, the answer box, each hint, the feedback to each scripted answer, the
 //! solution — holds nothing but ASCII at 80x24 and 120x40, with no character written as a
@@ -205,7 +206,9 @@ fn walk_step(walk: &mut Walk, course: &Course, step: usize) {
     });
     walk.keys("?");
     walk.look("the help");
-    walk.keys("Esc : \"½ + √2·π\" Enter \"1/2 + sqrt(2)*pi\" Enter \"[1, 0, 0]\" Enter \"nope(\" Enter");
+    walk.keys(
+        "Esc : \"½ + √2·π\" Enter \"1/2 + sqrt(2)*pi\" Enter \"[1, 0, 0]\" Enter \"nope(\" Enter",
+    );
     walk.look("the scratchpad");
     walk.keys("Esc");
     // Every panel Tab leads to (parameters, explorer, camera), up to the answer.
@@ -305,13 +308,18 @@ fn every_screen_of_every_shipped_lesson_is_plain_ascii() {
         screens: 0,
     };
     walk.look("the map");
-    walk.keys("l");
+    walk.keys("?");
+    walk.look("the map's help");
+    walk.keys("Esc l");
     walk.look("the map's steps");
     walk.keys("h r");
     walk.look("the reset question");
     walk.keys("n x");
     walk.place = "the free explorer".into();
     walk.look("the free explorer");
+    walk.keys("?");
+    walk.look("the free explorer's help");
+    walk.keys("Esc");
     walk.keys("Right Tab Space <tick 30>");
     walk.look("the free explorer playing");
     walk.keys("Tab Enter \"quat_euler(0, 0, 90deg)\" ");
@@ -338,5 +346,75 @@ fn every_screen_of_every_shipped_lesson_is_plain_ascii() {
         "{} rows not in plain ASCII:\n{}",
         walk.problems.len(),
         walk.problems.join("\n")
+    );
+}
+
+/// The non-ASCII characters in a Rust file's code (string and character literals), outside
+/// comments and the `#[cfg(test)]` module.
+fn literal_characters(src: &str) -> Vec<char> {
+    let code = src.split("#[cfg(test)]").next().unwrap_or("");
+    let mut out = Vec::new();
+    let mut in_string = false;
+    for line in code.lines() {
+        if !in_string && line.trim_start().starts_with("//") {
+            continue;
+        }
+        let mut chars = line.chars().peekable();
+        while let Some(c) = chars.next() {
+            match c {
+                '\\' if in_string => {
+                    chars.next();
+                }
+                '"' => in_string = !in_string,
+                '/' if !in_string && chars.peek() == Some(&'/') => break,
+                _ if !c.is_ascii() => out.push(c),
+                _ => {}
+            }
+        }
+    }
+    out
+}
+
+/// The Rust files under `dir`, recursively.
+fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir)
+        .expect("a source directory")
+        .flatten()
+    {
+        let p = e.path();
+        if p.is_dir() {
+            out.extend(rust_files(&p));
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            out.push(p);
+        }
+    }
+    out
+}
+
+#[test]
+fn every_character_the_interface_writes_has_an_ascii_spelling() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut missing = Vec::new();
+    let mut seen = 0;
+    for dir in ["src/tui", "src/cli"] {
+        for file in rust_files(&root.join(dir)) {
+            let src = std::fs::read_to_string(&file).expect("a readable source file");
+            for c in literal_characters(&src) {
+                seen += 1;
+                if !spell(&c.to_string()).unknown.is_empty() {
+                    missing.push(format!("{}: {c:?}", file.display()));
+                }
+            }
+        }
+    }
+    assert!(
+        seen > 50,
+        "only {seen} non-ASCII characters in the interface's code"
+    );
+    assert!(
+        missing.is_empty(),
+        "characters without an ASCII spelling:\n{}",
+        missing.join("\n")
     );
 }
