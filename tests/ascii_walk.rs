@@ -131,6 +131,16 @@ struct Walk {
 }
 
 impl Walk {
+    /// The app over `courses` in ASCII mode with its progress in `progress`.
+    fn new(courses: Vec<Course>, progress: &Path) -> Self {
+        Walk {
+            app: common::app_with(courses, progress, ascii_config()),
+            place: String::new(),
+            problems: Vec::new(),
+            screens: 0,
+        }
+    }
+
     fn keys(&mut self, script: &str) {
         common::keys(&mut self.app, script);
     }
@@ -297,16 +307,24 @@ fn answer(app: &App) -> Option<&gimbal::tui::answer::Answer> {
     app.lesson()?.answer.as_ref()
 }
 
+/// Walks every step of `course` in an app over `courses` with its progress in `progress`.
+fn walk_lesson(courses: Vec<Course>, course: &Course, progress: &Path) -> Walk {
+    let mut walk = Walk::new(courses, progress);
+    for step in 0..course.lesson.steps.len() {
+        walk_step(&mut walk, course, step);
+    }
+    let last = course.lesson.steps.last().map_or("", |s| s.id.as_str());
+    walk.keys(&format!("<open {}/{last}> n", course.lesson.id));
+    walk.look("past the last step");
+    walk
+}
+
 #[test]
 fn every_screen_of_every_shipped_lesson_is_plain_ascii() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let courses = shipped();
-    let mut walk = Walk {
-        app: common::app_with(courses.clone(), &dir.path().join("p.toml"), ascii_config()),
-        place: "the map".into(),
-        problems: Vec::new(),
-        screens: 0,
-    };
+    let mut walk = Walk::new(courses.clone(), &dir.path().join("map.toml"));
+    walk.place = "the map".into();
     walk.look("the map");
     walk.keys("?");
     walk.look("the map's help");
@@ -326,18 +344,28 @@ fn every_screen_of_every_shipped_lesson_is_plain_ascii() {
     walk.look("a key being typed");
     walk.keys("Enter");
     walk.look("a typed key");
-    walk.keys("Esc");
-    for c in &courses {
-        for step in 0..c.lesson.steps.len() {
-            walk_step(&mut walk, c, step);
-        }
-        let last = c.lesson.steps.last().map_or("", |s| s.id.as_str());
-        walk.keys(&format!("<open {}/{last}> n", c.lesson.id));
-        walk.look("past the last step");
+    // Each lesson in an app of its own, on a thread of its own.
+    let lessons: Vec<Walk> = std::thread::scope(|scope| {
+        let walks: Vec<_> = courses
+            .iter()
+            .map(|c| {
+                let progress = dir.path().join(format!("{}.toml", c.lesson.id));
+                let all = courses.clone();
+                scope.spawn(move || walk_lesson(all, c, &progress))
+            })
+            .collect();
+        walks
+            .into_iter()
+            .map(|w| w.join().expect("a lesson's walk ends"))
+            .collect()
+    });
+    for w in lessons {
+        walk.screens += w.screens;
+        walk.problems.extend(w.problems);
     }
     let steps: usize = courses.iter().map(|c| c.lesson.steps.len()).sum();
     assert!(
-        walk.screens > steps * 4,
+        walk.screens > steps * 4 * SIZES.len(),
         "{} screens for {steps} steps",
         walk.screens
     );
