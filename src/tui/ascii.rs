@@ -1,7 +1,8 @@
 //! Plain-ASCII spellings of the Unicode that lessons and the interface use, for
 //! terminals whose locale is not UTF-8 (and `--ascii`): `θx` becomes `theta_x`, `uᵢ`
 //! `u_i`, `x⊥` `x_perp`, `M⁻¹` `M^-1`, `±1` `+-1`, `½` `1/2`, `√3` `sqrt(3)`, `⎡`
-//! `[`. Every spelling lives in this file. A character with no spelling is written as
+//! `[`. Every spelling of text lives in this file (formulas are printed in the expression
+//! language's own ASCII syntax by `formula`). A character with no spelling is written as
 //! its code point, `<U+2225>` — never `?`, so a `?` on an ASCII screen is always one
 //! the text itself has — and [`spell`] says which characters those were.
 
