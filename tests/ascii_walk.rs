@@ -1,11 +1,12 @@
 //! ASCII mode (`--ascii`, or a locale that is not UTF-8) over every shipped lesson and the
-//! interface: every text of every lesson, and every character in the interface's string
-//! literals, has an ASCII spelling; and every screen of every step — the step,
-//! its symbolic form, the prose and values scrolled, the help, the scratchpad, the
-//! explorer, the answer box, each hint, the feedback to each scripted answer, the
-//! solution — holds nothing but ASCII at 80x24 and 120x40, with no character written as a
-//! code point for want of a spelling. (A character without a spelling is written
-//! `<U+XXXX>`, never `?`: so every `?` on these screens is one the text itself has.)
+//! interface: every text of every lesson, and every character in the program's string
+//! literals (the interface's and the messages of every layer), has an ASCII spelling; and
+//! every screen of every step — the step, its symbolic form, the prose and values scrolled,
+//! the help, the scratchpad, the explorer, the answer box, each hint, the feedback to each
+//! scripted answer, the solution — holds nothing but ASCII at 80x24 and 120x40, with no
+//! character written as a code point for want of a spelling. (A character without a
+//! spelling is written `<U+XXXX>`, never `?`: so every `?` on these screens is one the text
+//! itself has.)
 
 mod common;
 
@@ -421,25 +422,20 @@ fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
 }
 
 #[test]
-fn every_character_the_interface_writes_has_an_ascii_spelling() {
+fn every_character_in_the_programs_strings_has_an_ascii_spelling() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut missing = Vec::new();
     let mut seen = 0;
-    for dir in ["src/tui", "src/cli"] {
-        for file in rust_files(&root.join(dir)) {
-            let src = std::fs::read_to_string(&file).expect("a readable source file");
-            for c in literal_characters(&src) {
-                seen += 1;
-                if !spell(&c.to_string()).unknown.is_empty() {
-                    missing.push(format!("{}: {c:?}", file.display()));
-                }
+    for file in rust_files(&root.join("src")) {
+        let src = std::fs::read_to_string(&file).expect("a readable source file");
+        for c in literal_characters(&src) {
+            seen += 1;
+            if !spell(&c.to_string()).unknown.is_empty() {
+                missing.push(format!("{}: {c:?}", file.display()));
             }
         }
     }
-    assert!(
-        seen > 50,
-        "only {seen} non-ASCII characters in the interface's code"
-    );
+    assert!(seen > 50, "only {seen} non-ASCII characters in the code");
     assert!(
         missing.is_empty(),
         "characters without an ASCII spelling:\n{}",

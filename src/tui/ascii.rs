@@ -79,6 +79,10 @@ const TABLE: &[(char, &str)] = &[
     ('✗', "x"),
     ('⚠', "!"),
     ('❚', "|"),
+    // The Korean keyboard's input key, 한/영, which the message for Hangul input names
+    // (ASCII mode shows the English texts: no other Hangul reaches it).
+    ('한', "Han"),
+    ('영', "Yeong"),
 ];
 
 /// Superscripts and the characters they raise; a run of them is written after one `^`
@@ -341,9 +345,10 @@ mod tests {
 
     #[test]
     fn a_character_without_a_spelling_is_named_and_reported_never_a_question_mark() {
-        let s = spell("한 x ∮ y?");
-        assert_eq!(s.text, "<U+D55C> x <U+222E> y?");
-        assert_eq!(s.unknown, ['한', '∮']);
+        let s = spell("회 x ∮ y?");
+        assert_eq!(s.text, "<U+D68C> x <U+222E> y?");
+        assert_eq!(s.unknown, ['회', '∮']);
+        assert_eq!(ascii("(한/영)"), "(Han/Yeong)");
         assert!(spell("θ ⊥ ½").unknown.is_empty());
     }
 
