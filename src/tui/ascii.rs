@@ -28,6 +28,14 @@ const TABLE: &[(char, &str)] = &[
     ('′', "'"),
     ('″', "''"),
     ('‖', "||"),
+    ('⟨', "<"),
+    ('⟩', ">"),
+    ('ℝ', "R"),
+    ('ℕ', "N"),
+    ('ℤ', "Z"),
+    ('ℂ', "C"),
+    ('∂', "d"),
+    ('∑', "sum"),
     ('∈', " in "),
     ('↦', "|->"),
     ('⇒', "=>"),
@@ -327,6 +335,7 @@ mod tests {
         assert_eq!(ascii("x̂ and ŷ"), "x_hat and y_hat");
         assert_eq!(ascii("2 tan(θ/2) → ∞"), "2 tan(theta/2) -> infinity");
         assert_eq!(ascii("axis–angle — done…"), "axis-angle -- done...");
+        assert_eq!(ascii("a map of ℝ⁴, q⟨v, 0⟩q*"), "a map of R^4, q<v, 0>q*");
         assert!(ascii("⎡ 1 ⎤ ✓ → ─│└").is_ascii());
     }
 
