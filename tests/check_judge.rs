@@ -644,7 +644,11 @@ fn a_formula_undefined_at_an_isolated_point_is_right_with_a_note() {
     let o = formula(&[("t", Domain::Scalar { lo: 0.0, hi: 1.0 })]);
     let v = run("atan(t/(1 - t))", "atan2(t, 1 - t)", &o);
     assert_eq!(v.status, Status::Correct, "{}", v.message);
-    assert!(v.notes.iter().any(|n| n.contains("undefined at t = 1")), "{:?}", v.notes);
+    assert!(
+        v.notes.iter().any(|n| n.contains("undefined at t = 1")),
+        "{:?}",
+        v.notes
+    );
     // Undefined over a whole part of the range is wrong there, as before.
     let v = run("sqrt(t - 0.5)", "t", &o);
     assert_eq!(v.status, Status::Incorrect);
@@ -660,14 +664,24 @@ fn a_negative_multiple_points_the_opposite_way() {
     assert_eq!(code(&v), Some("opposite_multiple"));
     assert!(v.message.contains("opposite way"), "{}", v.message);
     assert!(!v.message.contains("Right direction"), "{}", v.message);
-    assert_eq!(code(&run("[0, 12/7, -6/7]", "[0, 6/7, -3/7]", &o)), Some("scalar_multiple"));
-    assert_eq!(code(&run("[0, -6/7, 3/7]", "[0, 6/7, -3/7]", &o)), Some("negated"));
+    assert_eq!(
+        code(&run("[0, 12/7, -6/7]", "[0, 6/7, -3/7]", &o)),
+        Some("scalar_multiple")
+    );
+    assert_eq!(
+        code(&run("[0, -6/7, 3/7]", "[0, 6/7, -3/7]", &o)),
+        Some("negated")
+    );
 }
 
 #[test]
 fn diagnoses_see_into_functions_that_are_products() {
     let o = opts(AnswerKind::Value);
-    let v = run("rot_x(0.3)*rot_y(0.5)*rot_z(0.7)", "euler(0.3, 0.5, 0.7)", &o);
+    let v = run(
+        "rot_x(0.3)*rot_y(0.5)*rot_z(0.7)",
+        "euler(0.3, 0.5, 0.7)",
+        &o,
+    );
     assert_eq!(code(&v), Some("reversed_order"));
     let o = opts(AnswerKind::Rotation);
     let v = run(

@@ -271,7 +271,9 @@ fn factors(e: &Expr, out: &mut Vec<Expr>) {
             factors(a, out);
             factors(b, out);
         }
-        ExprKind::Call { name, args, .. } if args.len() == 3 && (name == "euler" || name == "quat_euler") => {
+        ExprKind::Call { name, args, .. }
+            if args.len() == 3 && (name == "euler" || name == "quat_euler") =>
+        {
             let call = |f: &str, args: Vec<Expr>| Expr {
                 kind: ExprKind::Call {
                     name: f.into(),
@@ -295,9 +297,13 @@ fn factors(e: &Expr, out: &mut Vec<Expr>) {
                 ),
                 span: e.span,
             };
-            for (i, (rot, unit)) in [("rot_z", [0.0, 0.0, 1.0]), ("rot_y", [0.0, 1.0, 0.0]), ("rot_x", [1.0, 0.0, 0.0])]
-                .into_iter()
-                .enumerate()
+            for (i, (rot, unit)) in [
+                ("rot_z", [0.0, 0.0, 1.0]),
+                ("rot_y", [0.0, 1.0, 0.0]),
+                ("rot_x", [1.0, 0.0, 0.0]),
+            ]
+            .into_iter()
+            .enumerate()
             {
                 let angle = args[2 - i].clone();
                 out.push(if name == "euler" {
