@@ -43,6 +43,11 @@ const TABLE: &[(char, &str)] = &[
     ('ẑ', "z_hat"),
     // The combining circumflex of `x̂`: the letter before it is the base.
     ('\u{302}', "_hat"),
+    // Names with accents (Bézier).
+    ('é', "e"),
+    ('è', "e"),
+    ('ö', "o"),
+    ('ü', "u"),
     // Punctuation.
     ('–', "-"),
     ('—', "--"),
@@ -110,6 +115,7 @@ const SUPERSCRIPTS: &[(char, char)] = &[
     ('⁻', '-'),
     ('ⁿ', 'n'),
     ('ⁱ', 'i'),
+    ('ᵗ', 't'),
     ('ᵀ', 'T'),
 ];
 
