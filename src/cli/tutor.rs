@@ -9,7 +9,7 @@ use crate::expr::suggest::closest;
 use crate::progress::{Store, locate, summary};
 use crate::tui::caps::{Background, Caps};
 use crate::tui::course::load;
-use crate::tui::{keysyntax, replay, runtime, session};
+use crate::tui::{assemble, keysyntax, replay, runtime};
 
 /// Where the progress file is, or the message saying why there is none.
 fn progress_path(cli: Option<&Path>) -> Result<PathBuf, ExitCode> {
@@ -36,7 +36,7 @@ pub fn tutor(
         Err(code) => return code,
     };
     let caps = Caps::from_env(ascii, background);
-    match session::open(lessons, path, session::config(&caps, fps)) {
+    match assemble::open(lessons, path, assemble::config(&caps, fps)) {
         Ok(app) => ExitCode::from(runtime::run(app)),
         Err(e) => {
             eprintln!("gimbal: {e}");
@@ -205,7 +205,7 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         lang: "en".into(),
         background: args.background.unwrap_or_default(),
     };
-    let mut app = match session::open(lessons, path, session::config(&caps, args.fps)) {
+    let app = match assemble::open(lessons, path, assemble::config(&caps, args.fps)) {
         Ok(app) => app,
         Err(e) => {
             eprintln!("gimbal replay: {e}");
@@ -213,7 +213,7 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         }
     };
     let mut out = io::stdout().lock();
-    match replay::run(&mut app, &script, size, args.every, &mut out) {
+    match replay::run(app, &script, size, args.every, &mut out) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(e) => {

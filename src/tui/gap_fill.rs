@@ -207,6 +207,11 @@ impl<B> GapFilling<B> {
             screen: Screen::default(),
         }
     }
+
+    /// The backend written to.
+    pub fn inner_mut(&mut self) -> &mut B {
+        &mut self.inner
+    }
 }
 
 impl<B: Backend> Backend for GapFilling<B> {

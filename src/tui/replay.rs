@@ -1,16 +1,16 @@
-//! `gimbal replay`: the real app on ratatui's `TestBackend`, fed a key script (see
-//! `keysyntax`), printing the final screen (or every screen) as text.
+//! `gimbal replay`: the real app in a session (see `session`) whose bytes go nowhere, fed
+//! a key script (see `keysyntax`), printing the final screen (or every screen) as text.
+//! Also the screen-as-text helpers that tests draw with on ratatui's `TestBackend`.
 
 use std::io::{self, Write};
 
-use crossterm::event::Event;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 
 use super::app::App;
-use super::driver::feed;
-use super::keysyntax::{Input, Script};
+use super::keysyntax::Script;
+use super::session::Session;
 use super::view::draw;
 
 /// The screen as text: one line per row, trailing spaces removed.
@@ -36,39 +36,46 @@ pub fn frame_text(terminal: &mut Terminal<TestBackend>, app: &App) -> String {
     }
 }
 
-/// Runs `script` through `app` on a `width x height` test terminal, writing the final
-/// screen to `out` (each screen, after the key that led to it, with `every`). Stops early
-/// when the app quits.
+/// The screen of a terminal `rows` high whose top-left `buf` is: the rows below the
+/// drawn area (see `session::DRAWN_MAX`) are blank.
+fn terminal_text(buf: &Buffer, rows: u16) -> String {
+    let mut text = screen_text(buf);
+    let below = rows.saturating_sub(buf.area.height);
+    text.extend(std::iter::repeat_n('\n', usize::from(below)));
+    text
+}
+
+/// Runs `script` through a session of `app` on a `width x height` terminal whose bytes
+/// are dropped, writing the final screen to `out` (each screen, after the key that led
+/// to it, with `every`). Stops early when the app quits.
 pub fn run(
-    app: &mut App,
+    app: App,
     script: &Script,
     size: (u16, u16),
     every: bool,
     out: &mut impl Write,
 ) -> io::Result<()> {
-    let mut terminal = match Terminal::new(TestBackend::new(size.0, size.1)) {
-        Ok(t) => t,
-        Err(never) => match never {},
+    let mut session = Session::new(app, io::sink(), size)?;
+    let screen = |s: &mut Session<io::Sink>| {
+        let rows = s.size().1;
+        s.draw_then(|buf| terminal_text(buf, rows))
     };
     if every {
         writeln!(out, "--- start ---")?;
-        out.write_all(frame_text(&mut terminal, app).as_bytes())?;
+        out.write_all(screen(&mut session)?.as_bytes())?;
     }
     for (n, (label, input)) in script.iter().enumerate() {
-        if let Input::Event(Event::Resize(w, h)) = input {
-            terminal.backend_mut().resize(*w, *h);
-        }
-        feed(app, input.clone());
+        session.feed(input.clone())?;
         if every {
             writeln!(out, "--- {} after {label} ---", n + 1)?;
-            out.write_all(frame_text(&mut terminal, app).as_bytes())?;
+            out.write_all(screen(&mut session)?.as_bytes())?;
         }
-        if app.quit {
+        if session.quit() {
             break;
         }
     }
     if !every {
-        out.write_all(frame_text(&mut terminal, app).as_bytes())?;
+        out.write_all(screen(&mut session)?.as_bytes())?;
     }
     Ok(())
 }

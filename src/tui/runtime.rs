@@ -1,31 +1,30 @@
-//! The tutor in a real terminal: set-up and restore (also on a panic), the event loop
-//! that blocks on one channel fed by an input thread and a signal thread, and draws
-//! wrapped in synchronized updates. Only while the explorer plays does the loop wake
-//! by itself, once per frame at `--fps`, to send a tick; paused (or anywhere else) it
-//! blocks until input arrives, so an idle tutor uses no CPU.
+//! The tutor in the process's own terminal: the adapter that gives a `Session` the
+//! terminal's bytes, size and time. It checks the size before anything else, enters raw
+//! mode, restores the terminal (also on a panic), and runs a loop that blocks on one
+//! channel fed by an input thread (raw bytes from standard input) and a signal thread.
+//! It wakes by itself only when the session asks (the explorer playing, a paste or an
+//! escape sequence waiting), so an idle tutor uses no CPU. Input that ends (end of file,
+//! a hang-up, an I/O error) ends the tutor as a SIGHUP does, progress saved.
 
-use std::io::{self, IsTerminal, Stdout, Write};
+use std::io::{self, IsTerminal, Read, Write};
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::thread;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
-use crossterm::event::{self, DisableBracketedPaste, EnableBracketedPaste, Event};
-use crossterm::terminal::{
-    BeginSynchronizedUpdate, EndSynchronizedUpdate, EnterAlternateScreen, LeaveAlternateScreen,
-    disable_raw_mode, enable_raw_mode,
-};
-use crossterm::{cursor, execute, queue};
-use ratatui::Terminal;
-use ratatui::layout::Rect;
-use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM};
+use crossterm::event::{DisableBracketedPaste, Event};
+use crossterm::terminal::{LeaveAlternateScreen, disable_raw_mode, enable_raw_mode};
+use crossterm::{cursor, execute};
+use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGWINCH};
 use signal_hook::iterator::Signals;
 
 use super::app::App;
 use super::caps::is_dumb;
-use super::driver::{handle, save, tick};
-use super::gap_fill::GapFilling;
-use super::short_codes::ShortCodes;
-use super::view::draw;
+use super::keysyntax::Input;
+use super::session::Session;
+
+/// A terminal wider or higher than this is refused at start: no screen has that many
+/// cells, so the size is a misreport (`stty rows 65535 cols 65535`).
+pub const SIZE_LIMIT: u16 = 10_000;
 
 /// Why the tutor cannot start in this terminal, if it cannot.
 pub fn unusable_terminal() -> Option<String> {
@@ -43,10 +42,26 @@ pub fn unusable_terminal() -> Option<String> {
     ))
 }
 
+/// The size (columns, rows) of the terminal on standard output, or why it is unusable.
+fn terminal_size() -> Result<(u16, u16), String> {
+    let ws = rustix::termios::tcgetwinsize(io::stdout())
+        .map_err(|e| format!("cannot read the terminal's size: {e}"))?;
+    let size = (ws.ws_col, ws.ws_row);
+    if size.0 > SIZE_LIMIT || size.1 > SIZE_LIMIT {
+        return Err(format!(
+            "the terminal says it is {}x{}, larger than any screen ({SIZE_LIMIT} columns or \
+             rows at most); set its size (stty cols 80 rows 24) and start again",
+            size.0, size.1
+        ));
+    }
+    Ok(size)
+}
+
 /// What reaches the main loop.
 enum Msg {
-    Input(Event),
+    Bytes(Vec<u8>),
     InputGone,
+    Resized,
     Signal(i32),
 }
 
@@ -59,23 +74,6 @@ fn restore() {
         LeaveAlternateScreen,
         cursor::Show
     );
-}
-
-/// The tutor's terminal: crossterm on stdout, with short unchanged gaps written, not
-/// jumped, and the shortest escape sequences.
-type Screen = Terminal<GapFilling<ShortCodes<Stdout>>>;
-
-/// Draws a frame; after Ctrl-L, on a cleared terminal, every cell written anew. (Not
-/// `Terminal::clear`: it asks the terminal where the cursor is, and the reply would wait
-/// behind the input thread's blocking read until the next key.)
-fn draw_frame(terminal: &mut Screen, app: &mut App) -> io::Result<()> {
-    if std::mem::take(&mut app.full_redraw) {
-        let size = terminal.size()?;
-        terminal.resize(Rect::new(0, 0, size.width, size.height))?;
-    }
-    queue!(terminal.backend_mut(), BeginSynchronizedUpdate)?;
-    terminal.draw(|f| draw(app, f))?;
-    execute!(terminal.backend_mut(), EndSynchronizedUpdate)
 }
 
 /// On a panic: the terminal restored (raw mode off, the main screen back, the cursor
@@ -92,99 +90,114 @@ pub fn install_panic_hook(progress_path: String) {
     }));
 }
 
-/// Runs the tutor until the student quits, a signal arrives or the terminal goes away.
-/// Returns the exit code: 0, or 128 + the signal's number.
-pub fn run(mut app: App) -> u8 {
-    let path = app.store.path().display().to_string();
-    install_panic_hook(path.clone());
-
-    if let Err(e) = setup() {
-        restore();
-        let _ = writeln!(io::stderr(), "gimbal: cannot set up the terminal: {e}");
-        return 1;
+/// Reads standard input until it ends, sending what it reads.
+fn read_input(tx: mpsc::Sender<Msg>) {
+    let mut stdin = io::stdin().lock();
+    let mut buf = [0u8; 4096];
+    loop {
+        let msg = match stdin.read(&mut buf) {
+            Ok(0) => Msg::InputGone,
+            Ok(n) => Msg::Bytes(buf[..n].to_vec()),
+            Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
+            Err(_) => Msg::InputGone,
+        };
+        let gone = matches!(msg, Msg::InputGone);
+        if tx.send(msg).is_err() || gone {
+            return;
+        }
     }
-    let mut terminal = match Terminal::new(GapFilling::new(ShortCodes::new(io::stdout()))) {
-        Ok(t) => t,
+}
+
+/// Runs the tutor until the student quits, a signal arrives or the terminal goes away.
+/// Returns the exit code: 0, or 128 + the signal's number (SIGHUP's when the terminal
+/// went away without one); 2 when the terminal's size is unusable.
+pub fn run(app: App) -> u8 {
+    let path = app.store.path().display().to_string();
+    let size = match terminal_size() {
+        Ok(s) => s,
+        Err(why) => {
+            let _ = writeln!(io::stderr(), "gimbal: {why}");
+            return 2;
+        }
+    };
+    install_panic_hook(path.clone());
+    let mut session = match Session::new(app, io::stdout(), size) {
+        Ok(s) => s,
         Err(e) => {
-            restore();
             let _ = writeln!(io::stderr(), "gimbal: cannot use the terminal: {e}");
             return 1;
         }
     };
+    if let Err(e) = enable_raw_mode().and_then(|()| session.start()) {
+        restore();
+        let _ = writeln!(io::stderr(), "gimbal: cannot set up the terminal: {e}");
+        return 1;
+    }
 
     let (tx, rx) = mpsc::channel();
     let input = tx.clone();
-    thread::spawn(move || {
-        loop {
-            match event::read() {
-                Ok(e) => {
-                    if input.send(Msg::Input(e)).is_err() {
-                        return;
-                    }
-                }
-                Err(_) => {
-                    let _ = input.send(Msg::InputGone);
-                    return;
-                }
-            }
-        }
-    });
-    if let Ok(mut signals) = Signals::new([SIGTERM, SIGHUP, SIGINT, SIGQUIT]) {
+    thread::spawn(move || read_input(input));
+    if let Ok(mut signals) = Signals::new([SIGTERM, SIGHUP, SIGINT, SIGQUIT, SIGWINCH]) {
         thread::spawn(move || {
             for s in signals.forever() {
-                if tx.send(Msg::Signal(s)).is_err() {
+                let msg = if s == SIGWINCH {
+                    Msg::Resized
+                } else {
+                    Msg::Signal(s)
+                };
+                if tx.send(msg).is_err() {
                     return;
                 }
             }
         });
     }
 
+    let hang_up = 128 + SIGHUP as u8;
     let mut code = 0;
-    let mut gone = draw_frame(&mut terminal, &mut app).is_err();
-    let frame = Duration::from_secs(1) / app.config.fps.max(1);
-    // When the next frame is due, while the explorer plays.
-    let mut next_frame: Option<Instant> = None;
-    while !gone && !app.quit {
-        next_frame = match (app.playing(), next_frame) {
-            (false, _) => None,
-            (true, None) => Some(Instant::now() + frame),
-            (true, due) => due,
-        };
-        let msg = match next_frame {
+    let mut gone = false;
+    while !session.quit() {
+        let msg = match session.deadline(Instant::now()) {
             None => rx.recv().map_err(|_| RecvTimeoutError::Disconnected),
             Some(due) => rx.recv_timeout(due.saturating_duration_since(Instant::now())),
         };
-        match msg {
-            Ok(Msg::Input(e)) => {
-                if handle(&mut app, e) && !app.quit {
-                    gone = draw_frame(&mut terminal, &mut app).is_err();
-                }
-            }
+        let done = match msg {
+            Ok(Msg::Bytes(b)) => session.bytes(&b, Instant::now()),
+            Ok(Msg::Resized) => match terminal_size() {
+                Ok((w, h)) => session.feed(Input::Event(Event::Resize(w, h))),
+                // A misreported size keeps the last one.
+                Err(_) => Ok(()),
+            },
             Ok(Msg::Signal(s)) => {
                 code = 128 + u8::try_from(s).unwrap_or(0);
                 break;
             }
-            Err(RecvTimeoutError::Timeout) => {
-                // The next frame is one period after this one was due; after a late frame
-                // it is one period from now, so frames never come faster than `--fps`.
-                let now = Instant::now();
-                next_frame = next_frame.map(|due| {
-                    let next = due + frame;
-                    if next < now { now + frame } else { next }
-                });
-                if tick(&mut app) {
-                    gone = draw_frame(&mut terminal, &mut app).is_err();
-                }
+            Err(RecvTimeoutError::Timeout) => session.wake(Instant::now()),
+            Ok(Msg::InputGone) | Err(RecvTimeoutError::Disconnected) => {
+                gone = true;
+                code = hang_up;
+                break;
             }
-            Ok(Msg::InputGone) | Err(RecvTimeoutError::Disconnected) => gone = true,
+        };
+        let drawn = done.and_then(|()| {
+            if session.quit() {
+                Ok(())
+            } else {
+                session.draw()
+            }
+        });
+        if drawn.is_err() {
+            // The terminal took no more output: it is gone.
+            gone = true;
+            code = hang_up;
+            break;
         }
     }
     // Everything was saved as it happened; this picks up anything a failed save left.
-    save(&mut app);
-    restore();
+    let _ = session.stop();
+    let _ = disable_raw_mode();
     let _ = std::panic::take_hook();
     if !gone {
-        let unsaved = if app.store.is_saved() {
+        let unsaved = if session.app().store.is_saved() {
             ""
         } else {
             " (some of it could not be saved!)"
@@ -195,9 +208,4 @@ pub fn run(mut app: App) -> u8 {
         );
     }
     code
-}
-
-fn setup() -> io::Result<()> {
-    enable_raw_mode()?;
-    execute!(io::stdout(), EnterAlternateScreen, EnableBracketedPaste)
 }

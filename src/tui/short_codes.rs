@@ -194,6 +194,11 @@ impl<W: Write> ShortCodes<W> {
             inner: CrosstermBackend::new(writer),
         }
     }
+
+    /// The writer the bytes go to.
+    pub fn writer_mut(&mut self) -> &mut W {
+        self.inner.writer_mut()
+    }
 }
 
 impl<W: Write> Backend for ShortCodes<W> {
