@@ -97,11 +97,7 @@ fn a_session_over_a_byte_buffer_shows_what_replay_shows() {
         for (_, input) in keysyntax::parse(script).expect("a valid key script") {
             remote.feed(input);
         }
-        let expected = replayed(
-            &common::numbered(dir.path()).join("p.toml"),
-            script,
-            *size,
-        );
+        let expected = replayed(&common::numbered(dir.path()).join("p.toml"), script, *size);
         assert_eq!(remote.text(), expected, "{script} at {size:?}");
     }
 }
@@ -143,7 +139,10 @@ fn a_paste_start_without_an_end_does_not_swallow_ctrl_c() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let mut remote = Remote::new(&common::numbered(dir.path()).join("p.toml"), (80, 24));
     let now = Instant::now();
-    remote.session.bytes(b"\r\x1b[200~", now).expect("in memory");
+    remote
+        .session
+        .bytes(b"\r\x1b[200~", now)
+        .expect("in memory");
     assert_eq!(remote.session.deadline(now), Some(now + PASTE_TIMEOUT));
     remote.session.bytes(b"n n \x03", now).expect("in memory");
     assert!(remote.session.quit(), "Ctrl-C quits inside a paste");
@@ -160,11 +159,14 @@ fn a_larger_terminal_is_drawn_up_to_the_cap_and_blank_beyond() {
     assert_eq!(rows.len(), usize::from(size.1));
     assert!(rows[0].contains("Lesson map"), "{}", rows[0]);
     assert!(
-        rows.iter().all(|r| r.chars().count() <= usize::from(DRAWN_MAX.0)),
+        rows.iter()
+            .all(|r| r.chars().count() <= usize::from(DRAWN_MAX.0)),
         "nothing right of the cap"
     );
     assert!(
-        rows[usize::from(DRAWN_MAX.1)..].iter().all(|r| r.is_empty()),
+        rows[usize::from(DRAWN_MAX.1)..]
+            .iter()
+            .all(|r| r.is_empty()),
         "nothing below the cap"
     );
     assert!(
@@ -182,7 +184,11 @@ fn the_explorer_s_clock_sets_the_deadline_while_it_plays() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let mut remote = Remote::new(&common::numbered(dir.path()).join("p.toml"), (80, 24));
     let now = Instant::now();
-    assert_eq!(remote.session.deadline(now), None, "the map waits for input");
+    assert_eq!(
+        remote.session.deadline(now),
+        None,
+        "the map waits for input"
+    );
     for (_, input) in keysyntax::parse("x Space").expect("a valid key script") {
         remote.feed(input);
     }

@@ -66,7 +66,12 @@ fn the_bytes_of_real_terminals_decode_to_their_keys() {
             one_by_one.extend(decoder.feed(&[b], now));
         }
         one_by_one.extend(decoder.expire(now + Duration::from_secs(1)));
-        assert_eq!(one_by_one, expected, "line {}, byte by byte: {terminal} {bytes}", n + 1);
+        assert_eq!(
+            one_by_one,
+            expected,
+            "line {}, byte by byte: {terminal} {bytes}",
+            n + 1
+        );
         checked += 1;
     }
     assert!(checked >= 80, "only {checked} fixtures");

@@ -27,7 +27,12 @@ fn lesson() -> String {
 fn tutor(progress: &Path, size: (u16, u16)) -> Pty {
     let progress = progress.display().to_string();
     let lesson = lesson();
-    let args = ["--lessons", lesson.as_str(), "--progress", progress.as_str()];
+    let args = [
+        "--lessons",
+        lesson.as_str(),
+        "--progress",
+        progress.as_str(),
+    ];
     Pty::spawn(&args, size, Some(LIMIT_KB))
 }
 
@@ -44,7 +49,9 @@ fn lost_input_ends_the_tutor_as_a_hang_up_with_progress_saved() {
     assert!(t.wait_for_file(&progress, "step = 1", PATIENCE));
     // The terminal goes away; SIGHUP is ignored and never sent to the child.
     t.close();
-    let status = t.wait(PATIENCE).expect("the tutor ends when its input is lost");
+    let status = t
+        .wait(PATIENCE)
+        .expect("the tutor ends when its input is lost");
     assert_eq!(status.code(), Some(129), "as on SIGHUP; {}", t.stderr());
     let saved = std::fs::read_to_string(&progress).expect("the progress file");
     assert!(

@@ -153,7 +153,10 @@ fn utf8(buf: &[u8], mods: KeyModifiers) -> Parsed {
             _ => Parsed::Skip(1),
         };
     };
-    match std::str::from_utf8(bytes).ok().and_then(|s| s.chars().next()) {
+    match std::str::from_utf8(bytes)
+        .ok()
+        .and_then(|s| s.chars().next())
+    {
         Some(c) => Parsed::Key(char_key(c, mods), len),
         None => Parsed::Skip(1),
     }
@@ -247,7 +250,9 @@ fn csi(buf: &[u8]) -> Parsed {
     if buf.get(2) == Some(&b'[') {
         return match buf.get(3) {
             None => Parsed::Incomplete,
-            Some(&f @ b'A'..=b'E') => Parsed::Key(key(KeyCode::F(1 + f - b'A'), KeyModifiers::NONE), 4),
+            Some(&f @ b'A'..=b'E') => {
+                Parsed::Key(key(KeyCode::F(1 + f - b'A'), KeyModifiers::NONE), 4)
+            }
             Some(_) => Parsed::Skip(4),
         };
     }
@@ -361,7 +366,11 @@ impl Decoder {
     /// a paste past its timeout is ended with the text it has.
     pub fn expire(&mut self, now: Instant) -> Vec<Event> {
         let mut out = Vec::new();
-        if self.paste.as_ref().is_some_and(|p| now >= p.began + PASTE_TIMEOUT) {
+        if self
+            .paste
+            .as_ref()
+            .is_some_and(|p| now >= p.began + PASTE_TIMEOUT)
+        {
             out.extend(self.end_paste());
         }
         if self.pending_since.is_some_and(|t| now >= t + ESC_WAIT) {
@@ -406,7 +415,10 @@ mod tests {
         assert_eq!(d.feed(b"\x1b[200~[[1, 0],\x1b", now), vec![]);
         assert_eq!(d.feed(b"[201", now), vec![]);
         let pasted = Event::Paste("[[1, 0],".into());
-        assert_eq!(d.feed(b"~x", now), vec![pasted, Event::Key(char_key('x', KeyModifiers::NONE))]);
+        assert_eq!(
+            d.feed(b"~x", now),
+            vec![pasted, Event::Key(char_key('x', KeyModifiers::NONE))]
+        );
     }
 
     #[test]
@@ -416,7 +428,10 @@ mod tests {
         d.feed(b"\x1b[200~abc", now);
         assert_eq!(d.deadline(), Some(now + PASTE_TIMEOUT));
         assert_eq!(d.expire(now + PASTE_TIMEOUT / 2), vec![]);
-        assert_eq!(d.expire(now + PASTE_TIMEOUT), vec![Event::Paste("abc".into())]);
+        assert_eq!(
+            d.expire(now + PASTE_TIMEOUT),
+            vec![Event::Paste("abc".into())]
+        );
         assert_eq!(d.deadline(), None);
         assert_eq!(d.feed(b"\x03", now), vec![ctrl_c()]);
     }
@@ -453,7 +468,10 @@ mod tests {
         let mut d = Decoder::new();
         let theta = "θ".as_bytes();
         assert_eq!(d.feed(&theta[..1], now), vec![]);
-        assert_eq!(d.feed(&theta[1..], now), vec![Event::Key(char_key('θ', KeyModifiers::NONE))]);
+        assert_eq!(
+            d.feed(&theta[1..], now),
+            vec![Event::Key(char_key('θ', KeyModifiers::NONE))]
+        );
         // Bytes that are no UTF-8 are dropped.
         assert_eq!(d.feed(b"\xff\xfe", now), vec![]);
     }

@@ -202,6 +202,10 @@ impl<W: Write> Session<W> {
 
     /// The writer the session's bytes went to (an adapter sends them on, a test reads them).
     pub fn writer_mut(&mut self) -> &mut W {
-        self.terminal.backend_mut().inner_mut().inner_mut().writer_mut()
+        self.terminal
+            .backend_mut()
+            .inner_mut()
+            .inner_mut()
+            .writer_mut()
     }
 }

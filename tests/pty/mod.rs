@@ -50,10 +50,8 @@ fn winsize((cols, rows): (u16, u16)) -> Winsize {
 fn serve(master: OwnedFd, cmds: mpsc::Receiver<Cmd>, output: Arc<Mutex<Vec<u8>>>) {
     let mut buf = vec![0u8; 1 << 16];
     loop {
-        let read = match rustix::io::read(&master, &mut buf) {
-            Ok(n) => n,
-            Err(_) => 0,
-        };
+        // Nothing to read (EAGAIN) reads as nothing.
+        let read = rustix::io::read(&master, &mut buf).unwrap_or_default();
         output
             .lock()
             .expect("the output lock")
@@ -203,7 +201,8 @@ impl Pty {
     pub fn cooked(&self) -> bool {
         use rustix::termios::LocalModes;
         let t = rustix::termios::tcgetattr(&self.slave).expect("the terminal's modes");
-        t.local_modes.contains(LocalModes::ICANON | LocalModes::ECHO)
+        t.local_modes
+            .contains(LocalModes::ICANON | LocalModes::ECHO)
     }
 }
 
@@ -214,4 +213,3 @@ impl Drop for Pty {
         self.close();
     }
 }
-
