@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use serde_json::json;
 
+use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, evaluate};
 
 /// Parse `NAME=EXPR` bindings into an environment (each may use the earlier ones).
@@ -16,7 +17,7 @@ pub fn bindings(lets: &[String]) -> Result<Env, String> {
             return Err(format!("--let {l}: expected NAME=VALUE"));
         };
         let name = name.trim();
-        let value = evaluate(src, &env).map_err(|e| format!("--let {name}: {}", e.render(src)))?;
+        let value = evaluate(src, &env).map_err(|e| format!("--let {name}:\n{}", e.render(src)))?;
         let canonical = match crate::expr::parse(name).map(|e| e.kind) {
             Ok(crate::expr::ExprKind::Var(n)) => n,
             _ => return Err(format!("--let {name}: '{name}' is not a variable name")),
@@ -40,6 +41,11 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     };
     if expr == "-" {
         return run_lines(&env, as_json);
+    }
+    if let Ok(parsed) = crate::expr::parse(expr) {
+        for note in radian_notes(&parsed) {
+            eprintln!("note: {note}");
+        }
     }
     match evaluate(expr, &env) {
         Ok(v) if as_json => {

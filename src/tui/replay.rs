@@ -65,7 +65,9 @@ pub fn run(
         out.write_all(screen(&mut session)?.as_bytes())?;
     }
     for (n, (label, input)) in script.iter().enumerate() {
-        session.feed(input.clone())?;
+        session
+            .feed(input.clone())
+            .map_err(|e| io::Error::new(e.kind(), format!("{label}: {e}")))?;
         if every {
             writeln!(out, "--- {} after {label} ---", n + 1)?;
             out.write_all(screen(&mut session)?.as_bytes())?;

@@ -101,14 +101,15 @@ impl<W: Write> Session<W> {
         )
     }
 
-    /// One input: a key, a paste, a resize of the terminal, or a frame of the clock.
+    /// One input: a key, a paste, a resize of the terminal, a frame of the clock, or an
+    /// opening by id (an `InvalidInput` error when the ids name no lesson or step).
     pub fn feed(&mut self, input: Input) -> io::Result<()> {
         if let Input::Event(Event::Resize(w, h)) = input {
             self.resize((w, h))?;
         }
-        if feed(&mut self.app, input) {
-            self.dirty = true;
-        }
+        let redraw = feed(&mut self.app, input)
+            .map_err(|e| io::Error::new(io::ErrorKind::InvalidInput, e))?;
+        self.dirty |= redraw;
         Ok(())
     }
 
