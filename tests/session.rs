@@ -207,3 +207,26 @@ fn the_explorer_s_clock_sets_the_deadline_while_it_plays() {
     remote.feed(keysyntax::parse("Space").expect("valid").remove(0).1);
     assert_eq!(remote.session.deadline(late), None, "paused, nothing runs");
 }
+
+#[test]
+fn start_and_stop_are_bytes_written_to_the_session_s_writer() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let progress = common::numbered(dir.path()).join("p.toml");
+    let mut session = Session::new(common::app(&progress), Vec::new(), (80, 24)).expect("memory");
+    assert!(session.writer_mut().is_empty(), "nothing before start");
+    let mut emulator = vt100::Parser::new(nonzero(24), nonzero(80), 0);
+    session.start().expect("in memory");
+    emulator.process(&std::mem::take(session.writer_mut()));
+    let screen = emulator.screen();
+    assert!(screen.alternate_screen() && screen.bracketed_paste());
+    assert!(screen.contents().contains("Lesson map"));
+    for (_, input) in keysyntax::parse("Enter n").expect("a valid key script") {
+        session.feed(input).expect("in memory");
+    }
+    session.stop().expect("in memory");
+    emulator.process(&std::mem::take(session.writer_mut()));
+    let screen = emulator.screen();
+    assert!(!screen.alternate_screen() && !screen.bracketed_paste() && !screen.hide_cursor());
+    let saved = std::fs::read_to_string(&progress).expect("saved");
+    assert!(saved.contains("step = 1"), "{saved}");
+}

@@ -6,6 +6,12 @@
 //! the adapters do (`runtime` for the local terminal, `replay` for scripts, and a
 //! network channel the same way), and give it what they found.
 //!
+//! An adapter's loop: `start`; then, for each thing that happens, `bytes` (what the
+//! terminal sent), `feed` (a resize, or decoded input), or `wake` (when `deadline` came),
+//! then `draw` and send on what `writer_mut` holds (a `Vec<u8>` to drain, or a writer
+//! that sends as it writes); `stop` when `quit` says so or the terminal is gone. A
+//! network channel (SSH's data, window-change and close) fits the same loop.
+//!
 //! The drawn area is capped at `DRAWN_MAX`: a larger terminal shows the tutor in its
 //! top-left corner and is blank elsewhere, so the memory a session uses is bounded
 //! whatever size its terminal claims.
