@@ -230,3 +230,19 @@ fn start_and_stop_are_bytes_written_to_the_session_s_writer() {
     let saved = std::fs::read_to_string(&progress).expect("saved");
     assert!(saved.contains("step = 1"), "{saved}");
 }
+
+/// A network adapter runs each session on a task or thread of its own.
+#[test]
+fn a_session_can_move_to_another_thread() {
+    fn send<T: Send>(_: &T) {}
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let progress = common::numbered(dir.path()).join("p.toml");
+    let session = Session::new(common::app(&progress), Vec::new(), (80, 24)).expect("memory");
+    send(&session);
+    let quit = std::thread::spawn(move || {
+        let mut session = session;
+        session.bytes(b"q", Instant::now()).expect("in memory");
+        session.quit()
+    });
+    assert!(quit.join().expect("the thread"), "q on the map quits");
+}
