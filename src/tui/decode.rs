@@ -298,6 +298,7 @@ fn csi(buf: &[u8]) -> Parsed {
 }
 
 impl Decoder {
+    /// A decoder between keys: nothing pending, no paste.
     pub fn new() -> Self {
         Decoder::default()
     }

@@ -13,6 +13,7 @@ pub struct GivenSize<B> {
 }
 
 impl<B> GivenSize<B> {
+    /// `inner`, reporting `size`.
     pub fn new(inner: B, size: Size) -> Self {
         GivenSize { inner, size }
     }
@@ -22,6 +23,7 @@ impl<B> GivenSize<B> {
         self.size = size;
     }
 
+    /// The backend drawn on.
     pub fn inner_mut(&mut self) -> &mut B {
         &mut self.inner
     }

@@ -203,6 +203,7 @@ impl<W: Write> Session<W> {
         self.app.quit
     }
 
+    /// The app the session drives.
     pub fn app(&self) -> &App {
         &self.app
     }
