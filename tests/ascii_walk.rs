@@ -18,7 +18,7 @@ use gimbal::tui::ascii::spell;
 use gimbal::tui::caps::Caps;
 use gimbal::tui::course::{Course, load};
 use gimbal::tui::formula::Glyphs;
-use gimbal::tui::session;
+use gimbal::tui::assemble;
 
 /// The sizes every screen is drawn at.
 const SIZES: [(u16, u16); 2] = [(80, 24), (120, 40)];
@@ -49,7 +49,7 @@ fn ascii_config() -> Config {
     let caps = Caps::decide(true, None, Some("ko_KR.UTF-8"));
     let config = Config {
         clock: common::clock,
-        ..session::config(&caps, 30)
+        ..assemble::config(&caps, 30)
     };
     assert_eq!(config.glyphs, Glyphs::Ascii);
     assert_eq!(config.lang, "en", "ASCII mode shows the English texts");
