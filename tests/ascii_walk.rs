@@ -15,10 +15,10 @@ use std::path::Path;
 use gimbal::lesson::schema::{Expect, Lesson};
 use gimbal::tui::app::{App, Config, Focus};
 use gimbal::tui::ascii::spell;
+use gimbal::tui::assemble;
 use gimbal::tui::caps::Caps;
 use gimbal::tui::course::{Course, load};
 use gimbal::tui::formula::Glyphs;
-use gimbal::tui::assemble;
 
 /// The sizes every screen is drawn at.
 const SIZES: [(u16, u16); 2] = [(80, 24), (120, 40)];
