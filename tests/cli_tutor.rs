@@ -50,8 +50,11 @@ fn without_a_terminal_the_tutor_points_to_the_other_commands() {
 fn replay_prints_the_final_screen() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let keys = dir.path().join("walk.keys");
-    std::fs::write(&keys, "# open the lesson, next step, turn θ\nEnter n l\n")
-        .expect("the key file is written");
+    std::fs::write(
+        &keys,
+        "# open the lesson, next step, stop typing, turn θ\nEnter n Esc l\n",
+    )
+    .expect("the key file is written");
     let out = gimbal(
         &[
             "--lessons",
@@ -180,10 +183,7 @@ fn list_and_reset_use_the_progress_file() {
     );
 
     // Walk into the lesson with a replay that keeps its progress.
-    let out = run(
-        &["replay", "--keys", "-"],
-        "Enter n a \"rot_z(theta)\" Enter",
-    );
+    let out = run(&["replay", "--keys", "-"], "Enter n \"rot_z(theta)\" Enter");
     assert!(out.status.success(), "{}", text(&out.stderr));
     let listed = text(&run(&["list"], "").stdout);
     assert!(

@@ -8,31 +8,31 @@ use common::{app, keys, screen};
 const SCREENS: &[(&str, &str)] = &[
     ("map", ""),
     ("map_steps", "l j"),
-    ("lesson_matrix", "<open rotation-z/matrix> l"),
+    ("lesson_matrix", "<open rotation-z/matrix> Esc l"),
     ("lesson_plane_camera", "Enter Tab l k +"),
-    ("lesson_symbolic", "<open rotation-z/matrix> s"),
+    ("lesson_symbolic", "<open rotation-z/matrix> Esc s"),
     (
         "answer_wrong_grid",
-        r#"<open rotation-z/matrix> a "0.866" Tab "0.5" Tab "0" Tab "0" Tab "-0.5" Tab "0.866" Tab "0" Tab "0" Tab "0" Tab "0" Tab "1" Tab "0" Tab "0" Tab "0" Tab "0" Tab "1" Enter"#,
+        r#"<open rotation-z/matrix> "0.866" Tab "0.5" Tab "0" Tab "0" Tab "-0.5" Tab "0.866" Tab "0" Tab "0" Tab "0" Tab "0" Tab "1" Tab "0" Tab "0" Tab "0" Tab "0" Tab "1" Enter"#,
     ),
     (
         "answer_invalid_line",
-        r#"<open rotation-z/matrix> a "[[0.87, -0.5, 0, 0], [0.5, 0.87, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]" Enter"#,
+        r#"<open rotation-z/matrix> "[[0.87, -0.5, 0, 0], [0.5, 0.87, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]" Enter"#,
     ),
     (
         "answer_typing_line",
-        r#"<open rotation-z/formula> a "point(cos(theta), sin(theta)""#,
+        r#"<open rotation-z/formula> "point(cos(theta), sin(theta)""#,
     ),
     (
         "answer_right_with_hint",
-        r#"<open rotation-z/formula> t a "point(cos(theta), sin(theta), 0)" Enter"#,
+        r#"<open rotation-z/formula> <C-t> "point(cos(theta), sin(theta), 0)" Enter"#,
     ),
     ("help_params", "Enter ?"),
-    ("help_grid", "<open rotation-z/matrix> a F1"),
+    ("help_grid", "<open rotation-z/matrix> F1"),
     ("help_params_scrolled", "Enter ? j j j j j j j j j j j j"),
     (
         "scratchpad",
-        r#"<open rotation-z/matrix> : "R * point(1, 0, 0)" Enter "2*theta^2" Enter "1 +" Enter"#,
+        r#"<open rotation-z/matrix> Esc : "R * point(1, 0, 0)" Enter "2*theta^2" Enter "1 +" Enter"#,
     ),
     ("confirm_reset", "r"),
 ];

@@ -58,7 +58,8 @@ fn verdict(app: &App) -> Status {
 fn turning_theta_updates_the_values_and_highlights_the_change() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let mut app = common::app(&dir.path().join("p.toml"));
-    act(&mut app, &[Action::Open, Action::Step(1)]);
+    // Step 2 has an exercise, so it opens typing; Back gives the keys to the parameters.
+    act(&mut app, &[Action::Open, Action::Step(1), Action::Back]);
     assert_eq!(view(&app).step, 1);
     let before = view(&app).live.values[0].value.clone();
     act(
@@ -177,7 +178,8 @@ fn answering_wrong_then_right_records_attempts_hints_and_the_reveal() {
         (3, true, false)
     );
 
-    // On one line, an exact form is right: the step is done, the keys go back to the params.
+    // On one line, an exact form is right: the step is done, and the box keeps the keys (what
+    // is typed next is text, not a command).
     act(&mut app, &[Action::ToggleGrid]);
     let clear: Vec<Action> = vec![
         Action::Edit(EditOp::End),
@@ -187,7 +189,7 @@ fn answering_wrong_then_right_records_attempts_hints_and_the_reveal() {
     act(&mut app, &typed("rot_z(theta)"));
     act(&mut app, &[Action::Submit]);
     assert_eq!(verdict(&app), Status::Correct);
-    assert_eq!(view(&app).focus, Focus::Params);
+    assert_eq!(view(&app).focus, Focus::Answer);
     let p = on_disk(&path);
     assert!(
         p.exercise(LESSON, "rz-matrix")
@@ -282,9 +284,15 @@ fn walking_to_the_end_finishes_the_lesson_and_resume_returns_to_it() {
     assert_eq!(view(&app).step, 3);
 
     // Reset, with confirmation.
+    // The step's exercise is unsolved, so the first Back stops typing, the second leaves.
     act(
         &mut app,
-        &[Action::Back, Action::AskReset, Action::ConfirmReset(false)],
+        &[
+            Action::Back,
+            Action::Back,
+            Action::AskReset,
+            Action::ConfirmReset(false),
+        ],
     );
     assert_eq!(on_disk(&path).status(LESSON), LessonStatus::Done);
     act(&mut app, &[Action::AskReset, Action::ConfirmReset(true)]);

@@ -323,6 +323,7 @@ impl LessonView {
             self.focus = Focus::Explorer;
         }
         self.previous = self.current_shown();
+        let mut unsolved = false;
         self.answer = self
             .step_of(course)
             .and_then(|s| s.exercise.as_ref())
@@ -332,8 +333,24 @@ impl LessonView {
                 let hints = record.map_or(0, |r| r.hints as usize);
                 answer.hints_shown = hints.min(ex.hints.len());
                 answer.solution_shown = record.is_some_and(|r| r.revealed);
+                unsolved = !record.is_some_and(|r| r.solved);
                 answer
             });
+        // An unsolved exercise opens with the answer box taking the keys, so that what a
+        // student types is the answer, never a hint, a step or a turn.
+        if unsolved {
+            self.focus = Focus::Answer;
+        }
+    }
+
+    /// The panel that takes the keys when typing stops: the explorer on an explorer step,
+    /// else the parameters.
+    pub fn command_focus(&self) -> Focus {
+        if self.explorer.is_some() {
+            Focus::Explorer
+        } else {
+            Focus::Params
+        }
     }
 
     /// The step definition.

@@ -257,7 +257,7 @@ const LESSON: &[Binding] = &[
     bind(
         &[key(Tab)],
         Action::Focus(true),
-        "next panel: parameters, camera, answer",
+        "next panel: answer, parameters, explorer, camera",
     ),
     bind(&[key(BackTab)], Action::Focus(false), "previous panel"),
     bind(&[ch('+'), ch('=')], Action::Zoom(true), "camera closer"),
@@ -473,7 +473,23 @@ const ANSWER: &[Binding] = &[
         Action::Reveal,
         "show the solution (after enough tries)",
     ),
-    bind(&[key(Esc)], Action::Back, "stop typing (the text is kept)"),
+    bind(
+        &[key(PageDown)],
+        Action::Step(1),
+        "next step (the text is kept)",
+    ),
+    bind(&[key(PageUp)], Action::Step(-1), "previous step"),
+    bind(
+        &[key(Tab)],
+        Action::Focus(true),
+        "next panel: parameters, explorer, camera",
+    ),
+    bind(&[key(BackTab)], Action::Focus(false), "previous panel"),
+    bind(
+        &[key(Esc)],
+        Action::Back,
+        "stop typing: letters are commands again (the text is kept)",
+    ),
 ];
 
 const GRID: &[Binding] = &[
@@ -503,9 +519,15 @@ const GRID: &[Binding] = &[
         "show the solution (after enough tries)",
     ),
     bind(
+        &[key(PageDown)],
+        Action::Step(1),
+        "next step (the cells are kept)",
+    ),
+    bind(&[key(PageUp)], Action::Step(-1), "previous step"),
+    bind(
         &[key(Esc)],
         Action::Back,
-        "stop typing (the cells are kept)",
+        "stop typing: letters are commands again (the cells are kept)",
     ),
 ];
 

@@ -6,7 +6,7 @@ use crate::check::{Status, Verdict};
 use crate::lesson::context::param_env;
 use crate::lesson::exercise::prepare;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, Focus, Screen, reveal_after};
+use crate::tui::app::{App, Screen, reveal_after};
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let glyphs = app.config.glyphs;
@@ -18,7 +18,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         return;
     };
     match action {
-        Action::Back => view.focus = Focus::Params,
+        Action::Back => view.focus = view.command_focus(),
         Action::Edit(op) => answer.edit(op, glyphs),
         Action::Paste(text) => answer.paste(&text, glyphs),
         Action::History(by) if !answer.use_grid => {
@@ -104,8 +104,8 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
         let correct = verdict.status == Status::Correct;
         store.record_attempt(&course.lesson.id, &ex.id, correct, now);
         if correct {
+            // The box keeps the keys: what is typed next is text, never a command.
             store.mark_step_done(&course.lesson.id, &step.id, now);
-            view.focus = Focus::Params;
         }
         fx.push(Effect::Save);
     }

@@ -15,8 +15,13 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let Screen::Lesson(view) = &mut app.screen else {
         return;
     };
+    // Typing: only the keys that cannot be text leave the answer (steps, panels).
     if view.focus == Focus::Answer {
-        answer::update(app, action, fx);
+        match action {
+            Action::Step(by) => step(app, by, fx),
+            Action::Focus(forward) => cycle_focus(app, forward),
+            action => answer::update(app, action, fx),
+        }
         return;
     }
     let Some(course) = app.courses.get(view.course) else {
@@ -57,26 +62,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
                 );
             }
         }
-        Action::Focus(forward) => {
-            let mut order = vec![Focus::Params];
-            if view.explorer.is_some() {
-                order.push(Focus::Explorer);
-            }
-            if view.live.scene.is_some() || view.explorer.is_some() {
-                order.push(Focus::Camera);
-            }
-            if view.answer.is_some() {
-                order.push(Focus::Answer);
-            }
-            let at = order.iter().position(|f| *f == view.focus).unwrap_or(0);
-            let n = order.len();
-            let next = if forward {
-                (at + 1) % n
-            } else {
-                (at + n - 1) % n
-            };
-            view.focus = order[next];
-        }
+        Action::Focus(forward) => cycle_focus(app, forward),
         Action::Answer => {
             if view.answer.is_some() {
                 view.focus = Focus::Answer;
@@ -102,6 +88,32 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             }
         }
     }
+}
+
+/// The next (or previous) panel to take the keys: answer → parameters → explorer → camera.
+fn cycle_focus(app: &mut App, forward: bool) {
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    let mut order = Vec::new();
+    if view.answer.is_some() {
+        order.push(Focus::Answer);
+    }
+    order.push(Focus::Params);
+    if view.explorer.is_some() {
+        order.push(Focus::Explorer);
+    }
+    if view.live.scene.is_some() || view.explorer.is_some() {
+        order.push(Focus::Camera);
+    }
+    let at = order.iter().position(|f| *f == view.focus).unwrap_or(0);
+    let n = order.len();
+    let next = if forward {
+        (at + 1) % n
+    } else {
+        (at + n - 1) % n
+    };
+    view.focus = order[next];
 }
 
 /// Turns the selected parameter by one step (or fine step) in `dir`, within its range.

@@ -29,7 +29,7 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
         Context::ConfirmReset => &[("y", "reset"), ("n", "keep")],
         Context::Params => &[
             ("←→", "turn"),
-            ("↑↓", "parameter"),
+            ("↑↓", "param"),
             ("n/p", "step"),
             ("Enter", "answer"),
             ("Tab", "panel"),
@@ -39,7 +39,6 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
         Context::Explorer | Context::FreeClock => &[
             ("Space", "play"),
             ("←→", "scrub"),
-            ("↑↓", "speed"),
             ("f", "shortest"),
             ("m", "method"),
             ("Tab", "panel"),
@@ -64,21 +63,31 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
         ],
         Context::Answer => &[
             ("Enter", "submit"),
-            ("↑↓", "history"),
             ("Ctrl-T", "hint"),
-            ("Esc", "stop typing"),
+            ("PgUp/Dn", "step"),
+            ("Esc", "commands"),
             ("F1", "help"),
         ],
         Context::Grid => &[
-            ("Tab", "next cell"),
+            ("Tab", "cell"),
             ("Enter", "submit"),
-            ("Ctrl-G", "one line"),
             ("Ctrl-T", "hint"),
-            ("Esc", "stop"),
+            ("PgUp/Dn", "step"),
+            ("Esc", "commands"),
             ("F1", "help"),
         ],
         Context::Help => &[("↑↓", "scroll"), ("Esc", "close")],
         Context::Scratch => &[("Enter", "evaluate"), ("↑↓", "history"), ("Esc", "close")],
+    }
+}
+
+/// The mode a lesson is in, where letters could mean either: `COMMANDS` where they are
+/// keys (n next step, t hint), `TYPING` where they are text in the answer.
+fn mode(ctx: Context) -> Option<&'static str> {
+    match ctx {
+        Context::Params | Context::Explorer | Context::Camera => Some("COMMANDS"),
+        Context::Answer | Context::Grid => Some("TYPING"),
+        _ => None,
     }
 }
 
@@ -98,6 +107,10 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
         ),
         None => {
             let mut spans = Vec::new();
+            // Which way letters go, said plainly: typed into the answer, or taken as commands.
+            if let Some(mode) = mode(ctx) {
+                spans.push(Span::styled(format!("{mode} "), theme.heading()));
+            }
             for (k, what) in hints(ctx) {
                 spans.push(Span::styled(theme.key_name(k).into_owned(), theme.key()));
                 spans.push(Span::styled(format!(" {what}  "), theme.dim()));
