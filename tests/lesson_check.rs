@@ -1,10 +1,14 @@
 //! `gimbal check` on deliberately broken lessons: each gets exactly its diagnostic.
-//! And the shipped lessons survive being cut short or corrupted: an error, never a panic.
+//! And the shipped lessons survive being cut short or corrupted: an error, never a panic,
+//! in `check` and in the tutor that opens whatever loaded.
+
+mod common;
 
 use std::path::PathBuf;
 
 use gimbal::lesson::load::{Source, embedded, from_paths, parse_all};
 use gimbal::lesson::validate::check_all;
+use gimbal::tui::course::load;
 use proptest::prelude::*;
 
 fn diagnostics(file: &str) -> Vec<String> {
@@ -139,7 +143,9 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: fuzz_cases(), failure_persistence: None, ..ProptestConfig::default() })]
 
     /// Cut a shipped lesson short, flip one byte or insert text: loading and checking give
-    /// errors, never a panic. (A failure found here is pinned as a unit test where it was fixed.)
+    /// errors, never a panic; and a lesson that loads opens in the tutor, at every step,
+    /// without a panic (whether `check` accepts it or not). (A failure found here is pinned
+    /// as a unit test where it was fixed.)
     #[test]
     fn damaged_lessons_are_errors_not_panics((which, damage) in damage()) {
         let original = &embedded()[which];
@@ -150,6 +156,29 @@ proptest! {
             prop_assert!(!d.message.is_empty());
             prop_assert!(d.to_string().starts_with(&original.path));
         }
+        if !loaded.is_empty() {
+            walk_in_the_tutor(&loaded[0].source.text);
+        }
+    }
+}
+
+/// Loads the lesson as the tutor does (from a file), opens it on a test terminal and goes
+/// through every step, turning its parameters both ways and drawing the screen at each.
+fn walk_in_the_tutor(text: &str) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let file = dir.path().join("lesson.toml");
+    std::fs::write(&file, text).expect("the lesson is written");
+    let (courses, _) = load(Some(&file));
+    let Some(steps) = courses.first().map(|c| c.lesson.steps.len()) else {
+        return;
+    };
+    let mut app = common::app_with(courses, &dir.path().join("p.toml"), common::config());
+    common::keys(&mut app, "Enter");
+    for _ in 0..steps {
+        common::screen(&app, 80, 24);
+        common::keys(&mut app, "l l h h h H L");
+        common::screen(&app, 80, 24);
+        common::keys(&mut app, "n");
     }
 }
 

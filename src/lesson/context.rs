@@ -12,10 +12,19 @@ use super::schema::{Lesson, Param, VarDef, VarKind};
 /// Longest chain of defs referring to defs.
 const MAX_DEF_DEPTH: usize = 16;
 
+/// Most syntax-tree nodes the expanded defs may have together, and any one expression
+/// after expansion. Each use of a def copies its expansion, so defs that use other defs
+/// many times over multiply (16 defs, each using the one before 8 times, would be 8^16
+/// nodes); past this a lesson is refused instead of filling memory (about 10 MB of tree).
+/// The shipped lessons' defs expand to at most 260 nodes together, 80 for one def.
+pub const MAX_EXPANDED_NODES: usize = 50_000;
+
 /// The lesson's defs, each expanded so that it refers only to params, vars and constants.
 #[derive(Debug, Clone, Default)]
 pub struct Defs {
     expanded: BTreeMap<String, Expr>,
+    /// Nodes of each expansion.
+    sizes: BTreeMap<String, usize>,
 }
 
 impl Defs {
@@ -65,26 +74,73 @@ impl Defs {
             }
         }
         stack.pop();
-        let e = self.expand(parsed);
+        let size = self.expanded_size(parsed);
+        let total = self.sizes.values().fold(size, |t, s| t.saturating_add(*s));
+        if total > MAX_EXPANDED_NODES {
+            return Err((
+                name.to_string(),
+                format!(
+                    "the defs would expand to {} syntax-tree nodes, more than the {MAX_EXPANDED_NODES} allowed (each use of a def copies it: use defs that use other defs fewer times)",
+                    count(total)
+                ),
+            ));
+        }
+        let e = substitute(parsed, &|name| self.expanded.get(name).cloned());
         self.expanded.insert(name.to_string(), e);
+        self.sizes.insert(name.to_string(), size);
         Ok(())
     }
 
-    /// `e` with every def name replaced by its expansion.
-    pub fn expand(&self, e: &Expr) -> Expr {
-        substitute(e, &|name| self.expanded.get(name).cloned())
+    /// Nodes of `e` once every def in it is expanded (saturating; counted, not built).
+    fn expanded_size(&self, e: &Expr) -> usize {
+        let mut n = 0usize;
+        e.walk(&mut |node| {
+            let add = match &node.kind {
+                ExprKind::Var(name) => self.sizes.get(name).copied().unwrap_or(1),
+                _ => 1,
+            };
+            n = n.saturating_add(add);
+        });
+        n
+    }
+
+    /// `e` with every def name replaced by its expansion; an error, not the expansion,
+    /// when that would have more than [`MAX_EXPANDED_NODES`] nodes.
+    pub fn expand(&self, e: &Expr) -> Result<Expr, ExprError> {
+        let size = self.expanded_size(e);
+        if size > MAX_EXPANDED_NODES {
+            return Err(ExprError::new(
+                format!(
+                    "with its defs expanded the expression has {} syntax-tree nodes, more than the {MAX_EXPANDED_NODES} allowed",
+                    count(size)
+                ),
+                e.span,
+            ));
+        }
+        Ok(substitute(e, &|name| self.expanded.get(name).cloned()))
     }
 
     /// A formula's parse, expanded.
     pub fn formula(&self, f: &Formula) -> Result<Expr, ExprError> {
         f.parsed
             .as_ref()
-            .map(|e| self.expand(e))
             .map_err(Clone::clone)
+            .and_then(|e| self.expand(e))
     }
 
     pub fn contains(&self, name: &str) -> bool {
         self.expanded.contains_key(name)
+    }
+}
+
+/// A node count for a message: exact up to a million, then like `2.8e14`.
+fn count(n: usize) -> String {
+    if n < 1_000_000 {
+        n.to_string()
+    } else if n == usize::MAX {
+        format!("more than {:.1e}", n as f64)
+    } else {
+        format!("{:.1e}", n as f64)
     }
 }
 
@@ -182,6 +238,34 @@ mod tests {
         let d = Defs::new(&defs(&[("R", "rot_z(theta)"), ("P", "R * point(1, 0, 0)")])).unwrap();
         let e = d.formula(&Formula::new("P")).unwrap();
         assert_eq!(crate::expr::print(&e), "rot_z(θ) * point(1, 0, 0)");
+    }
+
+    #[test]
+    fn defs_that_multiply_are_refused_by_size_not_built() {
+        // 16 defs, each using the one before 8 times: 8^16 nodes if expanded by copying.
+        let mut pairs = vec![("d0".to_string(), "theta".to_string())];
+        for i in 1..16 {
+            let uses = vec![format!("d{}", i - 1); 8].join(" + ");
+            pairs.push((format!("d{i}"), uses));
+        }
+        let pairs: Vec<(&str, &str)> = pairs
+            .iter()
+            .map(|(n, t)| (n.as_str(), t.as_str()))
+            .collect();
+        let (name, msg) = Defs::new(&defs(&pairs)).unwrap_err();
+        assert_eq!(name, "d5");
+        assert!(msg.starts_with("the defs would expand to "), "{msg}");
+        assert!(msg.contains("more than the 50000 allowed"), "{msg}");
+        // Under the budget together, but an expression using a large def many times is refused.
+        let d = Defs::new(&defs(&pairs[..5])).unwrap();
+        let many = vec!["d4"; 40].join(", ");
+        let err = d.formula(&Formula::new(&format!("[{many}]"))).unwrap_err();
+        assert!(
+            err.message.contains("more than the 50000 allowed"),
+            "{}",
+            err.message
+        );
+        assert!(d.formula(&Formula::new("d4 + 1")).is_ok());
     }
 
     #[test]

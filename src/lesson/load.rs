@@ -3,6 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use super::diagnostic::Diagnostic;
+use super::invariants;
 use super::schema::{FORMAT_VERSION, Lesson};
 use crate::expr::suggest::closest;
 
@@ -77,7 +78,8 @@ fn read(path: &Path) -> Result<Source, Diagnostic> {
     Ok(Source { path: name, text })
 }
 
-/// Parse one lesson file. TOML and schema errors carry the file, line and column.
+/// Parse one lesson file, and refuse what the tutor could not rely on (see
+/// [`invariants`]). TOML, schema and those errors carry the file, line and column.
 pub fn parse(source: &Source) -> Result<Lesson, Diagnostic> {
     match toml::from_str::<Lesson>(&source.text) {
         Ok(lesson) if lesson.format_version > FORMAT_VERSION => Err(Diagnostic::file(
@@ -87,7 +89,7 @@ pub fn parse(source: &Source) -> Result<Lesson, Diagnostic> {
                 lesson.format_version
             ),
         )),
-        Ok(lesson) => Ok(lesson),
+        Ok(lesson) => invariants::check(source, &lesson).map(|()| lesson),
         Err(e) => {
             let offset = e.span().map_or(0, |s| s.start);
             let mut message = explain(e.message());

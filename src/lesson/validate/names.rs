@@ -20,28 +20,10 @@ impl Checker<'_> {
                     format!("param '{}' is defined twice", p.name),
                 );
             }
-            let ordered = p.min <= p.value && p.value <= p.max && p.step > 0.0;
-            if !ordered || p.fine_step.is_some_and(|f| !(f > 0.0)) {
-                self.text_error(
-                    &format!("\"{}\"", p.name),
-                    format!(
-                        "param '{}' needs min ≤ value ≤ max and a positive step",
-                        p.name
-                    ),
-                );
-            }
         }
-        for (name, v) in &l.vars {
+        for name in l.vars.keys() {
             if !seen.insert(name.as_str()) {
                 self.text_error(name, format!("'{name}' is both a param and a var"));
-            }
-            if let Some([lo, hi]) = v.range
-                && !(lo < hi)
-            {
-                self.text_error(
-                    name,
-                    format!("var '{name}' needs a range [lo, hi] with lo < hi"),
-                );
             }
         }
         for name in seen

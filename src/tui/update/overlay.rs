@@ -113,7 +113,7 @@ fn calculate(line: &str, env: &LessonEnv) -> Result<crate::expr::Value, String> 
     let parsed = parse(line).map_err(render)?;
     let (expanded, uses_defs) = match &env.defs {
         Some(d) => (
-            d.expand(&parsed),
+            d.expand(&parsed).map_err(render)?,
             parsed.variables().iter().any(|(n, _)| d.contains(n)),
         ),
         None => (parsed, false),

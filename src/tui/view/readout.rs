@@ -197,8 +197,9 @@ fn compact_lines(x: &Explorer) -> usize {
 /// Rows the readout needs at `width`, its heading included: `(at least, everything)`.
 pub fn height(x: &Explorer, theme: &Theme, width: u16) -> (u16, u16) {
     let rows = |n: usize| u16::try_from(n + 1).unwrap_or(u16::MAX);
-    let all = lines(x, theme, usize::from(width)).len();
-    (rows(compact_lines(x)), rows(all))
+    let all = rows(lines(x, theme, usize::from(width)).len());
+    // An explorer whose keys do not evaluate shows its error, in fewer lines.
+    (rows(compact_lines(x)).min(all), all)
 }
 
 /// Draws the readout under a heading; lines that do not fit are left out.

@@ -1,0 +1,146 @@
+//! What the tutor relies on in a lesson, refused when the lesson loads (so that every
+//! command sees the same lessons, and the tutor lists a refused one with its error
+//! instead of opening it): params with finite numbers, `min ≤ value ≤ max` and positive
+//! steps; var ranges `[lo, hi]` of finite numbers with `lo < hi`; defs that parse, have
+//! no cycle and expand within [`MAX_EXPANDED_NODES`](super::context::MAX_EXPANDED_NODES).
+
+use super::context::Defs;
+use super::diagnostic::Diagnostic;
+use super::load::Source;
+use super::locate::{Key, span};
+use super::schema::Lesson;
+
+/// The first thing the tutor could not rely on, at its place in the file.
+pub fn check(source: &Source, lesson: &Lesson) -> Result<(), Diagnostic> {
+    let at = |path: &[Key<'_>], message: String| {
+        let offset = span(&source.text, path).map_or(0, |r| r.start);
+        Diagnostic::at(&source.path, &source.text, offset, message)
+    };
+    for (i, p) in lesson.params.iter().enumerate() {
+        let field = |name| [Key::Name("params"), Key::Index(i), Key::Name(name)];
+        let numbers = [
+            ("value", Some(p.value)),
+            ("min", Some(p.min)),
+            ("max", Some(p.max)),
+            ("step", Some(p.step)),
+            ("fine_step", p.fine_step),
+        ];
+        for (name, v) in numbers {
+            if let Some(v) = v.filter(|v| !v.is_finite()) {
+                return Err(at(
+                    &field(name),
+                    format!(
+                        "param '{}': {name} must be a finite number, not {v}",
+                        p.name
+                    ),
+                ));
+            }
+        }
+        if p.min > p.max {
+            return Err(at(
+                &field("min"),
+                format!(
+                    "param '{}': min = {} is above max = {}",
+                    p.name, p.min, p.max
+                ),
+            ));
+        }
+        if !(p.min <= p.value && p.value <= p.max) {
+            return Err(at(
+                &field("value"),
+                format!(
+                    "param '{}': value = {} is outside min..max = {}..{}",
+                    p.name, p.value, p.min, p.max
+                ),
+            ));
+        }
+        for (name, v) in [("step", Some(p.step)), ("fine_step", p.fine_step)] {
+            if let Some(v) = v.filter(|v| *v <= 0.0) {
+                return Err(at(
+                    &field(name),
+                    format!("param '{}': {name} must be positive, not {v}", p.name),
+                ));
+            }
+        }
+    }
+    for (name, v) in &lesson.vars {
+        if let Some([lo, hi]) = v.range
+            && !(lo.is_finite() && hi.is_finite() && lo < hi)
+        {
+            return Err(at(
+                &[Key::Name("vars"), Key::Name(name), Key::Name("range")],
+                format!("var '{name}': the range [{lo}, {hi}] needs finite lo < hi"),
+            ));
+        }
+    }
+    if let Err((name, message)) = Defs::new(&lesson.defs) {
+        return Err(at(
+            &[Key::Name("defs"), Key::Name(&name)],
+            format!("def '{name}': {message}"),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lesson::load::parse;
+    use crate::lesson::skeleton;
+
+    /// The skeleton with `from` replaced by `to`, loaded: the error as `line:col: message`.
+    fn refused(from: &str, to: &str) -> String {
+        let text = skeleton::lesson("x").replacen(from, to, 1);
+        assert_ne!(text, skeleton::lesson("x"), "{from} is in the skeleton");
+        let d = parse(&Source {
+            path: "x.toml".into(),
+            text,
+        })
+        .expect_err("refused");
+        format!("{}:{}: {}", d.line, d.col, d.message)
+    }
+
+    #[test]
+    fn params_the_tutor_could_not_turn_are_refused_where_they_are_written() {
+        assert_eq!(
+            refused("min = -180", "min = 200"),
+            "17:7: param 'theta': min = 200 is above max = 180"
+        );
+        assert_eq!(
+            refused("max = 180", "max = nan"),
+            "18:7: param 'theta': max must be a finite number, not NaN"
+        );
+        assert_eq!(
+            refused("value = 45", "value = -inf"),
+            "16:9: param 'theta': value must be a finite number, not -inf"
+        );
+        assert_eq!(
+            refused("value = 45", "value = 400"),
+            "16:9: param 'theta': value = 400 is outside min..max = -180..180"
+        );
+        assert_eq!(
+            refused("step = 15", "step = 0"),
+            "19:8: param 'theta': step must be positive, not 0"
+        );
+        assert_eq!(
+            refused("fine_step = 1", "fine_step = -1"),
+            "20:13: param 'theta': fine_step must be positive, not -1"
+        );
+    }
+
+    #[test]
+    fn var_ranges_and_defs_are_refused_where_they_are_written() {
+        assert_eq!(
+            refused("[-3.1, 3.1]", "[3.1, -3.1]"),
+            "26:15: var 't': the range [3.1, -3.1] needs finite lo < hi"
+        );
+        assert_eq!(
+            refused("[-3.1, 3.1]", "[0, nan]"),
+            "26:15: var 't': the range [0, NaN] needs finite lo < hi"
+        );
+        assert_eq!(
+            refused("R = \"rot_x(theta)\"", "R = \"R + 1\""),
+            "30:5: def 'R': defs refer to each other in a cycle: R → R"
+        );
+    }
+}

@@ -1,0 +1,69 @@
+//! Where a value is in a lesson file: the byte span of the value at a key path
+//! (`params[1].min`), from a second parse of the TOML that keeps every span. Used for
+//! messages about values the typed schema holds without positions (numbers, tests).
+
+use std::ops::Range;
+
+use toml::Spanned;
+use toml::de::{DeTable, DeValue};
+
+/// One step of a key path: a table key or an array index.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Key<'a> {
+    Name(&'a str),
+    Index(usize),
+}
+
+/// The byte span of the value at `path` in the TOML `text` (`None` when the text does not
+/// parse or has no such value).
+pub fn span(text: &str, path: &[Key<'_>]) -> Option<Range<usize>> {
+    let doc = DeTable::parse(text).ok()?;
+    let mut at = doc.span();
+    let mut table = Some(doc.get_ref());
+    let mut array: Option<&[Spanned<DeValue<'_>>]> = None;
+    for key in path {
+        let found = match (*key, table, array) {
+            (Key::Name(name), Some(t), _) => t
+                .iter()
+                .find(|(k, _)| &**k.get_ref() == name)
+                .map(|(_, v)| v),
+            (Key::Index(i), _, Some(a)) => a.get(i),
+            _ => None,
+        }?;
+        at = found.span();
+        (table, array) = match found.get_ref() {
+            DeValue::Table(t) => (Some(t), None),
+            DeValue::Array(a) => (None, Some(&a[..])),
+            _ => (None, None),
+        };
+    }
+    Some(at)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_are_found_through_tables_and_arrays() {
+        let text = "a = 1\n[[params]]\nname = \"t\"\nmin = 2\n[[params]]\nmin = 30\n[s]\nx = [4, { y = 5 }]\n";
+        let at = |path: &[Key<'_>]| span(text, path).map(|r| &text[r]);
+        assert_eq!(at(&[Key::Name("a")]), Some("1"));
+        assert_eq!(
+            at(&[Key::Name("params"), Key::Index(1), Key::Name("min")]),
+            Some("30")
+        );
+        assert_eq!(
+            at(&[
+                Key::Name("s"),
+                Key::Name("x"),
+                Key::Index(1),
+                Key::Name("y")
+            ]),
+            Some("5")
+        );
+        assert_eq!(at(&[Key::Name("params"), Key::Index(2)]), None);
+        assert_eq!(at(&[Key::Name("a"), Key::Name("b")]), None);
+        assert_eq!(span("a = ", &[Key::Name("a")]), None);
+    }
+}
