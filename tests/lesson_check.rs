@@ -215,3 +215,47 @@ fn a_claim_must_be_a_comparison_and_may_be_an_inequality() {
         wrong[0]
     );
 }
+
+/// Found by the property test: SQUAD's explorer with a key that does not evaluate (here
+/// an unknown function) asked the layout for more rows than the readout has.
+#[test]
+fn an_explorer_whose_keys_do_not_evaluate_opens_in_the_tutor() {
+    let squad = embedded()
+        .into_iter()
+        .find(|s| s.path.ends_with("17-squad.toml"))
+        .expect("the SQUAD lesson ships");
+    let text = squad.text.replacen("K0 = \"quat(", "K0 = \"puat(", 1);
+    assert_ne!(text, squad.text);
+    walk_in_the_tutor(&text);
+}
+
+/// The reproduction: `min = 200 > max = 180` (or `max = nan`) panicked the tutor
+/// when the lesson was opened. The loader refuses it at its place; the tutor lists it as a
+/// file that could not be loaded, and the other lessons still open.
+#[test]
+fn a_param_the_tutor_could_not_turn_is_a_load_error() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let base = gimbal::lesson::skeleton::lesson("bad-range");
+    for (broken, message) in [
+        (
+            base.replace("min = -180", "min = 200"),
+            "bad.toml:17:7: param 'theta': min = 200 is above max = 180",
+        ),
+        (
+            base.replace("max = 180", "max = nan"),
+            "bad.toml:18:7: param 'theta': max must be a finite number, not NaN",
+        ),
+    ] {
+        let file = dir.path().join("bad.toml");
+        std::fs::write(&file, &broken).expect("written");
+        let (courses, errors) = load(Some(&file));
+        assert!(courses.is_empty());
+        assert_eq!(errors.len(), 1);
+        assert!(
+            errors[0].ends_with(message),
+            "{} ends with {message}",
+            errors[0]
+        );
+        walk_in_the_tutor(&broken);
+    }
+}
