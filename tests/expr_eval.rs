@@ -331,3 +331,31 @@ fn degenerate_operations_are_named_not_nan() {
         "exp gives a result too large to represent"
     );
 }
+
+/// Numbers at the ends of the f64 range in messages: short and readable, and an
+/// invertible matrix with huge entries is inverted, not called singular.
+#[test]
+fn messages_about_extreme_numbers_are_short_and_right() {
+    let shear = err("shear_xy(5e-324)");
+    assert_eq!(
+        shear,
+        "shear_xy: cot θ is undefined at θ = 4.94e-324 (sin θ = 0): the shear is infinite"
+    );
+    assert!(holds_near(
+        "inverse(scale(1e200, 1e200, 1e200)) * point(1e200, 0, 0)",
+        "point(1, 0, 0)"
+    ));
+    let singular = err("inverse([[1e200, 1e200, 0], [1e200, 1e200, 0], [0, 0, 1]])");
+    assert_eq!(
+        singular,
+        "inverse: the matrix is singular (determinant 0), so it has no inverse"
+    );
+    assert_eq!(
+        err("inverse([[1, 2, 0], [2, 4, 0], [0, 0, 1]])"),
+        "inverse: the matrix is singular (determinant 0), so it has no inverse"
+    );
+}
+
+fn holds_near(a: &str, b: &str) -> bool {
+    val(&format!("{a} == {b}")) == Value::Bool(true)
+}

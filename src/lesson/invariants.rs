@@ -9,6 +9,7 @@ use super::diagnostic::Diagnostic;
 use super::load::Source;
 use super::locate::{Key, span};
 use super::schema::Lesson;
+use crate::math::error::short;
 
 /// The first thing the tutor could not rely on, at its place in the file.
 pub fn check(source: &Source, lesson: &Lesson) -> Result<(), Diagnostic> {
@@ -41,7 +42,9 @@ pub fn check(source: &Source, lesson: &Lesson) -> Result<(), Diagnostic> {
                 &field("min"),
                 format!(
                     "param '{}': min = {} is above max = {}",
-                    p.name, p.min, p.max
+                    p.name,
+                    short(p.min),
+                    short(p.max)
                 ),
             ));
         }
@@ -50,7 +53,10 @@ pub fn check(source: &Source, lesson: &Lesson) -> Result<(), Diagnostic> {
                 &field("value"),
                 format!(
                     "param '{}': value = {} is outside min..max = {}..{}",
-                    p.name, p.value, p.min, p.max
+                    p.name,
+                    short(p.value),
+                    short(p.min),
+                    short(p.max)
                 ),
             ));
         }
@@ -58,7 +64,11 @@ pub fn check(source: &Source, lesson: &Lesson) -> Result<(), Diagnostic> {
             if let Some(v) = v.filter(|v| *v <= 0.0) {
                 return Err(at(
                     &field(name),
-                    format!("param '{}': {name} must be positive, not {v}", p.name),
+                    format!(
+                        "param '{}': {name} must be positive, not {}",
+                        p.name,
+                        short(v)
+                    ),
                 ));
             }
         }
@@ -69,7 +79,11 @@ pub fn check(source: &Source, lesson: &Lesson) -> Result<(), Diagnostic> {
         {
             return Err(at(
                 &[Key::Name("vars"), Key::Name(name), Key::Name("range")],
-                format!("var '{name}': the range [{lo}, {hi}] needs finite lo < hi"),
+                format!(
+                    "var '{name}': the range [{}, {}] needs finite lo < hi",
+                    short(lo),
+                    short(hi)
+                ),
             ));
         }
     }

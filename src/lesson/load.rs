@@ -66,16 +66,20 @@ fn read(path: &Path) -> Result<Source, Diagnostic> {
     let name = path.display().to_string();
     let bytes = std::fs::read(path)
         .map_err(|e| Diagnostic::file(&name, format!("cannot read the file: {e}")))?;
-    let text = String::from_utf8(bytes).map_err(|e| {
-        Diagnostic::file(
-            &name,
-            format!(
-                "the file is not UTF-8 text (byte {})",
-                e.utf8_error().valid_up_to()
-            ),
-        )
-    })?;
+    let text = String::from_utf8(bytes).map_err(|e| not_utf8(&name, &e))?;
     Ok(Source { path: name, text })
+}
+
+/// Where a file stops being UTF-8: the line and column after its valid text.
+fn not_utf8(name: &str, e: &std::string::FromUtf8Error) -> Diagnostic {
+    let valid = e.utf8_error().valid_up_to();
+    let before = std::str::from_utf8(&e.as_bytes()[..valid]).unwrap_or_default();
+    Diagnostic::at(
+        name,
+        before,
+        valid,
+        "the file is not UTF-8 text here (lessons are UTF-8)",
+    )
 }
 
 /// Parse one lesson file, and refuse what the tutor could not rely on (see
@@ -207,6 +211,21 @@ mod tests {
             d.message.starts_with("`order`: invalid type"),
             "{}",
             d.message
+        );
+    }
+
+    #[test]
+    fn bytes_that_are_not_utf8_are_placed_by_line_and_column() {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let file = dir.path().join("latin1.toml");
+        std::fs::write(&file, b"id = \"x\"\ntitle = \"caf\xe9\"\n").expect("written");
+        let d = read(&file).unwrap_err();
+        assert_eq!(
+            d.to_string(),
+            format!(
+                "{}:2:13: the file is not UTF-8 text here (lessons are UTF-8)",
+                file.display()
+            )
         );
     }
 

@@ -13,7 +13,7 @@ pub enum MathError {
     #[error("the zero quaternion <0, 0, 0, 0> has no {what}")]
     ZeroQuaternion { what: &'static str },
     /// A matrix whose determinant is (near) zero.
-    #[error("the matrix is singular (determinant {}), so it has no inverse", short(*.det))]
+    #[error("the matrix is singular ({}), so it has no inverse", determinant(*.det))]
     SingularMatrix { det: f64 },
     /// A scale factor of zero squashes space flat; it cannot be undone. A factor too close
     /// to zero for `1 / s` to be a finite f64 counts as zero.
@@ -25,7 +25,7 @@ pub enum MathError {
     #[error("the identity rotation has no axis (every axis works for angle 0)")]
     IdentityHasNoAxis,
     /// `log` is defined here for unit quaternions only.
-    #[error("log needs a unit quaternion, but |q| = {norm}; normalise it first")]
+    #[error("log needs a unit quaternion, but |q| = {}; normalise it first", short(*.norm))]
     NotUnit { norm: f64 },
     /// `log(−1)` has no single answer: `exp(<a π, 0>) = −1` for every unit axis a.
     #[error("log of <0, 0, 0, −1> is not unique: <a π, 0> works for every unit axis a")]
@@ -35,7 +35,8 @@ pub enum MathError {
     NotRotation,
     /// The raw SLERP of q and −q: the great circle between them is not unique.
     #[error(
-        "the keys are antipodal (q1·q2 = {dot}): SLERP has no unique path; negate one key or use slerp_short"
+        "the keys are antipodal (q1·q2 = {}): SLERP has no unique path; negate one key or use slerp_short",
+        short(*.dot)
     )]
     AntipodalKeys { dot: f64 },
     /// An interpolation method over a chain of keys needs this many keys.
@@ -59,12 +60,22 @@ pub enum MathError {
     #[error("an interpolation needs at least one key orientation")]
     NoKeys,
     /// `cot θ` is undefined where `sin θ = 0`.
-    #[error("cot θ is undefined at θ = {theta} (sin θ = 0): the shear is infinite")]
+    #[error("cot θ is undefined at θ = {} (sin θ = 0): the shear is infinite", short(*.theta))]
     ShearUndefined { theta: f64 },
 }
 
-/// A number in a message: `0`, `1.5e-14`, `2`.
-fn short(x: f64) -> String {
+/// A singular matrix's determinant for a message; one too large or small for f64 (of a
+/// matrix with huge entries) is described relative to the entries.
+fn determinant(det: f64) -> String {
+    if det.is_finite() {
+        format!("determinant {}", short(det))
+    } else {
+        "its determinant is zero relative to the size of its entries".into()
+    }
+}
+
+/// A number in a message, in at most 15 characters: `0`, `1.5e-14`, `2`, `-123456.5`.
+pub fn short(x: f64) -> String {
     if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
         format!("{}", (x * 1e6).round() / 1e6)
     } else {
