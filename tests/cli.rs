@@ -135,7 +135,7 @@ fn check_and_test_pass_on_the_shipped_lessons() {
     assert!(o.status.success());
     let out = stdout(&o);
     let last = out.lines().last().unwrap();
-    assert!(last.ends_with(" passed, 0 failed"), "{last}");
+    assert!(last.ends_with(" passed, 0 failed, 0 errors"), "{last}");
 }
 
 /// A CI step pointed at no lessons (an empty directory, a wrong path) fails: it must not
@@ -176,7 +176,8 @@ fn test_reports_failures_in_text_json_and_junit() {
     assert_eq!(o.status.code(), Some(1));
     let out = stdout(&o);
     assert!(out.contains("wrong-verdict/first/first-exercise: input `vector(1, 0, 0)`: expected incorrect, got correct"));
-    assert_eq!(out.lines().last(), Some("2 passed, 1 failed"));
+    // The lesson's `check` passes (one case), two of its three tests pass.
+    assert_eq!(out.lines().last(), Some("3 passed, 1 failed, 0 errors"));
     let o = gimbal(&[
         "test",
         "--format",
@@ -203,8 +204,10 @@ fn test_reports_failures_in_text_json_and_junit() {
     ]);
     let x = stdout(&o);
     assert!(x.starts_with("<?xml"));
-    assert!(x.contains("<testsuites name=\"gimbal\" tests=\"3\" failures=\"1\">"));
-    assert!(x.contains("<failure message="));
+    assert!(
+        x.contains("<testsuites name=\"gimbal\" tests=\"4\" failures=\"1\" errors=\"0\" time=\"")
+    );
+    assert!(x.contains("<failure type=\"verdict\" message="));
 }
 
 #[test]

@@ -56,7 +56,7 @@ fn every_broken_lesson_gets_its_diagnostic() {
         ),
         (
             "wrong_verdict.toml",
-            "tests/broken_lessons/wrong_verdict.toml:51:13: step 'first' exercise 'first-exercise': test `vector(1, 0, 0)`: expected incorrect, got correct (message: Correct.)",
+            "tests/broken_lessons/wrong_verdict.toml:53:13: step 'first' exercise 'first-exercise': test `vector(1, 0, 0)`: expected incorrect, got correct (message: Correct.)",
         ),
     ];
     for (file, expected) in cases {

@@ -6,12 +6,18 @@ use std::process::ExitCode;
 
 use super::Format;
 use crate::lesson::load::{embedded, from_paths, parse_all};
-use crate::lesson::{Source, report, runner, skeleton, validate};
+use crate::lesson::report::{self, Report};
+use crate::lesson::suite::{self, Mode};
+use crate::lesson::{Diagnostic, Source, skeleton};
 
-/// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else the shipped ones.
-/// The lessons to check or test; none at all is an error, so that a CI step that finds
-/// no lessons (a wrong path, an empty directory) fails instead of passing on nothing.
-fn sources(paths: &[PathBuf], dir: Option<&Path>) -> Result<Vec<Source>, String> {
+/// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else
+/// the shipped ones; and the files that could not be read. None at all is an error, so
+/// that a CI step that finds no lessons (a wrong path, an empty directory) fails instead
+/// of passing on nothing.
+fn sources(
+    paths: &[PathBuf],
+    dir: Option<&Path>,
+) -> Result<(Vec<Source>, Vec<Diagnostic>), String> {
     let (found, place) = if !paths.is_empty() {
         (from_paths(paths), "the paths given".to_string())
     } else if let Some(d) = dir {
@@ -26,8 +32,8 @@ fn sources(paths: &[PathBuf], dir: Option<&Path>) -> Result<Vec<Source>, String>
         Ok(s) if s.is_empty() => Err(format!(
             "gimbal: no lessons found in {place}: nothing to check"
         )),
-        Ok(s) => Ok(s),
-        Err(d) => Err(d.to_string()),
+        Ok(s) => Ok((s, Vec::new())),
+        Err(d) => Ok((Vec::new(), vec![d])),
     }
 }
 
@@ -46,57 +52,65 @@ fn known_ids(paths: &[PathBuf]) -> Vec<String> {
     loaded.into_iter().map(|l| l.lesson.id).collect()
 }
 
-pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
-    let sources = match sources(paths, dir) {
-        Ok(s) => s,
+/// Loads, checks and (in `Mode::Test`) tests the lessons; `None` (after saying why) when
+/// there are none.
+fn report(paths: &[PathBuf], dir: Option<&Path>, mode: Mode) -> Option<Report> {
+    match sources(paths, dir) {
+        Ok((sources, unreadable)) => Some(suite::run(unreadable, sources, &known_ids(paths), mode)),
         Err(d) => {
             eprintln!("{d}");
-            return ExitCode::FAILURE;
+            None
         }
-    };
-    let count = sources.len();
-    let known = known_ids(paths);
-    let (loaded, mut problems) = parse_all(sources);
-    problems.extend(validate::check_all(&loaded, &known));
-    for p in &problems {
-        eprintln!("{p}");
     }
-    if problems.is_empty() {
-        say(format!("{count} lessons checked, no problems"));
+}
+
+/// The report in a machine format on stdout.
+fn put_document(report: &Report, format: Format) {
+    match format {
+        Format::Text => put(report::text(report)),
+        Format::Json => {
+            put(report::json(report));
+            say("");
+        }
+        Format::Junit => put(report::junit(report)),
+    }
+}
+
+fn exit(report: &Report) -> ExitCode {
+    if report.ok() {
         ExitCode::SUCCESS
     } else {
-        eprintln!("{} problems in {count} lessons", problems.len());
         ExitCode::FAILURE
     }
 }
 
-pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
-    let sources = match sources(paths, dir) {
-        Ok(s) => s,
-        Err(d) => {
-            eprintln!("{d}");
-            return ExitCode::FAILURE;
-        }
+pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
+    let Some(report) = report(paths, dir, Mode::Check) else {
+        return ExitCode::FAILURE;
     };
-    let (loaded, problems) = parse_all(sources);
-    for p in &problems {
-        eprintln!("{p}");
-    }
-    let outcomes: Vec<_> = loaded.iter().flat_map(runner::run).collect();
-    let out = match format {
-        Format::Text => report::text(&outcomes),
-        Format::Json => report::json(&outcomes),
-        Format::Junit => report::junit(&outcomes),
-    };
-    put(out);
     if format != Format::Text {
-        say("");
+        put_document(&report, format);
+        return exit(&report);
     }
-    if problems.is_empty() && outcomes.iter().all(|o| o.passed) {
-        ExitCode::SUCCESS
+    let count = report.files.len();
+    let problems: Vec<_> = report.problems().collect();
+    for p in &problems {
+        eprintln!("{}", p.diagnostic);
+    }
+    if problems.is_empty() {
+        say(format!("{count} lessons checked, no problems"));
     } else {
-        ExitCode::FAILURE
+        eprintln!("{} problems in {count} lessons", problems.len());
     }
+    exit(&report)
+}
+
+pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
+    let Some(report) = report(paths, dir, Mode::Test) else {
+        return ExitCode::FAILURE;
+    };
+    put_document(&report, format);
+    exit(&report)
 }
 
 pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {

@@ -86,10 +86,17 @@ pub enum Command {
     Check {
         /// Lesson files or directories (default: the shipped lessons).
         paths: Vec<PathBuf>,
+        /// Compiler-style lines on stderr (text), or a report on stdout: JSON, or JUnit XML
+        /// with an `<error>` testcase per problem.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
     },
-    /// Run every lesson's scripted tests through the checker.
+    /// Check every lesson, then run its scripted tests through the checker.
     Test {
+        /// Lesson files or directories (default: the shipped lessons).
         paths: Vec<PathBuf>,
+        /// Text (a line per problem and failure, then `N passed, N failed, N errors`),
+        /// JSON, or JUnit XML (problems as `<error>`, wrong verdicts as `<failure>`).
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
     },
@@ -169,7 +176,9 @@ pub fn run(cli: Cli) -> ExitCode {
             lets,
             json,
         }) => judging::run(&answer, &expect, kind, &vars, &lets, json),
-        Some(Command::Check { paths }) => lessons::check(&paths, lessons_dir.as_deref()),
+        Some(Command::Check { paths, format }) => {
+            lessons::check(&paths, lessons_dir.as_deref(), format)
+        }
         Some(Command::Test { paths, format }) => {
             lessons::test(&paths, lessons_dir.as_deref(), format)
         }

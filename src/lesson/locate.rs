@@ -14,30 +14,44 @@ pub enum Key<'a> {
     Index(usize),
 }
 
+/// A lesson file parsed with every span kept.
+pub struct Document<'a>(Spanned<DeTable<'a>>);
+
+impl<'a> Document<'a> {
+    /// `None` when the text is not TOML.
+    pub fn parse(text: &'a str) -> Option<Self> {
+        DeTable::parse(text).ok().map(Document)
+    }
+
+    /// The byte span of the value at `path` (`None` when there is no such value).
+    pub fn span(&self, path: &[Key<'_>]) -> Option<Range<usize>> {
+        let mut at = self.0.span();
+        let mut table = Some(self.0.get_ref());
+        let mut array: Option<&[Spanned<DeValue<'_>>]> = None;
+        for key in path {
+            let found = match (*key, table, array) {
+                (Key::Name(name), Some(t), _) => t
+                    .iter()
+                    .find(|(k, _)| &**k.get_ref() == name)
+                    .map(|(_, v)| v),
+                (Key::Index(i), _, Some(a)) => a.get(i),
+                _ => None,
+            }?;
+            at = found.span();
+            (table, array) = match found.get_ref() {
+                DeValue::Table(t) => (Some(t), None),
+                DeValue::Array(a) => (None, Some(&a[..])),
+                _ => (None, None),
+            };
+        }
+        Some(at)
+    }
+}
+
 /// The byte span of the value at `path` in the TOML `text` (`None` when the text does not
 /// parse or has no such value).
 pub fn span(text: &str, path: &[Key<'_>]) -> Option<Range<usize>> {
-    let doc = DeTable::parse(text).ok()?;
-    let mut at = doc.span();
-    let mut table = Some(doc.get_ref());
-    let mut array: Option<&[Spanned<DeValue<'_>>]> = None;
-    for key in path {
-        let found = match (*key, table, array) {
-            (Key::Name(name), Some(t), _) => t
-                .iter()
-                .find(|(k, _)| &**k.get_ref() == name)
-                .map(|(_, v)| v),
-            (Key::Index(i), _, Some(a)) => a.get(i),
-            _ => None,
-        }?;
-        at = found.span();
-        (table, array) = match found.get_ref() {
-            DeValue::Table(t) => (Some(t), None),
-            DeValue::Array(a) => (None, Some(&a[..])),
-            _ => (None, None),
-        };
-    }
-    Some(at)
+    Document::parse(text)?.span(path)
 }
 
 #[cfg(test)]

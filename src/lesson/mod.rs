@@ -13,6 +13,7 @@ pub mod report;
 pub mod runner;
 pub mod schema;
 pub mod skeleton;
+pub mod suite;
 pub mod text;
 pub mod validate;
 

@@ -1,30 +1,78 @@
 //! `gimbal test`: every exercise's scripted tests through the same checker the tutor uses,
 //! with the params at their starting values.
 
+use std::time::{Duration, Instant};
+
 use crate::check::{Status, Verdict};
 
 use super::context::{Defs, default_values, param_env};
+use super::diagnostic::line_col;
 use super::exercise::prepare;
 use super::load::Loaded;
-use super::schema::Expect;
+use super::locate::{Document, Key};
+use super::schema::{Expect, TestCase};
 
 /// The result of one scripted test.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outcome {
     pub path: String,
+    /// The line and column of the test's `input` in the file (0 when unknown).
+    pub line: usize,
+    pub col: usize,
     pub lesson: String,
     pub step: String,
     pub exercise: String,
     pub input: String,
-    /// What the test expects: "correct", "incorrect" or "invalid" (and a diagnosis / text).
+    /// What the test expects: "correct", "incorrect" or "invalid", with the diagnosis and
+    /// the text of the message when the test names them.
     pub expected: String,
-    /// What it got: the verdict's status, or "error" when the exercise itself failed.
+    /// What it got, in the same terms (the verdict's diagnosis and message when the test
+    /// names them), or "error" when the exercise itself failed.
     pub got: String,
     pub passed: bool,
     /// The verdict's message, or why the test failed.
     pub message: String,
     /// The verdict, when judging worked (the validator reads which rule matched).
     pub verdict: Option<Verdict>,
+    /// How long judging took.
+    pub time: Duration,
+}
+
+impl Outcome {
+    /// `"pass"`, `"fail"`, or `"error"` when the exercise could not judge at all.
+    pub fn status(&self) -> &'static str {
+        match (self.passed, &self.verdict) {
+            (true, _) => "pass",
+            (false, Some(_)) => "fail",
+            (false, None) => "error",
+        }
+    }
+}
+
+/// What a test expects, in the words of [`Outcome::expected`].
+fn expectation(t: &TestCase) -> String {
+    let mut s = status_of(t.expect).name().to_string();
+    if let Some(d) = &t.diagnosis {
+        s.push_str(&format!(" (diagnosis {d})"));
+    }
+    if let Some(m) = &t.message {
+        s.push_str(&format!(", a message containing {m:?}"));
+    }
+    s
+}
+
+/// What a verdict got, in the terms of the test's expectation.
+fn described(t: &TestCase, v: &Verdict) -> String {
+    let mut s = v.status.name().to_string();
+    match (v.diagnosis, &t.diagnosis) {
+        (Some(d), _) => s.push_str(&format!(" (diagnosis {})", d.code())),
+        (None, Some(_)) => s.push_str(" (no diagnosis)"),
+        (None, None) => {}
+    }
+    if t.message.is_some() {
+        s.push_str(&format!(", the message {:?}", v.message));
+    }
+    s
 }
 
 fn status_of(e: Expect) -> Status {
@@ -38,40 +86,53 @@ fn status_of(e: Expect) -> Status {
 /// Run every test of every exercise in one lesson.
 pub fn run(loaded: &Loaded) -> Vec<Outcome> {
     let lesson = &loaded.lesson;
+    let text = &loaded.source.text;
+    let doc = Document::parse(text);
     let env = param_env(&lesson.params, &default_values(lesson));
     let defs = Defs::new(&lesson.defs);
     let mut out = Vec::new();
-    for step in &lesson.steps {
+    for (si, step) in lesson.steps.iter().enumerate() {
         let Some(ex) = &step.exercise else { continue };
         let prepared = match &defs {
             Ok(d) => prepare(lesson, d, ex, &env, "en").map_err(|e| e.to_string()),
             Err((name, msg)) => Err(format!("def '{name}': {msg}")),
         };
-        for t in &ex.tests {
-            let mut expected = status_of(t.expect).name().to_string();
-            if let Some(d) = &t.diagnosis {
-                expected.push_str(&format!(" ({d})"));
-            }
+        for (ti, t) in ex.tests.iter().enumerate() {
+            let at = [
+                Key::Name("steps"),
+                Key::Index(si),
+                Key::Name("exercise"),
+                Key::Name("tests"),
+                Key::Index(ti),
+                Key::Name("input"),
+            ];
+            let (line, col) = doc
+                .as_ref()
+                .and_then(|d| d.span(&at))
+                .map_or((0, 0), |r| line_col(text, r.start));
             let mut o = Outcome {
                 path: loaded.source.path.clone(),
+                line,
+                col,
                 lesson: lesson.id.clone(),
                 step: step.id.clone(),
                 exercise: ex.id.clone(),
                 input: t.input.clone(),
-                expected,
+                expected: expectation(t),
                 got: "error".into(),
                 passed: false,
                 message: String::new(),
                 verdict: None,
+                time: Duration::ZERO,
             };
-            match prepared.as_ref().map(|p| p.judge(&t.input)) {
+            let start = Instant::now();
+            let judged = prepared.as_ref().map(|p| p.judge(&t.input));
+            o.time = start.elapsed();
+            match judged {
                 Err(e) => o.message = e.clone(),
                 Ok(Err(e)) => o.message = e.to_string(),
                 Ok(Ok(v)) => {
-                    o.got = v.status.name().to_string();
-                    if let Some(d) = v.diagnosis {
-                        o.got.push_str(&format!(" ({})", d.code()));
-                    }
+                    o.got = described(t, &v);
                     let mut problems = Vec::new();
                     if v.status != status_of(t.expect) {
                         problems.push(format!(

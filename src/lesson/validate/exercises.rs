@@ -77,7 +77,7 @@ impl Checker<'_> {
         for o in outcomes.iter().filter(|o| !o.passed) {
             if o.verdict.is_none() {
                 // The exercise itself cannot judge: say so once.
-                if self.broken.insert(o.exercise.clone()) {
+                if self.broken.insert(o.exercise.clone()) && self.report_tests {
                     self.text_error(
                         &format!("{:?}", o.input),
                         format!(
@@ -88,13 +88,23 @@ impl Checker<'_> {
                 }
                 continue;
             }
-            self.text_error(
-                &format!("{:?}", o.input),
-                format!(
-                    "step '{}' exercise '{}': test `{}`: {}",
-                    o.step, o.exercise, o.input, o.message
-                ),
+            if !self.report_tests {
+                continue;
+            }
+            let message = format!(
+                "step '{}' exercise '{}': test `{}`: {}",
+                o.step, o.exercise, o.input, o.message
             );
+            if o.line == 0 {
+                self.text_error(&format!("{:?}", o.input), message);
+            } else {
+                self.out.push(Diagnostic {
+                    path: o.path.clone(),
+                    line: o.line,
+                    col: o.col,
+                    message,
+                });
+            }
         }
         for step in &self.lesson.steps {
             let Some(ex) = step

@@ -41,6 +41,14 @@ pub fn check_all(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
     for l in lessons {
         out.extend(check_lesson(l));
     }
+    out.extend(check_set(lessons, also_known));
+    out
+}
+
+/// What is wrong with the lessons as a set: ids and orders used twice, prerequisites that
+/// are not lessons here (nor `also_known`).
+pub fn check_set(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
     let mut ids = BTreeSet::new();
     let mut orders = BTreeSet::new();
     for l in lessons {
@@ -98,10 +106,23 @@ struct Checker<'a> {
     evaluate: bool,
     /// Exercises whose answer cannot be evaluated (their tests are not reported again).
     broken: BTreeSet<String>,
+    /// Whether scripted tests that fail, or cannot be judged, are problems of the lesson
+    /// (`gimbal check`), or left to the caller (`gimbal test` reports them as tests).
+    report_tests: bool,
 }
 
 /// Check one lesson.
 pub fn check_lesson(loaded: &Loaded) -> Vec<Diagnostic> {
+    check_lesson_with(loaded, true)
+}
+
+/// Check one lesson, all but the verdicts of its scripted tests (which `gimbal test`
+/// reports as failed or erroneous tests, not again as problems of the lesson).
+pub fn check_lesson_but_tests(loaded: &Loaded) -> Vec<Diagnostic> {
+    check_lesson_with(loaded, false)
+}
+
+fn check_lesson_with(loaded: &Loaded, report_tests: bool) -> Vec<Diagnostic> {
     let lesson = &loaded.lesson;
     let defs = match Defs::new(&lesson.defs) {
         Ok(d) => d,
@@ -125,6 +146,7 @@ pub fn check_lesson(loaded: &Loaded) -> Vec<Diagnostic> {
         out: Vec::new(),
         evaluate: false,
         broken: BTreeSet::new(),
+        report_tests,
     };
     c.walk();
     if c.out.is_empty() {
