@@ -214,3 +214,25 @@ fn the_shipped_lessons_report_green_and_valid() {
         assert_eq!(v["errors"], 0);
     }
 }
+
+/// Control characters in a lesson (here a test input with ESC and BEL) cannot appear in
+/// XML 1.0 even as character references: the JUnit report shows them as `\u{1b}` and
+/// stays valid.
+#[test]
+fn control_characters_keep_the_junit_report_valid() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let text = gimbal::lesson::skeleton::lesson("controls").replace(
+        "  { input = \"1\", expect = \"invalid\" },",
+        "  { input = \"1\", expect = \"invalid\" },\n  { input = \"\\u001b]0;PWNED\\u0007\", expect = \"incorrect\" },",
+    );
+    let file = dir.path().join("controls.toml");
+    std::fs::write(&file, text).expect("written");
+    let o = gimbal(&["test", "--format", "junit", &file.display().to_string()]);
+    let x = stdout(&o);
+    assert_valid_junit(&x);
+    assert!(
+        x.contains("first/first-exercise: \\u{1b}]0;PWNED\\u{7}"),
+        "{x}"
+    );
+    assert!(!x.contains('\u{1b}'), "{x}");
+}
