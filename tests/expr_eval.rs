@@ -236,7 +236,7 @@ fn type_errors_say_what_was_expected() {
     );
     assert_eq!(
         err("inverse([1, 2, 3])"),
-        "inverse expects a mat3, a mat4 or a quat, got a vec3"
+        "inverse expects a number, a mat3, a mat4 or a quat, got a vec3"
     );
     assert_eq!(
         err("rot_axis([0, 0, 0], point(1, 0, 0), 1)"),
@@ -339,7 +339,7 @@ fn messages_about_extreme_numbers_are_short_and_right() {
     let shear = err("shear_xy(5e-324)");
     assert_eq!(
         shear,
-        "shear_xy: cot θ is undefined at θ = 4.94e-324 (sin θ = 0): the shear is infinite"
+        "shear_xy: H_xy(θ) is undefined at θ = 2.82e-322° (cot θ has a pole where sin θ = 0): the shear is infinite"
     );
     assert!(holds_near(
         "inverse(scale(1e200, 1e200, 1e200)) * point(1e200, 0, 0)",
