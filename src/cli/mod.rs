@@ -73,15 +73,20 @@ pub enum Command {
         /// Lesson files (.toml) or directories of them (default: --lessons DIR, else the
         /// shipped lessons).
         paths: Vec<PathBuf>,
+        /// Compiler-style lines on stderr (text), or a report on stdout: JSON, or JUnit XML
+        /// with an `<error>` testcase per problem.
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
         #[command(flatten)]
         lessons: LessonsArg,
     },
-    /// Run every lesson's scripted tests through the checker.
+    /// Check every lesson, then run its scripted tests through the checker.
     Test {
         /// Lesson files (.toml) or directories of them (default: --lessons DIR, else the
         /// shipped lessons).
         paths: Vec<PathBuf>,
-        /// The report: text for people, json or junit (JUnit XML) for CI.
+        /// Text (a line per problem and failure, then `N passed, N failed, N errors`),
+        /// JSON, or JUnit XML (problems as `<error>`, wrong verdicts as `<failure>`).
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
         #[command(flatten)]
@@ -160,9 +165,11 @@ pub fn run(cli: Cli) -> ExitCode {
             lets,
             json,
         }) => judging::run(&answer, &expect, kind, &vars, &lets, json),
-        Some(Command::Check { paths, lessons }) => {
-            lessons::check(&paths, lessons.or(top.0).as_deref())
-        }
+        Some(Command::Check {
+            paths,
+            format,
+            lessons,
+        }) => lessons::check(&paths, lessons.or(top.0).as_deref(), format),
         Some(Command::Test {
             paths,
             format,

@@ -5,12 +5,15 @@ pub mod context;
 pub mod diagnostic;
 pub mod exercise;
 pub mod formula;
+pub mod invariants;
 pub mod json_schema;
 pub mod load;
+pub mod locate;
 pub mod report;
 pub mod runner;
 pub mod schema;
 pub mod skeleton;
+pub mod suite;
 pub mod text;
 pub mod validate;
 
