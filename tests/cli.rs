@@ -166,8 +166,17 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 9 lessons")
+            .ends_with("problems in 10 lessons")
     );
+    // Forbidden functions: a name that is no function, a solution that uses what the answer
+    // may not, and no test showing the refusal.
+    for says in [
+        "forbidden_in_solution.toml:27:11: step 'first' exercise 'build-rz' forbid: 'rotz_by_hand' is not a function",
+        "solution: $rot_z(theta)$ uses rot_z, which the exercise does not take in an answer",
+        "forbids rot_z, rotz_by_hand but no test shows it",
+    ] {
+        assert!(err.contains(says), "{says}\n{err}");
+    }
 }
 
 #[test]

@@ -28,7 +28,7 @@ fn every_broken_lesson_gets_its_diagnostic() {
         ),
         (
             "unknown_key.toml",
-            "tests/broken_lessons/unknown_key.toml:8:1: unknown key `sumary` — did you mean `summary`? (expected one of format_version, id, title, order, summary, prerequisites, params, vars, defs, steps)",
+            "tests/broken_lessons/unknown_key.toml:8:1: unknown key `sumary` — did you mean `summary`? (expected one of format_version, id, title, order, summary, prerequisites, params, vars, defs, teaches, steps)",
         ),
         (
             "wrong_type.toml",
@@ -62,10 +62,22 @@ fn every_broken_lesson_gets_its_diagnostic() {
     for (file, expected) in cases {
         assert_eq!(diagnostics(file), vec![expected.to_string()], "{file}");
     }
+    // A lesson with several problems gets all of them in one run.
+    let several = [(
+        "forbidden_in_solution.toml",
+        vec![
+            "tests/broken_lessons/forbidden_in_solution.toml:27:11: step 'first' exercise 'build-rz' forbid: 'rotz_by_hand' is not a function of the expression language",
+            "tests/broken_lessons/forbidden_in_solution.toml:31:13: step 'first' exercise 'build-rz' solution: $rot_z(theta)$ uses rot_z, which the exercise does not take in an answer; write the solution without it",
+            "tests/broken_lessons/forbidden_in_solution.toml:30:10: step 'first' exercise 'build-rz': forbids rot_z, rotz_by_hand but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
+        ],
+    )];
+    for (file, expected) in &several {
+        assert_eq!(diagnostics(file), *expected, "{file}");
+    }
     let on_disk = std::fs::read_dir("tests/broken_lessons").unwrap().count();
     assert_eq!(
         on_disk,
-        cases.len(),
+        cases.len() + several.len(),
         "every broken lesson has a pinned diagnostic"
     );
 }

@@ -6,6 +6,7 @@ use crate::math::{quat, rotation};
 
 use super::compare::{Comparison, compare, describe_entries, more_exactly};
 use super::diagnose::ALL;
+use super::forbid::{forbidden_uses, not_graded};
 use super::options::{AnswerKind, JudgeOptions, MIN_POINTS, Tolerance};
 use super::precision::{Literal, propagated, typed_literals};
 use super::sample::{beside, describe_point, points};
@@ -27,6 +28,10 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     };
     let shown = Some(print(&ast));
     let invalid = |msg: String| Ok(Verdict::new(Status::Invalid, shown.clone(), msg));
+    let banned = forbidden_uses(&ast, &opts.forbidden);
+    if !banned.is_empty() {
+        return invalid(not_graded(&banned));
+    }
     if opts.kind == AnswerKind::Formula {
         let known: Vec<&str> = opts.vars.iter().map(|v| v.name.as_str()).collect();
         for (name, _) in ast.variables() {

@@ -5,6 +5,7 @@
 pub mod args_angle;
 pub mod compare;
 pub mod diagnose;
+pub mod forbid;
 pub mod judge;
 pub mod options;
 pub mod precision;

@@ -56,6 +56,9 @@ pub struct JudgeOptions {
     pub seed: u64,
     /// Tried before the built-in diagnoses; the first match wins.
     pub feedback: Vec<FeedbackRule>,
+    /// Functions (canonical names) the answer may not use: an answer that does is not
+    /// graded (see `forbid`).
+    pub forbidden: Vec<String>,
 }
 
 /// Fewest random points a formula is compared at.

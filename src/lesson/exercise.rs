@@ -5,7 +5,8 @@ use crate::check::{AnswerKind, FeedbackRule, JudgeOptions, Tolerance, Verdict, j
 use crate::expr::{Env, Expr, ExprError, Value, eval};
 
 use super::context::{Defs, variables_named};
-use super::schema::{Exercise, Kind, Lesson};
+use super::schema::{Exercise, Kind, Lesson, Step};
+use crate::check::forbid::canonical;
 
 /// The seed formula answers are sampled with: fixed, so a verdict never depends on luck.
 pub const JUDGE_SEED: u64 = 0x6a6d_6261_6c21;
@@ -40,9 +41,31 @@ fn kind(k: Kind) -> AnswerKind {
     }
 }
 
-/// Prepare `ex` with the params as in `env` (the values the student sees).
+/// The functions `ex` (of `step`) does not take in an answer, by canonical name: what the
+/// lesson and the step teach and what the exercise forbids, less what it allows.
+pub fn forbidden(lesson: &Lesson, step: &Step, ex: &Exercise) -> Vec<String> {
+    let canon = |n: &String| canonical(n).map_or_else(|| n.clone(), str::to_string);
+    let allowed: Vec<String> = ex.allow.iter().map(canon).collect();
+    let mut out: Vec<String> = Vec::new();
+    for name in lesson
+        .teaches
+        .iter()
+        .chain(&step.teaches)
+        .chain(&ex.forbid)
+        .map(canon)
+    {
+        if !allowed.contains(&name) && !out.contains(&name) {
+            out.push(name);
+        }
+    }
+    out
+}
+
+/// Prepare `ex` (the exercise of `step`) with the params as in `env` (the values the
+/// student sees).
 pub fn prepare(
     lesson: &Lesson,
+    step: &Step,
     defs: &Defs,
     ex: &Exercise,
     env: &Env,
@@ -121,6 +144,7 @@ pub fn prepare(
             points: 16,
             seed: JUDGE_SEED,
             feedback,
+            forbidden: forbidden(lesson, step, ex),
         },
     })
 }

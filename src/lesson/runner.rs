@@ -94,7 +94,7 @@ pub fn run(loaded: &Loaded) -> Vec<Outcome> {
     for (si, step) in lesson.steps.iter().enumerate() {
         let Some(ex) = &step.exercise else { continue };
         let prepared = match &defs {
-            Ok(d) => prepare(lesson, d, ex, &env, "en").map_err(|e| e.to_string()),
+            Ok(d) => prepare(lesson, step, d, ex, &env, "en").map_err(|e| e.to_string()),
             Err((name, msg)) => Err(format!("def '{name}': {msg}")),
         };
         for (ti, t) in ex.tests.iter().enumerate() {

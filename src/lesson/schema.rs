@@ -67,6 +67,10 @@ pub struct Lesson {
     pub vars: BTreeMap<String, VarDef>,
     #[serde(default)]
     pub defs: BTreeMap<String, Formula>,
+    /// Functions the lesson teaches: its exercises do not take them in answers (unless an
+    /// exercise `allow`s one), so that building H_xy is not answered by `shear_xy(θ)`.
+    #[serde(default)]
+    pub teaches: Vec<String>,
     pub steps: Vec<Step>,
 }
 
@@ -159,6 +163,9 @@ pub struct Step {
     pub explorer: Option<Explorer>,
     #[serde(default)]
     pub claims: Vec<Claim>,
+    /// Functions this step teaches, forbidden in its exercise's answer like the lesson's.
+    #[serde(default)]
+    pub teaches: Vec<String>,
     #[serde(default)]
     pub exercise: Option<Exercise>,
 }
@@ -286,6 +293,13 @@ pub struct Exercise {
     /// For formula answers: the params and vars the formula is in (sampled when judging).
     #[serde(default)]
     pub variables: Vec<String>,
+    /// Functions the answer may not use, besides the ones the lesson and step teach (an
+    /// answer that uses one is not graded, with a message naming it).
+    #[serde(default)]
+    pub forbid: Vec<String>,
+    /// Taught functions this exercise takes after all (e.g. a later step that uses them).
+    #[serde(default)]
+    pub allow: Vec<String>,
     /// Significant digits a typed decimal needs (default 3).
     #[serde(default)]
     pub digits: Option<u32>,

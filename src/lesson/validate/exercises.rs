@@ -1,19 +1,65 @@
 //! Exercises and their scripted tests.
 
 use super::*;
+use crate::check::forbid::{canonical, forbidden_uses};
 use crate::check::{Diagnosis, Status};
+use crate::expr::functions::all_names;
+use crate::expr::suggest::closest;
+use crate::lesson::exercise::forbidden;
 use crate::lesson::runner;
-use crate::lesson::schema::Exercise;
+use crate::lesson::schema::{Exercise, Step};
+use crate::lesson::text::formula_spans;
 
 impl Checker<'_> {
-    pub(super) fn exercise(&mut self, sid: &str, ex: &Exercise) {
+    /// A name in `teaches`, `forbid` or `allow` must be a function of the language.
+    pub(super) fn function_name(&mut self, name: &str, what: &str) {
+        if canonical(name).is_none() {
+            let hint = closest(name, all_names())
+                .map(|c| format!(" — did you mean {c}?"))
+                .unwrap_or_default();
+            self.text_error(
+                &format!("\"{name}\""),
+                format!("{what}: '{name}' is not a function of the expression language{hint}"),
+            );
+        }
+    }
+
+    pub(super) fn exercise(&mut self, step: &Step, ex: &Exercise) {
+        let sid = &step.id;
         let what = format!("step '{sid}' exercise '{}'", ex.id);
         self.text(&ex.prompt, &format!("{what} prompt"));
         for (i, h) in ex.hints.iter().enumerate() {
             self.text(h, &format!("{what} hint {}", i + 1));
         }
+        for (name, list) in ex
+            .forbid
+            .iter()
+            .map(|n| (n, "forbid"))
+            .chain(ex.allow.iter().map(|n| (n, "allow")))
+        {
+            self.function_name(name, &format!("{what} {list}"));
+        }
         if let Some(s) = &ex.solution {
             self.text(s, &format!("{what} solution"));
+            // The solution is written in the language the answer may use.
+            let banned = forbidden(self.lesson, step, ex);
+            for text in s.all() {
+                for (_, f) in formula_spans(text).unwrap_or_default() {
+                    let Ok(e) = crate::expr::parse(f) else {
+                        continue;
+                    };
+                    let uses = forbidden_uses(&e, &banned);
+                    if !uses.is_empty() {
+                        self.text_error(
+                            text,
+                            format!(
+                                "{what} solution: ${f}$ uses {}, which the exercise does not take in an answer; write the solution without it",
+                                uses.join(", ")
+                            ),
+                        );
+                    }
+                }
+            }
         }
         for v in &ex.variables {
             let l = self.lesson;
@@ -57,6 +103,24 @@ impl Checker<'_> {
                 &ex.answer,
                 &what,
                 "needs at least one test expecting correct and one expecting incorrect".into(),
+            );
+        }
+        // What an exercise refuses, a test shows refused: one input that uses a forbidden
+        // function and expects "not graded" (invalid).
+        let banned = forbidden(self.lesson, step, ex);
+        let shows_refusal = ex.tests.iter().any(|t| {
+            t.expect == crate::lesson::schema::Expect::Invalid
+                && crate::expr::parse(&t.input)
+                    .is_ok_and(|e| !forbidden_uses(&e, &banned).is_empty())
+        });
+        if !banned.is_empty() && !shows_refusal {
+            self.formula_error(
+                &ex.answer,
+                &what,
+                format!(
+                    "forbids {} but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
+                    banned.join(", ")
+                ),
             );
         }
         for t in &ex.tests {

@@ -142,8 +142,11 @@ impl Checker<'_> {
                 self.text(b, &format!("step '{sid}' claim {} because", i + 1));
             }
         }
+        for name in &step.teaches {
+            self.function_name(name, &format!("step '{sid}' teaches"));
+        }
         if let Some(ex) = &step.exercise {
-            self.exercise(&sid, ex);
+            self.exercise(step, ex);
         }
     }
 }

@@ -210,6 +210,9 @@ impl Checker<'_> {
 
     fn metadata(&mut self) {
         let l = self.lesson;
+        for name in &l.teaches {
+            self.function_name(name, "the lesson's teaches");
+        }
         if l.id.is_empty()
             || !l
                 .id
