@@ -1,6 +1,7 @@
 //! Lessons as TOML data: the schema, loading (embedded or from disk), validation
 //! (`gimbal check`) and the lessons' scripted tests (`gimbal test`).
 
+pub mod answer_shown;
 pub mod context;
 pub mod diagnostic;
 pub mod exercise;

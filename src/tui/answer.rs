@@ -130,6 +130,8 @@ pub struct Answer {
     pub hints_shown: usize,
     /// The solution is shown.
     pub solution_shown: bool,
+    /// The exercise is solved (now or in an earlier session).
+    pub solved: bool,
 }
 
 impl Answer {
@@ -144,6 +146,7 @@ impl Answer {
             verdict: None,
             hints_shown: 0,
             solution_shown: false,
+            solved: false,
         }
     }
 

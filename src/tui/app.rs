@@ -13,6 +13,7 @@ use super::reach;
 use super::wireframe::{Mode, OrbitCamera};
 use crate::expr::Value;
 use crate::expr::suggest::closest;
+use crate::lesson::answer_shown::answer_shows;
 use crate::lesson::context::default_values;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
 use crate::progress::{Store, Timestamp, Warning};
@@ -124,6 +125,9 @@ pub struct LessonView {
     pub previous: Vec<Option<Value>>,
     /// The exercise's answer entry, when the step has an exercise.
     pub answer: Option<Answer>,
+    /// The live values (indices into the step's `show`) that equal the exercise's answer
+    /// as a formula: hidden while it is open (see `lesson::answer_shown`).
+    pub answer_shows: Vec<usize>,
     /// First value shown in the value panel.
     pub values_scroll: usize,
     /// Lines of prose scrolled.
@@ -294,6 +298,7 @@ impl LessonView {
             explorer: None,
             previous: Vec::new(),
             answer: None,
+            answer_shows: Vec::new(),
             values_scroll: 0,
             prose_scroll: 0,
         };
@@ -333,14 +338,29 @@ impl LessonView {
                 let hints = record.map_or(0, |r| r.hints as usize);
                 answer.hints_shown = hints.min(ex.hints.len());
                 answer.solution_shown = record.is_some_and(|r| r.revealed);
-                unsolved = !record.is_some_and(|r| r.solved);
+                answer.solved = record.is_some_and(|r| r.solved);
+                unsolved = !answer.solved;
                 answer
             });
+        self.answer_shows = match (&course.defs, self.step_of(course)) {
+            (Ok(defs), Some(s)) => answer_shows(&course.lesson, defs, s),
+            _ => Vec::new(),
+        };
         // An unsolved exercise opens with the answer box taking the keys, so that what a
         // student types is the answer, never a hint, a step or a turn.
         if unsolved {
             self.focus = Focus::Answer;
         }
+    }
+
+    /// Whether live value `i` is hidden: it shows the answer of an exercise that is neither
+    /// solved nor revealed.
+    pub fn hides(&self, i: usize) -> bool {
+        self.answer_shows.contains(&i)
+            && self
+                .answer
+                .as_ref()
+                .is_some_and(|a| !a.solved && !a.solution_shown)
     }
 
     /// The panel that takes the keys when typing stops: the explorer on an explorer step,

@@ -106,6 +106,7 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
         if correct {
             // The box keeps the keys: what is typed next is text, never a command.
             store.mark_step_done(&course.lesson.id, &step.id, now);
+            answer.solved = true;
         }
         fx.push(Effect::Save);
     }

@@ -103,6 +103,15 @@ pub fn width(view: &LessonView, theme: &Theme) -> u16 {
         .unwrap_or(0)
 }
 
+/// A value that is the exercise's answer, while the exercise is open: its label and `?`.
+fn hidden_lines(v: &LiveValue, theme: &Theme) -> Vec<Line<'static>> {
+    vec![Line::from(vec![
+        Span::raw(format!("{} = ", theme.text(&v.label))),
+        Span::styled("?", theme.heading()),
+        Span::styled("  (shown once solved)", theme.dim()),
+    ])]
+}
+
 /// Rows the panel needs to show every value: heading, values, blank lines between.
 pub fn height(view: &LessonView, theme: &Theme) -> u16 {
     if view.live.values.is_empty() {
@@ -134,13 +143,17 @@ pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let total = view.live.values.len();
     let first = view.values_scroll.min(total.saturating_sub(1));
     for (i, v) in view.live.values.iter().enumerate().skip(first) {
-        let lines = value_lines(
-            v,
-            view.previous.get(i).and_then(Option::as_ref),
-            view.reach.get(i).map_or(&[][..], Vec::as_slice),
-            view.symbolic,
-            theme,
-        );
+        let lines = if view.hides(i) {
+            hidden_lines(v, theme)
+        } else {
+            value_lines(
+                v,
+                view.previous.get(i).and_then(Option::as_ref),
+                view.reach.get(i).map_or(&[][..], Vec::as_slice),
+                view.symbolic,
+                theme,
+            )
+        };
         let needed = u16::try_from(lines.len()).unwrap_or(u16::MAX);
         let more_after = total - i - 1;
         // Keep a row for the "more" notice unless this is the last value.

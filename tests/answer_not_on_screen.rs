@@ -1,0 +1,131 @@
+//! While an exercise is open, no value on its screen is its answer (issue 10, item 3):
+//! every step with an exercise is opened in the real app, and every live value that is
+//! drawn is compared numerically with the expected answer at the values on screen. Values
+//! that equal the answer as a formula are drawn as `?`, and come back once it is solved.
+
+mod common;
+
+use gimbal::expr::{Value, eval};
+use gimbal::lesson::context::param_env;
+use gimbal::lesson::exercise::prepare;
+use gimbal::lesson::schema::Kind;
+use gimbal::math::quat;
+use gimbal::tui::app::App;
+use gimbal::tui::course::load;
+
+fn app(dir: &tempfile::TempDir) -> App {
+    let (courses, errors) = load(None);
+    assert!(errors.is_empty(), "{errors:?}");
+    common::app_with(courses, &dir.path().join("p.toml"), common::config())
+}
+
+/// The rotation part of a value, as a 3x3 matrix, for comparing rotations in any form.
+fn rotation(v: &Value) -> Option<glam::DMat3> {
+    match v {
+        Value::Quat(q) => quat::to_mat3(*q).ok(),
+        Value::Mat3(m) => Some(*m),
+        Value::Mat4(m) => Some(glam::DMat3::from_mat4(*m)),
+        _ => None,
+    }
+}
+
+/// `a` and `b` agree to 1e-6 (as rotations, when `rotation_kind`).
+fn same(a: &Value, b: &Value, rotation_kind: bool) -> bool {
+    let close = |x: &[f64], y: &[f64]| {
+        x.len() == y.len()
+            && x.iter()
+                .zip(y)
+                .all(|(p, q)| (p - q).abs() <= 1e-6 * 1f64.max(p.abs()).max(q.abs()))
+    };
+    if rotation_kind && let (Some(x), Some(y)) = (rotation(a), rotation(b)) {
+        return close(&x.to_cols_array(), &y.to_cols_array());
+    }
+    a.ty() == b.ty() && close(&a.components(), &b.components())
+}
+
+#[test]
+fn no_drawn_value_is_the_answer_of_an_open_exercise() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = app(&dir);
+    let mut hidden = 0;
+    let mut checked = 0;
+    let steps: Vec<(String, String)> = a
+        .courses
+        .iter()
+        .flat_map(|c| {
+            c.lesson
+                .steps
+                .iter()
+                .filter(|s| s.exercise.is_some())
+                .map(|s| (c.lesson.id.clone(), s.id.clone()))
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    let mut visible = Vec::new();
+    for (lesson, step) in &steps {
+        common::keys(&mut a, &format!("<open {lesson}/{step}>"));
+        let view = a.lesson().unwrap();
+        let course = &a.courses[view.course];
+        let s = &course.lesson.steps[view.step];
+        let ex = s.exercise.as_ref().unwrap();
+        let env = param_env(&course.lesson.params, &view.values);
+        let defs = course.defs.as_ref().unwrap();
+        let prepared = prepare(&course.lesson, s, defs, ex, &env, "en").unwrap();
+        // A formula answer has no one value on screen; its variables are sampled.
+        if ex.kind == Kind::Formula {
+            continue;
+        }
+        let Ok(expected) = eval(&prepared.expected, &env) else {
+            continue;
+        };
+        for (i, live) in view.live.values.iter().enumerate() {
+            checked += 1;
+            if view.hides(i) {
+                hidden += 1;
+                continue;
+            }
+            if let Ok(v) = &live.value
+                && same(v, &expected, ex.kind == Kind::Rotation)
+            {
+                visible.push(format!("{lesson}/{step}: '{}' = the answer", live.label));
+            }
+        }
+        for size in [(80, 24), (200, 60)] {
+            let screen = common::screen(&a, size.0, size.1);
+            for i in view.answer_shows.iter() {
+                let label = &s.show[*i].label;
+                let drawn = format!("{label} = ");
+                assert!(
+                    screen.contains(&format!("{label} = ?")) || !screen.contains(&drawn),
+                    "{lesson}/{step} at {size:?}: '{label}' is drawn with its value:\n{screen}"
+                );
+            }
+        }
+    }
+    assert!(hidden >= 60, "only {hidden} values hidden of {checked}");
+    assert!(
+        visible.is_empty(),
+        "{} answers on screen:\n{}",
+        visible.len(),
+        visible.join("\n")
+    );
+}
+
+#[test]
+fn a_hidden_value_comes_back_once_the_exercise_is_solved() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = app(&dir);
+    common::keys(&mut a, "<open shear/matrix>");
+    assert!(common::screen(&a, 80, 24).contains("H_xy(θ) = ?"));
+    common::keys(
+        &mut a,
+        "\"[[1, 1/sqrt(3), 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\" Enter",
+    );
+    let screen = common::screen(&a, 80, 24);
+    assert!(!screen.contains("H_xy(θ) = ?"), "{screen}");
+    assert!(screen.contains("0.577"), "{screen}");
+    // And after a restart: the exercise is solved in the progress file.
+    let mut b = common::app_with(load(None).0, &dir.path().join("p.toml"), common::config());
+    common::keys(&mut b, "<open shear/matrix>");
+    assert!(!common::screen(&b, 80, 24).contains("H_xy(θ) = ?"));
+}
