@@ -9,8 +9,9 @@ use proptest::prelude::*;
 
 fn diagnostics(file: &str) -> Vec<String> {
     let path = PathBuf::from("tests/broken_lessons").join(file);
-    let sources = from_paths(&[path]).expect("readable");
-    let (loaded, mut problems) = parse_all(sources);
+    let (sources, mut problems) = from_paths(&[path]);
+    let (loaded, parsed) = parse_all(sources);
+    problems.extend(parsed);
     problems.extend(check_all(&loaded, &[]));
     problems.iter().map(ToString::to_string).collect()
 }

@@ -6,28 +6,31 @@ use std::process::ExitCode;
 
 use super::Format;
 use crate::lesson::load::{embedded, from_paths, parse_all};
-use crate::lesson::{Source, report, runner, skeleton, validate};
+use crate::lesson::{Diagnostic, Source, report, runner, skeleton, validate};
 
-/// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else the shipped ones.
-/// The lessons to check or test; none at all is an error, so that a CI step that finds
-/// no lessons (a wrong path, an empty directory) fails instead of passing on nothing.
-fn sources(paths: &[PathBuf], dir: Option<&Path>) -> Result<Vec<Source>, String> {
+/// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else
+/// the shipped ones; with a diagnostic for each file that could not be read (the others
+/// are still worked on). No lessons at all is an error, so that a CI step that finds no
+/// lessons (a wrong path, an empty directory) fails instead of passing on nothing.
+fn sources(
+    paths: &[PathBuf],
+    dir: Option<&Path>,
+) -> Result<(Vec<Source>, Vec<Diagnostic>), String> {
     let (found, place) = if !paths.is_empty() {
         (from_paths(paths), "the paths given".to_string())
     } else if let Some(d) = dir {
         (from_paths(&[d.to_path_buf()]), d.display().to_string())
     } else {
         (
-            Ok(embedded()),
+            (embedded(), Vec::new()),
             "this build (no lessons were embedded)".to_string(),
         )
     };
     match found {
-        Ok(s) if s.is_empty() => Err(format!(
+        (s, unreadable) if s.is_empty() && unreadable.is_empty() => Err(format!(
             "gimbal: no lessons found in {place}: nothing to check"
         )),
-        Ok(s) => Ok(s),
-        Err(d) => Err(d.to_string()),
+        found => Ok(found),
     }
 }
 
@@ -40,23 +43,24 @@ fn known_ids(paths: &[PathBuf]) -> Vec<String> {
             .parent()
             .filter(|d| !d.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
-        sources.extend(from_paths(&[dir.to_path_buf()]).unwrap_or_default());
+        sources.extend(from_paths(&[dir.to_path_buf()]).0);
     }
     let (loaded, _) = parse_all(sources);
     loaded.into_iter().map(|l| l.lesson.id).collect()
 }
 
 pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
-    let sources = match sources(paths, dir) {
+    let (sources, mut problems) = match sources(paths, dir) {
         Ok(s) => s,
         Err(d) => {
             eprintln!("{d}");
             return ExitCode::FAILURE;
         }
     };
-    let count = sources.len();
+    let count = sources.len() + problems.len();
     let known = known_ids(paths);
-    let (loaded, mut problems) = parse_all(sources);
+    let (loaded, parsed) = parse_all(sources);
+    problems.extend(parsed);
     problems.extend(validate::check_all(&loaded, &known));
     for p in &problems {
         eprintln!("{p}");
@@ -71,14 +75,15 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
 }
 
 pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
-    let sources = match sources(paths, dir) {
+    let (sources, mut problems) = match sources(paths, dir) {
         Ok(s) => s,
         Err(d) => {
             eprintln!("{d}");
             return ExitCode::FAILURE;
         }
     };
-    let (loaded, problems) = parse_all(sources);
+    let (loaded, parsed) = parse_all(sources);
+    problems.extend(parsed);
     for p in &problems {
         eprintln!("{p}");
     }

@@ -5,6 +5,8 @@ use std::fmt;
 
 use unicode_width::UnicodeWidthChar;
 
+use crate::printable::shows_as_itself;
+
 /// A half-open byte range `[start, end)` into the source text.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Span {
@@ -70,15 +72,12 @@ impl ExprError {
             let mut out = String::new();
             let mut width = 0;
             for c in s.chars() {
-                match c.width() {
-                    Some(w) if w > 0 && !c.is_control() => {
-                        out.push(c);
-                        width += w;
-                    }
-                    _ => {
-                        out.push('?');
-                        width += 1;
-                    }
+                if shows_as_itself(c) {
+                    out.push(c);
+                    width += c.width().unwrap_or(1);
+                } else {
+                    out.push('?');
+                    width += 1;
                 }
             }
             (out, width)

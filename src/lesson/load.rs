@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use super::diagnostic::Diagnostic;
 use super::schema::{FORMAT_VERSION, Lesson};
 use crate::expr::suggest::closest;
+use crate::files::read_capped;
 
 /// A lesson file's text and the name messages use for it.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -35,35 +36,51 @@ pub fn embedded() -> Vec<Source> {
         .collect()
 }
 
-/// The `.toml` files named, and those directly inside the directories named, in name order
-/// per directory.
-pub fn from_paths(paths: &[PathBuf]) -> Result<Vec<Source>, Diagnostic> {
+/// The most bytes a lesson file may hold (the largest shipped lesson is about 21 KB). A
+/// larger file is skipped with a message, so that a runaway file cannot fill memory.
+pub const MAX_LESSON_BYTES: u64 = 1 << 20;
+
+/// The `.toml` files named, and those directly inside the directories named, in name
+/// order per directory; and a diagnostic for each that could not be read. One bad file
+/// (not UTF-8, a symlink loop, a directory or a FIFO named `x.toml`, too large) is
+/// reported and skipped: the others still load.
+pub fn from_paths(paths: &[PathBuf]) -> (Vec<Source>, Vec<Diagnostic>) {
     let mut files: Vec<PathBuf> = Vec::new();
+    let mut problems = Vec::new();
     for p in paths {
         if p.is_dir() {
-            let entries = std::fs::read_dir(p).map_err(|e| {
-                Diagnostic::file(
+            match std::fs::read_dir(p) {
+                Ok(entries) => {
+                    let mut found: Vec<PathBuf> = entries
+                        .filter_map(Result::ok)
+                        .map(|e| e.path())
+                        .filter(|f| f.extension().is_some_and(|x| x == "toml"))
+                        .collect();
+                    found.sort();
+                    files.extend(found);
+                }
+                Err(e) => problems.push(Diagnostic::file(
                     &p.display().to_string(),
                     format!("cannot read the directory: {e}"),
-                )
-            })?;
-            let mut found: Vec<PathBuf> = entries
-                .filter_map(Result::ok)
-                .map(|e| e.path())
-                .filter(|f| f.extension().is_some_and(|x| x == "toml"))
-                .collect();
-            found.sort();
-            files.extend(found);
+                )),
+            }
         } else {
             files.push(p.clone());
         }
     }
-    files.iter().map(|f| read(f)).collect()
+    let mut sources = Vec::new();
+    for f in &files {
+        match read(f) {
+            Ok(s) => sources.push(s),
+            Err(d) => problems.push(d),
+        }
+    }
+    (sources, problems)
 }
 
 fn read(path: &Path) -> Result<Source, Diagnostic> {
     let name = path.display().to_string();
-    let bytes = std::fs::read(path)
+    let bytes = read_capped(path, MAX_LESSON_BYTES)
         .map_err(|e| Diagnostic::file(&name, format!("cannot read the file: {e}")))?;
     let text = String::from_utf8(bytes).map_err(|e| {
         Diagnostic::file(

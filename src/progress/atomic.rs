@@ -1,42 +1,51 @@
 //! Replacing a file so that a kill at any moment leaves the old or the new contents.
 
-use std::fs::{self, File, OpenOptions};
+use std::fs::{self, File, Permissions};
 use std::io::{self, Write};
 use std::path::Path;
 
-use super::path::{parent_dir, with_suffix};
+use tempfile::NamedTempFile;
 
-/// Replaces `path` with `contents`: writes `<path>.tmp` in the same directory, fsyncs
-/// it, renames it over `path` (atomic on one file system) and fsyncs the directory
-/// so that the rename itself survives a power cut.
+use super::path::parent_dir;
+
+/// Replaces `path` with `contents`: writes a temporary file in the same directory,
+/// fsyncs it, renames it over `path` (atomic on one file system) and fsyncs the
+/// directory so that the rename itself survives a power cut.
 ///
-/// Callers hold the lock, so one fixed temporary name is enough: a temporary left by
-/// a killed writer is simply truncated and reused by the next save. On failure the
-/// temporary is removed and `path` is untouched.
+/// The temporary has an unpredictable name and is created exclusively (`O_EXCL`, so a
+/// file or a symbolic link planted at any name is never opened), mode 0600; before
+/// anything is written it gets the mode `path` has, so a save keeps a student's
+/// `chmod`. On failure the temporary is removed and `path` is untouched.
 ///
 /// The rename is the commit point: once it succeeded the new contents are what a
 /// reader sees, so a failed directory fsync after it is not reported (the caller
 /// would otherwise replay the same changes again and count them twice).
 pub(super) fn replace(path: &Path, contents: &[u8]) -> io::Result<()> {
-    let temporary = with_suffix(path, ".tmp");
-    let written = write_synced(&temporary, contents).and_then(|()| fs::rename(&temporary, path));
-    if let Err(e) = written {
-        // Best effort: the error that matters is the one returned.
-        let _ = fs::remove_file(&temporary);
-        return Err(e);
+    let dir = parent_dir(path);
+    let mut prefix = path.file_name().unwrap_or_default().to_owned();
+    prefix.push(".");
+    let mut temporary = tempfile::Builder::new()
+        .prefix(&prefix)
+        .suffix(".tmp")
+        .tempfile_in(dir)?;
+    if let Some(mode) = existing_mode(path) {
+        temporary.as_file().set_permissions(mode)?;
     }
-    sync_dir(parent_dir(path));
+    temporary.write_all(contents)?;
+    temporary.as_file().sync_all()?;
+    persist(temporary, path)?;
+    sync_dir(dir);
     Ok(())
 }
 
-fn write_synced(path: &Path, contents: &[u8]) -> io::Result<()> {
-    let mut file = OpenOptions::new()
-        .write(true)
-        .create(true)
-        .truncate(true)
-        .open(path)?;
-    file.write_all(contents)?;
-    file.sync_all()
+/// Renames the temporary over `path`; dropping it on failure removes it.
+fn persist(temporary: NamedTempFile, path: &Path) -> io::Result<()> {
+    temporary.persist(path).map(drop).map_err(|e| e.error)
+}
+
+/// The permissions of the file now at `path`, if there is one.
+fn existing_mode(path: &Path) -> Option<Permissions> {
+    fs::metadata(path).ok().map(|m| m.permissions())
 }
 
 /// Makes a rename in `dir` durable. Only Unix can open a directory to fsync it.
@@ -52,6 +61,7 @@ fn sync_dir(_dir: &Path) {}
 
 #[cfg(test)]
 mod tests {
+    use super::super::path::with_suffix;
     use super::*;
 
     #[test]
@@ -65,18 +75,33 @@ mod tests {
         assert_eq!(names.len(), 1);
     }
 
+    #[cfg(unix)]
     #[test]
-    fn a_stale_temporary_is_reused() {
+    fn a_planted_temporary_is_not_written_through() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("f.toml");
-        fs::write(
-            with_suffix(&path, ".tmp"),
-            "left by a killed writer, longer",
-        )
-        .unwrap();
+        let notes = dir.path().join("notes.txt");
+        fs::write(&notes, "my notes").unwrap();
+        std::os::unix::fs::symlink(&notes, with_suffix(&path, ".tmp")).unwrap();
         replace(&path, b"new").unwrap();
         assert_eq!(fs::read_to_string(&path).unwrap(), "new");
-        assert!(!with_suffix(&path, ".tmp").exists());
+        assert_eq!(fs::read_to_string(&notes).unwrap(), "my notes");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_new_file_is_private_and_an_old_one_keeps_its_mode() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("f.toml");
+        let mode = |p: &Path| fs::metadata(p).unwrap().permissions().mode() & 0o7777;
+        replace(&path, b"first").unwrap();
+        assert_eq!(mode(&path), 0o600);
+        for kept in [0o400, 0o640] {
+            fs::set_permissions(&path, Permissions::from_mode(kept)).unwrap();
+            replace(&path, b"again").unwrap();
+            assert_eq!(mode(&path), kept);
+        }
     }
 
     #[test]
@@ -87,6 +112,7 @@ mod tests {
         fs::create_dir(&path).unwrap();
         assert!(replace(&path, b"new").is_err());
         assert!(path.is_dir());
-        assert!(!with_suffix(&path, ".tmp").exists());
+        let names: Vec<_> = fs::read_dir(dir.path()).unwrap().collect();
+        assert_eq!(names.len(), 1, "the temporary is gone");
     }
 }

@@ -9,6 +9,7 @@ use std::time::Duration;
 use thiserror::Error;
 
 use super::codec::FORMAT_VERSION;
+use crate::files::ReadError;
 
 /// Why progress could not be located, read or saved. Each message names the file and
 /// is worded for a student; the session's unsaved changes are kept in memory, so a
@@ -18,22 +19,46 @@ pub enum Error {
     /// No `--progress FILE`, no `GIMBAL_PROGRESS` and no platform data directory.
     #[error("there is no place to keep your progress: pass --progress FILE or set GIMBAL_PROGRESS")]
     NoLocation,
-    /// The file exists but cannot be read (permissions, a folder in its place, ...).
+    /// The file exists but cannot be read (permissions, a folder or a FIFO in its place,
+    /// larger than [`MAX_PROGRESS_BYTES`](super::MAX_PROGRESS_BYTES) for a command that
+    /// only reads, ...).
     #[error("cannot read the progress file {}: {source}", path.display())]
-    Read { path: PathBuf, source: io::Error },
+    Read { path: PathBuf, source: ReadError },
+    /// The progress file or its lock file belongs to another user: gimbal neither reads
+    /// nor locks it, so that no one can plant progress or block a save.
+    #[error(
+        "{} belongs to {owner}, not to you; gimbal does not use another user's file \
+         (move it away, or keep your progress elsewhere with --progress FILE)",
+        path.display()
+    )]
+    ForeignOwner { path: PathBuf, owner: String },
     /// The folder for the file cannot be created.
     #[error("cannot create the folder {} for the progress file: {source}", path.display())]
     CreateDir { path: PathBuf, source: io::Error },
     /// The sidecar lock file cannot be opened or locked.
     #[error("cannot lock the progress file with {}: {source}", path.display())]
     Lock { path: PathBuf, source: io::Error },
-    /// Another session held the lock for longer than a save ever takes.
+    /// Someone held the lock for longer than a save ever takes. Nothing is lost: the
+    /// session keeps its changes and the next save tries again.
     #[error(
-        "another gimbal session kept {} locked for {} s; your progress is not saved yet, it will be tried again",
+        "{} is held by {holder} (waited {:.1} s); your progress is kept in this session \
+         and saved again at the next change",
         path.display(),
-        waited.as_secs()
+        waited.as_secs_f64()
     )]
-    LockTimeout { path: PathBuf, waited: Duration },
+    LockBusy {
+        path: PathBuf,
+        waited: Duration,
+        holder: String,
+    },
+    /// A command that only reads found a file the tutor would keep aside; it was left
+    /// as it is.
+    #[error(
+        "the progress file {} cannot be used: {reason}; it was left untouched \
+         (the tutor keeps such a file aside and starts a new one)",
+        path.display()
+    )]
+    Unusable { path: PathBuf, reason: String },
     /// The new file cannot be written or put in place; the old one is untouched.
     #[error("cannot write the progress file {}: {source}", path.display())]
     Write { path: PathBuf, source: io::Error },
@@ -70,6 +95,12 @@ pub enum Warning {
         kept: PathBuf,
         found: i64,
     },
+    /// Larger than [`MAX_PROGRESS_BYTES`](super::MAX_PROGRESS_BYTES): not read at all.
+    TooLarge {
+        file: PathBuf,
+        kept: PathBuf,
+        cap: u64,
+    },
 }
 
 impl fmt::Display for Warning {
@@ -87,6 +118,13 @@ impl fmt::Display for Warning {
                 "Your progress file {} was written by a newer gimbal (format version {found}; \
                  this one reads up to {FORMAT_VERSION}). It was kept unchanged as {}, and gimbal \
                  starts a new progress file; a newer gimbal can still read the old one.",
+                file.display(),
+                kept.display()
+            ),
+            Self::TooLarge { file, kept, cap } => write!(
+                f,
+                "Your progress file {} is larger than {cap} bytes, the most gimbal reads. It \
+                 was kept unchanged as {}, and gimbal starts a new progress file.",
                 file.display(),
                 kept.display()
             ),

@@ -53,6 +53,16 @@
 //!   (on open) or from its own last known state (on save).
 //! - **Missing is fresh**: a missing file or directory is empty progress; the
 //!   directory is created by the first save.
+//! - **Only the student's own files**: the directory gimbal creates is private (0700),
+//!   a new progress or lock file is 0600, a save keeps the mode the file had (a
+//!   student's `chmod 400` stays), the lock file is opened without following a link,
+//!   and a progress or lock file that belongs to another user is refused, naming the
+//!   owner. The temporary of a save has an unpredictable name, created exclusively.
+//! - **Bounded**: only a regular file is read (a FIFO or a device at the path is an
+//!   error, not a hang), and at most [`MAX_PROGRESS_BYTES`]; a larger file is kept aside
+//!   by a session and reported untouched by [`read`] (`gimbal list`).
+//! - **A busy lock loses nothing**: the session keeps its changes and tries again at
+//!   the next save; after one busy save the next ones wait only briefly.
 //! - **Errors are values**: an unreadable or unwritable location is an [`Error`];
 //!   nothing in this layer panics on any file content.
 
@@ -65,6 +75,7 @@ mod error;
 mod load;
 mod lock;
 mod model;
+mod owner;
 mod path;
 mod store;
 mod summary;
@@ -72,6 +83,7 @@ mod summary;
 pub use clock::{Timestamp, now};
 pub use codec::FORMAT_VERSION;
 pub use error::{Error, Warning};
+pub use load::{MAX_PROGRESS_BYTES, read};
 pub use model::{ExerciseRecord, LessonRecord, LessonStatus, Progress, Score};
 pub use path::{ENV_VAR, default_path, locate, resolve_path};
 pub use store::Store;

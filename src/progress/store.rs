@@ -9,7 +9,7 @@ use super::change::Change;
 use super::clock::Timestamp;
 use super::codec::encode;
 use super::error::{Error, Warning};
-use super::load::load;
+use super::load::{IfUnusable, load};
 use super::lock;
 use super::model::Progress;
 use super::path::parent_dir;
@@ -32,6 +32,9 @@ pub struct Store {
     pending: Vec<Change>,
     /// Warnings from a save that then failed, handed out by the next save.
     unreported: Vec<Warning>,
+    /// Whether the last save found the lock busy: the next one then waits only
+    /// [`lock::RETRY_TIMEOUT`], so that a lock held for long does not freeze every key.
+    lock_was_busy: bool,
 }
 
 impl Store {
@@ -45,12 +48,17 @@ impl Store {
     pub fn open(path: impl Into<PathBuf>) -> Result<(Self, Option<Warning>), Error> {
         let path = path.into();
         let empty = Progress::default();
-        let (synced, warning) = match fs::metadata(&path) {
+        let (synced, warning) = match fs::symlink_metadata(&path) {
             Err(e) if e.kind() == io::ErrorKind::NotFound => (empty, None),
-            Err(source) => return Err(Error::Read { path, source }),
+            Err(source) => {
+                return Err(Error::Read {
+                    path,
+                    source: source.into(),
+                });
+            }
             Ok(_) => {
                 let _lock = lock::acquire(&path, lock::TIMEOUT)?;
-                load(&path, &empty)?
+                load(&path, &empty, IfUnusable::KeepAside)?
             }
         };
         let store = Self {
@@ -59,6 +67,7 @@ impl Store {
             synced,
             pending: Vec::new(),
             unreported: Vec::new(),
+            lock_was_busy: false,
         };
         Ok((store, warning))
     }
@@ -150,7 +159,7 @@ impl Store {
     /// Writes this session's events to the file, merged with what other sessions
     /// saved meanwhile, and adopts the result as the current progress.
     ///
-    /// Creates the directory if needed, then under the lock: re-reads the file (a
+    /// Creates the directory if needed (0700), then under the lock: re-reads the file (a
     /// missing or unusable one is replaced by this session's last known state, an
     /// unusable one being renamed aside first), replays this session's unsaved
     /// events on it in order, and replaces the file atomically. With nothing to save
@@ -161,12 +170,19 @@ impl Store {
     /// the next save.
     pub fn save(&mut self) -> Result<Vec<Warning>, Error> {
         let dir = parent_dir(&self.path);
-        fs::create_dir_all(dir).map_err(|source| Error::CreateDir {
+        create_private_dir(dir).map_err(|source| Error::CreateDir {
             path: dir.to_path_buf(),
             source,
         })?;
-        let _lock = lock::acquire(&self.path, lock::TIMEOUT)?;
-        let (mut merged, warning) = load(&self.path, &self.synced)?;
+        let wait = if self.lock_was_busy {
+            lock::RETRY_TIMEOUT
+        } else {
+            lock::TIMEOUT
+        };
+        let locked = lock::acquire(&self.path, wait);
+        self.lock_was_busy = matches!(locked, Err(Error::LockBusy { .. }));
+        let _lock = locked?;
+        let (mut merged, warning) = load(&self.path, &self.synced, IfUnusable::KeepAside)?;
         self.unreported.extend(warning);
         for change in &self.pending {
             change.apply_to(&mut merged);
@@ -186,4 +202,14 @@ impl Store {
         change.apply_to(&mut self.view);
         self.pending.push(change);
     }
+}
+
+/// Creates `dir` and its missing parents readable by their owner only (0700); a folder
+/// that exists keeps its mode.
+fn create_private_dir(dir: &Path) -> io::Result<()> {
+    let mut builder = fs::DirBuilder::new();
+    builder.recursive(true);
+    #[cfg(unix)]
+    std::os::unix::fs::DirBuilderExt::mode(&mut builder, 0o700);
+    builder.create(dir)
 }

@@ -56,17 +56,19 @@ impl Course {
 
 /// The lessons in `path` (a lesson file or a directory of them; the shipped lessons when
 /// `None`), in their order, and a message for each file that could not be read or
-/// parsed. Lessons without steps are left out.
+/// parsed (one bad file does not keep the others from loading). Lessons without steps
+/// are left out.
 pub fn load(path: Option<&Path>) -> (Vec<Course>, Vec<String>) {
-    let sources = match path {
-        Some(d) => match from_paths(&[d.to_path_buf()]) {
-            Ok(s) => s,
-            Err(e) => return (Vec::new(), vec![e.to_string()]),
-        },
-        None => embedded(),
+    let (sources, unreadable) = match path {
+        Some(d) => from_paths(&[d.to_path_buf()]),
+        None => (embedded(), Vec::new()),
     };
     let (loaded, problems) = parse_all(sources);
-    let mut errors: Vec<String> = problems.iter().map(ToString::to_string).collect();
+    let mut errors: Vec<String> = unreadable
+        .iter()
+        .chain(&problems)
+        .map(ToString::to_string)
+        .collect();
     let mut courses = Vec::new();
     for l in loaded {
         if l.lesson.steps.is_empty() {
