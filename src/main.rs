@@ -1,7 +1,8 @@
 use std::process::ExitCode;
 
-use clap::Parser;
-
 fn main() -> ExitCode {
-    gimbal::cli::run(gimbal::cli::Cli::parse())
+    match gimbal::cli::parse() {
+        Ok(cli) => gimbal::cli::run(cli),
+        Err(code) => code,
+    }
 }

@@ -1,6 +1,6 @@
 //! `gimbal eval EXPR [--let NAME=VALUE]... [--json]`, and `gimbal eval -` for one expression per line.
 
-use super::output::say;
+use super::output::{say, warn};
 use std::io::BufRead;
 use std::process::ExitCode;
 
@@ -34,7 +34,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     let env = match bindings(lets) {
         Ok(env) => env,
         Err(m) => {
-            eprintln!("gimbal eval: {m}");
+            warn(format!("gimbal eval: {m}"));
             return ExitCode::from(2);
         }
     };
@@ -55,7 +55,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
             ExitCode::FAILURE
         }
         Err(e) => {
-            eprintln!("{}", e.render(expr));
+            warn(format!("{}", e.render(expr)));
             ExitCode::FAILURE
         }
     }
@@ -68,7 +68,7 @@ fn run_lines(env: &Env, as_json: bool) -> ExitCode {
         let line = match line {
             Ok(l) => l,
             Err(e) => {
-                eprintln!("gimbal eval: cannot read stdin: {e}");
+                warn(format!("gimbal eval: cannot read stdin: {e}"));
                 return ExitCode::FAILURE;
             }
         };

@@ -1,6 +1,6 @@
 //! `gimbal judge --expect EXPR [--kind …] [--var NAME=LO..HI]... [--let NAME=VALUE]... [--json] ANSWER`.
 
-use super::output::say;
+use super::output::{say, warn};
 use std::process::ExitCode;
 
 use super::KindArg;
@@ -68,17 +68,17 @@ pub fn run(
     let (expected, options) = match setup() {
         Ok(s) => s,
         Err(m) => {
-            eprintln!("gimbal judge: {m}");
+            warn(format!("gimbal judge: {m}"));
             return ExitCode::from(2);
         }
     };
     let verdict = match judge(answer, &expected, &options) {
         Ok(v) => v,
         Err(e) => {
-            eprintln!(
+            warn(format!(
                 "gimbal judge: the expected answer cannot be evaluated: {}",
                 e.render(expect)
-            );
+            ));
             return ExitCode::from(2);
         }
     };

@@ -1,6 +1,6 @@
 //! `gimbal check`, `gimbal test` and `gimbal new`.
 
-use super::output::{put, say};
+use super::output::{put, say, warn};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -53,7 +53,7 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     let (sources, mut problems) = match sources(paths, dir) {
         Ok(s) => s,
         Err(d) => {
-            eprintln!("{d}");
+            warn(format!("{d}"));
             return ExitCode::FAILURE;
         }
     };
@@ -63,13 +63,13 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     problems.extend(parsed);
     problems.extend(validate::check_all(&loaded, &known));
     for p in &problems {
-        eprintln!("{p}");
+        warn(format!("{p}"));
     }
     if problems.is_empty() {
         say(format!("{count} lessons checked, no problems"));
         ExitCode::SUCCESS
     } else {
-        eprintln!("{} problems in {count} lessons", problems.len());
+        warn(format!("{} problems in {count} lessons", problems.len()));
         ExitCode::FAILURE
     }
 }
@@ -78,14 +78,14 @@ pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
     let (sources, mut problems) = match sources(paths, dir) {
         Ok(s) => s,
         Err(d) => {
-            eprintln!("{d}");
+            warn(format!("{d}"));
             return ExitCode::FAILURE;
         }
     };
     let (loaded, parsed) = parse_all(sources);
     problems.extend(parsed);
     for p in &problems {
-        eprintln!("{p}");
+        warn(format!("{p}"));
     }
     let outcomes: Vec<_> = loaded.iter().flat_map(runner::run).collect();
     let out = match format {
@@ -110,15 +110,17 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
             .chars()
             .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
     {
-        eprintln!("gimbal new: the id must be lowercase letters, digits and '-', e.g. my-lesson");
+        warn(format!(
+            "gimbal new: the id must be lowercase letters, digits and '-', e.g. my-lesson"
+        ));
         return ExitCode::from(2);
     }
     let path = output.unwrap_or_else(|| PathBuf::from(format!("{id}.toml")));
     if path.exists() {
-        eprintln!(
+        warn(format!(
             "gimbal new: {} already exists; not overwriting it",
             path.display()
-        );
+        ));
         return ExitCode::FAILURE;
     }
     match std::fs::write(&path, skeleton::lesson(id)) {
@@ -131,7 +133,7 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("gimbal new: cannot write {}: {e}", path.display());
+            warn(format!("gimbal new: cannot write {}: {e}", path.display()));
             ExitCode::FAILURE
         }
     }

@@ -7,7 +7,7 @@ mod lessons;
 mod output;
 mod tutor;
 
-use output::put;
+use output::{put, say, warn};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -151,6 +151,21 @@ pub enum Format {
     Text,
     Json,
     Junit,
+}
+
+/// This process's command line, or the exit code once clap's usage error, help or
+/// version is printed, through [`output`] like everything else (an argument echoed in
+/// an error cannot reach the terminal as an escape sequence).
+pub fn parse() -> Result<Cli, ExitCode> {
+    Cli::try_parse().map_err(|e| {
+        let text = e.render().to_string();
+        if e.use_stderr() {
+            warn(text.trim_end());
+        } else {
+            say(text.trim_end());
+        }
+        ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2))
+    })
 }
 
 /// Run the command line; the exit code says whether it succeeded.

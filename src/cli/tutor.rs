@@ -1,12 +1,14 @@
 //! The tutor and its companions: `gimbal` (interactive), `gimbal list`, `gimbal reset`,
 //! `gimbal replay`.
 
-use std::io::{self, Read, Write};
+use std::io::{self, Read};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use super::output::{say, warn};
 use crate::expr::suggest::closest;
-use crate::progress::{Store, locate, summary};
+use crate::printable;
+use crate::progress::{Store, locate, read, summary};
 use crate::tui::caps::{Background, Caps};
 use crate::tui::course::load;
 use crate::tui::{keysyntax, replay, runtime, session};
@@ -14,7 +16,7 @@ use crate::tui::{keysyntax, replay, runtime, session};
 /// Where the progress file is, or the message saying why there is none.
 fn progress_path(cli: Option<&Path>) -> Result<PathBuf, ExitCode> {
     locate(cli).map_err(|e| {
-        eprintln!("gimbal: {e}");
+        warn(format!("gimbal: {e}"));
         ExitCode::FAILURE
     })
 }
@@ -28,7 +30,7 @@ pub fn tutor(
     background: Option<Background>,
 ) -> ExitCode {
     if let Some(why) = runtime::unusable_terminal() {
-        let _ = writeln!(io::stderr(), "{why}");
+        warn(why);
         return ExitCode::from(2);
     }
     let path = match progress_path(progress) {
@@ -39,7 +41,7 @@ pub fn tutor(
     match session::open(lessons, path, session::config(&caps, fps)) {
         Ok(app) => ExitCode::from(runtime::run(app)),
         Err(e) => {
-            eprintln!("gimbal: {e}");
+            warn(format!("gimbal: {e}"));
             ExitCode::FAILURE
         }
     }
@@ -53,25 +55,20 @@ pub fn list(lessons: Option<&Path>, progress: Option<&Path>) -> ExitCode {
     };
     let (courses, errors) = load(lessons);
     for e in &errors {
-        eprintln!("gimbal: {e}");
+        warn(format!("gimbal: {e}"));
     }
-    let store = match Store::open(&path) {
-        Ok((store, warning)) => {
-            if let Some(w) = warning {
-                eprintln!("gimbal: {w}");
-            }
-            store
-        }
+    let progress = match read(&path) {
+        Ok(progress) => progress,
         Err(e) => {
-            eprintln!("gimbal: {e}");
+            warn(format!("gimbal: {e}"));
             return ExitCode::FAILURE;
         }
     };
     let outlines: Vec<_> = courses.iter().map(|c| c.outline("en")).collect();
-    let mut out = io::stdout().lock();
-    let _ = writeln!(out, "progress file: {}", path.display());
-    for line in summary(store.progress(), &outlines) {
-        let _ = writeln!(out, "{line}");
+    say(format!("progress file: {}", path.display()));
+    // One row per lesson: a line break in a title cannot forge another row.
+    for line in summary(&progress, &outlines) {
+        say(printable::line(&line));
     }
     ExitCode::SUCCESS
 }
@@ -85,12 +82,12 @@ pub fn reset(lessons: Option<&Path>, progress: Option<&Path>, id: Option<&str>) 
     let (mut store, warning) = match Store::open(&path) {
         Ok(s) => s,
         Err(e) => {
-            eprintln!("gimbal: {e}");
+            warn(format!("gimbal: {e}"));
             return ExitCode::FAILURE;
         }
     };
     if let Some(w) = warning {
-        eprintln!("gimbal: {w}");
+        warn(format!("gimbal: {w}"));
     }
     match id {
         Some(id) => {
@@ -100,12 +97,12 @@ pub fn reset(lessons: Option<&Path>, progress: Option<&Path>, id: Option<&str>) 
             if !known {
                 let ids = courses.iter().map(|c| c.lesson.id.as_str());
                 match closest(id, ids) {
-                    Some(c) => {
-                        eprintln!("gimbal reset: there is no lesson '{id}'; did you mean '{c}'?")
-                    }
-                    None => eprintln!(
+                    Some(c) => warn(format!(
+                        "gimbal reset: there is no lesson '{id}'; did you mean '{c}'?"
+                    )),
+                    None => warn(format!(
                         "gimbal reset: there is no lesson '{id}' (gimbal list shows them)"
-                    ),
+                    )),
                 }
                 return ExitCode::from(2);
             }
@@ -116,13 +113,16 @@ pub fn reset(lessons: Option<&Path>, progress: Option<&Path>, id: Option<&str>) 
     match store.save() {
         Ok(_) => {
             match id {
-                Some(id) => println!("reset the progress of '{id}' in {}", path.display()),
-                None => println!("reset all progress in {}", path.display()),
+                Some(id) => say(format!(
+                    "reset the progress of '{id}' in {}",
+                    path.display()
+                )),
+                None => say(format!("reset all progress in {}", path.display())),
             }
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("gimbal reset: {e}");
+            warn(format!("gimbal reset: {e}"));
             ExitCode::FAILURE
         }
     }
@@ -144,18 +144,6 @@ pub struct ReplayArgs<'a> {
     pub background: Option<Background>,
 }
 
-/// A temporary progress file that is removed (with its lock file) when dropped.
-struct TempProgress(PathBuf);
-
-impl Drop for TempProgress {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_file(&self.0);
-        let mut lock = self.0.clone().into_os_string();
-        lock.push(".lock");
-        let _ = std::fs::remove_file(lock);
-    }
-}
-
 fn parse_size(s: &str) -> Option<(u16, u16)> {
     let (w, h) = s.split_once(['x', 'X'])?;
     let (w, h) = (w.trim().parse().ok()?, h.trim().parse().ok()?);
@@ -165,10 +153,10 @@ fn parse_size(s: &str) -> Option<(u16, u16)> {
 /// `gimbal replay`: the tutor on a test terminal, driven by a key script.
 pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs<'_>) -> ExitCode {
     let Some(size) = parse_size(args.size) else {
-        eprintln!(
+        warn(format!(
             "gimbal replay: --size must be WIDTHxHEIGHT, e.g. 80x24 (got '{}')",
             args.size
-        );
+        ));
         return ExitCode::from(2);
     };
     let mut src = String::new();
@@ -178,26 +166,32 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         std::fs::read_to_string(args.keys).map(|s| src = s)
     };
     if let Err(e) = read {
-        eprintln!("gimbal replay: cannot read {}: {e}", args.keys.display());
+        warn(format!(
+            "gimbal replay: cannot read {}: {e}",
+            args.keys.display()
+        ));
         return ExitCode::FAILURE;
     }
     let script = match keysyntax::parse(&src) {
         Ok(s) => s,
         Err(e) => {
-            eprintln!("gimbal replay: {}: {e}", args.keys.display());
+            warn(format!("gimbal replay: {}: {e}", args.keys.display()));
             return ExitCode::from(2);
         }
     };
+    // Without --progress, a private folder of its own (removed with all in it when the
+    // replay ends), so that no other user can plant or read the file.
     let (path, _temp) = match progress {
         Some(p) => (p.to_path_buf(), None),
-        None => {
-            let nanos = std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map_or(0, |d| d.subsec_nanos());
-            let p = std::env::temp_dir()
-                .join(format!("gimbal-replay-{}-{nanos}.toml", std::process::id()));
-            (p.clone(), Some(TempProgress(p)))
-        }
+        None => match tempfile::Builder::new().prefix("gimbal-replay-").tempdir() {
+            Ok(dir) => (dir.path().join("progress.toml"), Some(dir)),
+            Err(e) => {
+                warn(format!(
+                    "gimbal replay: cannot create a temporary folder: {e}"
+                ));
+                return ExitCode::FAILURE;
+            }
+        },
     };
     let caps = Caps {
         unicode: !args.ascii,
@@ -208,7 +202,7 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
     let mut app = match session::open(lessons, path, session::config(&caps, args.fps)) {
         Ok(app) => app,
         Err(e) => {
-            eprintln!("gimbal replay: {e}");
+            warn(format!("gimbal replay: {e}"));
             return ExitCode::FAILURE;
         }
     };
@@ -217,7 +211,7 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         Ok(()) => ExitCode::SUCCESS,
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(e) => {
-            let _ = writeln!(io::stderr(), "gimbal replay: {e}");
+            warn(format!("gimbal replay: {e}"));
             ExitCode::FAILURE
         }
     }

@@ -59,11 +59,21 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
     }
     if !app.load_errors.is_empty() {
         let msg = format!(
-            "{} {} lesson file(s) could not be loaded (gimbal check shows why).",
+            "{} {} lesson file(s) could not be loaded (gimbal check shows why):",
             theme.warning(),
             app.load_errors.len()
         );
         notes.extend(wrap_plain(&msg, theme.caution(), usize::from(inner.width)));
+        // The first few, each with its error; the rest are counted.
+        const SHOWN: usize = 3;
+        for e in app.load_errors.iter().take(SHOWN) {
+            let text = theme.text(e);
+            notes.extend(wrap_plain(&text, theme.plain(), usize::from(inner.width)));
+        }
+        if app.load_errors.len() > SHOWN {
+            let more = format!("and {} more", app.load_errors.len() - SHOWN);
+            notes.extend(wrap_plain(&more, theme.plain(), usize::from(inner.width)));
+        }
     }
     if app.courses.is_empty() {
         notes.extend(wrap_plain(
