@@ -305,6 +305,68 @@ fn a_failed_save_is_an_error_and_keeps_the_changes_for_the_next_save() {
     assert_eq!(attempts(&on_disk(&path), "l", "e"), 2, "counted once each");
 }
 
+/// A lock held by another program (here `flock`, as a student might run by hand)
+/// costs no solved exercise: the save says who holds the lock, the session keeps the
+/// change, and the first save after the lock is free writes it.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_busy_lock_never_loses_a_solved_exercise() {
+    use std::process::{Command, Stdio};
+    let (_dir, path) = temp();
+    let mut store = open_clean(&path);
+    store.record_attempt("l", "e", false, 1);
+    store.save().expect("the first save");
+    let lock = path.with_file_name("progress.toml.lock");
+    let mut holder = Command::new("flock")
+        .args([
+            "--exclusive",
+            "--no-fork",
+            &lock.display().to_string(),
+            "sleep",
+            "120",
+        ])
+        .stdin(Stdio::null())
+        .spawn()
+        .expect("flock runs");
+    // Wait until the holder has the lock (a save would otherwise take it first).
+    while Command::new("flock")
+        .args(["--nonblock", &lock.display().to_string(), "true"])
+        .status()
+        .expect("flock runs")
+        .success()
+    {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+
+    store.record_attempt("l", "e", true, 2);
+    for _ in 0..2 {
+        let error = store.save().expect_err("the lock is busy");
+        let message = error.to_string();
+        assert!(matches!(error, Error::LockBusy { .. }), "{message}");
+        assert!(
+            message.contains(&format!("held by process {}", holder.id())),
+            "the holder is named: {message}"
+        );
+        assert!(message.contains("kept in this session"), "{message}");
+        assert!(!message.contains("another gimbal session"), "{message}");
+        assert!(!store.is_saved());
+        assert!(
+            store
+                .progress()
+                .exercise("l", "e")
+                .is_some_and(|e| e.solved)
+        );
+    }
+
+    holder.kill().expect("the holder stops");
+    holder.wait().expect("the holder is gone");
+    store.save().expect("the lock is free again");
+    let saved = on_disk(&path);
+    let e = saved.exercise("l", "e").expect("recorded");
+    assert!(e.solved);
+    assert_eq!(e.attempts, 2, "counted once each");
+}
+
 #[cfg(unix)]
 /// The child side of the tests that run other processes: with `GIMBAL_CHILD_TARGET`
 /// set, records an attempt and saves, `GIMBAL_CHILD_SAVES` times (or until killed,
@@ -386,8 +448,8 @@ fn a_kill_mid_save_leaves_a_whole_file() {
     assert!(
         names
             .iter()
-            .all(|n| n == "progress.toml" || n == "progress.toml.lock" || n == "progress.toml.tmp"),
-        "{names:?}"
+            .all(|n| n == "progress.toml" || n == "progress.toml.lock"),
+        "the temporaries of killed saves are cleared: {names:?}"
     );
 }
 

@@ -1,5 +1,6 @@
 //! Replacing a file so that a kill at any moment leaves the old or the new contents.
 
+use std::ffi::OsString;
 use std::fs::{self, File, Permissions};
 use std::io::{self, Write};
 use std::path::Path;
@@ -22,11 +23,10 @@ use super::path::parent_dir;
 /// would otherwise replay the same changes again and count them twice).
 pub(super) fn replace(path: &Path, contents: &[u8]) -> io::Result<()> {
     let dir = parent_dir(path);
-    let mut prefix = path.file_name().unwrap_or_default().to_owned();
-    prefix.push(".");
     let mut temporary = tempfile::Builder::new()
-        .prefix(&prefix)
-        .suffix(".tmp")
+        .prefix(&prefix(path))
+        .rand_bytes(RANDOM_CHARS)
+        .suffix(SUFFIX)
         .tempfile_in(dir)?;
     if let Some(mode) = existing_mode(path) {
         temporary.as_file().set_permissions(mode)?;
@@ -36,6 +36,59 @@ pub(super) fn replace(path: &Path, contents: &[u8]) -> io::Result<()> {
     persist(temporary, path)?;
     sync_dir(dir);
     Ok(())
+}
+
+/// How many random characters a temporary's name has, between [`prefix`] and [`SUFFIX`].
+const RANDOM_CHARS: usize = 6;
+
+const SUFFIX: &str = ".tmp";
+
+/// `<file name>.`: a temporary of `progress.toml` is `progress.toml.XXXXXX.tmp`.
+fn prefix(path: &Path) -> OsString {
+    let mut prefix = path.file_name().unwrap_or_default().to_owned();
+    prefix.push(".");
+    prefix
+}
+
+/// Removes the temporaries of saves of `path` that were killed before their rename.
+/// Only for a caller that holds the lock: then no save of `path` is under way, so each
+/// such temporary is an orphan. Only this user's regular files of exactly that shape
+/// are removed; anything else is left alone.
+pub(super) fn clear_orphans(path: &Path) {
+    let prefix = prefix(path);
+    let Some(prefix) = prefix.to_str() else {
+        return;
+    };
+    let Ok(entries) = fs::read_dir(parent_dir(path)) else {
+        return;
+    };
+    for entry in entries.filter_map(Result::ok) {
+        let name = entry.file_name();
+        let is_orphan = name.to_str().is_some_and(|n| {
+            n.strip_prefix(prefix)
+                .and_then(|rest| rest.strip_suffix(SUFFIX))
+                .is_some_and(|random| {
+                    random.len() == RANDOM_CHARS
+                        && random.chars().all(|c| c.is_ascii_alphanumeric())
+                })
+        });
+        let mine =
+            || fs::symlink_metadata(entry.path()).is_ok_and(|m| m.is_file() && owned_by_me(&m));
+        if is_orphan && mine() {
+            let _ = fs::remove_file(entry.path());
+        }
+    }
+}
+
+#[cfg(unix)]
+fn owned_by_me(metadata: &fs::Metadata) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    metadata.uid() == rustix::process::geteuid().as_raw()
+}
+
+#[cfg(not(unix))]
+fn owned_by_me(_metadata: &fs::Metadata) -> bool {
+    true
 }
 
 /// Renames the temporary over `path`; dropping it on failure removes it.
@@ -102,6 +155,33 @@ mod tests {
             replace(&path, b"again").unwrap();
             assert_eq!(mode(&path), kept);
         }
+    }
+
+    #[test]
+    fn orphans_of_killed_saves_are_cleared_and_nothing_else() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("f.toml");
+        let keep = [
+            "f.toml.tmp",
+            "f.toml.abc.tmp",
+            "f.toml.x.toml.abcdef",
+            "g.toml.abcdef.tmp",
+        ];
+        for name in ["f.toml.Ab3dE9.tmp", "f.toml.zzzzzz.tmp"]
+            .iter()
+            .chain(&keep)
+        {
+            fs::write(dir.path().join(name), "left").unwrap();
+        }
+        clear_orphans(&path);
+        let mut names: Vec<String> = fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort_unstable();
+        let mut expected = keep.to_vec();
+        expected.sort_unstable();
+        assert_eq!(names, expected);
     }
 
     #[test]

@@ -58,6 +58,7 @@ impl Store {
             }
             Ok(_) => {
                 let _lock = lock::acquire(&path, lock::TIMEOUT)?;
+                atomic::clear_orphans(&path);
                 load(&path, &empty, IfUnusable::KeepAside)?
             }
         };
@@ -182,6 +183,7 @@ impl Store {
         let locked = lock::acquire(&self.path, wait);
         self.lock_was_busy = matches!(locked, Err(Error::LockBusy { .. }));
         let _lock = locked?;
+        atomic::clear_orphans(&self.path);
         let (mut merged, warning) = load(&self.path, &self.synced, IfUnusable::KeepAside)?;
         self.unreported.extend(warning);
         for change in &self.pending {
