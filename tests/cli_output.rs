@@ -58,11 +58,20 @@ fn list_shows_a_hostile_title_inert() {
     });
     let progress = tempfile::tempdir().expect("a temporary directory");
     let p = progress.path().join("p.toml").display().to_string();
-    let out = gimbal(&["--lessons", &dir.path().display().to_string(), "--progress", &p, "list"]);
+    let out = gimbal(&[
+        "--lessons",
+        &dir.path().display().to_string(),
+        "--progress",
+        &p,
+        "list",
+    ]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert_inert("list", &out.stdout);
     let listed = text(&out.stdout);
-    assert!(listed.contains(&format!("rotation-z  {SHOWN}?forged row  not started")), "{listed}");
+    assert!(
+        listed.contains(&format!("rotation-z  {SHOWN}?forged row  not started")),
+        "{listed}"
+    );
     assert_eq!(listed.lines().count(), 2, "one row per lesson: {listed}");
 }
 
@@ -111,7 +120,10 @@ fn arguments_echoed_back_are_inert() {
         assert_inert("stdout", &out.stdout);
         assert_inert("stderr", &out.stderr);
         let all = text(&out.stdout) + &text(&out.stderr);
-        assert!(all.contains("gimbal") || all.contains("U+001B"), "{args:?}: {all}");
+        assert!(
+            all.contains("gimbal") || all.contains("U+001B"),
+            "{args:?}: {all}"
+        );
     }
 }
 
@@ -149,7 +161,10 @@ fn commands_with_stderr_closed_exit_with_their_usual_status() {
         (vec!["check", &lessons], 1),
         (vec!["eval", "1 +"], 1),
         (vec!["judge", "--expect", "1 +", "1"], 2),
-        (vec!["--lessons", &lessons, "--progress", &progress, "list"], 0),
+        (
+            vec!["--lessons", &lessons, "--progress", &progress, "list"],
+            0,
+        ),
         (vec!["--lessons", &lessons, "test"], 1),
     ];
     for (args, status) in runs {

@@ -55,7 +55,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
             ExitCode::FAILURE
         }
         Err(e) => {
-            warn(format!("{}", e.render(expr)));
+            warn(e.render(expr));
             ExitCode::FAILURE
         }
     }

@@ -53,7 +53,7 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     let (sources, mut problems) = match sources(paths, dir) {
         Ok(s) => s,
         Err(d) => {
-            warn(format!("{d}"));
+            warn(d);
             return ExitCode::FAILURE;
         }
     };
@@ -63,7 +63,7 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     problems.extend(parsed);
     problems.extend(validate::check_all(&loaded, &known));
     for p in &problems {
-        warn(format!("{p}"));
+        warn(p);
     }
     if problems.is_empty() {
         say(format!("{count} lessons checked, no problems"));
@@ -78,14 +78,14 @@ pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
     let (sources, mut problems) = match sources(paths, dir) {
         Ok(s) => s,
         Err(d) => {
-            warn(format!("{d}"));
+            warn(d);
             return ExitCode::FAILURE;
         }
     };
     let (loaded, parsed) = parse_all(sources);
     problems.extend(parsed);
     for p in &problems {
-        warn(format!("{p}"));
+        warn(p);
     }
     let outcomes: Vec<_> = loaded.iter().flat_map(runner::run).collect();
     let out = match format {
@@ -110,9 +110,7 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
             .chars()
             .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
     {
-        warn(format!(
-            "gimbal new: the id must be lowercase letters, digits and '-', e.g. my-lesson"
-        ));
+        warn("gimbal new: the id must be lowercase letters, digits and '-', e.g. my-lesson");
         return ExitCode::from(2);
     }
     let path = output.unwrap_or_else(|| PathBuf::from(format!("{id}.toml")));
