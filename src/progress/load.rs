@@ -15,7 +15,7 @@ use super::owner;
 use crate::files::{ReadError, open_regular};
 
 /// The most bytes a progress file may hold. A whole course of 18 lessons takes about
-/// 25 KB; a file past the cap is not read (a session keeps it aside and starts anew, a
+/// 20 KB; a file past the cap is not read (a session keeps it aside and starts anew, a
 /// command that only reads reports it), so that no file makes gimbal slow or large.
 pub const MAX_PROGRESS_BYTES: u64 = 1 << 20;
 
