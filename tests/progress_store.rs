@@ -338,6 +338,10 @@ fn a_busy_lock_never_loses_a_solved_exercise() {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
 
+    // A new session starts at once on what the file holds.
+    let (other, _) = Store::open(&path).expect("opened while the lock is busy");
+    assert_eq!(attempts(other.progress(), "l", "e"), 1);
+
     store.record_attempt("l", "e", true, 2);
     for _ in 0..2 {
         let error = store.save().expect_err("the lock is busy");

@@ -61,8 +61,9 @@
 //! - **Bounded**: only a regular file is read (a FIFO or a device at the path is an
 //!   error, not a hang), and at most [`MAX_PROGRESS_BYTES`]; a larger file is kept aside
 //!   by a session and reported untouched by [`read`] (`gimbal list`).
-//! - **A busy lock loses nothing**: the session keeps its changes and tries again at
-//!   the next save; after one busy save the next ones wait only briefly.
+//! - **A busy lock loses nothing**: a session still opens a usable file (reading needs
+//!   no lock: saves replace the file in one rename), keeps its changes and tries again
+//!   at the next save; after one busy save the next ones wait only briefly.
 //! - **Errors are values**: an unreadable or unwritable location is an [`Error`];
 //!   nothing in this layer panics on any file content.
 

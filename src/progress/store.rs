@@ -3,6 +3,7 @@
 use std::fs;
 use std::io;
 use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 use super::atomic;
 use super::change::Change;
@@ -42,9 +43,10 @@ impl Store {
     ///
     /// A missing file or directory gives empty progress and creates nothing (the
     /// first save creates the directory). An unusable file is renamed aside and
-    /// reported in the [`Warning`]; the store then starts empty. Errors are I/O
-    /// failures only: a file that exists but cannot be read or locked, or cannot be
-    /// renamed aside.
+    /// reported in the [`Warning`]; the store then starts empty. A lock that another
+    /// process holds does not delay the start of a session on a usable file. Errors are
+    /// I/O failures and files that are not the student's: a file that exists but
+    /// cannot be read or locked, or cannot be renamed aside.
     pub fn open(path: impl Into<PathBuf>) -> Result<(Self, Option<Warning>), Error> {
         let path = path.into();
         let empty = Progress::default();
@@ -56,11 +58,7 @@ impl Store {
                     source: source.into(),
                 });
             }
-            Ok(_) => {
-                let _lock = lock::acquire(&path, lock::TIMEOUT)?;
-                atomic::clear_orphans(&path);
-                load(&path, &empty, IfUnusable::KeepAside)?
-            }
+            Ok(_) => read_at_open(&path)?,
         };
         let store = Self {
             path,
@@ -203,6 +201,29 @@ impl Store {
     fn record(&mut self, change: Change) {
         change.apply_to(&mut self.view);
         self.pending.push(change);
+    }
+}
+
+/// The file's progress for [`Store::open`]. With the lock free (the usual case) it is
+/// read under the lock, after clearing the temporaries of killed saves. With the lock
+/// busy a usable file is read without it (a save replaces the file in one rename, so
+/// no reader sees half of one); only an unusable file, which must be renamed aside
+/// under the lock, waits for it.
+fn read_at_open(path: &Path) -> Result<(Progress, Option<Warning>), Error> {
+    let empty = Progress::default();
+    match lock::acquire(path, Duration::ZERO) {
+        Ok(_lock) => {
+            atomic::clear_orphans(path);
+            load(path, &empty, IfUnusable::KeepAside)
+        }
+        Err(Error::LockBusy { .. }) => match load(path, &empty, IfUnusable::Refuse) {
+            Err(Error::Unusable { .. }) => {
+                let _lock = lock::acquire(path, lock::TIMEOUT)?;
+                load(path, &empty, IfUnusable::KeepAside)
+            }
+            read => read,
+        },
+        Err(e) => Err(e),
     }
 }
 
