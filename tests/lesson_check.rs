@@ -1,10 +1,14 @@
 //! `gimbal check` on deliberately broken lessons: each gets exactly its diagnostic.
-//! And the shipped lessons survive being cut short or corrupted: an error, never a panic.
+//! And the shipped lessons survive being cut short or corrupted: an error, never a panic,
+//! in `check` and in the tutor that opens whatever loaded.
+
+mod common;
 
 use std::path::PathBuf;
 
 use gimbal::lesson::load::{Source, embedded, from_paths, parse_all};
 use gimbal::lesson::validate::check_all;
+use gimbal::tui::course::load;
 use proptest::prelude::*;
 
 fn diagnostics(file: &str) -> Vec<String> {
@@ -53,7 +57,7 @@ fn every_broken_lesson_gets_its_diagnostic() {
         ),
         (
             "wrong_verdict.toml",
-            "tests/broken_lessons/wrong_verdict.toml:51:13: step 'first' exercise 'first-exercise': test `vector(1, 0, 0)`: expected incorrect, got correct (message: Correct.)",
+            "tests/broken_lessons/wrong_verdict.toml:53:13: step 'first' exercise 'first-exercise': test `vector(1, 0, 0)`: expected incorrect, got correct (message: Correct.)",
         ),
     ];
     for (file, expected) in cases {
@@ -140,7 +144,9 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: fuzz_cases(), failure_persistence: None, ..ProptestConfig::default() })]
 
     /// Cut a shipped lesson short, flip one byte or insert text: loading and checking give
-    /// errors, never a panic. (A failure found here is pinned as a unit test where it was fixed.)
+    /// errors, never a panic; and a lesson that loads opens in the tutor, at every step,
+    /// without a panic (whether `check` accepts it or not). (A failure found here is pinned
+    /// as a unit test where it was fixed.)
     #[test]
     fn damaged_lessons_are_errors_not_panics((which, damage) in damage()) {
         let original = &embedded()[which];
@@ -151,6 +157,29 @@ proptest! {
             prop_assert!(!d.message.is_empty());
             prop_assert!(d.to_string().starts_with(&original.path));
         }
+        if !loaded.is_empty() {
+            walk_in_the_tutor(&loaded[0].source.text);
+        }
+    }
+}
+
+/// Loads the lesson as the tutor does (from a file), opens it on a test terminal and goes
+/// through every step, turning its parameters both ways and drawing the screen at each.
+fn walk_in_the_tutor(text: &str) {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let file = dir.path().join("lesson.toml");
+    std::fs::write(&file, text).expect("the lesson is written");
+    let (courses, _) = load(Some(&file));
+    let Some(steps) = courses.first().map(|c| c.lesson.steps.len()) else {
+        return;
+    };
+    let mut app = common::app_with(courses, &dir.path().join("p.toml"), common::config());
+    common::keys(&mut app, "Enter");
+    for _ in 0..steps {
+        common::screen(&app, 80, 24);
+        common::keys(&mut app, "l l h h h H L");
+        common::screen(&app, 80, 24);
+        common::keys(&mut app, "n");
     }
 }
 
@@ -186,4 +215,48 @@ fn a_claim_must_be_a_comparison_and_may_be_an_inequality() {
         "{}",
         wrong[0]
     );
+}
+
+/// Found by the property test: SQUAD's explorer with a key that does not evaluate (here
+/// an unknown function) asked the layout for more rows than the readout has.
+#[test]
+fn an_explorer_whose_keys_do_not_evaluate_opens_in_the_tutor() {
+    let squad = embedded()
+        .into_iter()
+        .find(|s| s.path.ends_with("17-squad.toml"))
+        .expect("the SQUAD lesson ships");
+    let text = squad.text.replacen("K0 = \"quat(", "K0 = \"puat(", 1);
+    assert_ne!(text, squad.text);
+    walk_in_the_tutor(&text);
+}
+
+/// The reproduction: `min = 200 > max = 180` (or `max = nan`) panicked the tutor
+/// when the lesson was opened. The loader refuses it at its place; the tutor lists it as a
+/// file that could not be loaded, and the other lessons still open.
+#[test]
+fn a_param_the_tutor_could_not_turn_is_a_load_error() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let base = gimbal::lesson::skeleton::lesson("bad-range");
+    for (broken, message) in [
+        (
+            base.replace("min = -180", "min = 200"),
+            "bad.toml:17:7: param 'theta': min = 200 is above max = 180",
+        ),
+        (
+            base.replace("max = 180", "max = nan"),
+            "bad.toml:18:7: param 'theta': max must be a finite number, not NaN",
+        ),
+    ] {
+        let file = dir.path().join("bad.toml");
+        std::fs::write(&file, &broken).expect("written");
+        let (courses, errors) = load(Some(&file));
+        assert!(courses.is_empty());
+        assert_eq!(errors.len(), 1);
+        assert!(
+            errors[0].ends_with(message),
+            "{} ends with {message}",
+            errors[0]
+        );
+        walk_in_the_tutor(&broken);
+    }
 }

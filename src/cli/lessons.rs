@@ -6,7 +6,9 @@ use std::process::ExitCode;
 
 use super::Format;
 use crate::lesson::load::{embedded, from_paths, parse_all};
-use crate::lesson::{Diagnostic, Source, report, runner, skeleton, validate};
+use crate::lesson::report::{self, Report};
+use crate::lesson::suite::{self, Mode};
+use crate::lesson::{Diagnostic, Source, skeleton};
 
 /// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else
 /// the shipped ones; with a diagnostic for each file that could not be read (the others
@@ -49,59 +51,65 @@ fn known_ids(paths: &[PathBuf]) -> Vec<String> {
     loaded.into_iter().map(|l| l.lesson.id).collect()
 }
 
-pub fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
-    let (sources, mut problems) = match sources(paths, dir) {
-        Ok(s) => s,
+/// Loads, checks and (in `Mode::Test`) tests the lessons; `None` (after saying why) when
+/// there are none.
+fn report(paths: &[PathBuf], dir: Option<&Path>, mode: Mode) -> Option<Report> {
+    match sources(paths, dir) {
+        Ok((sources, unreadable)) => Some(suite::run(unreadable, sources, &known_ids(paths), mode)),
         Err(d) => {
             warn(d);
-            return ExitCode::FAILURE;
+            None
         }
-    };
-    let count = sources.len() + problems.len();
-    let known = known_ids(paths);
-    let (loaded, parsed) = parse_all(sources);
-    problems.extend(parsed);
-    problems.extend(validate::check_all(&loaded, &known));
-    for p in &problems {
-        warn(p);
     }
-    if problems.is_empty() {
-        say(format!("{count} lessons checked, no problems"));
+}
+
+/// The report in a machine format on stdout.
+fn put_document(report: &Report, format: Format) {
+    match format {
+        Format::Text => put(report::text(report)),
+        Format::Json => {
+            put(report::json(report));
+            say("");
+        }
+        Format::Junit => put(report::junit(report)),
+    }
+}
+
+fn exit(report: &Report) -> ExitCode {
+    if report.ok() {
         ExitCode::SUCCESS
     } else {
-        warn(format!("{} problems in {count} lessons", problems.len()));
         ExitCode::FAILURE
     }
 }
 
-pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
-    let (sources, mut problems) = match sources(paths, dir) {
-        Ok(s) => s,
-        Err(d) => {
-            warn(d);
-            return ExitCode::FAILURE;
-        }
+pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
+    let Some(report) = report(paths, dir, Mode::Check) else {
+        return ExitCode::FAILURE;
     };
-    let (loaded, parsed) = parse_all(sources);
-    problems.extend(parsed);
-    for p in &problems {
-        warn(p);
-    }
-    let outcomes: Vec<_> = loaded.iter().flat_map(runner::run).collect();
-    let out = match format {
-        Format::Text => report::text(&outcomes),
-        Format::Json => report::json(&outcomes),
-        Format::Junit => report::junit(&outcomes),
-    };
-    put(out);
     if format != Format::Text {
-        say("");
+        put_document(&report, format);
+        return exit(&report);
     }
-    if problems.is_empty() && outcomes.iter().all(|o| o.passed) {
-        ExitCode::SUCCESS
+    let count = report.files.len();
+    let problems: Vec<_> = report.problems().collect();
+    for p in &problems {
+        warn(&p.diagnostic);
+    }
+    if problems.is_empty() {
+        say(format!("{count} lessons checked, no problems"));
     } else {
-        ExitCode::FAILURE
+        warn(format!("{} problems in {count} lessons", problems.len()));
     }
+    exit(&report)
+}
+
+pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
+    let Some(report) = report(paths, dir, Mode::Test) else {
+        return ExitCode::FAILURE;
+    };
+    put_document(&report, format);
+    exit(&report)
 }
 
 pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {

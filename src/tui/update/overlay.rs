@@ -117,7 +117,7 @@ fn calculate(line: &str, env: &LessonEnv) -> Result<(crate::expr::Value, Vec<Str
     let notes = radian_notes(&parsed);
     let (expanded, uses_defs) = match &env.defs {
         Some(d) => (
-            d.expand(&parsed),
+            d.expand(&parsed).map_err(render)?,
             parsed.variables().iter().any(|(n, _)| d.contains(n)),
         ),
         None => (parsed, false),
