@@ -1,6 +1,6 @@
 //! `gimbal eval EXPR [--let NAME=VALUE]... [--json]`, and `gimbal eval -` for one expression per line.
 
-use super::output::say;
+use super::output::{say, warn};
 use std::io::BufRead;
 use std::process::ExitCode;
 
@@ -35,7 +35,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     let env = match bindings(lets) {
         Ok(env) => env,
         Err(m) => {
-            eprintln!("gimbal eval: {m}");
+            warn(format!("gimbal eval: {m}"));
             return ExitCode::from(2);
         }
     };
@@ -44,7 +44,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     }
     if let Ok(parsed) = crate::expr::parse(expr) {
         for note in radian_notes(&parsed) {
-            eprintln!("note: {note}");
+            warn(format!("note: {note}"));
         }
     }
     match evaluate(expr, &env) {
@@ -61,7 +61,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
             ExitCode::FAILURE
         }
         Err(e) => {
-            eprintln!("{}", e.render(expr));
+            warn(e.render(expr));
             ExitCode::FAILURE
         }
     }
@@ -74,7 +74,7 @@ fn run_lines(env: &Env, as_json: bool) -> ExitCode {
         let line = match line {
             Ok(l) => l,
             Err(e) => {
-                eprintln!("gimbal eval: cannot read stdin: {e}");
+                warn(format!("gimbal eval: cannot read stdin: {e}"));
                 return ExitCode::FAILURE;
             }
         };

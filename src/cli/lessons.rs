@@ -1,6 +1,6 @@
 //! `gimbal check`, `gimbal test` and `gimbal new`.
 
-use super::output::{put, say};
+use super::output::{put, say, warn};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -11,9 +11,9 @@ use crate::lesson::suite::{self, Mode};
 use crate::lesson::{Diagnostic, Source, skeleton};
 
 /// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else
-/// the shipped ones; and the files that could not be read. None at all is an error, so
-/// that a CI step that finds no lessons (a wrong path, an empty directory) fails instead
-/// of passing on nothing.
+/// the shipped ones; with a diagnostic for each file that could not be read (the others
+/// are still worked on). No lessons at all is an error, so that a CI step that finds no
+/// lessons (a wrong path, an empty directory) fails instead of passing on nothing.
 fn sources(
     paths: &[PathBuf],
     dir: Option<&Path>,
@@ -24,16 +24,15 @@ fn sources(
         (from_paths(&[d.to_path_buf()]), d.display().to_string())
     } else {
         (
-            Ok(embedded()),
+            (embedded(), Vec::new()),
             "this build (no lessons were embedded)".to_string(),
         )
     };
     match found {
-        Ok(s) if s.is_empty() => Err(format!(
+        (s, unreadable) if s.is_empty() && unreadable.is_empty() => Err(format!(
             "gimbal: no lessons found in {place}: nothing to check"
         )),
-        Ok(s) => Ok((s, Vec::new())),
-        Err(d) => Ok((Vec::new(), vec![d])),
+        found => Ok(found),
     }
 }
 
@@ -46,7 +45,7 @@ fn known_ids(paths: &[PathBuf]) -> Vec<String> {
             .parent()
             .filter(|d| !d.as_os_str().is_empty())
             .unwrap_or(Path::new("."));
-        sources.extend(from_paths(&[dir.to_path_buf()]).unwrap_or_default());
+        sources.extend(from_paths(&[dir.to_path_buf()]).0);
     }
     let (loaded, _) = parse_all(sources);
     loaded.into_iter().map(|l| l.lesson.id).collect()
@@ -58,7 +57,7 @@ fn report(paths: &[PathBuf], dir: Option<&Path>, mode: Mode) -> Option<Report> {
     match sources(paths, dir) {
         Ok((sources, unreadable)) => Some(suite::run(unreadable, sources, &known_ids(paths), mode)),
         Err(d) => {
-            eprintln!("{d}");
+            warn(d);
             None
         }
     }
@@ -95,12 +94,12 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode 
     let count = report.files.len();
     let problems: Vec<_> = report.problems().collect();
     for p in &problems {
-        eprintln!("{}", p.diagnostic);
+        warn(&p.diagnostic);
     }
     if problems.is_empty() {
         say(format!("{count} lessons checked, no problems"));
     } else {
-        eprintln!("{} problems in {count} lessons", problems.len());
+        warn(format!("{} problems in {count} lessons", problems.len()));
     }
     exit(&report)
 }
@@ -119,15 +118,15 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
             .chars()
             .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
     {
-        eprintln!("gimbal new: the id must be lowercase letters, digits and '-', e.g. my-lesson");
+        warn("gimbal new: the id must be lowercase letters, digits and '-', e.g. my-lesson");
         return ExitCode::from(2);
     }
     let path = output.unwrap_or_else(|| PathBuf::from(format!("{id}.toml")));
     if path.exists() {
-        eprintln!(
+        warn(format!(
             "gimbal new: {} already exists; not overwriting it",
             path.display()
-        );
+        ));
         return ExitCode::FAILURE;
     }
     match std::fs::write(&path, skeleton::lesson(id)) {
@@ -140,7 +139,7 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("gimbal new: cannot write {}: {e}", path.display());
+            warn(format!("gimbal new: cannot write {}: {e}", path.display()));
             ExitCode::FAILURE
         }
     }

@@ -3,13 +3,14 @@
 use std::fs;
 use std::io;
 use std::path::{Path, PathBuf};
+use std::time::Duration;
 
 use super::atomic;
 use super::change::Change;
 use super::clock::Timestamp;
 use super::codec::encode;
 use super::error::{Error, Warning};
-use super::load::load;
+use super::load::{IfUnusable, load};
 use super::lock;
 use super::model::Progress;
 use super::path::parent_dir;
@@ -32,6 +33,9 @@ pub struct Store {
     pending: Vec<Change>,
     /// Warnings from a save that then failed, handed out by the next save.
     unreported: Vec<Warning>,
+    /// Whether the last save found the lock busy: the next one then waits only
+    /// [`lock::RETRY_TIMEOUT`], so that a lock held for long does not freeze every key.
+    lock_was_busy: bool,
 }
 
 impl Store {
@@ -39,19 +43,22 @@ impl Store {
     ///
     /// A missing file or directory gives empty progress and creates nothing (the
     /// first save creates the directory). An unusable file is renamed aside and
-    /// reported in the [`Warning`]; the store then starts empty. Errors are I/O
-    /// failures only: a file that exists but cannot be read or locked, or cannot be
-    /// renamed aside.
+    /// reported in the [`Warning`]; the store then starts empty. A lock that another
+    /// process holds does not delay the start of a session on a usable file. Errors are
+    /// I/O failures and files that are not the student's: a file that exists but
+    /// cannot be read or locked, or cannot be renamed aside.
     pub fn open(path: impl Into<PathBuf>) -> Result<(Self, Option<Warning>), Error> {
         let path = path.into();
         let empty = Progress::default();
-        let (synced, warning) = match fs::metadata(&path) {
+        let (synced, warning) = match fs::symlink_metadata(&path) {
             Err(e) if e.kind() == io::ErrorKind::NotFound => (empty, None),
-            Err(source) => return Err(Error::Read { path, source }),
-            Ok(_) => {
-                let _lock = lock::acquire(&path, lock::TIMEOUT)?;
-                load(&path, &empty)?
+            Err(source) => {
+                return Err(Error::Read {
+                    path,
+                    source: source.into(),
+                });
             }
+            Ok(_) => read_at_open(&path)?,
         };
         let store = Self {
             path,
@@ -59,6 +66,7 @@ impl Store {
             synced,
             pending: Vec::new(),
             unreported: Vec::new(),
+            lock_was_busy: false,
         };
         Ok((store, warning))
     }
@@ -150,7 +158,7 @@ impl Store {
     /// Writes this session's events to the file, merged with what other sessions
     /// saved meanwhile, and adopts the result as the current progress.
     ///
-    /// Creates the directory if needed, then under the lock: re-reads the file (a
+    /// Creates the directory if needed (0700), then under the lock: re-reads the file (a
     /// missing or unusable one is replaced by this session's last known state, an
     /// unusable one being renamed aside first), replays this session's unsaved
     /// events on it in order, and replaces the file atomically. With nothing to save
@@ -161,12 +169,20 @@ impl Store {
     /// the next save.
     pub fn save(&mut self) -> Result<Vec<Warning>, Error> {
         let dir = parent_dir(&self.path);
-        fs::create_dir_all(dir).map_err(|source| Error::CreateDir {
+        create_private_dir(dir).map_err(|source| Error::CreateDir {
             path: dir.to_path_buf(),
             source,
         })?;
-        let _lock = lock::acquire(&self.path, lock::TIMEOUT)?;
-        let (mut merged, warning) = load(&self.path, &self.synced)?;
+        let wait = if self.lock_was_busy {
+            lock::RETRY_TIMEOUT
+        } else {
+            lock::TIMEOUT
+        };
+        let locked = lock::acquire(&self.path, wait);
+        self.lock_was_busy = matches!(locked, Err(Error::LockBusy { .. }));
+        let _lock = locked?;
+        atomic::clear_orphans(&self.path);
+        let (mut merged, warning) = load(&self.path, &self.synced, IfUnusable::KeepAside)?;
         self.unreported.extend(warning);
         for change in &self.pending {
             change.apply_to(&mut merged);
@@ -186,4 +202,37 @@ impl Store {
         change.apply_to(&mut self.view);
         self.pending.push(change);
     }
+}
+
+/// The file's progress for [`Store::open`]. With the lock free (the usual case) it is
+/// read under the lock, after clearing the temporaries of killed saves. With the lock
+/// busy a usable file is read without it (a save replaces the file in one rename, so
+/// no reader sees half of one); only an unusable file, which must be renamed aside
+/// under the lock, waits for it.
+fn read_at_open(path: &Path) -> Result<(Progress, Option<Warning>), Error> {
+    let empty = Progress::default();
+    match lock::acquire(path, Duration::ZERO) {
+        Ok(_lock) => {
+            atomic::clear_orphans(path);
+            load(path, &empty, IfUnusable::KeepAside)
+        }
+        Err(Error::LockBusy { .. }) => match load(path, &empty, IfUnusable::Refuse) {
+            Err(Error::Unusable { .. }) => {
+                let _lock = lock::acquire(path, lock::TIMEOUT)?;
+                load(path, &empty, IfUnusable::KeepAside)
+            }
+            read => read,
+        },
+        Err(e) => Err(e),
+    }
+}
+
+/// Creates `dir` and its missing parents readable by their owner only (0700); a folder
+/// that exists keeps its mode.
+fn create_private_dir(dir: &Path) -> io::Result<()> {
+    let mut builder = fs::DirBuilder::new();
+    builder.recursive(true);
+    #[cfg(unix)]
+    std::os::unix::fs::DirBuilderExt::mode(&mut builder, 0o700);
+    builder.create(dir)
 }
