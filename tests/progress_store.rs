@@ -362,13 +362,36 @@ fn a_busy_lock_never_loses_a_solved_exercise() {
         );
     }
 
+    // The session ends with the lock still busy: its work goes to a journal beside the file.
+    store.record_hint("l", "e", 3);
+    let journal = store
+        .save_or_journal()
+        .expect("kept in a journal")
+        .expect("a journal was written");
+    assert!(store.is_saved(), "nothing is left only in memory");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = std::fs::metadata(&journal).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, 0o600, "the journal is private");
+    }
+    assert!(
+        !on_disk(&path).exercise("l", "e").unwrap().solved,
+        "not in the file yet"
+    );
+
     holder.kill().expect("the holder stops");
     holder.wait().expect("the holder is gone");
-    store.save().expect("the lock is free again");
+    // The next session takes the journal into the file when it opens, once.
+    let (next, _) = Store::open(&path).expect("opens");
+    assert!(!journal.exists(), "the journal is replayed and removed");
     let saved = on_disk(&path);
     let e = saved.exercise("l", "e").expect("recorded");
     assert!(e.solved);
-    assert_eq!(e.attempts, 2, "counted once each");
+    assert_eq!((e.attempts, e.hints), (2, 1), "counted once each");
+    assert!(next.progress().exercise("l", "e").is_some_and(|e| e.solved));
+    let (_again, _) = Store::open(&path).expect("opens");
+    assert_eq!(on_disk(&path).exercise("l", "e").unwrap().attempts, 2);
 }
 
 #[cfg(unix)]

@@ -11,8 +11,9 @@
 use super::clock::Timestamp;
 use super::model::Progress;
 
-/// One event, with the owned ids it needs to be replayed later.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// One event, with the owned ids it needs to be replayed later (or written to a journal,
+/// see `journal`).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub(super) enum Change {
     Attempt {
         lesson: String,

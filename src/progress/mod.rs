@@ -73,6 +73,7 @@ mod change;
 mod clock;
 mod codec;
 mod error;
+mod journal;
 mod load;
 mod lock;
 mod model;

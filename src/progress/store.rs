@@ -10,6 +10,7 @@ use super::change::Change;
 use super::clock::Timestamp;
 use super::codec::encode;
 use super::error::{Error, Warning};
+use super::journal;
 use super::load::{IfUnusable, load};
 use super::lock;
 use super::model::Progress;
@@ -60,7 +61,7 @@ impl Store {
             }
             Ok(_) => read_at_open(&path)?,
         };
-        let store = Self {
+        let mut store = Self {
             path,
             view: synced.clone(),
             synced,
@@ -68,6 +69,13 @@ impl Store {
             unreported: Vec::new(),
             lock_was_busy: false,
         };
+        // An earlier session's journal (its lock was busy at exit) goes into the file now,
+        // so the student sees that work; with the lock still busy, waiting only briefly,
+        // the next save does it.
+        if !journal::pending(&store.path).0.is_empty() {
+            store.lock_was_busy = true;
+            let _ = store.save();
+        }
         Ok((store, warning))
     }
 
@@ -184,6 +192,13 @@ impl Store {
         atomic::clear_orphans(&self.path);
         let (mut merged, warning) = load(&self.path, &self.synced, IfUnusable::KeepAside)?;
         self.unreported.extend(warning);
+        // What earlier sessions could not save (their lock was busy at exit) goes first.
+        let (journals, _unreadable) = journal::pending(&self.path);
+        for (_, events) in &journals {
+            for change in events {
+                change.apply_to(&mut merged);
+            }
+        }
         for change in &self.pending {
             change.apply_to(&mut merged);
         }
@@ -192,10 +207,32 @@ impl Store {
             path: self.path.clone(),
             source,
         })?;
+        for (path, _) in &journals {
+            let _ = fs::remove_file(path);
+        }
         self.pending.clear();
         self.synced = merged.clone();
         self.view = merged;
         Ok(std::mem::take(&mut self.unreported))
+    }
+
+    /// Saves, or — when the lock is busy — keeps the unsaved events in a journal beside
+    /// the file, for the next save (of any session) to replay. For a session that ends:
+    /// `Ok(Some(journal))` says where they are. Other errors are as for [`Store::save`].
+    pub fn save_or_journal(&mut self) -> Result<Option<PathBuf>, Error> {
+        match self.save() {
+            Ok(_) => Ok(None),
+            Err(Error::LockBusy { .. }) if !self.pending.is_empty() => {
+                let journal =
+                    journal::write(&self.path, &self.pending).map_err(|source| Error::Write {
+                        path: self.path.clone(),
+                        source,
+                    })?;
+                self.pending.clear();
+                Ok(Some(journal))
+            }
+            Err(e) => Err(e),
+        }
     }
 
     fn record(&mut self, change: Change) {

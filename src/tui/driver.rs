@@ -61,6 +61,12 @@ pub fn apply(app: &mut App, effects: &[Effect]) {
     }
 }
 
+/// The last save of a session that ends: with the lock busy, the unsaved events go to a
+/// journal that the next save replays (its path is returned, to tell the student).
+pub fn final_save(app: &mut App) -> Option<std::path::PathBuf> {
+    app.store.save_or_journal().unwrap_or_default()
+}
+
 /// Saves the progress; a failure or a file kept aside shows in the status bar.
 pub fn save(app: &mut App) {
     match app.store.save() {

@@ -197,10 +197,13 @@ pub fn run(app: App) -> u8 {
     let _ = disable_raw_mode();
     let _ = std::panic::take_hook();
     if !gone {
-        let unsaved = if session.app().store.is_saved() {
-            ""
-        } else {
-            " (some of it could not be saved!)"
+        let unsaved = match (session.journal(), session.app().store.is_saved()) {
+            (Some(j), _) => format!(
+                " (the file was locked by another program: this session's work is kept in {} and goes into the file at your next session)",
+                j.display()
+            ),
+            (None, true) => String::new(),
+            (None, false) => " (some of it could not be saved!)".to_string(),
         };
         let _ = writeln!(
             io::stdout(),

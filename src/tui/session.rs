@@ -30,7 +30,7 @@ use ratatui::{Terminal, TerminalOptions, Viewport};
 
 use super::app::App;
 use super::decode::Decoder;
-use super::driver::{feed, save, tick};
+use super::driver::{feed, final_save, tick};
 use super::gap_fill::GapFilling;
 use super::given_size::GivenSize;
 use super::keysyntax::Input;
@@ -60,6 +60,8 @@ pub struct Session<W: Write> {
     next_frame: Option<Instant>,
     /// Whether the screen should be drawn again.
     dirty: bool,
+    /// Where `stop` kept what the last save could not write (the lock was busy).
+    journal: Option<std::path::PathBuf>,
 }
 
 impl<W: Write> Session<W> {
@@ -81,7 +83,13 @@ impl<W: Write> Session<W> {
             frame,
             next_frame: None,
             dirty: true,
+            journal: None,
         })
+    }
+
+    /// The journal `stop` wrote this session's unsaved events to, when the lock was busy.
+    pub fn journal(&self) -> Option<&std::path::Path> {
+        self.journal.as_deref()
     }
 
     /// Takes the terminal over (the alternate screen, bracketed paste) and draws.
@@ -98,7 +106,7 @@ impl<W: Write> Session<W> {
     /// Saves what is not saved yet and gives the terminal back (bracketed paste off, the
     /// main screen, the cursor shown).
     pub fn stop(&mut self) -> io::Result<()> {
-        save(&mut self.app);
+        self.journal = final_save(&mut self.app);
         execute!(
             self.terminal.backend_mut(),
             DisableBracketedPaste,
