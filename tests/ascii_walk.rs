@@ -177,11 +177,16 @@ impl Walk {
 
     /// Types `text` as the answer and submits it (opening the answer box again when a
     /// right answer closed it).
+    /// Types `text` (a test input: a template over the exercise's data) and submits it.
     fn submit(&mut self, text: &str) {
         if self.focus() != Some(Focus::Answer) {
             self.keys("Enter");
         }
-        self.keys(&format!("<C-u> {} Enter", quoted(text)));
+        let text = match self.app.lesson() {
+            Some(v) => v.data.render(text, gimbal::lesson::given::Written::Source),
+            None => text.to_string(),
+        };
+        self.keys(&format!("<C-u> {} Enter", quoted(&text)));
     }
 
     fn focus(&self) -> Option<Focus> {

@@ -610,3 +610,37 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_version_1_file_is_read_and_written_as_version_2_without_loss() {
+    let (_dir, path) = temp();
+    let v1 = "# gimbal progress\nformat_version = 1\nlast_lesson = \"l\"\n\n[lessons.l]\nstep = 2\nsteps_done = [\"a\"]\n\n[lessons.l.exercises.e]\nattempts = 3\nhints = 1\nsolved = true\n# end of gimbal progress\n";
+    fs::write(&path, v1).unwrap();
+    let mut store = open_clean(&path);
+    let before = store.progress().clone();
+    assert_eq!(
+        before.exercise("l", "e").map(|e| (e.attempts, e.solved)),
+        Some((3, true))
+    );
+    assert_eq!(before.student, None);
+    store.set_student("kim");
+    store.new_variant("l", "e", 5);
+    store.save().unwrap();
+    let text = fs::read_to_string(&path).unwrap();
+    assert!(text.contains("format_version = 2"), "{text}");
+    let after = on_disk(&path);
+    assert_eq!(after.student.as_deref(), Some("kim"));
+    let e = after.exercise("l", "e").unwrap();
+    assert_eq!((e.attempts, e.hints, e.solved, e.variant), (3, 1, true, 1));
+    assert_eq!(after.resume_step("l"), 2);
+    // A file's student stays the first one set; two sessions' new variants add up.
+    let mut other = open_clean(&path);
+    other.set_student("lee");
+    other.new_variant("l", "e", 6);
+    store.new_variant("l", "e", 7);
+    other.save().unwrap();
+    store.save().unwrap();
+    let merged = on_disk(&path);
+    assert_eq!(merged.student.as_deref(), Some("kim"));
+    assert_eq!(merged.variant("l", "e"), 3);
+}

@@ -26,6 +26,61 @@ pub struct ProgressArg {
     pub progress: Option<PathBuf>,
 }
 
+/// Whom the exercises' data are drawn for.
+#[derive(Args, Debug, Clone, Default)]
+pub struct StudentArgs {
+    /// The student id the exercises' numbers are drawn for (also GIMBAL_STUDENT; default:
+    /// the id the progress file names, else your login name). A file keeps the id it was
+    /// first used with.
+    #[arg(long, value_name = "ID")]
+    pub student: Option<String>,
+    /// A file whose contents are mixed into every draw, so that nobody without it can
+    /// compute a classmate's numbers (also GIMBAL_CLASS_SECRET).
+    #[arg(long, value_name = "FILE")]
+    pub class_secret: Option<PathBuf>,
+}
+
+/// The student settings, resolved.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Whom {
+    /// The id asked for (`--student`, `GIMBAL_STUDENT`), if any.
+    pub asked: Option<String>,
+    /// The class secret's bytes (empty when none is configured).
+    pub secret: Vec<u8>,
+}
+
+impl StudentArgs {
+    /// These settings, else the ones before the subcommand, else the environment. A
+    /// secret file that cannot be read is an error (it must not silently be left out).
+    pub fn or(&self, outer: &StudentArgs) -> Result<Whom, String> {
+        let asked = self
+            .student
+            .clone()
+            .or_else(|| outer.student.clone())
+            .or_else(|| std::env::var("GIMBAL_STUDENT").ok())
+            .filter(|s| !s.trim().is_empty());
+        let secret_file = self
+            .class_secret
+            .clone()
+            .or_else(|| outer.class_secret.clone())
+            .or_else(|| std::env::var_os("GIMBAL_CLASS_SECRET").map(PathBuf::from));
+        let secret = match secret_file {
+            None => Vec::new(),
+            Some(f) => crate::files::read_capped(&f, 1 << 16)
+                .map_err(|e| format!("the class secret {}: {e}", f.display()))?,
+        };
+        Ok(Whom { asked, secret })
+    }
+}
+
+/// The login name, for a progress file that names no student yet.
+pub fn login_name() -> String {
+    ["USER", "LOGNAME", "USERNAME"]
+        .iter()
+        .find_map(|v| std::env::var(v).ok().filter(|s| !s.trim().is_empty()))
+        .unwrap_or_else(|| "student".to_string())
+}
+
 /// How the tutor draws.
 #[derive(Args, Debug, Clone, Default)]
 pub struct DrawingArgs {

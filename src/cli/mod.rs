@@ -1,6 +1,7 @@
 //! The command line: `gimbal` (the tutor) and its subcommands. Wiring only; the work is
 //! done by the layers below.
 
+mod answer_key;
 mod args;
 mod evaluate;
 mod judging;
@@ -14,7 +15,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
-use args::{DrawingArgs, LessonsArg, ProgressArg};
+use args::{DrawingArgs, LessonsArg, ProgressArg, StudentArgs};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -29,6 +30,8 @@ pub struct Cli {
     pub progress: ProgressArg,
     #[command(flatten)]
     pub drawing: DrawingArgs,
+    #[command(flatten)]
+    pub student: StudentArgs,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -127,6 +130,28 @@ pub enum Command {
         progress: ProgressArg,
         #[command(flatten)]
         drawing: DrawingArgs,
+        #[command(flatten)]
+        student: StudentArgs,
+    },
+    /// An instructor's answer key: one exercise's prompt, data and expected answer for a
+    /// student and variant.
+    Exercise {
+        /// The exercise, as LESSON/EXERCISE (or LESSON/STEP).
+        target: String,
+        /// The variant of the student's data (0 is the first; Ctrl-N in the tutor moves on).
+        #[arg(long, default_value_t = 0)]
+        variant: u32,
+        /// Set a param, in its own unit (degrees for an angle shown in degrees): PARAM=VALUE
+        /// (repeatable; default: the params' starting values).
+        #[arg(long = "set", value_name = "PARAM=VALUE")]
+        sets: Vec<String>,
+        /// Print JSON: lesson, exercise, student, variant, prompt, given, kind, answer, formula.
+        #[arg(long)]
+        json: bool,
+        #[command(flatten)]
+        lessons: LessonsArg,
+        #[command(flatten)]
+        student: StudentArgs,
     },
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {
@@ -191,6 +216,29 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons,
         }) => lessons::test(&paths, lessons.or(top.0).as_deref(), format),
         Some(Command::New { id, output }) => lessons::new(&id, output),
+        Some(Command::Exercise {
+            target,
+            variant,
+            sets,
+            json,
+            lessons,
+            student,
+        }) => match student.or(&cli.student) {
+            Ok(whom) => answer_key::run(
+                lessons.or(top.0).as_deref(),
+                &answer_key::KeyArgs {
+                    target: &target,
+                    variant,
+                    sets: &sets,
+                    json,
+                    whom,
+                },
+            ),
+            Err(e) => {
+                output::warn(format!("gimbal exercise: {e}"));
+                ExitCode::from(2)
+            }
+        },
         Some(Command::Schema) => {
             put(crate::lesson::json_schema::lesson_schema());
             ExitCode::SUCCESS
@@ -214,8 +262,16 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons,
             progress,
             drawing,
+            student,
         }) => {
             let drawing = drawing.or(top.2);
+            let whom = match student.or(&cli.student) {
+                Ok(w) => w,
+                Err(e) => {
+                    output::warn(format!("gimbal replay: {e}"));
+                    return ExitCode::from(2);
+                }
+            };
             tutor::replay(
                 lessons.or(top.0).as_deref(),
                 progress.or(top.1).as_deref(),
@@ -226,17 +282,24 @@ pub fn run(cli: Cli) -> ExitCode {
                     ascii: drawing.ascii,
                     fps: drawing.fps,
                     background: drawing.background,
+                    whom,
                 },
             )
         }
         None => {
             let drawing = cli.drawing.or(&DrawingArgs::default());
+            let whom = match cli.student.or(&StudentArgs::default()) {
+                Ok(w) => w,
+                Err(e) => {
+                    output::warn(format!("gimbal: {e}"));
+                    return ExitCode::from(2);
+                }
+            };
             tutor::tutor(
                 cli.lessons.or(&LessonsArg::default()).as_deref(),
                 cli.progress.progress.as_deref(),
-                drawing.ascii,
-                drawing.fps,
-                drawing.background,
+                &drawing,
+                whom,
             )
         }
     }

@@ -9,9 +9,12 @@ use super::output::{say, warn};
 use crate::expr::suggest::closest;
 use crate::printable;
 use crate::progress::{Store, locate, read, summary};
+use crate::tui::app::Config;
 use crate::tui::caps::{Background, Caps};
 use crate::tui::course::load;
 use crate::tui::{assemble, keysyntax, replay, runtime};
+
+use super::args::{Drawing, Whom, login_name};
 
 /// Where the progress file is, or the message saying why there is none.
 fn progress_path(cli: Option<&Path>) -> Result<PathBuf, ExitCode> {
@@ -25,10 +28,10 @@ fn progress_path(cli: Option<&Path>) -> Result<PathBuf, ExitCode> {
 pub fn tutor(
     lessons: Option<&Path>,
     progress: Option<&Path>,
-    ascii: bool,
-    fps: u32,
-    background: Option<Background>,
+    drawing: &Drawing,
+    whom: Whom,
 ) -> ExitCode {
+    let (ascii, fps, background) = (drawing.ascii, drawing.fps, drawing.background);
     if let Some(why) = runtime::unusable_terminal() {
         warn(why);
         return ExitCode::from(2);
@@ -38,7 +41,12 @@ pub fn tutor(
         Err(code) => return code,
     };
     let caps = Caps::from_env(ascii, background);
-    match assemble::open(lessons, path, assemble::config(&caps, fps)) {
+    let config = Config {
+        student: login_name(),
+        secret: whom.secret,
+        ..assemble::config(&caps, fps)
+    };
+    match assemble::open(lessons, path, config, whom.asked.as_deref()) {
         Ok(app) => ExitCode::from(runtime::run(app)),
         Err(e) => {
             warn(format!("gimbal: {e}"));
@@ -142,6 +150,8 @@ pub struct ReplayArgs<'a> {
     pub fps: u32,
     /// The background to colour for (dark when not given: replays do not read the terminal).
     pub background: Option<Background>,
+    /// Whom the exercises' data are drawn for (the id `replay` unless asked).
+    pub whom: Whom,
 }
 
 fn parse_size(s: &str) -> Option<(u16, u16)> {
@@ -199,7 +209,11 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         lang: "en".into(),
         background: args.background.unwrap_or_default(),
     };
-    let app = match assemble::open(lessons, path, assemble::config(&caps, args.fps)) {
+    let config = Config {
+        secret: args.whom.secret.clone(),
+        ..assemble::config(&caps, args.fps)
+    };
+    let app = match assemble::open(lessons, path, config, args.whom.asked.as_deref()) {
         Ok(app) => app,
         Err(e) => {
             warn(format!("gimbal replay: {e}"));

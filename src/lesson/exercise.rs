@@ -5,6 +5,7 @@ use crate::check::{AnswerKind, FeedbackRule, JudgeOptions, Tolerance, Verdict, j
 use crate::expr::{Env, Expr, ExprError, Value, eval};
 
 use super::context::{Defs, variables_named};
+use super::given::{DrawError, Instance, Seed, Written, draw};
 use super::schema::{Exercise, Kind, Lesson, Step};
 use crate::check::forbid::canonical;
 
@@ -61,16 +62,64 @@ pub fn forbidden(lesson: &Lesson, step: &Step, ex: &Exercise) -> Vec<String> {
     out
 }
 
+/// Whom an exercise's data are drawn for: the student id and the class secret (empty
+/// when none is configured).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Student<'a> {
+    pub id: &'a str,
+    pub secret: &'a [u8],
+}
+
+/// The student every script uses (`gimbal replay`, `gimbal test`), so runs repeat.
+pub const SCRIPT_STUDENT: &str = "replay";
+
+/// The data of variant `variant` of `ex` for `student`, with `env` holding the lesson's
+/// names (constraints may read them). An exercise without `given` has empty data.
+pub fn instance(
+    lesson: &Lesson,
+    defs: &Defs,
+    ex: &Exercise,
+    env: &Env,
+    student: Student<'_>,
+    variant: u32,
+) -> Result<Instance, DrawError> {
+    if ex.given.is_empty() {
+        return Ok(Instance::default());
+    }
+    let constraints = ex
+        .constraints
+        .iter()
+        .map(|c| {
+            defs.formula(c)
+                .map_err(|e| DrawError::Constraint(e.message))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    draw(
+        &ex.given,
+        &constraints,
+        env,
+        &Seed {
+            secret: student.secret,
+            student: student.id,
+            lesson: &lesson.id,
+            exercise: &ex.id,
+            variant,
+        },
+    )
+}
+
 /// Prepare `ex` (the exercise of `step`) with the params as in `env` (the values the
-/// student sees).
+/// student sees) and the exercise's own data `data`.
 pub fn prepare(
     lesson: &Lesson,
     step: &Step,
     defs: &Defs,
     ex: &Exercise,
     env: &Env,
+    data: &Instance,
     lang: &str,
 ) -> Result<Prepared, ExerciseError> {
+    let env = &data.env(env);
     let formula = |what: &str, f: &super::formula::Formula| {
         defs.formula(f).map_err(|error| ExerciseError::Formula {
             what: what.to_string(),
@@ -109,7 +158,7 @@ pub fn prepare(
         .map(|(i, r)| {
             Ok(FeedbackRule {
                 when: formula(&format!("feedback rule {}", i + 1), &r.when)?,
-                message: r.message.get(lang).to_string(),
+                message: data.render(r.message.get(lang), Written::Shown),
             })
         })
         .collect::<Result<Vec<_>, ExerciseError>>()?;

@@ -6,6 +6,7 @@ pub mod context;
 pub mod diagnostic;
 pub mod exercise;
 pub mod formula;
+pub mod given;
 pub mod invariants;
 pub mod json_schema;
 pub mod load;

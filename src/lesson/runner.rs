@@ -7,10 +7,14 @@ use crate::check::{Status, Verdict};
 
 use super::context::{Defs, default_values, param_env};
 use super::diagnostic::line_col;
-use super::exercise::prepare;
+use super::exercise::{SCRIPT_STUDENT, Student, instance, prepare};
+use super::given::Written;
 use super::load::Loaded;
 use super::locate::{Document, Key};
 use super::schema::{Expect, TestCase};
+
+/// How many variants `gimbal test` runs an exercise with its own data in.
+pub const VARIANTS_TESTED: u32 = 4;
 
 /// The result of one scripted test.
 #[derive(Debug, Clone, PartialEq)]
@@ -93,78 +97,115 @@ pub fn run(loaded: &Loaded) -> Vec<Outcome> {
     let mut out = Vec::new();
     for (si, step) in lesson.steps.iter().enumerate() {
         let Some(ex) = &step.exercise else { continue };
-        let prepared = match &defs {
-            Ok(d) => prepare(lesson, step, d, ex, &env, "en").map_err(|e| e.to_string()),
-            Err((name, msg)) => Err(format!("def '{name}': {msg}")),
+        // An exercise with its own data is tested in several variants: its tests are
+        // templates over the data, so each must hold in every one.
+        let variants = if ex.given.is_empty() {
+            1
+        } else {
+            VARIANTS_TESTED
         };
-        for (ti, t) in ex.tests.iter().enumerate() {
-            let at = [
-                Key::Name("steps"),
-                Key::Index(si),
-                Key::Name("exercise"),
-                Key::Name("tests"),
-                Key::Index(ti),
-                Key::Name("input"),
-            ];
-            let (line, col) = doc
-                .as_ref()
-                .and_then(|d| d.span(&at))
-                .map_or((0, 0), |r| line_col(text, r.start));
-            let mut o = Outcome {
-                path: loaded.source.path.clone(),
-                line,
-                col,
-                lesson: lesson.id.clone(),
-                step: step.id.clone(),
-                exercise: ex.id.clone(),
-                input: t.input.clone(),
-                expected: expectation(t),
-                got: "error".into(),
-                passed: false,
-                message: String::new(),
-                verdict: None,
-                time: Duration::ZERO,
+        for variant in 0..variants {
+            let data = match &defs {
+                Ok(d) => instance(
+                    lesson,
+                    d,
+                    ex,
+                    &env,
+                    Student {
+                        id: SCRIPT_STUDENT,
+                        secret: b"",
+                    },
+                    variant,
+                )
+                .map_err(|e| e.to_string()),
+                Err((name, msg)) => Err(format!("def '{name}': {msg}")),
             };
-            let start = Instant::now();
-            let judged = prepared.as_ref().map(|p| p.judge(&t.input));
-            o.time = start.elapsed();
-            match judged {
-                Err(e) => o.message = e.clone(),
-                Ok(Err(e)) => o.message = e.to_string(),
-                Ok(Ok(v)) => {
-                    o.got = described(t, &v);
-                    let mut problems = Vec::new();
-                    if v.status != status_of(t.expect) {
-                        problems.push(format!(
-                            "expected {}, got {}",
-                            status_of(t.expect).name(),
-                            v.status.name()
-                        ));
-                    }
-                    if let Some(d) = &t.diagnosis {
-                        let got = v.diagnosis.map(|d| d.code());
-                        if got != Some(d.as_str()) {
+            let prepared = match (&defs, &data) {
+                (Ok(d), Ok(data)) => {
+                    prepare(lesson, step, d, ex, &env, data, "en").map_err(|e| e.to_string())
+                }
+                (Err((name, msg)), _) => Err(format!("def '{name}': {msg}")),
+                (_, Err(e)) => Err(e.clone()),
+            };
+            let data = data.unwrap_or_default();
+            for (ti, t) in ex.tests.iter().enumerate() {
+                let t = &TestCase {
+                    input: data.render(&t.input, Written::Source),
+                    message: t.message.as_ref().map(|m| data.render(m, Written::Shown)),
+                    ..t.clone()
+                };
+                let at = [
+                    Key::Name("steps"),
+                    Key::Index(si),
+                    Key::Name("exercise"),
+                    Key::Name("tests"),
+                    Key::Index(ti),
+                    Key::Name("input"),
+                ];
+                let (line, col) = doc
+                    .as_ref()
+                    .and_then(|d| d.span(&at))
+                    .map_or((0, 0), |r| line_col(text, r.start));
+                let mut o = Outcome {
+                    path: loaded.source.path.clone(),
+                    line,
+                    col,
+                    lesson: lesson.id.clone(),
+                    step: step.id.clone(),
+                    exercise: ex.id.clone(),
+                    input: if variants > 1 {
+                        format!("{} (variant {variant})", t.input)
+                    } else {
+                        t.input.clone()
+                    },
+                    expected: expectation(t),
+                    got: "error".into(),
+                    passed: false,
+                    message: String::new(),
+                    verdict: None,
+                    time: Duration::ZERO,
+                };
+                let start = Instant::now();
+                let judged = prepared.as_ref().map(|p| p.judge(&t.input));
+                o.time = start.elapsed();
+                match judged {
+                    Err(e) => o.message = e.clone(),
+                    Ok(Err(e)) => o.message = e.to_string(),
+                    Ok(Ok(v)) => {
+                        o.got = described(t, &v);
+                        let mut problems = Vec::new();
+                        if v.status != status_of(t.expect) {
                             problems.push(format!(
-                                "expected diagnosis {d}, got {}",
-                                got.unwrap_or("none")
+                                "expected {}, got {}",
+                                status_of(t.expect).name(),
+                                v.status.name()
                             ));
                         }
+                        if let Some(d) = &t.diagnosis {
+                            let got = v.diagnosis.map(|d| d.code());
+                            if got != Some(d.as_str()) {
+                                problems.push(format!(
+                                    "expected diagnosis {d}, got {}",
+                                    got.unwrap_or("none")
+                                ));
+                            }
+                        }
+                        if let Some(m) = &t.message
+                            && !v.message.contains(m.as_str())
+                        {
+                            problems.push(format!("expected the message to contain {m:?}"));
+                        }
+                        o.passed = problems.is_empty();
+                        o.message = if o.passed {
+                            v.message.clone()
+                        } else {
+                            format!("{} (message: {})", problems.join("; "), v.message)
+                        };
+                        o.verdict = Some(v);
                     }
-                    if let Some(m) = &t.message
-                        && !v.message.contains(m.as_str())
-                    {
-                        problems.push(format!("expected the message to contain {m:?}"));
-                    }
-                    o.passed = problems.is_empty();
-                    o.message = if o.passed {
-                        v.message.clone()
-                    } else {
-                        format!("{} (message: {})", problems.join("; "), v.message)
-                    };
-                    o.verdict = Some(v);
                 }
+                out.push(o);
             }
-            out.push(o);
         }
     }
     out

@@ -44,6 +44,7 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 
 use super::formula::Formula;
+use super::given::GivenDef;
 use super::text::Text;
 use crate::math::interp_path::Method;
 
@@ -293,6 +294,15 @@ pub struct Exercise {
     /// For formula answers: the params and vars the formula is in (sampled when judging).
     #[serde(default)]
     pub variables: Vec<String>,
+    /// The exercise's own data, drawn per student and variant (see `lesson::given`): the
+    /// answer, feedback rules and tests may use these names, and the prompt, hints,
+    /// feedback and solution write them as `{name}`.
+    #[serde(default)]
+    pub given: BTreeMap<String, GivenDef>,
+    /// Conditions the given data must meet (`dot(u, [0, 0, 1]) < 0`): drawn again until
+    /// every one holds.
+    #[serde(default, rename = "where")]
+    pub constraints: Vec<Formula>,
     /// Functions the answer may not use, besides the ones the lesson and step teach (an
     /// answer that uses one is not graded, with a message naming it).
     #[serde(default)]

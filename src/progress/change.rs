@@ -49,6 +49,16 @@ pub(super) enum Change {
         lesson: String,
     },
     ResetAll,
+    /// A fresh variant of an exercise's data (format 2).
+    NewVariant {
+        lesson: String,
+        exercise: String,
+        at: Timestamp,
+    },
+    /// The file's student id, kept only if it has none yet (format 2).
+    Student {
+        id: String,
+    },
 }
 
 impl Change {
@@ -76,6 +86,12 @@ impl Change {
             Self::Finish { lesson, at } => progress.finish_lesson(lesson, *at),
             Self::ResetLesson { lesson } => progress.reset_lesson(lesson),
             Self::ResetAll => progress.reset_all(),
+            Self::NewVariant {
+                lesson,
+                exercise,
+                at,
+            } => progress.new_variant(lesson, exercise, *at),
+            Self::Student { id } => progress.set_student(id),
         }
     }
 }

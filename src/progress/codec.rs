@@ -15,7 +15,7 @@ use super::model::{LessonRecord, Progress};
 
 /// The newest `format_version` this build reads and the one it writes. A file with a
 /// higher one is kept aside, never overwritten.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 const HEADER: &str = "\
 # gimbal progress: where you are and how you did in each lesson.
@@ -34,6 +34,8 @@ const END_LINE: &str = "# end of gimbal progress";
 struct Document {
     #[serde(rename = "format_version")]
     _format_version: i64,
+    #[serde(default)]
+    student: Option<String>,
     #[serde(default)]
     last_lesson: Option<String>,
     #[serde(default)]
@@ -99,6 +101,7 @@ pub(super) fn decode(bytes: &[u8]) -> Decoded {
     }
     match toml::from_str::<Document>(text) {
         Ok(document) => Decoded::Progress(Progress {
+            student: document.student,
             last_lesson: document.last_lesson,
             lessons: document.lessons,
         }),
@@ -147,7 +150,7 @@ mod tests {
     fn round_trip() {
         let text = encoded(&sample());
         assert!(text.starts_with("# gimbal progress"));
-        assert!(text.contains("\nformat_version = 1\n"));
+        assert!(text.contains("\nformat_version = 2\n"));
         assert!(text.ends_with("# end of gimbal progress\n"));
         assert_eq!(decode(text.as_bytes()), Decoded::Progress(sample()));
     }

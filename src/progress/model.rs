@@ -15,6 +15,10 @@ use super::clock::Timestamp;
 /// (The file adds `format_version`; reading it is the codec's business.)
 #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
 pub struct Progress {
+    /// The student this file belongs to (format 2): set by the first session, then fixed,
+    /// so that every session of the file draws the same exercise data.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub student: Option<String>,
     /// The lesson whose position was set last: where "resume" goes.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub last_lesson: Option<String>,
@@ -67,6 +71,14 @@ pub struct ExerciseRecord {
     /// Time of the latest graded attempt.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub last_attempt: Option<Timestamp>,
+    /// The variant of the exercise's data the student works on (format 2): 0 at first,
+    /// one more for each fresh variant asked for (two sessions asking give two).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub variant: u32,
+}
+
+fn is_zero(n: &u32) -> bool {
+    *n == 0
 }
 
 /// Where a student stands in a lesson, as `gimbal list` shows it.
@@ -121,6 +133,25 @@ impl Progress {
     /// The record of one exercise, if it was touched.
     pub fn exercise(&self, lesson: &str, exercise: &str) -> Option<&ExerciseRecord> {
         self.lesson(lesson)?.exercises.get(exercise)
+    }
+
+    /// The variant of `exercise`'s data the student is on (0 when never asked for another).
+    pub fn variant(&self, lesson: &str, exercise: &str) -> u32 {
+        self.exercise(lesson, exercise).map_or(0, |r| r.variant)
+    }
+
+    /// A fresh variant of an exercise's data: the next one (the solved state stays).
+    pub fn new_variant(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
+        let record = self.exercise_mut(lesson, exercise, now);
+        record.variant = record.variant.saturating_add(1);
+    }
+
+    /// The file's student: the first one set stays (a second session's id does not
+    /// replace it).
+    pub fn set_student(&mut self, id: &str) {
+        if self.student.is_none() {
+            self.student = Some(id.to_string());
+        }
     }
 
     /// The step index to resume `lesson` at: 0 for a lesson not started.

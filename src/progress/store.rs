@@ -114,6 +114,22 @@ impl Store {
         });
     }
 
+    /// Records a fresh variant of an exercise's data (see [`Progress::new_variant`]).
+    pub fn new_variant(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
+        self.record(Change::NewVariant {
+            lesson: lesson.into(),
+            exercise: exercise.into(),
+            at: now,
+        });
+    }
+
+    /// Names the file's student, if it has none yet.
+    pub fn set_student(&mut self, id: &str) {
+        if self.view.student.is_none() {
+            self.record(Change::Student { id: id.into() });
+        }
+    }
+
     /// Records a solution shown (see [`Progress::record_reveal`]).
     pub fn record_reveal(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
         self.record(Change::Reveal {

@@ -62,6 +62,8 @@ pub enum Action {
     Answer,
     /// Show the next hint of the exercise.
     Hint,
+    /// A fresh variant of the exercise's data, to practise again (once it is solved).
+    NewVariant,
     /// Show the solution (allowed after the lesson's number of wrong attempts).
     Reveal,
     /// Scroll the value panel by entries.

@@ -15,6 +15,8 @@ use crate::expr::Value;
 use crate::expr::suggest::closest;
 use crate::lesson::answer_shown::answer_shows;
 use crate::lesson::context::default_values;
+use crate::lesson::exercise::{Student, instance};
+use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
 use crate::progress::{Store, Timestamp, Warning};
 
@@ -35,6 +37,10 @@ pub struct Config {
     pub fps: u32,
     /// The terminal's background: colours are chosen to read on it.
     pub background: Background,
+    /// The student the exercises' data are drawn for (`--student`, else the login name).
+    pub student: String,
+    /// The class secret mixed into those draws (empty when none is configured).
+    pub secret: Vec<u8>,
 }
 
 /// The screen under any overlay.
@@ -125,6 +131,10 @@ pub struct LessonView {
     pub previous: Vec<Option<Value>>,
     /// The exercise's answer entry, when the step has an exercise.
     pub answer: Option<Answer>,
+    /// The exercise's own data for this student (empty without `given`).
+    pub data: Instance,
+    /// Why the data could not be drawn, if they could not.
+    pub data_error: Option<String>,
     /// The live values (indices into the step's `show`) that equal the exercise's answer
     /// as a formula: hidden while it is open (see `lesson::answer_shown`).
     pub answer_shows: Vec<usize>,
@@ -280,7 +290,13 @@ impl App {
 
 impl LessonView {
     /// `course` open at `step` with the params at their starting values.
-    pub fn open(course_index: usize, course: &Course, step: usize, store: &Store) -> Self {
+    pub fn open(
+        course_index: usize,
+        course: &Course,
+        step: usize,
+        store: &Store,
+        student: Student<'_>,
+    ) -> Self {
         let step = step.min(course.lesson.steps.len().saturating_sub(1));
         let mut view = LessonView {
             course: course_index,
@@ -299,15 +315,23 @@ impl LessonView {
             previous: Vec::new(),
             answer: None,
             answer_shows: Vec::new(),
+            data: Instance::default(),
+            data_error: None,
             values_scroll: 0,
             prose_scroll: 0,
         };
-        view.enter_step(course, step, store);
+        view.enter_step(course, step, store, student);
         view
     }
 
     /// Moves to `step`: recomputes what it shows and starts a fresh answer.
-    pub fn enter_step(&mut self, course: &Course, step: usize, store: &Store) {
+    pub fn enter_step(
+        &mut self,
+        course: &Course,
+        step: usize,
+        store: &Store,
+        student: Student<'_>,
+    ) {
         self.step = step;
         self.param = 0;
         self.focus = Focus::Params;
@@ -342,6 +366,22 @@ impl LessonView {
                 unsolved = !answer.solved;
                 answer
             });
+        let drawn = match (
+            &course.defs,
+            self.step_of(course).and_then(|s| s.exercise.as_ref()),
+        ) {
+            (Ok(defs), Some(ex)) => {
+                let env = crate::lesson::context::param_env(&course.lesson.params, &self.values);
+                let variant = store.progress().variant(&course.lesson.id, &ex.id);
+                instance(&course.lesson, defs, ex, &env, student, variant)
+                    .map_err(|e| e.to_string())
+            }
+            _ => Ok(Instance::default()),
+        };
+        (self.data, self.data_error) = match drawn {
+            Ok(d) => (d, None),
+            Err(e) => (Instance::default(), Some(e)),
+        };
         self.answer_shows = match (&course.defs, self.step_of(course)) {
             (Ok(defs), Some(s)) => answer_shows(&course.lesson, defs, s),
             _ => Vec::new(),

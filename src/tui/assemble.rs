@@ -6,6 +6,7 @@ use super::app::{App, Config};
 use super::caps::Caps;
 use super::course::load;
 use super::explorer::clock::clamp_fps;
+use crate::lesson::exercise::SCRIPT_STUDENT;
 use crate::progress::{Store, now};
 
 /// The configuration for drawing with `caps`, stamping events with the system clock,
@@ -19,13 +20,37 @@ pub fn config(caps: &Caps, fps: u32) -> Config {
         clock: now,
         fps: clamp_fps(fps),
         background: caps.background,
+        student: SCRIPT_STUDENT.to_string(),
+        secret: Vec::new(),
     }
 }
 
 /// The app over the lessons in `lessons` (the shipped ones when `None`) and the
-/// progress kept at `progress`. Fails only when the progress file cannot be used.
-pub fn open(lessons: Option<&Path>, progress: PathBuf, config: Config) -> Result<App, String> {
+/// progress kept at `progress`, for `student` (the one asked for, else `config.student`).
+/// A file names its student once; after that its id wins, and asking for another one is
+/// refused. Fails when the progress file cannot be used.
+pub fn open(
+    lessons: Option<&Path>,
+    progress: PathBuf,
+    mut config: Config,
+    student: Option<&str>,
+) -> Result<App, String> {
     let (courses, errors) = load(lessons);
-    let (store, warning) = Store::open(progress).map_err(|e| e.to_string())?;
+    let (mut store, warning) = Store::open(progress).map_err(|e| e.to_string())?;
+    match (store.progress().student.clone(), student) {
+        (Some(owner), Some(asked)) if owner != asked => {
+            return Err(format!(
+                "{} is the progress of student '{owner}', not '{asked}': use your own file (--progress), or leave out --student",
+                store.path().display()
+            ));
+        }
+        (Some(owner), _) => config.student = owner,
+        (None, asked) => {
+            if let Some(asked) = asked {
+                config.student = asked.to_string();
+            }
+            store.set_student(&config.student);
+        }
+    }
     Ok(App::new(courses, errors, store, warning, config))
 }

@@ -245,6 +245,11 @@ const LESSON: &[Binding] = &[
     ),
     bind(&[ch('t')], Action::Hint, "next hint (tip)"),
     bind(
+        &[ctrl('n')],
+        Action::NewVariant,
+        "new numbers to practise again (once solved)",
+    ),
+    bind(
         &[ch('S')],
         Action::Reveal,
         "show the solution (after enough tries)",
@@ -472,6 +477,11 @@ const ANSWER: &[Binding] = &[
         &[ctrl('s')],
         Action::Reveal,
         "show the solution (after enough tries)",
+    ),
+    bind(
+        &[ctrl('n')],
+        Action::NewVariant,
+        "new numbers to practise again (once solved)",
     ),
     bind(
         &[key(PageDown)],

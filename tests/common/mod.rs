@@ -44,6 +44,8 @@ pub fn config() -> Config {
         clock,
         fps: 30,
         background: Background::Dark,
+        student: "replay".into(),
+        secret: Vec::new(),
     }
 }
 

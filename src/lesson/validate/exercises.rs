@@ -25,6 +25,64 @@ impl Checker<'_> {
     }
 
     pub(super) fn exercise(&mut self, step: &Step, ex: &Exercise) {
+        self.given = ex.given.keys().cloned().collect();
+        self.data = self.draw_data(step, ex);
+        self.exercise_checks(step, ex);
+        self.given.clear();
+        self.data.clear();
+    }
+
+    /// The exercise's data for a few students and variants (checked to be drawable: a
+    /// given that clashes with a lesson name, or constraints that cannot be met, are errors).
+    fn draw_data(&mut self, step: &Step, ex: &Exercise) -> Vec<crate::lesson::given::Instance> {
+        if ex.given.is_empty() {
+            return Vec::new();
+        }
+        let what = format!("step '{}' exercise '{}'", step.id, ex.id);
+        let l = self.lesson;
+        for name in ex.given.keys() {
+            if l.params.iter().any(|p| &p.name == name)
+                || l.vars.contains_key(name)
+                || self.defs.contains(name)
+            {
+                self.text_error(
+                    name,
+                    format!("{what}: given '{name}' is also a param, var or def of the lesson"),
+                );
+            }
+        }
+        for c in &ex.constraints {
+            self.known_names(c, &format!("{what} where"), false);
+        }
+        let env = crate::lesson::context::param_env(
+            &l.params,
+            &crate::lesson::context::default_values(l),
+        );
+        let mut out = Vec::new();
+        for (i, student) in ["check-a", "check-b", "check-c", "check-d", "check-e"]
+            .iter()
+            .enumerate()
+        {
+            let whom = crate::lesson::exercise::Student {
+                id: student,
+                secret: b"",
+            };
+            match crate::lesson::exercise::instance(l, &self.defs, ex, &env, whom, i as u32) {
+                Ok(d) => out.push(d),
+                Err(e) => {
+                    let anchor = ex
+                        .constraints
+                        .first()
+                        .map_or_else(|| "given".to_string(), |c| c.text.clone());
+                    self.text_error(&anchor, format!("{what}: {e}"));
+                    return Vec::new();
+                }
+            }
+        }
+        out
+    }
+
+    fn exercise_checks(&mut self, step: &Step, ex: &Exercise) {
         let sid = &step.id;
         let what = format!("step '{sid}' exercise '{}'", ex.id);
         self.text(&ex.prompt, &format!("{what} prompt"));
@@ -108,10 +166,11 @@ impl Checker<'_> {
         // What an exercise refuses, a test shows refused: one input that uses a forbidden
         // function and expects "not graded" (invalid).
         let banned = forbidden(self.lesson, step, ex);
+        let data = self.data.first().cloned().unwrap_or_default();
         let shows_refusal = ex.tests.iter().any(|t| {
+            let input = data.render(&t.input, crate::lesson::given::Written::Source);
             t.expect == crate::lesson::schema::Expect::Invalid
-                && crate::expr::parse(&t.input)
-                    .is_ok_and(|e| !forbidden_uses(&e, &banned).is_empty())
+                && crate::expr::parse(&input).is_ok_and(|e| !forbidden_uses(&e, &banned).is_empty())
         });
         if !banned.is_empty() && !shows_refusal {
             self.formula_error(

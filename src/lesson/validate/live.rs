@@ -25,7 +25,13 @@ impl Checker<'_> {
                 .into_iter()
                 .skip(2 * params.len()),
         );
-        envs
+        if self.data.is_empty() {
+            return envs;
+        }
+        // An exercise's formulas see its data too: each sample with each drawn variant.
+        envs.iter()
+            .flat_map(|e| self.data.iter().map(move |d| d.env(e)))
+            .collect()
     }
 
     /// A live expression: known names, evaluates everywhere to an accepted type.

@@ -109,6 +109,10 @@ struct Checker<'a> {
     /// Whether scripted tests that fail, or cannot be judged, are problems of the lesson
     /// (`gimbal check`), or left to the caller (`gimbal test` reports them as tests).
     report_tests: bool,
+    /// While an exercise is checked: its given names, and data drawn for a few students,
+    /// which its formulas are evaluated with.
+    given: Vec<String>,
+    data: Vec<crate::lesson::given::Instance>,
 }
 
 /// Check one lesson.
@@ -147,6 +151,8 @@ fn check_lesson_with(loaded: &Loaded, report_tests: bool) -> Vec<Diagnostic> {
         evaluate: false,
         broken: BTreeSet::new(),
         report_tests,
+        given: Vec::new(),
+        data: Vec::new(),
     };
     c.walk();
     if c.out.is_empty() {

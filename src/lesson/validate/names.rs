@@ -90,6 +90,7 @@ impl Checker<'_> {
             let is_param = l.params.iter().any(|p| p.name == name);
             let is_var = l.vars.contains_key(&name);
             if is_param
+                || self.given.contains(&name)
                 || self.defs.contains(&name)
                 || CONSTANTS.contains(&name.as_str())
                 || (vars_allowed && is_var)

@@ -88,7 +88,7 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     answers.push(&text);
     let env = param_env(&course.lesson.params, &view.values);
     let judged = match &course.defs {
-        Ok(defs) => prepare(&course.lesson, step, defs, ex, &env, &lang)
+        Ok(defs) => prepare(&course.lesson, step, defs, ex, &env, &view.data, &lang)
             .and_then(|p| p.judge(&text))
             .map_err(|e| e.to_string()),
         Err(e) => Err(e.clone()),

@@ -19,6 +19,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     if view.focus == Focus::Answer {
         match action {
             Action::Step(by) => step(app, by, fx),
+            Action::NewVariant => new_variant(app, fx),
             Action::Focus(forward) => cycle_focus(app, forward),
             action => answer::update(app, action, fx),
         }
@@ -75,6 +76,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             answer::update(app, Action::Paste(text), fx);
         }
         Action::Hint => answer::hint(app, fx),
+        Action::NewVariant => new_variant(app, fx),
         Action::Reveal => answer::reveal(app, fx),
         Action::ScrollValues(by) => {
             view.values_scroll = moved(view.values_scroll, by, view.live.values.len());
@@ -88,6 +90,62 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             }
         }
     }
+}
+
+/// Fresh data for the open exercise, once it is solved or its solution shown: the next
+/// variant, recorded (the solved state stays), with the answer box cleared.
+fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
+    let now = app.now();
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    let Some(ex) = view.step_of(course).and_then(|s| s.exercise.as_ref()) else {
+        tell(app, "This step has no exercise.");
+        return;
+    };
+    if ex.given.is_empty() {
+        tell(
+            app,
+            "This exercise has the same data for everyone: there is no other variant.",
+        );
+        return;
+    }
+    let done = view
+        .answer
+        .as_ref()
+        .is_some_and(|a| a.solved || a.solution_shown);
+    if !done {
+        tell(
+            app,
+            "Solve this one first (or see its solution); then Ctrl-N gives new numbers.",
+        );
+        return;
+    }
+    let (lesson, exercise, step) = (course.lesson.id.clone(), ex.id.clone(), view.step);
+    app.store.new_variant(&lesson, &exercise, now);
+    fx.push(Effect::Save);
+    let student = crate::lesson::exercise::Student {
+        id: &app.config.student,
+        secret: &app.config.secret,
+    };
+    view.enter_step(course, step, &app.store, student);
+    view.focus = Focus::Answer;
+    // The new numbers are practice: their answer hides again until they are solved.
+    if let Some(a) = &mut view.answer {
+        a.solved = false;
+        a.solution_shown = false;
+    }
+    let variant = app.store.progress().variant(&lesson, &exercise);
+    tell(
+        app,
+        format!(
+            "New numbers (variant {}): the exercise stays solved.",
+            variant + 1
+        ),
+    );
 }
 
 /// The next (or previous) panel to take the keys: answer → parameters → explorer → camera.
@@ -189,7 +247,11 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
         return;
     }
     let target = moved(view.step, by, steps);
-    view.enter_step(course, target, &app.store);
+    let student = crate::lesson::exercise::Student {
+        id: &app.config.student,
+        secret: &app.config.secret,
+    };
+    view.enter_step(course, target, &app.store, student);
     app.store
         .set_position(&id, u32::try_from(target).unwrap_or(0), now);
     fx.push(Effect::Save);

@@ -1,6 +1,7 @@
 //! The lesson map: choosing, opening and resetting lessons.
 
 use super::{moved, tell};
+use crate::lesson::exercise::Student;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, LessonView, Screen};
 
@@ -70,7 +71,11 @@ pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect
     let Some(course) = app.courses.get(index) else {
         return;
     };
-    let view = LessonView::open(index, course, step, &app.store);
+    let student = Student {
+        id: &app.config.student,
+        secret: &app.config.secret,
+    };
+    let view = LessonView::open(index, course, step, &app.store, student);
     let id = course.lesson.id.clone();
     let now = app.now();
     app.store

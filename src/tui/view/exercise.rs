@@ -12,6 +12,7 @@ use super::theme::Theme;
 use super::wrap::wrap_plain;
 use crate::check::{Status, Verdict};
 use crate::expr::parse;
+use crate::lesson::given::{Instance, Written};
 use crate::lesson::schema::Exercise;
 use crate::progress::ExerciseRecord;
 use crate::tui::answer::{Answer, Grid, Interpretation};
@@ -44,6 +45,8 @@ pub struct Input<'a> {
     pub focused: bool,
     /// The language of the lesson's texts.
     pub lang: &'a str,
+    /// The exercise's own data, which its texts are templates over.
+    pub data: &'a Instance,
 }
 
 /// The exercise of the open step, if any, with what the panel needs.
@@ -61,6 +64,7 @@ pub fn input<'a>(
         record,
         focused: view.focus == Focus::Answer,
         lang,
+        data: &view.data,
     })
 }
 
@@ -69,7 +73,10 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
     let w = usize::from(width.max(1));
     let a = inp.answer;
     let mut lines = wrap_plain(
-        &theme.text(inp.exercise.prompt.get(inp.lang)),
+        &theme.text(
+            &inp.data
+                .render(inp.exercise.prompt.get(inp.lang), Written::Shown),
+        ),
         theme.plain(),
         w,
     );
@@ -115,7 +122,7 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
             "Hint {}/{}: {}",
             i + 1,
             inp.exercise.hints.len(),
-            theme.text(hint.get(inp.lang))
+            theme.text(&inp.data.render(hint.get(inp.lang), Written::Shown))
         );
         lines.extend(wrap_plain(&text, theme.hint(), w));
     }
@@ -355,7 +362,10 @@ fn solution(inp: &Input<'_>, theme: &Theme, width: usize) -> Vec<Line<'static>> 
     );
     let mut text = format!("Solution: {shown}");
     if let Some(s) = &inp.exercise.solution {
-        text.push_str(&format!(" — {}", s.get(inp.lang)));
+        text.push_str(&format!(
+            " — {}",
+            inp.data.render(s.get(inp.lang), Written::Shown)
+        ));
     }
     wrap_plain(
         &theme.text(&text),
