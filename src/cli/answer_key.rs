@@ -78,7 +78,8 @@ fn key(lessons: Option<&Path>, args: &KeyArgs<'_>) -> Result<(), String> {
         id: student,
         secret: &args.whom.secret,
     };
-    let data = instance(lesson, defs, ex, &env, whom, args.variant).map_err(|e| e.to_string())?;
+    let drawn = instance(lesson, defs, ex, &env, whom, args.variant).map_err(|e| e.to_string())?;
+    let data = drawn.with_params(&lesson.params, &shown);
     let prepared = prepare(lesson, step, defs, ex, &env, &data, "en").map_err(|e| e.to_string())?;
     let prompt = data.render(ex.prompt.en(), Written::Shown);
     let formula = print(&prepared.expected);
@@ -92,7 +93,7 @@ fn key(lessons: Option<&Path>, args: &KeyArgs<'_>) -> Result<(), String> {
         Kind::Rotation => "rotation",
     };
     if args.json {
-        let given: serde_json::Map<String, serde_json::Value> = data
+        let given: serde_json::Map<String, serde_json::Value> = drawn
             .values
             .iter()
             .map(|(n, d)| (n.clone(), d.value.to_json()))
@@ -115,7 +116,7 @@ fn key(lessons: Option<&Path>, args: &KeyArgs<'_>) -> Result<(), String> {
             lesson.id, ex.id, args.variant
         ));
         say(format!("prompt: {prompt}"));
-        for (n, d) in &data.values {
+        for (n, d) in &drawn.values {
             say(format!("given {n} = {}", d.shown));
         }
         say(format!("kind: {kind}"));

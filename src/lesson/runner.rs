@@ -122,12 +122,15 @@ pub fn run(loaded: &Loaded) -> Vec<Outcome> {
             };
             let prepared = match (&defs, &data) {
                 (Ok(d), Ok(data)) => {
-                    prepare(lesson, step, d, ex, &env, data, "en").map_err(|e| e.to_string())
+                    let data = data.with_params(&lesson.params, &default_values(lesson));
+                    prepare(lesson, step, d, ex, &env, &data, "en").map_err(|e| e.to_string())
                 }
                 (Err((name, msg)), _) => Err(format!("def '{name}': {msg}")),
                 (_, Err(e)) => Err(e.clone()),
             };
-            let data = data.unwrap_or_default();
+            let data = data
+                .unwrap_or_default()
+                .with_params(&lesson.params, &default_values(lesson));
             for (ti, t) in ex.tests.iter().enumerate() {
                 let t = &TestCase {
                     input: data.render(&t.input, Written::Source),

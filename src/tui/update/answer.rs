@@ -88,9 +88,17 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     answers.push(&text);
     let env = param_env(&course.lesson.params, &view.values);
     let judged = match &course.defs {
-        Ok(defs) => prepare(&course.lesson, step, defs, ex, &env, &view.data, &lang)
-            .and_then(|p| p.judge(&text))
-            .map_err(|e| e.to_string()),
+        Ok(defs) => prepare(
+            &course.lesson,
+            step,
+            defs,
+            ex,
+            &env,
+            &view.data.with_params(&course.lesson.params, &view.values),
+            &lang,
+        )
+        .and_then(|p| p.judge(&text))
+        .map_err(|e| e.to_string()),
         Err(e) => Err(e.clone()),
     };
     let verdict = judged.unwrap_or_else(|e| {

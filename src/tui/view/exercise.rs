@@ -45,8 +45,9 @@ pub struct Input<'a> {
     pub focused: bool,
     /// The language of the lesson's texts.
     pub lang: &'a str,
-    /// The exercise's own data, which its texts are templates over.
-    pub data: &'a Instance,
+    /// The exercise's own data and the params' current values, which its texts are
+    /// templates over.
+    pub data: Instance,
 }
 
 /// The exercise of the open step, if any, with what the panel needs.
@@ -64,7 +65,7 @@ pub fn input<'a>(
         record,
         focused: view.focus == Focus::Answer,
         lang,
-        data: &view.data,
+        data: view.data.with_params(&course.lesson.params, &view.values),
     })
 }
 
