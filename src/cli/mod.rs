@@ -2,6 +2,7 @@
 //! done by the layers below.
 
 mod args;
+mod confirm;
 mod evaluate;
 mod judging;
 mod lessons;
@@ -94,17 +95,26 @@ pub enum Command {
     },
     /// Print the JSON Schema of the lesson format (the repository keeps it in lesson.schema.json).
     Schema,
-    /// Print every lesson with your progress: status, steps done, score.
+    /// Print every lesson with your progress: status, steps done, score (read only: the
+    /// progress file is never changed; an unusable one is reported with exit 1).
     List {
+        /// Text (aligned columns; warnings on stderr), or JSON on stdout: an object per
+        /// lesson and a `warnings` array.
+        #[arg(long, value_enum, default_value_t = ListFormat::Text)]
+        format: ListFormat,
         #[command(flatten)]
         lessons: LessonsArg,
         #[command(flatten)]
         progress: ProgressArg,
     },
-    /// Forget the progress of one lesson, or of all lessons (asks nothing).
+    /// Forget the progress of one lesson (at once), or of all lessons (asks first on a
+    /// terminal; without one it needs --yes). Keeps a copy of the file as FILE.bak first.
     Reset {
         /// The lesson id (default: all lessons).
         id: Option<String>,
+        /// Reset all lessons without asking (needed without a terminal).
+        #[arg(long, short)]
+        yes: bool,
         #[command(flatten)]
         lessons: LessonsArg,
         #[command(flatten)]
@@ -143,6 +153,12 @@ pub enum KindArg {
     Value,
     Formula,
     Rotation,
+}
+
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ListFormat {
+    Text,
+    Json,
 }
 
 #[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -195,17 +211,25 @@ pub fn run(cli: Cli) -> ExitCode {
             put(crate::lesson::json_schema::lesson_schema());
             ExitCode::SUCCESS
         }
-        Some(Command::List { lessons, progress }) => {
-            tutor::list(lessons.or(top.0).as_deref(), progress.or(top.1).as_deref())
-        }
+        Some(Command::List {
+            format,
+            lessons,
+            progress,
+        }) => tutor::list(
+            lessons.or(top.0).as_deref(),
+            progress.or(top.1).as_deref(),
+            format,
+        ),
         Some(Command::Reset {
             id,
+            yes,
             lessons,
             progress,
         }) => tutor::reset(
             lessons.or(top.0).as_deref(),
             progress.or(top.1).as_deref(),
             id.as_deref(),
+            yes,
         ),
         Some(Command::Replay {
             size,

@@ -5,10 +5,12 @@ use std::io::{self, Read};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use super::ListFormat;
+use super::confirm::{self, Answer};
 use super::output::{say, warn};
 use crate::expr::suggest::closest;
 use crate::printable;
-use crate::progress::{Store, locate, read, summary};
+use crate::progress::{Store, back_up, locate, read, summarize, summary_lines};
 use crate::tui::caps::{Background, Caps};
 use crate::tui::course::load;
 use crate::tui::{assemble, keysyntax, replay, runtime};
@@ -47,38 +49,90 @@ pub fn tutor(
     }
 }
 
-/// `gimbal list`: every lesson with the student's status, steps and score.
-pub fn list(lessons: Option<&Path>, progress: Option<&Path>) -> ExitCode {
+/// `gimbal list`: every lesson with the student's status, steps and score. It only
+/// reads: no lock, no rename, nothing written beside the file; an unusable file is
+/// reported with its reason and exit 1. Entries of the file that the loaded lessons do
+/// not have are not counted and are named in warnings (on stderr for text, in the
+/// `warnings` array for JSON, with the lesson files that could not be loaded).
+pub fn list(lessons: Option<&Path>, progress: Option<&Path>, format: ListFormat) -> ExitCode {
     let path = match progress_path(progress) {
         Ok(p) => p,
         Err(code) => return code,
     };
     let (courses, errors) = load(lessons);
-    for e in &errors {
-        warn(format!("gimbal: {e}"));
-    }
     let progress = match read(&path) {
         Ok(progress) => progress,
         Err(e) => {
-            warn(format!("gimbal: {e}"));
+            for e in &errors {
+                warn(format!("gimbal: {e}"));
+            }
+            warn(format!("gimbal list: {e}"));
             return ExitCode::FAILURE;
         }
     };
     let outlines: Vec<_> = courses.iter().map(|c| c.outline("en")).collect();
-    say(format!("progress file: {}", path.display()));
-    // One row per lesson: a line break in a title cannot forge another row.
-    for line in summary(&progress, &outlines) {
-        say(printable::line(&line));
+    let summary = summarize(&progress, &outlines);
+    match format {
+        ListFormat::Text => {
+            for e in &errors {
+                warn(format!("gimbal: {e}"));
+            }
+            say(format!("progress file: {}", path.display()));
+            // One row per lesson: a line break in a title cannot forge another row.
+            for line in summary_lines(&summary) {
+                say(printable::line(&line));
+            }
+            for w in &summary.warnings {
+                warn(format!("gimbal list: {}", printable::line(w)));
+            }
+        }
+        ListFormat::Json => {
+            let warnings: Vec<&String> = errors.iter().chain(&summary.warnings).collect();
+            let report = serde_json::json!({
+                "progress_file": path.display().to_string(),
+                "lessons": summary.lessons,
+                "warnings": warnings,
+            });
+            say(serde_json::to_string_pretty(&report).unwrap_or_default());
+        }
     }
     ExitCode::SUCCESS
 }
 
-/// `gimbal reset [ID]`: forget one lesson's progress, or all of it.
-pub fn reset(lessons: Option<&Path>, progress: Option<&Path>, id: Option<&str>) -> ExitCode {
+/// `gimbal reset [ID]`: forget one lesson's progress (at once), or all of it (after a
+/// yes at the terminal, or `--yes`; without a terminal and without `--yes` it refuses
+/// with exit 2 and changes nothing). Before the reset the file is copied to
+/// `FILE.bak`, and the command says so.
+pub fn reset(
+    lessons: Option<&Path>,
+    progress: Option<&Path>,
+    id: Option<&str>,
+    yes: bool,
+) -> ExitCode {
     let path = match progress_path(progress) {
         Ok(p) => p,
         Err(code) => return code,
     };
+    if id.is_none() && !yes {
+        let question = format!(
+            "Forget all progress in {}? (a copy is kept as {}.bak) [y/N]",
+            path.display(),
+            path.display()
+        );
+        match confirm::ask(&question) {
+            Answer::Yes => {}
+            Answer::No => {
+                say("nothing was reset");
+                return ExitCode::FAILURE;
+            }
+            Answer::NoTerminal => {
+                warn(
+                    "gimbal reset: forgetting all progress needs a yes, and standard input is                      not a terminal to ask on; nothing was reset (run `gimbal reset --yes` to                      reset all lessons, or `gimbal reset ID` for one)",
+                );
+                return ExitCode::from(2);
+            }
+        }
+    }
     let (mut store, warning) = match Store::open(&path) {
         Ok(s) => s,
         Err(e) => {
@@ -89,25 +143,36 @@ pub fn reset(lessons: Option<&Path>, progress: Option<&Path>, id: Option<&str>) 
     if let Some(w) = warning {
         warn(format!("gimbal: {w}"));
     }
-    match id {
-        Some(id) => {
-            let (courses, _) = load(lessons);
-            let known =
-                courses.iter().any(|c| c.lesson.id == id) || store.progress().lesson(id).is_some();
-            if !known {
-                let ids = courses.iter().map(|c| c.lesson.id.as_str());
-                match closest(id, ids) {
-                    Some(c) => warn(format!(
-                        "gimbal reset: there is no lesson '{id}'; did you mean '{c}'?"
-                    )),
-                    None => warn(format!(
-                        "gimbal reset: there is no lesson '{id}' (gimbal list shows them)"
-                    )),
-                }
-                return ExitCode::from(2);
+    if let Some(id) = id {
+        let (courses, _) = load(lessons);
+        let known =
+            courses.iter().any(|c| c.lesson.id == id) || store.progress().lesson(id).is_some();
+        if !known {
+            let ids = courses.iter().map(|c| c.lesson.id.as_str());
+            match closest(id, ids) {
+                Some(c) => warn(format!(
+                    "gimbal reset: there is no lesson '{id}'; did you mean '{c}'?"
+                )),
+                None => warn(format!(
+                    "gimbal reset: there is no lesson '{id}' (gimbal list shows them)"
+                )),
             }
-            store.reset_lesson(id);
+            return ExitCode::from(2);
         }
+    }
+    match back_up(&path) {
+        Ok(Some(backup)) => say(format!(
+            "kept a copy of the progress before the reset in {}",
+            backup.display()
+        )),
+        Ok(None) => {}
+        Err(e) => {
+            warn(format!("gimbal reset: no backup could be made, so nothing was reset: {e}"));
+            return ExitCode::FAILURE;
+        }
+    }
+    match id {
+        Some(id) => store.reset_lesson(id),
         None => store.reset_all(),
     }
     match store.save() {

@@ -69,6 +69,7 @@
 
 mod aside;
 mod atomic;
+mod backup;
 mod change;
 mod clock;
 mod codec;
@@ -82,6 +83,7 @@ mod path;
 mod store;
 mod summary;
 
+pub use backup::back_up;
 pub use clock::{Timestamp, now};
 pub use codec::FORMAT_VERSION;
 pub use error::{Error, Warning};
@@ -89,4 +91,7 @@ pub use load::{MAX_PROGRESS_BYTES, read};
 pub use model::{ExerciseRecord, LessonRecord, LessonStatus, Progress, Score};
 pub use path::{ENV_VAR, default_path, locate, resolve_path};
 pub use store::Store;
-pub use summary::{LessonOutline, summary};
+pub use summary::{
+    LessonOutline, LessonSummary, ResumeStep, ScoreCount, StepCount, Summary, summarize,
+    summary_lines,
+};

@@ -48,8 +48,10 @@ impl Course {
         LessonOutline {
             id: &self.lesson.id,
             title: self.title(lang),
-            exercises: self.exercises(),
-            steps: u32::try_from(self.lesson.steps.len()).unwrap_or(u32::MAX),
+            steps: self.lesson.steps.iter().map(|s| s.id.as_str()).collect(),
+            exercises: (self.lesson.steps.iter())
+                .filter_map(|s| Some(s.exercise.as_ref()?.id.as_str()))
+                .collect(),
         }
     }
 }
