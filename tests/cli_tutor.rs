@@ -200,7 +200,7 @@ fn list_and_reset_use_the_progress_file() {
     assert!(text(&run(&["list"], "").stdout).contains("not started"));
 
     run(&["replay", "--keys", "-"], "Enter");
-    let out = run(&["reset"], "");
+    let out = run(&["reset", "--yes"], "");
     assert!(out.status.success());
     assert!(text(&out.stdout).contains("reset all progress"));
     assert!(text(&run(&["list"], "").stdout).contains("not started"));

@@ -5,12 +5,14 @@ use std::io::{self, Read};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
+use serde::Serialize;
+
 use super::ListFormat;
 use super::confirm::{self, Answer};
 use super::output::{say, warn};
 use crate::expr::suggest::closest;
 use crate::printable;
-use crate::progress::{Store, back_up, locate, read, summarize, summary_lines};
+use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines};
 use crate::tui::caps::{Background, Caps};
 use crate::tui::course::load;
 use crate::tui::{assemble, keysyntax, replay, runtime};
@@ -47,6 +49,18 @@ pub fn tutor(
             ExitCode::FAILURE
         }
     }
+}
+
+/// The JSON of `gimbal list --format json`.
+#[derive(Serialize)]
+struct ListReport<'a> {
+    /// The progress file read.
+    progress_file: String,
+    /// One object per loaded lesson, in their order.
+    lessons: &'a [LessonSummary],
+    /// The lesson files that could not be loaded, then the file's entries that were
+    /// ignored because the loaded lessons do not have them.
+    warnings: Vec<&'a String>,
 }
 
 /// `gimbal list`: every lesson with the student's status, steps and score. It only
@@ -87,12 +101,11 @@ pub fn list(lessons: Option<&Path>, progress: Option<&Path>, format: ListFormat)
             }
         }
         ListFormat::Json => {
-            let warnings: Vec<&String> = errors.iter().chain(&summary.warnings).collect();
-            let report = serde_json::json!({
-                "progress_file": path.display().to_string(),
-                "lessons": summary.lessons,
-                "warnings": warnings,
-            });
+            let report = ListReport {
+                progress_file: path.display().to_string(),
+                lessons: &summary.lessons,
+                warnings: errors.iter().chain(&summary.warnings).collect(),
+            };
             say(serde_json::to_string_pretty(&report).unwrap_or_default());
         }
     }
@@ -127,7 +140,9 @@ pub fn reset(
             }
             Answer::NoTerminal => {
                 warn(
-                    "gimbal reset: forgetting all progress needs a yes, and standard input is                      not a terminal to ask on; nothing was reset (run `gimbal reset --yes` to                      reset all lessons, or `gimbal reset ID` for one)",
+                    "gimbal reset: forgetting all progress needs a yes, and standard input is \
+                     not a terminal to ask on; nothing was reset (run `gimbal reset --yes` to \
+                     reset all lessons, or `gimbal reset ID` for one)",
                 );
                 return ExitCode::from(2);
             }
@@ -167,7 +182,9 @@ pub fn reset(
         )),
         Ok(None) => {}
         Err(e) => {
-            warn(format!("gimbal reset: no backup could be made, so nothing was reset: {e}"));
+            warn(format!(
+                "gimbal reset: no backup could be made, so nothing was reset: {e}"
+            ));
             return ExitCode::FAILURE;
         }
     }

@@ -87,7 +87,10 @@ mod tests {
         std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o644)).expect("chmod");
         let backup = back_up(&path).ok().flatten().expect("a backup");
         assert_eq!(backup, dir.path().join("p.toml.bak"));
-        assert_eq!(std::fs::read_to_string(&backup).ok().as_deref(), Some("first"));
+        assert_eq!(
+            std::fs::read_to_string(&backup).ok().as_deref(),
+            Some("first")
+        );
         assert_eq!(mode(&backup), 0o600);
 
         // A link planted at the backup's name is replaced, not written through.
@@ -97,8 +100,14 @@ mod tests {
         std::os::unix::fs::symlink(&target, &backup).expect("a link");
         std::fs::write(&path, "second").expect("written");
         assert!(back_up(&path).is_ok_and(|b| b.is_some()));
-        assert_eq!(std::fs::read_to_string(&target).ok().as_deref(), Some("keep"));
-        assert_eq!(std::fs::read_to_string(&backup).ok().as_deref(), Some("second"));
+        assert_eq!(
+            std::fs::read_to_string(&target).ok().as_deref(),
+            Some("keep")
+        );
+        assert_eq!(
+            std::fs::read_to_string(&backup).ok().as_deref(),
+            Some("second")
+        );
         assert_eq!(mode(&backup), 0o600);
         let names: Vec<_> = std::fs::read_dir(dir.path())
             .into_iter()

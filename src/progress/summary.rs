@@ -122,11 +122,12 @@ fn lesson_summary(
         total: count(lesson.steps.iter()),
     };
     let exercises = |pick: fn(&ExerciseRecord) -> bool| {
-        count(lesson.exercises.iter().filter(|e| {
-            record
-                .and_then(|r| r.exercises.get(**e))
-                .is_some_and(pick)
-        }))
+        count(
+            lesson
+                .exercises
+                .iter()
+                .filter(|e| record.and_then(|r| r.exercises.get(**e)).is_some_and(pick)),
+        )
     };
     let status = match record {
         None => LessonStatus::NotStarted,
@@ -312,7 +313,13 @@ mod tests {
         let affine = &summary.lessons[0];
         assert_eq!(affine.status, LessonStatus::InProgress);
         assert_eq!(affine.steps, StepCount { done: 0, total: 3 });
-        assert_eq!(affine.score, ScoreCount { solved: 0, total: 2 });
+        assert_eq!(
+            affine.score,
+            ScoreCount {
+                solved: 0,
+                total: 2
+            }
+        );
         assert_eq!(affine.solutions_shown, 0);
         assert_eq!(
             affine.resume_step,
