@@ -145,7 +145,7 @@ fn reset_with_stdout_closed_resets_and_exits_quietly() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let path = dir.path().join("p.toml");
     let p = path.display().to_string();
-    let out = with_a_closed_pipe(command(&["--progress", &p, "reset"]), true);
+    let out = with_a_closed_pipe(command(&["--progress", &p, "reset", "--yes"]), true);
     assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
     assert_eq!(text(&out.stderr), "", "quietly");
     assert!(path.exists(), "the reset was saved");

@@ -184,11 +184,15 @@ fn a_fifo_or_a_device_at_the_progress_path_is_an_error_not_a_hang() {
     std::os::unix::fs::symlink("/dev/zero", &zero).expect("a link to /dev/zero");
     for (path, why) in [(&fifo, "a named pipe (FIFO)"), (&zero, "a device")] {
         let p = path.display().to_string();
-        for command in ["list", "reset"] {
-            let out = gimbal(&["--progress", &p, command], "");
-            assert_eq!(out.status.code(), Some(1), "{command}");
+        for command in [&["list"][..], &["reset", "--yes"]] {
+            let args: Vec<&str> = ["--progress", p.as_str()]
+                .into_iter()
+                .chain(command.iter().copied())
+                .collect();
+            let out = gimbal(&args, "");
+            assert_eq!(out.status.code(), Some(1), "{command:?}");
             let stderr = text(&out.stderr);
-            assert!(stderr.contains(why), "{command}: {stderr}");
+            assert!(stderr.contains(why), "{command:?}: {stderr}");
         }
         let out = gimbal(&["--progress", &p, "replay", "--keys", "-"], "");
         assert_eq!(out.status.code(), Some(1));

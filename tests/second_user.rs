@@ -66,7 +66,7 @@ fn mode(path: &Path) -> u32 {
 /// Progress written by `gimbal reset` as this student.
 fn my_progress(dir: &Path) -> PathBuf {
     let path = dir.join("progress.toml");
-    let out = gimbal(&["--progress", &path.display().to_string(), "reset"]);
+    let out = gimbal(&["--progress", &path.display().to_string(), "reset", "--yes"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     path
 }
@@ -101,7 +101,11 @@ fn progress_is_private_and_its_lock_cannot_be_taken_by_another_user() {
     // And this student's commands are not held up.
     let p = path.display().to_string();
     assert!(gimbal(&["--progress", &p, "list"]).status.success());
-    assert!(gimbal(&["--progress", &p, "reset"]).status.success());
+    assert!(
+        gimbal(&["--progress", &p, "reset", "--yes"])
+            .status
+            .success()
+    );
 }
 
 #[test]
@@ -111,7 +115,11 @@ fn a_save_keeps_the_mode_the_student_chose() {
     let p = path.display().to_string();
     for chosen in [0o400, 0o640] {
         fs::set_permissions(&path, fs::Permissions::from_mode(chosen)).expect("chmod");
-        assert!(gimbal(&["--progress", &p, "reset"]).status.success());
+        assert!(
+            gimbal(&["--progress", &p, "reset", "--yes"])
+                .status
+                .success()
+        );
         assert_eq!(mode(&path), chosen);
     }
 }
@@ -129,7 +137,7 @@ fn a_lock_file_planted_by_another_user_is_refused_by_name() {
     assert!(planted.status.success(), "{}", text(&planted.stderr));
 
     let p = path.display().to_string();
-    for args in [vec!["reset"], vec!["replay", "--keys", "-"]] {
+    for args in [vec!["reset", "--yes"], vec!["replay", "--keys", "-"]] {
         let mut all = vec!["--progress", p.as_str()];
         all.extend(&args);
         let out = gimbal(&all);
@@ -160,13 +168,17 @@ fn a_progress_file_planted_by_another_user_is_refused_by_name() {
     );
     assert!(planted.status.success(), "{}", text(&planted.stderr));
     let before = fs::read(&path).expect("planted");
-    for command in ["list", "reset"] {
-        let out = gimbal(&["--progress", &p, command]);
-        assert_eq!(out.status.code(), Some(1), "{command}");
+    for command in [&["list"][..], &["reset", "--yes"]] {
+        let args: Vec<&str> = ["--progress", p.as_str()]
+            .into_iter()
+            .chain(command.iter().copied())
+            .collect();
+        let out = gimbal(&args);
+        assert_eq!(out.status.code(), Some(1), "{command:?}");
         let stderr = text(&out.stderr);
         assert!(
             stderr.contains("progress.toml belongs to nobody (uid 65534), not to you"),
-            "{command}: {stderr}"
+            "{command:?}: {stderr}"
         );
     }
     assert_eq!(
@@ -196,7 +208,7 @@ fn a_planted_temporary_does_not_redirect_the_save() {
         assert!(out.status.success(), "{}", text(&out.stderr));
     }
     let p = path.display().to_string();
-    let out = gimbal(&["--progress", &p, "reset"]);
+    let out = gimbal(&["--progress", &p, "reset", "--yes"]);
     assert!(out.status.success(), "{}", text(&out.stderr));
     assert_eq!(fs::read_to_string(&notes).expect("notes"), "my own notes\n");
     let saved = fs::read_to_string(&path).expect("progress");
