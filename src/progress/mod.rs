@@ -64,6 +64,8 @@
 //! - **A busy lock loses nothing**: a session still opens a usable file (reading needs
 //!   no lock: saves replace the file in one rename), keeps its changes and tries again
 //!   at the next save; after one busy save the next ones wait only briefly.
+//! - **One copy before a reset**: [`back_up`] copies the file to `<file>.bak` (0600,
+//!   replacing the last copy) for `gimbal reset` to call before it forgets anything.
 //! - **Errors are values**: an unreadable or unwritable location is an [`Error`];
 //!   nothing in this layer panics on any file content.
 
