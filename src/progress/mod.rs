@@ -64,11 +64,14 @@
 //! - **A busy lock loses nothing**: a session still opens a usable file (reading needs
 //!   no lock: saves replace the file in one rename), keeps its changes and tries again
 //!   at the next save; after one busy save the next ones wait only briefly.
+//! - **One copy before a reset**: [`back_up`] copies the file to `<file>.bak` (0600,
+//!   replacing the last copy) for `gimbal reset` to call before it forgets anything.
 //! - **Errors are values**: an unreadable or unwritable location is an [`Error`];
 //!   nothing in this layer panics on any file content.
 
 mod aside;
 mod atomic;
+mod backup;
 mod change;
 mod clock;
 mod codec;
@@ -82,6 +85,7 @@ mod path;
 mod store;
 mod summary;
 
+pub use backup::back_up;
 pub use clock::{Timestamp, now};
 pub use codec::FORMAT_VERSION;
 pub use error::{Error, Warning};
@@ -89,4 +93,7 @@ pub use load::{MAX_PROGRESS_BYTES, read};
 pub use model::{ExerciseRecord, LessonRecord, LessonStatus, Progress, Score};
 pub use path::{ENV_VAR, default_path, locate, resolve_path};
 pub use store::Store;
-pub use summary::{LessonOutline, summary};
+pub use summary::{
+    LessonOutline, LessonSummary, ResumeStep, ScoreCount, StepCount, Summary, summarize,
+    summary_lines,
+};
