@@ -103,7 +103,8 @@ fn no_drawn_value_is_the_answer_of_an_open_exercise() {
             }
         }
     }
-    assert!(hidden >= 60, "only {hidden} values hidden of {checked}");
+    // 61 exercises showed their answer before any drew its own data; fewer do as more do.
+    assert!(hidden >= 40, "only {hidden} values hidden of {checked}");
     assert!(
         visible.is_empty(),
         "{} answers on screen:\n{}",
