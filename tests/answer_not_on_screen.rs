@@ -131,3 +131,22 @@ fn a_hidden_value_comes_back_once_the_exercise_is_solved() {
     common::keys(&mut b, "<open shear/matrix>");
     assert!(!common::screen(&b, 80, 24).contains("H_xy(θ) = ?"));
 }
+
+#[test]
+fn the_solution_shows_the_value_not_the_function_the_exercise_asks_to_build() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = app(&dir);
+    common::keys(&mut a, "<open shear/matrix>");
+    for wrong in ["2", "3", "4"] {
+        common::keys(
+            &mut a,
+            &format!(
+                "<C-u> \"[[1, {wrong}, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\" Enter"
+            ),
+        );
+    }
+    common::keys(&mut a, "<C-s>");
+    let screen = common::screen(&a, 120, 40);
+    assert!(screen.contains("Solution: [[1, 0.57735, 0, 0]"), "{screen}");
+    assert!(!screen.contains("shear_xy"), "{screen}");
+}

@@ -19,7 +19,7 @@ use crate::tui::answer::{Answer, Grid, Interpretation};
 use crate::tui::app::{Focus, LessonView, reveal_after};
 use crate::tui::course::Course;
 use crate::tui::editor::Editor;
-use crate::tui::formula::{bracket_pieces, inline};
+use crate::tui::formula::{Glyphs, bracket_pieces, inline};
 
 /// The panel's lines for a width, and where the text cursor goes (column, line).
 pub struct Panel {
@@ -33,8 +33,6 @@ pub struct Panel {
 
 /// Everything the panel draws from.
 pub struct Input<'a> {
-    /// The course the exercise is in.
-    pub course: &'a Course,
     /// The exercise.
     pub exercise: &'a Exercise,
     /// Its answer entry.
@@ -48,6 +46,10 @@ pub struct Input<'a> {
     /// The exercise's own data and the params' current values, which its texts are
     /// templates over.
     pub data: Instance,
+    /// The solution's answer as the student may write it: the value at the current data
+    /// and parameters for a value or rotation (the expected formula may use the very
+    /// function the exercise asks to build, or internal expressions), the formula otherwise.
+    pub answer_shown: Option<String>,
 }
 
 /// The exercise of the open step, if any, with what the panel needs.
@@ -57,15 +59,38 @@ pub fn input<'a>(
     record: Option<&'a ExerciseRecord>,
     lang: &'a str,
 ) -> Option<Input<'a>> {
-    let exercise = view.step_of(course)?.exercise.as_ref()?;
+    let step = view.step_of(course)?;
+    let exercise = step.exercise.as_ref()?;
+    let data = view.data.with_params(&course.lesson.params, &view.values);
+    let expected = course
+        .defs
+        .as_ref()
+        .ok()
+        .and_then(|d| d.formula(&exercise.answer).ok());
+    let answer_shown = expected.map(|e| {
+        let banned = crate::lesson::exercise::forbidden(&course.lesson, step, exercise);
+        let env = data.env(&crate::lesson::context::param_env(
+            &course.lesson.params,
+            &view.values,
+        ));
+        match (exercise.kind, crate::expr::eval(&e, &env)) {
+            (crate::lesson::schema::Kind::Formula, _) | (_, Err(_))
+                if crate::check::forbid::forbidden_uses(&e, &banned).is_empty() =>
+            {
+                inline(&e, Glyphs::Unicode)
+            }
+            (_, Ok(v)) => v.inline(),
+            (_, Err(_)) => "(see the lesson's derivation)".to_string(),
+        }
+    });
     Some(Input {
-        course,
         exercise,
         answer: view.answer.as_ref()?,
         record,
         focused: view.focus == Focus::Answer,
         lang,
-        data: view.data.with_params(&course.lesson.params, &view.values),
+        data,
+        answer_shown,
     })
 }
 
@@ -353,14 +378,7 @@ fn verdict(v: &Verdict, grid: bool, theme: &Theme, width: usize) -> Vec<Line<'st
 }
 
 fn solution(inp: &Input<'_>, theme: &Theme, width: usize) -> Vec<Line<'static>> {
-    let answer = match &inp.course.defs {
-        Ok(d) => d.formula(&inp.exercise.answer).ok(),
-        Err(_) => inp.exercise.answer.parsed.clone().ok(),
-    };
-    let shown = answer.map_or_else(
-        || inp.exercise.answer.text.clone(),
-        |e| inline(&e, theme.glyphs),
-    );
+    let shown = inp.answer_shown.clone().unwrap_or_default();
     let mut text = format!("Solution: {shown}");
     if let Some(s) = &inp.exercise.solution {
         text.push_str(&format!(
