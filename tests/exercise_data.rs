@@ -167,3 +167,49 @@ fn ex_of(a: &App) -> &gimbal::lesson::schema::Exercise {
     let v = a.lesson().unwrap();
     course_of(a).lesson.steps[v.step].exercise.as_ref().unwrap()
 }
+
+#[test]
+fn every_graded_attempt_is_logged_with_what_was_typed_and_said() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = app_for(&dir, Some("kim")).unwrap();
+    common::keys(&mut a, "<open rodrigues/w-vector>");
+    let u = a.lesson().unwrap().data.values["u"].source.clone();
+    common::keys(&mut a, "<C-t>");
+    common::keys(
+        &mut a,
+        &format!("\"[0, -2*{u}.z, 2*{u}.y] / norm({u})\" Enter"),
+    );
+    common::keys(
+        &mut a,
+        &format!("<C-u> \"[0, -{u}.z, {u}.y] / norm({u})\" Enter"),
+    );
+    common::keys(&mut a, "<C-u> \"nope(\" Enter");
+    common::keys(
+        &mut a,
+        &format!("<C-u> \"[0, {u}.z, -{u}.y] / norm({u})\" Enter"),
+    );
+    drop(a);
+    // Read back from the file, as a new session (or an instructor's tool) would.
+    let (store, _) = gimbal::progress::Store::open(dir.path().join("p.toml")).unwrap();
+    let record = store.progress().exercise("rodrigues", "w-vector").unwrap();
+    let log = &record.log;
+    assert_eq!(
+        log.len(),
+        3,
+        "the invalid one is not graded, so not logged: {log:?}"
+    );
+    assert_eq!(log[0].typed, format!("[0, -2*{u}.z, 2*{u}.y] / norm({u})"));
+    assert_eq!(
+        (log[0].verdict.as_str(), log[0].diagnosis.as_deref()),
+        ("incorrect", Some("opposite_multiple"))
+    );
+    assert_eq!(log[0].hints, 1, "the hint came before");
+    assert_eq!(
+        log[1].rule,
+        Some(1),
+        "the lesson's first feedback rule fired"
+    );
+    assert_eq!(log[2].verdict, "correct");
+    assert!(log.iter().all(|e| e.variant == 0));
+    assert_eq!(record.attempts, 3);
+}

@@ -20,6 +20,9 @@ pub(super) enum Change {
         exercise: String,
         correct: bool,
         at: Timestamp,
+        /// What was typed and said, for the log (format 2).
+        #[serde(default)]
+        logged: Option<super::model::Attempt>,
     },
     Hint {
         lesson: String,
@@ -70,7 +73,8 @@ impl Change {
                 exercise,
                 correct,
                 at,
-            } => progress.record_attempt(lesson, exercise, *correct, *at),
+                logged,
+            } => progress.record_logged(lesson, exercise, *correct, *at, logged.as_ref()),
             Self::Hint {
                 lesson,
                 exercise,
@@ -106,6 +110,7 @@ mod tests {
             exercise: exercise.into(),
             correct,
             at,
+            logged: None,
         }
     }
 

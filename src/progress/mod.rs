@@ -90,7 +90,10 @@ pub use clock::{Timestamp, now};
 pub use codec::FORMAT_VERSION;
 pub use error::{Error, Warning};
 pub use load::{MAX_PROGRESS_BYTES, read};
-pub use model::{ExerciseRecord, LessonRecord, LessonStatus, Progress, Score};
+pub use model::{
+    Attempt, ExerciseRecord, LessonRecord, LessonStatus, MAX_LOGGED, MAX_TYPED_CHARS, Progress,
+    Score,
+};
 pub use path::{ENV_VAR, default_path, locate, resolve_path};
 pub use store::Store;
 pub use summary::{

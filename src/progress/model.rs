@@ -75,6 +75,39 @@ pub struct ExerciseRecord {
     /// one more for each fresh variant asked for (two sessions asking give two).
     #[serde(default, skip_serializing_if = "is_zero")]
     pub variant: u32,
+    /// The latest graded attempts, oldest first (format 2; at most [`MAX_LOGGED`]): what
+    /// was typed and what the checker said, so an instructor can see a class's mistakes.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub log: Vec<Attempt>,
+}
+
+/// Graded attempts kept per exercise; older ones are dropped (the counts stay exact).
+pub const MAX_LOGGED: usize = 50;
+
+/// The most characters of a typed answer kept in the log.
+pub const MAX_TYPED_CHARS: usize = 256;
+
+/// One graded attempt, as logged.
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Attempt {
+    pub at: Timestamp,
+    /// What was typed (cut at [`MAX_TYPED_CHARS`] characters).
+    pub typed: String,
+    /// `"correct"` or `"incorrect"`.
+    pub verdict: String,
+    /// The built-in diagnosis's code, when one fired.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub diagnosis: Option<String>,
+    /// The index (from 1) of the lesson's feedback rule that fired, when one did.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rule: Option<u32>,
+    /// Hints shown before this attempt.
+    #[serde(default)]
+    pub hints: u32,
+    /// The variant of the exercise's data it answered.
+    #[serde(default)]
+    pub variant: u32,
 }
 
 fn is_zero(n: &u32) -> bool {
@@ -172,7 +205,27 @@ impl Progress {
     /// solved (for good). The first attempt time is the earliest seen, the last the
     /// latest.
     pub fn record_attempt(&mut self, lesson: &str, exercise: &str, correct: bool, now: Timestamp) {
+        self.record_logged(lesson, exercise, correct, now, None);
+    }
+
+    /// A graded attempt with what was typed and said (see [`Attempt`]): counted as
+    /// [`Progress::record_attempt`] counts it, and logged, keeping the latest [`MAX_LOGGED`].
+    pub fn record_logged(
+        &mut self,
+        lesson: &str,
+        exercise: &str,
+        correct: bool,
+        now: Timestamp,
+        attempt: Option<&Attempt>,
+    ) {
         let record = self.exercise_mut(lesson, exercise, now);
+        if let Some(a) = attempt {
+            let mut a = a.clone();
+            a.typed = a.typed.chars().take(MAX_TYPED_CHARS).collect();
+            record.log.push(a);
+            let extra = record.log.len().saturating_sub(MAX_LOGGED);
+            record.log.drain(..extra);
+        }
         record.attempts = record.attempts.saturating_add(1);
         record.solved |= correct;
         record.first_attempt = Some(record.first_attempt.map_or(now, |t| t.min(now)));
@@ -265,6 +318,25 @@ fn count<T>(items: impl Iterator<Item = T>) -> u32 {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn the_log_keeps_the_latest_attempts_and_cuts_long_text() {
+        let mut p = Progress::default();
+        for at in 0..(MAX_LOGGED as i64 + 7) {
+            let a = Attempt {
+                at,
+                typed: "x".repeat(1000),
+                verdict: "incorrect".into(),
+                ..Attempt::default()
+            };
+            p.record_logged("l", "e", false, at, Some(&a));
+        }
+        let r = p.exercise("l", "e").unwrap();
+        assert_eq!(r.log.len(), MAX_LOGGED);
+        assert_eq!(r.log[0].at, 7, "the oldest went first");
+        assert_eq!(r.log[0].typed.chars().count(), MAX_TYPED_CHARS);
+        assert_eq!(r.attempts, MAX_LOGGED as u32 + 7, "the count stays exact");
+    }
     use super::*;
 
     #[test]

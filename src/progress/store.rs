@@ -13,6 +13,7 @@ use super::error::{Error, Warning};
 use super::journal;
 use super::load::{IfUnusable, load};
 use super::lock;
+use super::model::Attempt;
 use super::model::Progress;
 use super::path::parent_dir;
 
@@ -102,6 +103,18 @@ impl Store {
             exercise: exercise.into(),
             correct,
             at: now,
+            logged: None,
+        });
+    }
+
+    /// Records a graded attempt with what was typed and said (see [`Progress::record_logged`]).
+    pub fn record_logged(&mut self, lesson: &str, exercise: &str, correct: bool, attempt: Attempt) {
+        self.record(Change::Attempt {
+            lesson: lesson.into(),
+            exercise: exercise.into(),
+            correct,
+            at: attempt.at,
+            logged: Some(attempt),
         });
     }
 

@@ -5,6 +5,7 @@ use super::tell;
 use crate::check::{Status, Verdict};
 use crate::lesson::context::param_env;
 use crate::lesson::exercise::prepare;
+use crate::progress::Attempt;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, Screen, reveal_after};
 
@@ -110,7 +111,17 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     });
     if verdict.status != Status::Invalid {
         let correct = verdict.status == Status::Correct;
-        store.record_attempt(&course.lesson.id, &ex.id, correct, now);
+        let record = store.progress().exercise(&course.lesson.id, &ex.id);
+        let logged = Attempt {
+            at: now,
+            typed: text.clone(),
+            verdict: verdict.status.name().to_string(),
+            diagnosis: verdict.diagnosis.map(|d| d.code().to_string()),
+            rule: verdict.rule.and_then(|r| u32::try_from(r + 1).ok()),
+            hints: record.map_or(0, |r| r.hints),
+            variant: record.map_or(0, |r| r.variant),
+        };
+        store.record_logged(&course.lesson.id, &ex.id, correct, logged);
         if correct {
             // The box keeps the keys: what is typed next is text, never a command.
             store.mark_step_done(&course.lesson.id, &step.id, now);
