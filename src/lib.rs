@@ -8,6 +8,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod check;
+pub mod class;
 pub mod cli;
 pub mod expr;
 pub mod files;

@@ -3,6 +3,7 @@
 
 mod answer_key;
 mod args;
+mod class;
 mod confirm;
 mod evaluate;
 mod judging;
@@ -143,6 +144,23 @@ pub enum Command {
         #[command(flatten)]
         student: StudentArgs,
     },
+    /// A class report over students' progress files: how each solved each lesson, and each
+    /// exercise's most common mistakes.
+    Class {
+        /// Progress files, or folders of them (their `*.toml` files). They are only read.
+        #[arg(required = true)]
+        paths: Vec<PathBuf>,
+        #[arg(long, value_enum, default_value_t = class::ClassFormat::Table)]
+        format: class::ClassFormat,
+        /// One lesson only.
+        #[arg(long, value_name = "ID")]
+        lesson: Option<String>,
+        /// Start CSV with a UTF-8 byte-order mark (for spreadsheets that need it).
+        #[arg(long)]
+        bom: bool,
+        #[command(flatten)]
+        lessons: LessonsArg,
+    },
     /// An instructor's answer key: one exercise's prompt, data and expected answer for a
     /// student and variant.
     Exercise {
@@ -232,6 +250,19 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons,
         }) => lessons::test(&paths, lessons.or(top.0).as_deref(), format),
         Some(Command::New { id, output }) => lessons::new(&id, output),
+        Some(Command::Class {
+            paths,
+            format,
+            lesson,
+            bom,
+            lessons,
+        }) => class::run(
+            lessons.or(top.0).as_deref(),
+            &paths,
+            format,
+            lesson.as_deref(),
+            bom,
+        ),
         Some(Command::Exercise {
             target,
             variant,

@@ -1,0 +1,331 @@
+//! A class's progress at a glance, from the students' progress files: per student and
+//! lesson, how the exercises were solved (alone, after hints, after the solution), tries,
+//! active time and when the student was last seen; per exercise, how many solved it, the
+//! median tries to solve, and the most common mistakes — by the checker's diagnosis and by
+//! the lesson's feedback rule — which is what tells an instructor the class's misconceptions.
+//! Pure: the files are read (never changed) by the caller.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::progress::{
+    ExerciseRecord, LessonOutline, LessonStatus, Progress, Timestamp, summarize,
+};
+
+/// Gaps between a student's events longer than this are not counted as active time.
+pub const IDLE_GAP: Timestamp = 5 * 60;
+
+/// How many of the most common mistakes an exercise lists.
+pub const TOP_MISTAKES: usize = 3;
+
+/// One student's standing in one lesson.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StudentLesson {
+    pub student: String,
+    pub lesson: String,
+    /// `not_started`, `in_progress` or `done` (every step done).
+    pub status: &'static str,
+    pub solved_alone: u32,
+    pub solved_with_hints: u32,
+    pub solved_after_solution: u32,
+    pub exercises: u32,
+    pub tries: u32,
+    /// Seconds between logged events, gaps over [`IDLE_GAP`] left out.
+    pub active_seconds: i64,
+    /// The latest event's time (Unix seconds), if any.
+    pub last_seen: Option<Timestamp>,
+}
+
+/// A mistake and how many attempts made it.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Mistake {
+    /// A diagnosis code (`transpose`, `reversed_order`, …) or `rule N` of the lesson.
+    pub mistake: String,
+    pub count: u32,
+}
+
+/// One exercise across the class.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ExerciseStats {
+    pub lesson: String,
+    pub exercise: String,
+    pub students: u32,
+    pub solved: u32,
+    /// Median graded tries of those who solved it, over all their variants.
+    pub median_tries: Option<f64>,
+    pub mistakes: Vec<Mistake>,
+}
+
+/// A file that could not be used, and why (it is skipped, never changed).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Unreadable {
+    pub path: String,
+    pub reason: String,
+}
+
+/// The whole report.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Report {
+    pub students: Vec<StudentLesson>,
+    pub exercises: Vec<ExerciseStats>,
+    pub unreadable: Vec<Unreadable>,
+}
+
+fn status_key(s: LessonStatus) -> &'static str {
+    match s {
+        LessonStatus::NotStarted => "not_started",
+        LessonStatus::InProgress => "in_progress",
+        LessonStatus::Done => "done",
+    }
+}
+
+/// Seconds of activity in sorted event times: the sum of gaps of at most [`IDLE_GAP`].
+fn active(times: &[Timestamp]) -> i64 {
+    times
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|g| (0..=IDLE_GAP).contains(g))
+        .sum()
+}
+
+fn median(mut xs: Vec<u32>) -> Option<f64> {
+    if xs.is_empty() {
+        return None;
+    }
+    xs.sort_unstable();
+    let n = xs.len();
+    Some(if n % 2 == 1 {
+        f64::from(xs[n / 2])
+    } else {
+        (f64::from(xs[n / 2 - 1]) + f64::from(xs[n / 2])) / 2.0
+    })
+}
+
+/// The report over `files` (each a student's name for the report, and the file's progress
+/// or why it could not be read), for the lessons `outlines` (only `lesson` when given).
+pub fn report(
+    files: &[(String, Result<Progress, String>)],
+    outlines: &[LessonOutline<'_>],
+    lesson: Option<&str>,
+) -> Report {
+    let outlines: Vec<&LessonOutline<'_>> = outlines
+        .iter()
+        .filter(|o| lesson.is_none_or(|l| l == o.id))
+        .collect();
+    let mut students = Vec::new();
+    let mut unreadable = Vec::new();
+    // (lesson, exercise) → (students with a record, solved, tries of solvers, mistakes)
+    type Tally = (u32, u32, Vec<u32>, BTreeMap<String, u32>);
+    let mut tallies: BTreeMap<(String, String), Tally> = BTreeMap::new();
+    for (name, file) in files {
+        let progress = match file {
+            Ok(p) => p,
+            Err(reason) => {
+                unreadable.push(Unreadable {
+                    path: name.clone(),
+                    reason: reason.clone(),
+                });
+                continue;
+            }
+        };
+        let student = progress.student.clone().unwrap_or_else(|| name.clone());
+        let owned: Vec<LessonOutline<'_>> = outlines.iter().map(|o| (*o).clone()).collect();
+        let summary = summarize(progress, &owned);
+        for (o, s) in outlines.iter().zip(&summary.lessons) {
+            let record = progress.lesson(o.id);
+            let exercises: Vec<(&str, Option<&ExerciseRecord>)> = o
+                .exercises
+                .iter()
+                .map(|e| (*e, record.and_then(|r| r.exercises.get(*e))))
+                .collect();
+            let mut row = StudentLesson {
+                student: student.clone(),
+                lesson: o.id.to_string(),
+                status: status_key(s.status),
+                solved_alone: 0,
+                solved_with_hints: 0,
+                solved_after_solution: 0,
+                exercises: u32::try_from(o.exercises.len()).unwrap_or(u32::MAX),
+                tries: 0,
+                active_seconds: 0,
+                last_seen: None,
+            };
+            let mut times = Vec::new();
+            for (id, e) in &exercises {
+                let Some(e) = e else { continue };
+                row.tries += e.attempts;
+                match (e.solved, e.revealed, e.hints > 0) {
+                    (true, true, _) => row.solved_after_solution += 1,
+                    (true, false, true) => row.solved_with_hints += 1,
+                    (true, false, false) => row.solved_alone += 1,
+                    _ => {}
+                }
+                times.extend(e.log.iter().map(|a| a.at));
+                times.extend(e.last_attempt);
+                let t = tallies
+                    .entry((o.id.to_string(), id.to_string()))
+                    .or_default();
+                t.0 += 1;
+                if e.solved {
+                    t.1 += 1;
+                    t.2.push(e.attempts);
+                }
+                for a in e.log.iter().filter(|a| a.verdict != "correct") {
+                    let key = match (&a.diagnosis, a.rule) {
+                        (Some(d), _) => d.clone(),
+                        (None, Some(r)) => format!("rule {r}"),
+                        (None, None) => continue,
+                    };
+                    *t.3.entry(key).or_default() += 1;
+                }
+            }
+            times.sort_unstable();
+            times.dedup();
+            row.active_seconds = active(&times);
+            row.last_seen = times.last().copied();
+            students.push(row);
+        }
+    }
+    let exercises = outlines
+        .iter()
+        .flat_map(|o| o.exercises.iter().map(move |e| (o.id, *e)))
+        .map(|(l, e)| {
+            let (students, solved, tries, mistakes) = tallies
+                .remove(&(l.to_string(), e.to_string()))
+                .unwrap_or_default();
+            let mut mistakes: Vec<Mistake> = mistakes
+                .into_iter()
+                .map(|(mistake, count)| Mistake { mistake, count })
+                .collect();
+            mistakes.sort_by(|a, b| b.count.cmp(&a.count).then(a.mistake.cmp(&b.mistake)));
+            mistakes.truncate(TOP_MISTAKES);
+            ExerciseStats {
+                lesson: l.to_string(),
+                exercise: e.to_string(),
+                students,
+                solved,
+                median_tries: median(tries),
+                mistakes,
+            }
+        })
+        .collect();
+    Report {
+        students,
+        exercises,
+        unreadable,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::progress::Attempt;
+
+    fn outline() -> LessonOutline<'static> {
+        LessonOutline {
+            id: "l",
+            title: "L",
+            steps: vec!["a", "b"],
+            exercises: vec!["e", "f"],
+        }
+    }
+
+    fn wrong(at: Timestamp, diagnosis: Option<&str>, rule: Option<u32>) -> Attempt {
+        Attempt {
+            at,
+            typed: "x".into(),
+            verdict: "incorrect".into(),
+            diagnosis: diagnosis.map(str::to_string),
+            rule,
+            ..Attempt::default()
+        }
+    }
+
+    #[test]
+    fn the_report_separates_how_students_solved_and_names_the_common_mistakes() {
+        let mut kim = Progress::default();
+        kim.set_student("kim");
+        kim.record_logged(
+            "l",
+            "e",
+            false,
+            100,
+            Some(&wrong(100, Some("transpose"), None)),
+        );
+        kim.record_logged(
+            "l",
+            "e",
+            true,
+            160,
+            Some(&Attempt {
+                at: 160,
+                verdict: "correct".into(),
+                ..Attempt::default()
+            }),
+        );
+        kim.record_hint("l", "f", 2000);
+        kim.record_logged("l", "f", true, 2010, None);
+        let mut lee = Progress::default();
+        lee.record_logged(
+            "l",
+            "e",
+            false,
+            50,
+            Some(&wrong(50, Some("transpose"), None)),
+        );
+        lee.record_logged("l", "e", false, 60, Some(&wrong(60, None, Some(2))));
+        lee.record_reveal("l", "e", 70);
+        lee.record_logged("l", "e", true, 80, None);
+        let files = vec![
+            ("kim.toml".to_string(), Ok(kim)),
+            ("lee.toml".to_string(), Ok(lee)),
+            ("bad.toml".to_string(), Err("it is cut short".to_string())),
+        ];
+        let r = report(&files, &[outline()], None);
+        assert_eq!(
+            r.unreadable,
+            [Unreadable {
+                path: "bad.toml".into(),
+                reason: "it is cut short".into()
+            }]
+        );
+        let kim = &r.students[0];
+        assert_eq!(kim.student, "kim", "the file's own student id");
+        assert_eq!(
+            (
+                kim.solved_alone,
+                kim.solved_with_hints,
+                kim.solved_after_solution
+            ),
+            (1, 1, 0)
+        );
+        assert_eq!(kim.active_seconds, 60, "the 30-minute gap is idle");
+        assert_eq!(kim.last_seen, Some(2010));
+        let lee = &r.students[1];
+        assert_eq!(lee.student, "lee.toml", "no id in the file: its name");
+        assert_eq!((lee.solved_after_solution, lee.tries), (1, 3));
+        let e = &r.exercises[0];
+        assert_eq!((e.students, e.solved, e.median_tries), (2, 2, Some(2.5)));
+        assert_eq!(
+            e.mistakes[0],
+            Mistake {
+                mistake: "transpose".into(),
+                count: 2
+            }
+        );
+        assert_eq!(
+            e.mistakes[1],
+            Mistake {
+                mistake: "rule 2".into(),
+                count: 1
+            }
+        );
+        // One lesson only.
+        assert!(
+            report(&files, &[outline()], Some("other"))
+                .students
+                .is_empty()
+        );
+    }
+}
