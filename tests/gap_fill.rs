@@ -207,6 +207,8 @@ fn frame() -> impl Strategy<Value = Frame> {
     )
 }
 
+// A test paints arbitrary frames cell by cell; no text is clipped here.
+#[allow(clippy::disallowed_methods)]
 fn paint(frame: &Frame, buf: &mut Buffer) {
     for (y, row) in frame.iter().enumerate() {
         let mut x = 0u16;

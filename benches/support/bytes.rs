@@ -75,6 +75,7 @@ pub fn draw_bytes<B: Backend + Write>((t, written): &mut ByteTerminal<B>, app: &
 }
 
 /// `t` after a draw in which every cell differs from anything the tutor draws.
+#[allow(clippy::disallowed_methods)] // fills whole rows of the bench's own buffer
 fn scribbled<B: Backend>(mut t: ByteTerminal<B>) -> ByteTerminal<B> {
     t.0.draw(|f| {
         let area = f.area();

@@ -14,6 +14,8 @@ pub use shown::{Entry, Layout, Shape};
 
 use crate::expr::Value;
 
+use crate::tui::formula::Glyphs;
+use crate::tui::view::clip;
 use ratatui::{
     buffer::Buffer,
     layout::Rect,
@@ -218,16 +220,20 @@ impl<'a> MatrixView<'a> {
     }
 }
 
-/// Draws the lines from the area's top-left corner, cutting off what does not fit
-/// (whole characters only); the area may be any size, even partly outside the buffer.
+/// Draws the lines from the area's top-left corner, cutting what does not fit with an
+/// ellipsis; the area may be any size, even partly outside the buffer.
 impl Widget for &MatrixView<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let area = area.intersection(*buf.area());
         if area.is_empty() {
             return;
         }
+        let glyphs = match self.brackets {
+            Brackets::Unicode => Glyphs::Unicode,
+            Brackets::Ascii => Glyphs::Ascii,
+        };
         for (y, line) in (area.y..area.bottom()).zip(self.lines()) {
-            buf.set_line(area.x, y, &line, area.width);
+            clip::put(buf, area.x, y, &line, area.width, glyphs);
         }
     }
 }
@@ -393,14 +399,18 @@ mod tests {
                     brackets,
                     ..MatrixView::new("label", value)
                 };
-                let full = text(&view.lines());
+                let full = view.lines();
+                let glyphs = match brackets {
+                    Brackets::Unicode => Glyphs::Unicode,
+                    Brackets::Ascii => Glyphs::Ascii,
+                };
                 for w in 0..=10 {
                     for h in 0..=5 {
                         let buf = render(&view, w, h);
                         for y in 0..h {
                             let expected: String = full
                                 .get(usize::from(y))
-                                .map(|l| l.chars().take(usize::from(w)).collect())
+                                .map(|l| clip::fit(l, w, glyphs).to_string())
                                 .unwrap_or_default();
                             assert_eq!(row(&buf, y).trim_end(), expected.trim_end());
                         }

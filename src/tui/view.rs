@@ -1,6 +1,7 @@
 //! Drawing the app: a title bar, the screen (map or lesson), any window over it, and
 //! the status bar. Views only read the state; one widget per file below.
 
+pub mod clip;
 mod confirm;
 mod exercise;
 mod explorer;
@@ -127,16 +128,21 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
 fn title_bar(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let right = " ? help ";
     let left = format!(" gimbal {} {title}", theme.pick("│", "|"));
-    let room = usize::from(area.width).saturating_sub(right.len());
-    let left: String = left.chars().take(room).collect();
-    let pad = room.saturating_sub(Span::raw(left.as_str()).width());
-    let line = Line::from(vec![
-        Span::styled(
-            left,
-            theme.bar().add_modifier(ratatui::style::Modifier::BOLD),
-        ),
-        Span::styled(" ".repeat(pad), theme.bar()),
-        Span::styled(right, theme.bar()),
-    ]);
-    buf.set_line(area.x, area.y, &line, area.width);
+    let room = area
+        .width
+        .saturating_sub(u16::try_from(right.len()).unwrap_or(u16::MAX));
+    let bold = theme.bar().add_modifier(ratatui::style::Modifier::BOLD);
+    let left = clip::fit(&Line::from(Span::styled(left, bold)), room, theme.glyphs);
+    let pad = usize::from(room).saturating_sub(left.width());
+    let mut spans = left.spans;
+    spans.push(Span::styled(" ".repeat(pad), theme.bar()));
+    spans.push(Span::styled(right, theme.bar()));
+    clip::put(
+        buf,
+        area.x,
+        area.y,
+        &Line::from(spans),
+        area.width,
+        theme.glyphs,
+    );
 }

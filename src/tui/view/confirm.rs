@@ -4,6 +4,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 
+use super::clip;
 use super::theme::Theme;
 use super::window::window;
 use super::wrap::wrap_plain;
@@ -26,6 +27,13 @@ pub fn render(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
     lines.push(Line::from(""));
     lines.push(Line::styled("y: reset    n or Esc: keep it", theme.key()));
     for (y, line) in (inner.y..inner.bottom()).zip(&lines) {
-        buf.set_line(inner.x + 1, y, line, inner.width.saturating_sub(1));
+        clip::put(
+            buf,
+            inner.x + 1,
+            y,
+            line,
+            inner.width.saturating_sub(1),
+            theme.glyphs,
+        );
     }
 }

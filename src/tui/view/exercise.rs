@@ -7,6 +7,7 @@ use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use unicode_width::UnicodeWidthStr;
 
+use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
@@ -374,7 +375,7 @@ pub fn render(inp: &Input<'_>, theme: &Theme, area: Rect, buf: &mut Buffer) -> O
     // When the panel does not fit, the prompt's first lines give way to the answer.
     let overflow = p.lines.len().saturating_sub(usize::from(inner.height));
     for (y, line) in (inner.y..inner.bottom()).zip(p.lines.iter().skip(overflow)) {
-        buf.set_line(inner.x, y, line, inner.width);
+        clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
     let (x, row) = p.cursor?;
     let y = inner.y + u16::try_from(row.checked_sub(overflow)?).ok()?;

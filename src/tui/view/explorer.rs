@@ -6,6 +6,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
+use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use crate::tui::explorer::chart::SpeedChart;
@@ -95,7 +96,14 @@ pub fn render(
             theme.heading(),
         )];
         spans.extend(legend(x, theme));
-        buf.set_line(plot.x, plot.y, &Line::from(spans), plot.width);
+        clip::put(
+            buf,
+            plot.x,
+            plot.y,
+            &Line::from(spans),
+            plot.width,
+            theme.glyphs,
+        );
         let chart = SpeedChart {
             tracks: &x.tracks,
             s: x.clock.s,

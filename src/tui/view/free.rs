@@ -5,6 +5,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::explorer::PanelFocus;
 use super::section::heading;
 use super::theme::Theme;
@@ -91,7 +92,14 @@ pub fn render(
         if y >= inner.bottom() {
             break;
         }
-        buf.set_line(inner.x, y, &key_line(f, k, key, theme), inner.width);
+        clip::put(
+            buf,
+            inner.x,
+            y,
+            &key_line(f, k, key, theme),
+            inner.width,
+            theme.glyphs,
+        );
         y += 1;
     }
     let mut below = Vec::new();
@@ -119,7 +127,7 @@ pub fn render(
     });
     for line in below {
         if y < inner.bottom() {
-            buf.set_line(inner.x, y, &line, inner.width);
+            clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
         }
         y += 1;
     }

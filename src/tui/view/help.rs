@@ -4,6 +4,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::theme::Theme;
 use super::window::window;
 use crate::tui::keys::{Context, help};
@@ -44,25 +45,32 @@ pub fn render(ctx: Context, scroll: usize, theme: &Theme, area: Rect, buf: &mut 
     let rows = usize::from(inner.height);
     let first = scroll.min(lines.len().saturating_sub(rows));
     for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first)) {
-        buf.set_line(inner.x + 1, y, line, inner.width.saturating_sub(1));
+        clip::put(
+            buf,
+            inner.x + 1,
+            y,
+            line,
+            inner.width.saturating_sub(1),
+            theme.glyphs,
+        );
     }
     if lines.len() > first + rows && !inner.is_empty() {
         let more = lines.len() - first - rows + 1;
         let msg = format!("{} {more} more lines: ↓ or j", theme.pick("↓", "v"));
         let msg = theme.text(&msg).into_owned();
         let width = usize::from(inner.width.saturating_sub(1));
-        buf.set_stringn(
+        let pad = width.saturating_sub(Span::raw(msg.as_str()).width());
+        let line = Line::from(vec![
+            Span::styled(msg, theme.dim()),
+            Span::styled(" ".repeat(pad), theme.plain()),
+        ]);
+        clip::put(
+            buf,
             inner.x + 1,
             inner.bottom() - 1,
-            " ".repeat(width),
-            width,
-            theme.plain(),
-        );
-        buf.set_line(
-            inner.x + 1,
-            inner.bottom() - 1,
-            &Line::styled(msg, theme.dim()),
+            &line,
             inner.width.saturating_sub(1),
+            theme.glyphs,
         );
     }
 }

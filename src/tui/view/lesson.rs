@@ -6,6 +6,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::Line;
 
+use super::clip;
 use super::explorer::PanelFocus;
 use super::theme::Theme;
 use super::wrap::wrap;
@@ -190,7 +191,7 @@ fn draw_prose(
     let first = view.prose_scroll.min(lines.len().saturating_sub(usable));
     let cut = lines.len() > first + usable;
     for (y, line) in (area.y..area.bottom()).zip(lines.iter().skip(first).take(usable)) {
-        buf.set_line(area.x, y, line, area.width);
+        clip::put(buf, area.x, y, line, area.width, theme.glyphs);
     }
     if cut || first > 0 {
         let msg = match (first > 0, cut) {
@@ -200,6 +201,13 @@ fn draw_prose(
         };
         let y = area.bottom() - 1;
         let msg = format!("{} {msg}", theme.pick("…", "..."));
-        buf.set_line(area.x, y, &Line::styled(msg, theme.dim()), area.width);
+        clip::put(
+            buf,
+            area.x,
+            y,
+            &Line::styled(msg, theme.dim()),
+            area.width,
+            theme.glyphs,
+        );
     }
 }

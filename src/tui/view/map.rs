@@ -6,6 +6,7 @@ use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
@@ -101,7 +102,12 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         let pointer = if selected { theme.pointer() } else { " " };
         let right = format!(" {score:>5}");
         let room = usize::from(inner.width).saturating_sub(right.len() + 5);
-        let title: String = title.chars().take(room).collect();
+        let title = clip::fit(
+            &Line::raw(title),
+            u16::try_from(room).unwrap_or(u16::MAX),
+            theme.glyphs,
+        )
+        .to_string();
         let pad = room.saturating_sub(Span::raw(title.as_str()).width());
         let line = Line::from(vec![
             Span::raw(format!("{pointer} ")),
@@ -121,7 +127,7 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         } else {
             line
         };
-        buf.set_line(inner.x, y, &line, inner.width);
+        clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
         y += 1;
     }
     let y = inner
@@ -129,7 +135,7 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         .saturating_sub(u16::try_from(notes.len()).unwrap_or(0))
         .max(y);
     for (y, line) in (y..inner.bottom()).zip(notes) {
-        buf.set_line(inner.x, y, &line, inner.width);
+        clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
     }
 }
 
@@ -220,6 +226,6 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         };
     let first = (chosen_row + 1).saturating_sub(rows);
     for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first)) {
-        buf.set_line(inner.x, y, line, inner.width);
+        clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
 }

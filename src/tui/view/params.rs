@@ -5,6 +5,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use crate::lesson::schema::Param;
@@ -111,6 +112,6 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
     };
     let inner = heading(buf, area, "Parameters", &theme.text(note), focused, theme);
     for (y, line) in (inner.y..inner.bottom()).zip(&rows) {
-        buf.set_line(inner.x, y, line, inner.width);
+        clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
 }

@@ -8,6 +8,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::room::room;
 use super::section::heading;
 use super::theme::Theme;
@@ -212,6 +213,6 @@ pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let inner = heading(buf, area, "Interpolation", &note, false, theme);
     let width = usize::from(inner.width);
     for (y, line) in (inner.y..inner.bottom()).zip(lines(x, theme, width)) {
-        buf.set_line(inner.x, y, &line, inner.width);
+        clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
     }
 }

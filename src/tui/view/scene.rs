@@ -4,6 +4,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 
+use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
@@ -42,7 +43,7 @@ pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mu
                 theme.caution(),
                 usize::from(inner.width),
             )) {
-                buf.set_line(inner.x, y, &line, inner.width);
+                clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
             }
         }
     }

@@ -4,6 +4,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::theme::Theme;
 use super::window::window;
 use crate::tui::app::Scratch;
@@ -56,7 +57,7 @@ pub fn render(
     let log_rows = usize::from(inner.height - 1);
     let first = lines.len().saturating_sub(log_rows);
     for (y, line) in (inner.y..inner.bottom() - 1).zip(lines.iter().skip(first)) {
-        buf.set_line(inner.x, y, line, inner.width);
+        clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
     let y = inner.bottom() - 1;
     let (text, at) = s
@@ -67,7 +68,7 @@ pub fn render(
         Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
         Span::raw(text),
     ]);
-    buf.set_line(inner.x, y, &prompt, inner.width);
+    clip::put(buf, inner.x, y, &prompt, inner.width, theme.glyphs);
     let x = inner.x + u16::try_from(2 + at).unwrap_or(0);
     Some(Position::new(x.min(inner.right().saturating_sub(1)), y))
 }

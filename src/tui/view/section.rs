@@ -4,6 +4,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::theme::Theme;
 
 /// Draws the heading on the first row of `area` and returns the rows below it.
@@ -44,7 +45,14 @@ pub fn heading(
     let used = Line::from(spans.clone()).width();
     let rest = usize::from(area.width).saturating_sub(used);
     spans.push(Span::styled(rule.repeat(rest), theme.dim()));
-    buf.set_line(area.x, area.y, &Line::from(spans), area.width);
+    clip::put(
+        buf,
+        area.x,
+        area.y,
+        &Line::from(spans),
+        area.width,
+        theme.glyphs,
+    );
     Rect {
         y: area.y + 1,
         height: area.height - 1,

@@ -4,6 +4,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::theme::Theme;
 use crate::tui::app::App;
 use crate::tui::keys::Context;
@@ -118,5 +119,5 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
             Line::from(spans)
         }
     };
-    buf.set_line(area.x, area.y, &line, area.width);
+    clip::put(buf, area.x, area.y, &line, area.width, theme.glyphs);
 }

@@ -3,6 +3,7 @@
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 
+use super::clip;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
 
@@ -21,6 +22,7 @@ pub fn render(min: (u16, u16), theme: &Theme, area: Rect, buf: &mut Buffer) {
         let w = u16::try_from(line.width())
             .unwrap_or(u16::MAX)
             .min(area.width);
-        buf.set_line(area.x + (area.width - w) / 2, y, line, area.width);
+        let left = (area.width - w) / 2;
+        clip::put(buf, area.x + left, y, line, area.width - left, theme.glyphs);
     }
 }

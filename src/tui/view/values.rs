@@ -5,6 +5,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use crate::expr::Value;
@@ -162,7 +163,14 @@ pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
             let hidden = total - i;
             let msg = format!("{} {hidden} more below: ] scrolls", theme.pick("↓", "v"));
             if y < bottom {
-                buf.set_line(inner.x, y, &Line::styled(msg, theme.dim()), inner.width);
+                clip::put(
+                    buf,
+                    inner.x,
+                    y,
+                    &Line::styled(msg, theme.dim()),
+                    inner.width,
+                    theme.glyphs,
+                );
             }
             return;
         }
@@ -170,18 +178,20 @@ pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
             if y >= bottom {
                 return;
             }
-            buf.set_line(inner.x, y, &line, inner.width);
+            clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
             y += 1;
         }
         y += 1;
     }
     if first > 0 && y < bottom {
         let msg = format!("{} {first} more above: [ scrolls", theme.pick("↑", "^"));
-        buf.set_line(
+        clip::put(
+            buf,
             inner.x,
             y.saturating_sub(1).max(inner.y),
             &Line::styled(msg, theme.dim()),
             inner.width,
+            theme.glyphs,
         );
     }
 }

@@ -5,6 +5,7 @@ use ratatui::layout::Rect;
 use ratatui::text::Line;
 use ratatui::widgets::{Block, Borders, Clear, Widget};
 
+use super::clip;
 use super::theme::Theme;
 
 /// Clears a centred area of at most `width x height` inside `area`, draws a border
@@ -26,11 +27,20 @@ pub fn window(
         height: h,
     };
     Clear.render(r, buf);
+    clip::cover(r);
     let block = Block::new()
         .borders(Borders::ALL)
-        .border_set(theme.border())
-        .title(Line::styled(format!(" {title} "), theme.heading()));
+        .border_set(theme.border());
     let inner = block.inner(r);
     block.render(r, buf);
+    let title = Line::styled(format!(" {title} "), theme.heading());
+    clip::put(
+        buf,
+        r.x + 1,
+        r.y,
+        &title,
+        r.width.saturating_sub(2),
+        theme.glyphs,
+    );
     inner
 }
