@@ -44,7 +44,13 @@ pub fn render(ctx: Context, scroll: usize, theme: &Theme, area: Rect, buf: &mut 
     let inner = window(area, w, h, &format!("Keys: {}", ctx.title()), theme, buf);
     let rows = usize::from(inner.height);
     let first = scroll.min(lines.len().saturating_sub(rows));
-    for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first)) {
+    // The last row tells of the lines below, when there are any.
+    let shown = if lines.len() > first + rows {
+        rows.saturating_sub(1)
+    } else {
+        rows
+    };
+    for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first).take(shown)) {
         clip::put(
             buf,
             inner.x + 1,

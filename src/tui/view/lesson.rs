@@ -4,7 +4,7 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
-use ratatui::text::Line;
+use ratatui::text::{Line, Span};
 
 use super::clip;
 use super::explorer::PanelFocus;
@@ -190,24 +190,36 @@ fn draw_prose(
     };
     let first = view.prose_scroll.min(lines.len().saturating_sub(usable));
     let cut = lines.len() > first + usable;
-    for (y, line) in (area.y..area.bottom()).zip(lines.iter().skip(first).take(usable)) {
+    let notice = match (first > 0, cut) {
+        (true, true) => Some("{ } scroll the text"),
+        (true, false) => Some("{ scrolls back"),
+        (false, true) => Some("} shows more text"),
+        (false, false) => None,
+    }
+    .map(|msg| Span::styled(format!("{} {msg}", theme.pick("…", "...")), theme.dim()));
+    // The notice takes the last row; with a single row it follows the line's start.
+    let text_rows = if notice.is_some() {
+        usable.min(rows - 1)
+    } else {
+        usable
+    };
+    for (y, line) in (area.y..area.bottom()).zip(lines.iter().skip(first).take(text_rows)) {
         clip::put(buf, area.x, y, line, area.width, theme.glyphs);
     }
-    if cut || first > 0 {
-        let msg = match (first > 0, cut) {
-            (true, true) => "{ } scroll the text",
-            (true, false) => "{ scrolls back",
-            _ => "} shows more text",
-        };
+    if let Some(notice) = notice {
         let y = area.bottom() - 1;
-        let msg = format!("{} {msg}", theme.pick("…", "..."));
-        clip::put(
-            buf,
-            area.x,
-            y,
-            &Line::styled(msg, theme.dim()),
-            area.width,
-            theme.glyphs,
-        );
+        let line = if rows == 1 {
+            let room = area
+                .width
+                .saturating_sub(u16::try_from(notice.width() + 1).unwrap_or(u16::MAX));
+            let start = lines.get(first).cloned().unwrap_or_default();
+            let mut spans = clip::fit(&start, room, theme.glyphs).spans;
+            spans.push(Span::raw(" "));
+            spans.push(notice);
+            Line::from(spans)
+        } else {
+            Line::from(notice)
+        };
+        clip::put(buf, area.x, y, &line, area.width, theme.glyphs);
     }
 }
