@@ -89,22 +89,25 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
             {
                 confirm::render(c.title(&app.config.lang), &theme, body, buf);
             }
-            ("Lesson map".to_string(), None)
+            (("Lesson map".to_string(), String::new()), None)
         }
         Screen::Explorer(f) => {
             let cursor = free::render(f, app.config.wireframe, &theme, body, buf);
-            ("Interpolation explorer".to_string(), cursor)
+            (
+                ("Interpolation explorer".to_string(), String::new()),
+                cursor,
+            )
         }
         Screen::Lesson(view) => {
             let cursor = lesson::render(app, view, &theme, body, buf);
             let title = app
                 .courses
                 .get(view.course)
-                .map_or_else(String::new, |c| lesson::title(view, c, app, &theme));
+                .map_or_else(Default::default, |c| lesson::title(view, c, app, &theme));
             (title, cursor)
         }
     };
-    title_bar(&title, &theme, title_area, buf);
+    title_bar(&title.0, &title.1, &theme, title_area, buf);
     match &app.overlay {
         Some(Overlay::Help { context, scroll }) => {
             help::render(*context, *scroll, &theme, body, buf);
@@ -125,14 +128,25 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
     cursor
 }
 
-fn title_bar(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
+/// The title bar: `gimbal`, then `name` and `rest`; when they do not fit, `name` is
+/// shortened first (down to a few letters), then the whole.
+fn title_bar(name: &str, rest: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    /// The least of the name kept while the rest is shown.
+    const MIN_NAME: u16 = 12;
     let right = " ? help ";
-    let left = format!(" gimbal {} {title}", theme.pick("│", "|"));
+    let prefix = format!(" gimbal {} ", theme.pick("│", "|"));
     let room = area
         .width
         .saturating_sub(u16::try_from(right.len()).unwrap_or(u16::MAX));
+    let width = |s: &str| u16::try_from(Span::raw(s).width()).unwrap_or(u16::MAX);
+    let name_room = room
+        .saturating_sub(width(&prefix))
+        .saturating_sub(width(rest))
+        .max(MIN_NAME);
+    let name = clip::fit(&Line::raw(name), name_room, theme.glyphs).to_string();
     let bold = theme.bar().add_modifier(ratatui::style::Modifier::BOLD);
-    let left = clip::fit(&Line::from(Span::styled(left, bold)), room, theme.glyphs);
+    let left = Line::from(Span::styled(format!("{prefix}{name}{rest}"), bold));
+    let left = clip::fit(&left, room, theme.glyphs);
     let pad = usize::from(room).saturating_sub(left.width());
     let mut spans = left.spans;
     spans.push(Span::styled(" ".repeat(pad), theme.bar()));

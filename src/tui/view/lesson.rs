@@ -25,19 +25,22 @@ const MAX_TEXT_WIDTH: u16 = 80;
 /// Rows always left above the exercise panel.
 const MIN_TOP_ROWS: u16 = 6;
 
-/// The title bar's text for a lesson at a step.
-pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> String {
+/// The title bar's text for a lesson at a step: the lesson's title, and the step after it
+/// (the title bar shortens the lesson's title first, so the step's stays readable).
+pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> (String, String) {
     let lang = &app.config.lang;
     let n = course.lesson.steps.len();
     let step_title = view.step_of(course).map_or("", |s| s.title.get(lang));
     let (sep, dot) = (theme.pick("│", "|"), theme.dot());
-    theme
-        .text(&format!(
-            "{} {sep} Step {}/{n} {dot} {step_title}",
-            course.title(lang),
-            view.step + 1
-        ))
-        .into_owned()
+    (
+        theme.text(course.title(lang)).into_owned(),
+        theme
+            .text(&format!(
+                " {sep} Step {}/{n} {dot} {step_title}",
+                view.step + 1
+            ))
+            .into_owned(),
+    )
 }
 
 /// Draws the lesson in `area`; returns where the text cursor goes when typing.

@@ -28,7 +28,8 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         return;
     }
     let (list, detail) = if area.width >= 70 {
-        let w = (area.width * 9 / 20).max(34);
+        // At 80 columns the list gets 40, so its longest names show whole.
+        let w = (area.width * 9 / 20).max(40);
         (
             Rect { width: w, ..area },
             Some(Rect {
@@ -47,7 +48,14 @@ pub fn render(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
 }
 
 fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let inner = heading(buf, area, "Lessons", "", !app.map.in_steps, theme);
+    let inner = heading(
+        buf,
+        area,
+        "Lessons",
+        "exercises solved",
+        !app.map.in_steps,
+        theme,
+    );
     let progress = app.store.progress();
     let mut y = inner.y;
     let mut notes: Vec<Line> = Vec::new();
@@ -100,8 +108,9 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         let title = theme.text(c.title(&app.config.lang)).into_owned();
         let selected = i == app.map.selected;
         let pointer = if selected { theme.pointer() } else { " " };
-        let right = format!(" {score:>5}");
-        let room = usize::from(inner.width).saturating_sub(right.len() + 5);
+        let right = format!(" {score:>3}");
+        // The pointer and the mark take two cells each before the name.
+        let room = usize::from(inner.width).saturating_sub(right.len() + 4);
         let title = clip::fit(
             &Line::raw(title),
             u16::try_from(room).unwrap_or(u16::MAX),
