@@ -41,9 +41,12 @@ fn every_lesson_is_solved_by_its_replay_script() {
             String::from_utf8_lossy(&out.stderr)
         );
         let screen = String::from_utf8_lossy(&out.stdout);
+        // The title bar shortens a long lesson name (to 12 cells at least) before the step's.
+        let start: String = l.lesson.title.en().chars().take(11).collect();
+        let title_bar = screen.lines().next().unwrap_or("");
         assert!(
-            screen.contains(l.lesson.title.en()),
-            "{name}: not in the lesson at the end"
+            title_bar.contains(&start) && title_bar.contains(" Step "),
+            "{name}: not in the lesson at the end: {title_bar}"
         );
         let (store, warning) = Store::open(&progress).unwrap();
         assert!(warning.is_none(), "{name}: {warning:?}");

@@ -78,7 +78,11 @@ pub fn fit<'a>(line: &Line<'a>, width: u16, glyphs: Glyphs) -> Line<'a> {
         return Line::default();
     }
     let ell = ellipsis(glyphs);
-    let ell = if ell.len() > width { "." } else { ell };
+    let ell = if Span::raw(ell).width() > width {
+        "."
+    } else {
+        ell
+    };
     let room = width.saturating_sub(Span::raw(ell).width());
     let mut spans: Vec<Span<'a>> = Vec::new();
     let mut used = 0;
