@@ -178,10 +178,26 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
             app.store.finish_lesson(&id, now);
             fx.push(Effect::Save);
             let title = course.title(&app.config.lang).to_string();
-            app.map.selected = view.course;
-            app.map.step = view.step;
+            let next = app
+                .courses
+                .get(view.course + 1)
+                .map(|c| c.title(&app.config.lang).to_string());
+            let (course_index, step_index) = (view.course, view.step);
             app.screen = Screen::Map;
-            tell(app, format!("You reached the end of “{title}”. Well done!"));
+            app.map.in_steps = false;
+            let said = match next {
+                Some(next) => {
+                    app.map.selected = course_index + 1;
+                    app.map.step = super::map::resume_step(app, app.map.selected);
+                    format!("Well done: “{title}” is finished. Next: “{next}” (Enter).")
+                }
+                None => {
+                    app.map.selected = course_index;
+                    app.map.step = step_index;
+                    format!("You reached the end of “{title}”, the last lesson. Well done!")
+                }
+            };
+            tell(app, said);
             return;
         }
     } else if view.step == 0 {
