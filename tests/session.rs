@@ -246,3 +246,27 @@ fn a_session_can_move_to_another_thread() {
     });
     assert!(quit.join().expect("the thread"), "q on the map quits");
 }
+
+/// Ctrl-L clears the screen inside the synchronized update: the clear comes after the
+/// update's start and before its end, so the terminal never shows the blank screen.
+#[test]
+fn ctrl_l_clears_inside_the_synchronized_update() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut r = Remote::new(&dir.path().join("p.toml"), (80, 24));
+    r.flush();
+    for (label, input) in keysyntax::parse("<C-l>").expect("a valid key script") {
+        r.session
+            .feed(input)
+            .unwrap_or_else(|e| panic!("{label}: {e}"));
+    }
+    r.session.draw().expect("in memory");
+    let bytes = std::mem::take(r.session.writer_mut());
+    let find = |what: &[u8]| bytes.windows(what.len()).position(|w| w == what);
+    let begin = find(b"\x1b[?2026h").expect("the update starts");
+    let clear = find(b"\x1b[1;1H\x1b[J").expect("Ctrl-L clears the screen");
+    let end = find(b"\x1b[?2026l").expect("the update ends");
+    assert!(
+        begin < clear && clear < end,
+        "begin {begin}, clear {clear}, end {end}"
+    );
+}

@@ -178,12 +178,13 @@ impl<W: Write> Session<W> {
     }
 
     /// Draws the screen and reads what was drawn (the area `DRAWN_MAX` caps). After
-    /// Ctrl-L every cell is written anew on a cleared terminal.
+    /// Ctrl-L every cell is written anew on a cleared terminal, the clear inside the
+    /// synchronized update (so a terminal that supports it never shows the blank screen).
     pub fn draw_then<T>(&mut self, read: impl FnOnce(&Buffer) -> T) -> io::Result<T> {
+        queue!(self.terminal.backend_mut(), BeginSynchronizedUpdate)?;
         if std::mem::take(&mut self.app.full_redraw) {
             self.terminal.resize(drawn(self.size))?;
         }
-        queue!(self.terminal.backend_mut(), BeginSynchronizedUpdate)?;
         let app = &self.app;
         let seen = read(self.terminal.draw(|f| draw(app, f))?.buffer);
         execute!(self.terminal.backend_mut(), EndSynchronizedUpdate)?;
