@@ -691,3 +691,37 @@ fn diagnoses_see_into_functions_that_are_products() {
     );
     assert_eq!(code(&v), Some("reversed_order"));
 }
+
+/// The wrong entries are named once, in words fitted to the answer's shape: none for a
+/// number, components of a vector, entries of a matrix; a formula's counterexample names
+/// them too.
+#[test]
+fn wrong_entries_are_named_in_words_fitted_to_the_shape() {
+    let o = opts(AnswerKind::Value);
+    assert_eq!(run("2", "3", &o).message, "Not right.");
+    assert_eq!(
+        run("[1, 0, 0]", "[1, 2, 3]", &o).message,
+        "Not right: components 2 and 3 are wrong."
+    );
+    assert_eq!(
+        run(
+            "[[1, 0, 0], [0, 1, 0], [0, 0, 1]]",
+            "[[1, 2, 0], [0, 1, 0], [0, 0, 1]]",
+            &o
+        )
+        .message,
+        "Not right: entry (1, 2) is wrong."
+    );
+    let f = formula(&[("theta", ANGLE)]);
+    let scalar = run("sin(theta)", "cos(theta)", &f).message;
+    assert!(scalar.starts_with("Your formula differs"), "{scalar}");
+    assert!(
+        !scalar.contains("wrong") && !scalar.contains("(1, 1)"),
+        "{scalar}"
+    );
+    let vector = run("[cos(theta), 0, 0]", "[cos(theta), sin(theta), 1]", &f).message;
+    assert!(
+        vector.ends_with("(components 2 and 3 are wrong)."),
+        "{vector}"
+    );
+}

@@ -193,16 +193,22 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     };
 
     let which = describe_entries(&entries, &at.expected);
+    let verb = if entries.len() == 1 { "is" } else { "are" };
     let mut message = if sampled {
+        // The entries are named in words (none for a number), never as bare cells.
+        let named = if which.is_empty() {
+            String::new()
+        } else {
+            format!(" ({which} {verb} wrong)")
+        };
         format!(
-            "Your formula differs from the answer at {}: yours gives {} there.",
+            "Your formula differs from the answer at {}: yours gives {} there{named}.",
             describe_point(&at.env, &opts.vars),
             at.typed.inline()
         )
     } else if which.is_empty() {
         "Not right.".to_string()
     } else {
-        let verb = if entries.len() == 1 { "is" } else { "are" };
         format!("Not right: {which} {verb} wrong.")
     };
     let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());

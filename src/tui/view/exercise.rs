@@ -109,7 +109,7 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         ));
     }
     if let Some(v) = &a.verdict {
-        lines.extend(verdict(v, a.use_grid && a.grid.is_some(), theme, w));
+        lines.extend(verdict(v, theme, w));
     }
     for (i, hint) in inp.exercise.hints.iter().take(a.hints_shown).enumerate() {
         let text = format!(
@@ -294,7 +294,7 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
     }
 }
 
-fn verdict(v: &Verdict, grid: bool, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     let mut out = Vec::new();
     match v.status {
         Status::Correct => {
@@ -308,18 +308,8 @@ fn verdict(v: &Verdict, grid: bool, theme: &Theme, width: usize) -> Vec<Line<'st
         Status::Incorrect => {
             let text = format!("{} {}", theme.cross(), theme.text(&v.message));
             out.extend(wrap_plain(&text, theme.bad(), width));
-            if !grid && !v.wrong_entries.is_empty() {
-                let cells: Vec<String> = v
-                    .wrong_entries
-                    .iter()
-                    .map(|(r, c)| format!("({}, {})", r + 1, c + 1))
-                    .collect();
-                out.extend(wrap_plain(
-                    &format!("wrong entries (row, column): {}", cells.join(" ")),
-                    theme.bad().remove_modifier(Modifier::BOLD),
-                    width,
-                ));
-            }
+            // The message names the wrong entries in words fitted to the answer's
+            // shape (components of a vector, entries of a matrix; none for a number).
         }
         Status::Invalid => {
             out.push(Line::styled(
