@@ -146,7 +146,7 @@ mod tests {
                 let t = text(&render(&tracks, 1.2, selected, mode, (60, 24)));
                 // The method turning the object has its letter on top of the others'.
                 let letter = style::letter(selected);
-                for c in ['~', 'o', '*', '0', '1', '2', '3', letter] {
+                for c in ['~', 'o', '*', '1', '2', '3', '4', letter] {
                     assert!(t.contains(c), "{mode:?}: no {c:?} in {t}");
                 }
             }

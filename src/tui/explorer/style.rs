@@ -30,10 +30,11 @@ pub fn letter(m: Method) -> char {
 /// The glyph of LERP's `|q|` line in the plot.
 pub const NORM_GLYPH: char = '.';
 
-/// The mark of key `i` on the paths: its number, `#` from 10 on.
+/// The mark of key `i` (from 0) on the paths: its number counted from 1, as the lessons
+/// name the keys q1, q2, …; `#` from 10 on.
 pub fn key_mark(i: usize) -> char {
-    char::from_digit(i as u32, 10)
-        .filter(|_| i < 10)
+    char::from_digit(i as u32 + 1, 10)
+        .filter(|_| i < 9)
         .unwrap_or('#')
 }
 
@@ -98,6 +99,6 @@ mod tests {
                 .iter()
                 .all(|c| !"-|/\\+.xyz@".contains(*c) || *c == NORM_GLYPH)
         );
-        assert_eq!((key_mark(0), key_mark(9), key_mark(10)), ('0', '9', '#'));
+        assert_eq!((key_mark(0), key_mark(8), key_mark(9)), ('1', '9', '#'));
     }
 }

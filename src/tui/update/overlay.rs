@@ -96,10 +96,10 @@ fn lesson_env(app: &App) -> LessonEnv {
             },
         },
         Screen::Explorer(f) => {
-            // The free explorer's keys, as q0, q1, …
+            // The free explorer's keys, as q1, q2, … (as on screen and in the lessons)
             let mut env = Env::new();
             for (i, k) in f.keys.iter().enumerate() {
-                env.set(format!("q{i}"), crate::expr::Value::Quat(k.quat()));
+                env.set(format!("q{}", i + 1), crate::expr::Value::Quat(k.quat()));
             }
             LessonEnv { env, defs: None }
         }

@@ -21,7 +21,11 @@ const MIN_RIGHT: u16 = 40;
 fn key_line(f: &FreeView, k: usize, key: &FreeKey, theme: &Theme) -> Line<'static> {
     let selected = f.focus != FreeFocus::Clock && f.key() == k;
     let mut spans = vec![Span::styled(
-        format!("{} q{k} ", if selected { theme.pointer() } else { " " }),
+        format!(
+            "{} q{} ",
+            if selected { theme.pointer() } else { " " },
+            k + 1
+        ),
         theme.heading(),
     )];
     match key {
@@ -104,7 +108,7 @@ pub fn render(
     }
     let mut below = Vec::new();
     if f.focus == FreeFocus::Typing && y < inner.bottom() {
-        let prompt = format!("q{} = ", f.key());
+        let prompt = format!("q{} = ", f.key() + 1);
         let room = usize::from(inner.width).saturating_sub(prompt.len() + 1);
         let (text, at) = f.editor.window(room);
         let (text, at) = theme.typed(&text, at);

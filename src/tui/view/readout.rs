@@ -34,11 +34,12 @@ fn clock_line(x: &Explorer, theme: &Theme) -> Line<'static> {
         theme.pick("❚❚ paused", "|| paused")
     };
     let text = format!(
-        "s {} {} q{i} {} q{}, t {} {} {state} {}/s",
+        "s {} {} q{} {} q{}, t {} {} {state} {}/s",
         num(c.s),
         theme.pick("·", "-"),
-        theme.pick("→", "->"),
         i + 1,
+        theme.pick("→", "->"),
+        i + 2,
         num(t),
         theme.pick("·", "-"),
         crate::expr::value::fmt_num(c.speed_value()),
@@ -94,9 +95,10 @@ fn speed_line(x: &Explorer, theme: &Theme) -> Line<'static> {
     Line::from(spans)
 }
 
-/// The selected method's formula, then the same with its numbers, one term a line.
+/// The selected method's formula, then the same with its numbers, one term a line; keys
+/// and tangents are numbered from 1.
 fn formula_lines(m: Method, terms: &Terms, theme: &Theme) -> Vec<String> {
-    let (i, j) = (terms.segment, terms.segment + 1);
+    let (i, j) = (terms.segment + 1, terms.segment + 2);
     let (w1, w2) = terms.weights;
     let mut out = match m {
         Method::Lerp => vec![
