@@ -197,7 +197,9 @@ const MAP: &[Binding] = &[
     ),
     bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
     bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
-    bind(&[ch('q'), key(Esc)], Action::Quit, "save and quit"),
+    // Not Esc: Esc leaves the lessons and the explorer for the map, and pressed once too
+    // often it must not end the tutor.
+    bind(&[ch('q')], Action::Quit, "save and quit"),
 ];
 
 const MAP_STEPS: &[Binding] = &[

@@ -50,7 +50,7 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
             ("←→", "turn"),
             ("Enter", "type q"),
             ("a/d", "add/drop"),
-            ("Tab", "play"),
+            ("Tab", "explorer"),
             ("Esc", "map"),
         ],
         Context::KeyEntry => &[("Enter", "take"), ("Esc", "cancel"), ("F1", "help")],
