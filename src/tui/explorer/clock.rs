@@ -53,7 +53,7 @@ impl Clock {
         if !self.playing {
             return;
         }
-        self.s += self.frame_step(fps);
+        self.s = on_grid(self.s + self.frame_step(fps));
         if self.s >= self.end {
             self.s = self.end;
             self.playing = false;
@@ -108,13 +108,41 @@ impl Clock {
     }
 
     fn move_by(&mut self, ds: f64) {
-        self.s = (self.s + ds).clamp(0.0, self.end);
+        self.s = on_grid(self.s + ds).clamp(0.0, self.end);
     }
+}
+
+/// `s` with the rounding of summed steps taken off: a value within a billionth of a
+/// whole number (a key) is that number, so the segment shown at a key is the same at
+/// every frame rate (30 steps of 1/30 make 0.99999…, 10 steps of 1/10 make 1.00000…1).
+fn on_grid(s: f64) -> f64 {
+    let k = s.round();
+    if (s - k).abs() < 1e-9 { k } else { s }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_keys_are_reached_exactly_at_every_frame_rate() {
+        for fps in [7, 10, 24, 30, 60, 120] {
+            for speed in 0..SPEEDS.len() {
+                let mut c = Clock::new(3.0);
+                c.speed = speed;
+                c.toggle();
+                let frames = (2.0 / c.frame_step(fps)).round();
+                if (frames * c.frame_step(fps) - 2.0).abs() > 1e-12 {
+                    continue; // this rate steps over the key
+                }
+                for _ in 0..frames as usize {
+                    c.tick(fps);
+                }
+                assert_eq!(c.s, 2.0, "{fps} fps at {} keys/s", c.speed_value());
+                assert_eq!(c.s.floor(), 2.0);
+            }
+        }
+    }
 
     #[test]
     fn ticks_move_only_while_playing_and_stop_at_the_end() {
