@@ -66,7 +66,7 @@ pub enum Action {
     Reveal,
     /// Scroll the value panel by entries.
     ScrollValues(i32),
-    /// Scroll the prose by lines.
+    /// Scroll the prose by pages.
     ScrollProse(i32),
     /// Edit the text being typed.
     Edit(EditOp),

@@ -130,7 +130,7 @@ pub struct LessonView {
     pub answer_shows: Vec<usize>,
     /// First value shown in the value panel.
     pub values_scroll: usize,
-    /// Lines of prose scrolled.
+    /// Pages of prose scrolled (a page is the text panel's height less one line).
     pub prose_scroll: usize,
 }
 

@@ -191,7 +191,12 @@ fn draw_prose(
     } else {
         rows.saturating_sub(1).max(1)
     };
-    let first = view.prose_scroll.min(lines.len().saturating_sub(usable));
+    // `{` `}` turn pages; one line of the last page stays in view for context.
+    let page = usable.saturating_sub(1).max(1);
+    let first = view
+        .prose_scroll
+        .saturating_mul(page)
+        .min(lines.len().saturating_sub(usable));
     let cut = lines.len() > first + usable;
     let notice = match (first > 0, cut) {
         (true, true) => Some("{ } scroll the text"),
