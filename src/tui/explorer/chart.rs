@@ -1,6 +1,8 @@
 //! The plot: each method's angular speed dθ/ds against s, LERP's |q(s)| on the same axis,
 //! and a vertical line at the current s. Each line is drawn with its method's glyph (and
-//! colour), so the lines differ without colour too.
+//! colour), so the lines differ without colour too. Where lines overlap the later one
+//! shows: LERP's |q| first, then the methods from the last to the first (so LERP's speed
+//! is over SLERP's flat line), the selected method last of all.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -24,6 +26,8 @@ pub const CURSOR_GLYPH: char = '|';
 pub struct SpeedChart<'a> {
     pub tracks: &'a Tracks,
     pub s: f64,
+    /// The method turning the object: its line is drawn last, over the others.
+    pub selected: Method,
     pub colors: bool,
     /// Axes in ASCII (`|`, `-`, `+`) instead of box-drawing lines.
     pub ascii: bool,
@@ -82,11 +86,9 @@ impl Widget for &SpeedChart<'_> {
                 .graph_type(GraphType::Line)
                 .style(Style::new().add_modifier(ratatui::style::Modifier::DIM)),
         ];
-        for track in &self.tracks.tracks {
-            let Ok(sampled) = &track.sampled else {
-                continue;
-            };
-            if track.method == Method::Lerp {
+        let drawn = |t: &&super::tracks::Track| t.sampled.is_ok();
+        for track in self.tracks.tracks.iter().filter(drawn) {
+            if let (Method::Lerp, Ok(sampled)) = (track.method, &track.sampled) {
                 sets.push(
                     Dataset::default()
                         .data(&sampled.norm)
@@ -95,6 +97,13 @@ impl Widget for &SpeedChart<'_> {
                         .style(style::norm(self.colors)),
                 );
             }
+        }
+        let mut order: Vec<_> = self.tracks.tracks.iter().filter(drawn).rev().collect();
+        order.sort_by_key(|t| t.method == self.selected);
+        for track in order {
+            let Ok(sampled) = &track.sampled else {
+                continue;
+            };
             sets.push(
                 Dataset::default()
                     .data(&sampled.speed)
@@ -128,6 +137,37 @@ mod tests {
     use glam::{DQuat, DVec3};
 
     #[test]
+    fn the_selected_line_is_drawn_over_the_others() {
+        let keys: Vec<DQuat> = [0.0, 2.8, 5.6, 6.0]
+            .iter()
+            .map(|&a| from_axis_angle(DVec3::new(1.0, 2.0, 0.5), a).unwrap())
+            .collect();
+        let tracks = Tracks::compute(&keys, &Method::ALL, true, DVec3::X);
+        let area = Rect::new(0, 0, 60, 8);
+        let count = |selected: Method, of: Method| {
+            let mut buf = Buffer::empty(area);
+            let chart = SpeedChart {
+                tracks: &tracks,
+                s: 0.0,
+                selected,
+                colors: false,
+                ascii: true,
+            };
+            (&chart).render(area, &mut buf);
+            let glyph = style::glyph(of).to_string();
+            buf.content().iter().filter(|c| c.symbol() == glyph).count()
+        };
+        let mut more = 0;
+        for m in [Method::Lerp, Method::Slerp, Method::Squad] {
+            for other in [Method::Lerp, Method::Slerp, Method::Squad] {
+                assert!(count(m, m) >= count(other, m), "{m:?} under {other:?}");
+                more += usize::from(count(m, m) > count(other, m));
+            }
+        }
+        assert!(more > 0, "no line was ever hidden: the test shows nothing");
+    }
+
+    #[test]
     fn every_line_is_drawn_with_its_glyph() {
         let keys: Vec<DQuat> = [0.0, 2.8, 5.6, 6.0]
             .iter()
@@ -139,6 +179,7 @@ mod tests {
         let chart = SpeedChart {
             tracks: &tracks,
             s: 1.5,
+            selected: Method::Slerp,
             colors: false,
             ascii: true,
         };
@@ -155,6 +196,7 @@ mod tests {
         let empty = SpeedChart {
             tracks: &none,
             s: f64::NAN,
+            selected: Method::Lerp,
             colors: true,
             ascii: false,
         };

@@ -107,6 +107,7 @@ pub fn render(
         let chart = SpeedChart {
             tracks: &x.tracks,
             s: x.clock.s,
+            selected: x.selected,
             colors: theme.colors,
             ascii: theme.glyphs == crate::tui::formula::Glyphs::Ascii,
         };
