@@ -14,6 +14,8 @@ use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Widget};
 use super::style;
 use super::tracks::Tracks;
 use crate::math::interp_path::Method;
+use crate::tui::formula::Glyphs;
+use crate::tui::view::clip;
 
 /// The y axis stops here: LERP between nearly antipodal keys can be arbitrarily fast, and
 /// SLERP never exceeds π; 2π keeps both readable.
@@ -62,6 +64,36 @@ impl SpeedChart<'_> {
             .filter(|v| v.is_finite())
             .fold(1.0f64, f64::max);
         (most * 1.1).min(MAX_SPEED_SHOWN)
+    }
+}
+
+impl SpeedChart<'_> {
+    /// The x labels between the ends, each centred on the column of its s (the graph
+    /// starts right of the axes' corner and spans the rest of the area).
+    fn inner_labels(&self, area: Rect, keys: usize, every: usize, buf: &mut Buffer) {
+        let corner = area
+            .positions()
+            .find(|p| buf.cell(*p).is_some_and(|c| c.symbol() == "└"));
+        let Some(corner) = corner else { return };
+        let (left, y) = (corner.x + 1, corner.y + 1);
+        let width = area.right().saturating_sub(left);
+        if y >= area.bottom() || width < 2 || keys < 2 {
+            return;
+        }
+        let glyphs = if self.ascii {
+            Glyphs::Ascii
+        } else {
+            Glyphs::Unicode
+        };
+        for k in (every..keys).step_by(every) {
+            let label = Line::from(k.to_string());
+            let w = u16::try_from(label.width()).unwrap_or(u16::MAX);
+            let at = (k as f64 / keys as f64 * f64::from(width - 1)).round() as u16;
+            let x = (left + at).saturating_sub(w / 2);
+            if x + w < area.right() {
+                clip::put(buf, x, y, &label, w, glyphs);
+            }
+        }
     }
 }
 
@@ -114,16 +146,16 @@ impl Widget for &SpeedChart<'_> {
         }
         let keys = self.tracks.end.round().max(0.0) as usize;
         let every = keys.div_ceil(usize::from(area.width / 6).max(1)).max(1);
-        let x_labels: Vec<Line> = (0..=keys)
-            .step_by(every)
-            .map(|k| Line::from(k.to_string()))
-            .collect();
+        // The chart places only the ends (at the axis's ends); the labels between are
+        // written at their true columns below, where ratatui would spread them evenly.
+        let x_labels = vec![Line::from("0"), Line::from(keys.to_string())];
         let y_labels = vec![Line::from("0"), Line::from(format!("{top:.1}"))];
         Chart::new(sets)
             .x_axis(Axis::default().bounds([0.0, end]).labels(x_labels))
             .y_axis(Axis::default().bounds([0.0, top]).labels(y_labels))
             .legend_position(None)
             .render(area, buf);
+        self.inner_labels(area, keys, every, buf);
         if self.ascii {
             ascii_axes(area, buf);
         }
@@ -165,6 +197,35 @@ mod tests {
             }
         }
         assert!(more > 0, "no line was ever hidden: the test shows nothing");
+    }
+
+    #[test]
+    fn the_x_labels_sit_on_their_s() {
+        let keys: Vec<DQuat> = [0.0, 1.0, 2.0, 3.0]
+            .iter()
+            .map(|&a| from_axis_angle(DVec3::Z, a).unwrap())
+            .collect();
+        let tracks = Tracks::compute(&keys, &[Method::Slerp], true, DVec3::X);
+        for width in [36, 47, 60, 80, 137] {
+            for k in [1.0, 2.0] {
+                let area = Rect::new(0, 0, width, 8);
+                let mut buf = Buffer::empty(area);
+                let chart = SpeedChart {
+                    tracks: &tracks,
+                    s: k,
+                    selected: Method::Slerp,
+                    colors: false,
+                    ascii: false,
+                };
+                (&chart).render(area, &mut buf);
+                let label = (k as u8 + b'0') as char;
+                let column = |y: u16, c: char| {
+                    (0..width).find(|&x| buf[(x, y)].symbol() == c.to_string().as_str())
+                };
+                let cursor = column(0, CURSOR_GLYPH).expect("the cursor line");
+                assert_eq!(column(7, label), Some(cursor), "s = {k} at width {width}");
+            }
+        }
     }
 
     #[test]
