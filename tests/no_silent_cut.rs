@@ -2,7 +2,7 @@
 //! its symbolic form, the prose and values scrolled, the help, the scratchpad, each panel
 //! focused, the explorer, the answer box, each hint, the verdict on each scripted answer,
 //! the solution), the map, its steps and the free explorer, drawn at 60x18, 80x24 and
-//! 200x60. Every text goes through `tui::view::clip::put` (clippy refuses the other ways);
+//! 200x60, in Unicode with colours and in ASCII without. Every text goes through `tui::view::clip::put` (clippy refuses the other ways);
 //! its audit lists what each widget wanted to write and what it showed. A write passes
 //! when the screen shows it whole, or a cut of it that ends in `…`, and nothing drawn
 //! later (other than a window over it) hides part of it.
@@ -12,10 +12,12 @@ mod common;
 use std::path::Path;
 
 use gimbal::lesson::schema::Expect;
-use gimbal::tui::app::{App, Focus};
+use gimbal::tui::app::{App, Config, Focus};
 use gimbal::tui::course::{Course, load};
-use gimbal::tui::view::clip::{Mark, audit};
+use gimbal::tui::formula::Glyphs;
+use gimbal::tui::view::clip::{Mark, audit, ellipsis};
 use gimbal::tui::view::render;
+use gimbal::tui::wireframe::Mode;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -30,7 +32,7 @@ const MAX_SCROLL: usize = 60;
 
 /// The problems of one frame: writes the buffer does not show as they were shown, and
 /// cuts without the ellipsis.
-fn problems(marks: &[Mark], buf: &Buffer) -> (Vec<String>, usize) {
+fn problems(marks: &[Mark], buf: &Buffer, glyphs: Glyphs) -> (Vec<String>, usize) {
     let mut out = Vec::new();
     let mut cuts = 0;
     for (i, m) in marks.iter().enumerate() {
@@ -45,7 +47,7 @@ fn problems(marks: &[Mark], buf: &Buffer) -> (Vec<String>, usize) {
         };
         if shown != wanted {
             cuts += 1;
-            if !shown.ends_with('…') {
+            if !shown.ends_with(ellipsis(glyphs)) {
                 out.push(format!("{wanted:?} was cut to {shown:?} without …"));
             }
         }
@@ -87,9 +89,9 @@ struct Walk {
 }
 
 impl Walk {
-    fn new(courses: Vec<Course>, progress: &Path) -> Self {
+    fn new(courses: Vec<Course>, progress: &Path, config: Config) -> Self {
         Walk {
-            app: common::app_with(courses, progress, common::config()),
+            app: common::app_with(courses, progress, config),
             place: String::new(),
             problems: Vec::new(),
             screens: 0,
@@ -113,7 +115,7 @@ impl Walk {
                 self.place
             );
             self.screens += 1;
-            let (found, cuts) = problems(&marks, &buf);
+            let (found, cuts) = problems(&marks, &buf, self.app.config.glyphs);
             self.cuts += cuts;
             for p in found {
                 self.problems
@@ -240,8 +242,8 @@ fn walk_step(walk: &mut Walk, course: &Course, step: usize) {
     walk.look("the solution");
 }
 
-fn walk_lesson(courses: Vec<Course>, course: &Course, progress: &Path) -> Walk {
-    let mut walk = Walk::new(courses, progress);
+fn walk_lesson(courses: Vec<Course>, course: &Course, progress: &Path, config: Config) -> Walk {
+    let mut walk = Walk::new(courses, progress, config);
     for step in 0..course.lesson.steps.len() {
         walk_step(&mut walk, course, step);
     }
@@ -253,13 +255,33 @@ fn walk_lesson(courses: Vec<Course>, course: &Course, progress: &Path) -> Walk {
     walk
 }
 
+/// Unicode with colours, as most terminals show it.
 #[test]
 fn no_text_of_any_screen_is_cut_without_an_ellipsis() {
+    walk_everything(common::config());
+}
+
+/// ASCII mode without colours (`--ascii`, `NO_COLOR`): the cuts end in `...`.
+#[test]
+fn no_text_is_cut_silently_in_ascii_without_colours() {
+    walk_everything(Config {
+        glyphs: Glyphs::Ascii,
+        wireframe: Mode::Ascii,
+        colors: false,
+        ..common::config()
+    });
+}
+
+fn walk_everything(config: Config) {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let (courses, errors) = load(None);
     assert!(errors.is_empty(), "{errors:?}");
     assert!(courses.len() >= 18, "only {} lessons", courses.len());
-    let mut walk = Walk::new(courses.clone(), &dir.path().join("map.toml"));
+    let mut walk = Walk::new(
+        courses.clone(),
+        &dir.path().join("map.toml"),
+        config.clone(),
+    );
     walk.place = "the map".into();
     walk.look("the map");
     walk.keys("?");
@@ -285,7 +307,8 @@ fn no_text_of_any_screen_is_cut_without_an_ellipsis() {
             .map(|c| {
                 let progress = dir.path().join(format!("{}.toml", c.lesson.id));
                 let all = courses.clone();
-                scope.spawn(move || walk_lesson(all, c, &progress))
+                let config = config.clone();
+                scope.spawn(move || walk_lesson(all, c, &progress, config))
             })
             .collect();
         walks
