@@ -1,6 +1,8 @@
 //! The plot: each method's angular speed dθ/ds against s, LERP's |q(s)| on the same axis,
 //! and a vertical line at the current s. Each line is drawn with its method's glyph (and
-//! colour), so the lines differ without colour too.
+//! colour), so the lines differ without colour too. Where lines overlap the later one
+//! shows: LERP's |q| first, then the methods from the last to the first (so LERP's speed
+//! is over SLERP's flat line), the selected method last of all.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -12,6 +14,8 @@ use ratatui::widgets::{Axis, Chart, Dataset, GraphType, Widget};
 use super::style;
 use super::tracks::Tracks;
 use crate::math::interp_path::Method;
+use crate::tui::formula::Glyphs;
+use crate::tui::view::clip;
 
 /// The y axis stops here: LERP between nearly antipodal keys can be arbitrarily fast, and
 /// SLERP never exceeds π; 2π keeps both readable.
@@ -24,6 +28,8 @@ pub const CURSOR_GLYPH: char = '|';
 pub struct SpeedChart<'a> {
     pub tracks: &'a Tracks,
     pub s: f64,
+    /// The method turning the object: its line is drawn last, over the others.
+    pub selected: Method,
     pub colors: bool,
     /// Axes in ASCII (`|`, `-`, `+`) instead of box-drawing lines.
     pub ascii: bool,
@@ -61,6 +67,36 @@ impl SpeedChart<'_> {
     }
 }
 
+impl SpeedChart<'_> {
+    /// The x labels between the ends, each centred on the column of its s (the graph
+    /// starts right of the axes' corner and spans the rest of the area).
+    fn inner_labels(&self, area: Rect, keys: usize, every: usize, buf: &mut Buffer) {
+        let corner = area
+            .positions()
+            .find(|p| buf.cell(*p).is_some_and(|c| c.symbol() == "└"));
+        let Some(corner) = corner else { return };
+        let (left, y) = (corner.x + 1, corner.y + 1);
+        let width = area.right().saturating_sub(left);
+        if y >= area.bottom() || width < 2 || keys < 2 {
+            return;
+        }
+        let glyphs = if self.ascii {
+            Glyphs::Ascii
+        } else {
+            Glyphs::Unicode
+        };
+        for k in (every..keys).step_by(every) {
+            let label = Line::from(k.to_string());
+            let w = u16::try_from(label.width()).unwrap_or(u16::MAX);
+            let at = (k as f64 / keys as f64 * f64::from(width - 1)).round() as u16;
+            let x = (left + at).saturating_sub(w / 2);
+            if x + w < area.right() {
+                clip::put(buf, x, y, &label, w, glyphs);
+            }
+        }
+    }
+}
+
 impl Widget for &SpeedChart<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let area = area.intersection(*buf.area());
@@ -82,11 +118,9 @@ impl Widget for &SpeedChart<'_> {
                 .graph_type(GraphType::Line)
                 .style(Style::new().add_modifier(ratatui::style::Modifier::DIM)),
         ];
-        for track in &self.tracks.tracks {
-            let Ok(sampled) = &track.sampled else {
-                continue;
-            };
-            if track.method == Method::Lerp {
+        let drawn = |t: &&super::tracks::Track| t.sampled.is_ok();
+        for track in self.tracks.tracks.iter().filter(drawn) {
+            if let (Method::Lerp, Ok(sampled)) = (track.method, &track.sampled) {
                 sets.push(
                     Dataset::default()
                         .data(&sampled.norm)
@@ -95,6 +129,13 @@ impl Widget for &SpeedChart<'_> {
                         .style(style::norm(self.colors)),
                 );
             }
+        }
+        let mut order: Vec<_> = self.tracks.tracks.iter().filter(drawn).rev().collect();
+        order.sort_by_key(|t| t.method == self.selected);
+        for track in order {
+            let Ok(sampled) = &track.sampled else {
+                continue;
+            };
             sets.push(
                 Dataset::default()
                     .data(&sampled.speed)
@@ -105,16 +146,16 @@ impl Widget for &SpeedChart<'_> {
         }
         let keys = self.tracks.end.round().max(0.0) as usize;
         let every = keys.div_ceil(usize::from(area.width / 6).max(1)).max(1);
-        let x_labels: Vec<Line> = (0..=keys)
-            .step_by(every)
-            .map(|k| Line::from(k.to_string()))
-            .collect();
+        // The chart places only the ends (at the axis's ends); the labels between are
+        // written at their true columns below, where ratatui would spread them evenly.
+        let x_labels = vec![Line::from("0"), Line::from(keys.to_string())];
         let y_labels = vec![Line::from("0"), Line::from(format!("{top:.1}"))];
         Chart::new(sets)
             .x_axis(Axis::default().bounds([0.0, end]).labels(x_labels))
             .y_axis(Axis::default().bounds([0.0, top]).labels(y_labels))
             .legend_position(None)
             .render(area, buf);
+        self.inner_labels(area, keys, every, buf);
         if self.ascii {
             ascii_axes(area, buf);
         }
@@ -128,6 +169,66 @@ mod tests {
     use glam::{DQuat, DVec3};
 
     #[test]
+    fn the_selected_line_is_drawn_over_the_others() {
+        let keys: Vec<DQuat> = [0.0, 2.8, 5.6, 6.0]
+            .iter()
+            .map(|&a| from_axis_angle(DVec3::new(1.0, 2.0, 0.5), a).unwrap())
+            .collect();
+        let tracks = Tracks::compute(&keys, &Method::ALL, true, DVec3::X);
+        let area = Rect::new(0, 0, 60, 8);
+        let count = |selected: Method, of: Method| {
+            let mut buf = Buffer::empty(area);
+            let chart = SpeedChart {
+                tracks: &tracks,
+                s: 0.0,
+                selected,
+                colors: false,
+                ascii: true,
+            };
+            (&chart).render(area, &mut buf);
+            let glyph = style::glyph(of).to_string();
+            buf.content().iter().filter(|c| c.symbol() == glyph).count()
+        };
+        let mut more = 0;
+        for m in [Method::Lerp, Method::Slerp, Method::Squad] {
+            for other in [Method::Lerp, Method::Slerp, Method::Squad] {
+                assert!(count(m, m) >= count(other, m), "{m:?} under {other:?}");
+                more += usize::from(count(m, m) > count(other, m));
+            }
+        }
+        assert!(more > 0, "no line was ever hidden: the test shows nothing");
+    }
+
+    #[test]
+    fn the_x_labels_sit_on_their_s() {
+        let keys: Vec<DQuat> = [0.0, 1.0, 2.0, 3.0]
+            .iter()
+            .map(|&a| from_axis_angle(DVec3::Z, a).unwrap())
+            .collect();
+        let tracks = Tracks::compute(&keys, &[Method::Slerp], true, DVec3::X);
+        for width in [36, 47, 60, 80, 137] {
+            for k in [1.0, 2.0] {
+                let area = Rect::new(0, 0, width, 8);
+                let mut buf = Buffer::empty(area);
+                let chart = SpeedChart {
+                    tracks: &tracks,
+                    s: k,
+                    selected: Method::Slerp,
+                    colors: false,
+                    ascii: false,
+                };
+                (&chart).render(area, &mut buf);
+                let label = (k as u8 + b'0') as char;
+                let column = |y: u16, c: char| {
+                    (0..width).find(|&x| buf[(x, y)].symbol() == c.to_string().as_str())
+                };
+                let cursor = column(0, CURSOR_GLYPH).expect("the cursor line");
+                assert_eq!(column(7, label), Some(cursor), "s = {k} at width {width}");
+            }
+        }
+    }
+
+    #[test]
     fn every_line_is_drawn_with_its_glyph() {
         let keys: Vec<DQuat> = [0.0, 2.8, 5.6, 6.0]
             .iter()
@@ -139,6 +240,7 @@ mod tests {
         let chart = SpeedChart {
             tracks: &tracks,
             s: 1.5,
+            selected: Method::Slerp,
             colors: false,
             ascii: true,
         };
@@ -155,6 +257,7 @@ mod tests {
         let empty = SpeedChart {
             tracks: &none,
             s: f64::NAN,
+            selected: Method::Lerp,
             colors: true,
             ascii: false,
         };

@@ -7,6 +7,7 @@ use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use unicode_width::UnicodeWidthStr;
 
+use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
@@ -141,7 +142,7 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         ));
     }
     if let Some(v) = &a.verdict {
-        lines.extend(verdict(v, a.use_grid && a.grid.is_some(), theme, w));
+        lines.extend(verdict(v, theme, w));
     }
     for (i, hint) in inp.exercise.hints.iter().take(a.hints_shown).enumerate() {
         let text = format!(
@@ -326,7 +327,7 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
     }
 }
 
-fn verdict(v: &Verdict, grid: bool, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     let mut out = Vec::new();
     match v.status {
         Status::Correct => {
@@ -340,18 +341,8 @@ fn verdict(v: &Verdict, grid: bool, theme: &Theme, width: usize) -> Vec<Line<'st
         Status::Incorrect => {
             let text = format!("{} {}", theme.cross(), theme.text(&v.message));
             out.extend(wrap_plain(&text, theme.bad(), width));
-            if !grid && !v.wrong_entries.is_empty() {
-                let cells: Vec<String> = v
-                    .wrong_entries
-                    .iter()
-                    .map(|(r, c)| format!("({}, {})", r + 1, c + 1))
-                    .collect();
-                out.extend(wrap_plain(
-                    &format!("wrong entries (row, column): {}", cells.join(" ")),
-                    theme.bad().remove_modifier(Modifier::BOLD),
-                    width,
-                ));
-            }
+            // The message names the wrong entries in words fitted to the answer's
+            // shape (components of a vector, entries of a matrix; none for a number).
         }
         Status::Invalid => {
             out.push(Line::styled(
@@ -403,7 +394,7 @@ pub fn render(inp: &Input<'_>, theme: &Theme, area: Rect, buf: &mut Buffer) -> O
     // When the panel does not fit, the prompt's first lines give way to the answer.
     let overflow = p.lines.len().saturating_sub(usize::from(inner.height));
     for (y, line) in (inner.y..inner.bottom()).zip(p.lines.iter().skip(overflow)) {
-        buf.set_line(inner.x, y, line, inner.width);
+        clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
     let (x, row) = p.cursor?;
     let y = inner.y + u16::try_from(row.checked_sub(overflow)?).ok()?;

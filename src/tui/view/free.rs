@@ -5,6 +5,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::explorer::PanelFocus;
 use super::section::heading;
 use super::theme::Theme;
@@ -20,7 +21,11 @@ const MIN_RIGHT: u16 = 40;
 fn key_line(f: &FreeView, k: usize, key: &FreeKey, theme: &Theme) -> Line<'static> {
     let selected = f.focus != FreeFocus::Clock && f.key() == k;
     let mut spans = vec![Span::styled(
-        format!("{} q{k} ", if selected { theme.pointer() } else { " " }),
+        format!(
+            "{} q{} ",
+            if selected { theme.pointer() } else { " " },
+            k + 1
+        ),
         theme.heading(),
     )];
     match key {
@@ -91,12 +96,19 @@ pub fn render(
         if y >= inner.bottom() {
             break;
         }
-        buf.set_line(inner.x, y, &key_line(f, k, key, theme), inner.width);
+        clip::put(
+            buf,
+            inner.x,
+            y,
+            &key_line(f, k, key, theme),
+            inner.width,
+            theme.glyphs,
+        );
         y += 1;
     }
     let mut below = Vec::new();
     if f.focus == FreeFocus::Typing && y < inner.bottom() {
-        let prompt = format!("q{} = ", f.key());
+        let prompt = format!("q{} = ", f.key() + 1);
         let room = usize::from(inner.width).saturating_sub(prompt.len() + 1);
         let (text, at) = f.editor.window(room);
         let (text, at) = theme.typed(&text, at);
@@ -119,7 +131,7 @@ pub fn render(
     });
     for line in below {
         if y < inner.bottom() {
-            buf.set_line(inner.x, y, &line, inner.width);
+            clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
         }
         y += 1;
     }

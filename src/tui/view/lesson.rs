@@ -4,8 +4,9 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
-use ratatui::text::Line;
+use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::explorer::PanelFocus;
 use super::theme::Theme;
 use super::wrap::wrap;
@@ -24,19 +25,22 @@ const MAX_TEXT_WIDTH: u16 = 80;
 /// Rows always left above the exercise panel.
 const MIN_TOP_ROWS: u16 = 6;
 
-/// The title bar's text for a lesson at a step.
-pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> String {
+/// The title bar's text for a lesson at a step: the lesson's title, and the step after it
+/// (the title bar shortens the lesson's title first, so the step's stays readable).
+pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> (String, String) {
     let lang = &app.config.lang;
     let n = course.lesson.steps.len();
     let step_title = view.step_of(course).map_or("", |s| s.title.get(lang));
     let (sep, dot) = (theme.pick("│", "|"), theme.dot());
-    theme
-        .text(&format!(
-            "{} {sep} Step {}/{n} {dot} {step_title}",
-            course.title(lang),
-            view.step + 1
-        ))
-        .into_owned()
+    (
+        theme.text(course.title(lang)).into_owned(),
+        theme
+            .text(&format!(
+                " {sep} Step {}/{n} {dot} {step_title}",
+                view.step + 1
+            ))
+            .into_owned(),
+    )
 }
 
 /// Draws the lesson in `area`; returns where the text cursor goes when typing.
@@ -187,19 +191,43 @@ fn draw_prose(
     } else {
         rows.saturating_sub(1).max(1)
     };
-    let first = view.prose_scroll.min(lines.len().saturating_sub(usable));
+    // `{` `}` turn pages; one line of the last page stays in view for context.
+    let page = usable.saturating_sub(1).max(1);
+    let first = view
+        .prose_scroll
+        .saturating_mul(page)
+        .min(lines.len().saturating_sub(usable));
     let cut = lines.len() > first + usable;
-    for (y, line) in (area.y..area.bottom()).zip(lines.iter().skip(first).take(usable)) {
-        buf.set_line(area.x, y, line, area.width);
+    let notice = match (first > 0, cut) {
+        (true, true) => Some("{ } scroll the text"),
+        (true, false) => Some("{ scrolls back"),
+        (false, true) => Some("} shows more text"),
+        (false, false) => None,
     }
-    if cut || first > 0 {
-        let msg = match (first > 0, cut) {
-            (true, true) => "{ } scroll the text",
-            (true, false) => "{ scrolls back",
-            _ => "} shows more text",
-        };
+    .map(|msg| Span::styled(format!("{} {msg}", theme.pick("…", "...")), theme.dim()));
+    // The notice takes the last row; with a single row it follows the line's start.
+    let text_rows = if notice.is_some() {
+        usable.min(rows - 1)
+    } else {
+        usable
+    };
+    for (y, line) in (area.y..area.bottom()).zip(lines.iter().skip(first).take(text_rows)) {
+        clip::put(buf, area.x, y, line, area.width, theme.glyphs);
+    }
+    if let Some(notice) = notice {
         let y = area.bottom() - 1;
-        let msg = format!("{} {msg}", theme.pick("…", "..."));
-        buf.set_line(area.x, y, &Line::styled(msg, theme.dim()), area.width);
+        let line = if rows == 1 {
+            let room = area
+                .width
+                .saturating_sub(u16::try_from(notice.width() + 1).unwrap_or(u16::MAX));
+            let start = lines.get(first).cloned().unwrap_or_default();
+            let mut spans = clip::fit(&start, room, theme.glyphs).spans;
+            spans.push(Span::raw(" "));
+            spans.push(notice);
+            Line::from(spans)
+        } else {
+            Line::from(notice)
+        };
+        clip::put(buf, area.x, y, &line, area.width, theme.glyphs);
     }
 }

@@ -8,6 +8,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::room::room;
 use super::section::heading;
 use super::theme::Theme;
@@ -33,11 +34,12 @@ fn clock_line(x: &Explorer, theme: &Theme) -> Line<'static> {
         theme.pick("❚❚ paused", "|| paused")
     };
     let text = format!(
-        "s {} {} q{i} {} q{}, t {} {} {state} {}/s",
+        "s {} {} q{} {} q{}, t {} {} {state} {}/s",
         num(c.s),
         theme.pick("·", "-"),
-        theme.pick("→", "->"),
         i + 1,
+        theme.pick("→", "->"),
+        i + 2,
         num(t),
         theme.pick("·", "-"),
         crate::expr::value::fmt_num(c.speed_value()),
@@ -93,9 +95,10 @@ fn speed_line(x: &Explorer, theme: &Theme) -> Line<'static> {
     Line::from(spans)
 }
 
-/// The selected method's formula, then the same with its numbers, one term a line.
+/// The selected method's formula, then the same with its numbers, one term a line; keys
+/// and tangents are numbered from 1.
 fn formula_lines(m: Method, terms: &Terms, theme: &Theme) -> Vec<String> {
-    let (i, j) = (terms.segment, terms.segment + 1);
+    let (i, j) = (terms.segment + 1, terms.segment + 2);
     let (w1, w2) = terms.weights;
     let mut out = match m {
         Method::Lerp => vec![
@@ -212,6 +215,6 @@ pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let inner = heading(buf, area, "Interpolation", &note, false, theme);
     let width = usize::from(inner.width);
     for (y, line) in (inner.y..inner.bottom()).zip(lines(x, theme, width)) {
-        buf.set_line(inner.x, y, &line, inner.width);
+        clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
     }
 }

@@ -4,6 +4,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
+use super::clip;
 use super::theme::Theme;
 use crate::tui::app::App;
 use crate::tui::keys::Context;
@@ -49,7 +50,7 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
             ("←→", "turn"),
             ("Enter", "type q"),
             ("a/d", "add/drop"),
-            ("Tab", "play"),
+            ("Tab", "explorer"),
             ("Esc", "map"),
         ],
         Context::KeyEntry => &[("Enter", "take"), ("Esc", "cancel"), ("F1", "help")],
@@ -118,5 +119,5 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
             Line::from(spans)
         }
     };
-    buf.set_line(area.x, area.y, &line, area.width);
+    clip::put(buf, area.x, area.y, &line, area.width, theme.glyphs);
 }
