@@ -17,6 +17,9 @@ use gimbal::tui::update::update;
 
 const LESSON: &str = "rotation-z";
 
+/// The reference lesson's step ids (a lesson is done when every one is).
+const STEPS: &[&str] = &["plane", "matrix", "formula", "inverse", "angle"];
+
 /// Applies the actions in order, carrying out their effects; returns all effects.
 fn act(app: &mut App, actions: &[Action]) -> Vec<Effect> {
     let mut all = Vec::new();
@@ -265,7 +268,9 @@ fn walking_to_the_end_finishes_the_lesson_and_resume_returns_to_it() {
     );
     assert!(matches!(app.screen, Screen::Map));
     let p = on_disk(&path);
-    assert_eq!(p.status(LESSON), LessonStatus::Done);
+    // Walked to the end, but its exercises unsolved: finished, not done (done is every step).
+    assert!(p.lesson(LESSON).is_some_and(|l| l.finished.is_some()));
+    assert_eq!(p.status(LESSON, STEPS), LessonStatus::InProgress);
     assert!(
         p.lesson(LESSON)
             .is_some_and(|l| l.steps_done.contains("plane"))
@@ -294,9 +299,15 @@ fn walking_to_the_end_finishes_the_lesson_and_resume_returns_to_it() {
             Action::ConfirmReset(false),
         ],
     );
-    assert_eq!(on_disk(&path).status(LESSON), LessonStatus::Done);
+    assert_eq!(
+        on_disk(&path).status(LESSON, STEPS),
+        LessonStatus::InProgress
+    );
     act(&mut app, &[Action::AskReset, Action::ConfirmReset(true)]);
-    assert_eq!(on_disk(&path).status(LESSON), LessonStatus::NotStarted);
+    assert_eq!(
+        on_disk(&path).status(LESSON, STEPS),
+        LessonStatus::NotStarted
+    );
 }
 
 #[test]

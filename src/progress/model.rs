@@ -192,11 +192,15 @@ impl Progress {
         self.lesson(lesson).map_or(0, |record| record.step)
     }
 
-    /// Not started without a record, done once finished, in progress otherwise.
-    pub fn status(&self, lesson: &str) -> LessonStatus {
+    /// Not started without a record; done when every one of the lesson's `steps` (ids)
+    /// is done (a finish time alone, or entries for steps the lesson no longer has, do not
+    /// make it done); in progress otherwise. `gimbal list`, `class` and the map all ask here.
+    pub fn status(&self, lesson: &str, steps: &[&str]) -> LessonStatus {
         match self.lesson(lesson) {
             None => LessonStatus::NotStarted,
-            Some(record) if record.finished.is_some() => LessonStatus::Done,
+            Some(r) if !steps.is_empty() && steps.iter().all(|s| r.steps_done.contains(*s)) => {
+                LessonStatus::Done
+            }
             Some(_) => LessonStatus::InProgress,
         }
     }
@@ -368,18 +372,26 @@ mod tests {
 
     #[test]
     fn status_follows_the_record() {
+        let steps = ["a", "b"];
         let mut p = Progress::default();
-        assert_eq!(p.status("l"), LessonStatus::NotStarted);
+        assert_eq!(p.status("l", &steps), LessonStatus::NotStarted);
         p.set_position("l", 2, 5);
-        assert_eq!(p.status("l"), LessonStatus::InProgress);
+        assert_eq!(p.status("l", &steps), LessonStatus::InProgress);
         assert_eq!(p.resume_step("l"), 2);
         assert_eq!(p.last_lesson.as_deref(), Some("l"));
         p.finish_lesson("l", 9);
         p.finish_lesson("l", 12);
-        assert_eq!(p.status("l"), LessonStatus::Done);
+        assert_eq!(
+            p.status("l", &steps),
+            LessonStatus::InProgress,
+            "a finish time alone"
+        );
         assert_eq!(p.lesson("l").and_then(|l| l.finished), Some(9));
+        p.mark_step_done("l", "a", 13);
+        p.mark_step_done("l", "b", 14);
+        assert_eq!(p.status("l", &steps), LessonStatus::Done);
         p.reset_lesson("l");
-        assert_eq!(p.status("l"), LessonStatus::NotStarted);
+        assert_eq!(p.status("l", &steps), LessonStatus::NotStarted);
         assert_eq!(p.resume_step("l"), 0);
     }
 

@@ -129,11 +129,7 @@ fn lesson_summary(
                 .filter(|e| record.and_then(|r| r.exercises.get(**e)).is_some_and(pick)),
         )
     };
-    let status = match record {
-        None => LessonStatus::NotStarted,
-        Some(_) if steps.total > 0 && steps.done == steps.total => LessonStatus::Done,
-        Some(_) => LessonStatus::InProgress,
-    };
+    let status = progress.status(lesson.id, &lesson.steps);
     let resume_step = record.and_then(|r| {
         let last = lesson.steps.len().checked_sub(1)?;
         let index = usize::try_from(r.step).unwrap_or(usize::MAX).min(last);

@@ -99,7 +99,8 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             break;
         }
         let id = &c.lesson.id;
-        let (mark, _, style) = status(progress.status(id), theme);
+        let step_ids: Vec<&str> = c.lesson.steps.iter().map(|s| s.id.as_str()).collect();
+        let (mark, _, style) = status(progress.status(id, &step_ids), theme);
         let score = match (c.exercises(), progress.lesson(id)) {
             (0, _) => String::new(),
             (n, Some(r)) => format!("{}", r.score(n)),
@@ -168,7 +169,8 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         wrap_plain(&theme.text(c.lesson.summary.get(lang)), theme.plain(), w);
     let resume = progress.resume_step(id) as usize;
     let record = progress.lesson(id);
-    let (_, word, style) = status(progress.status(id), theme);
+    let step_ids: Vec<&str> = c.lesson.steps.iter().map(|s| s.id.as_str()).collect();
+    let (_, word, style) = status(progress.status(id, &step_ids), theme);
     let mut state = vec![Span::styled(word.to_string(), style)];
     if c.exercises() > 0 {
         let score = record.map_or_else(
