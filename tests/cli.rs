@@ -166,7 +166,7 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 10 lessons")
+            .ends_with("problems in 11 lessons")
     );
     // Forbidden functions: a name that is no function, a solution that uses what the answer
     // may not, and no test showing the refusal.

@@ -56,6 +56,10 @@ fn every_broken_lesson_gets_its_diagnostic() {
             "tests/broken_lessons/explorer_zero_key.toml:41:116: step 'first' explorer key 4: at θ = 0.785398: the zero quaternion <0, 0, 0, 0> has no orientation",
         ),
         (
+            "answer_in_text.toml",
+            "tests/broken_lessons/answer_in_text.toml:21:38: step 'first' exercise 'x-of-turn': the step's text shows the answer, $cos(theta)$; say it in words the student must still work out, or ask another question",
+        ),
+        (
             "wrong_verdict.toml",
             "tests/broken_lessons/wrong_verdict.toml:53:13: step 'first' exercise 'first-exercise': test `vector(1, 0, 0)`: expected incorrect, got correct (message: Correct.)",
         ),

@@ -85,6 +85,18 @@ impl Checker<'_> {
     fn exercise_checks(&mut self, step: &Step, ex: &Exercise) {
         let sid = &step.id;
         let what = format!("step '{sid}' exercise '{}'", ex.id);
+        // The step's own text must not give the answer away (live values that do are
+        // hidden by the tutor; a formula in the prose cannot be).
+        if self.evaluate
+            && let Some(f) =
+                crate::lesson::answer_shown::answer_in_text(self.lesson, &self.defs, step)
+        {
+            let f = f.to_string();
+            self.text_error(
+                &format!("${f}$"),
+                format!("{what}: the step's text shows the answer, ${f}$; say it in words the student must still work out, or ask another question"),
+            );
+        }
         self.text(&ex.prompt, &format!("{what} prompt"));
         for (i, h) in ex.hints.iter().enumerate() {
             self.text(h, &format!("{what} hint {}", i + 1));
