@@ -110,9 +110,10 @@ pub fn greek_name(c: char) -> Option<&'static str> {
     GREEK.iter().find(|(g, _)| *g == c).map(|(_, n)| *n)
 }
 
-/// Superscript characters and the ASCII they stand for, as the formula printer writes
-/// exponents (`x²`, `y⁻¹`, `xⁿ`).
-const SUPERSCRIPTS: &[(char, char)] = &[
+/// Every superscript character the lessons and the formula printer use, and the ASCII
+/// character it raises: ASCII mode writes a run of them after one `^` (`⁻¹` → `^-1`), and
+/// the lexer reads the exponent ones (digits, `⁻`, `ⁿ`) as an exponent (`x²`, `y⁻¹`, `xⁿ`).
+pub const SUPERSCRIPTS: &[(char, char)] = &[
     ('⁰', '0'),
     ('¹', '1'),
     ('²', '2'),
@@ -123,13 +124,21 @@ const SUPERSCRIPTS: &[(char, char)] = &[
     ('⁷', '7'),
     ('⁸', '8'),
     ('⁹', '9'),
+    ('⁺', '+'),
     ('⁻', '-'),
     ('ⁿ', 'n'),
+    ('ⁱ', 'i'),
+    ('ᵗ', 't'),
+    ('ᵀ', 'T'),
 ];
 
-/// The ASCII character a superscript character stands for.
+/// The ASCII character an exponent's superscript character stands for (a digit, `-` or
+/// `n`; the other superscripts are prose, and `ᵀ` is the transpose).
 fn from_superscript(c: char) -> Option<char> {
-    SUPERSCRIPTS.iter().find(|(s, _)| *s == c).map(|(_, a)| *a)
+    SUPERSCRIPTS
+        .iter()
+        .find(|(s, a)| *s == c && (a.is_ascii_digit() || *a == '-' || *a == 'n'))
+        .map(|(_, a)| *a)
 }
 
 /// The superscript spelling of an exponent's ASCII text (`"-1"` → `⁻¹`), where every

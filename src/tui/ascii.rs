@@ -6,6 +6,7 @@
 //! its code point, `<U+2225>` — never `?`, so a `?` on an ASCII screen is always one
 //! the text itself has — and [`spell`] says which characters those were.
 
+use crate::expr::lexer::SUPERSCRIPTS;
 use crate::expr::lexer::greek_name;
 
 /// Characters spelled the same wherever they stand (Greek letters come from the
@@ -96,27 +97,6 @@ const TABLE: &[(char, &str)] = &[
     // (ASCII mode shows the English texts: no other Hangul reaches it).
     ('한', "Han"),
     ('영', "Yeong"),
-];
-
-/// Superscripts and the characters they raise; a run of them is written after one `^`
-/// (`⁻¹` → `^-1`).
-const SUPERSCRIPTS: &[(char, char)] = &[
-    ('⁰', '0'),
-    ('¹', '1'),
-    ('²', '2'),
-    ('³', '3'),
-    ('⁴', '4'),
-    ('⁵', '5'),
-    ('⁶', '6'),
-    ('⁷', '7'),
-    ('⁸', '8'),
-    ('⁹', '9'),
-    ('⁺', '+'),
-    ('⁻', '-'),
-    ('ⁿ', 'n'),
-    ('ⁱ', 'i'),
-    ('ᵗ', 't'),
-    ('ᵀ', 'T'),
 ];
 
 /// Subscripts and the characters they lower; a run of them is written after one `_`
