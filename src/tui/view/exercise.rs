@@ -14,7 +14,7 @@ use super::wrap::wrap_plain;
 use crate::check::{Status, Verdict};
 use crate::expr::parse;
 use crate::lesson::given::{Instance, Written};
-use crate::lesson::schema::Exercise;
+use crate::lesson::schema::{Exercise, Step};
 use crate::progress::ExerciseRecord;
 use crate::tui::answer::{Answer, Grid, Interpretation};
 use crate::tui::app::{Focus, LessonView, reveal_after};
@@ -47,10 +47,10 @@ pub struct Input<'a> {
     /// The exercise's own data and the params' current values, which its texts are
     /// templates over.
     pub data: Instance,
-    /// The solution's answer as the student may write it: the value at the current data
-    /// and parameters for a value or rotation (the expected formula may use the very
-    /// function the exercise asks to build, or internal expressions), the formula otherwise.
-    pub answer_shown: Option<String>,
+    /// Where it is, for the solution: the course, the step and the params' values.
+    pub course: &'a Course,
+    pub step: &'a Step,
+    pub values: &'a [f64],
 }
 
 /// The exercise of the open step, if any, with what the panel needs.
@@ -63,27 +63,6 @@ pub fn input<'a>(
     let step = view.step_of(course)?;
     let exercise = step.exercise.as_ref()?;
     let data = view.data.with_params(&course.lesson.params, &view.values);
-    let expected = course
-        .defs
-        .as_ref()
-        .ok()
-        .and_then(|d| d.formula(&exercise.answer).ok());
-    let answer_shown = expected.map(|e| {
-        let banned = crate::lesson::exercise::forbidden(&course.lesson, step, exercise);
-        let env = data.env(&crate::lesson::context::param_env(
-            &course.lesson.params,
-            &view.values,
-        ));
-        match (exercise.kind, crate::expr::eval(&e, &env)) {
-            (crate::lesson::schema::Kind::Formula, _) | (_, Err(_))
-                if crate::check::forbid::forbidden_uses(&e, &banned).is_empty() =>
-            {
-                inline(&e, Glyphs::Unicode)
-            }
-            (_, Ok(v)) => v.inline(),
-            (_, Err(_)) => "(see the lesson's derivation)".to_string(),
-        }
-    });
     Some(Input {
         exercise,
         answer: view.answer.as_ref()?,
@@ -91,7 +70,9 @@ pub fn input<'a>(
         focused: view.focus == Focus::Answer,
         lang,
         data,
-        answer_shown,
+        course,
+        step,
+        values: &view.values,
     })
 }
 
@@ -368,8 +349,38 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     out
 }
 
+/// The answer as the student may write it: its value at the current data and parameters
+/// for a value or rotation (the expected formula may use the very function the exercise
+/// asks to build, or internal grading expressions), the formula for a formula exercise that
+/// may use it. Computed only once the solution is shown, not on every frame.
+fn answer_shown(inp: &Input<'_>) -> String {
+    let Some(e) = inp
+        .course
+        .defs
+        .as_ref()
+        .ok()
+        .and_then(|d| d.formula(&inp.exercise.answer).ok())
+    else {
+        return inp.exercise.answer.text.clone();
+    };
+    let banned = crate::lesson::exercise::forbidden(&inp.course.lesson, inp.step, inp.exercise);
+    let env = inp.data.env(&crate::lesson::context::param_env(
+        &inp.course.lesson.params,
+        inp.values,
+    ));
+    match (inp.exercise.kind, crate::expr::eval(&e, &env)) {
+        (crate::lesson::schema::Kind::Formula, _) | (_, Err(_))
+            if crate::check::forbid::forbidden_uses(&e, &banned).is_empty() =>
+        {
+            inline(&e, Glyphs::Unicode)
+        }
+        (_, Ok(v)) => v.inline(),
+        (_, Err(_)) => "(see the lesson's derivation)".to_string(),
+    }
+}
+
 fn solution(inp: &Input<'_>, theme: &Theme, width: usize) -> Vec<Line<'static>> {
-    let shown = inp.answer_shown.clone().unwrap_or_default();
+    let shown = answer_shown(inp);
     let mut text = format!("Solution: {shown}");
     if let Some(s) = &inp.exercise.solution {
         text.push_str(&format!(
