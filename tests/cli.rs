@@ -166,7 +166,7 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 11 lessons")
+            .ends_with("problems in 12 lessons")
     );
     // Forbidden functions: a name that is no function, a solution that uses what the answer
     // may not, and no test showing the refusal.
@@ -174,6 +174,12 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         "forbidden_in_solution.toml:27:11: step 'first' exercise 'build-rz' forbid: 'rotz_by_hand' is not a function",
         "solution: $rot_z(theta)$ uses rot_z, which the exercise does not take in an answer",
         "forbids rot_z, rotz_by_hand but no test shows it",
+        // Texts of an exercise with its own data that write one student's numbers.
+        "literal_data.toml:19:11: step 'first' exercise 'turn' prompt: writes 60°, one student's value of the given 'phi'; write {phi}",
+        "hint 1: writes (2, 3, 6), one student's value of the given 'u'",
+        "solution: writes 3, one student's value of the given 'w'",
+        // In the same run as its texts' problems: the lesson's false claim.
+        "literal_data.toml:14:21: step 'first' claim 1: claim does not hold",
     ] {
         assert!(err.contains(says), "{says}\n{err}");
     }

@@ -68,14 +68,26 @@ fn every_broken_lesson_gets_its_diagnostic() {
         assert_eq!(diagnostics(file), vec![expected.to_string()], "{file}");
     }
     // A lesson with several problems gets all of them in one run.
-    let several = [(
-        "forbidden_in_solution.toml",
-        vec![
-            "tests/broken_lessons/forbidden_in_solution.toml:27:11: step 'first' exercise 'build-rz' forbid: 'rotz_by_hand' is not a function of the expression language",
-            "tests/broken_lessons/forbidden_in_solution.toml:31:13: step 'first' exercise 'build-rz' solution: $rot_z(theta)$ uses rot_z, which the exercise does not take in an answer; write the solution without it",
-            "tests/broken_lessons/forbidden_in_solution.toml:30:10: step 'first' exercise 'build-rz': forbids rot_z, rotz_by_hand but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
-        ],
-    )];
+    let several = [
+        (
+            "forbidden_in_solution.toml",
+            vec![
+                "tests/broken_lessons/forbidden_in_solution.toml:27:11: step 'first' exercise 'build-rz' forbid: 'rotz_by_hand' is not a function of the expression language",
+                "tests/broken_lessons/forbidden_in_solution.toml:31:13: step 'first' exercise 'build-rz' solution: $rot_z(theta)$ uses rot_z, which the exercise does not take in an answer; write the solution without it",
+                "tests/broken_lessons/forbidden_in_solution.toml:30:10: step 'first' exercise 'build-rz': forbids rot_z, rotz_by_hand but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
+            ],
+        ),
+        (
+            // Problems of the text and of evaluation, all in one run.
+            "literal_data.toml",
+            vec![
+                "tests/broken_lessons/literal_data.toml:19:11: step 'first' exercise 'turn' prompt: writes 60°, one student's value of the given 'phi'; write {phi} so that each student reads their own",
+                "tests/broken_lessons/literal_data.toml:22:11: step 'first' exercise 'turn' hint 1: writes (2, 3, 6), one student's value of the given 'u'; write {u} so that each student reads their own",
+                "tests/broken_lessons/literal_data.toml:23:13: step 'first' exercise 'turn' solution: writes 3, one student's value of the given 'w'; write {w} so that each student reads their own",
+                "tests/broken_lessons/literal_data.toml:14:21: step 'first' claim 1: claim does not hold: left = 0.5, right = 0.866025",
+            ],
+        ),
+    ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");
     }

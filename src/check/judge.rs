@@ -213,22 +213,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     };
     let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
     verdict.wrong_entries = entries;
-    let matches = |typed: &Value, candidate: &Value| {
-        // A rotation rule may be written as a quaternion or a matrix of either size.
-        let converted;
-        let candidate = match opts.kind {
-            AnswerKind::Rotation => {
-                converted = as_rotation_like(candidate, typed);
-                converted.as_ref().unwrap_or(candidate)
-            }
-            _ => candidate,
-        };
-        typed.ty() == candidate.ty()
-            && matches!(
-                compare_rotation_aware(typed, candidate, &literals, opts).0,
-                Comparison::Equal { .. } | Comparison::MoreDigits { .. }
-            )
-    };
+    let matches = |typed: &Value, candidate: &Value| same_as(typed, candidate, &literals, opts);
     let rule = opts.feedback.iter().position(|r| {
         pairs
             .iter()
@@ -396,6 +381,37 @@ fn reconcile(
             ))
         }
     }
+}
+
+/// Whether `typed` is `candidate` as the grader of `opts` takes it (`literals`: the decimals
+/// typed, if any): the same value within the tolerance, and for a rotation the same
+/// rotation in any form (a quaternion or a matrix of either size, q or −q).
+fn same_as(
+    typed: &Value,
+    candidate: &Value,
+    literals: &[Option<Literal>],
+    opts: &JudgeOptions,
+) -> bool {
+    // A rotation may be written as a quaternion or a matrix of either size.
+    let converted;
+    let candidate = match opts.kind {
+        AnswerKind::Rotation => {
+            converted = as_rotation_like(candidate, typed);
+            converted.as_ref().unwrap_or(candidate)
+        }
+        _ => candidate,
+    };
+    typed.ty() == candidate.ty()
+        && matches!(
+            compare_rotation_aware(typed, candidate, literals, opts).0,
+            Comparison::Equal { .. } | Comparison::MoreDigits { .. }
+        )
+}
+
+/// Whether a value shown on screen would be graded as the answer `expected` if typed in
+/// full: the tutor hides such a value while the exercise is open.
+pub fn shows_answer(shown: &Value, expected: &Value, opts: &JudgeOptions) -> bool {
+    same_as(shown, expected, &[], opts)
 }
 
 /// True when a 4x4 matrix has no translation and the last row [0, 0, 0, 1].

@@ -96,10 +96,12 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode 
     for p in &problems {
         warn(&p.diagnostic);
     }
+    let lessons = plural(count, "lesson", "lessons");
     if problems.is_empty() {
-        say(format!("{count} lessons checked, no problems"));
+        say(format!("{lessons} checked, no problems"));
     } else {
-        warn(format!("{} problems in {count} lessons", problems.len()));
+        let found = plural(problems.len(), "problem", "problems");
+        warn(format!("{found} in {lessons}"));
     }
     exit(&report)
 }
@@ -143,4 +145,9 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// `1 lesson`, `2 lessons`.
+fn plural(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
 }

@@ -11,11 +11,12 @@ use super::history::History;
 use super::live::{Live, compute, evaluate};
 use super::reach;
 use super::wireframe::{Mode, OrbitCamera};
+use crate::check::judge::shows_answer;
 use crate::expr::Value;
 use crate::expr::suggest::closest;
 use crate::lesson::answer_shown::answer_shows;
 use crate::lesson::context::default_values;
-use crate::lesson::exercise::{Student, instance};
+use crate::lesson::exercise::{Student, instance, prepare};
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
 use crate::progress::{Store, Timestamp, Warning};
@@ -138,6 +139,11 @@ pub struct LessonView {
     /// The live values (indices into the step's `show`) that equal the exercise's answer
     /// as a formula: hidden while it is open (see `lesson::answer_shown`).
     pub answer_shows: Vec<usize>,
+    /// The live values that, at the current parameters, are the answer of the exercise's
+    /// own data (a student who turns the sliders to the given numbers would read it off):
+    /// hidden too while it is open. Only for exercises with `given` data, whose answer is
+    /// fixed; a coincidence with an answer over the parameters (θ = 0) does not count.
+    pub equal_to_answer: Vec<usize>,
     /// First value shown in the value panel.
     pub values_scroll: usize,
     /// Pages of prose scrolled (a page is the text panel's height less one line).
@@ -315,6 +321,7 @@ impl LessonView {
             previous: Vec::new(),
             answer: None,
             answer_shows: Vec::new(),
+            equal_to_answer: Vec::new(),
             data: Instance::default(),
             data_error: None,
             values_scroll: 0,
@@ -337,6 +344,8 @@ impl LessonView {
         self.focus = Focus::Params;
         self.values_scroll = 0;
         self.prose_scroll = 0;
+        // The previous step's data do not apply here; this step's are drawn below.
+        self.data = Instance::default();
         self.recompute(course);
         let turned = self.step_params(course);
         let points = reach::points(&course.lesson.params, &self.values, &turned);
@@ -386,6 +395,7 @@ impl LessonView {
             (Ok(defs), Some(s)) => answer_shows(&course.lesson, defs, s),
             _ => Vec::new(),
         };
+        self.equal_to_answer = self.values_equal_to_answer(course);
         // An unsolved exercise opens with the answer box taking the keys, so that what a
         // student types is the answer, never a hint, a step or a turn.
         if unsolved {
@@ -393,10 +403,43 @@ impl LessonView {
         }
     }
 
+    /// The live values that are, at the current parameters, the answer of the exercise's
+    /// drawn data (see `equal_to_answer`).
+    fn values_equal_to_answer(&self, course: &Course) -> Vec<usize> {
+        let (Some(step), Ok(defs)) = (self.step_of(course), &course.defs) else {
+            return Vec::new();
+        };
+        let Some(ex) = &step.exercise else {
+            return Vec::new();
+        };
+        if self.data.values.is_empty() {
+            return Vec::new();
+        }
+        let env = crate::lesson::context::param_env(&course.lesson.params, &self.values);
+        let data = self.data.with_params(&course.lesson.params, &self.values);
+        let Ok(prepared) = prepare(&course.lesson, step, defs, ex, &env, &data, "en") else {
+            return Vec::new();
+        };
+        let Ok(expected) = crate::expr::eval(&prepared.expected, &prepared.options.env) else {
+            return Vec::new();
+        };
+        self.live
+            .values
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                v.value
+                    .as_ref()
+                    .is_ok_and(|v| shows_answer(v, &expected, &prepared.options))
+            })
+            .map(|(i, _)| i)
+            .collect()
+    }
+
     /// Whether live value `i` is hidden: it shows the answer of an exercise that is neither
     /// solved nor revealed.
     pub fn hides(&self, i: usize) -> bool {
-        self.answer_shows.contains(&i)
+        (self.answer_shows.contains(&i) || self.equal_to_answer.contains(&i))
             && self
                 .answer
                 .as_ref()
@@ -422,6 +465,7 @@ impl LessonView {
     pub fn recompute(&mut self, course: &Course) {
         if let Some(step) = course.lesson.steps.get(self.step) {
             self.live = compute(course, step, &self.values);
+            self.equal_to_answer = self.values_equal_to_answer(course);
             if let (Some(x), Some(ex)) = (&step.explorer, &mut self.explorer) {
                 ex.set_inputs(
                     from_step::keys(course, x, &self.values),

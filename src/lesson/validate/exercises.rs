@@ -98,6 +98,7 @@ impl Checker<'_> {
             );
         }
         self.text(&ex.prompt, &format!("{what} prompt"));
+        self.literal_data(step, ex);
         for (i, h) in ex.hints.iter().enumerate() {
             self.text(h, &format!("{what} hint {}", i + 1));
         }

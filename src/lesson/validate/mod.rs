@@ -9,6 +9,7 @@ use crate::expr::parse;
 mod claims;
 mod exercises;
 mod explorer;
+mod literals;
 mod live;
 mod names;
 
@@ -141,8 +142,9 @@ fn check_lesson_with(loaded: &Loaded, report_tests: bool) -> Vec<Diagnostic> {
             )];
         }
     };
-    // First pass: names, functions, text; evaluation only when those are all right, so one
-    // misspelt name is reported once, not again at every use.
+    // First pass: names, functions, text; then evaluation, so that one run reports every
+    // problem of the lesson. A place the first pass found wrong is not reported again by
+    // the second (a misspelt name is said once, not again as a formula that fails).
     let mut c = Checker {
         loaded,
         lesson,
@@ -155,12 +157,25 @@ fn check_lesson_with(loaded: &Loaded, report_tests: bool) -> Vec<Diagnostic> {
         data: Vec::new(),
     };
     c.walk();
-    if c.out.is_empty() {
-        c.evaluate = true;
-        c.walk();
-        c.tests();
-    }
-    c.out
+    let first = c.out.len();
+    c.evaluate = true;
+    c.walk();
+    c.tests();
+    let mut seen: BTreeSet<(usize, usize)> =
+        c.out[..first].iter().map(|d| (d.line, d.col)).collect();
+    // What the first pass found, without where ("unknown function 'rotx' — …"): a formula
+    // of the second that fails for that reason (it uses the def) says nothing new.
+    let reasons: Vec<String> = c.out[..first]
+        .iter()
+        .filter_map(|d| d.message.rsplit_once(": ").map(|(_, r)| r.to_string()))
+        .collect();
+    let mut out = c.out;
+    let second = out.split_off(first);
+    out.extend(second.into_iter().filter(|d| {
+        !reasons.iter().any(|r| d.message.ends_with(r.as_str()))
+            && (d.line == 0 || seen.insert((d.line, d.col)))
+    }));
+    out
 }
 
 impl Checker<'_> {
