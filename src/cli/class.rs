@@ -8,7 +8,7 @@ use std::process::ExitCode;
 use super::output::{put, say, warn};
 use crate::class::{Report, report};
 use crate::printable;
-use crate::progress::read;
+use crate::progress::read_many;
 use crate::tui::course::load;
 
 /// How the report is written.
@@ -64,9 +64,11 @@ pub fn run(
         warn(format!("gimbal class: no lesson '{l}'"));
         return ExitCode::from(2);
     }
-    let read: Vec<(String, Result<_, String>)> = files(paths)
+    let found = files(paths);
+    let read: Vec<(String, Result<_, String>)> = found
         .iter()
-        .map(|p| (name(p), read(p).map_err(|e| e.to_string())))
+        .map(|p| name(p))
+        .zip(read_many(&found))
         .collect();
     let r = report(&read, &outlines, lesson);
     for u in &r.unreadable {

@@ -82,6 +82,7 @@ mod lock;
 mod model;
 mod owner;
 mod path;
+mod read_many;
 mod store;
 mod summary;
 
@@ -95,6 +96,7 @@ pub use model::{
     Score,
 };
 pub use path::{ENV_VAR, default_path, locate, resolve_path};
+pub use read_many::read_many;
 pub use store::Store;
 pub use summary::{
     LessonOutline, LessonSummary, ResumeStep, ScoreCount, StepCount, Summary, summarize,
