@@ -60,10 +60,10 @@ fn keyed_answer(target: &str, set: &[String]) -> Result<String, String> {
 }
 
 /// The slider settings tried for a step's params: all lowest, all highest, alternating.
-fn extremes(params: &[&Param]) -> Vec<Vec<(String, f64)>> {
+fn extremes(params: &[&Param]) -> Vec<Setting> {
     let lo = |p: &Param| p.min.min(p.max);
     let hi = |p: &Param| p.max.max(p.min);
-    let pick = |f: &dyn Fn(usize, &Param) -> f64| -> Vec<(String, f64)> {
+    let pick = |f: &dyn Fn(usize, &Param) -> f64| -> Setting {
         params
             .iter()
             .enumerate()
@@ -99,12 +99,18 @@ fn turn(app: &mut App, at: &[(String, f64)]) {
     view.recompute(course);
 }
 
+/// Slider values by param name, in the params' units.
+type Setting = Vec<(String, f64)>;
+
+/// An exercise to try: lesson, step and exercise ids, and the settings of its sliders.
+type Case = (String, String, String, Vec<Setting>);
+
 #[test]
 fn the_answer_key_at_the_sliders_extremes_is_what_the_tutor_grades_correct() {
     let dir = tempfile::tempdir().unwrap();
     let (courses, errors) = load(None);
     assert!(errors.is_empty(), "{errors:?}");
-    let cases: Vec<(String, String, String, Vec<Vec<(String, f64)>>)> = courses
+    let cases: Vec<Case> = courses
         .iter()
         .flat_map(|c| {
             let l = &c.lesson;
