@@ -34,6 +34,10 @@ pub struct Cli {
     pub drawing: DrawingArgs,
     #[command(flatten)]
     pub student: StudentArgs,
+    /// Open a lesson only once the lessons it names as prerequisites are done (for a class
+    /// that takes them in order; the map shows every lesson's prerequisites either way).
+    #[arg(long)]
+    pub require_prereqs: bool,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -355,6 +359,7 @@ pub fn run(cli: Cli) -> ExitCode {
                 cli.progress.progress.as_deref(),
                 &drawing,
                 whom,
+                cli.require_prereqs,
             )
         }
     }

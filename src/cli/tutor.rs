@@ -34,6 +34,7 @@ pub fn tutor(
     progress: Option<&Path>,
     drawing: &Drawing,
     whom: Whom,
+    require_prereqs: bool,
 ) -> ExitCode {
     let (ascii, fps, background) = (drawing.ascii, drawing.fps, drawing.background);
     if let Some(why) = runtime::unusable_terminal() {
@@ -48,6 +49,7 @@ pub fn tutor(
     let config = Config {
         student: login_name(),
         secret: whom.secret,
+        require_prereqs,
         ..assemble::config(&caps, fps)
     };
     match assemble::open(lessons, path, config, whom.asked.as_deref()) {

@@ -42,6 +42,8 @@ pub struct Config {
     pub student: String,
     /// The class secret mixed into those draws (empty when none is configured).
     pub secret: Vec<u8>,
+    /// A lesson opens only once its prerequisites are done (`--require-prereqs`).
+    pub require_prereqs: bool,
 }
 
 /// The screen under any overlay.

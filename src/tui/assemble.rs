@@ -22,6 +22,7 @@ pub fn config(caps: &Caps, fps: u32) -> Config {
         background: caps.background,
         student: SCRIPT_STUDENT.to_string(),
         secret: Vec::new(),
+        require_prereqs: false,
     }
 }
 

@@ -22,6 +22,7 @@ pub mod keys;
 pub mod keysyntax;
 pub mod live;
 pub mod matrix_view;
+pub mod prereqs;
 pub mod reach;
 pub mod replay;
 pub mod runtime;

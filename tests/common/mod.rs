@@ -46,6 +46,7 @@ pub fn config() -> Config {
         background: Background::Dark,
         student: "replay".into(),
         secret: Vec::new(),
+        require_prereqs: false,
     }
 }
 

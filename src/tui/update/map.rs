@@ -4,6 +4,7 @@ use super::{moved, tell};
 use crate::lesson::exercise::Student;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, LessonView, Screen};
+use crate::tui::prereqs;
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let count = app.courses.len();
@@ -71,6 +72,26 @@ pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect
     let Some(course) = app.courses.get(index) else {
         return;
     };
+    let blocking = prereqs::blocking(app, index);
+    if !blocking.is_empty() {
+        let lang = &app.config.lang;
+        let names: Vec<String> = blocking
+            .iter()
+            .filter_map(|i| app.courses.get(*i))
+            .map(|c| format!("“{}”", c.title(lang)))
+            .collect();
+        let title = course.title(lang).to_string();
+        app.map.selected = index;
+        tell(
+            app,
+            format!(
+                "“{title}” opens once {} {} done: the lessons are taken in order in this class.",
+                names.join(" and "),
+                if names.len() == 1 { "is" } else { "are" }
+            ),
+        );
+        return;
+    }
     let student = Student {
         id: &app.config.student,
         secret: &app.config.secret,

@@ -12,6 +12,7 @@ use super::theme::Theme;
 use super::wrap::wrap_plain;
 use crate::progress::LessonStatus;
 use crate::tui::app::App;
+use crate::tui::prereqs;
 
 /// The mark and the word of a status.
 fn status(s: LessonStatus, theme: &Theme) -> (&'static str, &'static str, Style) {
@@ -100,7 +101,12 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         }
         let id = &c.lesson.id;
         let step_ids: Vec<&str> = c.lesson.steps.iter().map(|s| s.id.as_str()).collect();
-        let (mark, _, style) = status(progress.status(id, &step_ids), theme);
+        let (mark, _, style) = if prereqs::blocking(app, i).is_empty() {
+            status(progress.status(id, &step_ids), theme)
+        } else {
+            // Closed until its prerequisites are done (`--require-prereqs`).
+            (theme.pick("⊘", "x"), "", theme.dim())
+        };
         let score = match (c.exercises(), progress.lesson(id)) {
             (0, _) => String::new(),
             (n, Some(r)) => format!("{}", r.score(n)),
@@ -191,6 +197,7 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
     }
     lines.push(Line::from(""));
     lines.push(Line::from(state));
+    lines.extend(before_this(app, theme, w));
     lines.push(Line::from(""));
     let steps_top = lines.len();
     for (i, s) in c.lesson.steps.iter().enumerate() {
@@ -239,4 +246,35 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
     for (y, line) in (inner.y..inner.bottom()).zip(lines.iter().skip(first)) {
         clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
+}
+
+/// "First: Translation ✓, Scale ○": the lesson's prerequisites, each marked done or not,
+/// and, when the class takes lessons in order, that it opens once they are done.
+fn before_this(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let index = app.map.selected;
+    let list = prereqs::of(app, index);
+    if list.is_empty() {
+        return Vec::new();
+    }
+    let lang = &app.config.lang;
+    let names: Vec<String> = list
+        .iter()
+        .filter_map(|(i, done)| {
+            let c = app.courses.get(*i)?;
+            let (mark, _, _) = status(
+                if *done {
+                    LessonStatus::Done
+                } else {
+                    LessonStatus::NotStarted
+                },
+                theme,
+            );
+            Some(format!("{} {mark}", theme.text(c.title(lang))))
+        })
+        .collect();
+    let mut text = format!("First: {}", names.join(", "));
+    if !prereqs::blocking(app, index).is_empty() {
+        text.push_str(" (opens once they are done)");
+    }
+    wrap_plain(&text, theme.dim(), width)
 }
