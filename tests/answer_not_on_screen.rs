@@ -47,7 +47,6 @@ fn same(a: &Value, b: &Value, rotation_kind: bool) -> bool {
 fn no_drawn_value_is_the_answer_of_an_open_exercise() {
     let dir = tempfile::tempdir().unwrap();
     let mut a = app(&dir);
-    let mut hidden = 0;
     let mut checked = 0;
     let steps: Vec<(String, String)> = a
         .courses
@@ -82,7 +81,6 @@ fn no_drawn_value_is_the_answer_of_an_open_exercise() {
         for (i, live) in view.live.values.iter().enumerate() {
             checked += 1;
             if view.hides(i) {
-                hidden += 1;
                 continue;
             }
             if let Ok(v) = &live.value
@@ -103,8 +101,9 @@ fn no_drawn_value_is_the_answer_of_an_open_exercise() {
             }
         }
     }
-    // 61 exercises showed their answer before any drew its own data; fewer do as more do.
-    assert!(hidden >= 40, "only {hidden} values hidden of {checked}");
+    // 61 exercises showed their answer before they drew their own data; now the answers
+    // are the students' own, and no slider at its start shows one.
+    assert!(checked >= 150, "only {checked} values checked");
     assert!(
         visible.is_empty(),
         "{} answers on screen:\n{}",
@@ -113,22 +112,53 @@ fn no_drawn_value_is_the_answer_of_an_open_exercise() {
     );
 }
 
+/// Sets the open step's param `name` to `x` (in its unit) and recomputes the step.
+fn set_param(a: &mut App, name: &str, x: f64) {
+    let App {
+        screen, courses, ..
+    } = a;
+    let gimbal::tui::app::Screen::Lesson(view) = screen else {
+        panic!("not in a lesson")
+    };
+    let course = &courses[view.course];
+    let i = course
+        .lesson
+        .params
+        .iter()
+        .position(|p| p.name == name)
+        .unwrap();
+    view.values[i] = x;
+    view.recompute(course);
+}
+
+/// The student's own angle `name` of the open exercise, in degrees.
+fn given_degrees(a: &App, name: &str) -> f64 {
+    match a.lesson().unwrap().data.values[name].value {
+        Value::Scalar(r) => r.to_degrees().round(),
+        ref other => panic!("{name} is {other:?}"),
+    }
+}
+
 #[test]
 fn a_hidden_value_comes_back_once_the_exercise_is_solved() {
     let dir = tempfile::tempdir().unwrap();
     let mut a = app(&dir);
     common::keys(&mut a, "<open shear/matrix>");
+    let phi = given_degrees(&a, "phi");
+    // The slider at another angle shows H_xy(θ); at the student's own φ it is the answer.
+    assert!(!common::screen(&a, 80, 24).contains("H_xy(θ) = ?"));
+    set_param(&mut a, "theta", phi);
     assert!(common::screen(&a, 80, 24).contains("H_xy(θ) = ?"));
     common::keys(
         &mut a,
-        "\"[[1, 1/sqrt(3), 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\" Enter",
+        &format!("\"[[1, cot({phi}deg), 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\" Enter"),
     );
     let screen = common::screen(&a, 80, 24);
     assert!(!screen.contains("H_xy(θ) = ?"), "{screen}");
-    assert!(screen.contains("0.577"), "{screen}");
     // And after a restart: the exercise is solved in the progress file.
     let mut b = common::app_with(load(None).0, &dir.path().join("p.toml"), common::config());
     common::keys(&mut b, "<open shear/matrix>");
+    set_param(&mut b, "theta", phi);
     assert!(!common::screen(&b, 80, 24).contains("H_xy(θ) = ?"));
 }
 
@@ -147,7 +177,12 @@ fn the_solution_shows_the_value_not_the_function_the_exercise_asks_to_build() {
     }
     common::keys(&mut a, "<C-s>");
     let screen = common::screen(&a, 120, 40);
-    assert!(screen.contains("Solution: [[1, 0.57735, 0, 0]"), "{screen}");
+    let phi = given_degrees(&a, "phi");
+    assert!(screen.contains("Solution:"), "{screen}");
+    assert!(
+        screen.contains(&format!("{phi}°")),
+        "the student's own φ:\n{screen}"
+    );
     assert!(!screen.contains("shear_xy"), "{screen}");
 }
 

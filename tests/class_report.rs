@@ -24,10 +24,32 @@ fn gimbal(args: &[&str], stdin: &str) -> Output {
     child.wait_with_output().unwrap()
 }
 
+/// The student's own answer to the shear angle exercise, in radians (the answer key's).
+fn answer(student: &str) -> f64 {
+    let o = gimbal(
+        &[
+            "exercise",
+            "shear/slide-left",
+            "--student",
+            student,
+            "--json",
+        ],
+        "",
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let key: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    key["answer"]["value"].as_f64().unwrap()
+}
+
 /// A student answers the shear angle exercise wrong (degrees as radians), then right.
 fn session(dir: &std::path::Path, student: &str) {
     let file = dir.join(format!("{student}.toml"));
-    let keys = "<open shear/slide-left> \"135\" Enter <C-u> \"3*pi/4\" Enter";
+    let theta = answer(student);
+    let keys = format!(
+        "<open shear/slide-left> \"{:?}\" Enter <C-u> \"{theta:?}\" Enter",
+        theta.to_degrees()
+    );
+    let keys = keys.as_str();
     let o = gimbal(
         &[
             "replay",

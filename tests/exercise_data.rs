@@ -213,3 +213,70 @@ fn every_graded_attempt_is_logged_with_what_was_typed_and_said() {
     assert!(log.iter().all(|e| e.variant == 0));
     assert_eq!(record.attempts, 3);
 }
+
+/// The expected answer of `ex` (of `step`) for `student`, variant 0, at the starting sliders,
+/// written to 6 decimals: two answers differ beyond the grading tolerance when these do.
+fn answer_text(
+    lesson: &gimbal::lesson::schema::Lesson,
+    defs: &gimbal::lesson::context::Defs,
+    step: &gimbal::lesson::schema::Step,
+    ex: &gimbal::lesson::schema::Exercise,
+    student: &str,
+) -> String {
+    let env = param_env(&lesson.params, &default_values(lesson));
+    let whom = Student {
+        id: student,
+        secret: b"",
+    };
+    let data = instance(lesson, defs, ex, &env, whom, 0).expect("drawn");
+    let prepared = gimbal::lesson::exercise::prepare(lesson, step, defs, ex, &env, &data, "en")
+        .expect("prepared");
+    let value = gimbal::expr::eval(&prepared.expected, &prepared.options.env).expect("evaluated");
+    // A rotation's q and −q are one answer: written with a non-negative first component.
+    let mut c = value.components();
+    if ex.kind == gimbal::lesson::schema::Kind::Rotation
+        && c.iter().find(|x| x.abs() > 1e-9).is_some_and(|x| *x < 0.0)
+    {
+        c.iter_mut().for_each(|x| *x = -*x);
+    }
+    c.iter()
+        .map(|x| format!("{:.6}", x + 0.0))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+#[test]
+fn most_value_and_rotation_exercises_give_thirty_students_at_least_five_answers() {
+    use gimbal::lesson::schema::Kind;
+    let (courses, errors) = gimbal::tui::course::load(None);
+    assert!(errors.is_empty(), "{errors:?}");
+    let mut varied = 0;
+    let mut same = Vec::new();
+    for c in &courses {
+        let (l, defs) = (&c.lesson, c.defs.as_ref().unwrap());
+        for s in &l.steps {
+            let Some(ex) = s.exercise.as_ref().filter(|e| e.kind != Kind::Formula) else {
+                continue;
+            };
+            let answers: std::collections::BTreeSet<String> = (0..30)
+                .map(|i| answer_text(l, defs, s, ex, &format!("student{i}")))
+                .collect();
+            // The same student, the same answer, run after run.
+            assert_eq!(
+                answer_text(l, defs, s, ex, "student0"),
+                answer_text(l, defs, s, ex, "student0")
+            );
+            if answers.len() >= 5 {
+                varied += 1;
+            } else {
+                same.push(format!("{}/{} ({})", l.id, ex.id, answers.len()));
+            }
+        }
+    }
+    let total = varied + same.len();
+    assert!(
+        varied * 5 >= total * 4,
+        "only {varied} of {total} exercises vary; the same for everyone: {same:?}"
+    );
+    assert!(total >= 70, "{total} value and rotation exercises");
+}
