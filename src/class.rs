@@ -45,6 +45,18 @@ pub struct Mistake {
     pub count: u32,
 }
 
+/// A wrong answer, as typed (spaces left out), and how many attempts gave it.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct WrongAnswer {
+    pub answer: String,
+    pub count: u32,
+}
+
+/// An answer written the way two students' answers compare: without spaces.
+fn normalised(typed: &str) -> String {
+    typed.chars().filter(|c| !c.is_whitespace()).collect()
+}
+
 /// One exercise across the class.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ExerciseStats {
@@ -55,6 +67,9 @@ pub struct ExerciseStats {
     /// Median graded tries of those who solved it, over all their variants.
     pub median_tries: Option<f64>,
     pub mistakes: Vec<Mistake>,
+    /// For an exercise whose data are the same for everyone, its most common wrong
+    /// answers (empty when each student has their own numbers: answers do not compare).
+    pub wrong_answers: Vec<WrongAnswer>,
 }
 
 /// A file that could not be used, and why (it is skipped, never changed).
@@ -115,8 +130,15 @@ pub fn report(
         .collect();
     let mut students = Vec::new();
     let mut unreadable = Vec::new();
-    // (lesson, exercise) → (students with a record, solved, tries of solvers, mistakes)
-    type Tally = (u32, u32, Vec<u32>, BTreeMap<String, u32>);
+    // (lesson, exercise) → (students with a record, solved, tries of solvers, mistakes,
+    // wrong answers)
+    type Tally = (
+        u32,
+        u32,
+        Vec<u32>,
+        BTreeMap<String, u32>,
+        BTreeMap<String, u32>,
+    );
     let mut tallies: BTreeMap<(String, String), Tally> = BTreeMap::new();
     for (name, file) in files {
         let progress = match file {
@@ -172,6 +194,9 @@ pub fn report(
                     t.2.push(e.attempts);
                 }
                 for a in e.log.iter().filter(|a| a.verdict != "correct") {
+                    if o.same_data.contains(id) {
+                        *t.4.entry(normalised(&a.typed)).or_default() += 1;
+                    }
                     let key = match (&a.diagnosis, a.rule) {
                         (Some(d), _) => d.clone(),
                         (None, Some(r)) => format!("rule {r}"),
@@ -191,7 +216,7 @@ pub fn report(
         .iter()
         .flat_map(|o| o.exercises.iter().map(move |e| (o.id, *e)))
         .map(|(l, e)| {
-            let (students, solved, tries, mistakes) = tallies
+            let (students, solved, tries, mistakes, answers) = tallies
                 .remove(&(l.to_string(), e.to_string()))
                 .unwrap_or_default();
             let mut mistakes: Vec<Mistake> = mistakes
@@ -200,6 +225,12 @@ pub fn report(
                 .collect();
             mistakes.sort_by(|a, b| b.count.cmp(&a.count).then(a.mistake.cmp(&b.mistake)));
             mistakes.truncate(TOP_MISTAKES);
+            let mut wrong_answers: Vec<WrongAnswer> = answers
+                .into_iter()
+                .map(|(answer, count)| WrongAnswer { answer, count })
+                .collect();
+            wrong_answers.sort_by(|a, b| b.count.cmp(&a.count).then(a.answer.cmp(&b.answer)));
+            wrong_answers.truncate(TOP_MISTAKES);
             ExerciseStats {
                 lesson: l.to_string(),
                 exercise: e.to_string(),
@@ -207,6 +238,7 @@ pub fn report(
                 solved,
                 median_tries: median(tries),
                 mistakes,
+                wrong_answers,
             }
         })
         .collect();
@@ -228,6 +260,7 @@ mod tests {
             title: "L",
             steps: vec!["a", "b"],
             exercises: vec!["e", "f"],
+            same_data: vec!["f"],
         }
     }
 
@@ -320,6 +353,30 @@ mod tests {
                 mistake: "rule 2".into(),
                 count: 1
             }
+        );
+        // Answers compare only where everyone has the same data: f, not e.
+        assert!(e.wrong_answers.is_empty());
+        let mut kim = Progress::default();
+        for (at, typed) in [(10, "[1, 2]"), (20, "[1,2]"), (30, "[2, 1]")] {
+            let a = Attempt {
+                typed: typed.into(),
+                ..wrong(at, None, None)
+            };
+            kim.record_logged("l", "f", false, at, Some(&a));
+        }
+        let r = report(&[("kim".into(), Ok(kim))], &[outline()], None);
+        assert_eq!(
+            r.exercises[1].wrong_answers,
+            [
+                WrongAnswer {
+                    answer: "[1,2]".into(),
+                    count: 2
+                },
+                WrongAnswer {
+                    answer: "[2,1]".into(),
+                    count: 1
+                }
+            ]
         );
         // One lesson only.
         assert!(

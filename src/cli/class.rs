@@ -134,6 +134,11 @@ fn table(r: &Report) {
             .mistakes
             .iter()
             .map(|m| format!("{} ×{}", m.mistake, m.count))
+            .chain(
+                e.wrong_answers
+                    .iter()
+                    .map(|a| format!("`{}` ×{}", a.answer, a.count)),
+            )
             .collect();
         say(printable::line(&format!(
             "{:<41} {:>3}/{:<3} {:>12}  {}",

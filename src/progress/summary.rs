@@ -19,6 +19,9 @@ pub struct LessonOutline<'a> {
     pub steps: Vec<&'a str>,
     /// The ids of its exercises: the score's denominator.
     pub exercises: Vec<&'a str>,
+    /// Those of its exercises whose data are the same for everyone (no `given`), so that
+    /// students' wrong answers can be compared as text.
+    pub same_data: Vec<&'a str>,
 }
 
 /// A count out of a total, both from the lesson's definition.
@@ -254,18 +257,21 @@ mod tests {
                 title: "Affine maps",
                 steps: vec!["a", "b", "c"],
                 exercises: vec!["e1", "e2"],
+                same_data: vec![],
             },
             LessonOutline {
                 id: "quaternions",
                 title: "Quaternions",
                 steps: vec!["q", "r", "s", "t"],
                 exercises: vec!["x", "y", "z", "w"],
+                same_data: vec![],
             },
             LessonOutline {
                 id: "intro",
                 title: "Welcome",
                 steps: vec!["hello"],
                 exercises: vec![],
+                same_data: vec![],
             },
         ]
     }

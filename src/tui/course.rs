@@ -52,6 +52,10 @@ impl Course {
             exercises: (self.lesson.steps.iter())
                 .filter_map(|s| Some(s.exercise.as_ref()?.id.as_str()))
                 .collect(),
+            same_data: (self.lesson.steps.iter())
+                .filter_map(|s| s.exercise.as_ref().filter(|e| e.given.is_empty()))
+                .map(|e| e.id.as_str())
+                .collect(),
         }
     }
 }
