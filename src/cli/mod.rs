@@ -9,6 +9,7 @@ mod evaluate;
 mod judging;
 mod lessons;
 mod output;
+mod serve;
 mod tutor;
 
 use output::{put, say, warn};
@@ -181,6 +182,9 @@ pub enum Command {
         #[command(flatten)]
         student: StudentArgs,
     },
+    /// Serve the tutor over SSH to a lab: students connect with `ssh -p 2222 HOST` (see
+    /// README, "Running a lab"). Stops, saving every session, on SIGTERM or SIGINT.
+    Serve(serve::ServeArgs),
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {
         /// The lesson id (lowercase, digits, '-').
@@ -250,6 +254,7 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons,
         }) => lessons::test(&paths, lessons.or(top.0).as_deref(), format),
         Some(Command::New { id, output }) => lessons::new(&id, output),
+        Some(Command::Serve(args)) => serve::run(args, top.0),
         Some(Command::Class {
             paths,
             format,

@@ -21,7 +21,7 @@ use super::path::parent_dir;
 /// The rename is the commit point: once it succeeded the new contents are what a
 /// reader sees, so a failed directory fsync after it is not reported (the caller
 /// would otherwise replay the same changes again and count them twice).
-pub(super) fn replace(path: &Path, contents: &[u8]) -> io::Result<()> {
+pub fn replace(path: &Path, contents: &[u8]) -> io::Result<()> {
     let dir = parent_dir(path);
     let mut temporary = tempfile::Builder::new()
         .prefix(&prefix(path))

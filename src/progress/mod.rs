@@ -85,8 +85,9 @@ mod path;
 mod store;
 mod summary;
 
+pub use atomic::replace as replace_file;
 pub use backup::back_up;
-pub use clock::{Timestamp, now};
+pub use clock::{Timestamp, now, rfc3339};
 pub use codec::FORMAT_VERSION;
 pub use error::{Error, Warning};
 pub use load::{MAX_PROGRESS_BYTES, read};

@@ -1,5 +1,7 @@
 //! The tutor's whole state. `update` changes it, the views only read it.
 
+use std::sync::Arc;
+
 use super::answer::Answer;
 use super::caps::Background;
 use super::course::Course;
@@ -158,8 +160,8 @@ pub struct Notice {
 pub struct App {
     /// Drawing and clock settings.
     pub config: Config,
-    /// The lessons, in order.
-    pub courses: Vec<Course>,
+    /// The lessons, in order (shared by every session of a server: loaded once).
+    pub courses: Arc<[Course]>,
     /// Lesson files that could not be loaded.
     pub load_errors: Vec<String>,
     /// The student's progress and its file.
@@ -187,12 +189,13 @@ pub struct App {
 impl App {
     /// The tutor on the map, the lesson to resume selected.
     pub fn new(
-        courses: Vec<Course>,
+        courses: impl Into<Arc<[Course]>>,
         load_errors: Vec<String>,
         store: Store,
         warning: Option<Warning>,
         config: Config,
     ) -> Self {
+        let courses = courses.into();
         let last = store.progress().last_lesson.clone();
         let selected = last
             .and_then(|id| courses.iter().position(|c| c.lesson.id == id))

@@ -1,10 +1,11 @@
 //! Putting an app together: the lessons, the progress file, the drawing settings.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use super::app::{App, Config};
 use super::caps::Caps;
-use super::course::load;
+use super::course::{Course, load};
 use super::explorer::clock::clamp_fps;
 use crate::lesson::exercise::SCRIPT_STUDENT;
 use crate::progress::{Store, now};
@@ -32,10 +33,22 @@ pub fn config(caps: &Caps, fps: u32) -> Config {
 pub fn open(
     lessons: Option<&Path>,
     progress: PathBuf,
-    mut config: Config,
+    config: Config,
     student: Option<&str>,
 ) -> Result<App, String> {
     let (courses, errors) = load(lessons);
+    open_with(courses.into(), errors, progress, config, student)
+}
+
+/// As [`open`], over lessons already loaded (a server loads them once for every session)
+/// and the messages of the files that could not be.
+pub fn open_with(
+    courses: Arc<[Course]>,
+    errors: Vec<String>,
+    progress: PathBuf,
+    mut config: Config,
+    student: Option<&str>,
+) -> Result<App, String> {
     let (mut store, warning) = Store::open(progress).map_err(|e| e.to_string())?;
     match (store.progress().student.clone(), student) {
         (Some(owner), Some(asked)) if owner != asked => {

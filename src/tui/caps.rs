@@ -75,6 +75,24 @@ pub fn is_dumb(term: Option<&str>) -> bool {
     matches!(term, Some("dumb"))
 }
 
+/// Why a `TERM=dumb` terminal is refused, for [`refusal`].
+pub const DUMB: &str = "TERM=dumb cannot draw the tutor";
+
+/// The line that refuses a terminal the tutor cannot use, `why` saying what is wrong
+/// with it (the local tutor and the SSH server say the same).
+pub fn refusal(why: &str) -> String {
+    format!("gimbal: the tutor needs an interactive terminal ({why}).")
+}
+
+/// Whether `TERM` names a terminal whose character set has no box drawing or Braille
+/// (the DEC VT terminals, the Linux console's default font): the tutor draws in ASCII.
+pub fn ascii_terminal(term: Option<&str>) -> bool {
+    matches!(
+        term,
+        Some("vt52" | "vt100" | "vt102" | "vt220" | "vt320" | "linux" | "ansi")
+    )
+}
+
 impl Caps {
     /// From the values of the environment variables; `ascii` forces ASCII. The
     /// background is dark (see [`Caps::from_env`]).
@@ -95,9 +113,20 @@ impl Caps {
     /// From this process's environment; the background is `chosen` (`--background`), else
     /// what `COLORFGBG` says.
     pub fn from_env(ascii: bool, chosen: Option<Background>) -> Self {
-        let var = |n: &str| std::env::var(n).ok();
+        Caps::from_vars(ascii, |n| std::env::var(n).ok(), chosen)
+    }
+
+    /// From the environment variables `var` gives (this process's, or those an SSH client
+    /// sent): the locale, `NO_COLOR`, `COLORFGBG`, and `TERM` (ASCII for the terminals of
+    /// [`ascii_terminal`]); the background is `chosen`, else what `COLORFGBG` says.
+    pub fn from_vars(
+        ascii: bool,
+        var: impl Fn(&str) -> Option<String>,
+        chosen: Option<Background>,
+    ) -> Self {
         let (all, ctype, lang) = (var("LC_ALL"), var("LC_CTYPE"), var("LANG"));
         let loc = locale(all.as_deref(), ctype.as_deref(), lang.as_deref());
+        let ascii = ascii || ascii_terminal(var("TERM").as_deref());
         Caps {
             background: chosen.unwrap_or_else(|| background(var("COLORFGBG").as_deref())),
             ..Caps::decide(ascii, var("NO_COLOR").as_deref(), loc.as_deref())
@@ -164,6 +193,21 @@ mod tests {
         assert_eq!(background(Some("default;default")), Background::Dark);
         assert_eq!(background(Some("")), Background::Dark);
         assert_eq!(background(None), Background::Dark);
+    }
+
+    #[test]
+    fn vt_terminals_draw_in_ascii() {
+        let vars = |term: &'static str| {
+            move |n: &str| match n {
+                "TERM" => Some(term.to_string()),
+                "LANG" => Some("en_US.UTF-8".to_string()),
+                _ => None,
+            }
+        };
+        assert!(!Caps::from_vars(false, vars("vt100"), None).unicode);
+        assert!(!Caps::from_vars(false, vars("linux"), None).unicode);
+        assert!(Caps::from_vars(false, vars("xterm-256color"), None).unicode);
+        assert!(!ascii_terminal(None));
     }
 
     #[test]

@@ -18,7 +18,7 @@ use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGWINCH};
 use signal_hook::iterator::Signals;
 
 use super::app::App;
-use super::caps::is_dumb;
+use super::caps::{DUMB, is_dumb, refusal};
 use super::keysyntax::Input;
 use super::session::Session;
 
@@ -31,14 +31,15 @@ pub fn unusable_terminal() -> Option<String> {
     let why = if !io::stdout().is_terminal() || !io::stdin().is_terminal() {
         "standard input and output are not a terminal"
     } else if is_dumb(std::env::var("TERM").ok().as_deref()) {
-        "TERM=dumb cannot draw the tutor"
+        DUMB
     } else {
         return None;
     };
     Some(format!(
-        "gimbal: the tutor needs an interactive terminal ({why}).\n\
+        "{}\n\
          Without one, use: gimbal list (your progress), gimbal eval EXPR (the calculator),\n\
-         gimbal check / gimbal test (lessons), gimbal replay --keys FILE (the tutor, scripted)."
+         gimbal check / gimbal test (lessons), gimbal replay --keys FILE (the tutor, scripted).",
+        refusal(why)
     ))
 }
 

@@ -28,7 +28,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::{Terminal, TerminalOptions, Viewport};
 
-use super::app::App;
+use super::app::{App, Notice};
 use super::decode::Decoder;
 use super::driver::{feed, final_save, tick};
 use super::gap_fill::GapFilling;
@@ -205,6 +205,13 @@ impl<W: Write> Session<W> {
     /// The terminal's size as last given (columns, rows), which may exceed what is drawn.
     pub fn size(&self) -> (u16, u16) {
         self.size
+    }
+
+    /// Shows `text` in the status line until the next key (a warning when `warning`),
+    /// drawn at the next `draw`: what an adapter has to say (an idle timeout coming).
+    pub fn notify(&mut self, text: String, warning: bool) {
+        self.app.notice = Some(Notice { text, warning });
+        self.dirty = true;
     }
 
     /// Whether the student has quit.

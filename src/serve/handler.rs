@@ -1,0 +1,539 @@
+//! One SSH connection: sign-in by public key only (the identity comes from the key, never
+//! from the user name), then one session channel whose pty request and shell request
+//! start the tutor. Everything else a client may ask for is refused: exec (except the
+//! read-only `progress` command), subsystems (sftp), X11, agent and port forwarding, a
+//! second session on the connection.
+//!
+//! A key the roster does not know is refused (with enrolment on, it is let in to enrol).
+//! So that the student learns why, the refusal is followed by a keyboard-interactive
+//! round with no questions, whose text `ssh` prints: one line saying the key is unknown.
+
+use std::borrow::Cow;
+use std::net::SocketAddr;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, Sender};
+use std::time::Instant;
+
+use russh::keys::{HashAlg, PublicKey};
+use russh::server::{
+    Auth, ChannelOpenHandle, Handler, Msg as RusshMsg, PublicKeyOffer, Session, VerifiedPublicKey,
+};
+use russh::{Channel, ChannelId, ChannelOpenFailure, MethodKind, MethodSet, Pty};
+
+use super::commands;
+use super::log;
+use super::rate::Bucket;
+use super::roster::Student;
+use super::seat::{self, Msg, Out, Start, Who};
+use super::shared::Shared;
+use super::terminal::{self, Terminal};
+
+/// The sign-in methods offered: public keys, and keyboard-interactive only to say why a
+/// key was refused.
+pub fn methods() -> MethodSet {
+    MethodSet::from(&[MethodKind::PublicKey, MethodKind::KeyboardInteractive][..])
+}
+
+/// The tutor session of a connection, once started.
+struct Running {
+    tell: Sender<Msg>,
+    bucket: Bucket,
+}
+
+/// One connection's state.
+pub struct Connection {
+    shared: Arc<Shared>,
+    number: u64,
+    peer: SocketAddr,
+    began: Instant,
+    /// Set once signed in (the listener's sign-in timeout reads it).
+    signed_in: Arc<AtomicBool>,
+    who: Option<Who>,
+    /// The fingerprints of the keys refused, for the log and the student's message.
+    refused: Vec<String>,
+    channel: Option<ChannelId>,
+    terminal: Terminal,
+    running: Option<Running>,
+}
+
+impl Connection {
+    /// The state of connection `number` from `peer`; `signed_in` is set on sign-in.
+    pub fn new(
+        shared: Arc<Shared>,
+        number: u64,
+        peer: SocketAddr,
+        signed_in: Arc<AtomicBool>,
+    ) -> Self {
+        Connection {
+            shared,
+            number,
+            peer,
+            began: Instant::now(),
+            signed_in,
+            who: None,
+            refused: Vec::new(),
+            channel: None,
+            terminal: Terminal::default(),
+            running: None,
+        }
+    }
+
+    /// Who `key` is: a roster student, an enrolment (when enrolment is on), or nobody.
+    async fn identify(&self, key: &PublicKey) -> Option<Who> {
+        let shared = self.shared.clone();
+        let roster = tokio::task::spawn_blocking(move || shared.roster())
+            .await
+            .ok()?;
+        match roster.by_key(key.key_data()) {
+            Some(student) => Some(Who::Student(student.clone())),
+            None if self.shared.settings.enrol.is_some() => Some(Who::Enrol(key.clone())),
+            None => None,
+        }
+    }
+
+    /// Whether `channel` is this connection's session channel.
+    fn ours(&self, channel: ChannelId) -> bool {
+        self.channel == Some(channel)
+    }
+
+    /// Writes `line` to the channel and ends it with exit status `status`.
+    fn refuse(session: &mut Session, channel: ChannelId, line: &str, status: u32) {
+        let _ = session.data(channel, format!("{line}\r\n").into_bytes());
+        let _ = session.exit_status_request(channel, status);
+        let _ = session.eof(channel);
+        let _ = session.close(channel);
+    }
+
+    /// Starts the tutor on the session channel.
+    fn start(&mut self, channel: ChannelId, session: &mut Session) -> Result<(), russh::Error> {
+        let (Some(who), true, None) = (self.who.clone(), self.ours(channel), &self.running) else {
+            return session.channel_failure(channel);
+        };
+        session.channel_success(channel)?;
+        let caps = match self.terminal.caps() {
+            Ok(caps) => caps,
+            Err(line) => {
+                Connection::refuse(session, channel, &line, 1);
+                return Ok(());
+            }
+        };
+        let (tell, inbox) = mpsc::channel();
+        if let Err(line) = self.shared.open_seat(self.number, tell.clone()) {
+            log::line(format_args!("#{} session refused: {line}", self.number));
+            Connection::refuse(session, channel, &line, 1);
+            return Ok(());
+        }
+        self.running = Some(Running {
+            tell,
+            bucket: Bucket::new(self.shared.settings.limits.input_rate, Instant::now()),
+        });
+        let start = Start {
+            number: self.number,
+            who,
+            terminal: self.terminal.clone(),
+            caps,
+            peer: self.peer,
+        };
+        let out = Out {
+            handle: session.handle(),
+            channel,
+            runtime: self.shared.runtime.clone(),
+        };
+        seat::spawn(self.shared.clone(), start, out, inbox);
+        Ok(())
+    }
+
+    /// Tells the running session something (nothing when none runs).
+    fn tell(&self, msg: Msg) {
+        if let Some(r) = &self.running {
+            let _ = r.tell.send(msg);
+        }
+    }
+
+    /// The log's name for whoever signed in.
+    fn name(&self) -> String {
+        match &self.who {
+            Some(Who::Student(s)) => s.id.clone(),
+            Some(Who::Enrol(_)) => "(enrolling)".into(),
+            None => "(not signed in)".into(),
+        }
+    }
+}
+
+/// The line a student whose keys are all unknown reads.
+fn unknown_key_line(refused: &[String]) -> String {
+    let which = match refused.first() {
+        Some(f) => format!(" (the first was {f})"),
+        None => String::new(),
+    };
+    format!(
+        "gimbal: none of your SSH keys is on this class's roster{which}. Send your \
+         instructor your public key (the .pub file, e.g. ~/.ssh/id_ed25519.pub) to be added."
+    )
+}
+
+impl Handler for Connection {
+    type Error = russh::Error;
+
+    async fn auth_publickey_offered(
+        &mut self,
+        _user: &str,
+        offer: PublicKeyOffer<'_>,
+    ) -> Result<Auth, Self::Error> {
+        if self.identify(offer.public_key).await.is_some() {
+            return Ok(Auth::Accept);
+        }
+        let fingerprint = offer.public_key.fingerprint(HashAlg::Sha256).to_string();
+        if !self.refused.contains(&fingerprint) {
+            self.refused.push(fingerprint);
+        }
+        Ok(Auth::reject())
+    }
+
+    async fn auth_publickey(
+        &mut self,
+        user: &str,
+        key: VerifiedPublicKey<'_>,
+    ) -> Result<Auth, Self::Error> {
+        let fingerprint = key.public_key.fingerprint(HashAlg::Sha256);
+        let Some(who) = self.identify(key.public_key).await else {
+            return Ok(Auth::reject());
+        };
+        self.who = Some(who);
+        self.signed_in.store(true, Ordering::SeqCst);
+        self.shared.succeeded(self.peer.ip());
+        log::line(format_args!(
+            "#{} signed in: {} from {} with {fingerprint} (ssh user '{user}')",
+            self.number,
+            self.name(),
+            self.peer
+        ));
+        Ok(Auth::Accept)
+    }
+
+    async fn auth_keyboard_interactive<'a>(
+        &'a mut self,
+        _user: &str,
+        _submethods: &str,
+        response: Option<russh::server::Response<'a>>,
+    ) -> Result<Auth, Self::Error> {
+        if response.is_some() {
+            return Ok(Auth::Reject {
+                proceed_with_methods: Some(MethodSet::from(&[MethodKind::PublicKey][..])),
+                partial_success: false,
+            });
+        }
+        log::line(format_args!(
+            "#{} sign-in refused from {}: no key on the roster (offered: {})",
+            self.number,
+            self.peer,
+            if self.refused.is_empty() {
+                "none".to_string()
+            } else {
+                self.refused.join(", ")
+            }
+        ));
+        Ok(Auth::Partial {
+            name: Cow::Borrowed(""),
+            instructions: Cow::Owned(unknown_key_line(&self.refused)),
+            prompts: Cow::Borrowed(&[]),
+        })
+    }
+
+    async fn channel_open_session(
+        &mut self,
+        channel: Channel<RusshMsg>,
+        reply: ChannelOpenHandle,
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        if self.channel.is_some() {
+            reply
+                .reject(ChannelOpenFailure::AdministrativelyProhibited)
+                .await;
+        } else {
+            self.channel = Some(channel.id());
+            reply.accept().await;
+        }
+        Ok(())
+    }
+
+    async fn channel_open_x11(
+        &mut self,
+        _channel: Channel<RusshMsg>,
+        _address: &str,
+        _port: u32,
+        reply: ChannelOpenHandle,
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        log::line(format_args!("#{} X11 channel refused", self.number));
+        reply
+            .reject(ChannelOpenFailure::AdministrativelyProhibited)
+            .await;
+        Ok(())
+    }
+
+    async fn channel_open_direct_tcpip(
+        &mut self,
+        _channel: Channel<RusshMsg>,
+        host: &str,
+        port: u32,
+        _from: &str,
+        _from_port: u32,
+        reply: ChannelOpenHandle,
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        log::line(format_args!(
+            "#{} port forwarding to {host}:{port} refused",
+            self.number
+        ));
+        reply
+            .reject(ChannelOpenFailure::AdministrativelyProhibited)
+            .await;
+        Ok(())
+    }
+
+    async fn channel_open_direct_streamlocal(
+        &mut self,
+        _channel: Channel<RusshMsg>,
+        _path: &str,
+        reply: ChannelOpenHandle,
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        log::line(format_args!("#{} socket forwarding refused", self.number));
+        reply
+            .reject(ChannelOpenFailure::AdministrativelyProhibited)
+            .await;
+        Ok(())
+    }
+
+    async fn tcpip_forward(
+        &mut self,
+        address: &str,
+        port: &mut u32,
+        _session: &mut Session,
+    ) -> Result<bool, Self::Error> {
+        log::line(format_args!(
+            "#{} remote port forwarding of {address}:{port} refused",
+            self.number
+        ));
+        Ok(false)
+    }
+
+    async fn streamlocal_forward(
+        &mut self,
+        _path: &str,
+        _session: &mut Session,
+    ) -> Result<bool, Self::Error> {
+        log::line(format_args!(
+            "#{} remote socket forwarding refused",
+            self.number
+        ));
+        Ok(false)
+    }
+
+    async fn agent_request(
+        &mut self,
+        _channel: ChannelId,
+        _session: &mut Session,
+    ) -> Result<bool, Self::Error> {
+        Ok(false)
+    }
+
+    async fn x11_request(
+        &mut self,
+        channel: ChannelId,
+        _single: bool,
+        _protocol: &str,
+        _cookie: &str,
+        _screen: u32,
+        session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        session.channel_failure(channel)
+    }
+
+    async fn pty_request(
+        &mut self,
+        channel: ChannelId,
+        term: &str,
+        cols: u32,
+        rows: u32,
+        _pix_width: u32,
+        _pix_height: u32,
+        _modes: &[(Pty, u32)],
+        session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        if !self.ours(channel) || self.running.is_some() {
+            return session.channel_failure(channel);
+        }
+        self.terminal.term = Some(term.chars().take(64).collect());
+        self.terminal.size = terminal::size(cols, rows);
+        session.channel_success(channel)
+    }
+
+    async fn env_request(
+        &mut self,
+        channel: ChannelId,
+        name: &str,
+        value: &str,
+        session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        if self.ours(channel) && self.running.is_none() && self.terminal.set_env(name, value) {
+            session.channel_success(channel)
+        } else {
+            session.channel_failure(channel)
+        }
+    }
+
+    async fn shell_request(
+        &mut self,
+        channel: ChannelId,
+        session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        self.start(channel, session)
+    }
+
+    async fn exec_request(
+        &mut self,
+        channel: ChannelId,
+        data: &[u8],
+        session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        let command = String::from_utf8_lossy(data).trim().to_string();
+        log::line(format_args!(
+            "#{} exec '{}' by {}",
+            self.number,
+            command.chars().take(80).collect::<String>(),
+            self.name()
+        ));
+        let student = match (&self.who, self.running.is_some()) {
+            (Some(Who::Student(Student { id, .. })), false) if command == commands::PROGRESS => {
+                id.clone()
+            }
+            (Some(Who::Enrol(_)), false) if command == commands::PROGRESS => {
+                session.channel_success(channel)?;
+                Connection::refuse(session, channel, commands::NOT_ENROLLED, 1);
+                return Ok(());
+            }
+            _ => {
+                let _ = session.extended_data(
+                    channel,
+                    1,
+                    format!("{}\r\n", commands::ONLY).into_bytes(),
+                );
+                return session.channel_failure(channel);
+            }
+        };
+        session.channel_success(channel)?;
+        let shared = self.shared.clone();
+        let text = tokio::task::spawn_blocking(move || commands::progress(&shared, &student))
+            .await
+            .unwrap_or_else(|_| "gimbal: the progress could not be read.\n".into());
+        let _ = session.data(channel, text.into_bytes());
+        let _ = session.exit_status_request(channel, 0);
+        let _ = session.eof(channel);
+        session.close(channel)
+    }
+
+    async fn subsystem_request(
+        &mut self,
+        channel: ChannelId,
+        name: &str,
+        session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        log::line(format_args!(
+            "#{} subsystem '{}' refused",
+            self.number,
+            name.chars().take(40).collect::<String>()
+        ));
+        session.channel_failure(channel)
+    }
+
+    async fn window_change_request(
+        &mut self,
+        channel: ChannelId,
+        cols: u32,
+        rows: u32,
+        _pix_width: u32,
+        _pix_height: u32,
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        if self.ours(channel) {
+            let size = terminal::size(cols, rows);
+            self.terminal.size = size;
+            self.tell(Msg::Resize(size.0, size.1));
+        }
+        Ok(())
+    }
+
+    async fn data(
+        &mut self,
+        channel: ChannelId,
+        data: &[u8],
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        if !self.ours(channel) {
+            return Ok(());
+        }
+        if let Some(r) = &mut self.running {
+            let n = r.bucket.take(data.len(), Instant::now());
+            if n > 0 {
+                let _ = r.tell.send(Msg::Bytes(data[..n].to_vec()));
+            }
+        }
+        Ok(())
+    }
+
+    async fn channel_eof(
+        &mut self,
+        channel: ChannelId,
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        if self.ours(channel) {
+            self.tell(Msg::Gone);
+        }
+        Ok(())
+    }
+
+    async fn channel_close(
+        &mut self,
+        channel: ChannelId,
+        _session: &mut Session,
+    ) -> Result<(), Self::Error> {
+        if self.ours(channel) {
+            self.tell(Msg::Gone);
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Connection {
+    /// The connection is gone (closed, dropped after unanswered keep-alives, timed out):
+    /// its session is told, and a connection that never signed in counts as a failure.
+    fn drop(&mut self) {
+        self.tell(Msg::Gone);
+        let signed_in = self.signed_in.load(Ordering::SeqCst);
+        if !signed_in {
+            self.shared.failed(self.peer.ip());
+        }
+        log::line(format_args!(
+            "#{} connection end: {} from {} after {}s",
+            self.number,
+            self.name(),
+            self.peer,
+            self.began.elapsed().as_secs()
+        ));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::unknown_key_line;
+
+    #[test]
+    fn the_unknown_key_line_is_one_line_naming_the_key() {
+        let line = unknown_key_line(&["SHA256:abc".into()]);
+        assert!(line.contains("SHA256:abc") && !line.contains('\n'));
+        assert!(!unknown_key_line(&[]).contains("first"));
+    }
+}

@@ -1,0 +1,155 @@
+//! `gimbal serve`: the tutor as an SSH server for a lab. Students connect with
+//! `ssh -p 2222 HOST` and get the tutor at their terminal's size, TERM and locale, with
+//! their own progress; no accounts on the host, no shell. Built on russh (with ring).
+//!
+//! The adapter of `tui::session` for an SSH channel, in small parts:
+//! - `data`: the data directory (host key, class secret, roster, progress files);
+//! - `roster`: `students.toml`, the keys and ids; `enrol`: the in-session enrolment;
+//! - `handler`: one connection (sign-in, channel requests, what is refused);
+//! - `seat`: one session's thread driving the tutor; `terminal`: the client's terminal;
+//! - `listen`: accepting, the sign-in timeout, stopping on a signal;
+//! - `limits`, `rate`: the per-address limits and the input rate; `guard`: panics;
+//! - `shared`: what the connections share; `commands`: `ssh HOST progress`; `log`.
+
+mod commands;
+mod data;
+mod enrol;
+mod guard;
+mod handler;
+pub mod limits;
+mod listen;
+mod log;
+mod rate;
+mod roster;
+mod seat;
+mod shared;
+mod terminal;
+
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use russh::server::Config;
+
+pub use limits::Limits;
+use shared::{Settings, Shared};
+
+/// What `gimbal serve` was asked to do.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The address to listen on.
+    pub listen: SocketAddr,
+    /// The data directory.
+    pub data: PathBuf,
+    /// The class code that lets a new key enrol (enrolment is off without one).
+    pub enrol: Option<String>,
+    /// The lessons' directory (the shipped lessons when `None`).
+    pub lessons: Option<PathBuf>,
+    /// The limits.
+    pub limits: Limits,
+    /// The explorer's frames per second.
+    pub fps: u32,
+}
+
+/// The default data directory: `<platform data directory>/gimbal/lab`.
+pub fn default_data() -> Option<PathBuf> {
+    dirs::data_dir().map(|d| d.join("gimbal").join("lab"))
+}
+
+/// Runs the server until SIGTERM or SIGINT; the process's exit code (0 after a stop in
+/// which every session saved, 1 when the server could not start).
+pub fn run(options: Options) -> u8 {
+    std::panic::set_hook(Box::new(|info| {
+        let thread = std::thread::current();
+        log::line(format_args!(
+            "panic in {}: {info}",
+            thread.name().unwrap_or("a thread")
+        ));
+    }));
+    let runtime = match tokio::runtime::Builder::new_multi_thread()
+        .enable_all()
+        .build()
+    {
+        Ok(r) => r,
+        Err(e) => {
+            log::line(format_args!("cannot start: {e}"));
+            return 1;
+        }
+    };
+    match runtime.block_on(start(options)) {
+        Ok(()) => 0,
+        Err(e) => {
+            log::line(format_args!("cannot serve: {e}"));
+            1
+        }
+    }
+}
+
+/// Prepares the data directory and the lessons (off the async threads), then serves.
+async fn start(options: Options) -> Result<(), String> {
+    let dir = options.data.clone();
+    let lessons = options.lessons.clone();
+    let (data, (host_key, made), secret, loaded) = tokio::task::spawn_blocking(move || {
+        let data = data::DataDir::open(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let key = data.host_key()?;
+        let secret = data.class_secret()?;
+        let loaded = crate::tui::course::load(lessons.as_deref());
+        Ok::<_, String>((data, key, secret, loaded))
+    })
+    .await
+    .map_err(|e| e.to_string())??;
+    for e in &loaded.1 {
+        log::line(format_args!("lesson not loaded: {e}"));
+    }
+    let fingerprint = data::fingerprint(&host_key);
+    log::line(format_args!(
+        "host key {fingerprint} ({} {}); students check it on first connection",
+        if made { "made now in" } else { "kept in" },
+        data.root().display()
+    ));
+    let listener = tokio::net::TcpListener::bind(options.listen)
+        .await
+        .map_err(|e| format!("cannot listen on {}: {e}", options.listen))?;
+    let local = listener.local_addr().map_err(|e| e.to_string())?;
+    let limits = options.limits.clone();
+    let config = Config {
+        server_id: russh::SshId::Standard(
+            format!("SSH-2.0-gimbal_{}", env!("CARGO_PKG_VERSION")).into(),
+        ),
+        methods: handler::methods(),
+        keys: vec![host_key],
+        auth_rejection_time: std::time::Duration::from_millis(100),
+        auth_rejection_time_initial: Some(std::time::Duration::ZERO),
+        keepalive_interval: Some(limits.keepalive),
+        keepalive_max: 3,
+        inactivity_timeout: Some(limits.idle + limits.keepalive * 4),
+        nodelay: true,
+        ..Config::default()
+    };
+    let settings = Settings {
+        limits,
+        enrol: options.enrol.clone(),
+        fps: options.fps,
+    };
+    let shared = Arc::new(Shared::new(
+        settings,
+        data,
+        loaded,
+        secret,
+        tokio::runtime::Handle::current(),
+    ));
+    log::line(format_args!(
+        "listening on {local}: {} lessons, {}; students connect with: ssh -p {} HOST",
+        shared.courses.len(),
+        if options.enrol.is_some() {
+            "enrolment on (--enrol)"
+        } else {
+            "roster only"
+        },
+        local.port()
+    ));
+    // The roster's first read, so that its problems are logged at start.
+    let first = shared.clone();
+    let _ = tokio::task::spawn_blocking(move || first.roster()).await;
+    listen::serve(listener, Arc::new(config), shared).await
+}

@@ -1,0 +1,425 @@
+//! One student's session over an SSH channel: the third adapter of `tui::session`
+//! (beside the local terminal and `replay`). It runs on a thread of its own, so that the
+//! tutor's blocking work (saving progress under its lock) never runs on the async
+//! threads: the connection's handler sends it what the client sent (`Msg`), and it sends
+//! the screen back through the channel's handle. It blocks on its inbox and wakes by
+//! itself only when the session asks (the explorer playing, an escape sequence waiting)
+//! or the idle timeout comes, so an idle session costs no CPU.
+//!
+//! The session ends when the student quits, the channel closes or the connection drops
+//! (keep-alives unanswered), the idle timeout passes (warned a minute before), the
+//! server stops, or the session panics; in every case progress is saved and the student
+//! is told why, in one line after the tutor's screen is gone.
+
+use std::net::SocketAddr;
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::time::{Duration, Instant};
+
+use crossterm::event::Event;
+use russh::ChannelId;
+use russh::keys::{HashAlg, PublicKey};
+use russh::server::Handle;
+
+use super::enrol::{self, Line, Typed};
+use super::guard::guarded;
+use super::log;
+use super::roster::Student;
+use super::shared::Shared;
+use super::terminal::Terminal;
+use crate::tui::app::Config;
+use crate::tui::assemble;
+use crate::tui::caps::Caps;
+use crate::tui::decode::Decoder;
+use crate::tui::keysyntax::Input;
+use crate::tui::session::Session;
+
+/// What the connection tells its session.
+#[derive(Debug)]
+pub enum Msg {
+    /// Bytes the client typed (within the input rate).
+    Bytes(Vec<u8>),
+    /// The client's window is now this size (columns, rows).
+    Resize(u16, u16),
+    /// The channel or the connection is gone.
+    Gone,
+    /// The server is stopping.
+    Stop,
+}
+
+/// Who signed in.
+#[derive(Debug, Clone)]
+pub enum Who {
+    /// A student of the roster.
+    Student(Student),
+    /// A key the roster does not know, to be enrolled.
+    Enrol(PublicKey),
+}
+
+/// How long one piece of output may wait for the client to take it; a client that
+/// takes nothing for this long is gone.
+const SEND_WAIT: Duration = Duration::from_secs(20);
+
+/// How long before the idle timeout the student is warned.
+const IDLE_WARNING: Duration = Duration::from_secs(60);
+
+/// The channel's sending side, used from the session's thread.
+pub struct Out {
+    pub handle: Handle,
+    pub channel: ChannelId,
+    pub runtime: tokio::runtime::Handle,
+}
+
+impl Out {
+    /// Sends `bytes`; false when the client is gone (or took nothing for `SEND_WAIT`).
+    pub fn send(&self, bytes: Vec<u8>) -> bool {
+        if bytes.is_empty() {
+            return true;
+        }
+        let (handle, channel) = (&self.handle, self.channel);
+        // The timer is made inside the runtime's context (in the block), not before it.
+        let sent = self.runtime.block_on(async move {
+            tokio::time::timeout(SEND_WAIT, handle.data(channel, bytes)).await
+        });
+        matches!(sent, Ok(Ok(())))
+    }
+
+    /// Sends a line of text (its line breaks as a terminal in raw mode needs them).
+    pub fn say(&self, text: &str) -> bool {
+        self.send(format!("{}\r\n", text.replace('\n', "\r\n")).into_bytes())
+    }
+
+    /// Ends the channel with the exit status `status`.
+    pub fn close(&self, status: u32) {
+        let (handle, channel) = (&self.handle, self.channel);
+        self.runtime.block_on(async {
+            let _ = tokio::time::timeout(SEND_WAIT, async {
+                let _ = handle.exit_status_request(channel, status).await;
+                let _ = handle.eof(channel).await;
+                let _ = handle.close(channel).await;
+            })
+            .await;
+        });
+    }
+}
+
+/// What a session needs to start.
+pub struct Start {
+    /// The connection's number (the seat's, in `Shared`).
+    pub number: u64,
+    /// Who signed in.
+    pub who: Who,
+    /// The client's terminal.
+    pub terminal: Terminal,
+    /// The drawing rules for it.
+    pub caps: Caps,
+    /// The client's address.
+    pub peer: SocketAddr,
+}
+
+/// Why a session ended.
+#[derive(Debug, PartialEq, Eq)]
+enum End {
+    Quit,
+    Gone,
+    Idle,
+    Stopping,
+    Bug,
+}
+
+/// Starts the session's thread. The seat must be open in `shared`; the thread closes it.
+pub fn spawn(shared: Arc<Shared>, start: Start, out: Out, inbox: Receiver<Msg>) {
+    let number = start.number;
+    let spawned = std::thread::Builder::new()
+        .name(format!("session-{number}"))
+        .spawn({
+            let shared = shared.clone();
+            move || {
+                // A panic outside the tutor's own loop (which has its guard) still frees
+                // the seat; the panic hook has logged it.
+                let _ = guarded(|| run(&shared, start, &out, &inbox));
+                shared.close_seat(number);
+            }
+        });
+    if let Err(e) = spawned {
+        log::line(format_args!("#{number}: no thread for the session: {e}"));
+        shared.close_seat(number);
+    }
+}
+
+/// The whole session: enrolment if needed, the per-student limit, then the tutor.
+fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
+    let mut decoder = Decoder::new();
+    let student = match &start.who {
+        Who::Student(s) => s.id.clone(),
+        Who::Enrol(key) => match enrol_dialogue(shared, &start, key, out, inbox, &mut decoder) {
+            Some(id) => id,
+            None => return out.close(1),
+        },
+    };
+    if let Err(why) = shared.claim(start.number, &student) {
+        out.say(&why);
+        return out.close(1);
+    }
+    let config = Config {
+        student: student.clone(),
+        secret: shared.secret.clone(),
+        ..assemble::config(&start.caps, shared.settings.fps)
+    };
+    let path = shared.data.progress(&student);
+    let app = match assemble::open_with(
+        shared.courses.clone(),
+        shared.load_errors.clone(),
+        path,
+        config,
+        Some(&student),
+    ) {
+        Ok(app) => app,
+        Err(e) => {
+            log::line(format_args!(
+                "#{} {student}: progress not opened: {e}",
+                start.number
+            ));
+            out.say("gimbal: your progress cannot be opened on the server; please tell your instructor.");
+            return out.close(1);
+        }
+    };
+    let began = Instant::now();
+    let (cols, rows) = start.terminal.size;
+    log::line(format_args!(
+        "#{} session start: {student} from {} ({cols}x{rows}, TERM={}, {})",
+        start.number,
+        start.peer,
+        start.terminal.term.as_deref().unwrap_or("?"),
+        if start.caps.unicode {
+            "unicode"
+        } else {
+            "ascii"
+        },
+    ));
+    let mut session = match Session::new(app, Vec::new(), start.terminal.size) {
+        Ok(s) => s,
+        Err(e) => {
+            log::line(format_args!("#{}: no session: {e}", start.number));
+            return out.close(1);
+        }
+    };
+    let limits = &shared.settings.limits;
+    let end = match guarded(|| drive(&mut session, out, inbox, limits.idle)) {
+        Ok(end) => end,
+        Err(panic) => {
+            log::line(format_args!(
+                "#{} {student}: the session panicked: {panic}",
+                start.number
+            ));
+            End::Bug
+        }
+    };
+    // The last save, and the terminal given back (also after a panic: the store saves
+    // what it recorded, whatever the screen's state).
+    let stopped = guarded(|| session.stop());
+    let saved = stopped.is_ok() && session.app().store.is_saved();
+    let bytes = std::mem::take(session.writer_mut());
+    if end != End::Gone && out.send(bytes) {
+        out.say(&farewell(
+            &end,
+            limits.idle,
+            saved,
+            session.journal().is_some(),
+        ));
+    }
+    log::line(format_args!(
+        "#{} session end: {student} from {} after {}s ({end:?}{})",
+        start.number,
+        start.peer,
+        began.elapsed().as_secs(),
+        if saved {
+            ", progress saved"
+        } else {
+            ", progress NOT saved"
+        }
+    ));
+    out.close(if end == End::Bug { 1 } else { 0 });
+}
+
+/// The tutor's loop until it ends.
+fn drive(session: &mut Session<Vec<u8>>, out: &Out, inbox: &Receiver<Msg>, idle: Duration) -> End {
+    if session.start().is_err() || !out.send(std::mem::take(session.writer_mut())) {
+        return End::Gone;
+    }
+    let mut last_key = Instant::now();
+    let mut warned = false;
+    loop {
+        if session.quit() {
+            return End::Quit;
+        }
+        let now = Instant::now();
+        let idle_end = last_key + idle;
+        let warn_at = idle_end
+            .checked_sub(IDLE_WARNING.min(idle / 2))
+            .unwrap_or(now);
+        let idle_due = if warned { idle_end } else { warn_at };
+        let due = session.deadline(now).map_or(idle_due, |d| d.min(idle_due));
+        let step = match inbox.recv_timeout(due.saturating_duration_since(now)) {
+            Ok(Msg::Bytes(b)) => {
+                last_key = Instant::now();
+                warned = false;
+                session.bytes(&b, last_key)
+            }
+            Ok(Msg::Resize(w, h)) => session.feed(Input::Event(Event::Resize(w, h))),
+            Ok(Msg::Stop) => return End::Stopping,
+            Ok(Msg::Gone) | Err(RecvTimeoutError::Disconnected) => return End::Gone,
+            Err(RecvTimeoutError::Timeout) => {
+                let now = Instant::now();
+                if now >= idle_end {
+                    return End::Idle;
+                }
+                if now >= warn_at && !warned {
+                    warned = true;
+                    let left = idle_end.saturating_duration_since(now).as_secs();
+                    session.notify(
+                        format!("No key for a while: this session ends in {left} s unless you press one (your progress is saved)."),
+                        true,
+                    );
+                }
+                session.wake(now)
+            }
+        };
+        if step.is_err() || session.draw().is_err() {
+            return End::Gone;
+        }
+        if !out.send(std::mem::take(session.writer_mut())) {
+            return End::Gone;
+        }
+    }
+}
+
+/// The line the student reads after the tutor's screen is gone.
+fn farewell(end: &End, idle: Duration, saved: bool, journal: bool) -> String {
+    let progress = match (saved, journal) {
+        (_, true) => "your progress is kept and goes into your file at your next session",
+        (true, false) => "your progress is saved",
+        (false, false) => "some of your progress could not be saved (please tell your instructor)",
+    };
+    match end {
+        End::Quit | End::Gone => format!("gimbal: {progress} on the lab server. See you soon."),
+        End::Idle => format!(
+            "gimbal: the session ended after {} minutes without a key; {progress}. Connect again to go on.",
+            idle.as_secs().div_ceil(60)
+        ),
+        End::Stopping => {
+            format!(
+                "gimbal: the lab server is stopping; {progress}. Connect again when it is back."
+            )
+        }
+        End::Bug => format!(
+            "gimbal: this session stopped because of a bug; {progress}. Please tell your instructor what you were doing."
+        ),
+    }
+}
+
+/// The next line the student types, or `None` when the student cancelled or the
+/// connection ended.
+fn read_line(
+    line: &mut Line,
+    out: &Out,
+    inbox: &Receiver<Msg>,
+    decoder: &mut Decoder,
+) -> Option<String> {
+    loop {
+        let events = match decoder.deadline() {
+            Some(due) => match inbox.recv_timeout(due.saturating_duration_since(Instant::now())) {
+                Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
+                Ok(Msg::Resize(..)) => Vec::new(),
+                Err(RecvTimeoutError::Timeout) => decoder.expire(Instant::now()),
+                Ok(Msg::Gone | Msg::Stop) | Err(RecvTimeoutError::Disconnected) => return None,
+            },
+            None => match inbox.recv() {
+                Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
+                Ok(Msg::Resize(..)) => Vec::new(),
+                Ok(Msg::Gone | Msg::Stop) | Err(_) => return None,
+            },
+        };
+        for event in events {
+            match line.event(event) {
+                Typed::Echo(e) => {
+                    if !out.send(e.into_bytes()) {
+                        return None;
+                    }
+                }
+                Typed::Done(text) => {
+                    out.send(b"\r\n".to_vec());
+                    return Some(text.trim().to_string());
+                }
+                Typed::Cancel => {
+                    out.send(b"\r\n".to_vec());
+                    return None;
+                }
+            }
+        }
+    }
+}
+
+/// Asks the class code, then a student id, and binds `key` to it: the id, or `None`
+/// when the code was wrong (a failed sign-in), no free id was given, or the student left.
+fn enrol_dialogue(
+    shared: &Shared,
+    start: &Start,
+    key: &PublicKey,
+    out: &Out,
+    inbox: &Receiver<Msg>,
+    decoder: &mut Decoder,
+) -> Option<String> {
+    let fingerprint = key.fingerprint(HashAlg::Sha256).to_string();
+    let code = shared.settings.enrol.as_deref()?;
+    out.send(enrol::welcome(&fingerprint).into_bytes());
+    out.send(b"Class code: ".to_vec());
+    let typed = read_line(&mut Line::new(true), out, inbox, decoder)?;
+    if !enrol::code_matches(&typed, code) {
+        shared.failed(start.peer.ip());
+        log::line(format_args!(
+            "#{} enrolment refused: wrong class code from {} ({fingerprint})",
+            start.number, start.peer
+        ));
+        out.say("gimbal: that is not the class code; ask your instructor for it.");
+        return None;
+    }
+    for _ in 0..enrol::ID_TRIES {
+        out.send(b"Student id: ".to_vec());
+        let id = read_line(&mut Line::new(false), out, inbox, decoder)?;
+        match shared.enrol(&id, key) {
+            Ok(()) => {
+                log::line(format_args!(
+                    "#{} enrolled: {id} from {} ({fingerprint})",
+                    start.number, start.peer
+                ));
+                out.say(&format!(
+                    "gimbal: this key is now {id}'s. Next time it goes straight in."
+                ));
+                return Some(id);
+            }
+            Err(why) => {
+                out.say(&format!("gimbal: {why}"));
+            }
+        }
+    }
+    None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn farewells_say_why_and_whether_progress_is_saved() {
+        let idle = Duration::from_secs(1800);
+        assert!(farewell(&End::Idle, idle, true, false).contains("30 minutes"));
+        assert!(
+            farewell(&End::Stopping, idle, true, false)
+                .contains("stopping; your progress is saved")
+        );
+        assert!(farewell(&End::Bug, idle, true, false).contains("bug"));
+        assert!(farewell(&End::Quit, idle, false, false).contains("could not be saved"));
+        assert!(farewell(&End::Quit, idle, true, true).contains("next session"));
+    }
+}
