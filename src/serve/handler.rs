@@ -2,13 +2,14 @@
 //! from the user name), then one session channel whose pty request and shell request
 //! start the tutor. Everything else a client may ask for is refused: exec (except the
 //! read-only `progress` command), subsystems (sftp), X11, agent and port forwarding, a
-//! second session on the connection.
+//! second tutor on the connection (and more than a few channels at once).
 //!
 //! A key the roster does not know is refused (with enrolment on, it is let in to enrol).
 //! So that the student learns why, the refusal is followed by a keyboard-interactive
 //! round with no questions, whose text `ssh` prints: one line saying the key is unknown.
 
 use std::borrow::Cow;
+use std::collections::HashMap;
 use std::net::SocketAddr;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -35,8 +36,12 @@ pub fn methods() -> MethodSet {
     MethodSet::from(&[MethodKind::PublicKey, MethodKind::KeyboardInteractive][..])
 }
 
+/// The most session channels open at once on one connection.
+const MAX_CHANNELS: usize = 4;
+
 /// The tutor session of a connection, once started.
 struct Running {
+    channel: ChannelId,
     tell: Sender<Msg>,
     bucket: Bucket,
 }
@@ -52,8 +57,8 @@ pub struct Connection {
     who: Option<Who>,
     /// The fingerprints of the keys refused, for the log and the student's message.
     refused: Vec<String>,
-    channel: Option<ChannelId>,
-    terminal: Terminal,
+    /// The open session channels, each with the terminal it asked for.
+    channels: HashMap<ChannelId, Terminal>,
     running: Option<Running>,
 }
 
@@ -73,8 +78,7 @@ impl Connection {
             signed_in,
             who: None,
             refused: Vec::new(),
-            channel: None,
-            terminal: Terminal::default(),
+            channels: HashMap::new(),
             running: None,
         }
     }
@@ -92,9 +96,9 @@ impl Connection {
         }
     }
 
-    /// Whether `channel` is this connection's session channel.
-    fn ours(&self, channel: ChannelId) -> bool {
-        self.channel == Some(channel)
+    /// Whether `channel` is the tutor's.
+    fn tutor(&self, channel: ChannelId) -> bool {
+        self.running.as_ref().is_some_and(|r| r.channel == channel)
     }
 
     /// Writes `line` to the channel and ends it with exit status `status`.
@@ -107,11 +111,15 @@ impl Connection {
 
     /// Starts the tutor on the session channel.
     fn start(&mut self, channel: ChannelId, session: &mut Session) -> Result<(), russh::Error> {
-        let (Some(who), true, None) = (self.who.clone(), self.ours(channel), &self.running) else {
+        let (Some(who), Some(terminal), None) = (
+            self.who.clone(),
+            self.channels.get(&channel).cloned(),
+            &self.running,
+        ) else {
             return session.channel_failure(channel);
         };
         session.channel_success(channel)?;
-        let caps = match self.terminal.caps() {
+        let caps = match terminal.caps() {
             Ok(caps) => caps,
             Err(line) => {
                 Connection::refuse(session, channel, &line, 1);
@@ -125,13 +133,14 @@ impl Connection {
             return Ok(());
         }
         self.running = Some(Running {
+            channel,
             tell,
             bucket: Bucket::new(self.shared.settings.limits.input_rate, Instant::now()),
         });
         let start = Start {
             number: self.number,
             who,
-            terminal: self.terminal.clone(),
+            terminal,
             caps,
             peer: self.peer,
         };
@@ -247,12 +256,10 @@ impl Handler for Connection {
         reply: ChannelOpenHandle,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if self.channel.is_some() {
-            reply
-                .reject(ChannelOpenFailure::AdministrativelyProhibited)
-                .await;
+        if self.channels.len() >= MAX_CHANNELS {
+            reply.reject(ChannelOpenFailure::ResourceShortage).await;
         } else {
-            self.channel = Some(channel.id());
+            self.channels.insert(channel.id(), Terminal::default());
             reply.accept().await;
         }
         Ok(())
@@ -363,12 +370,14 @@ impl Handler for Connection {
         _modes: &[(Pty, u32)],
         session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if !self.ours(channel) || self.running.is_some() {
-            return session.channel_failure(channel);
+        match self.channels.get_mut(&channel) {
+            Some(t) if self.running.is_none() => {
+                t.term = Some(term.chars().take(64).collect());
+                t.size = terminal::size(cols, rows);
+                session.channel_success(channel)
+            }
+            _ => session.channel_failure(channel),
         }
-        self.terminal.term = Some(term.chars().take(64).collect());
-        self.terminal.size = terminal::size(cols, rows);
-        session.channel_success(channel)
     }
 
     async fn env_request(
@@ -378,7 +387,12 @@ impl Handler for Connection {
         value: &str,
         session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if self.ours(channel) && self.running.is_none() && self.terminal.set_env(name, value) {
+        let taken = !self.tutor(channel)
+            && self
+                .channels
+                .get_mut(&channel)
+                .is_some_and(|t| t.set_env(name, value));
+        if taken {
             session.channel_success(channel)
         } else {
             session.channel_failure(channel)
@@ -406,7 +420,7 @@ impl Handler for Connection {
             command.chars().take(80).collect::<String>(),
             self.name()
         ));
-        let student = match (&self.who, self.running.is_some()) {
+        let student = match (&self.who, self.tutor(channel)) {
             (Some(Who::Student(Student { id, .. })), false) if command == commands::PROGRESS => {
                 id.clone()
             }
@@ -458,9 +472,8 @@ impl Handler for Connection {
         _pix_height: u32,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if self.ours(channel) {
+        if self.tutor(channel) {
             let size = terminal::size(cols, rows);
-            self.terminal.size = size;
             self.tell(Msg::Resize(size.0, size.1));
         }
         Ok(())
@@ -472,10 +485,7 @@ impl Handler for Connection {
         data: &[u8],
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if !self.ours(channel) {
-            return Ok(());
-        }
-        if let Some(r) = &mut self.running {
+        if let Some(r) = self.running.as_mut().filter(|r| r.channel == channel) {
             let n = r.bucket.take(data.len(), Instant::now());
             if n > 0 {
                 let _ = r.tell.send(Msg::Bytes(data[..n].to_vec()));
@@ -489,7 +499,7 @@ impl Handler for Connection {
         channel: ChannelId,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if self.ours(channel) {
+        if self.tutor(channel) {
             self.tell(Msg::Gone);
         }
         Ok(())
@@ -500,9 +510,10 @@ impl Handler for Connection {
         channel: ChannelId,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if self.ours(channel) {
+        if self.tutor(channel) {
             self.tell(Msg::Gone);
         }
+        self.channels.remove(&channel);
         Ok(())
     }
 }

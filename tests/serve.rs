@@ -1,0 +1,795 @@
+//! `gimbal serve` over real SSH: the binary started on 127.0.0.1 (a free port, a
+//! temporary data directory), driven by russh's client (and by OpenSSH's `ssh -tt` when
+//! it is installed). The screen a client sees is read through a vt100 emulator. The
+//! waits are bounds against a hang, not speeds.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{SocketAddr, TcpListener as StdListener};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use russh::client::{self, KeyboardInteractiveAuthResponse};
+use russh::keys::ssh_key::LineEnding;
+use russh::keys::ssh_key::private::Ed25519Keypair;
+use russh::keys::{PrivateKey, PrivateKeyWithHashAlg, PublicKeyOrCertificate};
+use russh::{ChannelMsg, ChannelWriteHalf};
+use tokio::io::{AsyncReadExt, AsyncWriteExt};
+use tokio::net::{TcpListener, TcpStream};
+
+/// Long enough for a loaded machine.
+const PATIENCE: Duration = Duration::from_secs(20);
+
+/// Page Down: the tutor's next-step key while typing an answer.
+const PAGE_DOWN: &[u8] = b"\x1b[6~";
+
+/// The lesson the tests use (a frozen copy, so that shipped lessons can change).
+fn lesson() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/rotation-z.toml")
+}
+
+fn nonzero(n: u16) -> std::num::NonZeroU16 {
+    std::num::NonZeroU16::new(n).expect("a size is not 0")
+}
+
+/// The ed25519 key made from `seed`.
+fn key(seed: u8) -> PrivateKey {
+    PrivateKey::from(Ed25519Keypair::from_seed(&[seed; 32]))
+}
+
+/// A running `gimbal serve`, its data directory and its log.
+struct Lab {
+    dir: tempfile::TempDir,
+    port: u16,
+    child: Child,
+    log: Arc<Mutex<String>>,
+}
+
+impl Lab {
+    /// A server whose roster has `students` (id, key seed), with `extra` options.
+    fn start(students: &[(&str, u8)], extra: &[&str]) -> Lab {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let data = dir.path().join("lab");
+        std::fs::create_dir_all(&data).unwrap();
+        let mut roster = String::from("# the class\n");
+        for (id, seed) in students {
+            let line = key(*seed).public_key().to_openssh().unwrap();
+            roster.push_str(&format!(
+                "[[student]]\nid = \"{id}\"\nkeys = [\"{line}\"]\n\n"
+            ));
+        }
+        std::fs::write(data.join("students.toml"), roster).unwrap();
+        let port = StdListener::bind("127.0.0.1:0")
+            .and_then(|l| l.local_addr())
+            .expect("a free port")
+            .port();
+        let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+            .arg("serve")
+            .args(["--listen", &format!("127.0.0.1:{port}")])
+            .arg("--data")
+            .arg(&data)
+            .arg("--lessons")
+            .arg(lesson())
+            .args(extra)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("gimbal serve starts");
+        let log = Arc::new(Mutex::new(String::new()));
+        let stderr = child.stderr.take().unwrap();
+        let sink = log.clone();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stderr).lines().map_while(Result::ok) {
+                let mut log = sink.lock().unwrap();
+                log.push_str(&line);
+                log.push('\n');
+            }
+        });
+        let lab = Lab {
+            dir,
+            port,
+            child,
+            log,
+        };
+        assert!(lab.wait_log("listening on", 1), "{}", lab.log());
+        lab
+    }
+
+    fn data(&self) -> PathBuf {
+        self.dir.path().join("lab")
+    }
+
+    fn addr(&self) -> SocketAddr {
+        SocketAddr::from(([127, 0, 0, 1], self.port))
+    }
+
+    fn log(&self) -> String {
+        self.log.lock().unwrap().clone()
+    }
+
+    /// Waits until the log has `text` `times` times.
+    fn wait_log(&self, text: &str, times: usize) -> bool {
+        let began = Instant::now();
+        while began.elapsed() < PATIENCE {
+            if self.log().matches(text).count() >= times {
+                return true;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        false
+    }
+
+    /// The progress file of student `id`, if there is one.
+    fn progress(&self, id: &str) -> Option<String> {
+        std::fs::read_to_string(self.data().join("progress").join(format!("{id}.toml"))).ok()
+    }
+
+    fn signal(&self, signal: i32) {
+        let pid = i32::try_from(self.child.id()).unwrap();
+        // SAFETY: kill(2) on our own child's pid.
+        assert_eq!(unsafe { libc::kill(pid, signal) }, 0);
+    }
+
+    fn wait_exit(&mut self) -> Option<ExitStatus> {
+        let began = Instant::now();
+        while began.elapsed() < PATIENCE {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                return Some(status);
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        None
+    }
+}
+
+impl Drop for Lab {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// The test's SSH client: it trusts the server's key (the tests check the fingerprint
+/// in the log instead).
+struct Client;
+
+impl client::Handler for Client {
+    type Error = russh::Error;
+
+    async fn check_server_key(&mut self, _: &PublicKeyOrCertificate) -> Result<bool, Self::Error> {
+        Ok(true)
+    }
+}
+
+/// A connection to `addr` (over `stream` when given), signed in as `user` with the key
+/// of `seed`: the handle and whether the sign-in succeeded.
+async fn connect_over(
+    stream: TcpStream,
+    user: &str,
+    seed: u8,
+) -> Result<(client::Handle<Client>, bool), russh::Error> {
+    let config = Arc::new(client::Config::default());
+    let mut handle = client::connect_stream(config, stream, Client).await?;
+    let key = PrivateKeyWithHashAlg::new(Arc::new(key(seed)), None);
+    let ok = handle.authenticate_publickey(user, key).await?.success();
+    Ok((handle, ok))
+}
+
+async fn connect(addr: SocketAddr, user: &str, seed: u8) -> (client::Handle<Client>, bool) {
+    let stream = TcpStream::connect(addr)
+        .await
+        .expect("the server takes connections");
+    connect_over(stream, user, seed)
+        .await
+        .expect("an SSH connection")
+}
+
+/// What a terminal session received: the screen, and whether and how it ended.
+struct Seen {
+    screen: vt100::Parser,
+    bytes: Vec<u8>,
+    exit: Option<u32>,
+    closed: bool,
+}
+
+/// A terminal session over a channel.
+struct Tty {
+    write: ChannelWriteHalf<client::Msg>,
+    seen: Arc<Mutex<Seen>>,
+}
+
+impl Tty {
+    /// A pty of `size` with `TERM=term` and the shell request: the tutor.
+    async fn open(handle: &client::Handle<Client>, size: (u16, u16), term: &str) -> Tty {
+        let channel = handle
+            .channel_open_session()
+            .await
+            .expect("a session channel");
+        channel
+            .request_pty(false, term, size.0.into(), size.1.into(), 0, 0, &[])
+            .await
+            .unwrap();
+        channel.request_shell(false).await.unwrap();
+        let (mut read, write) = channel.split();
+        let seen = Arc::new(Mutex::new(Seen {
+            screen: vt100::Parser::new(nonzero(size.1), nonzero(size.0), 0),
+            bytes: Vec::new(),
+            exit: None,
+            closed: false,
+        }));
+        let sink = seen.clone();
+        tokio::spawn(async move {
+            while let Some(msg) = read.wait().await {
+                let mut seen = sink.lock().unwrap();
+                match msg {
+                    ChannelMsg::Data { data } => {
+                        seen.screen.process(&data);
+                        seen.bytes.extend_from_slice(&data);
+                    }
+                    ChannelMsg::ExitStatus { exit_status } => seen.exit = Some(exit_status),
+                    ChannelMsg::Close => break,
+                    _ => {}
+                }
+            }
+            sink.lock().unwrap().closed = true;
+        });
+        Tty { write, seen }
+    }
+
+    async fn send(&self, bytes: &[u8]) {
+        self.write.data_bytes(bytes.to_vec()).await.unwrap();
+    }
+
+    /// The screen's text.
+    fn screen(&self) -> String {
+        self.seen.lock().unwrap().screen.screen().contents()
+    }
+
+    /// Everything received, as text (what was written after the alternate screen too).
+    fn text(&self) -> String {
+        String::from_utf8_lossy(&self.seen.lock().unwrap().bytes).into_owned()
+    }
+
+    /// Waits until `check` holds of the screen.
+    async fn wait(&self, check: impl Fn(&str) -> bool) -> bool {
+        let began = Instant::now();
+        while began.elapsed() < PATIENCE {
+            if check(&self.screen()) {
+                return true;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        false
+    }
+
+    async fn wait_for(&self, text: &str) -> bool {
+        self.wait(|s| s.contains(text)).await
+    }
+
+    /// Waits until everything received has `text`.
+    async fn wait_text(&self, text: &str) -> bool {
+        let began = Instant::now();
+        while began.elapsed() < PATIENCE {
+            if self.text().contains(text) {
+                return true;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        false
+    }
+
+    /// Waits until the server closed the channel; its exit status.
+    async fn wait_closed(&self) -> Option<Option<u32>> {
+        let began = Instant::now();
+        while began.elapsed() < PATIENCE {
+            let ended = {
+                let seen = self.seen.lock().unwrap();
+                seen.closed.then_some(seen.exit)
+            };
+            if ended.is_some() {
+                return ended;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        None
+    }
+
+    async fn resize(&self, size: (u16, u16)) {
+        self.seen
+            .lock()
+            .unwrap()
+            .screen
+            .set_size(nonzero(size.1), nonzero(size.0));
+        self.write
+            .window_change(size.0.into(), size.1.into(), 0, 0)
+            .await
+            .unwrap();
+    }
+}
+
+/// Opens the lesson, goes to its last step (an angle in radians) and answers it right.
+async fn answer_the_angle(tty: &Tty) {
+    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
+    tty.send(b"\r").await;
+    assert!(tty.wait_for("Step 1/5").await, "{}", tty.screen());
+    for _ in 0..4 {
+        tty.send(PAGE_DOWN).await;
+    }
+    assert!(tty.wait_for("Step 5/5").await, "{}", tty.screen());
+    assert!(tty.wait_for("What is θ, in radians?").await);
+    tty.send(b"pi/6").await;
+    assert!(tty.wait_for("pi/6").await, "{}", tty.screen());
+    tty.send(b"\r").await;
+    assert!(tty.wait_for("(n: next step)").await, "{}", tty.screen());
+}
+
+/// A TCP relay between a client and the server that the test can freeze (it stops
+/// passing bytes either way, as a network that is gone) or cut (both sockets closed, as
+/// when the client's process is killed).
+struct Relay {
+    frozen: Arc<AtomicBool>,
+    cut: Arc<AtomicBool>,
+}
+
+impl Relay {
+    /// A relay to `server`; the stream the client uses.
+    async fn start(server: SocketAddr) -> (Relay, TcpStream) {
+        let listener = TcpListener::bind("127.0.0.1:0").await.unwrap();
+        let addr = listener.local_addr().unwrap();
+        let client = TcpStream::connect(addr).await.unwrap();
+        let (near, _) = listener.accept().await.unwrap();
+        let far = TcpStream::connect(server).await.unwrap();
+        let relay = Relay {
+            frozen: Arc::new(AtomicBool::new(false)),
+            cut: Arc::new(AtomicBool::new(false)),
+        };
+        let (a_read, a_write) = near.into_split();
+        let (b_read, b_write) = far.into_split();
+        for (from, to) in [(a_read, b_write), (b_read, a_write)] {
+            let (frozen, cut) = (relay.frozen.clone(), relay.cut.clone());
+            tokio::spawn(async move {
+                let (mut from, mut to) = (from, to);
+                let mut buf = [0u8; 16384];
+                loop {
+                    if cut.load(Ordering::SeqCst) {
+                        return;
+                    }
+                    if frozen.load(Ordering::SeqCst) {
+                        tokio::time::sleep(Duration::from_millis(20)).await;
+                        continue;
+                    }
+                    let read =
+                        tokio::time::timeout(Duration::from_millis(50), from.read(&mut buf)).await;
+                    match read {
+                        Err(_) => continue,
+                        Ok(Ok(0) | Err(_)) => return,
+                        Ok(Ok(n)) => {
+                            if frozen.load(Ordering::SeqCst)
+                                || to.write_all(&buf[..n]).await.is_err()
+                            {
+                                return;
+                            }
+                        }
+                    }
+                }
+            });
+        }
+        (relay, client)
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_unknown_key_is_refused_with_a_line_saying_why() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let (mut handle, ok) = connect(lab.addr(), "kim", 9).await;
+    assert!(
+        !ok,
+        "a key not on the roster does not sign in, whatever the user name"
+    );
+    match handle
+        .authenticate_keyboard_interactive_start("kim", None)
+        .await
+        .unwrap()
+    {
+        KeyboardInteractiveAuthResponse::InfoRequest {
+            instructions,
+            prompts,
+            ..
+        } => {
+            assert!(prompts.is_empty(), "nothing is asked");
+            assert!(
+                instructions.contains("none of your SSH keys is on this class's roster"),
+                "{instructions}"
+            );
+            assert!(!instructions.contains('\n'), "one line: {instructions}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(lab.wait_log("sign-in refused", 1), "{}", lab.log());
+    assert!(
+        lab.log().contains("host key SHA256:"),
+        "the fingerprint is logged"
+    );
+    assert!(lab.progress("kim").is_none());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_roster_key_opens_the_tutor_and_the_answer_is_saved_across_connections() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let (handle, ok) = connect(lab.addr(), "whoever", 1).await;
+    assert!(
+        ok,
+        "the roster's key signs in (the user name does not matter)"
+    );
+    let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
+    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
+    // The same screen as `gimbal replay` at the same size, for the same student.
+    let secret = lab.data().join("class-secret");
+    let mut replay = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .arg("--lessons")
+        .arg(lesson())
+        .args([
+            "replay",
+            "--size",
+            "80x24",
+            "--keys",
+            "-",
+            "--student",
+            "kim",
+        ])
+        .arg("--class-secret")
+        .arg(&secret)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    replay.stdin.take().unwrap().write_all(b"").unwrap();
+    let mut replayed = String::new();
+    replay
+        .stdout
+        .take()
+        .unwrap()
+        .read_to_string(&mut replayed)
+        .unwrap();
+    assert!(replay.wait().unwrap().success());
+    let trim = |s: &str| -> Vec<String> { s.lines().map(|l| l.trim_end().to_string()).collect() };
+    let remote = trim(&tty.screen());
+    let local = trim(&replayed);
+    assert_eq!(&remote[..], &local[..remote.len()], "{replayed}");
+
+    answer_the_angle(&tty).await;
+    // Resizing the client's window resizes the tutor.
+    tty.resize((100, 30)).await;
+    assert!(
+        tty.wait(|s| s.lines().next().is_some_and(|l| l.trim_end().len() > 90))
+            .await,
+        "{}",
+        tty.screen()
+    );
+    handle
+        .disconnect(russh::Disconnect::ByApplication, "", "en")
+        .await
+        .unwrap();
+    assert!(lab.wait_log("session end: kim", 1), "{}", lab.log());
+    let saved = lab.progress("kim").expect("kim's progress file");
+    assert!(saved.contains("student = \"kim\""), "{saved}");
+    assert!(saved.contains("rz-angle"), "{saved}");
+
+    // Again: the map says the exercise is solved.
+    let (handle, ok) = connect(lab.addr(), "kim", 1).await;
+    assert!(ok);
+    let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
+    assert!(tty.wait_for("1/4").await, "{}", tty.screen());
+    tty.send(b"q").await;
+    assert_eq!(tty.wait_closed().await, Some(Some(0)));
+    assert!(
+        tty.text().contains("your progress is saved"),
+        "{}",
+        tty.text()
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn enrolment_refuses_a_wrong_code_and_binds_a_key_with_the_right_one() {
+    let lab = Lab::start(&[("kim", 1)], &["--enrol", "quat-2026"]);
+    let (handle, ok) = connect(lab.addr(), "x", 5).await;
+    assert!(ok, "with enrolment on, a new key is let in to enrol");
+    let tty = Tty::open(&handle, (80, 24), "xterm").await;
+    assert!(tty.wait_for("Class code:").await, "{}", tty.screen());
+    tty.send(b"guess\r").await;
+    assert!(tty.wait_for("not the class code").await, "{}", tty.screen());
+    assert_eq!(tty.wait_closed().await, Some(Some(1)));
+    assert!(lab.wait_log("enrolment refused", 1));
+
+    let (handle, ok) = connect(lab.addr(), "x", 5).await;
+    assert!(ok);
+    let tty = Tty::open(&handle, (80, 24), "xterm").await;
+    assert!(tty.wait_for("Class code:").await);
+    tty.send(b"quat-2026\r").await;
+    assert!(tty.wait_for("Student id:").await, "{}", tty.screen());
+    tty.send(b"kim\r").await;
+    assert!(
+        tty.wait_for("has a key already").await,
+        "someone else's id is not taken"
+    );
+    tty.send(b"lee\r").await;
+    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
+    tty.send(b"q").await;
+    assert!(tty.wait_closed().await.is_some());
+    let roster = std::fs::read_to_string(lab.data().join("students.toml")).unwrap();
+    assert!(
+        roster.starts_with("# the class\n"),
+        "the instructor's text is kept"
+    );
+    assert!(roster.contains("id = \"lee\""), "{roster}");
+
+    // The key now goes straight in, as lee.
+    let (handle, ok) = connect(lab.addr(), "x", 5).await;
+    assert!(ok);
+    let tty = Tty::open(&handle, (80, 24), "xterm").await;
+    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
+    assert!(lab.wait_log("session start: lee", 2), "{}", lab.log());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn exec_sftp_and_forwarding_are_refused_and_progress_is_the_students_own() {
+    let lab = Lab::start(&[("kim", 1), ("lee", 2)], &[]);
+    let (handle, ok) = connect(lab.addr(), "lee", 1).await;
+    assert!(ok);
+    let request = |what: &'static str| {
+        let handle = &handle;
+        async move {
+            let mut channel = handle.channel_open_session().await.unwrap();
+            match what {
+                "sftp" => channel.request_subsystem(true, "sftp").await.unwrap(),
+                command => channel.exec(true, command).await.unwrap(),
+            }
+            let mut out = String::new();
+            loop {
+                match channel.wait().await {
+                    Some(ChannelMsg::Failure) => return (false, out),
+                    Some(ChannelMsg::Data { data }) => {
+                        out.push_str(&String::from_utf8_lossy(&data))
+                    }
+                    Some(ChannelMsg::Close) | None => return (true, out),
+                    _ => {}
+                }
+            }
+        }
+    };
+    assert!(!request("sh -c id").await.0, "exec is refused");
+    assert!(!request("sftp").await.0, "sftp is refused");
+    assert!(
+        !request("progress lee").await.0,
+        "no other student's progress"
+    );
+    let (ran, out) = request("progress").await;
+    assert!(ran);
+    assert!(
+        out.contains("progress of kim") && out.contains("rotation-z"),
+        "the key's student, not the user name's: {out}"
+    );
+    assert!(
+        handle
+            .channel_open_direct_tcpip("127.0.0.1", 22, "127.0.0.1", 4000)
+            .await
+            .is_err(),
+        "local port forwarding is refused"
+    );
+    assert!(
+        handle.tcpip_forward("127.0.0.1", 0).await.is_err(),
+        "remote port forwarding is refused"
+    );
+    assert!(lab.log().contains("subsystem 'sftp' refused"));
+    assert!(lab.progress("lee").is_none());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn terminals_that_cannot_draw_are_refused_and_vt100_draws_ascii() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let (handle, _) = connect(lab.addr(), "kim", 1).await;
+    let dumb = Tty::open(&handle, (80, 24), "dumb").await;
+    assert_eq!(dumb.wait_closed().await, Some(Some(1)));
+    assert!(
+        dumb.text().contains(
+            "gimbal: the tutor needs an interactive terminal (TERM=dumb cannot draw the tutor)."
+        ),
+        "{}",
+        dumb.text()
+    );
+    let (handle, _) = connect(lab.addr(), "kim", 1).await;
+    let vt = Tty::open(&handle, (80, 24), "vt100").await;
+    assert!(vt.wait_for("Lesson map").await);
+    assert!(vt.screen().is_ascii(), "{}", vt.screen());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_limits_hold() {
+    let lab = Lab::start(
+        &[("kim", 1)],
+        &[
+            "--max-per-student",
+            "1",
+            "--idle-timeout",
+            "3",
+            "--max-connections-per-minute",
+            "4",
+        ],
+    );
+    let (first, _) = connect(lab.addr(), "kim", 1).await;
+    let one = Tty::open(&first, (80, 24), "xterm").await;
+    assert!(one.wait_for("Lesson map").await);
+    let (second, _) = connect(lab.addr(), "kim", 1).await;
+    let two = Tty::open(&second, (80, 24), "xterm").await;
+    assert_eq!(two.wait_closed().await, Some(Some(1)));
+    assert!(
+        two.text().contains("sessions open already"),
+        "{}",
+        two.text()
+    );
+    // Idle: warned, then ended with progress saved.
+    assert!(one.wait_for("No key for a while").await, "{}", one.screen());
+    assert_eq!(one.wait_closed().await, Some(Some(0)));
+    assert!(
+        one.text().contains("without a key; your progress is saved"),
+        "{}",
+        one.text()
+    );
+    // Two connections so far; the next two pass, the fifth in the minute is refused.
+    for _ in 0..2 {
+        connect(lab.addr(), "kim", 1).await;
+    }
+    let stream = TcpStream::connect(lab.addr()).await.unwrap();
+    assert!(connect_over(stream, "kim", 1).await.is_err());
+    assert!(lab.wait_log("too many connections", 1), "{}", lab.log());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_killed_client_ends_its_session_with_progress_saved() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let (relay, stream) = Relay::start(lab.addr()).await;
+    let (handle, ok) = connect_over(stream, "kim", 1).await.unwrap();
+    assert!(ok);
+    let tty = Tty::open(&handle, (80, 24), "xterm").await;
+    assert!(tty.wait_for("Lesson map").await);
+    tty.send(b"\r").await;
+    assert!(tty.wait_for("Step 1/5").await);
+    relay.cut.store(true, Ordering::SeqCst);
+    assert!(lab.wait_log("session end: kim", 1), "{}", lab.log());
+    assert!(lab.log().contains("progress saved"), "{}", lab.log());
+    assert!(
+        lab.progress("kim")
+            .unwrap()
+            .contains("[lessons.rotation-z]")
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_silent_client_is_dropped_after_the_keep_alives() {
+    let lab = Lab::start(&[("kim", 1)], &["--keepalive", "1"]);
+    let (relay, stream) = Relay::start(lab.addr()).await;
+    let (handle, _) = connect_over(stream, "kim", 1).await.unwrap();
+    let tty = Tty::open(&handle, (80, 24), "xterm").await;
+    assert!(tty.wait_for("Lesson map").await);
+    let frozen = Instant::now();
+    relay.frozen.store(true, Ordering::SeqCst);
+    assert!(lab.wait_log("session end: kim", 1), "{}", lab.log());
+    assert!(
+        frozen.elapsed() < Duration::from_secs(15),
+        "{:?}",
+        frozen.elapsed()
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sigterm_tells_every_session_saves_and_exits_0() {
+    let mut lab = Lab::start(&[("kim", 1), ("lee", 2)], &[]);
+    let mut ttys = Vec::new();
+    let mut handles = Vec::new();
+    for (id, seed) in [("kim", 1), ("lee", 2)] {
+        let (handle, _) = connect(lab.addr(), id, seed).await;
+        let tty = Tty::open(&handle, (80, 24), "xterm").await;
+        assert!(tty.wait_for("Lesson map").await);
+        tty.send(b"\r").await;
+        assert!(tty.wait_for("Step 1/5").await);
+        ttys.push(tty);
+        handles.push(handle);
+    }
+    lab.signal(libc::SIGTERM);
+    for tty in &ttys {
+        assert!(
+            tty.wait_text("the lab server is stopping").await,
+            "{}",
+            tty.text()
+        );
+    }
+    let status = lab.wait_exit().expect("the server exits");
+    assert_eq!(status.code(), Some(0), "{}", lab.log());
+    assert!(lab.log().contains("every session saved"), "{}", lab.log());
+    for id in ["kim", "lee"] {
+        assert!(lab.progress(id).unwrap().contains("[lessons.rotation-z]"));
+    }
+}
+
+#[test]
+fn openssh_reaches_the_tutor_too() {
+    if Command::new("ssh").arg("-V").output().is_err() {
+        eprintln!("no OpenSSH client here: skipped");
+        return;
+    }
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let key_file = lab.dir.path().join("id_kim");
+    std::fs::write(
+        &key_file,
+        key(1).to_openssh(LineEnding::LF).unwrap().as_bytes(),
+    )
+    .unwrap();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&key_file, std::fs::Permissions::from_mode(0o600)).unwrap();
+    }
+    let mut ssh = Command::new("ssh")
+        .args(["-tt", "-F", "/dev/null", "-p", &lab.port.to_string(), "-i"])
+        .arg(&key_file)
+        .args([
+            "-o",
+            "StrictHostKeyChecking=no",
+            "-o",
+            "UserKnownHostsFile=/dev/null",
+            "-o",
+            "IdentitiesOnly=yes",
+            "-o",
+            "BatchMode=yes",
+            "kim@127.0.0.1",
+        ])
+        .env("TERM", "xterm-256color")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("ssh runs");
+    let mut input = ssh.stdin.take().unwrap();
+    let mut output = ssh.stdout.take().unwrap();
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let sink = seen.clone();
+    std::thread::spawn(move || {
+        let mut buf = [0u8; 4096];
+        while let Ok(n) = output.read(&mut buf) {
+            if n == 0 {
+                break;
+            }
+            sink.lock().unwrap().extend_from_slice(&buf[..n]);
+        }
+    });
+    let wait = |text: &str| {
+        let began = Instant::now();
+        while began.elapsed() < PATIENCE {
+            if String::from_utf8_lossy(&seen.lock().unwrap()).contains(text) {
+                return true;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        false
+    };
+    // Without a pty of its own, ssh -tt asks for 80x24 at least as its default size.
+    assert!(wait("Lesson map"), "{}", lab.log());
+    input.write_all(b"\r").unwrap();
+    assert!(wait("Step 1/5"));
+    input.write_all(b"q").unwrap();
+    input.write_all(b"q").unwrap();
+    assert!(wait("See you soon"));
+    let began = Instant::now();
+    while ssh.try_wait().unwrap().is_none() && began.elapsed() < PATIENCE {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert_eq!(ssh.try_wait().unwrap().and_then(|s| s.code()), Some(0));
+    assert!(
+        lab.progress("kim")
+            .unwrap()
+            .contains("[lessons.rotation-z]")
+    );
+}
