@@ -54,6 +54,13 @@ pub async fn serve(
     Ok(())
 }
 
+/// Whether a connection's error says more than that the client went away (the end of the
+/// connection is logged anyway).
+fn worth_logging(e: &russh::Error) -> bool {
+    !matches!(e, russh::Error::Disconnect | russh::Error::HUP)
+        && !matches!(e, russh::Error::IO(io) if io.kind() == std::io::ErrorKind::UnexpectedEof)
+}
+
 /// One accepted connection: refused by the limits, or run.
 fn admit(socket: TcpStream, peer: SocketAddr, config: &Arc<Config>, shared: &Arc<Shared>) {
     let number = shared.number();
@@ -100,8 +107,9 @@ fn admit(socket: TcpStream, peer: SocketAddr, config: &Arc<Config>, shared: &Arc
                     .await;
             }
         });
-        if let Err(e) = session.await {
-            log::line(format_args!("#{number} {peer}: {e}"));
+        match session.await {
+            Err(e) if worth_logging(&e) => log::line(format_args!("#{number} {peer}: {e}")),
+            _ => {}
         }
         timer.abort();
     });

@@ -1,0 +1,314 @@
+//! `gimbal serve` under a class: N SSH clients on loopback at 80x24, each typing a key
+//! every 200 ms for 10 s (j and k on the lesson map, which moves the selection and redraws);
+//! 10 of them have the free explorer playing instead (restarted whenever it stops). It
+//! reports the keystroke-to-screen latency of the typing clients (from a key sent to the
+//! first screen bytes back), p50 and p99; the server's largest resident set size; and the
+//! CPU the server's process used over 10 s once every session is idle (the explorers
+//! back on the map, keep-alives every 60 s).
+//!
+//! Run: `cargo bench --bench serve` (N = 50, 100, 200), or `cargo bench --bench serve -- 20`.
+//! The server is the bench profile's `gimbal`; the clients run in this process, on the
+//! same machine, so they take CPU from the server as a real class's would not.
+
+use std::io::{BufRead, BufReader};
+use std::net::SocketAddr;
+use std::process::{Child, Command, Stdio};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use russh::ChannelMsg;
+use russh::client;
+use russh::keys::ssh_key::private::Ed25519Keypair;
+use russh::keys::{PrivateKey, PrivateKeyWithHashAlg, PublicKeyOrCertificate};
+
+/// How many clients have the explorer playing.
+const EXPLORERS: usize = 10;
+/// A key every this long.
+const KEY_EVERY: Duration = Duration::from_millis(200);
+/// How long the clients type, and how long the idle server is watched.
+const PHASE: Duration = Duration::from_secs(10);
+
+/// The key of client `i` (1-based, distinct for every i < 65536).
+fn key(i: usize) -> PrivateKey {
+    let mut seed = [7u8; 32];
+    seed[..8].copy_from_slice(&(i as u64).to_le_bytes());
+    PrivateKey::from(Ed25519Keypair::from_seed(&seed))
+}
+
+struct Client;
+
+impl client::Handler for Client {
+    type Error = russh::Error;
+
+    async fn check_server_key(&mut self, _: &PublicKeyOrCertificate) -> Result<bool, Self::Error> {
+        Ok(true)
+    }
+}
+
+/// The server of one run: its process and its data directory.
+struct Server {
+    child: Child,
+    port: u16,
+    _dir: tempfile::TempDir,
+}
+
+impl Server {
+    fn start(n: usize) -> Server {
+        let dir = tempfile::tempdir().unwrap();
+        let data = dir.path().join("lab");
+        std::fs::create_dir_all(&data).unwrap();
+        let mut roster = String::new();
+        for i in 1..=n {
+            let line = key(i).public_key().to_openssh().unwrap();
+            roster.push_str(&format!(
+                "[[student]]\nid = \"s{i}\"\nkeys = [\"{line}\"]\n"
+            ));
+        }
+        std::fs::write(data.join("students.toml"), roster).unwrap();
+        let port = std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .port();
+        let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+            .arg("serve")
+            .args(["--listen", &format!("127.0.0.1:{port}")])
+            .arg("--data")
+            .arg(&data)
+            .args(["--keepalive", "60", "--max-sessions", "10000"])
+            .args(["--max-connections-per-minute", "100000"])
+            .stderr(Stdio::piped())
+            .stdout(Stdio::null())
+            .spawn()
+            .expect("gimbal serve");
+        let stderr = BufReader::new(child.stderr.take().unwrap());
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            for line in stderr.lines().map_while(Result::ok) {
+                if line.contains("listening on") {
+                    let _ = tx.send(());
+                }
+            }
+        });
+        rx.recv_timeout(Duration::from_secs(30))
+            .expect("the server listens");
+        Server {
+            child,
+            port,
+            _dir: dir,
+        }
+    }
+
+    /// Resident set size, in KiB.
+    fn rss_kb(&self) -> u64 {
+        let status = std::fs::read_to_string(format!("/proc/{}/status", self.child.id()))
+            .unwrap_or_default();
+        status
+            .lines()
+            .find_map(|l| l.strip_prefix("VmRSS:"))
+            .and_then(|v| v.trim().trim_end_matches("kB").trim().parse().ok())
+            .unwrap_or(0)
+    }
+
+    /// User plus system CPU time so far, in clock ticks.
+    fn cpu_ticks(&self) -> u64 {
+        let stat =
+            std::fs::read_to_string(format!("/proc/{}/stat", self.child.id())).unwrap_or_default();
+        // The fields after the command name (which is in parentheses): utime is the 12th.
+        let after = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
+        let fields: Vec<&str> = after.split_whitespace().collect();
+        let get = |i: usize| {
+            fields
+                .get(i)
+                .and_then(|f| f.parse::<u64>().ok())
+                .unwrap_or(0)
+        };
+        get(11) + get(12)
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// What one client measured.
+#[derive(Default)]
+struct Measured {
+    latencies: Vec<Duration>,
+}
+
+/// One client: connect, open the tutor, then type (or play the explorer) until `stop`,
+/// then go idle (an explorer goes back to the map) until `end`.
+async fn client(
+    addr: SocketAddr,
+    i: usize,
+    explorer: bool,
+    start: Instant,
+    stop: Instant,
+    end: Instant,
+    out: Arc<Mutex<Measured>>,
+) {
+    let config = Arc::new(client::Config::default());
+    let mut handle = client::connect(config, addr, Client)
+        .await
+        .expect("connect");
+    let key = PrivateKeyWithHashAlg::new(Arc::new(key(i)), None);
+    assert!(
+        handle
+            .authenticate_publickey("s", key)
+            .await
+            .unwrap()
+            .success()
+    );
+    let mut channel = handle.channel_open_session().await.unwrap();
+    channel
+        .request_pty(false, "xterm-256color", 80, 24, 0, 0, &[])
+        .await
+        .unwrap();
+    channel.request_shell(false).await.unwrap();
+    // The first screen.
+    while let Some(msg) = channel.wait().await {
+        if matches!(msg, ChannelMsg::Data { .. }) {
+            break;
+        }
+    }
+    tokio::time::sleep_until(start.into()).await;
+    if explorer {
+        channel.data_bytes(&b"x "[..]).await.unwrap();
+    }
+    // Each client's keys fall at its own phase within the 200 ms.
+    let phase = KEY_EVERY.mul_f64((i % 20) as f64 / 20.0);
+    let mut ticks = tokio::time::interval_at((start + phase).into(), KEY_EVERY);
+    let mut sent: Option<Instant> = None;
+    let mut last_data = Instant::now();
+    let mut down = true;
+    let mut latencies = Vec::new();
+    loop {
+        tokio::select! {
+            _ = ticks.tick() => {
+                let now = Instant::now();
+                if now >= stop {
+                    break;
+                }
+                if explorer {
+                    // Played to its end, it pauses: play again.
+                    if now - last_data > Duration::from_millis(300) {
+                        channel.data_bytes(&b" "[..]).await.unwrap();
+                    }
+                } else {
+                    let k: &[u8] = if down { b"j" } else { b"k" };
+                    down = !down;
+                    sent = Some(now);
+                    channel.data_bytes(k).await.unwrap();
+                }
+            }
+            msg = channel.wait() => match msg {
+                Some(ChannelMsg::Data { .. }) => {
+                    last_data = Instant::now();
+                    if let Some(t0) = sent.take() {
+                        latencies.push(t0.elapsed());
+                    }
+                }
+                Some(_) => {}
+                None => break,
+            },
+        }
+    }
+    if explorer {
+        channel.data_bytes(&b"q"[..]).await.unwrap();
+    }
+    // Idle: read whatever comes (the explorer's last frames, the map) until the end.
+    let _ = tokio::time::timeout_at(end.into(), async {
+        while channel.wait().await.is_some() {}
+    })
+    .await;
+    out.lock().unwrap().latencies.extend(latencies);
+    let _ = handle
+        .disconnect(russh::Disconnect::ByApplication, "", "en")
+        .await;
+}
+
+fn percentile(sorted: &[Duration], p: f64) -> Duration {
+    if sorted.is_empty() {
+        return Duration::ZERO;
+    }
+    let i = ((sorted.len() - 1) as f64 * p).round() as usize;
+    sorted[i]
+}
+
+fn run(n: usize) {
+    let server = Server::start(n);
+    let addr = SocketAddr::from(([127, 0, 0, 1], server.port));
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .unwrap();
+    let out = Arc::new(Mutex::new(Measured::default()));
+    // Connecting takes a while for hundreds of clients: the typing starts after.
+    let connect_time = Duration::from_millis(40) * n as u32 + Duration::from_secs(3);
+    let start = Instant::now() + connect_time;
+    let stop = start + PHASE;
+    let settle = Duration::from_secs(2);
+    let end = stop + settle + PHASE + Duration::from_secs(1);
+    let mut rss_max = 0;
+    let (idle_before, idle_after) = runtime.block_on(async {
+        let mut tasks = Vec::new();
+        for i in 1..=n {
+            let explorer = i <= EXPLORERS;
+            tasks.push(tokio::spawn(client(
+                addr,
+                i,
+                explorer,
+                start,
+                stop,
+                end,
+                out.clone(),
+            )));
+            tokio::time::sleep(Duration::from_millis(10)).await;
+        }
+        while Instant::now() < stop {
+            rss_max = rss_max.max(server.rss_kb());
+            tokio::time::sleep(Duration::from_millis(250)).await;
+        }
+        tokio::time::sleep_until((stop + settle).into()).await;
+        let before = server.cpu_ticks();
+        tokio::time::sleep(PHASE).await;
+        let after = server.cpu_ticks();
+        rss_max = rss_max.max(server.rss_kb());
+        for t in tasks {
+            let _ = t.await;
+        }
+        (before, after)
+    });
+    let mut latencies = std::mem::take(&mut out.lock().unwrap().latencies);
+    latencies.sort();
+    println!(
+        "N = {n:3}: keystroke to screen p50 {:6.2} ms, p99 {:6.2} ms ({} keys); server RSS \
+         {:.0} MB at most; server CPU over {} idle seconds: {} ticks",
+        percentile(&latencies, 0.5).as_secs_f64() * 1e3,
+        percentile(&latencies, 0.99).as_secs_f64() * 1e3,
+        latencies.len(),
+        rss_max as f64 / 1024.0,
+        PHASE.as_secs(),
+        idle_after - idle_before
+    );
+}
+
+fn main() {
+    let asked: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    let ns = if asked.is_empty() {
+        vec![50, 100, 200]
+    } else {
+        asked
+    };
+    for n in ns {
+        run(n);
+    }
+}
