@@ -95,6 +95,27 @@ pub struct DrawingArgs {
     /// says, else dark).
     #[arg(long, value_name = "SHADE")]
     pub background: Option<BackgroundArg>,
+    /// The language of the lessons (also GIMBAL_LANG; default: the locale's, LC_ALL,
+    /// LC_MESSAGES, LANG; `replay` uses English unless asked). ASCII mode is English.
+    #[arg(long, value_name = "LANG")]
+    pub lang: Option<LangArg>,
+}
+
+/// The languages the lessons are written in.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LangArg {
+    En,
+    Ko,
+}
+
+impl LangArg {
+    /// The language code (`en`, `ko`).
+    pub fn code(self) -> &'static str {
+        match self {
+            LangArg::En => "en",
+            LangArg::Ko => "ko",
+        }
+    }
 }
 
 /// The frame rates `--fps` accepts, as clap takes a range.
@@ -140,6 +161,8 @@ pub struct Drawing {
     pub ascii: bool,
     pub fps: u32,
     pub background: Option<Background>,
+    /// The language asked for with `--lang`, if any.
+    pub lang: Option<&'static str>,
 }
 
 impl DrawingArgs {
@@ -149,6 +172,7 @@ impl DrawingArgs {
             ascii: self.ascii || outer.ascii,
             fps: self.fps.or(outer.fps).unwrap_or(DEFAULT_FPS),
             background: self.background.or(outer.background).map(Background::from),
+            lang: self.lang.or(outer.lang).map(LangArg::code),
         }
     }
 }

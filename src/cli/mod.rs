@@ -347,6 +347,7 @@ pub fn run(cli: Cli) -> ExitCode {
                     fps: drawing.fps,
                     background: drawing.background,
                     whom,
+                    lang: drawing.lang,
                 },
             )
         }

@@ -14,7 +14,7 @@ use crate::expr::suggest::closest;
 use crate::printable;
 use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines};
 use crate::tui::app::Config;
-use crate::tui::caps::{Background, Caps};
+use crate::tui::caps::{Background, Caps, script_language};
 use crate::tui::course::load;
 use crate::tui::{assemble, keysyntax, replay, runtime};
 
@@ -45,7 +45,10 @@ pub fn tutor(
         Ok(p) => p,
         Err(code) => return code,
     };
-    let caps = Caps::from_env(ascii, background);
+    let mut caps = Caps::from_env(ascii, background);
+    if let (Some(lang), true) = (drawing.lang, caps.unicode) {
+        caps.lang = lang.to_string();
+    }
     let config = Config {
         student: login_name(),
         secret: whom.secret,
@@ -236,6 +239,8 @@ pub struct ReplayArgs<'a> {
     pub background: Option<Background>,
     /// Whom the exercises' data are drawn for (the id `replay` unless asked).
     pub whom: Whom,
+    /// The language asked for (`--lang`), if any.
+    pub lang: Option<&'static str>,
 }
 
 fn parse_size(s: &str) -> Option<(u16, u16)> {
@@ -290,7 +295,12 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
     let caps = Caps {
         unicode: !args.ascii,
         colors: true,
-        lang: "en".into(),
+        // A script's language is English unless asked (never the locale); ASCII is English.
+        lang: if args.ascii {
+            "en".into()
+        } else {
+            script_language(args.lang, |n| std::env::var(n).ok())
+        },
         background: args.background.unwrap_or_default(),
     };
     let config = Config {

@@ -70,6 +70,29 @@ pub fn language(locale: Option<&str>) -> String {
     }
 }
 
+/// The language the texts are shown in: `asked` (`--lang`), else `GIMBAL_LANG`, else the
+/// locale's for messages (the first non-empty of `LC_ALL`, `LC_MESSAGES`, `LANG`), `en`
+/// when none says. `var` reads the environment (the process's, or an SSH client's).
+pub fn chosen_language(asked: Option<&str>, var: impl Fn(&str) -> Option<String>) -> String {
+    if let Some(l) = asked.filter(|l| !l.is_empty()) {
+        return l.to_string();
+    }
+    if let Some(l) = var("GIMBAL_LANG").filter(|l| !l.trim().is_empty()) {
+        return language(Some(l.trim()));
+    }
+    let messages = ["LC_ALL", "LC_MESSAGES", "LANG"]
+        .into_iter()
+        .filter_map(&var)
+        .find(|v| !v.is_empty());
+    language(messages.as_deref())
+}
+
+/// The language for a script (`gimbal replay`, `gimbal test`): `asked`, else
+/// `GIMBAL_LANG`, else English — never the locale, so that a script's screens repeat.
+pub fn script_language(asked: Option<&str>, var: impl Fn(&str) -> Option<String>) -> String {
+    chosen_language(asked, |n| if n == "GIMBAL_LANG" { var(n) } else { None })
+}
+
 /// Whether `TERM` names a terminal the tutor cannot draw on.
 pub fn is_dumb(term: Option<&str>) -> bool {
     matches!(term, Some("dumb"))
@@ -127,9 +150,16 @@ impl Caps {
         let (all, ctype, lang) = (var("LC_ALL"), var("LC_CTYPE"), var("LANG"));
         let loc = locale(all.as_deref(), ctype.as_deref(), lang.as_deref());
         let ascii = ascii || ascii_terminal(var("TERM").as_deref());
+        let decided = Caps::decide(ascii, var("NO_COLOR").as_deref(), loc.as_deref());
         Caps {
             background: chosen.unwrap_or_else(|| background(var("COLORFGBG").as_deref())),
-            ..Caps::decide(ascii, var("NO_COLOR").as_deref(), loc.as_deref())
+            // ASCII shows the English texts: other scripts have no ASCII spelling.
+            lang: if decided.unicode {
+                chosen_language(None, &var)
+            } else {
+                "en".into()
+            },
+            ..decided
         }
     }
 
