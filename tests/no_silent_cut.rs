@@ -115,6 +115,10 @@ impl Walk {
                 self.place
             );
             self.screens += 1;
+            for p in half_covered(&buf) {
+                self.problems
+                    .push(format!("{} ({what}) at {w}x{h}: {p}", self.place));
+            }
             let (found, cuts) = problems(&marks, &buf, self.app.config.glyphs);
             self.cuts += cuts;
             for p in found {
@@ -145,6 +149,25 @@ impl Walk {
     fn focus(&self) -> Option<Focus> {
         self.app.lesson().map(|v| v.focus)
     }
+}
+
+/// Wide characters (Hangul: two cells) whose right half something else was drawn over: a
+/// terminal shows one or the other, never both (a window's border lost on a Korean row).
+fn half_covered(buf: &Buffer) -> Vec<String> {
+    let a = buf.area;
+    let mut out = Vec::new();
+    for y in a.top()..a.bottom() {
+        for x in a.left()..a.right().saturating_sub(1) {
+            let here = buf[(x, y)].symbol();
+            let next = buf[(x + 1, y)].symbol();
+            if ratatui::text::Span::raw(here).width() > 1 && !next.trim().is_empty() {
+                out.push(format!(
+                    "'{next}' drawn over the right half of '{here}' at ({x}, {y})"
+                ));
+            }
+        }
+    }
+    out
 }
 
 fn quoted(text: &str) -> String {
@@ -268,6 +291,15 @@ fn no_text_is_cut_silently_in_ascii_without_colours() {
         glyphs: Glyphs::Ascii,
         wireframe: Mode::Ascii,
         colors: false,
+        ..common::config()
+    });
+}
+
+/// In Korean: lessons' texts are Hangul, two cells a character.
+#[test]
+fn no_korean_screen_is_cut_silently_or_drawn_over_half_a_character() {
+    walk_everything(Config {
+        lang: "ko".into(),
         ..common::config()
     });
 }

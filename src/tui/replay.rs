@@ -13,14 +13,23 @@ use super::keysyntax::Script;
 use super::session::Session;
 use super::view::draw;
 
-/// The screen as text: one line per row, trailing spaces removed.
+/// The screen as text: one line per row, trailing spaces removed. A wide character
+/// (Hangul, most CJK) takes two cells on a terminal; the cell it covers is not written
+/// again, so a Korean screen reads back as it looks.
 pub fn screen_text(buf: &Buffer) -> String {
     let area = buf.area;
     let mut out = String::new();
     for y in area.top()..area.bottom() {
         let mut line = String::new();
+        let mut covered = 0;
         for x in area.left()..area.right() {
-            line.push_str(buf[(x, y)].symbol());
+            if covered > 0 {
+                covered -= 1;
+                continue;
+            }
+            let symbol = buf[(x, y)].symbol();
+            covered = ratatui::text::Span::raw(symbol).width().saturating_sub(1);
+            line.push_str(symbol);
         }
         out.push_str(line.trim_end());
         out.push('\n');

@@ -58,6 +58,21 @@ pub fn cover(area: Rect) {
     record(|| Mark::Cover(area));
 }
 
+/// A wide character (Hangul, CJK: two cells) just left of `area` whose right half lies
+/// under it becomes a space, so the window's left border is not drawn over half a
+/// character (a terminal would lose one or the other).
+pub fn free_left_edge(buf: &mut Buffer, area: Rect) {
+    if area.x <= buf.area.x {
+        return;
+    }
+    for y in area.top()..area.bottom().min(buf.area.bottom()) {
+        let cell = &mut buf[(area.x - 1, y)];
+        if Span::raw(cell.symbol()).width() > 1 {
+            cell.set_symbol(" ");
+        }
+    }
+}
+
 /// The ellipsis that ends a cut text.
 pub fn ellipsis(glyphs: Glyphs) -> &'static str {
     match glyphs {

@@ -27,6 +27,7 @@ pub fn window(
         height: h,
     };
     Clear.render(r, buf);
+    clip::free_left_edge(buf, r);
     clip::cover(r);
     let block = Block::new()
         .borders(Borders::ALL)
