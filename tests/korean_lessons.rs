@@ -1,0 +1,111 @@
+//! Every text of every shipped lesson in Korean (issue 16, item 2): titles, summaries,
+//! steps' titles and prose, prompts, hints, solutions and feedback, each with a Korean text
+//! that is Hangul and keeps the English text's formulas (`$…$`, which `gimbal check` proves)
+//! and templates (`{u}`: each student's own numbers) — the mathematics is written once.
+
+use gimbal::lesson::load::{embedded, parse_all};
+use gimbal::lesson::text::{Text, formula_spans};
+
+/// The `{name}` templates of a text, in order (`{{` and `}}` are braces, not templates).
+fn templates(s: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = s;
+    while let Some(i) = rest.find('{') {
+        let tail = &rest[i..];
+        if let Some(t) = tail.strip_prefix("{{") {
+            rest = t;
+            continue;
+        }
+        match tail[1..].find('}') {
+            Some(end) => {
+                out.push(tail[1..1 + end].to_string());
+                rest = &tail[end + 2..];
+            }
+            None => break,
+        }
+    }
+    out.sort();
+    out
+}
+
+fn formulas(s: &str) -> Vec<String> {
+    let mut f: Vec<String> = formula_spans(s)
+        .unwrap_or_default()
+        .into_iter()
+        .map(|(_, f)| f.to_string())
+        .collect();
+    f.sort();
+    f
+}
+
+/// What is wrong with `text`'s Korean, if anything.
+fn korean_problem(text: &Text) -> Option<String> {
+    let Text::ByLanguage(by) = text else {
+        return Some(format!("no Korean: {:?}", text.en()));
+    };
+    let (Some(en), Some(ko)) = (by.get("en"), by.get("ko")) else {
+        return Some(format!("no Korean: {:?}", text.en()));
+    };
+    if !ko.chars().any(|c| ('가'..='힣').contains(&c)) {
+        return Some(format!("the Korean has no Hangul: {ko:?}"));
+    }
+    if formulas(en) != formulas(ko) {
+        return Some(format!("the formulas differ: {en:?} / {ko:?}"));
+    }
+    if templates(en) != templates(ko) {
+        return Some(format!("the templates differ: {en:?} / {ko:?}"));
+    }
+    None
+}
+
+#[test]
+fn every_text_of_every_lesson_has_a_korean_text_with_the_same_mathematics() {
+    let (loaded, errors) = parse_all(embedded());
+    assert_eq!(errors, vec![]);
+    let mut problems = Vec::new();
+    let mut texts = 0;
+    for l in &loaded {
+        let lesson = &l.lesson;
+        let mut fields: Vec<(String, &Text)> = vec![
+            ("title".into(), &lesson.title),
+            ("summary".into(), &lesson.summary),
+        ];
+        for s in &lesson.steps {
+            fields.push((format!("step {} title", s.id), &s.title));
+            fields.push((format!("step {} text", s.id), &s.text));
+            if let Some(ex) = &s.exercise {
+                fields.push((format!("{} prompt", ex.id), &ex.prompt));
+                for (i, h) in ex.hints.iter().enumerate() {
+                    fields.push((format!("{} hint {}", ex.id, i + 1), h));
+                }
+                if let Some(sol) = &ex.solution {
+                    fields.push((format!("{} solution", ex.id), sol));
+                }
+                for (i, r) in ex.feedback.iter().enumerate() {
+                    fields.push((format!("{} feedback {}", ex.id, i + 1), &r.message));
+                }
+            }
+        }
+        for (what, text) in fields {
+            texts += 1;
+            if let Some(p) = korean_problem(text) {
+                problems.push(format!("{} {what}: {p}", lesson.id));
+            }
+        }
+    }
+    assert!(texts > 600, "only {texts} texts");
+    assert!(
+        problems.is_empty(),
+        "{} texts without a right Korean text:\n{}",
+        problems.len(),
+        problems.join("\n")
+    );
+}
+
+#[test]
+fn the_template_and_formula_readers_see_what_the_lessons_write() {
+    assert_eq!(templates("u = {u}, {{not}} and {theta}"), ["theta", "u"]);
+    assert_eq!(formulas("it is $cos(t)$ and $a$"), ["a", "cos(t)"]);
+    let missing = Text::Plain("English only".into());
+    assert!(korean_problem(&missing).is_some());
+}
