@@ -3,6 +3,8 @@
 //! that is Hangul and keeps the English text's formulas (`$…$`, which `gimbal check` proves)
 //! and templates (`{u}`: each student's own numbers) — the mathematics is written once.
 
+mod common;
+
 use gimbal::lesson::load::{embedded, parse_all};
 use gimbal::lesson::text::{Text, formula_spans};
 
@@ -108,4 +110,39 @@ fn the_template_and_formula_readers_see_what_the_lessons_write() {
     assert_eq!(formulas("it is $cos(t)$ and $a$"), ["a", "cos(t)"]);
     let missing = Text::Plain("English only".into());
     assert!(korean_problem(&missing).is_some());
+}
+
+#[test]
+fn l_on_the_map_switches_the_lessons_to_korean_and_the_file_keeps_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p.toml");
+    let courses = gimbal::tui::course::load(None).0;
+    let mut a = common::app_with(courses.clone(), &path, common::config());
+    assert!(common::screen(&a, 80, 24).contains("Homogeneous coordinates"));
+    common::keys(&mut a, "L");
+    assert_eq!(a.config.lang, "ko");
+    let screen = common::screen(&a, 80, 24);
+    assert!(screen.contains("동차 좌표"), "{screen}");
+    drop(a);
+    // The next session starts in Korean, from the file.
+    let mut b = common::app_with(courses.clone(), &path, common::config());
+    assert_eq!(b.config.lang, "en", "before the file's choice is applied");
+    b.use_saved_language();
+    assert_eq!(b.config.lang, "ko");
+    common::keys(&mut b, "L");
+    assert_eq!(b.config.lang, "en", "and back");
+    // ASCII mode cannot show Hangul: it says so and stays English.
+    let ascii = gimbal::tui::app::Config {
+        glyphs: gimbal::tui::formula::Glyphs::Ascii,
+        ..common::config()
+    };
+    let mut c = common::app_with(courses, &dir.path().join("q.toml"), ascii);
+    common::keys(&mut c, "L");
+    assert_eq!(c.config.lang, "en");
+    let said = c
+        .notice
+        .as_ref()
+        .map(|n| n.text.clone())
+        .unwrap_or_default();
+    assert!(said.contains("Unicode"), "{said}");
 }

@@ -56,7 +56,13 @@ pub fn tutor(
         ..assemble::config(&caps, fps)
     };
     match assemble::open(lessons, path, config, whom.asked.as_deref()) {
-        Ok(app) => ExitCode::from(runtime::run(app)),
+        Ok(mut app) => {
+            // `--lang` wins; else the language last chosen on the map; else the locale's.
+            if drawing.lang.is_none() {
+                app.use_saved_language();
+            }
+            ExitCode::from(runtime::run(app))
+        }
         Err(e) => {
             warn(format!("gimbal: {e}"));
             ExitCode::FAILURE

@@ -62,6 +62,10 @@ pub(super) enum Change {
     Student {
         id: String,
     },
+    /// The language switched to on the map.
+    Lang {
+        lang: String,
+    },
 }
 
 impl Change {
@@ -96,6 +100,7 @@ impl Change {
                 at,
             } => progress.new_variant(lesson, exercise, *at),
             Self::Student { id } => progress.set_student(id),
+            Self::Lang { lang } => progress.set_lang(lang),
         }
     }
 }

@@ -39,7 +39,20 @@ struct Document {
     #[serde(default)]
     last_lesson: Option<String>,
     #[serde(default)]
+    lang: Option<String>,
+    #[serde(default)]
     lessons: BTreeMap<String, LessonRecord>,
+}
+
+impl From<Document> for Progress {
+    fn from(d: Document) -> Self {
+        Progress {
+            student: d.student,
+            last_lesson: d.last_lesson,
+            lang: d.lang,
+            lessons: d.lessons,
+        }
+    }
 }
 
 /// What a file's bytes turned out to be.
@@ -99,12 +112,15 @@ pub(super) fn decode(bytes: &[u8]) -> Decoded {
             "it is cut short (its last line \"{END_LINE}\" is missing)"
         ));
     }
+    // The table already parsed is read as the document (parsing the text once: `gimbal
+    // class` reads a whole class); only a file that does not match is parsed again, for
+    // the line and column of what is wrong.
+    table.insert("format_version".into(), toml::Value::Integer(version));
+    if let Ok(document) = toml::Value::Table(table).try_into::<Document>() {
+        return Decoded::Progress(document.into());
+    }
     match toml::from_str::<Document>(text) {
-        Ok(document) => Decoded::Progress(Progress {
-            student: document.student,
-            last_lesson: document.last_lesson,
-            lessons: document.lessons,
-        }),
+        Ok(document) => Decoded::Progress(document.into()),
         Err(e) => Decoded::Unreadable(format!(
             "it does not match the format of gimbal progress{} ({})",
             place(text, &e),

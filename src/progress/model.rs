@@ -22,6 +22,10 @@ pub struct Progress {
     /// The lesson whose position was set last: where "resume" goes.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub last_lesson: Option<String>,
+    /// The language the student switched the tutor to on the map (`en`, `ko`), if they
+    /// did: it wins over the locale in the next session. Two sessions: the later switch.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lang: Option<String>,
     /// Per lesson id. A lesson without a record has not been started.
     #[serde(skip_serializing_if = "BTreeMap::is_empty")]
     pub lessons: BTreeMap<String, LessonRecord>,
@@ -177,6 +181,11 @@ impl Progress {
     pub fn new_variant(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
         let record = self.exercise_mut(lesson, exercise, now);
         record.variant = record.variant.saturating_add(1);
+    }
+
+    /// The language switched to on the map (the later switch wins).
+    pub fn set_lang(&mut self, lang: &str) {
+        self.lang = Some(lang.to_string());
     }
 
     /// The file's student: the first one set stays (a second session's id does not

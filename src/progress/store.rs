@@ -136,6 +136,11 @@ impl Store {
         });
     }
 
+    /// Records a switch of language on the map.
+    pub fn set_lang(&mut self, lang: &str) {
+        self.record(Change::Lang { lang: lang.into() });
+    }
+
     /// Names the file's student, if it has none yet.
     pub fn set_student(&mut self, id: &str) {
         if self.view.student.is_none() {

@@ -17,6 +17,8 @@ pub enum Action {
     Help,
     /// Open the calculator on the expression language.
     Scratchpad,
+    /// In the map: show the lessons in the other language (English, Korean).
+    SwitchLanguage,
     /// Move the selection in a list (lessons, steps) or scroll the help, by rows.
     Select(i32),
     /// In the map: from the lesson list into its steps (`true`) or back (`false`).

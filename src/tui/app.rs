@@ -195,6 +195,14 @@ pub struct App {
 }
 
 impl App {
+    /// The language the student last switched to on the map (kept in the progress file)
+    /// instead of the locale's; ASCII mode stays English.
+    pub fn use_saved_language(&mut self) {
+        if let (Some(lang), Glyphs::Unicode) = (&self.store.progress().lang, self.config.glyphs) {
+            self.config.lang = lang.clone();
+        }
+    }
+
     /// The tutor on the map, the lesson to resume selected.
     pub fn new(
         courses: impl Into<Arc<[Course]>>,

@@ -196,6 +196,11 @@ const MAP: &[Binding] = &[
         "the interpolation explorer: LERP, SLERP, SQUAD on your keys",
     ),
     bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
+    bind(
+        &[ch('L')],
+        Action::SwitchLanguage,
+        "lessons in English / 한국어 (kept for next time)",
+    ),
     bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
     // Not Esc: Esc leaves the lessons and the explorer for the map, and pressed once too
     // often it must not end the tutor.

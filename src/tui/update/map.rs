@@ -40,6 +40,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             open(app, index, resume_step(app, index), fx);
         }
         Action::AskReset if count > 0 => app.map.confirm_reset = true,
+        Action::SwitchLanguage => switch_language(app, fx),
         Action::FreeExplorer => {
             app.startup_warning = None;
             app.screen = Screen::Explorer(Box::default());
@@ -106,4 +107,34 @@ pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect
     app.map.in_steps = false;
     app.startup_warning = None;
     app.screen = Screen::Lesson(Box::new(view));
+}
+
+/// The languages the lessons are written in, in the order `L` cycles through them.
+pub const LANGUAGES: [&str; 2] = ["en", "ko"];
+
+/// Shows the lessons in the next language and keeps the choice in the progress file.
+/// ASCII mode stays English: Hangul has no ASCII spelling.
+fn switch_language(app: &mut App, fx: &mut Vec<Effect>) {
+    if app.config.glyphs == crate::tui::formula::Glyphs::Ascii {
+        tell(
+            app,
+            "Korean needs a Unicode (UTF-8) terminal; in ASCII mode the lessons are in English.",
+        );
+        return;
+    }
+    let at = LANGUAGES
+        .iter()
+        .position(|l| *l == app.config.lang)
+        .map_or(0, |i| (i + 1) % LANGUAGES.len());
+    let lang = LANGUAGES[at];
+    app.config.lang = lang.to_string();
+    app.store.set_lang(lang);
+    fx.push(Effect::Save);
+    tell(
+        app,
+        match lang {
+            "ko" => "단원을 한국어로 보여 줍니다 (L: English).",
+            _ => "Lessons in English (L: 한국어).",
+        },
+    );
 }
