@@ -1,51 +1,12 @@
 //! Every shipped lesson solved as a student would: `tests/replays/NN-id.keys` opens the
 //! lesson from the map, walks each step and types a correct answer to each exercise;
-//! `gimbal replay` runs it on the real app and the progress file must show every exercise
-//! solved at the first graded attempt.
+//! `gimbal replay` runs it on the real app (writing `{u}` in typed text as the exercise's
+//! own data) and the progress file must show every exercise solved at the first graded
+//! attempt.
 
 use std::io::Write;
 use std::path::Path;
 use std::process::{Command, Stdio};
-
-use gimbal::lesson::context::{Defs, default_values, param_env};
-use gimbal::lesson::exercise::{SCRIPT_STUDENT, Student, instance};
-use gimbal::lesson::given::Written;
-use gimbal::lesson::schema::Lesson;
-
-/// The script with each line that opens an exercise with its own data written for the
-/// replay's student (variant 0): `{u}` in the typed answer becomes that student's `u`, so a
-/// script answers the numbers the replay is given, as a student answers theirs.
-fn with_data(lesson: &Lesson, script: &str) -> String {
-    let defs = Defs::new(&lesson.defs).expect("the defs expand");
-    let env = param_env(&lesson.params, &default_values(lesson));
-    let replay = Student {
-        id: SCRIPT_STUDENT,
-        secret: b"",
-    };
-    script
-        .lines()
-        .map(|line| {
-            let step = line
-                .strip_prefix(&format!("<open {}/", lesson.id))
-                .and_then(|rest| rest.split_once('>'))
-                .map(|(s, _)| s);
-            let ex = step.and_then(|s| {
-                lesson
-                    .steps
-                    .iter()
-                    .find(|st| st.id == s)
-                    .and_then(|st| st.exercise.as_ref())
-            });
-            match ex {
-                Some(ex) if !ex.given.is_empty() => instance(lesson, &defs, ex, &env, replay, 0)
-                    .expect("the data are drawn")
-                    .render(line, Written::Source),
-                _ => line.to_string(),
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
-}
 
 use gimbal::lesson::load::{embedded, parse_all};
 use gimbal::progress::Store;
@@ -69,7 +30,9 @@ fn every_lesson_is_solved_by_its_replay_script() {
             keys.display()
         );
         let progress = dir.path().join(format!("{name}.toml"));
-        let script = with_data(&l.lesson, &std::fs::read_to_string(&keys).unwrap());
+        // `gimbal replay` writes `{u}` in typed text as the open exercise's own data for
+        // the replay's student, as a student answers their own numbers.
+        let script = std::fs::read_to_string(&keys).unwrap();
         let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
             .args(["replay", "--size", "100x30", "--keys", "-"])
             .arg("--progress")

@@ -1,13 +1,14 @@
 //! From terminal events to actions, and from effects to I/O: the part of the loop that
 //! the real terminal, the headless replay and the tests share.
 
-use crossterm::event::Event;
+use crossterm::event::{Event, KeyCode, KeyModifiers};
 
 use super::action::{Action, Effect};
 use super::app::{App, Notice};
 use super::keys::{action, context};
-use super::keysyntax::Input;
+use super::keysyntax::{Input, press};
 use super::update::update;
+use crate::lesson::given::Written;
 
 /// Handles one terminal event; true when the screen should be drawn again.
 pub fn handle(app: &mut App, event: Event) -> bool {
@@ -46,6 +47,27 @@ pub fn feed(app: &mut App, input: Input) -> Result<bool, String> {
             let fx = update(app, Action::OpenAt { lesson, step });
             apply(app, &fx);
             Ok(true)
+        }
+        Input::Typed(template) => {
+            let text = match app.lesson() {
+                Some(view) => {
+                    let params = &app.courses[view.course].lesson.params;
+                    view.data
+                        .with_params(params, &view.values)
+                        .render(&template, Written::Source)
+                }
+                None => template,
+            };
+            let mut drawn = false;
+            for ch in text.chars() {
+                let code = match ch {
+                    '\n' => KeyCode::Enter,
+                    '\t' => KeyCode::Tab,
+                    c => KeyCode::Char(c),
+                };
+                drawn |= handle(app, press(code, KeyModifiers::NONE));
+            }
+            Ok(drawn)
         }
     }
 }

@@ -35,6 +35,10 @@ pub enum Input {
         lesson: String,
         step: Option<String>,
     },
+    /// Quoted text with templates (`"[0, {u}.z, -{u}.y]"`): typed key by key once each
+    /// `{name}` is written as the open exercise's own data (in the expression language),
+    /// so a script answers the numbers the student it runs for is given.
+    Typed(String),
 }
 
 /// A parsed script: each input with the text it came from.
@@ -86,7 +90,7 @@ impl std::fmt::Display for SyntaxError {
     }
 }
 
-fn press(code: KeyCode, mods: KeyModifiers) -> Event {
+pub(crate) fn press(code: KeyCode, mods: KeyModifiers) -> Event {
     Event::Key(KeyEvent::new(code, mods))
 }
 
@@ -250,6 +254,11 @@ pub fn parse(src: &str) -> Result<Script, SyntaxError> {
             };
             if c == '"' {
                 let (text, used) = quoted(&chars[i + 1..]).map_err(|m| err(start, m))?;
+                if text.contains('{') {
+                    out.push((format!("\"{text}\""), Input::Typed(text)));
+                    i += 1 + used;
+                    continue;
+                }
                 for ch in text.chars() {
                     let ev = match ch {
                         '\n' => press(KeyCode::Enter, KeyModifiers::NONE),
@@ -304,9 +313,16 @@ mod tests {
             .into_iter()
             .filter_map(|(_, e)| match e {
                 Input::Event(e) => Some(e),
-                Input::Tick | Input::Open { .. } => None,
+                Input::Tick | Input::Open { .. } | Input::Typed(_) => None,
             })
             .collect()
+    }
+
+    #[test]
+    fn quoted_text_with_templates_is_typed_once_the_data_are_known() {
+        let s = parse("\"[0, {u}.z]\" Enter \"ab\"").unwrap();
+        assert_eq!(s[0].1, Input::Typed("[0, {u}.z]".into()));
+        assert_eq!(s.len(), 4, "the template, Enter, then a and b as keys");
     }
 
     #[test]
