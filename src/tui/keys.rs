@@ -199,7 +199,7 @@ const MAP: &[Binding] = &[
     bind(
         &[ch('L')],
         Action::SwitchLanguage,
-        "lessons in English / 한국어 (kept for next time)",
+        "lessons in English or Korean (kept for next time)",
     ),
     bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
     // Not Esc: Esc leaves the lessons and the explorer for the map, and pressed once too

@@ -133,8 +133,8 @@ fn switch_language(app: &mut App, fx: &mut Vec<Effect>) {
     tell(
         app,
         match lang {
-            "ko" => "단원을 한국어로 보여 줍니다 (L: English).",
-            _ => "Lessons in English (L: 한국어).",
+            "ko" => "Lessons in Korean, next time too (L: English).",
+            _ => "Lessons in English, next time too (L: Korean).",
         },
     );
 }
