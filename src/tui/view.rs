@@ -23,6 +23,9 @@ mod values;
 mod window;
 mod wrap;
 
+/// Rows the wireframe panel keeps, its heading included, while an exercise is open.
+pub use lesson::MIN_SCENE_ROWS;
+
 pub use theme::Theme;
 
 use ratatui::Frame;

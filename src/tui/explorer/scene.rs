@@ -12,7 +12,7 @@ use crate::math::interp_path::Method;
 use crate::math::quat::{rotate, to_mat3};
 use crate::math::rotation::homogeneous;
 use crate::tui::wireframe::raster::canvas_area;
-use crate::tui::wireframe::{Canvas, Layer, Mode, Model, OrbitCamera, Pen, Scene};
+use crate::tui::wireframe::{Canvas, Layer, Mode, Model, OrbitCamera, Pen, Scene, Stroke};
 
 /// The explorer's wireframe at one s.
 #[derive(Debug, Clone, Copy)]
@@ -31,6 +31,7 @@ pub struct ExplorerScene<'a> {
 fn marker(style: Style) -> Pen {
     Pen {
         layer: Layer::Marker,
+        stroke: Stroke::Solid,
         style,
     }
 }

@@ -24,6 +24,11 @@ const MIN_TEXT_WIDTH: u16 = 30;
 const MAX_TEXT_WIDTH: u16 = 80;
 /// Rows always left above the exercise panel.
 const MIN_TOP_ROWS: u16 = 6;
+/// Rows the wireframe panel keeps (its heading included) while an exercise is open:
+/// fewer, and a sheared cube or a turned F no longer reads.
+pub const MIN_SCENE_ROWS: u16 = 14;
+/// Rows the text keeps above an exercise placed under it.
+const MIN_TEXT_ROWS: u16 = 5;
 
 /// The title bar's text for a lesson at a step: the lesson's title, and the step after it
 /// (the title bar shortens the lesson's title first, so the step's stays readable).
@@ -60,23 +65,11 @@ pub fn render(
         .as_ref()
         .and_then(|ex| app.store.progress().exercise(&course.lesson.id, &ex.id));
     let ex = exercise::input(view, course, record, lang);
-    let ex_height = ex.as_ref().map_or(0, |inp| {
-        let p = exercise::panel(inp, theme, area.width);
-        u16::try_from(p.lines.len() + 1).unwrap_or(u16::MAX)
-    });
-    let ex_height = ex_height.min(
-        area.height
-            .saturating_sub(MIN_TOP_ROWS)
-            .max(area.height / 2),
-    );
-    let top = Rect {
-        height: area.height - ex_height,
-        ..area
-    };
-    let bottom = Rect {
-        y: area.y + top.height,
-        height: ex_height,
-        ..area
+    let ex_height = |width: u16| {
+        ex.as_ref().map_or(0, |inp| {
+            let p = exercise::panel(inp, theme, width);
+            u16::try_from(p.lines.len() + 1).unwrap_or(u16::MAX)
+        })
     };
 
     // Left column wide enough for the values; the wireframe gets the rest, if it is enough.
@@ -94,29 +87,57 @@ pub fn render(
     let has_scene = view.live.scene.is_some() || view.explorer.is_some();
     // The explorer is the point of its step: it keeps its width, and the text is cut.
     let fits = match view.explorer {
-        Some(_) => top.width >= MIN_TEXT_WIDTH + MIN_EXPLORER_WIDTH,
-        None => top.width >= wanted.min(top.width) + MIN_WIREFRAME_WIDTH,
+        Some(_) => area.width >= MIN_TEXT_WIDTH + MIN_EXPLORER_WIDTH,
+        None => area.width >= wanted.min(area.width) + MIN_WIREFRAME_WIDTH,
     };
     let min_right = if view.explorer.is_some() {
         MIN_EXPLORER_WIDTH
     } else {
         MIN_WIREFRAME_WIDTH
     };
-    let (left, right) = if has_scene && fits {
-        let left_w = wanted.min(top.width - min_right);
-        (
-            Rect {
-                width: left_w,
-                ..top
-            },
-            Some(Rect {
-                x: top.x + left_w + 1,
-                width: top.width - left_w - 1,
-                ..top
-            }),
-        )
+    let left_w = if has_scene && fits {
+        Some(wanted.min(area.width - min_right))
     } else {
-        (top, None)
+        None
+    };
+
+    // The exercise across the bottom, unless that leaves the wireframe fewer than
+    // MIN_SCENE_ROWS: then the wireframe keeps the right column's full height and the
+    // exercise goes under the text, which scrolls instead.
+    let across = ex_height(area.width).min(
+        area.height
+            .saturating_sub(MIN_TOP_ROWS)
+            .max(area.height / 2),
+    );
+    let tall_scene = view.explorer.is_none()
+        && across > 0
+        && area.height.saturating_sub(across) < MIN_SCENE_ROWS
+        && area.height >= MIN_SCENE_ROWS;
+    let (left, right, bottom) = match left_w {
+        Some(left_w) if tall_scene => {
+            let column = Rect {
+                width: left_w,
+                ..area
+            };
+            let under = ex_height(left_w).min(column.height.saturating_sub(MIN_TEXT_ROWS));
+            let (text, exercise) = split_rows(column, column.height - under);
+            (text, Some(right_of(area, left_w)), exercise)
+        }
+        Some(left_w) => {
+            let (top, bottom) = split_rows(area, area.height - across);
+            (
+                Rect {
+                    width: left_w,
+                    ..top
+                },
+                Some(right_of(top, left_w)),
+                bottom,
+            )
+        }
+        None => {
+            let (top, bottom) = split_rows(area, area.height - across);
+            (top, None, bottom)
+        }
     };
 
     // Left column: prose, then values, then parameters.
@@ -171,6 +192,32 @@ pub fn render(
         (None, _) => {}
     }
     ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf))
+}
+
+/// `area` cut after `rows` rows: the part above and the part below.
+fn split_rows(area: Rect, rows: u16) -> (Rect, Rect) {
+    let rows = rows.min(area.height);
+    (
+        Rect {
+            height: rows,
+            ..area
+        },
+        Rect {
+            y: area.y + rows,
+            height: area.height - rows,
+            ..area
+        },
+    )
+}
+
+/// The part of `area` right of a `left_w`-wide column and a one-cell gap.
+fn right_of(area: Rect, left_w: u16) -> Rect {
+    let x = (area.x + left_w + 1).min(area.right());
+    Rect {
+        x,
+        width: area.right() - x,
+        ..area
+    }
 }
 
 /// The prose from the scrolled line; a notice on the last row when more follows.

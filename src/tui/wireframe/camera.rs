@@ -169,6 +169,29 @@ impl Viewport {
         }
     }
 
+    /// The viewport that shows the rectangle `lo..hi` of the normalised plane as large as
+    /// it fits in `cols x rows` cells less a one-cell margin, centred, at one scale across
+    /// and down (in physical units, so circles stay round). A rectangle without area or
+    /// not finite gives [`Viewport::new`].
+    pub fn fit(cols: u16, rows: u16, per_cell: (u16, u16), lo: DVec2, hi: DVec2) -> Self {
+        let span = hi - lo;
+        if !(span.is_finite() && lo.is_finite() && span.x > 1e-9 && span.y > 1e-9) {
+            return Viewport::new(cols, rows, per_cell);
+        }
+        let (sx, sy) = (f64::from(per_cell.0), f64::from(per_cell.1));
+        let room_x = (f64::from(cols) - 2.0).max(1.0);
+        let room_y = ((f64::from(rows) - 1.0) * CELL_ASPECT).max(1.0);
+        // Physical units per unit of the normalised plane.
+        let k = (room_x / span.x).min(room_y / span.y);
+        let scale = DVec2::new(k * sx, -k * sy / CELL_ASPECT);
+        let middle = (lo + hi) / 2.0;
+        let centre = DVec2::new(f64::from(cols) * sx, f64::from(rows) * sy) / 2.0;
+        Viewport {
+            centre: centre - middle * scale,
+            scale,
+        }
+    }
+
     /// A point of the normalised plane in sample coordinates.
     pub fn to_samples(&self, uv: DVec2) -> DVec2 {
         self.centre + uv * self.scale

@@ -13,6 +13,6 @@ pub mod widget;
 
 pub use camera::{OrbitCamera, Viewport};
 pub use model::{MODEL_NAMES, Model};
-pub use raster::{Canvas, Layer, Mode, Pen};
+pub use raster::{Canvas, Layer, Mode, Pen, Stroke};
 pub use scene::Scene;
 pub use widget::Wireframe;

@@ -46,17 +46,25 @@ const CUBE_EDGES: [(usize, usize); 12] = [
 ];
 
 /// A paper airplane: nose along `+x`, wings flat in the `xz` plane, a fin up `+y` at the tail.
-/// No proper rotation but the identity maps it onto itself.
-const PLANE_VERTICES: [[f64; 3]; 7] = [
-    [1.0, 0.0, 0.0],    // 0 nose
-    [-0.6, 0.0, -0.7],  // 1 wing tip, -z side
-    [-0.6, 0.0, 0.7],   // 2 wing tip, +z side
-    [-0.6, 0.0, 0.0],   // 3 tail
-    [-0.7, 0.45, 0.0],  // 4 fin top
-    [-0.25, 0.0, 0.0],  // 5 fin root
-    [-0.6, -0.15, 0.0], // 6 keel below the tail
+/// No proper rotation but the identity maps it onto itself. Besides its outline, a grid on
+/// the wings (two chords across, one line along each wing) shows them as a flat surface
+/// even in a small Braille drawing.
+const PLANE_VERTICES: [[f64; 3]; 13] = [
+    [1.0, 0.0, 0.0],     // 0 nose
+    [-0.6, 0.0, -0.7],   // 1 wing tip, -z side
+    [-0.6, 0.0, 0.7],    // 2 wing tip, +z side
+    [-0.6, 0.0, 0.0],    // 3 tail
+    [-0.7, 0.45, 0.0],   // 4 fin top
+    [-0.25, 0.0, 0.0],   // 5 fin root
+    [-0.6, -0.15, 0.0],  // 6 keel below the tail
+    [0.2, 0.0, -0.35],   // 7 front chord, on the -z leading edge
+    [0.2, 0.0, 0.35],    // 8 front chord, on the +z leading edge
+    [-0.2, 0.0, -0.525], // 9 back chord, on the -z leading edge
+    [-0.2, 0.0, 0.525],  // 10 back chord, on the +z leading edge
+    [-0.6, 0.0, -0.35],  // 11 trailing edge, below 7
+    [-0.6, 0.0, 0.35],   // 12 trailing edge, below 8
 ];
-const PLANE_EDGES: [(usize, usize); 9] = [
+const PLANE_EDGES: [(usize, usize); 13] = [
     (0, 1),
     (0, 2),
     (1, 3),
@@ -66,6 +74,10 @@ const PLANE_EDGES: [(usize, usize); 9] = [
     (4, 5),
     (0, 6),
     (3, 6),
+    (7, 8),
+    (9, 10),
+    (7, 11),
+    (8, 12),
 ];
 
 /// The outline of a capital F in the `xy` plane (counter-clockwise), on a grid of
@@ -82,11 +94,14 @@ const F_OUTLINE: [[f64; 2]; 10] = [
     [3.0, 5.0],
     [0.0, 5.0],
 ];
-/// Grid step of [`F_OUTLINE`] and the centre it is moved to the origin from.
-const F_STEP: f64 = 0.25;
+/// Grid step of [`F_OUTLINE`] and the centre it is moved to the origin from: the F is
+/// 1.05 wide and 1.75 tall, with strokes a third of its width, so that it reads as an F
+/// beside the axes in a small Braille drawing.
+const F_STEP: f64 = 0.35;
 const F_CENTRE: [f64; 2] = [1.5, 2.5];
-/// Half the thickness of the extruded F along `z`.
-const F_HALF_DEPTH: f64 = 0.15;
+/// Half the thickness of the extruded F along `z`: thin, so that its front and back
+/// outlines stay close and the letter's outline reads first.
+const F_HALF_DEPTH: f64 = 0.08;
 
 fn from_table(name: &'static str, vertices: &[[f64; 3]], edges: &[(usize, usize)]) -> Model {
     Model {

@@ -1,15 +1,17 @@
 //! The pens of each part of a scene, with and without colours.
 //!
-//! With colours: x red, y green, z blue, ghost dark gray, rotation axis magenta, pivot
-//! yellow, the object bold in the terminal's own foreground. Without colours (NO_COLOR)
-//! no foreground is set and the parts differ by shape and modifier instead: the ghost is
-//! dotted and DIM, the rotation axis dashed, the object and all labels BOLD, and the axes
-//! carry their letters `x y z` at the tips.
+//! The parts differ by shape first, so that they read without colour: the ghost is
+//! dotted, the rotation axis long-dashed, and the object's edges show their depth — the
+//! near ones doubled (Braille) and BOLD, the middle ones solid, the far ones in short
+//! dashes and DIM. With colours: x red, y green, z blue, ghost dark gray, rotation axis
+//! magenta, pivot yellow, the object in the terminal's own foreground. Without colours
+//! (NO_COLOR) no foreground is set; the ghost is DIM, labels BOLD, and the axes carry
+//! their letters `x y z` at the tips.
 
 use glam::DVec3;
 use ratatui::style::{Color, Modifier, Style};
 
-use super::raster::{Layer, Pen};
+use super::raster::{Layer, Pen, Stroke};
 
 /// A world axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -50,14 +52,41 @@ impl Axis {
     }
 }
 
-/// A part of a scene, which decides its layer and style.
+/// Where an edge of the object lies in the object's own depth, seen from the camera.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Depth {
+    /// In the third nearest the camera.
+    Near,
+    /// In the middle third.
+    Middle,
+    /// In the third farthest from the camera.
+    Far,
+}
+
+impl Depth {
+    /// The depth band of a point at `depth` in an object spanning `nearest..=farthest`
+    /// (camera distances); an object without depth is all [`Depth::Middle`].
+    pub fn of(depth: f64, nearest: f64, farthest: f64) -> Depth {
+        let span = farthest - nearest;
+        if !(span > 1e-9 && depth.is_finite()) {
+            return Depth::Middle;
+        }
+        match (depth - nearest) / span {
+            t if t < 1.0 / 3.0 => Depth::Near,
+            t if t > 2.0 / 3.0 => Depth::Far,
+            _ => Depth::Middle,
+        }
+    }
+}
+
+/// A part of a scene, which decides its layer, stroke and style.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
     Axis(Axis),
     AxisLabel(Axis),
     Ghost,
     RotationAxis,
-    Object,
+    Object(Depth),
     Pivot,
 }
 
@@ -68,26 +97,45 @@ impl Part {
             Part::Axis(_) => Layer::Axes,
             Part::Ghost => Layer::Ghost,
             Part::RotationAxis => Layer::RotationAxis,
-            Part::Object => Layer::Object,
+            Part::Object(Depth::Far) => Layer::ObjectFar,
+            Part::Object(Depth::Middle) => Layer::Object,
+            Part::Object(Depth::Near) => Layer::ObjectNear,
             Part::AxisLabel(_) | Part::Pivot => Layer::Marker,
+        }
+    }
+
+    /// How this part's lines are inked.
+    pub fn stroke(self) -> Stroke {
+        match self {
+            Part::Ghost => Stroke::Dotted,
+            Part::RotationAxis => Stroke::LongDash,
+            Part::Object(Depth::Near) => Stroke::Thick,
+            Part::Object(Depth::Far) => Stroke::Dashed,
+            Part::Axis(_) | Part::AxisLabel(_) | Part::Object(Depth::Middle) | Part::Pivot => {
+                Stroke::Solid
+            }
         }
     }
 
     /// The pen for this part, with colours or (for NO_COLOR) with modifiers only.
     pub fn pen(self, colors: bool) -> Pen {
         let bold = Style::new().add_modifier(Modifier::BOLD);
+        let dim = Style::new().add_modifier(Modifier::DIM);
         let style = match (self, colors) {
             (Part::Axis(a), true) => Style::new().fg(a.color()),
             (Part::AxisLabel(a), true) => bold.fg(a.color()),
             (Part::Ghost, true) => Style::new().fg(Color::DarkGray),
-            (Part::Ghost, false) => Style::new().add_modifier(Modifier::DIM),
+            (Part::Ghost, false) | (Part::Object(Depth::Far), _) => dim,
             (Part::RotationAxis, true) => Style::new().fg(Color::Magenta),
             (Part::Pivot, true) => bold.fg(Color::Yellow),
-            (Part::Object | Part::AxisLabel(_) | Part::Pivot, _) => bold,
-            (Part::Axis(_) | Part::RotationAxis, false) => Style::new(),
+            (Part::Object(Depth::Near) | Part::AxisLabel(_) | Part::Pivot, _) => bold,
+            (Part::Axis(_) | Part::RotationAxis, false) | (Part::Object(Depth::Middle), _) => {
+                Style::new()
+            }
         };
         Pen {
             layer: self.layer(),
+            stroke: self.stroke(),
             style,
         }
     }
@@ -97,16 +145,27 @@ impl Part {
 mod tests {
     use super::*;
 
-    const PARTS: [Part; 8] = [
+    const PARTS: [Part; 10] = [
         Part::Axis(Axis::X),
         Part::Axis(Axis::Y),
         Part::Axis(Axis::Z),
         Part::AxisLabel(Axis::X),
         Part::Ghost,
         Part::RotationAxis,
-        Part::Object,
+        Part::Object(Depth::Near),
+        Part::Object(Depth::Middle),
+        Part::Object(Depth::Far),
         Part::Pivot,
     ];
+
+    #[test]
+    fn depth_bands_are_thirds_of_the_object_depth() {
+        assert_eq!(Depth::of(4.0, 4.0, 7.0), Depth::Near);
+        assert_eq!(Depth::of(5.5, 4.0, 7.0), Depth::Middle);
+        assert_eq!(Depth::of(7.0, 4.0, 7.0), Depth::Far);
+        assert_eq!(Depth::of(3.0, 3.0, 3.0), Depth::Middle);
+        assert_eq!(Depth::of(f64::NAN, 3.0, 4.0), Depth::Middle);
+    }
 
     #[test]
     fn without_colours_no_part_sets_a_colour() {
@@ -129,15 +188,20 @@ mod tests {
 
     #[test]
     fn the_object_outranks_the_ghost_which_outranks_the_axes() {
-        assert!(Part::Object.layer() > Part::RotationAxis.layer());
+        assert!(Part::Object(Depth::Near).layer() > Part::Object(Depth::Middle).layer());
+        assert!(Part::Object(Depth::Middle).layer() > Part::Object(Depth::Far).layer());
+        assert!(Part::Object(Depth::Far).layer() > Part::RotationAxis.layer());
         assert!(Part::RotationAxis.layer() > Part::Ghost.layer());
         assert!(Part::Ghost.layer() > Part::Axis(Axis::X).layer());
-        assert!(Part::Pivot.layer() > Part::Object.layer());
+        assert!(Part::Pivot.layer() > Part::Object(Depth::Near).layer());
         for colors in [true, false] {
             assert_ne!(
                 Part::Ghost.pen(colors).style,
-                Part::Object.pen(colors).style
+                Part::Object(Depth::Middle).pen(colors).style
             );
+            for depth in [Depth::Near, Depth::Middle, Depth::Far] {
+                assert_ne!(Part::Ghost.stroke(), Part::Object(depth).stroke());
+            }
         }
     }
 }

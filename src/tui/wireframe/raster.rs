@@ -5,6 +5,9 @@
 //!   the line on screen (corrected for [`CELL_ASPECT`]), `+` where two lines of the same
 //!   layer cross, `.` for dotted lines.
 //!
+//! A [`Stroke`] says how a line is inked along its length (solid, doubled, dashed,
+//! dotted), so that the parts of a scene differ in shape, not only in colour.
+//!
 //! Layering: every cell remembers the [`Pen`] of the most important [`Layer`] that inked
 //! it, and that pen's style is the cell's style. In Braille mode the dots of all layers are
 //! merged; in ASCII mode the character of the winning layer is kept. Glyphs (labels,
@@ -37,35 +40,56 @@ impl Mode {
 /// What a stroke belongs to, least important first: the most important layer wins a cell.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Layer {
-    /// The world axes: solid.
+    /// The world axes.
     Axes,
-    /// The untransformed model: dotted (`.` in ASCII).
+    /// The untransformed model.
     Ghost,
-    /// A rotation axis: dashed.
+    /// A rotation axis.
     RotationAxis,
-    /// The transformed model: solid.
+    /// The transformed model's edges in the far part of its depth.
+    ObjectFar,
+    /// The transformed model's edges in the middle of its depth.
     Object,
+    /// The transformed model's edges in the near part of its depth.
+    ObjectNear,
     /// Labels and markers: single glyphs on top of everything.
     Marker,
 }
 
-impl Layer {
-    /// Whether step `k` along a line of this layer is inked: ghosts are dotted in
-    /// Braille, rotation axes dashed in both modes, everything else solid.
+/// How a line is inked along its length.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    /// Every sample.
+    Solid,
+    /// Every sample, doubled beside the line in Braille (two dots thick); solid in ASCII.
+    Thick,
+    /// Short dashes: three samples on, two off in Braille; every other cell in ASCII.
+    Dashed,
+    /// Long dashes: five samples on, three off in Braille; three cells on, one off in ASCII.
+    LongDash,
+    /// Single dots, one sample in four in Braille; `.` in every cell in ASCII.
+    Dotted,
+}
+
+impl Stroke {
+    /// Whether step `k` along a line of this stroke is inked.
     fn keeps(self, k: u64, mode: Mode) -> bool {
         match (self, mode) {
-            (Layer::Ghost, Mode::Braille) => k.is_multiple_of(2),
-            (Layer::RotationAxis, Mode::Braille) => k % 6 < 4,
-            (Layer::RotationAxis, Mode::Ascii) => k % 3 < 2,
-            _ => true,
+            (Stroke::Solid | Stroke::Thick, _) | (Stroke::Dotted, Mode::Ascii) => true,
+            (Stroke::Dashed, Mode::Braille) => k % 5 < 3,
+            (Stroke::Dashed, Mode::Ascii) => k.is_multiple_of(2),
+            (Stroke::LongDash, Mode::Braille) => k % 8 < 5,
+            (Stroke::LongDash, Mode::Ascii) => k % 4 < 3,
+            (Stroke::Dotted, Mode::Braille) => k.is_multiple_of(4),
         }
     }
 }
 
-/// A layer and the style its cells get.
+/// A layer, the stroke its lines are drawn with and the style its cells get.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Pen {
     pub layer: Layer,
+    pub stroke: Stroke,
     pub style: Style,
 }
 
@@ -171,6 +195,12 @@ impl Canvas {
         Viewport::new(self.cols, self.rows, self.mode.samples_per_cell())
     }
 
+    /// The mapping that shows the rectangle `lo..hi` of the normalised plane as large as
+    /// this canvas allows (see [`Viewport::fit`]).
+    pub fn viewport_fitting(&self, lo: DVec2, hi: DVec2) -> Viewport {
+        Viewport::fit(self.cols, self.rows, self.mode.samples_per_cell(), lo, hi)
+    }
+
     /// The canvas size in samples `(width, height)`.
     pub fn samples(&self) -> (u32, u32) {
         let (sx, sy) = self.mode.samples_per_cell();
@@ -228,8 +258,8 @@ impl Canvas {
     pub fn line(&mut self, a: DVec2, b: DVec2, pen: Pen) -> Option<(DVec2, DVec2)> {
         let (w, h) = self.samples();
         let (p, q) = clip_box(a, b, f64::from(w), f64::from(h))?;
-        let ch = match pen.layer {
-            Layer::Ghost => '.',
+        let ch = match pen.stroke {
+            Stroke::Dotted => '.',
             _ => slope_char(b - a, self.mode),
         };
         let ((mut x, mut y), (x1, y1)) = (self.sample_of(p), self.sample_of(q));
@@ -237,9 +267,18 @@ impl Canvas {
         let (dx, dy) = ((x1 - x).abs(), -(y1 - y).abs());
         let (step_x, step_y) = ((x1 - x).signum(), (y1 - y).signum());
         let mut err = dx + dy;
+        // A doubled stroke inks the sample beside each one, across the line's main direction.
+        let beside = match (pen.stroke, self.mode) {
+            (Stroke::Thick, Mode::Braille) if dx >= -dy => Some((0, 1)),
+            (Stroke::Thick, Mode::Braille) => Some((1, 0)),
+            _ => None,
+        };
         for k in 0.. {
-            if pen.layer.keeps(k, self.mode) {
+            if pen.stroke.keeps(k, self.mode) {
                 self.plot(x, y, ch, pen);
+                if let Some((bx, by)) = beside {
+                    self.plot(x + bx, y + by, ch, pen);
+                }
             }
             if x == x1 && y == y1 {
                 break;
@@ -305,10 +344,10 @@ impl Canvas {
     }
 }
 
-/// The largest canvas, in cells (a square in Braille dots: 2 dots per column, 4 per row).
-/// A larger one shows no more detail, and on a big terminal every parameter keystroke or
+/// The largest canvas, in cells (a square in Braille dots: 2 dots per column, 4 per row),
+/// enough for the panel of a 200x60 terminal. A larger one shows no more detail, and on a big terminal every parameter keystroke or
 /// animation frame would rewrite more of it — bytes a slow SSH link has to carry.
-pub const MAX_CANVAS: (u16, u16) = (64, 32);
+pub const MAX_CANVAS: (u16, u16) = (128, 64);
 
 /// The part of `area` a canvas is drawn in: at most [`MAX_CANVAS`], centred.
 pub fn canvas_area(area: Rect) -> Rect {
@@ -327,8 +366,13 @@ mod tests {
     use ratatui::style::{Color, Modifier};
 
     fn pen(layer: Layer) -> Pen {
+        let stroke = match layer {
+            Layer::Ghost => Stroke::Dotted,
+            _ => Stroke::Solid,
+        };
         Pen {
             layer,
+            stroke,
             style: Style::new(),
         }
     }
@@ -400,12 +444,12 @@ mod tests {
     #[test]
     fn the_most_important_layer_wins_the_cell_whatever_the_order() {
         let object = Pen {
-            layer: Layer::Object,
             style: Style::new().fg(Color::Yellow),
+            ..pen(Layer::Object)
         };
         let ghost = Pen {
-            layer: Layer::Ghost,
             style: Style::new().add_modifier(Modifier::DIM),
+            ..pen(Layer::Ghost)
         };
         for mode in [Mode::Ascii, Mode::Braille] {
             let h = DVec2::new(0.0, 0.5);
@@ -453,14 +497,30 @@ mod tests {
         );
         // dots 1 and 5 (0x01 | 0x10), then 3 and 8 (0x04 | 0x80)
         assert_eq!(text(&c), ["\u{2811}\u{2884}"]);
-        // Ghost lines are dotted: every other sample.
-        let mut c = Canvas::new(2, 1, Mode::Braille);
+        // Dotted lines: one sample in four (dot 1 of the first and of the third cell).
+        let mut c = Canvas::new(3, 1, Mode::Braille);
         c.line(
             DVec2::new(0.0, 0.5),
-            DVec2::new(3.9, 0.5),
+            DVec2::new(5.9, 0.5),
             pen(Layer::Ghost),
         );
-        assert_eq!(text(&c), ["\u{2801}\u{2801}"]);
+        assert_eq!(text(&c), ["\u{2801} \u{2801}"]);
+        // A doubled stroke: the top row and the row below it (dots 1, 2, 4, 5).
+        let mut c = Canvas::new(1, 1, Mode::Braille);
+        let thick = Pen {
+            stroke: Stroke::Thick,
+            ..pen(Layer::ObjectNear)
+        };
+        c.line(DVec2::new(0.0, 0.5), DVec2::new(1.9, 0.5), thick);
+        assert_eq!(text(&c), ["\u{281B}"]);
+        // Short dashes: three samples on, two off.
+        let mut c = Canvas::new(4, 1, Mode::Braille);
+        let dashed = Pen {
+            stroke: Stroke::Dashed,
+            ..pen(Layer::ObjectFar)
+        };
+        c.line(DVec2::new(0.0, 0.5), DVec2::new(7.9, 0.5), dashed);
+        assert_eq!(text(&c), ["\u{2809}\u{2801}\u{2808}\u{2809}"]);
     }
 
     #[test]

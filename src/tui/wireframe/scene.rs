@@ -4,13 +4,16 @@
 //! and placed by `transform` (column vectors, `p' = M p` with `p = [x, y, z, 1]`, divided by
 //! `w` if the matrix is projective). The ghost is the model at its own transform (the
 //! identity unless the lesson places it).
+//!
+//! The picture is framed to fill its canvas (see [`Scene::frame`]), and the object's
+//! edges are drawn by their depth (see [`Depth`]), so its orientation reads without colour.
 
 use glam::{DMat4, DVec2, DVec3};
 
 use super::{
-    camera::OrbitCamera,
+    camera::{FOV, OrbitCamera, Viewport},
     model::Model,
-    palette::{Axis, Part},
+    palette::{Axis, Depth, Part},
     raster::{Canvas, Mode},
 };
 use crate::math::axis::unit;
@@ -19,6 +22,9 @@ use crate::math::axis::unit;
 pub const AXIS_LENGTH: f64 = 1.5;
 /// A rotation axis is drawn this far beyond each of its two points.
 pub const ROTATION_AXIS_OVERHANG: f64 = 3.0;
+/// The camera distance a scene is framed at (the lesson camera's starting distance):
+/// zooming in or out from there still makes the picture larger or smaller.
+pub const FRAME_DISTANCE: f64 = 4.0;
 
 /// The contents of a wireframe view.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,10 +74,71 @@ impl Scene {
         }
     }
 
-    /// Draws every part of the scene as `camera` sees it; the canvas's layers decide
-    /// which part shows where they overlap, whatever the order here.
+    /// The rectangle `(lo, hi)` of the normalised plane the picture is framed by, as the
+    /// camera turned as `camera` at [`FRAME_DISTANCE`] sees it: the origin, the axes, the
+    /// ghost, and the sphere about the origin through the object's farthest vertex — so
+    /// that turning the object about the origin, or a parameter that does, never moves
+    /// the frame, while a scaled or moved object stays in view. `None` if there is nothing.
+    pub fn frame(&self, camera: &OrbitCamera) -> Option<(DVec2, DVec2)> {
+        let framer = OrbitCamera::new(camera.yaw(), camera.pitch(), FRAME_DISTANCE);
+        let mut points: Vec<DVec3> = Vec::new();
+        if self.axes {
+            points.extend(Axis::ALL.map(|a| a.unit() * AXIS_LENGTH));
+        }
+        if self.ghost {
+            points.extend(
+                self.model
+                    .vertices
+                    .iter()
+                    .filter_map(|&v| apply(&self.ghost_transform, v)),
+            );
+        }
+        let radius = self
+            .model
+            .vertices
+            .iter()
+            .filter_map(|&v| apply(&self.transform, v))
+            .map(DVec3::length)
+            .fold(0.0, f64::max);
+        if points.is_empty() && radius == 0.0 {
+            return None;
+        }
+        let (mut lo, mut hi) = (DVec2::ZERO, DVec2::ZERO);
+        for uv in points.into_iter().filter_map(|p| framer.project(p)) {
+            (lo, hi) = (lo.min(uv), hi.max(uv));
+        }
+        // The sphere's outline: the tangent cone from the eye, at most a wide angle.
+        let d = FRAME_DISTANCE;
+        let r = radius.min(0.9 * d) / (d * d - radius.min(0.9 * d).powi(2)).sqrt()
+            + (radius - 0.9 * d).max(0.0) / d;
+        let r = r / (FOV / 2.0).tan();
+        lo = lo.min(DVec2::splat(-r));
+        hi = hi.max(DVec2::splat(r));
+        Some((lo, hi))
+    }
+
+    /// The mapping onto `canvas` that shows [`Scene::frame`] as large as it fits.
+    pub fn viewport(&self, camera: &OrbitCamera, canvas: &Canvas) -> Viewport {
+        self.frame(camera).map_or(canvas.viewport(), |(lo, hi)| {
+            canvas.viewport_fitting(lo, hi)
+        })
+    }
+
+    /// Draws every part of the scene as `camera` sees it, the normalised plane mapped as
+    /// the canvas's own [`Canvas::viewport`] does.
     pub fn draw(&self, camera: &OrbitCamera, canvas: &mut Canvas, colors: bool) {
-        let viewport = canvas.viewport();
+        self.draw_in(camera, canvas.viewport(), canvas, colors);
+    }
+
+    /// Draws every part of the scene as `camera` sees it through `viewport`; the canvas's
+    /// layers decide which part shows where they overlap, whatever the order here.
+    pub fn draw_in(
+        &self,
+        camera: &OrbitCamera,
+        viewport: Viewport,
+        canvas: &mut Canvas,
+        colors: bool,
+    ) {
         let (w, h) = canvas.samples();
         let segment = |canvas: &mut Canvas, a: DVec3, b: DVec3, part: Part| {
             let (p, q) = camera.project_segment(a, b)?;
@@ -107,9 +174,23 @@ impl Scene {
             );
             segment(canvas, a, b, Part::RotationAxis);
         }
+        // Depth along the camera's axis, and the span of the object's depths.
+        let view = camera.view();
+        let depth = |p: DVec3| -view.transform_point3(p).z;
+        let depths = self
+            .model
+            .vertices
+            .iter()
+            .filter_map(|&v| apply(&self.transform, v))
+            .map(depth)
+            .filter(|z| z.is_finite());
+        let (nearest, farthest) = depths.fold((f64::INFINITY, f64::NEG_INFINITY), |(n, f), z| {
+            (n.min(z), f.max(z))
+        });
         for (a, b) in self.model.segments() {
             if let (Some(a), Some(b)) = (apply(&self.transform, a), apply(&self.transform, b)) {
-                segment(canvas, a, b, Part::Object);
+                let band = Depth::of(depth((a + b) / 2.0), nearest, farthest);
+                segment(canvas, a, b, Part::Object(band));
             }
         }
         if let Some(uv) = self.pivot.and_then(|p| camera.project(p)) {

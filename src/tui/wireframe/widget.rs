@@ -26,7 +26,9 @@ impl Widget for &Wireframe<'_> {
             return;
         }
         let mut canvas = Canvas::new(area.width, area.height, self.mode);
-        self.scene.draw(self.camera, &mut canvas, self.colors);
+        let viewport = self.scene.viewport(self.camera, &canvas);
+        self.scene
+            .draw_in(self.camera, viewport, &mut canvas, self.colors);
         canvas.render(area, buf);
     }
 }
@@ -162,7 +164,8 @@ mod tests {
                 assert_eq!(text.matches(label).count(), 1, "{mode:?}: {text}");
             }
         }
-        // Seen from the front, x points right and y up from the centre.
+        // Seen from the front, x points right and y up from the origin (z points at the
+        // camera): the frame puts the origin at the bottom left, x along the bottom row.
         let buf = render(
             &scene,
             &OrbitCamera::new(0.0, 0.0, 5.0),
@@ -178,8 +181,8 @@ mod tests {
                 .unwrap()
         };
         let (x, y) = (find("x"), find("y"));
-        assert!(x % 40 > 20 && x / 40 == 10, "x at {x}");
-        assert!(y % 40 == 20 && y / 40 < 10, "y at {y}");
+        assert!(x % 40 > 30 && x / 40 >= 17, "x at {x}");
+        assert!(y % 40 < 10 && y / 40 < 10, "y at {y}");
     }
 
     #[test]
