@@ -76,9 +76,10 @@ impl Scene {
 
     /// The rectangle `(lo, hi)` of the normalised plane the picture is framed by, as the
     /// camera turned as `camera` at [`FRAME_DISTANCE`] sees it: the origin, the axes, the
-    /// ghost, and the sphere about the origin through the object's farthest vertex — so
-    /// that turning the object about the origin, or a parameter that does, never moves
-    /// the frame, while a scaled or moved object stays in view. `None` if there is nothing.
+    /// ghost, the object, and the sphere about the object's own origin through its
+    /// farthest vertex — so that turning the object about the origin, or a parameter that
+    /// does, barely moves the frame, while a scaled or moved object stays in view.
+    /// `None` if there is nothing.
     pub fn frame(&self, camera: &OrbitCamera) -> Option<(DVec2, DVec2)> {
         let framer = OrbitCamera::new(camera.yaw(), camera.pitch(), FRAME_DISTANCE);
         let mut points: Vec<DVec3> = Vec::new();
@@ -93,27 +94,35 @@ impl Scene {
                     .filter_map(|&v| apply(&self.ghost_transform, v)),
             );
         }
-        let radius = self
+        // The object: its vertices, and the sphere about its own origin through its
+        // farthest vertex, which turning it about that origin never changes.
+        let placed: Vec<DVec3> = self
             .model
             .vertices
             .iter()
             .filter_map(|&v| apply(&self.transform, v))
-            .map(DVec3::length)
-            .fold(0.0, f64::max);
-        if points.is_empty() && radius == 0.0 {
+            .collect();
+        let centre = apply(&self.transform, DVec3::ZERO).filter(|_| !placed.is_empty());
+        points.extend(&placed);
+        if points.is_empty() {
             return None;
         }
         let (mut lo, mut hi) = (DVec2::ZERO, DVec2::ZERO);
         for uv in points.into_iter().filter_map(|p| framer.project(p)) {
             (lo, hi) = (lo.min(uv), hi.max(uv));
         }
-        // The sphere's outline: the tangent cone from the eye, at most a wide angle.
-        let d = FRAME_DISTANCE;
-        let r = radius.min(0.9 * d) / (d * d - radius.min(0.9 * d).powi(2)).sqrt()
-            + (radius - 0.9 * d).max(0.0) / d;
-        let r = r / (FOV / 2.0).tan();
-        lo = lo.min(DVec2::splat(-r));
-        hi = hi.max(DVec2::splat(r));
+        if let Some(c) = centre {
+            let radius = placed.iter().map(|p| (*p - c).length()).fold(0.0, f64::max);
+            let depth = -framer.view().transform_point3(c).z;
+            // The sphere's outline, seen from the eye: only when the eye is outside it.
+            if let Some(uv) = framer.project(c)
+                && depth > 1.05 * radius
+            {
+                let r = radius / (depth * depth - radius * radius).sqrt() / (FOV / 2.0).tan();
+                lo = lo.min(uv - r);
+                hi = hi.max(uv + r);
+            }
+        }
         Some((lo, hi))
     }
 
