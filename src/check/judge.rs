@@ -9,7 +9,7 @@ use super::diagnose::ALL;
 use super::forbid::{forbidden_uses, not_graded};
 use super::options::{AnswerKind, JudgeOptions, MIN_POINTS, Tolerance};
 use super::precision::{Literal, propagated, typed_literals};
-use super::sample::{beside, describe_point, points};
+use super::sample::{beside, describe_point, describe_point_in, points};
 use super::verdict::{Status, Verdict};
 
 /// One evaluation point: its environment, the expected value and the typed one.
@@ -203,7 +203,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         };
         format!(
             "Your formula differs from the answer at {}: yours gives {} there{named}.",
-            describe_point(&at.env, &opts.vars),
+            describe_point_in(&at.env, &opts.vars, &opts.degrees),
             at.typed.inline()
         )
     } else if which.is_empty() {

@@ -59,6 +59,9 @@ pub struct JudgeOptions {
     /// Functions (canonical names) the answer may not use: an answer that does is not
     /// graded (see `forbid`).
     pub forbidden: Vec<String>,
+    /// Variables the student sees in degrees: a counterexample names them so (`θ = 10°`),
+    /// though they are radians inside.
+    pub degrees: Vec<String>,
 }
 
 /// Fewest random points a formula is compared at.

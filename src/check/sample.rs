@@ -127,14 +127,23 @@ pub fn beside(env: &Env, vars: &[VarSpec]) -> Option<Vec<Env>> {
 }
 
 pub fn describe_point(env: &Env, vars: &[VarSpec]) -> String {
+    describe_point_in(env, vars, &[])
+}
+
+/// [`describe_point`], with the scalars named in `degrees` written in degrees, rounded to
+/// a hundredth (`θ = -29.07°`): the unit the student turns them in.
+pub fn describe_point_in(env: &Env, vars: &[VarSpec], degrees: &[String]) -> String {
     vars.iter()
         .filter_map(|v| {
             env.get(&v.name).map(|x| {
-                format!(
-                    "{} = {}",
-                    crate::expr::print::display_name(&v.name),
-                    x.inline()
-                )
+                let shown = match x {
+                    Value::Scalar(r) if degrees.contains(&v.name) => {
+                        let d = (r.to_degrees() * 100.0).round() / 100.0;
+                        format!("{}°", crate::expr::value::fmt_num(d))
+                    }
+                    _ => x.inline(),
+                };
+                format!("{} = {shown}", crate::expr::print::display_name(&v.name))
             })
         })
         .collect::<Vec<_>>()

@@ -194,6 +194,12 @@ pub fn prepare(
             seed: JUDGE_SEED,
             feedback,
             forbidden: forbidden(lesson, step, ex),
+            degrees: lesson
+                .params
+                .iter()
+                .filter(|p| p.unit == crate::lesson::schema::Unit::Deg)
+                .map(|p| p.name.clone())
+                .collect(),
         },
     })
 }

@@ -173,16 +173,24 @@ impl Answer {
     /// Applies an edit and refreshes the interpretation. A `[` typed into an empty grid
     /// starts a whole matrix on one line instead (a cell holds a number, never a list).
     pub fn edit(&mut self, op: EditOp, glyphs: Glyphs) {
+        let before = self.snapshot();
         if op == EditOp::Insert('[') && self.grid_is_empty() {
             self.use_grid = false;
         }
         self.editor_mut().apply(op);
         self.refresh(glyphs);
+        self.forget_if_changed(&before);
     }
 
     /// Inserts pasted text. A whole matrix of the grid's shape pasted into the grid fills
     /// its cells; other text starting with `[` pasted into an empty grid goes on one line.
     pub fn paste(&mut self, text: &str, glyphs: Glyphs) {
+        let before = self.snapshot();
+        self.paste_text(text, glyphs);
+        self.forget_if_changed(&before);
+    }
+
+    fn paste_text(&mut self, text: &str, glyphs: Glyphs) {
         let empty = self.grid_is_empty();
         if let (Some(g), true) = (&mut self.grid, self.use_grid) {
             if g.fill_from(text) {
@@ -228,6 +236,40 @@ impl Answer {
             _ if self.line.value().trim().is_empty() => Err("type an answer first".into()),
             _ => Ok(self.line.value().to_string()),
         }
+    }
+
+    /// Everything typed, line and cells, to tell an edit that changed it from a move.
+    fn typed(&self) -> Vec<&str> {
+        let cells = self.grid.iter().flat_map(|g| g.cells.iter());
+        std::iter::once(&self.line)
+            .chain(cells)
+            .map(Editor::value)
+            .collect()
+    }
+
+    /// A "not graded" verdict was about the text as it was: once the text changes, the
+    /// new echo replaces it (a graded verdict stays, the record of the last try).
+    fn forget_if_changed(&mut self, before: &[String]) {
+        let invalid = self
+            .verdict
+            .as_ref()
+            .is_some_and(|v| v.status == crate::check::Status::Invalid);
+        if invalid && self.typed() != before {
+            self.verdict = None;
+        }
+    }
+
+    /// A copy of what is typed, for [`Answer::forget_if_changed`].
+    fn snapshot(&self) -> Vec<String> {
+        self.typed().into_iter().map(str::to_string).collect()
+    }
+
+    /// Puts an entry of the history on the line.
+    pub fn recall(&mut self, text: &str, glyphs: Glyphs) {
+        let before = self.snapshot();
+        self.line.set(text);
+        self.refresh(glyphs);
+        self.forget_if_changed(&before);
     }
 
     /// Recomputes the interpretation and the cells in error from what is typed.

@@ -7,8 +7,9 @@ use super::editor::Editor;
 use super::explorer::free::FreeView;
 use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
-use super::history::History;
+use super::history::{Answers, History};
 use super::live::{Live, compute, evaluate};
+use super::memory::Memory;
 use super::reach;
 use super::wireframe::{Mode, OrbitCamera};
 use crate::check::judge::shows_answer;
@@ -106,6 +107,17 @@ pub enum Focus {
     Answer,
 }
 
+/// What opening a step needs besides its course: the progress (the exercise's record),
+/// the student its data are drawn for, the glyphs the answer is echoed in, and what the
+/// session remembers of the screens left.
+#[derive(Clone, Copy)]
+pub struct Opening<'a> {
+    pub store: &'a Store,
+    pub student: Student<'a>,
+    pub glyphs: Glyphs,
+    pub memory: &'a Memory,
+}
+
 /// A lesson open at one step.
 #[derive(Debug, Clone)]
 pub struct LessonView {
@@ -182,10 +194,12 @@ pub struct App {
     pub notice: Option<Notice>,
     /// A warning from opening the progress file, shown on the map until a lesson opens.
     pub startup_warning: Option<String>,
-    /// Submitted answers.
-    pub answers: History,
+    /// Submitted answers, per exercise.
+    pub answers: Answers,
     /// Calculator lines.
     pub calculations: History,
+    /// The screens left this session, as they were left.
+    pub memory: Memory,
     /// The tutor should end.
     pub quit: bool,
     /// The next draw should clear the terminal and write the whole screen (Ctrl-L).
@@ -218,8 +232,9 @@ impl App {
             overlay: None,
             notice: None,
             startup_warning: warning.map(|w| w.to_string()),
-            answers: History::default(),
+            answers: Answers::default(),
             calculations: History::default(),
+            memory: Memory::default(),
             quit: false,
             full_redraw: false,
         }
@@ -297,19 +312,18 @@ impl App {
 }
 
 impl LessonView {
-    /// `course` open at `step` with the params at their starting values.
-    pub fn open(
-        course_index: usize,
-        course: &Course,
-        step: usize,
-        store: &Store,
-        student: Student<'_>,
-    ) -> Self {
+    /// `course` open at `step` with the params where this session left them, else at
+    /// their starting values.
+    pub fn open(course_index: usize, course: &Course, step: usize, at: Opening<'_>) -> Self {
         let step = step.min(course.lesson.steps.len().saturating_sub(1));
+        let values = at
+            .memory
+            .values(course)
+            .map_or_else(|| default_values(&course.lesson), <[f64]>::to_vec);
         let mut view = LessonView {
             course: course_index,
             step,
-            values: default_values(&course.lesson),
+            values,
             param: 0,
             focus: Focus::Params,
             camera: default_camera(),
@@ -329,18 +343,20 @@ impl LessonView {
             values_scroll: 0,
             prose_scroll: 0,
         };
-        view.enter_step(course, step, store, student);
+        view.enter_step(course, step, at);
         view
     }
 
-    /// Moves to `step`: recomputes what it shows and starts a fresh answer.
-    pub fn enter_step(
-        &mut self,
-        course: &Course,
-        step: usize,
-        store: &Store,
-        student: Student<'_>,
-    ) {
+    /// Moves to `step`: recomputes what it shows, takes its explorer as the session left
+    /// it (or a fresh one), and opens its answer with the last logged attempt and its
+    /// feedback (or empty).
+    pub fn enter_step(&mut self, course: &Course, step: usize, at: Opening<'_>) {
+        let Opening {
+            store,
+            student,
+            glyphs,
+            memory,
+        } = at;
         self.step = step;
         self.param = 0;
         self.focus = Focus::Params;
@@ -355,10 +371,20 @@ impl LessonView {
             .step_of(course)
             .map(|s| reach::widths(course, s, &points))
             .unwrap_or_default();
-        self.explorer = self
-            .step_of(course)
-            .and_then(|s| s.explorer.as_ref())
-            .map(|x| from_step::open(course, x, &self.values));
+        self.explorer =
+            self.step_of(course)
+                .and_then(|s| s.explorer.as_ref())
+                .map(|x| match memory.explorer(course, step) {
+                    Some(kept) => {
+                        let mut kept = kept.clone();
+                        kept.set_inputs(
+                            from_step::keys(course, x, &self.values),
+                            from_step::point(course, x, &self.values),
+                        );
+                        kept
+                    }
+                    None => from_step::open(course, x, &self.values),
+                });
         if self.explorer.is_some() {
             self.focus = Focus::Explorer;
         }
@@ -398,6 +424,24 @@ impl LessonView {
             _ => Vec::new(),
         };
         self.equal_to_answer = self.values_equal_to_answer(course);
+        let last = self.step_of(course).and_then(|s| {
+            let ex = s.exercise.as_ref()?;
+            let record = store.progress().exercise(&course.lesson.id, &ex.id)?;
+            Some((s, ex, record.log.last()?, record.variant))
+        });
+        if let (Some((s, ex, attempt, variant)), Some(answer)) = (last, &mut self.answer) {
+            super::resume::restore(
+                answer,
+                attempt,
+                variant,
+                course,
+                s,
+                ex,
+                &self.data,
+                &self.values,
+                glyphs,
+            );
+        }
         // An unsolved exercise opens with the answer box taking the keys, so that what a
         // student types is the answer, never a hint, a step or a turn.
         if unsolved {

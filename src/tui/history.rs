@@ -1,4 +1,10 @@
-//! The history of submitted lines, walked with ↑ and ↓ as in a shell.
+//! The history of submitted lines, walked with ↑ and ↓ as in a shell: one for the
+//! calculator, one per exercise for its answers (rebuilt from the progress file's attempt
+//! log, so a restart keeps it).
+
+use std::collections::HashMap;
+
+use crate::progress::Attempt;
 
 /// Entries kept at most.
 const LIMIT: usize = 200;
@@ -33,7 +39,14 @@ impl History {
             None if self.entries.is_empty() => return None,
             None => {
                 self.draft = current.to_string();
-                self.entries.len() - 1
+                // The line already shows the newest entry (an exercise opened again shows
+                // its last answer): ↑ goes straight to the one before.
+                let last = self.entries.len() - 1;
+                if self.entries[last] == current.trim() {
+                    last.saturating_sub(1)
+                } else {
+                    last
+                }
             }
             Some(p) => p.saturating_sub(1),
         };
@@ -54,9 +67,51 @@ impl History {
     }
 }
 
+/// Each exercise's answers, keyed by lesson and exercise id.
+#[derive(Debug, Clone, Default)]
+pub struct Answers {
+    by_exercise: HashMap<(String, String), History>,
+}
+
+impl Answers {
+    /// The history of `exercise` of `lesson`. The first time it is asked for in a session
+    /// it starts from the graded attempts `log` holds (oldest first); what is submitted
+    /// after that, graded or not, is added as it happens.
+    pub fn of(&mut self, lesson: &str, exercise: &str, log: &[Attempt]) -> &mut History {
+        self.by_exercise
+            .entry((lesson.to_string(), exercise.to_string()))
+            .or_insert_with(|| {
+                let mut h = History::default();
+                for a in log {
+                    h.push(&a.typed);
+                }
+                h
+            })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_exercise_starts_from_its_log() {
+        let log = |typed: &[&str]| -> Vec<Attempt> {
+            typed
+                .iter()
+                .map(|t| Attempt {
+                    typed: t.to_string(),
+                    ..Attempt::default()
+                })
+                .collect()
+        };
+        let mut a = Answers::default();
+        assert_eq!(a.of("l", "e", &log(&["1", "2"])).older(""), Some("2"));
+        // Once made, the history is the session's: the log is not read again.
+        a.of("l", "e", &[]).push("3");
+        assert_eq!(a.of("l", "e", &log(&["x"])).older(""), Some("3"));
+        assert_eq!(a.of("l", "other", &[]).older(""), None);
+    }
 
     #[test]
     fn walks_back_and_forth_and_restores_the_draft() {

@@ -683,6 +683,17 @@ pub fn action(ctx: Context, event: KeyEvent) -> Option<Action> {
     }
 }
 
+/// The first key that asks for `action` in `ctx`, as the help writes it (`t` in the
+/// lesson's commands, `Ctrl-T` while typing), so a message names the key that works there.
+pub fn key_for(ctx: Context, action: &Action, glyphs: Glyphs) -> Option<String> {
+    tables(ctx)
+        .into_iter()
+        .flat_map(|(_, t)| t.iter())
+        .find(|b| b.action == *action)
+        .and_then(|b| b.keys.first())
+        .map(|k| key_name(k, glyphs))
+}
+
 /// A key as the help writes it: `j`, `Ctrl-C`, `Shift-←` (`Shift-Left` in ASCII).
 pub fn key_name(k: &Key, glyphs: Glyphs) -> String {
     let uni = glyphs == Glyphs::Unicode;

@@ -34,6 +34,9 @@ pub struct Explorer {
     pub keys: Result<Vec<DQuat>, String>,
     /// What the methods give on the keys.
     pub tracks: Tracks,
+    /// The student asked for the formula (`m`): a small screen gives it room before the
+    /// step's text, which `{` `}` still scroll.
+    pub formula_asked: bool,
 }
 
 impl Explorer {
@@ -57,6 +60,7 @@ impl Explorer {
             camera: default_camera(),
             keys,
             tracks,
+            formula_asked: false,
         }
     }
 
@@ -94,6 +98,7 @@ impl Explorer {
                 self.resample();
             }
             Action::NextMethod => {
+                self.formula_asked = true;
                 let at = self.methods.iter().position(|m| *m == self.selected);
                 let next = at.map_or(0, |i| (i + 1) % self.methods.len().max(1));
                 if let Some(m) = self.methods.get(next) {

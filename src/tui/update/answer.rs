@@ -14,6 +14,10 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let Screen::Lesson(view) = &mut app.screen else {
         return;
     };
+    let ids = app.courses.get(view.course).and_then(|c| {
+        let ex = view.step_of(c)?.exercise.as_ref()?;
+        Some((c.lesson.id.clone(), ex.id.clone()))
+    });
     let Some(answer) = &mut view.answer else {
         view.focus = crate::tui::app::Focus::Params;
         return;
@@ -23,15 +27,23 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::Edit(op) => answer.edit(op, glyphs),
         Action::Paste(text) => answer.paste(&text, glyphs),
         Action::History(by) if !answer.use_grid => {
+            let Some((lesson, exercise)) = ids else {
+                return;
+            };
+            let log = app
+                .store
+                .progress()
+                .exercise(&lesson, &exercise)
+                .map_or(&[][..], |r| &r.log[..]);
+            let history = app.answers.of(&lesson, &exercise, log);
             let current = answer.line.value().to_string();
             let entry = if by < 0 {
-                app.answers.older(&current)
+                history.older(&current)
             } else {
-                app.answers.newer()
+                history.newer()
             };
             if let Some(text) = entry.map(str::to_string) {
-                answer.line.set(&text);
-                answer.refresh(glyphs);
+                answer.recall(&text, glyphs);
             }
         }
         Action::Cell(by) => {
@@ -86,7 +98,11 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             return;
         }
     };
-    answers.push(&text);
+    let log = store
+        .progress()
+        .exercise(&course.lesson.id, &ex.id)
+        .map_or(&[][..], |r| &r.log[..]);
+    answers.of(&course.lesson.id, &ex.id, log).push(&text);
     let env = param_env(&course.lesson.params, &view.values);
     let judged = match &course.defs {
         Ok(defs) => prepare(
@@ -184,11 +200,13 @@ pub(super) fn reveal(app: &mut App, fx: &mut Vec<Effect>) {
     if attempts < needed && !solved {
         let left = needed - attempts;
         let tries = if left == 1 { "try" } else { "tries" };
+        let ctx = crate::tui::keys::context(app);
+        let hint = crate::tui::keys::key_for(ctx, &Action::Hint, app.config.glyphs)
+            .map(|k| format!(" ({k} gives a hint)"))
+            .unwrap_or_default();
         tell(
             app,
-            format!(
-                "The solution shows after {needed} graded tries; {left} more {tries} first (t gives a hint)."
-            ),
+            format!("Solution after {needed} graded tries: {left} more {tries} first{hint}."),
         );
         return;
     }

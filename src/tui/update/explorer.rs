@@ -41,7 +41,12 @@ pub(super) fn update(app: &mut App, action: Action) {
         return;
     }
     match action {
-        Action::Back => app.screen = Screen::Map,
+        Action::Back => {
+            let left = std::mem::replace(&mut app.screen, Screen::Map);
+            if let Screen::Explorer(free) = left {
+                app.memory.free = Some(free);
+            }
+        }
         Action::Focus(_) => {
             free.focus = match free.focus {
                 FreeFocus::Keys => FreeFocus::Clock,

@@ -2,7 +2,7 @@
 
 use super::{answer, moved, tell, warn};
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, Focus, Screen, param_text};
+use crate::tui::app::{App, Focus, Opening, Screen, param_text};
 
 /// Camera turn per key, in radians.
 const ORBIT_STEP: f64 = 15.0 * std::f64::consts::PI / 180.0;
@@ -30,6 +30,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     };
     match action {
         Action::Back => {
+            app.memory.keep(course, view);
             app.map.selected = view.course;
             app.map.step = view.step;
             app.screen = Screen::Map;
@@ -127,11 +128,16 @@ fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
     let (lesson, exercise, step) = (course.lesson.id.clone(), ex.id.clone(), view.step);
     app.store.new_variant(&lesson, &exercise, now);
     fx.push(Effect::Save);
-    let student = crate::lesson::exercise::Student {
-        id: &app.config.student,
-        secret: &app.config.secret,
+    let at = Opening {
+        store: &app.store,
+        student: crate::lesson::exercise::Student {
+            id: &app.config.student,
+            secret: &app.config.secret,
+        },
+        glyphs: app.config.glyphs,
+        memory: &app.memory,
     };
-    view.enter_step(course, step, &app.store, student);
+    view.enter_step(course, step, at);
     view.focus = Focus::Answer;
     // The new numbers are practice: their answer hides again until they are solved.
     if let Some(a) = &mut view.answer {
@@ -241,6 +247,7 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
                 .get(view.course + 1)
                 .map(|c| c.title(&app.config.lang).to_string());
             let (course_index, step_index) = (view.course, view.step);
+            app.memory.keep(course, view);
             app.screen = Screen::Map;
             app.map.in_steps = false;
             let said = match next {
@@ -263,11 +270,17 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
         return;
     }
     let target = moved(view.step, by, steps);
-    let student = crate::lesson::exercise::Student {
-        id: &app.config.student,
-        secret: &app.config.secret,
+    app.memory.keep(course, view);
+    let at = Opening {
+        store: &app.store,
+        student: crate::lesson::exercise::Student {
+            id: &app.config.student,
+            secret: &app.config.secret,
+        },
+        glyphs: app.config.glyphs,
+        memory: &app.memory,
     };
-    view.enter_step(course, target, &app.store, student);
+    view.enter_step(course, target, at);
     app.store
         .set_position(&id, u32::try_from(target).unwrap_or(0), now);
     fx.push(Effect::Save);

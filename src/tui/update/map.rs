@@ -3,7 +3,7 @@
 use super::{moved, tell};
 use crate::lesson::exercise::Student;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, LessonView, Screen};
+use crate::tui::app::{App, LessonView, Opening, Screen};
 use crate::tui::prereqs;
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
@@ -42,7 +42,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::AskReset if count > 0 => app.map.confirm_reset = true,
         Action::FreeExplorer => {
             app.startup_warning = None;
-            app.screen = Screen::Explorer(Box::default());
+            app.screen = Screen::Explorer(app.memory.free.take().unwrap_or_default());
         }
         Action::ConfirmReset(yes) => {
             app.map.confirm_reset = false;
@@ -92,11 +92,25 @@ pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect
         );
         return;
     }
-    let student = Student {
-        id: &app.config.student,
-        secret: &app.config.secret,
+    // The lesson on screen now (an `<open>` from inside one) is left as it is.
+    if let Screen::Lesson(v) = &app.screen
+        && let Some(c) = app.courses.get(v.course)
+    {
+        app.memory.keep(c, v);
+    }
+    let Some(course) = app.courses.get(index) else {
+        return;
     };
-    let view = LessonView::open(index, course, step, &app.store, student);
+    let at = Opening {
+        store: &app.store,
+        student: Student {
+            id: &app.config.student,
+            secret: &app.config.secret,
+        },
+        glyphs: app.config.glyphs,
+        memory: &app.memory,
+    };
+    let view = LessonView::open(index, course, step, at);
     let id = course.lesson.id.clone();
     let now = app.now();
     app.store

@@ -16,6 +16,11 @@ use crate::tui::wireframe::Mode;
 
 /// Rows below which the plot is left out (the wireframe keeps them).
 const MIN_ROWS_FOR_PLOT: u16 = 12;
+/// Rows the plot takes when the panel allows: its legend, six or seven rows of lines (enough for
+/// SLERP's staircase over three segments to show three steps), the axis and its labels.
+const PLOT_ROWS: u16 = 10;
+/// Rows the wireframe keeps above the plot.
+const MIN_SCENE_ROWS: u16 = 7;
 
 /// The legend: each method's glyph and name in its style, and LERP's |q|.
 fn legend(x: &Explorer, theme: &Theme) -> Vec<Span<'static>> {
@@ -66,7 +71,9 @@ pub fn render(
     let focused = focus != PanelFocus::None;
     let inner = heading(buf, area, "Explorer", note, focused, theme);
     let (scene_area, plot_area) = if inner.height >= MIN_ROWS_FOR_PLOT {
-        let plot = (inner.height * 2 / 5).max(5);
+        let plot = (inner.height * 2 / 5)
+            .max(PLOT_ROWS.min(inner.height - MIN_SCENE_ROWS))
+            .max(5);
         let scene = Rect {
             height: inner.height - plot,
             ..inner

@@ -129,9 +129,15 @@ pub fn render(
     let prose_need = u16::try_from(prose_lines.len() + 1).unwrap_or(u16::MAX);
     let values_full = match &view.explorer {
         // The explorer's formula lines only where the prose still fits whole.
+        // Once asked for (m), the formula takes the rows the prose can spare down to three.
         Some(x) => {
             let (least, all) = readout::height(x, theme, left.width);
-            rest.saturating_sub(prose_need).clamp(least, all)
+            let prose_least = if x.formula_asked {
+                prose_need.min(3)
+            } else {
+                prose_need
+            };
+            rest.saturating_sub(prose_least).clamp(least, all)
         }
         None => values::height(view, theme),
     };

@@ -65,6 +65,7 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
         Context::Answer => &[
             ("Enter", "submit"),
             ("Ctrl-T", "hint"),
+            ("Tab", "panel"),
             ("PgUp/Dn", "step"),
             ("Esc", "commands"),
             ("F1", "help"),
@@ -112,9 +113,12 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
             if let Some(mode) = mode(ctx) {
                 spans.push(Span::styled(format!("{mode} "), theme.heading()));
             }
-            for (k, what) in hints(ctx) {
+            for (i, (k, what)) in hints(ctx).iter().enumerate() {
+                if i > 0 {
+                    spans.push(Span::raw("  "));
+                }
                 spans.push(Span::styled(theme.key_name(k).into_owned(), theme.key()));
-                spans.push(Span::styled(format!(" {what}  "), theme.dim()));
+                spans.push(Span::styled(format!(" {what}"), theme.dim()));
             }
             Line::from(spans)
         }

@@ -1,0 +1,49 @@
+//! What the session remembers of the screens a student leaves, so that coming back finds
+//! them as they were: each explorer step's explorer (s, playing, method, shortest path,
+//! camera), each lesson's parameter values (an explorer's keys come from them), and the
+//! free explorer. Kept in memory only: a new session starts afresh.
+
+use std::collections::HashMap;
+
+use super::app::LessonView;
+use super::course::Course;
+use super::explorer::Explorer;
+use super::explorer::free::FreeView;
+
+/// The screens left this session.
+#[derive(Debug, Clone, Default)]
+pub struct Memory {
+    /// By lesson id and step id.
+    explorers: HashMap<(String, String), Explorer>,
+    /// By lesson id: every param's value as shown.
+    values: HashMap<String, Vec<f64>>,
+    /// The free explorer, as left.
+    pub free: Option<Box<FreeView>>,
+}
+
+impl Memory {
+    /// Remembers `view` (a step of `course`) as it is now.
+    pub fn keep(&mut self, course: &Course, view: &LessonView) {
+        let lesson = course.lesson.id.clone();
+        if let (Some(x), Some(step)) = (&view.explorer, view.step_of(course)) {
+            self.explorers
+                .insert((lesson.clone(), step.id.clone()), x.clone());
+        }
+        self.values.insert(lesson, view.values.clone());
+    }
+
+    /// The explorer of step `step` of `course` as it was left, if it was.
+    pub fn explorer(&self, course: &Course, step: usize) -> Option<&Explorer> {
+        let step = course.lesson.steps.get(step)?;
+        self.explorers
+            .get(&(course.lesson.id.clone(), step.id.clone()))
+    }
+
+    /// The parameter values `course` was left with, if it was (and they still fit it).
+    pub fn values(&self, course: &Course) -> Option<&[f64]> {
+        self.values
+            .get(&course.lesson.id)
+            .filter(|v| v.len() == course.lesson.params.len())
+            .map(Vec::as_slice)
+    }
+}

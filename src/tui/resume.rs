@@ -1,0 +1,65 @@
+//! An exercise opened again shows its last graded answer and the feedback it got: the
+//! progress file logs what was typed and the verdict, and the feedback's sentences are
+//! judged again from the text, once, when the step opens (never on a frame).
+
+use super::answer::Answer;
+use super::course::Course;
+use super::formula::Glyphs;
+use crate::check::{Status, Verdict};
+use crate::lesson::context::param_env;
+use crate::lesson::exercise::prepare;
+use crate::lesson::given::Instance;
+use crate::lesson::schema::{Exercise, Step};
+use crate::progress::Attempt;
+
+/// The note under a verdict restored from the log.
+pub const NOTE: &str = "Your last answer, from before (↑ shows the earlier ones).";
+
+/// Puts `last` (the exercise's latest logged attempt) back on the answer's line with its
+/// verdict, judged again on `data` at `values`. Another variant's attempt is not this
+/// exercise's any more and is left out; where judging again gives another verdict than
+/// the logged one (the sliders moved, the lesson changed), the logged verdict is shown.
+#[allow(clippy::too_many_arguments)]
+pub fn restore(
+    answer: &mut Answer,
+    last: &Attempt,
+    variant: u32,
+    course: &Course,
+    step: &Step,
+    ex: &Exercise,
+    data: &Instance,
+    values: &[f64],
+    glyphs: Glyphs,
+) {
+    if last.variant != variant || last.typed.trim().is_empty() {
+        return;
+    }
+    let logged = match last.verdict.as_str() {
+        "correct" => Status::Correct,
+        "incorrect" => Status::Incorrect,
+        _ => return,
+    };
+    let judged = course.defs.as_ref().ok().and_then(|defs| {
+        let env = param_env(&course.lesson.params, values);
+        let data = data.with_params(&course.lesson.params, values);
+        prepare(&course.lesson, step, defs, ex, &env, &data, "en")
+            .and_then(|p| p.judge(&last.typed))
+            .ok()
+    });
+    let mut verdict = match judged {
+        Some(v) if v.status == logged => v,
+        _ => Verdict::new(
+            logged,
+            None,
+            match logged {
+                Status::Correct => "Correct.",
+                _ => "Not right.",
+            },
+        ),
+    };
+    verdict.notes.push(NOTE.to_string());
+    answer.use_grid = false;
+    answer.line.set(&last.typed);
+    answer.refresh(glyphs);
+    answer.verdict = Some(verdict);
+}
