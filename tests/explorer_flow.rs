@@ -210,3 +210,16 @@ fn a_counterexample_is_given_in_degrees() {
     let value = at.split(':').next().unwrap_or_default();
     assert!(value.ends_with('°'), "{screen}");
 }
+
+#[test]
+fn a_matrix_built_from_drawn_data_opens_a_grid_and_the_text_keeps_lines() {
+    let (_d, app) = at("<open translation/t-matrix>");
+    assert_eq!(context(&app), Context::Grid);
+    let screen = common::screen(&app, 80, 24);
+    let text = screen
+        .lines()
+        .skip(1)
+        .take_while(|l| !l.contains("} shows more text"))
+        .count();
+    assert!(text >= 2, "{screen}");
+}

@@ -8,7 +8,7 @@ use super::explorer::free::FreeView;
 use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
 use super::history::{Answers, History};
-use super::live::{Live, compute, evaluate};
+use super::live::{Live, compute};
 use super::memory::Memory;
 use super::reach;
 use super::wireframe::{Mode, OrbitCamera};
@@ -394,7 +394,8 @@ impl LessonView {
             .step_of(course)
             .and_then(|s| s.exercise.as_ref())
             .map(|ex| {
-                let mut answer = Answer::new(grid_shape(course, ex, &self.values));
+                // The grid's shape is read once the data are drawn (below).
+                let mut answer = Answer::new(None);
                 let record = store.progress().exercise(&course.lesson.id, &ex.id);
                 let hints = record.map_or(0, |r| r.hints as usize);
                 answer.hints_shown = hints.min(ex.hints.len());
@@ -419,6 +420,16 @@ impl LessonView {
             Ok(d) => (d, None),
             Err(e) => (Instance::default(), Some(e)),
         };
+        let exercise = course
+            .lesson
+            .steps
+            .get(self.step)
+            .and_then(|s| s.exercise.as_ref());
+        if let (Some(answer), Some(ex)) = (&mut self.answer, exercise) {
+            let shape = grid_shape(course, ex, &self.values, &self.data);
+            answer.grid = shape.map(|(r, c)| super::answer::Grid::new(r, c));
+            answer.use_grid = shape.is_some();
+        }
         self.answer_shows = match (&course.defs, self.step_of(course)) {
             (Ok(defs), Some(s)) => answer_shows(&course.lesson, defs, s),
             _ => Vec::new(),
@@ -557,9 +568,21 @@ pub fn default_camera() -> OrbitCamera {
     OrbitCamera::new(30f64.to_radians(), 20f64.to_radians(), 4.0)
 }
 
-/// The grid shape of an exercise's expected answer at `values`: 4x4 or 3x3 for a matrix.
-fn grid_shape(course: &Course, ex: &Exercise, values: &[f64]) -> Option<(usize, usize)> {
-    match evaluate(course, &ex.answer, values) {
+/// The grid shape of an exercise's expected answer at `values` and the student's drawn
+/// `data` (an answer may be built from them): 4x4 or 3x3 for a matrix.
+fn grid_shape(
+    course: &Course,
+    ex: &Exercise,
+    values: &[f64],
+    data: &Instance,
+) -> Option<(usize, usize)> {
+    let defs = course.defs.as_ref().ok()?;
+    let e = defs.formula(&ex.answer).ok()?;
+    let env = data.env(&crate::lesson::context::param_env(
+        &course.lesson.params,
+        values,
+    ));
+    match crate::expr::eval(&e, &env) {
         Ok(Value::Mat4(_)) => Some((4, 4)),
         Ok(Value::Mat3(_)) => Some((3, 3)),
         _ => None,
