@@ -223,3 +223,23 @@ fn a_matrix_built_from_drawn_data_opens_a_grid_and_the_text_keeps_lines() {
         .count();
     assert!(text >= 2, "{screen}");
 }
+
+#[test]
+fn a_reset_lesson_opens_as_new() {
+    let (_d, mut app) = at(
+        "<open slerp/explore> Esc Right m BackTab Right Esc <open slerp/short-speed> \"1\" Enter Esc Esc",
+    );
+    let slerp = app
+        .courses
+        .iter()
+        .position(|c| c.lesson.id == "slerp")
+        .expect("the SLERP lesson");
+    app.map.selected = slerp;
+    common::keys(&mut app, "r y <open slerp/explore>");
+    let screen = readout(&app);
+    assert!(screen.contains("s 0.000"), "{screen}");
+    assert!(screen.contains("key 1: angle about z =    0°"), "{screen}");
+    common::keys(&mut app, "<open slerp/short-speed> Up");
+    let screen = readout(&app);
+    assert!(!screen.contains("› 1") && !screen.contains("✗"), "{screen}");
+}

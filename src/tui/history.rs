@@ -74,6 +74,11 @@ pub struct Answers {
 }
 
 impl Answers {
+    /// Forgets the answers to `lesson`'s exercises (its progress was reset).
+    pub fn forget(&mut self, lesson: &str) {
+        self.by_exercise.retain(|(l, _), _| l != lesson);
+    }
+
     /// The history of `exercise` of `lesson`. The first time it is asked for in a session
     /// it starts from the graded attempts `log` holds (oldest first); what is submitted
     /// after that, graded or not, is added as it happens.

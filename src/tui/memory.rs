@@ -32,6 +32,12 @@ impl Memory {
         self.values.insert(lesson, view.values.clone());
     }
 
+    /// Forgets lesson `lesson` (its progress was reset): it opens as new.
+    pub fn forget(&mut self, lesson: &str) {
+        self.explorers.retain(|(l, _), _| l != lesson);
+        self.values.remove(lesson);
+    }
+
     /// The explorer of step `step` of `course` as it was left, if it was.
     pub fn explorer(&self, course: &Course, step: usize) -> Option<&Explorer> {
         let step = course.lesson.steps.get(step)?;

@@ -50,6 +50,8 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
                 let id = c.lesson.id.clone();
                 let title = c.title(&app.config.lang).to_string();
                 app.store.reset_lesson(&id);
+                app.memory.forget(&id);
+                app.answers.forget(&id);
                 app.map.step = 0;
                 fx.push(Effect::Save);
                 tell(app, format!("The progress of “{title}” was reset."));
