@@ -138,6 +138,9 @@ impl Drop for Server {
 #[derive(Default)]
 struct Measured {
     latencies: Vec<Duration>,
+    /// Screen updates the explorer clients received while typing (about 30 a second each
+    /// while playing).
+    frames: usize,
 }
 
 /// One client: connect, open the tutor, then type (or play the explorer) until `stop`,
@@ -186,6 +189,7 @@ async fn client(
     let mut last_data = Instant::now();
     let mut down = true;
     let mut latencies = Vec::new();
+    let mut frames = 0;
     loop {
         tokio::select! {
             _ = ticks.tick() => {
@@ -208,6 +212,7 @@ async fn client(
             msg = channel.wait() => match msg {
                 Some(ChannelMsg::Data { .. }) => {
                     last_data = Instant::now();
+                    frames += usize::from(explorer);
                     if let Some(t0) = sent.take() {
                         latencies.push(t0.elapsed());
                     }
@@ -225,7 +230,11 @@ async fn client(
         while channel.wait().await.is_some() {}
     })
     .await;
-    out.lock().unwrap().latencies.extend(latencies);
+    {
+        let mut out = out.lock().unwrap();
+        out.latencies.extend(latencies);
+        out.frames += frames;
+    }
     let _ = handle
         .disconnect(russh::Disconnect::ByApplication, "", "en")
         .await;
@@ -284,14 +293,19 @@ fn run(n: usize) {
         }
         (before, after)
     });
-    let mut latencies = std::mem::take(&mut out.lock().unwrap().latencies);
+    let (mut latencies, frames) = {
+        let mut out = out.lock().unwrap();
+        (std::mem::take(&mut out.latencies), out.frames)
+    };
     latencies.sort();
     println!(
-        "N = {n:3}: keystroke to screen p50 {:6.2} ms, p99 {:6.2} ms ({} keys); server RSS \
-         {:.0} MB at most; server CPU over {} idle seconds: {} ticks",
+        "N = {n:3}: keystroke to screen p50 {:6.2} ms, p99 {:6.2} ms ({} keys; explorers drew \
+         {:.0} frames/s each); server RSS {:.0} MB at most; server CPU over {} idle seconds: \
+         {} ticks",
         percentile(&latencies, 0.5).as_secs_f64() * 1e3,
         percentile(&latencies, 0.99).as_secs_f64() * 1e3,
         latencies.len(),
+        frames as f64 / (EXPLORERS.min(n) as f64 * PHASE.as_secs_f64()),
         rss_max as f64 / 1024.0,
         PHASE.as_secs(),
         idle_after - idle_before

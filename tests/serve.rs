@@ -793,3 +793,22 @@ fn openssh_reaches_the_tutor_too() {
             .contains("[lessons.rotation-z]")
     );
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn failed_sign_ins_make_the_address_wait() {
+    let lab = Lab::start(&[("kim", 1)], &["--max-failed-auths", "2"]);
+    for _ in 0..2 {
+        let (handle, ok) = connect(lab.addr(), "kim", 9).await;
+        assert!(!ok);
+        drop(handle);
+    }
+    assert!(
+        lab.wait_log("connection end: (not signed in)", 2),
+        "{}",
+        lab.log()
+    );
+    // Even the right key now waits: the address is refused before SSH starts.
+    let stream = TcpStream::connect(lab.addr()).await.unwrap();
+    assert!(connect_over(stream, "kim", 1).await.is_err());
+    assert!(lab.wait_log("too many failed sign-ins", 1), "{}", lab.log());
+}
