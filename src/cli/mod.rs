@@ -183,7 +183,7 @@ pub enum Command {
         student: StudentArgs,
     },
     /// Serve the tutor over SSH to a lab: students connect with `ssh -p 2222 HOST` (see
-    /// README, "Running a lab"). Stops, saving every session, on SIGTERM or SIGINT.
+    /// README, "Running a lab"). Stops, saving every session, on SIGTERM, SIGINT or SIGHUP.
     Serve(serve::ServeArgs),
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {

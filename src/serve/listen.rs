@@ -1,6 +1,7 @@
 //! The listener: accepts connections (within the per-address limits), runs each through
-//! russh with a sign-in timeout, and on SIGTERM or SIGINT tells every session the server
-//! is stopping, waits for them to save, and returns.
+//! russh with a sign-in timeout, and on SIGTERM, SIGINT or SIGHUP (the instructor's
+//! terminal closed) tells every session the server is stopping, waits for them to save,
+//! and returns.
 
 use std::net::SocketAddr;
 use std::sync::Arc;
@@ -19,7 +20,7 @@ use super::shared::Shared;
 /// How long the sessions have to save and say goodbye when the server stops.
 const STOP_WAIT: Duration = Duration::from_secs(15);
 
-/// Serves on `listener` until SIGTERM or SIGINT; then every session is stopped.
+/// Serves on `listener` until SIGTERM, SIGINT or SIGHUP; then every session is stopped.
 pub async fn serve(
     listener: TcpListener,
     config: Arc<Config>,
@@ -27,6 +28,7 @@ pub async fn serve(
 ) -> Result<(), String> {
     let mut term = signal(SignalKind::terminate()).map_err(|e| e.to_string())?;
     let mut int = signal(SignalKind::interrupt()).map_err(|e| e.to_string())?;
+    let mut hup = signal(SignalKind::hangup()).map_err(|e| e.to_string())?;
     let why = loop {
         tokio::select! {
             accepted = listener.accept() => match accepted {
@@ -35,6 +37,7 @@ pub async fn serve(
             },
             _ = term.recv() => break "SIGTERM",
             _ = int.recv() => break "SIGINT",
+            _ = hup.recv() => break "SIGHUP",
         }
     };
     drop(listener);

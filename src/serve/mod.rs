@@ -56,8 +56,8 @@ pub fn default_data() -> Option<PathBuf> {
     dirs::data_dir().map(|d| d.join("gimbal").join("lab"))
 }
 
-/// Runs the server until SIGTERM or SIGINT; the process's exit code (0 after a stop in
-/// which every session saved, 1 when the server could not start).
+/// Runs the server until SIGTERM, SIGINT or SIGHUP; the process's exit code (0 after such
+/// a stop, every session told and given time to save; 1 when the server could not start).
 pub fn run(options: Options) -> u8 {
     std::panic::set_hook(Box::new(|info| {
         let thread = std::thread::current();

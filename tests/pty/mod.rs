@@ -184,6 +184,7 @@ impl Pty {
         let end = Instant::now() + limit;
         while Instant::now() < end {
             if let Some(status) = self.child.try_wait().expect("the child's status") {
+                self.settle();
                 return Some(status);
             }
             thread::sleep(Duration::from_millis(20));
@@ -191,6 +192,22 @@ impl Pty {
         let _ = self.child.kill();
         let _ = self.child.wait();
         None
+    }
+
+    /// Lets the master's thread take what the child wrote before it exited: waits until
+    /// the output has not grown for 100 ms (at most a second), so that a loaded machine
+    /// does not cut the last line off.
+    fn settle(&self) {
+        let end = Instant::now() + Duration::from_secs(1);
+        let mut seen = self.output().len();
+        while Instant::now() < end {
+            thread::sleep(Duration::from_millis(100));
+            let now = self.output().len();
+            if now == seen {
+                return;
+            }
+            seen = now;
+        }
     }
 
     pub fn stderr(&self) -> String {
