@@ -3,14 +3,15 @@
 //! active time and when the student was last seen; per exercise, how many solved it, the
 //! median tries to solve, and the most common mistakes — by the checker's diagnosis and by
 //! the lesson's feedback rule — which is what tells an instructor the class's misconceptions.
-//! Pure: the files are read (never changed) by the caller.
+//! Pure, except [`gather`], which reads the files (and never changes them).
 
 use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
 use crate::progress::{
-    ExerciseRecord, LessonOutline, LessonStatus, Progress, Timestamp, summarize,
+    ExerciseRecord, LessonOutline, LessonStatus, Progress, Timestamp, read, summarize,
 };
 
 /// Gaps between a student's events longer than this are not counted as active time.
@@ -215,6 +216,50 @@ pub fn report(
         exercises,
         unreadable,
     }
+}
+
+/// The progress files of `paths` (each file as it is, each folder's `*.toml` files,
+/// sorted), read: each with its student's name for the report (the file's stem) and its
+/// progress, or why it could not be read.
+pub fn gather(paths: &[PathBuf]) -> Vec<(String, Result<Progress, String>)> {
+    let mut files = Vec::new();
+    for p in paths {
+        match std::fs::read_dir(p) {
+            Ok(entries) => {
+                let mut found: Vec<PathBuf> = entries
+                    .filter_map(Result::ok)
+                    .map(|e| e.path())
+                    .filter(|f| f.extension().is_some_and(|x| x == "toml"))
+                    .collect();
+                found.sort();
+                files.extend(found);
+            }
+            Err(_) => files.push(p.clone()),
+        }
+    }
+    files
+        .iter()
+        .map(|p| (name(p), read(p).map_err(|e| e.to_string())))
+        .collect()
+}
+
+/// A progress file's student name for the report: its stem.
+fn name(p: &Path) -> String {
+    p.file_stem().map_or_else(
+        || p.display().to_string(),
+        |s| s.to_string_lossy().into_owned(),
+    )
+}
+
+/// One row per student and lesson, RFC 4180 quoting (the `csv` crate). (`--bom` puts a
+/// UTF-8 byte-order mark before it, for spreadsheets that need one to read Korean names.)
+pub fn csv(r: &Report) -> Result<String, csv::Error> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    for row in &r.students {
+        w.serialize(row)?;
+    }
+    let bytes = w.into_inner().map_err(|e| e.into_error())?;
+    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
 #[cfg(test)]

@@ -583,8 +583,34 @@ async fn exec_sftp_and_forwarding_are_refused_and_progress_is_the_students_own()
         handle.tcpip_forward("127.0.0.1", 0).await.is_err(),
         "remote port forwarding is refused"
     );
+    assert!(
+        !request("class").await.0,
+        "the class report is not a student's"
+    );
     assert!(lab.log().contains("subsystem 'sftp' refused"));
     assert!(lab.progress("lee").is_none());
+
+    // An instructor of the roster (edited while the server runs) gets the class report.
+    let roster = lab.data().join("students.toml");
+    let line = key(3).public_key().to_openssh().unwrap();
+    let mut text = std::fs::read_to_string(&roster).unwrap();
+    text.push_str(&format!(
+        "[[student]]\nid = \"prof\"\ninstructor = true\nkeys = [\"{line}\"]\n"
+    ));
+    std::fs::write(&roster, text).unwrap();
+    let (prof, ok) = connect(lab.addr(), "prof", 3).await;
+    assert!(ok, "the roster is read again when it changes");
+    let mut channel = prof.channel_open_session().await.unwrap();
+    channel.exec(true, "class").await.unwrap();
+    let mut status = None;
+    while let Some(msg) = channel.wait().await {
+        match msg {
+            ChannelMsg::Failure => break,
+            ChannelMsg::ExitStatus { exit_status } => status = Some(exit_status),
+            _ => {}
+        }
+    }
+    assert_eq!(status, Some(0), "{}", lab.log());
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

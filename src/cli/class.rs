@@ -6,9 +6,8 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use super::output::{put, say, warn};
-use crate::class::{Report, report};
+use crate::class::{Report, csv, gather, report};
 use crate::printable;
-use crate::progress::read;
 use crate::tui::course::load;
 
 /// How the report is written.
@@ -17,33 +16,6 @@ pub enum ClassFormat {
     Table,
     Csv,
     Json,
-}
-
-/// The progress files named: each file as it is, each folder's `*.toml` files (sorted).
-fn files(paths: &[PathBuf]) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    for p in paths {
-        match std::fs::read_dir(p) {
-            Ok(entries) => {
-                let mut found: Vec<PathBuf> = entries
-                    .filter_map(Result::ok)
-                    .map(|e| e.path())
-                    .filter(|f| f.extension().is_some_and(|x| x == "toml"))
-                    .collect();
-                found.sort();
-                out.extend(found);
-            }
-            Err(_) => out.push(p.clone()),
-        }
-    }
-    out
-}
-
-fn name(p: &Path) -> String {
-    p.file_stem().map_or_else(
-        || p.display().to_string(),
-        |s| s.to_string_lossy().into_owned(),
-    )
 }
 
 pub fn run(
@@ -64,11 +36,7 @@ pub fn run(
         warn(format!("gimbal class: no lesson '{l}'"));
         return ExitCode::from(2);
     }
-    let read: Vec<(String, Result<_, String>)> = files(paths)
-        .iter()
-        .map(|p| (name(p), read(p).map_err(|e| e.to_string())))
-        .collect();
-    let r = report(&read, &outlines, lesson);
+    let r = report(&gather(paths), &outlines, lesson);
     for u in &r.unreadable {
         warn(printable::line(&format!(
             "gimbal class: {} skipped: {}",
@@ -95,17 +63,6 @@ pub fn run(
         ClassFormat::Table => table(&r),
     }
     ExitCode::SUCCESS
-}
-
-/// One row per student and lesson, RFC 4180 quoting (the `csv` crate). (`--bom` puts a
-/// UTF-8 byte-order mark before it, for spreadsheets that need one to read Korean names.)
-pub fn csv(r: &Report) -> Result<String, csv::Error> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    for row in &r.students {
-        w.serialize(row)?;
-    }
-    let bytes = w.into_inner().map_err(|e| e.into_error())?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }
 
 fn table(r: &Report) {

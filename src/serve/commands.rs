@@ -1,16 +1,22 @@
-//! The one command a client may run instead of the tutor: `ssh HOST progress` prints the
-//! signed-in student's own `gimbal list` (read only: the file is not locked or changed).
+//! The commands a client may run instead of the tutor, both read only (no file is locked
+//! or changed): `ssh HOST progress` prints the signed-in student's own `gimbal list`, and
+//! `ssh HOST class`, for a roster entry marked `instructor = true`, prints the class
+//! report of `gimbal class` over every student's progress, as CSV.
 
 use super::shared::Shared;
+use crate::class::{csv, gather, report};
 use crate::printable;
 use crate::progress::{read, summarize, summary_lines};
 
-/// The command's name.
+/// The student's own progress.
 pub const PROGRESS: &str = "progress";
 
-/// What any other command gets.
-pub const ONLY: &str = "gimbal: this server runs the tutor (ssh -t HOST) and one command, \
-                        `progress` (your progress); nothing else.";
+/// The instructor's class report.
+pub const CLASS: &str = "class";
+
+/// What any other command gets (and `class` from a student).
+pub const ONLY: &str = "gimbal: this server runs the tutor (ssh -t HOST) and `progress` \
+                        (your progress); `class` is for instructors; nothing else.";
 
 /// What `progress` says to a key that is not enrolled yet.
 pub const NOT_ENROLLED: &str =
@@ -31,4 +37,14 @@ pub fn progress(shared: &Shared, id: &str) -> String {
         text.push('\n');
     }
     text
+}
+
+/// The text of `class`: the class report as CSV, one row per student and lesson. Blocking.
+pub fn class(shared: &Shared) -> String {
+    let outlines: Vec<_> = shared.courses.iter().map(|c| c.outline("en")).collect();
+    let files = gather(&[shared.data.progress_dir()]);
+    match csv(&report(&files, &outlines, None)) {
+        Ok(text) => text,
+        Err(e) => format!("gimbal: the class report cannot be written: {e}\n"),
+    }
 }

@@ -70,9 +70,14 @@ impl DataDir {
         self.root.join(roster::FILE)
     }
 
+    /// The folder of every student's progress file.
+    pub fn progress_dir(&self) -> PathBuf {
+        self.root.join("progress")
+    }
+
     /// Where the progress of student `id` (a valid roster id) is kept.
     pub fn progress(&self, id: &str) -> PathBuf {
-        self.root.join("progress").join(format!("{id}.toml"))
+        self.progress_dir().join(format!("{id}.toml"))
     }
 
     /// The host key, made on first start (ed25519, 0600); true when it was made now.

@@ -1,7 +1,7 @@
 //! One SSH connection: sign-in by public key only (the identity comes from the key, never
 //! from the user name), then one session channel whose pty request and shell request
 //! start the tutor. Everything else a client may ask for is refused: exec (except the
-//! read-only `progress` command), subsystems (sftp), X11, agent and port forwarding, a
+//! read-only `progress`, and `class` for instructors), subsystems (sftp), X11, agent and port forwarding, a
 //! second tutor on the connection (and more than a few channels at once).
 //!
 //! A key the roster does not know is refused (with enrolment on, it is let in to enrol).
@@ -102,7 +102,8 @@ impl Connection {
     }
 
     /// Writes `line` to the channel and ends it with exit status `status`.
-    fn refuse(session: &mut Session, channel: ChannelId, line: &str, status: u32) {
+    fn refuse(&mut self, session: &mut Session, channel: ChannelId, line: &str, status: u32) {
+        self.channels.remove(&channel);
         let _ = session.data(channel, format!("{line}\r\n").into_bytes());
         let _ = session.exit_status_request(channel, status);
         let _ = session.eof(channel);
@@ -122,14 +123,14 @@ impl Connection {
         let caps = match terminal.caps() {
             Ok(caps) => caps,
             Err(line) => {
-                Connection::refuse(session, channel, &line, 1);
+                self.refuse(session, channel, &line, 1);
                 return Ok(());
             }
         };
         let (tell, inbox) = mpsc::channel();
         if let Err(line) = self.shared.open_seat(self.number, tell.clone()) {
             log::line(format_args!("#{} session refused: {line}", self.number));
-            Connection::refuse(session, channel, &line, 1);
+            self.refuse(session, channel, &line, 1);
             return Ok(());
         }
         self.running = Some(Running {
@@ -420,32 +421,37 @@ impl Handler for Connection {
             command.chars().take(80).collect::<String>(),
             self.name()
         ));
-        let student = match (&self.who, self.tutor(channel)) {
-            (Some(Who::Student(Student { id, .. })), false) if command == commands::PROGRESS => {
-                id.clone()
+        let work: Box<dyn FnOnce(&Shared) -> String + Send> = match (&self.who, command.as_str()) {
+            _ if self.tutor(channel) => return session.channel_failure(channel),
+            (Some(Who::Student(Student { id, .. })), commands::PROGRESS) => {
+                let id = id.clone();
+                Box::new(move |shared| commands::progress(shared, &id))
             }
-            (Some(Who::Enrol(_)), false) if command == commands::PROGRESS => {
+            (Some(Who::Student(s)), commands::CLASS) if s.instructor => Box::new(commands::class),
+            (Some(Who::Enrol(_)), commands::PROGRESS) => {
                 session.channel_success(channel)?;
-                Connection::refuse(session, channel, commands::NOT_ENROLLED, 1);
+                self.refuse(session, channel, commands::NOT_ENROLLED, 1);
                 return Ok(());
             }
             _ => {
-                let _ = session.extended_data(
-                    channel,
-                    1,
-                    format!("{}\r\n", commands::ONLY).into_bytes(),
-                );
-                return session.channel_failure(channel);
+                let line = format!("{}\r\n", commands::ONLY);
+                let _ = session.extended_data(channel, 1, line.into_bytes());
+                session.channel_failure(channel)?;
+                // A refused channel is closed, so that it does not hold one of the few a
+                // connection may have open.
+                self.channels.remove(&channel);
+                return session.close(channel);
             }
         };
         session.channel_success(channel)?;
         let shared = self.shared.clone();
-        let text = tokio::task::spawn_blocking(move || commands::progress(&shared, &student))
+        let text = tokio::task::spawn_blocking(move || work(&shared))
             .await
-            .unwrap_or_else(|_| "gimbal: the progress could not be read.\n".into());
+            .unwrap_or_else(|_| "gimbal: the command failed.\n".into());
         let _ = session.data(channel, text.into_bytes());
         let _ = session.exit_status_request(channel, 0);
         let _ = session.eof(channel);
+        self.channels.remove(&channel);
         session.close(channel)
     }
 
@@ -460,7 +466,9 @@ impl Handler for Connection {
             self.number,
             name.chars().take(40).collect::<String>()
         ));
-        session.channel_failure(channel)
+        session.channel_failure(channel)?;
+        self.channels.remove(&channel);
+        session.close(channel)
     }
 
     async fn window_change_request(
