@@ -35,6 +35,10 @@ pub struct Cli {
     pub drawing: DrawingArgs,
     #[command(flatten)]
     pub student: StudentArgs,
+    /// Open a lesson only once the lessons it names as prerequisites are done (for a class
+    /// that takes them in order; the map shows every lesson's prerequisites either way).
+    #[arg(long)]
+    pub require_prereqs: bool,
     #[command(subcommand)]
     pub command: Option<Command>,
 }
@@ -360,6 +364,7 @@ pub fn run(cli: Cli) -> ExitCode {
                 cli.progress.progress.as_deref(),
                 &drawing,
                 whom,
+                cli.require_prereqs,
             )
         }
     }
