@@ -258,7 +258,7 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons,
         }) => lessons::test(&paths, lessons.or(top.0).as_deref(), format),
         Some(Command::New { id, output }) => lessons::new(&id, output),
-        Some(Command::Serve(args)) => serve::run(args, top.0),
+        Some(Command::Serve(args)) => serve::run(args, top.0, cli.require_prereqs),
         Some(Command::Class {
             paths,
             format,

@@ -55,12 +55,16 @@ pub struct ServeArgs {
     #[arg(long, value_name = "N", default_value_t = DEFAULT_FPS,
           value_parser = clap::value_parser!(u32).range(1..=120))]
     pub fps: u32,
+    /// Open a lesson only once the lessons it names as prerequisites are done (as for the
+    /// local tutor; also `gimbal --require-prereqs serve`).
+    #[arg(long)]
+    pub require_prereqs: bool,
     #[command(flatten)]
     pub lessons: LessonsArg,
 }
 
 /// Runs `gimbal serve`.
-pub fn run(args: ServeArgs, outer: &LessonsArg) -> ExitCode {
+pub fn run(args: ServeArgs, outer: &LessonsArg, require_prereqs: bool) -> ExitCode {
     let Some(data) = args.data.clone().or_else(serve::default_data) else {
         warn("gimbal serve: no platform data directory: give one with --data DIR");
         return ExitCode::from(2);
@@ -87,6 +91,7 @@ pub fn run(args: ServeArgs, outer: &LessonsArg) -> ExitCode {
         lessons: args.lessons.or(outer),
         limits,
         fps: args.fps,
+        require_prereqs: args.require_prereqs || require_prereqs,
     };
     ExitCode::from(serve::run(options))
 }

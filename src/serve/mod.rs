@@ -9,7 +9,8 @@
 //! - `seat`: one session's thread driving the tutor; `terminal`: the client's terminal;
 //! - `listen`: accepting, the sign-in timeout, stopping on a signal;
 //! - `limits`, `rate`: the per-address limits and the input rate; `guard`: panics;
-//! - `shared`: what the connections share; `commands`: `ssh HOST progress`; `log`.
+//! - `shared`: what the connections share; `commands`: `ssh HOST progress` (and `class`,
+//!   for instructors); `log`.
 
 mod commands;
 mod data;
@@ -49,6 +50,8 @@ pub struct Options {
     pub limits: Limits,
     /// The explorer's frames per second.
     pub fps: u32,
+    /// A lesson opens only once its prerequisites are done.
+    pub require_prereqs: bool,
 }
 
 /// The default data directory: `<platform data directory>/gimbal/lab`.
@@ -130,6 +133,7 @@ async fn start(options: Options) -> Result<(), String> {
         limits,
         enrol: options.enrol.clone(),
         fps: options.fps,
+        require_prereqs: options.require_prereqs,
     };
     let shared = Arc::new(Shared::new(
         settings,

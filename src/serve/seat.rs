@@ -164,6 +164,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
     let config = Config {
         student: student.clone(),
         secret: shared.secret.clone(),
+        require_prereqs: shared.settings.require_prereqs,
         ..assemble::config(&start.caps, shared.settings.fps)
     };
     let path = shared.data.progress(&student);

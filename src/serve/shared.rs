@@ -29,6 +29,8 @@ pub struct Settings {
     pub enrol: Option<String>,
     /// The explorer's frames per second.
     pub fps: u32,
+    /// A lesson opens only once its prerequisites are done.
+    pub require_prereqs: bool,
 }
 
 /// An open session: whom it is for (once known) and how to tell it something.
