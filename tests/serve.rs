@@ -583,8 +583,34 @@ async fn exec_sftp_and_forwarding_are_refused_and_progress_is_the_students_own()
         handle.tcpip_forward("127.0.0.1", 0).await.is_err(),
         "remote port forwarding is refused"
     );
+    assert!(
+        !request("class").await.0,
+        "the class report is not a student's"
+    );
     assert!(lab.log().contains("subsystem 'sftp' refused"));
     assert!(lab.progress("lee").is_none());
+
+    // An instructor of the roster (edited while the server runs) gets the class report.
+    let roster = lab.data().join("students.toml");
+    let line = key(3).public_key().to_openssh().unwrap();
+    let mut text = std::fs::read_to_string(&roster).unwrap();
+    text.push_str(&format!(
+        "[[student]]\nid = \"prof\"\ninstructor = true\nkeys = [\"{line}\"]\n"
+    ));
+    std::fs::write(&roster, text).unwrap();
+    let (prof, ok) = connect(lab.addr(), "prof", 3).await;
+    assert!(ok, "the roster is read again when it changes");
+    let mut channel = prof.channel_open_session().await.unwrap();
+    channel.exec(true, "class").await.unwrap();
+    let mut status = None;
+    while let Some(msg) = channel.wait().await {
+        match msg {
+            ChannelMsg::Failure => break,
+            ChannelMsg::ExitStatus { exit_status } => status = Some(exit_status),
+            _ => {}
+        }
+    }
+    assert_eq!(status, Some(0), "{}", lab.log());
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -792,4 +818,23 @@ fn openssh_reaches_the_tutor_too() {
             .unwrap()
             .contains("[lessons.rotation-z]")
     );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn failed_sign_ins_make_the_address_wait() {
+    let lab = Lab::start(&[("kim", 1)], &["--max-failed-auths", "2"]);
+    for _ in 0..2 {
+        let (handle, ok) = connect(lab.addr(), "kim", 9).await;
+        assert!(!ok);
+        drop(handle);
+    }
+    assert!(
+        lab.wait_log("connection end: (not signed in)", 2),
+        "{}",
+        lab.log()
+    );
+    // Even the right key now waits: the address is refused before SSH starts.
+    let stream = TcpStream::connect(lab.addr()).await.unwrap();
+    assert!(connect_over(stream, "kim", 1).await.is_err());
+    assert!(lab.wait_log("too many failed sign-ins", 1), "{}", lab.log());
 }

@@ -187,7 +187,7 @@ pub enum Command {
         student: StudentArgs,
     },
     /// Serve the tutor over SSH to a lab: students connect with `ssh -p 2222 HOST` (see
-    /// README, "Running a lab"). Stops, saving every session, on SIGTERM or SIGINT.
+    /// README, "Running a lab"). Stops, saving every session, on SIGTERM, SIGINT or SIGHUP.
     Serve(serve::ServeArgs),
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {
@@ -258,7 +258,7 @@ pub fn run(cli: Cli) -> ExitCode {
             lessons,
         }) => lessons::test(&paths, lessons.or(top.0).as_deref(), format),
         Some(Command::New { id, output }) => lessons::new(&id, output),
-        Some(Command::Serve(args)) => serve::run(args, top.0),
+        Some(Command::Serve(args)) => serve::run(args, top.0, cli.require_prereqs),
         Some(Command::Class {
             paths,
             format,

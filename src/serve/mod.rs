@@ -9,7 +9,8 @@
 //! - `seat`: one session's thread driving the tutor; `terminal`: the client's terminal;
 //! - `listen`: accepting, the sign-in timeout, stopping on a signal;
 //! - `limits`, `rate`: the per-address limits and the input rate; `guard`: panics;
-//! - `shared`: what the connections share; `commands`: `ssh HOST progress`; `log`.
+//! - `shared`: what the connections share; `commands`: `ssh HOST progress` (and `class`,
+//!   for instructors); `log`.
 
 mod commands;
 mod data;
@@ -49,6 +50,8 @@ pub struct Options {
     pub limits: Limits,
     /// The explorer's frames per second.
     pub fps: u32,
+    /// A lesson opens only once its prerequisites are done.
+    pub require_prereqs: bool,
 }
 
 /// The default data directory: `<platform data directory>/gimbal/lab`.
@@ -56,8 +59,8 @@ pub fn default_data() -> Option<PathBuf> {
     dirs::data_dir().map(|d| d.join("gimbal").join("lab"))
 }
 
-/// Runs the server until SIGTERM or SIGINT; the process's exit code (0 after a stop in
-/// which every session saved, 1 when the server could not start).
+/// Runs the server until SIGTERM, SIGINT or SIGHUP; the process's exit code (0 after such
+/// a stop, every session told and given time to save; 1 when the server could not start).
 pub fn run(options: Options) -> u8 {
     std::panic::set_hook(Box::new(|info| {
         let thread = std::thread::current();
@@ -130,6 +133,7 @@ async fn start(options: Options) -> Result<(), String> {
         limits,
         enrol: options.enrol.clone(),
         fps: options.fps,
+        require_prereqs: options.require_prereqs,
     };
     let shared = Arc::new(Shared::new(
         settings,
