@@ -71,8 +71,10 @@ impl Widget for &ExplorerScene<'_> {
             Some(m) => scene.transform = m,
             None => scene.model.edges.clear(),
         }
-        scene.draw(self.camera, &mut canvas, self.colors);
-        let viewport = canvas.viewport();
+        // Framed as the lessons' wireframes are: the picture fitted to the panel's shape,
+        // the same whatever way the object turns (see `Scene::viewport`).
+        let viewport = scene.viewport(self.camera, &canvas);
+        scene.draw_in(self.camera, viewport, &mut canvas, self.colors);
         let put = |canvas: &mut Canvas, p: DVec3, ch: char, style: Style| {
             if let Some(uv) = self.camera.project(p) {
                 canvas.glyph(viewport.to_samples(uv), ch, marker(style));
