@@ -256,16 +256,8 @@ pub fn report(
 pub fn gather(paths: &[PathBuf]) -> Vec<(String, Result<Progress, String>)> {
     let mut files = Vec::new();
     for p in paths {
-        match std::fs::read_dir(p) {
-            Ok(entries) => {
-                let mut found: Vec<PathBuf> = entries
-                    .filter_map(Result::ok)
-                    .map(|e| e.path())
-                    .filter(|f| f.extension().is_some_and(|x| x == "toml"))
-                    .collect();
-                found.sort();
-                files.extend(found);
-            }
+        match crate::files::toml_files_in(p) {
+            Ok(found) => files.extend(found),
             Err(_) => files.push(p.clone()),
         }
     }

@@ -76,6 +76,17 @@ impl Regular {
 }
 
 /// Opens `path` for reading if it is a regular file (following symbolic links), without
+/// The `.toml` files directly inside `dir`, in name order (lessons, a class's progress).
+pub fn toml_files_in(dir: &Path) -> std::io::Result<Vec<std::path::PathBuf>> {
+    let mut found: Vec<std::path::PathBuf> = std::fs::read_dir(dir)?
+        .filter_map(Result::ok)
+        .map(|e| e.path())
+        .filter(|f| f.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    found.sort();
+    Ok(found)
+}
+
 /// blocking on a FIFO or a device.
 pub fn open_regular(path: &Path) -> Result<Regular, ReadError> {
     let file = open_nonblocking(path)?;

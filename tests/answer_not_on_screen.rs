@@ -195,41 +195,25 @@ fn sliders_turned_to_the_students_own_numbers_do_not_show_the_answer() {
         Value::Vec3(u) => u,
         ref other => panic!("u is {other:?}"),
     };
-    let gimbal::tui::app::App {
-        screen, courses, ..
-    } = &mut a;
-    let gimbal::tui::app::Screen::Lesson(view) = screen else {
-        panic!("not in a lesson")
-    };
-    let course = &courses[view.course];
-    let set = |name: &str, x: f64, values: &mut Vec<f64>| {
-        let i = course
-            .lesson
-            .params
-            .iter()
-            .position(|p| p.name == name)
-            .unwrap();
-        values[i] = x;
-    };
     let label = "a × x";
-    let shown = |view: &gimbal::tui::app::LessonView| {
+    let hidden = |a: &App| {
+        let view = a.lesson().unwrap();
         let i = view.live.values.iter().position(|v| v.label == label);
         view.hides(i.unwrap())
     };
     assert!(
-        !shown(view),
+        !hidden(&a),
         "at the starting sliders, a × x is not the answer"
     );
     for (name, x) in [("ux", u.x), ("uy", u.y), ("uz", u.z)] {
-        set(name, x, &mut view.values);
+        set_param(&mut a, name, x);
     }
     for (name, x) in [("px", 1.0), ("py", 0.0), ("pz", 0.0)] {
-        set(name, x, &mut view.values);
+        set_param(&mut a, name, x);
     }
-    view.recompute(course);
     assert!(
-        shown(view),
-        "the sliders at the student's own axis show the answer"
+        hidden(&a),
+        "the sliders at the student's own axis show the answer: it is hidden"
     );
     assert!(common::screen(&a, 100, 30).contains(&format!("{label} = ?")));
 }

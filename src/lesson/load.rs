@@ -50,16 +50,8 @@ pub fn from_paths(paths: &[PathBuf]) -> (Vec<Source>, Vec<Diagnostic>) {
     let mut problems = Vec::new();
     for p in paths {
         if p.is_dir() {
-            match std::fs::read_dir(p) {
-                Ok(entries) => {
-                    let mut found: Vec<PathBuf> = entries
-                        .filter_map(Result::ok)
-                        .map(|e| e.path())
-                        .filter(|f| f.extension().is_some_and(|x| x == "toml"))
-                        .collect();
-                    found.sort();
-                    files.extend(found);
-                }
+            match crate::files::toml_files_in(p) {
+                Ok(found) => files.extend(found),
                 Err(e) => problems.push(Diagnostic::file(
                     &p.display().to_string(),
                     format!("cannot read the directory: {e}"),

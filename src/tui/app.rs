@@ -120,6 +120,22 @@ pub struct Opening<'a> {
     pub memory: &'a Memory,
 }
 
+impl<'a> Opening<'a> {
+    /// What a step opens with in an app of these parts (the app's screen is borrowed
+    /// apart from them, to be opened on).
+    pub fn of(store: &'a Store, config: &'a Config, memory: &'a Memory) -> Self {
+        Opening {
+            store,
+            student: Student {
+                id: &config.student,
+                secret: &config.secret,
+            },
+            glyphs: config.glyphs,
+            memory,
+        }
+    }
+}
+
 /// A lesson open at one step.
 #[derive(Debug, Clone)]
 pub struct LessonView {

@@ -128,15 +128,7 @@ fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
     let (lesson, exercise, step) = (course.lesson.id.clone(), ex.id.clone(), view.step);
     app.store.new_variant(&lesson, &exercise, now);
     fx.push(Effect::Save);
-    let at = Opening {
-        store: &app.store,
-        student: crate::lesson::exercise::Student {
-            id: &app.config.student,
-            secret: &app.config.secret,
-        },
-        glyphs: app.config.glyphs,
-        memory: &app.memory,
-    };
+    let at = Opening::of(&app.store, &app.config, &app.memory);
     view.enter_step(course, step, at);
     view.focus = Focus::Answer;
     // The new numbers are practice: their answer hides again until they are solved.
@@ -271,15 +263,7 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
     }
     let target = moved(view.step, by, steps);
     app.memory.keep(course, view);
-    let at = Opening {
-        store: &app.store,
-        student: crate::lesson::exercise::Student {
-            id: &app.config.student,
-            secret: &app.config.secret,
-        },
-        glyphs: app.config.glyphs,
-        memory: &app.memory,
-    };
+    let at = Opening::of(&app.store, &app.config, &app.memory);
     view.enter_step(course, target, at);
     app.store
         .set_position(&id, u32::try_from(target).unwrap_or(0), now);

@@ -1,7 +1,6 @@
 //! The lesson map: choosing, opening and resetting lessons.
 
 use super::{moved, tell};
-use crate::lesson::exercise::Student;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, LessonView, Opening, Screen};
 use crate::tui::prereqs;
@@ -104,15 +103,7 @@ pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect
     let Some(course) = app.courses.get(index) else {
         return;
     };
-    let at = Opening {
-        store: &app.store,
-        student: Student {
-            id: &app.config.student,
-            secret: &app.config.secret,
-        },
-        glyphs: app.config.glyphs,
-        memory: &app.memory,
-    };
+    let at = Opening::of(&app.store, &app.config, &app.memory);
     let view = LessonView::open(index, course, step, at);
     let id = course.lesson.id.clone();
     let now = app.now();
