@@ -9,13 +9,18 @@
 //! - `seat`: one session's thread driving the tutor; `terminal`: the client's terminal;
 //! - `listen`: accepting, the sign-in timeout, stopping on a signal;
 //! - `limits`, `rate`: the per-address limits and the input rate; `guard`: panics;
-//! - `shared`: what the connections share; `commands`: `ssh HOST progress`; `log`.
+//! - `shared`: what the connections share; `commands`: `ssh HOST progress`; `log`;
+//! - `hub`: the lab's live state from the sessions' events; `desk`: the instructor's
+//!   dashboard session, drawn by `board`.
 
+mod board;
 mod commands;
 mod data;
+mod desk;
 mod enrol;
 mod guard;
 mod handler;
+mod hub;
 pub mod limits;
 mod listen;
 mod log;

@@ -16,13 +16,15 @@ use std::sync::Arc;
 use std::sync::mpsc::{Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
 
-use crossterm::event::Event;
+use crossterm::event::Event as CtEvent;
 use russh::ChannelId;
 use russh::keys::{HashAlg, PublicKey};
 use russh::server::Handle;
 
+use super::desk;
 use super::enrol::{self, Line, Typed};
 use super::guard::guarded;
+use super::hub::{Event, Hub, Place, Try};
 use super::log;
 use super::roster::Student;
 use super::shared::Shared;
@@ -45,6 +47,8 @@ pub enum Msg {
     Gone,
     /// The server is stopping.
     Stop,
+    /// The lab changed (for a dashboard; see `hub`).
+    Board,
 }
 
 /// Who signed in.
@@ -139,6 +143,10 @@ pub fn spawn(shared: Arc<Shared>, start: Start, out: Out, inbox: Receiver<Msg>) 
                 // the seat; the panic hook has logged it.
                 let _ = guarded(|| run(&shared, start, &out, &inbox));
                 shared.close_seat(number);
+                shared.hub.unwatch(number);
+                shared
+                    .hub
+                    .publish(Event::Disconnected { seat: number }, Instant::now());
             }
         });
     if let Err(e) = spawned {
@@ -151,6 +159,13 @@ pub fn spawn(shared: Arc<Shared>, start: Start, out: Out, inbox: Receiver<Msg>) 
 fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
     let mut decoder = Decoder::new();
     let student = match &start.who {
+        Who::Student(s) if s.instructor => {
+            if let Err(why) = shared.claim(start.number, &s.id) {
+                out.say(&why);
+                return out.close(1);
+            }
+            return desk::run(shared, &start, &s.id, out, inbox);
+        }
         Who::Student(s) => s.id.clone(),
         Who::Enrol(key) => match enrol_dialogue(shared, &start, key, out, inbox, &mut decoder) {
             Some(id) => id,
@@ -204,8 +219,26 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
             return out.close(1);
         }
     };
+    let name = match &start.who {
+        Who::Student(s) => s.name.clone(),
+        Who::Enrol(_) => None,
+    };
+    shared.hub.publish(
+        Event::Connected {
+            seat: start.number,
+            id: student.clone(),
+            name,
+            peer: start.peer,
+            at: began,
+        },
+        Instant::now(),
+    );
     let limits = &shared.settings.limits;
-    let end = match guarded(|| drive(&mut session, out, inbox, limits.idle)) {
+    let report = Report {
+        hub: &shared.hub,
+        seat: start.number,
+    };
+    let end = match guarded(|| drive(&mut session, out, inbox, limits.idle, &report)) {
         Ok(end) => end,
         Err(panic) => {
             log::line(format_args!(
@@ -242,11 +275,77 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
     out.close(if end == End::Bug { 1 } else { 0 });
 }
 
+/// What a student session tells the hub, after each step of its loop.
+pub(super) struct Report<'a> {
+    /// The hub.
+    pub(super) hub: &'a Hub,
+    /// The session's seat.
+    pub(super) seat: u64,
+}
+
+impl Report<'_> {
+    /// Where the student is now, when it changed since `last`; the attempts graded.
+    pub(super) fn tell(&self, session: &mut Session<Vec<u8>>, last: &mut Option<Option<Place>>) {
+        let now = Instant::now();
+        let place = session.app().lesson().map(|v| Place {
+            course: v.course,
+            step: v.step,
+        });
+        if *last != Some(place) {
+            *last = Some(place);
+            self.hub.publish(
+                Event::Opened {
+                    seat: self.seat,
+                    place,
+                },
+                now,
+            );
+        }
+        for g in session.take_graded() {
+            let exercise = session
+                .app()
+                .courses
+                .get(g.course)
+                .map_or(String::new(), |c| c.lesson.id.clone());
+            let said = g
+                .attempt
+                .diagnosis
+                .or(g.attempt.rule.map(|r| format!("rule {r}")));
+            let attempt = Try {
+                exercise: format!("{exercise}/{}", g.exercise),
+                place: Place {
+                    course: g.course,
+                    step: g.step,
+                },
+                correct: g.attempt.verdict == "correct",
+                typed: g.attempt.typed,
+                said,
+                at: now,
+            };
+            self.hub.publish(
+                Event::Graded {
+                    seat: self.seat,
+                    attempt,
+                },
+                now,
+            );
+        }
+    }
+}
+
 /// The tutor's loop until it ends.
-fn drive(session: &mut Session<Vec<u8>>, out: &Out, inbox: &Receiver<Msg>, idle: Duration) -> End {
+fn drive(
+    session: &mut Session<Vec<u8>>,
+    out: &Out,
+    inbox: &Receiver<Msg>,
+    idle: Duration,
+    report: &Report<'_>,
+) -> End {
     if session.start().is_err() || !out.send(std::mem::take(session.writer_mut())) {
         return End::Gone;
     }
+    let mut place = None;
+    report.tell(session, &mut place);
     let mut last_key = Instant::now();
     let mut warned = false;
     loop {
@@ -266,7 +365,8 @@ fn drive(session: &mut Session<Vec<u8>>, out: &Out, inbox: &Receiver<Msg>, idle:
                 warned = false;
                 session.bytes(&b, last_key)
             }
-            Ok(Msg::Resize(w, h)) => session.feed(Input::Event(Event::Resize(w, h))),
+            Ok(Msg::Resize(w, h)) => session.feed(Input::Event(CtEvent::Resize(w, h))),
+            Ok(Msg::Board) => Ok(()),
             Ok(Msg::Stop) => return End::Stopping,
             Ok(Msg::Gone) | Err(RecvTimeoutError::Disconnected) => return End::Gone,
             Err(RecvTimeoutError::Timeout) => {
@@ -288,6 +388,7 @@ fn drive(session: &mut Session<Vec<u8>>, out: &Out, inbox: &Receiver<Msg>, idle:
         if step.is_err() || session.draw().is_err() {
             return End::Gone;
         }
+        report.tell(session, &mut place);
         if !out.send(std::mem::take(session.writer_mut())) {
             return End::Gone;
         }
@@ -330,13 +431,13 @@ fn read_line(
         let events = match decoder.deadline() {
             Some(due) => match inbox.recv_timeout(due.saturating_duration_since(Instant::now())) {
                 Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
-                Ok(Msg::Resize(..)) => Vec::new(),
+                Ok(Msg::Resize(..) | Msg::Board) => Vec::new(),
                 Err(RecvTimeoutError::Timeout) => decoder.expire(Instant::now()),
                 Ok(Msg::Gone | Msg::Stop) | Err(RecvTimeoutError::Disconnected) => return None,
             },
             None => match inbox.recv() {
                 Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
-                Ok(Msg::Resize(..)) => Vec::new(),
+                Ok(Msg::Resize(..) | Msg::Board) => Vec::new(),
                 Ok(Msg::Gone | Msg::Stop) | Err(_) => return None,
             },
         };

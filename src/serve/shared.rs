@@ -1,5 +1,6 @@
 //! What every connection of a server shares: the settings, the lessons (loaded once),
-//! the class secret, the roster, the per-address limits and the open sessions. Locks are
+//! the class secret, the roster, the per-address limits, the open sessions and the hub
+//! of the dashboards. Locks are
 //! held only for bookkeeping, never across I/O or an `await`; the roster's methods read
 //! and write files and are called off the async threads.
 
@@ -13,6 +14,7 @@ use std::time::{Instant, SystemTime};
 use russh::keys::PublicKey;
 
 use super::data::DataDir;
+use super::hub::Hub;
 use super::limits::{AddressBook, Limits, Refusal};
 use super::log;
 use super::roster::{self, Roster, valid_id};
@@ -58,6 +60,8 @@ pub struct Shared {
     pub secret: Vec<u8>,
     /// The async runtime (session threads send through it).
     pub runtime: tokio::runtime::Handle,
+    /// The lab's live state, for the instructors' dashboards.
+    pub hub: Hub,
     addresses: Mutex<AddressBook>,
     seats: Mutex<HashMap<u64, Seat>>,
     roster: Mutex<RosterCache>,
@@ -87,6 +91,7 @@ impl Shared {
             load_errors: lessons.1,
             secret,
             runtime,
+            hub: Hub::default(),
             seats: Mutex::new(HashMap::new()),
             roster: Mutex::new(RosterCache::default()),
             next: AtomicU64::new(1),
@@ -160,6 +165,13 @@ impl Shared {
             seat.student = Some(id.to_string());
         }
         Ok(())
+    }
+
+    /// Seat `number` (a dashboard) is woken by the hub when the lab changes: the flag
+    /// to give back to `Hub::seen`, or `None` when the seat is not open.
+    pub fn watch(&self, number: u64) -> Option<Arc<AtomicBool>> {
+        let tell = lock(&self.seats).get(&number)?.tell.clone();
+        Some(self.hub.watch(number, tell))
     }
 
     /// Seat `number`'s session has ended.

@@ -1,5 +1,6 @@
 //! The tutor's whole state. `update` changes it, the views only read it.
 
+use std::collections::VecDeque;
 use std::sync::Arc;
 
 use super::answer::Answer;
@@ -21,7 +22,7 @@ use crate::lesson::context::default_values;
 use crate::lesson::exercise::{Student, instance, prepare};
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
-use crate::progress::{Store, Timestamp, Warning};
+use crate::progress::{Attempt, Store, Timestamp, Warning};
 
 /// How the tutor draws and what it counts time with.
 #[derive(Debug, Clone)]
@@ -163,6 +164,24 @@ pub struct Notice {
     pub warning: bool,
 }
 
+/// A graded attempt as the tutor recorded it, kept for an adapter that passes attempts
+/// on (the lab server's dashboard): where it was answered, and the attempt as logged.
+#[derive(Debug, Clone)]
+pub struct Graded {
+    /// The course's index in `App::courses`.
+    pub course: usize,
+    /// The step's index in the lesson.
+    pub step: usize,
+    /// The exercise's id.
+    pub exercise: String,
+    /// The attempt, as the progress log keeps it.
+    pub attempt: Attempt,
+}
+
+/// The most graded attempts an app keeps for an adapter that does not take them (the
+/// oldest go first), so that a tutor no adapter reads from stays small.
+pub const GRADED_KEPT: usize = 16;
+
 /// Everything the tutor knows.
 #[derive(Debug)]
 pub struct App {
@@ -192,6 +211,8 @@ pub struct App {
     pub quit: bool,
     /// The next draw should clear the terminal and write the whole screen (Ctrl-L).
     pub full_redraw: bool,
+    /// The graded attempts since an adapter last took them (at most `GRADED_KEPT`).
+    pub graded: VecDeque<Graded>,
 }
 
 impl App {
@@ -225,6 +246,7 @@ impl App {
             calculations: History::default(),
             quit: false,
             full_redraw: false,
+            graded: VecDeque::new(),
         }
     }
 

@@ -28,7 +28,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::{Terminal, TerminalOptions, Viewport};
 
-use super::app::{App, Notice};
+use super::app::{App, Graded, Notice};
 use super::decode::Decoder;
 use super::driver::{feed, final_save, tick};
 use super::gap_fill::GapFilling;
@@ -222,6 +222,12 @@ impl<W: Write> Session<W> {
     /// The app the session drives.
     pub fn app(&self) -> &App {
         &self.app
+    }
+
+    /// The attempts graded since the last call, oldest first (for an adapter that passes
+    /// them on; the app keeps at most `GRADED_KEPT` untaken).
+    pub fn take_graded(&mut self) -> Vec<Graded> {
+        self.app.graded.drain(..).collect()
     }
 
     /// The writer the session's bytes went to (an adapter sends them on, a test reads them).

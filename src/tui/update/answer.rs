@@ -7,7 +7,7 @@ use crate::lesson::context::param_env;
 use crate::lesson::exercise::prepare;
 use crate::progress::Attempt;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, Screen, reveal_after};
+use crate::tui::app::{App, GRADED_KEPT, Graded, Screen, reveal_after};
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let glyphs = app.config.glyphs;
@@ -67,6 +67,7 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
         screen,
         store,
         answers,
+        graded,
         ..
     } = app;
     let Screen::Lesson(view) = screen else { return };
@@ -121,6 +122,15 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             hints: record.map_or(0, |r| r.hints),
             variant: record.map_or(0, |r| r.variant),
         };
+        if graded.len() >= GRADED_KEPT {
+            graded.pop_front();
+        }
+        graded.push_back(Graded {
+            course: view.course,
+            step: view.step,
+            exercise: ex.id.clone(),
+            attempt: logged.clone(),
+        });
         store.record_logged(&course.lesson.id, &ex.id, correct, logged);
         if correct {
             // The box keeps the keys: what is typed next is text, never a command.
