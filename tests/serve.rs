@@ -493,8 +493,82 @@ async fn a_roster_key_opens_the_tutor_and_the_answer_is_saved_across_connections
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_instructor_key_gets_the_live_dashboard_and_a_student_key_the_tutor() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let prof = key(9).public_key().to_openssh().unwrap();
+    let roster = lab.data().join("students.toml");
+    let mut text = std::fs::read_to_string(&roster).unwrap();
+    text.push_str(&format!(
+        "[[student]]\nid = \"prof\"\ninstructor = true\nkeys = [\"{prof}\"]\n"
+    ));
+    std::fs::write(&roster, text).unwrap();
+    // The user name does not count: "kim" with the instructor's key is the instructor.
+    let (prof, ok) = connect(lab.addr(), "kim", 9).await;
+    assert!(ok);
+    let desk = Tty::open(&prof, (120, 30), "xterm-256color").await;
+    assert!(
+        desk.wait_for("lab dashboard · 0 connected").await,
+        "{}",
+        desk.screen()
+    );
+    // And "prof" with a student's key is that student, in the tutor.
+    let (kim, ok) = connect(lab.addr(), "prof", 1).await;
+    assert!(ok);
+    let tty = Tty::open(&kim, (80, 24), "xterm-256color").await;
+    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
+    assert!(!tty.screen().contains("dashboard"), "{}", tty.screen());
+    assert!(
+        desk.wait(|s| s.contains("1 connected") && s.contains("kim") && s.contains("on the map"))
+            .await,
+        "{}",
+        desk.screen()
+    );
+    answer_the_angle(&tty).await;
+    assert!(
+        desk.wait_for("Rotation about z · step 5/5 Reading the angle back")
+            .await,
+        "{}",
+        desk.screen()
+    );
+    desk.send(b"\r").await;
+    assert!(
+        desk.wait(|s| s.contains("Recent attempts of kim") && s.contains("“pi/6”"))
+            .await,
+        "{}",
+        desk.screen()
+    );
+    desk.send(b"\x1b").await;
+    assert!(desk.wait_for("Connected").await, "{}", desk.screen());
+    kim.disconnect(russh::Disconnect::ByApplication, "", "en")
+        .await
+        .unwrap();
+    assert!(
+        desk.wait(|s| s.contains("0 connected") && !s.contains("kim"))
+            .await,
+        "{}",
+        desk.screen()
+    );
+    desk.send(b"q").await;
+    assert_eq!(desk.wait_closed().await, Some(Some(0)));
+    assert!(
+        desk.text().contains("the dashboard is closed"),
+        "{}",
+        desk.text()
+    );
+    assert!(lab.wait_log("dashboard end: prof", 1), "{}", lab.log());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn enrolment_refuses_a_wrong_code_and_binds_a_key_with_the_right_one() {
     let lab = Lab::start(&[("kim", 1)], &["--enrol", "quat-2026"]);
+    // An instructor with no key yet: the class code must not make anyone the instructor.
+    let roster = lab.data().join("students.toml");
+    let text = std::fs::read_to_string(&roster).unwrap();
+    std::fs::write(
+        &roster,
+        format!("{text}[[student]]\nid = \"prof\"\ninstructor = true\n"),
+    )
+    .unwrap();
     let (handle, ok) = connect(lab.addr(), "x", 5).await;
     assert!(ok, "with enrolment on, a new key is let in to enrol");
     let tty = Tty::open(&handle, (80, 24), "xterm").await;
@@ -510,6 +584,12 @@ async fn enrolment_refuses_a_wrong_code_and_binds_a_key_with_the_right_one() {
     assert!(tty.wait_for("Class code:").await);
     tty.send(b"quat-2026\r").await;
     assert!(tty.wait_for("Student id:").await, "{}", tty.screen());
+    tty.send(b"prof\r").await;
+    assert!(
+        tty.wait_for("'prof' is not a student id").await,
+        "{}",
+        tty.screen()
+    );
     tty.send(b"kim\r").await;
     assert!(
         tty.wait_for("has a key already").await,

@@ -247,6 +247,11 @@ impl Shared {
         if current.by_key(key.key_data()).is_some() {
             return Err("this key is enrolled already: connect again".into());
         }
+        // An instructor's id is never taken by enrolment (the class code would open the
+        // dashboard); the instructor adds their keys to the roster.
+        if current.by_id(id).is_some_and(|s| s.instructor) {
+            return Err(format!("'{id}' is not a student id: choose another one"));
+        }
         if current.by_id(id).is_some_and(|s| !s.keys.is_empty()) {
             return Err(format!(
                 "'{id}' has a key already: if it is yours, ask your instructor to add this key too"
