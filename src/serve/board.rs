@@ -38,9 +38,11 @@ pub struct View<'a> {
 /// The columns of the list: their titles and widths (the last takes the rest).
 const COLUMNS: [(&str, u16); 4] = [("Student", 14), ("Name", 18), ("From", 22), ("For", 8)];
 
-/// Writes `text` in `style` at `x`, `y`, within `width`; the columns written.
+/// Writes `text` in `style` at `x`, `y`, within `width`; the columns written. What a
+/// student typed or the roster says is shown with its control characters as `?`.
 fn text(buf: &mut Buffer, x: u16, y: u16, text: &str, width: u16, style: Style, t: &Theme) -> u16 {
-    let line = Line::from(Span::styled(t.text(text).into_owned(), style));
+    let shown = crate::printable::line(text);
+    let line = Line::from(Span::styled(t.text(&shown).into_owned(), style));
     clip::put(buf, x, y, &line, width, t.glyphs)
 }
 

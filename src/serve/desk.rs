@@ -123,7 +123,9 @@ impl Desk {
         let index = self.selected();
         self.board = board;
         if !self.board.rows.iter().any(|r| Some(r.seat) == self.chosen) {
-            // The student left: the row now at that place, or the last one.
+            // The student left: the row now at that place, or the last one, and the
+            // list (not another student's attempts under the first one's title).
+            self.detail = false;
             let i = index.min(self.board.rows.len().saturating_sub(1));
             self.chosen = self.board.rows.get(i).map(|r| r.seat);
         }
@@ -545,11 +547,12 @@ mod tests {
     fn the_dashboard_draws_in_ascii_and_on_a_small_terminal() {
         let courses = courses();
         let hub = Hub::default();
-        connect(&hub, 1, "kim", Some("김민준"));
+        connect(&hub, 1, "kim", Some("\x1b[2J김"));
         let mut desk = desk(&courses, Glyphs::Ascii);
         desk.show(hub.board(Instant::now()));
         let s = screen(&mut desk);
         assert!(s.is_ascii(), "{s}");
+        assert!(!s.contains('\x1b') && s.contains("?[2J<U+AE40>"), "{s}");
         assert!(s.contains("1 connected - 0 stuck"), "{s}");
         for size in [(20, 5), (1, 1), (60, 3)] {
             desk.resize(size).unwrap();
