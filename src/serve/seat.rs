@@ -190,7 +190,11 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
         config,
         Some(&student),
     ) {
-        Ok(app) => app,
+        Ok(mut app) => {
+            // The language the student last chose on the map wins over the client's locale.
+            app.use_saved_language();
+            app
+        }
         Err(e) => {
             log::line(format_args!(
                 "#{} {student}: progress not opened: {e}",
