@@ -329,7 +329,16 @@ impl Instance {
             });
             match replaced {
                 Some((text, used)) => {
-                    out.push_str(&text);
+                    // A negative number right after an operator reads as one in brackets:
+                    // `60° − (−150°)`, not `60° − -150°`.
+                    let after_operator = out
+                        .trim_end()
+                        .ends_with(['−', '-', '+', '×', '·', '*', '/', '^']);
+                    if how == Written::Shown && after_operator && text.starts_with('-') {
+                        out.push_str(&format!("({text})"));
+                    } else {
+                        out.push_str(&text);
+                    }
                     rest = &tail[used..];
                 }
                 None => {
@@ -462,5 +471,22 @@ mod tests {
             "Turn by 60° ({theta} is 60°); {unknown} stays"
         );
         assert_eq!(i.render("rot_z({theta})", Written::Source), "rot_z(60deg)");
+        // A negative value after an operator is bracketed for the reader.
+        i.values.insert(
+            "phi".into(),
+            Drawn {
+                value: Value::Scalar(-1.0),
+                shown: "-150°".into(),
+                source: "-150deg".into(),
+            },
+        );
+        assert_eq!(
+            i.render("{theta} − {phi}, then {phi}", Written::Shown),
+            "60° − (-150°), then -150°"
+        );
+        assert_eq!(
+            i.render("{theta} - {phi}", Written::Source),
+            "60deg - -150deg"
+        );
     }
 }
