@@ -36,6 +36,8 @@ pub struct StudentLesson {
     pub active_seconds: i64,
     /// The latest event's time (Unix seconds), if any.
     pub last_seen: Option<Timestamp>,
+    /// The student's name, where the progress file has one (the lab's roster gives it).
+    pub name: Option<String>,
 }
 
 /// A mistake and how many attempts made it.
@@ -173,6 +175,7 @@ pub fn report(
                 tries: 0,
                 active_seconds: 0,
                 last_seen: None,
+                name: progress.name.clone(),
             };
             let mut times = Vec::new();
             for (id, e) in &exercises {
@@ -317,6 +320,7 @@ mod tests {
     fn the_report_separates_how_students_solved_and_names_the_common_mistakes() {
         let mut kim = Progress::default();
         kim.set_student("kim");
+        kim.set_name("Kim Min-jun");
         kim.record_logged(
             "l",
             "e",
@@ -363,6 +367,7 @@ mod tests {
         );
         let kim = &r.students[0];
         assert_eq!(kim.student, "kim", "the file's own student id");
+        assert_eq!(kim.name.as_deref(), Some("Kim Min-jun"), "and its name");
         assert_eq!(
             (
                 kim.solved_alone,

@@ -56,8 +56,14 @@ impl Lab {
         let mut roster = String::from("# the class\n");
         for (id, seed) in students {
             let line = key(*seed).public_key().to_openssh().unwrap();
+            // kim has a name on the roster (it goes into the progress file); the others not.
+            let name = if *id == "kim" {
+                "name = \"김민수\"\n"
+            } else {
+                ""
+            };
             roster.push_str(&format!(
-                "[[student]]\nid = \"{id}\"\nkeys = [\"{line}\"]\n\n"
+                "[[student]]\nid = \"{id}\"\n{name}keys = [\"{line}\"]\n\n"
             ));
         }
         std::fs::write(data.join("students.toml"), roster).unwrap();
@@ -476,6 +482,10 @@ async fn a_roster_key_opens_the_tutor_and_the_answer_is_saved_across_connections
     assert!(lab.wait_log("session end: kim", 1), "{}", lab.log());
     let saved = lab.progress("kim").expect("kim's progress file");
     assert!(saved.contains("student = \"kim\""), "{saved}");
+    assert!(
+        saved.contains("name = \"김민수\""),
+        "the roster's name: {saved}"
+    );
     assert!(saved.contains("rz-angle"), "{saved}");
 
     // Again: the map says the exercise is solved.

@@ -62,6 +62,10 @@ pub(super) enum Change {
     Student {
         id: String,
     },
+    /// The student's name, from the lab's roster.
+    Name {
+        name: String,
+    },
     /// The language switched to on the map.
     Lang {
         lang: String,
@@ -101,6 +105,7 @@ impl Change {
             } => progress.new_variant(lesson, exercise, *at),
             Self::Student { id } => progress.set_student(id),
             Self::Lang { lang } => progress.set_lang(lang),
+            Self::Name { name } => progress.set_name(name),
         }
     }
 }

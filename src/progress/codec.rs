@@ -37,6 +37,8 @@ struct Document {
     #[serde(default)]
     student: Option<String>,
     #[serde(default)]
+    name: Option<String>,
+    #[serde(default)]
     last_lesson: Option<String>,
     #[serde(default)]
     lang: Option<String>,
@@ -48,6 +50,7 @@ impl From<Document> for Progress {
     fn from(d: Document) -> Self {
         Progress {
             student: d.student,
+            name: d.name,
             last_lesson: d.last_lesson,
             lang: d.lang,
             lessons: d.lessons,

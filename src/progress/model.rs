@@ -19,6 +19,9 @@ pub struct Progress {
     /// so that every session of the file draws the same exercise data.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub student: Option<String>,
+    /// The student's name, where it is known (the lab's roster): the latest one given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
     /// The lesson whose position was set last: where "resume" goes.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub last_lesson: Option<String>,
@@ -181,6 +184,11 @@ impl Progress {
     pub fn new_variant(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
         let record = self.exercise_mut(lesson, exercise, now);
         record.variant = record.variant.saturating_add(1);
+    }
+
+    /// The student's name as the roster gives it (a corrected name replaces the old).
+    pub fn set_name(&mut self, name: &str) {
+        self.name = Some(name.to_string());
     }
 
     /// The language switched to on the map (the later switch wins).

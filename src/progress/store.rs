@@ -136,6 +136,13 @@ impl Store {
         });
     }
 
+    /// Records the student's name (from the lab's roster), when it is not the one kept.
+    pub fn set_name(&mut self, name: &str) {
+        if self.view.name.as_deref() != Some(name) {
+            self.record(Change::Name { name: name.into() });
+        }
+    }
+
     /// Records a switch of language on the map.
     pub fn set_lang(&mut self, lang: &str) {
         self.record(Change::Lang { lang: lang.into() });

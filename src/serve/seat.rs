@@ -193,6 +193,12 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
         Ok(mut app) => {
             // The language the student last chose on the map wins over the client's locale.
             app.use_saved_language();
+            // The file names its student: the id, and the roster's name where it has one.
+            if let Who::Student(s) = &start.who
+                && let Some(name) = &s.name
+            {
+                app.store.set_name(name);
+            }
             app
         }
         Err(e) => {
