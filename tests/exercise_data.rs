@@ -261,7 +261,8 @@ fn most_value_and_rotation_exercises_give_thirty_students_at_least_five_answers(
             let answers: std::collections::BTreeSet<String> = (0..30)
                 .map(|i| answer_text(l, defs, s, ex, &format!("student{i}")))
                 .collect();
-            // The same student, the same answer, run after run.
+            // The same student, the same answer, call after call (the draw keeps no state;
+            // that separate runs agree is held by the answer-key test above, two processes).
             assert_eq!(
                 answer_text(l, defs, s, ex, "student0"),
                 answer_text(l, defs, s, ex, "student0")
