@@ -18,4 +18,5 @@ pub mod math;
 pub mod printable;
 pub mod progress;
 pub mod serve;
+pub mod text;
 pub mod tui;

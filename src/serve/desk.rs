@@ -254,6 +254,7 @@ pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver
     let theme = Theme {
         colors: start.caps.colors,
         glyphs: start.caps.glyphs(),
+        lang: crate::text::Lang::of(&start.caps.lang),
     };
     let light = start.caps.background == Background::Light;
     let desk = Desk::new(
@@ -413,6 +414,7 @@ mod tests {
         let theme = Theme {
             colors: true,
             glyphs,
+            lang: crate::text::Lang::En,
         };
         Desk::new(courses.clone(), theme, false, "en".into(), (130, 30)).unwrap()
     }

@@ -24,6 +24,7 @@ use crate::lesson::exercise::{Student, instance, prepare};
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
 use crate::progress::{Attempt, Store, Timestamp, Warning};
+use crate::text::Lang;
 
 /// How the tutor draws and what it counts time with.
 #[derive(Debug, Clone)]
@@ -246,6 +247,12 @@ pub struct App {
 }
 
 impl App {
+    /// The language of the interface: the lessons' language (English in ASCII mode, which
+    /// [`Caps`](super::caps::Caps) and the map's language key already hold to).
+    pub fn lang(&self) -> Lang {
+        Lang::of(&self.config.lang)
+    }
+
     /// The language the student last switched to on the map (kept in the progress file)
     /// instead of the locale's; ASCII mode stays English.
     pub fn use_saved_language(&mut self) {

@@ -55,6 +55,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) -> Option<Position> {
     let theme = Theme {
         colors: app.config.colors,
         glyphs: app.config.glyphs,
+        lang: app.lang(),
     };
     let cursor = render_screen(app, &theme, area, buf);
     if theme.colors && app.config.background == Background::Light {

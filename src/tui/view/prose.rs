@@ -56,6 +56,7 @@ mod tests {
         let theme = Theme {
             colors: true,
             glyphs: Glyphs::Unicode,
+            lang: crate::text::Lang::En,
         };
         let s = spans(
             "x becomes $x*cos(theta) - y*sin(theta)$ and\ny stays.\n\nNext $1 +$.",
@@ -70,6 +71,7 @@ mod tests {
         let ascii = Theme {
             colors: false,
             glyphs: Glyphs::Ascii,
+            lang: crate::text::Lang::En,
         };
         let text: String = spans("θ is $theta^2$ $unclosed", &ascii)
             .iter()

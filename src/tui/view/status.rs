@@ -6,6 +6,7 @@ use ratatui::text::{Line, Span};
 
 use super::clip;
 use super::theme::Theme;
+use crate::text::{Msg, ui};
 use crate::tui::app::App;
 use crate::tui::keys::Context;
 
@@ -85,10 +86,10 @@ fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
 
 /// The mode a lesson is in, where letters could mean either: `COMMANDS` where they are
 /// keys (n next step, t hint), `TYPING` where they are text in the answer.
-fn mode(ctx: Context) -> Option<&'static str> {
+fn mode(ctx: Context) -> Option<Msg> {
     match ctx {
-        Context::Params | Context::Explorer | Context::Camera => Some("COMMANDS"),
-        Context::Answer | Context::Grid => Some("TYPING"),
+        Context::Params | Context::Explorer | Context::Camera => Some(ui::MODE_COMMANDS),
+        Context::Answer | Context::Grid => Some(ui::MODE_TYPING),
         _ => None,
     }
 }
@@ -111,7 +112,10 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
             let mut spans = Vec::new();
             // Which way letters go, said plainly: typed into the answer, or taken as commands.
             if let Some(mode) = mode(ctx) {
-                spans.push(Span::styled(format!("{mode} "), theme.heading()));
+                spans.push(Span::styled(
+                    format!("{} ", theme.say(mode)),
+                    theme.heading(),
+                ));
             }
             for (i, (k, what)) in hints(ctx).iter().enumerate() {
                 if i > 0 {

@@ -9,6 +9,7 @@ use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::border;
 use unicode_width::UnicodeWidthChar;
 
+use crate::text::{Lang, Msg};
 use crate::tui::ascii::{self, ascii};
 use crate::tui::formula::Glyphs;
 
@@ -19,6 +20,8 @@ pub struct Theme {
     pub colors: bool,
     /// Unicode or ASCII.
     pub glyphs: Glyphs,
+    /// The language of the interface's words (English in ASCII).
+    pub lang: Lang,
 }
 
 /// The colour that reads on a light background in place of `c`, which the palette chose
@@ -51,6 +54,11 @@ const ASCII_BORDER: border::Set = border::Set {
 };
 
 impl Theme {
+    /// A catalogue message in the interface's language.
+    pub fn say(&self, msg: Msg) -> &'static str {
+        msg.get(self.lang)
+    }
+
     fn color(&self, c: Color, base: Style) -> Style {
         if self.colors { base.fg(c) } else { base }
     }
@@ -207,6 +215,7 @@ mod tests {
         let ascii = Theme {
             colors: false,
             glyphs: Glyphs::Ascii,
+            lang: Lang::En,
         };
         assert_eq!(ascii.typed("2θ + x", 2), ("2theta + x".into(), 6));
         assert_eq!(ascii.typed("2θ + x", 0), ("2theta + x".into(), 0));
@@ -215,6 +224,7 @@ mod tests {
         let unicode = Theme {
             colors: false,
             glyphs: Glyphs::Unicode,
+            lang: Lang::En,
         };
         assert_eq!(unicode.typed("2θ", 1), ("2θ".into(), 1));
     }

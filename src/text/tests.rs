@@ -1,0 +1,149 @@
+//! The rules every catalogue's Korean texts keep: they are Korean (Hangul, and no English
+//! words except the names the interface keeps: keys, methods, formats), and they name the
+//! same placeholders as the English texts.
+
+use std::collections::BTreeSet;
+
+use super::{Lang, Msg, Plural, every_message, fill};
+
+/// English words a Korean text may keep: key names, the interpolation methods, file
+/// formats and the program's own name.
+const KEPT: &[&str] = &[
+    "Enter",
+    "Esc",
+    "Tab",
+    "Shift",
+    "Ctrl",
+    "Alt",
+    "Space",
+    "Backspace",
+    "Delete",
+    "Home",
+    "End",
+    "PgUp",
+    "PgDn",
+    "PgUp/Dn",
+    "F1",
+    "LERP",
+    "SLERP",
+    "SQUAD",
+    "TOML",
+    "JSON",
+    "CSV",
+    "SSH",
+    "gimbal",
+    "deg",
+    "rad",
+    "NaN",
+    "ASCII",
+    "UTF",
+    "TERM",
+    "LANG",
+];
+
+fn has_hangul(s: &str) -> bool {
+    s.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c))
+}
+
+/// The `{name}` placeholders of a text.
+fn placeholders(s: &str) -> BTreeSet<&str> {
+    let mut out = BTreeSet::new();
+    let mut rest = s;
+    while let Some(open) = rest.find('{') {
+        let after = &rest[open + 1..];
+        match after.find('}') {
+            Some(close) => {
+                out.insert(&after[..close]);
+                rest = &after[close + 1..];
+            }
+            None => break,
+        }
+    }
+    out
+}
+
+/// The words (runs of three or more ASCII letters) of a text outside its placeholders
+/// and its `code` spans.
+fn words(s: &str) -> Vec<String> {
+    let mut plain = String::new();
+    let (mut depth, mut code) = (0, false);
+    for c in s.chars() {
+        match c {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            '`' => code = !code,
+            _ if depth == 0 && !code => plain.push(c),
+            _ => plain.push(' '),
+        }
+    }
+    plain
+        .split(|c: char| !c.is_ascii_alphabetic() && c != '/')
+        .filter(|w| w.len() >= 3)
+        .map(str::to_string)
+        .collect()
+}
+
+#[test]
+fn every_korean_text_is_korean_with_the_english_placeholders() {
+    let mut problems = Vec::new();
+    for (name, Msg { en, ko }) in every_message() {
+        if placeholders(en) != placeholders(ko) {
+            problems.push(format!("{name}: placeholders differ: {en:?} / {ko:?}"));
+        }
+        if words(en).is_empty() {
+            continue; // no words to translate (a symbol, a number format)
+        }
+        if !has_hangul(ko) {
+            problems.push(format!("{name}: no Hangul in {ko:?}"));
+        }
+        for w in words(ko) {
+            if !KEPT.contains(&w.as_str()) {
+                problems.push(format!("{name}: English word {w:?} in {ko:?}"));
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn placeholders_are_filled_by_name_and_other_braces_kept() {
+    let m = Msg {
+        en: "{n} of {total} in {x",
+        ko: "{total}개 중 {n}개 {x",
+    };
+    assert_eq!(
+        m.fill(Lang::En, &[("n", &2), ("total", &5)]),
+        "2 of 5 in {x"
+    );
+    assert_eq!(
+        m.fill(Lang::Ko, &[("n", &2), ("total", &5)]),
+        "5개 중 2개 {x"
+    );
+    assert_eq!(fill("{unknown} {n}", &[("n", &"a")]), "{unknown} a");
+}
+
+#[test]
+fn a_count_takes_its_form_in_each_language() {
+    let tries = Plural {
+        one: Msg {
+            en: "{n} try",
+            ko: "{n}번 시도",
+        },
+        other: Msg {
+            en: "{n} tries",
+            ko: "{n}번 시도",
+        },
+    };
+    assert_eq!(tries.fill(Lang::En, 1, &[]), "1 try");
+    assert_eq!(tries.fill(Lang::En, 3, &[]), "3 tries");
+    assert_eq!(tries.with(3, &[]).get(Lang::Ko), "3번 시도");
+}
+
+#[test]
+fn language_codes_and_locales_name_the_language() {
+    assert_eq!(Lang::of("ko"), Lang::Ko);
+    assert_eq!(Lang::of("ko_KR.UTF-8"), Lang::Ko);
+    assert_eq!(Lang::of("en_US.UTF-8"), Lang::En);
+    assert_eq!(Lang::of(""), Lang::En);
+    assert_eq!(Lang::Ko.code(), "ko");
+}
