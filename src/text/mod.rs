@@ -146,12 +146,13 @@ macro_rules! catalogue {
         /// Every text of this catalogue, by name (a plural's two forms under one name).
         #[cfg(test)]
         pub fn all() -> Vec<(&'static str, $crate::text::Msg)> {
-            let mut all = Vec::new();
-            $(
-                all.push((stringify!($name), $crate::text::Msg { en: $en, ko: $ko }));
-                $( all.push((stringify!($name), $crate::text::Msg { en: $en2, ko: $ko2 })); )?
-            )+
-            all
+            let all: &[&[(&'static str, $crate::text::Msg)]] = &[$(
+                &[
+                    (stringify!($name), $crate::text::Msg { en: $en, ko: $ko }),
+                    $( (stringify!($name), $crate::text::Msg { en: $en2, ko: $ko2 }), )?
+                ],
+            )+];
+            all.concat()
         }
     };
     (@one $(#[$doc:meta])* $name:ident, $en:literal, $ko:literal) => {
