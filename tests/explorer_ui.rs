@@ -46,7 +46,7 @@ const SCREENS: &[(&str, &str)] = &[
         "explorer_long_way",
         "Enter n l l l l l l l l l l l l l l l l l l l l l l l l l m",
     ),
-    // The free explorer: key 0 turned by 30° about z, then played a little.
+    // The free explorer: key 1 (q1) turned by 30° about z, then played a little.
     ("free_explorer", "x Tab j j l l Tab Space <tick 20> Space"),
 ];
 

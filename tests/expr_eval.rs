@@ -319,7 +319,7 @@ fn degenerate_operations_are_named_not_nan() {
     );
     assert!(
         err("lerp_speed(quat(0, 0, 0, 1), quat(0, 0, 0, -1), 0.5)")
-            .starts_with("lerp_speed: keys 0 and 1 are antipodal")
+            .starts_with("lerp_speed: keys 1 and 2 are antipodal")
     );
     assert!(err("cot(0)").starts_with("cot: cot θ is undefined"));
     assert_eq!(

@@ -60,3 +60,133 @@ fn esc_from_the_free_explorer_never_quits() {
     common::keys(&mut app, "q");
     assert!(app.quit, "q quits from the map");
 }
+
+/// Every text a student reads in `lesson`, in every language, with where it is.
+fn student_texts(lesson: &gimbal::lesson::schema::Lesson) -> Vec<(String, String)> {
+    let mut out: Vec<(String, String)> = Vec::new();
+    let mut add = |what: String, text: &gimbal::lesson::text::Text| {
+        out.extend(
+            text.all()
+                .into_iter()
+                .map(|t| (what.clone(), t.to_string())),
+        );
+    };
+    add("title".into(), &lesson.title);
+    add("summary".into(), &lesson.summary);
+    for s in &lesson.steps {
+        add(format!("{} title", s.id), &s.title);
+        add(format!("{} text", s.id), &s.text);
+        for c in &s.claims {
+            if let Some(b) = &c.because {
+                add(format!("{} claim", s.id), b);
+            }
+        }
+        if let Some(ex) = &s.exercise {
+            add(format!("{} prompt", ex.id), &ex.prompt);
+            for h in &ex.hints {
+                add(format!("{} hint", ex.id), h);
+            }
+            if let Some(sol) = &ex.solution {
+                add(format!("{} solution", ex.id), sol);
+            }
+            for r in &ex.feedback {
+                add(format!("{} feedback", ex.id), &r.message);
+            }
+        }
+    }
+    for s in &lesson.steps {
+        for show in &s.show {
+            out.push((format!("{} show", s.id), show.label.clone()));
+        }
+    }
+    for p in &lesson.params {
+        out.extend(p.label.clone().map(|l| ("param".to_string(), l)));
+    }
+    out
+}
+
+/// The key numbers a text names: `q3`, `q_3`, `a3`, `a_3`, `key 3`, `키 3` (a name that
+/// is not part of a longer word: `sq1` or `q12` are not keys).
+fn key_numbers(text: &str) -> Vec<u32> {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = Vec::new();
+    for (i, _) in chars.iter().enumerate() {
+        let rest: String = chars[i..].iter().take(6).collect();
+        let before = i.checked_sub(1).map(|j| chars[j]);
+        let word_start = !before.is_some_and(|c| c.is_alphanumeric() || c == '_');
+        let digits = ["key ", "Key ", "키 ", "q_", "a_", "q", "a"]
+            .iter()
+            .find_map(|p| rest.strip_prefix(p))
+            .filter(|_| word_start)
+            .map(|tail| {
+                tail.chars()
+                    .take_while(char::is_ascii_digit)
+                    .collect::<String>()
+            });
+        let Some(d) = digits.filter(|d| d.len() == 1) else {
+            continue;
+        };
+        let after = chars.get(i + rest.find(&d).map_or(0, |k| rest[..k].chars().count()) + 1);
+        if !after.is_some_and(|c| c.is_ascii_alphanumeric() || *c == '_') {
+            out.extend(d.parse::<u32>().ok());
+        }
+    }
+    out
+}
+
+/// The explorer labels keys 1 to N (its marks, its clock line, the formula under `m`),
+/// so a lesson with an explorer names its keys q1 … qN, its tangents a1 … aN and its keys
+/// "key 1" … "key N", in every language; no lesson names a key 0.
+#[test]
+fn no_lesson_numbers_a_key_from_zero_or_past_its_explorers_keys() {
+    let (loaded, errors) = gimbal::lesson::load::parse_all(gimbal::lesson::load::embedded());
+    assert_eq!(errors, vec![]);
+    let mut problems = Vec::new();
+    let mut checked = 0;
+    for l in &loaded {
+        let lesson = &l.lesson;
+        let most = lesson
+            .steps
+            .iter()
+            .filter_map(|s| s.explorer.as_ref())
+            .map(|x| x.keys.len())
+            .max();
+        for (what, text) in student_texts(lesson) {
+            for k in key_numbers(&text) {
+                checked += 1;
+                let past = most.is_some_and(|n| k as usize > n);
+                if k == 0 || past {
+                    problems.push(format!("{} {what}: key {k} in {text:?}", lesson.id));
+                }
+            }
+        }
+    }
+    assert!(checked > 200, "only {checked} key names found");
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn the_key_name_reader_sees_what_the_lessons_write() {
+    assert_eq!(key_numbers("q0 → q1, a_0 = q_0 exp"), [0, 1, 0, 0]);
+    assert_eq!(key_numbers("Key 3 and 키 2는, bend key 4"), [3, 2, 4]);
+    assert_eq!(key_numbers("sq1 q12 a1b θ_i q_i"), Vec::<u32>::new());
+    assert_eq!(key_numbers("(−q3)·q4 < 0, log(q2⁻¹ q1)"), [3, 4, 2, 1]);
+}
+
+/// The SQUAD lesson's explorer step: its text and the explorer's clock line and marks
+/// name the same keys, from 1 (issue 17).
+#[test]
+fn the_squad_lesson_and_its_explorer_number_the_keys_alike() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let (courses, errors) = load(None);
+    assert!(errors.is_empty(), "{errors:?}");
+    let mut app = common::app_with(courses, &dir.path().join("p.toml"), common::config());
+    common::keys(&mut app, "<open squad/explore>");
+    for (w, h) in [(80, 24), (120, 40)] {
+        let screen = common::screen(&app, w, h);
+        for line in ["q1 → q2 → q3 → q4", "q1 → q2, t 0.000", "key q2"] {
+            assert!(screen.contains(line), "no {line:?} at {w}x{h} in\n{screen}");
+        }
+        assert!(!screen.contains("q0"), "{w}x{h}:\n{screen}");
+    }
+}

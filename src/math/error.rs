@@ -46,10 +46,12 @@ pub enum MathError {
         needed: usize,
         got: usize,
     },
-    /// Keys `index` and `index + 1` of a chain are `q` and `−q`, used as given.
+    /// Keys `index` and `index + 1` (from 0) of a chain are `q` and `−q`, used as given.
+    /// The message numbers them from 1, as the lessons and the explorer do.
     #[error(
-        "keys {index} and {} are antipodal (q·q' = {}): the same rotation, with no shorter way between them (LERP passes through zero, SLERP has no unique arc); negate one or enforce the shortest path",
+        "keys {} and {} are antipodal (q·q' = {}): the same rotation, with no shorter way between them (LERP passes through zero, SLERP has no unique arc); negate one or enforce the shortest path",
         .index + 1,
+        .index + 2,
         short(*.dot)
     )]
     AntipodalNeighbours { index: usize, dot: f64 },

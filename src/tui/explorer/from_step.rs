@@ -19,10 +19,11 @@ pub fn keys(course: &Course, x: &schema::Explorer, values: &[f64]) -> Result<Vec
         .map(|(i, f)| match evaluate(course, f, values) {
             Ok(Value::Quat(q)) => Ok(q),
             Ok(other) => Err(format!(
-                "key {i} is {}, not a quaternion",
+                "key {} is {}, not a quaternion",
+                i + 1,
                 other.ty().with_article()
             )),
-            Err(e) => Err(format!("key {i}: {e}")),
+            Err(e) => Err(format!("key {}: {e}", i + 1)),
         })
         .collect()
 }
