@@ -1,8 +1,12 @@
 //! The plot: each method's angular speed dθ/ds against s, LERP's |q(s)| on the same axis,
 //! and a vertical line at the current s. Each line is drawn with its method's glyph (and
-//! colour), so the lines differ without colour too. Where lines overlap the later one
-//! shows: LERP's |q| first, then the methods from the last to the first (so LERP's speed
-//! is over SLERP's flat line), the selected method last of all.
+//! colour), so the lines differ without colour too. LERP's |q| lies under the speed lines.
+//! Where two or more speed lines pass through one cell they take turns column by column
+//! (`o*o*o*`): the selected method on the even columns, the others on the odd ones, so a
+//! line that runs under another (SLERP's flat steps under SQUAD, LERP's hump beside them)
+//! still shows all along, as a dashed line.
+
+use std::collections::BTreeMap;
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -97,6 +101,84 @@ impl SpeedChart<'_> {
     }
 }
 
+impl<'a> SpeedChart<'a> {
+    /// The chart of `sets` on this plot's axes (the same for every subset of the lines, so
+    /// that each line falls on the same cells alone as together).
+    fn chart(&self, sets: Vec<Dataset<'a>>, top: f64) -> Chart<'a> {
+        let end = self.tracks.end.max(1e-9);
+        let keys = self.tracks.end.round().max(0.0) as usize;
+        // The chart places only the ends (at the axis's ends); the labels between are
+        // written at their true columns by `inner_labels`, where ratatui would spread them evenly.
+        let x_labels = vec![Line::from("0"), Line::from(keys.to_string())];
+        let y_labels = vec![Line::from("0"), Line::from(format!("{top:.1}"))];
+        Chart::new(sets)
+            .x_axis(Axis::default().bounds([0.0, end]).labels(x_labels))
+            .y_axis(Axis::default().bounds([0.0, top]).labels(y_labels))
+            .legend_position(None)
+    }
+
+    /// The speed line of `track`, with its glyph and colour.
+    fn speed_line(&self, track: &'a super::tracks::Track) -> Option<Dataset<'a>> {
+        let sampled = track.sampled.as_ref().ok()?;
+        Some(
+            Dataset::default()
+                .data(&sampled.speed)
+                .marker(Marker::Custom(style::glyph(track.method)))
+                .graph_type(GraphType::Line)
+                .style(style::line(track.method, self.colors)),
+        )
+    }
+
+    /// The speed lines in the order they are drawn, the one on top first: the selected
+    /// method, then the others from the first to the last.
+    fn on_top_first(&self) -> Vec<&'a super::tracks::Track> {
+        let mut order: Vec<_> = self
+            .tracks
+            .tracks
+            .iter()
+            .filter(|t| t.sampled.is_ok())
+            .collect();
+        order.sort_by_key(|t| t.method != self.selected);
+        order
+    }
+
+    /// Where several speed lines share a cell, gives it to one of them in turn: the first
+    /// (on top) on even columns, the others one after another on odd columns.
+    fn take_turns(&self, area: Rect, top: f64, buf: &mut Buffer) {
+        let order = self.on_top_first();
+        let mut shared: BTreeMap<(u16, u16), Vec<Method>> = BTreeMap::new();
+        for track in &order {
+            let Some(line) = self.speed_line(track) else {
+                continue;
+            };
+            let mut alone = Buffer::empty(area);
+            self.chart(vec![line], top).render(area, &mut alone);
+            let glyph = style::glyph(track.method).to_string();
+            for p in area.positions() {
+                if alone.cell(p).is_some_and(|c| c.symbol() == glyph) {
+                    shared.entry((p.x, p.y)).or_default().push(track.method);
+                }
+            }
+        }
+        for ((x, y), methods) in shared {
+            if methods.len() < 2 {
+                continue;
+            }
+            let others = methods.len() - 1;
+            let turn = if x % 2 == 0 {
+                0
+            } else {
+                1 + usize::from(x / 2) % others
+            };
+            let m = methods[turn];
+            if let Some(cell) = buf.cell_mut((x, y)) {
+                cell.set_symbol(style::glyph(m).encode_utf8(&mut [0; 4]));
+                cell.set_style(style::line(m, self.colors));
+            }
+        }
+    }
+}
+
 impl Widget for &SpeedChart<'_> {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let area = area.intersection(*buf.area());
@@ -130,31 +212,16 @@ impl Widget for &SpeedChart<'_> {
                 );
             }
         }
-        let mut order: Vec<_> = self.tracks.tracks.iter().filter(drawn).rev().collect();
-        order.sort_by_key(|t| t.method == self.selected);
-        for track in order {
-            let Ok(sampled) = &track.sampled else {
-                continue;
-            };
-            sets.push(
-                Dataset::default()
-                    .data(&sampled.speed)
-                    .marker(Marker::Custom(style::glyph(track.method)))
-                    .graph_type(GraphType::Line)
-                    .style(style::line(track.method, self.colors)),
-            );
-        }
+        sets.extend(
+            self.on_top_first()
+                .into_iter()
+                .rev()
+                .filter_map(|t| self.speed_line(t)),
+        );
+        self.chart(sets, top).render(area, buf);
+        self.take_turns(area, top, buf);
         let keys = self.tracks.end.round().max(0.0) as usize;
         let every = keys.div_ceil(usize::from(area.width / 6).max(1)).max(1);
-        // The chart places only the ends (at the axis's ends); the labels between are
-        // written at their true columns below, where ratatui would spread them evenly.
-        let x_labels = vec![Line::from("0"), Line::from(keys.to_string())];
-        let y_labels = vec![Line::from("0"), Line::from(format!("{top:.1}"))];
-        Chart::new(sets)
-            .x_axis(Axis::default().bounds([0.0, end]).labels(x_labels))
-            .y_axis(Axis::default().bounds([0.0, top]).labels(y_labels))
-            .legend_position(None)
-            .render(area, buf);
         self.inner_labels(area, keys, every, buf);
         if self.ascii {
             ascii_axes(area, buf);
@@ -197,6 +264,75 @@ mod tests {
             }
         }
         assert!(more > 0, "no line was ever hidden: the test shows nothing");
+    }
+
+    /// The SQUAD lesson's case: even keys about z, where SLERP's flat steps, LERP's small
+    /// humps and SQUAD's line fall on the same rows. Each line shows in every run of three
+    /// cells it passes through, whichever method is selected, and the selected one on at
+    /// least half of its cells.
+    #[test]
+    fn a_line_under_another_still_shows_along_it() {
+        let keys: Vec<DQuat> = [0.0, 1.05, 2.1, 3.15]
+            .iter()
+            .map(|&a| from_axis_angle(DVec3::Z, a).unwrap())
+            .collect();
+        let tracks = Tracks::compute(&keys, &Method::ALL[..3], true, DVec3::X);
+        for (w, h) in [(30, 7), (62, 11)] {
+            let area = Rect::new(0, 0, w, h);
+            let render = |selected: Method, only: Option<Method>| {
+                let picked = Tracks {
+                    tracks: tracks
+                        .tracks
+                        .iter()
+                        .filter(|t| only.is_none_or(|m| m == t.method))
+                        .cloned()
+                        .collect(),
+                    ..tracks.clone()
+                };
+                let mut buf = Buffer::empty(area);
+                let chart = SpeedChart {
+                    tracks: &picked,
+                    s: 0.0,
+                    selected,
+                    colors: false,
+                    ascii: true,
+                };
+                (&chart).render(area, &mut buf);
+                buf
+            };
+            for selected in [Method::Lerp, Method::Slerp, Method::Squad] {
+                let all = render(selected, None);
+                let mut hidden_somewhere = false;
+                for m in [Method::Lerp, Method::Slerp, Method::Squad] {
+                    let glyph = style::glyph(m).to_string();
+                    let alone = render(selected, Some(m));
+                    let (mut own, mut shown) = (0, 0);
+                    for y in 0..h {
+                        let mut run = Vec::new();
+                        for x in 0..=w {
+                            if x < w && alone[(x, y)].symbol() == glyph {
+                                run.push(x);
+                                continue;
+                            }
+                            let seen = run.iter().filter(|&&x| all[(x, y)].symbol() == glyph);
+                            let seen = seen.count();
+                            hidden_somewhere |= seen < run.len();
+                            assert!(
+                                run.len() < 3 || seen > 0,
+                                "{m:?} hidden on row {y} at {run:?} ({w}x{h}, {selected:?} selected)"
+                            );
+                            own += run.len();
+                            shown += seen;
+                            run.clear();
+                        }
+                    }
+                    if m == selected {
+                        assert!(2 * shown >= own, "{m:?}: {shown} of {own} cells");
+                    }
+                }
+                assert!(hidden_somewhere, "no lines overlap: the test shows nothing");
+            }
+        }
     }
 
     #[test]
