@@ -552,6 +552,23 @@ impl LessonView {
                 .is_some_and(|a| !a.solved && !a.solution_shown)
     }
 
+    /// The panels Tab takes the keys to, in its order: the answer, the parameters, the
+    /// explorer, the camera (each when the step has it).
+    pub fn focus_order(&self) -> Vec<Focus> {
+        let mut order = Vec::new();
+        if self.answer.is_some() {
+            order.push(Focus::Answer);
+        }
+        order.push(Focus::Params);
+        if self.explorer.is_some() {
+            order.push(Focus::Explorer);
+        }
+        if self.live.scene.is_some() || self.explorer.is_some() {
+            order.push(Focus::Camera);
+        }
+        order
+    }
+
     /// The panel that takes the keys when typing stops: the explorer on an explorer step,
     /// else the parameters.
     pub fn command_focus(&self) -> Focus {

@@ -4,7 +4,7 @@
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use super::action::Action;
-use super::app::{App, Focus, Overlay, Screen};
+use super::app::{App, Focus, LessonView, Overlay, Screen};
 use super::editor::EditOp;
 use super::explorer::free::FreeFocus;
 use super::formula::Glyphs;
@@ -85,14 +85,19 @@ pub fn context(app: &App) -> Context {
             FreeFocus::Clock => Context::FreeClock,
             FreeFocus::Typing => Context::KeyEntry,
         },
-        Screen::Lesson(l) => match l.focus {
-            Focus::Params => Context::Params,
-            Focus::Explorer => Context::Explorer,
-            Focus::Camera => Context::Camera,
-            Focus::Answer => match &l.answer {
-                Some(a) if a.use_grid && a.grid.is_some() => Context::Grid,
-                _ => Context::Answer,
-            },
+        Screen::Lesson(l) => lesson_context(l),
+    }
+}
+
+/// Where the keys of a lesson step go, by the panel that has the focus.
+pub fn lesson_context(l: &LessonView) -> Context {
+    match l.focus {
+        Focus::Params => Context::Params,
+        Focus::Explorer => Context::Explorer,
+        Focus::Camera => Context::Camera,
+        Focus::Answer => match &l.answer {
+            Some(a) if a.use_grid && a.grid.is_some() => Context::Grid,
+            _ => Context::Answer,
         },
     }
 }

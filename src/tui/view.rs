@@ -5,6 +5,7 @@ pub mod clip;
 mod confirm;
 mod exercise;
 mod explorer;
+mod focus_keys;
 mod free;
 mod help;
 mod lesson;

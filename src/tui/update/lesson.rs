@@ -151,17 +151,7 @@ fn cycle_focus(app: &mut App, forward: bool) {
     let Screen::Lesson(view) = &mut app.screen else {
         return;
     };
-    let mut order = Vec::new();
-    if view.answer.is_some() {
-        order.push(Focus::Answer);
-    }
-    order.push(Focus::Params);
-    if view.explorer.is_some() {
-        order.push(Focus::Explorer);
-    }
-    if view.live.scene.is_some() || view.explorer.is_some() {
-        order.push(Focus::Camera);
-    }
+    let order = view.focus_order();
     let at = order.iter().position(|f| *f == view.focus).unwrap_or(0);
     let n = order.len();
     let next = if forward {

@@ -42,9 +42,9 @@ fn legend(x: &Explorer, theme: &Theme) -> Vec<Span<'static>> {
 
 /// How the panel takes the keys.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum PanelFocus {
-    /// It does not: Tab leads to it.
-    None,
+pub enum PanelFocus<'a> {
+    /// It does not; the heading says which keys lead to it (`Tab: explorer`).
+    None(&'a str),
     /// Playing and scrubbing.
     Clock,
     /// Orbiting the camera.
@@ -54,7 +54,7 @@ pub enum PanelFocus {
 /// Draws the panel.
 pub fn render(
     x: &Explorer,
-    focus: PanelFocus,
+    focus: PanelFocus<'_>,
     mode: Mode,
     theme: &Theme,
     area: Rect,
@@ -66,9 +66,9 @@ pub fn render(
     let note = match focus {
         PanelFocus::Clock => "Space play, ←→ scrub, f shortest, m method",
         PanelFocus::Camera => "←→↑↓ orbit, +/- zoom",
-        PanelFocus::None => "Tab: explorer",
+        PanelFocus::None(away) => away,
     };
-    let focused = focus != PanelFocus::None;
+    let focused = !matches!(focus, PanelFocus::None(_));
     let inner = heading(buf, area, "Explorer", note, focused, theme);
     let (scene_area, plot_area) = if inner.height >= MIN_ROWS_FOR_PLOT {
         let plot = (inner.height * 2 / 5)

@@ -148,7 +148,7 @@ pub fn render(
         let focus = if f.focus == FreeFocus::Clock {
             PanelFocus::Clock
         } else {
-            PanelFocus::None
+            PanelFocus::None("Tab: explorer")
         };
         explorer::render(&f.explorer, focus, mode, theme, right, buf);
     }

@@ -8,6 +8,7 @@ use ratatui::text::{Line, Span};
 
 use super::clip;
 use super::explorer::PanelFocus;
+use super::focus_keys::presses_to;
 use super::theme::Theme;
 use super::wrap::wrap;
 use super::{exercise, explorer, params, prose, readout, scene, values};
@@ -187,10 +188,13 @@ pub fn render(
     params::render(view, course, theme, params_area, buf);
     match (right, &view.explorer) {
         (Some(r), Some(x)) => {
+            let away = presses_to(view, Focus::Explorer, theme.glyphs)
+                .map(|keys| format!("{keys}: explorer"))
+                .unwrap_or_default();
             let focus = match view.focus {
                 Focus::Explorer => PanelFocus::Clock,
                 Focus::Camera => PanelFocus::Camera,
-                Focus::Params | Focus::Answer => PanelFocus::None,
+                Focus::Params | Focus::Answer => PanelFocus::None(&away),
             };
             explorer::render(x, focus, app.config.wireframe, theme, r, buf);
         }

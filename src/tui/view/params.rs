@@ -6,6 +6,7 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
 use super::clip;
+use super::focus_keys::presses_to;
 use super::section::heading;
 use super::theme::Theme;
 use crate::lesson::schema::Param;
@@ -106,11 +107,13 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
     }
     let focused = view.focus == Focus::Params;
     let note = if focused {
-        "←→ turn, ↑↓ choose"
+        "←→ turn, ↑↓ choose".to_string()
     } else {
-        "Tab: turn them"
+        presses_to(view, Focus::Params, theme.glyphs)
+            .map(|keys| format!("{keys}: turn them"))
+            .unwrap_or_default()
     };
-    let inner = heading(buf, area, "Parameters", &theme.text(note), focused, theme);
+    let inner = heading(buf, area, "Parameters", &theme.text(&note), focused, theme);
     for (y, line) in (inner.y..inner.bottom()).zip(&rows) {
         clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
