@@ -161,7 +161,7 @@ fn the_tutor_map_shows_the_good_lessons_and_the_bad_files() {
     for shown in [
         "Homogeneous coordinates",
         "Translation",
-        "6 lesson file(s) could not be loaded",
+        "6 lesson files could not be loaded",
         "and 3 more",
     ] {
         assert!(screen.contains(shown), "{shown}:\n{screen}");

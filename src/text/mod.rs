@@ -169,12 +169,13 @@ macro_rules! catalogue {
 }
 pub(crate) use catalogue;
 
+pub mod keys;
 pub mod ui;
 
 /// Every catalogue's messages, for the tests that hold the Korean texts to their rules.
 #[cfg(test)]
 fn every_message() -> Vec<(&'static str, Msg)> {
-    ui::all()
+    [keys::all(), ui::all()].concat()
 }
 
 #[cfg(test)]

@@ -62,7 +62,7 @@ fn placeholders(s: &str) -> BTreeSet<&str> {
     out
 }
 
-/// The words (runs of three or more ASCII letters) of a text outside its placeholders
+/// The words (runs of ASCII letters, three or more, or joined by `/`) of a text outside its placeholders
 /// and its `code` spans.
 fn words(s: &str) -> Vec<String> {
     let mut plain = String::new();
@@ -78,7 +78,7 @@ fn words(s: &str) -> Vec<String> {
     }
     plain
         .split(|c: char| !c.is_ascii_alphabetic() && c != '/')
-        .filter(|w| w.len() >= 3)
+        .filter(|w| w.split('/').any(|part| part.len() >= 3)) // not keys like `a/d`
         .map(str::to_string)
         .collect()
 }

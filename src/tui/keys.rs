@@ -8,6 +8,8 @@ use super::app::{App, Focus, Overlay, Screen};
 use super::editor::EditOp;
 use super::explorer::free::FreeFocus;
 use super::formula::Glyphs;
+use crate::text::Msg;
+use crate::text::keys as K;
 
 /// Where the keys go.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,21 +44,21 @@ pub enum Context {
 
 impl Context {
     /// The context's name, as the help window titles it.
-    pub fn title(self) -> &'static str {
+    pub fn title(self) -> Msg {
         match self {
-            Context::Map => "Lesson map",
-            Context::MapSteps => "Lesson map: steps",
-            Context::ConfirmReset => "Reset a lesson",
-            Context::Params => "Lesson: parameters",
-            Context::Explorer => "Lesson: explorer",
-            Context::Camera => "Lesson: camera",
-            Context::FreeKeys => "Explorer: keys",
-            Context::FreeClock => "Explorer: playing",
-            Context::KeyEntry => "Explorer: typing a key",
-            Context::Answer => "Answer",
-            Context::Grid => "Answer: matrix grid",
-            Context::Help => "Help",
-            Context::Scratch => "Scratchpad",
+            Context::Map => K::CTX_MAP,
+            Context::MapSteps => K::CTX_MAP_STEPS,
+            Context::ConfirmReset => K::CTX_CONFIRM,
+            Context::Params => K::CTX_PARAMS,
+            Context::Explorer => K::CTX_EXPLORER,
+            Context::Camera => K::CTX_CAMERA,
+            Context::FreeKeys => K::CTX_FREE_KEYS,
+            Context::FreeClock => K::CTX_FREE_CLOCK,
+            Context::KeyEntry => K::CTX_KEY_ENTRY,
+            Context::Answer => K::CTX_ANSWER,
+            Context::Grid => K::CTX_GRID,
+            Context::Help => K::CTX_HELP,
+            Context::Scratch => K::CTX_SCRATCH,
         }
     }
 
@@ -138,7 +140,8 @@ const fn alt(code: KeyCode) -> Key {
     }
 }
 
-/// Keys, what they do, and the help text.
+/// Keys, what they do, the help text, and the status bar's short label, if the status
+/// bar shows them.
 #[derive(Debug)]
 pub struct Binding {
     /// The keys (any of them).
@@ -146,11 +149,29 @@ pub struct Binding {
     /// What they do.
     pub action: Action,
     /// The help line.
-    pub help: &'static str,
+    pub help: Msg,
+    /// A word or two for the status bar (`choose`, `step`); the status bar writes
+    /// neighbouring bindings with the same label as one hint (`↑↓ choose`).
+    pub short: Option<Msg>,
 }
 
-const fn bind(keys: &'static [Key], action: Action, help: &'static str) -> Binding {
-    Binding { keys, action, help }
+const fn bind(keys: &'static [Key], action: Action, help: Msg) -> Binding {
+    Binding {
+        keys,
+        action,
+        help,
+        short: None,
+    }
+}
+
+/// A binding the status bar shows, with its label `short`.
+const fn hint(keys: &'static [Key], action: Action, help: Msg, short: Msg) -> Binding {
+    Binding {
+        keys,
+        action,
+        help,
+        short: Some(short),
+    }
 }
 
 use KeyCode::{
@@ -159,165 +180,198 @@ use KeyCode::{
 };
 
 const GLOBAL: &[Binding] = &[
-    bind(&[ctrl('c')], Action::Quit, "save and quit"),
-    bind(
-        &[ctrl('l')],
-        Action::Redraw,
-        "draw the whole screen again (if it looks garbled)",
-    ),
+    bind(&[ctrl('c')], Action::Quit, K::SAVE_AND_QUIT),
+    bind(&[ctrl('l')], Action::Redraw, K::REDRAW),
 ];
 
 const MAP: &[Binding] = &[
-    bind(&[key(Up), ch('k')], Action::Select(-1), "previous lesson"),
-    bind(&[key(Down), ch('j')], Action::Select(1), "next lesson"),
-    bind(
-        &[key(Enter)],
-        Action::Open,
-        "open the lesson where you left it",
+    hint(
+        &[key(Up), ch('k')],
+        Action::Select(-1),
+        K::PREVIOUS_LESSON,
+        K::SHORT_CHOOSE,
     ),
-    bind(
+    hint(
+        &[key(Down), ch('j')],
+        Action::Select(1),
+        K::NEXT_LESSON,
+        K::SHORT_CHOOSE,
+    ),
+    hint(&[key(Enter)], Action::Open, K::OPEN_LESSON, K::SHORT_OPEN),
+    hint(
         &[key(Right), ch('l'), key(Tab)],
         Action::StepList(true),
-        "choose a step of the lesson",
+        K::CHOOSE_STEP,
+        K::SHORT_STEPS,
     ),
-    bind(
-        &[ch('c')],
-        Action::Continue,
-        "continue the lesson you were in last",
-    ),
-    bind(
-        &[ch('r')],
-        Action::AskReset,
-        "reset the lesson's progress (asks first)",
-    ),
-    bind(
+    bind(&[ch('c')], Action::Continue, K::CONTINUE),
+    hint(&[ch('r')], Action::AskReset, K::ASK_RESET, K::SHORT_RESET),
+    hint(
         &[ch('x')],
         Action::FreeExplorer,
-        "the interpolation explorer: LERP, SLERP, SQUAD on your keys",
+        K::FREE_EXPLORER,
+        K::SHORT_EXPLORER,
     ),
-    bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
-    bind(
-        &[ch('L')],
-        Action::SwitchLanguage,
-        "lessons in English or Korean (kept for next time)",
+    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
+    bind(&[ch('L')], Action::SwitchLanguage, K::SWITCH_LANGUAGE),
+    hint(
+        &[ch('?'), key(F(1))],
+        Action::Help,
+        K::THIS_HELP,
+        K::SHORT_HELP,
     ),
-    bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
     // Not Esc: Esc leaves the lessons and the explorer for the map, and pressed once too
     // often it must not end the tutor.
-    bind(&[ch('q')], Action::Quit, "save and quit"),
+    hint(&[ch('q')], Action::Quit, K::SAVE_AND_QUIT, K::SHORT_QUIT),
 ];
 
 const MAP_STEPS: &[Binding] = &[
-    bind(&[key(Up), ch('k')], Action::Select(-1), "previous step"),
-    bind(&[key(Down), ch('j')], Action::Select(1), "next step"),
-    bind(
+    hint(
+        &[key(Up), ch('k')],
+        Action::Select(-1),
+        K::PREVIOUS_STEP,
+        K::SHORT_CHOOSE,
+    ),
+    hint(
+        &[key(Down), ch('j')],
+        Action::Select(1),
+        K::NEXT_STEP,
+        K::SHORT_CHOOSE,
+    ),
+    hint(
         &[key(Enter), key(Right), ch('l')],
         Action::Open,
-        "open the lesson at this step",
+        K::OPEN_AT_STEP,
+        K::SHORT_OPEN_AT_STEP,
     ),
-    bind(
+    hint(
         &[key(Left), ch('h'), key(Esc), key(BackTab), key(Tab)],
         Action::StepList(false),
-        "back to the lessons",
+        K::BACK_TO_LESSONS,
+        K::SHORT_LESSONS,
     ),
-    bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
-    bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
-    bind(&[ch('q')], Action::Quit, "save and quit"),
+    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
+    hint(
+        &[ch('?'), key(F(1))],
+        Action::Help,
+        K::THIS_HELP,
+        K::SHORT_HELP,
+    ),
+    hint(&[ch('q')], Action::Quit, K::SAVE_AND_QUIT, K::SHORT_QUIT),
 ];
 
 const CONFIRM: &[Binding] = &[
-    bind(
+    hint(
         &[ch('y')],
         Action::ConfirmReset(true),
-        "yes, forget this lesson's progress",
+        K::CONFIRM_YES,
+        K::SHORT_RESET,
     ),
-    bind(
+    hint(
         &[ch('n'), key(Esc), ch('q')],
         Action::ConfirmReset(false),
-        "no, keep it",
+        K::CONFIRM_NO,
+        K::SHORT_KEEP,
     ),
 ];
 
 const LESSON: &[Binding] = &[
-    bind(
+    hint(
         &[ch('n'), key(PageDown), ch(' ')],
         Action::Step(1),
-        "next step",
+        K::NEXT_STEP,
+        K::SHORT_STEP,
     ),
-    bind(&[ch('p'), key(PageUp)], Action::Step(-1), "previous step"),
-    bind(
+    hint(
+        &[ch('p'), key(PageUp)],
+        Action::Step(-1),
+        K::PREVIOUS_STEP,
+        K::SHORT_STEP,
+    ),
+    hint(
         &[key(Enter), ch('a')],
         Action::Answer,
-        "answer the exercise",
+        K::ANSWER_EXERCISE,
+        K::SHORT_ANSWER,
     ),
-    bind(&[ch('t')], Action::Hint, "next hint (tip)"),
-    bind(
-        &[ctrl('n')],
-        Action::NewVariant,
-        "new numbers to practise again (once solved)",
-    ),
-    bind(
-        &[ch('S')],
-        Action::Reveal,
-        "show the solution (after enough tries)",
-    ),
-    bind(
-        &[ch('s')],
-        Action::ToggleSymbolic,
-        "numbers / symbolic form",
-    ),
-    bind(
+    bind(&[ch('t')], Action::Hint, K::NEXT_HINT_TIP),
+    bind(&[ctrl('n')], Action::NewVariant, K::NEW_VARIANT),
+    bind(&[ch('S')], Action::Reveal, K::REVEAL),
+    bind(&[ch('s')], Action::ToggleSymbolic, K::TOGGLE_SYMBOLIC),
+    hint(
         &[key(Tab)],
         Action::Focus(true),
-        "next panel: answer, parameters, explorer, camera",
+        K::NEXT_PANEL_ALL,
+        K::SHORT_PANEL,
     ),
-    bind(&[key(BackTab)], Action::Focus(false), "previous panel"),
-    bind(&[ch('+'), ch('=')], Action::Zoom(true), "camera closer"),
-    bind(&[ch('-')], Action::Zoom(false), "camera farther"),
-    bind(
+    bind(&[key(BackTab)], Action::Focus(false), K::PREVIOUS_PANEL),
+    hint(
+        &[ch('+'), ch('=')],
+        Action::Zoom(true),
+        K::CAMERA_CLOSER,
+        K::SHORT_ZOOM,
+    ),
+    hint(
+        &[ch('-')],
+        Action::Zoom(false),
+        K::CAMERA_FARTHER,
+        K::SHORT_ZOOM,
+    ),
+    hint(
         &[ch('0')],
         Action::ResetCamera,
-        "camera to its starting view",
+        K::CAMERA_RESET,
+        K::SHORT_RESET,
     ),
-    bind(
-        &[ch(']')],
-        Action::ScrollValues(1),
-        "scroll the values down",
+    bind(&[ch(']')], Action::ScrollValues(1), K::VALUES_DOWN),
+    bind(&[ch('[')], Action::ScrollValues(-1), K::VALUES_UP),
+    bind(&[ch('}')], Action::ScrollProse(1), K::PROSE_DOWN),
+    bind(&[ch('{')], Action::ScrollProse(-1), K::PROSE_UP),
+    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
+    hint(
+        &[ch('?'), key(F(1))],
+        Action::Help,
+        K::THIS_HELP,
+        K::SHORT_HELP,
     ),
-    bind(&[ch('[')], Action::ScrollValues(-1), "scroll the values up"),
-    bind(&[ch('}')], Action::ScrollProse(1), "scroll the text down"),
-    bind(&[ch('{')], Action::ScrollProse(-1), "scroll the text up"),
-    bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
-    bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
-    bind(&[key(Esc), ch('q')], Action::Back, "back to the lesson map"),
+    hint(
+        &[key(Esc), ch('q')],
+        Action::Back,
+        K::BACK_TO_MAP,
+        K::SHORT_MAP,
+    ),
 ];
 
 const PARAMS: &[Binding] = &[
-    bind(
+    hint(
         &[key(Up), ch('k')],
         Action::SelectParam(-1),
-        "previous parameter",
+        K::PREVIOUS_PARAM,
+        K::SHORT_PARAM,
     ),
-    bind(
+    hint(
         &[key(Down), ch('j')],
         Action::SelectParam(1),
-        "next parameter",
+        K::NEXT_PARAM,
+        K::SHORT_PARAM,
     ),
-    bind(
+    hint(
         &[key(Left), ch('h')],
         Action::Turn {
             dir: -1,
             fine: false,
         },
-        "turn down by a step",
+        K::TURN_DOWN,
+        K::SHORT_TURN,
     ),
-    bind(
+    hint(
         &[key(Right), ch('l')],
         Action::Turn {
             dir: 1,
             fine: false,
         },
-        "turn up by a step",
+        K::TURN_UP,
+        K::SHORT_TURN,
     ),
     bind(
         &[shift(Left), ch('H'), ch(',')],
@@ -325,90 +379,114 @@ const PARAMS: &[Binding] = &[
             dir: -1,
             fine: true,
         },
-        "turn down by a fine step",
+        K::TURN_DOWN_FINE,
     ),
     bind(
         &[shift(Right), ch('L'), ch('.')],
         Action::Turn { dir: 1, fine: true },
-        "turn up by a fine step",
+        K::TURN_UP_FINE,
     ),
 ];
 
 const CAMERA: &[Binding] = &[
-    bind(
+    hint(
         &[key(Left), ch('h')],
         Action::Orbit { yaw: -1, pitch: 0 },
-        "orbit left",
+        K::ORBIT_LEFT,
+        K::SHORT_ORBIT,
     ),
-    bind(
+    hint(
         &[key(Right), ch('l')],
         Action::Orbit { yaw: 1, pitch: 0 },
-        "orbit right",
+        K::ORBIT_RIGHT,
+        K::SHORT_ORBIT,
     ),
-    bind(
+    hint(
         &[key(Up), ch('k')],
         Action::Orbit { yaw: 0, pitch: 1 },
-        "orbit up",
+        K::ORBIT_UP,
+        K::SHORT_ORBIT,
     ),
-    bind(
+    hint(
         &[key(Down), ch('j')],
         Action::Orbit { yaw: 0, pitch: -1 },
-        "orbit down",
+        K::ORBIT_DOWN,
+        K::SHORT_ORBIT,
     ),
 ];
 
 const EXPLORER: &[Binding] = &[
-    bind(&[ch(' ')], Action::Play, "play / pause"),
-    bind(&[key(Left), ch('h')], Action::Scrub(-1), "scrub back"),
-    bind(&[key(Right), ch('l')], Action::Scrub(1), "scrub forward"),
+    hint(&[ch(' ')], Action::Play, K::PLAY_PAUSE, K::SHORT_PLAY),
+    hint(
+        &[key(Left), ch('h')],
+        Action::Scrub(-1),
+        K::SCRUB_BACK,
+        K::SHORT_SCRUB,
+    ),
+    hint(
+        &[key(Right), ch('l')],
+        Action::Scrub(1),
+        K::SCRUB_FORWARD,
+        K::SHORT_SCRUB,
+    ),
     bind(
         &[shift(Left), ch('H'), ch(',')],
         Action::Frame(-1),
-        "one frame back",
+        K::FRAME_BACK,
     ),
     bind(
         &[shift(Right), ch('L'), ch('.')],
         Action::Frame(1),
-        "one frame forward",
+        K::FRAME_FORWARD,
     ),
-    bind(&[key(Up), ch('k')], Action::Speed(1), "play faster"),
-    bind(&[key(Down), ch('j')], Action::Speed(-1), "play slower"),
-    bind(&[key(Home)], Action::Jump(false), "to the first key"),
-    bind(&[key(End)], Action::Jump(true), "to the last key"),
-    bind(
+    bind(&[key(Up), ch('k')], Action::Speed(1), K::FASTER),
+    bind(&[key(Down), ch('j')], Action::Speed(-1), K::SLOWER),
+    bind(&[key(Home)], Action::Jump(false), K::FIRST_KEY),
+    bind(&[key(End)], Action::Jump(true), K::LAST_KEY),
+    hint(
         &[ch('f')],
         Action::ToggleShortest,
-        "shortest path on / off (flip keys to the near hemisphere)",
+        K::SHORTEST,
+        K::SHORT_SHORTEST,
     ),
-    bind(
+    hint(
         &[ch('m')],
         Action::NextMethod,
-        "next method: turns the object, shows its formula",
+        K::NEXT_METHOD,
+        K::SHORT_METHOD,
     ),
 ];
 
 const FREE_KEYS: &[Binding] = &[
-    bind(
+    hint(
         &[key(Up), ch('k')],
         Action::SelectParam(-1),
-        "previous angle",
+        K::PREVIOUS_ANGLE,
+        K::SHORT_ANGLE,
     ),
-    bind(&[key(Down), ch('j')], Action::SelectParam(1), "next angle"),
-    bind(
+    hint(
+        &[key(Down), ch('j')],
+        Action::SelectParam(1),
+        K::NEXT_ANGLE,
+        K::SHORT_ANGLE,
+    ),
+    hint(
         &[key(Left), ch('h')],
         Action::Turn {
             dir: -1,
             fine: false,
         },
-        "turn the angle down by 15°",
+        K::ANGLE_DOWN,
+        K::SHORT_TURN,
     ),
-    bind(
+    hint(
         &[key(Right), ch('l')],
         Action::Turn {
             dir: 1,
             fine: false,
         },
-        "turn the angle up by 15°",
+        K::ANGLE_UP,
+        K::SHORT_TURN,
     ),
     bind(
         &[shift(Left), ch('H'), ch(',')],
@@ -416,213 +494,234 @@ const FREE_KEYS: &[Binding] = &[
             dir: -1,
             fine: true,
         },
-        "turn the angle down by 1°",
+        K::ANGLE_DOWN_FINE,
     ),
     bind(
         &[shift(Right), ch('L'), ch('.')],
         Action::Turn { dir: 1, fine: true },
-        "turn the angle up by 1°",
+        K::ANGLE_UP_FINE,
     ),
-    bind(
+    hint(
         &[key(Enter), ch('=')],
         Action::TypeKey,
-        "type a quaternion for this key",
+        K::TYPE_KEY,
+        K::SHORT_TYPE_Q,
     ),
 ];
 
 const FREE: &[Binding] = &[
-    bind(
+    hint(
         &[key(Tab), key(BackTab)],
         Action::Focus(true),
-        "keys / playing",
+        K::KEYS_OR_PLAYING,
+        K::SHORT_PANEL,
     ),
-    bind(&[ch('a')], Action::AddKey(true), "add a key at the end"),
-    bind(&[ch('d')], Action::AddKey(false), "drop the last key"),
-    bind(&[ch(':')], Action::Scratchpad, "scratchpad (calculator)"),
-    bind(&[ch('?'), key(F(1))], Action::Help, "this help"),
-    bind(&[key(Esc), ch('q')], Action::Back, "back to the lesson map"),
+    hint(
+        &[ch('a')],
+        Action::AddKey(true),
+        K::ADD_KEY,
+        K::SHORT_ADD_DROP,
+    ),
+    hint(
+        &[ch('d')],
+        Action::AddKey(false),
+        K::DROP_KEY,
+        K::SHORT_ADD_DROP,
+    ),
+    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
+    hint(
+        &[ch('?'), key(F(1))],
+        Action::Help,
+        K::THIS_HELP,
+        K::SHORT_HELP,
+    ),
+    hint(
+        &[key(Esc), ch('q')],
+        Action::Back,
+        K::BACK_TO_MAP,
+        K::SHORT_MAP,
+    ),
 ];
 
 const KEY_ENTRY: &[Binding] = &[
-    bind(
-        &[key(F(1))],
-        Action::Help,
-        "this help (? types a question mark)",
-    ),
-    bind(
-        &[key(Enter)],
-        Action::Submit,
-        "take the quaternion for the key",
-    ),
-    bind(&[key(Esc)], Action::Back, "stop typing (the key stays)"),
+    hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
+    hint(&[key(Enter)], Action::Submit, K::TAKE_KEY, K::SHORT_TAKE),
+    hint(&[key(Esc)], Action::Back, K::STOP_KEY, K::SHORT_CANCEL),
 ];
 
 const ANSWER: &[Binding] = &[
-    bind(
-        &[key(F(1))],
-        Action::Help,
-        "this help (? types a question mark)",
-    ),
-    bind(
-        &[key(Enter)],
-        Action::Submit,
-        "submit the answer (invalid input costs nothing)",
-    ),
-    bind(
-        &[key(Up)],
-        Action::History(-1),
-        "older answer from the history",
-    ),
-    bind(&[key(Down)], Action::History(1), "newer answer"),
-    bind(
-        &[ctrl('g')],
-        Action::ToggleGrid,
-        "matrix answers: grid / one line",
-    ),
-    bind(&[ctrl('t')], Action::Hint, "next hint"),
-    bind(
-        &[ctrl('s')],
-        Action::Reveal,
-        "show the solution (after enough tries)",
-    ),
-    bind(
-        &[ctrl('n')],
-        Action::NewVariant,
-        "new numbers to practise again (once solved)",
-    ),
-    bind(
+    hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
+    hint(&[key(Enter)], Action::Submit, K::SUBMIT, K::SHORT_SUBMIT),
+    bind(&[key(Up)], Action::History(-1), K::OLDER_ANSWER),
+    bind(&[key(Down)], Action::History(1), K::NEWER_ANSWER),
+    bind(&[ctrl('g')], Action::ToggleGrid, K::GRID_OR_LINE),
+    hint(&[ctrl('t')], Action::Hint, K::NEXT_HINT, K::SHORT_HINT),
+    bind(&[ctrl('s')], Action::Reveal, K::REVEAL),
+    bind(&[ctrl('n')], Action::NewVariant, K::NEW_VARIANT),
+    hint(
         &[key(PageDown)],
         Action::Step(1),
-        "next step (the text is kept)",
+        K::NEXT_STEP_TEXT_KEPT,
+        K::SHORT_STEP,
     ),
-    bind(&[key(PageUp)], Action::Step(-1), "previous step"),
-    bind(
+    hint(
+        &[key(PageUp)],
+        Action::Step(-1),
+        K::PREVIOUS_STEP,
+        K::SHORT_STEP,
+    ),
+    hint(
         &[key(Tab)],
         Action::Focus(true),
-        "next panel: parameters, explorer, camera",
+        K::NEXT_PANEL,
+        K::SHORT_PANEL,
     ),
-    bind(&[key(BackTab)], Action::Focus(false), "previous panel"),
-    bind(
+    bind(&[key(BackTab)], Action::Focus(false), K::PREVIOUS_PANEL),
+    hint(
         &[key(Esc)],
         Action::Back,
-        "stop typing: letters are commands again (the text is kept)",
+        K::STOP_TYPING_TEXT_KEPT,
+        K::SHORT_COMMANDS,
     ),
 ];
 
 const GRID: &[Binding] = &[
-    bind(
-        &[key(F(1))],
-        Action::Help,
-        "this help (? types a question mark)",
-    ),
-    bind(
+    hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
+    hint(
         &[key(Enter)],
         Action::Submit,
-        "submit the matrix (invalid input costs nothing)",
+        K::SUBMIT_MATRIX,
+        K::SHORT_SUBMIT,
     ),
-    bind(&[key(Tab)], Action::Cell(1), "next cell"),
-    bind(&[key(BackTab)], Action::Cell(-1), "previous cell"),
-    bind(&[key(Up)], Action::CellRow(-1), "cell above"),
-    bind(&[key(Down)], Action::CellRow(1), "cell below"),
-    bind(
-        &[ctrl('g')],
-        Action::ToggleGrid,
-        "type the whole matrix on one line",
-    ),
-    bind(&[ctrl('t')], Action::Hint, "next hint"),
-    bind(
-        &[ctrl('s')],
-        Action::Reveal,
-        "show the solution (after enough tries)",
-    ),
-    bind(
+    hint(&[key(Tab)], Action::Cell(1), K::NEXT_CELL, K::SHORT_CELL),
+    bind(&[key(BackTab)], Action::Cell(-1), K::PREVIOUS_CELL),
+    bind(&[key(Up)], Action::CellRow(-1), K::CELL_ABOVE),
+    bind(&[key(Down)], Action::CellRow(1), K::CELL_BELOW),
+    bind(&[ctrl('g')], Action::ToggleGrid, K::ONE_LINE),
+    hint(&[ctrl('t')], Action::Hint, K::NEXT_HINT, K::SHORT_HINT),
+    bind(&[ctrl('s')], Action::Reveal, K::REVEAL),
+    hint(
         &[key(PageDown)],
         Action::Step(1),
-        "next step (the cells are kept)",
+        K::NEXT_STEP_CELLS_KEPT,
+        K::SHORT_STEP,
     ),
-    bind(&[key(PageUp)], Action::Step(-1), "previous step"),
-    bind(
+    hint(
+        &[key(PageUp)],
+        Action::Step(-1),
+        K::PREVIOUS_STEP,
+        K::SHORT_STEP,
+    ),
+    hint(
         &[key(Esc)],
         Action::Back,
-        "stop typing: letters are commands again (the cells are kept)",
+        K::STOP_TYPING_CELLS_KEPT,
+        K::SHORT_COMMANDS,
     ),
 ];
 
 const EDITING: &[Binding] = &[
-    bind(&[key(Left)], Action::Edit(EditOp::Left), "cursor left"),
-    bind(&[key(Right)], Action::Edit(EditOp::Right), "cursor right"),
+    bind(&[key(Left)], Action::Edit(EditOp::Left), K::CURSOR_LEFT),
+    bind(&[key(Right)], Action::Edit(EditOp::Right), K::CURSOR_RIGHT),
     bind(
         &[alt(Left), ctrl('b')],
         Action::Edit(EditOp::WordLeft),
-        "word left",
+        K::WORD_LEFT,
     ),
     bind(
         &[alt(Right), ctrl('f')],
         Action::Edit(EditOp::WordRight),
-        "word right",
+        K::WORD_RIGHT,
     ),
     bind(
         &[key(Home), ctrl('a')],
         Action::Edit(EditOp::Home),
-        "start of the line",
+        K::LINE_START,
     ),
     bind(
         &[key(End), ctrl('e')],
         Action::Edit(EditOp::End),
-        "end of the line",
+        K::LINE_END,
     ),
     bind(
         &[key(Backspace)],
         Action::Edit(EditOp::Backspace),
-        "delete before the cursor",
+        K::DELETE_BEFORE,
     ),
     bind(
         &[key(Delete), ctrl('d')],
         Action::Edit(EditOp::Delete),
-        "delete at the cursor",
+        K::DELETE_AT,
     ),
     bind(
         &[ctrl('w'), alt(Backspace)],
         Action::Edit(EditOp::DeleteWord),
-        "delete the word before",
+        K::DELETE_WORD,
     ),
     bind(
         &[ctrl('u')],
         Action::Edit(EditOp::DeleteToStart),
-        "delete to the start",
+        K::DELETE_TO_START,
     ),
     bind(
         &[ctrl('k')],
         Action::Edit(EditOp::DeleteToEnd),
-        "delete to the end",
+        K::DELETE_TO_END,
     ),
 ];
 
 const HELP: &[Binding] = &[
-    bind(&[key(Up), ch('k')], Action::Select(-1), "scroll up"),
-    bind(&[key(Down), ch('j')], Action::Select(1), "scroll down"),
-    bind(
+    hint(
+        &[key(Up), ch('k')],
+        Action::Select(-1),
+        K::SCROLL_UP,
+        K::SHORT_SCROLL,
+    ),
+    hint(
+        &[key(Down), ch('j')],
+        Action::Select(1),
+        K::SCROLL_DOWN,
+        K::SHORT_SCROLL,
+    ),
+    hint(
         &[key(Esc), ch('q'), ch('?'), key(F(1))],
         Action::Back,
-        "close the help",
+        K::CLOSE_HELP,
+        K::SHORT_CLOSE,
     ),
 ];
 
 const SCRATCH: &[Binding] = &[
-    bind(
+    hint(
         &[key(Enter)],
         Action::Submit,
-        "evaluate (lesson params and defs are known)",
+        K::EVALUATE,
+        K::SHORT_EVALUATE,
     ),
-    bind(&[key(Up)], Action::History(-1), "older line"),
-    bind(&[key(Down)], Action::History(1), "newer line"),
-    bind(&[key(Esc)], Action::Back, "close the scratchpad"),
+    hint(
+        &[key(Up)],
+        Action::History(-1),
+        K::OLDER_LINE,
+        K::SHORT_HISTORY,
+    ),
+    hint(
+        &[key(Down)],
+        Action::History(1),
+        K::NEWER_LINE,
+        K::SHORT_HISTORY,
+    ),
+    hint(
+        &[key(Esc)],
+        Action::Back,
+        K::CLOSE_SCRATCHPAD,
+        K::SHORT_CLOSE,
+    ),
 ];
 
 /// The binding tables of a context, most specific first, each with its help title. A key
 /// of an earlier table shadows the same key of a later one (Space plays the explorer
 /// rather than stepping on), in the key handling and in the help alike.
-pub fn tables(ctx: Context) -> Vec<(&'static str, &'static [Binding])> {
+pub fn tables(ctx: Context) -> Vec<(Msg, &'static [Binding])> {
     let own = (
         ctx.title(),
         match ctx {
@@ -640,17 +739,17 @@ pub fn tables(ctx: Context) -> Vec<(&'static str, &'static [Binding])> {
             Context::Scratch => SCRATCH,
         },
     );
-    let shared: &[(&'static str, &'static [Binding])] = match ctx {
-        Context::Params | Context::Explorer | Context::Camera => &[("Lesson", LESSON)],
-        Context::FreeKeys | Context::FreeClock => &[("Explorer", FREE)],
+    let shared: &[(Msg, &'static [Binding])] = match ctx {
+        Context::Params | Context::Explorer | Context::Camera => &[(K::SHARED_LESSON, LESSON)],
+        Context::FreeKeys | Context::FreeClock => &[(K::SHARED_EXPLORER, FREE)],
         Context::Answer | Context::Grid | Context::Scratch | Context::KeyEntry => {
-            &[("Editing", EDITING)]
+            &[(K::SHARED_EDITING, EDITING)]
         }
         _ => &[],
     };
     std::iter::once(own)
         .chain(shared.iter().copied())
-        .chain([("Everywhere", GLOBAL)])
+        .chain([(K::SHARED_EVERYWHERE, GLOBAL)])
         .collect()
 }
 
@@ -675,10 +774,8 @@ pub fn action(ctx: Context, event: KeyEvent) -> Option<Action> {
         return None;
     }
     let pressed = normalise(event);
-    for (_, table) in tables(ctx) {
-        if let Some(b) = table.iter().find(|b| b.keys.contains(&pressed)) {
-            return Some(b.action.clone());
-        }
+    if let Some(b) = bound(ctx, pressed) {
+        return Some(b.action.clone());
     }
     match pressed.code {
         KeyCode::Char(c) if ctx.is_typing() && pressed.mods.is_empty() => {
@@ -686,6 +783,31 @@ pub fn action(ctx: Context, event: KeyEvent) -> Option<Action> {
         }
         _ => None,
     }
+}
+
+/// The binding `key` takes in `ctx`: the first table's that holds it.
+fn bound(ctx: Context, key: Key) -> Option<&'static Binding> {
+    tables(ctx)
+        .into_iter()
+        .find_map(|(_, table)| table.iter().find(|b| b.keys.contains(&key)))
+}
+
+/// The status bar's hint for `action` in `ctx`: the label of the binding that asks for
+/// it, with the first of its keys that does it there (not one an earlier table takes);
+/// `None` when no binding there carries a label for it.
+pub fn labelled(ctx: Context, action: &Action) -> Option<(Key, Msg)> {
+    tables(ctx)
+        .into_iter()
+        .flat_map(|(_, t)| t.iter())
+        .filter(|b| b.action == *action)
+        .find_map(|b| {
+            let short = b.short?;
+            let key = b
+                .keys
+                .iter()
+                .find(|k| bound(ctx, **k).is_some_and(|x| x.action == *action))?;
+            Some((*key, short))
+        })
 }
 
 /// The first key that asks for `action` in `ctx`, as the help writes it (`t` in the
@@ -738,7 +860,7 @@ pub fn key_name(k: &Key, glyphs: Glyphs) -> String {
 }
 
 /// The help of a context: a section title and its lines (keys, what they do) per table.
-pub fn help(ctx: Context, glyphs: Glyphs) -> Vec<(&'static str, Vec<(String, &'static str)>)> {
+pub fn help(ctx: Context, glyphs: Glyphs) -> Vec<(Msg, Vec<(String, Msg)>)> {
     let mut seen: Vec<Key> = Vec::new();
     tables(ctx)
         .into_iter()
@@ -873,21 +995,21 @@ mod tests {
         let n = press(KeyCode::Char('n'), KeyModifiers::NONE);
         assert_eq!(action(Context::Explorer, n), Some(Action::Step(1)));
         let lesson = help(Context::Explorer, Glyphs::Ascii);
-        let step = lesson[1].1.iter().find(|(_, what)| *what == "next step");
+        let step = lesson[1].1.iter().find(|(_, what)| *what == K::NEXT_STEP);
         assert_eq!(step.map(|(k, _)| k.as_str()), Some("n PgDn"));
     }
 
     #[test]
     fn help_names_keys_readably() {
         let h = help(Context::Params, Glyphs::Ascii);
-        assert_eq!(h[0].0, "Lesson: parameters");
+        assert_eq!(h[0].0.en, "Lesson: parameters");
         assert!(h[0].1.iter().any(|(k, _)| k == "Shift-Left H ,"));
-        assert_eq!(h.last().map(|s| s.0), Some("Everywhere"));
+        assert_eq!(h.last().map(|s| s.0), Some(K::SHARED_EVERYWHERE));
         assert_eq!(key_name(&ctrl('c'), Glyphs::Unicode), "Ctrl-C");
         assert!(
             help(Context::Grid, Glyphs::Unicode)
                 .iter()
-                .any(|(t, _)| *t == "Editing")
+                .any(|(t, _)| *t == K::SHARED_EDITING)
         );
     }
 }

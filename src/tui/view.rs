@@ -36,6 +36,7 @@ use ratatui::text::{Line, Span};
 use super::app::{App, Overlay, Screen};
 use super::caps::Background;
 use super::keys::context;
+use crate::text::ui;
 
 /// The smallest terminal the tutor draws in; below it a message says so.
 pub const MIN_SIZE: (u16, u16) = (60, 18);
@@ -93,12 +94,12 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
             {
                 confirm::render(c.title(&app.config.lang), &theme, body, buf);
             }
-            (("Lesson map".to_string(), String::new()), None)
+            ((theme.say(ui::TITLE_MAP).to_string(), String::new()), None)
         }
         Screen::Explorer(f) => {
             let cursor = free::render(f, app.config.wireframe, &theme, body, buf);
             (
-                ("Interpolation explorer".to_string(), String::new()),
+                (theme.say(ui::TITLE_EXPLORER).to_string(), String::new()),
                 cursor,
             )
         }
@@ -137,12 +138,10 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
 fn title_bar(name: &str, rest: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
     /// The least of the name kept while the rest is shown.
     const MIN_NAME: u16 = 12;
-    let right = " ? help ";
+    let right = format!(" {} ", theme.say(ui::TITLE_HELP));
     let prefix = format!(" gimbal {} ", theme.pick("│", "|"));
-    let room = area
-        .width
-        .saturating_sub(u16::try_from(right.len()).unwrap_or(u16::MAX));
     let width = |s: &str| u16::try_from(Span::raw(s).width()).unwrap_or(u16::MAX);
+    let room = area.width.saturating_sub(width(&right));
     let name_room = room
         .saturating_sub(width(&prefix))
         .saturating_sub(width(rest))

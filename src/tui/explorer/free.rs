@@ -8,6 +8,7 @@ use super::state::Explorer;
 use crate::expr::{Env, Value, evaluate};
 use crate::math::interp_path::Method;
 use crate::math::quat::from_euler;
+use crate::text::{Said, ui};
 use crate::tui::action::Action;
 use crate::tui::editor::Editor;
 use crate::tui::wireframe::Model;
@@ -71,7 +72,7 @@ pub struct FreeView {
     /// The quaternion being typed.
     pub editor: Editor,
     /// Why the last typed quaternion was not taken.
-    pub error: Option<String>,
+    pub error: Option<Said>,
     pub explorer: Explorer,
 }
 
@@ -172,14 +173,15 @@ impl FreeView {
                 self.error = None;
                 self.refresh();
             }
-            Ok(Value::Quat(_)) => self.error = Some("the zero quaternion is no rotation".into()),
+            Ok(Value::Quat(_)) => self.error = Some(ui::FREE_ZERO.said()),
             Ok(v) => {
-                self.error = Some(format!(
-                    "that is {}; a key is a quaternion, e.g. quat_euler(0, 0, 90deg) or -quat(0, 0, 0, 1)",
-                    v.ty().with_article()
-                ));
+                self.error = Some(ui::FREE_NOT_QUAT.with(&[
+                    ("kind", &v.ty().name()),
+                    ("example", &"quat_euler(0, 0, 90deg)"),
+                    ("other", &"-quat(0, 0, 0, 1)"),
+                ]));
             }
-            Err(e) => self.error = Some(e.message),
+            Err(e) => self.error = Some(Said::same(e.message)),
         }
     }
 }
@@ -217,7 +219,7 @@ mod tests {
         assert_eq!(f.focus, FreeFocus::Typing);
         f.editor.set("[1, 2, 3]");
         f.submit();
-        assert!(f.error.as_deref().unwrap_or("").contains("a vec3"));
+        assert!(f.error.as_ref().is_some_and(|e| e.en().contains("a vec3")));
         f.editor.set("-quat(0, 0, 0, 1)");
         f.submit();
         assert_eq!(f.focus, FreeFocus::Keys);

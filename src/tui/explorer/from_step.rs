@@ -7,22 +7,20 @@ use super::state::Explorer;
 use crate::expr::Value;
 use crate::lesson::schema;
 use crate::math::interp_path::Method;
+use crate::text::{Said, ui};
 use crate::tui::course::Course;
 use crate::tui::live::evaluate;
 use crate::tui::wireframe::Model;
 
 /// The keys at `values`, or the first reason one cannot be computed.
-pub fn keys(course: &Course, x: &schema::Explorer, values: &[f64]) -> Result<Vec<DQuat>, String> {
+pub fn keys(course: &Course, x: &schema::Explorer, values: &[f64]) -> Result<Vec<DQuat>, Said> {
     x.keys
         .iter()
         .enumerate()
         .map(|(i, f)| match evaluate(course, f, values) {
             Ok(Value::Quat(q)) => Ok(q),
-            Ok(other) => Err(format!(
-                "key {i} is {}, not a quaternion",
-                other.ty().with_article()
-            )),
-            Err(e) => Err(format!("key {i}: {e}")),
+            Ok(other) => Err(ui::KEY_NOT_QUAT.with(&[("i", &i), ("kind", &other.ty().name())])),
+            Err(e) => Err(ui::KEY_ERROR.with(&[("i", &i), ("why", &e)])),
         })
         .collect()
 }

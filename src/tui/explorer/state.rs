@@ -1,6 +1,7 @@
 //! The explorer's state: the keys (evaluated elsewhere), the methods shown, the shortest-path
 //! setting, the method that turns the object, the clock, and the tracks sampled from them.
 
+use crate::text::Said;
 use glam::{DQuat, DVec3};
 
 use super::clock::Clock;
@@ -31,7 +32,7 @@ pub struct Explorer {
     pub camera: OrbitCamera,
     pub clock: Clock,
     /// The keys, or why they cannot be computed.
-    pub keys: Result<Vec<DQuat>, String>,
+    pub keys: Result<Vec<DQuat>, Said>,
     /// What the methods give on the keys.
     pub tracks: Tracks,
     /// The student asked for the formula (`m`): a small screen gives it room before the
@@ -42,7 +43,7 @@ pub struct Explorer {
 impl Explorer {
     /// Paused at the start, the last of `methods` turning the object.
     pub fn new(
-        keys: Result<Vec<DQuat>, String>,
+        keys: Result<Vec<DQuat>, Said>,
         methods: Vec<Method>,
         shortest: bool,
         point: DVec3,
@@ -65,12 +66,12 @@ impl Explorer {
     }
 
     /// New keys (the clock keeps its place within the new range).
-    pub fn set_keys(&mut self, keys: Result<Vec<DQuat>, String>) {
+    pub fn set_keys(&mut self, keys: Result<Vec<DQuat>, Said>) {
         self.set_inputs(keys, self.point);
     }
 
     /// New keys and marked point; resampled only when they changed.
-    pub fn set_inputs(&mut self, keys: Result<Vec<DQuat>, String>, point: DVec3) {
+    pub fn set_inputs(&mut self, keys: Result<Vec<DQuat>, Said>, point: DVec3) {
         if keys != self.keys || point != self.point {
             self.keys = keys;
             self.point = point;
@@ -149,7 +150,7 @@ mod tests {
         x.act(&Action::Jump(true), 30);
         x.set_keys(Ok(vec![DQuat::IDENTITY, DQuat::IDENTITY]));
         assert_eq!((x.clock.end, x.clock.s), (1.0, 1.0));
-        x.set_keys(Err("no keys".into()));
+        x.set_keys(Err(Said::same("no keys")));
         assert!(x.tracks.tracks.iter().all(|t| t.sampled.is_err()));
     }
 }

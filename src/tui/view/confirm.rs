@@ -8,13 +8,11 @@ use super::clip;
 use super::theme::Theme;
 use super::window::window;
 use super::wrap::wrap_plain;
+use crate::text::ui;
 
 /// Draws the question about resetting the lesson titled `title`.
 pub fn render(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let text = format!(
-        "Forget all progress of “{}”: steps done, tries, hints and solutions shown? This cannot be undone.",
-        theme.text(title)
-    );
+    let text = ui::CONFIRM_TEXT.fill(theme.lang, &[("title", &theme.text(title))]);
     let w = area.width.saturating_sub(4).min(60);
     let body = wrap_plain(
         &theme.text(&text),
@@ -22,10 +20,10 @@ pub fn render(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {
         usize::from(w.saturating_sub(4)),
     );
     let h = u16::try_from(body.len() + 4).unwrap_or(u16::MAX);
-    let inner = window(area, w, h, "Reset the lesson?", theme, buf);
+    let inner = window(area, w, h, theme.say(ui::CONFIRM_TITLE), theme, buf);
     let mut lines = body;
     lines.push(Line::from(""));
-    lines.push(Line::styled("y: reset    n or Esc: keep it", theme.key()));
+    lines.push(Line::styled(theme.say(ui::CONFIRM_KEYS), theme.key()));
     for (y, line) in (inner.y..inner.bottom()).zip(&lines) {
         clip::put(
             buf,

@@ -9,6 +9,7 @@ use ratatui::widgets::Widget;
 use super::clip;
 use super::section::heading;
 use super::theme::Theme;
+use crate::text::ui;
 use crate::tui::explorer::chart::SpeedChart;
 use crate::tui::explorer::scene::ExplorerScene;
 use crate::tui::explorer::{Explorer, style};
@@ -33,7 +34,7 @@ fn legend(x: &Explorer, theme: &Theme) -> Vec<Span<'static>> {
     }
     if x.methods.contains(&crate::math::interp_path::Method::Lerp) {
         spans.push(Span::styled(
-            format!("{} |q| of LERP", style::NORM_GLYPH),
+            format!("{} {}", style::NORM_GLYPH, theme.say(ui::NORM_OF_LERP)),
             style::norm(theme.colors),
         ));
     }
@@ -64,12 +65,12 @@ pub fn render(
         return;
     }
     let note = match focus {
-        PanelFocus::Clock => "Space play, ←→ scrub, f shortest, m method",
-        PanelFocus::Camera => "←→↑↓ orbit, +/- zoom",
-        PanelFocus::None => "Tab: explorer",
+        PanelFocus::Clock => theme.say(ui::EXPLORER_KEYS),
+        PanelFocus::Camera => theme.say(ui::CAMERA_KEYS),
+        PanelFocus::None => theme.say(ui::EXPLORER_TAB),
     };
     let focused = focus != PanelFocus::None;
-    let inner = heading(buf, area, "Explorer", note, focused, theme);
+    let inner = heading(buf, area, theme.say(ui::EXPLORER), note, focused, theme);
     let (scene_area, plot_area) = if inner.height >= MIN_ROWS_FOR_PLOT {
         let plot = (inner.height * 2 / 5)
             .max(PLOT_ROWS.min(inner.height - MIN_SCENE_ROWS))

@@ -10,6 +10,7 @@ use super::explorer::PanelFocus;
 use super::section::heading;
 use super::theme::Theme;
 use super::{explorer, readout};
+use crate::text::ui;
 use crate::tui::explorer::free::{FreeFocus, FreeKey, FreeView, MAX_KEYS};
 use crate::tui::wireframe::Mode;
 
@@ -49,7 +50,7 @@ fn key_line(f: &FreeView, k: usize, key: &FreeKey, theme: &Theme) -> Line<'stati
         }
         FreeKey::Typed { text, .. } => {
             spans.push(Span::styled(
-                format!("= {} (typed)", theme.text(text)),
+                format!("= {} {}", theme.text(text), theme.say(ui::FREE_TYPED)),
                 theme.formula(),
             ));
         }
@@ -85,11 +86,11 @@ pub fn render(
     };
     let focused = f.focus != FreeFocus::Clock;
     let note = if focused {
-        "↑↓ angle, ←→ turn, Enter type q, a/d add/drop"
+        theme.say(ui::FREE_KEYS_KEYS)
     } else {
-        "Tab: keys"
+        theme.say(ui::FREE_KEYS_TAB)
     };
-    let inner = heading(buf, left, "Keys (R = Rz Ry Rx)", note, focused, theme);
+    let inner = heading(buf, left, theme.say(ui::FREE_KEYS), note, focused, theme);
     let mut y = inner.y;
     let mut cursor = None;
     for (k, key) in f.keys.iter().enumerate() {
@@ -121,11 +122,11 @@ pub fn render(
     }
     below.push(match &f.error {
         Some(e) => Line::styled(
-            format!("{} {}", theme.warning(), theme.text(e)),
+            format!("{} {}", theme.warning(), theme.text(e.get(theme.lang))),
             theme.caution(),
         ),
         None => Line::styled(
-            format!("{} keys (2 to {MAX_KEYS}); SQUAD needs 4", f.keys.len()),
+            ui::FREE_COUNT.fill(theme.lang, &[("n", &f.keys.len()), ("max", &MAX_KEYS)]),
             theme.dim(),
         ),
     });

@@ -7,6 +7,7 @@ use ratatui::text::{Line, Span};
 use super::clip;
 use super::theme::Theme;
 use super::window::window;
+use crate::text::ui;
 use crate::tui::keys::{Context, help};
 
 /// The help's lines for `ctx`.
@@ -23,12 +24,12 @@ pub fn lines(ctx: Context, theme: &Theme) -> Vec<Line<'static>> {
         if !out.is_empty() {
             out.push(Line::from(""));
         }
-        out.push(Line::styled(title.to_string(), theme.heading()));
+        out.push(Line::styled(theme.say(title), theme.heading()));
         for (keys, what) in entries {
             let pad = key_width.saturating_sub(Span::raw(keys.as_str()).width());
             out.push(Line::from(vec![
                 Span::styled(format!("  {keys}{}", " ".repeat(pad)), theme.key()),
-                Span::raw(format!("  {what}")),
+                Span::raw(format!("  {}", theme.say(what))),
             ]));
         }
     }
@@ -41,7 +42,8 @@ pub fn render(ctx: Context, scroll: usize, theme: &Theme, area: Rect, buf: &mut 
     let widest = lines.iter().map(Line::width).max().unwrap_or(0);
     let w = u16::try_from(widest + 4).unwrap_or(u16::MAX).max(40);
     let h = u16::try_from(lines.len() + 2).unwrap_or(u16::MAX);
-    let inner = window(area, w, h, &format!("Keys: {}", ctx.title()), theme, buf);
+    let title = ui::HELP_TITLE.fill(theme.lang, &[("context", &theme.say(ctx.title()))]);
+    let inner = window(area, w, h, &title, theme, buf);
     let rows = usize::from(inner.height);
     let first = scroll.min(lines.len().saturating_sub(rows));
     // The last row tells of the lines below, when there are any.
@@ -62,7 +64,8 @@ pub fn render(ctx: Context, scroll: usize, theme: &Theme, area: Rect, buf: &mut 
     }
     if lines.len() > first + rows && !inner.is_empty() {
         let more = lines.len() - first - rows + 1;
-        let msg = format!("{} {more} more lines: ↓ or j", theme.pick("↓", "v"));
+        let more = ui::HELP_MORE.fill(theme.lang, &[("n", &more)]);
+        let msg = format!("{} {more}", theme.pick("↓", "v"));
         let msg = theme.text(&msg).into_owned();
         let width = usize::from(inner.width.saturating_sub(1));
         let pad = width.saturating_sub(Span::raw(msg.as_str()).width());

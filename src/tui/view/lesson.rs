@@ -11,6 +11,7 @@ use super::explorer::PanelFocus;
 use super::theme::Theme;
 use super::wrap::wrap;
 use super::{exercise, explorer, params, prose, readout, scene, values};
+use crate::text::ui;
 use crate::tui::app::{App, Focus, LessonView};
 use crate::tui::course::Course;
 
@@ -41,8 +42,8 @@ pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> (S
         theme.text(course.title(lang)).into_owned(),
         theme
             .text(&format!(
-                " {sep} Step {}/{n} {dot} {step_title}",
-                view.step + 1
+                " {sep} {} {dot} {step_title}",
+                ui::TITLE_STEP.fill(theme.lang, &[("i", &(view.step + 1)), ("n", &n)])
             ))
             .into_owned(),
     )
@@ -252,12 +253,15 @@ fn draw_prose(
         .min(lines.len().saturating_sub(usable));
     let cut = lines.len() > first + usable;
     let notice = match (first > 0, cut) {
-        (true, true) => Some("{ } scroll the text"),
-        (true, false) => Some("{ scrolls back"),
-        (false, true) => Some("} shows more text"),
+        (true, true) => Some(ui::PROSE_BOTH),
+        (true, false) => Some(ui::PROSE_BACK),
+        (false, true) => Some(ui::PROSE_MORE),
         (false, false) => None,
     }
-    .map(|msg| Span::styled(format!("{} {msg}", theme.pick("…", "...")), theme.dim()));
+    .map(|msg| {
+        let text = format!("{} {}", theme.pick("…", "..."), theme.say(msg));
+        Span::styled(text, theme.dim())
+    });
     // The notice takes the last row; with a single row it follows the line's start.
     let text_rows = if notice.is_some() {
         usable.min(rows - 1)

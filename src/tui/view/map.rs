@@ -11,15 +11,24 @@ use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
 use crate::progress::LessonStatus;
+use crate::text::ui;
 use crate::tui::app::App;
 use crate::tui::prereqs;
 
 /// The mark and the word of a status.
 fn status(s: LessonStatus, theme: &Theme) -> (&'static str, &'static str, Style) {
     match s {
-        LessonStatus::Done => (theme.check(), "done", theme.good()),
-        LessonStatus::InProgress => (theme.pick("◐", "~"), "in progress", theme.caution()),
-        LessonStatus::NotStarted => (theme.pick("○", "."), "not started", theme.plain()),
+        LessonStatus::Done => (theme.check(), theme.say(ui::STATUS_DONE), theme.good()),
+        LessonStatus::InProgress => (
+            theme.pick("◐", "~"),
+            theme.say(ui::STATUS_IN_PROGRESS),
+            theme.caution(),
+        ),
+        LessonStatus::NotStarted => (
+            theme.pick("○", "."),
+            theme.say(ui::STATUS_NOT_STARTED),
+            theme.plain(),
+        ),
     }
 }
 
@@ -52,8 +61,8 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let inner = heading(
         buf,
         area,
-        "Lessons",
-        "exercises solved",
+        theme.say(ui::MAP_LESSONS),
+        theme.say(ui::MAP_SOLVED),
         !app.map.in_steps,
         theme,
     );
@@ -68,11 +77,8 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         ));
     }
     if !app.load_errors.is_empty() {
-        let msg = format!(
-            "{} {} lesson file(s) could not be loaded (gimbal check shows why):",
-            theme.warning(),
-            app.load_errors.len()
-        );
+        let count = ui::MAP_LOAD_ERRORS.fill(theme.lang, app.load_errors.len(), &[]);
+        let msg = format!("{} {count}", theme.warning());
         notes.extend(wrap_plain(&msg, theme.caution(), usize::from(inner.width)));
         // The first few, each with its error; the rest are counted.
         const SHOWN: usize = 3;
@@ -81,13 +87,14 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             notes.extend(wrap_plain(&text, theme.plain(), usize::from(inner.width)));
         }
         if app.load_errors.len() > SHOWN {
-            let more = format!("and {} more", app.load_errors.len() - SHOWN);
+            let more =
+                ui::MAP_AND_MORE.fill(theme.lang, &[("n", &(app.load_errors.len() - SHOWN))]);
             notes.extend(wrap_plain(&more, theme.plain(), usize::from(inner.width)));
         }
     }
     if app.courses.is_empty() {
         notes.extend(wrap_plain(
-            "There are no lessons to show.",
+            theme.say(ui::MAP_NO_LESSONS),
             theme.plain(),
             usize::from(inner.width),
         ));
@@ -183,17 +190,12 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             || format!("0/{}", c.exercises()),
             |r| r.score(c.exercises()).to_string(),
         );
-        state.push(Span::raw(format!(
-            " {} score {score}",
-            theme.pick("·", "-")
-        )));
+        let score = ui::MAP_SCORE.fill(theme.lang, &[("score", &score)]);
+        state.push(Span::raw(format!(" {} {score}", theme.pick("·", "-"))));
     }
     if let Some(r) = record.filter(|r| r.revealed() > 0) {
-        state.push(Span::raw(format!(
-            " {} {} solution(s) shown",
-            theme.pick("·", "-"),
-            r.revealed()
-        )));
+        let shown = ui::MAP_REVEALED.fill(theme.lang, r.revealed() as usize, &[]);
+        state.push(Span::raw(format!(" {} {shown}", theme.pick("·", "-"))));
     }
     lines.push(Line::from(""));
     lines.push(Line::from(state));
@@ -208,14 +210,14 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             theme.pick("·", ".")
         };
         let here = if record.is_some() && i == resume {
-            format!(" {} resume here", theme.pick("←", "<-"))
+            format!(" {} {}", theme.pick("←", "<-"), theme.say(ui::MAP_RESUME))
         } else {
             String::new()
         };
         let ex = if s.exercise.is_some() {
-            " (exercise)"
+            format!(" {}", theme.say(ui::MAP_EXERCISE))
         } else {
-            ""
+            String::new()
         };
         let chosen = app.map.in_steps && i == app.map.step;
         let pointer = if chosen { theme.pointer() } else { " " };
@@ -272,9 +274,9 @@ fn before_this(app: &App, theme: &Theme, width: usize) -> Vec<Line<'static>> {
             Some(format!("{} {mark}", theme.text(c.title(lang))))
         })
         .collect();
-    let mut text = format!("First: {}", names.join(", "));
+    let mut text = ui::MAP_FIRST.fill(theme.lang, &[("names", &names.join(", "))]);
     if !prereqs::blocking(app, index).is_empty() {
-        text.push_str(" (opens once they are done)");
+        text.push_str(theme.say(ui::MAP_OPENS_LATER));
     }
     wrap_plain(&text, theme.dim(), width)
 }

@@ -9,6 +9,7 @@ use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use crate::lesson::schema::Param;
+use crate::text::ui;
 use crate::tui::app::{Focus, LessonView, param_text};
 use crate::tui::course::Course;
 
@@ -106,11 +107,18 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
     }
     let focused = view.focus == Focus::Params;
     let note = if focused {
-        "←→ turn, ↑↓ choose"
+        theme.say(ui::PARAMS_KEYS)
     } else {
-        "Tab: turn them"
+        theme.say(ui::PARAMS_TAB)
     };
-    let inner = heading(buf, area, "Parameters", &theme.text(note), focused, theme);
+    let inner = heading(
+        buf,
+        area,
+        theme.say(ui::PARAMS),
+        &theme.text(note),
+        focused,
+        theme,
+    );
     for (y, line) in (inner.y..inner.bottom()).zip(&rows) {
         clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }

@@ -15,6 +15,7 @@ use super::theme::Theme;
 use super::wrap::wrap_plain;
 use crate::math::interp_path::{Method, Terms};
 use crate::math::interp_sample::angular_speed;
+use crate::text::ui;
 use crate::tui::explorer::{Explorer, style};
 use crate::tui::matrix_view::format_number as num;
 
@@ -29,9 +30,9 @@ fn clock_line(x: &Explorer, theme: &Theme) -> Line<'static> {
     let i = (c.s.floor().max(0.0) as usize).min(segments - 1);
     let t = c.s - i as f64;
     let state = if c.playing {
-        theme.pick("▶ playing", "> playing")
+        format!("{} {}", theme.pick("▶", ">"), theme.say(ui::PLAYING))
     } else {
-        theme.pick("❚❚ paused", "|| paused")
+        format!("{} {}", theme.pick("❚❚", "||"), theme.say(ui::PAUSED))
     };
     let text = format!(
         "s {} {} q{} {} q{}, t {} {} {state} {}/s",
@@ -57,7 +58,7 @@ fn method_line(x: &Explorer, m: Method, theme: &Theme) -> Line<'static> {
             return Line::from(vec![
                 mark,
                 Span::styled(
-                    format!("{} no path on these keys (below)", theme.warning()),
+                    format!("{} {}", theme.warning(), theme.say(ui::NO_PATH)),
                     theme.caution(),
                 ),
             ]);
@@ -159,7 +160,7 @@ pub fn lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     let mut out = vec![clock_line(x, theme)];
     if let Err(e) = &x.keys {
         out.push(Line::styled(
-            format!("{} {}", theme.warning(), theme.text(e)),
+            format!("{} {}", theme.warning(), theme.text(e.get(theme.lang))),
             theme.caution(),
         ));
         return out;
@@ -210,9 +211,12 @@ pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
     if area.is_empty() {
         return;
     }
-    let shortest = if x.shortest { "on" } else { "off" };
-    let note = format!("shortest path {shortest}");
-    let inner = heading(buf, area, "Interpolation", &note, false, theme);
+    let note = theme.say(if x.shortest {
+        ui::SHORTEST_ON
+    } else {
+        ui::SHORTEST_OFF
+    });
+    let inner = heading(buf, area, theme.say(ui::INTERPOLATION), note, false, theme);
     let width = usize::from(inner.width);
     for (y, line) in (inner.y..inner.bottom()).zip(lines(x, theme, width)) {
         clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);

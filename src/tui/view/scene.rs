@@ -8,6 +8,7 @@ use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
+use crate::text::ui;
 use crate::tui::app::{Focus, LessonView};
 use crate::tui::wireframe::{Mode, Wireframe};
 
@@ -21,11 +22,18 @@ pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mu
     }
     let focused = view.focus == Focus::Camera;
     let note = if focused {
-        "←→↑↓ orbit, +/- zoom"
+        theme.say(ui::CAMERA_KEYS)
     } else {
-        "Tab: camera"
+        theme.say(ui::CAMERA_TAB)
     };
-    let inner = heading(buf, area, "Wireframe", &theme.text(note), focused, theme);
+    let inner = heading(
+        buf,
+        area,
+        theme.say(ui::WIREFRAME),
+        &theme.text(note),
+        focused,
+        theme,
+    );
     match scene {
         Ok(scene) => {
             let widget = Wireframe {
@@ -37,7 +45,11 @@ pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mu
             (&widget).render(inner, buf);
         }
         Err(e) => {
-            let msg = format!("{} cannot draw: {}", theme.warning(), theme.text(e));
+            let msg = format!(
+                "{} {}",
+                theme.warning(),
+                ui::CANNOT_DRAW.fill(theme.lang, &[("why", &theme.text(e))])
+            );
             for (y, line) in (inner.y..inner.bottom()).zip(wrap_plain(
                 &msg,
                 theme.caution(),

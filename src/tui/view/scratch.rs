@@ -7,6 +7,7 @@ use ratatui::text::{Line, Span};
 use super::clip;
 use super::theme::Theme;
 use super::window::window;
+use crate::text::ui;
 use crate::tui::app::Scratch;
 
 /// Draws the scratchpad over the lower part of `area`; returns the cursor position.
@@ -22,7 +23,7 @@ pub fn render(
         area,
         area.width.saturating_sub(4).max(20),
         h,
-        "Scratchpad",
+        theme.say(ui::SCRATCH_TITLE),
         theme,
         buf,
     );
@@ -31,9 +32,15 @@ pub fn render(
     }
     let mut lines: Vec<Line> = vec![Line::styled(
         if in_lesson {
-            "Any expression; the lesson's parameters and defs are known, e.g. R * point(1, 0, 0)."
+            ui::SCRATCH_IN_LESSON.fill(theme.lang, &[("example", &"R * point(1, 0, 0)")])
         } else {
-            "Any expression, e.g. rot_z(30deg) * point(1, 0, 0) or quat_axis_angle([0, 0, 1], pi/2)."
+            ui::SCRATCH_ANYWHERE.fill(
+                theme.lang,
+                &[
+                    ("example", &"rot_z(30deg) * point(1, 0, 0)"),
+                    ("other", &"quat_axis_angle([0, 0, 1], pi/2)"),
+                ],
+            )
         },
         theme.dim(),
     )];

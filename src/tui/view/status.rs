@@ -7,80 +7,156 @@ use ratatui::text::{Line, Span};
 use super::clip;
 use super::theme::Theme;
 use crate::text::{Msg, ui};
+use crate::tui::action::Action;
 use crate::tui::app::App;
-use crate::tui::keys::Context;
+use crate::tui::formula::Glyphs;
+use crate::tui::keys::{self, Context, Key};
 
-/// A few keys per context, the full list being one `?` away.
-fn hints(ctx: Context) -> &'static [(&'static str, &'static str)] {
+/// What the status bar offers per context, in its order: a few actions, the full list
+/// being one `?` away. The keys and the words come from the key tables.
+fn offered(ctx: Context) -> &'static [Action] {
+    use Action as A;
+    const TURN_DOWN: Action = A::Turn {
+        dir: -1,
+        fine: false,
+    };
+    const TURN_UP: Action = A::Turn {
+        dir: 1,
+        fine: false,
+    };
     match ctx {
         Context::Map => &[
-            ("Enter", "open"),
-            ("↑↓", "choose"),
-            ("→", "steps"),
-            ("r", "reset"),
-            ("x", "explorer"),
-            ("?", "help"),
-            ("q", "quit"),
+            A::Open,
+            A::Select(-1),
+            A::Select(1),
+            A::StepList(true),
+            A::AskReset,
+            A::FreeExplorer,
+            A::Help,
+            A::Quit,
         ],
         Context::MapSteps => &[
-            ("Enter", "open at step"),
-            ("↑↓", "choose"),
-            ("←", "lessons"),
-            ("?", "help"),
+            A::Open,
+            A::Select(-1),
+            A::Select(1),
+            A::StepList(false),
+            A::Help,
         ],
-        Context::ConfirmReset => &[("y", "reset"), ("n", "keep")],
+        Context::ConfirmReset => &[A::ConfirmReset(true), A::ConfirmReset(false)],
         Context::Params => &[
-            ("←→", "turn"),
-            ("↑↓", "param"),
-            ("n/p", "step"),
-            ("Enter", "answer"),
-            ("Tab", "panel"),
-            ("?", "help"),
-            ("Esc", "map"),
+            TURN_DOWN,
+            TURN_UP,
+            A::SelectParam(-1),
+            A::SelectParam(1),
+            A::Step(1),
+            A::Step(-1),
+            A::Answer,
+            A::Focus(true),
+            A::Help,
+            A::Back,
         ],
         Context::Explorer | Context::FreeClock => &[
-            ("Space", "play"),
-            ("←→", "scrub"),
-            ("f", "shortest"),
-            ("m", "method"),
-            ("Tab", "panel"),
-            ("?", "help"),
+            A::Play,
+            A::Scrub(-1),
+            A::Scrub(1),
+            A::ToggleShortest,
+            A::NextMethod,
+            A::Focus(true),
+            A::Help,
         ],
         Context::FreeKeys => &[
-            ("↑↓", "angle"),
-            ("←→", "turn"),
-            ("Enter", "type q"),
-            ("a/d", "add/drop"),
-            ("Tab", "explorer"),
-            ("Esc", "map"),
+            A::SelectParam(-1),
+            A::SelectParam(1),
+            TURN_DOWN,
+            TURN_UP,
+            A::TypeKey,
+            A::AddKey(true),
+            A::AddKey(false),
+            A::Focus(true),
+            A::Back,
         ],
-        Context::KeyEntry => &[("Enter", "take"), ("Esc", "cancel"), ("F1", "help")],
+        Context::KeyEntry => &[A::Submit, A::Back, A::Help],
         Context::Camera => &[
-            ("←→↑↓", "orbit"),
-            ("+/-", "zoom"),
-            ("0", "reset"),
-            ("n/p", "step"),
-            ("Tab", "panel"),
-            ("?", "help"),
+            A::Orbit { yaw: -1, pitch: 0 },
+            A::Orbit { yaw: 1, pitch: 0 },
+            A::Orbit { yaw: 0, pitch: 1 },
+            A::Orbit { yaw: 0, pitch: -1 },
+            A::Zoom(true),
+            A::Zoom(false),
+            A::ResetCamera,
+            A::Step(1),
+            A::Step(-1),
+            A::Focus(true),
+            A::Help,
         ],
         Context::Answer => &[
-            ("Enter", "submit"),
-            ("Ctrl-T", "hint"),
-            ("Tab", "panel"),
-            ("PgUp/Dn", "step"),
-            ("Esc", "commands"),
-            ("F1", "help"),
+            A::Submit,
+            A::Hint,
+            A::Focus(true),
+            A::Step(-1),
+            A::Step(1),
+            A::Back,
+            A::Help,
         ],
         Context::Grid => &[
-            ("Tab", "cell"),
-            ("Enter", "submit"),
-            ("Ctrl-T", "hint"),
-            ("PgUp/Dn", "step"),
-            ("Esc", "commands"),
-            ("F1", "help"),
+            A::Cell(1),
+            A::Submit,
+            A::Hint,
+            A::Step(-1),
+            A::Step(1),
+            A::Back,
+            A::Help,
         ],
-        Context::Help => &[("↑↓", "scroll"), ("Esc", "close")],
-        Context::Scratch => &[("Enter", "evaluate"), ("↑↓", "history"), ("Esc", "close")],
+        Context::Help => &[A::Select(-1), A::Select(1), A::Back],
+        Context::Scratch => &[A::Submit, A::History(-1), A::History(1), A::Back],
+    }
+}
+
+/// One hint of the status bar: keys, the actions they ask for (one each), and the label.
+#[derive(Debug)]
+pub struct Hint {
+    pub keys: Vec<Key>,
+    pub actions: Vec<Action>,
+    pub label: Msg,
+}
+
+/// The status bar's hints in `ctx`: the offered actions with a labelled binding there,
+/// neighbours with the same label as one hint (`↑↓ choose`, `n/p step`).
+pub fn hints(ctx: Context) -> Vec<Hint> {
+    let mut out: Vec<Hint> = Vec::new();
+    for action in offered(ctx) {
+        let Some((key, label)) = keys::labelled(ctx, action) else {
+            continue;
+        };
+        match out.last_mut() {
+            Some(last) if last.label == label => {
+                last.keys.push(key);
+                last.actions.push(action.clone());
+            }
+            _ => out.push(Hint {
+                keys: vec![key],
+                actions: vec![action.clone()],
+                label,
+            }),
+        }
+    }
+    out
+}
+
+/// A hint's keys as the bar writes them: arrows side by side (`↑↓`), others with a slash
+/// (`n/p`, `+/-`), and the page keys shortened (`PgUp/Dn`).
+pub fn key_text(keys: &[Key]) -> String {
+    let names: Vec<String> = keys
+        .iter()
+        .map(|k| keys::key_name(k, Glyphs::Unicode))
+        .collect();
+    let arrow = |n: &String| matches!(n.as_str(), "←" | "→" | "↑" | "↓");
+    if names.iter().all(arrow) {
+        names.concat()
+    } else if names == ["PgUp", "PgDn"] {
+        "PgUp/Dn".to_string()
+    } else {
+        names.join("/")
     }
 }
 
@@ -117,15 +193,92 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
                     theme.heading(),
                 ));
             }
-            for (i, (k, what)) in hints(ctx).iter().enumerate() {
+            for (i, hint) in hints(ctx).iter().enumerate() {
                 if i > 0 {
                     spans.push(Span::raw("  "));
                 }
-                spans.push(Span::styled(theme.key_name(k).into_owned(), theme.key()));
-                spans.push(Span::styled(format!(" {what}"), theme.dim()));
+                let k = key_text(&hint.keys);
+                spans.push(Span::styled(theme.key_name(&k).into_owned(), theme.key()));
+                spans.push(Span::styled(
+                    format!(" {}", theme.say(hint.label)),
+                    theme.dim(),
+                ));
             }
             Line::from(spans)
         }
     };
     clip::put(buf, area.x, area.y, &line, area.width, theme.glyphs);
+}
+
+#[cfg(test)]
+mod tests {
+    use crossterm::event::KeyEvent;
+
+    use super::*;
+
+    const CONTEXTS: [Context; 13] = [
+        Context::Map,
+        Context::MapSteps,
+        Context::ConfirmReset,
+        Context::Params,
+        Context::Explorer,
+        Context::Camera,
+        Context::FreeKeys,
+        Context::FreeClock,
+        Context::KeyEntry,
+        Context::Answer,
+        Context::Grid,
+        Context::Help,
+        Context::Scratch,
+    ];
+
+    /// Every key the status bar names does, pressed in that context, what its label says:
+    /// the action of the binding the label comes from.
+    #[test]
+    fn every_hint_is_a_key_that_does_that_action_there() {
+        for ctx in CONTEXTS {
+            let shown = hints(ctx);
+            assert!(shown.len() >= 2, "{ctx:?}: {shown:?}");
+            for hint in shown {
+                assert_eq!(hint.keys.len(), hint.actions.len());
+                for (key, wanted) in hint.keys.iter().zip(&hint.actions) {
+                    let pressed = keys::action(ctx, KeyEvent::new(key.code, key.mods));
+                    assert_eq!(pressed.as_ref(), Some(wanted), "{ctx:?}: {key:?}");
+                    let binding = keys::tables(ctx)
+                        .into_iter()
+                        .flat_map(|(_, t)| t.iter())
+                        .find(|b| b.keys.contains(key) && b.action == *wanted);
+                    assert_eq!(binding.and_then(|b| b.short), Some(hint.label));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn neighbours_with_one_label_are_one_hint() {
+        let text = |ctx| -> Vec<String> {
+            hints(ctx)
+                .iter()
+                .map(|h| format!("{} {}", key_text(&h.keys), h.label.en))
+                .collect()
+        };
+        assert_eq!(
+            text(Context::Map),
+            [
+                "Enter open",
+                "↑↓ choose",
+                "→ steps",
+                "r reset",
+                "x explorer",
+                "? help",
+                "q quit"
+            ]
+        );
+        assert!(text(Context::Camera).contains(&"←→↑↓ orbit".to_string()));
+        assert!(text(Context::Camera).contains(&"+/- zoom".to_string()));
+        assert!(text(Context::Params).contains(&"n/p step".to_string()));
+        assert!(text(Context::Answer).contains(&"PgUp/Dn step".to_string()));
+        // In the explorer Space plays: the lesson's Space (next step) is shadowed.
+        assert_eq!(text(Context::Explorer)[0], "Space play");
+    }
 }

@@ -6,12 +6,18 @@ use ratatui::layout::Rect;
 use super::clip;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
+use crate::text::ui;
 
 /// Draws the message, centred, in whatever room there is (even 1x1).
 pub fn render(min: (u16, u16), theme: &Theme, area: Rect, buf: &mut Buffer) {
-    let text = format!(
-        "The terminal is {}x{}; gimbal needs at least {}x{}. Make the window larger (or the font smaller). Ctrl-C quits.",
-        area.width, area.height, min.0, min.1
+    let text = ui::TOO_SMALL.fill(
+        theme.lang,
+        &[
+            ("w", &area.width),
+            ("h", &area.height),
+            ("min_w", &min.0),
+            ("min_h", &min.1),
+        ],
     );
     let lines = wrap_plain(&text, theme.heading(), usize::from(area.width));
     let top = area

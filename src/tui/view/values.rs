@@ -9,6 +9,7 @@ use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use crate::expr::Value;
+use crate::text::ui;
 use crate::tui::app::LessonView;
 use crate::tui::formula::Glyphs;
 use crate::tui::live::LiveValue;
@@ -109,7 +110,7 @@ fn hidden_lines(v: &LiveValue, theme: &Theme) -> Vec<Line<'static>> {
     vec![Line::from(vec![
         Span::raw(format!("{} = ", theme.text(&v.label))),
         Span::styled("?", theme.heading()),
-        Span::styled("  (shown once solved)", theme.dim()),
+        Span::styled(theme.say(ui::VALUES_HIDDEN), theme.dim()),
     ])]
 }
 
@@ -135,10 +136,10 @@ pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let any_symbolic = view.live.values.iter().any(|v| v.symbolic.is_some());
     let note = match (any_symbolic, view.symbolic) {
         (false, _) => "",
-        (true, false) => "numbers (s: symbolic)",
-        (true, true) => "symbolic (s: numbers)",
+        (true, false) => theme.say(ui::VALUES_NUMBERS),
+        (true, true) => theme.say(ui::VALUES_SYMBOLIC),
     };
-    let inner = heading(buf, area, "Values", note, false, theme);
+    let inner = heading(buf, area, theme.say(ui::VALUES), note, false, theme);
     let mut y = inner.y;
     let bottom = inner.bottom();
     let total = view.live.values.len();
@@ -161,7 +162,8 @@ pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
         let reserve = u16::from(more_after > 0);
         if y + needed + reserve > bottom && i > first {
             let hidden = total - i;
-            let msg = format!("{} {hidden} more below: ] scrolls", theme.pick("↓", "v"));
+            let more = ui::VALUES_BELOW.fill(theme.lang, &[("n", &hidden)]);
+            let msg = format!("{} {more}", theme.pick("↓", "v"));
             if y < bottom {
                 clip::put(
                     buf,
@@ -184,7 +186,8 @@ pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
         y += 1;
     }
     if first > 0 && y < bottom {
-        let msg = format!("{} {first} more above: [ scrolls", theme.pick("↑", "^"));
+        let more = ui::VALUES_ABOVE.fill(theme.lang, &[("n", &first)]);
+        let msg = format!("{} {more}", theme.pick("↑", "^"));
         clip::put(
             buf,
             inner.x,
