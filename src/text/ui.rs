@@ -112,7 +112,7 @@ crate::text::catalogue! {
     /// Explorer readout: the clock runs.
     PLAYING = "playing" / "재생 중";
     /// Explorer readout: the clock stands.
-    PAUSED = "paused" / "일시 정지";
+    PAUSED = "paused" / "멈춤";
     /// Explorer readout: a method that cannot run on the keys.
     NO_PATH = "no path on these keys (below)" / "이 키로는 경로가 없습니다 (아래 참고)";
     /// Explorer: a step's key that is not a quaternion.

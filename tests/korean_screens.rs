@@ -1,0 +1,192 @@
+//! The screens in Korean (issue 16): snapshots at 80x24 and 120x40 of the map, the help,
+//! a lesson's explorer, the free explorer and a step of the shear lesson; and a screen of
+//! every key context, none of which shows an English word outside the names the interface
+//! keeps (keys, LERP/SLERP/SQUAD, the expression language in formulas).
+
+mod common;
+
+use common::{keys, screen};
+use gimbal::tui::app::{App, Config};
+use gimbal::tui::course::load;
+use gimbal::tui::keys::{Context, context};
+
+/// Korean, otherwise the tests' usual configuration.
+fn korean() -> Config {
+    Config {
+        lang: "ko".into(),
+        ..common::config()
+    }
+}
+
+/// The app over the shipped lessons, in Korean, with its progress in `dir`.
+fn app(dir: &std::path::Path) -> App {
+    let (courses, errors) = load(None);
+    assert!(errors.is_empty(), "{errors:?}");
+    common::app_with(courses, &dir.join("progress.toml"), korean())
+}
+
+/// Each snapshot: a name and the keys that lead to it from the start.
+const SCREENS: &[(&str, &str)] = &[
+    ("map", ""),
+    ("help", "<open shear/angle> Esc ?"),
+    ("shear_step", "<open shear/matrix>"),
+    (
+        "lesson_explorer",
+        "<open slerp/explore> Tab Tab Space <tick 20>",
+    ),
+    ("free_explorer", "x Right Right"),
+];
+
+fn snapshots(size: (u16, u16)) {
+    for (name, script) in SCREENS {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let mut a = app(dir.path());
+        keys(&mut a, script);
+        let shot = screen(&a, size.0, size.1);
+        insta::assert_snapshot!(format!("{name}_ko_{}x{}", size.0, size.1), shot);
+    }
+}
+
+#[test]
+fn korean_screens_at_80x24() {
+    snapshots((80, 24));
+}
+
+#[test]
+fn korean_screens_at_120x40() {
+    snapshots((120, 40));
+}
+
+/// A screen of every context, with the keys that lead there.
+const CONTEXTS: &[(Context, &str)] = &[
+    (Context::Map, ""),
+    (Context::MapSteps, "l"),
+    (Context::ConfirmReset, "r"),
+    (Context::Params, "<open shear/angle> Esc"),
+    (Context::Explorer, "<open slerp/explore> Tab Tab"),
+    (Context::Camera, "<open shear/angle> Esc Tab"),
+    (Context::FreeKeys, "x Tab"),
+    (Context::FreeClock, "x"),
+    (Context::KeyEntry, "x Tab Enter"),
+    (Context::Answer, "<open shear/angle>"),
+    (Context::Grid, "<open shear/h-matrix>"),
+    (Context::Help, "<open shear/angle> Esc ?"),
+    (Context::Scratch, "<open shear/angle> Esc :"),
+];
+
+/// English words a Korean screen keeps: key names, the interpolation methods and the
+/// program's name.
+const KEPT: &[&str] = &[
+    "Enter",
+    "Esc",
+    "Tab",
+    "Shift",
+    "Ctrl",
+    "Alt",
+    "Space",
+    "Backspace",
+    "Delete",
+    "Home",
+    "End",
+    "PgUp",
+    "PgDn",
+    "LERP",
+    "SLERP",
+    "SQUAD",
+    "gimbal",
+];
+
+/// The functions of formulas written without brackets (`cot θ`), and the angle unit.
+const MATH: &[&str] = &[
+    "sin", "cos", "tan", "cot", "exp", "log", "det", "deg", "rad",
+];
+
+/// Texts other parts of the program still write in English, by owner; the check leaves
+/// them out (whole, or cut with `…`) until those parts are in Korean, and this list is
+/// emptied as they are.
+const OTHERS: &[&str] = &[
+    // The exercise panel (the verdict and feedback path).
+    "Exercise",
+    "solution after",
+    "tries",
+    "hints",
+    "type an expression; it is echoed here as it is read",
+    "Enter: type your answer",
+    "t: a hint",
+    "? all keys",
+    // The lessons' parameter labels.
+    "key 1: angle about",
+    "key 2: angle about",
+];
+
+/// The English words of a screen: runs of three or more ASCII letters that are not kept
+/// names, not functions of the expression language (`slerp(`, `rot_z`, `quat_euler`) and
+/// not the functions of formulas.
+fn english_words(screen: &str) -> Vec<String> {
+    let mut text = screen.to_string();
+    for other in OTHERS {
+        text = text.replace(other, " ");
+        // Cut at the panel's edge (a start of it of a few letters, then `…`), or under
+        // a window's border.
+        for end in (6..other.len()).rev() {
+            for edge in ["…", "│", "└"] {
+                text = text.replace(&format!("{}{edge}", &other[..end]), " ");
+            }
+        }
+    }
+    let chars: Vec<char> = text.chars().collect();
+    let mut words = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        if !chars[i].is_ascii_alphabetic() {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < chars.len() && (chars[i].is_ascii_alphanumeric() || chars[i] == '_') {
+            i += 1;
+        }
+        // A plot's `o` marks may run into a word (`ooS`): they are not letters of it.
+        let word: String = chars[start..i].iter().collect();
+        let word = word.trim_matches('o').to_string();
+        let code = word.contains('_') || chars.get(i) == Some(&'(');
+        let letters = word.chars().filter(char::is_ascii_alphabetic).count();
+        // A kept name cut or overlapped in a plot or a picture (`SQU`) is that name.
+        let kept = KEPT.iter().any(|k| k.contains(word.as_str()));
+        if letters >= 3 && !code && !kept && !MATH.contains(&word.as_str()) {
+            words.push(word);
+        }
+    }
+    words
+}
+
+#[test]
+fn no_korean_screen_shows_an_english_word() {
+    let mut problems = Vec::new();
+    for (ctx, script) in CONTEXTS {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let mut a = app(dir.path());
+        keys(&mut a, script);
+        assert_eq!(context(&a), *ctx, "{script:?} leads elsewhere");
+        for size in [(60, 18), (80, 24), (120, 40)] {
+            let shown = screen(&a, size.0, size.1);
+            let words = english_words(&shown);
+            if !words.is_empty() {
+                problems.push(format!("{ctx:?} at {size:?}: {words:?}\n{shown}"));
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n\n"));
+}
+
+#[test]
+fn the_check_finds_english_and_keeps_code_and_key_names() {
+    assert_eq!(
+        english_words("키 Enter 열기 · slerp(p, r, h) · rot_z · cot θ · ooSLER · Next step"),
+        ["Next", "step"]
+    );
+    assert_eq!(
+        english_words("─ Exercise · 2 tries · hints 0/2 · solution aft… · Value"),
+        ["Value"]
+    );
+}
