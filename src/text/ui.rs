@@ -147,5 +147,5 @@ crate::text::catalogue! {
     /// Scratchpad on the map: what it takes.
     SCRATCH_ANYWHERE = "Any expression, e.g. {example} or {other}." / "어떤 식이든 됩니다. 예: {example} 또는 {other}";
     /// The screen when the terminal is too small.
-    TOO_SMALL = "The terminal is {w}x{h}; gimbal needs at least {min_w}x{min_h}. Make the window larger (or the font smaller). Ctrl-C quits." / "터미널이 {w}x{h}입니다. gimbal에는 적어도 {min_w}x{min_h}가 필요합니다. 창을 키우거나 글꼴을 줄이세요. Ctrl-C로 끝냅니다.";
+    TOO_SMALL = "The terminal is {w}x{h}; gimbal needs at least {min_w}x{min_h}. Make the window larger (or the font smaller). Ctrl-C quits." / "터미널이 {w}x{h}입니다. gimbal에는 적어도 {min_w}x{min_h} 크기가 필요합니다. 창을 키우거나 글꼴을 줄이세요. Ctrl-C로 끝냅니다.";
 }

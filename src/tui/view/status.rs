@@ -6,6 +6,7 @@ use ratatui::text::{Line, Span};
 
 use super::clip;
 use super::theme::Theme;
+use crate::text::keys as K;
 use crate::text::{Msg, ui};
 use crate::tui::action::Action;
 use crate::tui::app::App;
@@ -112,6 +113,16 @@ fn offered(ctx: Context) -> &'static [Action] {
     }
 }
 
+/// A label the context gives a binding whose own label does not say where it leads
+/// there: the free explorer's Tab, shared by its two panels, leads from the keys to the
+/// explorer.
+fn relabelled(ctx: Context, action: &Action) -> Option<Msg> {
+    match (ctx, action) {
+        (Context::FreeKeys, Action::Focus(true)) => Some(K::SHORT_EXPLORER),
+        _ => None,
+    }
+}
+
 /// One hint of the status bar: keys, the actions they ask for (one each), and the label.
 #[derive(Debug)]
 pub struct Hint {
@@ -128,6 +139,7 @@ pub fn hints(ctx: Context) -> Vec<Hint> {
         let Some((key, label)) = keys::labelled(ctx, action) else {
             continue;
         };
+        let label = relabelled(ctx, action).unwrap_or(label);
         match out.last_mut() {
             Some(last) if last.label == label => {
                 last.keys.push(key);
@@ -248,7 +260,8 @@ mod tests {
                         .into_iter()
                         .flat_map(|(_, t)| t.iter())
                         .find(|b| b.keys.contains(key) && b.action == *wanted);
-                    assert_eq!(binding.and_then(|b| b.short), Some(hint.label));
+                    let label = relabelled(ctx, wanted).or(binding.and_then(|b| b.short));
+                    assert_eq!(label, Some(hint.label));
                 }
             }
         }
@@ -280,5 +293,8 @@ mod tests {
         assert!(text(Context::Answer).contains(&"PgUp/Dn step".to_string()));
         // In the explorer Space plays: the lesson's Space (next step) is shadowed.
         assert_eq!(text(Context::Explorer)[0], "Space play");
+        // The free explorer's Tab says where it leads from each panel.
+        assert!(text(Context::FreeKeys).contains(&"Tab explorer".to_string()));
+        assert!(text(Context::FreeClock).contains(&"Tab panel".to_string()));
     }
 }
