@@ -190,3 +190,33 @@ fn the_check_finds_english_and_keeps_code_and_key_names() {
         ["Value"]
     );
 }
+
+/// At the smallest size, every step's title bar keeps `? 도움말` at its end and the step's
+/// number, however long the Korean titles are.
+#[test]
+fn every_korean_title_bar_keeps_the_help_key_at_60_columns() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut a = app(dir.path());
+    let steps: Vec<(String, String, usize)> = a
+        .courses
+        .iter()
+        .flat_map(|c| {
+            let n = c.lesson.steps.len();
+            c.lesson
+                .steps
+                .iter()
+                .map(move |s| (c.lesson.id.clone(), s.id.clone(), n))
+        })
+        .collect();
+    assert!(steps.len() > 50, "only {} steps", steps.len());
+    for (lesson, step, n) in &steps {
+        keys(&mut a, &format!("Esc Esc <open {lesson}/{step}>"));
+        let shown = screen(&a, 60, 18);
+        let bar = shown.lines().next().unwrap_or_default().trim_end();
+        assert!(bar.ends_with("? 도움말"), "{lesson}/{step}: {bar:?}");
+        assert!(
+            bar.contains(&format!("/{n}단계")),
+            "{lesson}/{step}: {bar:?}"
+        );
+    }
+}

@@ -88,9 +88,9 @@ crate::text::catalogue! {
     /// Help: s.
     TOGGLE_SYMBOLIC = "numbers / symbolic form" / "숫자 / 기호 형태";
     /// Help: the lesson's Tab.
-    NEXT_PANEL_ALL = "next panel: answer, parameters, explorer, camera" / "다음 칸: 답, 매개변수, 탐색기, 카메라";
+    NEXT_PANEL_ALL = "next panel: answer, parameters, explorer, camera" / "다음 패널: 답, 매개변수, 탐색기, 카메라";
     /// Help: Shift-Tab.
-    PREVIOUS_PANEL = "previous panel" / "이전 칸";
+    PREVIOUS_PANEL = "previous panel" / "이전 패널";
     /// Help: +.
     CAMERA_CLOSER = "camera closer" / "카메라 가까이";
     /// Help: -.
@@ -188,7 +188,7 @@ crate::text::catalogue! {
     /// Help: PgDn in an answer.
     NEXT_STEP_TEXT_KEPT = "next step (the text is kept)" / "다음 단계 (입력은 남습니다)";
     /// Help: Tab in an answer.
-    NEXT_PANEL = "next panel: parameters, explorer, camera" / "다음 칸: 매개변수, 탐색기, 카메라";
+    NEXT_PANEL = "next panel: parameters, explorer, camera" / "다음 패널: 매개변수, 탐색기, 카메라";
     /// Help: Esc in an answer.
     STOP_TYPING_TEXT_KEPT = "stop typing: letters are commands again (the text is kept)" / "입력 멈추기: 글자가 다시 명령이 됩니다 (입력은 남습니다)";
     /// Help: Enter in the matrix grid.
@@ -275,7 +275,7 @@ crate::text::catalogue! {
     /// Hint: the lesson's Enter.
     SHORT_ANSWER = "answer" / "답";
     /// Hint: Tab between panels.
-    SHORT_PANEL = "panel" / "칸";
+    SHORT_PANEL = "panel" / "패널";
     /// Hint: Esc back to the map.
     SHORT_MAP = "map" / "목록";
     /// Hint: Space in the explorer.
