@@ -432,6 +432,10 @@ fn every_character_in_the_programs_strings_has_an_ascii_spelling() {
     let mut missing = Vec::new();
     let mut seen = 0;
     for file in rust_files(&root.join("src")) {
+        // The catalogues' Korean texts: in ASCII the interface speaks English.
+        if file.starts_with(root.join("src/text")) {
+            continue;
+        }
         let src = std::fs::read_to_string(&file).expect("a readable source file");
         for c in literal_characters(&src) {
             seen += 1;
