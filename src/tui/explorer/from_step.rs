@@ -7,23 +7,22 @@ use super::state::Explorer;
 use crate::expr::Value;
 use crate::lesson::schema;
 use crate::math::interp_path::Method;
+use crate::text::{Said, ui};
 use crate::tui::course::Course;
 use crate::tui::live::evaluate;
 use crate::tui::wireframe::Model;
 
 /// The keys at `values`, or the first reason one cannot be computed.
-pub fn keys(course: &Course, x: &schema::Explorer, values: &[f64]) -> Result<Vec<DQuat>, String> {
+pub fn keys(course: &Course, x: &schema::Explorer, values: &[f64]) -> Result<Vec<DQuat>, Said> {
     x.keys
         .iter()
         .enumerate()
         .map(|(i, f)| match evaluate(course, f, values) {
             Ok(Value::Quat(q)) => Ok(q),
-            Ok(other) => Err(format!(
-                "key {} is {}, not a quaternion",
-                i + 1,
-                other.ty().with_article()
-            )),
-            Err(e) => Err(format!("key {}: {e}", i + 1)),
+            Ok(other) => {
+                Err(ui::KEY_NOT_QUAT.with(&[("i", &(i + 1)), ("kind", &other.ty().name())]))
+            }
+            Err(e) => Err(ui::KEY_ERROR.with(&[("i", &(i + 1)), ("why", &e)])),
         })
         .collect()
 }

@@ -10,6 +10,7 @@ use super::focus_keys::presses_to;
 use super::section::heading;
 use super::theme::Theme;
 use crate::lesson::schema::Param;
+use crate::text::ui;
 use crate::tui::app::{Focus, LessonView, param_text};
 use crate::tui::course::Course;
 
@@ -107,13 +108,20 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
     }
     let focused = view.focus == Focus::Params;
     let note = if focused {
-        "←→ turn, ↑↓ choose".to_string()
+        theme.say(ui::PARAMS_KEYS).to_string()
     } else {
         presses_to(view, Focus::Params, theme.glyphs)
-            .map(|keys| format!("{keys}: turn them"))
+            .map(|keys| ui::PARAMS_TAB.fill(theme.lang, &[("keys", &keys)]))
             .unwrap_or_default()
     };
-    let inner = heading(buf, area, "Parameters", &theme.text(&note), focused, theme);
+    let inner = heading(
+        buf,
+        area,
+        theme.say(ui::PARAMS),
+        &theme.text(&note),
+        focused,
+        theme,
+    );
     for (y, line) in (inner.y..inner.bottom()).zip(&rows) {
         clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
