@@ -89,7 +89,7 @@ crate::text::catalogue! {
     /// Wireframe and explorer panels: the camera's keys, when focused.
     CAMERA_KEYS = "←→↑↓ orbit, +/- zoom" / "←→↑↓ 회전, +/- 확대";
     /// Wireframe panel: how to reach the camera.
-    CAMERA_TAB = "Tab: camera" / "Tab: 카메라";
+    CAMERA_TAB = "{keys}: camera" / "{keys}: 카메라";
     /// Wireframe panel: the scene could not be computed.
     CANNOT_DRAW = "cannot draw: {why}" / "그릴 수 없습니다: {why}";
 

@@ -5,6 +5,7 @@ use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 
 use super::clip;
+use super::focus_keys::presses_to;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
@@ -22,15 +23,17 @@ pub fn render(view: &LessonView, mode: Mode, theme: &Theme, area: Rect, buf: &mu
     }
     let focused = view.focus == Focus::Camera;
     let note = if focused {
-        theme.say(ui::CAMERA_KEYS)
+        theme.say(ui::CAMERA_KEYS).to_string()
     } else {
-        theme.say(ui::CAMERA_TAB)
+        presses_to(view, Focus::Camera, theme.glyphs)
+            .map(|keys| ui::CAMERA_TAB.fill(theme.lang, &[("keys", &keys)]))
+            .unwrap_or_default()
     };
     let inner = heading(
         buf,
         area,
         theme.say(ui::WIREFRAME),
-        &theme.text(note),
+        &theme.text(&note),
         focused,
         theme,
     );
