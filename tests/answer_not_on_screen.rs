@@ -86,13 +86,16 @@ fn no_drawn_value_is_the_answer_of_an_open_exercise() {
             if let Ok(v) = &live.value
                 && same(v, &expected, ex.kind == Kind::Rotation)
             {
-                visible.push(format!("{lesson}/{step}: '{}' = the answer", live.label));
+                visible.push(format!(
+                    "{lesson}/{step}: '{}' = the answer",
+                    live.label.en()
+                ));
             }
         }
         for size in [(80, 24), (200, 60)] {
             let screen = common::screen(&a, size.0, size.1);
             for i in view.answer_shows.iter() {
-                let label = &s.show[*i].label;
+                let label = s.show[*i].label.en();
                 let drawn = format!("{label} = ");
                 assert!(
                     screen.contains(&format!("{label} = ?")) || !screen.contains(&drawn),
@@ -198,7 +201,7 @@ fn sliders_turned_to_the_students_own_numbers_do_not_show_the_answer() {
     let label = "a × x";
     let hidden = |a: &App| {
         let view = a.lesson().unwrap();
-        let i = view.live.values.iter().position(|v| v.label == label);
+        let i = view.live.values.iter().position(|v| v.label.en() == label);
         view.hides(i.unwrap())
     };
     assert!(

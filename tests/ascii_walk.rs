@@ -63,14 +63,17 @@ fn texts(l: &Lesson) -> Vec<(String, String)> {
         ("summary".to_string(), l.summary.en().to_string()),
     ];
     for p in &l.params {
-        out.push((format!("param {}", p.name), p.label().to_string()));
+        out.push((
+            format!("param {}", p.name),
+            p.label(gimbal::text::Lang::En).to_string(),
+        ));
     }
     for s in &l.steps {
         let at = |what: &str| format!("step {}: {what}", s.id);
         out.push((at("title"), s.title.en().to_string()));
         out.push((at("text"), s.text.en().to_string()));
         for v in &s.show {
-            out.push((at("show label"), v.label.clone()));
+            out.push((at("show label"), v.label.en().to_string()));
             if let Some(sym) = &v.symbolic {
                 out.push((at("show symbolic"), sym.clone()));
             }

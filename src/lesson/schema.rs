@@ -10,7 +10,7 @@
 //!
 //! [[params]]                            # live values the student turns
 //! name = "theta"
-//! label = "θ"
+//! label = "θ"                           # or { en = "point x", ko = "점 x" }
 //! value = 30
 //! min = -180
 //! max = 180
@@ -47,6 +47,7 @@ use super::formula::Formula;
 use super::given::GivenDef;
 use super::text::Text;
 use crate::math::interp_path::Method;
+use crate::text::Lang;
 
 /// The format version this build reads.
 pub const FORMAT_VERSION: u32 = 1;
@@ -93,8 +94,9 @@ pub enum Unit {
 #[serde(deny_unknown_fields)]
 pub struct Param {
     pub name: String,
+    /// The label on screen, a plain string (English) or by language; the name when absent.
     #[serde(default)]
-    pub label: Option<String>,
+    pub label: Option<Text>,
     pub value: f64,
     pub min: f64,
     pub max: f64,
@@ -115,9 +117,12 @@ impl Param {
         }
     }
 
-    /// The label on screen (the name when no label is given).
-    pub fn label(&self) -> &str {
-        self.label.as_deref().unwrap_or(&self.name)
+    /// The label on screen in `lang` (English when the lesson has none in `lang`; the
+    /// name when no label is given).
+    pub fn label(&self, lang: Lang) -> &str {
+        self.label
+            .as_ref()
+            .map_or(&self.name, |t| t.get(lang.code()))
     }
 
     /// The fine step (a tenth of the step when not given).
@@ -175,7 +180,9 @@ pub struct Step {
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Show {
-    pub label: String,
+    /// The value's name on screen (a formula such as `Rz(θ)` reads the same in every
+    /// language; words take a translation: `{ en = "difference", ko = "차" }`).
+    pub label: Text,
     pub expr: Formula,
     /// The symbolic form, shown when the student toggles numbers off.
     #[serde(default)]

@@ -169,12 +169,14 @@ macro_rules! catalogue {
 }
 pub(crate) use catalogue;
 
+pub mod cli;
+pub mod notice;
 pub mod ui;
 
 /// Every catalogue's messages, for the tests that hold the Korean texts to their rules.
 #[cfg(test)]
 fn every_message() -> Vec<(&'static str, Msg)> {
-    ui::all()
+    [ui::all(), notice::all(), cli::all()].concat()
 }
 
 #[cfg(test)]

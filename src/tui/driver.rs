@@ -102,7 +102,7 @@ pub fn save(app: &mut App) {
         }
         Err(e) => {
             app.notice = Some(Notice {
-                text: format!("Progress not saved yet (it is kept and tried again): {e}"),
+                text: crate::text::notice::NOT_SAVED.fill(app.lang(), &[("error", &e)]),
                 warning: true,
             });
         }

@@ -9,17 +9,26 @@ use crate::expr::{Value, eval};
 use crate::lesson::context::param_env;
 use crate::lesson::formula::Formula;
 use crate::lesson::schema::{Step, Wireframe};
+use crate::lesson::text::Text;
 use crate::math::{quat, rotation};
+use crate::text::Lang;
 
 /// One `show` entry, evaluated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LiveValue {
-    /// The label the lesson gives it.
-    pub label: String,
+    /// The label the lesson gives it, in every language it is written in.
+    pub label: Text,
     /// The value, or why it cannot be computed here.
     pub value: Result<Value, String>,
     /// The lesson's symbolic form, if it gives one.
     pub symbolic: Option<String>,
+}
+
+impl LiveValue {
+    /// The label in `lang` (English where the lesson gives none in `lang`).
+    pub fn label(&self, lang: Lang) -> &str {
+        self.label.get(lang.code())
+    }
 }
 
 /// Everything live on a step.

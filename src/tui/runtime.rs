@@ -21,6 +21,7 @@ use super::app::App;
 use super::caps::{DUMB, is_dumb, refusal};
 use super::keysyntax::Input;
 use super::session::Session;
+use crate::text::notice;
 
 /// A terminal wider or higher than this is refused at start: no screen has that many
 /// cells, so the size is a misreport (`stty rows 65535 cols 65535`).
@@ -198,18 +199,14 @@ pub fn run(app: App) -> u8 {
     let _ = disable_raw_mode();
     let _ = std::panic::take_hook();
     if !gone {
+        let lang = session.app().lang();
         let unsaved = match (session.journal(), session.app().store.is_saved()) {
-            (Some(j), _) => format!(
-                " (the file was locked by another program: this session's work is kept in {} and goes into the file at your next session)",
-                j.display()
-            ),
+            (Some(j), _) => notice::LOCKED_FILE.fill(lang, &[("journal", &j.display())]),
             (None, true) => String::new(),
-            (None, false) => " (some of it could not be saved!)".to_string(),
+            (None, false) => notice::PARTLY_UNSAVED.get(lang).to_string(),
         };
-        let _ = writeln!(
-            io::stdout(),
-            "gimbal: your progress is in {path}{unsaved}. See you soon."
-        );
+        let goodbye = notice::GOODBYE.fill(lang, &[("path", &path), ("unsaved", &unsaved)]);
+        let _ = writeln!(io::stdout(), "{goodbye}");
     }
     code
 }

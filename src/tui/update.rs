@@ -11,6 +11,7 @@ mod overlay;
 use super::action::{Action, Effect};
 use super::app::{App, Notice, Overlay, Screen};
 use super::keys;
+use crate::text::Msg;
 
 /// Applies `action`; the effects say what to do next (in order).
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
@@ -66,6 +67,12 @@ fn tell(app: &mut App, text: impl Into<String>) {
         text: text.into(),
         warning: false,
     });
+}
+
+/// Sets the status line to `msg` in the student's language.
+fn say(app: &mut App, msg: Msg) {
+    let text = msg.get(app.lang());
+    tell(app, text);
 }
 
 /// Sets the status line to a problem.

@@ -91,7 +91,12 @@ impl Checker<'_> {
             }
         }
         for s in &step.show {
-            self.live(&s.expr, &format!("step '{sid}' show '{}'", s.label), &[]);
+            self.text(&s.label, &format!("step '{sid}' show label"));
+            self.live(
+                &s.expr,
+                &format!("step '{sid}' show '{}'", s.label.en()),
+                &[],
+            );
         }
         if let Some(w) = &step.wireframe {
             if !MODELS.contains(&w.model.as_str()) {

@@ -252,6 +252,11 @@ impl Checker<'_> {
         for (what, t) in texts {
             self.text(t, what);
         }
+        for p in &l.params {
+            if let Some(label) = &p.label {
+                self.text(label, &format!("param '{}' label", p.name));
+            }
+        }
         if l.title.en().trim().is_empty() {
             self.text_error("title", "the title is empty".into());
         }

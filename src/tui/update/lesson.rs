@@ -1,6 +1,7 @@
 //! The lesson view: steps, parameters, camera, panels.
 
-use super::{answer, moved, tell, warn};
+use super::{answer, moved, say, tell, warn};
+use crate::text::{Lang, notice};
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, Focus, Opening, Screen, param_text};
 
@@ -58,10 +59,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             if view.live.values.iter().any(|v| v.symbolic.is_some()) {
                 view.symbolic = !view.symbolic;
             } else {
-                tell(
-                    app,
-                    "This step gives no symbolic form: the numbers are all there is.",
-                );
+                say(app, notice::NO_SYMBOLIC);
             }
         }
         Action::Focus(forward) => cycle_focus(app, forward),
@@ -69,7 +67,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             if view.answer.is_some() {
                 view.focus = Focus::Answer;
             } else {
-                tell(app, "This step has no exercise: press n for the next step.");
+                say(app, notice::NO_EXERCISE_NEXT);
             }
         }
         Action::Paste(text) if view.answer.is_some() => {
@@ -104,14 +102,11 @@ fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
         return;
     };
     let Some(ex) = view.step_of(course).and_then(|s| s.exercise.as_ref()) else {
-        tell(app, "This step has no exercise.");
+        say(app, notice::NO_EXERCISE);
         return;
     };
     if ex.given.is_empty() {
-        tell(
-            app,
-            "This exercise has the same data for everyone: there is no other variant.",
-        );
+        say(app, notice::SAME_DATA);
         return;
     }
     let done = view
@@ -119,10 +114,7 @@ fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
         .as_ref()
         .is_some_and(|a| a.solved || a.solution_shown);
     if !done {
-        tell(
-            app,
-            "Solve this one first (or see its solution); then Ctrl-N gives new numbers.",
-        );
+        say(app, notice::SOLVE_FIRST);
         return;
     }
     let (lesson, exercise, step) = (course.lesson.id.clone(), ex.id.clone(), view.step);
@@ -137,13 +129,8 @@ fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
         a.solution_shown = false;
     }
     let variant = app.store.progress().variant(&lesson, &exercise);
-    tell(
-        app,
-        format!(
-            "New numbers (variant {}): the exercise stays solved.",
-            variant + 1
-        ),
-    );
+    let said = notice::NEW_NUMBERS.fill(app.lang(), &[("variant", &(variant + 1))]);
+    tell(app, said);
 }
 
 /// The next (or previous) panel to take the keys: answer → parameters → explorer → camera.
@@ -181,7 +168,7 @@ fn turn(app: &mut App, dir: i32, fine: bool) {
         return;
     };
     let Some(&index) = view.step_params(course).get(view.param) else {
-        tell(app, "This step has no parameters to turn.");
+        say(app, notice::NO_PARAMS);
         return;
     };
     let (Some(p), Some(value)) = (
@@ -199,15 +186,20 @@ fn turn(app: &mut App, dir: i32, fine: bool) {
         value
     };
     let at_limit = next == value;
-    let label = p.label().to_string();
+    let label = p.label(Lang::of(&app.config.lang)).to_string();
     let shown = param_text(p, next);
     if let Some(v) = view.values.get_mut(index) {
         *v = next;
     }
     view.recompute(course);
     if at_limit {
-        let end = if dir < 0 { "lowest" } else { "highest" };
-        tell(app, format!("{label} is at its {end} value, {shown}."));
+        let end = if dir < 0 {
+            notice::AT_LOWEST
+        } else {
+            notice::AT_HIGHEST
+        };
+        let said = end.fill(app.lang(), &[("label", &label), ("value", &shown)]);
+        tell(app, said);
     }
 }
 
@@ -233,6 +225,7 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
         if view.step + 1 >= steps {
             app.store.finish_lesson(&id, now);
             fx.push(Effect::Save);
+            let lang = Lang::of(&app.config.lang);
             let title = course.title(&app.config.lang).to_string();
             let next = app
                 .courses
@@ -246,19 +239,19 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
                 Some(next) => {
                     app.map.selected = course_index + 1;
                     app.map.step = super::map::resume_step(app, app.map.selected);
-                    format!("Well done: “{title}” is finished. Next: “{next}” (Enter).")
+                    notice::LESSON_DONE.fill(lang, &[("title", &title), ("next", &next)])
                 }
                 None => {
                     app.map.selected = course_index;
                     app.map.step = step_index;
-                    format!("You reached the end of “{title}”, the last lesson. Well done!")
+                    notice::COURSE_DONE.fill(lang, &[("title", &title)])
                 }
             };
             tell(app, said);
             return;
         }
     } else if view.step == 0 {
-        tell(app, "This is the first step.");
+        say(app, notice::FIRST_STEP);
         return;
     }
     let target = moved(view.step, by, steps);
@@ -271,9 +264,7 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
     if let Screen::Lesson(view) = &app.screen
         && view.live.values.iter().any(|v| v.value.is_err())
     {
-        warn(
-            app,
-            "Some values of this step cannot be computed; the lesson may need fixing (gimbal check).",
-        );
+        let said = notice::VALUES_BROKEN.get(app.lang());
+        warn(app, said);
     }
 }

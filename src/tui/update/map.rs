@@ -1,6 +1,7 @@
 //! The lesson map: choosing, opening and resetting lessons.
 
-use super::{moved, tell};
+use super::{moved, say, tell};
+use crate::text::notice;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, LessonView, Opening, Screen};
 use crate::tui::prereqs;
@@ -54,7 +55,8 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
                 app.answers.forget(&id);
                 app.map.step = 0;
                 fx.push(Effect::Save);
-                tell(app, format!("The progress of “{title}” was reset."));
+                let said = notice::RESET_DONE.fill(app.lang(), &[("title", &title)]);
+                tell(app, said);
             }
         }
         _ => {}
@@ -76,22 +78,21 @@ pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect
     };
     let blocking = prereqs::blocking(app, index);
     if !blocking.is_empty() {
-        let lang = &app.config.lang;
+        let (code, lang) = (&app.config.lang, app.lang());
         let names: Vec<String> = blocking
             .iter()
             .filter_map(|i| app.courses.get(*i))
-            .map(|c| format!("“{}”", c.title(lang)))
+            .map(|c| format!("“{}”", c.title(code)))
             .collect();
-        let title = course.title(lang).to_string();
+        let count = names.len();
+        let names = names
+            .into_iter()
+            .reduce(|a, b| notice::AND.fill(lang, &[("a", &a), ("b", &b)]))
+            .unwrap_or_default();
+        let title = course.title(code).to_string();
         app.map.selected = index;
-        tell(
-            app,
-            format!(
-                "“{title}” opens once {} {} done: the lessons are taken in order in this class.",
-                names.join(" and "),
-                if names.len() == 1 { "is" } else { "are" }
-            ),
-        );
+        let said = notice::LOCKED.fill(lang, count, &[("title", &title), ("names", &names)]);
+        tell(app, said);
         return;
     }
     // The lesson on screen now (an `<open>` from inside one) is left as it is.
@@ -123,10 +124,7 @@ pub const LANGUAGES: [&str; 2] = ["en", "ko"];
 /// ASCII mode stays English: Hangul has no ASCII spelling.
 fn switch_language(app: &mut App, fx: &mut Vec<Effect>) {
     if app.config.glyphs == crate::tui::formula::Glyphs::Ascii {
-        tell(
-            app,
-            "Korean needs a Unicode (UTF-8) terminal; in ASCII mode the lessons are in English.",
-        );
+        say(app, notice::KOREAN_NEEDS_UNICODE);
         return;
     }
     let at = LANGUAGES
@@ -137,11 +135,11 @@ fn switch_language(app: &mut App, fx: &mut Vec<Effect>) {
     app.config.lang = lang.to_string();
     app.store.set_lang(lang);
     fx.push(Effect::Save);
-    tell(
+    say(
         app,
         match lang {
-            "ko" => "Lessons in Korean, next time too (L: English).",
-            _ => "Lessons in English, next time too (L: Korean).",
+            "ko" => notice::NOW_KOREAN,
+            _ => notice::NOW_ENGLISH,
         },
     );
 }

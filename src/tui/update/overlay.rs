@@ -4,6 +4,7 @@ use super::moved;
 use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, eval, parse};
 use crate::lesson::context::param_env;
+use crate::text::notice;
 use crate::tui::action::Action;
 use crate::tui::app::{App, Overlay, Screen};
 use crate::tui::ascii::ascii;
@@ -26,7 +27,7 @@ pub(super) fn help(app: &mut App, action: Action) {
 }
 
 pub(super) fn scratch(app: &mut App, action: Action) {
-    let glyphs = app.config.glyphs;
+    let (glyphs, lang) = (app.config.glyphs, app.lang());
     let env = matches!(action, Action::Submit).then(|| lesson_env(app));
     let App {
         overlay,
@@ -61,7 +62,11 @@ pub(super) fn scratch(app: &mut App, action: Action) {
             let result = calculate(&line, env).map(|(v, notes)| {
                 let text = v.pretty();
                 let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-                lines.extend(notes.into_iter().map(|n| format!("note: {n}")));
+                lines.extend(
+                    notes
+                        .into_iter()
+                        .map(|n| notice::SCRATCH_NOTE.fill(lang, &[("note", &n)])),
+                );
                 match glyphs {
                     Glyphs::Unicode => lines,
                     Glyphs::Ascii => lines.iter().map(|l| ascii(l)).collect(),

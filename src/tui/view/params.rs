@@ -46,7 +46,7 @@ fn lines(view: &LessonView, course: &Course, theme: &Theme) -> Vec<Line<'static>
     let labels: Vec<String> = indices
         .iter()
         .filter_map(|&i| course.lesson.params.get(i))
-        .map(|p| theme.text(p.label()).into_owned())
+        .map(|p| theme.text(p.label(theme.lang)).into_owned())
         .collect();
     let width = |s: &str| Span::raw(s).width();
     let label_width = labels.iter().map(|l| width(l)).max().unwrap_or(0);

@@ -25,7 +25,7 @@ pub fn value_lines(
     symbolic_form: bool,
     theme: &Theme,
 ) -> Vec<Line<'static>> {
-    let label = theme.text(&v.label).into_owned();
+    let label = theme.text(v.label(theme.lang)).into_owned();
     if let (true, Some(sym)) = (symbolic_form, &v.symbolic) {
         let rows = symbolic::lines(&theme.text(sym), theme.glyphs);
         let prefix = format!("{label} = ");
@@ -79,7 +79,9 @@ fn matrix_view<'a>(
 /// symbolic form or message.
 fn value_room(v: &LiveValue, reached: &[usize], symbolic_form: bool, theme: &Theme) -> usize {
     match (&v.value, symbolic_form && v.symbolic.is_some()) {
-        (Ok(shown), false) => matrix_view(&theme.text(&v.label), shown, None, theme).room(reached),
+        (Ok(shown), false) => {
+            matrix_view(&theme.text(v.label(theme.lang)), shown, None, theme).room(reached)
+        }
         _ => value_lines(v, None, reached, symbolic_form, theme)
             .iter()
             .map(Line::width)
@@ -107,7 +109,7 @@ pub fn width(view: &LessonView, theme: &Theme) -> u16 {
 /// A value that is the exercise's answer, while the exercise is open: its label and `?`.
 fn hidden_lines(v: &LiveValue, theme: &Theme) -> Vec<Line<'static>> {
     vec![Line::from(vec![
-        Span::raw(format!("{} = ", theme.text(&v.label))),
+        Span::raw(format!("{} = ", theme.text(v.label(theme.lang)))),
         Span::styled("?", theme.heading()),
         Span::styled("  (shown once solved)", theme.dim()),
     ])]
