@@ -166,7 +166,7 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 12 lessons")
+            .ends_with("problems in 13 lessons")
     );
     // Forbidden functions: a name that is no function, a solution that uses what the answer
     // may not, and no test showing the refusal.
@@ -183,6 +183,37 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
     ] {
         assert!(err.contains(says), "{says}\n{err}");
     }
+}
+
+#[test]
+fn check_require_lang_ko_refuses_a_text_without_korean_or_copied_from_the_english() {
+    let fixture = "tests/broken_lessons/not_in_korean.toml";
+    let o = gimbal(&["check", fixture]);
+    assert!(
+        o.status.success(),
+        "it is a good lesson otherwise: {}",
+        stderr(&o)
+    );
+    let o = gimbal(&["check", "--require-lang", "ko", fixture]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    for says in [
+        "not_in_korean.toml:7:18: summary: the Korean text has no Hangul: \"One sentence on what the student learns.\"",
+        "not_in_korean.toml:24:15: step 'first' text: the Korean text has English words outside formulas and `code`: the",
+        "not_in_korean.toml:27:13: step 'first' show label: no Korean text (write { en = \"…\", ko = \"…\" })",
+        "not_in_korean.toml:33:10: exercise 'first-exercise' prompt: no Korean text",
+        "4 problems in 1 lesson",
+    ] {
+        assert!(err.contains(says), "{says}\n{err}");
+    }
+    assert!(
+        !err.contains("title"),
+        "the title is in Korean, the θ label needs none: {err}"
+    );
+    // The shipped lessons are in Korean throughout.
+    let o = gimbal(&["check", "--require-lang", "ko"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "18 lessons checked, no problems\n");
 }
 
 #[test]

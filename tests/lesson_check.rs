@@ -91,10 +91,12 @@ fn every_broken_lesson_gets_its_diagnostic() {
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");
     }
+    // Good but for its Korean, which only `check --require-lang ko` asks for (tests/cli.rs).
+    assert_eq!(diagnostics("not_in_korean.toml"), Vec::<String>::new());
     let on_disk = std::fs::read_dir("tests/broken_lessons").unwrap().count();
     assert_eq!(
         on_disk,
-        cases.len() + several.len(),
+        cases.len() + several.len() + 1,
         "every broken lesson has a pinned diagnostic"
     );
 }

@@ -7,6 +7,7 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
+use crate::text::Lang;
 use crate::tui::caps::Background;
 use crate::tui::explorer::clock::{DEFAULT_FPS, FPS_RANGE};
 
@@ -114,6 +115,14 @@ impl LangArg {
         match self {
             LangArg::En => "en",
             LangArg::Ko => "ko",
+        }
+    }
+
+    /// The language.
+    pub fn lang(self) -> Lang {
+        match self {
+            LangArg::En => Lang::En,
+            LangArg::Ko => Lang::Ko,
         }
     }
 }

@@ -9,6 +9,7 @@ use crate::lesson::load::{embedded, from_paths, parse_all};
 use crate::lesson::report::{self, Report};
 use crate::lesson::suite::{self, Mode};
 use crate::lesson::{Diagnostic, Source, skeleton};
+use crate::text::Lang;
 
 /// The lesson sources to work on: the paths given, else `--lessons`/`GIMBAL_LESSONS`, else
 /// the shipped ones; with a diagnostic for each file that could not be read (the others
@@ -53,9 +54,15 @@ fn known_ids(paths: &[PathBuf]) -> Vec<String> {
 
 /// Loads, checks and (in `Mode::Test`) tests the lessons; `None` (after saying why) when
 /// there are none.
-fn report(paths: &[PathBuf], dir: Option<&Path>, mode: Mode) -> Option<Report> {
+fn report(paths: &[PathBuf], dir: Option<&Path>, mode: Mode, required: &[Lang]) -> Option<Report> {
     match sources(paths, dir) {
-        Ok((sources, unreadable)) => Some(suite::run(unreadable, sources, &known_ids(paths), mode)),
+        Ok((sources, unreadable)) => Some(suite::run(
+            unreadable,
+            sources,
+            &known_ids(paths),
+            mode,
+            required,
+        )),
         Err(d) => {
             warn(d);
             None
@@ -83,8 +90,10 @@ fn exit(report: &Report) -> ExitCode {
     }
 }
 
-pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
-    let Some(report) = report(paths, dir, Mode::Check) else {
+/// `gimbal check`: the lessons validated, and their texts in each of the `required`
+/// languages.
+pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format, required: &[Lang]) -> ExitCode {
+    let Some(report) = report(paths, dir, Mode::Check, required) else {
         return ExitCode::FAILURE;
     };
     if format != Format::Text {
@@ -107,7 +116,7 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode 
 }
 
 pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
-    let Some(report) = report(paths, dir, Mode::Test) else {
+    let Some(report) = report(paths, dir, Mode::Test, &[]) else {
         return ExitCode::FAILURE;
     };
     put_document(&report, format);

@@ -87,6 +87,10 @@ pub enum Command {
         /// with an `<error>` testcase per problem.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
+        /// Also require every text a student sees to be written in this language (and
+        /// in it: for `ko`, Hangul and no English words outside formulas and `code`).
+        #[arg(long, value_name = "LANG")]
+        require_lang: Vec<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
     },
@@ -250,8 +254,12 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Check {
             paths,
             format,
+            require_lang,
             lessons,
-        }) => lessons::check(&paths, lessons.or(top.0).as_deref(), format),
+        }) => {
+            let required: Vec<_> = require_lang.into_iter().map(args::LangArg::lang).collect();
+            lessons::check(&paths, lessons.or(top.0).as_deref(), format, &required)
+        }
         Some(Command::Test {
             paths,
             format,

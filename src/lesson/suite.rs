@@ -7,7 +7,8 @@ use super::diagnostic::Diagnostic;
 use super::load::{Loaded, Source, parse};
 use super::report::{FileReport, Problem, Report, Stage};
 use super::runner;
-use super::validate::{check_lesson, check_lesson_but_tests, check_set};
+use super::validate::{check_lesson, check_lesson_but_tests, check_set, require_language};
+use crate::text::Lang;
 
 /// What to do with each lesson.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -19,12 +20,14 @@ pub enum Mode {
 }
 
 /// The report on `unreadable` files (each a load problem) and on `sources`, in that order.
-/// Prerequisites may name `also_known` lessons besides those given.
+/// Prerequisites may name `also_known` lessons besides those given; every text a student
+/// sees must be written in each of the `required` languages too.
 pub fn run(
     unreadable: Vec<Diagnostic>,
     sources: Vec<Source>,
     also_known: &[String],
     mode: Mode,
+    required: &[Lang],
 ) -> Report {
     let start = Instant::now();
     let problem = |stage, diagnostic| Problem { stage, diagnostic };
@@ -60,10 +63,13 @@ pub fn run(
     }
     for (i, l) in &loaded {
         let t = Instant::now();
-        let found = match mode {
+        let mut found = match mode {
             Mode::Check => check_lesson(l),
             Mode::Test => check_lesson_but_tests(l),
         };
+        for lang in required {
+            found.extend(require_language(l, *lang));
+        }
         let file = &mut files[*i];
         file.problems
             .extend(found.into_iter().map(|d| problem(Stage::Check, d)));

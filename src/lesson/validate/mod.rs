@@ -9,6 +9,7 @@ use crate::expr::parse;
 mod claims;
 mod exercises;
 mod explorer;
+mod languages;
 mod literals;
 mod live;
 mod names;
@@ -19,6 +20,8 @@ use super::formula::Formula;
 use super::load::Loaded;
 use super::text::{Text, formula_spans};
 use crate::lesson::schema::Lesson;
+
+pub use languages::require_language;
 
 /// Valid samples every claim must hold at.
 pub const CLAIM_SAMPLES: usize = 32;
