@@ -104,6 +104,58 @@ fn every_text_of_every_lesson_has_a_korean_text_with_the_same_mathematics() {
     );
 }
 
+/// Every label of every shipped lesson (params' and shown values'), with where it is.
+fn labels(lesson: &gimbal::lesson::schema::Lesson) -> Vec<(String, &Text)> {
+    let params = lesson
+        .params
+        .iter()
+        .filter_map(|p| Some((format!("param {}", p.name), p.label.as_ref()?)));
+    let shown = lesson.steps.iter().flat_map(|s| {
+        s.show
+            .iter()
+            .map(move |v| (format!("step {} show {:?}", s.id, v.label.en()), &v.label))
+    });
+    params.chain(shown).collect()
+}
+
+#[test]
+fn every_label_with_words_has_a_short_korean_label_and_formulas_stay_as_they_are() {
+    use unicode_width::UnicodeWidthStr;
+    let (loaded, errors) = parse_all(embedded());
+    assert_eq!(errors, vec![]);
+    let (mut translated, mut formulas, mut problems) = (0, 0, Vec::new());
+    for l in &loaded {
+        // The check `gimbal check --require-lang ko` makes: a label with English words
+        // (`pivot x`) has a Korean one without them; a formula (`Rz(θ)`) needs none.
+        for d in gimbal::lesson::validate::require_language(l, gimbal::text::Lang::Ko) {
+            problems.push(d.to_string());
+        }
+        for (what, label) in labels(&l.lesson) {
+            let Text::ByLanguage(by) = label else {
+                formulas += 1;
+                continue;
+            };
+            translated += 1;
+            let (en, ko) = (label.en(), label.get("ko"));
+            // Hangul is two columns a syllable: the label must fit where the English does.
+            if ko.width() > en.width() + 2 {
+                problems.push(format!(
+                    "{} {what}: {ko:?} is wider than {en:?}",
+                    l.lesson.id
+                ));
+            }
+            if !by.contains_key("ko") || !ko.chars().any(|c| ('가'..='힣').contains(&c)) {
+                problems.push(format!("{} {what}: no Korean label", l.lesson.id));
+            }
+        }
+    }
+    assert!(
+        translated >= 70 && formulas > 300,
+        "{translated} translated, {formulas} formulas"
+    );
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
 #[test]
 fn the_template_and_formula_readers_see_what_the_lessons_write() {
     assert_eq!(templates("u = {u}, {{not}} and {theta}"), ["theta", "u"]);
