@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 
 use crate::text::Lang;
-use crate::tui::caps::Background;
+use crate::tui::caps::{Background, chosen_language};
 use crate::tui::explorer::clock::{DEFAULT_FPS, FPS_RANGE};
 
 /// Where the lessons come from.
@@ -125,6 +125,14 @@ impl LangArg {
             LangArg::Ko => Lang::Ko,
         }
     }
+}
+
+/// The language a person reads a command's text in (`gimbal list`, the table of `gimbal
+/// class`): `asked` (`--lang`), else `GIMBAL_LANG`, else the locale's. A script's
+/// commands (`replay`, `test`) never take the locale: see `caps::script_language`.
+pub fn reader_language(asked: Option<LangArg>) -> Lang {
+    let code = chosen_language(asked.map(LangArg::code), |n| std::env::var(n).ok());
+    Lang::of(&code)
 }
 
 /// The frame rates `--fps` accepts, as clap takes a range.

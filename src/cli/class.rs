@@ -8,7 +8,9 @@ use std::process::ExitCode;
 use super::output::{put, say, warn};
 use crate::class::{Report, csv, gather, report};
 use crate::printable;
+use crate::text::{Lang, Msg, cli};
 use crate::tui::course::load;
+use unicode_width::UnicodeWidthStr;
 
 /// How the report is written.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -24,6 +26,7 @@ pub fn run(
     format: ClassFormat,
     lesson: Option<&str>,
     bom: bool,
+    lang: Lang,
 ) -> ExitCode {
     let (courses, errors) = load(lessons);
     for e in &errors {
@@ -60,30 +63,58 @@ pub fn run(
                 return ExitCode::FAILURE;
             }
         },
-        ClassFormat::Table => table(&r),
+        ClassFormat::Table => {
+            for line in table(&r, lang) {
+                say(line);
+            }
+        }
     }
     ExitCode::SUCCESS
 }
 
-fn table(r: &Report) {
-    say(
-        "student              lesson                        status       alone hints solution tries  active",
-    );
+/// The report as a table for a person, in `lang`: the students, then the exercises. The
+/// columns are aligned by display width (a Hangul syllable takes two columns).
+fn table(r: &Report, lang: Lang) -> Vec<String> {
+    let t = |m: Msg| m.get(lang);
+    let mut out = vec![row(&[
+        Cell::Left(t(cli::CLASS_STUDENT), 20),
+        Cell::Left(t(cli::CLASS_LESSON), 29),
+        Cell::Left(t(cli::CLASS_STATUS), 12),
+        Cell::Right(t(cli::CLASS_ALONE).into(), 5),
+        Cell::Right(t(cli::CLASS_HINTS).into(), 5),
+        Cell::Right(t(cli::CLASS_SOLUTION).into(), 8),
+        Cell::Right(t(cli::CLASS_TRIES).into(), 5),
+        Cell::Right(t(cli::CLASS_ACTIVE).into(), 7),
+    ])];
     for s in &r.students {
-        say(printable::line(&format!(
-            "{:<20} {:<29} {:<12} {:>5} {:>5} {:>8} {:>5} {:>6}m",
-            s.student,
-            s.lesson,
-            s.status,
-            s.solved_alone,
-            s.solved_with_hints,
-            s.solved_after_solution,
-            s.tries,
-            s.active_seconds / 60
-        )));
+        let status = match s.status {
+            "not_started" => t(cli::CLASS_NOT_STARTED),
+            "in_progress" => t(cli::CLASS_IN_PROGRESS),
+            "done" => t(cli::CLASS_DONE),
+            other => other,
+        };
+        let minutes = cli::CLASS_MINUTES.fill(lang, &[("n", &(s.active_seconds / 60))]);
+        out.push(
+            printable::line(&row(&[
+                Cell::Left(&s.student, 20),
+                Cell::Left(&s.lesson, 29),
+                Cell::Left(status, 12),
+                Cell::Right(s.solved_alone.to_string(), 5),
+                Cell::Right(s.solved_with_hints.to_string(), 5),
+                Cell::Right(s.solved_after_solution.to_string(), 8),
+                Cell::Right(s.tries.to_string(), 5),
+                Cell::Right(minutes, 7),
+            ]))
+            .into_owned(),
+        );
     }
-    say("");
-    say("exercise                                  solved  median tries  most common mistakes");
+    out.push(String::new());
+    out.push(row(&[
+        Cell::Left(t(cli::CLASS_EXERCISE), 41),
+        Cell::Left(t(cli::CLASS_SOLVED), 7),
+        Cell::Right(t(cli::CLASS_MEDIAN).into(), 12),
+        Cell::Left(&format!(" {}", t(cli::CLASS_MISTAKES)), 0),
+    ]));
     for e in &r.exercises {
         let mistakes: Vec<String> = e
             .mistakes
@@ -95,13 +126,64 @@ fn table(r: &Report) {
                     .map(|a| format!("`{}` ×{}", a.answer, a.count)),
             )
             .collect();
-        say(printable::line(&format!(
-            "{:<41} {:>3}/{:<3} {:>12}  {}",
-            format!("{}/{}", e.lesson, e.exercise),
-            e.solved,
-            e.students,
-            e.median_tries.map_or("-".to_string(), |m| format!("{m}")),
-            mistakes.join(", ")
-        )));
+        out.push(
+            printable::line(&format!(
+                "{:<41} {:>3}/{:<3} {:>12}  {}",
+                format!("{}/{}", e.lesson, e.exercise),
+                e.solved,
+                e.students,
+                e.median_tries.map_or("-".to_string(), |m| format!("{m}")),
+                mistakes.join(", ")
+            ))
+            .into_owned(),
+        );
+    }
+    out
+}
+
+/// A cell of the table: text padded to a display width on the right (left-aligned) or
+/// on the left (right-aligned).
+enum Cell<'a> {
+    Left(&'a str, usize),
+    Right(String, usize),
+}
+
+/// The cells, one space apart, without trailing blanks.
+fn row(cells: &[Cell<'_>]) -> String {
+    let pad = |text: &str, width: usize| " ".repeat(width.saturating_sub(text.width()));
+    let cells: Vec<String> = cells
+        .iter()
+        .map(|c| match c {
+            Cell::Left(text, width) => format!("{text}{}", pad(text, *width)),
+            Cell::Right(text, width) => format!("{}{text}", pad(text, *width)),
+        })
+        .collect();
+    cells.join(" ").trim_end().to_string()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_headings_stay_as_they_were_in_english_and_align_in_korean() {
+        let empty = Report {
+            students: Vec::new(),
+            exercises: Vec::new(),
+            unreadable: Vec::new(),
+        };
+        assert_eq!(
+            table(&empty, Lang::En),
+            [
+                "student              lesson                        status       alone hints solution tries  active",
+                "",
+                "exercise                                  solved  median tries  most common mistakes",
+            ]
+        );
+        let korean = table(&empty, Lang::Ko);
+        let at = |line: &str, word: &str| line[..line.find(word).unwrap()].width();
+        assert_eq!(at(&korean[0], "단원"), 21, "{korean:?}");
+        assert_eq!(at(&korean[0], "상태"), 51);
+        assert_eq!(at(&korean[2], "푼 학생"), 42);
     }
 }

@@ -115,6 +115,10 @@ pub enum Command {
         /// lesson and a `warnings` array.
         #[arg(long, value_enum, default_value_t = ListFormat::Text)]
         format: ListFormat,
+        /// The language of the text (also GIMBAL_LANG; default: the locale's). JSON keeps
+        /// English titles and keys.
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
         #[command(flatten)]
@@ -167,6 +171,10 @@ pub enum Command {
         /// Start CSV with a UTF-8 byte-order mark (for spreadsheets that need it).
         #[arg(long)]
         bom: bool,
+        /// The language of the table (also GIMBAL_LANG; default: the locale's). CSV and
+        /// JSON keep their English columns and keys.
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
     },
@@ -272,6 +280,7 @@ pub fn run(cli: Cli) -> ExitCode {
             format,
             lesson,
             bom,
+            lang,
             lessons,
         }) => class::run(
             lessons.or(top.0).as_deref(),
@@ -279,6 +288,7 @@ pub fn run(cli: Cli) -> ExitCode {
             format,
             lesson.as_deref(),
             bom,
+            args::reader_language(lang.or(cli.drawing.lang)),
         ),
         Some(Command::Exercise {
             target,
@@ -309,12 +319,14 @@ pub fn run(cli: Cli) -> ExitCode {
         }
         Some(Command::List {
             format,
+            lang,
             lessons,
             progress,
         }) => tutor::list(
             lessons.or(top.0).as_deref(),
             progress.or(top.1).as_deref(),
             format,
+            args::reader_language(lang.or(cli.drawing.lang)),
         ),
         Some(Command::Reset {
             id,

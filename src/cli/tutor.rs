@@ -12,7 +12,8 @@ use super::confirm::{self, Answer};
 use super::output::{say, warn};
 use crate::expr::suggest::closest;
 use crate::printable;
-use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines};
+use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines_in};
+use crate::text::{Lang, cli};
 use crate::tui::app::Config;
 use crate::tui::caps::{Background, Caps, script_language};
 use crate::tui::course::load;
@@ -87,7 +88,12 @@ struct ListReport<'a> {
 /// reported with its reason and exit 1. Entries of the file that the loaded lessons do
 /// not have are not counted and are named in warnings (on stderr for text, in the
 /// `warnings` array for JSON, with the lesson files that could not be loaded).
-pub fn list(lessons: Option<&Path>, progress: Option<&Path>, format: ListFormat) -> ExitCode {
+pub fn list(
+    lessons: Option<&Path>,
+    progress: Option<&Path>,
+    format: ListFormat,
+    lang: Lang,
+) -> ExitCode {
     let path = match progress_path(progress) {
         Ok(p) => p,
         Err(code) => return code,
@@ -110,9 +116,12 @@ pub fn list(lessons: Option<&Path>, progress: Option<&Path>, format: ListFormat)
             for e in &errors {
                 warn(format!("gimbal: {e}"));
             }
-            say(format!("progress file: {}", path.display()));
+            say(cli::LIST_FILE.fill(lang, &[("path", &path.display())]));
+            // The titles in the reader's language (JSON keeps the English ones).
+            let outlines: Vec<_> = courses.iter().map(|c| c.outline(lang.code())).collect();
+            let shown = summarize(&progress, &outlines);
             // One row per lesson: a line break in a title cannot forge another row.
-            for line in summary_lines(&summary) {
+            for line in summary_lines_in(&shown, lang) {
                 say(printable::line(&line));
             }
             for w in &summary.warnings {

@@ -5,8 +5,10 @@
 use std::collections::BTreeSet;
 
 use serde::{Serialize, Serializer};
+use unicode_width::UnicodeWidthStr;
 
 use super::model::{ExerciseRecord, LessonRecord, LessonStatus, Progress};
+use crate::text::{Lang, cli};
 
 /// What the caller knows about a lesson from its definition, in the order to list.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -190,11 +192,17 @@ fn warn_unknown(lesson: &LessonOutline<'_>, record: &LessonRecord, warnings: &mu
 /// status, `steps done/total`, `score solved/total` (`score -` without exercises), then
 /// notes: how many solutions were shown, and which lesson resumes.
 pub fn summary_lines(summary: &Summary) -> Vec<String> {
-    let rows: Vec<[String; 6]> = summary.lessons.iter().map(row).collect();
+    summary_lines_in(summary, Lang::En)
+}
+
+/// [`summary_lines`] in `lang` (the titles are the ones the summary was made with), its
+/// columns aligned by display width (a Hangul syllable takes two columns).
+pub fn summary_lines_in(summary: &Summary, lang: Lang) -> Vec<String> {
+    let rows: Vec<[String; 6]> = summary.lessons.iter().map(|l| row(l, lang)).collect();
     let mut widths = [0; 6];
     for row in &rows {
         for (width, cell) in widths.iter_mut().zip(row) {
-            *width = (*width).max(cell.chars().count());
+            *width = (*width).max(cell.width());
         }
     }
     rows.iter()
@@ -202,32 +210,39 @@ pub fn summary_lines(summary: &Summary) -> Vec<String> {
             let cells: Vec<String> = row
                 .iter()
                 .zip(widths)
-                .map(|(cell, width)| format!("{cell:<width$}"))
+                .map(|(cell, width)| format!("{cell}{}", " ".repeat(width - cell.width())))
                 .collect();
             cells.join("  ").trim_end().to_owned()
         })
         .collect()
 }
 
-fn row(lesson: &LessonSummary) -> [String; 6] {
+fn row(lesson: &LessonSummary, lang: Lang) -> [String; 6] {
     let score = match lesson.score {
-        ScoreCount { total: 0, .. } => "score -".to_owned(),
-        ScoreCount { solved, total } => format!("score {solved}/{total}"),
+        ScoreCount { total: 0, .. } => cli::NO_SCORE.get(lang).to_owned(),
+        ScoreCount { solved, total } => {
+            cli::SCORE.fill(lang, &[("solved", &solved), ("total", &total)])
+        }
     };
     let mut notes = Vec::new();
-    match lesson.solutions_shown {
-        0 => {}
-        1 => notes.push("1 solution shown".to_owned()),
-        n => notes.push(format!("{n} solutions shown")),
+    if lesson.solutions_shown > 0 {
+        let n = lesson.solutions_shown as usize;
+        notes.push(cli::SOLUTIONS_SHOWN.fill(lang, n, &[]));
     }
     if lesson.last {
-        notes.push("resume here".to_owned());
+        notes.push(cli::RESUME_HERE.get(lang).to_owned());
     }
+    let status = match lesson.status {
+        LessonStatus::NotStarted => cli::NOT_STARTED,
+        LessonStatus::InProgress => cli::IN_PROGRESS,
+        LessonStatus::Done => cli::DONE,
+    };
+    let steps = &lesson.steps;
     [
         lesson.id.clone(),
         lesson.title.clone(),
-        lesson.status.to_string(),
-        format!("steps {}/{}", lesson.steps.done, lesson.steps.total),
+        status.get(lang).to_owned(),
+        cli::STEPS.fill(lang, &[("done", &steps.done), ("total", &steps.total)]),
         score,
         notes.join(", "),
     ]

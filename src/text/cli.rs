@@ -29,6 +29,10 @@ crate::text::catalogue! {
     CLASS_SOLUTION = "solution" / "풀이";
     CLASS_TRIES = "tries" / "시도";
     CLASS_ACTIVE = "active" / "학습";
+    /// A student's status in a lesson, in the table (CSV and JSON write the key).
+    CLASS_NOT_STARTED = "not_started" / "시작 전";
+    CLASS_IN_PROGRESS = "in_progress" / "진행 중";
+    CLASS_DONE = "done" / "완료";
     /// A student's active time in the table, in minutes.
     CLASS_MINUTES = "{n}m" / "{n}분";
     /// `gimbal class`: the heading of the exercises' table's columns, in order.

@@ -1,0 +1,148 @@
+//! The command line in the student's language (issue 16): `gimbal list` and the table of
+//! `gimbal class` follow `--lang`, `GIMBAL_LANG` or the locale; `gimbal replay` follows
+//! `--lang` or `GIMBAL_LANG`, never the locale; machine formats keep their English keys.
+
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
+
+/// `gimbal ARGS` with `env` set and no language or locale of the machine's own.
+fn gimbal(args: &[&str], env: &[(&str, &str)]) -> Output {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_gimbal"));
+    c.args(args).stdin(Stdio::null());
+    for v in [
+        "GIMBAL_LANG",
+        "GIMBAL_LESSONS",
+        "GIMBAL_PROGRESS",
+        "LC_ALL",
+        "LC_MESSAGES",
+        "LANG",
+    ] {
+        c.env_remove(v);
+    }
+    c.envs(env.iter().copied());
+    c.output().expect("gimbal runs")
+}
+
+fn out(o: &Output) -> String {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// A progress file with the first lesson started (its last step done by a replay).
+fn started(dir: &Path) -> String {
+    let progress = dir.join("p.toml").display().to_string();
+    let keys = dir.join("keys");
+    std::fs::write(&keys, "<open homogeneous/read-column> Esc n").unwrap();
+    let keys = keys.display().to_string();
+    out(&gimbal(
+        &["replay", "--keys", &keys, "--progress", &progress],
+        &[],
+    ));
+    progress
+}
+
+#[test]
+fn list_follows_lang_gimbal_lang_or_the_locale_and_json_stays_english() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = started(dir.path());
+    let list = |extra: &[&str], env: &[(&str, &str)]| {
+        let mut args = vec!["list", "--progress", &p];
+        args.extend_from_slice(extra);
+        out(&gimbal(&args, env))
+    };
+    let english = list(&[], &[]);
+    assert!(english.starts_with("progress file: "), "{english}");
+    assert!(
+        english.contains("in progress  steps 0/5   score 0/3  resume here"),
+        "{english}"
+    );
+    let korean = list(&["--lang", "ko"], &[]);
+    assert!(korean.starts_with("진행 기록 파일: "), "{korean}");
+    let first = korean.lines().nth(1).unwrap();
+    assert!(
+        first.starts_with("homogeneous") && first.contains("동차 좌표"),
+        "{first}"
+    );
+    assert!(
+        first.ends_with("진행 중  단계 0/5   점수 0/3  여기서 이어서"),
+        "{first}"
+    );
+    // Columns line up by width on screen: every row's status starts in the same column.
+    let column = |line: &str, at: usize| unicode_width::UnicodeWidthStr::width(&line[..at]);
+    let starts: Vec<usize> = korean
+        .lines()
+        .skip(1)
+        .map(|l| column(l, l.find(['진', '시', '완']).unwrap()))
+        .collect();
+    assert!(starts.windows(2).all(|w| w[0] == w[1]), "{korean}");
+    assert_eq!(list(&[], &[("GIMBAL_LANG", "ko")]), korean);
+    assert_eq!(list(&[], &[("LANG", "ko_KR.UTF-8")]), korean);
+    assert_eq!(list(&["--lang", "en"], &[("LANG", "ko_KR.UTF-8")]), english);
+    // JSON is for scripts: English titles and keys in any language.
+    let json = list(&["--format", "json"], &[("LANG", "ko_KR.UTF-8")]);
+    assert!(
+        json.contains("\"title\": \"Homogeneous coordinates\""),
+        "{json}"
+    );
+    assert!(json.contains("\"status\": \"in_progress\""), "{json}");
+}
+
+#[test]
+fn class_writes_its_table_in_the_language_and_csv_keeps_its_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = started(dir.path());
+    let table = out(&gimbal(
+        &["class", &p, "--lesson", "homogeneous"],
+        &[("GIMBAL_LANG", "ko")],
+    ));
+    let lines: Vec<&str> = table.lines().collect();
+    assert_eq!(
+        lines[0],
+        "학생                 단원                          상태          혼자  힌트     풀이  시도    학습"
+    );
+    assert!(
+        lines[1].starts_with("replay               homogeneous                   진행 중"),
+        "{table}"
+    );
+    assert!(lines[1].ends_with(" 0분"), "{table}");
+    assert!(
+        table.contains("문제                                      푼 학생  시도 중앙값  흔한 실수"),
+        "{table}"
+    );
+    let csv = out(&gimbal(
+        &["class", &p, "--format", "csv"],
+        &[("GIMBAL_LANG", "ko")],
+    ));
+    assert!(csv.starts_with("student,"), "{csv}");
+    assert!(csv.contains("in_progress"), "{csv}");
+}
+
+#[test]
+fn replay_follows_lang_or_gimbal_lang_but_never_the_locale() {
+    let dir = tempfile::tempdir().unwrap();
+    let keys = dir.path().join("keys");
+    std::fs::write(
+        &keys,
+        "<open pivot/origin> Esc l l l l l l l l l l l l l l l l",
+    )
+    .unwrap();
+    let keys = keys.display().to_string();
+    let replay = |extra: &[&str], env: &[(&str, &str)]| {
+        let mut args = vec!["replay", "--keys", &keys];
+        args.extend_from_slice(extra);
+        out(&gimbal(&args, env))
+    };
+    let english = replay(&[], &[("LANG", "ko_KR.UTF-8")]);
+    assert!(
+        english.contains("θ is at its highest value, 180°."),
+        "{english}"
+    );
+    assert!(english.contains("pivot x ="), "{english}");
+    let korean = replay(&[], &[("GIMBAL_LANG", "ko")]);
+    assert!(
+        korean.contains("θ: 가장 큰 값 180°에 이르렀습니다."),
+        "{korean}"
+    );
+    assert!(korean.contains("고정점 x ="), "{korean}");
+    assert_eq!(replay(&["--lang", "ko"], &[]), korean);
+}
