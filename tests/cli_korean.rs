@@ -146,3 +146,41 @@ fn replay_follows_lang_or_gimbal_lang_but_never_the_locale() {
     assert!(korean.contains("고정점 x ="), "{korean}");
     assert_eq!(replay(&["--lang", "ko"], &[]), korean);
 }
+
+#[test]
+fn another_students_file_is_refused_in_the_language() {
+    let dir = tempfile::tempdir().unwrap();
+    let progress = dir.path().join("kim.toml").display().to_string();
+    let keys = dir.path().join("keys");
+    std::fs::write(&keys, "<open homogeneous>").unwrap();
+    let keys = keys.display().to_string();
+    let run = |student: &str, lang: &str| {
+        gimbal(
+            &[
+                "replay",
+                "--keys",
+                &keys,
+                "--progress",
+                &progress,
+                "--student",
+                student,
+                "--lang",
+                lang,
+            ],
+            &[],
+        )
+    };
+    out(&run("kim", "en"));
+    let refused = run("lee", "ko");
+    assert_eq!(refused.status.code(), Some(1));
+    let said = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        said.contains("은(는) 'lee' 학생이 아니라 'kim' 학생의 진행 기록입니다."),
+        "{said}"
+    );
+    let english = String::from_utf8_lossy(&run("lee", "en").stderr).into_owned();
+    assert!(
+        english.contains("is the progress of student 'kim', not 'lee'"),
+        "{english}"
+    );
+}

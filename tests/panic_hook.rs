@@ -6,27 +6,33 @@
 #[test]
 #[ignore = "the child process of the panic test; it runs it with --ignored"]
 fn child_that_panics() {
-    if std::env::var_os("GIMBAL_PANIC_CHILD").is_none() {
+    let Ok(lang) = std::env::var("GIMBAL_PANIC_CHILD") else {
         return;
-    }
-    gimbal::tui::runtime::install_panic_hook("/home/student/progress.toml".into());
+    };
+    let lang = gimbal::text::Lang::of(&lang);
+    gimbal::tui::runtime::install_panic_hook("/home/student/progress.toml".into(), lang);
     panic!("a bug on purpose");
 }
 
-#[test]
-fn a_panic_restores_the_terminal_and_says_where_the_progress_is() {
+/// The child run with its hook in `lang`.
+fn child(lang: &str) -> std::process::Output {
     let exe = std::env::current_exe().expect("test binary");
-    let out = std::process::Command::new(exe)
+    std::process::Command::new(exe)
         .args([
             "--exact",
             "child_that_panics",
             "--ignored",
             "--test-threads=1",
         ])
-        .env("GIMBAL_PANIC_CHILD", "1")
+        .env("GIMBAL_PANIC_CHILD", lang)
         .stdin(std::process::Stdio::null())
         .output()
-        .expect("the child runs");
+        .expect("the child runs")
+}
+
+#[test]
+fn a_panic_restores_the_terminal_and_says_where_the_progress_is() {
+    let out = child("en");
     let (stdout, stderr) = (
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr),
@@ -44,6 +50,21 @@ fn a_panic_restores_the_terminal_and_says_where_the_progress_is() {
             && stderr.contains("a bug on purpose")
             && stderr.contains(
                 "Your progress up to your last action is saved in /home/student/progress.toml."
+            ),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_korean_student_is_told_in_korean() {
+    let out = child("ko");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains("gimbal이 버그로 멈췄습니다: ")
+            && stderr.contains("a bug on purpose")
+            && stderr.contains(
+                "마지막 동작까지의 진행 기록은 /home/student/progress.toml에 저장되어 있습니다."
             ),
         "{stderr}"
     );

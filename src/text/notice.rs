@@ -72,4 +72,20 @@ crate::text::catalogue! {
         / " (다른 프로그램이 파일을 잠가 두어서, 이번 세션의 기록은 {journal}에 두었다가 다음 세션에 파일에 넣습니다)";
     /// In [`GOODBYE`] when a save failed.
     PARTLY_UNSAVED = " (some of it could not be saved!)" / " (일부는 저장하지 못했습니다!)";
+    /// The tutor asked to open another student's progress file (`--student`).
+    OTHER_STUDENT = "{path} is the progress of student '{owner}', not '{asked}': use your own file (--progress), or leave out --student"
+        / "{path}은(는) '{asked}' 학생이 아니라 '{owner}' 학생의 진행 기록입니다. 자기 파일을 쓰거나(`--progress`) `--student`를 빼세요.";
+    /// The terminal's size cannot be read at start.
+    NO_SIZE = "cannot read the terminal's size: {error}" / "터미널 크기를 읽을 수 없습니다: {error}";
+    /// The terminal reports a size no screen has.
+    HUGE_SIZE = "the terminal says it is {width}x{height}, larger than any screen ({limit} columns or rows at most); set its size (stty cols 80 rows 24) and start again"
+        / "터미널이 알려 온 크기 {width}x{height}는 어떤 화면보다도 큽니다(가로, 세로 최대 {limit}칸). 크기를 정하고(`stty cols 80 rows 24`) 다시 시작하세요.";
+    /// The terminal cannot be drawn on.
+    CANNOT_USE_TERMINAL = "gimbal: cannot use the terminal: {error}" / "gimbal: 터미널을 쓸 수 없습니다: {error}";
+    /// Raw mode or the alternate screen cannot be set up.
+    CANNOT_SET_UP_TERMINAL = "gimbal: cannot set up the terminal: {error}"
+        / "gimbal: 터미널을 준비할 수 없습니다: {error}";
+    /// After a panic, on standard error, the terminal restored.
+    CRASHED = "gimbal stopped because of a bug: {info}\nYour progress up to your last action is saved in {path}.\nPlease report this with what you were doing."
+        / "gimbal이 버그로 멈췄습니다: {info}\n마지막 동작까지의 진행 기록은 {path}에 저장되어 있습니다.\n무엇을 하던 중이었는지 함께 알려 주세요.";
 }

@@ -53,9 +53,11 @@ pub fn open_with(
     let (mut store, warning) = Store::open(progress).map_err(|e| e.to_string())?;
     match (store.progress().student.clone(), student) {
         (Some(owner), Some(asked)) if owner != asked => {
-            return Err(format!(
-                "{} is the progress of student '{owner}', not '{asked}': use your own file (--progress), or leave out --student",
-                store.path().display()
+            let path = store.path().display().to_string();
+            let lang = crate::text::Lang::of(&config.lang);
+            return Err(crate::text::notice::OTHER_STUDENT.fill(
+                lang,
+                &[("path", &path), ("owner", &owner), ("asked", &asked)],
             ));
         }
         (Some(owner), _) => config.student = owner,

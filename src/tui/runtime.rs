@@ -21,7 +21,7 @@ use super::app::App;
 use super::caps::{DUMB, is_dumb, refusal};
 use super::keysyntax::Input;
 use super::session::Session;
-use crate::text::notice;
+use crate::text::{Lang, notice};
 
 /// A terminal wider or higher than this is refused at start: no screen has that many
 /// cells, so the size is a misreport (`stty rows 65535 cols 65535`).
@@ -44,16 +44,20 @@ pub fn unusable_terminal() -> Option<String> {
     ))
 }
 
-/// The size (columns, rows) of the terminal on standard output, or why it is unusable.
-fn terminal_size() -> Result<(u16, u16), String> {
+/// The size (columns, rows) of the terminal on standard output, or why it is unusable
+/// (said in `lang`).
+fn terminal_size(lang: Lang) -> Result<(u16, u16), String> {
     let ws = rustix::termios::tcgetwinsize(io::stdout())
-        .map_err(|e| format!("cannot read the terminal's size: {e}"))?;
+        .map_err(|e| notice::NO_SIZE.fill(lang, &[("error", &e)]))?;
     let size = (ws.ws_col, ws.ws_row);
     if size.0 > SIZE_LIMIT || size.1 > SIZE_LIMIT {
-        return Err(format!(
-            "the terminal says it is {}x{}, larger than any screen ({SIZE_LIMIT} columns or \
-             rows at most); set its size (stty cols 80 rows 24) and start again",
-            size.0, size.1
+        return Err(notice::HUGE_SIZE.fill(
+            lang,
+            &[
+                ("width", &size.0),
+                ("height", &size.1),
+                ("limit", &SIZE_LIMIT),
+            ],
         ));
     }
     Ok(size)
@@ -80,15 +84,11 @@ fn restore() {
 
 /// On a panic: the terminal restored (raw mode off, the main screen back, the cursor
 /// shown), then a short report on stderr saying where the progress is.
-pub fn install_panic_hook(progress_path: String) {
+pub fn install_panic_hook(progress_path: String, lang: Lang) {
     std::panic::set_hook(Box::new(move |info| {
         restore();
-        let _ = writeln!(
-            io::stderr(),
-            "gimbal stopped because of a bug: {info}\n\
-             Your progress up to your last action is saved in {progress_path}.\n\
-             Please report this with what you were doing."
-        );
+        let report = notice::CRASHED.fill(lang, &[("info", &info), ("path", &progress_path)]);
+        let _ = writeln!(io::stderr(), "{report}");
     }));
 }
 
@@ -115,24 +115,27 @@ fn read_input(tx: mpsc::Sender<Msg>) {
 /// went away without one); 2 when the terminal's size is unusable.
 pub fn run(app: App) -> u8 {
     let path = app.store.path().display().to_string();
-    let size = match terminal_size() {
+    let lang = app.lang();
+    let size = match terminal_size(lang) {
         Ok(s) => s,
         Err(why) => {
             let _ = writeln!(io::stderr(), "gimbal: {why}");
             return 2;
         }
     };
-    install_panic_hook(path.clone());
+    install_panic_hook(path.clone(), lang);
     let mut session = match Session::new(app, io::stdout(), size) {
         Ok(s) => s,
         Err(e) => {
-            let _ = writeln!(io::stderr(), "gimbal: cannot use the terminal: {e}");
+            let said = notice::CANNOT_USE_TERMINAL.fill(lang, &[("error", &e)]);
+            let _ = writeln!(io::stderr(), "{said}");
             return 1;
         }
     };
     if let Err(e) = enable_raw_mode().and_then(|()| session.start()) {
         restore();
-        let _ = writeln!(io::stderr(), "gimbal: cannot set up the terminal: {e}");
+        let said = notice::CANNOT_SET_UP_TERMINAL.fill(lang, &[("error", &e)]);
+        let _ = writeln!(io::stderr(), "{said}");
         return 1;
     }
 
@@ -164,7 +167,7 @@ pub fn run(app: App) -> u8 {
         };
         let done = match msg {
             Ok(Msg::Bytes(b)) => session.bytes(&b, Instant::now()),
-            Ok(Msg::Resized) => match terminal_size() {
+            Ok(Msg::Resized) => match terminal_size(lang) {
                 Ok((w, h)) => session.feed(Input::Event(Event::Resize(w, h))),
                 // A misreported size keeps the last one.
                 Err(_) => Ok(()),
