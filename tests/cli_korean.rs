@@ -139,10 +139,7 @@ fn replay_follows_lang_or_gimbal_lang_but_never_the_locale() {
     );
     assert!(english.contains("pivot x ="), "{english}");
     let korean = replay(&[], &[("GIMBAL_LANG", "ko")]);
-    assert!(
-        korean.contains("θ: 가장 큰 값 180°에 이르렀습니다."),
-        "{korean}"
-    );
+    assert!(korean.contains("θ: 최댓값 180°입니다."), "{korean}");
     assert!(korean.contains("고정점 x ="), "{korean}");
     assert_eq!(replay(&["--lang", "ko"], &[]), korean);
 }

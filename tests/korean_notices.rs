@@ -63,8 +63,8 @@ fn the_notices_follow_the_language_and_english_stays_as_it_was() {
     let locked = "<open pivot>";
     assert_eq!(
         notice(korean(true), locked),
-        "“고정점 기준 회전” 단원은 “이동 변환” 및 “x, y, z축 회전” 단원을 마친 뒤에 열립니다. \
-         이 수업에서는 단원을 차례대로 배웁니다."
+        "“고정점 기준 회전” 단원은 “이동 변환” 및 “x, y, z축 회전” 단원을 마치면 열립니다\
+         (이 수업은 차례대로 배웁니다)."
     );
     let english = Config {
         require_prereqs: true,
@@ -78,6 +78,6 @@ fn the_notices_follow_the_language_and_english_stays_as_it_was() {
     // The language switched on the map: said in the new language.
     assert_eq!(
         notice(common::config(), "L"),
-        "이제 한국어로 배웁니다. 다음에도 그대로입니다(L: 영어)."
+        "이제 한국어입니다. 다음에도 그대로(L: 영어)."
     );
 }

@@ -8,9 +8,9 @@ crate::text::catalogue! {
         / "이 단계에는 기호 형태가 없습니다. 수치만 볼 수 있습니다.";
     /// `a`/`Enter` on a step without an exercise.
     NO_EXERCISE_NEXT = "This step has no exercise: press n for the next step."
-        / "이 단계에는 연습 문제가 없습니다. 다음 단계로 가려면 n을 누르세요.";
+        / "연습 문제가 없는 단계입니다. 다음 단계: n";
     /// `Ctrl-N` on a step without an exercise.
-    NO_EXERCISE = "This step has no exercise." / "이 단계에는 연습 문제가 없습니다.";
+    NO_EXERCISE = "This step has no exercise." / "연습 문제가 없는 단계입니다.";
     /// `Ctrl-N` on an exercise whose data are the same for every student.
     SAME_DATA = "This exercise has the same data for everyone: there is no other variant."
         / "이 문제는 모두에게 같은 수를 냅니다. 다른 변형이 없습니다.";
@@ -24,13 +24,13 @@ crate::text::catalogue! {
     NO_PARAMS = "This step has no parameters to turn." / "이 단계에는 돌릴 매개변수가 없습니다.";
     /// A parameter turned past its lowest value.
     AT_LOWEST = "{label} is at its lowest value, {value}."
-        / "{label}: 가장 작은 값 {value}에 이르렀습니다.";
+        / "{label}: 최솟값 {value}입니다.";
     /// A parameter turned past its highest value.
     AT_HIGHEST = "{label} is at its highest value, {value}."
-        / "{label}: 가장 큰 값 {value}에 이르렀습니다.";
+        / "{label}: 최댓값 {value}입니다.";
     /// The last step of a lesson done, with the next lesson selected on the map.
     LESSON_DONE = "Well done: “{title}” is finished. Next: “{next}” (Enter)."
-        / "잘했습니다. “{title}” 단원을 마쳤습니다. 다음 단원: “{next}” (Enter)";
+        / "잘했습니다. “{title}” 완료, 다음은 “{next}” (Enter)";
     /// The last step of the last lesson done.
     COURSE_DONE = "You reached the end of “{title}”, the last lesson. Well done!"
         / "마지막 단원 “{title}”까지 마쳤습니다. 잘했습니다!";
@@ -38,15 +38,15 @@ crate::text::catalogue! {
     FIRST_STEP = "This is the first step." / "첫 단계입니다.";
     /// A step opened whose values cannot all be computed.
     VALUES_BROKEN = "Some values of this step cannot be computed; the lesson may need fixing (gimbal check)."
-        / "이 단계의 값 가운데 계산할 수 없는 것이 있습니다. 단원을 고쳐야 할 수 있습니다(`gimbal check`).";
+        / "이 단계의 값 일부를 계산할 수 없습니다. 단원 점검이 필요합니다(`gimbal check`).";
     /// A lesson's progress reset from the map.
-    RESET_DONE = "The progress of “{title}” was reset." / "“{title}” 단원의 진행 기록을 지웠습니다.";
+    RESET_DONE = "The progress of “{title}” was reset." / "“{title}” 진행 기록을 지웠습니다.";
     /// A lesson that opens only after its prerequisites (`--require-prereqs`): `{names}` are
     /// the lessons not done yet, joined by [`AND`].
     LOCKED = "“{title}” opens once {names} is done: the lessons are taken in order in this class."
-        / "“{title}” 단원은 {names} 단원을 마친 뒤에 열립니다. 이 수업에서는 단원을 차례대로 배웁니다."
+        / "“{title}” 단원은 {names} 단원을 마치면 열립니다(이 수업은 차례대로 배웁니다)."
         | "“{title}” opens once {names} are done: the lessons are taken in order in this class."
-        / "“{title}” 단원은 {names} 단원을 마친 뒤에 열립니다. 이 수업에서는 단원을 차례대로 배웁니다.";
+        / "“{title}” 단원은 {names} 단원을 마치면 열립니다(이 수업은 차례대로 배웁니다).";
     /// Two names of a list (`“A” and “B”`); longer lists repeat it.
     AND = "{a} and {b}" / "{a} 및 {b}";
     /// `L` on the map in ASCII mode.
@@ -54,15 +54,15 @@ crate::text::catalogue! {
         / "한국어는 유니코드(UTF-8) 터미널에서만 보입니다. ASCII 모드에서는 단원이 영어로 나옵니다.";
     /// `L` on the map, now Korean.
     NOW_KOREAN = "Lessons in Korean, next time too (L: English)."
-        / "이제 한국어로 배웁니다. 다음에도 그대로입니다(L: 영어).";
+        / "이제 한국어입니다. 다음에도 그대로(L: 영어).";
     /// `L` on the map, now English.
     NOW_ENGLISH = "Lessons in English, next time too (L: Korean)."
-        / "이제 영어로 배웁니다. 다음에도 그대로입니다(L: 한국어).";
+        / "이제 영어입니다. 다음에도 그대로(L: 한국어).";
     /// A note under a scratchpad result (`{note}` says what the input may not mean).
     SCRATCH_NOTE = "note: {note}" / "참고: {note}";
     /// The status line when a save failed (`{error}` is the system's reason).
     NOT_SAVED = "Progress not saved yet (it is kept and tried again): {error}"
-        / "진행 기록을 아직 저장하지 못했습니다(기록은 남아 있고 다시 저장을 시도합니다): {error}";
+        / "진행 기록을 아직 저장하지 못했습니다(보관 중, 다시 시도): {error}";
     /// Printed when the tutor stops: `{path}` is the progress file, `{unsaved}` one of the
     /// two notes below or nothing.
     GOODBYE = "gimbal: your progress is in {path}{unsaved}. See you soon."
