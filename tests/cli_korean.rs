@@ -181,3 +181,30 @@ fn another_students_file_is_refused_in_the_language() {
         "{english}"
     );
 }
+
+#[test]
+fn reset_says_what_it_did_in_the_language() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = started(dir.path());
+    let said = out(&gimbal(
+        &["reset", "homogeneous", "--progress", &p],
+        &[("LANG", "ko_KR.UTF-8")],
+    ));
+    assert!(said.contains("지우기 전의 진행 기록 사본을 "), "{said}");
+    assert!(
+        said.contains("에서 'homogeneous' 단원의 진행 기록을 지웠습니다"),
+        "{said}"
+    );
+    let unknown = gimbal(
+        &["reset", "homogenous", "--progress", &p, "--lang", "ko"],
+        &[],
+    );
+    assert_eq!(unknown.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8_lossy(&unknown.stderr).trim(),
+        "gimbal reset: 'homogenous' 단원은 없습니다. 'homogeneous' 단원인가요?"
+    );
+    let all = gimbal(&["reset", "--progress", &p], &[("GIMBAL_LANG", "ko")]);
+    assert_eq!(all.status.code(), Some(2), "no terminal to ask on");
+    assert!(String::from_utf8_lossy(&all.stderr).contains("아무것도 지우지 않았습니다"));
+}

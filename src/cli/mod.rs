@@ -132,6 +132,9 @@ pub enum Command {
         /// Reset all lessons without asking (needed without a terminal).
         #[arg(long, short)]
         yes: bool,
+        /// The language of the messages (also GIMBAL_LANG; default: the locale's).
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
         #[command(flatten)]
@@ -331,6 +334,7 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Reset {
             id,
             yes,
+            lang,
             lessons,
             progress,
         }) => tutor::reset(
@@ -338,6 +342,7 @@ pub fn run(cli: Cli) -> ExitCode {
             progress.or(top.1).as_deref(),
             id.as_deref(),
             yes,
+            args::reader_language(lang.or(cli.drawing.lang)),
         ),
         Some(Command::Replay {
             size,

@@ -149,29 +149,30 @@ pub fn reset(
     progress: Option<&Path>,
     id: Option<&str>,
     yes: bool,
+    lang: Lang,
 ) -> ExitCode {
     let path = match progress_path(progress) {
         Ok(p) => p,
         Err(code) => return code,
     };
     if id.is_none() && !yes {
-        let question = format!(
-            "Forget all progress in {}? (a copy is kept as {}.bak) [y/N]",
-            path.display(),
-            path.display()
+        let backup = format!("{}.bak", path.display());
+        let question = cli::RESET_ASK.fill(
+            lang,
+            &[
+                ("path", &path.display()),
+                ("backup", &backup),
+                ("keys", &"[y/N]"),
+            ],
         );
         match confirm::ask(&question) {
             Answer::Yes => {}
             Answer::No => {
-                say("nothing was reset");
+                say(cli::RESET_NOTHING.get(lang));
                 return ExitCode::FAILURE;
             }
             Answer::NoTerminal => {
-                warn(
-                    "gimbal reset: forgetting all progress needs a yes, and standard input is \
-                     not a terminal to ask on; nothing was reset (run `gimbal reset --yes` to \
-                     reset all lessons, or `gimbal reset ID` for one)",
-                );
+                warn(format!("gimbal reset: {}", cli::RESET_NEEDS_YES.get(lang)));
                 return ExitCode::from(2);
             }
         }
@@ -192,27 +193,20 @@ pub fn reset(
             courses.iter().any(|c| c.lesson.id == id) || store.progress().lesson(id).is_some();
         if !known {
             let ids = courses.iter().map(|c| c.lesson.id.as_str());
-            match closest(id, ids) {
-                Some(c) => warn(format!(
-                    "gimbal reset: there is no lesson '{id}'; did you mean '{c}'?"
-                )),
-                None => warn(format!(
-                    "gimbal reset: there is no lesson '{id}' (gimbal list shows them)"
-                )),
-            }
+            let why = match closest(id, ids) {
+                Some(c) => cli::RESET_NO_LESSON_BUT.fill(lang, &[("id", &id), ("close", &c)]),
+                None => cli::RESET_NO_LESSON.fill(lang, &[("id", &id)]),
+            };
+            warn(format!("gimbal reset: {why}"));
             return ExitCode::from(2);
         }
     }
     match back_up(&path) {
-        Ok(Some(backup)) => say(format!(
-            "kept a copy of the progress before the reset in {}",
-            backup.display()
-        )),
+        Ok(Some(backup)) => say(cli::RESET_BACKUP.fill(lang, &[("path", &backup.display())])),
         Ok(None) => {}
         Err(e) => {
-            warn(format!(
-                "gimbal reset: no backup could be made, so nothing was reset: {e}"
-            ));
+            let why = cli::RESET_NO_BACKUP.fill(lang, &[("error", &e)]);
+            warn(format!("gimbal reset: {why}"));
             return ExitCode::FAILURE;
         }
     }
@@ -223,11 +217,10 @@ pub fn reset(
     match store.save() {
         Ok(_) => {
             match id {
-                Some(id) => say(format!(
-                    "reset the progress of '{id}' in {}",
-                    path.display()
-                )),
-                None => say(format!("reset all progress in {}", path.display())),
+                Some(id) => {
+                    say(cli::RESET_ONE.fill(lang, &[("id", &id), ("path", &path.display())]))
+                }
+                None => say(cli::RESET_ALL.fill(lang, &[("path", &path.display())])),
             }
             ExitCode::SUCCESS
         }
