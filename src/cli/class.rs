@@ -36,15 +36,14 @@ pub fn run(
     if let Some(l) = lesson
         && !outlines.iter().any(|o| o.id == l)
     {
-        warn(format!("gimbal class: no lesson '{l}'"));
+        let why = cli::CLASS_NO_LESSON.fill(lang, &[("id", &l)]);
+        warn(format!("gimbal class: {why}"));
         return ExitCode::from(2);
     }
     let r = report(&gather(paths), &outlines, lesson);
     for u in &r.unreadable {
-        warn(printable::line(&format!(
-            "gimbal class: {} skipped: {}",
-            u.path, u.reason
-        )));
+        let why = cli::CLASS_SKIPPED.fill(lang, &[("path", &u.path), ("reason", &u.reason)]);
+        warn(printable::line(&format!("gimbal class: {why}")));
     }
     match format {
         ClassFormat::Json => say(serde_json::to_string_pretty(&r).unwrap_or_default()),

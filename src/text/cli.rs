@@ -66,4 +66,8 @@ crate::text::catalogue! {
     RESET_ONE = "reset the progress of '{id}' in {path}" / "{path}에서 '{id}' 단원의 진행 기록을 지웠습니다";
     /// Every lesson reset.
     RESET_ALL = "reset all progress in {path}" / "{path}의 진행 기록을 모두 지웠습니다";
+    /// `gimbal class --lesson ID` with an unknown id (after `gimbal class: `).
+    CLASS_NO_LESSON = "no lesson '{id}'" / "'{id}' 단원은 없습니다";
+    /// A progress file `gimbal class` cannot use (after `gimbal class: `).
+    CLASS_SKIPPED = "{path} skipped: {reason}" / "{path} 건너뜀: {reason}";
 }
