@@ -412,6 +412,11 @@ fn literal_characters(src: &str) -> Vec<char> {
     out
 }
 
+/// Hangul syllables, jamo and compatibility jamo.
+fn is_hangul(c: char) -> bool {
+    matches!(c, '\u{AC00}'..='\u{D7A3}' | '\u{1100}'..='\u{11FF}' | '\u{3130}'..='\u{318F}')
+}
+
 /// The Rust files under `dir`, recursively.
 fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
     let mut out = Vec::new();
@@ -436,7 +441,13 @@ fn every_character_in_the_programs_strings_has_an_ascii_spelling() {
     let mut seen = 0;
     for file in rust_files(&root.join("src")) {
         let src = std::fs::read_to_string(&file).expect("a readable source file");
-        for c in literal_characters(&src) {
+        // Korean texts (the catalogues' `ko`, Korean test inputs) are never drawn in ASCII:
+        // ASCII mode is English (held by `caps` and by the walk above, which finds no
+        // Hangul on an ASCII screen), so Hangul needs no ASCII spelling.
+        for c in literal_characters(&src)
+            .into_iter()
+            .filter(|c| !is_hangul(*c))
+        {
             seen += 1;
             if !spell(&c.to_string()).unknown.is_empty() {
                 missing.push(format!("{}: {c:?}", file.display()));
