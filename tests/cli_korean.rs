@@ -208,3 +208,21 @@ fn reset_says_what_it_did_in_the_language() {
     assert_eq!(all.status.code(), Some(2), "no terminal to ask on");
     assert!(String::from_utf8_lossy(&all.stderr).contains("아무것도 지우지 않았습니다"));
 }
+
+#[test]
+fn without_a_terminal_the_tutor_says_so_in_the_language() {
+    let korean = gimbal(&[], &[("LANG", "ko_KR.UTF-8")]);
+    assert_eq!(korean.status.code(), Some(2));
+    let said = String::from_utf8_lossy(&korean.stderr);
+    assert!(
+        said.starts_with("gimbal: 이 튜터는 대화형 터미널에서만 돌아갑니다(표준 입력과 출력이 터미널이 아닙니다)."),
+        "{said}"
+    );
+    assert!(said.contains("`gimbal list` (진행 기록)"), "{said}");
+    let english = gimbal(&["--lang", "en"], &[("LANG", "ko_KR.UTF-8")]);
+    let said = String::from_utf8_lossy(&english.stderr);
+    assert!(
+        said.starts_with("gimbal: the tutor needs an interactive terminal"),
+        "{said}"
+    );
+}

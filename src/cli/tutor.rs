@@ -15,7 +15,7 @@ use crate::printable;
 use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines_in};
 use crate::text::{Lang, cli};
 use crate::tui::app::Config;
-use crate::tui::caps::{Background, Caps, script_language};
+use crate::tui::caps::{Background, Caps, chosen_language, script_language};
 use crate::tui::course::load;
 use crate::tui::{assemble, keysyntax, replay, runtime};
 
@@ -38,7 +38,9 @@ pub fn tutor(
     require_prereqs: bool,
 ) -> ExitCode {
     let (ascii, fps, background) = (drawing.ascii, drawing.fps, drawing.background);
-    if let Some(why) = runtime::unusable_terminal() {
+    // The language of a refusal: the tutor's, though there is no terminal to ask.
+    let lang = Lang::of(&chosen_language(drawing.lang, |n| std::env::var(n).ok()));
+    if let Some(why) = runtime::unusable_terminal(lang) {
         warn(why);
         return ExitCode::from(2);
     }

@@ -88,4 +88,15 @@ crate::text::catalogue! {
     /// After a panic, on standard error, the terminal restored.
     CRASHED = "gimbal stopped because of a bug: {info}\nYour progress up to your last action is saved in {path}.\nPlease report this with what you were doing."
         / "gimbal이 버그로 멈췄습니다: {info}\n마지막 동작까지의 진행 기록은 {path}에 저장되어 있습니다.\n무엇을 하던 중이었는지 함께 알려 주세요.";
+    /// The tutor refused a terminal: `{why}` is one of the two reasons below.
+    NEEDS_TERMINAL = "gimbal: the tutor needs an interactive terminal ({why})."
+        / "gimbal: 이 튜터는 대화형 터미널에서만 돌아갑니다({why}).";
+    /// Why a `TERM=dumb` terminal is refused.
+    DUMB_TERMINAL = "TERM=dumb cannot draw the tutor" / "`TERM=dumb` 터미널에는 화면을 그릴 수 없습니다";
+    /// Why the tutor does not start in a pipe.
+    NOT_A_TERMINAL = "standard input and output are not a terminal"
+        / "표준 입력과 출력이 터미널이 아닙니다";
+    /// After a refusal of the local tutor: what works without a terminal.
+    WITHOUT_TERMINAL = "Without one, use: gimbal list (your progress), gimbal eval EXPR (the calculator),\ngimbal check / gimbal test (lessons), gimbal replay --keys FILE (the tutor, scripted)."
+        / "터미널 없이는 이것들을 쓰세요: `gimbal list` (진행 기록), `gimbal eval EXPR` (계산기),\n`gimbal check` / `gimbal test` (단원 점검), `gimbal replay --keys FILE` (튜터를 스크립트로).";
 }

@@ -3,6 +3,7 @@
 
 use super::formula::Glyphs;
 use super::wireframe::Mode;
+use crate::text::{Lang, notice};
 
 /// How the tutor should draw, from the environment.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -99,12 +100,17 @@ pub fn is_dumb(term: Option<&str>) -> bool {
 }
 
 /// Why a `TERM=dumb` terminal is refused, for [`refusal`].
-pub const DUMB: &str = "TERM=dumb cannot draw the tutor";
+pub const DUMB: &str = notice::DUMB_TERMINAL.en;
 
 /// The line that refuses a terminal the tutor cannot use, `why` saying what is wrong
 /// with it (the local tutor and the SSH server say the same).
 pub fn refusal(why: &str) -> String {
-    format!("gimbal: the tutor needs an interactive terminal ({why}).")
+    refusal_in(Lang::En, why)
+}
+
+/// [`refusal`] in `lang`.
+pub fn refusal_in(lang: Lang, why: &str) -> String {
+    notice::NEEDS_TERMINAL.fill(lang, &[("why", &why)])
 }
 
 /// Whether `TERM` names a terminal whose character set has no box drawing or Braille

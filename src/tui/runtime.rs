@@ -18,7 +18,7 @@ use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGWINCH};
 use signal_hook::iterator::Signals;
 
 use super::app::App;
-use super::caps::{DUMB, is_dumb, refusal};
+use super::caps::{is_dumb, refusal_in};
 use super::keysyntax::Input;
 use super::session::Session;
 use crate::text::{Lang, notice};
@@ -27,20 +27,19 @@ use crate::text::{Lang, notice};
 /// cells, so the size is a misreport (`stty rows 65535 cols 65535`).
 pub const SIZE_LIMIT: u16 = 10_000;
 
-/// Why the tutor cannot start in this terminal, if it cannot.
-pub fn unusable_terminal() -> Option<String> {
+/// Why the tutor cannot start in this terminal, if it cannot, said in `lang`.
+pub fn unusable_terminal(lang: Lang) -> Option<String> {
     let why = if !io::stdout().is_terminal() || !io::stdin().is_terminal() {
-        "standard input and output are not a terminal"
+        notice::NOT_A_TERMINAL
     } else if is_dumb(std::env::var("TERM").ok().as_deref()) {
-        DUMB
+        notice::DUMB_TERMINAL
     } else {
         return None;
     };
     Some(format!(
-        "{}\n\
-         Without one, use: gimbal list (your progress), gimbal eval EXPR (the calculator),\n\
-         gimbal check / gimbal test (lessons), gimbal replay --keys FILE (the tutor, scripted).",
-        refusal(why)
+        "{}\n{}",
+        refusal_in(lang, why.get(lang)),
+        notice::WITHOUT_TERMINAL.get(lang)
     ))
 }
 
