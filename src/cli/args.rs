@@ -96,8 +96,9 @@ pub struct DrawingArgs {
     /// says, else dark).
     #[arg(long, value_name = "SHADE")]
     pub background: Option<BackgroundArg>,
-    /// The language of the lessons (also GIMBAL_LANG; default: the locale's, LC_ALL,
-    /// LC_MESSAGES, LANG; `replay` uses English unless asked). ASCII mode is English.
+    /// The language of the lessons and the interface (also GIMBAL_LANG; default: the
+    /// locale's, LC_ALL, LC_MESSAGES, LANG; `replay` uses English unless asked). ASCII mode
+    /// is English.
     #[arg(long, value_name = "LANG")]
     pub lang: Option<LangArg>,
 }
