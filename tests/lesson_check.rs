@@ -255,7 +255,7 @@ fn an_explorer_whose_keys_do_not_evaluate_opens_in_the_tutor() {
         .into_iter()
         .find(|s| s.path.ends_with("17-squad.toml"))
         .expect("the SQUAD lesson ships");
-    let text = squad.text.replacen("K0 = \"quat(", "K0 = \"puat(", 1);
+    let text = squad.text.replacen("K1 = \"quat(", "K1 = \"puat(", 1);
     assert_ne!(text, squad.text);
     walk_in_the_tutor(&text);
 }
