@@ -96,11 +96,13 @@ fn student_texts(lesson: &gimbal::lesson::schema::Lesson) -> Vec<(String, String
     }
     for s in &lesson.steps {
         for show in &s.show {
-            out.push((format!("{} show", s.id), show.label.clone()));
+            add(format!("{} show", s.id), &show.label);
         }
     }
     for p in &lesson.params {
-        out.extend(p.label.clone().map(|l| ("param".to_string(), l)));
+        if let Some(label) = &p.label {
+            add("param".to_string(), label);
+        }
     }
     out
 }

@@ -7,7 +7,8 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
-use crate::tui::caps::Background;
+use crate::text::Lang;
+use crate::tui::caps::{Background, chosen_language};
 use crate::tui::explorer::clock::{DEFAULT_FPS, FPS_RANGE};
 
 /// Where the lessons come from.
@@ -95,8 +96,9 @@ pub struct DrawingArgs {
     /// says, else dark).
     #[arg(long, value_name = "SHADE")]
     pub background: Option<BackgroundArg>,
-    /// The language of the lessons (also GIMBAL_LANG; default: the locale's, LC_ALL,
-    /// LC_MESSAGES, LANG; `replay` uses English unless asked). ASCII mode is English.
+    /// The language of the lessons and the interface (also GIMBAL_LANG; default: the
+    /// locale's, LC_ALL, LC_MESSAGES, LANG; `replay` uses English unless asked). ASCII mode
+    /// is English.
     #[arg(long, value_name = "LANG")]
     pub lang: Option<LangArg>,
 }
@@ -116,6 +118,22 @@ impl LangArg {
             LangArg::Ko => "ko",
         }
     }
+
+    /// The language.
+    pub fn lang(self) -> Lang {
+        match self {
+            LangArg::En => Lang::En,
+            LangArg::Ko => Lang::Ko,
+        }
+    }
+}
+
+/// The language a person reads a command's text in (`gimbal list`, the table of `gimbal
+/// class`): `asked` (`--lang`), else `GIMBAL_LANG`, else the locale's. A script's
+/// commands (`replay`, `test`) never take the locale: see `caps::script_language`.
+pub fn reader_language(asked: Option<LangArg>) -> Lang {
+    let code = chosen_language(asked.map(LangArg::code), |n| std::env::var(n).ok());
+    Lang::of(&code)
 }
 
 /// The frame rates `--fps` accepts, as clap takes a range.

@@ -87,6 +87,10 @@ pub enum Command {
         /// with an `<error>` testcase per problem.
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
+        /// Also require every text a student sees to be written in this language (and
+        /// in it: for `ko`, Hangul and no English words outside formulas and `code`).
+        #[arg(long, value_name = "LANG")]
+        require_lang: Vec<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
     },
@@ -111,6 +115,10 @@ pub enum Command {
         /// lesson and a `warnings` array.
         #[arg(long, value_enum, default_value_t = ListFormat::Text)]
         format: ListFormat,
+        /// The language of the text (also GIMBAL_LANG; default: the locale's). JSON keeps
+        /// English titles and keys.
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
         #[command(flatten)]
@@ -124,6 +132,9 @@ pub enum Command {
         /// Reset all lessons without asking (needed without a terminal).
         #[arg(long, short)]
         yes: bool,
+        /// The language of the messages (also GIMBAL_LANG; default: the locale's).
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
         #[command(flatten)]
@@ -163,6 +174,10 @@ pub enum Command {
         /// Start CSV with a UTF-8 byte-order mark (for spreadsheets that need it).
         #[arg(long)]
         bom: bool,
+        /// The language of the table (also GIMBAL_LANG; default: the locale's). CSV and
+        /// JSON keep their English columns and keys.
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
     },
@@ -250,8 +265,12 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Check {
             paths,
             format,
+            require_lang,
             lessons,
-        }) => lessons::check(&paths, lessons.or(top.0).as_deref(), format),
+        }) => {
+            let required: Vec<_> = require_lang.into_iter().map(args::LangArg::lang).collect();
+            lessons::check(&paths, lessons.or(top.0).as_deref(), format, &required)
+        }
         Some(Command::Test {
             paths,
             format,
@@ -264,6 +283,7 @@ pub fn run(cli: Cli) -> ExitCode {
             format,
             lesson,
             bom,
+            lang,
             lessons,
         }) => class::run(
             lessons.or(top.0).as_deref(),
@@ -271,6 +291,7 @@ pub fn run(cli: Cli) -> ExitCode {
             format,
             lesson.as_deref(),
             bom,
+            args::reader_language(lang.or(cli.drawing.lang)),
         ),
         Some(Command::Exercise {
             target,
@@ -301,16 +322,19 @@ pub fn run(cli: Cli) -> ExitCode {
         }
         Some(Command::List {
             format,
+            lang,
             lessons,
             progress,
         }) => tutor::list(
             lessons.or(top.0).as_deref(),
             progress.or(top.1).as_deref(),
             format,
+            args::reader_language(lang.or(cli.drawing.lang)),
         ),
         Some(Command::Reset {
             id,
             yes,
+            lang,
             lessons,
             progress,
         }) => tutor::reset(
@@ -318,6 +342,7 @@ pub fn run(cli: Cli) -> ExitCode {
             progress.or(top.1).as_deref(),
             id.as_deref(),
             yes,
+            args::reader_language(lang.or(cli.drawing.lang)),
         ),
         Some(Command::Replay {
             size,

@@ -12,9 +12,10 @@ use super::confirm::{self, Answer};
 use super::output::{say, warn};
 use crate::expr::suggest::closest;
 use crate::printable;
-use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines};
+use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines_in};
+use crate::text::{Lang, cli};
 use crate::tui::app::Config;
-use crate::tui::caps::{Background, Caps, script_language};
+use crate::tui::caps::{Background, Caps, chosen_language, script_language};
 use crate::tui::course::load;
 use crate::tui::{assemble, keysyntax, replay, runtime};
 
@@ -37,7 +38,9 @@ pub fn tutor(
     require_prereqs: bool,
 ) -> ExitCode {
     let (ascii, fps, background) = (drawing.ascii, drawing.fps, drawing.background);
-    if let Some(why) = runtime::unusable_terminal() {
+    // The language of a refusal: the tutor's, though there is no terminal to ask.
+    let lang = Lang::of(&chosen_language(drawing.lang, |n| std::env::var(n).ok()));
+    if let Some(why) = runtime::unusable_terminal(lang) {
         warn(why);
         return ExitCode::from(2);
     }
@@ -87,7 +90,12 @@ struct ListReport<'a> {
 /// reported with its reason and exit 1. Entries of the file that the loaded lessons do
 /// not have are not counted and are named in warnings (on stderr for text, in the
 /// `warnings` array for JSON, with the lesson files that could not be loaded).
-pub fn list(lessons: Option<&Path>, progress: Option<&Path>, format: ListFormat) -> ExitCode {
+pub fn list(
+    lessons: Option<&Path>,
+    progress: Option<&Path>,
+    format: ListFormat,
+    lang: Lang,
+) -> ExitCode {
     let path = match progress_path(progress) {
         Ok(p) => p,
         Err(code) => return code,
@@ -110,9 +118,12 @@ pub fn list(lessons: Option<&Path>, progress: Option<&Path>, format: ListFormat)
             for e in &errors {
                 warn(format!("gimbal: {e}"));
             }
-            say(format!("progress file: {}", path.display()));
+            say(cli::LIST_FILE.fill(lang, &[("path", &path.display())]));
+            // The titles in the reader's language (JSON keeps the English ones).
+            let outlines: Vec<_> = courses.iter().map(|c| c.outline(lang.code())).collect();
+            let shown = summarize(&progress, &outlines);
             // One row per lesson: a line break in a title cannot forge another row.
-            for line in summary_lines(&summary) {
+            for line in summary_lines_in(&shown, lang) {
                 say(printable::line(&line));
             }
             for w in &summary.warnings {
@@ -140,29 +151,30 @@ pub fn reset(
     progress: Option<&Path>,
     id: Option<&str>,
     yes: bool,
+    lang: Lang,
 ) -> ExitCode {
     let path = match progress_path(progress) {
         Ok(p) => p,
         Err(code) => return code,
     };
     if id.is_none() && !yes {
-        let question = format!(
-            "Forget all progress in {}? (a copy is kept as {}.bak) [y/N]",
-            path.display(),
-            path.display()
+        let backup = format!("{}.bak", path.display());
+        let question = cli::RESET_ASK.fill(
+            lang,
+            &[
+                ("path", &path.display()),
+                ("backup", &backup),
+                ("keys", &"[y/N]"),
+            ],
         );
         match confirm::ask(&question) {
             Answer::Yes => {}
             Answer::No => {
-                say("nothing was reset");
+                say(cli::RESET_NOTHING.get(lang));
                 return ExitCode::FAILURE;
             }
             Answer::NoTerminal => {
-                warn(
-                    "gimbal reset: forgetting all progress needs a yes, and standard input is \
-                     not a terminal to ask on; nothing was reset (run `gimbal reset --yes` to \
-                     reset all lessons, or `gimbal reset ID` for one)",
-                );
+                warn(format!("gimbal reset: {}", cli::RESET_NEEDS_YES.get(lang)));
                 return ExitCode::from(2);
             }
         }
@@ -183,27 +195,20 @@ pub fn reset(
             courses.iter().any(|c| c.lesson.id == id) || store.progress().lesson(id).is_some();
         if !known {
             let ids = courses.iter().map(|c| c.lesson.id.as_str());
-            match closest(id, ids) {
-                Some(c) => warn(format!(
-                    "gimbal reset: there is no lesson '{id}'; did you mean '{c}'?"
-                )),
-                None => warn(format!(
-                    "gimbal reset: there is no lesson '{id}' (gimbal list shows them)"
-                )),
-            }
+            let why = match closest(id, ids) {
+                Some(c) => cli::RESET_NO_LESSON_BUT.fill(lang, &[("id", &id), ("close", &c)]),
+                None => cli::RESET_NO_LESSON.fill(lang, &[("id", &id)]),
+            };
+            warn(format!("gimbal reset: {why}"));
             return ExitCode::from(2);
         }
     }
     match back_up(&path) {
-        Ok(Some(backup)) => say(format!(
-            "kept a copy of the progress before the reset in {}",
-            backup.display()
-        )),
+        Ok(Some(backup)) => say(cli::RESET_BACKUP.fill(lang, &[("path", &backup.display())])),
         Ok(None) => {}
         Err(e) => {
-            warn(format!(
-                "gimbal reset: no backup could be made, so nothing was reset: {e}"
-            ));
+            let why = cli::RESET_NO_BACKUP.fill(lang, &[("error", &e)]);
+            warn(format!("gimbal reset: {why}"));
             return ExitCode::FAILURE;
         }
     }
@@ -214,11 +219,10 @@ pub fn reset(
     match store.save() {
         Ok(_) => {
             match id {
-                Some(id) => say(format!(
-                    "reset the progress of '{id}' in {}",
-                    path.display()
-                )),
-                None => say(format!("reset all progress in {}", path.display())),
+                Some(id) => {
+                    say(cli::RESET_ONE.fill(lang, &[("id", &id), ("path", &path.display())]))
+                }
+                None => say(cli::RESET_ALL.fill(lang, &[("path", &path.display())])),
             }
             ExitCode::SUCCESS
         }

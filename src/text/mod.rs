@@ -169,13 +169,15 @@ macro_rules! catalogue {
 }
 pub(crate) use catalogue;
 
+pub mod cli;
 pub mod keys;
+pub mod notice;
 pub mod ui;
 
 /// Every catalogue's messages, for the tests that hold the Korean texts to their rules.
 #[cfg(test)]
 fn every_message() -> Vec<(&'static str, Msg)> {
-    [keys::all(), ui::all()].concat()
+    [keys::all(), ui::all(), notice::all(), cli::all()].concat()
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ use crate::expr::parse;
 mod claims;
 mod exercises;
 mod explorer;
+mod languages;
 mod literals;
 mod live;
 mod names;
@@ -19,6 +20,8 @@ use super::formula::Formula;
 use super::load::Loaded;
 use super::text::{Text, formula_spans};
 use crate::lesson::schema::Lesson;
+
+pub use languages::require_language;
 
 /// Valid samples every claim must hold at.
 pub const CLAIM_SAMPLES: usize = 32;
@@ -251,6 +254,11 @@ impl Checker<'_> {
         let texts: Vec<(&str, &Text)> = vec![("title", &l.title), ("summary", &l.summary)];
         for (what, t) in texts {
             self.text(t, what);
+        }
+        for p in &l.params {
+            if let Some(label) = &p.label {
+                self.text(label, &format!("param '{}' label", p.name));
+            }
         }
         if l.title.en().trim().is_empty() {
             self.text_error("title", "the title is empty".into());
