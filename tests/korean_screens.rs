@@ -114,9 +114,6 @@ const OTHERS: &[&str] = &[
     "Enter: type your answer",
     "t: a hint",
     "? all keys",
-    // The lessons' parameter labels.
-    "key 1: angle about",
-    "key 2: angle about",
 ];
 
 /// The English words of a screen: runs of three or more ASCII letters that are not kept
