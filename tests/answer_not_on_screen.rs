@@ -69,7 +69,7 @@ fn no_drawn_value_is_the_answer_of_an_open_exercise() {
         let ex = s.exercise.as_ref().unwrap();
         let env = param_env(&course.lesson.params, &view.values);
         let defs = course.defs.as_ref().unwrap();
-        let prepared = prepare(&course.lesson, s, defs, ex, &env, &view.data, "en").unwrap();
+        let prepared = prepare(&course.lesson, s, defs, ex, &env, &view.data).unwrap();
         let env = view.data.env(&env);
         // A formula answer has no one value on screen; its variables are sampled.
         if ex.kind == Kind::Formula {

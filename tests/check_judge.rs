@@ -50,18 +50,16 @@ fn numbers_to_the_digits_typed() {
     let v = run("0.866", "cos(30deg)", &o);
     assert_eq!(v.status, Status::Correct);
     assert_eq!(
-        v.notes,
-        vec!["right to the digits you typed; more exactly 0.866025".to_string()]
+        v.notes.iter().map(|n| n.en()).collect::<Vec<_>>(),
+        ["right to the digits you typed; more exactly 0.866025"]
     );
     assert_eq!(run("sqrt(3)/2", "cos(30deg)", &o).status, Status::Correct);
-    assert_eq!(
-        run("cos(pi/6)", "cos(30deg)", &o).notes,
-        Vec::<String>::new()
-    );
+    assert_eq!(run("cos(pi/6)", "cos(30deg)", &o).notes, Vec::new());
     let few = run("0.87", "cos(30deg)", &o);
     assert_eq!(few.status, Status::Invalid);
     assert!(
         few.message
+            .en()
             .starts_with("Give at least 3 significant digits")
     );
     assert_eq!(
@@ -103,9 +101,11 @@ fn matrices_name_their_wrong_entries() {
     assert_eq!(v.status, Status::Incorrect);
     assert_eq!(v.wrong_entries, vec![(0, 1)]);
     assert!(
-        v.message.starts_with("Not right: entry (1, 2) is wrong."),
-        "{}",
         v.message
+            .en()
+            .starts_with("Not right: entry (1, 2) is wrong."),
+        "{}",
+        v.message.en()
     );
     let ok = run(
         "[[0.866, -0.5, 0, 0], [0.5, 0.866, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]",
@@ -114,7 +114,11 @@ fn matrices_name_their_wrong_entries() {
     );
     assert_eq!(ok.status, Status::Correct);
     let v = run("[1, 2, 4]", "[1, 2, 3]", &o);
-    assert!(v.message.starts_with("Not right: component 3 is wrong."));
+    assert!(
+        v.message
+            .en()
+            .starts_with("Not right: component 3 is wrong.")
+    );
 }
 
 #[test]
@@ -123,19 +127,20 @@ fn a_3x3_for_a_4x4_is_recognised() {
     let right = run("mat3(rot_x(1))", "rot_x(1)", &o);
     assert_eq!(right.status, Status::Invalid);
     assert_eq!(
-        right.message,
+        right.message.en(),
         "Your 3x3 block is right, but this asks for the 4x4 homogeneous matrix: add the row and column [0, 0, 0, 1]."
     );
     let wrong = run("mat3(rot_x(-1))", "rot_x(1)", &o);
     assert!(
         wrong
             .message
+            .en()
             .contains("its 3x3 block is also wrong (entries (2, 3) and (3, 2))"),
         "{}",
-        wrong.message
+        wrong.message.en()
     );
     let t = run("identity(3)", "translate(1, 2, 3)", &o);
-    assert!(t.message.contains("with the translation"));
+    assert!(t.message.en().contains("with the translation"));
     // The block's decimals are judged to the digits typed, as in a 4x4 answer.
     let typed = run(
         "[[0.866, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.866]]",
@@ -143,9 +148,9 @@ fn a_3x3_for_a_4x4_is_recognised() {
         &o,
     );
     assert!(
-        typed.message.starts_with("Your 3x3 block is right"),
+        typed.message.en().starts_with("Your 3x3 block is right"),
         "{}",
-        typed.message
+        typed.message.en()
     );
     let off = run(
         "[[0.867, 0, 0.5], [0, 1, 0], [-0.5, 0, 0.866]]",
@@ -153,9 +158,9 @@ fn a_3x3_for_a_4x4_is_recognised() {
         &o,
     );
     assert!(
-        off.message.contains("also wrong (entry (1, 1))"),
+        off.message.en().contains("also wrong (entry (1, 1))"),
         "{}",
-        off.message
+        off.message.en()
     );
 }
 
@@ -165,13 +170,13 @@ fn wrong_types_are_invalid_and_say_so() {
     let v = run("2", "[1, 2, 3]", &o);
     assert_eq!(v.status, Status::Invalid);
     assert_eq!(
-        v.message,
+        v.message.en(),
         "The answer should be a vec3; yours is a scalar (it looks like a number)."
     );
     let p = run("1 +", "1", &o);
     assert_eq!(p.status, Status::Invalid);
     assert_eq!(p.interpreted, None);
-    assert!(p.message.ends_with("^ missing operand after '+'"));
+    assert!(p.message.en().ends_with("^ missing operand after '+'"));
     assert_eq!(run("1/0", "1", &o).status, Status::Invalid);
     assert_eq!(
         run("[0.1, 0.2, 0.3, 0.9]", "quat(0.1, 0.2, 0.3, 0.9)", &o).status,
@@ -200,8 +205,8 @@ fn rotations_accept_q_and_minus_q_and_matrices() {
     let v = run("-quat_axis_angle([0, 0, 1], 90deg)", e, &o);
     assert_eq!(v.status, Status::Correct);
     assert_eq!(
-        v.notes,
-        vec!["−q is the same rotation as q: both are right.".to_string()]
+        v.notes.iter().map(|n| n.en()).collect::<Vec<_>>(),
+        ["−q is the same rotation as q: both are right."]
     );
     assert_eq!(
         run("quat(0, 0, -0.7071, -0.7071)", e, &o).status,
@@ -256,21 +261,22 @@ fn formulas_are_compared_at_random_points() {
     assert!(
         wrong
             .message
+            .en()
             .starts_with("Your formula differs from the answer at θ = "),
         "{}",
-        wrong.message
+        wrong.message.en()
     );
     let unknown = run("cos(y)", "cos(theta)", &o);
     assert_eq!(unknown.status, Status::Invalid);
     assert_eq!(
-        unknown.message,
+        unknown.message.en(),
         "'y' is not a variable of this exercise (its variables are θ)"
     );
     // A number right before a name is a product, as on paper; with a space it is not.
     assert_eq!(run("2theta", "2*theta", &o).status, Status::Correct);
     let star = run("2 theta", "2*theta", &o);
     assert_eq!(star.status, Status::Invalid);
-    assert!(star.message.contains("missing `*`?"));
+    assert!(star.message.en().contains("missing `*`?"));
     let m = formula(&[("theta", ANGLE)]);
     assert_eq!(
         run(
@@ -293,14 +299,15 @@ fn formulas_are_compared_at_random_points() {
         "cos(theta)",
         &formula(&[("theta", ANGLE)]),
     );
-    assert_eq!(never.status, Status::Invalid, "{}", never.message);
-    assert!(never.message.contains("cannot multiply two vectors"));
+    assert_eq!(never.status, Status::Invalid, "{}", never.message.en());
+    assert!(never.message.en().contains("cannot multiply two vectors"));
     // A typed formula undefined where the answer is defined is wrong there.
     let undefined = run("sqrt(theta)", "theta", &formula(&[("theta", ANGLE)]));
     assert_eq!(undefined.status, Status::Incorrect);
     assert!(
         undefined
             .message
+            .en()
             .starts_with("Your formula is undefined at θ = ")
     );
     // A formula that evaluates nowhere (wrong arguments, wrong types) is invalid, not wrong.
@@ -312,9 +319,9 @@ fn formulas_are_compared_at_random_points() {
     );
     assert_eq!(arity.status, Status::Invalid);
     assert!(
-        arity.message.contains("takes 3 arguments"),
+        arity.message.en().contains("takes 3 arguments"),
         "{}",
-        arity.message
+        arity.message.en()
     );
     let types = run(
         "point(theta, 0, 0) * point(theta, 0, 0)",
@@ -331,9 +338,9 @@ fn formulas_are_compared_at_random_points() {
     );
     assert_eq!(wrong_type.status, Status::Invalid);
     assert!(
-        wrong_type.message.contains("about expects a mat4"),
+        wrong_type.message.en().contains("about expects a mat4"),
         "{}",
-        wrong_type.message
+        wrong_type.message.en()
     );
 }
 
@@ -342,7 +349,7 @@ fn rotation_rules_match_in_any_form_and_typed_quaternions_keep_their_digits() {
     let mut o = with_theta(AnswerKind::Rotation, 1.0);
     o.feedback = vec![FeedbackRule {
         when: parse("quat_axis_angle([0, 0, 1], theta)").unwrap(),
-        message: "Turns about z.".into(),
+        message: gimbal::text::Said::same("Turns about z."),
     }];
     let expected = "rodrigues([1, 0, 0], theta)";
     for typed in [
@@ -352,7 +359,7 @@ fn rotation_rules_match_in_any_form_and_typed_quaternions_keep_their_digits() {
     ] {
         let v = run(typed, expected, &o);
         assert_eq!(v.status, Status::Incorrect, "{typed}");
-        assert_eq!(v.rule, Some(0), "{typed}: {}", v.message);
+        assert_eq!(v.rule, Some(0), "{typed}: {}", v.message.en());
     }
     let r = opts(AnswerKind::Rotation);
     assert_eq!(
@@ -378,9 +385,9 @@ fn rotation_rules_match_in_any_form_and_typed_quaternions_keep_their_digits() {
         &opts(AnswerKind::Value),
     );
     assert!(
-        block.message.starts_with("Your 3x3 block is right"),
+        block.message.en().starts_with("Your 3x3 block is right"),
         "{}",
-        block.message
+        block.message.en()
     );
 }
 
@@ -390,16 +397,16 @@ fn lesson_feedback_rules_come_first() {
     o.feedback = vec![
         FeedbackRule {
             when: parse("mat3(rot_z(theta))").unwrap(),
-            message: "Use the 4x4 form.".into(),
+            message: gimbal::text::Said::same("Use the 4x4 form."),
         },
         FeedbackRule {
             when: parse("rot_z(-theta)").unwrap(),
-            message: "Check the sign of sin θ.".into(),
+            message: gimbal::text::Said::same("Check the sign of sin θ."),
         },
     ];
     let v = run("rot_z(-theta)", "rot_z(theta)", &o);
     assert_eq!(v.rule, Some(1));
-    assert!(v.message.ends_with("Check the sign of sin θ."));
+    assert!(v.message.en().ends_with("Check the sign of sin θ."));
     assert_eq!(v.diagnosis, None);
 }
 
@@ -408,7 +415,7 @@ fn quaternion_mistakes_explain_matrix_answers_to_a_rotation() {
     let mut o = opts(AnswerKind::Rotation);
     o.feedback = vec![FeedbackRule {
         when: parse("quat_axis_angle([0, 0, 1], 1) * quat_axis_angle([1, 0, 0], 1)").unwrap(),
-        message: "Wrong order.".into(),
+        message: gimbal::text::Said::same("Wrong order."),
     }];
     let expected = "quat_axis_angle([1, 0, 0], 1) * quat_axis_angle([0, 0, 1], 1)";
     for typed in ["rot_z(1) * rot_x(1)", "mat3(rot_z(1) * rot_x(1))"] {
@@ -447,7 +454,7 @@ fn a_decimal_quaternion_is_judged_to_its_digits_against_a_matrix_rotation() {
     // A matrix mistake still explains a quaternion answer.
     o.feedback = vec![FeedbackRule {
         when: parse("rot_x(30deg)").unwrap(),
-        message: "Other way.".into(),
+        message: gimbal::text::Said::same("Other way."),
     }];
     assert_eq!(
         run("quat(0.2588, 0, 0, 0.9659)", "rot_x(-30deg)", &o).rule,
@@ -462,7 +469,7 @@ fn a_decimal_quaternion_is_judged_to_its_digits_against_a_matrix_rotation() {
 
 fn diag(typed: &str, expected: &str, o: &JudgeOptions) -> Option<&'static str> {
     let v = run(typed, expected, o);
-    assert_eq!(v.status, Status::Incorrect, "{typed}: {}", v.message);
+    assert_eq!(v.status, Status::Incorrect, "{typed}: {}", v.message.en());
     code(&v)
 }
 
@@ -636,16 +643,18 @@ fn decimals_inside_expressions_are_judged_to_their_digits() {
         &o,
     );
     assert_eq!(q.status, Status::Correct);
-    assert!(q.notes[0].starts_with("right to the digits you typed"));
+    assert!(q.notes[0].en().starts_with("right to the digits you typed"));
 }
 
 #[test]
 fn a_formula_undefined_at_an_isolated_point_is_right_with_a_note() {
     let o = formula(&[("t", Domain::Scalar { lo: 0.0, hi: 1.0 })]);
     let v = run("atan(t/(1 - t))", "atan2(t, 1 - t)", &o);
-    assert_eq!(v.status, Status::Correct, "{}", v.message);
+    assert_eq!(v.status, Status::Correct, "{}", v.message.en());
     assert!(
-        v.notes.iter().any(|n| n.contains("undefined at t = 1")),
+        v.notes
+            .iter()
+            .any(|n| n.en().contains("undefined at t = 1")),
         "{:?}",
         v.notes
     );
@@ -662,8 +671,16 @@ fn a_negative_multiple_points_the_opposite_way() {
     let o = opts(AnswerKind::Value);
     let v = run("[0, -12/7, 6/7]", "[0, 6/7, -3/7]", &o);
     assert_eq!(code(&v), Some("opposite_multiple"));
-    assert!(v.message.contains("opposite way"), "{}", v.message);
-    assert!(!v.message.contains("Right direction"), "{}", v.message);
+    assert!(
+        v.message.en().contains("opposite way"),
+        "{}",
+        v.message.en()
+    );
+    assert!(
+        !v.message.en().contains("Right direction"),
+        "{}",
+        v.message.en()
+    );
     assert_eq!(
         code(&run("[0, 12/7, -6/7]", "[0, 6/7, -3/7]", &o)),
         Some("scalar_multiple")
@@ -698,9 +715,9 @@ fn diagnoses_see_into_functions_that_are_products() {
 #[test]
 fn wrong_entries_are_named_in_words_fitted_to_the_shape() {
     let o = opts(AnswerKind::Value);
-    assert_eq!(run("2", "3", &o).message, "Not right.");
+    assert_eq!(run("2", "3", &o).message.en(), "Not right.");
     assert_eq!(
-        run("[1, 0, 0]", "[1, 2, 3]", &o).message,
+        run("[1, 0, 0]", "[1, 2, 3]", &o).message.en(),
         "Not right: components 2 and 3 are wrong."
     );
     assert_eq!(
@@ -709,17 +726,21 @@ fn wrong_entries_are_named_in_words_fitted_to_the_shape() {
             "[[1, 2, 0], [0, 1, 0], [0, 0, 1]]",
             &o
         )
-        .message,
+        .message
+        .en(),
         "Not right: entry (1, 2) is wrong."
     );
     let f = formula(&[("theta", ANGLE)]);
-    let scalar = run("sin(theta)", "cos(theta)", &f).message;
+    let scalar = run("sin(theta)", "cos(theta)", &f).message.en().to_string();
     assert!(scalar.starts_with("Your formula differs"), "{scalar}");
     assert!(
         !scalar.contains("wrong") && !scalar.contains("(1, 1)"),
         "{scalar}"
     );
-    let vector = run("[cos(theta), 0, 0]", "[cos(theta), sin(theta), 1]", &f).message;
+    let vector = run("[cos(theta), 0, 0]", "[cos(theta), sin(theta), 1]", &f)
+        .message
+        .en()
+        .to_string();
     assert!(
         vector.ends_with("(components 2 and 3 are wrong)."),
         "{vector}"

@@ -126,7 +126,7 @@ fn the_tutor_grades_the_students_own_numbers_and_ctrl_n_gives_new_ones() {
         verdict.status,
         gimbal::check::Status::Correct,
         "{}",
-        verdict.message
+        verdict.message.en()
     );
     common::keys(&mut a, "<C-n>");
     let next = a.lesson().unwrap().data.clone();
@@ -229,8 +229,8 @@ fn answer_text(
         secret: b"",
     };
     let data = instance(lesson, defs, ex, &env, whom, 0).expect("drawn");
-    let prepared = gimbal::lesson::exercise::prepare(lesson, step, defs, ex, &env, &data, "en")
-        .expect("prepared");
+    let prepared =
+        gimbal::lesson::exercise::prepare(lesson, step, defs, ex, &env, &data).expect("prepared");
     let value = gimbal::expr::eval(&prepared.expected, &prepared.options.env).expect("evaluated");
     // A rotation's q and −q are one answer: written with a non-negative first component.
     let mut c = value.components();

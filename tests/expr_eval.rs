@@ -3,7 +3,7 @@
 use gimbal::expr::{Env, Value, evaluate};
 
 fn val(s: &str) -> Value {
-    evaluate(s, &Env::new()).unwrap_or_else(|e| panic!("{s}: {}", e.render(s)))
+    evaluate(s, &Env::new()).unwrap_or_else(|e| panic!("{s}: {}", e.render(s).en()))
 }
 
 fn num(s: &str) -> f64 {
@@ -20,7 +20,7 @@ fn holds(s: &str) {
 fn err(s: &str) -> String {
     match evaluate(s, &Env::new()) {
         Ok(v) => panic!("{s} evaluated to {v:?}"),
-        Err(e) => e.message,
+        Err(e) => e.message.en().to_string(),
     }
 }
 
@@ -214,16 +214,16 @@ fn variables_come_from_the_environment() {
     assert_eq!(evaluate("q.w", &env).unwrap(), Value::Scalar(1.0));
     let e = evaluate("thta", &env).unwrap_err();
     assert_eq!(
-        e.message,
+        e.message.en(),
         "variable 'thta' is not defined here — did you mean theta?"
     );
     let e = evaluate("y + 1", &env).unwrap_err();
     assert_eq!(
-        e.message,
+        e.message.en(),
         "variable 'y' is not defined here (the variables here are q, theta)"
     );
     assert_eq!(
-        evaluate("theta(1)", &env).unwrap_err().message,
+        evaluate("theta(1)", &env).unwrap_err().message.en(),
         "'theta' is a variable, not a function: missing `*`? write theta * (…)"
     );
 }

@@ -173,14 +173,14 @@ fn same_tree(a: &Expr, b: &Expr) -> bool {
 
 fn check_error(src: &str, e: &ExprError) -> Result<(), TestCaseError> {
     let s = e.span;
-    prop_assert!(!e.message.is_empty(), "empty message for {:?}", src);
+    prop_assert!(!e.message.en().is_empty(), "empty message for {:?}", src);
     prop_assert!(
         s.start <= s.end && s.end <= src.len(),
         "span {:?} outside {:?} ({} bytes): {}",
         s,
         src,
         src.len(),
-        e.message
+        e.message.en()
     );
     prop_assert!(
         src.is_char_boundary(s.start) && src.is_char_boundary(s.end),
@@ -188,8 +188,8 @@ fn check_error(src: &str, e: &ExprError) -> Result<(), TestCaseError> {
         s,
         src
     );
-    let r = e.render(src);
-    prop_assert!(r.contains(&e.message), "{}", r);
+    let r = e.render(src).en().to_string();
+    prop_assert!(r.contains(e.message.en()), "{}", r);
     Ok(())
 }
 
@@ -211,9 +211,9 @@ fn check(src: &str) -> Result<(), TestCaseError> {
         // the input limit; then it must be refused for that reason alone.
         Err(e) if printed.len() > MAX_INPUT_BYTES => {
             prop_assert!(
-                e.message.starts_with("the input is too long"),
+                e.message.en().starts_with("the input is too long"),
                 "{}",
-                e.message
+                e.message.en()
             )
         }
         Err(e) => prop_assert!(
@@ -221,7 +221,7 @@ fn check(src: &str) -> Result<(), TestCaseError> {
             "{:?} prints as {:?}, which does not parse: {}",
             src,
             printed,
-            e.message
+            e.message.en()
         ),
         Ok(again) => {
             prop_assert_eq!(print(&again), printed.clone(), "print of {:?}", src);
@@ -234,7 +234,13 @@ fn check(src: &str) -> Result<(), TestCaseError> {
             match (&value, &eval(&again, &env)) {
                 (Ok(a), Ok(b)) => prop_assert_eq!(a, b, "{:?} vs {:?}", src, printed),
                 (Err(a), Err(b)) => {
-                    prop_assert_eq!(&a.message, &b.message, "{:?} vs {:?}", src, printed)
+                    prop_assert_eq!(
+                        &a.message.en(),
+                        &b.message.en(),
+                        "{:?} vs {:?}",
+                        src,
+                        printed
+                    )
                 }
                 (a, b) => prop_assert!(false, "{:?} gave {:?}, {:?} gave {:?}", src, a, printed, b),
             }

@@ -424,8 +424,12 @@ fn tan_has_a_pole_at_90_degrees_as_cot_has_at_0() {
         ("cot(0)", "cot θ is undefined at θ = 0° (sin θ = 0, a pole)"),
     ] {
         let e = parse(input).and_then(|a| eval(&a, &env())).unwrap_err();
-        assert!(e.message.contains(says), "{input}: {}", e.message);
-        assert!(!e.message.contains("shear"), "{input}: {}", e.message);
+        assert!(e.message.en().contains(says), "{input}: {}", e.message.en());
+        assert!(
+            !e.message.en().contains("shear"),
+            "{input}: {}",
+            e.message.en()
+        );
     }
     // Close to the pole is a (large) number.
     let Ok(Value::Scalar(t)) = parse("tan(89.9999deg)").and_then(|a| eval(&a, &env())) else {
@@ -458,8 +462,8 @@ fn hostile_inputs_get_the_messages_of_the_table() {
         let shown: String = src.chars().take(40).collect();
         let result = parse(src).and_then(|ast| eval(&ast, &env));
         match (&case.want, &result) {
-            (Want::Err(m), Err(e)) if e.message == *m => {}
-            (Want::ErrStarts(m), Err(e)) if e.message.starts_with(m) => {}
+            (Want::Err(m), Err(e)) if e.message.en() == *m => {}
+            (Want::ErrStarts(m), Err(e)) if e.message.en().starts_with(m) => {}
             (Want::Ok(v), Ok(got)) if got == v => {}
             (Want::Near(x), Ok(Value::Scalar(got)))
                 if (got - x).abs() <= 1e-12 * x.abs().max(1.0) => {}
@@ -475,12 +479,12 @@ fn hostile_inputs_get_the_messages_of_the_table() {
                 if let Some(at) = case.at {
                     assert_eq!(&src[e.span.start..e.span.end], at, "span of {shown:?}");
                 }
-                let r = e.render(src);
-                assert!(r.contains(&e.message) && r.contains('^'), "{r}");
+                let r = e.render(src).en().to_string();
+                assert!(r.contains(e.message.en()) && r.contains('^'), "{r}");
                 // A window around the span, not the whole input: at most 2 lines of
                 // about 110 columns besides the message.
                 assert!(
-                    r.chars().count() <= 230 + e.message.chars().count(),
+                    r.chars().count() <= 230 + e.message.en().chars().count(),
                     "render of {shown:?} is {} characters",
                     r.chars().count()
                 );
@@ -502,7 +506,7 @@ fn the_caret_sits_under_the_span() {
         let e = parse(src)
             .and_then(|ast| eval(&ast, &env()))
             .expect_err(src);
-        let r = e.render(src);
+        let r = e.render(src).en().to_string();
         let caret_line = r.lines().nth(1).unwrap();
         assert!(
             caret_line.starts_with(under) && !caret_line[under.len()..].starts_with('^'),
@@ -515,7 +519,7 @@ fn the_caret_sits_under_the_span() {
 fn long_inputs_render_as_a_window() {
     let src = "1+".repeat(500_000);
     let e = parse(&src).unwrap_err();
-    let r = e.render(&src);
+    let r = e.render(&src).en().to_string();
     assert!(r.len() < 400, "{} bytes", r.len());
     assert!(r.starts_with('…') && r.lines().next().unwrap().ends_with('…'));
 }

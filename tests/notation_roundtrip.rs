@@ -60,8 +60,8 @@ fn printed(e: &Expr) -> Vec<(&'static str, String)> {
 fn reads_back(e: &Expr) -> Result<(), String> {
     let want = print(&normal(e));
     for (form, text) in printed(e) {
-        let back =
-            parse(&text).map_err(|err| format!("{form} `{text}` of `{want}`: {}", err.message))?;
+        let back = parse(&text)
+            .map_err(|err| format!("{form} `{text}` of `{want}`: {}", err.message.en()))?;
         let got = print(&normal(&back));
         if got != want {
             return Err(format!(

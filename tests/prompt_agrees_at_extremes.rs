@@ -170,7 +170,7 @@ fn the_answer_key_at_the_sliders_extremes_is_what_the_tutor_grades_correct() {
                 other => disagree.push(format!(
                     "{target} at {}: the key says {answer}, the tutor says {:?}",
                     set.join(" "),
-                    other.map(|v| v.message)
+                    other.map(|v| v.message.en().to_string())
                 )),
             }
         }

@@ -226,7 +226,7 @@ fn a_formula_answer_and_the_history() {
         .as_ref()
         .and_then(|a| a.verdict.clone())
         .map(|v| v.message);
-    assert!(message.is_some_and(|m| m.contains("The x coordinate is cos θ")));
+    assert!(message.is_some_and(|m| m.en().contains("The x coordinate is cos θ")));
     // ↑ brings the last answer back.
     act(
         &mut app,

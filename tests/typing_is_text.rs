@@ -67,7 +67,7 @@ fn after_correct_typing_is_still_text_and_the_page_keys_move_on() {
         verdict.status,
         gimbal::check::Status::Correct,
         "{}",
-        verdict.message
+        verdict.message.en()
     );
     // `2.4` after "Correct" had turned θ by the fine step; now it is text in the box.
     common::keys(&mut a, "<C-u> \"2.4\"");

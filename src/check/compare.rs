@@ -5,6 +5,9 @@ use crate::expr::value::{ABS_TOL, REL_TOL, fmt_num};
 
 use super::options::Tolerance;
 use super::precision::{Literal, digits_match};
+use crate::expr::say::say;
+use crate::text::check as t;
+use crate::text::{Plural, Said};
 
 /// The outcome of comparing two values of the same type.
 #[derive(Debug, Clone, PartialEq)]
@@ -84,11 +87,48 @@ pub fn compare(
     }
 }
 
-/// "entry (1, 3)" / "entries (1, 3) and (2, 3)" / "component 2" — 1-based, as a reader counts.
-pub fn describe_entries(entries: &[(usize, usize)], value: &Value) -> String {
+/// Which entries of a value are wrong, as a reader names them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Entries {
+    /// Components of a vector or quaternion, or entries of a matrix.
+    pub kind: EntryKind,
+    /// How many.
+    pub count: usize,
+    /// `2`, `x and w`, `(1, 3) and (2, 3)`: 1-based, as a reader counts.
+    pub list: Said,
+}
+
+/// What a wrong part of an answer is called.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EntryKind {
+    /// Of a vector or a quaternion.
+    Component,
+    /// Of a matrix.
+    Entry,
+}
+
+impl Entries {
+    /// The one of two messages (`component` and `entry` forms of a count) that fits.
+    pub fn say(
+        &self,
+        components: Plural,
+        entries: Plural,
+        args: &[(&str, &dyn std::fmt::Display)],
+    ) -> Said {
+        let form = match self.kind {
+            EntryKind::Component => components,
+            EntryKind::Entry => entries,
+        };
+        crate::expr::say::say_n(form, self.count, args, &[("list", &self.list)])
+    }
+}
+
+/// The wrong `entries` of `value` ("component 2", "entries (1, 3) and (2, 3)"); none
+/// for a number, which has no entries to name.
+pub fn describe_entries(entries: &[(usize, usize)], value: &Value) -> Option<Entries> {
     let (rows, cols) = value.shape();
     if rows == 1 && cols == 1 {
-        return String::new();
+        return None;
     }
     let names: Vec<String> = entries
         .iter()
@@ -100,34 +140,29 @@ pub fn describe_entries(entries: &[(usize, usize)], value: &Value) -> String {
             _ => format!("({}, {})", r + 1, c + 1),
         })
         .collect();
-    let list = match names.as_slice() {
-        [one] => one.clone(),
-        [init @ .., last] => format!("{} and {last}", init.join(", ")),
-        [] => String::new(),
+    let list = match names.split_last() {
+        None => Said::default(),
+        Some((last, [])) => Said::same(last.clone()),
+        Some((last, init)) => say(t::AND, &[("a", &init.join(", ")), ("b", last)], &[]),
     };
-    let noun = match (value, cols, names.len()) {
-        (Value::Quat(_), _, 1) => "component",
-        (Value::Quat(_), _, _) => "components",
-        (_, 1, 1) => "component",
-        (_, 1, _) => "components",
-        (_, _, 1) => "entry",
-        _ => "entries",
+    let kind = match (value, cols) {
+        (Value::Quat(_), _) | (_, 1) => EntryKind::Component,
+        _ => EntryKind::Entry,
     };
-    format!("{noun} {list}")
+    Some(Entries {
+        kind,
+        count: names.len(),
+        list,
+    })
 }
 
 /// The note for an answer right to its digits: the value more exactly.
-pub fn more_exactly(expected: &Value) -> String {
-    match expected {
-        Value::Scalar(x) => format!(
-            "right to the digits you typed; more exactly {}",
-            fmt_num(*x)
-        ),
-        other => format!(
-            "right to the digits you typed; more exactly {}",
-            other.inline()
-        ),
-    }
+pub fn more_exactly(expected: &Value) -> Said {
+    let value = match expected {
+        Value::Scalar(x) => fmt_num(*x),
+        other => other.inline(),
+    };
+    t::MORE_EXACTLY.with(&[("value", &value)])
 }
 
 #[cfg(test)]
@@ -147,12 +182,21 @@ mod tests {
                 entries: vec![(1, 0)]
             }
         );
-        assert_eq!(describe_entries(&[(1, 0)], &e), "component 2");
-        let m = Value::Mat3(glam::DMat3::IDENTITY);
+        let one = describe_entries(&[(1, 0)], &e).unwrap();
         assert_eq!(
-            describe_entries(&[(0, 2), (1, 2)], &m),
-            "entries (1, 3) and (2, 3)"
+            (one.kind, one.count, one.list.en()),
+            (EntryKind::Component, 1, "2")
         );
+        let m = Value::Mat3(glam::DMat3::IDENTITY);
+        let two = describe_entries(&[(0, 2), (1, 2)], &m).unwrap();
+        assert_eq!(two.kind, EntryKind::Entry);
+        assert_eq!(two.list.en(), "(1, 3) and (2, 3)");
+        assert_eq!(two.list.get(crate::text::Lang::Ko), "(1, 3) 및 (2, 3)");
+        assert_eq!(
+            two.say(t::WRONG_COMPONENTS, t::WRONG_ENTRIES, &[]).en(),
+            "Not right: entries (1, 3) and (2, 3) are wrong."
+        );
+        assert!(describe_entries(&[(0, 0)], &Value::Scalar(1.0)).is_none());
     }
 
     #[test]

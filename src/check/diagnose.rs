@@ -6,6 +6,8 @@ use crate::expr::{BinOp, Env, Expr, ExprKind, Value, eval};
 use crate::math::{MathError, matrix, quat};
 
 use super::args_angle::is_angle_param;
+use crate::text::Msg;
+use crate::text::check as t;
 
 /// A recognised mistake.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,43 +66,21 @@ impl Diagnosis {
         ALL.iter().copied().find(|d| d.code() == code)
     }
 
-    /// What the student is told.
-    pub fn message(self) -> &'static str {
+    /// What the student is told, from the catalogue `text::check`.
+    pub fn message(self) -> Msg {
         match self {
-            Diagnosis::ScalarFirst => {
-                "The components are in the order w, x, y, z; gimbal writes quaternions <x, y, z, w>, scalar last."
-            }
-            Diagnosis::Negated => "This is the negative of the answer: every sign is flipped.",
-            Diagnosis::Conjugate => {
-                "This is the conjugate q* of the answer: the vector part has the wrong sign."
-            }
-            Diagnosis::Sign => {
-                "This is the answer with every angle negated (θ → −θ): for a rotation, the signs of the sines are flipped and it turns the wrong way."
-            }
-            Diagnosis::Inverse => {
-                "This is the inverse of the answer (for a rotation: the turn by −θ, which is also its transpose)."
-            }
-            Diagnosis::Transpose => {
-                "This is the transpose of the answer: rows and columns are swapped."
-            }
-            Diagnosis::ReversedOrder => {
-                "The factors are in the reverse order: products of matrices and of quaternions do not commute."
-            }
-            Diagnosis::HalfAngle => {
-                "The angle is off by a factor of 2: a quaternion turning by θ is <a sin(θ/2), cos(θ/2)>."
-            }
-            Diagnosis::DegreesAsRadians => {
-                "An angle in degrees was used as radians: write 30deg (or 30°) for 30 degrees."
-            }
-            Diagnosis::RadiansAsDegrees => {
-                "An angle in radians was read as degrees: drop the deg mark."
-            }
-            Diagnosis::ScalarMultiple => {
-                "Right direction, wrong length: this is a multiple of the answer. Did you forget to normalise?"
-            }
-            Diagnosis::OppositeMultiple => {
-                "This points the opposite way: it is a negative multiple of the answer. Check the order of a cross product or a difference, and a sign."
-            }
+            Diagnosis::ScalarFirst => t::SCALAR_FIRST,
+            Diagnosis::Negated => t::NEGATED,
+            Diagnosis::Conjugate => t::CONJUGATE,
+            Diagnosis::Sign => t::SIGN,
+            Diagnosis::Inverse => t::INVERSE,
+            Diagnosis::Transpose => t::TRANSPOSE,
+            Diagnosis::ReversedOrder => t::REVERSED_ORDER,
+            Diagnosis::HalfAngle => t::HALF_ANGLE,
+            Diagnosis::DegreesAsRadians => t::DEGREES_AS_RADIANS,
+            Diagnosis::RadiansAsDegrees => t::RADIANS_AS_DEGREES,
+            Diagnosis::ScalarMultiple => t::SCALAR_MULTIPLE,
+            Diagnosis::OppositeMultiple => t::OPPOSITE_MULTIPLE,
         }
     }
 

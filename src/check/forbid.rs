@@ -5,6 +5,7 @@
 
 use crate::expr::functions::lookup;
 use crate::expr::{BinOp, Expr, ExprKind};
+use crate::text::Said;
 
 /// The canonical name of a function of the table, for one named by an alias or itself.
 pub fn canonical(name: &str) -> Option<&'static str> {
@@ -46,7 +47,7 @@ fn is_minus_one(e: &Expr) -> bool {
 
 /// Why an answer that uses `names` is not graded, naming what each computes so that the
 /// student knows what to write out instead.
-pub fn not_graded(names: &[&str]) -> String {
+pub fn not_graded(names: &[&str]) -> Said {
     let each: Vec<String> = names
         .iter()
         .map(|n| match lookup(n) {
@@ -54,10 +55,7 @@ pub fn not_graded(names: &[&str]) -> String {
             None => (*n).to_string(),
         })
         .collect();
-    format!(
-        "Not graded: this exercise asks you to build it yourself, so the answer may not use {}. Write it out from what the lesson derives.",
-        each.join(", ")
-    )
+    crate::text::check::NOT_GRADED.with(&[("names", &each.join(", "))])
 }
 
 #[cfg(test)]
@@ -86,8 +84,14 @@ mod tests {
 
     #[test]
     fn the_message_says_what_to_write_out() {
-        let m = not_graded(&["shear_xy"]);
+        let said = not_graded(&["shear_xy"]);
+        let m = said.en();
         assert!(m.starts_with("Not graded"), "{m}");
+        let ko = said.get(crate::text::Lang::Ko);
+        assert!(
+            ko.starts_with("채점하지 않음") && ko.contains("shear_xy"),
+            "{ko}"
+        );
         assert!(m.contains("shear_xy (H_xy(θ): x' = x + y·cot θ)"), "{m}");
     }
 }

@@ -1,8 +1,11 @@
 //! `judge`: one typed answer against the expected expression.
 
+use crate::expr::say::{say, say_n};
 use crate::expr::value::{ABS_TOL, REL_TOL};
 use crate::expr::{Env, Expr, ExprError, Value, eval, parse, print};
 use crate::math::{quat, rotation};
+use crate::text::Said;
+use crate::text::check as t;
 
 use super::compare::{Comparison, compare, describe_entries, more_exactly};
 use super::diagnose::ALL;
@@ -27,7 +30,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         Err(e) => return Ok(Verdict::new(Status::Invalid, None, e.render(typed))),
     };
     let shown = Some(print(&ast));
-    let invalid = |msg: String| Ok(Verdict::new(Status::Invalid, shown.clone(), msg));
+    let invalid = |msg: Said| Ok(Verdict::new(Status::Invalid, shown.clone(), msg));
     let banned = forbidden_uses(&ast, &opts.forbidden);
     if !banned.is_empty() {
         return invalid(not_graded(&banned));
@@ -40,15 +43,12 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
                     .iter()
                     .map(|n| crate::expr::print::display_name(n))
                     .collect();
-                let has = if list.is_empty() {
-                    "it has none: the answer is a constant".to_string()
+                let shown_name = crate::expr::print::display_name(&name);
+                return invalid(if list.is_empty() {
+                    t::NOT_A_VARIABLE_CONSTANT.with(&[("name", &shown_name)])
                 } else {
-                    format!("its variables are {}", list.join(", "))
-                };
-                return invalid(format!(
-                    "'{}' is not a variable of this exercise ({has})",
-                    crate::expr::print::display_name(&name),
-                ));
+                    t::NOT_A_VARIABLE.with(&[("name", &shown_name), ("names", &list.join(", "))])
+                });
             }
         }
     }
@@ -96,10 +96,10 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
                 let mut v = Verdict::new(
                     Status::Incorrect,
                     shown.clone(),
-                    format!(
-                        "Your formula is undefined at {} ({}), where the answer is defined.",
-                        describe_point(&env, &opts.vars),
-                        e.message
+                    say(
+                        t::FORMULA_UNDEFINED,
+                        &[("point", &describe_point(&env, &opts.vars))],
+                        &[("why", &e.message)],
                     ),
                 );
                 v.wrong_entries = vec![(0, 0)];
@@ -118,16 +118,13 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     }
     if sampled && pairs.len() < MIN_POINTS / 2 {
         return Err(ExprError::new(
-            format!(
-                "the expected formula is undefined at most sample points ({} of them usable)",
-                pairs.len()
-            ),
+            t::EXPECTED_UNDEFINED.with(&[("n", &pairs.len())]),
             expected.span,
         ));
     }
     let Some(first) = pairs.first() else {
         return Err(ExprError::new(
-            "the expected answer could not be evaluated",
+            t::EXPECTED_NOT_EVALUABLE.said(),
             expected.span,
         ));
     };
@@ -163,9 +160,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
                 negated |= neg;
             }
             (Comparison::MoreDigits { min_significant }, _) => {
-                return invalid(format!(
-                    "Give at least {min_significant} significant digits (or an exact form like sqrt(3)/2)."
-                ));
+                return invalid(t::MORE_DIGITS.with(&[("n", &min_significant)]));
             }
             (Comparison::Wrong { entries }, _) => {
                 failure = Some((p, entries));
@@ -174,44 +169,50 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         }
     }
     let Some((at, entries)) = failure else {
-        let mut v = Verdict::new(Status::Correct, shown, "Correct.");
+        let mut v = Verdict::new(Status::Correct, shown, t::CORRECT.said());
         if negated {
-            v.notes
-                .push("−q is the same rotation as q: both are right.".into());
+            v.notes.push(t::NEGATED_QUATERNION.said());
         }
         if rounded {
             v.notes.push(more_exactly(&first_expected));
         }
-        if !isolated.is_empty() {
-            v.notes.push(format!(
-                "Your formula is undefined at {}, where the answer is defined; it agrees everywhere else (also right beside {}).",
-                isolated.join(" and "),
-                if isolated.len() == 1 { "it" } else { "them" }
+        if let Some((last, init)) = isolated.split_last() {
+            let points = if init.is_empty() {
+                Said::same(last.clone())
+            } else {
+                say(t::AND, &[("a", &init.join(", ")), ("b", last)], &[])
+            };
+            v.notes.push(say_n(
+                t::UNDEFINED_AT_POINTS,
+                isolated.len(),
+                &[],
+                &[("points", &points)],
             ));
         }
         return Ok(v);
     };
 
     let which = describe_entries(&entries, &at.expected);
-    let verb = if entries.len() == 1 { "is" } else { "are" };
     let mut message = if sampled {
         // The entries are named in words (none for a number), never as bare cells.
-        let named = if which.is_empty() {
-            String::new()
-        } else {
-            format!(" ({which} {verb} wrong)")
-        };
-        format!(
-            "Your formula differs from the answer at {}: yours gives {} there{named}.",
-            describe_point_in(&at.env, &opts.vars, &opts.degrees),
-            at.typed.inline()
-        )
-    } else if which.is_empty() {
-        "Not right.".to_string()
+        let point = describe_point_in(&at.env, &opts.vars, &opts.degrees);
+        let value = at.typed.inline();
+        let args: [(&str, &dyn std::fmt::Display); 2] = [("point", &point), ("value", &value)];
+        match &which {
+            Some(w) => w.say(
+                t::FORMULA_DIFFERS_COMPONENTS,
+                t::FORMULA_DIFFERS_ENTRIES,
+                &args,
+            ),
+            None => t::FORMULA_DIFFERS.with(&args),
+        }
     } else {
-        format!("Not right: {which} {verb} wrong.")
+        match &which {
+            Some(w) => w.say(t::WRONG_COMPONENTS, t::WRONG_ENTRIES, &[]),
+            None => t::NOT_RIGHT.said(),
+        }
     };
-    let mut verdict = Verdict::new(Status::Incorrect, shown, String::new());
+    let mut verdict = Verdict::new(Status::Incorrect, shown, Said::default());
     verdict.wrong_entries = entries;
     let matches = |typed: &Value, candidate: &Value| same_as(typed, candidate, &literals, opts);
     let rule = opts.feedback.iter().position(|r| {
@@ -221,7 +222,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     });
     if let Some(i) = rule {
         verdict.rule = Some(i);
-        message = format!("{message} {}", opts.feedback[i].message);
+        message = message.then(" ", &opts.feedback[i].message);
     } else if let Some(d) = ALL.iter().copied().find(|d| {
         // The mistake explains the answer at every point, and differs from the right
         // answer at one point at least (a formula may agree with it at θ = 0).
@@ -237,7 +238,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
         explains && differs
     }) {
         verdict.diagnosis = Some(d);
-        message = format!("{message} {}", d.message());
+        message = message.then(" ", &d.message().said());
     }
     verdict.message = message;
     Ok(verdict)
@@ -306,12 +307,12 @@ fn reconcile(
     expected: Value,
     kind: AnswerKind,
     literals: &[Option<Literal>],
-) -> Result<(Value, Value), String> {
+) -> Result<(Value, Value), Said> {
     use Value::*;
     if typed.ty() == expected.ty() {
         return Ok((typed, expected));
     }
-    let rotation_matrix = |q| quat::to_mat3(q).map_err(|e| e.to_string());
+    let rotation_matrix = |q| quat::to_mat3(q).map_err(Said::from);
     match (typed, expected) {
         (Vec4(v), Quat(_)) => Ok((Quat(glam::DQuat::from_vec4(v)), expected)),
         (Mat3(_), Quat(q)) if kind == AnswerKind::Rotation => {
@@ -324,7 +325,7 @@ fn reconcile(
         // (up to sign, and scaled to the typed length: every non-zero multiple of q is the
         // same rotation), so its typed decimals are judged to their digits.
         (Quat(t), Mat3(m)) if kind == AnswerKind::Rotation && quat::from_mat3(m).is_ok() => {
-            let q = quat::from_mat3(m).map_err(|e| e.to_string())?;
+            let q = quat::from_mat3(m).map_err(Said::from)?;
             Ok((typed, Quat(to_length_of(q, t))))
         }
         (Quat(t), Mat4(full))
@@ -332,7 +333,7 @@ fn reconcile(
                 && is_linear(full)
                 && quat::from_mat3(rotation::linear(full)).is_ok() =>
         {
-            let q = quat::from_mat3(rotation::linear(full)).map_err(|e| e.to_string())?;
+            let q = quat::from_mat3(rotation::linear(full)).map_err(Said::from)?;
             Ok((typed, Quat(to_length_of(q, t))))
         }
         (Quat(q), Mat3(_)) if kind == AnswerKind::Rotation => {
@@ -351,33 +352,28 @@ fn reconcile(
         }
         (Mat3(m), Mat4(full)) => {
             let block = Mat3(rotation::linear(full));
-            let extra = if is_linear(full) {
-                "add the row and column [0, 0, 0, 1]"
-            } else {
-                "add the fourth row and column, with the translation"
-            };
             Err(
                 match compare(&Mat3(m), &block, literals, Tolerance::default(), None) {
-                    Comparison::Wrong { entries } => format!(
-                        "This asks for the 4x4 homogeneous matrix and you typed a 3x3 one; its 3x3 block is also wrong ({}).",
-                        describe_entries(&entries, &block)
-                    ),
-                    _ => format!(
-                        "Your 3x3 block is right, but this asks for the 4x4 homogeneous matrix: {extra}."
-                    ),
+                    Comparison::Wrong { entries } => {
+                        let named = describe_entries(&entries, &block)
+                            .map_or_else(Said::default, |w| w.say(t::ENTRIES, t::ENTRIES, &[]));
+                        say(t::WANT_4X4_BLOCK_WRONG, &[], &[("entries", &named)])
+                    }
+                    _ if is_linear(full) => t::WANT_4X4_LINEAR.said(),
+                    _ => t::WANT_4X4_AFFINE.said(),
                 },
             )
         }
         (t, e) => {
-            let looks = match t {
-                Scalar(_) => " (it looks like a number)",
-                Bool(_) => " (it is a comparison; drop the '==')",
-                _ => "",
+            let msg = match t {
+                Scalar(_) => t::WRONG_TYPE_NUMBER,
+                Bool(_) => t::WRONG_TYPE_COMPARISON,
+                _ => t::WRONG_TYPE,
             };
-            Err(format!(
-                "The answer should be {}; yours is {}{looks}.",
-                e.ty().with_article(),
-                t.ty().with_article()
+            Err(say(
+                msg,
+                &[],
+                &[("want", &e.ty().said()), ("got", &t.ty().said())],
             ))
         }
     }

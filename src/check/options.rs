@@ -1,6 +1,7 @@
 //! What an exercise asks for and how strictly an answer is compared.
 
 use crate::expr::{Env, Expr};
+use crate::text::Said;
 
 use super::sample::VarSpec;
 
@@ -33,11 +34,12 @@ impl Default for Tolerance {
     }
 }
 
-/// A lesson's own feedback rule: when the typed answer equals `when`, say `message`.
+/// A lesson's own feedback rule: when the typed answer equals `when`, say `message`
+/// (the lesson's text in each language).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FeedbackRule {
     pub when: Expr,
-    pub message: String,
+    pub message: Said,
 }
 
 /// Everything `judge` needs besides the two answers.

@@ -3,6 +3,7 @@
 use serde_json::json;
 
 use super::diagnose::Diagnosis;
+use crate::text::Said;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Status {
@@ -28,10 +29,12 @@ pub struct Verdict {
     pub status: Status,
     /// The answer as it was understood, pretty-printed (None when it did not parse).
     pub interpreted: Option<String>,
-    /// What is right or wrong, for the student (for a parse error: the caret display).
-    pub message: String,
+    /// What is right or wrong, for the student, in every language (for a parse error:
+    /// the caret display), written from the catalogue `text::check` and the lesson's
+    /// own feedback in the same language.
+    pub message: Said,
     /// Extra remarks: more digits, "−q is the same rotation", …
-    pub notes: Vec<String>,
+    pub notes: Vec<Said>,
     pub diagnosis: Option<Diagnosis>,
     /// Index of the lesson's feedback rule that matched, if one did.
     pub rule: Option<usize>,
@@ -40,11 +43,11 @@ pub struct Verdict {
 }
 
 impl Verdict {
-    pub fn new(status: Status, interpreted: Option<String>, message: impl Into<String>) -> Self {
+    pub fn new(status: Status, interpreted: Option<String>, message: Said) -> Self {
         Verdict {
             status,
             interpreted,
-            message: message.into(),
+            message,
             notes: Vec::new(),
             diagnosis: None,
             rule: None,
@@ -53,12 +56,15 @@ impl Verdict {
     }
 
     /// `{"status", "interpreted", "message", "notes", "diagnosis", "rule", "wrong_entries"}`.
+    /// The message and notes are the English texts, so that scripts read the same words
+    /// whatever the locale; the diagnosis code, rule and entries say the same in any
+    /// language, and a program that wants the Korean sentence takes it from `message`.
     pub fn to_json(&self) -> serde_json::Value {
         json!({
             "status": self.status.name(),
             "interpreted": self.interpreted,
-            "message": self.message,
-            "notes": self.notes,
+            "message": self.message.en(),
+            "notes": self.notes.iter().map(Said::en).collect::<Vec<_>>(),
             "diagnosis": self.diagnosis.map(Diagnosis::code),
             "rule": self.rule,
             "wrong_entries": self.wrong_entries.iter().map(|(r, c)| [r, c]).collect::<Vec<_>>(),

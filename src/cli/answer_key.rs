@@ -80,12 +80,12 @@ fn key(lessons: Option<&Path>, args: &KeyArgs<'_>) -> Result<(), String> {
     };
     let drawn = instance(lesson, defs, ex, &env, whom, args.variant).map_err(|e| e.to_string())?;
     let data = drawn.with_params(&lesson.params, &shown);
-    let prepared = prepare(lesson, step, defs, ex, &env, &data, "en").map_err(|e| e.to_string())?;
+    let prepared = prepare(lesson, step, defs, ex, &env, &data).map_err(|e| e.to_string())?;
     let prompt = data.render(ex.prompt.en(), Written::Shown);
     let formula = print(&prepared.expected);
     let value = match ex.kind {
         Kind::Formula => None,
-        _ => Some(eval(&prepared.expected, &data.env(&env)).map_err(|e| e.message)?),
+        _ => Some(eval(&prepared.expected, &data.env(&env)).map_err(|e| e.to_string())?),
     };
     let kind = match ex.kind {
         Kind::Value => "value",

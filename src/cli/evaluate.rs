@@ -17,7 +17,8 @@ pub fn bindings(lets: &[String]) -> Result<Env, String> {
             return Err(format!("--let {l}: expected NAME=VALUE"));
         };
         let name = name.trim();
-        let value = evaluate(src, &env).map_err(|e| format!("--let {name}:\n{}", e.render(src)))?;
+        let value =
+            evaluate(src, &env).map_err(|e| format!("--let {name}:\n{}", e.render(src).en()))?;
         let canonical = match crate::expr::parse(name).map(|e| e.kind) {
             Ok(crate::expr::ExprKind::Var(n)) => n,
             _ => return Err(format!("--let {name}: '{name}' is not a variable name")),
@@ -28,7 +29,7 @@ pub fn bindings(lets: &[String]) -> Result<Env, String> {
 }
 
 fn error_json(e: &ExprError) -> serde_json::Value {
-    json!({ "error": e.message, "span": [e.span.start, e.span.end] })
+    json!({ "error": e.message.en(), "span": [e.span.start, e.span.end] })
 }
 
 pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
@@ -44,7 +45,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
     }
     if let Ok(parsed) = crate::expr::parse(expr) {
         for note in radian_notes(&parsed) {
-            warn(format!("note: {note}"));
+            warn(format!("note: {}", note.en()));
         }
     }
     match evaluate(expr, &env) {
@@ -61,7 +62,7 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
             ExitCode::FAILURE
         }
         Err(e) => {
-            warn(e.render(expr));
+            warn(e.render(expr).en());
             ExitCode::FAILURE
         }
     }
@@ -86,7 +87,7 @@ fn run_lines(env: &Env, as_json: bool) -> ExitCode {
             (Err(e), true) => say(error_json(&e)),
             (Err(e), false) => say(format!(
                 "error: {}",
-                e.render(&line).replace('\n', "\n       ")
+                e.render(&line).en().replace('\n', "\n       ")
             )),
         }
     }

@@ -54,8 +54,8 @@ pub fn run(
             );
         }
         // The rendered error starts on its own line, so that its caret stands under it.
-        let expected =
-            parse(expect).map_err(|e| format!("--expect does not parse:\n{}", e.render(expect)))?;
+        let expected = parse(expect)
+            .map_err(|e| format!("--expect does not parse:\n{}", e.render(expect).en()))?;
         let kind = match kind {
             KindArg::Value => AnswerKind::Value,
             KindArg::Formula => AnswerKind::Formula,
@@ -85,7 +85,7 @@ pub fn run(
         Err(e) => {
             warn(format!(
                 "gimbal judge: the expected answer cannot be evaluated:\n{}",
-                e.render(expect)
+                e.render(expect).en()
             ));
             return ExitCode::from(2);
         }
@@ -97,9 +97,9 @@ pub fn run(
         if let Some(i) = &verdict.interpreted {
             say(format!("interpreted as: {i}"));
         }
-        say(verdict.message);
+        say(verdict.message.en());
         for n in &verdict.notes {
-            say(format!("note: {n}"));
+            say(format!("note: {}", n.en()));
         }
         if let Some(d) = verdict.diagnosis {
             say(format!("diagnosis: {}", d.code()));

@@ -1,7 +1,9 @@
-//! Errors of the expression language: a message a student can read and the byte span
-//! of the input it is about.
+//! Errors of the expression language: a message a student can read, in every language,
+//! and the byte span of the input it is about.
 
 use std::fmt;
+
+use crate::text::Said;
 
 use unicode_width::UnicodeWidthChar;
 
@@ -28,16 +30,14 @@ impl Span {
 /// A parse or evaluation error.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExprError {
-    pub message: String,
+    /// The message in every language (from the catalogue `text::expr`).
+    pub message: Said,
     pub span: Span,
 }
 
 impl ExprError {
-    pub fn new(message: impl Into<String>, span: Span) -> Self {
-        ExprError {
-            message: message.into(),
-            span,
-        }
+    pub fn new(message: Said, span: Span) -> Self {
+        ExprError { message, span }
     }
 
     /// The source line with a caret line under the offending span, e.g.
@@ -50,8 +50,8 @@ impl ExprError {
     /// 40 characters. Characters that would not show as themselves (control characters,
     /// zero-width and direction marks, combining marks) are shown as `?`, and the carets
     /// are placed by display width, so they stay under the span after wide characters
-    /// (CJK, full-width digits, emoji).
-    pub fn render(&self, source: &str) -> String {
+    /// (CJK, full-width digits, emoji). The message is the one of each language.
+    pub fn render(&self, source: &str) -> Said {
         const WINDOW: usize = 30;
         const MARK: usize = 40;
         let start = floor_char_boundary(source, self.span.start.min(source.len()));
@@ -89,12 +89,12 @@ impl ExprError {
         let (after, _) = shown(&source[end..to]);
         let pad = prefix.chars().count() + before_width;
         let width = (marked_width + usize::from(clipped)).max(1);
-        format!(
-            "{prefix}{before}{marked}{after}{suffix}\n{}{} {}",
+        let caret = format!(
+            "{prefix}{before}{marked}{after}{suffix}\n{}{}",
             " ".repeat(pad),
-            "^".repeat(width),
-            self.message
-        )
+            "^".repeat(width)
+        );
+        self.message.map(|_, m| format!("{caret} {m}"))
     }
 }
 
@@ -118,7 +118,7 @@ fn floor_char_boundary(s: &str, mut i: usize) -> usize {
 
 impl fmt::Display for ExprError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
+        f.write_str(self.message.en())
     }
 }
 
@@ -127,32 +127,58 @@ impl std::error::Error for ExprError {}
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::text::Lang;
+
+    fn m(text: &str) -> Said {
+        Said::same(text)
+    }
 
     #[test]
     fn caret_sits_under_the_span() {
-        let e = ExprError::new("missing operand after '+'", Span::new(2, 3));
-        assert_eq!(e.render("1 + "), "1 + \n  ^ missing operand after '+'");
+        let e = ExprError::new(m("missing operand after '+'"), Span::new(2, 3));
+        assert_eq!(e.render("1 + ").en(), "1 + \n  ^ missing operand after '+'");
+    }
+
+    #[test]
+    fn each_language_has_the_caret_under_the_same_column() {
+        let e = ExprError::new(crate::text::expr::INPUT_EMPTY.said(), Span::new(7, 8));
+        // '각' and '도' are two columns each: the caret under '+' sits after five.
+        let r = e.render("각도 + 1");
+        assert_eq!(r.en(), "각도 + 1\n     ^ the input is empty");
+        assert_eq!(r.get(Lang::Ko), "각도 + 1\n     ^ 입력이 비어 있습니다");
     }
 
     #[test]
     fn render_survives_spans_inside_multibyte_chars_and_past_the_end() {
-        let e = ExprError::new("x", Span::new(1, 99));
+        let e = ExprError::new(m("x"), Span::new(1, 99));
         let r = e.render("θθ");
-        assert!(r.contains('^'));
+        assert!(r.en().contains('^'));
         let long = "a".repeat(1000);
-        assert!(ExprError::new("x", Span::new(500, 501)).render(&long).len() < 200);
-        assert!(ExprError::new("x", Span::new(10, 1000)).render(&long).len() < 200);
+        assert!(
+            ExprError::new(m("x"), Span::new(500, 501))
+                .render(&long)
+                .en()
+                .len()
+                < 200
+        );
+        assert!(
+            ExprError::new(m("x"), Span::new(10, 1000))
+                .render(&long)
+                .en()
+                .len()
+                < 200
+        );
     }
 
     #[test]
     fn carets_follow_display_width() {
         // '１' is two columns wide: the caret under '+' sits after four columns.
-        let e = ExprError::new("m", Span::new(7, 8));
-        assert_eq!(e.render("１２ + "), "１２ + \n     ^ m");
+        let e = ExprError::new(m("m"), Span::new(7, 8));
+        assert_eq!(e.render("１２ + ").en(), "１２ + \n     ^ m");
         // A zero-width joiner and a right-to-left override show as '?'.
-        let e = ExprError::new("m", Span::new(1, 4));
-        assert_eq!(e.render("a\u{200d}b"), "a?b\n ^ m");
-        let e = ExprError::new("m", Span::new(0, 3));
-        assert_eq!(e.render("\u{202e}1+2"), "?1+2\n^ m");
+        let e = ExprError::new(m("m"), Span::new(1, 4));
+        assert_eq!(e.render("a\u{200d}b").en(), "a?b\n ^ m");
+        let e = ExprError::new(m("m"), Span::new(0, 3));
+        assert_eq!(e.render("\u{202e}1+2").en(), "?1+2\n^ m");
     }
 }

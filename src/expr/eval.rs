@@ -8,9 +8,12 @@ use super::ast::{BinOp, Expr, ExprKind};
 use super::env::{CONSTANTS, Env};
 use super::error::{ExprError, Span, quote};
 use super::functions::{Function, all_names, lookup};
+use super::say::{or_list, say, say_n};
 use super::suggest::{closest, closest_fitting, split_names};
 use super::value::{ABS_TOL, REL_TOL, Type, Value};
 use crate::math::{matrix, quat};
+use crate::text::Said;
+use crate::text::expr as t;
 
 /// Evaluate `e` with the variables of `env`.
 pub fn eval(e: &Expr, env: &Env) -> Result<Value, ExprError> {
@@ -46,13 +49,11 @@ pub fn eval(e: &Expr, env: &Env) -> Result<Value, ExprError> {
     Ok(v)
 }
 
-fn overflow_message(e: &Expr) -> String {
+fn overflow_message(e: &Expr) -> Said {
     match &e.kind {
-        ExprKind::Binary(op, ..) => {
-            format!("'{}' gives a result too large to represent", op.symbol())
-        }
-        ExprKind::Call { name, .. } => format!("{name} gives a result too large to represent"),
-        _ => "the result is too large to represent".into(),
+        ExprKind::Binary(op, ..) => t::OVERFLOW_OPERATOR.with(&[("op", &op.symbol())]),
+        ExprKind::Call { name, .. } => t::OVERFLOW_FUNCTION.with(&[("name", name)]),
+        _ => t::OVERFLOW.said(),
     }
 }
 
@@ -62,33 +63,30 @@ fn variable(name: &str, span: Span, env: &Env) -> Result<Value, ExprError> {
     }
     if lookup(name).is_some() {
         return Err(ExprError::new(
-            format!("'{name}' is a function: write {name}(…)"),
+            t::IS_A_FUNCTION.with(&[("name", &name)]),
             span,
         ));
     }
     let known: Vec<&str> = env.names().chain(CONSTANTS.iter().copied()).collect();
-    let hint = match (
+    let quoted = quote(name);
+    let message = match (
         split_names(name, &known),
         closest(name, known.iter().copied()),
     ) {
-        (Some(parts), _) => format!(
-            " — did you mean {}? (names are never split: write the `*`)",
-            parts.join("*")
-        ),
-        (None, Some(c)) => format!(" — did you mean {c}?"),
+        (Some(parts), _) => {
+            t::UNDEFINED_VARIABLE_SPLIT.with(&[("name", &quoted), ("parts", &parts.join("*"))])
+        }
+        (None, Some(c)) => t::UNDEFINED_VARIABLE_NEAR.with(&[("name", &quoted), ("near", &c)]),
         (None, None) => {
             let names: Vec<&str> = env.names().collect();
             if names.is_empty() {
-                String::new()
+                t::UNDEFINED_VARIABLE.with(&[("name", &quoted)])
             } else {
-                format!(" (the variables here are {})", names.join(", "))
+                t::UNDEFINED_VARIABLE_LIST.with(&[("name", &quoted), ("names", &names.join(", "))])
             }
         }
     };
-    Err(ExprError::new(
-        format!("variable {} is not defined here{hint}", quote(name)),
-        span,
-    ))
+    Err(ExprError::new(message, span))
 }
 
 /// `2xz` where `xz` is not defined but `x` and `z` are: the error of the product, naming
@@ -112,11 +110,10 @@ fn split_product(op: BinOp, a: &Expr, b: &Expr, env: &Env) -> Option<ExprError> 
     let known: Vec<&str> = env.names().chain(CONSTANTS.iter().copied()).collect();
     let parts = split_names(name, &known)?;
     Some(ExprError::new(
-        format!(
-            "variable {} is not defined here — did you mean {text}*{}? (names are never split: write the `*`)",
-            quote(name),
-            parts.join("*")
-        ),
+        t::UNDEFINED_VARIABLE_SPLIT.with(&[
+            ("name", &quote(name)),
+            ("parts", &format!("{text}*{}", parts.join("*"))),
+        ]),
         b.span,
     ))
 }
@@ -132,7 +129,7 @@ fn function(
     }
     if env.get(name).is_some() {
         return Err(ExprError::new(
-            format!("'{name}' is a variable, not a function: missing `*`? write {name} * (…)"),
+            t::NOT_A_FUNCTION.with(&[("name", &name)]),
             span,
         ));
     }
@@ -151,15 +148,15 @@ fn function(
             })
         })
     });
-    let hint = fitting
+    let quoted = quote(name);
+    let message = match fitting
         .and_then(|names| closest_fitting(name, names))
         .or_else(|| closest(name, all_names()))
-        .map(|c| format!(" — did you mean {c}?"))
-        .unwrap_or_default();
-    Err(ExprError::new(
-        format!("unknown function {}{hint}", quote(name)),
-        span,
-    ))
+    {
+        Some(c) => t::UNKNOWN_FUNCTION_NEAR.with(&[("name", &quoted), ("near", &c)]),
+        None => t::UNKNOWN_FUNCTION.with(&[("name", &quoted)]),
+    };
+    Err(ExprError::new(message, span))
 }
 
 fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Value, ExprError> {
@@ -168,7 +165,7 @@ fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Val
         o.params.len() == types.len() && o.params.iter().zip(&types).all(|(p, t)| p.ty == *t)
     }) {
         return (o.call)(&Args(values))
-            .map_err(|m| ExprError::new(format!("{}: {m}", f.name), span));
+            .map_err(|m| ExprError::new(Said::same(f.name).then(": ", &m), span));
     }
     let same_arity: Vec<_> = f
         .overloads
@@ -179,17 +176,18 @@ fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Val
         let mut arities: Vec<usize> = f.overloads.iter().map(|o| o.params.len()).collect();
         arities.sort_unstable();
         arities.dedup();
-        let counts: Vec<String> = arities.iter().map(usize::to_string).collect();
-        let plural = |n: &str| if n == "1" { "argument" } else { "arguments" };
-        let takes = counts.join(" or ");
-        let last = counts.last().map_or("", |s| s.as_str());
+        let counts: Vec<Said> = arities.iter().map(|n| Said::same(n.to_string())).collect();
+        let last = arities.last().copied().unwrap_or(0);
         return Err(ExprError::new(
-            format!(
-                "{} takes {takes} {}, got {} ({})",
-                f.name,
-                plural(last),
-                values.len(),
-                f.signature()
+            say_n(
+                t::ARGUMENT_COUNT,
+                last,
+                &[
+                    ("name", &f.name),
+                    ("got", &values.len()),
+                    ("signature", &f.signature()),
+                ],
+                &[("takes", &either(&counts))],
             ),
             span,
         ));
@@ -210,31 +208,42 @@ fn call(f: &Function, values: &[Value], args: &[Expr], span: Span) -> Result<Val
         }
         fitting = next;
     }
-    let mut wanted: Vec<&str> = Vec::new();
+    let mut wanted: Vec<Said> = Vec::new();
     for o in &fitting {
-        if !wanted.contains(&o.params[pos].what) {
-            wanted.push(o.params[pos].what);
+        let what = o.params[pos].what.said();
+        if !wanted.contains(&what) {
+            wanted.push(what);
         }
     }
-    let wanted = match wanted.as_slice() {
-        [one] => one.to_string(),
-        [init @ .., last] => format!("{} or {last}", init.join(", ")),
-        [] => "something else".into(),
-    };
-    let at = if types.len() > 1 {
-        format!(" as argument {}", pos + 1)
+    let wanted = if wanted.is_empty() {
+        t::SOMETHING_ELSE.said()
     } else {
-        String::new()
+        or_list(&wanted)
+    };
+    let got = types.get(pos).map_or_else(Said::default, |ty| ty.said());
+    let said = [("wanted", &wanted), ("got", &got)];
+    let message = if types.len() > 1 {
+        say(
+            t::ARGUMENT_TYPE_AT,
+            &[("name", &f.name), ("pos", &(pos + 1))],
+            &said,
+        )
+    } else {
+        say(t::ARGUMENT_TYPE, &[("name", &f.name)], &said)
     };
     let arg_span = args.get(pos).map_or(span, |a| a.span);
-    Err(ExprError::new(
-        format!(
-            "{} expects {wanted}{at}, got {}",
-            f.name,
-            types[pos].with_article()
-        ),
-        arg_span,
-    ))
+    Err(ExprError::new(message, arg_span))
+}
+
+/// `1 or 2 or 3`: each alternative joined by [`t::OR`].
+fn either(items: &[Said]) -> Said {
+    items.iter().fold(Said::default(), |acc, item| {
+        if acc.is_empty() {
+            item.clone()
+        } else {
+            say(t::OR, &[], &[("a", &acc), ("b", item)])
+        }
+    })
 }
 
 fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
@@ -250,17 +259,13 @@ fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
         let n = rows[0].len();
         if let Some((k, r)) = rows.iter().enumerate().find(|(_, r)| r.len() != n) {
             return Err(ExprError::new(
-                format!(
-                    "matrix rows differ in length (row 1 has {n} entries, row {} has {})",
-                    k + 1,
-                    r.len()
-                ),
+                t::ROWS_DIFFER.with(&[("n", &n), ("k", &(k + 1)), ("m", &r.len())]),
                 items[k].span,
             ));
         }
         if !(n == 3 || n == 4) || rows.len() != n {
             return Err(ExprError::new(
-                format!("a matrix is 3x3 or 4x4; this one is {}x{n}", rows.len()),
+                t::MATRIX_SIZE.with(&[("rows", &rows.len()), ("cols", &n)]),
                 span,
             ));
         }
@@ -284,7 +289,7 @@ fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
             [x, y, z] => Ok(Value::Vec3(glam::DVec3::new(*x, *y, *z))),
             [x, y, z, w] => Ok(Value::Vec4(glam::DVec4::new(*x, *y, *z, *w))),
             _ => Err(ExprError::new(
-                format!("a vector has 3 or 4 entries; this one has {}", n.len()),
+                t::VECTOR_SIZE.with(&[("n", &n.len())]),
                 span,
             )),
         };
@@ -323,11 +328,7 @@ fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
     {
         // Rows of one length, but not as many rows as columns: `[v, v]`.
         return Err(ExprError::new(
-            format!(
-                "a matrix is 3x3 or 4x4; this one is {}x{}",
-                values.len(),
-                values[0].shape().0
-            ),
+            t::MATRIX_SIZE.with(&[("rows", &values.len()), ("cols", &values[0].shape().0)]),
             span,
         ));
     }
@@ -355,42 +356,40 @@ fn list(items: &[Expr], env: &Env, span: Span) -> Result<Value, ExprError> {
     .unwrap_or(0);
     let bad = &values[k];
     Err(ExprError::new(
-        format!(
-            "the entries of a vector are numbers and the rows of a matrix are vectors of one length; entry {} is {}",
-            k + 1,
-            bad.ty().with_article()
+        say(
+            t::ENTRY_TYPE,
+            &[("k", &(k + 1))],
+            &[("ty", &bad.ty().said())],
         ),
         items.get(k).map_or(span, |i| i.span),
     ))
 }
 
-fn component(v: Value, field: &str) -> Result<Value, String> {
+fn component(v: Value, field: &str) -> Result<Value, Said> {
     let idx = match field {
         "x" => 0,
         "y" => 1,
         "z" => 2,
         "w" => 3,
         _ => {
-            return Err(format!(
-                "unknown component {} (use .x, .y, .z or .w)",
-                quote(&format!(".{field}"))
-            ));
+            return Err(t::UNKNOWN_COMPONENT.with(&[("name", &quote(&format!(".{field}")))]));
         }
     };
     let c = match v {
         Value::Vec3(_) if idx < 3 => v.components()[idx],
         Value::Vec4(_) | Value::Quat(_) => v.components()[idx],
         other => {
-            return Err(format!(
-                "{} has no component .{field}",
-                other.ty().with_article()
+            return Err(say(
+                t::NO_SUCH_COMPONENT,
+                &[("field", &field)],
+                &[("ty", &other.ty().said())],
             ));
         }
     };
     Ok(Value::Scalar(c))
 }
 
-fn negate(v: Value) -> Result<Value, String> {
+fn negate(v: Value) -> Result<Value, Said> {
     Ok(match v {
         Value::Scalar(x) => Value::Scalar(-x),
         Value::Vec3(x) => Value::Vec3(-x),
@@ -398,7 +397,7 @@ fn negate(v: Value) -> Result<Value, String> {
         Value::Mat3(x) => Value::Mat3(-x),
         Value::Mat4(x) => Value::Mat4(-x),
         Value::Quat(q) => Value::Quat(quat::neg(q)),
-        Value::Bool(_) => return Err("cannot negate a bool".into()),
+        Value::Bool(_) => return Err(t::NEGATE_BOOL.said()),
     })
 }
 
@@ -428,9 +427,10 @@ fn divide(v: Value, k: f64) -> Option<Value> {
     })
 }
 
-fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
+fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, Said> {
     use Value::*;
-    let (ta, tb) = (a.ty().with_article(), b.ty().with_article());
+    let (ta, tb) = (a.ty().said(), b.ty().said());
+    let two = |msg| say(msg, &[], &[("a", &ta), ("b", &tb)]);
     match op {
         BinOp::Add => Ok(match (a, b) {
             (Scalar(x), Scalar(y)) => Scalar(x + y),
@@ -443,7 +443,7 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
             (Scalar(s), Quat(q)) | (Quat(q), Scalar(s)) => {
                 Quat(quat::add(q, quat::quat(0.0, 0.0, 0.0, s)))
             }
-            _ => return Err(format!("cannot add {ta} and {tb}")),
+            _ => return Err(two(t::CANNOT_ADD)),
         }),
         BinOp::Sub => Ok(match (a, b) {
             (Scalar(x), Scalar(y)) => Scalar(x - y),
@@ -454,52 +454,43 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
             (Quat(x), Quat(y)) => Quat(quat::add(x, quat::neg(y))),
             (Quat(q), Scalar(s)) => Quat(quat::add(q, quat::quat(0.0, 0.0, 0.0, -s))),
             (Scalar(s), Quat(q)) => Quat(quat::add(quat::neg(q), quat::quat(0.0, 0.0, 0.0, s))),
-            _ => return Err(format!("cannot subtract {tb} from {ta}")),
+            _ => return Err(two(t::CANNOT_SUBTRACT)),
         }),
         BinOp::Mul => match (a, b) {
             (Scalar(k), v) | (v, Scalar(k)) if v.ty() != Type::Bool => {
-                scale(v, k).ok_or_else(|| "cannot multiply a bool".into())
+                scale(v, k).ok_or_else(|| t::MULTIPLY_BOOL.said())
             }
             (Mat3(x), Mat3(y)) => Ok(Mat3(x * y)),
             (Mat4(x), Mat4(y)) => Ok(Mat4(x * y)),
             (Mat3(m), Vec3(v)) => Ok(Vec3(m * v)),
             (Mat4(m), Vec4(v)) => Ok(Vec4(m * v)),
             (Quat(p), Quat(q)) => Ok(Quat(quat::mul(p, q))),
-            (Mat4(_), Vec3(_)) => {
-                Err("a mat4 multiplies a vec4: write point(x, y, z) or vector(x, y, z)".into())
-            }
-            (Mat3(_), Vec4(_)) => Err("a mat3 multiplies a vec3 (use vec3(v) to drop w)".into()),
-            (Mat3(_), Mat4(_)) | (Mat4(_), Mat3(_)) => Err(format!(
-                "cannot multiply {ta} by {tb}: the sizes differ (use mat4(M) or mat3(M))"
-            )),
-            (Vec3(_) | Vec4(_), Vec3(_) | Vec4(_)) => {
-                Err("cannot multiply two vectors: use dot(a, b) or cross(a, b)".into())
-            }
-            (Quat(_), Vec3(_)) => {
-                Err("to turn a vector by a quaternion, write rotate(q, v)".into())
-            }
-            _ => Err(format!("cannot multiply {ta} by {tb}")),
+            (Mat4(_), Vec3(_)) => Err(t::MAT4_TIMES_VEC3.said()),
+            (Mat3(_), Vec4(_)) => Err(t::MAT3_TIMES_VEC4.said()),
+            (Mat3(_), Mat4(_)) | (Mat4(_), Mat3(_)) => Err(two(t::SIZES_DIFFER)),
+            (Vec3(_) | Vec4(_), Vec3(_) | Vec4(_)) => Err(t::TWO_VECTORS.said()),
+            (Quat(_), Vec3(_)) => Err(t::QUAT_TIMES_VECTOR.said()),
+            _ => Err(two(t::CANNOT_MULTIPLY)),
         },
         BinOp::Div => match b {
-            Scalar(0.0) => Err("division by zero".into()),
-            Scalar(k) => divide(a, k).ok_or_else(|| "cannot divide a bool".into()),
-            _ => Err(format!(
-                "cannot divide {ta} by {tb}: only division by a number is defined"
-            )),
+            Scalar(0.0) => Err(t::DIVISION_BY_ZERO.said()),
+            Scalar(k) => divide(a, k).ok_or_else(|| t::DIVIDE_BOOL.said()),
+            _ => Err(two(t::CANNOT_DIVIDE)),
         },
         BinOp::Pow => power(a, b),
         BinOp::Eq | BinOp::NotEq => {
             if a.ty() != b.ty() {
-                return Err(format!("cannot compare {ta} with {tb}"));
+                return Err(two(t::CANNOT_COMPARE));
             }
             let equal = a.approx_eq(&b, REL_TOL, ABS_TOL);
             Ok(Bool(if op == BinOp::Eq { equal } else { !equal }))
         }
         BinOp::Less | BinOp::LessEq | BinOp::Greater | BinOp::GreaterEq => {
             let (Scalar(x), Scalar(y)) = (a, b) else {
-                return Err(format!(
-                    "'{}' compares two numbers, not {ta} and {tb}",
-                    op.symbol()
+                return Err(say(
+                    t::COMPARES_NUMBERS,
+                    &[("op", &op.symbol())],
+                    &[("a", &ta), ("b", &tb)],
                 ));
             };
             // Rounding may put equal values either way: `<=` forgives it, `<` demands more.
@@ -517,30 +508,28 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, String> {
 /// Largest integer power of a matrix or quaternion.
 const MAX_POWER: f64 = 64.0;
 
-fn power(a: Value, b: Value) -> Result<Value, String> {
+fn power(a: Value, b: Value) -> Result<Value, Said> {
     let Value::Scalar(n) = b else {
-        return Err(format!(
-            "the exponent of '^' is a number, got {}",
-            b.ty().with_article()
-        ));
+        return Err(say(t::EXPONENT_TYPE, &[], &[("ty", &b.ty().said())]));
     };
     if let Value::Scalar(x) = a {
         let r = x.powf(n);
         if r.is_nan() {
-            return Err("'^': a negative number to a fractional power is undefined".into());
+            return Err(t::NEGATIVE_FRACTIONAL_POWER.said());
         }
         if x == 0.0 && n < 0.0 {
-            return Err("division by zero (0 to a negative power)".into());
+            return Err(t::ZERO_NEGATIVE_POWER.said());
         }
         return Ok(Value::Scalar(r));
     }
     if !matches!(a, Value::Mat3(_) | Value::Mat4(_) | Value::Quat(_)) {
-        return Err(format!("cannot raise {} to a power", a.ty().with_article()));
+        return Err(say(t::CANNOT_RAISE, &[], &[("ty", &a.ty().said())]));
     }
     if n.fract() != 0.0 || n.abs() > MAX_POWER {
-        return Err(format!(
-            "{} can only be raised to a whole power between -{MAX_POWER} and {MAX_POWER}",
-            a.ty().with_article()
+        return Err(say(
+            t::WHOLE_POWER_ONLY,
+            &[("max", &MAX_POWER)],
+            &[("ty", &a.ty().said())],
         ));
     }
     let k = n.abs() as u32;
@@ -563,9 +552,6 @@ fn power(a: Value, b: Value) -> Result<Value, String> {
                 (0..k).fold(DQuat::IDENTITY, |acc, _| quat::mul(acc, base)),
             ))
         }
-        other => Err(format!(
-            "cannot raise {} to a power",
-            other.ty().with_article()
-        )),
+        other => Err(say(t::CANNOT_RAISE, &[], &[("ty", &other.ty().said())])),
     }
 }

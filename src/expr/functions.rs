@@ -4,17 +4,14 @@
 use glam::{DMat3, DMat4, DVec3, DVec4};
 
 use super::args::{ANGLE, AXIS, Args, MAT3, MAT4, NUM, POINT3, POINT4, Param, QUAT, VEC3, VEC4};
+use super::say::say;
 use super::value::Value;
 use crate::math::interp_path::{Method, Spline};
 use crate::math::{MathError, affine, axis, interp, interp_sample, matrix, quat, rotation};
+use crate::text::expr as t;
+use crate::text::{Msg, Said};
 
-impl From<MathError> for String {
-    fn from(e: MathError) -> String {
-        e.to_string()
-    }
-}
-
-type Call = fn(&Args) -> Result<Value, String>;
+type Call = fn(&Args) -> Result<Value, Said>;
 
 /// One accepted list of parameter types and what it computes.
 pub struct Overload {
@@ -56,57 +53,46 @@ macro_rules! func {
     };
 }
 
-fn s(v: f64) -> Result<Value, String> {
+fn s(v: f64) -> Result<Value, Said> {
     Ok(Value::Scalar(v))
 }
 
-fn domain(name: &str, x: f64, ok: bool, why: &str) -> Result<f64, String> {
+fn domain(name: &str, x: f64, ok: bool, why: Msg) -> Result<f64, Said> {
     if ok {
         Ok(x)
     } else {
-        Err(format!(
-            "{name} of {} is undefined ({why})",
-            super::value::fmt_num(x)
+        Err(say(
+            t::DOMAIN,
+            &[("name", &name), ("x", &super::value::fmt_num(x))],
+            &[("why", &why.said())],
         ))
     }
 }
 
 /// `asin`/`acos` accept rounding just outside [−1, 1] and clamp it.
-fn unit_interval(name: &str, x: f64) -> Result<f64, String> {
-    domain(
-        name,
-        x,
-        x.abs() <= 1.0 + 1e-12,
-        "it needs a number in [-1, 1]",
-    )
-    .map(|x| x.clamp(-1.0, 1.0))
+fn unit_interval(name: &str, x: f64) -> Result<f64, Said> {
+    domain(name, x, x.abs() <= 1.0 + 1e-12, t::NEEDS_UNIT_INTERVAL).map(|x| x.clamp(-1.0, 1.0))
 }
 
-fn identity(n: f64) -> Result<Value, String> {
+fn identity(n: f64) -> Result<Value, Said> {
     match n {
         3.0 => Ok(Value::Mat3(DMat3::IDENTITY)),
         4.0 => Ok(Value::Mat4(DMat4::IDENTITY)),
-        _ => Err(format!(
-            "identity(n) needs n = 3 or 4, got {}",
-            super::value::fmt_num(n)
-        )),
+        _ => Err(t::IDENTITY_SIZE.with(&[("n", &super::value::fmt_num(n))])),
     }
 }
 
 /// Row `i`, column `j` (1-based, as a textbook counts) of a matrix value.
-fn entry(m: Value, i: f64, j: f64) -> Result<Value, String> {
+fn entry(m: Value, i: f64, j: f64) -> Result<Value, Said> {
     let n = m.shape().0;
-    let index = |k: f64, what: &str| {
+    let index = |k: f64, what: Msg| {
         if k.fract() == 0.0 && k >= 1.0 && k <= n as f64 {
             Ok(k as usize - 1)
         } else {
-            Err(format!(
-                "the {what} must be a whole number from 1 to {n}, got {}",
-                super::value::fmt_num(k)
-            ))
+            Err(what.with(&[("n", &n), ("k", &super::value::fmt_num(k))]))
         }
     };
-    let (r, c) = (index(i, "row")?, index(j, "column")?);
+    let (r, c) = (index(i, t::ROW_INDEX)?, index(j, t::COLUMN_INDEX)?);
     Ok(Value::Scalar(m.components()[r * n + c]))
 }
 
@@ -127,7 +113,7 @@ pub static FUNCTIONS: &[Function] = &[
     func!("atan2", [], "atan2(y, x): the angle of the point (x, y)", [NUM, NUM] => |a| s(a.num(0)?.atan2(a.num(1)?))),
     func!("sqrt", [], "square root of a number ≥ 0", [NUM] => |a| {
         let x = a.num(0)?;
-        s(domain("sqrt", x, x >= 0.0, "it needs a number ≥ 0")?.sqrt())
+        s(domain("sqrt", x, x >= 0.0, t::NEEDS_NON_NEGATIVE)?.sqrt())
     }),
     func!("abs", [], "|x|: the absolute value of a number, the length of a vector or quaternion",
         [NUM] => |a| s(a.num(0)?.abs()),
@@ -155,7 +141,7 @@ pub static FUNCTIONS: &[Function] = &[
         [VEC4] => |a| {
             let v = a.v4(0)?;
             let n = v.length();
-            if n > crate::math::error::ZERO_LENGTH { Ok(Value::Vec4(v / n)) } else { Err("the vector is a zero vector, so it has no direction".into()) }
+            if n > crate::math::error::ZERO_LENGTH { Ok(Value::Vec4(v / n)) } else { Err(MathError::ZeroVector { what: "the vector" }.into()) }
         },
         [QUAT] => |a| Ok(Value::Quat(quat::normalize(a.q(0)?)?))),
     func!("transpose", [], "the transpose Mᵀ",
@@ -164,7 +150,7 @@ pub static FUNCTIONS: &[Function] = &[
     func!("inverse", ["inv"], "M⁻¹ of a matrix, q⁻¹ = q*/|q|² of a quaternion, 1/x of a number",
         [NUM] => |a| {
             let x = a.num(0)?;
-            if x == 0.0 { Err("0 has no inverse (1/0)".into()) } else { s(1.0 / x) }
+            if x == 0.0 { Err(t::ZERO_HAS_NO_INVERSE.said()) } else { s(1.0 / x) }
         },
         [MAT3] => |a| Ok(Value::Mat3(matrix::inverse3(a.m3(0)?)?)),
         [MAT4] => |a| Ok(Value::Mat4(matrix::inverse4(a.m4(0)?)?)),
@@ -234,7 +220,7 @@ pub static FUNCTIONS: &[Function] = &[
     func!("exp", [], "exp(<a θ, 0>) = <a sin θ, cos θ>", [QUAT] => |a| Ok(Value::Quat(quat::exp(a.q(0)?))),
         [NUM] => |a| s(a.num(0)?.exp())),
     func!("log", ["ln"], "log(<a sin θ, cos θ>) = <a θ, 0> (unit q only)", [QUAT] => |a| Ok(Value::Quat(quat::log(a.q(0)?)?)),
-        [NUM] => |a| { let x = a.num(0)?; s(domain("log", x, x > 0.0, "it needs a number > 0")?.ln()) }),
+        [NUM] => |a| { let x = a.num(0)?; s(domain("log", x, x > 0.0, t::NEEDS_POSITIVE)?.ln()) }),
     func!("rotate", [], "rotate(q, v): the vector part of q <v, 0> q⁻¹", [QUAT, VEC3] => |a| Ok(Value::Vec3(quat::rotate(a.q(0)?, a.v3(1)?)?))),
     // Interpolation.
     func!("lerp", [], "(1 − t) q1 + t q2, not normalised", [QUAT, QUAT, NUM] => |a| Ok(Value::Quat(interp::lerp(a.q(0)?, a.q(1)?, a.num(2)?)))),

@@ -3,6 +3,8 @@
 use unicode_width::UnicodeWidthChar;
 
 use super::error::{ExprError, Span, quote};
+use crate::text::Said;
+use crate::text::expr as t;
 
 /// Longest input accepted, in bytes.
 pub const MAX_INPUT_BYTES: usize = 4096;
@@ -50,8 +52,8 @@ pub enum Tok {
 
 impl Tok {
     /// How the token reads in an error message.
-    pub fn describe(&self) -> String {
-        match self {
+    pub fn describe(&self) -> Said {
+        Said::same(match self {
             Tok::Number { text, .. } => quote(text),
             Tok::Ident(n) => quote(n),
             Tok::Plus => "'+'".into(),
@@ -74,9 +76,11 @@ impl Tok {
             Tok::Root => "'√'".into(),
             Tok::Bar => "'|'".into(),
             Tok::DoubleBar => "'‖'".into(),
-            Tok::Superscript(text) => format!("the exponent '{}'", superscript_of(text)),
+            Tok::Superscript(text) => {
+                return t::EXPONENT_TOKEN.with(&[("text", &superscript_of(text))]);
+            }
             Tok::Transpose => "'ᵀ'".into(),
-        }
+        })
     }
 }
 
@@ -172,10 +176,7 @@ fn is_ident_continue(c: char) -> bool {
 pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
     if src.len() > MAX_INPUT_BYTES {
         return Err(ExprError::new(
-            format!(
-                "the input is too long ({} bytes; at most {MAX_INPUT_BYTES})",
-                src.len()
-            ),
+            t::INPUT_TOO_LONG.with(&[("bytes", &src.len()), ("max", &MAX_INPUT_BYTES)]),
             Span::new(src.floor_char_boundary(MAX_INPUT_BYTES), src.len()),
         ));
     }
@@ -222,10 +223,7 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                 let whole = !digits.is_empty() && digits.bytes().all(|b| b.is_ascii_digit());
                 if !(whole || text == "n") {
                     return Err(ExprError::new(
-                        format!(
-                            "'{}' is not an exponent: write a whole number or n as a superscript (x², y⁻¹, xⁿ), or use '^'",
-                            &src[i..end]
-                        ),
+                        t::NOT_AN_EXPONENT.with(&[("text", &&src[i..end])]),
                         Span::new(i, end),
                     ));
                 }
@@ -240,10 +238,7 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
             '!' => {
                 chars.next();
                 if chars.peek().map(|&(_, c)| c) != Some('=') {
-                    return Err(ExprError::new(
-                        "'!' is not an operator here; write '!=' for 'differs from'",
-                        Span::new(i, i + 1),
-                    ));
+                    return Err(ExprError::new(t::BANG.said(), Span::new(i, i + 1)));
                 }
                 chars.next();
                 out.push(Token {
@@ -279,10 +274,7 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                     chars.next();
                     end += 1;
                     if chars.peek().map(|&(_, c)| c) == Some('=') {
-                        return Err(ExprError::new(
-                            "'===' is not an operator here; write '==' (or '=') to compare",
-                            Span::new(i, i + 3),
-                        ));
+                        return Err(ExprError::new(t::TRIPLE_EQUALS.said(), Span::new(i, i + 3)));
                     }
                 }
                 out.push(Token {
@@ -322,7 +314,7 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
             }
             '°' => {
                 return Err(ExprError::new(
-                    "a degree sign '°' goes right after a number, as in 30°",
+                    t::DEGREE_SIGN.said(),
                     Span::new(i, i + c.len_utf8()),
                 ));
             }
@@ -336,15 +328,15 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
                     .then(|| char::from_u32(c as u32 - 0xFEE0))
                     .flatten();
                 let shown = match ascii {
-                    _ if invisible || c.is_whitespace() => format!("U+{:04X}", c as u32),
-                    Some(a) => format!("'{c}' (full-width; type '{a}' instead)"),
-                    None if is_hangul(c) => format!(
-                        "'{c}': the keyboard is typing Hangul; switch to English input (한/영) and type it again"
-                    ),
-                    None => format!("'{c}'"),
+                    _ if invisible || c.is_whitespace() => {
+                        Said::same(format!("U+{:04X}", c as u32))
+                    }
+                    Some(a) => t::FULL_WIDTH.with(&[("c", &c), ("ascii", &a)]),
+                    None if is_hangul(c) => t::HANGUL_TYPED.with(&[("c", &c)]),
+                    None => Said::same(format!("'{c}'")),
                 };
                 return Err(ExprError::new(
-                    format!("unexpected character {shown}"),
+                    crate::expr::say::say(t::UNEXPECTED_CHARACTER, &[], &[("shown", &shown)]),
                     Span::new(i, i + c.len_utf8()),
                 ));
             }
@@ -386,10 +378,7 @@ fn lex_number(src: &str, start: usize) -> Result<Token, ExprError> {
             // `1e+`, `2E-)`: an exponent without digits. (`2e` is 2 then the constant e,
             // `2ex` is 2 then the name `ex`.)
             return Err(ExprError::new(
-                format!(
-                    "{} is not a number: the exponent after 'e' has no digits (as in 1e3)",
-                    quote(&src[start..j])
-                ),
+                t::EXPONENT_WITHOUT_DIGITS.with(&[("text", &quote(&src[start..j]))]),
                 Span::new(start, j),
             ));
         }
@@ -405,25 +394,25 @@ fn lex_number(src: &str, start: usize) -> Result<Token, ExprError> {
             j += 1;
         }
         let why = if exponent {
-            "an exponent is a whole number"
+            t::EXPONENT_NOT_WHOLE
         } else {
-            "it has more than one decimal point"
+            t::TWO_DECIMAL_POINTS
         };
         return Err(ExprError::new(
-            format!("{} is not a number: {why}", quote(&src[start..j])),
+            why.with(&[("text", &quote(&src[start..j]))]),
             Span::new(start, j),
         ));
     }
     let text = &src[start..i];
     let value: f64 = text.parse().map_err(|_| {
         ExprError::new(
-            format!("{} is not a number", quote(text)),
+            t::NOT_A_NUMBER.with(&[("text", &quote(text))]),
             Span::new(start, i),
         )
     })?;
     if !value.is_finite() {
         return Err(ExprError::new(
-            format!("the number {} is too large", quote(text)),
+            t::NUMBER_TOO_LARGE.with(&[("text", &quote(text))]),
             Span::new(start, i),
         ));
     }
@@ -521,6 +510,12 @@ mod tests {
         let m = msg("ㅅ");
         assert!(m.contains("Hangul") && m.contains("한/영"), "{m}");
         assert!(msg("1 + 가").contains("Hangul"));
+        // In Korean the note says the same, and names the key the keyboard shows.
+        let ko = lex("1 + 가").unwrap_err().message;
+        assert_eq!(
+            ko.get(crate::text::Lang::Ko),
+            "알 수 없는 문자 '가': 키보드가 한글 입력 상태입니다. 한/영 키로 영문 입력으로 바꾸고 다시 입력하십시오"
+        );
     }
 
     #[test]
@@ -534,11 +529,11 @@ mod tests {
     #[test]
     fn bad_characters_are_named() {
         assert_eq!(
-            lex("1 $ 2").unwrap_err().message,
+            lex("1 $ 2").unwrap_err().message.en(),
             "unexpected character '$'"
         );
         assert_eq!(
-            lex("\u{7}").unwrap_err().message,
+            lex("\u{7}").unwrap_err().message.en(),
             "unexpected character U+0007"
         );
         assert_eq!(toks("x = 1")[1], Tok::EqEq);
@@ -546,13 +541,14 @@ mod tests {
             lex(&"1".repeat(5000))
                 .unwrap_err()
                 .message
+                .en()
                 .contains("too long")
         );
-        assert!(lex("1e999").unwrap_err().message.contains("too large"));
+        assert!(lex("1e999").unwrap_err().message.en().contains("too large"));
     }
 
     fn msg(s: &str) -> String {
-        lex(s).unwrap_err().message
+        lex(s).unwrap_err().message.en().to_string()
     }
 
     #[test]

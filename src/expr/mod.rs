@@ -9,9 +9,11 @@ pub mod error;
 pub mod eval;
 pub mod functions;
 pub mod lexer;
+mod math_words;
 pub mod notes;
 pub mod parser;
 pub mod print;
+pub mod say;
 pub mod suggest;
 pub mod value;
 

@@ -4,6 +4,7 @@
 use super::args::ANGLE;
 use super::ast::{Expr, ExprKind};
 use super::functions::lookup;
+use crate::text::Said;
 
 /// The smallest bare whole number taken for degrees typed without `deg`: below it (0 to 6)
 /// radians are plausible (`rot_z(1)`), at 7 and above a whole number of radians is rare
@@ -13,7 +14,7 @@ pub const LIKELY_DEGREES: f64 = 7.0;
 /// One note per angle argument written as a bare whole number ≥ [`LIKELY_DEGREES`] (or its
 /// negative), e.g. "90 is read as radians; did you mean 90deg?". An argument is an angle
 /// when every overload of the function with that many arguments takes an angle there.
-pub fn radian_notes(e: &Expr) -> Vec<String> {
+pub fn radian_notes(e: &Expr) -> Vec<Said> {
     let mut notes = Vec::new();
     e.walk(&mut |node| {
         let ExprKind::Call { name, args, .. } = &node.kind else {
@@ -29,9 +30,7 @@ pub fn radian_notes(e: &Expr) -> Vec<String> {
             let is_angle =
                 overloads.peek().is_some() && overloads.all(|o| o.params[i].what == ANGLE.what);
             if let (true, Some(text)) = (is_angle, bare_whole(arg)) {
-                notes.push(format!(
-                    "{text} is read as radians; did you mean {text}deg?"
-                ));
+                notes.push(crate::text::expr::READ_AS_RADIANS.with(&[("text", &text)]));
             }
         }
     });
@@ -61,6 +60,9 @@ mod tests {
 
     fn notes(s: &str) -> Vec<String> {
         radian_notes(&parse(s).unwrap())
+            .iter()
+            .map(|n| n.en().to_string())
+            .collect()
     }
 
     #[test]
@@ -74,6 +76,11 @@ mod tests {
             ["-45 is read as radians; did you mean -45deg?"]
         );
         assert_eq!(notes("quat_axis_angle([0, 0, 1], 30)").len(), 1);
+        let ko = radian_notes(&parse("rot_z(90)").unwrap());
+        assert_eq!(
+            ko[0].get(crate::text::Lang::Ko),
+            "90은(는) 라디안으로 읽습니다. 90deg를 뜻했습니까?"
+        );
         // Radians, degrees, small or fractional numbers, and non-angle arguments: no note.
         for quiet in [
             "rot_z(1)",

@@ -27,6 +27,8 @@ use super::ast::{BinOp, Expr, ExprKind};
 use super::error::{ExprError, Span, quote};
 use super::functions::lookup;
 use super::lexer::{Tok, Token, lex};
+use super::say::say;
+use crate::text::expr as t;
 
 /// Deepest nesting of parentheses, brackets, calls and operators accepted.
 pub const MAX_DEPTH: usize = 64;
@@ -36,7 +38,7 @@ pub fn parse(src: &str) -> Result<Expr, ExprError> {
     let tokens = lex(src)?;
     if tokens.is_empty() {
         return Err(ExprError::new(
-            "the input is empty",
+            t::INPUT_EMPTY.said(),
             Span::new(0, src.len()),
         ));
     }
@@ -99,7 +101,7 @@ impl Parser<'_> {
 
     /// The source text of a span, shortened for a message.
     fn snippet(&self, span: Span) -> String {
-        quote(self.src.get(span.start..span.end).unwrap_or("the value"))
+        quote(self.src.get(span.start..span.end).unwrap_or("…"))
     }
 
     /// "missing `*`?" for two operands side by side; "missing parentheses?" when the
@@ -130,30 +132,26 @@ impl Parser<'_> {
                     _ => "…",
                 };
                 return ExprError::new(
-                    format!("missing parentheses? '{name}' is a function: write {name}({arg})"),
+                    t::MISSING_PARENTHESES.with(&[("name", name), ("arg", &arg)]),
                     span,
                 );
             }
             (ExprKind::Number { degrees: false, .. }, Tok::Ident(d)) if d == "deg" && !called => {
                 let n = typed(before.span).unwrap_or("30");
-                return ExprError::new(
-                    format!("for degrees write {n}deg, with no space before 'deg'"),
-                    span,
-                );
+                return ExprError::new(t::DEGREES_WITH_SPACE.with(&[("n", &n)]), span);
             }
             _ => {}
         }
         let ask = if or_comma {
-            "missing `*` or ','?"
+            t::MISSING_STAR_OR_COMMA
         } else {
-            "missing `*`?"
+            t::MISSING_STAR
         };
         ExprError::new(
-            format!(
-                "{ask} {} is followed directly by {}",
-                self.snippet(before.span),
-                self.snippet(next.span)
-            ),
+            ask.with(&[
+                ("before", &self.snippet(before.span)),
+                ("after", &self.snippet(next.span)),
+            ]),
             gap,
         )
     }
@@ -162,7 +160,7 @@ impl Parser<'_> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
             return Err(ExprError::new(
-                format!("the expression is nested too deeply (more than {MAX_DEPTH} levels)"),
+                t::NESTED_TOO_DEEPLY.with(&[("max", &MAX_DEPTH)]),
                 span,
             ));
         }
@@ -178,9 +176,7 @@ impl Parser<'_> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
             return Err(ExprError::new(
-                format!(
-                    "the expression is too long: more than {MAX_DEPTH} operations chained or nested"
-                ),
+                t::CHAINED_TOO_LONG.with(&[("max", &MAX_DEPTH)]),
                 span,
             ));
         }
@@ -198,20 +194,20 @@ impl Parser<'_> {
             | Tok::Bar
             | Tok::DoubleBar => self.missing_star(before, t, false),
             Tok::Superscript(_) | Tok::Transpose => ExprError::new(
-                format!(
-                    "{} cannot follow {} here: put what it applies to in parentheses",
-                    t.tok.describe(),
-                    self.snippet(before.span)
+                say(
+                    t::CANNOT_FOLLOW,
+                    &[("before", &self.snippet(before.span))],
+                    &[("mark", &t.tok.describe())],
                 ),
                 t.span,
             ),
-            Tok::RParen => ExprError::new("unmatched ')'", t.span),
-            Tok::RBracket => ExprError::new("unmatched ']'", t.span),
-            Tok::Comma => ExprError::new(
-                "unexpected ',': write a vector in brackets, as [1, 2, 3]",
+            Tok::RParen => ExprError::new(t::UNMATCHED_PAREN.said(), t.span),
+            Tok::RBracket => ExprError::new(t::UNMATCHED_BRACKET.said(), t.span),
+            Tok::Comma => ExprError::new(t::COMMA_OUTSIDE_BRACKETS.said(), t.span),
+            other => ExprError::new(
+                say(t::UNEXPECTED, &[], &[("what", &other.describe())]),
                 t.span,
             ),
-            other => ExprError::new(format!("unexpected {}", other.describe()), t.span),
         }
     }
 
@@ -223,10 +219,7 @@ impl Parser<'_> {
             if self.peek_tok().and_then(comparison).is_some() {
                 let span = self.peek().map_or(self.end_span(), |t| t.span);
                 return Err(ExprError::new(
-                    format!(
-                        "'{}' cannot be chained; compare two sides only",
-                        op.symbol()
-                    ),
+                    t::CHAINED_COMPARISON.with(&[("op", &op.symbol())]),
                     span,
                 ));
             }
@@ -270,15 +263,12 @@ impl Parser<'_> {
                 .is_some_and(|t| starts_operand(&t.tok) || matches!(t.tok, Tok::Minus));
         if nested {
             let bar = self.peek().map_or(op_span, |t| t.span);
-            return Err(ExprError::new(
-                "a bar inside bars: put the inner pair in parentheses, as |a − (|b|)|",
-                bar,
-            ));
+            return Err(ExprError::new(t::BAR_INSIDE_BARS.said(), bar));
         }
         if missing {
-            let what = op.map_or("operator".to_string(), |t| t.tok.describe());
+            let what = op.map_or(t::OPERATOR.said(), |t| t.tok.describe());
             return Err(ExprError::new(
-                format!("missing operand after {what}"),
+                say(t::MISSING_OPERAND_AFTER, &[], &[("what", &what)]),
                 op_span,
             ));
         }
@@ -399,7 +389,10 @@ impl Parser<'_> {
         let t = self.next();
         let span = t.as_ref().map_or(self.end_span(), |t| t.span);
         if self.peek().is_none() {
-            return Err(ExprError::new("missing operand after '√'", span));
+            return Err(ExprError::new(
+                t::MISSING_OPERAND_AFTER.with(&[("what", &"'√'")]),
+                span,
+            ));
         }
         self.enter(span)?;
         let operand = self.primary()?;
@@ -417,7 +410,7 @@ impl Parser<'_> {
                 _ => self.src.get(next.span.start..next.span.end).unwrap_or("²"),
             };
             return Err(ExprError::new(
-                format!("'√{x}{mark}' reads two ways: write √({x}{mark}) or (√{x}){mark}"),
+                t::ROOT_READS_TWO_WAYS.with(&[("x", &x), ("mark", &mark)]),
                 next.span,
             ));
         }
@@ -474,10 +467,7 @@ impl Parser<'_> {
                     };
                 }
                 _ => {
-                    return Err(ExprError::new(
-                        "expected a component name after '.' (x, y, z or w)",
-                        dot,
-                    ));
+                    return Err(ExprError::new(t::COMPONENT_NAME_EXPECTED.said(), dot));
                 }
             }
         }
@@ -493,14 +483,11 @@ impl Parser<'_> {
             _ => (false, "abs", "'|'"),
         };
         if self.peek_tok() == Some(&open.tok) {
-            return Err(ExprError::new(
-                "for a length write |v| or ‖v‖ (or norm(v)), with one bar on each side",
-                open.span,
-            ));
+            return Err(ExprError::new(t::ONE_BAR_EACH_SIDE.said(), open.span));
         }
         if self.peek().is_none() {
             return Err(ExprError::new(
-                format!("unclosed {bar}: missing its closing {bar}"),
+                t::UNCLOSED_BAR.with(&[("bar", &bar)]),
                 open.span,
             ));
         }
@@ -528,14 +515,15 @@ impl Parser<'_> {
                 Err(self.missing_star(&inner, &other, false))
             }
             Some(other) => Err(ExprError::new(
-                format!(
-                    "unclosed {bar}: expected {bar}, found {}",
-                    other.tok.describe()
+                say(
+                    t::UNCLOSED_BAR_FOUND,
+                    &[("bar", &bar)],
+                    &[("found", &other.tok.describe())],
                 ),
                 other.span,
             )),
             None => Err(ExprError::new(
-                format!("unclosed {bar}: missing its closing {bar}"),
+                t::UNCLOSED_BAR.with(&[("bar", &bar)]),
                 open.span,
             )),
         }
@@ -554,10 +542,7 @@ impl Parser<'_> {
 
     fn primary(&mut self) -> Result<Expr, ExprError> {
         let Some(t) = self.next() else {
-            return Err(ExprError::new(
-                "the expression ends too early",
-                self.end_span(),
-            ));
+            return Err(ExprError::new(t::ENDS_TOO_EARLY.said(), self.end_span()));
         };
         match t.tok {
             Tok::Number {
@@ -598,8 +583,10 @@ impl Parser<'_> {
             Tok::LParen => {
                 self.enter(t.span)?;
                 match self.peek_tok() {
-                    Some(Tok::RParen) => return Err(ExprError::new("empty parentheses", t.span)),
-                    None => return Err(ExprError::new("unclosed '(': missing ')'", t.span)),
+                    Some(Tok::RParen) => {
+                        return Err(ExprError::new(t::EMPTY_PARENTHESES.said(), t.span));
+                    }
+                    None => return Err(ExprError::new(unclosed_paren(), t.span)),
                     _ => {}
                 }
                 let inner = self.unbarred(Self::expr)?;
@@ -618,15 +605,16 @@ impl Parser<'_> {
                     Some(Token {
                         tok: Tok::Comma,
                         span,
-                    }) => Err(ExprError::new(
-                        "unexpected ',' inside '( )': write a vector in brackets, as [1, 2, 3]",
-                        span,
-                    )),
+                    }) => Err(ExprError::new(t::COMMA_IN_PARENTHESES.said(), span)),
                     Some(other) => Err(ExprError::new(
-                        format!("unclosed '(': expected ')', found {}", other.tok.describe()),
+                        say(
+                            t::UNCLOSED_FOUND,
+                            &[("open", &"'('"), ("close", &"')'")],
+                            &[("found", &other.tok.describe())],
+                        ),
                         other.span,
                     )),
-                    None => Err(ExprError::new("unclosed '(': missing ')'", t.span)),
+                    None => Err(ExprError::new(unclosed_paren(), t.span)),
                 }
             }
             Tok::LBracket => {
@@ -634,24 +622,30 @@ impl Parser<'_> {
                 let (items, close) = self.unbarred(|p| p.items(Tok::RBracket, "']'", t.span))?;
                 self.leave();
                 if items.is_empty() {
-                    return Err(ExprError::new("an empty vector '[]'", t.span.to(close)));
+                    return Err(ExprError::new(t::EMPTY_VECTOR.said(), t.span.to(close)));
                 }
                 Ok(Expr {
                     kind: ExprKind::List(items),
                     span: t.span.to(close),
                 })
             }
-            Tok::Bar | Tok::DoubleBar if self.bars.closes(&t.tok) => Err(ExprError::new(
-                "a bar inside bars: put the inner pair in parentheses, as |a − (|b|)|",
+            Tok::Bar | Tok::DoubleBar if self.bars.closes(&t.tok) => {
+                Err(ExprError::new(t::BAR_INSIDE_BARS.said(), t.span))
+            }
+            Tok::Bar | Tok::DoubleBar => self.bars(t),
+            Tok::Root => Err(ExprError::new(
+                t::MISSING_OPERAND_AFTER.with(&[("what", &"'√'")]),
                 t.span,
             )),
-            Tok::Bar | Tok::DoubleBar => self.bars(t),
-            Tok::Root => Err(ExprError::new("missing operand after '√'", t.span)),
-            Tok::RParen => Err(ExprError::new("unmatched ')'", t.span)),
-            Tok::RBracket => Err(ExprError::new("unmatched ']'", t.span)),
-            Tok::Comma => Err(ExprError::new("unexpected ','", t.span)),
+            Tok::RParen => Err(ExprError::new(t::UNMATCHED_PAREN.said(), t.span)),
+            Tok::RBracket => Err(ExprError::new(t::UNMATCHED_BRACKET.said(), t.span)),
+            Tok::Comma => Err(ExprError::new(t::UNEXPECTED_COMMA.said(), t.span)),
             ref other => Err(ExprError::new(
-                format!("missing operand before {}", other.describe()),
+                say(
+                    t::MISSING_OPERAND_BEFORE,
+                    &[],
+                    &[("what", &other.describe())],
+                ),
                 t.span,
             )),
         }
@@ -673,13 +667,16 @@ impl Parser<'_> {
         loop {
             if self.peek().is_none() {
                 return Err(ExprError::new(
-                    format!("unclosed {opener}: missing {close_name}"),
+                    t::UNCLOSED.with(&[("open", &opener), ("close", &close_name)]),
                     open,
                 ));
             }
             if self.peek_tok() == Some(&Tok::Comma) {
                 let span = self.peek().map_or(open, |t| t.span);
-                return Err(ExprError::new("missing item before ','", span));
+                return Err(ExprError::new(
+                    t::MISSING_ITEM_BEFORE.with(&[("what", &"','")]),
+                    span,
+                ));
             }
             items.push(self.expr()?);
             match self.next() {
@@ -689,7 +686,7 @@ impl Parser<'_> {
                     if self.peek_tok() == Some(&close) {
                         let span = self.peek().map_or(open, |t| t.span);
                         return Err(ExprError::new(
-                            format!("missing item before {close_name}"),
+                            t::MISSING_ITEM_BEFORE.with(&[("what", &close_name)]),
                             span,
                         ));
                     }
@@ -698,21 +695,22 @@ impl Parser<'_> {
                 Some(other) if starts_operand(&other.tok) => {
                     return Err(match items.last() {
                         Some(last) => self.missing_star(last, &other, true),
-                        None => ExprError::new("unexpected item", other.span),
+                        None => ExprError::new(t::UNEXPECTED_ITEM.said(), other.span),
                     });
                 }
                 Some(other) => {
                     return Err(ExprError::new(
-                        format!(
-                            "expected ',' or {close_name}, found {}",
-                            other.tok.describe()
+                        say(
+                            t::COMMA_OR_CLOSE_EXPECTED,
+                            &[("close", &close_name)],
+                            &[("found", &other.tok.describe())],
                         ),
                         other.span,
                     ));
                 }
                 None => {
                     return Err(ExprError::new(
-                        format!("unclosed {opener}: missing {close_name}"),
+                        t::UNCLOSED.with(&[("open", &opener), ("close", &close_name)]),
                         open,
                     ));
                 }
@@ -723,6 +721,11 @@ impl Parser<'_> {
 
 /// A function's own name or a longer alias (not the one-letter aliases `T`, `S`, `R`, `I`,
 /// `q`, which are as likely to be a lesson's variables).
+/// "unclosed '(': missing ')'".
+fn unclosed_paren() -> crate::text::Said {
+    t::UNCLOSED.with(&[("open", &"'('"), ("close", &"')'")])
+}
+
 fn is_function_name(name: &str) -> bool {
     name.len() > 1 && lookup(name).is_some()
 }
@@ -795,7 +798,7 @@ mod tests {
     use super::*;
 
     fn err(s: &str) -> String {
-        parse(s).unwrap_err().message
+        parse(s).unwrap_err().message.en().to_string()
     }
 
     #[test]

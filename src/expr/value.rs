@@ -40,9 +40,24 @@ impl Type {
         }
     }
 
-    /// The name with its article, for messages: "a mat4", "an angle".
+    /// The type as a message names it, in every language: "a mat4" / "4x4 행렬".
+    pub fn said(self) -> crate::text::Said {
+        use crate::text::expr as t;
+        match self {
+            Type::Scalar => t::TYPE_SCALAR,
+            Type::Vec3 => t::TYPE_VEC3,
+            Type::Vec4 => t::TYPE_VEC4,
+            Type::Mat3 => t::TYPE_MAT3,
+            Type::Mat4 => t::TYPE_MAT4,
+            Type::Quat => t::TYPE_QUAT,
+            Type::Bool => t::TYPE_BOOL,
+        }
+        .said()
+    }
+
+    /// The name with its article, in English, for author-facing messages: "a mat4".
     pub fn with_article(self) -> String {
-        format!("a {}", self.name())
+        self.said().en().to_string()
     }
 }
 

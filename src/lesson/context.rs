@@ -66,7 +66,7 @@ impl Defs {
         };
         let parsed = parsed
             .as_ref()
-            .map_err(|e| (name.to_string(), e.message.clone()))?;
+            .map_err(|e| (name.to_string(), e.message.en().to_string()))?;
         stack.push(name.to_string());
         for (dep, _) in parsed.variables() {
             if defs.contains_key(&dep) {
@@ -110,10 +110,10 @@ impl Defs {
         let size = self.expanded_size(e);
         if size > MAX_EXPANDED_NODES {
             return Err(ExprError::new(
-                format!(
+                crate::text::Said::same(format!(
                     "with its defs expanded the expression has {} syntax-tree nodes, more than the {MAX_EXPANDED_NODES} allowed",
                     count(size)
-                ),
+                )),
                 e.span,
             ));
         }
@@ -261,9 +261,9 @@ mod tests {
         let many = vec!["d4"; 40].join(", ");
         let err = d.formula(&Formula::new(&format!("[{many}]"))).unwrap_err();
         assert!(
-            err.message.contains("more than the 50000 allowed"),
+            err.message.en().contains("more than the 50000 allowed"),
             "{}",
-            err.message
+            err.message.en()
         );
         assert!(d.formula(&Formula::new("d4 + 1")).is_ok());
     }

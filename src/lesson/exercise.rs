@@ -8,6 +8,7 @@ use super::context::{Defs, variables_named};
 use super::given::{DrawError, Instance, Seed, Written, draw};
 use super::schema::{Exercise, Kind, Lesson, Step};
 use crate::check::forbid::canonical;
+use crate::text::Said;
 
 /// The seed formula answers are sampled with: fixed, so a verdict never depends on luck.
 pub const JUDGE_SEED: u64 = 0x6a6d_6261_6c21;
@@ -29,7 +30,7 @@ pub enum ExerciseError {
 impl std::fmt::Display for ExerciseError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            ExerciseError::Formula { what, error } => write!(f, "{what}: {}", error.message),
+            ExerciseError::Formula { what, error } => write!(f, "{what}: {error}"),
         }
     }
 }
@@ -91,7 +92,7 @@ pub fn instance(
         .iter()
         .map(|c| {
             defs.formula(c)
-                .map_err(|e| DrawError::Constraint(e.message))
+                .map_err(|e| DrawError::Constraint(e.message.en().to_string()))
         })
         .collect::<Result<Vec<_>, _>>()?;
     draw(
@@ -117,7 +118,6 @@ pub fn prepare(
     ex: &Exercise,
     env: &Env,
     data: &Instance,
-    lang: &str,
 ) -> Result<Prepared, ExerciseError> {
     let env = &data.env(env);
     let formula = |what: &str, f: &super::formula::Formula| {
@@ -136,7 +136,10 @@ pub fn prepare(
                     return Err(ExerciseError::Formula {
                         what: "the period".into(),
                         error: ExprError::new(
-                            format!("must be a positive number, got {}", other.inline()),
+                            Said::same(format!(
+                                "must be a positive number, got {}",
+                                other.inline()
+                            )),
                             e.span,
                         ),
                     });
@@ -158,7 +161,10 @@ pub fn prepare(
         .map(|(i, r)| {
             Ok(FeedbackRule {
                 when: formula(&format!("feedback rule {}", i + 1), &r.when)?,
-                message: data.render(r.message.get(lang), Written::Shown),
+                // The lesson's feedback in each language, joined to the verdict per language.
+                message: Said::from_fn(|lang| {
+                    data.render(r.message.get(lang.code()), Written::Shown)
+                }),
             })
         })
         .collect::<Result<Vec<_>, ExerciseError>>()?;

@@ -248,7 +248,7 @@ pub fn draw(
                         other.inline()
                     )));
                 }
-                Err(e) => return Err(DrawError::Constraint(e.message)),
+                Err(e) => return Err(DrawError::Constraint(e.message.en().to_string())),
             }
         }
         if holds {

@@ -123,7 +123,7 @@ pub fn run(loaded: &Loaded) -> Vec<Outcome> {
             let prepared = match (&defs, &data) {
                 (Ok(d), Ok(data)) => {
                     let data = data.with_params(&lesson.params, &default_values(lesson));
-                    prepare(lesson, step, d, ex, &env, &data, "en").map_err(|e| e.to_string())
+                    prepare(lesson, step, d, ex, &env, &data).map_err(|e| e.to_string())
                 }
                 (Err((name, msg)), _) => Err(format!("def '{name}': {msg}")),
                 (_, Err(e)) => Err(e.clone()),
@@ -194,15 +194,15 @@ pub fn run(loaded: &Loaded) -> Vec<Outcome> {
                             }
                         }
                         if let Some(m) = &t.message
-                            && !v.message.contains(m.as_str())
+                            && !v.message.en().contains(m.as_str())
                         {
                             problems.push(format!("expected the message to contain {m:?}"));
                         }
                         o.passed = problems.is_empty();
                         o.message = if o.passed {
-                            v.message.clone()
+                            v.message.en().to_string()
                         } else {
-                            format!("{} (message: {})", problems.join("; "), v.message)
+                            format!("{} (message: {})", problems.join("; "), v.message.en())
                         };
                         o.verdict = Some(v);
                     }

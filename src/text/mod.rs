@@ -169,12 +169,15 @@ macro_rules! catalogue {
 }
 pub(crate) use catalogue;
 
+pub mod answer;
+pub mod check;
+pub mod expr;
 pub mod ui;
 
 /// Every catalogue's messages, for the tests that hold the Korean texts to their rules.
 #[cfg(test)]
 fn every_message() -> Vec<(&'static str, Msg)> {
-    ui::all()
+    [ui::all(), expr::all(), check::all(), answer::all()].concat()
 }
 
 #[cfg(test)]

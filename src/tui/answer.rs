@@ -4,7 +4,10 @@
 use super::editor::{EditOp, Editor};
 use super::formula::{Glyphs, bracket_rows, echo, echo_inline};
 use crate::check::Verdict;
+use crate::expr::say::say;
 use crate::expr::{ExprKind, parse};
+use crate::text::Said;
+use crate::text::answer as t;
 
 /// A grid of cells, each holding one entry's expression.
 #[derive(Debug, Clone)]
@@ -107,8 +110,8 @@ pub enum Interpretation {
     Empty,
     /// The parse, printed for a reader (several lines for a matrix).
     Parsed(Vec<String>),
-    /// Why it does not parse.
-    Error(String),
+    /// Why it does not parse, in every language.
+    Error(Said),
 }
 
 /// The state of one exercise's answer entry.
@@ -221,19 +224,15 @@ impl Answer {
 
     /// The text to judge, or why there is nothing to judge yet. A grid with only its
     /// first cell filled holds a whole answer (`rot_z(theta)`, a matrix, a quaternion).
-    pub fn submission(&self) -> Result<String, String> {
+    pub fn submission(&self) -> Result<String, Said> {
         match (&self.grid, self.use_grid) {
             (Some(g), true) if only_first_cell(g) => {
                 Ok(g.cells.first().map_or("", Editor::value).trim().to_string())
             }
-            (Some(g), true) => g.text().map_err(|(r, c)| {
-                format!(
-                    "row {}, column {} is empty: fill every cell (Tab moves on)",
-                    r + 1,
-                    c + 1
-                )
-            }),
-            _ if self.line.value().trim().is_empty() => Err("type an answer first".into()),
+            (Some(g), true) => g
+                .text()
+                .map_err(|(r, c)| t::CELL_EMPTY.with(&[("row", &(r + 1)), ("col", &(c + 1))])),
+            _ if self.line.value().trim().is_empty() => Err(t::TYPE_AN_ANSWER_FIRST.said()),
             _ => Ok(self.line.value().to_string()),
         }
     }
@@ -288,11 +287,14 @@ impl Answer {
                 } else {
                     match parse(text) {
                         Ok(e) => Interpretation::Parsed(echo(&e, glyphs)),
-                        Err(e) => Interpretation::Error(format!(
-                            "{} (at character {})",
-                            e.message,
-                            text.get(..e.span.start).map_or(0, |s| s.chars().count()) + 1
-                        )),
+                        Err(e) => {
+                            let at = text.get(..e.span.start).map_or(0, |s| s.chars().count()) + 1;
+                            Interpretation::Error(say(
+                                t::AT_CHARACTER,
+                                &[("n", &at)],
+                                &[("message", &e.message)],
+                            ))
+                        }
                     }
                 };
             }
@@ -322,11 +324,10 @@ fn grid_interpretation(g: &Grid, glyphs: Glyphs) -> (Interpretation, Vec<bool>) 
                 errors[i] = true;
                 printed.push("?".to_string());
                 let cols = g.cols.max(1);
-                first_error.get_or_insert(format!(
-                    "row {}, column {}: {}",
-                    i / cols + 1,
-                    i % cols + 1,
-                    e.message
+                first_error.get_or_insert(say(
+                    t::CELL_ERROR,
+                    &[("row", &(i / cols + 1)), ("col", &(i % cols + 1))],
+                    &[("message", &e.message)],
                 ));
             }
         }
@@ -357,7 +358,10 @@ mod tests {
     #[test]
     fn a_line_is_echoed_as_it_is_read() {
         let mut a = Answer::new(None);
-        assert_eq!(a.submission(), Err("type an answer first".into()));
+        assert_eq!(
+            a.submission().map_err(|e| e.en().to_string()),
+            Err("type an answer first".into())
+        );
         typed(&mut a, "2*theta^2");
         assert_eq!(
             a.interpretation,
@@ -372,7 +376,8 @@ mod tests {
         );
         typed(&mut a, " +");
         assert!(
-            matches!(&a.interpretation, Interpretation::Error(m) if m.contains("at character"))
+            matches!(&a.interpretation, Interpretation::Error(m) if m.en().contains("at character")
+                && m.get(crate::text::Lang::Ko).contains("번째 문자"))
         );
         assert_eq!(a.submission(), Ok("2*theta^2 +".into()));
     }
@@ -394,9 +399,15 @@ mod tests {
             }
             typed(&mut a, s);
         }
+        let empty = a.submission().unwrap_err();
         assert_eq!(
-            a.submission(),
-            Err("row 2, column 2 is empty: fill every cell (Tab moves on)".into())
+            empty.en(),
+            "row 2, column 2 is empty: fill every cell (Tab moves on)"
+        );
+        assert!(
+            empty
+                .get(crate::text::Lang::Ko)
+                .starts_with("2행 2열이 비어 있습니다")
         );
         let Interpretation::Parsed(lines) = &a.interpretation else {
             panic!("parsed")

@@ -530,7 +530,7 @@ impl LessonView {
         }
         let env = crate::lesson::context::param_env(&course.lesson.params, &self.values);
         let data = self.data.with_params(&course.lesson.params, &self.values);
-        let Ok(prepared) = prepare(&course.lesson, step, defs, ex, &env, &data, "en") else {
+        let Ok(prepared) = prepare(&course.lesson, step, defs, ex, &env, &data) else {
             return Vec::new();
         };
         let Ok(expected) = crate::expr::eval(&prepared.expected, &prepared.options.env) else {

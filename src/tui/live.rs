@@ -34,9 +34,9 @@ pub struct Live {
 /// Evaluates `f` with the course's defs at the shown param values.
 pub fn evaluate(course: &Course, f: &Formula, values: &[f64]) -> Result<Value, String> {
     let defs = course.defs.as_ref().map_err(Clone::clone)?;
-    let e = defs.formula(f).map_err(|e| e.message)?;
+    let e = defs.formula(f).map_err(|e| e.message.en().to_string())?;
     let env = param_env(&course.lesson.params, values);
-    eval(&e, &env).map_err(|e| e.message)
+    eval(&e, &env).map_err(|e| e.message.en().to_string())
 }
 
 /// The step's live values and scene at `values` (one per lesson param, as shown).

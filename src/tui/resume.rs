@@ -42,7 +42,7 @@ pub fn restore(
     let judged = course.defs.as_ref().ok().and_then(|defs| {
         let env = param_env(&course.lesson.params, values);
         let data = data.with_params(&course.lesson.params, values);
-        prepare(&course.lesson, step, defs, ex, &env, &data, "en")
+        prepare(&course.lesson, step, defs, ex, &env, &data)
             .and_then(|p| p.judge(&last.typed))
             .ok()
     });
@@ -52,12 +52,12 @@ pub fn restore(
             logged,
             None,
             match logged {
-                Status::Correct => "Correct.",
-                _ => "Not right.",
+                Status::Correct => crate::text::check::CORRECT.said(),
+                _ => crate::text::check::NOT_RIGHT.said(),
             },
         ),
     };
-    verdict.notes.push(NOTE.to_string());
+    verdict.notes.push(crate::text::Said::same(NOTE));
     answer.use_grid = false;
     answer.line.set(&last.typed);
     answer.refresh(glyphs);

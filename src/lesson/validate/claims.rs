@@ -73,7 +73,7 @@ impl Checker<'_> {
         }
         if valid < CLAIM_SAMPLES {
             let why = last_error
-                .map(|m| format!(" (last: {m})"))
+                .map(|m| format!(" (last: {})", m.en()))
                 .unwrap_or_default();
             self.formula_error(
                 f,

@@ -66,7 +66,7 @@ impl Checker<'_> {
                     self.formula_error(
                         f,
                         what,
-                        format!("cannot be evaluated at {at}: {}", err.message),
+                        format!("cannot be evaluated at {at}: {}", err.message.en()),
                     );
                     return false;
                 }

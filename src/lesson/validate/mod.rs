@@ -276,7 +276,10 @@ impl Checker<'_> {
                         if let Err(e) = parse(f) {
                             self.text_error(
                                 s,
-                                format!("{what}: the formula ${f}$ does not parse: {}", e.message),
+                                format!(
+                                    "{what}: the formula ${f}$ does not parse: {}",
+                                    e.message.en()
+                                ),
                             );
                         }
                     }

@@ -60,7 +60,10 @@ impl Checker<'_> {
         let Ok(e) = &f.parsed else {
             if let Err(err) = &f.parsed {
                 let offset = f.file_offset(err.span.start);
-                self.error_at(offset, format!("{what} does not parse: {}", err.message));
+                self.error_at(
+                    offset,
+                    format!("{what} does not parse: {}", err.message.en()),
+                );
             }
             return false;
         };

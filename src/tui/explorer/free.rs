@@ -179,7 +179,7 @@ impl FreeView {
                     v.ty().with_article()
                 ));
             }
-            Err(e) => self.error = Some(e.message),
+            Err(e) => self.error = Some(e.message.en().to_string()),
         }
     }
 }

@@ -6,6 +6,8 @@ use crate::check::{Status, Verdict};
 use crate::lesson::context::param_env;
 use crate::lesson::exercise::prepare;
 use crate::progress::Attempt;
+use crate::text::Said;
+use crate::text::answer as t;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, GRADED_KEPT, Graded, Screen, reveal_after};
 
@@ -60,7 +62,8 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             if answer.grid.is_some() {
                 answer.toggle_grid(glyphs);
             } else {
-                tell(app, "This answer is not a matrix: it is typed on one line.");
+                let text = t::NOT_A_MATRIX.get(app.lang());
+                tell(app, text);
             }
         }
         Action::Hint => hint(app, fx),
@@ -73,7 +76,6 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
 /// Judges what is typed; records a graded attempt (and the step done when right).
 fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     let now = app.now();
-    let lang = app.config.lang.clone();
     let App {
         courses,
         screen,
@@ -113,18 +115,13 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             ex,
             &env,
             &view.data.with_params(&course.lesson.params, &view.values),
-            &lang,
         )
         .and_then(|p| p.judge(&text))
         .map_err(|e| e.to_string()),
         Err(e) => Err(e.clone()),
     };
     let verdict = judged.unwrap_or_else(|e| {
-        Verdict::new(
-            Status::Invalid,
-            None,
-            format!("This exercise cannot be judged here ({e}); nothing was counted. Please tell the lesson's author."),
-        )
+        Verdict::new(Status::Invalid, None, t::CANNOT_JUDGE.with(&[("why", &e)]))
     });
     if verdict.status != Status::Invalid {
         let correct = verdict.status == Status::Correct;
@@ -169,16 +166,18 @@ pub(super) fn hint(app: &mut App, fx: &mut Vec<Effect>) {
     };
     let ex = view.step_of(course).and_then(|s| s.exercise.as_ref());
     let (Some(ex), Some(answer)) = (ex, &mut view.answer) else {
-        tell(app, "This step has no exercise, so no hints.");
+        let text = t::NO_EXERCISE_NO_HINTS.get(app.lang());
+        tell(app, text);
         return;
     };
     if answer.hints_shown >= ex.hints.len() {
         let msg = if ex.hints.is_empty() {
-            "This exercise has no hints."
+            t::NO_HINTS
         } else {
-            "That was the last hint."
+            t::LAST_HINT
         };
-        tell(app, msg);
+        let text = msg.get(app.lang());
+        tell(app, text);
         return;
     }
     answer.hints_shown += 1;
@@ -197,7 +196,8 @@ pub(super) fn reveal(app: &mut App, fx: &mut Vec<Effect>) {
     };
     let ex = view.step_of(course).and_then(|s| s.exercise.as_ref());
     let (Some(ex), Some(answer)) = (ex, &mut view.answer) else {
-        tell(app, "This step has no exercise.");
+        let text = t::NO_EXERCISE.get(app.lang());
+        tell(app, text);
         return;
     };
     if answer.solution_shown {
@@ -209,15 +209,17 @@ pub(super) fn reveal(app: &mut App, fx: &mut Vec<Effect>) {
     let needed = reveal_after(ex);
     if attempts < needed && !solved {
         let left = needed - attempts;
-        let tries = if left == 1 { "try" } else { "tries" };
         let ctx = crate::tui::keys::context(app);
         let hint = crate::tui::keys::key_for(ctx, &Action::Hint, app.config.glyphs)
-            .map(|k| format!(" ({k} gives a hint)"))
-            .unwrap_or_default();
-        tell(
-            app,
-            format!("Solution after {needed} graded tries: {left} more {tries} first{hint}."),
+            .map_or_else(Said::default, |k| t::GIVES_A_HINT.with(&[("key", &k)]));
+        let lang = app.lang();
+        let text = crate::expr::say::say_n(
+            t::SOLUTION_LATER,
+            usize::try_from(left).unwrap_or(usize::MAX),
+            &[("needed", &needed), ("left", &left)],
+            &[("hint", &hint)],
         );
+        tell(app, text.get(lang));
         return;
     }
     answer.solution_shown = true;

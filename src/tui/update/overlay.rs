@@ -112,9 +112,12 @@ fn lesson_env(app: &App) -> LessonEnv {
 
 /// The value of `line`, and notes on what it may not mean as typed (`rot_z(90)` in radians).
 fn calculate(line: &str, env: &LessonEnv) -> Result<(crate::expr::Value, Vec<String>), String> {
-    let render = |e: ExprError| e.render(line);
+    let render = |e: ExprError| e.render(line).en().to_string();
     let parsed = parse(line).map_err(render)?;
-    let notes = radian_notes(&parsed);
+    let notes = radian_notes(&parsed)
+        .iter()
+        .map(|n| n.en().to_string())
+        .collect();
     let (expanded, uses_defs) = match &env.defs {
         Some(d) => (
             d.expand(&parsed).map_err(render)?,
@@ -123,7 +126,11 @@ fn calculate(line: &str, env: &LessonEnv) -> Result<(crate::expr::Value, Vec<Str
         None => (parsed, false),
     };
     // An error inside a def's expansion has no place in the typed line: no caret then.
-    eval(&expanded, &env.env)
-        .map(|v| (v, notes))
-        .map_err(|e| if uses_defs { e.message } else { render(e) })
+    eval(&expanded, &env.env).map(|v| (v, notes)).map_err(|e| {
+        if uses_defs {
+            e.message.en().to_string()
+        } else {
+            render(e)
+        }
+    })
 }

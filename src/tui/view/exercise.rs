@@ -16,6 +16,7 @@ use crate::expr::parse;
 use crate::lesson::given::{Instance, Written};
 use crate::lesson::schema::{Exercise, Step};
 use crate::progress::ExerciseRecord;
+use crate::text::answer as t;
 use crate::tui::answer::{Answer, Grid, Interpretation};
 use crate::tui::app::{Focus, LessonView, reveal_after};
 use crate::tui::course::Course;
@@ -115,10 +116,7 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         lines.extend(interpretation(a, theme, w));
     } else if a.verdict.is_none() {
         lines.push(Line::styled(
-            format!(
-                "Enter: type your answer {dot} t: a hint {dot} ? all keys",
-                dot = theme.dot()
-            ),
+            t::START.fill(theme.lang, &[("dot", &theme.dot())]),
             theme.dim(),
         ));
     }
@@ -126,11 +124,16 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         lines.extend(verdict(v, theme, w));
     }
     for (i, hint) in inp.exercise.hints.iter().take(a.hints_shown).enumerate() {
-        let text = format!(
-            "Hint {}/{}: {}",
-            i + 1,
-            inp.exercise.hints.len(),
-            theme.text(&inp.data.render(hint.get(inp.lang), Written::Shown))
+        let text = t::HINT.fill(
+            theme.lang,
+            &[
+                ("i", &(i + 1)),
+                ("n", &inp.exercise.hints.len()),
+                (
+                    "text",
+                    &theme.text(&inp.data.render(hint.get(inp.lang), Written::Shown)),
+                ),
+            ],
         );
         lines.extend(wrap_plain(&text, theme.hint(), w));
     }
@@ -147,27 +150,32 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
 fn note(inp: &Input<'_>, theme: &Theme) -> String {
     let attempts = inp.record.map_or(0, |r| r.attempts);
     let mut parts = Vec::new();
+    let lang = theme.lang;
     if inp.record.is_some_and(|r| r.solved) {
-        parts.push(format!("solved {}", theme.check()));
+        parts.push(t::SOLVED.fill(lang, &[("mark", &theme.check())]));
     }
-    parts.push(match attempts {
-        1 => "1 try".to_string(),
-        n => format!("{n} tries"),
-    });
+    parts.push(t::TRIES.fill(lang, count(attempts), &[]));
     if !inp.exercise.hints.is_empty() {
-        parts.push(format!(
-            "hints {}/{}",
-            inp.answer.hints_shown,
-            inp.exercise.hints.len()
+        parts.push(t::HINTS_SHOWN.fill(
+            lang,
+            &[
+                ("shown", &inp.answer.hints_shown),
+                ("all", &inp.exercise.hints.len()),
+            ],
         ));
     }
     let needed = reveal_after(inp.exercise);
     if !inp.answer.solution_shown && attempts < needed && !inp.record.is_some_and(|r| r.solved) {
-        parts.push(format!("solution after {needed} tries"));
+        parts.push(t::SOLUTION_AFTER.fill(lang, count(needed), &[]));
     } else if !inp.answer.solution_shown {
-        parts.push("S: solution".into());
+        parts.push(theme.say(t::SOLUTION_KEY).to_string());
     }
     parts.join(&format!(" {} ", theme.dot()))
+}
+
+/// A count of tries as a plural's count.
+fn count(n: u32) -> usize {
+    usize::try_from(n).unwrap_or(usize::MAX)
 }
 
 /// The text of an editor in `width` cells after a `> ` prompt, and the cursor column.
@@ -254,39 +262,47 @@ fn grid(
 
 /// "interpreted as …" or why it does not parse; for a grid, how the current cell reads.
 fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let label = theme.say(t::INTERPRETED_AS);
     let ok = |s: String| {
         Line::from(vec![
-            Span::styled("interpreted as ", theme.dim()),
+            Span::styled(label, theme.dim()),
             Span::styled(s, theme.formula()),
         ])
     };
     match (&a.interpretation, &a.grid, a.use_grid) {
         (Interpretation::Error(m), ..) => wrap_plain(
-            &format!("{} {} (not counted)", theme.warning(), theme.text(m)),
+            &t::NOT_COUNTED.fill(
+                theme.lang,
+                &[
+                    ("mark", &theme.warning()),
+                    ("message", &theme.text(m.get(theme.lang))),
+                ],
+            ),
             theme.caution(),
             width,
         ),
-        (Interpretation::Empty, ..) => vec![Line::styled(
-            "type an expression; it is echoed here as it is read",
-            theme.dim(),
-        )],
+        (Interpretation::Empty, ..) => {
+            vec![Line::styled(theme.say(t::TYPE_AN_EXPRESSION), theme.dim())]
+        }
         (Interpretation::Parsed(_), Some(g), true) => {
             let cols = g.cols.max(1);
             let cell = g.cells.get(g.current).map_or("", Editor::value);
             match parse(cell) {
                 Ok(e) => vec![Line::from(vec![
                     Span::styled(
-                        format!(
-                            "row {}, column {} reads as ",
-                            g.current / cols + 1,
-                            g.current % cols + 1
+                        t::CELL_READS_AS.fill(
+                            theme.lang,
+                            &[
+                                ("row", &(g.current / cols + 1)),
+                                ("col", &(g.current % cols + 1)),
+                            ],
                         ),
                         theme.dim(),
                     ),
                     Span::styled(inline(&e, theme.glyphs), theme.formula()),
                 ])],
                 Err(_) => vec![Line::styled(
-                    format!("Tab: next cell {} Ctrl-G: type it on one line", theme.dot()),
+                    t::CELL_KEYS.fill(theme.lang, &[("dot", &theme.dot())]),
                     theme.dim(),
                 )],
             }
@@ -298,7 +314,7 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
                     out.push(ok(r.clone()));
                 } else {
                     out.push(Line::from(vec![
-                        Span::raw(" ".repeat("interpreted as ".len())),
+                        Span::raw(" ".repeat(label.width())),
                         Span::styled(r.clone(), theme.formula()),
                     ]));
                 }
@@ -310,28 +326,28 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
 
 fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     let mut out = Vec::new();
+    let message = v.message.get(theme.lang);
     match v.status {
         Status::Correct => {
-            let text = format!(
-                "{} {} (n: next step)",
-                theme.check(),
-                theme.text(&v.message)
+            let text = t::CORRECT_NEXT.fill(
+                theme.lang,
+                &[("mark", &theme.check()), ("message", &theme.text(message))],
             );
             out.extend(wrap_plain(&text, theme.good(), width));
         }
         Status::Incorrect => {
-            let text = format!("{} {}", theme.cross(), theme.text(&v.message));
+            let text = format!("{} {}", theme.cross(), theme.text(message));
             out.extend(wrap_plain(&text, theme.bad(), width));
             // The message names the wrong entries in words fitted to the answer's
             // shape (components of a vector, entries of a matrix; none for a number).
         }
         Status::Invalid => {
             out.push(Line::styled(
-                format!("{} Not graded, not counted:", theme.warning()),
+                t::NOT_GRADED_HEADING.fill(theme.lang, &[("mark", &theme.warning())]),
                 theme.caution(),
             ));
             // A parse error's message is a caret display: keep its lines as they are.
-            for line in v.message.lines() {
+            for line in message.lines() {
                 out.push(Line::styled(
                     format!("  {}", theme.text(line)),
                     theme.caution().remove_modifier(Modifier::BOLD),
@@ -341,7 +357,7 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     }
     for n in &v.notes {
         out.extend(wrap_plain(
-            &format!("{} {}", theme.pick("•", "*"), theme.text(n)),
+            &format!("{} {}", theme.pick("•", "*"), theme.text(n.get(theme.lang))),
             theme.dim(),
             width,
         ));
@@ -353,7 +369,7 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
 /// for a value or rotation (the expected formula may use the very function the exercise
 /// asks to build, or internal grading expressions), the formula for a formula exercise that
 /// may use it. Computed only once the solution is shown, not on every frame.
-fn answer_shown(inp: &Input<'_>) -> String {
+fn answer_shown(inp: &Input<'_>, theme: &Theme) -> String {
     let Some(e) = inp
         .course
         .defs
@@ -375,13 +391,13 @@ fn answer_shown(inp: &Input<'_>) -> String {
             inline(&e, Glyphs::Unicode)
         }
         (_, Ok(v)) => v.inline(),
-        (_, Err(_)) => "(see the lesson's derivation)".to_string(),
+        (_, Err(_)) => theme.say(t::SEE_DERIVATION).to_string(),
     }
 }
 
 fn solution(inp: &Input<'_>, theme: &Theme, width: usize) -> Vec<Line<'static>> {
-    let shown = answer_shown(inp);
-    let mut text = format!("Solution: {shown}");
+    let shown = answer_shown(inp, theme);
+    let mut text = t::SOLUTION.fill(theme.lang, &[("answer", &shown)]);
     if let Some(s) = &inp.exercise.solution {
         text.push_str(&format!(
             " — {}",
@@ -401,7 +417,14 @@ pub fn render(inp: &Input<'_>, theme: &Theme, area: Rect, buf: &mut Buffer) -> O
         return None;
     }
     let p = panel(inp, theme, area.width);
-    let inner = heading(buf, area, "Exercise", &p.note, inp.focused, theme);
+    let inner = heading(
+        buf,
+        area,
+        theme.say(t::EXERCISE),
+        &p.note,
+        inp.focused,
+        theme,
+    );
     // When the panel does not fit, the prompt's first lines give way to the answer.
     let overflow = p.lines.len().saturating_sub(usize::from(inner.height));
     for (y, line) in (inner.y..inner.bottom()).zip(p.lines.iter().skip(overflow)) {
