@@ -48,14 +48,17 @@ fn is_minus_one(e: &Expr) -> bool {
 /// Why an answer that uses `names` is not graded, naming what each computes so that the
 /// student knows what to write out instead.
 pub fn not_graded(names: &[&str]) -> Said {
-    let each: Vec<String> = names
-        .iter()
-        .map(|n| match lookup(n) {
-            Some(f) => format!("{n} ({})", f.doc),
-            None => (*n).to_string(),
-        })
-        .collect();
-    crate::text::check::NOT_GRADED.with(&[("names", &each.join(", "))])
+    let each = Said::from_fn(|lang| {
+        names
+            .iter()
+            .map(|n| match lookup(n) {
+                Some(f) => format!("{n} ({})", f.doc.get(lang)),
+                None => (*n).to_string(),
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    });
+    crate::expr::say::say(crate::text::check::NOT_GRADED, &[], &[("names", &each)])
 }
 
 #[cfg(test)]
@@ -93,5 +96,8 @@ mod tests {
             "{ko}"
         );
         assert!(m.contains("shear_xy (H_xy(θ): x' = x + y·cot θ)"), "{m}");
+        let inverse = not_graded(&["inverse"]);
+        let ko = inverse.get(crate::text::Lang::Ko);
+        assert!(ko.contains("inverse (행렬의 역행렬 M⁻¹"), "{ko}");
     }
 }
