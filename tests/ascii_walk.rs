@@ -409,6 +409,11 @@ fn literal_characters(src: &str) -> Vec<char> {
     out
 }
 
+/// A Hangul syllable or letter: the Korean texts, which ASCII mode never shows.
+fn is_hangul(c: char) -> bool {
+    matches!(c, '\u{AC00}'..='\u{D7A3}' | '\u{1100}'..='\u{11FF}' | '\u{3130}'..='\u{318F}')
+}
+
 /// The Rust files under `dir`, recursively.
 fn rust_files(dir: &Path) -> Vec<std::path::PathBuf> {
     let mut out = Vec::new();
@@ -435,6 +440,10 @@ fn every_character_in_the_programs_strings_has_an_ascii_spelling() {
         let src = std::fs::read_to_string(&file).expect("a readable source file");
         for c in literal_characters(&src) {
             seen += 1;
+            // The catalogues' Korean texts: ASCII mode shows the English ones.
+            if is_hangul(c) {
+                continue;
+            }
             if !spell(&c.to_string()).unknown.is_empty() {
                 missing.push(format!("{}: {c:?}", file.display()));
             }

@@ -74,7 +74,7 @@ fn described(t: &TestCase, v: &Verdict) -> String {
         (None, None) => {}
     }
     if t.message.is_some() {
-        s.push_str(&format!(", the message {:?}", v.message));
+        s.push_str(&format!(", the message {:?}", v.message.en()));
     }
     s
 }
