@@ -9,6 +9,7 @@ use super::given::{DrawError, Instance, Seed, Written, draw};
 use super::schema::{Exercise, Kind, Lesson, Step};
 use crate::check::forbid::canonical;
 use crate::text::Said;
+use crate::text::check as t;
 
 /// The seed formula answers are sampled with: fixed, so a verdict never depends on luck.
 pub const JUDGE_SEED: u64 = 0x6a6d_6261_6c21;
@@ -24,13 +25,22 @@ pub struct Prepared {
 #[derive(Debug, Clone, PartialEq)]
 pub enum ExerciseError {
     /// A formula (answer, period, rule) does not parse or evaluate; `what` names it.
-    Formula { what: String, error: ExprError },
+    Formula { what: Said, error: ExprError },
 }
 
 impl std::fmt::Display for ExerciseError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            ExerciseError::Formula { what, error } => write!(f, "{what}: {error}"),
+            ExerciseError::Formula { what, error } => write!(f, "{}: {error}", what.en()),
+        }
+    }
+}
+
+impl ExerciseError {
+    /// The fault in every language, for the student who meets it.
+    pub fn said(&self) -> Said {
+        match self {
+            ExerciseError::Formula { what, error } => what.then(": ", &error.message),
         }
     }
 }
@@ -120,33 +130,28 @@ pub fn prepare(
     data: &Instance,
 ) -> Result<Prepared, ExerciseError> {
     let env = &data.env(env);
-    let formula = |what: &str, f: &super::formula::Formula| {
-        defs.formula(f).map_err(|error| ExerciseError::Formula {
-            what: what.to_string(),
-            error,
-        })
+    let formula = |what: Said, f: &super::formula::Formula| {
+        defs.formula(f)
+            .map_err(|error| ExerciseError::Formula { what, error })
     };
-    let expected = formula("the answer", &ex.answer)?;
+    let expected = formula(t::THE_ANSWER.said(), &ex.answer)?;
     let period = match &ex.period {
         Some(p) => {
-            let e = formula("the period", p)?;
+            let e = formula(t::THE_PERIOD.said(), p)?;
             match eval(&e, env) {
                 Ok(Value::Scalar(x)) if x > 0.0 => Some(x),
                 Ok(other) => {
                     return Err(ExerciseError::Formula {
-                        what: "the period".into(),
+                        what: t::THE_PERIOD.said(),
                         error: ExprError::new(
-                            Said::same(format!(
-                                "must be a positive number, got {}",
-                                other.inline()
-                            )),
+                            t::PERIOD_NOT_POSITIVE.with(&[("value", &other.inline())]),
                             e.span,
                         ),
                     });
                 }
                 Err(error) => {
                     return Err(ExerciseError::Formula {
-                        what: "the period".into(),
+                        what: t::THE_PERIOD.said(),
                         error,
                     });
                 }
@@ -160,7 +165,7 @@ pub fn prepare(
         .enumerate()
         .map(|(i, r)| {
             Ok(FeedbackRule {
-                when: formula(&format!("feedback rule {}", i + 1), &r.when)?,
+                when: formula(t::FEEDBACK_RULE.with(&[("n", &(i + 1))]), &r.when)?,
                 // The lesson's feedback in each language, joined to the verdict per language.
                 message: Said::from_fn(|lang| {
                     data.render(r.message.get(lang.code()), Written::Shown)
@@ -214,8 +219,31 @@ impl Prepared {
     /// Judge one typed answer. `Err` is a fault of the exercise (its answer is undefined here).
     pub fn judge(&self, typed: &str) -> Result<Verdict, ExerciseError> {
         judge(typed, &self.expected, &self.options).map_err(|error| ExerciseError::Formula {
-            what: "the answer".into(),
+            what: t::THE_ANSWER.said(),
             error,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::Span;
+    use crate::text::Lang;
+
+    #[test]
+    fn a_fault_of_the_exercise_is_said_in_each_language_and_displayed_in_english() {
+        let e = ExerciseError::Formula {
+            what: t::THE_PERIOD.said(),
+            error: ExprError::new(
+                t::PERIOD_NOT_POSITIVE.with(&[("value", &"-1")]),
+                Span::new(0, 1),
+            ),
+        };
+        assert_eq!(
+            e.to_string(),
+            "the period: must be a positive number, got -1"
+        );
+        assert_eq!(e.said().get(Lang::Ko), "주기: 양수여야 하는데 -1입니다");
     }
 }

@@ -66,6 +66,14 @@ crate::text::catalogue! {
     EXPECTED_UNDEFINED = "the expected formula is undefined at most sample points ({n} of them usable)" / "정답 식이 대부분의 표본점에서 정의되지 않습니다(쓸 수 있는 점 {n}개)";
     /// The expected answer not evaluable.
     EXPECTED_NOT_EVALUABLE = "the expected answer could not be evaluated" / "정답을 계산할 수 없습니다";
+    /// An exercise's answer formula, as its fault names it.
+    THE_ANSWER = "the answer" / "정답";
+    /// An exercise's period formula.
+    THE_PERIOD = "the period" / "주기";
+    /// One of an exercise's feedback rules.
+    FEEDBACK_RULE = "feedback rule {n}" / "피드백 규칙 {n}";
+    /// A period that is not a positive number.
+    PERIOD_NOT_POSITIVE = "must be a positive number, got {value}" / "양수여야 하는데 {value}입니다";
 
     // --- Diagnoses: the mistake an answer makes ---
     /// `<w, x, y, z>` for `<x, y, z, w>`.

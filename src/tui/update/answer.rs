@@ -117,11 +117,16 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             &view.data.with_params(&course.lesson.params, &view.values),
         )
         .and_then(|p| p.judge(&text))
-        .map_err(|e| e.to_string()),
-        Err(e) => Err(e.clone()),
+        .map_err(|e| e.said()),
+        // The lesson's defs (an author's fault, named in the author's words).
+        Err(e) => Err(Said::same(e.clone())),
     };
     let verdict = judged.unwrap_or_else(|e| {
-        Verdict::new(Status::Invalid, None, t::CANNOT_JUDGE.with(&[("why", &e)]))
+        Verdict::new(
+            Status::Invalid,
+            None,
+            crate::expr::say::say(t::CANNOT_JUDGE, &[], &[("why", &e)]),
+        )
     });
     if verdict.status != Status::Invalid {
         let correct = verdict.status == Status::Correct;
