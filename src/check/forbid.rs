@@ -5,6 +5,7 @@
 
 use crate::expr::functions::lookup;
 use crate::expr::{BinOp, Expr, ExprKind};
+use crate::text::Said;
 
 /// The canonical name of a function of the table, for one named by an alias or itself.
 pub fn canonical(name: &str) -> Option<&'static str> {
@@ -46,18 +47,18 @@ fn is_minus_one(e: &Expr) -> bool {
 
 /// Why an answer that uses `names` is not graded, naming what each computes so that the
 /// student knows what to write out instead.
-pub fn not_graded(names: &[&str]) -> String {
-    let each: Vec<String> = names
-        .iter()
-        .map(|n| match lookup(n) {
-            Some(f) => format!("{n} ({})", f.doc),
-            None => (*n).to_string(),
-        })
-        .collect();
-    format!(
-        "Not graded: this exercise asks you to build it yourself, so the answer may not use {}. Write it out from what the lesson derives.",
-        each.join(", ")
-    )
+pub fn not_graded(names: &[&str]) -> Said {
+    let each = Said::from_fn(|lang| {
+        names
+            .iter()
+            .map(|n| match lookup(n) {
+                Some(f) => format!("{n} ({})", f.doc.get(lang)),
+                None => (*n).to_string(),
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    });
+    crate::expr::say::say(crate::text::check::NOT_GRADED, &[], &[("names", &each)])
 }
 
 #[cfg(test)]
@@ -86,8 +87,17 @@ mod tests {
 
     #[test]
     fn the_message_says_what_to_write_out() {
-        let m = not_graded(&["shear_xy"]);
+        let said = not_graded(&["shear_xy"]);
+        let m = said.en();
         assert!(m.starts_with("Not graded"), "{m}");
+        let ko = said.get(crate::text::Lang::Ko);
+        assert!(
+            ko.starts_with("채점하지 않음") && ko.contains("shear_xy"),
+            "{ko}"
+        );
         assert!(m.contains("shear_xy (H_xy(θ): x' = x + y·cot θ)"), "{m}");
+        let inverse = not_graded(&["inverse"]);
+        let ko = inverse.get(crate::text::Lang::Ko);
+        assert!(ko.contains("inverse (행렬의 역행렬 M⁻¹"), "{ko}");
     }
 }

@@ -169,7 +169,10 @@ macro_rules! catalogue {
 }
 pub(crate) use catalogue;
 
+pub mod answer;
+pub mod check;
 pub mod cli;
+pub mod expr;
 pub mod keys;
 pub mod notice;
 pub mod ui;
@@ -177,7 +180,16 @@ pub mod ui;
 /// Every catalogue's messages, for the tests that hold the Korean texts to their rules.
 #[cfg(test)]
 fn every_message() -> Vec<(&'static str, Msg)> {
-    [keys::all(), ui::all(), notice::all(), cli::all()].concat()
+    [
+        answer::all(),
+        check::all(),
+        cli::all(),
+        expr::all(),
+        keys::all(),
+        notice::all(),
+        ui::all(),
+    ]
+    .concat()
 }
 
 #[cfg(test)]

@@ -181,7 +181,7 @@ impl FreeView {
                     ("other", &"-quat(0, 0, 0, 1)"),
                 ]));
             }
-            Err(e) => self.error = Some(Said::same(e.message)),
+            Err(e) => self.error = Some(e.message),
         }
     }
 }
