@@ -25,7 +25,6 @@ use ratatui::{Terminal, TerminalOptions, Viewport};
 
 use super::board::View;
 use super::hub::{Board, Hub};
-use super::log;
 use super::seat::{Msg, Out, Start};
 use super::shared::Shared;
 use crate::tui::caps::Background;
@@ -270,7 +269,7 @@ pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver
         return out.close(1);
     };
     let began = Instant::now();
-    log::line(format_args!(
+    shared.log.line(format_args!(
         "#{} dashboard start: {id} (instructor) from {}",
         start.number, start.peer
     ));
@@ -279,7 +278,7 @@ pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver
     if desk.stop().is_ok() && out.send(desk.output()) {
         out.say("gimbal: the dashboard is closed.");
     }
-    log::line(format_args!(
+    shared.log.line(format_args!(
         "#{} dashboard end: {id} from {} after {}s ({end:?})",
         start.number,
         start.peer,
@@ -324,6 +323,8 @@ fn drive(
                 Hub::seen(waiting);
                 desk.show(hub.board(Instant::now()));
             }
+            // The log has it; the dashboard's keys only move its view.
+            Ok(Msg::Dropped) => {}
             Ok(Msg::Stop) => return End::Stopping,
             Ok(Msg::Gone) | Err(RecvTimeoutError::Disconnected) => return End::Gone,
             Err(RecvTimeoutError::Timeout) => {

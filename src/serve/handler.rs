@@ -23,7 +23,6 @@ use russh::server::{
 use russh::{Channel, ChannelId, ChannelOpenFailure, MethodKind, MethodSet, Pty};
 
 use super::commands;
-use super::log;
 use super::rate::Bucket;
 use super::roster::Student;
 use super::seat::{self, Msg, Out, Start, Who};
@@ -129,7 +128,9 @@ impl Connection {
         };
         let (tell, inbox) = mpsc::channel();
         if let Err(line) = self.shared.open_seat(self.number, tell.clone()) {
-            log::line(format_args!("#{} session refused: {line}", self.number));
+            self.shared
+                .log
+                .line(format_args!("#{} session refused: {line}", self.number));
             self.refuse(session, channel, &line, 1);
             return Ok(());
         }
@@ -152,6 +153,19 @@ impl Connection {
         };
         seat::spawn(self.shared.clone(), start, out, inbox);
         Ok(())
+    }
+
+    /// Refuses what this server never allows (X11, port and socket forwarding): logs
+    /// `what`, and rejects the channel that `reply` answers when one was opened.
+    async fn prohibit(&self, what: String, reply: Option<ChannelOpenHandle>) {
+        self.shared
+            .log
+            .line(format_args!("#{} {what} refused", self.number));
+        if let Some(reply) = reply {
+            reply
+                .reject(ChannelOpenFailure::AdministrativelyProhibited)
+                .await;
+        }
     }
 
     /// Tells the running session something (nothing when none runs).
@@ -213,7 +227,7 @@ impl Handler for Connection {
         self.who = Some(who);
         self.signed_in.store(true, Ordering::SeqCst);
         self.shared.succeeded(self.peer.ip());
-        log::line(format_args!(
+        self.shared.log.line(format_args!(
             "#{} signed in: {} from {} with {fingerprint} (ssh user '{user}')",
             self.number,
             self.name(),
@@ -234,7 +248,7 @@ impl Handler for Connection {
                 partial_success: false,
             });
         }
-        log::line(format_args!(
+        self.shared.log.line(format_args!(
             "#{} sign-in refused from {}: no key on the roster (offered: {})",
             self.number,
             self.peer,
@@ -274,10 +288,7 @@ impl Handler for Connection {
         reply: ChannelOpenHandle,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        log::line(format_args!("#{} X11 channel refused", self.number));
-        reply
-            .reject(ChannelOpenFailure::AdministrativelyProhibited)
-            .await;
+        self.prohibit("X11 channel".into(), Some(reply)).await;
         Ok(())
     }
 
@@ -291,13 +302,8 @@ impl Handler for Connection {
         reply: ChannelOpenHandle,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        log::line(format_args!(
-            "#{} port forwarding to {host}:{port} refused",
-            self.number
-        ));
-        reply
-            .reject(ChannelOpenFailure::AdministrativelyProhibited)
-            .await;
+        let what = format!("port forwarding to {host}:{port}");
+        self.prohibit(what, Some(reply)).await;
         Ok(())
     }
 
@@ -308,10 +314,7 @@ impl Handler for Connection {
         reply: ChannelOpenHandle,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        log::line(format_args!("#{} socket forwarding refused", self.number));
-        reply
-            .reject(ChannelOpenFailure::AdministrativelyProhibited)
-            .await;
+        self.prohibit("socket forwarding".into(), Some(reply)).await;
         Ok(())
     }
 
@@ -321,10 +324,8 @@ impl Handler for Connection {
         port: &mut u32,
         _session: &mut Session,
     ) -> Result<bool, Self::Error> {
-        log::line(format_args!(
-            "#{} remote port forwarding of {address}:{port} refused",
-            self.number
-        ));
+        let what = format!("remote port forwarding of {address}:{port}");
+        self.prohibit(what, None).await;
         Ok(false)
     }
 
@@ -333,10 +334,7 @@ impl Handler for Connection {
         _path: &str,
         _session: &mut Session,
     ) -> Result<bool, Self::Error> {
-        log::line(format_args!(
-            "#{} remote socket forwarding refused",
-            self.number
-        ));
+        self.prohibit("remote socket forwarding".into(), None).await;
         Ok(false)
     }
 
@@ -415,7 +413,7 @@ impl Handler for Connection {
         session: &mut Session,
     ) -> Result<(), Self::Error> {
         let command = String::from_utf8_lossy(data).trim().to_string();
-        log::line(format_args!(
+        self.shared.log.line(format_args!(
             "#{} exec '{}' by {}",
             self.number,
             command.chars().take(80).collect::<String>(),
@@ -461,7 +459,7 @@ impl Handler for Connection {
         name: &str,
         session: &mut Session,
     ) -> Result<(), Self::Error> {
-        log::line(format_args!(
+        self.shared.log.line(format_args!(
             "#{} subsystem '{}' refused",
             self.number,
             name.chars().take(40).collect::<String>()
@@ -493,11 +491,25 @@ impl Handler for Connection {
         data: &[u8],
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if let Some(r) = self.running.as_mut().filter(|r| r.channel == channel) {
-            let n = r.bucket.take(data.len(), Instant::now());
-            if n > 0 {
-                let _ = r.tell.send(Msg::Bytes(data[..n].to_vec()));
-            }
+        let Some(r) = self.running.as_mut().filter(|r| r.channel == channel) else {
+            return Ok(());
+        };
+        let taken = r.bucket.take(data.len(), Instant::now());
+        if taken.passed > 0 {
+            let _ = r.tell.send(Msg::Bytes(data[..taken.passed].to_vec()));
+        }
+        // The student is told while the burst lasts (keys that pass would clear the
+        // notice), the log once a burst.
+        if taken.began || (taken.flooding && taken.passed > 0) {
+            let _ = r.tell.send(Msg::Dropped);
+        }
+        if taken.began {
+            self.shared.log.line(format_args!(
+                "#{} {}: input faster than {} bytes a second, the rest dropped (logged once a burst)",
+                self.number,
+                self.name(),
+                self.shared.settings.limits.input_rate
+            ));
         }
         Ok(())
     }
@@ -535,7 +547,7 @@ impl Drop for Connection {
         if !signed_in {
             self.shared.failed(self.peer.ip());
         }
-        log::line(format_args!(
+        self.shared.log.line(format_args!(
             "#{} connection end: {} from {} after {}s",
             self.number,
             self.name(),

@@ -14,7 +14,6 @@ use tokio::net::{TcpListener, TcpStream};
 use tokio::signal::unix::{SignalKind, signal};
 
 use super::handler::Connection;
-use super::log;
 use super::shared::Shared;
 
 /// How long the sessions have to save and say goodbye when the server stops.
@@ -33,7 +32,7 @@ pub async fn serve(
         tokio::select! {
             accepted = listener.accept() => match accepted {
                 Ok((socket, peer)) => admit(socket, peer, &config, &shared),
-                Err(e) => log::line(format_args!("accept failed: {e}")),
+                Err(e) => shared.log.line(format_args!("accept failed: {e}")),
             },
             _ = term.recv() => break "SIGTERM",
             _ = int.recv() => break "SIGINT",
@@ -41,7 +40,7 @@ pub async fn serve(
         }
     };
     drop(listener);
-    log::line(format_args!(
+    shared.log.line(format_args!(
         "{why}: stopping; telling {} sessions",
         shared.seats_open()
     ));
@@ -51,8 +50,10 @@ pub async fn serve(
         tokio::time::sleep(Duration::from_millis(20)).await;
     }
     match shared.seats_open() {
-        0 => log::line("stopped: every session saved"),
-        n => log::line(format_args!("stopped with {n} sessions still saving")),
+        0 => shared.log.line("stopped: every session saved"),
+        n => shared
+            .log
+            .line(format_args!("stopped with {n} sessions still saving")),
     }
     Ok(())
 }
@@ -68,14 +69,19 @@ fn worth_logging(e: &russh::Error) -> bool {
 fn admit(socket: TcpStream, peer: SocketAddr, config: &Arc<Config>, shared: &Arc<Shared>) {
     let number = shared.number();
     if let Err(why) = shared.connect(peer.ip()) {
-        log::line(format_args!("#{number} refused {peer}: {why}"));
+        shared
+            .log
+            .line(format_args!("#{number} refused {peer}: {why}"));
         return;
     }
-    log::line(format_args!("#{number} connection from {peer}"));
+    shared
+        .log
+        .line(format_args!("#{number} connection from {peer}"));
     let _ = socket.set_nodelay(true);
     let signed_in = Arc::new(AtomicBool::new(false));
     let handler = Connection::new(shared.clone(), number, peer, signed_in.clone());
     let (config, limit) = (config.clone(), shared.settings.limits.auth_timeout);
+    let log = shared.log.clone();
     tokio::spawn(async move {
         let began = tokio::time::Instant::now();
         // The SSH greeting is read inside `run_stream`: a client that sends nothing
@@ -85,19 +91,20 @@ fn admit(socket: TcpStream, peer: SocketAddr, config: &Arc<Config>, shared: &Arc
                 .await
             {
                 Ok(Ok(session)) => session,
-                Ok(Err(e)) => return log::line(format_args!("#{number} {peer}: {e}")),
+                Ok(Err(e)) => return log.line(format_args!("#{number} {peer}: {e}")),
                 Err(_) => {
-                    return log::line(format_args!(
+                    return log.line(format_args!(
                         "#{number} {peer}: no SSH greeting in {}s",
                         limit.as_secs()
                     ));
                 }
             };
         let handle = session.handle();
+        let timer_log = log.clone();
         let timer = tokio::spawn(async move {
             tokio::time::sleep_until(began + limit).await;
             if !signed_in.load(Ordering::SeqCst) {
-                log::line(format_args!(
+                timer_log.line(format_args!(
                     "#{number} {peer}: not signed in after {}s, disconnected",
                     limit.as_secs()
                 ));
@@ -111,7 +118,7 @@ fn admit(socket: TcpStream, peer: SocketAddr, config: &Arc<Config>, shared: &Arc
             }
         });
         match session.await {
-            Err(e) if worth_logging(&e) => log::line(format_args!("#{number} {peer}: {e}")),
+            Err(e) if worth_logging(&e) => log.line(format_args!("#{number} {peer}: {e}")),
             _ => {}
         }
         timer.abort();

@@ -10,7 +10,7 @@
 //! - `listen`: accepting, the sign-in timeout, stopping on a signal;
 //! - `limits`, `rate`: the per-address limits and the input rate; `guard`: panics;
 //! - `shared`: what the connections share; `commands`: `ssh HOST progress` (and `class`,
-//!   for instructors); `log`;
+//!   for instructors); `log`; `hooks`: what a program running the server may replace;
 //! - `hub`: the lab's live state from the sessions' events; `desk`: the instructor's
 //!   dashboard session, drawn by `board`.
 
@@ -21,6 +21,7 @@ mod desk;
 mod enrol;
 mod guard;
 mod handler;
+mod hooks;
 mod hub;
 pub mod limits;
 mod listen;
@@ -37,7 +38,9 @@ use std::sync::Arc;
 
 use russh::server::Config;
 
+pub use hooks::{Hooks, Typing};
 pub use limits::Limits;
+pub use log::Log;
 use shared::{Settings, Shared};
 
 /// What `gimbal serve` was asked to do.
@@ -67,9 +70,17 @@ pub fn default_data() -> Option<PathBuf> {
 /// Runs the server until SIGTERM, SIGINT or SIGHUP; the process's exit code (0 after such
 /// a stop, every session told and given time to save; 1 when the server could not start).
 pub fn run(options: Options) -> u8 {
-    std::panic::set_hook(Box::new(|info| {
+    run_with(options, Hooks::default())
+}
+
+/// [`run`] with `hooks` in place of the defaults. It takes the process's panic hook over
+/// (a panic is logged, and only ends the session it happened in).
+pub fn run_with(options: Options, hooks: Hooks) -> u8 {
+    let log = hooks.log.clone();
+    let hook_log = log.clone();
+    std::panic::set_hook(Box::new(move |info| {
         let thread = std::thread::current();
-        log::line(format_args!(
+        hook_log.line(format_args!(
             "panic in {}: {info}",
             thread.name().unwrap_or("a thread")
         ));
@@ -80,21 +91,25 @@ pub fn run(options: Options) -> u8 {
     {
         Ok(r) => r,
         Err(e) => {
-            log::line(format_args!("cannot start: {e}"));
+            log.line(format_args!("cannot start: {e}"));
+            log.flush();
             return 1;
         }
     };
-    match runtime.block_on(start(options)) {
+    let code = match runtime.block_on(start(options, hooks)) {
         Ok(()) => 0,
         Err(e) => {
-            log::line(format_args!("cannot serve: {e}"));
+            log.line(format_args!("cannot serve: {e}"));
             1
         }
-    }
+    };
+    log.flush();
+    code
 }
 
 /// Prepares the data directory and the lessons (off the async threads), then serves.
-async fn start(options: Options) -> Result<(), String> {
+async fn start(options: Options, hooks: Hooks) -> Result<(), String> {
+    let log = hooks.log.clone();
     let dir = options.data.clone();
     let lessons = options.lessons.clone();
     let (data, (host_key, made), secret, loaded) = tokio::task::spawn_blocking(move || {
@@ -107,10 +122,10 @@ async fn start(options: Options) -> Result<(), String> {
     .await
     .map_err(|e| e.to_string())??;
     for e in &loaded.1 {
-        log::line(format_args!("lesson not loaded: {e}"));
+        log.line(format_args!("lesson not loaded: {e}"));
     }
     let fingerprint = data::fingerprint(&host_key);
-    log::line(format_args!(
+    log.line(format_args!(
         "host key {fingerprint} ({} {}); students check it on first connection",
         if made { "made now in" } else { "kept in" },
         data.root().display()
@@ -145,9 +160,10 @@ async fn start(options: Options) -> Result<(), String> {
         data,
         loaded,
         secret,
+        hooks,
         tokio::runtime::Handle::current(),
     ));
-    log::line(format_args!(
+    log.line(format_args!(
         "listening on {local}: {} lessons, {}; students connect with: ssh -p {} HOST",
         shared.courses.len(),
         if options.enrol.is_some() {

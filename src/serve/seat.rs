@@ -25,7 +25,6 @@ use super::desk;
 use super::enrol::{self, Line, Typed};
 use super::guard::guarded;
 use super::hub::{Event, Hub, Place, Try};
-use super::log;
 use super::roster::Student;
 use super::shared::Shared;
 use super::terminal::Terminal;
@@ -49,6 +48,8 @@ pub enum Msg {
     Stop,
     /// The lab changed (for a dashboard; see `hub`).
     Board,
+    /// The client typed faster than the input rate, and some of it was dropped.
+    Dropped,
 }
 
 /// Who signed in.
@@ -63,6 +64,9 @@ pub enum Who {
 /// How long one piece of output may wait for the client to take it; a client that
 /// takes nothing for this long is gone.
 const SEND_WAIT: Duration = Duration::from_secs(20);
+
+/// What a student who typed faster than the input rate reads, while the burst lasts.
+const TOO_FAST: &str = "Typing too fast: some keys were dropped (paste less at a time).";
 
 /// How long before the idle timeout the student is warned.
 const IDLE_WARNING: Duration = Duration::from_secs(60);
@@ -150,7 +154,9 @@ pub fn spawn(shared: Arc<Shared>, start: Start, out: Out, inbox: Receiver<Msg>) 
             }
         });
     if let Err(e) = spawned {
-        log::line(format_args!("#{number}: no thread for the session: {e}"));
+        shared
+            .log
+            .line(format_args!("#{number}: no thread for the session: {e}"));
         shared.close_seat(number);
     }
 }
@@ -202,7 +208,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
             app
         }
         Err(e) => {
-            log::line(format_args!(
+            shared.log.line(format_args!(
                 "#{} {student}: progress not opened: {e}",
                 start.number
             ));
@@ -212,7 +218,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
     };
     let began = Instant::now();
     let (cols, rows) = start.terminal.size;
-    log::line(format_args!(
+    shared.log.line(format_args!(
         "#{} session start: {student} from {} ({cols}x{rows}, TERM={}, {})",
         start.number,
         start.peer,
@@ -226,7 +232,9 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
     let mut session = match Session::new(app, Vec::new(), start.terminal.size) {
         Ok(s) => s,
         Err(e) => {
-            log::line(format_args!("#{}: no session: {e}", start.number));
+            shared
+                .log
+                .line(format_args!("#{}: no session: {e}", start.number));
             return out.close(1);
         }
     };
@@ -249,10 +257,10 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
         hub: &shared.hub,
         seat: start.number,
     };
-    let end = match guarded(|| drive(&mut session, out, inbox, limits.idle, &report)) {
+    let end = match guarded(|| drive(&mut session, shared, out, inbox, &report)) {
         Ok(end) => end,
         Err(panic) => {
-            log::line(format_args!(
+            shared.log.line(format_args!(
                 "#{} {student}: the session panicked: {panic}",
                 start.number
             ));
@@ -272,7 +280,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
             session.journal().is_some(),
         ));
     }
-    log::line(format_args!(
+    shared.log.line(format_args!(
         "#{} session end: {student} from {} after {}s ({end:?}{})",
         start.number,
         start.peer,
@@ -347,11 +355,12 @@ impl Report<'_> {
 /// The tutor's loop until it ends.
 fn drive(
     session: &mut Session<Vec<u8>>,
+    shared: &Shared,
     out: &Out,
     inbox: &Receiver<Msg>,
-    idle: Duration,
     report: &Report<'_>,
 ) -> End {
+    let idle = shared.settings.limits.idle;
     if session.start().is_err() || !out.send(std::mem::take(session.writer_mut())) {
         return End::Gone;
     }
@@ -374,10 +383,16 @@ fn drive(
             Ok(Msg::Bytes(b)) => {
                 last_key = Instant::now();
                 warned = false;
-                session.bytes(&b, last_key)
+                shared.typing.take(session, &b, last_key)
             }
             Ok(Msg::Resize(w, h)) => session.feed(Input::Event(CtEvent::Resize(w, h))),
             Ok(Msg::Board) => Ok(()),
+            Ok(Msg::Dropped) => {
+                if session.app().notice.as_ref().map(|n| n.text.as_str()) != Some(TOO_FAST) {
+                    session.notify(TOO_FAST.into(), true);
+                }
+                Ok(())
+            }
             Ok(Msg::Stop) => return End::Stopping,
             Ok(Msg::Gone) | Err(RecvTimeoutError::Disconnected) => return End::Gone,
             Err(RecvTimeoutError::Timeout) => {
@@ -442,13 +457,13 @@ fn read_line(
         let events = match decoder.deadline() {
             Some(due) => match inbox.recv_timeout(due.saturating_duration_since(Instant::now())) {
                 Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
-                Ok(Msg::Resize(..) | Msg::Board) => Vec::new(),
+                Ok(Msg::Resize(..) | Msg::Board | Msg::Dropped) => Vec::new(),
                 Err(RecvTimeoutError::Timeout) => decoder.expire(Instant::now()),
                 Ok(Msg::Gone | Msg::Stop) | Err(RecvTimeoutError::Disconnected) => return None,
             },
             None => match inbox.recv() {
                 Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
-                Ok(Msg::Resize(..) | Msg::Board) => Vec::new(),
+                Ok(Msg::Resize(..) | Msg::Board | Msg::Dropped) => Vec::new(),
                 Ok(Msg::Gone | Msg::Stop) | Err(_) => return None,
             },
         };
@@ -489,7 +504,7 @@ fn enrol_dialogue(
     let typed = read_line(&mut Line::new(true), out, inbox, decoder)?;
     if !enrol::code_matches(&typed, code) {
         shared.failed(start.peer.ip());
-        log::line(format_args!(
+        shared.log.line(format_args!(
             "#{} enrolment refused: wrong class code from {} ({fingerprint})",
             start.number, start.peer
         ));
@@ -501,7 +516,7 @@ fn enrol_dialogue(
         let id = read_line(&mut Line::new(false), out, inbox, decoder)?;
         match shared.enrol(&id, key) {
             Ok(()) => {
-                log::line(format_args!(
+                shared.log.line(format_args!(
                     "#{} enrolled: {id} from {} ({fingerprint})",
                     start.number, start.peer
                 ));

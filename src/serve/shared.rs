@@ -14,9 +14,10 @@ use std::time::{Instant, SystemTime};
 use russh::keys::PublicKey;
 
 use super::data::DataDir;
+use super::hooks::{Hooks, Typing};
 use super::hub::Hub;
 use super::limits::{AddressBook, Limits, Refusal};
-use super::log;
+use super::log::Log;
 use super::roster::{self, Roster, valid_id};
 use super::seat::Msg;
 use crate::progress::{now, replace_file, rfc3339};
@@ -64,6 +65,10 @@ pub struct Shared {
     pub runtime: tokio::runtime::Handle,
     /// The lab's live state, for the instructors' dashboards.
     pub hub: Hub,
+    /// The server's log.
+    pub log: Log,
+    /// How student sessions take what their students type.
+    pub typing: Typing,
     addresses: Mutex<AddressBook>,
     seats: Mutex<HashMap<u64, Seat>>,
     roster: Mutex<RosterCache>,
@@ -83,6 +88,7 @@ impl Shared {
         data: DataDir,
         lessons: (Vec<Course>, Vec<String>),
         secret: Vec<u8>,
+        hooks: Hooks,
         runtime: tokio::runtime::Handle,
     ) -> Self {
         Shared {
@@ -94,6 +100,8 @@ impl Shared {
             secret,
             runtime,
             hub: Hub::default(),
+            log: hooks.log,
+            typing: hooks.typing,
             seats: Mutex::new(HashMap::new()),
             roster: Mutex::new(RosterCache::default()),
             next: AtomicU64::new(1),
@@ -210,9 +218,9 @@ impl Shared {
         match Roster::read(&path) {
             Ok(roster) => {
                 for p in &roster.problems {
-                    log::line(format_args!("{}: {p}", path.display()));
+                    self.log.line(format_args!("{}: {p}", path.display()));
                 }
-                log::line(format_args!(
+                self.log.line(format_args!(
                     "roster: {} students in {}",
                     roster.students.len(),
                     path.display()
@@ -220,7 +228,9 @@ impl Shared {
                 cache.roster = Arc::new(roster);
                 cache.stamp = stamp;
             }
-            Err(e) => log::line(format_args!("roster not read, the last one is kept: {e}")),
+            Err(e) => self
+                .log
+                .line(format_args!("roster not read, the last one is kept: {e}")),
         }
         cache.roster.clone()
     }
