@@ -226,40 +226,6 @@ async fn a_roster_key_opens_the_tutor_and_the_answer_is_saved_across_connections
     );
     let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
     assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
-    // The same screen as `gimbal replay` at the same size, for the same student.
-    let secret = lab.data().join("class-secret");
-    let mut replay = Command::new(env!("CARGO_BIN_EXE_gimbal"))
-        .arg("--lessons")
-        .arg(lesson())
-        .args([
-            "replay",
-            "--size",
-            "80x24",
-            "--keys",
-            "-",
-            "--student",
-            "kim",
-        ])
-        .arg("--class-secret")
-        .arg(&secret)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    replay.stdin.take().unwrap().write_all(b"").unwrap();
-    let mut replayed = String::new();
-    replay
-        .stdout
-        .take()
-        .unwrap()
-        .read_to_string(&mut replayed)
-        .unwrap();
-    assert!(replay.wait().unwrap().success());
-    let trim = |s: &str| -> Vec<String> { s.lines().map(|l| l.trim_end().to_string()).collect() };
-    let remote = trim(&tty.screen());
-    let local = trim(&replayed);
-    assert_eq!(&remote[..], &local[..remote.len()], "{replayed}");
-
     answer_the_angle(&tty).await;
     // Resizing the client's window resizes the tutor.
     tty.resize((100, 30)).await;
@@ -294,6 +260,140 @@ async fn a_roster_key_opens_the_tutor_and_the_answer_is_saved_across_connections
         "{}",
         tty.text()
     );
+}
+
+/// The screens `gimbal replay` draws for `script` at `size` for student kim of `lab`
+/// (`--every`): the first, then one after each key of the script.
+fn replayed(lab: &Lab, script: &str, size: &str) -> Vec<String> {
+    let mut replay = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .arg("--lessons")
+        .arg(lesson())
+        .args(["replay", "--every", "--size", size, "--keys", "-"])
+        .args(["--student", "kim", "--class-secret"])
+        .arg(lab.data().join("class-secret"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    replay
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let mut out = String::new();
+    replay
+        .stdout
+        .take()
+        .unwrap()
+        .read_to_string(&mut out)
+        .unwrap();
+    assert!(replay.wait().unwrap().success(), "{out}");
+    // Each screen follows a line "--- start ---" or "--- N after KEY ---".
+    let mut screens: Vec<String> = Vec::new();
+    for line in out.lines() {
+        if line.starts_with("--- ") && line.ends_with(" ---") {
+            screens.push(String::new());
+        } else if let Some(screen) = screens.last_mut() {
+            screen.push_str(line);
+            screen.push('\n');
+        }
+    }
+    screens
+}
+
+/// A screen's text to compare: each row without its trailing blanks, without the blank
+/// rows at the bottom.
+fn rows(screen: &str) -> Vec<String> {
+    let mut rows: Vec<String> = screen.lines().map(|l| l.trim_end().to_string()).collect();
+    while rows.last().is_some_and(|r| r.is_empty()) {
+        rows.pop();
+    }
+    rows
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_screen_over_ssh_is_the_replays_key_after_key_and_after_a_resize() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let (handle, ok) = connect(lab.addr(), "kim", 1).await;
+    assert!(ok);
+    let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
+    /// What the client does at a checkpoint: bytes typed, or a new window size.
+    enum Act {
+        Type(&'static [u8]),
+        Resize(u16, u16),
+    }
+    // Each checkpoint: what the client does, and the same in the replay's key syntax.
+    // (The tutor has no key that opens a lesson by its id; on this map of one lesson,
+    // Enter opens it, as `<open rotation-z>` does in a replay.)
+    let steps: &[(Act, &[&str])] = &[
+        (Act::Type(b"\r"), &["Enter"]),
+        (Act::Type(PAGE_DOWN), &["PgDn"]),
+        (
+            Act::Type(b"\x1b[6~\x1b[6~\x1b[6~"),
+            &["PgDn", "PgDn", "PgDn"],
+        ),
+        (Act::Type(b"pi/"), &["p", "i", "/"]),
+        (Act::Type(b"6"), &["6"]),
+        (Act::Type(b"\r"), &["Enter"]),
+        (Act::Resize(100, 30), &["<resize 100x30>"]),
+        (Act::Type(b"\x1bOP"), &["F1"]),
+        (Act::Type(b"\x1b[B\x1b[B"), &["Down", "Down"]),
+        (Act::Resize(72, 20), &["<resize 72x20>"]),
+        (Act::Type(b"\x1bOP"), &["F1"]),
+        (Act::Type(b"\x1b[5~"), &["PgUp"]),
+    ];
+    // The replay's screens after each key (one key a token here), at the size the client
+    // starts with; the checkpoints are the screens after each step's last key.
+    let script: Vec<&str> = steps
+        .iter()
+        .flat_map(|(_, keys)| keys.iter().copied())
+        .collect();
+    let screens = replayed(&lab, &script.join("\n"), "80x24");
+    let mut after = vec![0];
+    for (_, keys) in steps {
+        after.push(after.last().unwrap() + keys.len());
+    }
+    assert_eq!(screens.len(), after.last().unwrap() + 1, "one screen a key");
+    let same = |n: usize, remote: String| {
+        let (remote, local) = (rows(&remote), rows(&screens[after[n]]));
+        (remote == local).then_some(()).ok_or(format!(
+            "checkpoint {n}: over SSH\n{}\n--- replay\n{}",
+            remote.join("\n"),
+            local.join("\n")
+        ))
+    };
+    let wait_same = |n: usize| {
+        let tty = &tty;
+        let same = &same;
+        async move {
+            let began = Instant::now();
+            loop {
+                match same(n, tty.screen()) {
+                    Ok(()) => return Ok(()),
+                    Err(e) if began.elapsed() > PATIENCE => return Err(e),
+                    Err(_) => tokio::time::sleep(Duration::from_millis(20)).await,
+                }
+            }
+        }
+    };
+    wait_same(0).await.unwrap();
+    for (n, (act, _)) in steps.iter().enumerate() {
+        match act {
+            Act::Type(bytes) => tty.send(bytes).await,
+            Act::Resize(w, h) => tty.resize((*w, *h)).await,
+        }
+        wait_same(n + 1).await.unwrap();
+    }
+    // The script went where it meant to: the help open after F1 (and its scrolling),
+    // then closed again, one step back.
+    assert!(
+        screens[after[8]].contains("Keys: Answer"),
+        "{}",
+        screens[after[8]]
+    );
+    let screen = tty.screen();
+    assert!(screen.contains("Step 4/5"), "{screen}");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
