@@ -617,6 +617,54 @@ async fn terminals_that_cannot_draw_are_refused_and_vt100_draws_ascii() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn input_above_the_rate_is_dropped_and_said_once_a_burst_and_a_paste_within_it_works() {
+    let lab = Lab::start(&[("kim", 1)], &["--input-rate", "200"]);
+    let (handle, _) = connect(lab.addr(), "kim", 1).await;
+    let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
+    assert!(tty.wait_for("Lesson map").await);
+    tty.send(b"\r").await;
+    assert!(tty.wait_for("Step 1/5").await);
+    tty.send(&PAGE_DOWN.repeat(4)).await;
+    assert!(
+        tty.wait_for("What is θ, in radians?").await,
+        "{}",
+        tty.screen()
+    );
+    // A paste of 131 bytes (within the 200 a second): all of it arrives, so the long
+    // answer is whole, and right.
+    let answer = format!("pi/6 + 0*({}1)", "1+".repeat(50));
+    let paste = format!("\x1b[200~{answer}\x1b[201~");
+    assert!(paste.len() < 200);
+    tty.send(paste.as_bytes()).await;
+    tty.send(b"\r").await;
+    assert!(tty.wait_for("Correct").await, "{}", tty.screen());
+    const TOO_FAST: &str = "Typing too fast: some keys were dropped";
+    const LOGGED: &str = "input faster than 200 bytes a second";
+    assert!(!tty.screen().contains(TOO_FAST) && !lab.log().contains(LOGGED));
+    // A flood in two pieces: one burst, said once in the log, and on the screen.
+    let flood = "x".repeat(1000);
+    tty.send(flood.as_bytes()).await;
+    tty.send(flood.as_bytes()).await;
+    assert!(tty.wait_for(TOO_FAST).await, "{}", tty.screen());
+    assert!(lab.wait_log(LOGGED, 1), "{}", lab.log());
+    // A key after the burst clears the notice (Ctrl-U: the line emptied).
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    tty.send(b"\x15").await;
+    assert!(
+        tty.wait(|s| !s.contains(TOO_FAST) && !s.contains("xxx"))
+            .await,
+        "{}",
+        tty.screen()
+    );
+    assert_eq!(lab.log().matches(LOGGED).count(), 1, "{}", lab.log());
+    // The next flood is a burst of its own.
+    tty.send(flood.as_bytes()).await;
+    assert!(tty.wait_for(TOO_FAST).await, "{}", tty.screen());
+    assert!(lab.wait_log(LOGGED, 2), "{}", lab.log());
+    assert!(lab.log().contains("#1 kim: input faster"), "{}", lab.log());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_limits_hold() {
     let lab = Lab::start(
         &[("kim", 1)],
