@@ -1,10 +1,14 @@
 //! `gimbal serve` under a class: N SSH clients on loopback at 80x24, each typing a key
 //! every 200 ms for 10 s (j and k on the lesson map, which moves the selection and redraws);
-//! 10 of them have the free explorer playing instead (restarted whenever it stops). It
-//! reports the keystroke-to-screen latency of the typing clients (from a key sent to the
-//! first screen bytes back), p50 and p99; the server's largest resident set size; and the
-//! CPU the server's process used over 10 s once every session is idle (the explorers
-//! back on the map, keep-alives every 60 s).
+//! 10 of them have the free explorer playing instead (restarted whenever it stops). The
+//! typing begins once every client has signed in and has its first screen (sign-ins cost
+//! the server most), and a key a client could not send on time is skipped, not made up
+//! in a burst. It reports the keystroke-to-screen latency of the typing clients (from a
+//! key sent to the first screen bytes back), p50, p99 and the largest, and when the keys
+//! over 30 ms were typed (in which 100 ms windows: many in one window is a stall of the
+//! whole server or machine, not of one session); the server's largest resident set size;
+//! and the CPU the server's process used over 10 s once every session is idle (the
+//! explorers back on the map, keep-alives every 60 s).
 //!
 //! Run: `cargo bench --bench serve` (N = 50, 100, 200), or `cargo bench --bench serve -- 20`.
 //! The server is the bench profile's `gimbal`; the clients run in this process, on the
@@ -13,6 +17,7 @@
 use std::io::{BufRead, BufReader};
 use std::net::SocketAddr;
 use std::process::{Child, Command, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -27,6 +32,10 @@ const EXPLORERS: usize = 10;
 const KEY_EVERY: Duration = Duration::from_millis(200);
 /// How long the clients type, and how long the idle server is watched.
 const PHASE: Duration = Duration::from_secs(10);
+/// From the end of the typing to the idle measurement.
+const SETTLE: Duration = Duration::from_secs(2);
+/// A key slower than this is reported with when it was typed.
+const SLOW: Duration = Duration::from_millis(30);
 
 /// The key of client `i` (1-based, distinct for every i < 65536).
 fn key(i: usize) -> PrivateKey {
@@ -137,21 +146,27 @@ impl Drop for Server {
 /// What one client measured.
 #[derive(Default)]
 struct Measured {
-    latencies: Vec<Duration>,
+    /// Each measured key: when it was sent (since the typing began) and its latency.
+    latencies: Vec<(Duration, Duration)>,
+    /// Keys sent by the typing clients.
+    sent: usize,
     /// Screen updates the explorer clients received while typing (about 30 a second each
     /// while playing).
     frames: usize,
 }
 
-/// One client: connect, open the tutor, then type (or play the explorer) until `stop`,
-/// then go idle (an explorer goes back to the map) until `end`.
+/// When the typing begins, for every client: once all are connected and drawn.
+type Begin = tokio::sync::watch::Receiver<Option<Instant>>;
+
+/// One client: connect, open the tutor, say it is `ready`; when the typing begins, type
+/// (or play the explorer) for `PHASE`, then go idle (an explorer goes back to the map)
+/// until `PHASE` after the settling time.
 async fn client(
     addr: SocketAddr,
     i: usize,
     explorer: bool,
-    start: Instant,
-    stop: Instant,
-    end: Instant,
+    ready: Arc<AtomicUsize>,
+    mut begin: Begin,
     out: Arc<Mutex<Measured>>,
 ) {
     let config = Arc::new(client::Config::default());
@@ -178,6 +193,13 @@ async fn client(
             break;
         }
     }
+    ready.fetch_add(1, Ordering::SeqCst);
+    let start = match begin.wait_for(Option::is_some).await {
+        Ok(start) => start.unwrap_or_else(Instant::now),
+        Err(_) => return,
+    };
+    let stop = start + PHASE;
+    let end = stop + SETTLE + PHASE + Duration::from_secs(1);
     tokio::time::sleep_until(start.into()).await;
     if explorer {
         channel.data_bytes(&b"x "[..]).await.unwrap();
@@ -185,6 +207,10 @@ async fn client(
     // Each client's keys fall at its own phase within the 200 ms.
     let phase = KEY_EVERY.mul_f64((i % 20) as f64 / 20.0);
     let mut ticks = tokio::time::interval_at((start + phase).into(), KEY_EVERY);
+    // A tick missed (the client's own threads were busy) is skipped, not made up in a
+    // burst of keys.
+    ticks.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    let mut keys = 0;
     let mut sent: Option<Instant> = None;
     let mut last_data = Instant::now();
     let mut down = true;
@@ -206,6 +232,7 @@ async fn client(
                     let k: &[u8] = if down { b"j" } else { b"k" };
                     down = !down;
                     sent = Some(now);
+                    keys += 1;
                     channel.data_bytes(k).await.unwrap();
                 }
             }
@@ -214,7 +241,7 @@ async fn client(
                     last_data = Instant::now();
                     frames += usize::from(explorer);
                     if let Some(t0) = sent.take() {
-                        latencies.push(t0.elapsed());
+                        latencies.push((t0 - start, t0.elapsed()));
                     }
                 }
                 Some(_) => {}
@@ -233,6 +260,7 @@ async fn client(
     {
         let mut out = out.lock().unwrap();
         out.latencies.extend(latencies);
+        out.sent += keys;
         out.frames += frames;
     }
     let _ = handle
@@ -248,6 +276,17 @@ fn percentile(sorted: &[Duration], p: f64) -> Duration {
     sorted[i]
 }
 
+/// The slow keys (over [`SLOW`]) of `measured` (when sent, latency): how many, and in
+/// how many of the typing's 100 ms windows they fall (a stall of the whole server puts
+/// many in one window; a session's own wait spreads them).
+fn slow_keys(measured: &[(Duration, Duration)]) -> (usize, usize, Vec<u128>) {
+    let slow: Vec<&(Duration, Duration)> = measured.iter().filter(|(_, l)| *l > SLOW).collect();
+    let mut windows: Vec<u128> = slow.iter().map(|(at, _)| at.as_millis() / 100).collect();
+    windows.sort_unstable();
+    windows.dedup();
+    (slow.len(), windows.len(), windows)
+}
+
 fn run(n: usize) {
     let server = Server::start(n);
     let addr = SocketAddr::from(([127, 0, 0, 1], server.port));
@@ -257,12 +296,8 @@ fn run(n: usize) {
         .build()
         .unwrap();
     let out = Arc::new(Mutex::new(Measured::default()));
-    // Connecting takes a while for hundreds of clients: the typing starts after.
-    let connect_time = Duration::from_millis(40) * n as u32 + Duration::from_secs(3);
-    let start = Instant::now() + connect_time;
-    let stop = start + PHASE;
-    let settle = Duration::from_secs(2);
-    let end = stop + settle + PHASE + Duration::from_secs(1);
+    let ready = Arc::new(AtomicUsize::new(0));
+    let (begin_tx, begin) = tokio::sync::watch::channel(None);
     let mut rss_max = 0;
     let (idle_before, idle_after) = runtime.block_on(async {
         let mut tasks = Vec::new();
@@ -272,18 +307,31 @@ fn run(n: usize) {
                 addr,
                 i,
                 explorer,
-                start,
-                stop,
-                end,
+                ready.clone(),
+                begin.clone(),
                 out.clone(),
             )));
             tokio::time::sleep(Duration::from_millis(10)).await;
         }
+        // The typing begins once every client is connected and has its first screen, so
+        // that no sign-in (the costly part of a connection) falls within it.
+        let waited = Instant::now();
+        while ready.load(Ordering::SeqCst) < n {
+            assert!(
+                waited.elapsed() < Duration::from_secs(300),
+                "{} of {n} clients connected",
+                ready.load(Ordering::SeqCst)
+            );
+            tokio::time::sleep(Duration::from_millis(50)).await;
+        }
+        let start = Instant::now() + Duration::from_secs(1);
+        let stop = start + PHASE;
+        begin_tx.send(Some(start)).unwrap();
         while Instant::now() < stop {
             rss_max = rss_max.max(server.rss_kb());
             tokio::time::sleep(Duration::from_millis(250)).await;
         }
-        tokio::time::sleep_until((stop + settle).into()).await;
+        tokio::time::sleep_until((stop + SETTLE).into()).await;
         let before = server.cpu_ticks();
         tokio::time::sleep(PHASE).await;
         let after = server.cpu_ticks();
@@ -293,22 +341,29 @@ fn run(n: usize) {
         }
         (before, after)
     });
-    let (mut latencies, frames) = {
+    let (measured, sent, frames) = {
         let mut out = out.lock().unwrap();
-        (std::mem::take(&mut out.latencies), out.frames)
+        (std::mem::take(&mut out.latencies), out.sent, out.frames)
     };
+    let mut latencies: Vec<Duration> = measured.iter().map(|(_, l)| *l).collect();
     latencies.sort();
+    let (slow, windows, which) = slow_keys(&measured);
     println!(
-        "N = {n:3}: keystroke to screen p50 {:6.2} ms, p99 {:6.2} ms ({} keys; explorers drew \
-         {:.0} frames/s each); server RSS {:.0} MB at most; server CPU over {} idle seconds: \
-         {} ticks",
+        "N = {n:3}: keystroke to screen p50 {:6.2} ms, p99 {:6.2} ms, max {:6.2} ms ({} of {sent} \
+         keys measured; explorers drew {:.0} frames/s each); server RSS {:.0} MB at most; \
+         server CPU over {} idle seconds: {} ticks",
         percentile(&latencies, 0.5).as_secs_f64() * 1e3,
         percentile(&latencies, 0.99).as_secs_f64() * 1e3,
+        latencies.last().copied().unwrap_or_default().as_secs_f64() * 1e3,
         latencies.len(),
         frames as f64 / (EXPLORERS.min(n) as f64 * PHASE.as_secs_f64()),
         rss_max as f64 / 1024.0,
         PHASE.as_secs(),
         idle_after - idle_before
+    );
+    println!(
+        "        keys over {} ms: {slow}, in {windows} of the typing's 100 ms windows {which:?}",
+        SLOW.as_millis()
     );
 }
 
