@@ -6,9 +6,12 @@
 //! in a burst. It reports the keystroke-to-screen latency of the typing clients (from a
 //! key sent to the first screen bytes back), p50, p99 and the largest, and when the keys
 //! over 30 ms were typed (in which 100 ms windows: many in one window is a stall of the
-//! whole server or machine, not of one session); the server's largest resident set size;
-//! and the CPU the server's process used over 10 s once every session is idle (the
-//! explorers back on the map, keep-alives every 60 s).
+//! whole server or machine, not of one session), beside the windows in which the
+//! explorers were played again (a burst of redraws) and how long the server's threads,
+//! and its async threads among them, waited for a CPU while the clients typed (from each
+//! thread's `/proc/PID/task/TID/schedstat`); the server's largest resident set size; and
+//! the CPU the server's process used over 10 s once every session is idle (the explorers
+//! back on the map, keep-alives every 60 s).
 //!
 //! Run: `cargo bench --bench serve` (N = 50, 100, 200), or `cargo bench --bench serve -- 20`.
 //! The server is the bench profile's `gimbal`; the clients run in this process, on the
@@ -119,6 +122,28 @@ impl Server {
             .unwrap_or(0)
     }
 
+    /// How long the server's threads have waited for a CPU so far (runnable, not
+    /// running: the second field of each thread's `schedstat`): all its threads, and
+    /// its async threads (which carry every session's network traffic).
+    fn waited_for_cpu(&self) -> (Duration, Duration) {
+        let tasks = std::fs::read_dir(format!("/proc/{}/task", self.child.id()));
+        let (mut all, mut runtime) = (0u64, 0u64);
+        for task in tasks.into_iter().flatten().flatten() {
+            let read = |f: &str| std::fs::read_to_string(task.path().join(f)).unwrap_or_default();
+            let waited = read("schedstat")
+                .split_whitespace()
+                .nth(1)
+                .and_then(|w| w.parse::<u64>().ok())
+                .unwrap_or(0);
+            all += waited;
+            // tokio names its threads "tokio-rt-worker" (older versions "tokio-runtime-worker").
+            if read("comm").starts_with("tokio-r") {
+                runtime += waited;
+            }
+        }
+        (Duration::from_nanos(all), Duration::from_nanos(runtime))
+    }
+
     /// User plus system CPU time so far, in clock ticks.
     fn cpu_ticks(&self) -> u64 {
         let stat =
@@ -150,6 +175,8 @@ struct Measured {
     latencies: Vec<(Duration, Duration)>,
     /// Keys sent by the typing clients.
     sent: usize,
+    /// When the explorers were played again (since the typing began).
+    replays: Vec<Duration>,
     /// Screen updates the explorer clients received while typing (about 30 a second each
     /// while playing).
     frames: usize,
@@ -211,6 +238,7 @@ async fn client(
     // burst of keys.
     ticks.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let mut keys = 0;
+    let mut replays = Vec::new();
     let mut sent: Option<Instant> = None;
     let mut last_data = Instant::now();
     let mut down = true;
@@ -226,6 +254,7 @@ async fn client(
                 if explorer {
                     // Played to its end, it pauses: play again.
                     if now - last_data > Duration::from_millis(300) {
+                        replays.push(now - start);
                         channel.data_bytes(&b" "[..]).await.unwrap();
                     }
                 } else {
@@ -261,6 +290,7 @@ async fn client(
         let mut out = out.lock().unwrap();
         out.latencies.extend(latencies);
         out.sent += keys;
+        out.replays.extend(replays);
         out.frames += frames;
     }
     let _ = handle
@@ -299,7 +329,7 @@ fn run(n: usize) {
     let ready = Arc::new(AtomicUsize::new(0));
     let (begin_tx, begin) = tokio::sync::watch::channel(None);
     let mut rss_max = 0;
-    let (idle_before, idle_after) = runtime.block_on(async {
+    let (idle_before, idle_after, queued) = runtime.block_on(async {
         let mut tasks = Vec::new();
         for i in 1..=n {
             let explorer = i <= EXPLORERS;
@@ -327,10 +357,17 @@ fn run(n: usize) {
         let start = Instant::now() + Duration::from_secs(1);
         let stop = start + PHASE;
         begin_tx.send(Some(start)).unwrap();
+        tokio::time::sleep_until(start.into()).await;
+        let queued_before = server.waited_for_cpu();
         while Instant::now() < stop {
             rss_max = rss_max.max(server.rss_kb());
             tokio::time::sleep(Duration::from_millis(250)).await;
         }
+        let queued_after = server.waited_for_cpu();
+        let queued = (
+            queued_after.0.saturating_sub(queued_before.0),
+            queued_after.1.saturating_sub(queued_before.1),
+        );
         tokio::time::sleep_until((stop + SETTLE).into()).await;
         let before = server.cpu_ticks();
         tokio::time::sleep(PHASE).await;
@@ -339,12 +376,21 @@ fn run(n: usize) {
         for t in tasks {
             let _ = t.await;
         }
-        (before, after)
+        (before, after, queued)
     });
-    let (measured, sent, frames) = {
+    let (measured, sent, frames, mut replays) = {
         let mut out = out.lock().unwrap();
-        (std::mem::take(&mut out.latencies), out.sent, out.frames)
+        let replays = std::mem::take(&mut out.replays);
+        (
+            std::mem::take(&mut out.latencies),
+            out.sent,
+            out.frames,
+            replays,
+        )
     };
+    replays.sort();
+    let mut replay_windows: Vec<u128> = replays.iter().map(|t| t.as_millis() / 100).collect();
+    replay_windows.dedup();
     let mut latencies: Vec<Duration> = measured.iter().map(|(_, l)| *l).collect();
     latencies.sort();
     let (slow, windows, which) = slow_keys(&measured);
@@ -362,8 +408,13 @@ fn run(n: usize) {
         idle_after - idle_before
     );
     println!(
-        "        keys over {} ms: {slow}, in {windows} of the typing's 100 ms windows {which:?}",
-        SLOW.as_millis()
+        "        keys over {} ms: {slow}, in {windows} of the typing's 100 ms windows {which:?}; \
+         while the clients typed, the server's threads waited {:.0} ms for a CPU in all, \
+         its async threads {:.0} ms; the explorers were played again in windows \
+         {replay_windows:?}",
+        SLOW.as_millis(),
+        queued.0.as_secs_f64() * 1e3,
+        queued.1.as_secs_f64() * 1e3
     );
 }
 
