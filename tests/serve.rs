@@ -1,43 +1,24 @@
 //! `gimbal serve` over real SSH: the binary started on 127.0.0.1 (a free port, a
 //! temporary data directory), driven by russh's client (and by OpenSSH's `ssh -tt` when
-//! it is installed). The screen a client sees is read through a vt100 emulator. The
-//! waits are bounds against a hang, not speeds.
+//! it is installed). The screen a client sees is read through a vt100 emulator (see
+//! `ssh`). The waits are bounds against a hang, not speeds.
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpListener as StdListener};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Child, Command, ExitStatus, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-use russh::client::{self, KeyboardInteractiveAuthResponse};
+use russh::ChannelMsg;
+use russh::client::KeyboardInteractiveAuthResponse;
 use russh::keys::ssh_key::LineEnding;
-use russh::keys::ssh_key::private::Ed25519Keypair;
-use russh::keys::{PrivateKey, PrivateKeyWithHashAlg, PublicKeyOrCertificate};
-use russh::{ChannelMsg, ChannelWriteHalf};
 use tokio::io::{AsyncReadExt, AsyncWriteExt};
 use tokio::net::{TcpListener, TcpStream};
 
-/// Long enough for a loaded machine.
-const PATIENCE: Duration = Duration::from_secs(20);
-
-/// Page Down: the tutor's next-step key while typing an answer.
-const PAGE_DOWN: &[u8] = b"\x1b[6~";
-
-/// The lesson the tests use (a frozen copy, so that shipped lessons can change).
-fn lesson() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/rotation-z.toml")
-}
-
-fn nonzero(n: u16) -> std::num::NonZeroU16 {
-    std::num::NonZeroU16::new(n).expect("a size is not 0")
-}
-
-/// The ed25519 key made from `seed`.
-fn key(seed: u8) -> PrivateKey {
-    PrivateKey::from(Ed25519Keypair::from_seed(&[seed; 32]))
-}
+mod ssh;
+use ssh::*;
 
 /// A running `gimbal serve`, its data directory and its log.
 struct Lab {
@@ -53,20 +34,7 @@ impl Lab {
         let dir = tempfile::tempdir().expect("a temporary directory");
         let data = dir.path().join("lab");
         std::fs::create_dir_all(&data).unwrap();
-        let mut roster = String::from("# the class\n");
-        for (id, seed) in students {
-            let line = key(*seed).public_key().to_openssh().unwrap();
-            // kim has a name on the roster (it goes into the progress file); the others not.
-            let name = if *id == "kim" {
-                "name = \"김민수\"\n"
-            } else {
-                ""
-            };
-            roster.push_str(&format!(
-                "[[student]]\nid = \"{id}\"\n{name}keys = [\"{line}\"]\n\n"
-            ));
-        }
-        std::fs::write(data.join("students.toml"), roster).unwrap();
+        std::fs::write(data.join("students.toml"), roster(students)).unwrap();
         let port = StdListener::bind("127.0.0.1:0")
             .and_then(|l| l.local_addr())
             .expect("a free port")
@@ -156,180 +124,6 @@ impl Drop for Lab {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
-}
-
-/// The test's SSH client: it trusts the server's key (the tests check the fingerprint
-/// in the log instead).
-struct Client;
-
-impl client::Handler for Client {
-    type Error = russh::Error;
-
-    async fn check_server_key(&mut self, _: &PublicKeyOrCertificate) -> Result<bool, Self::Error> {
-        Ok(true)
-    }
-}
-
-/// A connection to `addr` (over `stream` when given), signed in as `user` with the key
-/// of `seed`: the handle and whether the sign-in succeeded.
-async fn connect_over(
-    stream: TcpStream,
-    user: &str,
-    seed: u8,
-) -> Result<(client::Handle<Client>, bool), russh::Error> {
-    let config = Arc::new(client::Config::default());
-    let mut handle = client::connect_stream(config, stream, Client).await?;
-    let key = PrivateKeyWithHashAlg::new(Arc::new(key(seed)), None);
-    let ok = handle.authenticate_publickey(user, key).await?.success();
-    Ok((handle, ok))
-}
-
-async fn connect(addr: SocketAddr, user: &str, seed: u8) -> (client::Handle<Client>, bool) {
-    let stream = TcpStream::connect(addr)
-        .await
-        .expect("the server takes connections");
-    connect_over(stream, user, seed)
-        .await
-        .expect("an SSH connection")
-}
-
-/// What a terminal session received: the screen, and whether and how it ended.
-struct Seen {
-    screen: vt100::Parser,
-    bytes: Vec<u8>,
-    exit: Option<u32>,
-    closed: bool,
-}
-
-/// A terminal session over a channel.
-struct Tty {
-    write: ChannelWriteHalf<client::Msg>,
-    seen: Arc<Mutex<Seen>>,
-}
-
-impl Tty {
-    /// A pty of `size` with `TERM=term` and the shell request: the tutor.
-    async fn open(handle: &client::Handle<Client>, size: (u16, u16), term: &str) -> Tty {
-        let channel = handle
-            .channel_open_session()
-            .await
-            .expect("a session channel");
-        channel
-            .request_pty(false, term, size.0.into(), size.1.into(), 0, 0, &[])
-            .await
-            .unwrap();
-        channel.request_shell(false).await.unwrap();
-        let (mut read, write) = channel.split();
-        let seen = Arc::new(Mutex::new(Seen {
-            screen: vt100::Parser::new(nonzero(size.1), nonzero(size.0), 0),
-            bytes: Vec::new(),
-            exit: None,
-            closed: false,
-        }));
-        let sink = seen.clone();
-        tokio::spawn(async move {
-            while let Some(msg) = read.wait().await {
-                let mut seen = sink.lock().unwrap();
-                match msg {
-                    ChannelMsg::Data { data } => {
-                        seen.screen.process(&data);
-                        seen.bytes.extend_from_slice(&data);
-                    }
-                    ChannelMsg::ExitStatus { exit_status } => seen.exit = Some(exit_status),
-                    ChannelMsg::Close => break,
-                    _ => {}
-                }
-            }
-            sink.lock().unwrap().closed = true;
-        });
-        Tty { write, seen }
-    }
-
-    async fn send(&self, bytes: &[u8]) {
-        self.write.data_bytes(bytes.to_vec()).await.unwrap();
-    }
-
-    /// The screen's text.
-    fn screen(&self) -> String {
-        self.seen.lock().unwrap().screen.screen().contents()
-    }
-
-    /// Everything received, as text (what was written after the alternate screen too).
-    fn text(&self) -> String {
-        String::from_utf8_lossy(&self.seen.lock().unwrap().bytes).into_owned()
-    }
-
-    /// Waits until `check` holds of the screen.
-    async fn wait(&self, check: impl Fn(&str) -> bool) -> bool {
-        let began = Instant::now();
-        while began.elapsed() < PATIENCE {
-            if check(&self.screen()) {
-                return true;
-            }
-            tokio::time::sleep(Duration::from_millis(20)).await;
-        }
-        false
-    }
-
-    async fn wait_for(&self, text: &str) -> bool {
-        self.wait(|s| s.contains(text)).await
-    }
-
-    /// Waits until everything received has `text`.
-    async fn wait_text(&self, text: &str) -> bool {
-        let began = Instant::now();
-        while began.elapsed() < PATIENCE {
-            if self.text().contains(text) {
-                return true;
-            }
-            tokio::time::sleep(Duration::from_millis(20)).await;
-        }
-        false
-    }
-
-    /// Waits until the server closed the channel; its exit status.
-    async fn wait_closed(&self) -> Option<Option<u32>> {
-        let began = Instant::now();
-        while began.elapsed() < PATIENCE {
-            let ended = {
-                let seen = self.seen.lock().unwrap();
-                seen.closed.then_some(seen.exit)
-            };
-            if ended.is_some() {
-                return ended;
-            }
-            tokio::time::sleep(Duration::from_millis(20)).await;
-        }
-        None
-    }
-
-    async fn resize(&self, size: (u16, u16)) {
-        self.seen
-            .lock()
-            .unwrap()
-            .screen
-            .set_size(nonzero(size.1), nonzero(size.0));
-        self.write
-            .window_change(size.0.into(), size.1.into(), 0, 0)
-            .await
-            .unwrap();
-    }
-}
-
-/// Opens the lesson, goes to its last step (an angle in radians) and answers it right.
-async fn answer_the_angle(tty: &Tty) {
-    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
-    tty.send(b"\r").await;
-    assert!(tty.wait_for("Step 1/5").await, "{}", tty.screen());
-    for _ in 0..4 {
-        tty.send(PAGE_DOWN).await;
-    }
-    assert!(tty.wait_for("Step 5/5").await, "{}", tty.screen());
-    assert!(tty.wait_for("What is θ, in radians?").await);
-    tty.send(b"pi/6").await;
-    assert!(tty.wait_for("pi/6").await, "{}", tty.screen());
-    tty.send(b"\r").await;
-    assert!(tty.wait_for("(n: next step)").await, "{}", tty.screen());
 }
 
 /// A TCP relay between a client and the server that the test can freeze (it stops
@@ -432,40 +226,6 @@ async fn a_roster_key_opens_the_tutor_and_the_answer_is_saved_across_connections
     );
     let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
     assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
-    // The same screen as `gimbal replay` at the same size, for the same student.
-    let secret = lab.data().join("class-secret");
-    let mut replay = Command::new(env!("CARGO_BIN_EXE_gimbal"))
-        .arg("--lessons")
-        .arg(lesson())
-        .args([
-            "replay",
-            "--size",
-            "80x24",
-            "--keys",
-            "-",
-            "--student",
-            "kim",
-        ])
-        .arg("--class-secret")
-        .arg(&secret)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    replay.stdin.take().unwrap().write_all(b"").unwrap();
-    let mut replayed = String::new();
-    replay
-        .stdout
-        .take()
-        .unwrap()
-        .read_to_string(&mut replayed)
-        .unwrap();
-    assert!(replay.wait().unwrap().success());
-    let trim = |s: &str| -> Vec<String> { s.lines().map(|l| l.trim_end().to_string()).collect() };
-    let remote = trim(&tty.screen());
-    let local = trim(&replayed);
-    assert_eq!(&remote[..], &local[..remote.len()], "{replayed}");
-
     answer_the_angle(&tty).await;
     // Resizing the client's window resizes the tutor.
     tty.resize((100, 30)).await;
@@ -500,6 +260,140 @@ async fn a_roster_key_opens_the_tutor_and_the_answer_is_saved_across_connections
         "{}",
         tty.text()
     );
+}
+
+/// The screens `gimbal replay` draws for `script` at `size` for student kim of `lab`
+/// (`--every`): the first, then one after each key of the script.
+fn replayed(lab: &Lab, script: &str, size: &str) -> Vec<String> {
+    let mut replay = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .arg("--lessons")
+        .arg(lesson())
+        .args(["replay", "--every", "--size", size, "--keys", "-"])
+        .args(["--student", "kim", "--class-secret"])
+        .arg(lab.data().join("class-secret"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    replay
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let mut out = String::new();
+    replay
+        .stdout
+        .take()
+        .unwrap()
+        .read_to_string(&mut out)
+        .unwrap();
+    assert!(replay.wait().unwrap().success(), "{out}");
+    // Each screen follows a line "--- start ---" or "--- N after KEY ---".
+    let mut screens: Vec<String> = Vec::new();
+    for line in out.lines() {
+        if line.starts_with("--- ") && line.ends_with(" ---") {
+            screens.push(String::new());
+        } else if let Some(screen) = screens.last_mut() {
+            screen.push_str(line);
+            screen.push('\n');
+        }
+    }
+    screens
+}
+
+/// A screen's text to compare: each row without its trailing blanks, without the blank
+/// rows at the bottom.
+fn rows(screen: &str) -> Vec<String> {
+    let mut rows: Vec<String> = screen.lines().map(|l| l.trim_end().to_string()).collect();
+    while rows.last().is_some_and(|r| r.is_empty()) {
+        rows.pop();
+    }
+    rows
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_screen_over_ssh_is_the_replays_key_after_key_and_after_a_resize() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let (handle, ok) = connect(lab.addr(), "kim", 1).await;
+    assert!(ok);
+    let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
+    /// What the client does at a checkpoint: bytes typed, or a new window size.
+    enum Act {
+        Type(&'static [u8]),
+        Resize(u16, u16),
+    }
+    // Each checkpoint: what the client does, and the same in the replay's key syntax.
+    // (The tutor has no key that opens a lesson by its id; on this map of one lesson,
+    // Enter opens it, as `<open rotation-z>` does in a replay.)
+    let steps: &[(Act, &[&str])] = &[
+        (Act::Type(b"\r"), &["Enter"]),
+        (Act::Type(PAGE_DOWN), &["PgDn"]),
+        (
+            Act::Type(b"\x1b[6~\x1b[6~\x1b[6~"),
+            &["PgDn", "PgDn", "PgDn"],
+        ),
+        (Act::Type(b"pi/"), &["p", "i", "/"]),
+        (Act::Type(b"6"), &["6"]),
+        (Act::Type(b"\r"), &["Enter"]),
+        (Act::Resize(100, 30), &["<resize 100x30>"]),
+        (Act::Type(b"\x1bOP"), &["F1"]),
+        (Act::Type(b"\x1b[B\x1b[B"), &["Down", "Down"]),
+        (Act::Resize(72, 20), &["<resize 72x20>"]),
+        (Act::Type(b"\x1bOP"), &["F1"]),
+        (Act::Type(b"\x1b[5~"), &["PgUp"]),
+    ];
+    // The replay's screens after each key (one key a token here), at the size the client
+    // starts with; the checkpoints are the screens after each step's last key.
+    let script: Vec<&str> = steps
+        .iter()
+        .flat_map(|(_, keys)| keys.iter().copied())
+        .collect();
+    let screens = replayed(&lab, &script.join("\n"), "80x24");
+    let mut after = vec![0];
+    for (_, keys) in steps {
+        after.push(after.last().unwrap() + keys.len());
+    }
+    assert_eq!(screens.len(), after.last().unwrap() + 1, "one screen a key");
+    let same = |n: usize, remote: String| {
+        let (remote, local) = (rows(&remote), rows(&screens[after[n]]));
+        (remote == local).then_some(()).ok_or(format!(
+            "checkpoint {n}: over SSH\n{}\n--- replay\n{}",
+            remote.join("\n"),
+            local.join("\n")
+        ))
+    };
+    let wait_same = |n: usize| {
+        let tty = &tty;
+        let same = &same;
+        async move {
+            let began = Instant::now();
+            loop {
+                match same(n, tty.screen()) {
+                    Ok(()) => return Ok(()),
+                    Err(e) if began.elapsed() > PATIENCE => return Err(e),
+                    Err(_) => tokio::time::sleep(Duration::from_millis(20)).await,
+                }
+            }
+        }
+    };
+    wait_same(0).await.unwrap();
+    for (n, (act, _)) in steps.iter().enumerate() {
+        match act {
+            Act::Type(bytes) => tty.send(bytes).await,
+            Act::Resize(w, h) => tty.resize((*w, *h)).await,
+        }
+        wait_same(n + 1).await.unwrap();
+    }
+    // The script went where it meant to: the help open after F1 (and its scrolling),
+    // then closed again, one step back.
+    assert!(
+        screens[after[8]].contains("Keys: Answer"),
+        "{}",
+        screens[after[8]]
+    );
+    let screen = tty.screen();
+    assert!(screen.contains("Step 4/5"), "{screen}");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -720,6 +614,54 @@ async fn terminals_that_cannot_draw_are_refused_and_vt100_draws_ascii() {
     let vt = Tty::open(&handle, (80, 24), "vt100").await;
     assert!(vt.wait_for("Lesson map").await);
     assert!(vt.screen().is_ascii(), "{}", vt.screen());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn input_above_the_rate_is_dropped_and_said_once_a_burst_and_a_paste_within_it_works() {
+    let lab = Lab::start(&[("kim", 1)], &["--input-rate", "200"]);
+    let (handle, _) = connect(lab.addr(), "kim", 1).await;
+    let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
+    assert!(tty.wait_for("Lesson map").await);
+    tty.send(b"\r").await;
+    assert!(tty.wait_for("Step 1/5").await);
+    tty.send(&PAGE_DOWN.repeat(4)).await;
+    assert!(
+        tty.wait_for("What is θ, in radians?").await,
+        "{}",
+        tty.screen()
+    );
+    // A paste of 131 bytes (within the 200 a second): all of it arrives, so the long
+    // answer is whole, and right.
+    let answer = format!("pi/6 + 0*({}1)", "1+".repeat(50));
+    let paste = format!("\x1b[200~{answer}\x1b[201~");
+    assert!(paste.len() < 200);
+    tty.send(paste.as_bytes()).await;
+    tty.send(b"\r").await;
+    assert!(tty.wait_for("Correct").await, "{}", tty.screen());
+    const TOO_FAST: &str = "Typing too fast: some keys were dropped";
+    const LOGGED: &str = "input faster than 200 bytes a second";
+    assert!(!tty.screen().contains(TOO_FAST) && !lab.log().contains(LOGGED));
+    // A flood in two pieces: one burst, said once in the log, and on the screen.
+    let flood = "x".repeat(1000);
+    tty.send(flood.as_bytes()).await;
+    tty.send(flood.as_bytes()).await;
+    assert!(tty.wait_for(TOO_FAST).await, "{}", tty.screen());
+    assert!(lab.wait_log(LOGGED, 1), "{}", lab.log());
+    // A key after the burst clears the notice (Ctrl-U: the line emptied).
+    tokio::time::sleep(Duration::from_millis(1500)).await;
+    tty.send(b"\x15").await;
+    assert!(
+        tty.wait(|s| !s.contains(TOO_FAST) && !s.contains("xxx"))
+            .await,
+        "{}",
+        tty.screen()
+    );
+    assert_eq!(lab.log().matches(LOGGED).count(), 1, "{}", lab.log());
+    // The next flood is a burst of its own.
+    tty.send(flood.as_bytes()).await;
+    assert!(tty.wait_for(TOO_FAST).await, "{}", tty.screen());
+    assert!(lab.wait_log(LOGGED, 2), "{}", lab.log());
+    assert!(lab.log().contains("#1 kim: input faster"), "{}", lab.log());
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
