@@ -12,13 +12,10 @@ use gimbal::tui::course::load;
 /// Each screen: a name and the keys that lead to it from the map.
 const SCREENS: &[(&str, &str)] = &[
     ("shear_matrix", "<open shear/matrix> Esc"),
+    ("rodrigues_w", "<open rodrigues/w> Esc"),
     (
-        "rodrigues_perpendicular",
-        "<open rodrigues/perpendicular> Esc",
-    ),
-    (
-        "quaternion_matrix_entry",
-        "<open quaternion-matrix/entry-11> Esc",
+        "quaternion_matrix_entries",
+        "<open quaternion-matrix/entries-22-33> Esc",
     ),
     ("squad_formula", "<open squad/formula> Esc"),
     (

@@ -101,37 +101,11 @@ const MATH: &[&str] = &[
     "sin", "cos", "tan", "cot", "exp", "log", "det", "deg", "rad",
 ];
 
-/// Texts other parts of the program still write in English, by owner; the check leaves
-/// them out (whole, or cut with `…`) until those parts are in Korean, and this list is
-/// emptied as they are.
-const OTHERS: &[&str] = &[
-    // The exercise panel (the verdict and feedback path).
-    "Exercise",
-    "solution after",
-    "tries",
-    "hints",
-    "type an expression; it is echoed here as it is read",
-    "Enter: type your answer",
-    "t: a hint",
-    "? all keys",
-];
-
 /// The English words of a screen: runs of three or more ASCII letters that are not kept
 /// names, not functions of the expression language (`slerp(`, `rot_z`, `quat_euler`) and
 /// not the functions of formulas.
 fn english_words(screen: &str) -> Vec<String> {
-    let mut text = screen.to_string();
-    for other in OTHERS {
-        text = text.replace(other, " ");
-        // Cut at the panel's edge (a start of it of a few letters, then `…`), or under
-        // a window's border.
-        for end in (6..other.len()).rev() {
-            for edge in ["…", "│", "└"] {
-                text = text.replace(&format!("{}{edge}", &other[..end]), " ");
-            }
-        }
-    }
-    let chars: Vec<char> = text.chars().collect();
+    let chars: Vec<char> = screen.chars().collect();
     let mut words = Vec::new();
     let mut i = 0;
     while i < chars.len() {
@@ -184,7 +158,7 @@ fn the_check_finds_english_and_keeps_code_and_key_names() {
     );
     assert_eq!(
         english_words("─ Exercise · 2 tries · hints 0/2 · solution aft… · Value"),
-        ["Value"]
+        ["Exercise", "tries", "hints", "solution", "aft", "Value"]
     );
 }
 

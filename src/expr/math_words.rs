@@ -69,8 +69,8 @@ impl From<MathError> for Said {
                 ("got", &got),
             ]),
             AntipodalNeighbours { index, dot } => t::MATH_ANTIPODAL_NEIGHBOURS.with(&[
-                ("index", &index),
-                ("next", &(index + 1)),
+                ("index", &(index + 1)),
+                ("next", &(index + 2)),
                 ("dot", &short(dot)),
             ]),
             NotFinite { what } => say(t::MATH_NOT_FINITE, &[], &[("what", &noun(what))]),

@@ -66,7 +66,7 @@ crate::text::catalogue! {
     /// What a missing operand follows when the operator is not known.
     OPERATOR = "operator" / "연산자";
     /// `√x²`.
-    ROOT_READS_TWO_WAYS = "'√{x}{mark}' reads two ways: write √({x}{mark}) or (√{x}){mark}" / "'√{x}{mark}'는 두 가지로 읽힙니다: √({x}{mark}) 또는 (√{x}){mark}로 쓰십시오";
+    ROOT_READS_TWO_WAYS = "'√{x}{mark}' reads two ways: write √({x}{mark}) or (√{x}){mark}" / "'√{x}{mark}'는 두 가지로 읽힙니다: √({x}{mark}) 또는 (√{x}){mark} 중 하나로 쓰십시오";
     /// `v.` with no component.
     COMPONENT_NAME_EXPECTED = "expected a component name after '.' (x, y, z or w)" / "'.' 뒤에는 성분 이름(x, y, z, w)이 와야 합니다";
     /// `||v||`.
@@ -245,7 +245,7 @@ crate::text::catalogue! {
     /// Too few keys for a method.
     MATH_TOO_FEW_KEYS = "{method} needs at least {needed} key orientations, but there are {got}" / "{method}에는 키 방향이 {needed}개 이상 필요한데 {got}개뿐입니다";
     /// Neighbouring keys q and −q.
-    MATH_ANTIPODAL_NEIGHBOURS = "keys {index} and {next} are antipodal (q·q' = {dot}): the same rotation, with no shorter way between them (LERP passes through zero, SLERP has no unique arc); negate one or enforce the shortest path" / "키 {index}와 키 {next}가 정반대입니다(q·q' = {dot}): 같은 회전이라 둘 사이에 더 짧은 길이 없습니다(LERP는 0을 지나고 SLERP는 호가 하나로 정해지지 않습니다). 하나의 부호를 바꾸거나 최단 경로를 강제하십시오";
+    MATH_ANTIPODAL_NEIGHBOURS = "keys {index} and {next} are antipodal (q·q' = {dot}): the same rotation, with no shorter way between them (LERP passes through zero, SLERP has no unique arc); negate one or enforce the shortest path" / "{index}번 키와 {next}번 키가 정반대입니다(q·q' = {dot}): 같은 회전이라 둘 사이에 더 짧은 길이 없습니다(LERP는 0을 지나고 SLERP는 호가 하나로 정해지지 않습니다). 하나의 부호를 바꾸거나 최단 경로를 강제하십시오";
     /// A NaN or infinity.
     MATH_NOT_FINITE = "{what} is not a finite number" / "{what}: 유한한 수가 아닙니다";
     /// No keys at all.

@@ -79,7 +79,7 @@ crate::text::catalogue! {
     NO_SIZE = "cannot read the terminal's size: {error}" / "터미널 크기를 읽을 수 없습니다: {error}";
     /// The terminal reports a size no screen has.
     HUGE_SIZE = "the terminal says it is {width}x{height}, larger than any screen ({limit} columns or rows at most); set its size (stty cols 80 rows 24) and start again"
-        / "터미널이 알려 온 크기 {width}x{height}는 어떤 화면보다도 큽니다(가로, 세로 최대 {limit}칸). 크기를 정하고(`stty cols 80 rows 24`) 다시 시작하세요.";
+        / "터미널이 알려 온 크기가 어떤 화면보다도 큽니다({width}x{height}, 가로와 세로 최대 {limit}칸). 크기를 정하고(`stty cols 80 rows 24`) 다시 시작하세요.";
     /// The terminal cannot be drawn on.
     CANNOT_USE_TERMINAL = "gimbal: cannot use the terminal: {error}" / "gimbal: 터미널을 쓸 수 없습니다: {error}";
     /// Raw mode or the alternate screen cannot be set up.

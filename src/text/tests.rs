@@ -83,12 +83,42 @@ fn words(s: &str) -> Vec<String> {
         .collect()
 }
 
+/// A Korean particle written straight after a `{placeholder}` (`{n}는`), where the right
+/// form (`은`/`는`, `이`/`가`, `을`/`를`, `과`/`와`, `으로`/`로`) depends on the value filled in.
+fn particle_after_placeholder(ko: &str) -> Option<String> {
+    const PARTICLES: [&str; 11] = [
+        "으로", "이나", "은", "는", "이", "가", "을", "를", "와", "과", "로",
+    ];
+    let mut rest = ko;
+    while let Some(close) = rest.find('}') {
+        let after = &rest[close + 1..];
+        for p in PARTICLES {
+            if let Some(tail) = after.strip_prefix(p) {
+                let ends = tail
+                    .chars()
+                    .next()
+                    .is_none_or(|c| c.is_whitespace() || ".,)]:;".contains(c));
+                if ends {
+                    return Some(p.to_string());
+                }
+            }
+        }
+        rest = after;
+    }
+    None
+}
+
 #[test]
 fn every_korean_text_is_korean_with_the_english_placeholders() {
     let mut problems = Vec::new();
     for (name, Msg { en, ko }) in every_message() {
         if placeholders(en) != placeholders(ko) {
             problems.push(format!("{name}: placeholders differ: {en:?} / {ko:?}"));
+        }
+        if let Some(p) = particle_after_placeholder(ko) {
+            problems.push(format!(
+                "{name}: the particle {p:?} follows a placeholder, but it depends on the value's last sound: {ko:?}"
+            ));
         }
         if words(en).is_empty() {
             continue; // no words to translate (a symbol, a number format)
@@ -103,6 +133,17 @@ fn every_korean_text_is_korean_with_the_english_placeholders() {
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn a_particle_after_a_placeholder_is_found() {
+    assert_eq!(
+        particle_after_placeholder("키 {i}는 틀렸습니다"),
+        Some("는".into())
+    );
+    assert_eq!(particle_after_placeholder("{a}와 {b}"), Some("와".into()));
+    assert_eq!(particle_after_placeholder("{i}번 키는 틀렸습니다"), None);
+    assert_eq!(particle_after_placeholder("{n}개 중 {total}개"), None);
 }
 
 #[test]

@@ -116,7 +116,7 @@ crate::text::catalogue! {
     /// Explorer readout: a method that cannot run on the keys.
     NO_PATH = "no path on these keys (below)" / "이 키로는 경로가 없습니다 (아래 참고)";
     /// Explorer: a step's key that is not a quaternion.
-    KEY_NOT_QUAT = "key {i} is a {kind}, not a quaternion" / "키 {i}는 사원수가 아니라 {kind}입니다";
+    KEY_NOT_QUAT = "key {i} is a {kind}, not a quaternion" / "{i}번 키는 사원수가 아니라 {kind}입니다";
     /// Explorer: a step's key that does not evaluate.
     KEY_ERROR = "key {i}: {why}" / "키 {i}: {why}";
     /// Free explorer: the keys' panel heading.
