@@ -6,6 +6,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use gimbal::lesson::load::{embedded, parse_all};
 use gimbal::lesson::runner;
 use gimbal::lesson::validate::check_all;
+use gimbal::text::Lang;
 
 fn lessons(c: &mut Criterion) {
     c.bench_function("load all shipped lessons", |b| {
@@ -19,7 +20,7 @@ fn lessons(c: &mut Criterion) {
         b.iter(|| {
             loaded
                 .iter()
-                .map(|l| runner::run(black_box(l)).len())
+                .map(|l| runner::run(black_box(l), Lang::En).len())
                 .sum::<usize>()
         })
     });

@@ -226,3 +226,35 @@ fn without_a_terminal_the_tutor_says_so_in_the_language() {
         "{said}"
     );
 }
+
+/// `gimbal test` writes the verdicts' messages in `--lang` or `GIMBAL_LANG`, never the
+/// locale's; a test's expected `message` is found in either language.
+#[test]
+fn test_reports_messages_in_lang_or_gimbal_lang_but_never_the_locale() {
+    let lesson = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("lessons/03-scale.toml")
+        .display()
+        .to_string();
+    let messages = |extra: &[&str], env: &[(&str, &str)]| -> Vec<String> {
+        let mut args = vec!["test", "--format", "json"];
+        args.extend_from_slice(extra);
+        args.push(&lesson);
+        let report: serde_json::Value = serde_json::from_str(&out(&gimbal(&args, env))).unwrap();
+        report["tests"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|t| t["exercise"].is_string())
+            .map(|t| t["message"].as_str().unwrap().to_string())
+            .collect()
+    };
+    let hangul = |m: &Vec<String>| {
+        m.iter()
+            .any(|s| s.chars().any(|c| ('가'..='힣').contains(&c)))
+    };
+    let english = messages(&[], &[("LANG", "ko_KR.UTF-8")]);
+    assert!(!english.is_empty() && !hangul(&english), "{english:?}");
+    let korean = messages(&["--lang", "ko"], &[]);
+    assert!(hangul(&korean), "{korean:?}");
+    assert_eq!(messages(&[], &[("GIMBAL_LANG", "ko")]), korean);
+}

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 
 use crate::text::Lang;
-use crate::tui::caps::{Background, chosen_language};
+use crate::tui::caps::{Background, chosen_language, script_language};
 use crate::tui::explorer::clock::{DEFAULT_FPS, FPS_RANGE};
 
 /// Where the lessons come from.
@@ -133,6 +133,13 @@ impl LangArg {
 /// commands (`replay`, `test`) never take the locale: see `caps::script_language`.
 pub fn reader_language(asked: Option<LangArg>) -> Lang {
     let code = chosen_language(asked.map(LangArg::code), |n| std::env::var(n).ok());
+    Lang::of(&code)
+}
+
+/// The language of a script's messages (`gimbal test`): `asked`, else `GIMBAL_LANG`, else
+/// English — never the locale, so a CI log reads the same on every machine.
+pub fn script_reader_language(asked: Option<LangArg>) -> Lang {
+    let code = script_language(asked.map(LangArg::code), |n| std::env::var(n).ok());
     Lang::of(&code)
 }
 

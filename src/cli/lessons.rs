@@ -54,7 +54,14 @@ fn known_ids(paths: &[PathBuf]) -> Vec<String> {
 
 /// Loads, checks and (in `Mode::Test`) tests the lessons; `None` (after saying why) when
 /// there are none.
-fn report(paths: &[PathBuf], dir: Option<&Path>, mode: Mode, required: &[Lang]) -> Option<Report> {
+/// `lang` is the language of the verdicts' messages in a test's report.
+fn report(
+    paths: &[PathBuf],
+    dir: Option<&Path>,
+    mode: Mode,
+    required: &[Lang],
+    lang: Lang,
+) -> Option<Report> {
     match sources(paths, dir) {
         Ok((sources, unreadable)) => Some(suite::run(
             unreadable,
@@ -62,6 +69,7 @@ fn report(paths: &[PathBuf], dir: Option<&Path>, mode: Mode, required: &[Lang]) 
             &known_ids(paths),
             mode,
             required,
+            lang,
         )),
         Err(d) => {
             warn(d);
@@ -93,7 +101,7 @@ fn exit(report: &Report) -> ExitCode {
 /// `gimbal check`: the lessons validated, and their texts in each of the `required`
 /// languages.
 pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format, required: &[Lang]) -> ExitCode {
-    let Some(report) = report(paths, dir, Mode::Check, required) else {
+    let Some(report) = report(paths, dir, Mode::Check, required, Lang::En) else {
         return ExitCode::FAILURE;
     };
     if format != Format::Text {
@@ -115,8 +123,8 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format, required: &[
     exit(&report)
 }
 
-pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format) -> ExitCode {
-    let Some(report) = report(paths, dir, Mode::Test, &[]) else {
+pub fn test(paths: &[PathBuf], dir: Option<&Path>, format: Format, lang: Lang) -> ExitCode {
+    let Some(report) = report(paths, dir, Mode::Test, &[], lang) else {
         return ExitCode::FAILURE;
     };
     put_document(&report, format);

@@ -103,6 +103,10 @@ pub enum Command {
         /// JSON, or JUnit XML (problems as `<error>`, wrong verdicts as `<failure>`).
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
+        /// The language of the verdicts' messages in the report (also GIMBAL_LANG; default
+        /// English, never the locale). A test's expected `message` may be in any language.
+        #[arg(long, value_enum)]
+        lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
     },
@@ -274,8 +278,14 @@ pub fn run(cli: Cli) -> ExitCode {
         Some(Command::Test {
             paths,
             format,
+            lang,
             lessons,
-        }) => lessons::test(&paths, lessons.or(top.0).as_deref(), format),
+        }) => lessons::test(
+            &paths,
+            lessons.or(top.0).as_deref(),
+            format,
+            args::script_reader_language(lang.or(cli.drawing.lang)),
+        ),
         Some(Command::New { id, output }) => lessons::new(&id, output),
         Some(Command::Serve(args)) => serve::run(args, top.0, cli.require_prereqs),
         Some(Command::Class {

@@ -4,6 +4,7 @@
 use std::time::{Duration, Instant};
 
 use crate::check::{Status, Verdict};
+use crate::text::Lang;
 
 use super::context::{Defs, default_values, param_env};
 use super::diagnostic::line_col;
@@ -87,8 +88,9 @@ fn status_of(e: Expect) -> Status {
     }
 }
 
-/// Run every test of every exercise in one lesson.
-pub fn run(loaded: &Loaded) -> Vec<Outcome> {
+/// Run every test of every exercise in one lesson; each outcome's message is in `lang`
+/// (a test's expected `message` may be found in any language).
+pub fn run(loaded: &Loaded, lang: Lang) -> Vec<Outcome> {
     let lesson = &loaded.lesson;
     let text = &loaded.source.text;
     let doc = Document::parse(text);
@@ -194,15 +196,17 @@ pub fn run(loaded: &Loaded) -> Vec<Outcome> {
                             }
                         }
                         if let Some(m) = &t.message
-                            && !v.message.en().contains(m.as_str())
+                            && !Lang::ALL
+                                .iter()
+                                .any(|l| v.message.get(*l).contains(m.as_str()))
                         {
                             problems.push(format!("expected the message to contain {m:?}"));
                         }
                         o.passed = problems.is_empty();
                         o.message = if o.passed {
-                            v.message.en().to_string()
+                            v.message.get(lang).to_string()
                         } else {
-                            format!("{} (message: {})", problems.join("; "), v.message.en())
+                            format!("{} (message: {})", problems.join("; "), v.message.get(lang))
                         };
                         o.verdict = Some(v);
                     }

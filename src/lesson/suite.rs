@@ -21,13 +21,15 @@ pub enum Mode {
 
 /// The report on `unreadable` files (each a load problem) and on `sources`, in that order.
 /// Prerequisites may name `also_known` lessons besides those given; every text a student
-/// sees must be written in each of the `required` languages too.
+/// sees must be written in each of the `required` languages too. The tests' verdicts
+/// carry their messages in `lang`.
 pub fn run(
     unreadable: Vec<Diagnostic>,
     sources: Vec<Source>,
     also_known: &[String],
     mode: Mode,
     required: &[Lang],
+    lang: Lang,
 ) -> Report {
     let start = Instant::now();
     let problem = |stage, diagnostic| Problem { stage, diagnostic };
@@ -75,7 +77,7 @@ pub fn run(
             .extend(found.into_iter().map(|d| problem(Stage::Check, d)));
         file.time += t.elapsed();
         if mode == Mode::Test {
-            file.tests = runner::run(l);
+            file.tests = runner::run(l, lang);
         }
     }
     let lessons: Vec<Loaded> = loaded.into_iter().map(|(_, l)| l).collect();

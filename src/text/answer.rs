@@ -68,4 +68,6 @@ crate::text::catalogue! {
         | "Solution after {needed} graded tries: {left} more tries first{hint}." / "해답은 채점된 시도 {needed}번 뒤에 볼 수 있습니다: 먼저 {left}번 더 시도하십시오{hint}.";
     /// The key that gives a hint, in [`SOLUTION_LATER`].
     GIVES_A_HINT = " ({key} gives a hint)" / "({key}: 힌트)";
+    /// Under the last answer shown again when a student comes back to an exercise.
+    FROM_BEFORE = "Your last answer, from before (↑ shows the earlier ones)." / "지난번에 마지막으로 입력한 답입니다(↑를 누르면 그 전의 답도 볼 수 있습니다).";
 }

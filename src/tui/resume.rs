@@ -12,9 +12,6 @@ use crate::lesson::given::Instance;
 use crate::lesson::schema::{Exercise, Step};
 use crate::progress::Attempt;
 
-/// The note under a verdict restored from the log.
-pub const NOTE: &str = "Your last answer, from before (↑ shows the earlier ones).";
-
 /// Puts `last` (the exercise's latest logged attempt) back on the answer's line with its
 /// verdict, judged again on `data` at `values`. Another variant's attempt is not this
 /// exercise's any more and is left out; where judging again gives another verdict than
@@ -57,7 +54,7 @@ pub fn restore(
             },
         ),
     };
-    verdict.notes.push(crate::text::Said::same(NOTE));
+    verdict.notes.push(crate::text::answer::FROM_BEFORE.said());
     answer.use_grid = false;
     answer.line.set(&last.typed);
     answer.refresh(glyphs);

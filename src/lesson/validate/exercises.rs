@@ -9,6 +9,7 @@ use crate::lesson::exercise::forbidden;
 use crate::lesson::runner;
 use crate::lesson::schema::{Exercise, Step};
 use crate::lesson::text::formula_spans;
+use crate::text::Lang;
 
 impl Checker<'_> {
     /// A name in `teaches`, `forbid` or `allow` must be a function of the language.
@@ -209,7 +210,7 @@ impl Checker<'_> {
 
     /// Run the scripted tests: each must pass, and every feedback rule must be triggered.
     pub(super) fn tests(&mut self) {
-        let outcomes = runner::run(self.loaded);
+        let outcomes = runner::run(self.loaded, Lang::En);
         for o in outcomes.iter().filter(|o| !o.passed) {
             if o.verdict.is_none() {
                 // The exercise itself cannot judge: say so once.

@@ -4,7 +4,7 @@ use super::moved;
 use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, eval, parse};
 use crate::lesson::context::param_env;
-use crate::text::notice;
+use crate::text::{Lang, notice};
 use crate::tui::action::Action;
 use crate::tui::app::{App, Overlay, Screen};
 use crate::tui::ascii::ascii;
@@ -59,7 +59,7 @@ pub(super) fn scratch(app: &mut App, action: Action) {
                 return;
             }
             calculations.push(&line);
-            let result = calculate(&line, env).map(|(v, notes)| {
+            let result = calculate(&line, env, lang).map(|(v, notes)| {
                 let text = v.pretty();
                 let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
                 lines.extend(
@@ -116,12 +116,17 @@ fn lesson_env(app: &App) -> LessonEnv {
 }
 
 /// The value of `line`, and notes on what it may not mean as typed (`rot_z(90)` in radians).
-fn calculate(line: &str, env: &LessonEnv) -> Result<(crate::expr::Value, Vec<String>), String> {
-    let render = |e: ExprError| e.render(line).en().to_string();
+/// Errors and notes are in `lang`.
+fn calculate(
+    line: &str,
+    env: &LessonEnv,
+    lang: Lang,
+) -> Result<(crate::expr::Value, Vec<String>), String> {
+    let render = |e: ExprError| e.render(line).get(lang).to_string();
     let parsed = parse(line).map_err(render)?;
     let notes = radian_notes(&parsed)
         .iter()
-        .map(|n| n.en().to_string())
+        .map(|n| n.get(lang).to_string())
         .collect();
     let (expanded, uses_defs) = match &env.defs {
         Some(d) => (
@@ -133,7 +138,7 @@ fn calculate(line: &str, env: &LessonEnv) -> Result<(crate::expr::Value, Vec<Str
     // An error inside a def's expansion has no place in the typed line: no caret then.
     eval(&expanded, &env.env).map(|v| (v, notes)).map_err(|e| {
         if uses_defs {
-            e.message.en().to_string()
+            e.message.get(lang).to_string()
         } else {
             render(e)
         }
