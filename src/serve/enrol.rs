@@ -4,6 +4,7 @@
 //! the id in the roster (later connections with that key go straight in); a wrong code
 //! ends the connection and counts as a failed sign-in for the client's address.
 
+use crate::text::{Lang, serve};
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 /// The longest answer typed.
@@ -96,13 +97,10 @@ pub fn code_matches(typed: &str, code: &str) -> bool {
     diff == 0
 }
 
-/// The screen's first lines.
-pub fn welcome(fingerprint: &str) -> String {
-    format!(
-        "gimbal: this SSH key (fingerprint {fingerprint}) is not on the class roster yet.\r\n\
-         Enrol it with the class code your instructor gave you, and your student id.\r\n\
-         (Esc cancels.)\r\n\r\n"
-    )
+/// The screen's first lines, in `lang`.
+pub fn welcome(fingerprint: &str, lang: Lang) -> String {
+    let text = serve::ENROL_WELCOME.fill(lang, &[("fingerprint", &fingerprint)]);
+    format!("{text}\r\n\r\n")
 }
 
 #[cfg(test)]

@@ -28,6 +28,7 @@ use super::hub::{Event, Hub, Place, Try};
 use super::roster::Student;
 use super::shared::Shared;
 use super::terminal::Terminal;
+use crate::text::{Lang, serve};
 use crate::tui::app::Config;
 use crate::tui::assemble;
 use crate::tui::caps::Caps;
@@ -66,7 +67,6 @@ pub enum Who {
 const SEND_WAIT: Duration = Duration::from_secs(20);
 
 /// What a student who typed faster than the input rate reads, while the burst lasts.
-const TOO_FAST: &str = "Typing too fast: some keys were dropped (paste less at a time).";
 
 /// How long before the idle timeout the student is warned.
 const IDLE_WARNING: Duration = Duration::from_secs(60);
@@ -212,7 +212,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
                 "#{} {student}: progress not opened: {e}",
                 start.number
             ));
-            out.say("gimbal: your progress cannot be opened on the server; please tell your instructor.");
+            out.say(serve::PROGRESS_UNOPENED.get(Lang::of(&start.caps.lang)));
             return out.close(1);
         }
     };
@@ -278,6 +278,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
             limits.idle,
             saved,
             session.journal().is_some(),
+            session.app().lang(),
         ));
     }
     shared.log.line(format_args!(
@@ -388,8 +389,9 @@ fn drive(
             Ok(Msg::Resize(w, h)) => session.feed(Input::Event(CtEvent::Resize(w, h))),
             Ok(Msg::Board) => Ok(()),
             Ok(Msg::Dropped) => {
-                if session.app().notice.as_ref().map(|n| n.text.as_str()) != Some(TOO_FAST) {
-                    session.notify(TOO_FAST.into(), true);
+                let too_fast = serve::TOO_FAST.get(session.app().lang());
+                if session.app().notice.as_ref().map(|n| n.text.as_str()) != Some(too_fast) {
+                    session.notify(too_fast.into(), true);
                 }
                 Ok(())
             }
@@ -403,10 +405,9 @@ fn drive(
                 if now >= warn_at && !warned {
                     warned = true;
                     let left = idle_end.saturating_duration_since(now).as_secs();
-                    session.notify(
-                        format!("No key for a while: this session ends in {left} s unless you press one (your progress is saved)."),
-                        true,
-                    );
+                    let warning =
+                        serve::IDLE_WARNING.fill(session.app().lang(), &[("left", &left)]);
+                    session.notify(warning, true);
                 }
                 session.wake(now)
             }
@@ -422,27 +423,22 @@ fn drive(
 }
 
 /// The line the student reads after the tutor's screen is gone.
-fn farewell(end: &End, idle: Duration, saved: bool, journal: bool) -> String {
+fn farewell(end: &End, idle: Duration, saved: bool, journal: bool, lang: Lang) -> String {
     let progress = match (saved, journal) {
-        (_, true) => "your progress is kept and goes into your file at your next session",
-        (true, false) => "your progress is saved",
-        (false, false) => "some of your progress could not be saved (please tell your instructor)",
-    };
-    match end {
-        End::Quit | End::Gone => format!("gimbal: {progress} on the lab server. See you soon."),
-        End::Idle => format!(
-            "gimbal: the session ended after {} minutes without a key; {progress}. Connect again to go on.",
-            idle.as_secs().div_ceil(60)
-        ),
-        End::Stopping => {
-            format!(
-                "gimbal: the lab server is stopping; {progress}. Connect again when it is back."
-            )
-        }
-        End::Bug => format!(
-            "gimbal: this session stopped because of a bug; {progress}. Please tell your instructor what you were doing."
-        ),
+        (_, true) => serve::KEPT,
+        (true, false) => serve::SAVED,
+        (false, false) => serve::NOT_SAVED,
     }
+    .get(lang);
+    let minutes = idle.as_secs().div_ceil(60);
+    let args: &[(&str, &dyn std::fmt::Display)] = &[("progress", &progress), ("minutes", &minutes)];
+    match end {
+        End::Quit | End::Gone => serve::BYE,
+        End::Idle => serve::BYE_IDLE,
+        End::Stopping => serve::BYE_STOPPING,
+        End::Bug => serve::BYE_BUG,
+    }
+    .fill(lang, args)
 }
 
 /// The next line the student types, or `None` when the student cancelled or the
@@ -499,8 +495,9 @@ fn enrol_dialogue(
 ) -> Option<String> {
     let fingerprint = key.fingerprint(HashAlg::Sha256).to_string();
     let code = shared.settings.enrol.as_deref()?;
-    out.send(enrol::welcome(&fingerprint).into_bytes());
-    out.send(b"Class code: ".to_vec());
+    let lang = Lang::of(&start.caps.lang);
+    out.send(enrol::welcome(&fingerprint, lang).into_bytes());
+    out.send(serve::CLASS_CODE.get(lang).as_bytes().to_vec());
     let typed = read_line(&mut Line::new(true), out, inbox, decoder)?;
     if !enrol::code_matches(&typed, code) {
         shared.failed(start.peer.ip());
@@ -508,11 +505,11 @@ fn enrol_dialogue(
             "#{} enrolment refused: wrong class code from {} ({fingerprint})",
             start.number, start.peer
         ));
-        out.say("gimbal: that is not the class code; ask your instructor for it.");
+        out.say(serve::WRONG_CODE.get(lang));
         return None;
     }
     for _ in 0..enrol::ID_TRIES {
-        out.send(b"Student id: ".to_vec());
+        out.send(serve::STUDENT_ID.get(lang).as_bytes().to_vec());
         let id = read_line(&mut Line::new(false), out, inbox, decoder)?;
         match shared.enrol(&id, key) {
             Ok(()) => {
@@ -520,9 +517,7 @@ fn enrol_dialogue(
                     "#{} enrolled: {id} from {} ({fingerprint})",
                     start.number, start.peer
                 ));
-                out.say(&format!(
-                    "gimbal: this key is now {id}'s. Next time it goes straight in."
-                ));
+                out.say(&serve::ENROLLED.fill(lang, &[("id", &id)]));
                 return Some(id);
             }
             Err(why) => {
@@ -540,13 +535,25 @@ mod tests {
     #[test]
     fn farewells_say_why_and_whether_progress_is_saved() {
         let idle = Duration::from_secs(1800);
-        assert!(farewell(&End::Idle, idle, true, false).contains("30 minutes"));
+        assert!(farewell(&End::Idle, idle, true, false, Lang::En).contains("30 minutes"));
         assert!(
-            farewell(&End::Stopping, idle, true, false)
+            farewell(&End::Stopping, idle, true, false, Lang::En)
                 .contains("stopping; your progress is saved")
         );
-        assert!(farewell(&End::Bug, idle, true, false).contains("bug"));
-        assert!(farewell(&End::Quit, idle, false, false).contains("could not be saved"));
-        assert!(farewell(&End::Quit, idle, true, true).contains("next session"));
+        assert!(farewell(&End::Bug, idle, true, false, Lang::En).contains("bug"));
+        assert!(farewell(&End::Quit, idle, false, false, Lang::En).contains("could not be saved"));
+        assert!(farewell(&End::Quit, idle, true, true, Lang::En).contains("next session"));
+        // In Korean, as the session's language is.
+        let idle_ko = farewell(&End::Idle, idle, true, false, Lang::Ko);
+        assert!(idle_ko.contains("30분") && idle_ko.contains("진도는 저장되었습니다"));
+        assert!(farewell(&End::Bug, idle, false, false, Lang::Ko).contains("저장하지 못했습니다"));
+    }
+
+    #[test]
+    fn enrolment_welcomes_in_the_clients_language() {
+        let en = enrol::welcome("SHA256:abc", Lang::En);
+        assert!(en.contains("SHA256:abc") && en.contains("class code") && en.ends_with("\r\n\r\n"));
+        let ko = enrol::welcome("SHA256:abc", Lang::Ko);
+        assert!(ko.contains("SHA256:abc") && ko.contains("수업 코드"));
     }
 }

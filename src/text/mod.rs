@@ -175,6 +175,7 @@ pub mod cli;
 pub mod expr;
 pub mod keys;
 pub mod notice;
+pub mod serve;
 pub mod ui;
 
 /// Every catalogue's messages, for the tests that hold the Korean texts to their rules.
@@ -187,6 +188,7 @@ fn every_message() -> Vec<(&'static str, Msg)> {
         expr::all(),
         keys::all(),
         notice::all(),
+        serve::all(),
         ui::all(),
     ]
     .concat()
