@@ -66,8 +66,6 @@ pub enum Who {
 /// takes nothing for this long is gone.
 const SEND_WAIT: Duration = Duration::from_secs(20);
 
-/// What a student who typed faster than the input rate reads, while the burst lasts.
-
 /// How long before the idle timeout the student is warned.
 const IDLE_WARNING: Duration = Duration::from_secs(60);
 
