@@ -6,6 +6,7 @@
 mod common;
 
 use common::{keys, screen};
+use gimbal::text::KEPT_WORDS;
 use gimbal::tui::app::{App, Config};
 use gimbal::tui::course::load;
 use gimbal::tui::keys::{Context, context};
@@ -74,28 +75,6 @@ const CONTEXTS: &[(Context, &str)] = &[
     (Context::Scratch, "<open shear/angle> Esc :"),
 ];
 
-/// English words a Korean screen keeps: key names, the interpolation methods and the
-/// program's name.
-const KEPT: &[&str] = &[
-    "Enter",
-    "Esc",
-    "Tab",
-    "Shift",
-    "Ctrl",
-    "Alt",
-    "Space",
-    "Backspace",
-    "Delete",
-    "Home",
-    "End",
-    "PgUp",
-    "PgDn",
-    "LERP",
-    "SLERP",
-    "SQUAD",
-    "gimbal",
-];
-
 /// The functions of formulas written without brackets (`cot θ`), and the angle unit.
 const MATH: &[&str] = &[
     "sin", "cos", "tan", "cot", "exp", "log", "det", "deg", "rad",
@@ -123,7 +102,7 @@ fn english_words(screen: &str) -> Vec<String> {
         let code = word.contains('_') || chars.get(i) == Some(&'(');
         let letters = word.chars().filter(char::is_ascii_alphabetic).count();
         // A kept name cut or overlapped in a plot or a picture (`SQU`) is that name.
-        let kept = KEPT.iter().any(|k| k.contains(word.as_str()));
+        let kept = KEPT_WORDS.iter().any(|k| k.contains(word.as_str()));
         if letters >= 3 && !code && !kept && !MATH.contains(&word.as_str()) {
             words.push(word);
         }

@@ -18,6 +18,42 @@ mod said;
 
 pub use said::Said;
 
+/// The English words a Korean text may keep: key names, the interpolation methods, file
+/// formats and the program's own name (the catalogues' tests and the Korean screens'
+/// check hold Korean texts to this).
+pub const KEPT_WORDS: &[&str] = &[
+    "Enter",
+    "Esc",
+    "Tab",
+    "Shift",
+    "Ctrl",
+    "Alt",
+    "Space",
+    "Backspace",
+    "Delete",
+    "Home",
+    "End",
+    "PgUp",
+    "PgDn",
+    "PgUp/Dn",
+    "F1",
+    "LERP",
+    "SLERP",
+    "SQUAD",
+    "TOML",
+    "JSON",
+    "CSV",
+    "SSH",
+    "gimbal",
+    "deg",
+    "rad",
+    "NaN",
+    "ASCII",
+    "UTF",
+    "TERM",
+    "LANG",
+];
+
 /// A language of the interface.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Lang {

@@ -4,42 +4,7 @@
 
 use std::collections::BTreeSet;
 
-use super::{Lang, Msg, Plural, every_message, fill};
-
-/// English words a Korean text may keep: key names, the interpolation methods, file
-/// formats and the program's own name.
-const KEPT: &[&str] = &[
-    "Enter",
-    "Esc",
-    "Tab",
-    "Shift",
-    "Ctrl",
-    "Alt",
-    "Space",
-    "Backspace",
-    "Delete",
-    "Home",
-    "End",
-    "PgUp",
-    "PgDn",
-    "PgUp/Dn",
-    "F1",
-    "LERP",
-    "SLERP",
-    "SQUAD",
-    "TOML",
-    "JSON",
-    "CSV",
-    "SSH",
-    "gimbal",
-    "deg",
-    "rad",
-    "NaN",
-    "ASCII",
-    "UTF",
-    "TERM",
-    "LANG",
-];
+use super::{KEPT_WORDS, Lang, Msg, Plural, every_message, fill};
 
 fn has_hangul(s: &str) -> bool {
     s.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c))
@@ -127,7 +92,7 @@ fn every_korean_text_is_korean_with_the_english_placeholders() {
             problems.push(format!("{name}: no Hangul in {ko:?}"));
         }
         for w in words(ko) {
-            if !KEPT.contains(&w.as_str()) {
+            if !KEPT_WORDS.contains(&w.as_str()) {
                 problems.push(format!("{name}: English word {w:?} in {ko:?}"));
             }
         }

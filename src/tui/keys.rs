@@ -888,6 +888,24 @@ pub fn help(ctx: Context, glyphs: Glyphs) -> Vec<(Msg, Vec<(String, Msg)>)> {
         .collect()
 }
 
+/// Every context, for the tests that go through them all.
+#[cfg(test)]
+pub(crate) const CONTEXTS: [Context; 13] = [
+    Context::Map,
+    Context::MapSteps,
+    Context::ConfirmReset,
+    Context::Params,
+    Context::Explorer,
+    Context::Camera,
+    Context::FreeKeys,
+    Context::FreeClock,
+    Context::KeyEntry,
+    Context::Answer,
+    Context::Grid,
+    Context::Help,
+    Context::Scratch,
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -946,22 +964,6 @@ mod tests {
         release.kind = KeyEventKind::Release;
         assert_eq!(action(Context::Map, release), None);
     }
-
-    const CONTEXTS: [Context; 13] = [
-        Context::Map,
-        Context::MapSteps,
-        Context::ConfirmReset,
-        Context::Params,
-        Context::Explorer,
-        Context::Camera,
-        Context::FreeKeys,
-        Context::FreeClock,
-        Context::KeyEntry,
-        Context::Answer,
-        Context::Grid,
-        Context::Help,
-        Context::Scratch,
-    ];
 
     #[test]
     fn no_key_is_bound_twice_in_one_table() {

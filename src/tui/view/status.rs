@@ -227,22 +227,7 @@ mod tests {
     use crossterm::event::KeyEvent;
 
     use super::*;
-
-    const CONTEXTS: [Context; 13] = [
-        Context::Map,
-        Context::MapSteps,
-        Context::ConfirmReset,
-        Context::Params,
-        Context::Explorer,
-        Context::Camera,
-        Context::FreeKeys,
-        Context::FreeClock,
-        Context::KeyEntry,
-        Context::Answer,
-        Context::Grid,
-        Context::Help,
-        Context::Scratch,
-    ];
+    use crate::tui::keys::CONTEXTS;
 
     /// Every key the status bar names does, pressed in that context, what its label says:
     /// the action of the binding the label comes from.
