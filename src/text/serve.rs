@@ -34,7 +34,7 @@ crate::text::catalogue! {
         / "진도 일부를 저장하지 못했습니다(담당 교수자에게 알려 주십시오)";
     /// The last line after the student quits or leaves.
     BYE = "gimbal: {progress} on the lab server. See you soon."
-        / "gimbal: 실습 서버에 {progress}. 다음에 또 만나요.";
+        / "gimbal: {progress}. 다음에 또 만나요.";
     /// The last line of an idle session.
     BYE_IDLE = "gimbal: the session ended after {minutes} minutes without a key; {progress}. Connect again to go on."
         / "gimbal: {minutes}분 동안 입력이 없어 접속을 끝냈습니다. {progress}. 다시 접속하면 이어서 할 수 있습니다.";
