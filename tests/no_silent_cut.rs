@@ -2,12 +2,20 @@
 //! its symbolic form, the prose and values scrolled, the help, the scratchpad, each panel
 //! focused, the explorer, the answer box, each hint, the verdict on each scripted answer,
 //! the solution), the map, its steps and the free explorer, drawn at 60x18, 80x24 and
-//! 200x60, in Unicode with colours and in ASCII without. Every text goes through `tui::view::clip::put` (clippy refuses the other ways);
+//! 200x60, in Unicode with colours, in ASCII without, and in Korean (where no screen may
+//! show an English word beyond formulas, code and key names). Every text goes through
+//! `tui::view::clip::put` (clippy refuses the other ways);
 //! its audit lists what each widget wanted to write and what it showed. A write passes
 //! when the screen shows it whole, or a cut of it that ends in `…`, and nothing drawn
 //! later (other than a window over it) hides part of it.
 
 mod common;
+
+use std::collections::BTreeSet;
+
+use common::english::english_words;
+use gimbal::expr::functions::all_names;
+use gimbal::lesson::validate::{lesson_names, student_texts};
 
 use std::path::Path;
 
@@ -79,6 +87,19 @@ fn problems(marks: &[Mark], buf: &Buffer, glyphs: Glyphs) -> (Vec<String>, usize
     (out, cuts)
 }
 
+/// The buffer's rows as text, a row a line.
+fn text_of(buf: &Buffer) -> String {
+    let area = buf.area;
+    (area.top()..area.bottom())
+        .map(|y| {
+            (area.left()..area.right())
+                .filter_map(|x| buf.cell((x, y)).map(|c| c.symbol().to_string()))
+                .collect::<String>()
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 /// The app, where it is, and every problem seen so far.
 struct Walk {
     app: App,
@@ -86,11 +107,33 @@ struct Walk {
     problems: Vec<String>,
     screens: usize,
     cuts: usize,
+    /// Words a Korean screen may show besides the interface's kept names: the functions
+    /// of the expression language, the lessons' own names, and the ASCII words of the
+    /// lessons' Korean texts (which `gimbal check --require-lang ko` holds to its rules).
+    kept: BTreeSet<String>,
+}
+
+/// The words of [`Walk::kept`] for `courses`.
+fn kept_words(courses: &[Course]) -> BTreeSet<String> {
+    let mut kept: BTreeSet<String> = all_names().map(str::to_string).collect();
+    for c in courses {
+        kept.extend(lesson_names(&c.lesson));
+        for (_, text) in student_texts(&c.lesson) {
+            for t in text.all() {
+                kept.extend(english_words(t));
+            }
+        }
+    }
+    // Greek letters as typed in ASCII answers and echoes.
+    kept.extend(["theta", "phi", "alpha", "beta", "gamma", "delta", "omega"].map(String::from));
+    kept
 }
 
 impl Walk {
     fn new(courses: Vec<Course>, progress: &Path, config: Config) -> Self {
+        let kept = kept_words(&courses);
         Walk {
+            kept,
             app: common::app_with(courses, progress, config),
             place: String::new(),
             problems: Vec::new(),
@@ -118,6 +161,19 @@ impl Walk {
             for p in half_covered(&buf) {
                 self.problems
                     .push(format!("{} ({what}) at {w}x{h}: {p}", self.place));
+            }
+            // In Korean, no English word is left on any screen (formulas, code and key
+            // names aside).
+            if self.app.config.lang == "ko" {
+                let shown = english_words(&text_of(&buf));
+                // A kept word cut at a panel's edge (`translat…`) is that word.
+                let cut_kept = |w: &str| self.kept.iter().any(|k| k.contains(w));
+                for word in shown.iter().filter(|w| !cut_kept(w)) {
+                    self.problems.push(format!(
+                        "{} ({what}) at {w}x{h}: the English word {word:?} on a Korean screen",
+                        self.place
+                    ));
+                }
             }
             let (found, cuts) = problems(&marks, &buf, self.app.config.glyphs);
             self.cuts += cuts;

@@ -4,6 +4,8 @@
 
 #![allow(dead_code)]
 
+pub mod english;
+
 use std::path::{Path, PathBuf};
 
 use gimbal::progress::Store;

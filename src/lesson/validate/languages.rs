@@ -30,9 +30,9 @@ const KEPT: &[&str] = &[
 /// summary, prose, labels, prompts, hints, solutions, feedback) without a text in `lang`,
 /// or whose text is not in `lang`.
 pub fn require_language(loaded: &Loaded, lang: Lang) -> Vec<Diagnostic> {
-    let names = names(&loaded.lesson);
+    let names = lesson_names(&loaded.lesson);
     let mut out = Vec::new();
-    for (what, text) in texts(&loaded.lesson) {
+    for (what, text) in student_texts(&loaded.lesson) {
         if let Some(problem) = problem(text, lang, &names) {
             let line = text.en().lines().next().unwrap_or_default().trim();
             // The text as a whole string where it is one (a label), else its first line.
@@ -49,7 +49,7 @@ pub fn require_language(loaded: &Loaded, lang: Lang) -> Vec<Diagnostic> {
 }
 
 /// Every text of the lesson a student can see, with where it is.
-fn texts(l: &Lesson) -> Vec<(String, &Text)> {
+pub fn student_texts(l: &Lesson) -> Vec<(String, &Text)> {
     let mut out: Vec<(String, &Text)> = vec![("title".into(), &l.title)];
     if !l.summary.en().is_empty() {
         out.push(("summary".into(), &l.summary));
@@ -83,7 +83,7 @@ fn texts(l: &Lesson) -> Vec<(String, &Text)> {
 }
 
 /// The names a text may write as formulas: the lesson's params, vars, defs and given data.
-fn names(l: &Lesson) -> BTreeSet<String> {
+pub fn lesson_names(l: &Lesson) -> BTreeSet<String> {
     let mut out: BTreeSet<String> = l.params.iter().map(|p| p.name.clone()).collect();
     out.extend(l.vars.keys().cloned());
     out.extend(l.defs.keys().cloned());

@@ -21,7 +21,7 @@ use super::load::Loaded;
 use super::text::{Text, formula_spans};
 use crate::lesson::schema::Lesson;
 
-pub use languages::require_language;
+pub use languages::{lesson_names, require_language, student_texts};
 
 /// Valid samples every claim must hold at.
 pub const CLAIM_SAMPLES: usize = 32;

@@ -15,7 +15,7 @@ use super::theme::Theme;
 use super::wrap::wrap_plain;
 use crate::math::interp_path::{Method, Terms};
 use crate::math::interp_sample::angular_speed;
-use crate::text::ui;
+use crate::text::{Said, ui};
 use crate::tui::explorer::{Explorer, style};
 use crate::tui::matrix_view::format_number as num;
 
@@ -139,7 +139,7 @@ fn error_lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> 
     let mut reasons: Vec<(String, Vec<&str>)> = Vec::new();
     for t in &x.tracks.tracks {
         if let Err(e) = &t.sampled {
-            let msg = e.to_string();
+            let msg = Said::from(e.clone()).get(theme.lang).to_string();
             match reasons.iter_mut().find(|(m, _)| *m == msg) {
                 Some((_, names)) => names.push(t.method.name()),
                 None => reasons.push((msg, vec![t.method.name()])),
