@@ -4,6 +4,7 @@
 //! their last answer and what was said of it, and the keys; or one student's recent
 //! attempts.
 
+use crate::text::{Lang, Msg, board};
 use std::time::{Duration, Instant};
 
 use ratatui::buffer::Buffer;
@@ -36,7 +37,12 @@ pub struct View<'a> {
 }
 
 /// The columns of the list: their titles and widths (the last takes the rest).
-const COLUMNS: [(&str, u16); 4] = [("Student", 14), ("Name", 18), ("From", 22), ("For", 8)];
+const COLUMNS: [(Msg, u16); 4] = [
+    (board::STUDENT, 14),
+    (board::NAME, 18),
+    (board::FROM, 22),
+    (board::FOR, 8),
+];
 
 /// Writes `text` in `style` at `x`, `y`, within `width`; the columns written. What a
 /// student typed or the roster says is shown with its control characters as `?`.
@@ -46,21 +52,32 @@ fn text(buf: &mut Buffer, x: u16, y: u16, text: &str, width: u16, style: Style, 
     clip::put(buf, x, y, &line, width, t.glyphs)
 }
 
-/// `d` in words: `45 s`, `12 min`, `2 h 05`.
-pub fn span(d: Duration) -> String {
+/// `d` in words, in `lang`: `45 s`, `12 min`, `2 h 05`.
+pub fn span(d: Duration, lang: Lang) -> String {
     let s = d.as_secs();
     match s {
-        0..60 => format!("{s} s"),
-        60..3600 => format!("{} min", s / 60),
-        _ => format!("{} h {:02}", s / 3600, (s % 3600) / 60),
+        0..60 => board::SECONDS.fill(lang, &[("n", &s)]),
+        60..3600 => board::MINUTES.fill(lang, &[("n", &(s / 60))]),
+        _ => board::HOURS.fill(
+            lang,
+            &[
+                ("h", &(s / 3600)),
+                ("m", &format!("{:02}", (s % 3600) / 60)),
+            ],
+        ),
     }
 }
 
 impl View<'_> {
+    /// The language of the dashboard's words.
+    fn ui(&self) -> Lang {
+        Lang::of(self.lang)
+    }
+
     /// The lesson and step of `place`, by their titles.
     fn place(&self, place: Option<&Place>) -> String {
         let Some(p) = place else {
-            return "on the map".into();
+            return board::ON_THE_MAP.get(self.ui()).into();
         };
         let Some(course) = self.courses.get(p.course) else {
             return "?".into();
@@ -70,18 +87,24 @@ impl View<'_> {
             .steps
             .get(p.step)
             .map_or("?", |s| s.title.get(self.lang));
-        format!(
-            "{} {} step {}/{} {step}",
-            lesson.title.get(self.lang),
-            self.theme.dot(),
-            p.step + 1,
-            lesson.steps.len()
+        board::PLACE.fill(
+            self.ui(),
+            &[
+                ("lesson", &lesson.title.get(self.lang)),
+                ("dot", &self.theme.dot()),
+                ("step", &(p.step + 1)),
+                ("steps", &lesson.steps.len()),
+                ("title", &step),
+            ],
         )
     }
 
     /// The last answer of a try and what was said of it.
     fn answer(&self, t: &Try) -> String {
-        let said = t.said.as_deref().unwrap_or("no diagnosis");
+        let said = t
+            .said
+            .as_deref()
+            .unwrap_or(board::NO_DIAGNOSIS.get(self.ui()));
         format!("“{}” {} {said}", t.typed, self.theme.dot())
     }
 
@@ -92,12 +115,13 @@ impl View<'_> {
         }
         let t = &self.theme;
         let stuck = self.board.rows.iter().filter(|r| r.stuck.is_some()).count();
-        let title = format!(
-            " gimbal {} lab dashboard {} {} connected {} {stuck} stuck",
-            t.dot(),
-            t.dot(),
-            self.board.rows.len(),
-            t.dot()
+        let title = board::TITLE.fill(
+            self.ui(),
+            &[
+                ("dot", &t.dot()),
+                ("n", &self.board.rows.len()),
+                ("stuck", &stuck),
+            ],
         );
         buf.set_style(Rect { height: 1, ..area }, t.bar());
         text(buf, area.x, area.y, &title, area.width, t.bar(), t);
@@ -112,10 +136,11 @@ impl View<'_> {
             self.list(body, buf);
         }
         let keys = if self.detail {
-            " Enter/Esc: back   q: leave (read-only)"
+            board::KEYS_DETAIL
         } else {
-            " ↑↓: select   Enter: attempts   q: leave (read-only)"
-        };
+            board::KEYS_LIST
+        }
+        .get(self.ui());
         if area.height > 1 {
             text(buf, area.x, area.bottom() - 1, keys, area.width, t.dim(), t);
         }
@@ -124,17 +149,25 @@ impl View<'_> {
     /// The students, then who is stuck.
     fn list(&self, area: Rect, buf: &mut Buffer) {
         let t = &self.theme;
-        let mut rest = heading(buf, area, "Connected", "", true, t);
+        let mut rest = heading(buf, area, board::CONNECTED.get(self.ui()), "", true, t);
         if rest.is_empty() {
             return;
         }
         let mut x = rest.x + 2;
         for (name, w) in COLUMNS {
-            text(buf, x, rest.y, name, w, t.heading(), t);
+            text(buf, x, rest.y, name.get(self.ui()), w, t.heading(), t);
             x += w;
         }
         let left = rest.right().saturating_sub(x);
-        text(buf, x, rest.y, "Where", left, t.heading(), t);
+        text(
+            buf,
+            x,
+            rest.y,
+            board::WHERE.get(self.ui()),
+            left,
+            t.heading(),
+            t,
+        );
         rest.y += 1;
         rest.height -= 1;
         if self.board.rows.is_empty() {
@@ -143,7 +176,7 @@ impl View<'_> {
                     buf,
                     rest.x + 2,
                     rest.y,
-                    "No student is connected.",
+                    board::NOBODY.get(self.ui()),
                     rest.width,
                     t.dim(),
                     t,
@@ -206,7 +239,7 @@ impl View<'_> {
         };
         let mark_style = if row.stuck.is_some() { t.bad() } else { style };
         text(buf, area.x, area.y, mark, 2, mark_style.patch(style), t);
-        let since = span(self.now.saturating_duration_since(row.since));
+        let since = span(self.now.saturating_duration_since(row.since), self.ui());
         let cells = [
             row.id.as_str(),
             row.name.as_deref().unwrap_or(""),
@@ -233,21 +266,25 @@ impl View<'_> {
     /// Who is stuck, and on what.
     fn stuck(&self, area: Rect, buf: &mut Buffer, stuck: &[&Row]) {
         let t = &self.theme;
-        let note = format!(
-            "{STUCK_TRIES}+ wrong tries on one exercise in {} min",
-            STUCK_WINDOW.as_secs() / 60
+        let note = board::STUCK_NOTE.fill(
+            self.ui(),
+            &[
+                ("tries", &STUCK_TRIES),
+                ("minutes", &(STUCK_WINDOW.as_secs() / 60)),
+            ],
         );
-        let rest = heading(buf, area, "Stuck", &note, false, t);
+        let rest = heading(buf, area, board::STUCK.get(self.ui()), &note, false, t);
         for (y, row) in (rest.y..rest.bottom()).zip(stuck) {
             let Some(s) = &row.stuck else { continue };
-            let line = format!(
-                "{} {} {} {} {} wrong, last {}",
-                row.id,
-                t.dot(),
-                self.place(Some(&s.last.place)),
-                t.dot(),
-                s.wrong,
-                self.answer(&s.last)
+            let line = board::STUCK_LINE.fill(
+                self.ui(),
+                &[
+                    ("id", &row.id),
+                    ("dot", &t.dot()),
+                    ("place", &self.place(Some(&s.last.place))),
+                    ("wrong", &s.wrong),
+                    ("answer", &self.answer(&s.last)),
+                ],
             );
             let w = text(buf, rest.x + 2, y, t.warning(), 2, t.bad(), t);
             text(
@@ -269,8 +306,8 @@ impl View<'_> {
             heading(
                 buf,
                 area,
-                "Recent attempts",
-                "that student has left",
+                board::ATTEMPTS.get(self.ui()),
+                board::LEFT.get(self.ui()),
                 true,
                 t,
             );
@@ -283,8 +320,8 @@ impl View<'_> {
         let rest = heading(
             buf,
             area,
-            &format!("Recent attempts of {who}"),
-            "newest first",
+            &board::ATTEMPTS_OF.fill(self.ui(), &[("who", &who)]),
+            board::NEWEST_FIRST.get(self.ui()),
             true,
             t,
         );
@@ -294,7 +331,7 @@ impl View<'_> {
                 buf,
                 rest.x + 2,
                 rest.y,
-                "No graded attempt yet.",
+                board::NO_ATTEMPT.get(self.ui()),
                 rest.width,
                 t.dim(),
                 t,
@@ -306,13 +343,15 @@ impl View<'_> {
             } else {
                 (t.cross(), t.bad())
             };
-            let ago = span(self.now.saturating_duration_since(a.at));
-            let line = format!(
-                "{ago} ago {} {} {} {}",
-                t.dot(),
-                self.place(Some(&a.place)),
-                t.dot(),
-                self.answer(a)
+            let ago = span(self.now.saturating_duration_since(a.at), self.ui());
+            let line = board::ATTEMPT.fill(
+                self.ui(),
+                &[
+                    ("ago", &ago),
+                    ("dot", &t.dot()),
+                    ("place", &self.place(Some(&a.place))),
+                    ("answer", &self.answer(a)),
+                ],
             );
             text(buf, rest.x + 2, y, mark, 2, style, t);
             text(
@@ -334,8 +373,9 @@ mod tests {
 
     #[test]
     fn spans_read_as_words() {
-        assert_eq!(span(Duration::from_secs(45)), "45 s");
-        assert_eq!(span(Duration::from_secs(750)), "12 min");
-        assert_eq!(span(Duration::from_secs(7500)), "2 h 05");
+        assert_eq!(span(Duration::from_secs(45), Lang::En), "45 s");
+        assert_eq!(span(Duration::from_secs(750), Lang::En), "12 min");
+        assert_eq!(span(Duration::from_secs(7500), Lang::En), "2 h 05");
+        assert_eq!(span(Duration::from_secs(7500), Lang::Ko), "2시간 05분");
     }
 }

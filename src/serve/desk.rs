@@ -277,7 +277,7 @@ pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver
     let end = drive(&mut desk, &shared.hub, &waiting, out, inbox);
     shared.hub.unwatch(start.number);
     if desk.stop().is_ok() && out.send(desk.output()) {
-        out.say("gimbal: the dashboard is closed.");
+        out.say(crate::text::board::CLOSED.get(crate::text::Lang::of(&start.caps.lang)));
     }
     shared.log.line(format_args!(
         "#{} dashboard end: {id} from {} after {}s ({end:?})",
@@ -418,6 +418,33 @@ mod tests {
             lang: crate::text::Lang::En,
         };
         Desk::new(courses.clone(), theme, false, "en".into(), (130, 30)).unwrap()
+    }
+
+    /// The dashboard in Korean, for an instructor whose client sends a Korean `LANG`.
+    #[test]
+    fn the_dashboard_speaks_the_instructors_language() {
+        let courses = courses();
+        let hub = Hub::default();
+        connect(&hub, 1, "kim", Some("김민준"));
+        let theme = Theme {
+            colors: true,
+            glyphs: Glyphs::Unicode,
+            lang: crate::text::Lang::Ko,
+        };
+        let mut desk = Desk::new(courses.clone(), theme, false, "ko".into(), (100, 30)).unwrap();
+        desk.show(hub.board(Instant::now()));
+        let s = screen(&mut desk);
+        // A wide character's second cell reads as a blank here: compare without blanks.
+        let tight = s.replace(' ', "");
+        assert!(
+            tight.contains("접속1명·막힘0명") && tight.contains("학번"),
+            "{s}"
+        );
+        assert!(
+            tight.contains("김민준") && tight.contains("단원목록"),
+            "{s}"
+        );
+        assert!(!s.contains("connected") && !s.contains("on the map"), "{s}");
     }
 
     /// The dashboard's screen as text, one line per row.

@@ -206,6 +206,7 @@ macro_rules! catalogue {
 pub(crate) use catalogue;
 
 pub mod answer;
+pub mod board;
 pub mod check;
 pub mod cli;
 pub mod expr;
@@ -219,6 +220,7 @@ pub mod ui;
 fn every_message() -> Vec<(&'static str, Msg)> {
     [
         answer::all(),
+        board::all(),
         check::all(),
         cli::all(),
         expr::all(),
