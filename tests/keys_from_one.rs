@@ -61,50 +61,17 @@ fn esc_from_the_free_explorer_never_quits() {
     assert!(app.quit, "q quits from the map");
 }
 
-/// Every text a student reads in `lesson`, in every language, with where it is.
+/// Every text a student reads in `lesson`, in every language, with where it is (the
+/// texts `gimbal check --require-lang` reads).
 fn student_texts(lesson: &gimbal::lesson::schema::Lesson) -> Vec<(String, String)> {
-    let mut out: Vec<(String, String)> = Vec::new();
-    let mut add = |what: String, text: &gimbal::lesson::text::Text| {
-        out.extend(
+    gimbal::lesson::validate::student_texts(lesson)
+        .into_iter()
+        .flat_map(|(what, text)| {
             text.all()
                 .into_iter()
-                .map(|t| (what.clone(), t.to_string())),
-        );
-    };
-    add("title".into(), &lesson.title);
-    add("summary".into(), &lesson.summary);
-    for s in &lesson.steps {
-        add(format!("{} title", s.id), &s.title);
-        add(format!("{} text", s.id), &s.text);
-        for c in &s.claims {
-            if let Some(b) = &c.because {
-                add(format!("{} claim", s.id), b);
-            }
-        }
-        if let Some(ex) = &s.exercise {
-            add(format!("{} prompt", ex.id), &ex.prompt);
-            for h in &ex.hints {
-                add(format!("{} hint", ex.id), h);
-            }
-            if let Some(sol) = &ex.solution {
-                add(format!("{} solution", ex.id), sol);
-            }
-            for r in &ex.feedback {
-                add(format!("{} feedback", ex.id), &r.message);
-            }
-        }
-    }
-    for s in &lesson.steps {
-        for show in &s.show {
-            add(format!("{} show", s.id), &show.label);
-        }
-    }
-    for p in &lesson.params {
-        if let Some(label) = &p.label {
-            add("param".to_string(), label);
-        }
-    }
-    out
+                .map(move |t| (what.clone(), t.to_string()))
+        })
+        .collect()
 }
 
 /// The key numbers a text names: `q3`, `q_3`, `a3`, `a_3`, `key 3`, `키 3` (a name that
