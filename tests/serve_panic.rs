@@ -54,6 +54,7 @@ impl InProcess {
             listen: SocketAddr::from(([127, 0, 0, 1], 0)),
             data,
             enrol: None,
+            enrol_new_ids: false,
             lessons: Some(lesson()),
             limits: Limits::default(),
             fps: 30,

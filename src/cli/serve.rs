@@ -22,9 +22,17 @@ pub struct ServeArgs {
     /// (default: the platform data directory's gimbal/lab).
     #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
-    /// Let a key the roster does not know enrol, inside the session, with this class code
-    /// and a student id of its choice (an id that has a key already is refused).
-    #[arg(long, value_name = "CODE")]
+    /// Let a key the roster does not know enrol at sign-in, with the class code kept in
+    /// FILE (made by the server when FILE is missing; read at every use, so deleting it
+    /// closes enrolment). GIMBAL_ENROL_CODE gives a code instead. Enrolment binds a key to
+    /// a roster id without a key (see --enrol-new-ids).
+    #[arg(long, value_name = "FILE")]
+    pub enrol_file: Option<PathBuf>,
+    /// Let enrolment make new ids, not only bind keys to the roster's ids.
+    #[arg(long)]
+    pub enrol_new_ids: bool,
+    /// Refused: a class code on the command line is seen by every user of the host (ps).
+    #[arg(long, value_name = "CODE", hide = true)]
     pub enrol: Option<String>,
     /// Tutor sessions open at once, over all students.
     #[arg(long, value_name = "N", default_value_t = Limits::default().sessions)]
@@ -32,10 +40,15 @@ pub struct ServeArgs {
     /// Tutor sessions open at once for one student.
     #[arg(long, value_name = "N", default_value_t = Limits::default().per_student)]
     pub max_per_student: usize,
-    /// New connections from one address in any minute.
+    /// Sign-ins of one student in any minute.
     #[arg(long, value_name = "N", default_value_t = Limits::default().connections_per_minute)]
     pub max_connections_per_minute: usize,
-    /// Failed sign-ins from one address before it must wait (30 s, doubling each time).
+    /// Connections from one address open at once that have not signed in yet (a class
+    /// behind one NAT address signs in one connection after another).
+    #[arg(long, value_name = "N", default_value_t = Limits::default().pending_per_address)]
+    pub max_pending_per_address: usize,
+    /// Failed sign-ins (and wrong class codes) from one address before its enrolment
+    /// waits (30 s, doubling each time); keys on the roster still sign in.
     #[arg(long, value_name = "N", default_value_t = Limits::default().failed_auths)]
     pub max_failed_auths: u32,
     /// Input bytes per second of one session (more is dropped).
@@ -69,15 +82,24 @@ pub fn run(args: ServeArgs, outer: &LessonsArg, require_prereqs: bool) -> ExitCo
         warn("gimbal serve: no platform data directory: give one with --data DIR");
         return ExitCode::from(2);
     };
-    if args.enrol.as_deref().is_some_and(|c| c.trim().is_empty()) {
-        warn("gimbal serve: --enrol needs a class code that is not empty");
+    if args.enrol.is_some() {
+        warn(
+            "gimbal serve: --enrol CODE is refused: every user of this host sees a command line (ps). \
+             Use --enrol-file FILE (the server makes the code and writes it there) or GIMBAL_ENROL_CODE.",
+        );
         return ExitCode::from(2);
     }
+    let enrol = match (args.enrol_file.clone(), std::env::var("GIMBAL_ENROL_CODE")) {
+        (Some(file), _) => Some(serve::CodeSource::File(file)),
+        (None, Ok(code)) if !code.trim().is_empty() => Some(serve::CodeSource::Fixed(code)),
+        _ => None,
+    };
     let secs = |s: u64| Duration::from_secs(s.max(1));
     let limits = Limits {
         sessions: args.max_sessions.max(1),
         per_student: args.max_per_student.max(1),
         connections_per_minute: args.max_connections_per_minute.max(1),
+        pending_per_address: args.max_pending_per_address.max(1),
         failed_auths: args.max_failed_auths.max(1),
         input_rate: args.input_rate.max(16),
         idle: secs(args.idle_timeout),
@@ -87,7 +109,8 @@ pub fn run(args: ServeArgs, outer: &LessonsArg, require_prereqs: bool) -> ExitCo
     let options = Options {
         listen: args.listen,
         data,
-        enrol: args.enrol.map(|c| c.trim().to_string()),
+        enrol,
+        enrol_new_ids: args.enrol_new_ids,
         lessons: args.lessons.or(outer),
         limits,
         fps: args.fps,

@@ -18,10 +18,6 @@ pub const CLASS: &str = "class";
 pub const ONLY: &str = "gimbal: this server runs the tutor (ssh -t HOST) and `progress` \
                         (your progress); `class` is for instructors; nothing else.";
 
-/// What `progress` says to a key that is not enrolled yet.
-pub const NOT_ENROLLED: &str =
-    "gimbal: this key is not enrolled yet: connect with ssh -t HOST and enrol first.";
-
 /// The text of `progress` for student `id`. Blocking (it reads the file).
 pub fn progress(shared: &Shared, id: &str) -> String {
     let path = shared.data.progress(id);

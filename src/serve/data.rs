@@ -80,6 +80,19 @@ impl DataDir {
         self.progress_dir().join(format!("{id}.toml"))
     }
 
+    /// That the directory, the host key and the class secret are private (see
+    /// [`private`]); the first that is not is named, with its `chmod`.
+    pub fn check_private(&self) -> Result<(), String> {
+        private(&self.root, true)?;
+        for name in [HOST_KEY, SECRET] {
+            let path = self.root.join(name);
+            if path.exists() {
+                private(&path, false)?;
+            }
+        }
+        Ok(())
+    }
+
     /// The host key, made on first start (ed25519, 0600); true when it was made now.
     pub fn host_key(&self) -> Result<(PrivateKey, bool), String> {
         let path = self.root.join(HOST_KEY);
@@ -127,6 +140,28 @@ impl DataDir {
     }
 }
 
+/// That `path` (a directory when `dir`) is neither readable nor writable by group or
+/// others, as OpenSSH holds its keys; else the line that says the `chmod`.
+pub fn private(path: &Path, dir: bool) -> Result<(), String> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let meta = fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mode = meta.permissions().mode() & 0o777;
+        if mode & 0o077 != 0 {
+            let (what, fix) = if dir { ("directory", "700") } else { ("file", "600") };
+            return Err(format!(
+                "{} is a {what} others may read or write (mode {mode:03o}): it holds the lab's secrets; run: chmod {fix} {}",
+                path.display(),
+                path.display()
+            ));
+        }
+    }
+    #[cfg(not(unix))]
+    let _ = (path, dir);
+    Ok(())
+}
+
 /// The fingerprint students check on first connection: `SHA256:…`, as `ssh` shows it.
 pub fn fingerprint(key: &PrivateKey) -> String {
     key.public_key().fingerprint(HashAlg::Sha256).to_string()
@@ -156,6 +191,20 @@ mod tests {
             assert_eq!(mode(data.root().join(HOST_KEY)), 0o600);
             assert_eq!(mode(data.root().join(SECRET)), 0o600);
             assert_eq!(mode(data.root().to_path_buf()), 0o700);
+        }
+        assert_eq!(data.check_private(), Ok(()));
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let loose = |p: &Path, m: u32| fs::set_permissions(p, fs::Permissions::from_mode(m)).unwrap();
+            loose(&data.root().join(SECRET), 0o644);
+            let why = data.check_private().unwrap_err();
+            assert!(why.contains("class-secret") && why.contains("chmod 600"), "{why}");
+            loose(&data.root().join(SECRET), 0o600);
+            loose(data.root(), 0o755);
+            let why = data.check_private().unwrap_err();
+            assert!(why.contains("chmod 700"), "{why}");
+            loose(data.root(), 0o700);
         }
         assert_eq!(
             data.progress("kim"),

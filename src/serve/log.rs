@@ -110,9 +110,29 @@ impl Log {
     }
 }
 
+/// The longest client-supplied string a log line keeps (a user name, a command, an id).
+pub const MAX_CLIENT: usize = 64;
+
+/// `text` from a client as the log shows it: printable, and cut to [`MAX_CLIENT`]
+/// characters (marked with `…`).
+pub fn client(text: &str) -> String {
+    let cut: String = text.chars().take(MAX_CLIENT).collect();
+    let more = if text.chars().nth(MAX_CLIENT).is_some() { "…" } else { "" };
+    format!("{}{more}", crate::printable::line(&cut))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn client_strings_are_cut_and_escaped() {
+        assert_eq!(client("kim"), "kim");
+        let long = client(&"x".repeat(3000));
+        assert_eq!(long.chars().count(), MAX_CLIENT + 1);
+        assert!(long.ends_with('…'));
+        assert!(!client("a\x1b[2Jb\n").contains('\x1b'));
+    }
     use std::sync::Mutex;
 
     #[test]

@@ -4,7 +4,8 @@
 //!
 //! The adapter of `tui::session` for an SSH channel, in small parts:
 //! - `data`: the data directory (host key, class secret, roster, progress files);
-//! - `roster`: `students.toml`, the keys and ids; `enrol`: the in-session enrolment;
+//! - `roster`: `students.toml`, the keys and ids; `edit`: the roster edited in place;
+//!   `enrol`: the class code (the enrolment door is in `handler`);
 //! - `handler`: one connection (sign-in, channel requests, what is refused);
 //! - `seat`: one session's thread driving the tutor; `terminal`: the client's terminal;
 //! - `listen`: accepting, the sign-in timeout, stopping on a signal;
@@ -18,6 +19,7 @@ mod board;
 mod commands;
 mod data;
 mod desk;
+mod edit;
 mod enrol;
 mod guard;
 mod handler;
@@ -27,7 +29,7 @@ pub mod limits;
 mod listen;
 mod log;
 mod rate;
-mod roster;
+pub(crate) mod roster;
 mod seat;
 mod shared;
 mod terminal;
@@ -36,8 +38,12 @@ use std::net::SocketAddr;
 use std::path::PathBuf;
 use std::sync::Arc;
 
+use std::borrow::Cow;
+
+use russh::keys::ssh_key::{Algorithm, EcdsaCurve, HashAlg};
 use russh::server::Config;
 
+pub use enrol::CodeSource;
 pub use hooks::{Hooks, Typing};
 pub use limits::Limits;
 pub use log::Log;
@@ -50,8 +56,11 @@ pub struct Options {
     pub listen: SocketAddr,
     /// The data directory.
     pub data: PathBuf,
-    /// The class code that lets a new key enrol (enrolment is off without one).
-    pub enrol: Option<String>,
+    /// Where the class code that lets a new key enrol comes from (enrolment is off
+    /// without one).
+    pub enrol: Option<CodeSource>,
+    /// Enrolment may make new ids (else it binds keys only to roster ids without one).
+    pub enrol_new_ids: bool,
     /// The lessons' directory (the shipped lessons when `None`).
     pub lessons: Option<PathBuf>,
     /// The limits.
@@ -68,7 +77,8 @@ pub fn default_data() -> Option<PathBuf> {
 }
 
 /// Runs the server until SIGTERM, SIGINT or SIGHUP; the process's exit code (0 after such
-/// a stop, every session told and given time to save; 1 when the server could not start).
+/// a stop, every session told and given time to save; 2 when the roster is bad, or a
+/// secret others may read; 1 when the server could not start otherwise).
 pub fn run(options: Options) -> u8 {
     run_with(options, Hooks::default())
 }
@@ -98,29 +108,49 @@ pub fn run_with(options: Options, hooks: Hooks) -> u8 {
     };
     let code = match runtime.block_on(start(options, hooks)) {
         Ok(()) => 0,
-        Err(e) => {
+        Err((code, e)) => {
             log.line(format_args!("cannot serve: {e}"));
-            1
+            code
         }
     };
     log.flush();
     code
 }
 
-/// Prepares the data directory and the lessons (off the async threads), then serves.
-async fn start(options: Options, hooks: Hooks) -> Result<(), String> {
+/// What stops the server before it serves: the exit code and why.
+type Stop = (u8, String);
+
+/// Prepares the data directory (private, or refused), the class code, the roster (good,
+/// or refused) and the lessons (off the async threads), then serves.
+async fn start(options: Options, hooks: Hooks) -> Result<(), Stop> {
     let log = hooks.log.clone();
     let dir = options.data.clone();
     let lessons = options.lessons.clone();
-    let (data, (host_key, made), secret, loaded) = tokio::task::spawn_blocking(move || {
-        let data = data::DataDir::open(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let key = data.host_key()?;
-        let secret = data.class_secret()?;
+    let enrol = options.enrol.clone();
+    let prepared = tokio::task::spawn_blocking(move || {
+        let data = data::DataDir::open(&dir).map_err(|e| (1, format!("{}: {e}", dir.display())))?;
+        data.check_private().map_err(|e| (2, e))?;
+        let key = data.host_key().map_err(|e| (1, e))?;
+        let secret = data.class_secret().map_err(|e| (1, e))?;
+        data.check_private().map_err(|e| (2, e))?;
+        let made = match &enrol {
+            Some(source) => {
+                let made = source.prepare().map_err(|e| (2, e))?;
+                if let CodeSource::File(path) = source {
+                    data::private(path, false).map_err(|e| (2, e))?;
+                }
+                made
+            }
+            None => false,
+        };
+        let roster = roster::Roster::read(&data.roster())
+            .map_err(|e| (2, format!("the roster is bad: {e}")))?;
         let loaded = crate::tui::course::load(lessons.as_deref());
-        Ok::<_, String>((data, key, secret, loaded))
+        Ok::<_, Stop>((data, key, secret, made, roster, loaded))
     })
     .await
-    .map_err(|e| e.to_string())??;
+    .map_err(|e| (1, e.to_string()))?;
+    let (data, (host_key, made), secret, code_made, roster, loaded) = prepared?;
     for e in &loaded.1 {
         log.line(format_args!("lesson not loaded: {e}"));
     }
@@ -132,8 +162,8 @@ async fn start(options: Options, hooks: Hooks) -> Result<(), String> {
     ));
     let listener = tokio::net::TcpListener::bind(options.listen)
         .await
-        .map_err(|e| format!("cannot listen on {}: {e}", options.listen))?;
-    let local = listener.local_addr().map_err(|e| e.to_string())?;
+        .map_err(|e| (1, format!("cannot listen on {}: {e}", options.listen)))?;
+    let local = listener.local_addr().map_err(|e| (1, e.to_string()))?;
     let limits = options.limits.clone();
     let config = Config {
         server_id: russh::SshId::Standard(
@@ -141,8 +171,17 @@ async fn start(options: Options, hooks: Hooks) -> Result<(), String> {
         ),
         methods: handler::methods(),
         keys: vec![host_key],
+        // The keys students sign in with (and, from this list, the `server-sig-algs` a
+        // client reads): ed25519, ECDSA, RSA with SHA-2; not `ssh-rsa` (SHA-1).
+        preferred: russh::Preferred {
+            key: Cow::Borrowed(STUDENT_KEYS),
+            ..russh::Preferred::DEFAULT
+        },
         auth_rejection_time: std::time::Duration::from_millis(100),
         auth_rejection_time_initial: Some(std::time::Duration::ZERO),
+        // Each refused key counts: a client with more keys than this before its
+        // enrolled one is disconnected (README: IdentitiesOnly).
+        max_auth_attempts: MAX_REFUSED,
         keepalive_interval: Some(limits.keepalive),
         keepalive_max: 3,
         inactivity_timeout: Some(limits.idle + limits.keepalive * 4),
@@ -152,6 +191,7 @@ async fn start(options: Options, hooks: Hooks) -> Result<(), String> {
     let settings = Settings {
         limits,
         enrol: options.enrol.clone(),
+        enrol_new_ids: options.enrol_new_ids,
         fps: options.fps,
         require_prereqs: options.require_prereqs,
     };
@@ -164,17 +204,49 @@ async fn start(options: Options, hooks: Hooks) -> Result<(), String> {
         tokio::runtime::Handle::current(),
     ));
     log.line(format_args!(
-        "listening on {local}: {} lessons, {}; students connect with: ssh -p {} HOST",
+        "roster: {} students in {}",
+        roster.students.len(),
+        shared.data.roster().display()
+    ));
+    shared.set_roster(roster);
+    let door = match &options.enrol {
+        None => "roster only".to_string(),
+        Some(CodeSource::Fixed(_)) => "enrolment on (the class code from GIMBAL_ENROL_CODE)".into(),
+        Some(CodeSource::File(path)) => format!(
+            "enrolment on: the class code is in {} ({}; delete it to close enrolment)",
+            path.display(),
+            if code_made { "made now" } else { "kept" }
+        ),
+    };
+    log.line(format_args!(
+        "listening on {local}: {} lessons, {door}; students connect with: ssh -p {} HOST",
         shared.courses.len(),
-        if options.enrol.is_some() {
-            "enrolment on (--enrol)"
-        } else {
-            "roster only"
-        },
         local.port()
     ));
-    // The roster's first read, so that its problems are logged at start.
-    let first = shared.clone();
-    let _ = tokio::task::spawn_blocking(move || first.roster()).await;
-    listen::serve(listener, Arc::new(config), shared).await
+    listen::serve(listener, Arc::new(config), shared)
+        .await
+        .map_err(|e| (1, e))
 }
+
+/// The most keys a client may have refused on one connection (before an enrolled one).
+const MAX_REFUSED: usize = 10;
+
+/// The key algorithms students sign in with.
+const STUDENT_KEYS: &[Algorithm] = &[
+    Algorithm::Ed25519,
+    Algorithm::Ecdsa {
+        curve: EcdsaCurve::NistP256,
+    },
+    Algorithm::Ecdsa {
+        curve: EcdsaCurve::NistP384,
+    },
+    Algorithm::Ecdsa {
+        curve: EcdsaCurve::NistP521,
+    },
+    Algorithm::Rsa {
+        hash: Some(HashAlg::Sha512),
+    },
+    Algorithm::Rsa {
+        hash: Some(HashAlg::Sha256),
+    },
+];

@@ -1,7 +1,12 @@
 //! The class roster, `students.toml` in the data directory: who may sign in, by which
-//! public keys. The instructor edits it; enrolment appends to it (a new block at the end,
-//! so the instructor's comments and order stay as written). Blocks of one id merge: their
-//! keys add up, the first name and instructor mark given count.
+//! public keys. The instructor edits it (or `gimbal roster`); enrolment appends to it (a
+//! new block at the end, so the instructor's comments and order stay as written).
+//!
+//! A roster is taken whole or not at all: an id given twice, one key under two ids (or
+//! twice), a bad id, a key that does not parse or whose type the server cannot verify,
+//! each makes the roster bad, named by `file:line:col` (and both places for a
+//! duplicate), never merged silently. Keys the server verifies: ed25519, ECDSA P-256,
+//! P-384 and P-521, and RSA (signed with rsa-sha2-256 or rsa-sha2-512).
 //!
 //! ```toml
 //! [[student]]
@@ -17,9 +22,12 @@
 
 use std::path::Path;
 
-use russh::keys::PublicKey;
+use std::collections::HashMap;
+
 use russh::keys::ssh_key::public::KeyData;
+use russh::keys::{Algorithm, PublicKey};
 use serde::Deserialize;
+use toml::Spanned;
 
 /// The roster's file name in the data directory.
 pub const FILE: &str = "students.toml";
@@ -34,11 +42,11 @@ pub const MAX_ID: usize = 32;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Entry {
-    id: String,
+    id: Spanned<String>,
     #[serde(default)]
     name: Option<String>,
     #[serde(default)]
-    keys: Vec<String>,
+    keys: Vec<Spanned<String>>,
     #[serde(default)]
     instructor: bool,
     /// When enrolment bound the key: written by the server for the instructor to read,
@@ -53,6 +61,44 @@ struct Entry {
 struct RosterFile {
     #[serde(default)]
     student: Vec<Entry>,
+}
+
+/// Why a roster is bad: the message, and where (line and column, from 1).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Bad {
+    /// Line and column of the place.
+    pub at: (usize, usize),
+    /// What is wrong (it names the other place of a duplicate as `line:col`).
+    pub what: String,
+}
+
+impl Bad {
+    /// `file:line:col: what`.
+    pub fn in_file(&self, path: &Path) -> String {
+        format!(
+            "{}:{}:{}: {}",
+            path.display(),
+            self.at.0,
+            self.at.1,
+            self.what
+        )
+    }
+}
+
+/// Line and column (from 1, the column in characters) of byte `offset` of `text`.
+pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let before = &text[..text.floor_char_boundary(offset.min(text.len()))];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rsplit('\n').next().unwrap_or("").chars().count() + 1;
+    (line, col)
+}
+
+/// Whether the server verifies signatures of keys of `algorithm`.
+pub fn verifiable(algorithm: &Algorithm) -> bool {
+    matches!(
+        algorithm,
+        Algorithm::Ed25519 | Algorithm::Ecdsa { .. } | Algorithm::Rsa { .. }
+    )
 }
 
 /// A student of the roster.
@@ -71,10 +117,8 @@ pub struct Student {
 /// The roster, read.
 #[derive(Debug, Clone, Default)]
 pub struct Roster {
-    /// The students, in the order of their first block.
+    /// The students, in the file's order.
     pub students: Vec<Student>,
-    /// What was wrong with some entries (each was left out, or the key was).
-    pub problems: Vec<String>,
 }
 
 /// Whether `id` can be a student id: 1 to 32 of lowercase ASCII letters, digits, `.`, `_`
@@ -89,52 +133,87 @@ pub fn valid_id(id: &str) -> bool {
 }
 
 impl Roster {
-    /// The roster in `text`; an error for text that is not a roster at all. Entries with
-    /// a bad id, and keys that do not parse, are left out and named in `problems`.
-    pub fn parse(text: &str) -> Result<Roster, String> {
-        let file: RosterFile = toml::from_str(text).map_err(|e| e.to_string())?;
+    /// The roster in `text`, or why it is bad (the first problem, with its place).
+    pub fn parse(text: &str) -> Result<Roster, Bad> {
+        let file: RosterFile = toml::from_str(text).map_err(|e| Bad {
+            at: line_col(text, e.span().map_or(0, |s| s.start)),
+            // The message alone: the error's own text quotes the line, and a roster line
+            // holds a classmate's name and key.
+            what: e.message().trim().to_string(),
+        })?;
         let mut roster = Roster::default();
+        // Where each id and each key was first given.
+        let mut ids: HashMap<String, (usize, usize)> = HashMap::new();
+        let mut keys: HashMap<KeyData, ((usize, usize), String)> = HashMap::new();
         for entry in file.student {
-            if !valid_id(&entry.id) {
-                roster.problems.push(format!(
-                    "student id '{}' left out: an id is 1 to {MAX_ID} of a-z, 0-9, '.', '_', '-'",
-                    crate::printable::line(&entry.id)
-                ));
-                continue;
+            let at = line_col(text, entry.id.span().start);
+            let id = entry.id.into_inner();
+            if !valid_id(&id) {
+                return Err(Bad {
+                    at,
+                    what: format!(
+                        "student id '{}' is not an id: 1 to {MAX_ID} of a-z, 0-9, '.', '_', '-', starting with a letter or digit",
+                        crate::printable::line(&id.chars().take(40).collect::<String>())
+                    ),
+                });
             }
-            let mut keys = Vec::new();
-            for key in &entry.keys {
-                match PublicKey::from_openssh(key.trim()) {
-                    Ok(k) => keys.push(k.key_data().clone()),
-                    Err(e) => roster
-                        .problems
-                        .push(format!("student '{}': a key left out ({e})", entry.id)),
+            if let Some(first) = ids.get(&id) {
+                return Err(Bad {
+                    at,
+                    what: format!(
+                        "student id '{id}' is given twice: also at {}:{} (one block per student)",
+                        first.0, first.1
+                    ),
+                });
+            }
+            ids.insert(id.clone(), at);
+            let mut student_keys = Vec::new();
+            for key in entry.keys {
+                let key_at = line_col(text, key.span().start);
+                let parsed = PublicKey::from_openssh(key.get_ref().trim()).map_err(|e| Bad {
+                    at: key_at,
+                    what: format!("student '{id}': not an OpenSSH public key ({e})"),
+                })?;
+                if !verifiable(&parsed.algorithm()) {
+                    return Err(Bad {
+                        at: key_at,
+                        what: format!(
+                            "student '{id}': a {} key, which this server cannot verify (use ed25519, ECDSA or RSA)",
+                            parsed.algorithm()
+                        ),
+                    });
                 }
-            }
-            match roster.students.iter_mut().find(|s| s.id == entry.id) {
-                Some(s) => {
-                    s.keys.extend(keys);
-                    s.name = s.name.take().or(entry.name);
-                    s.instructor |= entry.instructor;
+                let data = parsed.key_data().clone();
+                if let Some((first, other)) = keys.get(&data) {
+                    return Err(Bad {
+                        at: key_at,
+                        what: format!(
+                            "student '{id}': this key is also student '{other}''s at {}:{} (a key signs in as one student)",
+                            first.0, first.1
+                        ),
+                    });
                 }
-                None => roster.students.push(Student {
-                    id: entry.id,
-                    name: entry.name,
-                    instructor: entry.instructor,
-                    keys,
-                }),
+                keys.insert(data.clone(), (key_at, id.clone()));
+                student_keys.push(data);
             }
+            roster.students.push(Student {
+                id,
+                name: entry.name,
+                instructor: entry.instructor,
+                keys: student_keys,
+            });
         }
         Ok(roster)
     }
 
-    /// The roster at `path` (empty when there is no file).
+    /// The roster at `path` (empty when there is no file), or why not as
+    /// `file:line:col: what`.
     pub fn read(path: &Path) -> Result<Roster, String> {
         match crate::files::read_capped(path, MAX_BYTES) {
             Ok(bytes) => {
                 let text = String::from_utf8(bytes)
                     .map_err(|_| format!("{}: not UTF-8 text", path.display()))?;
-                Roster::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+                Roster::parse(&text).map_err(|bad| bad.in_file(path))
             }
             Err(e) if e.is_not_found() => Ok(Roster::default()),
             Err(e) => Err(format!("{}: {e}", path.display())),
@@ -150,17 +229,6 @@ impl Roster {
     pub fn by_id(&self, id: &str) -> Option<&Student> {
         self.students.iter().find(|s| s.id == id)
     }
-}
-
-/// The block enrolment appends for `id` signing in with `key` at `when` (RFC 3339).
-pub fn enrolment_block(id: &str, key: &PublicKey, when: &str) -> Result<String, String> {
-    let line = key.to_openssh().map_err(|e| e.to_string())?;
-    let quoted = |s: &str| toml::Value::String(s.to_string()).to_string();
-    Ok(format!(
-        "\n[[student]]\nid = {}\nkeys = [{}]\nenrolled = {when}\n",
-        quoted(id),
-        quoted(&line)
-    ))
 }
 
 #[cfg(test)]
@@ -193,15 +261,13 @@ mod tests {
     }
 
     #[test]
-    fn keys_find_their_student_and_blocks_of_one_id_merge() {
+    fn keys_find_their_student() {
         let (a, b) = (line(1), line(2));
         let text = format!(
             "[[student]]\nid = \"kim\"\nname = \"Kim\"\nkeys = [\"{a}\"]\n\n\
-             [[student]]\nid = \"prof\"\ninstructor = true\n\n\
-             [[student]]\nid = \"prof\"\nkeys = [\"{b}\"]\n"
+             [[student]]\nid = \"prof\"\ninstructor = true\nkeys = [\"{b}\"]\n"
         );
         let r = Roster::parse(&text).unwrap();
-        assert!(r.problems.is_empty(), "{:?}", r.problems);
         assert_eq!(r.by_key(key(&a).key_data()).unwrap().id, "kim");
         let prof = r.by_key(key(&b).key_data()).unwrap();
         assert_eq!((prof.id.as_str(), prof.instructor), ("prof", true));
@@ -209,21 +275,45 @@ mod tests {
     }
 
     #[test]
-    fn bad_entries_are_left_out_and_named() {
-        let text =
-            "[[student]]\nid = \"../x\"\n\n[[student]]\nid = \"lee\"\nkeys = [\"nonsense\"]\n";
-        let r = Roster::parse(text).unwrap();
-        assert_eq!(r.students.len(), 1);
-        assert!(r.students[0].keys.is_empty());
-        assert_eq!(r.problems.len(), 2);
+    fn a_duplicate_id_or_key_is_a_bad_roster_naming_both_places() {
+        let (a, b) = (line(1), line(2));
+        let twice = format!(
+            "[[student]]\nid = \"alice\"\nkeys = [\"{a}\"]\n\n\
+             [[student]]\nid = \"alice\"\ninstructor = true\nkeys = [\"{b}\"]\n"
+        );
+        let bad = Roster::parse(&twice).unwrap_err();
+        assert_eq!(bad.at, (6, 6));
+        assert!(bad.what.contains("also at 2:6"), "{}", bad.what);
+        let shared = format!(
+            "[[student]]\nid = \"alice\"\nkeys = [\"{a}\"]\n\n\
+             [[student]]\nid = \"bob\"\nkeys = [\"{a}\"]\n"
+        );
+        let bad = Roster::parse(&shared).unwrap_err();
+        assert_eq!(bad.at, (7, 9));
+        assert!(bad.what.contains("'alice''s at 3:9"), "{}", bad.what);
+        assert_eq!(
+            bad.in_file(Path::new("students.toml")),
+            format!("students.toml:7:9: {}", bad.what)
+        );
+    }
+
+    #[test]
+    fn bad_entries_make_a_bad_roster_that_never_quotes_its_lines() {
+        let bad = Roster::parse("[[student]]\nid = \"../x\"\n").unwrap_err();
+        assert_eq!(bad.at, (2, 6));
+        let bad = Roster::parse("[[student]]\nid = \"lee\"\nkeys = [\"nonsense\"]\n").unwrap_err();
+        assert_eq!(bad.at, (3, 9));
+        let broken = "[[student]]\nid = \"lee\"\nname = \"Lee Secret 2026123\n";
+        let bad = Roster::parse(broken).unwrap_err();
+        assert_eq!(bad.at.0, 3, "{bad:?}");
+        assert!(!bad.what.contains("Secret"), "{}", bad.what);
         assert!(Roster::parse("[[student]]\nid = \"a\"\nkey = \"typo\"\n").is_err());
     }
 
     #[test]
-    fn an_enrolment_block_reads_back() {
-        let a = line(1);
-        let block = enrolment_block("kim", &key(&a), "2026-12-15T03:00:00Z").unwrap();
-        let r = Roster::parse(&format!("# the class\n{block}")).unwrap();
-        assert_eq!(r.by_key(key(&a).key_data()).unwrap().id, "kim");
+    fn lines_and_columns() {
+        assert_eq!(line_col("ab\ncd", 0), (1, 1));
+        assert_eq!(line_col("ab\ncd", 4), (2, 2));
+        assert_eq!(line_col("é\n", 1), (1, 1));
     }
 }

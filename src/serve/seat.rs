@@ -18,11 +18,9 @@ use std::time::{Duration, Instant};
 
 use crossterm::event::Event as CtEvent;
 use russh::ChannelId;
-use russh::keys::{HashAlg, PublicKey};
 use russh::server::Handle;
 
 use super::desk;
-use super::enrol::{self, Line, Typed};
 use super::guard::guarded;
 use super::hub::{Event, Hub, Place, Try};
 use super::roster::Student;
@@ -32,7 +30,6 @@ use crate::text::{Lang, serve};
 use crate::tui::app::Config;
 use crate::tui::assemble;
 use crate::tui::caps::Caps;
-use crate::tui::decode::Decoder;
 use crate::tui::keysyntax::Input;
 use crate::tui::session::Session;
 
@@ -51,15 +48,6 @@ pub enum Msg {
     Board,
     /// The client typed faster than the input rate, and some of it was dropped.
     Dropped,
-}
-
-/// Who signed in.
-#[derive(Debug, Clone)]
-pub enum Who {
-    /// A student of the roster.
-    Student(Student),
-    /// A key the roster does not know, to be enrolled.
-    Enrol(PublicKey),
 }
 
 /// How long one piece of output may wait for the client to take it; a client that
@@ -114,7 +102,9 @@ pub struct Start {
     /// The connection's number (the seat's, in `Shared`).
     pub number: u64,
     /// Who signed in.
-    pub who: Who,
+    pub who: Student,
+    /// Whether the student enrolled on this connection (the tutor says so).
+    pub enrolled: bool,
     /// The client's terminal.
     pub terminal: Terminal,
     /// The drawing rules for it.
@@ -159,26 +149,22 @@ pub fn spawn(shared: Arc<Shared>, start: Start, out: Out, inbox: Receiver<Msg>) 
     }
 }
 
-/// The whole session: enrolment if needed, the per-student limit, then the tutor.
+/// The whole session: the per-student limit, then the tutor (or an instructor's
+/// dashboard).
 fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
-    let mut decoder = Decoder::new();
-    let student = match &start.who {
-        Who::Student(s) if s.instructor => {
-            if let Err(why) = shared.claim(start.number, &s.id) {
-                out.say(&why);
-                return out.close(1);
-            }
-            return desk::run(shared, &start, &s.id, out, inbox);
-        }
-        Who::Student(s) => s.id.clone(),
-        Who::Enrol(key) => match enrol_dialogue(shared, &start, key, out, inbox, &mut decoder) {
-            Some(id) => id,
-            None => return out.close(1),
-        },
-    };
-    if let Err(why) = shared.claim(start.number, &student) {
-        out.say(&why);
+    let student = start.who.id.clone();
+    if let Err(open) = shared.claim(start.number, &student) {
+        let most = shared.settings.limits.per_student;
+        shared.log.line(format_args!(
+            "#{} session refused: {student} has {open} sessions open (--max-per-student {most})",
+            start.number
+        ));
+        let args: &[(&str, &dyn std::fmt::Display)] = &[("open", &open), ("most", &most)];
+        out.say(&serve::SESSIONS_OPEN.fill(Lang::of(&start.caps.lang), args));
         return out.close(1);
+    }
+    if start.who.instructor {
+        return desk::run(shared, &start, &student, out, inbox);
     }
     let config = Config {
         student: student.clone(),
@@ -198,9 +184,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
             // The language the student last chose on the map wins over the client's locale.
             app.use_saved_language();
             // The file names its student: the id, and the roster's name where it has one.
-            if let Who::Student(s) = &start.who
-                && let Some(name) = &s.name
-            {
+            if let Some(name) = &start.who.name {
                 app.store.set_name(name);
             }
             app
@@ -236,10 +220,11 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
             return out.close(1);
         }
     };
-    let name = match &start.who {
-        Who::Student(s) => s.name.clone(),
-        Who::Enrol(_) => None,
-    };
+    if start.enrolled {
+        let enrolled = serve::ENROLLED.fill(session.app().lang(), &[("id", &student)]);
+        session.notify(enrolled, false);
+    }
+    let name = start.who.name.clone();
     shared.hub.publish(
         Event::Connected {
             seat: start.number,
@@ -439,93 +424,6 @@ fn farewell(end: &End, idle: Duration, saved: bool, journal: bool, lang: Lang) -
     .fill(lang, args)
 }
 
-/// The next line the student types, or `None` when the student cancelled or the
-/// connection ended.
-fn read_line(
-    line: &mut Line,
-    out: &Out,
-    inbox: &Receiver<Msg>,
-    decoder: &mut Decoder,
-) -> Option<String> {
-    loop {
-        let events = match decoder.deadline() {
-            Some(due) => match inbox.recv_timeout(due.saturating_duration_since(Instant::now())) {
-                Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
-                Ok(Msg::Resize(..) | Msg::Board | Msg::Dropped) => Vec::new(),
-                Err(RecvTimeoutError::Timeout) => decoder.expire(Instant::now()),
-                Ok(Msg::Gone | Msg::Stop) | Err(RecvTimeoutError::Disconnected) => return None,
-            },
-            None => match inbox.recv() {
-                Ok(Msg::Bytes(b)) => decoder.feed(&b, Instant::now()),
-                Ok(Msg::Resize(..) | Msg::Board | Msg::Dropped) => Vec::new(),
-                Ok(Msg::Gone | Msg::Stop) | Err(_) => return None,
-            },
-        };
-        for event in events {
-            match line.event(event) {
-                Typed::Echo(e) => {
-                    if !out.send(e.into_bytes()) {
-                        return None;
-                    }
-                }
-                Typed::Done(text) => {
-                    out.send(b"\r\n".to_vec());
-                    return Some(text.trim().to_string());
-                }
-                Typed::Cancel => {
-                    out.send(b"\r\n".to_vec());
-                    return None;
-                }
-            }
-        }
-    }
-}
-
-/// Asks the class code, then a student id, and binds `key` to it: the id, or `None`
-/// when the code was wrong (a failed sign-in), no free id was given, or the student left.
-fn enrol_dialogue(
-    shared: &Shared,
-    start: &Start,
-    key: &PublicKey,
-    out: &Out,
-    inbox: &Receiver<Msg>,
-    decoder: &mut Decoder,
-) -> Option<String> {
-    let fingerprint = key.fingerprint(HashAlg::Sha256).to_string();
-    let code = shared.settings.enrol.as_deref()?;
-    let lang = Lang::of(&start.caps.lang);
-    out.send(enrol::welcome(&fingerprint, lang).into_bytes());
-    out.send(serve::CLASS_CODE.get(lang).as_bytes().to_vec());
-    let typed = read_line(&mut Line::new(true), out, inbox, decoder)?;
-    if !enrol::code_matches(&typed, code) {
-        shared.failed(start.peer.ip());
-        shared.log.line(format_args!(
-            "#{} enrolment refused: wrong class code from {} ({fingerprint})",
-            start.number, start.peer
-        ));
-        out.say(serve::WRONG_CODE.get(lang));
-        return None;
-    }
-    for _ in 0..enrol::ID_TRIES {
-        out.send(serve::STUDENT_ID.get(lang).as_bytes().to_vec());
-        let id = read_line(&mut Line::new(false), out, inbox, decoder)?;
-        match shared.enrol(&id, key) {
-            Ok(()) => {
-                shared.log.line(format_args!(
-                    "#{} enrolled: {id} from {} ({fingerprint})",
-                    start.number, start.peer
-                ));
-                out.say(&serve::ENROLLED.fill(lang, &[("id", &id)]));
-                return Some(id);
-            }
-            Err(why) => {
-                out.say(&format!("gimbal: {why}"));
-            }
-        }
-    }
-    None
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -545,13 +443,5 @@ mod tests {
         let idle_ko = farewell(&End::Idle, idle, true, false, Lang::Ko);
         assert!(idle_ko.contains("30분") && idle_ko.contains("진도는 저장되었습니다"));
         assert!(farewell(&End::Bug, idle, false, false, Lang::Ko).contains("저장하지 못했습니다"));
-    }
-
-    #[test]
-    fn enrolment_welcomes_in_the_clients_language() {
-        let en = enrol::welcome("SHA256:abc", Lang::En);
-        assert!(en.contains("SHA256:abc") && en.contains("class code") && en.ends_with("\r\n\r\n"));
-        let ko = enrol::welcome("SHA256:abc", Lang::Ko);
-        assert!(ko.contains("SHA256:abc") && ko.contains("수업 코드"));
     }
 }

@@ -16,9 +16,10 @@ use russh::keys::PublicKey;
 use super::data::DataDir;
 use super::hooks::{Hooks, Typing};
 use super::hub::Hub;
-use super::limits::{AddressBook, Limits, Refusal};
+use super::enrol::CodeSource;
+use super::limits::{AddressBook, Limits, Refusal, StudentBook};
 use super::log::Log;
-use super::roster::{self, Roster, valid_id};
+use super::roster::{self, Roster, Student, valid_id};
 use super::seat::Msg;
 use crate::progress::{now, replace_file, rfc3339};
 use crate::tui::course::Course;
@@ -28,8 +29,10 @@ use crate::tui::course::Course;
 pub struct Settings {
     /// The limits.
     pub limits: Limits,
-    /// The class code that enrols a new key, when enrolment is on.
-    pub enrol: Option<String>,
+    /// Where the class code that enrols a new key comes from, when enrolment is on.
+    pub enrol: Option<CodeSource>,
+    /// Enrolment may make a new id (else only a roster id without a key is enrolled).
+    pub enrol_new_ids: bool,
     /// The explorer's frames per second.
     pub fps: u32,
     /// A lesson opens only once its prerequisites are done.
@@ -42,10 +45,12 @@ struct Seat {
     tell: Sender<Msg>,
 }
 
-/// The roster as last read, and the file's modification time and length then.
+/// The roster last taken, and the file's modification time and length at the last read.
 #[derive(Default)]
 struct RosterCache {
     stamp: Option<(SystemTime, u64)>,
+    /// Whether the file was read at all.
+    read: bool,
     roster: Arc<Roster>,
 }
 
@@ -70,6 +75,7 @@ pub struct Shared {
     /// How student sessions take what their students type.
     pub typing: Typing,
     addresses: Mutex<AddressBook>,
+    students: Mutex<StudentBook>,
     seats: Mutex<HashMap<u64, Seat>>,
     roster: Mutex<RosterCache>,
     next: AtomicU64,
@@ -93,6 +99,7 @@ impl Shared {
     ) -> Self {
         Shared {
             addresses: Mutex::new(AddressBook::new(&settings.limits)),
+            students: Mutex::new(StudentBook::new(&settings.limits)),
             settings,
             data,
             courses: lessons.0.into(),
@@ -114,19 +121,46 @@ impl Shared {
         self.next.fetch_add(1, Ordering::Relaxed)
     }
 
-    /// A connection from `addr`: counted, or refused by the per-address limits.
+    /// A connection from `addr`: counted as pending, or refused by the per-address limit.
     pub fn connect(&self, addr: IpAddr) -> Result<(), Refusal> {
         lock(&self.addresses).connect(addr, Instant::now())
     }
 
-    /// A failed sign-in from `addr`.
-    pub fn failed(&self, addr: IpAddr) {
-        lock(&self.addresses).failed(addr, Instant::now());
+    /// A connection from `addr` signed in as student `id`: no longer pending for the
+    /// address, and counted for the student (refused when the student signed in too
+    /// often in the last minute).
+    pub fn signed_in(&self, addr: IpAddr, id: &str) -> Result<(), Refusal> {
+        lock(&self.addresses).signed_in(addr);
+        lock(&self.students).sign_in(id, Instant::now())
     }
 
-    /// A successful sign-in from `addr`.
-    pub fn succeeded(&self, addr: IpAddr) {
-        lock(&self.addresses).succeeded(addr);
+    /// A connection from `addr` that never signed in ended; `failed` when it counts as a
+    /// failed sign-in.
+    pub fn ended_unsigned(&self, addr: IpAddr, failed: bool) {
+        lock(&self.addresses).ended_unsigned(addr, failed, Instant::now());
+    }
+
+    /// How long `addr`'s enrolment door is still closed.
+    pub fn waiting(&self, addr: IpAddr) -> Option<std::time::Duration> {
+        lock(&self.addresses).waiting(addr, Instant::now())
+    }
+
+    /// Whether `typed` is the class code, for a client at `addr`: counted as a failure
+    /// unless right; refused unchecked while the address waits. Blocking (the code file).
+    pub fn check_code(&self, addr: IpAddr, typed: &str) -> Result<bool, Refusal> {
+        lock(&self.addresses).try_code(addr, Instant::now())?;
+        let right = self
+            .code()
+            .is_some_and(|code| super::enrol::code_matches(typed, &code));
+        if right {
+            lock(&self.addresses).code_right(addr);
+        }
+        Ok(right)
+    }
+
+    /// The class code now, when enrolment is open. Blocking (the code file).
+    pub fn code(&self) -> Option<String> {
+        self.settings.enrol.as_ref()?.code()
     }
 
     /// Whether the server is stopping.
@@ -157,9 +191,9 @@ impl Shared {
         Ok(())
     }
 
-    /// Seat `number` is for student `id`; refused when the student has all the sessions
-    /// allowed already.
-    pub fn claim(&self, number: u64, id: &str) -> Result<(), String> {
+    /// Seat `number` is for student `id`; refused (with the number open) when the student
+    /// has all the sessions allowed already.
+    pub fn claim(&self, number: u64, id: &str) -> Result<(), usize> {
         let mut seats = lock(&self.seats);
         let most = self.settings.limits.per_student;
         let open = seats
@@ -167,9 +201,7 @@ impl Shared {
             .filter(|s| s.student.as_deref() == Some(id))
             .count();
         if open >= most {
-            return Err(format!(
-                "gimbal: you have {open} sessions open already (at most {most}); close one first."
-            ));
+            return Err(open);
         }
         if let Some(seat) = seats.get_mut(&number) {
             seat.student = Some(id.to_string());
@@ -204,75 +236,103 @@ impl Shared {
     }
 
     /// The roster, read again when the file changed since the last read (so the
-    /// instructor's edits count without a restart). An unreadable file keeps the last
-    /// roster read, and is logged. Blocking.
+    /// instructor's edits count without a restart). A roster that cannot be read, or is
+    /// bad, keeps the last good one, and is logged with its place (never shown to a
+    /// student). Blocking.
     pub fn roster(&self) -> Arc<Roster> {
         let path = self.data.roster();
         let stamp = std::fs::metadata(&path)
             .ok()
             .map(|m| (m.modified().unwrap_or(SystemTime::UNIX_EPOCH), m.len()));
         let mut cache = lock(&self.roster);
-        if cache.stamp.is_some() && cache.stamp == stamp {
+        if cache.stamp == stamp && cache.read {
             return cache.roster.clone();
         }
+        cache.stamp = stamp;
+        cache.read = true;
         match Roster::read(&path) {
             Ok(roster) => {
-                for p in &roster.problems {
-                    self.log.line(format_args!("{}: {p}", path.display()));
-                }
                 self.log.line(format_args!(
                     "roster: {} students in {}",
                     roster.students.len(),
                     path.display()
                 ));
                 cache.roster = Arc::new(roster);
-                cache.stamp = stamp;
             }
-            Err(e) => self
-                .log
-                .line(format_args!("roster not read, the last one is kept: {e}")),
+            Err(e) => self.log.line(format_args!(
+                "roster not taken, the last good one ({} students) is kept: {e}",
+                cache.roster.students.len()
+            )),
         }
         cache.roster.clone()
     }
 
-    /// Binds `key` to student `id` in the roster (a block appended to the file), when `id`
-    /// is a valid id that has no key yet; else why not, in a line for the student.
-    /// Blocking.
-    pub fn enrol(&self, id: &str, key: &PublicKey) -> Result<(), String> {
+    /// Takes `roster` (read and found good at start) as the roster.
+    pub fn set_roster(&self, roster: Roster) {
+        let path = self.data.roster();
+        let stamp = std::fs::metadata(&path)
+            .ok()
+            .map(|m| (m.modified().unwrap_or(SystemTime::UNIX_EPOCH), m.len()));
+        let mut cache = lock(&self.roster);
+        *cache = RosterCache {
+            stamp,
+            read: true,
+            roster: Arc::new(roster),
+        };
+    }
+
+    /// Binds `key` to student `id` in the roster, named `name` when the roster has no name
+    /// for the id: when `id` is a valid id with no key yet, not an instructor's, and on
+    /// the roster (or enrolment may make new ids). The student as now enrolled, or the
+    /// real reason for the log (the student is told only that the id cannot be
+    /// enrolled). Blocking.
+    pub fn enrol(&self, id: &str, name: &str, key: &PublicKey) -> Result<Student, String> {
         if !valid_id(id) {
             return Err(format!(
-                "a student id is 1 to {} of a-z, 0-9, '.', '_' and '-', starting with a letter or digit",
+                "not an id (1 to {} of a-z, 0-9, '.', '_' and '-', starting with a letter or digit)",
                 roster::MAX_ID
             ));
         }
-        // One enrolment at a time: the file is read, extended and replaced whole.
+        // One enrolment at a time: the file is read, edited and replaced whole.
         let _one = lock(&self.roster);
         let path = self.data.roster();
         let text = match crate::files::read_capped(&path, 4 << 20) {
             Ok(bytes) => {
-                String::from_utf8(bytes).map_err(|_| "the roster is not text".to_string())?
+                String::from_utf8(bytes).map_err(|_| "the roster is not UTF-8 text".to_string())?
             }
             Err(e) if e.is_not_found() => String::new(),
             Err(e) => return Err(format!("the roster cannot be read: {e}")),
         };
-        let current = Roster::parse(&text).map_err(|e| format!("the roster is broken: {e}"))?;
-        if current.by_key(key.key_data()).is_some() {
-            return Err("this key is enrolled already: connect again".into());
+        let current = Roster::parse(&text)
+            .map_err(|bad| format!("the roster is bad: {}", bad.in_file(&path)))?;
+        if let Some(s) = current.by_key(key.key_data()) {
+            return Err(format!("the key is enrolled already, as '{}'", s.id));
         }
+        let existing = current.by_id(id);
         // An instructor's id is never taken by enrolment (the class code would open the
         // dashboard); the instructor adds their keys to the roster.
-        if current.by_id(id).is_some_and(|s| s.instructor) {
-            return Err(format!("'{id}' is not a student id: choose another one"));
+        if existing.is_some_and(|s| s.instructor) {
+            return Err("it is an instructor's id".into());
         }
-        if current.by_id(id).is_some_and(|s| !s.keys.is_empty()) {
-            return Err(format!(
-                "'{id}' has a key already: if it is yours, ask your instructor to add this key too"
-            ));
+        if existing.is_some_and(|s| !s.keys.is_empty()) {
+            return Err("it has a key already".into());
         }
-        let block = roster::enrolment_block(id, key, &rfc3339(now()))?;
-        let mut text = text;
-        text.push_str(&block);
-        replace_file(&path, text.as_bytes())
-            .map_err(|e| format!("the roster cannot be written: {e}"))
+        if existing.is_none() && !self.settings.enrol_new_ids {
+            return Err("it is not on the roster (and --enrol-new-ids is off)".into());
+        }
+        let name = name.trim();
+        let name = (existing.is_none_or(|s| s.name.is_none()) && !name.is_empty())
+            .then_some(name);
+        let line = key.to_openssh().map_err(|e| e.to_string())?;
+        let edited = super::edit::add_key(&text, id, &line, name, Some(&rfc3339(now())), true)?;
+        let roster = Roster::parse(&edited)
+            .map_err(|bad| format!("the roster would be bad: {}", bad.what))?;
+        let student = roster
+            .by_id(id)
+            .cloned()
+            .ok_or_else(|| "the id is not in the edited roster".to_string())?;
+        replace_file(&path, edited.as_bytes())
+            .map_err(|e| format!("the roster cannot be written: {e}"))?;
+        Ok(student)
     }
 }

@@ -10,6 +10,9 @@ use crate::tui::runtime::SIZE_LIMIT;
 /// The environment variables a client may set (the others are refused).
 pub const ACCEPTED_ENV: [&str; 5] = ["LANG", "LC_ALL", "LC_CTYPE", "NO_COLOR", "COLORFGBG"];
 
+/// The longest `TERM` kept.
+pub const MAX_TERM: usize = 64;
+
 /// The longest value kept of an accepted variable.
 const MAX_VALUE: usize = 128;
 

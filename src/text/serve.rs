@@ -2,19 +2,40 @@
 //! the notices of a session, and the last line when it ends.
 
 crate::text::catalogue! {
-    /// Enrolment: the first lines, for a key not on the roster.
-    ENROL_WELCOME = "gimbal: this SSH key (fingerprint {fingerprint}) is not on the class roster yet.\r\nEnrol it with the class code your instructor gave you, and your student id.\r\n(Esc cancels.)"
-        / "gimbal: 이 SSH 키(지문 {fingerprint})는 아직 수업 명단에 없습니다.\r\n담당 교수자에게 받은 수업 코드와 학번으로 등록하십시오.\r\n(Esc: 취소)";
+    /// Enrolment, at sign-in: what it is, for a key not on the roster.
+    ENROL_WELCOME = "gimbal: this SSH key ({fingerprint}) is not on the class roster yet. To enrol it, type the class code your instructor gave you, your student id and your name."
+        / "gimbal: 이 SSH 키({fingerprint})는 아직 수업 명단에 없습니다. 등록하려면 담당 교수자에게 받은 수업 코드와 학번, 이름을 입력하십시오.";
     /// Enrolment: the class code's prompt.
-    CLASS_CODE = "Class code: " / "수업 코드: ";
+    CLASS_CODE = "Class code" / "수업 코드";
     /// Enrolment: the student id's prompt.
-    STUDENT_ID = "Student id: " / "학번: ";
+    STUDENT_ID = "Student id" / "학번";
+    /// Enrolment: the name's prompt.
+    YOUR_NAME = "Your name" / "이름";
     /// Enrolment: a wrong class code.
     WRONG_CODE = "gimbal: that is not the class code; ask your instructor for it."
         / "gimbal: 수업 코드가 맞지 않습니다. 담당 교수자에게 확인하십시오.";
+    /// Enrolment: every refusal of an id, whatever the reason (it is logged).
+    CANNOT_ENROL = "gimbal: that id cannot be enrolled: ask your instructor."
+        / "gimbal: 그 학번은 등록할 수 없습니다. 담당 교수자에게 문의하십시오.";
+    /// Enrolment: the address failed to sign in too often.
+    ENROL_WAIT = "gimbal: too many failed sign-ins from your network: enrolment opens again in {secs} s."
+        / "gimbal: 이 네트워크에서 로그인 실패가 너무 많습니다. {secs}초 뒤에 다시 등록할 수 있습니다.";
     /// Enrolment: the key is bound to `id`.
-    ENROLLED = "gimbal: this key is now {id}'s. Next time it goes straight in."
-        / "gimbal: 이제 이 키는 학번 {id}의 키입니다. 다음부터는 바로 들어갑니다.";
+    ENROLLED = "This key is now {id}'s: next time it goes straight in."
+        / "이제 이 키는 학번 {id}의 키입니다. 다음부터는 바로 들어갑니다.";
+    /// Sign-in: none of the client's keys is on the roster (`first` is the first one's
+    /// fingerprint).
+    NO_KEY = "gimbal: none of your SSH keys is on this class's roster (the first was {first}). Send your instructor your public key (the .pub file, e.g. ~/.ssh/id_ed25519.pub) to be added."
+        / "gimbal: 보내 준 SSH 키가 하나도 수업 명단에 없습니다(첫 키 {first}). 공개 키(.pub 파일, 예: ~/.ssh/id_ed25519.pub)를 담당 교수자에게 보내 명단에 올려 달라고 하십시오.";
+    /// Sign-in: the client offered no key at all.
+    NO_KEY_AT_ALL = "gimbal: your SSH client offered no key. Make one (ssh-keygen -t ed25519) and send your instructor the .pub file to be added."
+        / "gimbal: SSH 클라이언트가 키를 하나도 보내지 않았습니다. 키를 만들고(ssh-keygen -t ed25519) .pub 파일을 담당 교수자에게 보내 명단에 올려 달라고 하십시오.";
+    /// The student has every session allowed open already.
+    SESSIONS_OPEN = "gimbal: you have {open} sessions open already (at most {most}); close one first."
+        / "gimbal: 이미 접속이 {open}개 열려 있습니다(최대 {most}개). 하나를 닫고 다시 접속하십시오.";
+    /// The student signed in too often in the last minute.
+    TOO_MANY_SIGN_INS = "gimbal: you connected {n} times in the last minute; wait a minute and connect again."
+        / "gimbal: 지난 1분 동안 {n}번 접속했습니다. 1분 기다린 뒤 다시 접속하십시오.";
     /// The student's progress file cannot be opened.
     PROGRESS_UNOPENED = "gimbal: your progress cannot be opened on the server; please tell your instructor."
         / "gimbal: 서버에서 진도 파일을 열 수 없습니다. 담당 교수자에게 알려 주십시오.";
