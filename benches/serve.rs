@@ -69,6 +69,11 @@ impl Server {
         let dir = tempfile::tempdir().unwrap();
         let data = dir.path().join("lab");
         std::fs::create_dir_all(&data).unwrap();
+        {
+            use std::os::unix::fs::PermissionsExt;
+            // The server refuses a data directory others may read.
+            std::fs::set_permissions(&data, std::fs::Permissions::from_mode(0o700)).unwrap();
+        }
         let mut roster = String::new();
         for i in 1..=n {
             let line = key(i).public_key().to_openssh().unwrap();
@@ -89,6 +94,7 @@ impl Server {
             .arg(&data)
             .args(["--keepalive", "60", "--max-sessions", "10000"])
             .args(["--max-connections-per-minute", "100000"])
+            .args(["--max-pending-per-address", "100000"])
             .stderr(Stdio::piped())
             .stdout(Stdio::null())
             .spawn()

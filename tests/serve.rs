@@ -28,13 +28,50 @@ struct Lab {
     log: Arc<Mutex<String>>,
 }
 
+/// Sets `path`'s mode.
+fn chmod(path: &std::path::Path, mode: u32) {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(path, std::fs::Permissions::from_mode(mode)).unwrap();
+}
+
 impl Lab {
     /// A server whose roster has `students` (id, key seed), with `extra` options.
     fn start(students: &[(&str, u8)], extra: &[&str]) -> Lab {
+        let lab = Lab::spawn(&roster(students), extra);
+        assert!(lab.wait_log("listening on", 1), "{}", lab.log());
+        lab
+    }
+
+    /// A server with enrolment on (the class code made by the server in `code`).
+    fn enrolling(students: &[(&str, u8)], extra: &[&str]) -> Lab {
+        let mut args = vec!["--enrol-file", "@code"];
+        args.extend_from_slice(extra);
+        Lab::start(students, &args)
+    }
+
+    /// The class code the server made.
+    fn code(&self) -> String {
+        std::fs::read_to_string(self.dir.path().join("code"))
+            .unwrap()
+            .trim()
+            .to_string()
+    }
+
+    /// A server started with `roster` as its roster file (an `@NAME` option is a path
+    /// in the test's directory), not waited for.
+    fn spawn(roster: &str, extra: &[&str]) -> Lab {
         let dir = tempfile::tempdir().expect("a temporary directory");
         let data = dir.path().join("lab");
         std::fs::create_dir_all(&data).unwrap();
-        std::fs::write(data.join("students.toml"), roster(students)).unwrap();
+        chmod(&data, 0o700);
+        std::fs::write(data.join("students.toml"), roster).unwrap();
+        let extra: Vec<String> = extra
+            .iter()
+            .map(|a| match a.strip_prefix('@') {
+                Some(name) => dir.path().join(name).display().to_string(),
+                None => a.to_string(),
+            })
+            .collect();
         let port = StdListener::bind("127.0.0.1:0")
             .and_then(|l| l.local_addr())
             .expect("a free port")
@@ -62,14 +99,12 @@ impl Lab {
                 log.push('\n');
             }
         });
-        let lab = Lab {
+        Lab {
             dir,
             port,
             child,
             log,
-        };
-        assert!(lab.wait_log("listening on", 1), "{}", lab.log());
-        lab
+        }
     }
 
     fn data(&self) -> PathBuf {
@@ -204,7 +239,7 @@ async fn an_unknown_key_is_refused_with_a_line_saying_why() {
                 instructions.contains("none of your SSH keys is on this class's roster"),
                 "{instructions}"
             );
-            assert!(!instructions.contains('\n'), "one line: {instructions}");
+            assert_eq!(instructions.lines().count(), 2, "English, then Korean: {instructions}");
         }
         other => panic!("{other:?}"),
     }
@@ -462,60 +497,153 @@ async fn an_instructor_key_gets_the_live_dashboard_and_a_student_key_the_tutor()
     assert!(lab.wait_log("dashboard end: prof", 1), "{}", lab.log());
 }
 
+/// What the keyboard-interactive round of a client whose keys were refused shows:
+/// the instructions and the prompts.
+async fn door(handle: &mut russh::client::Handle<Client>) -> (String, usize) {
+    match handle
+        .authenticate_keyboard_interactive_start("x", None)
+        .await
+        .unwrap()
+    {
+        KeyboardInteractiveAuthResponse::InfoRequest {
+            instructions,
+            prompts,
+            ..
+        } => (instructions, prompts.len()),
+        other => panic!("{other:?}"),
+    }
+}
+
+/// Answers the enrolment prompt: whether the client signed in, or the line it was shown.
+async fn answer(handle: &mut russh::client::Handle<Client>, answers: &[&str]) -> Result<(), String> {
+    let answers = answers.iter().map(|a| a.to_string()).collect();
+    match handle
+        .authenticate_keyboard_interactive_respond(answers)
+        .await
+        .unwrap()
+    {
+        KeyboardInteractiveAuthResponse::Success => Ok(()),
+        KeyboardInteractiveAuthResponse::InfoRequest { instructions, prompts, .. } => {
+            assert!(prompts.is_empty(), "nothing more is asked");
+            let end = handle
+                .authenticate_keyboard_interactive_respond(Vec::new())
+                .await
+                .unwrap();
+            assert!(matches!(end, KeyboardInteractiveAuthResponse::Failure { .. }), "{end:?}");
+            Err(instructions)
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn enrolment_refuses_a_wrong_code_and_binds_a_key_with_the_right_one() {
-    let lab = Lab::start(&[("kim", 1)], &["--enrol", "quat-2026"]);
-    // An instructor with no key yet: the class code must not make anyone the instructor.
+async fn enrolment_is_a_door_at_sign_in_refusing_alike_and_binding_a_key_with_the_right_code() {
+    // lee and park are on the roster without a key; prof is an instructor without one.
+    let lab = Lab::enrolling(&[("kim", 1)], &[]);
     let roster = lab.data().join("students.toml");
     let text = std::fs::read_to_string(&roster).unwrap();
     std::fs::write(
         &roster,
-        format!("{text}[[student]]\nid = \"prof\"\ninstructor = true\n"),
+        format!("{text}[[student]]\nid = \"lee\"\n\n[[student]]\nid = \"park\"\n\n[[student]]\nid = \"prof\"\ninstructor = true\n"),
     )
     .unwrap();
-    let (handle, ok) = connect(lab.addr(), "x", 5).await;
-    assert!(ok, "with enrolment on, a new key is let in to enrol");
-    let tty = Tty::open(&handle, (80, 24), "xterm").await;
-    assert!(tty.wait_for("Class code:").await, "{}", tty.screen());
-    tty.send(b"guess\r").await;
-    assert!(tty.wait_for("not the class code").await, "{}", tty.screen());
-    assert_eq!(tty.wait_closed().await, Some(Some(1)));
+    let code = lab.code();
+    assert_eq!(code.split('-').count(), 5, "{code}");
+    assert!(!lab.log().contains(&code), "the code is not logged");
+    // An unknown key is refused (after it proved itself); the door asks three things.
+    let (mut handle, ok) = connect(lab.addr(), "x", 5).await;
+    assert!(!ok, "an unknown key does not sign in");
+    let (welcome, prompts) = door(&mut handle).await;
+    assert_eq!(prompts, 3, "class code, id, name");
+    assert!(welcome.contains("SHA256:") && welcome.contains("수업 코드"), "{welcome}");
+    let wrong = answer(&mut handle, &["owl-owl-owl-owl-0000", "lee", "Lee"]).await.unwrap_err();
+    assert!(wrong.contains("not the class code"), "{wrong}");
     assert!(lab.wait_log("enrolment refused", 1));
-
-    let (handle, ok) = connect(lab.addr(), "x", 5).await;
-    assert!(ok);
+    assert!(lab.log().contains("wrong class code"), "{}", lab.log());
+    // Taken, instructor's, made-up and bad ids are refused alike; the log says why.
+    let mut refusals = Vec::new();
+    for id in ["kim", "prof", "madeup", "Bad Id!"] {
+        let (mut handle, _) = connect(lab.addr(), "x", 5).await;
+        door(&mut handle).await;
+        refusals.push(answer(&mut handle, &[&code, id, "X"]).await.unwrap_err());
+    }
+    assert!(refusals.iter().all(|r| r == &refusals[0]), "{refusals:?}");
+    assert!(refusals[0].contains("that id cannot be enrolled"), "{}", refusals[0]);
+    let log = lab.log();
+    for why in ["has a key already", "instructor's id", "not on the roster", "not an id"] {
+        assert!(log.contains(why), "{why}: {log}");
+    }
+    // The right code and a free id: signed in, the tutor opens, the roster keeps its text.
+    let (mut handle, _) = connect(lab.addr(), "x", 5).await;
+    door(&mut handle).await;
+    assert_eq!(answer(&mut handle, &[&code.to_uppercase(), "lee", "Lee Seo-yeon"]).await, Ok(()));
     let tty = Tty::open(&handle, (80, 24), "xterm").await;
-    assert!(tty.wait_for("Class code:").await);
-    tty.send(b"quat-2026\r").await;
-    assert!(tty.wait_for("Student id:").await, "{}", tty.screen());
-    tty.send(b"prof\r").await;
-    assert!(
-        tty.wait_for("'prof' is not a student id").await,
-        "{}",
-        tty.screen()
-    );
-    tty.send(b"kim\r").await;
-    assert!(
-        tty.wait_for("has a key already").await,
-        "someone else's id is not taken"
-    );
-    tty.send(b"lee\r").await;
     assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
+    assert!(tty.wait_for("now lee's").await, "{}", tty.screen());
     tty.send(b"q").await;
     assert!(tty.wait_closed().await.is_some());
-    let roster = std::fs::read_to_string(lab.data().join("students.toml")).unwrap();
-    assert!(
-        roster.starts_with("# the class\n"),
-        "the instructor's text is kept"
-    );
-    assert!(roster.contains("id = \"lee\""), "{roster}");
-
+    let text = std::fs::read_to_string(&roster).unwrap();
+    assert!(text.starts_with("# the class\n"), "the instructor's text is kept");
+    assert!(text.contains("name = \"Lee Seo-yeon\""), "{text}");
+    handle
+        .disconnect(russh::Disconnect::ByApplication, "", "en")
+        .await
+        .unwrap();
+    assert!(lab.wait_log("connection end: lee", 1), "{}", lab.log());
     // The key now goes straight in, as lee.
-    let (handle, ok) = connect(lab.addr(), "x", 5).await;
+    let (_handle, ok) = connect(lab.addr(), "x", 5).await;
+    assert!(ok);
+    // Deleting the code file closes enrolment: an unknown key's round asks nothing.
+    std::fs::remove_file(lab.dir.path().join("code")).unwrap();
+    let (mut handle, ok) = connect(lab.addr(), "x", 6).await;
+    assert!(!ok);
+    let (line, prompts) = door(&mut handle).await;
+    assert_eq!(prompts, 0);
+    assert!(line.contains("none of your SSH keys"), "{line}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_enrolled_key_signs_in_whatever_unknown_keys_come_first() {
+    let lab = Lab::enrolling(&[("alice", 1)], &[]);
+    let (mut handle, ok) = connect(lab.addr(), "x", 9).await;
+    assert!(!ok);
+    for seed in [8, 7] {
+        let key = russh::keys::PrivateKeyWithHashAlg::new(std::sync::Arc::new(key(seed)), None);
+        assert!(!handle.authenticate_publickey("x", key).await.unwrap().success());
+    }
+    let alice = russh::keys::PrivateKeyWithHashAlg::new(std::sync::Arc::new(key(1)), None);
+    assert!(handle.authenticate_publickey("x", alice).await.unwrap().success());
+    let mut channel = handle.channel_open_session().await.unwrap();
+    channel.exec(true, "progress").await.unwrap();
+    let mut out = String::new();
+    while let Some(msg) = channel.wait().await {
+        if let ChannelMsg::Data { data } = msg {
+            out.push_str(&String::from_utf8_lossy(&data));
+        }
+    }
+    assert!(out.contains("progress of alice"), "{out}");
+    assert!(lab.wait_log("exec 'progress' by alice: accepted", 1), "{}", lab.log());
+    handle
+        .disconnect(russh::Disconnect::ByApplication, "", "en")
+        .await
+        .unwrap();
+    assert!(lab.wait_log("connection end: alice", 1), "{}", lab.log());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_pending_enrolment_takes_no_session_and_ends_at_the_sign_in_timeout() {
+    let lab = Lab::enrolling(&[("kim", 1)], &["--max-sessions", "1", "--auth-timeout", "2"]);
+    let mut pending = Vec::new();
+    for seed in [5, 6, 7] {
+        let (mut handle, _) = connect(lab.addr(), "x", seed).await;
+        assert_eq!(door(&mut handle).await.1, 3);
+        pending.push(handle);
+    }
+    let (handle, ok) = connect(lab.addr(), "kim", 1).await;
     assert!(ok);
     let tty = Tty::open(&handle, (80, 24), "xterm").await;
-    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
-    assert!(lab.wait_log("session start: lee", 2), "{}", lab.log());
+    assert!(tty.wait_for("Lesson map").await, "the prompts hold no session: {}", tty.screen());
+    assert!(lab.wait_log("not signed in after 2s, disconnected", 3), "{}", lab.log());
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -665,9 +793,9 @@ async fn input_above_the_rate_is_dropped_and_said_once_a_burst_and_a_paste_withi
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_limits_hold() {
+async fn the_limits_hold_per_student() {
     let lab = Lab::start(
-        &[("kim", 1)],
+        &[("kim", 1), ("prof", 3)],
         &[
             "--max-per-student",
             "1",
@@ -683,26 +811,63 @@ async fn the_limits_hold() {
     let (second, _) = connect(lab.addr(), "kim", 1).await;
     let two = Tty::open(&second, (80, 24), "xterm").await;
     assert_eq!(two.wait_closed().await, Some(Some(1)));
-    assert!(
-        two.text().contains("sessions open already"),
-        "{}",
-        two.text()
-    );
+    assert!(two.text().contains("sessions open already"), "{}", two.text());
+    assert!(lab.wait_log("session refused: kim has 1 sessions open", 1), "{}", lab.log());
     // Idle: warned, then ended with progress saved.
     assert!(one.wait_for("No key for a while").await, "{}", one.screen());
     assert_eq!(one.wait_closed().await, Some(Some(0)));
-    assert!(
-        one.text().contains("without a key; your progress is saved"),
-        "{}",
-        one.text()
-    );
-    // Two connections so far; the next two pass, the fifth in the minute is refused.
+    assert!(one.text().contains("without a key; your progress is saved"), "{}", one.text());
+    // Two sign-ins of kim so far; two more pass, the fifth in the minute is refused on
+    // every channel, and another student from the same address is not.
     for _ in 0..2 {
         connect(lab.addr(), "kim", 1).await;
     }
-    let stream = TcpStream::connect(lab.addr()).await.unwrap();
-    assert!(connect_over(stream, "kim", 1).await.is_err());
-    assert!(lab.wait_log("too many connections", 1), "{}", lab.log());
+    let (fifth, ok) = connect(lab.addr(), "kim", 1).await;
+    assert!(ok);
+    let refused = Tty::open(&fifth, (80, 24), "xterm").await;
+    assert_eq!(refused.wait_closed().await, Some(Some(1)));
+    assert!(refused.text().contains("4 times in the last minute"), "{}", refused.text());
+    assert!(lab.wait_log("kim: every channel refused", 1), "{}", lab.log());
+    let (prof, ok) = connect(lab.addr(), "prof", 3).await;
+    assert!(ok);
+    let tty = Tty::open(&prof, (80, 24), "xterm").await;
+    assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn forty_students_behind_one_address_sign_in_while_another_connection_guesses_codes() {
+    let students: Vec<(String, u8)> = (0..40).map(|i| (format!("s{i}"), 100 + i as u8)).collect();
+    let named: Vec<(&str, u8)> = students.iter().map(|(id, seed)| (id.as_str(), *seed)).collect();
+    let lab = Lab::enrolling(&named, &["--max-failed-auths", "3"]);
+    let addr = lab.addr();
+    let guesser = tokio::spawn(async move {
+        let mut refused_unchecked = 0;
+        for i in 0..12 {
+            let (mut handle, _) = connect(addr, "x", 200).await;
+            let (text, prompts) = door(&mut handle).await;
+            if prompts == 0 {
+                assert!(text.contains("too many failed sign-ins"), "{text}");
+                refused_unchecked += 1;
+                continue;
+            }
+            let guess = format!("owl-owl-owl-owl-{i:04}");
+            assert!(answer(&mut handle, &[&guess, "s1", "x"]).await.is_err());
+        }
+        refused_unchecked
+    });
+    let began = Instant::now();
+    let mut signed = 0;
+    for (id, seed) in &named {
+        let (handle, ok) = connect(lab.addr(), id, *seed).await;
+        assert!(ok, "{id}: {}", lab.log());
+        signed += 1;
+        drop(handle);
+    }
+    assert_eq!(signed, 40);
+    assert!(began.elapsed() < Duration::from_secs(60), "{:?}", began.elapsed());
+    let refused_unchecked = guesser.await.unwrap();
+    assert!(refused_unchecked >= 8, "the guesses after the third wait: {refused_unchecked}");
+    assert_eq!(lab.log().matches("wrong class code").count(), 12 - refused_unchecked);
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -853,20 +1018,178 @@ fn openssh_reaches_the_tutor_too() {
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn failed_sign_ins_make_the_address_wait() {
-    let lab = Lab::start(&[("kim", 1)], &["--max-failed-auths", "2"]);
+async fn failed_sign_ins_close_the_door_but_never_lock_out_a_roster_key() {
+    let lab = Lab::enrolling(&[("kim", 1)], &["--max-failed-auths", "2"]);
     for _ in 0..2 {
         let (handle, ok) = connect(lab.addr(), "kim", 9).await;
         assert!(!ok);
         drop(handle);
     }
-    assert!(
-        lab.wait_log("connection end: (not signed in)", 2),
-        "{}",
-        lab.log()
+    assert!(lab.wait_log("connection end: (not signed in)", 2), "{}", lab.log());
+    // The right key still signs in; the door of the address waits.
+    let (_kim, ok) = connect(lab.addr(), "kim", 1).await;
+    assert!(ok, "{}", lab.log());
+    let (mut handle, _) = connect(lab.addr(), "x", 9).await;
+    let (text, prompts) = door(&mut handle).await;
+    assert_eq!(prompts, 0, "{text}");
+    assert!(text.contains("too many failed sign-ins"), "{text}");
+    assert!(lab.wait_log("the address waits", 1), "{}", lab.log());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_bad_roster_stops_the_start_with_its_place_and_a_bad_edit_keeps_the_last_good_one() {
+    let good = roster(&[("alice", 1), ("bob", 2)]);
+    // Merged ids and shared keys are refused, naming both places.
+    let twice = format!("{good}[[student]]\nid = \"alice\"\ninstructor = true\nkeys = []\n");
+    let mut lab = Lab::spawn(&twice, &[]);
+    assert_eq!(lab.wait_exit().and_then(|s| s.code()), Some(2), "{}", lab.log());
+    assert!(lab.log().contains("students.toml:11:6: student id 'alice' is given twice: also at 3:6"), "{}", lab.log());
+    let line = key(1).public_key().to_openssh().unwrap();
+    let shared = format!("{good}[[student]]\nid = \"carol\"\nkeys = [\"{line}\"]\n");
+    let mut lab = Lab::spawn(&shared, &[]);
+    assert_eq!(lab.wait_exit().and_then(|s| s.code()), Some(2));
+    assert!(lab.log().contains("also student 'alice''s at 4:9"), "{}", lab.log());
+    let broken = "[[student]]\nid = \"alice\"\nname = \"Alice 20261234 alice@example.com\n";
+    let mut lab = Lab::spawn(broken, &[]);
+    assert_eq!(lab.wait_exit().and_then(|s| s.code()), Some(2));
+    assert!(lab.log().contains("students.toml:3:"), "{}", lab.log());
+    assert!(!lab.log().contains("20261234"), "the line is not quoted: {}", lab.log());
+    // While running: a broken edit keeps the last good roster, logged with its place.
+    let lab = Lab::enrolling(&[("alice", 1)], &[]);
+    std::fs::write(lab.data().join("students.toml"), broken).unwrap();
+    let (mut handle, ok) = connect(lab.addr(), "x", 9).await;
+    assert!(!ok);
+    door(&mut handle).await;
+    let said = answer(&mut handle, &[&lab.code(), "alice", "x"]).await.unwrap_err();
+    assert!(!said.contains("20261234") && !said.contains("TOML"), "{said}");
+    assert!(lab.log().contains("the last good one (1 students) is kept"), "{}", lab.log());
+    let (_alice, ok) = connect(lab.addr(), "x", 1).await;
+    assert!(ok, "the last good roster signs alice in");
+}
+
+#[test]
+fn loose_modes_of_the_secrets_stop_the_start_with_the_chmod() {
+    let mut lab = Lab::spawn(&roster(&[("kim", 1)]), &[]);
+    assert!(lab.wait_log("listening on", 1));
+    lab.signal(libc::SIGTERM);
+    lab.wait_exit();
+    let data = lab.data();
+    for (path, mode, fix) in [
+        (data.clone(), 0o755, "chmod 700"),
+        (data.join("class-secret"), 0o644, "chmod 600"),
+        (data.join("host_ed25519_key"), 0o640, "chmod 600"),
+    ] {
+        chmod(&path, mode);
+        let mut again = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+            .arg("serve")
+            .args(["--listen", "127.0.0.1:0", "--data"])
+            .arg(&data)
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut err = String::new();
+        again.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        assert_eq!(again.wait().unwrap().code(), Some(2), "{err}");
+        assert!(err.contains(fix) && err.contains(&path.display().to_string()), "{err}");
+        chmod(&path, if mode == 0o755 { 0o700 } else { 0o600 });
+    }
+    let refused = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(["serve", "--enrol", "owl-42", "--data"])
+        .arg(&data)
+        .output()
+        .unwrap();
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--enrol-file"));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_log_cuts_client_strings_and_says_what_became_of_each_exec() {
+    let lab = Lab::start(&[("carol", 1)], &[]);
+    let user = format!("{}\x1b[2J", "u".repeat(3000));
+    let (handle, ok) = connect(lab.addr(), &user, 1).await;
+    assert!(ok);
+    let mut channel = handle.channel_open_session().await.unwrap();
+    channel.exec(true, "class").await.unwrap();
+    while channel.wait().await.is_some() {}
+    assert!(lab.wait_log("exec 'class' by carol: refused", 1), "{}", lab.log());
+    let longest = lab.log().lines().map(str::len).max().unwrap_or(0);
+    assert!(longest < 400, "{longest}");
+    assert!(!lab.log().contains('\x1b'));
+}
+
+/// A key made by `ssh-keygen -t kind -b bits` in `dir`: its private key file and its
+/// public line.
+fn keygen(dir: &std::path::Path, kind: &str, bits: &str) -> (PathBuf, String) {
+    let path = dir.join(format!("id_{kind}_{bits}"));
+    let made = Command::new("ssh-keygen")
+        .args(["-q", "-t", kind, "-b", bits, "-N", "", "-C", "test", "-f"])
+        .arg(&path)
+        .status()
+        .unwrap();
+    assert!(made.success());
+    let line = std::fs::read_to_string(path.with_extension("pub")).unwrap();
+    (path, line.trim().to_string())
+}
+
+/// `ssh … HOST command` with OpenSSH, offering `keys` in order: exit code and output.
+fn openssh(lab: &Lab, keys: &[&PathBuf], extra: &[&str], command: &str) -> (Option<i32>, String) {
+    let mut ssh = Command::new("ssh");
+    ssh.args(["-F", "/dev/null", "-p", &lab.port.to_string()])
+        .args(["-o", "StrictHostKeyChecking=no", "-o", "UserKnownHostsFile=/dev/null"])
+        .args(["-o", "IdentitiesOnly=yes", "-o", "BatchMode=yes", "-o", "IdentityAgent=none"])
+        .args(extra);
+    for key in keys {
+        ssh.arg("-i").arg(key);
+    }
+    let out = ssh
+        .arg("x@127.0.0.1")
+        .arg(command)
+        .stdin(Stdio::null())
+        .output()
+        .expect("ssh runs");
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
     );
-    // Even the right key now waits: the address is refused before SSH starts.
-    let stream = TcpStream::connect(lab.addr()).await.unwrap();
-    assert!(connect_over(stream, "kim", 1).await.is_err());
-    assert!(lab.wait_log("too many failed sign-ins", 1), "{}", lab.log());
+    (out.status.code(), text)
+}
+
+#[test]
+fn rsa_and_ecdsa_keys_made_by_ssh_keygen_sign_in_and_ssh_rsa_with_sha1_does_not() {
+    if Command::new("ssh-keygen").arg("-?").output().is_err() {
+        eprintln!("no OpenSSH here: skipped");
+        return;
+    }
+    let keys = tempfile::tempdir().unwrap();
+    let made: Vec<(String, PathBuf, String)> = [("rsa", "3072"), ("ecdsa", "256"), ("ecdsa", "384"), ("ecdsa", "521"), ("ed25519", "256")]
+        .iter()
+        .enumerate()
+        .map(|(i, (kind, bits))| {
+            let (path, line) = keygen(keys.path(), kind, bits);
+            (format!("s{i}"), path, line)
+        })
+        .collect();
+    let mut text = String::from("# keys of every type\n");
+    for (id, _, line) in &made {
+        text.push_str(&format!("[[student]]\nid = \"{id}\"\nkeys = [\"{line}\"]\n\n"));
+    }
+    let lab = Lab::spawn(&text, &[]);
+    assert!(lab.wait_log("listening on", 1), "{}", lab.log());
+    for (id, path, _) in &made {
+        let (code, out) = openssh(&lab, &[path], &[], "progress");
+        assert_eq!(code, Some(0), "{id}: {out}\n{}", lab.log());
+        assert!(out.contains(&format!("progress of {id}")), "{out}");
+    }
+    assert!(lab.log().contains("(rsa-sha2-512)") || lab.log().contains("(rsa-sha2-256)"), "{}", lab.log());
+    // ssh-rsa (SHA-1) signatures are not taken.
+    let (code, out) = openssh(&lab, &[&made[0].1], &["-o", "PubkeyAcceptedAlgorithms=ssh-rsa"], "progress");
+    assert_ne!(code, Some(0), "{out}");
+    // The key order: an unknown key first, then an enrolled one (with enrolment on).
+    let (unknown, _) = keygen(keys.path(), "ed25519", "255");
+    let lab = Lab::spawn(&text, &["--enrol-file", "@code"]);
+    assert!(lab.wait_log("listening on", 1), "{}", lab.log());
+    let (code, out) = openssh(&lab, &[&unknown, &made[1].1], &[], "progress");
+    assert_eq!(code, Some(0), "{out}\n{}", lab.log());
+    assert!(out.contains("progress of s1"), "{out}");
 }

@@ -33,6 +33,10 @@ impl InProcess {
         let dir = tempfile::tempdir().expect("a temporary directory");
         let data = dir.path().join("lab");
         std::fs::create_dir_all(&data).unwrap();
+        {
+            use std::os::unix::fs::PermissionsExt;
+            std::fs::set_permissions(&data, std::fs::Permissions::from_mode(0o700)).unwrap();
+        }
         std::fs::write(data.join("students.toml"), roster(students)).unwrap();
         let log = Arc::new(Mutex::new(String::new()));
         let sink = log.clone();
