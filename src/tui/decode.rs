@@ -8,7 +8,13 @@
 //! Unlike crossterm's parser, a bracketed paste cannot swallow the keyboard: a paste
 //! ends at its end marker `ESC[201~`, at a Ctrl-C byte (terminals do not paste control
 //! characters; the Ctrl-C is then a key), or `PASTE_TIMEOUT` after it began; and it keeps
-//! at most `PASTE_MAX` bytes. A sequence cut off at the end of the bytes waits
+//! at most `PASTE_MAX` bytes.
+//!
+//! The escape strings a terminal sends back to queries — OSC (`ESC ]`), DCS (`ESC P`),
+//! APC (`ESC _`), PM (`ESC ^`) and SOS (`ESC X`), ended by ST (`ESC \`) or BEL — are
+//! swallowed whole and never become keys (`ESC ] 0 ; q BEL` is not `q`). Like a paste,
+//! a string cannot swallow the keyboard: it ends at a Ctrl-C byte (then a key), after
+//! `STRING_MAX` bytes, or `STRING_TIMEOUT` after it began. A sequence cut off at the end of the bytes waits
 //! `ESC_WAIT` for the rest (a lone ESC is then the Esc key). Time is given by the
 //! caller, never read here: `deadline` says when the decoder wants to be woken.
 
@@ -24,6 +30,12 @@ pub const PASTE_TIMEOUT: Duration = Duration::from_secs(2);
 
 /// The most bytes of one paste kept; the rest, up to its end, is dropped.
 pub const PASTE_MAX: usize = 64 * 1024;
+
+/// The most bytes of one escape string swallowed; after them, bytes are keys again.
+pub const STRING_MAX: usize = 4096;
+
+/// The longest an escape string may last before bytes are keys again.
+pub const STRING_TIMEOUT: Duration = Duration::from_secs(1);
 
 /// The longest escape sequence waited for; a longer one is dropped as noise.
 const SEQUENCE_MAX: usize = 64;
@@ -73,6 +85,46 @@ impl Paste {
     }
 }
 
+/// An escape string (OSC, DCS, APC, PM, SOS) being swallowed.
+#[derive(Debug)]
+struct EscString {
+    /// Its bytes so far.
+    len: usize,
+    /// The last byte was ESC (the start of ST, or of what ends the string).
+    esc: bool,
+    began: Instant,
+}
+
+/// What a byte did to an escape string.
+enum StringByte {
+    /// Swallowed.
+    Inside,
+    /// The string ended with this byte.
+    Ended,
+    /// The string ended before this byte, which is decoded again.
+    EndedBefore,
+}
+
+impl EscString {
+    fn take(&mut self, b: u8) -> StringByte {
+        self.len += 1;
+        match (self.esc, b) {
+            (true, b'\\') => StringByte::Ended,
+            // ESC and anything else: the string is cut, the ESC begins what follows.
+            (true, _) => StringByte::EndedBefore,
+            (false, ESC) => {
+                self.esc = true;
+                StringByte::Inside
+            }
+            // BEL ends an OSC; CAN and SUB cancel any string; Ctrl-C is a key.
+            (false, 0x07 | 0x18 | 0x1a) => StringByte::Ended,
+            (false, 0x03) => StringByte::EndedBefore,
+            _ if self.len >= STRING_MAX => StringByte::Ended,
+            _ => StringByte::Inside,
+        }
+    }
+}
+
 /// The decoder's state between reads.
 #[derive(Debug, Default)]
 pub struct Decoder {
@@ -81,12 +133,15 @@ pub struct Decoder {
     /// When the pending bytes arrived.
     pending_since: Option<Instant>,
     paste: Option<Paste>,
+    string: Option<EscString>,
 }
 
 /// What the bytes at the start of a buffer are.
 enum Parsed {
     Key(KeyEvent, usize),
     PasteStart(usize),
+    /// The introducer of an escape string (its contents follow).
+    StringStart(usize),
     /// Bytes that mean nothing to the tutor (focus reports, mouse, unknown keys).
     Skip(usize),
     Incomplete,
@@ -179,6 +234,7 @@ fn escape(buf: &[u8]) -> Parsed {
     match buf.get(1) {
         None => Parsed::Incomplete,
         Some(b'[') => csi(buf),
+        Some(b']' | b'P' | b'_' | b'^' | b'X') => Parsed::StringStart(2),
         Some(b'O') => match buf.get(2) {
             None => Parsed::Incomplete,
             Some(&f) => match final_key(f) {
@@ -310,6 +366,24 @@ impl Decoder {
         buf.extend_from_slice(bytes);
         let mut i = 0;
         while i < buf.len() {
+            if let Some(string) = &mut self.string {
+                match string.take(buf[i]) {
+                    StringByte::Inside => i += 1,
+                    StringByte::Ended => {
+                        i += 1;
+                        self.string = None;
+                    }
+                    StringByte::EndedBefore => {
+                        // The ESC before this byte (maybe of an earlier read) starts
+                        // what follows.
+                        if string.esc {
+                            buf.insert(i, ESC);
+                        }
+                        self.string = None;
+                    }
+                }
+                continue;
+            }
             if let Some(paste) = &mut self.paste {
                 let b = buf[i];
                 i += 1;
@@ -335,6 +409,14 @@ impl Decoder {
                     });
                     i += n;
                 }
+                Parsed::StringStart(n) => {
+                    self.string = Some(EscString {
+                        len: 0,
+                        esc: false,
+                        began: now,
+                    });
+                    i += n;
+                }
                 Parsed::Skip(n) => i += n,
                 Parsed::Incomplete => {
                     self.pending = buf[i..].to_vec();
@@ -350,15 +432,13 @@ impl Decoder {
         self.paste.take().and_then(Paste::event)
     }
 
-    /// When the decoder wants `expire` to be called: an unfinished sequence's wait or a
-    /// paste's timeout.
+    /// When the decoder wants `expire` to be called: an unfinished sequence's wait, a
+    /// paste's or an escape string's timeout.
     pub fn deadline(&self) -> Option<Instant> {
         let pending = self.pending_since.map(|t| t + ESC_WAIT);
         let paste = self.paste.as_ref().map(|p| p.began + PASTE_TIMEOUT);
-        match (pending, paste) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        }
+        let string = self.string.as_ref().map(|s| s.began + STRING_TIMEOUT);
+        [pending, paste, string].into_iter().flatten().min()
     }
 
     /// The events of what has waited past its time by `now`: an unfinished sequence is
@@ -373,6 +453,13 @@ impl Decoder {
             .is_some_and(|p| now >= p.began + PASTE_TIMEOUT)
         {
             out.extend(self.end_paste());
+        }
+        if self
+            .string
+            .as_ref()
+            .is_some_and(|s| now >= s.began + STRING_TIMEOUT)
+        {
+            self.string = None;
         }
         if self.pending_since.is_some_and(|t| now >= t + ESC_WAIT) {
             let pending = std::mem::take(&mut self.pending);
@@ -475,6 +562,58 @@ mod tests {
         );
         // Bytes that are no UTF-8 are dropped.
         assert_eq!(d.feed(b"\xff\xfe", now), vec![]);
+    }
+
+    #[test]
+    fn escape_strings_are_swallowed_whole_and_never_become_keys() {
+        let now = Instant::now();
+        let q = Event::Key(key(KeyCode::Char('q'), KeyModifiers::NONE));
+        for string in [
+            &b"\x1b]0;q\x07"[..],
+            b"\x1bP+q\x1b\\",
+            b"\x1b]11;rgb:0000/0000/0000\x1b\\",
+            b"\x1b_Gq=1;OK\x1b\\",
+            b"\x1b^qq\x1b\\",
+            b"\x1bXqqq\x07",
+        ] {
+            let mut d = Decoder::new();
+            assert_eq!(d.feed(string, now), vec![], "{string:?}");
+            assert_eq!(d.feed(b"q", now), vec![q.clone()], "keys after it are keys");
+            // Split anywhere, the same.
+            for cut in 1..string.len() {
+                let mut d = Decoder::new();
+                let mut got = d.feed(&string[..cut], now);
+                got.extend(d.feed(&string[cut..], now));
+                got.extend(d.feed(b"q", now));
+                assert_eq!(got, vec![q.clone()], "{string:?} cut at {cut}");
+            }
+        }
+        // An ESC that does not end the string starts a key of its own.
+        let mut d = Decoder::new();
+        let up = Event::Key(key(KeyCode::Up, KeyModifiers::NONE));
+        assert_eq!(d.feed(b"\x1b]0;q\x1b[A", now), vec![up.clone()]);
+        let mut d = Decoder::new();
+        assert_eq!(d.feed(b"\x1b]0;q\x1b", now), vec![]);
+        assert_eq!(d.feed(b"[A", now), vec![up]);
+    }
+
+    #[test]
+    fn an_escape_string_cannot_swallow_the_keyboard() {
+        let now = Instant::now();
+        let q = Event::Key(key(KeyCode::Char('q'), KeyModifiers::NONE));
+        let mut d = Decoder::new();
+        assert_eq!(d.feed(b"\x1b]0;title", now), vec![]);
+        assert_eq!(d.feed(b"\x03", now), vec![ctrl_c()], "Ctrl-C is a key");
+        let mut d = Decoder::new();
+        let mut long = b"\x1bP".to_vec();
+        long.extend(std::iter::repeat_n(b'x', STRING_MAX));
+        assert_eq!(d.feed(&long, now), vec![]);
+        assert_eq!(d.feed(b"q", now), vec![q.clone()], "past its bound");
+        let mut d = Decoder::new();
+        d.feed(b"\x1b]0;never ended", now);
+        assert_eq!(d.deadline(), Some(now + STRING_TIMEOUT));
+        assert_eq!(d.expire(now + STRING_TIMEOUT), vec![]);
+        assert_eq!(d.feed(b"q", now), vec![q], "after its timeout");
     }
 
     #[test]
