@@ -1193,3 +1193,37 @@ fn rsa_and_ecdsa_keys_made_by_ssh_keygen_sign_in_and_ssh_rsa_with_sha1_does_not(
     assert_eq!(code, Some(0), "{out}\n{}", lab.log());
     assert!(out.contains("progress of s1"), "{out}");
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_storm_of_window_changes_costs_a_redraw_a_frame_and_escape_strings_are_no_keys() {
+    let lab = Lab::start(&[("kim", 1)], &[]);
+    let (handle, _) = connect(lab.addr(), "kim", 1).await;
+    let tty = Tty::open(&handle, (80, 24), "xterm-256color").await;
+    assert!(tty.wait_for("Lesson map").await);
+    // What terminals send back to queries: a title report and a DCS answer, each with a
+    // q inside (the quit key), and a colour report.
+    tty.send(b"\x1b]0;q\x07\x1bP+q\x1b\\\x1b]11;rgb:ffff/ffff/ffff\x1b\\").await;
+    tty.send(b"j").await;
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    assert!(tty.screen().contains("Lesson map"), "the tutor did not quit: {}", tty.text());
+    let before = tty.received();
+    let began = Instant::now();
+    for n in 0..5000u16 {
+        tty.window_change((60 + n % 60, 20 + n % 20)).await;
+    }
+    tty.resize((100, 30)).await;
+    let storm = began.elapsed();
+    assert!(
+        tty.wait(|s| s.lines().next().is_some_and(|l| l.trim_end().len() > 90)).await,
+        "the last size wins: {}",
+        tty.screen()
+    );
+    tokio::time::sleep(Duration::from_millis(300)).await;
+    let bytes = tty.received() - before;
+    // One redraw a frame at most (30 a second, a few kB each), not one a change.
+    let frames = (storm.as_secs_f64() + 1.0) * 30.0;
+    assert!(bytes as f64 <= frames * 12_000.0, "{bytes} bytes in {storm:?}");
+    assert!(bytes < 4_000_000, "{bytes} bytes in {storm:?}");
+    tty.send(b"q").await;
+    assert_eq!(tty.wait_closed().await, Some(Some(0)));
+}

@@ -27,6 +27,7 @@ use super::board::View;
 use super::hub::{Board, Hub};
 use super::seat::{Msg, Out, Start};
 use super::shared::Shared;
+use super::window::{Pacer, Window};
 use crate::tui::caps::Background;
 use crate::tui::course::Course;
 use crate::tui::decode::Decoder;
@@ -274,7 +275,8 @@ pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver
         "#{} dashboard start: {id} (instructor) from {}",
         start.number, start.peer
     ));
-    let end = drive(&mut desk, &shared.hub, &waiting, out, inbox);
+    let paced = (start.window.as_ref(), super::seat::frame(shared));
+    let end = drive(&mut desk, &shared.hub, &waiting, paced, out, inbox);
     shared.hub.unwatch(start.number);
     if desk.stop().is_ok() && out.send(desk.output()) {
         out.say(crate::text::board::CLOSED.get(crate::text::Lang::of(&start.caps.lang)));
@@ -293,6 +295,7 @@ fn drive(
     desk: &mut Desk,
     hub: &Hub,
     waiting: &std::sync::atomic::AtomicBool,
+    (window, frame): (&Window, Duration),
     out: &Out,
     inbox: &Receiver<Msg>,
 ) -> End {
@@ -300,26 +303,26 @@ fn drive(
     if desk.start().is_err() {
         return End::Gone;
     }
+    let mut pacer = Pacer::new(frame);
     loop {
         if desk.quit() {
             return End::Quit;
         }
         let now = Instant::now();
+        if pacer.ready(now) && desk.resize(window.take()).is_err() {
+            return End::Gone;
+        }
         if desk.draw_then(now, |_| ()).is_err() || !out.send(desk.output()) {
             return End::Gone;
         }
-        let due = [desk.deadline(), desk.expires(), Some(now + TICK)]
+        let due = [desk.deadline(), desk.expires(), pacer.due(), Some(now + TICK)]
             .into_iter()
             .flatten()
             .min()
             .unwrap_or(now + TICK);
         match inbox.recv_timeout(due.saturating_duration_since(now)) {
             Ok(Msg::Bytes(b)) => desk.bytes(&b, Instant::now()),
-            Ok(Msg::Resize(w, h)) => {
-                if desk.resize((w, h)).is_err() {
-                    return End::Gone;
-                }
-            }
+            Ok(Msg::Resize) => pacer.want(),
             Ok(Msg::Board) => {
                 Hub::seen(waiting);
                 desk.show(hub.board(Instant::now()));

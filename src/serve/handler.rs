@@ -40,6 +40,7 @@ use super::roster::{Roster, Student, verifiable};
 use super::seat::{self, Msg, Out, Start};
 use super::shared::Shared;
 use super::terminal::{self, Terminal};
+use super::window::Window;
 use crate::text::{Lang, Msg as Text, serve};
 
 /// The sign-in methods offered: public keys, and keyboard-interactive only to say why a
@@ -56,6 +57,7 @@ struct Running {
     channel: ChannelId,
     tell: Sender<Msg>,
     bucket: Bucket,
+    window: Arc<Window>,
 }
 
 /// Where the keyboard-interactive round is.
@@ -230,14 +232,17 @@ impl Connection {
             self.refuse(session, channel, &line, 1);
             return Ok(());
         }
+        let window = Arc::new(Window::new(terminal.size));
         self.running = Some(Running {
             channel,
             tell,
             bucket: Bucket::new(self.shared.settings.limits.input_rate, Instant::now()),
+            window: window.clone(),
         });
         let start = Start {
             number: self.number,
             who,
+            window,
             enrolled: self.enrolled,
             terminal,
             caps,
@@ -700,9 +705,10 @@ impl Handler for Connection {
         _pix_height: u32,
         _session: &mut Session,
     ) -> Result<(), Self::Error> {
-        if self.tutor(channel) {
-            let size = terminal::size(cols, rows);
-            self.tell(Msg::Resize(size.0, size.1));
+        if let Some(r) = self.running.as_ref().filter(|r| r.channel == channel)
+            && r.window.set(terminal::size(cols, rows))
+        {
+            self.tell(Msg::Resize);
         }
         Ok(())
     }

@@ -13,7 +13,7 @@
 //! - `shared`: what the connections share; `commands`: `ssh HOST progress` (and `class`,
 //!   for instructors); `log`; `hooks`: what a program running the server may replace;
 //! - `hub`: the lab's live state from the sessions' events; `desk`: the instructor's
-//!   dashboard session, drawn by `board`.
+//!   dashboard session, drawn by `board`; `window`: window changes, coalesced.
 
 mod board;
 mod commands;
@@ -33,6 +33,7 @@ pub(crate) mod roster;
 mod seat;
 mod shared;
 mod terminal;
+mod window;
 
 use std::net::SocketAddr;
 use std::path::PathBuf;

@@ -26,6 +26,7 @@ use super::hub::{Event, Hub, Place, Try};
 use super::roster::Student;
 use super::shared::Shared;
 use super::terminal::Terminal;
+use super::window::{Pacer, Window};
 use crate::text::{Lang, serve};
 use crate::tui::app::Config;
 use crate::tui::assemble;
@@ -38,8 +39,8 @@ use crate::tui::session::Session;
 pub enum Msg {
     /// Bytes the client typed (within the input rate).
     Bytes(Vec<u8>),
-    /// The client's window is now this size (columns, rows).
-    Resize(u16, u16),
+    /// The client's window changed (the size is in the session's [`Window`]).
+    Resize,
     /// The channel or the connection is gone.
     Gone,
     /// The server is stopping.
@@ -103,6 +104,8 @@ pub struct Start {
     pub number: u64,
     /// Who signed in.
     pub who: Student,
+    /// The client's window size, as it changes.
+    pub window: Arc<Window>,
     /// Whether the student enrolled on this connection (the tutor says so).
     pub enrolled: bool,
     /// The client's terminal.
@@ -240,7 +243,7 @@ fn run(shared: &Shared, start: Start, out: &Out, inbox: &Receiver<Msg>) {
         hub: &shared.hub,
         seat: start.number,
     };
-    let end = match guarded(|| drive(&mut session, shared, out, inbox, &report)) {
+    let end = match guarded(|| drive(&mut session, shared, &start.window, out, inbox, &report)) {
         Ok(end) => end,
         Err(panic) => {
             shared.log.line(format_args!(
@@ -337,9 +340,15 @@ impl Report<'_> {
 }
 
 /// The tutor's loop until it ends.
+/// How long a frame lasts: the explorer's, at the server's frames per second.
+pub(super) fn frame(shared: &Shared) -> Duration {
+    Duration::from_secs(1) / shared.settings.fps.max(1)
+}
+
 fn drive(
     session: &mut Session<Vec<u8>>,
     shared: &Shared,
+    window: &Window,
     out: &Out,
     inbox: &Receiver<Msg>,
     report: &Report<'_>,
@@ -352,24 +361,41 @@ fn drive(
     report.tell(session, &mut place);
     let mut last_key = Instant::now();
     let mut warned = false;
+    let mut pacer = Pacer::new(frame(shared));
     loop {
         if session.quit() {
             return End::Quit;
         }
         let now = Instant::now();
+        if pacer.ready(now) {
+            let (w, h) = window.take();
+            if session.feed(Input::Event(CtEvent::Resize(w, h))).is_err()
+                || session.draw().is_err()
+                || !out.send(std::mem::take(session.writer_mut()))
+            {
+                return End::Gone;
+            }
+        }
         let idle_end = last_key + idle;
         let warn_at = idle_end
             .checked_sub(IDLE_WARNING.min(idle / 2))
             .unwrap_or(now);
         let idle_due = if warned { idle_end } else { warn_at };
-        let due = session.deadline(now).map_or(idle_due, |d| d.min(idle_due));
+        let due = [session.deadline(now), pacer.due(), Some(idle_due)]
+            .into_iter()
+            .flatten()
+            .min()
+            .unwrap_or(idle_due);
         let step = match inbox.recv_timeout(due.saturating_duration_since(now)) {
             Ok(Msg::Bytes(b)) => {
                 last_key = Instant::now();
                 warned = false;
                 shared.typing.take(session, &b, last_key)
             }
-            Ok(Msg::Resize(w, h)) => session.feed(Input::Event(CtEvent::Resize(w, h))),
+            Ok(Msg::Resize) => {
+                pacer.want();
+                Ok(())
+            }
             Ok(Msg::Board) => Ok(()),
             Ok(Msg::Dropped) => {
                 let too_fast = serve::TOO_FAST.get(session.app().lang());

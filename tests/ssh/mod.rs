@@ -198,6 +198,19 @@ impl Tty {
         None
     }
 
+    /// How many bytes were received so far.
+    pub fn received(&self) -> usize {
+        self.seen.lock().unwrap().bytes.len()
+    }
+
+    /// A window-change request alone (the emulator keeps its size).
+    pub async fn window_change(&self, size: (u16, u16)) {
+        self.write
+            .window_change(size.0.into(), size.1.into(), 0, 0)
+            .await
+            .unwrap();
+    }
+
     pub async fn resize(&self, size: (u16, u16)) {
         self.seen
             .lock()
