@@ -255,3 +255,49 @@ fn replay_moves_the_explorer_by_ticks_at_the_frame_rate() {
     let bad = gimbal(&["--fps", "0", "list"], "");
     assert_eq!(bad.status.code(), Some(2));
 }
+
+/// `replay --progress FILE` ends its session as the tutor does: with the file's lock held
+/// by another program, the solved exercise goes into the journal and stderr says so.
+#[cfg(target_os = "linux")]
+#[test]
+fn replay_keeps_a_solved_exercise_in_the_journal_when_the_lock_stays_busy() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let progress = dir.path().join("progress.toml");
+    let (lessons, file) = (lesson(), progress.display().to_string());
+    let refs = [
+        "--lessons", &lessons, "replay", "--progress", &file, "--keys", "-",
+    ];
+    // A first replay makes the file (and its lock file).
+    assert!(gimbal(&refs, "Enter").status.success());
+    let lock = progress.with_file_name("progress.toml.lock");
+    let mut holder = Command::new("flock")
+        .args(["--exclusive", "--no-fork", &lock.display().to_string(), "sleep", "60"])
+        .stdin(Stdio::null())
+        .spawn()
+        .expect("flock runs");
+    while Command::new("flock")
+        .args(["--nonblock", &lock.display().to_string(), "true"])
+        .status()
+        .expect("flock runs")
+        .success()
+    {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let out = gimbal(&refs, "<open rotation-z/rz-angle> \"pi/6\" Enter");
+    let _ = holder.kill();
+    let _ = holder.wait();
+    let stderr = text(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("kept in"), "the journal is named: {stderr}");
+    let journals: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(Result::ok)
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n != "progress.toml" && n != "progress.toml.lock")
+        .collect();
+    assert!(!journals.is_empty(), "a journal is written");
+    // The next session takes it into the file.
+    assert!(gimbal(&refs, "Enter").status.success());
+    let saved = std::fs::read_to_string(&progress).unwrap();
+    assert!(saved.contains("rz-angle"), "{saved}");
+}

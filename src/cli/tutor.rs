@@ -324,9 +324,23 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
             return ExitCode::FAILURE;
         }
     };
+    let lang = Lang::of(&caps.lang);
     let mut out = io::stdout().lock();
     match replay::run(app, &script, size, args.every, &mut out) {
-        Ok(()) => ExitCode::SUCCESS,
+        // As the tutor ends: the work kept in a journal, or not all saved, is said.
+        Ok(ended) => match (ended.journal, ended.saved) {
+            (Some(j), _) => {
+                let kept = crate::text::notice::LOCKED_FILE.fill(lang, &[("journal", &j.display())]);
+                warn(format!("gimbal replay:{kept}"));
+                ExitCode::SUCCESS
+            }
+            (None, true) => ExitCode::SUCCESS,
+            (None, false) => {
+                let lost = crate::text::notice::PARTLY_UNSAVED.get(lang);
+                warn(format!("gimbal replay: progress{lost}"));
+                ExitCode::FAILURE
+            }
+        },
         Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(e) => {
             warn(format!("gimbal replay: {e}"));

@@ -54,16 +54,27 @@ fn terminal_text(buf: &Buffer, rows: u16) -> String {
     text
 }
 
+/// How a replay's session ended, as the tutor's does: the final save, or the journal the
+/// work went into when the progress file stayed locked.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Ended {
+    /// Where the work is kept when the file could not take it.
+    pub journal: Option<std::path::PathBuf>,
+    /// Whether everything is in the progress file.
+    pub saved: bool,
+}
+
 /// Runs `script` through a session of `app` on a `width x height` terminal whose bytes
 /// are dropped, writing the final screen to `out` (each screen, after the key that led
-/// to it, with `every`). Stops early when the app quits.
+/// to it, with `every`). Stops early when the app quits. The session is then stopped as
+/// the tutor's is (the final save, or the journal).
 pub fn run(
     app: App,
     script: &Script,
     size: (u16, u16),
     every: bool,
     out: &mut impl Write,
-) -> io::Result<()> {
+) -> io::Result<Ended> {
     let mut session = Session::new(app, io::sink(), size)?;
     let screen = |s: &mut Session<io::Sink>| {
         let rows = s.size().1;
@@ -88,5 +99,9 @@ pub fn run(
     if !every {
         out.write_all(screen(&mut session)?.as_bytes())?;
     }
-    Ok(())
+    session.stop()?;
+    Ok(Ended {
+        journal: session.journal().map(std::path::Path::to_path_buf),
+        saved: session.app().store.is_saved(),
+    })
 }
