@@ -25,7 +25,8 @@ pub const TOP_MISTAKES: usize = 3;
 pub struct StudentLesson {
     pub student: String,
     pub lesson: String,
-    /// `not_started`, `in_progress` or `done` (every step done).
+    /// `not_started`, `in_progress` or `done` (every step done), or `never_connected`
+    /// for a roster's student with no progress file ([`add_absent`]).
     pub status: &'static str,
     pub solved_alone: u32,
     pub solved_with_hints: u32,
@@ -253,6 +254,34 @@ pub fn report(
     }
 }
 
+/// Rows for the students of a roster (id and name) that have none in `r`: one a lesson
+/// of `lessons`, `never_connected`, after the others (so the report lists the whole class).
+pub fn add_absent(r: &mut Report, roster: &[(String, Option<String>)], lessons: &[&str]) {
+    for (id, name) in roster {
+        if r.students.iter().any(|s| &s.student == id) {
+            continue;
+        }
+        for lesson in lessons {
+            r.students.push(StudentLesson {
+                student: id.clone(),
+                lesson: lesson.to_string(),
+                status: NEVER_CONNECTED,
+                solved_alone: 0,
+                solved_with_hints: 0,
+                solved_after_solution: 0,
+                exercises: 0,
+                tries: 0,
+                active_seconds: 0,
+                last_seen: None,
+                name: name.clone(),
+            });
+        }
+    }
+}
+
+/// The status of a roster's student who never connected.
+pub const NEVER_CONNECTED: &str = "never_connected";
+
 /// The progress files of `paths` (each file as it is, each folder's `*.toml` files,
 /// sorted), read on every core (`read_many`): each with its student's name for the report (the file's stem) and its
 /// progress, or why it could not be read.
@@ -294,6 +323,19 @@ pub fn csv(r: &Report) -> Result<String, csv::Error> {
 mod tests {
     use super::*;
     use crate::progress::Attempt;
+
+    #[test]
+    fn a_roster_adds_its_students_who_never_connected() {
+        let mut kim = Progress::default();
+        kim.set_student("kim");
+        let mut r = report(&[("kim".into(), Ok(kim))], &[outline()], None);
+        let roster = [("kim".to_string(), None), ("lee".to_string(), Some("Lee".to_string()))];
+        add_absent(&mut r, &roster, &["l"]);
+        assert_eq!(r.students.len(), 2);
+        assert_eq!(r.students[1].student, "lee");
+        assert_eq!(r.students[1].status, NEVER_CONNECTED);
+        assert_eq!(r.students[1].name.as_deref(), Some("Lee"));
+    }
 
     fn outline() -> LessonOutline<'static> {
         LessonOutline {

@@ -707,7 +707,8 @@ async fn exec_sftp_and_forwarding_are_refused_and_progress_is_the_students_own()
     let line = key(3).public_key().to_openssh().unwrap();
     let mut text = std::fs::read_to_string(&roster).unwrap();
     text.push_str(&format!(
-        "[[student]]\nid = \"prof\"\ninstructor = true\nkeys = [\"{line}\"]\n"
+        "[[student]]\nid = \"prof\"\ninstructor = true\nkeys = [\"{line}\"]\n\n\
+         [[student]]\nid = \"eve\"\nname = \"Eve\\u001b]0;pwned\\u0007\\u001b[2J\"\n"
     ));
     std::fs::write(&roster, text).unwrap();
     let (prof, ok) = connect(lab.addr(), "prof", 3).await;
@@ -715,14 +716,21 @@ async fn exec_sftp_and_forwarding_are_refused_and_progress_is_the_students_own()
     let mut channel = prof.channel_open_session().await.unwrap();
     channel.exec(true, "class").await.unwrap();
     let mut status = None;
+    let mut report = String::new();
     while let Some(msg) = channel.wait().await {
         match msg {
             ChannelMsg::Failure => break,
+            ChannelMsg::Data { data } => report.push_str(&String::from_utf8_lossy(&data)),
             ChannelMsg::ExitStatus { exit_status } => status = Some(exit_status),
             _ => {}
         }
     }
     assert_eq!(status, Some(0), "{}", lab.log());
+    // Every roster student, those who never connected too; a name's escapes replaced.
+    assert!(report.contains("eve,rotation-z,never_connected"), "{report}");
+    assert!(report.contains("lee,rotation-z,never_connected"), "{report}");
+    assert!(!report.contains('\x1b') && !report.contains('\x07'), "{report:?}");
+    assert!(lab.log().contains("exec 'class' by prof: accepted"), "{}", lab.log());
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use super::output::{put, say, warn};
-use crate::class::{Report, csv, gather, report};
+use crate::class::{NEVER_CONNECTED, Report, add_absent, csv, gather, report};
 use crate::printable;
 use crate::text::{Lang, Msg, cli};
 use crate::tui::course::load;
@@ -25,6 +25,7 @@ pub fn run(
     paths: &[PathBuf],
     format: ClassFormat,
     lesson: Option<&str>,
+    roster: Option<&Path>,
     bom: bool,
     lang: Lang,
 ) -> ExitCode {
@@ -40,7 +41,23 @@ pub fn run(
         warn(format!("gimbal class: {why}"));
         return ExitCode::from(2);
     }
-    let r = report(&gather(paths), &outlines, lesson);
+    let mut r = report(&gather(paths), &outlines, lesson);
+    if let Some(path) = roster {
+        let roster = match crate::serve::roster::Roster::read(path) {
+            Ok(roster) => roster,
+            Err(why) => {
+                let why = cli::CLASS_BAD_ROSTER.fill(lang, &[("why", &why)]);
+                warn(printable::line(&format!("gimbal class: {why}")));
+                return ExitCode::from(2);
+            }
+        };
+        let lessons: Vec<&str> = outlines
+            .iter()
+            .filter(|o| lesson.is_none_or(|l| l == o.id))
+            .map(|o| o.id)
+            .collect();
+        add_absent(&mut r, &roster.class_list(), &lessons);
+    }
     for u in &r.unreadable {
         let why = cli::CLASS_SKIPPED.fill(lang, &[("path", &u.path), ("reason", &u.reason)]);
         warn(printable::line(&format!("gimbal class: {why}")));
@@ -90,6 +107,7 @@ fn table(r: &Report, lang: Lang) -> Vec<String> {
             "not_started" => t(cli::CLASS_NOT_STARTED),
             "in_progress" => t(cli::CLASS_IN_PROGRESS),
             "done" => t(cli::CLASS_DONE),
+            NEVER_CONNECTED => t(cli::CLASS_NEVER_CONNECTED),
             other => other,
         };
         let minutes = cli::CLASS_MINUTES.fill(lang, &[("n", &(s.active_seconds / 60))]);

@@ -9,6 +9,7 @@ mod evaluate;
 mod judging;
 mod lessons;
 mod output;
+mod roster;
 mod serve;
 mod tutor;
 
@@ -175,6 +176,10 @@ pub enum Command {
         /// One lesson only.
         #[arg(long, value_name = "ID")]
         lesson: Option<String>,
+        /// The lab's roster (students.toml): its students without a progress file are
+        /// listed too, as never connected.
+        #[arg(long, value_name = "FILE")]
+        roster: Option<PathBuf>,
         /// Start CSV with a UTF-8 byte-order mark (for spreadsheets that need it).
         #[arg(long)]
         bom: bool,
@@ -208,6 +213,21 @@ pub enum Command {
     /// Serve the tutor over SSH to a lab: students connect with `ssh -p 2222 HOST` (see
     /// README, "Running a lab"). Stops, saving every session, on SIGTERM, SIGINT or SIGHUP.
     Serve(serve::ServeArgs),
+    /// The lab server's roster (students.toml): list it, or add or remove a key, keeping
+    /// its comments and refusing an edit that would make it bad.
+    Roster {
+        /// The roster file (default: the default data directory's students.toml).
+        #[arg(long, value_name = "FILE")]
+        file: Option<PathBuf>,
+        /// The server's data directory, whose students.toml is edited.
+        #[arg(long, value_name = "DIR", conflicts_with = "file")]
+        data: Option<PathBuf>,
+        /// The language of the messages (also GIMBAL_LANG; default: the locale's).
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
+        #[command(subcommand)]
+        action: roster::RosterAction,
+    },
     /// Write a commented lesson skeleton that passes `gimbal check`.
     New {
         /// The lesson id (lowercase, digits, '-').
@@ -288,10 +308,27 @@ pub fn run(cli: Cli) -> ExitCode {
         ),
         Some(Command::New { id, output }) => lessons::new(&id, output),
         Some(Command::Serve(args)) => serve::run(args, top.0, cli.require_prereqs),
+        Some(Command::Roster {
+            file,
+            data,
+            lang,
+            action,
+        }) => match file.or_else(|| roster::default_file(data)) {
+            Some(file) => roster::run(
+                &file,
+                &action,
+                args::reader_language(lang.or(cli.drawing.lang)),
+            ),
+            None => {
+                output::warn("gimbal roster: no platform data directory: give --file FILE");
+                ExitCode::from(2)
+            }
+        },
         Some(Command::Class {
             paths,
             format,
             lesson,
+            roster,
             bom,
             lang,
             lessons,
@@ -300,6 +337,7 @@ pub fn run(cli: Cli) -> ExitCode {
             &paths,
             format,
             lesson.as_deref(),
+            roster.as_deref(),
             bom,
             args::reader_language(lang.or(cli.drawing.lang)),
         ),

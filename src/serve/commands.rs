@@ -4,7 +4,7 @@
 //! report of `gimbal class` over every student's progress, as CSV.
 
 use super::shared::Shared;
-use crate::class::{csv, gather, report};
+use crate::class::{add_absent, csv, gather, report};
 use crate::printable;
 use crate::progress::{read, summarize, summary_lines};
 
@@ -35,12 +35,17 @@ pub fn progress(shared: &Shared, id: &str) -> String {
     text
 }
 
-/// The text of `class`: the class report as CSV, one row per student and lesson. Blocking.
+/// The text of `class`: the class report as CSV, one row per student of the roster (or
+/// with a progress file) and lesson, a roster's student without one `never_connected`;
+/// escaped as the local `gimbal class` prints it. Blocking.
 pub fn class(shared: &Shared) -> String {
     let outlines: Vec<_> = shared.courses.iter().map(|c| c.outline("en")).collect();
     let files = gather(&[shared.data.progress_dir()]);
-    match csv(&report(&files, &outlines, None)) {
-        Ok(text) => text,
+    let mut r = report(&files, &outlines, None);
+    let lessons: Vec<&str> = outlines.iter().map(|o| o.id).collect();
+    add_absent(&mut r, &shared.roster().class_list(), &lessons);
+    match csv(&r) {
+        Ok(text) => printable::lines(&text).into_owned(),
         Err(e) => format!("gimbal: the class report cannot be written: {e}\n"),
     }
 }

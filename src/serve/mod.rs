@@ -72,6 +72,17 @@ pub struct Options {
     pub require_prereqs: bool,
 }
 
+/// `text` (a roster) with the key `line` added to student `id` (a new block when there is
+/// none), its comments kept; refused when the result would be a bad roster.
+pub fn edit_add_key(text: &str, id: &str, line: &str) -> Result<String, String> {
+    edit::add_key(text, id, line, None, None, true)
+}
+
+/// `text` (a roster) without the key `line`, and whose it was.
+pub fn edit_remove_key(text: &str, line: &str) -> Result<(String, String), String> {
+    edit::remove_key(text, line)
+}
+
 /// The default data directory: `<platform data directory>/gimbal/lab`.
 pub fn default_data() -> Option<PathBuf> {
     dirs::data_dir().map(|d| d.join("gimbal").join("lab"))

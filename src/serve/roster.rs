@@ -225,6 +225,15 @@ impl Roster {
         self.students.iter().find(|s| s.keys.contains(key))
     }
 
+    /// The students (instructors left out), id and name, as the class report lists them.
+    pub fn class_list(&self) -> Vec<(String, Option<String>)> {
+        self.students
+            .iter()
+            .filter(|s| !s.instructor)
+            .map(|s| (s.id.clone(), s.name.clone()))
+            .collect()
+    }
+
     /// The student of `id`.
     pub fn by_id(&self, id: &str) -> Option<&Student> {
         self.students.iter().find(|s| s.id == id)

@@ -33,6 +33,20 @@ crate::text::catalogue! {
     CLASS_NOT_STARTED = "not_started" / "시작 전";
     CLASS_IN_PROGRESS = "in_progress" / "진행 중";
     CLASS_DONE = "done" / "완료";
+    /// A roster's student with no progress file (`gimbal class --roster`, `ssh HOST class`).
+    CLASS_NEVER_CONNECTED = "never connected" / "접속한 적 없음";
+    /// `gimbal roster add-key`: done.
+    ROSTER_ADDED = "key {fingerprint} added to '{id}' in {path}" / "키 {fingerprint}를 {path}의 '{id}' 학생에게 더했습니다";
+    /// `gimbal roster remove-key`: done.
+    ROSTER_REMOVED = "key {fingerprint} removed from '{id}' in {path}" / "키 {fingerprint}를 {path}의 '{id}' 학생에게서 뺐습니다";
+    /// `gimbal roster`: an edit refused (the file is as it was).
+    ROSTER_UNCHANGED = "{path} is not changed: {why}" / "{path} 파일은 바꾸지 않았습니다: {why}";
+    /// `gimbal roster list`: the instructor's mark.
+    ROSTER_INSTRUCTOR = "instructor" / "교수자";
+    /// `gimbal roster list`: how many keys a student has.
+    ROSTER_KEYS = "{n} keys" / "키 {n}개";
+    /// `gimbal class --roster`: the roster cannot be used.
+    CLASS_BAD_ROSTER = "the roster cannot be used: {why}" / "명단을 쓸 수 없습니다: {why}";
     /// A student's active time in the table, in minutes.
     CLASS_MINUTES = "{n}m" / "{n}분";
     /// `gimbal class`: the heading of the exercises' table's columns, in order.
