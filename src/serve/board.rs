@@ -38,9 +38,9 @@ pub struct View<'a> {
 
 /// The columns of the list: their titles and widths (the last takes the rest).
 const COLUMNS: [(Msg, u16); 4] = [
-    (board::STUDENT, 14),
-    (board::NAME, 18),
-    (board::FROM, 22),
+    (board::STUDENT, 12),
+    (board::NAME, 14),
+    (board::FROM, 16),
     (board::FOR, 8),
 ];
 
@@ -50,6 +50,28 @@ fn text(buf: &mut Buffer, x: u16, y: u16, text: &str, width: u16, style: Style, 
     let shown = crate::printable::line(text);
     let line = Line::from(Span::styled(t.text(&shown).into_owned(), style));
     clip::put(buf, x, y, &line, width, t.glyphs)
+}
+
+/// `text` in lines of at most `width` columns, broken between words (a word longer
+/// than a line is left to the line's ellipsis).
+fn wrap(text: &str, width: u16) -> Vec<String> {
+    use unicode_width::UnicodeWidthStr;
+    let width = usize::from(width.max(1));
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        if !line.is_empty() && line.width() + 1 + word.width() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
 }
 
 /// `d` in words, in `lang`: `45 s`, `12 min`, `2 h 05`.
@@ -101,10 +123,7 @@ impl View<'_> {
 
     /// The last answer of a try and what was said of it.
     fn answer(&self, t: &Try) -> String {
-        let said = t
-            .said
-            .as_deref()
-            .unwrap_or(board::NO_DIAGNOSIS.get(self.ui()));
+        let said = t.said.as_ref().map_or(board::NO_DIAGNOSIS.get(self.ui()), |s| s.get(self.ui()));
         format!("“{}” {} {said}", t.typed, self.theme.dot())
     }
 
@@ -243,7 +262,7 @@ impl View<'_> {
         let cells = [
             row.id.as_str(),
             row.name.as_deref().unwrap_or(""),
-            &row.peer.to_string(),
+            &row.peer.ip().to_string(),
             &since,
         ];
         let mut x = area.x + 2;
@@ -325,6 +344,32 @@ impl View<'_> {
             true,
             t,
         );
+        let mut rest = rest;
+        if let Some(s) = &row.stuck {
+            // The mistake in full, wrapped: the list shortens it to one line.
+            let mut lines = vec![
+                board::STUCK_ON.fill(
+                    self.ui(),
+                    &[("wrong", &s.wrong), ("place", &self.place(Some(&s.last.place)))],
+                ),
+                board::LAST_ANSWER.fill(self.ui(), &[("answer", &format!("“{}”", s.last.typed))]),
+            ];
+            if let Some(said) = &s.last.said {
+                lines.extend(wrap(said.get(self.ui()), rest.width.saturating_sub(4)));
+            }
+            for line in lines {
+                if rest.is_empty() {
+                    return;
+                }
+                text(buf, rest.x + 2, rest.y, &line, rest.width.saturating_sub(2), t.plain(), t);
+                rest.y += 1;
+                rest.height -= 1;
+            }
+            if !rest.is_empty() {
+                rest.y += 1;
+                rest.height -= 1;
+            }
+        }
         let tries = self.board.tries.get(&row.id).map_or(&[][..], Vec::as_slice);
         if tries.is_empty() && !rest.is_empty() {
             text(
@@ -370,6 +415,13 @@ impl View<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn words_wrap_within_the_width() {
+        assert_eq!(wrap("aa bb cc", 5), ["aa bb", "cc"]);
+        assert_eq!(wrap("", 5), Vec::<String>::new());
+        assert!(wrap("답의 전치 행렬입니다: 행과 열이 바뀌었습니다.", 12).len() > 2);
+    }
 
     #[test]
     fn spans_read_as_words() {

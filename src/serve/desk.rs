@@ -489,7 +489,7 @@ mod tests {
         let s = screen(&mut desk);
         assert!(s.contains("2 connected · 0 stuck"), "{s}");
         assert!(
-            s.contains("kim") && s.contains("Kim Min-jun") && s.contains("10.0.0.1:50000"),
+            s.contains("kim") && s.contains("Kim Min-jun") && s.contains("10.0.0.1 "),
             "{s}"
         );
         assert!(s.contains("lee") && s.contains("on the map"), "{s}");
@@ -530,20 +530,28 @@ mod tests {
             .find(|l| l.contains("3 wrong"))
             .unwrap_or_else(|| panic!("a stuck line: {s}"));
         assert!(line.contains("kim · Rotation about z · step 5/5"), "{line}");
-        let said = kim
-            .session
-            .app()
-            .store
-            .progress()
-            .exercise("rotation-z", "rz-angle")
-            .and_then(|r| r.log.last())
-            .map(|a| a.diagnosis.clone().or(a.rule.map(|r| format!("rule {r}"))));
-        let said = said.flatten().unwrap_or_else(|| "no diagnosis".into());
-        assert!(line.contains(&format!("last “30” · {said}")), "{line}");
-        assert_ne!(
-            said, "no diagnosis",
-            "30 for π/6 is degrees given as radians"
-        );
+        // The mistake in words, never a bare code.
+        assert!(line.contains("last “30” · An angle in degrees was used as radians"), "{line}");
+        assert!(!line.contains("degrees_as_radians") && !line.contains("rule "), "{line}");
+
+        // At 80 columns every line fits, the place and the stuck line shortened with
+        // “…”; Enter shows the mistake in full.
+        desk.resize((80, 24)).unwrap();
+        let s = screen(&mut desk);
+        use unicode_width::UnicodeWidthStr;
+        assert!(s.lines().all(|l| l.trim_end().width() <= 80), "{s}");
+        let short = s.lines().find(|l| l.contains("3 wrong")).unwrap();
+        assert!(short.trim_end().ends_with('…'), "{short}");
+        assert!(s.contains("kim         Kim Min-jun"), "{s}");
+        desk.bytes(b"\r", Instant::now());
+        let s = screen(&mut desk);
+        assert!(s.contains("Stuck: 3 wrong tries, at Rotation about z"), "{s}");
+        assert!(s.contains("Last answer: “30”"), "{s}");
+        let tight = s.split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(tight.contains("An angle in degrees was used as radians: write 30deg (or 30°) for 30 degrees."), "{s}");
+        desk.bytes(b"\x1b", Instant::now());
+        desk.wake(Instant::now() + Duration::from_secs(1));
+        desk.resize((130, 30)).unwrap();
 
         // Enter: kim's attempts, newest first; Esc back; ↓ Enter: lee has none.
         desk.bytes(b"\r", Instant::now());

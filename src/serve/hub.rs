@@ -8,6 +8,7 @@
 //! the attempts of a student with no session are dropped once they are older than
 //! [`STUCK_WINDOW`]. A dashboard has at most one wake-up waiting in its inbox.
 
+use crate::text::Said;
 use std::collections::{BTreeMap, HashMap, VecDeque};
 use std::net::SocketAddr;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -47,8 +48,9 @@ pub struct Try {
     pub correct: bool,
     /// What the student typed.
     pub typed: String,
-    /// The diagnosis's code, or the lesson's feedback rule (`rule 2`), if one fired.
-    pub said: Option<String>,
+    /// What the tutor said of a wrong answer, in words: the built-in diagnosis's text,
+    /// or the first words of the lesson's feedback rule's message, if one fired.
+    pub said: Option<Said>,
     /// When.
     pub at: Instant,
 }
@@ -324,7 +326,7 @@ mod tests {
             place: place(4),
             correct,
             typed: typed.into(),
-            said: (!correct).then(|| "degrees-as-radians".to_string()),
+            said: (!correct).then(|| Said::same("degrees as radians")),
             at,
         }
     }

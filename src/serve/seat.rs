@@ -27,7 +27,10 @@ use super::roster::Student;
 use super::shared::Shared;
 use super::terminal::Terminal;
 use super::window::{Pacer, Window};
-use crate::text::{Lang, serve};
+use crate::check::diagnose::Diagnosis;
+use crate::text::{Lang, Said, serve};
+use crate::tui::app::Graded;
+use crate::tui::course::Course;
 use crate::tui::app::Config;
 use crate::tui::assemble;
 use crate::tui::caps::Caps;
@@ -313,10 +316,7 @@ impl Report<'_> {
                 .courses
                 .get(g.course)
                 .map_or(String::new(), |c| c.lesson.id.clone());
-            let said = g
-                .attempt
-                .diagnosis
-                .or(g.attempt.rule.map(|r| format!("rule {r}")));
+            let said = said_of(session.app().courses.get(g.course), &g);
             let attempt = Try {
                 exercise: format!("{exercise}/{}", g.exercise),
                 place: Place {
@@ -337,6 +337,41 @@ impl Report<'_> {
             );
         }
     }
+}
+
+/// The most words of a feedback rule's message the dashboard shows.
+const RULE_WORDS: usize = 10;
+
+/// What the tutor said of graded attempt `g` (of a step of `course`), in words: the
+/// built-in diagnosis's text from the catalogue, or the first words of the lesson's
+/// feedback rule's message; never a bare code.
+fn said_of(course: Option<&Course>, g: &Graded) -> Option<Said> {
+    if let Some(code) = &g.attempt.diagnosis {
+        return Some(match Diagnosis::from_code(code) {
+            Some(d) => Said::from_fn(|lang| d.message().get(lang).to_string()),
+            None => Said::same(code.replace('_', " ")),
+        });
+    }
+    let rule = usize::try_from(g.attempt.rule?).ok()?.checked_sub(1)?;
+    let exercise = course?
+        .lesson
+        .steps
+        .get(g.step)?
+        .exercise
+        .as_ref()
+        .filter(|e| e.id == g.exercise)?;
+    let message = &exercise.feedback.get(rule)?.message;
+    Some(Said::from_fn(|lang| first_words(message.get(lang.code()), RULE_WORDS)))
+}
+
+/// The first `n` words of `text`, with `…` when there are more.
+fn first_words(text: &str, n: usize) -> String {
+    let words: Vec<&str> = text.split_whitespace().collect();
+    let mut shown = words[..words.len().min(n)].join(" ");
+    if words.len() > n {
+        shown.push('…');
+    }
+    shown
 }
 
 /// The tutor's loop until it ends.
@@ -453,6 +488,12 @@ fn farewell(end: &End, idle: Duration, saved: bool, journal: bool, lang: Lang) -
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_rule_is_shown_by_its_first_words() {
+        assert_eq!(first_words("a b  c", 5), "a b c");
+        assert_eq!(first_words("one two three", 2), "one two…");
+    }
 
     #[test]
     fn farewells_say_why_and_whether_progress_is_saved() {

@@ -32,6 +32,10 @@ crate::text::catalogue! {
     /// A stuck student's line.
     STUCK_LINE = "{id} {dot} {place} {dot} {wrong} wrong, last {answer}"
         / "{id} {dot} {place} {dot} {wrong}번 틀림, 마지막 답 {answer}";
+    /// The selected stuck student's mistake, in full (after Enter).
+    STUCK_ON = "Stuck: {wrong} wrong tries, at {place}" / "막힘: {wrong}번 틀림, 위치: {place}";
+    /// The last wrong answer, in full (after Enter).
+    LAST_ANSWER = "Last answer: {answer}" / "마지막 답: {answer}";
     /// Heading of the attempts when the student has left.
     ATTEMPTS = "Recent attempts" / "최근 시도";
     /// The note when the selected student has left.
