@@ -113,9 +113,13 @@ fn prompt(text: Text) -> Cow<'static, str> {
 
 /// The line a student whose keys are all refused reads.
 fn unknown_key_line(refused: &[String]) -> String {
+    let example = "~/.ssh/id_ed25519.pub";
     match refused.first() {
-        Some(first) => both(serve::NO_KEY, &[("first", first)]),
-        None => both(serve::NO_KEY_AT_ALL, &[]),
+        Some(first) => both(serve::NO_KEY, &[("first", first), ("example", &example)]),
+        None => both(
+            serve::NO_KEY_AT_ALL,
+            &[("command", &"ssh-keygen -t ed25519"), ("example", &example)],
+        ),
     }
 }
 

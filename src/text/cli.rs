@@ -36,9 +36,9 @@ crate::text::catalogue! {
     /// A roster's student with no progress file (`gimbal class --roster`, `ssh HOST class`).
     CLASS_NEVER_CONNECTED = "never connected" / "접속한 적 없음";
     /// `gimbal roster add-key`: done.
-    ROSTER_ADDED = "key {fingerprint} added to '{id}' in {path}" / "키 {fingerprint}를 {path}의 '{id}' 학생에게 더했습니다";
+    ROSTER_ADDED = "key {fingerprint} added to '{id}' in {path}" / "'{id}' 학생에게 키를 더했습니다: {fingerprint} ({path})";
     /// `gimbal roster remove-key`: done.
-    ROSTER_REMOVED = "key {fingerprint} removed from '{id}' in {path}" / "키 {fingerprint}를 {path}의 '{id}' 학생에게서 뺐습니다";
+    ROSTER_REMOVED = "key {fingerprint} removed from '{id}' in {path}" / "'{id}' 학생에게서 키를 뺐습니다: {fingerprint} ({path})";
     /// `gimbal roster`: an edit refused (the file is as it was).
     ROSTER_UNCHANGED = "{path} is not changed: {why}" / "{path} 파일은 바꾸지 않았습니다: {why}";
     /// `gimbal roster list`: the instructor's mark.
