@@ -329,7 +329,10 @@ mod tests {
         let mut kim = Progress::default();
         kim.set_student("kim");
         let mut r = report(&[("kim".into(), Ok(kim))], &[outline()], None);
-        let roster = [("kim".to_string(), None), ("lee".to_string(), Some("Lee".to_string()))];
+        let roster = [
+            ("kim".to_string(), None),
+            ("lee".to_string(), Some("Lee".to_string())),
+        ];
         add_absent(&mut r, &roster, &["l"]);
         assert_eq!(r.students.len(), 2);
         assert_eq!(r.students[1].student, "lee");

@@ -265,13 +265,25 @@ fn replay_keeps_a_solved_exercise_in_the_journal_when_the_lock_stays_busy() {
     let progress = dir.path().join("progress.toml");
     let (lessons, file) = (lesson(), progress.display().to_string());
     let refs = [
-        "--lessons", &lessons, "replay", "--progress", &file, "--keys", "-",
+        "--lessons",
+        &lessons,
+        "replay",
+        "--progress",
+        &file,
+        "--keys",
+        "-",
     ];
     // A first replay makes the file (and its lock file).
     assert!(gimbal(&refs, "Enter").status.success());
     let lock = progress.with_file_name("progress.toml.lock");
     let mut holder = Command::new("flock")
-        .args(["--exclusive", "--no-fork", &lock.display().to_string(), "sleep", "60"])
+        .args([
+            "--exclusive",
+            "--no-fork",
+            &lock.display().to_string(),
+            "sleep",
+            "60",
+        ])
         .stdin(Stdio::null())
         .spawn()
         .expect("flock runs");

@@ -239,7 +239,11 @@ async fn an_unknown_key_is_refused_with_a_line_saying_why() {
                 instructions.contains("none of your SSH keys is on this class's roster"),
                 "{instructions}"
             );
-            assert_eq!(instructions.lines().count(), 2, "English, then Korean: {instructions}");
+            assert_eq!(
+                instructions.lines().count(),
+                2,
+                "English, then Korean: {instructions}"
+            );
         }
         other => panic!("{other:?}"),
     }
@@ -515,7 +519,10 @@ async fn door(handle: &mut russh::client::Handle<Client>) -> (String, usize) {
 }
 
 /// Answers the enrolment prompt: whether the client signed in, or the line it was shown.
-async fn answer(handle: &mut russh::client::Handle<Client>, answers: &[&str]) -> Result<(), String> {
+async fn answer(
+    handle: &mut russh::client::Handle<Client>,
+    answers: &[&str],
+) -> Result<(), String> {
     let answers = answers.iter().map(|a| a.to_string()).collect();
     match handle
         .authenticate_keyboard_interactive_respond(answers)
@@ -523,13 +530,20 @@ async fn answer(handle: &mut russh::client::Handle<Client>, answers: &[&str]) ->
         .unwrap()
     {
         KeyboardInteractiveAuthResponse::Success => Ok(()),
-        KeyboardInteractiveAuthResponse::InfoRequest { instructions, prompts, .. } => {
+        KeyboardInteractiveAuthResponse::InfoRequest {
+            instructions,
+            prompts,
+            ..
+        } => {
             assert!(prompts.is_empty(), "nothing more is asked");
             let end = handle
                 .authenticate_keyboard_interactive_respond(Vec::new())
                 .await
                 .unwrap();
-            assert!(matches!(end, KeyboardInteractiveAuthResponse::Failure { .. }), "{end:?}");
+            assert!(
+                matches!(end, KeyboardInteractiveAuthResponse::Failure { .. }),
+                "{end:?}"
+            );
             Err(instructions)
         }
         other => panic!("{other:?}"),
@@ -555,8 +569,13 @@ async fn enrolment_is_a_door_at_sign_in_refusing_alike_and_binding_a_key_with_th
     assert!(!ok, "an unknown key does not sign in");
     let (welcome, prompts) = door(&mut handle).await;
     assert_eq!(prompts, 3, "class code, id, name");
-    assert!(welcome.contains("SHA256:") && welcome.contains("수업 코드"), "{welcome}");
-    let wrong = answer(&mut handle, &["owl-owl-owl-owl-0000", "lee", "Lee"]).await.unwrap_err();
+    assert!(
+        welcome.contains("SHA256:") && welcome.contains("수업 코드"),
+        "{welcome}"
+    );
+    let wrong = answer(&mut handle, &["owl-owl-owl-owl-0000", "lee", "Lee"])
+        .await
+        .unwrap_err();
     assert!(wrong.contains("not the class code"), "{wrong}");
     assert!(lab.wait_log("enrolment refused", 1));
     assert!(lab.log().contains("wrong class code"), "{}", lab.log());
@@ -568,22 +587,37 @@ async fn enrolment_is_a_door_at_sign_in_refusing_alike_and_binding_a_key_with_th
         refusals.push(answer(&mut handle, &[&code, id, "X"]).await.unwrap_err());
     }
     assert!(refusals.iter().all(|r| r == &refusals[0]), "{refusals:?}");
-    assert!(refusals[0].contains("that id cannot be enrolled"), "{}", refusals[0]);
+    assert!(
+        refusals[0].contains("that id cannot be enrolled"),
+        "{}",
+        refusals[0]
+    );
     let log = lab.log();
-    for why in ["has a key already", "instructor's id", "not on the roster", "not an id"] {
+    for why in [
+        "has a key already",
+        "instructor's id",
+        "not on the roster",
+        "not an id",
+    ] {
         assert!(log.contains(why), "{why}: {log}");
     }
     // The right code and a free id: signed in, the tutor opens, the roster keeps its text.
     let (mut handle, _) = connect(lab.addr(), "x", 5).await;
     door(&mut handle).await;
-    assert_eq!(answer(&mut handle, &[&code.to_uppercase(), "lee", "Lee Seo-yeon"]).await, Ok(()));
+    assert_eq!(
+        answer(&mut handle, &[&code.to_uppercase(), "lee", "Lee Seo-yeon"]).await,
+        Ok(())
+    );
     let tty = Tty::open(&handle, (80, 24), "xterm").await;
     assert!(tty.wait_for("Lesson map").await, "{}", tty.screen());
     assert!(tty.wait_for("now lee's").await, "{}", tty.screen());
     tty.send(b"q").await;
     assert!(tty.wait_closed().await.is_some());
     let text = std::fs::read_to_string(&roster).unwrap();
-    assert!(text.starts_with("# the class\n"), "the instructor's text is kept");
+    assert!(
+        text.starts_with("# the class\n"),
+        "the instructor's text is kept"
+    );
     assert!(text.contains("name = \"Lee Seo-yeon\""), "{text}");
     handle
         .disconnect(russh::Disconnect::ByApplication, "", "en")
@@ -609,10 +643,22 @@ async fn an_enrolled_key_signs_in_whatever_unknown_keys_come_first() {
     assert!(!ok);
     for seed in [8, 7] {
         let key = russh::keys::PrivateKeyWithHashAlg::new(std::sync::Arc::new(key(seed)), None);
-        assert!(!handle.authenticate_publickey("x", key).await.unwrap().success());
+        assert!(
+            !handle
+                .authenticate_publickey("x", key)
+                .await
+                .unwrap()
+                .success()
+        );
     }
     let alice = russh::keys::PrivateKeyWithHashAlg::new(std::sync::Arc::new(key(1)), None);
-    assert!(handle.authenticate_publickey("x", alice).await.unwrap().success());
+    assert!(
+        handle
+            .authenticate_publickey("x", alice)
+            .await
+            .unwrap()
+            .success()
+    );
     let mut channel = handle.channel_open_session().await.unwrap();
     channel.exec(true, "progress").await.unwrap();
     let mut out = String::new();
@@ -622,7 +668,11 @@ async fn an_enrolled_key_signs_in_whatever_unknown_keys_come_first() {
         }
     }
     assert!(out.contains("progress of alice"), "{out}");
-    assert!(lab.wait_log("exec 'progress' by alice: accepted", 1), "{}", lab.log());
+    assert!(
+        lab.wait_log("exec 'progress' by alice: accepted", 1),
+        "{}",
+        lab.log()
+    );
     handle
         .disconnect(russh::Disconnect::ByApplication, "", "en")
         .await
@@ -632,7 +682,10 @@ async fn an_enrolled_key_signs_in_whatever_unknown_keys_come_first() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_pending_enrolment_takes_no_session_and_ends_at_the_sign_in_timeout() {
-    let lab = Lab::enrolling(&[("kim", 1)], &["--max-sessions", "1", "--auth-timeout", "2"]);
+    let lab = Lab::enrolling(
+        &[("kim", 1)],
+        &["--max-sessions", "1", "--auth-timeout", "2"],
+    );
     let mut pending = Vec::new();
     for seed in [5, 6, 7] {
         let (mut handle, _) = connect(lab.addr(), "x", seed).await;
@@ -642,8 +695,16 @@ async fn a_pending_enrolment_takes_no_session_and_ends_at_the_sign_in_timeout() 
     let (handle, ok) = connect(lab.addr(), "kim", 1).await;
     assert!(ok);
     let tty = Tty::open(&handle, (80, 24), "xterm").await;
-    assert!(tty.wait_for("Lesson map").await, "the prompts hold no session: {}", tty.screen());
-    assert!(lab.wait_log("not signed in after 2s, disconnected", 3), "{}", lab.log());
+    assert!(
+        tty.wait_for("Lesson map").await,
+        "the prompts hold no session: {}",
+        tty.screen()
+    );
+    assert!(
+        lab.wait_log("not signed in after 2s, disconnected", 3),
+        "{}",
+        lab.log()
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -727,10 +788,23 @@ async fn exec_sftp_and_forwarding_are_refused_and_progress_is_the_students_own()
     }
     assert_eq!(status, Some(0), "{}", lab.log());
     // Every roster student, those who never connected too; a name's escapes replaced.
-    assert!(report.contains("eve,rotation-z,never_connected"), "{report}");
-    assert!(report.contains("lee,rotation-z,never_connected"), "{report}");
-    assert!(!report.contains('\x1b') && !report.contains('\x07'), "{report:?}");
-    assert!(lab.log().contains("exec 'class' by prof: accepted"), "{}", lab.log());
+    assert!(
+        report.contains("eve,rotation-z,never_connected"),
+        "{report}"
+    );
+    assert!(
+        report.contains("lee,rotation-z,never_connected"),
+        "{report}"
+    );
+    assert!(
+        !report.contains('\x1b') && !report.contains('\x07'),
+        "{report:?}"
+    );
+    assert!(
+        lab.log().contains("exec 'class' by prof: accepted"),
+        "{}",
+        lab.log()
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -819,12 +893,24 @@ async fn the_limits_hold_per_student() {
     let (second, _) = connect(lab.addr(), "kim", 1).await;
     let two = Tty::open(&second, (80, 24), "xterm").await;
     assert_eq!(two.wait_closed().await, Some(Some(1)));
-    assert!(two.text().contains("sessions open already"), "{}", two.text());
-    assert!(lab.wait_log("session refused: kim has 1 sessions open", 1), "{}", lab.log());
+    assert!(
+        two.text().contains("sessions open already"),
+        "{}",
+        two.text()
+    );
+    assert!(
+        lab.wait_log("session refused: kim has 1 sessions open", 1),
+        "{}",
+        lab.log()
+    );
     // Idle: warned, then ended with progress saved.
     assert!(one.wait_for("No key for a while").await, "{}", one.screen());
     assert_eq!(one.wait_closed().await, Some(Some(0)));
-    assert!(one.text().contains("without a key; your progress is saved"), "{}", one.text());
+    assert!(
+        one.text().contains("without a key; your progress is saved"),
+        "{}",
+        one.text()
+    );
     // Two sign-ins of kim so far; two more pass, the fifth in the minute is refused on
     // every channel, and another student from the same address is not.
     for _ in 0..2 {
@@ -834,8 +920,16 @@ async fn the_limits_hold_per_student() {
     assert!(ok);
     let refused = Tty::open(&fifth, (80, 24), "xterm").await;
     assert_eq!(refused.wait_closed().await, Some(Some(1)));
-    assert!(refused.text().contains("4 times in the last minute"), "{}", refused.text());
-    assert!(lab.wait_log("kim: every channel refused", 1), "{}", lab.log());
+    assert!(
+        refused.text().contains("4 times in the last minute"),
+        "{}",
+        refused.text()
+    );
+    assert!(
+        lab.wait_log("kim: every channel refused", 1),
+        "{}",
+        lab.log()
+    );
     let (prof, ok) = connect(lab.addr(), "prof", 3).await;
     assert!(ok);
     let tty = Tty::open(&prof, (80, 24), "xterm").await;
@@ -845,7 +939,10 @@ async fn the_limits_hold_per_student() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn forty_students_behind_one_address_sign_in_while_another_connection_guesses_codes() {
     let students: Vec<(String, u8)> = (0..40).map(|i| (format!("s{i}"), 100 + i as u8)).collect();
-    let named: Vec<(&str, u8)> = students.iter().map(|(id, seed)| (id.as_str(), *seed)).collect();
+    let named: Vec<(&str, u8)> = students
+        .iter()
+        .map(|(id, seed)| (id.as_str(), *seed))
+        .collect();
     let lab = Lab::enrolling(&named, &["--max-failed-auths", "3"]);
     let addr = lab.addr();
     let guesser = tokio::spawn(async move {
@@ -872,10 +969,20 @@ async fn forty_students_behind_one_address_sign_in_while_another_connection_gues
         drop(handle);
     }
     assert_eq!(signed, 40);
-    assert!(began.elapsed() < Duration::from_secs(60), "{:?}", began.elapsed());
+    assert!(
+        began.elapsed() < Duration::from_secs(60),
+        "{:?}",
+        began.elapsed()
+    );
     let refused_unchecked = guesser.await.unwrap();
-    assert!(refused_unchecked >= 8, "the guesses after the third wait: {refused_unchecked}");
-    assert_eq!(lab.log().matches("wrong class code").count(), 12 - refused_unchecked);
+    assert!(
+        refused_unchecked >= 8,
+        "the guesses after the third wait: {refused_unchecked}"
+    );
+    assert_eq!(
+        lab.log().matches("wrong class code").count(),
+        12 - refused_unchecked
+    );
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -1033,7 +1140,11 @@ async fn failed_sign_ins_close_the_door_but_never_lock_out_a_roster_key() {
         assert!(!ok);
         drop(handle);
     }
-    assert!(lab.wait_log("connection end: (not signed in)", 2), "{}", lab.log());
+    assert!(
+        lab.wait_log("connection end: (not signed in)", 2),
+        "{}",
+        lab.log()
+    );
     // The right key still signs in; the door of the address waits.
     let (_kim, ok) = connect(lab.addr(), "kim", 1).await;
     assert!(ok, "{}", lab.log());
@@ -1050,27 +1161,54 @@ async fn a_bad_roster_stops_the_start_with_its_place_and_a_bad_edit_keeps_the_la
     // Merged ids and shared keys are refused, naming both places.
     let twice = format!("{good}[[student]]\nid = \"alice\"\ninstructor = true\nkeys = []\n");
     let mut lab = Lab::spawn(&twice, &[]);
-    assert_eq!(lab.wait_exit().and_then(|s| s.code()), Some(2), "{}", lab.log());
-    assert!(lab.log().contains("students.toml:11:6: student id 'alice' is given twice: also at 3:6"), "{}", lab.log());
+    assert_eq!(
+        lab.wait_exit().and_then(|s| s.code()),
+        Some(2),
+        "{}",
+        lab.log()
+    );
+    assert!(
+        lab.log()
+            .contains("students.toml:11:6: student id 'alice' is given twice: also at 3:6"),
+        "{}",
+        lab.log()
+    );
     let line = key(1).public_key().to_openssh().unwrap();
     let shared = format!("{good}[[student]]\nid = \"carol\"\nkeys = [\"{line}\"]\n");
     let mut lab = Lab::spawn(&shared, &[]);
     assert_eq!(lab.wait_exit().and_then(|s| s.code()), Some(2));
-    assert!(lab.log().contains("also student 'alice''s at 4:9"), "{}", lab.log());
+    assert!(
+        lab.log().contains("also student 'alice''s at 4:9"),
+        "{}",
+        lab.log()
+    );
     let broken = "[[student]]\nid = \"alice\"\nname = \"Alice 20261234 alice@example.com\n";
     let mut lab = Lab::spawn(broken, &[]);
     assert_eq!(lab.wait_exit().and_then(|s| s.code()), Some(2));
     assert!(lab.log().contains("students.toml:3:"), "{}", lab.log());
-    assert!(!lab.log().contains("20261234"), "the line is not quoted: {}", lab.log());
+    assert!(
+        !lab.log().contains("20261234"),
+        "the line is not quoted: {}",
+        lab.log()
+    );
     // While running: a broken edit keeps the last good roster, logged with its place.
     let lab = Lab::enrolling(&[("alice", 1)], &[]);
     std::fs::write(lab.data().join("students.toml"), broken).unwrap();
     let (mut handle, ok) = connect(lab.addr(), "x", 9).await;
     assert!(!ok);
     door(&mut handle).await;
-    let said = answer(&mut handle, &[&lab.code(), "alice", "x"]).await.unwrap_err();
-    assert!(!said.contains("20261234") && !said.contains("TOML"), "{said}");
-    assert!(lab.log().contains("the last good one (1 students) is kept"), "{}", lab.log());
+    let said = answer(&mut handle, &[&lab.code(), "alice", "x"])
+        .await
+        .unwrap_err();
+    assert!(
+        !said.contains("20261234") && !said.contains("TOML"),
+        "{said}"
+    );
+    assert!(
+        lab.log().contains("the last good one (1 students) is kept"),
+        "{}",
+        lab.log()
+    );
     let (_alice, ok) = connect(lab.addr(), "x", 1).await;
     assert!(ok, "the last good roster signs alice in");
 }
@@ -1096,9 +1234,17 @@ fn loose_modes_of_the_secrets_stop_the_start_with_the_chmod() {
             .spawn()
             .unwrap();
         let mut err = String::new();
-        again.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+        again
+            .stderr
+            .take()
+            .unwrap()
+            .read_to_string(&mut err)
+            .unwrap();
         assert_eq!(again.wait().unwrap().code(), Some(2), "{err}");
-        assert!(err.contains(fix) && err.contains(&path.display().to_string()), "{err}");
+        assert!(
+            err.contains(fix) && err.contains(&path.display().to_string()),
+            "{err}"
+        );
         chmod(&path, if mode == 0o755 { 0o700 } else { 0o600 });
     }
     let refused = Command::new(env!("CARGO_BIN_EXE_gimbal"))
@@ -1119,7 +1265,11 @@ async fn the_log_cuts_client_strings_and_says_what_became_of_each_exec() {
     let mut channel = handle.channel_open_session().await.unwrap();
     channel.exec(true, "class").await.unwrap();
     while channel.wait().await.is_some() {}
-    assert!(lab.wait_log("exec 'class' by carol: refused", 1), "{}", lab.log());
+    assert!(
+        lab.wait_log("exec 'class' by carol: refused", 1),
+        "{}",
+        lab.log()
+    );
     let longest = lab.log().lines().map(str::len).max().unwrap_or(0);
     assert!(longest < 400, "{longest}");
     assert!(!lab.log().contains('\x1b'));
@@ -1143,8 +1293,20 @@ fn keygen(dir: &std::path::Path, kind: &str, bits: &str) -> (PathBuf, String) {
 fn openssh(lab: &Lab, keys: &[&PathBuf], extra: &[&str], command: &str) -> (Option<i32>, String) {
     let mut ssh = Command::new("ssh");
     ssh.args(["-F", "/dev/null", "-p", &lab.port.to_string()])
-        .args(["-o", "StrictHostKeyChecking=no", "-o", "UserKnownHostsFile=/dev/null"])
-        .args(["-o", "IdentitiesOnly=yes", "-o", "BatchMode=yes", "-o", "IdentityAgent=none"])
+        .args([
+            "-o",
+            "StrictHostKeyChecking=no",
+            "-o",
+            "UserKnownHostsFile=/dev/null",
+        ])
+        .args([
+            "-o",
+            "IdentitiesOnly=yes",
+            "-o",
+            "BatchMode=yes",
+            "-o",
+            "IdentityAgent=none",
+        ])
         .args(extra);
     for key in keys {
         ssh.arg("-i").arg(key);
@@ -1170,17 +1332,25 @@ fn rsa_and_ecdsa_keys_made_by_ssh_keygen_sign_in_and_ssh_rsa_with_sha1_does_not(
         return;
     }
     let keys = tempfile::tempdir().unwrap();
-    let made: Vec<(String, PathBuf, String)> = [("rsa", "3072"), ("ecdsa", "256"), ("ecdsa", "384"), ("ecdsa", "521"), ("ed25519", "256")]
-        .iter()
-        .enumerate()
-        .map(|(i, (kind, bits))| {
-            let (path, line) = keygen(keys.path(), kind, bits);
-            (format!("s{i}"), path, line)
-        })
-        .collect();
+    let made: Vec<(String, PathBuf, String)> = [
+        ("rsa", "3072"),
+        ("ecdsa", "256"),
+        ("ecdsa", "384"),
+        ("ecdsa", "521"),
+        ("ed25519", "256"),
+    ]
+    .iter()
+    .enumerate()
+    .map(|(i, (kind, bits))| {
+        let (path, line) = keygen(keys.path(), kind, bits);
+        (format!("s{i}"), path, line)
+    })
+    .collect();
     let mut text = String::from("# keys of every type\n");
     for (id, _, line) in &made {
-        text.push_str(&format!("[[student]]\nid = \"{id}\"\nkeys = [\"{line}\"]\n\n"));
+        text.push_str(&format!(
+            "[[student]]\nid = \"{id}\"\nkeys = [\"{line}\"]\n\n"
+        ));
     }
     let lab = Lab::spawn(&text, &[]);
     assert!(lab.wait_log("listening on", 1), "{}", lab.log());
@@ -1189,9 +1359,18 @@ fn rsa_and_ecdsa_keys_made_by_ssh_keygen_sign_in_and_ssh_rsa_with_sha1_does_not(
         assert_eq!(code, Some(0), "{id}: {out}\n{}", lab.log());
         assert!(out.contains(&format!("progress of {id}")), "{out}");
     }
-    assert!(lab.log().contains("(rsa-sha2-512)") || lab.log().contains("(rsa-sha2-256)"), "{}", lab.log());
+    assert!(
+        lab.log().contains("(rsa-sha2-512)") || lab.log().contains("(rsa-sha2-256)"),
+        "{}",
+        lab.log()
+    );
     // ssh-rsa (SHA-1) signatures are not taken.
-    let (code, out) = openssh(&lab, &[&made[0].1], &["-o", "PubkeyAcceptedAlgorithms=ssh-rsa"], "progress");
+    let (code, out) = openssh(
+        &lab,
+        &[&made[0].1],
+        &["-o", "PubkeyAcceptedAlgorithms=ssh-rsa"],
+        "progress",
+    );
     assert_ne!(code, Some(0), "{out}");
     // The key order: an unknown key first, then an enrolled one (with enrolment on).
     let (unknown, _) = keygen(keys.path(), "ed25519", "255");
@@ -1210,10 +1389,15 @@ async fn a_storm_of_window_changes_costs_a_redraw_a_frame_and_escape_strings_are
     assert!(tty.wait_for("Lesson map").await);
     // What terminals send back to queries: a title report and a DCS answer, each with a
     // q inside (the quit key), and a colour report.
-    tty.send(b"\x1b]0;q\x07\x1bP+q\x1b\\\x1b]11;rgb:ffff/ffff/ffff\x1b\\").await;
+    tty.send(b"\x1b]0;q\x07\x1bP+q\x1b\\\x1b]11;rgb:ffff/ffff/ffff\x1b\\")
+        .await;
     tty.send(b"j").await;
     tokio::time::sleep(Duration::from_millis(300)).await;
-    assert!(tty.screen().contains("Lesson map"), "the tutor did not quit: {}", tty.text());
+    assert!(
+        tty.screen().contains("Lesson map"),
+        "the tutor did not quit: {}",
+        tty.text()
+    );
     let before = tty.received();
     let began = Instant::now();
     for n in 0..5000u16 {
@@ -1222,7 +1406,8 @@ async fn a_storm_of_window_changes_costs_a_redraw_a_frame_and_escape_strings_are
     tty.resize((100, 30)).await;
     let storm = began.elapsed();
     assert!(
-        tty.wait(|s| s.lines().next().is_some_and(|l| l.trim_end().len() > 90)).await,
+        tty.wait(|s| s.lines().next().is_some_and(|l| l.trim_end().len() > 90))
+            .await,
         "the last size wins: {}",
         tty.screen()
     );
@@ -1230,7 +1415,10 @@ async fn a_storm_of_window_changes_costs_a_redraw_a_frame_and_escape_strings_are
     let bytes = tty.received() - before;
     // One redraw a frame at most (30 a second, a few kB each), not one a change.
     let frames = (storm.as_secs_f64() + 1.0) * 30.0;
-    assert!(bytes as f64 <= frames * 12_000.0, "{bytes} bytes in {storm:?}");
+    assert!(
+        bytes as f64 <= frames * 12_000.0,
+        "{bytes} bytes in {storm:?}"
+    );
     assert!(bytes < 4_000_000, "{bytes} bytes in {storm:?}");
     tty.send(b"q").await;
     assert_eq!(tty.wait_closed().await, Some(Some(0)));

@@ -96,7 +96,11 @@ pub fn run(file: &Path, action: &RosterAction, lang: Lang) -> ExitCode {
     if let Err(e) = crate::progress::replace_file(file, done.as_bytes()) {
         return refused(&e.to_string());
     }
-    let message = if added { cli::ROSTER_ADDED } else { cli::ROSTER_REMOVED };
+    let message = if added {
+        cli::ROSTER_ADDED
+    } else {
+        cli::ROSTER_REMOVED
+    };
     let args: &[(&str, &dyn std::fmt::Display)] = &[
         ("fingerprint", &fingerprint(&line)),
         ("id", &id),
@@ -114,12 +118,19 @@ fn list(r: &Roster, lang: Lang) {
         } else {
             String::new()
         };
-        let name = s.name.as_deref().map_or(String::new(), |n| format!(" ({n})"));
+        let name = s
+            .name
+            .as_deref()
+            .map_or(String::new(), |n| format!(" ({n})"));
         let keys = cli::ROSTER_KEYS.fill(lang, &[("n", &s.keys.len())]);
         say(format!("{}{name}{mark}: {keys}", s.id));
         for k in &s.keys {
             let key = PublicKey::new(k.clone(), "");
-            say(format!("  {} {}", key.algorithm(), key.fingerprint(HashAlg::Sha256)));
+            say(format!(
+                "  {} {}",
+                key.algorithm(),
+                key.fingerprint(HashAlg::Sha256)
+            ));
         }
     }
 }

@@ -330,7 +330,8 @@ pub fn replay(lessons: Option<&Path>, progress: Option<&Path>, args: &ReplayArgs
         // As the tutor ends: the work kept in a journal, or not all saved, is said.
         Ok(ended) => match (ended.journal, ended.saved) {
             (Some(j), _) => {
-                let kept = crate::text::notice::LOCKED_FILE.fill(lang, &[("journal", &j.display())]);
+                let kept =
+                    crate::text::notice::LOCKED_FILE.fill(lang, &[("journal", &j.display())]);
                 warn(format!("gimbal replay:{kept}"));
                 ExitCode::SUCCESS
             }

@@ -123,7 +123,10 @@ impl View<'_> {
 
     /// The last answer of a try and what was said of it.
     fn answer(&self, t: &Try) -> String {
-        let said = t.said.as_ref().map_or(board::NO_DIAGNOSIS.get(self.ui()), |s| s.get(self.ui()));
+        let said = t
+            .said
+            .as_ref()
+            .map_or(board::NO_DIAGNOSIS.get(self.ui()), |s| s.get(self.ui()));
         format!("“{}” {} {said}", t.typed, self.theme.dot())
     }
 
@@ -350,7 +353,10 @@ impl View<'_> {
             let mut lines = vec![
                 board::STUCK_ON.fill(
                     self.ui(),
-                    &[("wrong", &s.wrong), ("place", &self.place(Some(&s.last.place)))],
+                    &[
+                        ("wrong", &s.wrong),
+                        ("place", &self.place(Some(&s.last.place))),
+                    ],
                 ),
                 board::LAST_ANSWER.fill(self.ui(), &[("answer", &format!("“{}”", s.last.typed))]),
             ];
@@ -361,7 +367,15 @@ impl View<'_> {
                 if rest.is_empty() {
                     return;
                 }
-                text(buf, rest.x + 2, rest.y, &line, rest.width.saturating_sub(2), t.plain(), t);
+                text(
+                    buf,
+                    rest.x + 2,
+                    rest.y,
+                    &line,
+                    rest.width.saturating_sub(2),
+                    t.plain(),
+                    t,
+                );
                 rest.y += 1;
                 rest.height -= 1;
             }

@@ -149,7 +149,11 @@ pub fn private(path: &Path, dir: bool) -> Result<(), String> {
         let meta = fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mode = meta.permissions().mode() & 0o777;
         if mode & 0o077 != 0 {
-            let (what, fix) = if dir { ("directory", "700") } else { ("file", "600") };
+            let (what, fix) = if dir {
+                ("directory", "700")
+            } else {
+                ("file", "600")
+            };
             return Err(format!(
                 "{} is a {what} others may read or write (mode {mode:03o}): it holds the lab's secrets; run: chmod {fix} {}",
                 path.display(),
@@ -196,10 +200,14 @@ mod tests {
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt;
-            let loose = |p: &Path, m: u32| fs::set_permissions(p, fs::Permissions::from_mode(m)).unwrap();
+            let loose =
+                |p: &Path, m: u32| fs::set_permissions(p, fs::Permissions::from_mode(m)).unwrap();
             loose(&data.root().join(SECRET), 0o644);
             let why = data.check_private().unwrap_err();
-            assert!(why.contains("class-secret") && why.contains("chmod 600"), "{why}");
+            assert!(
+                why.contains("class-secret") && why.contains("chmod 600"),
+                "{why}"
+            );
             loose(&data.root().join(SECRET), 0o600);
             loose(data.root(), 0o755);
             let why = data.check_private().unwrap_err();

@@ -315,11 +315,16 @@ fn drive(
         if desk.draw_then(now, |_| ()).is_err() || !out.send(desk.output()) {
             return End::Gone;
         }
-        let due = [desk.deadline(), desk.expires(), pacer.due(), Some(now + TICK)]
-            .into_iter()
-            .flatten()
-            .min()
-            .unwrap_or(now + TICK);
+        let due = [
+            desk.deadline(),
+            desk.expires(),
+            pacer.due(),
+            Some(now + TICK),
+        ]
+        .into_iter()
+        .flatten()
+        .min()
+        .unwrap_or(now + TICK);
         match inbox.recv_timeout(due.saturating_duration_since(now)) {
             Ok(Msg::Bytes(b)) => desk.bytes(&b, Instant::now()),
             Ok(Msg::Resize) => pacer.want(),
@@ -531,8 +536,14 @@ mod tests {
             .unwrap_or_else(|| panic!("a stuck line: {s}"));
         assert!(line.contains("kim · Rotation about z · step 5/5"), "{line}");
         // The mistake in words, never a bare code.
-        assert!(line.contains("last “30” · An angle in degrees was used as radians"), "{line}");
-        assert!(!line.contains("degrees_as_radians") && !line.contains("rule "), "{line}");
+        assert!(
+            line.contains("last “30” · An angle in degrees was used as radians"),
+            "{line}"
+        );
+        assert!(
+            !line.contains("degrees_as_radians") && !line.contains("rule "),
+            "{line}"
+        );
 
         // At 80 columns every line fits, the place and the stuck line shortened with
         // “…”; Enter shows the mistake in full.
@@ -545,10 +556,18 @@ mod tests {
         assert!(s.contains("kim         Kim Min-jun"), "{s}");
         desk.bytes(b"\r", Instant::now());
         let s = screen(&mut desk);
-        assert!(s.contains("Stuck: 3 wrong tries, at Rotation about z"), "{s}");
+        assert!(
+            s.contains("Stuck: 3 wrong tries, at Rotation about z"),
+            "{s}"
+        );
         assert!(s.contains("Last answer: “30”"), "{s}");
         let tight = s.split_whitespace().collect::<Vec<_>>().join(" ");
-        assert!(tight.contains("An angle in degrees was used as radians: write 30deg (or 30°) for 30 degrees."), "{s}");
+        assert!(
+            tight.contains(
+                "An angle in degrees was used as radians: write 30deg (or 30°) for 30 degrees."
+            ),
+            "{s}"
+        );
         desk.bytes(b"\x1b", Instant::now());
         desk.wake(Instant::now() + Duration::from_secs(1));
         desk.resize((130, 30)).unwrap();

@@ -21,7 +21,8 @@ fn students(doc: &mut DocumentMut) -> Result<&mut ArrayOfTables, String> {
 fn document(text: &str) -> Result<DocumentMut, String> {
     // Only a good roster is edited (its problems are named with their place).
     Roster::parse(text).map_err(|bad| format!("{}:{}: {}", bad.at.0, bad.at.1, bad.what))?;
-    text.parse::<DocumentMut>().map_err(|e| e.message().to_string())
+    text.parse::<DocumentMut>()
+        .map_err(|e| e.message().to_string())
 }
 
 /// The edited text, when it is a good roster.
@@ -43,7 +44,10 @@ pub fn add_key(
     create: bool,
 ) -> Result<String, String> {
     if !valid_id(id) {
-        return Err(format!("'{}' is not a student id", crate::printable::line(id)));
+        return Err(format!(
+            "'{}' is not a student id",
+            crate::printable::line(id)
+        ));
     }
     let key = PublicKey::from_openssh(line.trim())
         .map_err(|e| format!("not an OpenSSH public key ({e})"))?;
@@ -130,7 +134,15 @@ mod tests {
 
     #[test]
     fn a_key_is_added_keeping_the_comments_and_refused_when_it_would_make_a_bad_roster() {
-        let added = add_key(ROSTER, "lee", &format!("{} lee@laptop", line(1)), Some("Lee"), None, false).unwrap();
+        let added = add_key(
+            ROSTER,
+            "lee",
+            &format!("{} lee@laptop", line(1)),
+            Some("Lee"),
+            None,
+            false,
+        )
+        .unwrap();
         assert!(added.starts_with("# the class of 2026\n"), "{added}");
         assert!(added.contains("id = \"kim\" # 김민수"), "{added}");
         let r = Roster::parse(&added).unwrap();
@@ -138,13 +150,34 @@ mod tests {
         assert_eq!((lee.keys.len(), lee.name.as_deref()), (1, Some("Lee")));
         // The same key again, to anyone: refused.
         let again = add_key(&added, "kim", &line(1), None, None, false).unwrap_err();
-        assert!(again.contains("'kim'") && again.contains("'lee'"), "{again}");
+        assert!(
+            again.contains("'kim'") && again.contains("'lee'"),
+            "{again}"
+        );
         assert!(add_key(ROSTER, "park", &line(2), None, None, false).is_err());
-        let park = add_key(ROSTER, "park", &line(2), None, Some("2026-12-25T03:00:00Z"), true).unwrap();
+        let park = add_key(
+            ROSTER,
+            "park",
+            &line(2),
+            None,
+            Some("2026-12-25T03:00:00Z"),
+            true,
+        )
+        .unwrap();
         assert!(park.contains("enrolled = 2026-12-25T03:00:00Z"), "{park}");
         assert!(add_key(ROSTER, "Bad Id", &line(2), None, None, true).is_err());
         assert!(add_key(ROSTER, "lee", "ssh-ed25519 nonsense", None, None, false).is_err());
-        assert!(add_key("[[student]]\nid = \"x\"\nid = \"y\"\n", "x", &line(2), None, None, false).is_err());
+        assert!(
+            add_key(
+                "[[student]]\nid = \"x\"\nid = \"y\"\n",
+                "x",
+                &line(2),
+                None,
+                None,
+                false
+            )
+            .is_err()
+        );
     }
 
     #[test]
@@ -152,7 +185,14 @@ mod tests {
         let added = add_key(ROSTER, "lee", &line(1), None, None, false).unwrap();
         let (removed, id) = remove_key(&added, &line(1)).unwrap();
         assert_eq!(id, "lee");
-        assert!(Roster::parse(&removed).unwrap().by_id("lee").unwrap().keys.is_empty());
+        assert!(
+            Roster::parse(&removed)
+                .unwrap()
+                .by_id("lee")
+                .unwrap()
+                .keys
+                .is_empty()
+        );
         assert!(removed.starts_with("# the class of 2026\n"));
         assert!(remove_key(ROSTER, &line(3)).is_err());
     }

@@ -102,7 +102,9 @@ fn random_u64() -> Result<u64, String> {
 
 /// A new class code from the system's random bytes.
 pub fn new_code() -> Result<String, String> {
-    let draws = (0..5).map(|_| random_u64()).collect::<Result<Vec<_>, _>>()?;
+    let draws = (0..5)
+        .map(|_| random_u64())
+        .collect::<Result<Vec<_>, _>>()?;
     let mut draws = draws.into_iter();
     Ok(make_code(&mut || draws.next().unwrap_or(0)))
 }
@@ -118,29 +120,28 @@ pub fn make_code(draw: &mut impl FnMut() -> u64) -> String {
 
 /// How [`make_code`] draws its words: 256 short English words, easy to type.
 const WORDS: [&str; 256] = [
-    "owl", "river", "lamp", "fig", "oak", "pine", "rose", "moss", "fern", "reed", "lake",
-    "pond", "sea", "bay", "cove", "reef", "sand", "dune", "hill", "peak", "cliff", "rock",
-    "stone", "clay", "iron", "gold", "tin", "jade", "ruby", "opal", "pearl", "salt", "corn",
-    "rice", "bean", "pea", "plum", "pear", "lime", "kiwi", "date", "nut", "seed", "leaf",
-    "root", "bark", "twig", "bud", "stem", "vine", "ivy", "sage", "mint", "dill", "basil",
-    "thyme", "kale", "leek", "yam", "cat", "dog", "fox", "wolf", "bear", "deer", "elk", "moose",
-    "hare", "mole", "frog", "toad", "newt", "crab", "clam", "squid", "seal", "whale", "shark",
-    "trout", "carp", "eel", "bee", "ant", "moth", "wasp", "gnat", "crow", "dove", "hawk",
-    "kite", "lark", "swan", "duck", "goose", "hen", "robin", "wren", "finch", "heron", "crane",
-    "stork", "yak", "goat", "ram", "lamb", "mule", "pony", "colt", "calf", "sun", "moon",
-    "star", "sky", "cloud", "rain", "snow", "hail", "mist", "fog", "wind", "storm", "dawn",
-    "dusk", "noon", "day", "week", "year", "june", "july", "march", "red", "blue", "green",
-    "pink", "gray", "black", "white", "tan", "teal", "navy", "cup", "mug", "jar", "pot", "pan",
-    "bowl", "dish", "fork", "spoon", "knife", "plate", "tray", "box", "bag", "cap", "hat",
-    "coat", "shoe", "boot", "sock", "belt", "ring", "bell", "drum", "harp", "horn", "flute",
-    "lute", "piano", "book", "page", "pen", "ink", "map", "key", "lock", "door", "gate", "wall",
-    "roof", "tile", "brick", "beam", "pole", "rope", "knot", "net", "ship", "boat", "raft",
-    "oar", "sail", "mast", "dock", "port", "road", "path", "lane", "yard", "farm", "barn",
-    "mill", "well", "chair", "desk", "bed", "sofa", "rug", "clock", "fan", "vase", "rake",
-    "hoe", "axe", "saw", "drill", "nail", "bolt", "gear", "cog", "wheel", "cart", "sled", "ski",
-    "apple", "mango", "lemon", "olive", "onion", "melon", "berry", "cocoa", "honey", "bread",
-    "cake", "pie", "jam", "tea", "soup", "stew", "north", "south", "east", "west", "left",
-    "right", "deep", "wide", "flat", "calm", "cool", "warm", "cold", "hot", "dry", "wet",
+    "owl", "river", "lamp", "fig", "oak", "pine", "rose", "moss", "fern", "reed", "lake", "pond",
+    "sea", "bay", "cove", "reef", "sand", "dune", "hill", "peak", "cliff", "rock", "stone", "clay",
+    "iron", "gold", "tin", "jade", "ruby", "opal", "pearl", "salt", "corn", "rice", "bean", "pea",
+    "plum", "pear", "lime", "kiwi", "date", "nut", "seed", "leaf", "root", "bark", "twig", "bud",
+    "stem", "vine", "ivy", "sage", "mint", "dill", "basil", "thyme", "kale", "leek", "yam", "cat",
+    "dog", "fox", "wolf", "bear", "deer", "elk", "moose", "hare", "mole", "frog", "toad", "newt",
+    "crab", "clam", "squid", "seal", "whale", "shark", "trout", "carp", "eel", "bee", "ant",
+    "moth", "wasp", "gnat", "crow", "dove", "hawk", "kite", "lark", "swan", "duck", "goose", "hen",
+    "robin", "wren", "finch", "heron", "crane", "stork", "yak", "goat", "ram", "lamb", "mule",
+    "pony", "colt", "calf", "sun", "moon", "star", "sky", "cloud", "rain", "snow", "hail", "mist",
+    "fog", "wind", "storm", "dawn", "dusk", "noon", "day", "week", "year", "june", "july", "march",
+    "red", "blue", "green", "pink", "gray", "black", "white", "tan", "teal", "navy", "cup", "mug",
+    "jar", "pot", "pan", "bowl", "dish", "fork", "spoon", "knife", "plate", "tray", "box", "bag",
+    "cap", "hat", "coat", "shoe", "boot", "sock", "belt", "ring", "bell", "drum", "harp", "horn",
+    "flute", "lute", "piano", "book", "page", "pen", "ink", "map", "key", "lock", "door", "gate",
+    "wall", "roof", "tile", "brick", "beam", "pole", "rope", "knot", "net", "ship", "boat", "raft",
+    "oar", "sail", "mast", "dock", "port", "road", "path", "lane", "yard", "farm", "barn", "mill",
+    "well", "chair", "desk", "bed", "sofa", "rug", "clock", "fan", "vase", "rake", "hoe", "axe",
+    "saw", "drill", "nail", "bolt", "gear", "cog", "wheel", "cart", "sled", "ski", "apple",
+    "mango", "lemon", "olive", "onion", "melon", "berry", "cocoa", "honey", "bread", "cake", "pie",
+    "jam", "tea", "soup", "stew", "north", "south", "east", "west", "left", "right", "deep",
+    "wide", "flat", "calm", "cool", "warm", "cold", "hot", "dry", "wet",
 ];
 
 #[cfg(test)]
@@ -149,10 +150,22 @@ mod tests {
 
     #[test]
     fn codes_compare_whole_trimmed_and_without_case() {
-        assert!(code_matches("owl-river-lamp-fig-7421", "owl-river-lamp-fig-7421"));
-        assert!(code_matches(" Owl-River-lamp-fig-7421 ", "owl-river-lamp-fig-7421"));
-        assert!(!code_matches("owl-river-lamp-fig-742", "owl-river-lamp-fig-7421"));
-        assert!(!code_matches("owl-river-lamp-fig-74211", "owl-river-lamp-fig-7421"));
+        assert!(code_matches(
+            "owl-river-lamp-fig-7421",
+            "owl-river-lamp-fig-7421"
+        ));
+        assert!(code_matches(
+            " Owl-River-lamp-fig-7421 ",
+            "owl-river-lamp-fig-7421"
+        ));
+        assert!(!code_matches(
+            "owl-river-lamp-fig-742",
+            "owl-river-lamp-fig-7421"
+        ));
+        assert!(!code_matches(
+            "owl-river-lamp-fig-74211",
+            "owl-river-lamp-fig-7421"
+        ));
         assert!(!code_matches("", "owl-river-lamp-fig-7421"));
         assert!(!code_matches("", ""));
     }
@@ -163,7 +176,11 @@ mod tests {
         words.sort_unstable();
         words.dedup();
         assert_eq!(words.len(), 256, "the words are distinct");
-        assert!(WORDS.iter().all(|w| w.len() >= 3 && w.bytes().all(|b| b.is_ascii_lowercase())));
+        assert!(
+            WORDS
+                .iter()
+                .all(|w| w.len() >= 3 && w.bytes().all(|b| b.is_ascii_lowercase()))
+        );
         // 4 words of 8 bits and 10 000 numbers: 32 + 13.3 bits.
         assert!(4.0 * 8.0 + 10_000f64.log2() >= 40.0);
         let mut n = 0u64;
@@ -171,7 +188,10 @@ mod tests {
             n += 1;
             n
         });
-        assert_eq!(code, format!("{}-{}-{}-{}-0005", WORDS[1], WORDS[2], WORDS[3], WORDS[4]));
+        assert_eq!(
+            code,
+            format!("{}-{}-{}-{}-0005", WORDS[1], WORDS[2], WORDS[3], WORDS[4])
+        );
         assert_ne!(new_code().unwrap(), new_code().unwrap());
     }
 

@@ -103,7 +103,11 @@ pub struct Connection {
 /// A text in both languages, English first: at sign-in the client's language is not
 /// known yet.
 fn both(text: Text, args: &[(&str, &dyn std::fmt::Display)]) -> String {
-    format!("{}\n{}", text.fill(Lang::En, args), text.fill(Lang::Ko, args))
+    format!(
+        "{}\n{}",
+        text.fill(Lang::En, args),
+        text.fill(Lang::Ko, args)
+    )
 }
 
 /// A prompt in both languages.
@@ -482,10 +486,7 @@ impl Handler for Connection {
         self.door = Door::Asked;
         Ok(Auth::Partial {
             name: Cow::Borrowed("gimbal"),
-            instructions: Cow::Owned(both(
-                serve::ENROL_WELCOME,
-                &[("fingerprint", &fingerprint)],
-            )),
+            instructions: Cow::Owned(both(serve::ENROL_WELCOME, &[("fingerprint", &fingerprint)])),
             prompts: Cow::Owned(vec![
                 (prompt(serve::CLASS_CODE), false),
                 (prompt(serve::STUDENT_ID), true),
@@ -777,8 +778,7 @@ impl Drop for Connection {
     fn drop(&mut self) {
         self.tell(Msg::Gone);
         if !self.signed_in.load(Ordering::SeqCst) {
-            self.shared
-                .ended_unsigned(self.peer.ip(), !self.tried_code);
+            self.shared.ended_unsigned(self.peer.ip(), !self.tried_code);
         }
         self.shared.log.line(format_args!(
             "#{} connection end: {} from {} after {}s",
@@ -806,8 +806,12 @@ mod tests {
     fn rsa_with_sha1_is_not_taken() {
         use russh::keys::ssh_key::HashAlg as H;
         assert!(!taken(&Algorithm::Rsa { hash: None }));
-        assert!(taken(&Algorithm::Rsa { hash: Some(H::Sha256) }));
-        assert!(taken(&Algorithm::Rsa { hash: Some(H::Sha512) }));
+        assert!(taken(&Algorithm::Rsa {
+            hash: Some(H::Sha256)
+        }));
+        assert!(taken(&Algorithm::Rsa {
+            hash: Some(H::Sha512)
+        }));
         assert!(taken(&Algorithm::Ed25519));
         assert!(!taken(&Algorithm::Dsa));
     }

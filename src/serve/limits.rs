@@ -262,7 +262,11 @@ mod tests {
         assert_eq!(b.connect(A, t0), Err(Refusal::Pending(2)));
         assert_eq!(b.connect(B, t0), Ok(()), "another address is not held back");
         b.signed_in(A);
-        assert_eq!(b.connect(A, t0), Ok(()), "a signed-in connection frees its place");
+        assert_eq!(
+            b.connect(A, t0),
+            Ok(()),
+            "a signed-in connection frees its place"
+        );
         // A class behind one address: 40 sign-ins in a row, each signed in at once.
         let mut b = AddressBook::new(&limits(20, 2, 5));
         for _ in 0..40 {
@@ -310,7 +314,11 @@ mod tests {
             assert_eq!(s.sign_in("kim", t0), Ok(()));
         }
         assert_eq!(s.sign_in("kim", t0), Err(Refusal::TooFast(3)));
-        assert_eq!(s.sign_in("prof", t0), Ok(()), "the instructor is not held back");
+        assert_eq!(
+            s.sign_in("prof", t0),
+            Ok(()),
+            "the instructor is not held back"
+        );
         assert_eq!(s.sign_in("kim", t0 + MINUTE), Ok(()));
         assert_eq!(s.sign_ins.len(), 1, "old sign-ins are forgotten");
     }

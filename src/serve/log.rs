@@ -117,7 +117,11 @@ pub const MAX_CLIENT: usize = 64;
 /// characters (marked with `…`).
 pub fn client(text: &str) -> String {
     let cut: String = text.chars().take(MAX_CLIENT).collect();
-    let more = if text.chars().nth(MAX_CLIENT).is_some() { "…" } else { "" };
+    let more = if text.chars().nth(MAX_CLIENT).is_some() {
+        "…"
+    } else {
+        ""
+    };
     format!("{}{more}", crate::printable::line(&cut))
 }
 

@@ -29,11 +29,11 @@ use super::terminal::Terminal;
 use super::window::{Pacer, Window};
 use crate::check::diagnose::Diagnosis;
 use crate::text::{Lang, Said, serve};
-use crate::tui::app::Graded;
-use crate::tui::course::Course;
 use crate::tui::app::Config;
+use crate::tui::app::Graded;
 use crate::tui::assemble;
 use crate::tui::caps::Caps;
+use crate::tui::course::Course;
 use crate::tui::keysyntax::Input;
 use crate::tui::session::Session;
 
@@ -361,7 +361,9 @@ fn said_of(course: Option<&Course>, g: &Graded) -> Option<Said> {
         .as_ref()
         .filter(|e| e.id == g.exercise)?;
     let message = &exercise.feedback.get(rule)?.message;
-    Some(Said::from_fn(|lang| first_words(message.get(lang.code()), RULE_WORDS)))
+    Some(Said::from_fn(|lang| {
+        first_words(message.get(lang.code()), RULE_WORDS)
+    }))
 }
 
 /// The first `n` words of `text`, with `…` when there are more.

@@ -14,9 +14,9 @@ use std::time::{Instant, SystemTime};
 use russh::keys::PublicKey;
 
 use super::data::DataDir;
+use super::enrol::CodeSource;
 use super::hooks::{Hooks, Typing};
 use super::hub::Hub;
-use super::enrol::CodeSource;
 use super::limits::{AddressBook, Limits, Refusal, StudentBook};
 use super::log::Log;
 use super::roster::{self, Roster, Student, valid_id};
@@ -321,8 +321,7 @@ impl Shared {
             return Err("it is not on the roster (and --enrol-new-ids is off)".into());
         }
         let name = name.trim();
-        let name = (existing.is_none_or(|s| s.name.is_none()) && !name.is_empty())
-            .then_some(name);
+        let name = (existing.is_none_or(|s| s.name.is_none()) && !name.is_empty()).then_some(name);
         let line = key.to_openssh().map_err(|e| e.to_string())?;
         let edited = super::edit::add_key(&text, id, &line, name, Some(&rfc3339(now())), true)?;
         let roster = Roster::parse(&edited)
