@@ -87,6 +87,30 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/literal_data.toml:14:21: step 'first' claim 1: claim does not hold: left = 0.5, right = 0.866025",
             ],
         ),
+        (
+            // Item 3: a false equation in the prose, and a prose formula with a name the lesson lacks.
+            "prose_formula.toml",
+            vec![
+                "tests/broken_lessons/prose_formula.toml:39:67: step 'first' text: $(1 - sy) * cz$: 'cz' is not a param, var or def of this lesson",
+                "tests/broken_lessons/prose_formula.toml:39:21: step 'first' text: $det(Sc) == sx + sy$: claim does not hold at sx = 0.5, sy = 2.443333, cy = -1.235402, t = -2.541649: left = 1.221667, right = 2.943333",
+            ],
+        ),
+        (
+            // Item 4: Korean with another formula, and a number where the English has a template.
+            "korean_differs.toml",
+            vec![
+                "tests/broken_lessons/korean_differs.toml:38:54: step 'first' text: the Korean text's formulas differ from the English text's (missing in Korean: $det(Sc)$; only in Korean: $det(Sc)*2$); a translation keeps every $…$ formula as it is",
+                "tests/broken_lessons/korean_differs.toml:44:67: step 'first' exercise 'corner' prompt: the Korean text's templates differ from the English text's (missing in Korean: {cy}; only in Korean: none); write each datum as its template, never as one student's number",
+            ],
+        ),
+        (
+            // Item 5: templates that name no datum, in a prompt and in a test input.
+            "unknown_template.toml",
+            vec![
+                "tests/broken_lessons/unknown_template.toml:44:43: step 'first' exercise 'corner' prompt: {cc} is no given datum or param of this exercise, so the student would read it as written (templates: sx, sy, cy)",
+                "tests/broken_lessons/unknown_template.toml:49:13: step 'first' exercise 'corner': test `point(1, {cyy}, 0)`: {cyy} in its input is no given datum or param of this exercise; name one of them, or write {{ for a brace",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

@@ -46,6 +46,40 @@ impl<'a> Document<'a> {
         }
         Some(at)
     }
+
+    /// The byte span of the last key of `path` (`vars.t` → the `t` before `=`), for
+    /// messages about a name rather than its value; `None` when there is no such key.
+    pub fn key_span(&self, path: &[Key<'_>]) -> Option<Range<usize>> {
+        let (Key::Name(last), parent) = path.split_last()? else {
+            return None;
+        };
+        let table = if parent.is_empty() {
+            self.0.get_ref()
+        } else {
+            let mut table = Some(self.0.get_ref());
+            let mut array: Option<&[Spanned<DeValue<'_>>]> = None;
+            for key in parent {
+                let found = match (*key, table, array) {
+                    (Key::Name(name), Some(t), _) => t
+                        .iter()
+                        .find(|(k, _)| &**k.get_ref() == name)
+                        .map(|(_, v)| v),
+                    (Key::Index(i), _, Some(a)) => a.get(i),
+                    _ => None,
+                }?;
+                (table, array) = match found.get_ref() {
+                    DeValue::Table(t) => (Some(t), None),
+                    DeValue::Array(a) => (None, Some(&a[..])),
+                    _ => (None, None),
+                };
+            }
+            table?
+        };
+        table
+            .iter()
+            .find(|(k, _)| &**k.get_ref() == *last)
+            .map(|(k, _)| k.span())
+    }
 }
 
 /// The byte span of the value at `path` in the TOML `text` (`None` when the text does not
@@ -79,5 +113,12 @@ mod tests {
         assert_eq!(at(&[Key::Name("params"), Key::Index(2)]), None);
         assert_eq!(at(&[Key::Name("a"), Key::Name("b")]), None);
         assert_eq!(span("a = ", &[Key::Name("a")]), None);
+        let doc = Document::parse(text).unwrap();
+        let key = doc.key_span(&[Key::Name("s"), Key::Name("x")]).unwrap();
+        assert_eq!(
+            (&text[key.clone()], key.start),
+            ("x", text.find("x =").unwrap())
+        );
+        assert_eq!(doc.key_span(&[Key::Name("s"), Key::Name("nope")]), None);
     }
 }

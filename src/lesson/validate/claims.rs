@@ -28,10 +28,18 @@ impl Checker<'_> {
         let vars = all_variables(self.lesson);
         let mut valid = 0;
         let mut last_error = None;
-        for env in points(&Env::new(), &vars, CLAIM_ATTEMPTS, SEED) {
+        for (k, env) in points(&Env::new(), &vars, CLAIM_ATTEMPTS, SEED)
+            .into_iter()
+            .enumerate()
+        {
             if valid >= CLAIM_SAMPLES {
                 break;
             }
+            // In an exercise's texts a formula may read its data: each sample with a variant.
+            let env = match self.data.get(k % self.data.len().max(1)) {
+                Some(d) => d.env(&env),
+                None => env,
+            };
             let (l, r) = match (eval(lhs, &env), eval(rhs, &env)) {
                 (Ok(l), Ok(r)) => (l, r),
                 (Err(err), _) | (_, Err(err)) => {

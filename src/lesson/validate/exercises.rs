@@ -6,6 +6,7 @@ use crate::check::{Diagnosis, Status};
 use crate::expr::functions::all_names;
 use crate::expr::suggest::closest;
 use crate::lesson::exercise::forbidden;
+use crate::lesson::given::Instance;
 use crate::lesson::runner;
 use crate::lesson::schema::{Exercise, Step};
 use crate::lesson::text::formula_spans;
@@ -25,17 +26,27 @@ impl Checker<'_> {
         }
     }
 
-    pub(super) fn exercise(&mut self, step: &Step, ex: &Exercise) {
+    /// The exercise's checks, with its data drawn by [`Self::exercise_data`].
+    pub(super) fn exercise(&mut self, step: &Step, ex: &Exercise, data: Vec<Instance>) {
         self.given = ex.given.keys().cloned().collect();
-        self.data = self.draw_data(step, ex);
+        self.data = data;
         self.exercise_checks(step, ex);
         self.given.clear();
         self.data.clear();
     }
 
+    /// The exercise's given names and drawn data (the step's text may write formulas
+    /// over them too: it is about that exercise).
+    pub(super) fn exercise_data(&mut self, step: &Step, ex: &Exercise) -> Vec<Instance> {
+        self.given = ex.given.keys().cloned().collect();
+        let data = self.draw_data(step, ex);
+        self.given.clear();
+        data
+    }
+
     /// The exercise's data for a few students and variants (checked to be drawable: a
     /// given that clashes with a lesson name, or constraints that cannot be met, are errors).
-    fn draw_data(&mut self, step: &Step, ex: &Exercise) -> Vec<crate::lesson::given::Instance> {
+    fn draw_data(&mut self, step: &Step, ex: &Exercise) -> Vec<Instance> {
         if ex.given.is_empty() {
             return Vec::new();
         }
@@ -98,10 +109,17 @@ impl Checker<'_> {
                 format!("{what}: the step's text shows the answer, ${f}$; say it in words the student must still work out, or ask another question"),
             );
         }
-        self.text(&ex.prompt, &format!("{what} prompt"));
+        let at = self.in_exercise(&[Key::Name("prompt")]);
+        self.text(
+            &ex.prompt,
+            &format!("{what} prompt"),
+            &at,
+            Templates::Filled,
+        );
         self.literal_data(step, ex);
         for (i, h) in ex.hints.iter().enumerate() {
-            self.text(h, &format!("{what} hint {}", i + 1));
+            let at = self.in_exercise(&[Key::Name("hints"), Key::Index(i)]);
+            self.text(h, &format!("{what} hint {}", i + 1), &at, Templates::Filled);
         }
         for (name, list) in ex
             .forbid
@@ -112,7 +130,8 @@ impl Checker<'_> {
             self.function_name(name, &format!("{what} {list}"));
         }
         if let Some(s) = &ex.solution {
-            self.text(s, &format!("{what} solution"));
+            let at = self.in_exercise(&[Key::Name("solution")]);
+            self.text(s, &format!("{what} solution"), &at, Templates::Filled);
             // The solution is written in the language the answer may use.
             let banned = forbidden(self.lesson, step, ex);
             for text in s.all() {
@@ -159,9 +178,13 @@ impl Checker<'_> {
                 &format!("{what} feedback rule {}", i + 1),
                 vars_allowed,
             );
+            let at =
+                self.in_exercise(&[Key::Name("feedback"), Key::Index(i), Key::Name("message")]);
             self.text(
                 &r.message,
                 &format!("{what} feedback rule {} message", i + 1),
+                &at,
+                Templates::Filled,
             );
         }
         if !vars_allowed && !self.live(&ex.answer, &format!("{what} answer"), &[]) {
@@ -196,13 +219,40 @@ impl Checker<'_> {
                 ),
             );
         }
-        for t in &ex.tests {
+        for (j, t) in ex.tests.iter().enumerate() {
+            self.test_templates(ex, j, &what);
             if let Some(d) = &t.diagnosis
                 && Diagnosis::from_code(d).is_none()
             {
                 self.text_error(
                     &format!("\"{d}\""),
                     format!("{what}: unknown diagnosis code '{d}'"),
+                );
+            }
+        }
+    }
+
+    /// A test's input and message name only given data and params in their templates (an
+    /// unknown one is left as written: the test would then test nothing it means to).
+    fn test_templates(&mut self, ex: &Exercise, j: usize, what: &str) {
+        let t = &ex.tests[j];
+        let fields = [("input", Some(&t.input)), ("message", t.message.as_ref())];
+        for (field, text) in fields {
+            let Some(text) = text else { continue };
+            for name in super::prose::templates(text) {
+                let known = ex.given.contains_key(name)
+                    || self.lesson.params.iter().any(|p| p.name == name);
+                if known {
+                    continue;
+                }
+                let path = self.in_exercise(&[Key::Name("tests"), Key::Index(j), Key::Name(field)]);
+                self.path_error(
+                    &path,
+                    &format!("{{{name}}}"),
+                    format!(
+                        "{what}: test `{}`: {{{name}}} in its {field} is no given datum or param of this exercise; name one of them, or write {{{{ for a brace",
+                        t.input
+                    ),
                 );
             }
         }

@@ -78,8 +78,30 @@ impl Checker<'_> {
     pub(super) fn step(&mut self, step: &Step) {
         use crate::expr::Type;
         let sid = step.id.clone();
-        self.text(&step.title, &format!("step '{sid}' title"));
-        self.text(&step.text, &format!("step '{sid}' text"));
+        let title = self.in_step(&[Key::Name("title")]);
+        self.text(
+            &step.title,
+            &format!("step '{sid}' title"),
+            &title,
+            Templates::Literal,
+        );
+        let data = match &step.exercise {
+            Some(ex) => self.exercise_data(step, ex),
+            None => Vec::new(),
+        };
+        let text = self.in_step(&[Key::Name("text")]);
+        if let Some(ex) = &step.exercise {
+            self.given = ex.given.keys().cloned().collect();
+        }
+        self.data = data;
+        self.text(
+            &step.text,
+            &format!("step '{sid}' text"),
+            &text,
+            Templates::Literal,
+        );
+        self.given.clear();
+        let data = std::mem::take(&mut self.data);
         if let Some(ps) = &step.params {
             for p in ps {
                 if !self.lesson.params.iter().any(|q| &q.name == p) {
@@ -90,8 +112,14 @@ impl Checker<'_> {
                 }
             }
         }
-        for s in &step.show {
-            self.text(&s.label, &format!("step '{sid}' show label"));
+        for (i, s) in step.show.iter().enumerate() {
+            let at = self.in_step(&[Key::Name("show"), Key::Index(i), Key::Name("label")]);
+            self.text(
+                &s.label,
+                &format!("step '{sid}' show label"),
+                &at,
+                Templates::Literal,
+            );
             self.live(
                 &s.expr,
                 &format!("step '{sid}' show '{}'", s.label.en()),
@@ -150,14 +178,20 @@ impl Checker<'_> {
         for (i, c) in step.claims.iter().enumerate() {
             self.claim(&c.claim, &format!("step '{sid}' claim {}", i + 1));
             if let Some(b) = &c.because {
-                self.text(b, &format!("step '{sid}' claim {} because", i + 1));
+                let at = self.in_step(&[Key::Name("claims"), Key::Index(i), Key::Name("because")]);
+                self.text(
+                    b,
+                    &format!("step '{sid}' claim {} because", i + 1),
+                    &at,
+                    Templates::Literal,
+                );
             }
         }
         for name in &step.teaches {
             self.function_name(name, &format!("step '{sid}' teaches"));
         }
         if let Some(ex) = &step.exercise {
-            self.exercise(step, ex);
+            self.exercise(step, ex, data);
         }
     }
 }

@@ -13,13 +13,16 @@ mod languages;
 mod literals;
 mod live;
 mod names;
+mod prose;
 
 use super::context::Defs;
 use super::diagnostic::Diagnostic;
 use super::formula::Formula;
 use super::load::Loaded;
+use super::locate::{Document, Key};
 use super::text::{Text, formula_spans};
 use crate::lesson::schema::Lesson;
+use prose::Templates;
 
 pub use languages::{lesson_names, require_language, student_texts};
 
@@ -117,6 +120,10 @@ struct Checker<'a> {
     /// which its formulas are evaluated with.
     given: Vec<String>,
     data: Vec<crate::lesson::given::Instance>,
+    /// The file with every span kept, for messages about values and keys.
+    doc: Option<Document<'a>>,
+    /// The index of the step being checked (for key paths into `doc`).
+    step_index: usize,
 }
 
 /// Check one lesson.
@@ -158,6 +165,8 @@ fn check_lesson_with(loaded: &Loaded, report_tests: bool) -> Vec<Diagnostic> {
         report_tests,
         given: Vec::new(),
         data: Vec::new(),
+        doc: Document::parse(&loaded.source.text),
+        step_index: 0,
     };
     c.walk();
     let first = c.out.len();
@@ -193,7 +202,8 @@ impl Checker<'_> {
         }
         let mut step_ids = BTreeSet::new();
         let mut exercise_ids = BTreeSet::new();
-        for step in &lesson.steps {
+        for (si, step) in lesson.steps.iter().enumerate() {
+            c.step_index = si;
             if !step_ids.insert(step.id.as_str()) {
                 c.text_error(
                     &format!("\"{}\"", step.id),
@@ -228,6 +238,37 @@ impl Checker<'_> {
         self.out.push(at_text(self.loaded, needle, message));
     }
 
+    /// A diagnostic at the value at `path` in the file (`params[1].min`); where the file
+    /// has no such value, at the first occurrence of `needle`.
+    fn path_error(&mut self, path: &[Key<'_>], needle: &str, message: String) {
+        match self.doc.as_ref().and_then(|d| d.span(path)) {
+            Some(r) => self.error_at(r.start, message),
+            None => self.text_error(needle, message),
+        }
+    }
+
+    /// A diagnostic at the key that ends `path` (`vars.t`, `defs.R`), else as [`Self::path_error`].
+    fn key_error(&mut self, path: &[Key<'_>], needle: &str, message: String) {
+        match self.doc.as_ref().and_then(|d| d.key_span(path)) {
+            Some(r) => self.error_at(r.start, message),
+            None => self.path_error(path, needle, message),
+        }
+    }
+
+    /// The key path of `rest` inside the current step (`steps[i].rest…`).
+    fn in_step<'k>(&self, rest: &[Key<'k>]) -> Vec<Key<'k>> {
+        let mut out = vec![Key::Name("steps"), Key::Index(self.step_index)];
+        out.extend_from_slice(rest);
+        out
+    }
+
+    /// The key path of `rest` inside the current step's exercise.
+    fn in_exercise<'k>(&self, rest: &[Key<'k>]) -> Vec<Key<'k>> {
+        let mut out = self.in_step(&[Key::Name("exercise")]);
+        out.extend_from_slice(rest);
+        out
+    }
+
     fn formula_error(&mut self, f: &Formula, what: &str, message: String) {
         self.error_at(f.span.start, format!("{what}: {message}"));
     }
@@ -253,46 +294,20 @@ impl Checker<'_> {
         }
         let texts: Vec<(&str, &Text)> = vec![("title", &l.title), ("summary", &l.summary)];
         for (what, t) in texts {
-            self.text(t, what);
+            self.text(t, what, &[Key::Name(what)], Templates::Literal);
         }
-        for p in &l.params {
+        for (i, p) in l.params.iter().enumerate() {
             if let Some(label) = &p.label {
-                self.text(label, &format!("param '{}' label", p.name));
+                self.text(
+                    label,
+                    &format!("param '{}' label", p.name),
+                    &[Key::Name("params"), Key::Index(i), Key::Name("label")],
+                    Templates::Literal,
+                );
             }
         }
         if l.title.en().trim().is_empty() {
             self.text_error("title", "the title is empty".into());
-        }
-    }
-
-    /// Every language present, English required, and every `$formula$` parses.
-    fn text(&mut self, t: &Text, what: &str) {
-        if !t.has_english() {
-            self.text_error(what, format!("{what} has no English text (add en = \"…\")"));
-        }
-        for s in t.all() {
-            match formula_spans(s) {
-                Err(at) => self.text_error(
-                    s,
-                    format!(
-                        "{what}: unclosed '$' at character {}",
-                        s[..at].chars().count() + 1
-                    ),
-                ),
-                Ok(spans) => {
-                    for (_, f) in spans {
-                        if let Err(e) = parse(f) {
-                            self.text_error(
-                                s,
-                                format!(
-                                    "{what}: the formula ${f}$ does not parse: {}",
-                                    e.message.en()
-                                ),
-                            );
-                        }
-                    }
-                }
-            }
         }
     }
 }
