@@ -111,6 +111,30 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/unknown_template.toml:49:13: step 'first' exercise 'corner': test `point(1, {cyy}, 0)`: {cyy} in its input is no given datum or param of this exercise; name one of them, or write {{ for a brace",
             ],
         ),
+        (
+            // Item 1: a formula answer that depends on a param left out of variables.
+            "frozen_param.toml",
+            vec![
+                "tests/broken_lessons/frozen_param.toml:47:13: step 'first' exercise 'corner-x': the answer depends on param 'cy', which is not in `variables`: grading would freeze it at its slider value (0.5), so an answer with that number in its place is marked correct; add \"cy\" to variables (or write {cy} in the prompt, if the question is about its current value)",
+            ],
+        ),
+        (
+            // Item 2: a wrong answer that its tests agree with, against the solution and a claim.
+            "wrong_answer.toml",
+            vec![
+                "tests/broken_lessons/wrong_answer.toml:46:58: step 'first' exercise 'corner': the answer `point(sx, 1, 0)` and the solution's last formula $Sc * point(1, 1, 0) = point(sx, sy, 0)$ disagree at sx = 2, sy = 0.5, cy = 0.5: answer = [2, 1, 0, 1], solution = [2, 0.5, 0, 1]; correct whichever is wrong (every right student would be marked wrong, or the solution teaches a mistake)",
+                "tests/broken_lessons/wrong_answer.toml:45:10: step 'first' exercise 'corner': the answer `point(sx, 1, 0)` contradicts claim 1 of the step, `Sc * point(1, 1, 0) == point(sx, sy, 0)` at sx = 2, sy = 0.5, cy = 0.5: answer = [2, 1, 0, 1], claim = [2, 0.5, 0, 1]; correct whichever is wrong",
+            ],
+        ),
+        (
+            // Item 7: rules that can never fire, and a rule id that is not one.
+            "dead_rules.toml",
+            vec![
+                "tests/broken_lessons/dead_rules.toml:49:10: step 'first' exercise 'corner' feedback rule 3: id 'Unscaled again' must be lowercase letters, digits and '-' (reports name the rule by it)",
+                "tests/broken_lessons/dead_rules.toml:47:35: step 'first' exercise 'corner' feedback rule 'same-as-answer': `when` equals the answer, so the rule can never fire (a right answer gets no feedback); write the mistake's formula",
+                "tests/broken_lessons/dead_rules.toml:49:35: step 'first' exercise 'corner' feedback rule 'Unscaled again': `when` equals that of rule 'unscaled', which is tried first, so this rule can never fire; merge the two or tell the mistakes apart",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

@@ -343,8 +343,33 @@ pub struct Exercise {
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FeedbackRule {
+    /// A name for the rule (lowercase letters, digits and '-', unique in the exercise): the
+    /// dashboard, the class report and the attempt log name the rule by it (else by the
+    /// first words of its message).
+    #[serde(default)]
+    pub id: Option<String>,
     pub when: Formula,
     pub message: Text,
+}
+
+impl FeedbackRule {
+    /// How reports name the rule: its id, else the first words of its English message.
+    pub fn name(&self) -> String {
+        if let Some(id) = &self.id {
+            return id.clone();
+        }
+        first_words(self.message.en())
+    }
+}
+
+/// The first five words of `text` (with "…" when there are more), for naming a rule.
+pub fn first_words(text: &str) -> String {
+    let words: Vec<&str> = text.split_whitespace().collect();
+    let mut out = words[..words.len().min(5)].join(" ");
+    if words.len() > 5 {
+        out.push('…');
+    }
+    out
 }
 
 /// The outcome a scripted test expects.

@@ -97,6 +97,17 @@ impl Checker<'_> {
     fn exercise_checks(&mut self, step: &Step, ex: &Exercise) {
         let sid = &step.id;
         let what = format!("step '{sid}' exercise '{}'", ex.id);
+        if !valid_id(&ex.id) {
+            let path = self.in_exercise(&[Key::Name("id")]);
+            self.path_error(
+                &path,
+                &ex.id,
+                format!(
+                    "{what}: the exercise id '{}' must be lowercase letters, digits and '-' (it names the exercise in progress files, `<open lesson/id>` and `gimbal exercise`)",
+                    ex.id
+                ),
+            );
+        }
         // The step's own text must not give the answer away (live values that do are
         // hidden by the tutor; a formula in the prose cannot be).
         if self.evaluate
@@ -189,7 +200,10 @@ impl Checker<'_> {
         }
         if !vars_allowed && !self.live(&ex.answer, &format!("{what} answer"), &[]) {
             self.broken.insert(ex.id.clone());
+        } else {
+            self.answer_agrees(step, ex, &what);
         }
+        self.rule_ids(ex, &what);
         let has = |s: crate::lesson::schema::Expect| ex.tests.iter().any(|t| t.expect == s);
         if !has(crate::lesson::schema::Expect::Correct)
             || !has(crate::lesson::schema::Expect::Incorrect)
@@ -227,6 +241,31 @@ impl Checker<'_> {
                 self.text_error(
                     &format!("\"{d}\""),
                     format!("{what}: unknown diagnosis code '{d}'"),
+                );
+            }
+        }
+    }
+
+    /// Feedback rule ids are well formed and unique in the exercise.
+    fn rule_ids(&mut self, ex: &Exercise, what: &str) {
+        let mut seen = BTreeSet::new();
+        for (i, r) in ex.feedback.iter().enumerate() {
+            let Some(id) = &r.id else { continue };
+            let path = self.in_exercise(&[Key::Name("feedback"), Key::Index(i), Key::Name("id")]);
+            if !valid_id(id) {
+                self.path_error(
+                    &path,
+                    id,
+                    format!(
+                        "{what} feedback rule {}: id '{id}' must be lowercase letters, digits and '-' (reports name the rule by it)",
+                        i + 1
+                    ),
+                );
+            } else if !seen.insert(id.as_str()) {
+                self.path_error(
+                    &path,
+                    id,
+                    format!("{what}: feedback rule id '{id}' is used twice"),
                 );
             }
         }

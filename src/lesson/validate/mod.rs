@@ -6,6 +6,7 @@ use std::collections::BTreeSet;
 
 use crate::expr::parse;
 
+mod answers;
 mod claims;
 mod exercises;
 mod explorer;
@@ -85,6 +86,14 @@ pub fn check_set(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
         }
     }
     out
+}
+
+/// An id of a lesson, exercise or feedback rule: lowercase letters, digits and '-'.
+fn valid_id(id: &str) -> bool {
+    !id.is_empty()
+        && id
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
 }
 
 /// A diagnostic at the first occurrence of `needle` outside a comment (or the file itself).
