@@ -135,6 +135,19 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/dead_rules.toml:49:35: step 'first' exercise 'corner' feedback rule 'Unscaled again': `when` equals that of rule 'unscaled', which is tried first, so this rule can never fire; merge the two or tell the mistakes apart",
             ],
         ),
+        (
+            // Item 6: radian slips, absurd numbers, data with few draws.
+            "bad_numbers.toml",
+            vec![
+                "tests/broken_lessons/bad_numbers.toml:26:7: param 'cy': max = 1.00e300 is beyond ±1e6; a slider over such a range cannot be turned to a value that matters",
+                "tests/broken_lessons/bad_numbers.toml:27:8: param 'cy': step = 1.00e-300 is below 1e-9; the student could never turn it",
+                "tests/broken_lessons/bad_numbers.toml:31:9: param 'turn': unit = \"deg\" but value = 1.5708 reads as radians; in degrees that is 90 (write it, or set small_angles = true if 1.5708° is meant)",
+                "tests/broken_lessons/bad_numbers.toml:52:43: step 'first' exercise 'turned': given 'phi' is an angle in degrees, but its range [0.5, 2.5] lies within ±2π, as radians would: students would get 0.5°…2.5°; in degrees that is [28.6, 143.2] (or set small_angles = true if a few degrees are meant)",
+                "tests/broken_lessons/bad_numbers.toml:55:13: step 'first' exercise 'turned': tolerance = -0.1 must be a relative tolerance above 0 and below 1 (0.01 accepts 1 %); with it right answers are marked wrong, or every answer right",
+                "tests/broken_lessons/bad_numbers.toml:52:9: step 'first' exercise 'turned': the given data take only 6 distinct draws in 64 students, so students share their numbers (and their answers); widen the ranges or loosen `where` to allow at least 8, or say why with few_draws = \"…\"",
+                "tests/broken_lessons/bad_numbers.toml:57:13: step 'first' exercise 'turned': test `point(1 * cos(1.5deg), 1 * sin(1.5deg), 0) (variant 0)`: expected correct, got incorrect (message: Not right: components 1, 2, 3 and 4 are wrong.)",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

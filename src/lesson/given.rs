@@ -51,6 +51,10 @@ pub struct GivenDef {
     /// vector has exact components.
     #[serde(default)]
     pub whole_length: bool,
+    /// For an angle: the range lies within ±2π on purpose (a few degrees), not radians
+    /// written by mistake.
+    #[serde(default)]
+    pub small_angles: bool,
 }
 
 /// One drawn value, with how it is written.
@@ -376,6 +380,7 @@ mod tests {
                 range: Some([-6.0, 6.0]),
                 step: None,
                 whole_length: true,
+                small_angles: false,
             },
         );
         g.insert(
@@ -385,6 +390,7 @@ mod tests {
                 range: None,
                 step: None,
                 whole_length: false,
+                small_angles: false,
             },
         );
         g

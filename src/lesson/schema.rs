@@ -105,6 +105,10 @@ pub struct Param {
     pub fine_step: Option<f64>,
     #[serde(default)]
     pub unit: Unit,
+    /// With `unit = "deg"`: the range or value lies within ±2π on purpose (a slider of a
+    /// few degrees), not radians written by mistake.
+    #[serde(default)]
+    pub small_angles: bool,
 }
 
 impl Param {
@@ -310,6 +314,10 @@ pub struct Exercise {
     /// every one holds.
     #[serde(default, rename = "where")]
     pub constraints: Vec<Formula>,
+    /// Why the given data may take fewer than 8 distinct draws (every student then shares
+    /// a few sets of numbers); without it, fewer than 8 is an error.
+    #[serde(default)]
+    pub few_draws: Option<String>,
     /// Functions the answer may not use, besides the ones the lesson and step teach (an
     /// answer that uses one is not graded, with a message naming it).
     #[serde(default)]

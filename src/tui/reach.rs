@@ -110,6 +110,7 @@ mod tests {
             step,
             fine_step: None,
             unit: Default::default(),
+            small_angles: false,
         }
     }
 

@@ -204,6 +204,11 @@ impl Checker<'_> {
             self.answer_agrees(step, ex, &what);
         }
         self.rule_ids(ex, &what);
+        if self.evaluate {
+            self.enough_draws(ex, &what);
+        } else {
+            self.exercise_numbers(ex, &what);
+        }
         let has = |s: crate::lesson::schema::Expect| ex.tests.iter().any(|t| t.expect == s);
         if !has(crate::lesson::schema::Expect::Correct)
             || !has(crate::lesson::schema::Expect::Incorrect)

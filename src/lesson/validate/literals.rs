@@ -185,6 +185,7 @@ mod tests {
             range: Some(range),
             step: None,
             whole_length: false,
+            small_angles: false,
         }
     }
 

@@ -14,6 +14,7 @@ mod languages;
 mod literals;
 mod live;
 mod names;
+mod numbers;
 mod prose;
 
 use super::context::Defs;
@@ -206,6 +207,9 @@ impl Checker<'_> {
         let c = self;
         c.metadata();
         c.names();
+        if !c.evaluate {
+            c.lesson_numbers();
+        }
         for (name, f) in &lesson.defs {
             c.known_names(f, &format!("def '{name}'"), true);
         }
