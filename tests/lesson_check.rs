@@ -148,6 +148,15 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/bad_numbers.toml:57:13: step 'first' exercise 'turned': test `point(1 * cos(1.5deg), 1 * sin(1.5deg), 0) (variant 0)`: expected correct, got incorrect (message: Not right: components 1, 2, 3 and 4 are wrong.)",
             ],
         ),
+        (
+            // Item 8: ids and languages; a folder of two lessons with the same order.
+            "same_order",
+            vec![
+                "tests/broken_lessons/same_order/a.toml:43:6: step 'first' exercise 'the corner': the exercise id 'the corner' must be lowercase letters, digits and '-' (it names the exercise in progress files, `<open lesson/id>` and `gimbal exercise`)",
+                "tests/broken_lessons/same_order/a.toml:44:67: step 'first' exercise 'the corner' prompt: unknown language `kr` — did you mean `ko`? (texts are written in en and ko)",
+                "tests/broken_lessons/same_order/b.toml:5:9: order 1000 is used by lesson 'first-of-two' (tests/broken_lessons/same_order/a.toml) too; the map needs one order per lesson",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

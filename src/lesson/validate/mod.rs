@@ -58,22 +58,37 @@ pub fn check_all(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
 /// are not lessons here (nor `also_known`).
 pub fn check_set(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
     let mut out = Vec::new();
-    let mut ids = BTreeSet::new();
-    let mut orders = BTreeSet::new();
+    let mut ids: std::collections::BTreeMap<&str, &str> = Default::default();
+    let mut orders: std::collections::BTreeMap<u32, (&str, &str)> = Default::default();
     for l in lessons {
         let lesson = &l.lesson;
-        if !ids.insert(lesson.id.as_str()) {
-            out.push(at_text(
+        let path = l.source.path.as_str();
+        let place = |other: &str| {
+            if other == path {
+                "in this file".to_string()
+            } else {
+                format!("by {other}")
+            }
+        };
+        if let Some(other) = ids.insert(lesson.id.as_str(), path) {
+            out.push(at_path(
                 l,
-                &format!("\"{}\"", lesson.id),
-                format!("lesson id '{}' is used by another lesson", lesson.id),
+                &[Key::Name("id")],
+                format!(
+                    "lesson id '{}' is used {} too; every lesson needs its own id",
+                    lesson.id,
+                    place(other)
+                ),
             ));
         }
-        if !orders.insert(lesson.order) {
-            out.push(at_text(
+        if let Some((other, id)) = orders.insert(lesson.order, (path, lesson.id.as_str())) {
+            out.push(at_path(
                 l,
-                "order",
-                format!("order {} is used by another lesson", lesson.order),
+                &[Key::Name("order")],
+                format!(
+                    "order {} is used by lesson '{id}' ({other}) too; the map needs one order per lesson",
+                    lesson.order
+                ),
             ));
         }
         for p in &lesson.prerequisites {
@@ -95,6 +110,14 @@ fn valid_id(id: &str) -> bool {
         && id
             .chars()
             .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+}
+
+/// A diagnostic at the value at `path` of lesson `l`'s file (or the file itself).
+fn at_path(l: &Loaded, path: &[Key<'_>], message: String) -> Diagnostic {
+    match super::locate::span(&l.source.text, path) {
+        Some(r) => Diagnostic::at(&l.source.path, &l.source.text, r.start, message),
+        None => Diagnostic::file(&l.source.path, message),
+    }
 }
 
 /// A diagnostic at the first occurrence of `needle` outside a comment (or the file itself).

@@ -106,9 +106,9 @@ impl Checker<'_> {
             if let Some(l) = lang {
                 at.push(Key::Name(l));
                 if !LANGUAGES.contains(l) {
-                    let hint = closest(l, LANGUAGES.iter().copied())
-                        .map(|c| format!(" — did you mean `{c}`?"))
-                        .unwrap_or_default();
+                    let near = closest(l, LANGUAGES.iter().copied())
+                        .unwrap_or(if l.starts_with('e') { "en" } else { "ko" });
+                    let hint = format!(" — did you mean `{near}`?");
                     self.key_error(
                         &at,
                         s,
