@@ -157,6 +157,17 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/same_order/b.toml:5:9: order 1000 is used by lesson 'first-of-two' (tests/broken_lessons/same_order/a.toml) too; the map needs one order per lesson",
             ],
         ),
+        (
+            // Item 9: errors at the place that is wrong (a name shadowing a built-in, a given range, a forbid entry), not where the text first appears.
+            "locations.toml",
+            vec![
+                "tests/broken_lessons/locations.toml:15:1: 'k' is already a function or constant of the expression language (`gimbal functions` lists them); choose another name",
+                "tests/broken_lessons/locations.toml:18:1: 'S' is already a function or constant of the expression language (`gimbal functions` lists them); choose another name",
+                "tests/broken_lessons/locations.toml:30:11: step 'first' exercise 'turned' forbid: 'rot_zz' is not a function of the expression language — did you mean rot_z?",
+                "tests/broken_lessons/locations.toml:29:88: step 'first' exercise 'turned': given 'psi' is an angle in degrees, but its range [0.5, 2.5] lies within ±2π, as radians would: students would get 0.5°…2.5°; in degrees that is [28.6, 143.2] (or set small_angles = true if a few degrees are meant)",
+                "tests/broken_lessons/locations.toml:32:10: step 'first' exercise 'turned': forbids rot_zz but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

@@ -14,12 +14,13 @@ use crate::text::Lang;
 
 impl Checker<'_> {
     /// A name in `teaches`, `forbid` or `allow` must be a function of the language.
-    pub(super) fn function_name(&mut self, name: &str, what: &str) {
+    pub(super) fn function_name(&mut self, name: &str, what: &str, path: &[Key<'_>]) {
         if canonical(name).is_none() {
             let hint = closest(name, all_names())
                 .map(|c| format!(" — did you mean {c}?"))
                 .unwrap_or_default();
-            self.text_error(
+            self.path_error(
+                path,
                 &format!("\"{name}\""),
                 format!("{what}: '{name}' is not a function of the expression language{hint}"),
             );
@@ -57,7 +58,9 @@ impl Checker<'_> {
                 || l.vars.contains_key(name)
                 || self.defs.contains(name)
             {
-                self.text_error(
+                let path = self.in_exercise(&[Key::Name("given"), Key::Name(name)]);
+                self.key_error(
+                    &path,
                     name,
                     format!("{what}: given '{name}' is also a param, var or def of the lesson"),
                 );
@@ -82,11 +85,18 @@ impl Checker<'_> {
             match crate::lesson::exercise::instance(l, &self.defs, ex, &env, whom, i as u32) {
                 Ok(d) => out.push(d),
                 Err(e) => {
-                    let anchor = ex
-                        .constraints
-                        .first()
-                        .map_or_else(|| "given".to_string(), |c| c.text.clone());
-                    self.text_error(&anchor, format!("{what}: {e}"));
+                    let message = format!("{what}: {e}");
+                    match (&e, ex.constraints.first()) {
+                        (crate::lesson::given::DrawError::Empty(n), _) => {
+                            let path = self.in_exercise(&[Key::Name("given"), Key::Name(n)]);
+                            self.path_error(&path, n, message);
+                        }
+                        (_, Some(c)) => self.error_at(c.span.start, message),
+                        (_, None) => {
+                            let path = self.in_exercise(&[Key::Name("given")]);
+                            self.path_error(&path, "given", message);
+                        }
+                    }
                     return Vec::new();
                 }
             }
@@ -132,13 +142,15 @@ impl Checker<'_> {
             let at = self.in_exercise(&[Key::Name("hints"), Key::Index(i)]);
             self.text(h, &format!("{what} hint {}", i + 1), &at, Templates::Filled);
         }
-        for (name, list) in ex
+        for (j, name, list) in ex
             .forbid
             .iter()
-            .map(|n| (n, "forbid"))
-            .chain(ex.allow.iter().map(|n| (n, "allow")))
+            .enumerate()
+            .map(|(j, n)| (j, n, "forbid"))
+            .chain(ex.allow.iter().enumerate().map(|(j, n)| (j, n, "allow")))
         {
-            self.function_name(name, &format!("{what} {list}"));
+            let path = self.in_exercise(&[Key::Name(list), Key::Index(j)]);
+            self.function_name(name, &format!("{what} {list}"), &path);
         }
         if let Some(s) = &ex.solution {
             let at = self.in_exercise(&[Key::Name("solution")]);
@@ -163,10 +175,12 @@ impl Checker<'_> {
                 }
             }
         }
-        for v in &ex.variables {
+        for (j, v) in ex.variables.iter().enumerate() {
             let l = self.lesson;
             if !l.params.iter().any(|p| &p.name == v) && !l.vars.contains_key(v) {
-                self.text_error(
+                let path = self.in_exercise(&[Key::Name("variables"), Key::Index(j)]);
+                self.path_error(
+                    &path,
                     &format!("\"{v}\""),
                     format!("{what}: variable '{v}' is not a param or var of this lesson"),
                 );
@@ -243,9 +257,19 @@ impl Checker<'_> {
             if let Some(d) = &t.diagnosis
                 && Diagnosis::from_code(d).is_none()
             {
-                self.text_error(
+                let path =
+                    self.in_exercise(&[Key::Name("tests"), Key::Index(j), Key::Name("diagnosis")]);
+                self.path_error(
+                    &path,
                     &format!("\"{d}\""),
-                    format!("{what}: unknown diagnosis code '{d}'"),
+                    format!(
+                        "{what}: unknown diagnosis code '{d}' (codes: {})",
+                        crate::check::diagnose::ALL
+                            .iter()
+                            .map(|d| d.code())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
                 );
             }
         }

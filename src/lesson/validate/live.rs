@@ -103,9 +103,11 @@ impl Checker<'_> {
         self.given.clear();
         let data = std::mem::take(&mut self.data);
         if let Some(ps) = &step.params {
-            for p in ps {
+            for (j, p) in ps.iter().enumerate() {
                 if !self.lesson.params.iter().any(|q| &q.name == p) {
-                    self.text_error(
+                    let path = self.in_step(&[Key::Name("params"), Key::Index(j)]);
+                    self.path_error(
+                        &path,
                         &format!("\"{p}\""),
                         format!("step '{sid}' turns param '{p}', which the lesson does not define"),
                     );
@@ -128,7 +130,9 @@ impl Checker<'_> {
         }
         if let Some(w) = &step.wireframe {
             if !MODELS.contains(&w.model.as_str()) {
-                self.text_error(
+                let path = self.in_step(&[Key::Name("wireframe"), Key::Name("model")]);
+                self.path_error(
+                    &path,
                     &format!("\"{}\"", w.model),
                     format!(
                         "step '{sid}': unknown model '{}' (models: {})",
@@ -187,8 +191,9 @@ impl Checker<'_> {
                 );
             }
         }
-        for name in &step.teaches {
-            self.function_name(name, &format!("step '{sid}' teaches"));
+        for (j, name) in step.teaches.iter().enumerate() {
+            let path = self.in_step(&[Key::Name("teaches"), Key::Index(j)]);
+            self.function_name(name, &format!("step '{sid}' teaches"), &path);
         }
         if let Some(ex) = &step.exercise {
             self.exercise(step, ex, data);

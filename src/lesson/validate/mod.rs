@@ -241,7 +241,8 @@ impl Checker<'_> {
         for (si, step) in lesson.steps.iter().enumerate() {
             c.step_index = si;
             if !step_ids.insert(step.id.as_str()) {
-                c.text_error(
+                c.path_error(
+                    &[Key::Name("steps"), Key::Index(si), Key::Name("id")],
                     &format!("\"{}\"", step.id),
                     format!("step id '{}' is used twice", step.id),
                 );
@@ -249,7 +250,13 @@ impl Checker<'_> {
             if let Some(ex) = &step.exercise
                 && !exercise_ids.insert(ex.id.as_str())
             {
-                c.text_error(
+                c.path_error(
+                    &[
+                        Key::Name("steps"),
+                        Key::Index(si),
+                        Key::Name("exercise"),
+                        Key::Name("id"),
+                    ],
                     &format!("\"{}\"", ex.id),
                     format!("exercise id '{}' is used twice", ex.id),
                 );
@@ -311,16 +318,16 @@ impl Checker<'_> {
 
     fn metadata(&mut self) {
         let l = self.lesson;
-        for name in &l.teaches {
-            self.function_name(name, "the lesson's teaches");
+        for (j, name) in l.teaches.iter().enumerate() {
+            self.function_name(
+                name,
+                "the lesson's teaches",
+                &[Key::Name("teaches"), Key::Index(j)],
+            );
         }
-        if l.id.is_empty()
-            || !l
-                .id
-                .chars()
-                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
-        {
-            self.text_error(
+        if !valid_id(&l.id) {
+            self.path_error(
+                &[Key::Name("id")],
                 "id",
                 format!(
                     "lesson id '{}' must be lowercase letters, digits and '-'",
@@ -343,7 +350,7 @@ impl Checker<'_> {
             }
         }
         if l.title.en().trim().is_empty() {
-            self.text_error("title", "the title is empty".into());
+            self.path_error(&[Key::Name("title")], "title", "the title is empty".into());
         }
     }
 }

@@ -8,14 +8,32 @@ use crate::expr::functions::{all_names, lookup};
 use crate::expr::suggest::closest;
 use crate::expr::{ExprKind, parse};
 use crate::lesson::formula::Formula;
+use crate::lesson::locate::Key;
 
 impl Checker<'_> {
     pub(super) fn names(&mut self) {
         let l = self.lesson;
+        // Where each name is written: a param's `name` value, a var's or def's key.
+        let mut places: Vec<(&str, Vec<Key<'_>>, bool)> = Vec::new();
+        for (i, p) in l.params.iter().enumerate() {
+            places.push((
+                p.name.as_str(),
+                vec![Key::Name("params"), Key::Index(i), Key::Name("name")],
+                false,
+            ));
+        }
+        for name in l.vars.keys() {
+            places.push((
+                name.as_str(),
+                vec![Key::Name("vars"), Key::Name(name)],
+                true,
+            ));
+        }
         let mut seen = BTreeSet::new();
-        for p in &l.params {
+        for (i, p) in l.params.iter().enumerate() {
             if !seen.insert(p.name.as_str()) {
-                self.text_error(
+                self.path_error(
+                    &places[i].1,
                     &format!("\"{}\"", p.name),
                     format!("param '{}' is defined twice", p.name),
                 );
@@ -23,34 +41,45 @@ impl Checker<'_> {
         }
         for name in l.vars.keys() {
             if !seen.insert(name.as_str()) {
-                self.text_error(name, format!("'{name}' is both a param and a var"));
-            }
-        }
-        for name in seen
-            .iter()
-            .copied()
-            .chain(l.defs.keys().map(String::as_str))
-            .collect::<Vec<_>>()
-        {
-            let valid =
-                parse(name).is_ok_and(|e| matches!(e.kind, ExprKind::Var(ref n) if n == name));
-            if !valid {
-                self.text_error(
+                self.key_error(
+                    &[Key::Name("vars"), Key::Name(name)],
                     name,
-                    format!("'{name}' is not a valid name (letters, digits, '_')"),
-                );
-            } else if lookup(name).is_some() || is_reserved(name) {
-                self.text_error(
-                    name,
-                    format!(
-                        "'{name}' is already a function or constant of the expression language"
-                    ),
+                    format!("'{name}' is both a param and a var"),
                 );
             }
         }
         for name in l.defs.keys() {
+            places.push((
+                name.as_str(),
+                vec![Key::Name("defs"), Key::Name(name)],
+                true,
+            ));
+        }
+        for (name, path, is_key) in places {
+            let valid =
+                parse(name).is_ok_and(|e| matches!(e.kind, ExprKind::Var(ref n) if n == name));
+            let message = if !valid {
+                format!("'{name}' is not a valid name (letters, digits, '_')")
+            } else if lookup(name).is_some() || is_reserved(name) {
+                format!(
+                    "'{name}' is already a function or constant of the expression language (`gimbal functions` lists them); choose another name"
+                )
+            } else {
+                continue;
+            };
+            if is_key {
+                self.key_error(&path, name, message);
+            } else {
+                self.path_error(&path, name, message);
+            }
+        }
+        for name in l.defs.keys() {
             if seen.contains(name.as_str()) {
-                self.text_error(name, format!("'{name}' is both a def and a param or var"));
+                self.key_error(
+                    &[Key::Name("defs"), Key::Name(name)],
+                    name,
+                    format!("'{name}' is both a def and a param or var"),
+                );
             }
         }
     }
