@@ -75,6 +75,32 @@ impl Regular {
     }
 }
 
+/// Folders below a lesson folder that are searched, at most (a symbolic link loop ends here).
+pub const MAX_FOLDER_DEPTH: usize = 8;
+
+/// The `.toml` files inside `dir` and its subfolders (`week2/`), to
+/// [`MAX_FOLDER_DEPTH`] levels, in path order; hidden folders (`.git`) are skipped. A
+/// subfolder that cannot be read is skipped; `dir` itself must be readable.
+pub fn toml_files_under(dir: &Path) -> std::io::Result<Vec<std::path::PathBuf>> {
+    fn walk(dir: &Path, depth: usize, out: &mut Vec<std::path::PathBuf>) -> std::io::Result<()> {
+        for e in std::fs::read_dir(dir)?.filter_map(Result::ok) {
+            let path = e.path();
+            let hidden = e.file_name().to_string_lossy().starts_with('.');
+            // A folder named `x.toml` is listed as a file, so that reading it says why not.
+            if path.extension().is_some_and(|x| x == "toml") {
+                out.push(path);
+            } else if path.is_dir() && !hidden && depth < MAX_FOLDER_DEPTH {
+                let _ = walk(&path, depth + 1, out);
+            }
+        }
+        Ok(())
+    }
+    let mut found = Vec::new();
+    walk(dir, 0, &mut found)?;
+    found.sort();
+    Ok(found)
+}
+
 /// Opens `path` for reading if it is a regular file (following symbolic links), without
 /// The `.toml` files directly inside `dir`, in name order (lessons, a class's progress).
 pub fn toml_files_in(dir: &Path) -> std::io::Result<Vec<std::path::PathBuf>> {

@@ -130,12 +130,18 @@ fn judge_reports_verdict_interpretation_and_diagnosis() {
 fn check_and_test_pass_on_the_shipped_lessons() {
     let o = gimbal(&["check"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(stdout(&o).trim(), "18 lessons checked, no problems");
+    assert_eq!(
+        stdout(&o).trim(),
+        "18 lessons in 1 folder checked, no problems"
+    );
     let o = gimbal(&["test"]);
     assert!(o.status.success());
     let out = stdout(&o);
     let last = out.lines().last().unwrap();
-    assert!(last.ends_with(" passed, 0 failed, 0 errors"), "{last}");
+    assert!(
+        last.ends_with(" passed, 0 failed, 0 errors (18 lessons in 1 folder)"),
+        "{last}"
+    );
 }
 
 /// A CI step pointed at no lessons (an empty directory, a wrong path) fails: it must not
@@ -166,7 +172,8 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 13 lessons")
+            .ends_with("problems in 23 lessons in 2 folders"),
+        "the subfolder same_order/ is read too"
     );
     // Forbidden functions: a name that is no function, a solution that uses what the answer
     // may not, and no test showing the refusal.
@@ -202,7 +209,7 @@ fn check_require_lang_ko_refuses_a_text_without_korean_or_copied_from_the_englis
         "not_in_korean.toml:24:15: step 'first' text: the Korean text has English words outside formulas and `code`: the",
         "not_in_korean.toml:27:13: step 'first' show label: no Korean text (write { en = \"…\", ko = \"…\" })",
         "not_in_korean.toml:33:10: exercise 'first-exercise' prompt: no Korean text",
-        "4 problems in 1 lesson",
+        "4 problems in 1 lesson in 1 folder",
     ] {
         assert!(err.contains(says), "{says}\n{err}");
     }
@@ -213,7 +220,7 @@ fn check_require_lang_ko_refuses_a_text_without_korean_or_copied_from_the_englis
     // The shipped lessons are in Korean throughout.
     let o = gimbal(&["check", "--require-lang", "ko"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(stdout(&o), "18 lessons checked, no problems\n");
+    assert_eq!(stdout(&o), "18 lessons in 1 folder checked, no problems\n");
 }
 
 #[test]
@@ -223,7 +230,10 @@ fn test_reports_failures_in_text_json_and_junit() {
     let out = stdout(&o);
     assert!(out.contains("wrong-verdict/first/first-exercise: input `vector(1, 0, 0)`: expected incorrect, got correct"));
     // The lesson's `check` passes (one case), two of its three tests pass.
-    assert_eq!(out.lines().last(), Some("3 passed, 1 failed, 0 errors"));
+    assert_eq!(
+        out.lines().last(),
+        Some("3 passed, 1 failed, 0 errors (1 lesson in 1 folder)")
+    );
     let o = gimbal(&[
         "test",
         "--format",
@@ -296,6 +306,38 @@ fn lessons_can_come_from_a_directory() {
     assert_eq!(o.status.code(), Some(1));
     let o = gimbal(&["--lessons", "lessons", "check"]);
     assert!(o.status.success());
+}
+
+#[test]
+fn check_and_test_read_subfolders_and_fail_when_they_read_no_lesson() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let week2 = dir.path().join("week2");
+    std::fs::create_dir_all(&week2).unwrap();
+    let d = dir.path().display().to_string();
+    for command in ["check", "test"] {
+        let o = gimbal(&[command, &d]);
+        assert_eq!(
+            o.status.code(),
+            Some(1),
+            "{command}: nothing read is a failure"
+        );
+        assert!(stderr(&o).contains("no lessons found"), "{}", stderr(&o));
+    }
+    std::fs::copy("lessons/03-scale.toml", dir.path().join("03-scale.toml")).unwrap();
+    std::fs::copy("lessons/04-shear.toml", week2.join("04-shear.toml")).unwrap();
+    let o = gimbal(&["check", &d]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "2 lessons in 2 folders checked, no problems\n");
+    let o = gimbal(&["test", &d]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).trim_end().ends_with("(2 lessons in 2 folders)"),
+        "{}",
+        stdout(&o)
+    );
+    // The tutor's `--lessons` reads the same way (the list shows both lessons).
+    let o = gimbal(&["--lessons", &d, "check"]);
+    assert_eq!(stdout(&o), "2 lessons in 2 folders checked, no problems\n");
 }
 
 fn stderr(o: &Output) -> String {

@@ -131,7 +131,7 @@ fn check_checks_the_good_lessons_and_names_each_bad_file() {
     let stderr = text(&out.stderr);
     assert_each_bad_file_is_named(&stderr, dir.path());
     assert!(
-        stderr.contains(&format!("{} problems in 8 lessons", BAD.len())),
+        stderr.contains(&format!("{} problems in 8 lessons in 1 folder", BAD.len())),
         "only the bad files are problems:\n{stderr}"
     );
 }

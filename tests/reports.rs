@@ -152,7 +152,7 @@ fn test_reports_broken_lessons_as_errors_in_every_format() {
         "{out}"
     );
     let last = out.lines().last().expect("a summary");
-    assert!(last.ends_with(" passed, 1 failed, 2 errors"), "{last}");
+    assert!(last.contains(" passed, 1 failed, 2 errors ("), "{last}");
 }
 
 #[test]
@@ -181,7 +181,10 @@ fn check_reports_in_text_json_and_junit() {
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains(&format!("{bad}:7:14: ")), "{err}");
-    assert!(err.ends_with("3 problems in 3 lessons\n"), "{err}");
+    assert!(
+        err.ends_with("3 problems in 3 lessons in 1 folder\n"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -108,12 +108,11 @@ pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format, required: &[
         put_document(&report, format);
         return exit(&report);
     }
-    let count = report.files.len();
     let problems: Vec<_> = report.problems().collect();
     for p in &problems {
         warn(&p.diagnostic);
     }
-    let lessons = plural(count, "lesson", "lessons");
+    let lessons = report::lessons_read(&report);
     if problems.is_empty() {
         say(format!("{lessons} checked, no problems"));
     } else {

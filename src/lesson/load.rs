@@ -41,8 +41,8 @@ pub fn embedded() -> Vec<Source> {
 /// larger file is skipped with a message, so that a runaway file cannot fill memory.
 pub const MAX_LESSON_BYTES: u64 = 1 << 20;
 
-/// The `.toml` files named, and those directly inside the directories named, in name
-/// order per directory; and a diagnostic for each that could not be read. One bad file
+/// The `.toml` files named, and those inside the directories named and their subfolders
+/// (`week2/`), in path order per directory; and a diagnostic for each that could not be read. One bad file
 /// (not UTF-8, a symlink loop, a directory or a FIFO named `x.toml`, too large) is
 /// reported and skipped: the others still load.
 pub fn from_paths(paths: &[PathBuf]) -> (Vec<Source>, Vec<Diagnostic>) {
@@ -50,7 +50,7 @@ pub fn from_paths(paths: &[PathBuf]) -> (Vec<Source>, Vec<Diagnostic>) {
     let mut problems = Vec::new();
     for p in paths {
         if p.is_dir() {
-            match crate::files::toml_files_in(p) {
+            match crate::files::toml_files_under(p) {
                 Ok(found) => files.extend(found),
                 Err(e) => problems.push(Diagnostic::file(
                     &p.display().to_string(),

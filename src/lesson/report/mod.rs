@@ -187,15 +187,36 @@ pub fn text(report: &Report) -> String {
             ));
         }
     }
-    s.push_str(&summary(&report.counts()));
+    s.push_str(&summary(&report.counts(), &lessons_read(report)));
     s.push('\n');
     s
 }
 
-/// `N passed, N failed, N errors`.
-pub fn summary(c: &Counts) -> String {
+/// `N passed, N failed, N errors (18 lessons in 2 folders)`.
+pub fn summary(c: &Counts, read: &str) -> String {
     format!(
-        "{} passed, {} failed, {} errors",
+        "{} passed, {} failed, {} errors ({read})",
         c.passed, c.failed, c.errors
+    )
+}
+
+/// What a run read: `18 lessons in 2 folders` (every lesson file, loaded or not, and the
+/// folders they are in), so that a CI log shows a run that read less than it should.
+pub fn lessons_read(report: &Report) -> String {
+    let folders: std::collections::BTreeSet<&str> = report
+        .files
+        .iter()
+        .map(|f| f.path.rsplit_once('/').map_or(".", |(dir, _)| dir))
+        .collect();
+    let n = report.files.len();
+    format!(
+        "{n} {} in {} {}",
+        if n == 1 { "lesson" } else { "lessons" },
+        folders.len(),
+        if folders.len() == 1 {
+            "folder"
+        } else {
+            "folders"
+        }
     )
 }
