@@ -233,9 +233,63 @@ fn control_characters_keep_the_junit_report_valid() {
     let o = gimbal(&["test", "--format", "junit", &file.display().to_string()]);
     let x = stdout(&o);
     assert_valid_junit(&x);
+    assert!(x.contains("input: \\u{1b}]0;PWNED\\u{7}"), "{x}");
+    assert!(!x.contains('\u{1b}'), "{x}");
+}
+
+#[test]
+fn test_names_are_stable_and_carry_file_and_line() {
+    // An exercise with its own data: the names and the JSON input carry no drawn numbers,
+    // the line or decorations, and are the same under another class secret.
+    let run = |secret: Option<&str>, format: &str| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_gimbal"));
+        c.args(["test", "--format", format, "lessons/03-scale.toml"]);
+        if let Some(s) = secret {
+            c.env("GIMBAL_CLASS_SECRET", s);
+        }
+        stdout(&c.output().expect("gimbal runs"))
+    };
+    let x = run(None, "junit");
+    assert_valid_junit(&x);
     assert!(
-        x.contains("first/first-exercise: \\u{1b}]0;PWNED\\u{7}"),
+        x.contains(
+            "name=\"scale/matrix/s-matrix test 1 variant 0\" file=\"lessons/03-scale.toml\" line=\""
+        ),
         "{x}"
     );
-    assert!(!x.contains('\u{1b}'), "{x}");
+    assert!(
+        x.contains("name=\"check\" file=\"lessons/03-scale.toml\""),
+        "{x}"
+    );
+    let names = |x: &str| -> Vec<String> {
+        x.lines()
+            .filter_map(|l| l.split("name=\"").nth(1))
+            .map(|l| l.split('"').next().unwrap_or_default().to_string())
+            .collect()
+    };
+    assert!(
+        names(&x)
+            .iter()
+            .all(|n| !n.contains('[') && !n.contains(':')),
+        "{x}"
+    );
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let secret = dir.path().join("secret");
+    std::fs::write(&secret, "another class").expect("written");
+    assert_eq!(
+        names(&run(Some(&secret.display().to_string()), "junit")),
+        names(&x)
+    );
+    let v: serde_json::Value = serde_json::from_str(&run(None, "json")).expect("JSON");
+    let tests = v["tests"].as_array().expect("tests");
+    let drawn = tests
+        .iter()
+        .find(|t| t["exercise"] == "s-matrix")
+        .expect("a test of s-matrix");
+    assert_eq!(drawn["variant"], 0);
+    assert_eq!(drawn["test"], 1);
+    assert!(
+        !drawn["input"].as_str().unwrap().contains("variant"),
+        "{drawn}"
+    );
 }

@@ -27,6 +27,12 @@ pub struct Outcome {
     pub lesson: String,
     pub step: String,
     pub exercise: String,
+    /// The test's place in its exercise's `tests` (from 0).
+    pub index: usize,
+    /// The variant of the exercise's data it ran with (`None` for an exercise without
+    /// data, which runs once).
+    pub variant: Option<u32>,
+    /// The input as judged (templates filled with the variant's data).
     pub input: String,
     /// What the test expects: "correct", "incorrect" or "invalid", with the diagnosis and
     /// the text of the message when the test names them.
@@ -44,6 +50,30 @@ pub struct Outcome {
 }
 
 impl Outcome {
+    /// The test's name, the same in every run whatever the data drawn or the lines:
+    /// `lesson/step/exercise test 2` (`… test 2 variant 1` for an exercise with data).
+    pub fn name(&self) -> String {
+        let mut s = format!(
+            "{}/{}/{} test {}",
+            self.lesson,
+            self.step,
+            self.exercise,
+            self.index + 1
+        );
+        if let Some(v) = self.variant {
+            s.push_str(&format!(" variant {v}"));
+        }
+        s
+    }
+
+    /// The input with its variant, for a line a person reads: `rot_z(60deg) (variant 1)`.
+    pub fn shown_input(&self) -> String {
+        match self.variant {
+            Some(v) => format!("{} (variant {v})", self.input),
+            None => self.input.clone(),
+        }
+    }
+
     /// `"pass"`, `"fail"`, or `"error"` when the exercise could not judge at all.
     pub fn status(&self) -> &'static str {
         match (self.passed, &self.verdict) {
@@ -158,11 +188,9 @@ pub fn run(loaded: &Loaded, lang: Lang) -> Vec<Outcome> {
                     lesson: lesson.id.clone(),
                     step: step.id.clone(),
                     exercise: ex.id.clone(),
-                    input: if variants > 1 {
-                        format!("{} (variant {variant})", t.input)
-                    } else {
-                        t.input.clone()
-                    },
+                    index: ti,
+                    variant: (variants > 1).then_some(variant),
+                    input: t.input.clone(),
                     expected: expectation(t),
                     got: "error".into(),
                     passed: false,

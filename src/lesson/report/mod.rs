@@ -183,7 +183,7 @@ pub fn text(report: &Report) -> String {
                 o.lesson,
                 o.step,
                 o.exercise,
-                o.input
+                o.shown_input()
             ));
         }
     }

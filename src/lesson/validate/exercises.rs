@@ -348,7 +348,10 @@ impl Checker<'_> {
             }
             let message = format!(
                 "step '{}' exercise '{}': test `{}`: {}",
-                o.step, o.exercise, o.input, o.message
+                o.step,
+                o.exercise,
+                o.shown_input(),
+                o.message
             );
             if o.line == 0 {
                 self.text_error(&format!("{:?}", o.input), message);
