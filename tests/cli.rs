@@ -275,6 +275,13 @@ fn new_writes_a_skeleton_that_passes_check() {
     assert!(o.status.success());
     let o = gimbal(&["check", p]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        text.starts_with("#:schema ./lesson.schema.json\n"),
+        "taplo finds the schema: {text}"
+    );
+    let schema = std::fs::read_to_string(dir.path().join("lesson.schema.json")).unwrap();
+    assert_eq!(schema, stdout(&gimbal(&["schema"])), "written beside it");
     let again = gimbal(&["new", "my-topic", "--output", p]);
     assert_eq!(again.status.code(), Some(1), "never overwrites");
     assert_eq!(gimbal(&["new", "Bad Id"]).status.code(), Some(2));

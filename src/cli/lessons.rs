@@ -147,13 +147,24 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
         ));
         return ExitCode::FAILURE;
     }
-    match std::fs::write(&path, skeleton::lesson(id)) {
+    let (schema, write_schema) = schema_for(&path);
+    let text = format!("#:schema {schema}\n{}", skeleton::lesson(id));
+    match std::fs::write(&path, text) {
         Ok(()) => {
             say(format!(
                 "wrote {}; check it with: gimbal check {}",
                 path.display(),
                 path.display()
             ));
+            if let Some(file) = write_schema {
+                match std::fs::write(&file, crate::lesson::json_schema::lesson_schema()) {
+                    Ok(()) => say(format!(
+                        "wrote {} for editor completion (the #:schema line names it)",
+                        file.display()
+                    )),
+                    Err(e) => warn(format!("gimbal new: cannot write {}: {e}", file.display())),
+                }
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {
@@ -161,6 +172,31 @@ pub fn new(id: &str, output: Option<PathBuf>) -> ExitCode {
             ExitCode::FAILURE
         }
     }
+}
+
+/// The `#:schema` path a new lesson at `path` names: a `lesson.schema.json` in its folder
+/// or up to three folders above (`../lesson.schema.json` for `lessons/x.toml` here), else
+/// one to write beside it.
+fn schema_for(path: &Path) -> (String, Option<PathBuf>) {
+    const NAME: &str = "lesson.schema.json";
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let mut up = String::from("./");
+    let mut at = dir.to_path_buf();
+    for _ in 0..4 {
+        if at.join(NAME).is_file() {
+            return (format!("{up}{NAME}"), None);
+        }
+        up = if up == "./" {
+            "../".into()
+        } else {
+            format!("../{up}")
+        };
+        at = at.join("..");
+    }
+    (format!("./{NAME}"), Some(dir.join(NAME)))
 }
 
 /// `1 lesson`, `2 lessons`.
