@@ -43,7 +43,7 @@ pub struct StudentLesson {
 /// A mistake and how many attempts made it.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct Mistake {
-    /// A diagnosis code (`transpose`, `reversed_order`, …) or `rule N` of the lesson.
+    /// A diagnosis code (`transpose`, `reversed_order`, …) or the name of the lesson's feedback rule (its id, else the first words of its message).
     pub mistake: String,
     pub count: u32,
 }
@@ -201,10 +201,24 @@ pub fn report(
                     if o.same_data.contains(id) {
                         *t.4.entry(normalised(&a.typed)).or_default() += 1;
                     }
-                    let key = match (&a.diagnosis, a.rule) {
+                    // A rule by its name; a log from before rules had names, by the
+                    // lesson's rule of that number.
+                    let legacy = || {
+                        let r = a.rule? as usize;
+                        o.rules
+                            .iter()
+                            .find(|(e, _)| e == id)?
+                            .1
+                            .get(r.checked_sub(1)?)
+                            .cloned()
+                    };
+                    let key = match (&a.diagnosis, &a.rule_name) {
                         (Some(d), _) => d.clone(),
-                        (None, Some(r)) => format!("rule {r}"),
-                        (None, None) => continue,
+                        (None, Some(n)) => n.clone(),
+                        (None, None) => match legacy().or_else(|| a.mistake()) {
+                            Some(k) => k,
+                            None => continue,
+                        },
                     };
                     *t.3.entry(key).or_default() += 1;
                 }
@@ -302,6 +316,7 @@ mod tests {
             steps: vec!["a", "b"],
             exercises: vec!["e", "f"],
             same_data: vec!["f"],
+            rules: vec![("e", vec!["mirror".into(), "swapped-rows".into()])],
         }
     }
 
@@ -349,6 +364,7 @@ mod tests {
             50,
             Some(&wrong(50, Some("transpose"), None)),
         );
+        // A log from before rules had names: rule 2 of the lesson, by its name.
         lee.record_logged("l", "e", false, 60, Some(&wrong(60, None, Some(2))));
         lee.record_reveal("l", "e", 70);
         lee.record_logged("l", "e", true, 80, None);
@@ -393,7 +409,7 @@ mod tests {
         assert_eq!(
             e.mistakes[1],
             Mistake {
-                mistake: "rule 2".into(),
+                mistake: "swapped-rows".into(),
                 count: 1
             }
         );

@@ -405,3 +405,23 @@ pub struct TestCase {
 
 /// Wrong attempts before the solution may be shown, when the exercise does not say.
 pub const DEFAULT_REVEAL_AFTER: u32 = 3;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rule_is_named_by_its_id_else_its_first_words_never_its_number() {
+        let rule = |id: Option<&str>, message: &str| FeedbackRule {
+            id: id.map(str::to_string),
+            when: Formula::new("1"),
+            message: Text::Plain(message.into()),
+        };
+        assert_eq!(rule(Some("mirror"), "That mirrors x.").name(), "mirror");
+        assert_eq!(
+            rule(None, "That adds B − A to every point (a translation).").name(),
+            "That adds B − A…"
+        );
+        assert_eq!(rule(None, "Too small.").name(), "Too small.");
+    }
+}

@@ -109,12 +109,27 @@ pub struct Attempt {
     /// The index (from 1) of the lesson's feedback rule that fired, when one did.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rule: Option<u32>,
+    /// That rule's name: its `id`, else the first words of its message (what reports show,
+    /// since a number says nothing and moves when rules are added).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rule_name: Option<String>,
     /// Hints shown before this attempt.
     #[serde(default)]
     pub hints: u32,
     /// The variant of the exercise's data it answered.
     #[serde(default)]
     pub variant: u32,
+}
+
+impl Attempt {
+    /// What was said about the attempt, as reports name it: the diagnosis's code, else the
+    /// feedback rule's name (a log written before rules had names: `rule N`).
+    pub fn mistake(&self) -> Option<String> {
+        self.diagnosis
+            .clone()
+            .or_else(|| self.rule_name.clone())
+            .or_else(|| self.rule.map(|r| format!("rule {r}")))
+    }
 }
 
 fn is_zero(n: &u32) -> bool {
@@ -339,6 +354,30 @@ fn count<T>(items: impl Iterator<Item = T>) -> u32 {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn a_logged_mistake_is_named_by_diagnosis_else_by_rule_name() {
+        let a = Attempt {
+            rule: Some(2),
+            rule_name: Some("mirror".into()),
+            ..Attempt::default()
+        };
+        assert_eq!(a.mistake().as_deref(), Some("mirror"));
+        let old = Attempt {
+            rule: Some(2),
+            ..Attempt::default()
+        };
+        assert_eq!(
+            old.mistake().as_deref(),
+            Some("rule 2"),
+            "a log from before names"
+        );
+        let diagnosed = Attempt {
+            diagnosis: Some("transpose".into()),
+            ..a
+        };
+        assert_eq!(diagnosed.mistake().as_deref(), Some("transpose"));
+    }
 
     #[test]
     fn the_log_keeps_the_latest_attempts_and_cuts_long_text() {

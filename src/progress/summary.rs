@@ -24,6 +24,9 @@ pub struct LessonOutline<'a> {
     /// Those of its exercises whose data are the same for everyone (no `given`), so that
     /// students' wrong answers can be compared as text.
     pub same_data: Vec<&'a str>,
+    /// Each exercise's feedback rules by name (id, else the first words of the message),
+    /// in order: a log that names a rule only by its number is read with it.
+    pub rules: Vec<(&'a str, Vec<String>)>,
 }
 
 /// A count out of a total, both from the lesson's definition.
@@ -273,6 +276,7 @@ mod tests {
                 steps: vec!["a", "b", "c"],
                 exercises: vec!["e1", "e2"],
                 same_data: vec![],
+                rules: Vec::new(),
             },
             LessonOutline {
                 id: "quaternions",
@@ -280,6 +284,7 @@ mod tests {
                 steps: vec!["q", "r", "s", "t"],
                 exercises: vec!["x", "y", "z", "w"],
                 same_data: vec![],
+                rules: Vec::new(),
             },
             LessonOutline {
                 id: "intro",
@@ -287,6 +292,7 @@ mod tests {
                 steps: vec!["hello"],
                 exercises: vec![],
                 same_data: vec![],
+                rules: Vec::new(),
             },
         ]
     }

@@ -534,7 +534,7 @@ mod tests {
             .progress()
             .exercise("rotation-z", "rz-angle")
             .and_then(|r| r.log.last())
-            .map(|a| a.diagnosis.clone().or(a.rule.map(|r| format!("rule {r}"))));
+            .map(|a| a.mistake());
         let said = said.flatten().unwrap_or_else(|| "no diagnosis".into());
         assert!(line.contains(&format!("last “30” · {said}")), "{line}");
         assert_ne!(

@@ -325,10 +325,7 @@ impl Report<'_> {
                 .courses
                 .get(g.course)
                 .map_or(String::new(), |c| c.lesson.id.clone());
-            let said = g
-                .attempt
-                .diagnosis
-                .or(g.attempt.rule.map(|r| format!("rule {r}")));
+            let said = g.attempt.mistake();
             let attempt = Try {
                 exercise: format!("{exercise}/{}", g.exercise),
                 place: Place {

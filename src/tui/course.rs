@@ -56,6 +56,13 @@ impl Course {
                 .filter_map(|s| s.exercise.as_ref().filter(|e| e.given.is_empty()))
                 .map(|e| e.id.as_str())
                 .collect(),
+            rules: (self.lesson.steps.iter())
+                .filter_map(|s| s.exercise.as_ref())
+                .map(|e| {
+                    let names = e.feedback.iter().map(|r| r.name()).collect();
+                    (e.id.as_str(), names)
+                })
+                .collect(),
         }
     }
 }

@@ -137,6 +137,10 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             verdict: verdict.status.name().to_string(),
             diagnosis: verdict.diagnosis.map(|d| d.code().to_string()),
             rule: verdict.rule.and_then(|r| u32::try_from(r + 1).ok()),
+            rule_name: verdict
+                .rule
+                .and_then(|r| ex.feedback.get(r))
+                .map(crate::lesson::schema::FeedbackRule::name),
             hints: record.map_or(0, |r| r.hints),
             variant: record.map_or(0, |r| r.variant),
         };
