@@ -6,6 +6,7 @@ mod args;
 mod class;
 mod confirm;
 mod evaluate;
+mod functions;
 mod judging;
 mod lessons;
 mod output;
@@ -109,6 +110,13 @@ pub enum Command {
         lang: Option<args::LangArg>,
         #[command(flatten)]
         lessons: LessonsArg,
+    },
+    /// List every function and operator of the expression language, with its signature
+    /// and what it computes (in the reader's language).
+    Functions {
+        /// The language (also GIMBAL_LANG; default: the locale's).
+        #[arg(long, value_name = "LANG")]
+        lang: Option<args::LangArg>,
     },
     /// Print the JSON Schema of the lesson format (the repository keeps it in lesson.schema.json).
     Schema,
@@ -326,6 +334,9 @@ pub fn run(cli: Cli) -> ExitCode {
                 ExitCode::from(2)
             }
         },
+        Some(Command::Functions { lang }) => {
+            functions::run(args::reader_language(lang.or(cli.drawing.lang)))
+        }
         Some(Command::Schema) => {
             put(crate::lesson::json_schema::lesson_schema());
             ExitCode::SUCCESS

@@ -70,4 +70,18 @@ crate::text::catalogue! {
     CLASS_NO_LESSON = "no lesson '{id}'" / "'{id}' 단원은 없습니다";
     /// A progress file `gimbal class` cannot use (after `gimbal class: `).
     CLASS_SKIPPED = "{path} skipped: {reason}" / "{path} 건너뜀: {reason}";
+    /// `gimbal functions`: the heading of the functions.
+    FUNCTIONS_HEADING = "Functions (in answers, the scratchpad, `gimbal eval` and lessons; aliases in brackets):" / "함수 (답, 계산 메모장, `gimbal eval`, 단원에서 씀; 괄호 안은 다른 이름):";
+    /// `gimbal functions`: the heading of the operators.
+    OPERATORS_HEADING = "Operators, from the loosest to the tightest:" / "연산자 (결합이 느슨한 것부터 단단한 것 순서):";
+    OP_COMPARE = "a == b (or a = b), a != b (≠), <, <=, >, >=: comparisons; == is equal up to rounding" / "a == b (또는 a = b), a != b (≠), <, <=, >, >=: 비교, ==는 반올림 오차 안에서 같음";
+    OP_ADD = "a + b, a - b (−): sums and differences of numbers, vectors, matrices, quaternions" / "a + b, a - b (−): 수, 벡터, 행렬, 사원수의 합과 차";
+    OP_MUL = "a * b, a / b: products (a matrix times a matrix or a vector; quaternions by the Hamilton product) and division by a number" / "a * b, a / b: 곱(행렬 곱하기 행렬이나 벡터, 사원수는 해밀턴 곱)과 수로 나누기";
+    OP_NEG = "-a: the negation" / "-a: 부호 바꾸기";
+    OP_POW = "a ^ b: a power; M^-1 (M⁻¹) is `inverse(M)`, M^T (Mᵀ) is `transpose(M)`" / "a ^ b: 거듭제곱, M^-1 (M⁻¹)은 `inverse(M)`, M^T (Mᵀ)는 `transpose(M)`";
+    OP_PART = "v.x, v.y, v.z, v.w, q.w: a component of a vector or quaternion" / "v.x, v.y, v.z, v.w, q.w: 벡터나 사원수의 성분";
+    OP_BRACKETS = "[1, 2, 3]: a vector; [[1, 0], [0, 1]]: a matrix, row by row; (a): grouping" / "[1, 2, 3]: 벡터, [[1, 0], [0, 1]]: 행렬(행 단위), (a): 묶기";
+    /// `gimbal functions`: the constants and the names a lesson may not take.
+    CONSTANTS_LINE = "Constants: `pi` (π), `tau`, `e`, and the quaternion units i, j, k; 30deg (30°) is 30 degrees in radians." / "상수: `pi` (π), `tau`, `e`, 사원수 단위 i, j, k; 30deg (30°)는 30도를 라디안으로 쓴 값입니다.";
+    RESERVED_LINE = "A lesson's `params`, `vars` and `defs` cannot take these names (`pi`, `tau`, `i`, `j`, `k`, and every function and alias, such as S, T, I, Rx); e can be taken." / "단원의 `params`, `vars`, `defs`는 이 이름을 쓸 수 없습니다(`pi`, `tau`, `i`, `j`, `k`, 그리고 S, T, I, Rx 같은 모든 함수 이름과 다른 이름). e는 쓸 수 있습니다.";
 }
