@@ -278,7 +278,7 @@ fn explorer_model() -> String {
 #[serde(deny_unknown_fields)]
 pub struct Claim {
     pub claim: Formula,
-    /// Why it holds, shown with the claim.
+    /// Why it holds, for the author and the reviewer (not shown to students).
     #[serde(default)]
     pub because: Option<Text>,
 }
