@@ -39,6 +39,7 @@ fn write_student(path: &Path, student: usize, courses: &[Course]) {
                     verdict: verdict.into(),
                     diagnosis: diagnosis.map(str::to_string),
                     rule: None,
+                    rule_name: None,
                     hints: 0,
                     variant: 0,
                 };
