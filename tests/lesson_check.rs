@@ -87,6 +87,87 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/literal_data.toml:14:21: step 'first' claim 1: claim does not hold: left = 0.5, right = 0.866025",
             ],
         ),
+        (
+            // Item 3: a false equation in the prose, and a prose formula with a name the lesson lacks.
+            "prose_formula.toml",
+            vec![
+                "tests/broken_lessons/prose_formula.toml:39:67: step 'first' text: $(1 - sy) * cz$: 'cz' is not a param, var or def of this lesson",
+                "tests/broken_lessons/prose_formula.toml:39:21: step 'first' text: $det(Sc) == sx + sy$: claim does not hold at sx = 0.5, sy = 2.443333, cy = -1.235402, t = -2.541649: left = 1.221667, right = 2.943333",
+            ],
+        ),
+        (
+            // Item 4: Korean with another formula, and a number where the English has a template.
+            "korean_differs.toml",
+            vec![
+                "tests/broken_lessons/korean_differs.toml:38:54: step 'first' text: the Korean text's formulas differ from the English text's (missing in Korean: $det(Sc)$; only in Korean: $det(Sc)*2$); a translation keeps every $…$ formula as it is",
+                "tests/broken_lessons/korean_differs.toml:44:67: step 'first' exercise 'corner' prompt: the Korean text's templates differ from the English text's (missing in Korean: {cy}; only in Korean: none); write each datum as its template, never as one student's number",
+            ],
+        ),
+        (
+            // Item 5: templates that name no datum, in a prompt and in a test input.
+            "unknown_template.toml",
+            vec![
+                "tests/broken_lessons/unknown_template.toml:44:43: step 'first' exercise 'corner' prompt: {cc} is no given datum or param of this exercise, so the student would read it as written (templates: sx, sy, cy)",
+                "tests/broken_lessons/unknown_template.toml:49:13: step 'first' exercise 'corner': test `point(1, {cyy}, 0)`: {cyy} in its input is no given datum or param of this exercise; name one of them, or write {{ for a brace",
+            ],
+        ),
+        (
+            // Item 1: a formula answer that depends on a param left out of variables.
+            "frozen_param.toml",
+            vec![
+                "tests/broken_lessons/frozen_param.toml:47:13: step 'first' exercise 'corner-x': the answer depends on param 'cy', which is not in `variables`: grading would freeze it at its slider value (0.5), so an answer with that number in its place is marked correct; add \"cy\" to variables (or write {cy} in the prompt, if the question is about its current value)",
+            ],
+        ),
+        (
+            // Item 2: a wrong answer that its tests agree with, against the solution and a claim.
+            "wrong_answer.toml",
+            vec![
+                "tests/broken_lessons/wrong_answer.toml:46:58: step 'first' exercise 'corner': the answer `point(sx, 1, 0)` and the solution's last formula $Sc * point(1, 1, 0) = point(sx, sy, 0)$ disagree at sx = 2, sy = 0.5, cy = 0.5: answer = [2, 1, 0, 1], solution = [2, 0.5, 0, 1]; correct whichever is wrong (every right student would be marked wrong, or the solution teaches a mistake)",
+                "tests/broken_lessons/wrong_answer.toml:45:10: step 'first' exercise 'corner': the answer `point(sx, 1, 0)` contradicts claim 1 of the step, `Sc * point(1, 1, 0) == point(sx, sy, 0)` at sx = 2, sy = 0.5, cy = 0.5: answer = [2, 1, 0, 1], claim = [2, 0.5, 0, 1]; correct whichever is wrong",
+            ],
+        ),
+        (
+            // Item 7: rules that can never fire, and a rule id that is not one.
+            "dead_rules.toml",
+            vec![
+                "tests/broken_lessons/dead_rules.toml:49:10: step 'first' exercise 'corner' feedback rule 3: id 'Unscaled again' must be lowercase letters, digits and '-' (reports name the rule by it)",
+                "tests/broken_lessons/dead_rules.toml:47:35: step 'first' exercise 'corner' feedback rule 'same-as-answer': `when` equals the answer, so the rule can never fire (a right answer gets no feedback); write the mistake's formula",
+                "tests/broken_lessons/dead_rules.toml:49:35: step 'first' exercise 'corner' feedback rule 'Unscaled again': `when` equals that of rule 'unscaled', which is tried first, so this rule can never fire; merge the two or tell the mistakes apart",
+            ],
+        ),
+        (
+            // Item 6: radian slips, absurd numbers, data with few draws.
+            "bad_numbers.toml",
+            vec![
+                "tests/broken_lessons/bad_numbers.toml:26:7: param 'cy': max = 1.00e300 is beyond ±1e6; a slider over such a range cannot be turned to a value that matters",
+                "tests/broken_lessons/bad_numbers.toml:27:8: param 'cy': step = 1.00e-300 is below 1e-9; the student could never turn it",
+                "tests/broken_lessons/bad_numbers.toml:31:9: param 'turn': unit = \"deg\" but value = 1.5708 reads as radians; in degrees that is 90 (write it, or set small_angles = true if 1.5708° is meant)",
+                "tests/broken_lessons/bad_numbers.toml:52:43: step 'first' exercise 'turned': given 'phi' is an angle in degrees, but its range [0.5, 2.5] lies within ±2π, as radians would: students would get 0.5°…2.5°; in degrees that is [28.6, 143.2] (or set small_angles = true if a few degrees are meant)",
+                "tests/broken_lessons/bad_numbers.toml:55:13: step 'first' exercise 'turned': tolerance = -0.1 must be a relative tolerance above 0 and below 1 (0.01 accepts 1 %); with it right answers are marked wrong, or every answer right",
+                "tests/broken_lessons/bad_numbers.toml:52:9: step 'first' exercise 'turned': the given data take only 6 distinct draws in 64 students, so students share their numbers (and their answers); widen the ranges or loosen `where` to allow at least 8, or say why with few_draws = \"…\"",
+                "tests/broken_lessons/bad_numbers.toml:57:13: step 'first' exercise 'turned': test `point(1 * cos(1.5deg), 1 * sin(1.5deg), 0) (variant 0)`: expected correct, got incorrect (message: Not right: components 1, 2, 3 and 4 are wrong.)",
+            ],
+        ),
+        (
+            // Item 8: ids and languages; a folder of two lessons with the same order.
+            "same_order",
+            vec![
+                "tests/broken_lessons/same_order/a.toml:43:6: step 'first' exercise 'the corner': the exercise id 'the corner' must be lowercase letters, digits and '-' (it names the exercise in progress files, `<open lesson/id>` and `gimbal exercise`)",
+                "tests/broken_lessons/same_order/a.toml:44:67: step 'first' exercise 'the corner' prompt: unknown language `kr` — did you mean `ko`? (texts are written in en and ko)",
+                "tests/broken_lessons/same_order/b.toml:5:9: order 1000 is used by lesson 'first-of-two' (tests/broken_lessons/same_order/a.toml) too; the map needs one order per lesson",
+            ],
+        ),
+        (
+            // Item 9: errors at the place that is wrong (a name shadowing a built-in, a given range, a forbid entry), not where the text first appears.
+            "locations.toml",
+            vec![
+                "tests/broken_lessons/locations.toml:15:1: 'k' is already a function or constant of the expression language (`gimbal functions` lists them); choose another name",
+                "tests/broken_lessons/locations.toml:18:1: 'S' is already a function or constant of the expression language (`gimbal functions` lists them); choose another name",
+                "tests/broken_lessons/locations.toml:30:11: step 'first' exercise 'turned' forbid: 'rot_zz' is not a function of the expression language — did you mean rot_z?",
+                "tests/broken_lessons/locations.toml:29:88: step 'first' exercise 'turned': given 'psi' is an angle in degrees, but its range [0.5, 2.5] lies within ±2π, as radians would: students would get 0.5°…2.5°; in degrees that is [28.6, 143.2] (or set small_angles = true if a few degrees are meant)",
+                "tests/broken_lessons/locations.toml:32:10: step 'first' exercise 'turned': forbids rot_zz but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

@@ -105,6 +105,10 @@ pub struct Param {
     pub fine_step: Option<f64>,
     #[serde(default)]
     pub unit: Unit,
+    /// With `unit = "deg"`: the range or value lies within ±2π on purpose (a slider of a
+    /// few degrees), not radians written by mistake.
+    #[serde(default)]
+    pub small_angles: bool,
 }
 
 impl Param {
@@ -274,7 +278,7 @@ fn explorer_model() -> String {
 #[serde(deny_unknown_fields)]
 pub struct Claim {
     pub claim: Formula,
-    /// Why it holds, shown with the claim.
+    /// Why it holds, for the author and the reviewer (not shown to students).
     #[serde(default)]
     pub because: Option<Text>,
 }
@@ -310,6 +314,10 @@ pub struct Exercise {
     /// every one holds.
     #[serde(default, rename = "where")]
     pub constraints: Vec<Formula>,
+    /// Why the given data may take fewer than 8 distinct draws (every student then shares
+    /// a few sets of numbers); without it, fewer than 8 is an error.
+    #[serde(default)]
+    pub few_draws: Option<String>,
     /// Functions the answer may not use, besides the ones the lesson and step teach (an
     /// answer that uses one is not graded, with a message naming it).
     #[serde(default)]
@@ -343,8 +351,33 @@ pub struct Exercise {
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FeedbackRule {
+    /// A name for the rule (lowercase letters, digits and '-', unique in the exercise): the
+    /// dashboard, the class report and the attempt log name the rule by it (else by the
+    /// first words of its message).
+    #[serde(default)]
+    pub id: Option<String>,
     pub when: Formula,
     pub message: Text,
+}
+
+impl FeedbackRule {
+    /// How reports name the rule: its id, else the first words of its English message.
+    pub fn name(&self) -> String {
+        if let Some(id) = &self.id {
+            return id.clone();
+        }
+        first_words(self.message.en())
+    }
+}
+
+/// The first five words of `text` (with "…" when there are more), for naming a rule.
+pub fn first_words(text: &str) -> String {
+    let words: Vec<&str> = text.split_whitespace().collect();
+    let mut out = words[..words.len().min(5)].join(" ");
+    if words.len() > 5 {
+        out.push('…');
+    }
+    out
 }
 
 /// The outcome a scripted test expects.
@@ -372,3 +405,23 @@ pub struct TestCase {
 
 /// Wrong attempts before the solution may be shown, when the exercise does not say.
 pub const DEFAULT_REVEAL_AFTER: u32 = 3;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rule_is_named_by_its_id_else_its_first_words_never_its_number() {
+        let rule = |id: Option<&str>, message: &str| FeedbackRule {
+            id: id.map(str::to_string),
+            when: Formula::new("1"),
+            message: Text::Plain(message.into()),
+        };
+        assert_eq!(rule(Some("mirror"), "That mirrors x.").name(), "mirror");
+        assert_eq!(
+            rule(None, "That adds B − A to every point (a translation).").name(),
+            "That adds B − A…"
+        );
+        assert_eq!(rule(None, "Too small.").name(), "Too small.");
+    }
+}

@@ -360,9 +360,12 @@ fn said_of(course: Option<&Course>, g: &Graded) -> Option<Said> {
         .exercise
         .as_ref()
         .filter(|e| e.id == g.exercise)?;
-    let message = &exercise.feedback.get(rule)?.message;
+    let rule = exercise.feedback.get(rule)?;
+    if let Some(id) = &rule.id {
+        return Some(Said::same(id.clone()));
+    }
     Some(Said::from_fn(|lang| {
-        first_words(message.get(lang.code()), RULE_WORDS)
+        first_words(rule.message.get(lang.code()), RULE_WORDS)
     }))
 }
 

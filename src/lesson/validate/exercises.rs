@@ -6,6 +6,7 @@ use crate::check::{Diagnosis, Status};
 use crate::expr::functions::all_names;
 use crate::expr::suggest::closest;
 use crate::lesson::exercise::forbidden;
+use crate::lesson::given::Instance;
 use crate::lesson::runner;
 use crate::lesson::schema::{Exercise, Step};
 use crate::lesson::text::formula_spans;
@@ -13,29 +14,40 @@ use crate::text::Lang;
 
 impl Checker<'_> {
     /// A name in `teaches`, `forbid` or `allow` must be a function of the language.
-    pub(super) fn function_name(&mut self, name: &str, what: &str) {
+    pub(super) fn function_name(&mut self, name: &str, what: &str, path: &[Key<'_>]) {
         if canonical(name).is_none() {
             let hint = closest(name, all_names())
                 .map(|c| format!(" — did you mean {c}?"))
                 .unwrap_or_default();
-            self.text_error(
+            self.path_error(
+                path,
                 &format!("\"{name}\""),
                 format!("{what}: '{name}' is not a function of the expression language{hint}"),
             );
         }
     }
 
-    pub(super) fn exercise(&mut self, step: &Step, ex: &Exercise) {
+    /// The exercise's checks, with its data drawn by [`Self::exercise_data`].
+    pub(super) fn exercise(&mut self, step: &Step, ex: &Exercise, data: Vec<Instance>) {
         self.given = ex.given.keys().cloned().collect();
-        self.data = self.draw_data(step, ex);
+        self.data = data;
         self.exercise_checks(step, ex);
         self.given.clear();
         self.data.clear();
     }
 
+    /// The exercise's given names and drawn data (the step's text may write formulas
+    /// over them too: it is about that exercise).
+    pub(super) fn exercise_data(&mut self, step: &Step, ex: &Exercise) -> Vec<Instance> {
+        self.given = ex.given.keys().cloned().collect();
+        let data = self.draw_data(step, ex);
+        self.given.clear();
+        data
+    }
+
     /// The exercise's data for a few students and variants (checked to be drawable: a
     /// given that clashes with a lesson name, or constraints that cannot be met, are errors).
-    fn draw_data(&mut self, step: &Step, ex: &Exercise) -> Vec<crate::lesson::given::Instance> {
+    fn draw_data(&mut self, step: &Step, ex: &Exercise) -> Vec<Instance> {
         if ex.given.is_empty() {
             return Vec::new();
         }
@@ -46,7 +58,9 @@ impl Checker<'_> {
                 || l.vars.contains_key(name)
                 || self.defs.contains(name)
             {
-                self.text_error(
+                let path = self.in_exercise(&[Key::Name("given"), Key::Name(name)]);
+                self.key_error(
+                    &path,
                     name,
                     format!("{what}: given '{name}' is also a param, var or def of the lesson"),
                 );
@@ -71,11 +85,18 @@ impl Checker<'_> {
             match crate::lesson::exercise::instance(l, &self.defs, ex, &env, whom, i as u32) {
                 Ok(d) => out.push(d),
                 Err(e) => {
-                    let anchor = ex
-                        .constraints
-                        .first()
-                        .map_or_else(|| "given".to_string(), |c| c.text.clone());
-                    self.text_error(&anchor, format!("{what}: {e}"));
+                    let message = format!("{what}: {e}");
+                    match (&e, ex.constraints.first()) {
+                        (crate::lesson::given::DrawError::Empty(n), _) => {
+                            let path = self.in_exercise(&[Key::Name("given"), Key::Name(n)]);
+                            self.path_error(&path, n, message);
+                        }
+                        (_, Some(c)) => self.error_at(c.span.start, message),
+                        (_, None) => {
+                            let path = self.in_exercise(&[Key::Name("given")]);
+                            self.path_error(&path, "given", message);
+                        }
+                    }
                     return Vec::new();
                 }
             }
@@ -86,6 +107,17 @@ impl Checker<'_> {
     fn exercise_checks(&mut self, step: &Step, ex: &Exercise) {
         let sid = &step.id;
         let what = format!("step '{sid}' exercise '{}'", ex.id);
+        if !valid_id(&ex.id) {
+            let path = self.in_exercise(&[Key::Name("id")]);
+            self.path_error(
+                &path,
+                &ex.id,
+                format!(
+                    "{what}: the exercise id '{}' must be lowercase letters, digits and '-' (it names the exercise in progress files, `<open lesson/id>` and `gimbal exercise`)",
+                    ex.id
+                ),
+            );
+        }
         // The step's own text must not give the answer away (live values that do are
         // hidden by the tutor; a formula in the prose cannot be).
         if self.evaluate
@@ -98,21 +130,31 @@ impl Checker<'_> {
                 format!("{what}: the step's text shows the answer, ${f}$; say it in words the student must still work out, or ask another question"),
             );
         }
-        self.text(&ex.prompt, &format!("{what} prompt"));
+        let at = self.in_exercise(&[Key::Name("prompt")]);
+        self.text(
+            &ex.prompt,
+            &format!("{what} prompt"),
+            &at,
+            Templates::Filled,
+        );
         self.literal_data(step, ex);
         for (i, h) in ex.hints.iter().enumerate() {
-            self.text(h, &format!("{what} hint {}", i + 1));
+            let at = self.in_exercise(&[Key::Name("hints"), Key::Index(i)]);
+            self.text(h, &format!("{what} hint {}", i + 1), &at, Templates::Filled);
         }
-        for (name, list) in ex
+        for (j, name, list) in ex
             .forbid
             .iter()
-            .map(|n| (n, "forbid"))
-            .chain(ex.allow.iter().map(|n| (n, "allow")))
+            .enumerate()
+            .map(|(j, n)| (j, n, "forbid"))
+            .chain(ex.allow.iter().enumerate().map(|(j, n)| (j, n, "allow")))
         {
-            self.function_name(name, &format!("{what} {list}"));
+            let path = self.in_exercise(&[Key::Name(list), Key::Index(j)]);
+            self.function_name(name, &format!("{what} {list}"), &path);
         }
         if let Some(s) = &ex.solution {
-            self.text(s, &format!("{what} solution"));
+            let at = self.in_exercise(&[Key::Name("solution")]);
+            self.text(s, &format!("{what} solution"), &at, Templates::Filled);
             // The solution is written in the language the answer may use.
             let banned = forbidden(self.lesson, step, ex);
             for text in s.all() {
@@ -133,10 +175,12 @@ impl Checker<'_> {
                 }
             }
         }
-        for v in &ex.variables {
+        for (j, v) in ex.variables.iter().enumerate() {
             let l = self.lesson;
             if !l.params.iter().any(|p| &p.name == v) && !l.vars.contains_key(v) {
-                self.text_error(
+                let path = self.in_exercise(&[Key::Name("variables"), Key::Index(j)]);
+                self.path_error(
+                    &path,
                     &format!("\"{v}\""),
                     format!("{what}: variable '{v}' is not a param or var of this lesson"),
                 );
@@ -159,13 +203,25 @@ impl Checker<'_> {
                 &format!("{what} feedback rule {}", i + 1),
                 vars_allowed,
             );
+            let at =
+                self.in_exercise(&[Key::Name("feedback"), Key::Index(i), Key::Name("message")]);
             self.text(
                 &r.message,
                 &format!("{what} feedback rule {} message", i + 1),
+                &at,
+                Templates::Filled,
             );
         }
         if !vars_allowed && !self.live(&ex.answer, &format!("{what} answer"), &[]) {
             self.broken.insert(ex.id.clone());
+        } else {
+            self.answer_agrees(step, ex, &what);
+        }
+        self.rule_ids(ex, &what);
+        if self.evaluate {
+            self.enough_draws(ex, &what);
+        } else {
+            self.exercise_numbers(ex, &what);
         }
         let has = |s: crate::lesson::schema::Expect| ex.tests.iter().any(|t| t.expect == s);
         if !has(crate::lesson::schema::Expect::Correct)
@@ -196,13 +252,75 @@ impl Checker<'_> {
                 ),
             );
         }
-        for t in &ex.tests {
+        for (j, t) in ex.tests.iter().enumerate() {
+            self.test_templates(ex, j, &what);
             if let Some(d) = &t.diagnosis
                 && Diagnosis::from_code(d).is_none()
             {
-                self.text_error(
+                let path =
+                    self.in_exercise(&[Key::Name("tests"), Key::Index(j), Key::Name("diagnosis")]);
+                self.path_error(
+                    &path,
                     &format!("\"{d}\""),
-                    format!("{what}: unknown diagnosis code '{d}'"),
+                    format!(
+                        "{what}: unknown diagnosis code '{d}' (codes: {})",
+                        crate::check::diagnose::ALL
+                            .iter()
+                            .map(|d| d.code())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                );
+            }
+        }
+    }
+
+    /// Feedback rule ids are well formed and unique in the exercise.
+    fn rule_ids(&mut self, ex: &Exercise, what: &str) {
+        let mut seen = BTreeSet::new();
+        for (i, r) in ex.feedback.iter().enumerate() {
+            let Some(id) = &r.id else { continue };
+            let path = self.in_exercise(&[Key::Name("feedback"), Key::Index(i), Key::Name("id")]);
+            if !valid_id(id) {
+                self.path_error(
+                    &path,
+                    id,
+                    format!(
+                        "{what} feedback rule {}: id '{id}' must be lowercase letters, digits and '-' (reports name the rule by it)",
+                        i + 1
+                    ),
+                );
+            } else if !seen.insert(id.as_str()) {
+                self.path_error(
+                    &path,
+                    id,
+                    format!("{what}: feedback rule id '{id}' is used twice"),
+                );
+            }
+        }
+    }
+
+    /// A test's input and message name only given data and params in their templates (an
+    /// unknown one is left as written: the test would then test nothing it means to).
+    fn test_templates(&mut self, ex: &Exercise, j: usize, what: &str) {
+        let t = &ex.tests[j];
+        let fields = [("input", Some(&t.input)), ("message", t.message.as_ref())];
+        for (field, text) in fields {
+            let Some(text) = text else { continue };
+            for name in super::prose::templates(text) {
+                let known = ex.given.contains_key(name)
+                    || self.lesson.params.iter().any(|p| p.name == name);
+                if known {
+                    continue;
+                }
+                let path = self.in_exercise(&[Key::Name("tests"), Key::Index(j), Key::Name(field)]);
+                self.path_error(
+                    &path,
+                    &format!("{{{name}}}"),
+                    format!(
+                        "{what}: test `{}`: {{{name}}} in its {field} is no given datum or param of this exercise; name one of them, or write {{{{ for a brace",
+                        t.input
+                    ),
                 );
             }
         }
@@ -230,7 +348,10 @@ impl Checker<'_> {
             }
             let message = format!(
                 "step '{}' exercise '{}': test `{}`: {}",
-                o.step, o.exercise, o.input, o.message
+                o.step,
+                o.exercise,
+                o.shown_input(),
+                o.message
             );
             if o.line == 0 {
                 self.text_error(&format!("{:?}", o.input), message);

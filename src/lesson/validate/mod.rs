@@ -6,6 +6,7 @@ use std::collections::BTreeSet;
 
 use crate::expr::parse;
 
+mod answers;
 mod claims;
 mod exercises;
 mod explorer;
@@ -13,13 +14,17 @@ mod languages;
 mod literals;
 mod live;
 mod names;
+mod numbers;
+mod prose;
 
 use super::context::Defs;
 use super::diagnostic::Diagnostic;
 use super::formula::Formula;
 use super::load::Loaded;
+use super::locate::{Document, Key};
 use super::text::{Text, formula_spans};
 use crate::lesson::schema::Lesson;
+use prose::Templates;
 
 pub use languages::{lesson_names, require_language, student_texts};
 
@@ -53,22 +58,37 @@ pub fn check_all(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
 /// are not lessons here (nor `also_known`).
 pub fn check_set(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
     let mut out = Vec::new();
-    let mut ids = BTreeSet::new();
-    let mut orders = BTreeSet::new();
+    let mut ids: std::collections::BTreeMap<&str, &str> = Default::default();
+    let mut orders: std::collections::BTreeMap<u32, (&str, &str)> = Default::default();
     for l in lessons {
         let lesson = &l.lesson;
-        if !ids.insert(lesson.id.as_str()) {
-            out.push(at_text(
+        let path = l.source.path.as_str();
+        let place = |other: &str| {
+            if other == path {
+                "in this file".to_string()
+            } else {
+                format!("by {other}")
+            }
+        };
+        if let Some(other) = ids.insert(lesson.id.as_str(), path) {
+            out.push(at_path(
                 l,
-                &format!("\"{}\"", lesson.id),
-                format!("lesson id '{}' is used by another lesson", lesson.id),
+                &[Key::Name("id")],
+                format!(
+                    "lesson id '{}' is used {} too; every lesson needs its own id",
+                    lesson.id,
+                    place(other)
+                ),
             ));
         }
-        if !orders.insert(lesson.order) {
-            out.push(at_text(
+        if let Some((other, id)) = orders.insert(lesson.order, (path, lesson.id.as_str())) {
+            out.push(at_path(
                 l,
-                "order",
-                format!("order {} is used by another lesson", lesson.order),
+                &[Key::Name("order")],
+                format!(
+                    "order {} is used by lesson '{id}' ({other}) too; the map needs one order per lesson",
+                    lesson.order
+                ),
             ));
         }
         for p in &lesson.prerequisites {
@@ -82,6 +102,22 @@ pub fn check_set(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
         }
     }
     out
+}
+
+/// An id of a lesson, exercise or feedback rule: lowercase letters, digits and '-'.
+fn valid_id(id: &str) -> bool {
+    !id.is_empty()
+        && id
+            .chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
+}
+
+/// A diagnostic at the value at `path` of lesson `l`'s file (or the file itself).
+fn at_path(l: &Loaded, path: &[Key<'_>], message: String) -> Diagnostic {
+    match super::locate::span(&l.source.text, path) {
+        Some(r) => Diagnostic::at(&l.source.path, &l.source.text, r.start, message),
+        None => Diagnostic::file(&l.source.path, message),
+    }
 }
 
 /// A diagnostic at the first occurrence of `needle` outside a comment (or the file itself).
@@ -117,6 +153,10 @@ struct Checker<'a> {
     /// which its formulas are evaluated with.
     given: Vec<String>,
     data: Vec<crate::lesson::given::Instance>,
+    /// The file with every span kept, for messages about values and keys.
+    doc: Option<Document<'a>>,
+    /// The index of the step being checked (for key paths into `doc`).
+    step_index: usize,
 }
 
 /// Check one lesson.
@@ -158,6 +198,8 @@ fn check_lesson_with(loaded: &Loaded, report_tests: bool) -> Vec<Diagnostic> {
         report_tests,
         given: Vec::new(),
         data: Vec::new(),
+        doc: Document::parse(&loaded.source.text),
+        step_index: 0,
     };
     c.walk();
     let first = c.out.len();
@@ -188,14 +230,19 @@ impl Checker<'_> {
         let c = self;
         c.metadata();
         c.names();
+        if !c.evaluate {
+            c.lesson_numbers();
+        }
         for (name, f) in &lesson.defs {
             c.known_names(f, &format!("def '{name}'"), true);
         }
         let mut step_ids = BTreeSet::new();
         let mut exercise_ids = BTreeSet::new();
-        for step in &lesson.steps {
+        for (si, step) in lesson.steps.iter().enumerate() {
+            c.step_index = si;
             if !step_ids.insert(step.id.as_str()) {
-                c.text_error(
+                c.path_error(
+                    &[Key::Name("steps"), Key::Index(si), Key::Name("id")],
                     &format!("\"{}\"", step.id),
                     format!("step id '{}' is used twice", step.id),
                 );
@@ -203,7 +250,13 @@ impl Checker<'_> {
             if let Some(ex) = &step.exercise
                 && !exercise_ids.insert(ex.id.as_str())
             {
-                c.text_error(
+                c.path_error(
+                    &[
+                        Key::Name("steps"),
+                        Key::Index(si),
+                        Key::Name("exercise"),
+                        Key::Name("id"),
+                    ],
                     &format!("\"{}\"", ex.id),
                     format!("exercise id '{}' is used twice", ex.id),
                 );
@@ -228,22 +281,53 @@ impl Checker<'_> {
         self.out.push(at_text(self.loaded, needle, message));
     }
 
+    /// A diagnostic at the value at `path` in the file (`params[1].min`); where the file
+    /// has no such value, at the first occurrence of `needle`.
+    fn path_error(&mut self, path: &[Key<'_>], needle: &str, message: String) {
+        match self.doc.as_ref().and_then(|d| d.span(path)) {
+            Some(r) => self.error_at(r.start, message),
+            None => self.text_error(needle, message),
+        }
+    }
+
+    /// A diagnostic at the key that ends `path` (`vars.t`, `defs.R`), else as [`Self::path_error`].
+    fn key_error(&mut self, path: &[Key<'_>], needle: &str, message: String) {
+        match self.doc.as_ref().and_then(|d| d.key_span(path)) {
+            Some(r) => self.error_at(r.start, message),
+            None => self.path_error(path, needle, message),
+        }
+    }
+
+    /// The key path of `rest` inside the current step (`steps[i].rest…`).
+    fn in_step<'k>(&self, rest: &[Key<'k>]) -> Vec<Key<'k>> {
+        let mut out = vec![Key::Name("steps"), Key::Index(self.step_index)];
+        out.extend_from_slice(rest);
+        out
+    }
+
+    /// The key path of `rest` inside the current step's exercise.
+    fn in_exercise<'k>(&self, rest: &[Key<'k>]) -> Vec<Key<'k>> {
+        let mut out = self.in_step(&[Key::Name("exercise")]);
+        out.extend_from_slice(rest);
+        out
+    }
+
     fn formula_error(&mut self, f: &Formula, what: &str, message: String) {
         self.error_at(f.span.start, format!("{what}: {message}"));
     }
 
     fn metadata(&mut self) {
         let l = self.lesson;
-        for name in &l.teaches {
-            self.function_name(name, "the lesson's teaches");
+        for (j, name) in l.teaches.iter().enumerate() {
+            self.function_name(
+                name,
+                "the lesson's teaches",
+                &[Key::Name("teaches"), Key::Index(j)],
+            );
         }
-        if l.id.is_empty()
-            || !l
-                .id
-                .chars()
-                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')
-        {
-            self.text_error(
+        if !valid_id(&l.id) {
+            self.path_error(
+                &[Key::Name("id")],
                 "id",
                 format!(
                     "lesson id '{}' must be lowercase letters, digits and '-'",
@@ -253,46 +337,20 @@ impl Checker<'_> {
         }
         let texts: Vec<(&str, &Text)> = vec![("title", &l.title), ("summary", &l.summary)];
         for (what, t) in texts {
-            self.text(t, what);
+            self.text(t, what, &[Key::Name(what)], Templates::Literal);
         }
-        for p in &l.params {
+        for (i, p) in l.params.iter().enumerate() {
             if let Some(label) = &p.label {
-                self.text(label, &format!("param '{}' label", p.name));
+                self.text(
+                    label,
+                    &format!("param '{}' label", p.name),
+                    &[Key::Name("params"), Key::Index(i), Key::Name("label")],
+                    Templates::Literal,
+                );
             }
         }
         if l.title.en().trim().is_empty() {
-            self.text_error("title", "the title is empty".into());
-        }
-    }
-
-    /// Every language present, English required, and every `$formula$` parses.
-    fn text(&mut self, t: &Text, what: &str) {
-        if !t.has_english() {
-            self.text_error(what, format!("{what} has no English text (add en = \"…\")"));
-        }
-        for s in t.all() {
-            match formula_spans(s) {
-                Err(at) => self.text_error(
-                    s,
-                    format!(
-                        "{what}: unclosed '$' at character {}",
-                        s[..at].chars().count() + 1
-                    ),
-                ),
-                Ok(spans) => {
-                    for (_, f) in spans {
-                        if let Err(e) = parse(f) {
-                            self.text_error(
-                                s,
-                                format!(
-                                    "{what}: the formula ${f}$ does not parse: {}",
-                                    e.message.en()
-                                ),
-                            );
-                        }
-                    }
-                }
-            }
+            self.path_error(&[Key::Name("title")], "title", "the title is empty".into());
         }
     }
 }
