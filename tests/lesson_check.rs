@@ -87,6 +87,17 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/literal_data.toml:14:21: step 'first' claim 1: claim does not hold: left = 0.5, right = 0.866025",
             ],
         ),
+        (
+            // A hint, a feedback message and a Values label that hand over the answer (the
+            // feedback its negative), and a hint whose template writes one student's answer.
+            "hint_gives_answer.toml",
+            vec![
+                "tests/broken_lessons/hint_gives_answer.toml:32:11: step 'first' exercise 'x-of-turn': hint 2 writes sin(θ), which is the answer; leave the last move to the student: say what to do, or why, not the result",
+                "tests/broken_lessons/hint_gives_answer.toml:35:45: step 'first' exercise 'x-of-turn': feedback rule 1 message writes −sin(θ), which is the answer's negative; leave the last move to the student: say what to do, or why, not the result",
+                "tests/broken_lessons/hint_gives_answer.toml:23:20: step 'first' exercise 'x-of-turn': the Values label 'sin θ, cos θ' writes sin(θ), which is the answer; say it in words the student must still work out, or show it only in a live value (hidden until solved)",
+                "tests/broken_lessons/hint_gives_answer.toml:54:18: step 'second' exercise 'sum': hint 1 writes 105deg + 75deg, which is the answer; leave the last move to the student: say what to do, or why, not the result",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

@@ -7,7 +7,7 @@
 
 use crate::check::forbid::forbidden_uses;
 use crate::check::{AnswerKind, JudgeOptions, Status, judge};
-use crate::expr::{Expr, print};
+use crate::expr::{Env, Expr, ExprKind, Value, eval, print};
 
 use super::context::{Defs, all_variables};
 use super::exercise::{JUDGE_SEED, forbidden};
@@ -17,30 +17,142 @@ use super::schema::{Kind, Lesson, Step};
 /// and every variable of the exercise (for a rotation, as the same rotation: q or −q, a
 /// quaternion or its matrix).
 pub fn equals_answer(lesson: &Lesson, defs: &Defs, step: &Step, shown: &Expr) -> bool {
-    let Some(ex) = &step.exercise else {
-        return false;
-    };
-    let Ok(expected) = defs.formula(&ex.answer) else {
-        return false;
-    };
+    relation_to_answer(lesson, defs, step, shown, &Env::new(), &[Relation::Answer]).is_some()
+}
+
+/// How a formula shown beside an exercise gives its answer away: it is the answer, or the
+/// answer one obvious move away (−a, aᵀ, a⁻¹, a*).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Relation {
+    Answer,
+    Negative,
+    Transpose,
+    Inverse,
+    Conjugate,
+}
+
+impl Relation {
+    /// Every relation, the answer itself first.
+    pub const ALL: [Relation; 5] = [
+        Relation::Answer,
+        Relation::Negative,
+        Relation::Transpose,
+        Relation::Inverse,
+        Relation::Conjugate,
+    ];
+
+    /// For an author: "the answer", "the answer's negative", ….
+    pub fn describe(self) -> &'static str {
+        match self {
+            Relation::Answer => "the answer",
+            Relation::Negative => "the answer's negative",
+            Relation::Transpose => "the answer's transpose",
+            Relation::Inverse => "the answer's inverse",
+            Relation::Conjugate => "the answer's conjugate",
+        }
+    }
+
+    /// `e` related so: `e`, `−e`, `transpose(e)`, `inverse(e)`, `conj(e)`.
+    fn apply(self, e: &Expr) -> Expr {
+        let call = |name: &str| Expr {
+            kind: ExprKind::Call {
+                name: name.into(),
+                name_span: e.span,
+                args: vec![e.clone()],
+            },
+            span: e.span,
+        };
+        match self {
+            Relation::Answer => e.clone(),
+            Relation::Negative => Expr {
+                kind: ExprKind::Neg(Box::new(e.clone())),
+                span: e.span,
+            },
+            Relation::Transpose => call("transpose"),
+            Relation::Inverse => call("inverse"),
+            Relation::Conjugate => call("conj"),
+        }
+    }
+}
+
+/// The first of `relations` in which `shown` stands to the answer of `step`'s exercise, as
+/// a formula over every param and every variable of the exercise, with the exercise's own
+/// data fixed as in `data` (empty without `given`). The answer's period counts (2π − θ is
+/// −θ); a relation that does not apply to the answer's type (the transpose of a number) is
+/// never met.
+pub fn relation_to_answer(
+    lesson: &Lesson,
+    defs: &Defs,
+    step: &Step,
+    shown: &Expr,
+    data: &Env,
+    relations: &[Relation],
+) -> Option<Relation> {
+    let ex = step.exercise.as_ref()?;
+    let expected = defs.formula(&ex.answer).ok()?;
     let vars = all_variables(lesson)
         .into_iter()
         .filter(|v| {
             lesson.params.iter().any(|p| p.name == v.name) || ex.variables.contains(&v.name)
         })
         .collect();
+    let period = ex.period.as_ref().and_then(|p| {
+        let e = defs.formula(p).ok()?;
+        match eval(&e, data) {
+            Ok(Value::Scalar(x)) if x > 0.0 => Some(x),
+            _ => None,
+        }
+    });
     let options = JudgeOptions {
         kind: match ex.kind {
             Kind::Rotation => AnswerKind::Rotation,
             Kind::Value | Kind::Formula => AnswerKind::Formula,
         },
+        env: data.clone(),
         vars,
+        period,
         points: 16,
         seed: JUDGE_SEED,
         ..JudgeOptions::default()
     };
+    // One random point first: a formula that differs from the relation there (or is
+    // undefined there) is not it; only the ones that agree are judged at every sample.
+    let mut rng = fastrand::Rng::with_seed(JUDGE_SEED);
+    let mut probe = data.clone();
+    for v in &options.vars {
+        probe.set(v.name.clone(), v.domain.sample(&mut rng));
+    }
+    let here = eval(shown, &probe);
     // The printed tree reads back as the same tree (see tests/notation_roundtrip.rs).
-    judge(&print(shown), &expected, &options).is_ok_and(|v| v.status == Status::Correct)
+    let typed = print(shown);
+    relations.iter().copied().find(|r| {
+        let related = r.apply(&expected);
+        // The relation undefined at the point (the transpose of a number) does not apply;
+        // the shown formula undefined there is judged where it is defined.
+        let Ok(b) = eval(&related, &probe) else {
+            return false;
+        };
+        here.as_ref()
+            .map_or(true, |a| may_agree(a, &b, options.kind, period))
+            && judge(&typed, &related, &options).is_ok_and(|v| v.status == Status::Correct)
+    })
+}
+
+/// Whether `a` may be judged equal to `b` (loosely: the judge decides).
+fn may_agree(a: &Value, b: &Value, kind: AnswerKind, period: Option<f64>) -> bool {
+    let close = |a: &Value, b: &Value| a.approx_eq(b, 1e-4, 1e-6);
+    match (a, b, period) {
+        (Value::Scalar(x), Value::Scalar(y), Some(p)) => {
+            let d = (x - y).rem_euclid(p);
+            d.min(p - d) < 1e-4 * p
+        }
+        (Value::Quat(q), _, _) if kind == AnswerKind::Rotation => {
+            close(a, b) || close(&Value::Quat(-*q), b) || b.ty() != a.ty()
+        }
+        _ if a.ty() == b.ty() => close(a, b),
+        // A rotation in another form, or a vec4 for a quaternion: the judge reconciles.
+        _ => kind == AnswerKind::Rotation || matches!((a, b), (Value::Vec4(_), Value::Quat(_))),
+    }
 }
 
 /// The indices of `step`'s live values that show its exercise's answer.

@@ -29,6 +29,7 @@ impl Checker<'_> {
         self.given = ex.given.keys().cloned().collect();
         self.data = self.draw_data(step, ex);
         self.exercise_checks(step, ex);
+        self.hints_stop_short(step, ex);
         self.given.clear();
         self.data.clear();
     }

@@ -9,6 +9,7 @@ use crate::expr::parse;
 mod claims;
 mod exercises;
 mod explorer;
+mod hints;
 mod languages;
 mod literals;
 mod live;
