@@ -13,6 +13,16 @@ use crate::text::check as t;
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Diagnosis {
     ScalarFirst,
+    /// A point (w = 1) where a direction (w = 0) is asked.
+    PointForDirection,
+    /// A direction (w = 0) where a point (w = 1) is asked.
+    DirectionForPoint,
+    /// The conjugate q* where the inverse q⁻¹ = q*/|q|² of a non-unit quaternion is asked.
+    ConjugateForInverse,
+    /// The transpose Rᵀ = R⁻¹ of a rotation matrix: the turn the other way.
+    RotationTransposed,
+    /// −v for a vector: a difference or a cross product the wrong way round.
+    ReversedVector,
     Negated,
     Conjugate,
     Sign,
@@ -28,14 +38,22 @@ pub enum Diagnosis {
 }
 
 /// The order diagnoses are tried in: the more specific first.
+/// A product in the wrong order comes before the conjugate (for pure quaternions q p is
+/// (p q)*) and the transpose of a rotation before a sign and the inverse (the same value:
+/// its message says both).
 pub const ALL: &[Diagnosis] = &[
     Diagnosis::ScalarFirst,
+    Diagnosis::PointForDirection,
+    Diagnosis::DirectionForPoint,
+    Diagnosis::ReversedOrder,
+    Diagnosis::ConjugateForInverse,
+    Diagnosis::ReversedVector,
     Diagnosis::Negated,
     Diagnosis::Conjugate,
+    Diagnosis::RotationTransposed,
     Diagnosis::Sign,
     Diagnosis::Inverse,
     Diagnosis::Transpose,
-    Diagnosis::ReversedOrder,
     Diagnosis::HalfAngle,
     Diagnosis::DegreesAsRadians,
     Diagnosis::RadiansAsDegrees,
@@ -48,6 +66,11 @@ impl Diagnosis {
     pub fn code(self) -> &'static str {
         match self {
             Diagnosis::ScalarFirst => "scalar_first",
+            Diagnosis::PointForDirection => "point_for_direction",
+            Diagnosis::DirectionForPoint => "direction_for_point",
+            Diagnosis::ConjugateForInverse => "conjugate_for_inverse",
+            Diagnosis::RotationTransposed => "rotation_transposed",
+            Diagnosis::ReversedVector => "reversed_vector",
             Diagnosis::Negated => "negated",
             Diagnosis::Conjugate => "conjugate",
             Diagnosis::Sign => "sign",
@@ -70,6 +93,11 @@ impl Diagnosis {
     pub fn message(self) -> Msg {
         match self {
             Diagnosis::ScalarFirst => t::SCALAR_FIRST,
+            Diagnosis::PointForDirection => t::POINT_FOR_DIRECTION,
+            Diagnosis::DirectionForPoint => t::DIRECTION_FOR_POINT,
+            Diagnosis::ConjugateForInverse => t::CONJUGATE_FOR_INVERSE,
+            Diagnosis::RotationTransposed => t::ROTATION_TRANSPOSED,
+            Diagnosis::ReversedVector => t::REVERSED_VECTOR,
             Diagnosis::Negated => t::NEGATED,
             Diagnosis::Conjugate => t::CONJUGATE,
             Diagnosis::Sign => t::SIGN,
@@ -97,6 +125,36 @@ impl Diagnosis {
         match (self, value) {
             (Diagnosis::ScalarFirst, Value::Quat(q)) => {
                 vec![Value::Quat(quat::quat(q.w, q.x, q.y, q.z))]
+            }
+            // The expected formula with its directions made points (or the other way), and
+            // the value with its w set so.
+            (Diagnosis::PointForDirection, Value::Vec4(v)) if v.w == 0.0 => {
+                let mut c = re(renamed(expected, "vector", "point"));
+                c.push(Value::Vec4(glam::DVec4::new(v.x, v.y, v.z, 1.0)));
+                c
+            }
+            (Diagnosis::DirectionForPoint, Value::Vec4(v)) if v.w == 1.0 => {
+                let mut c = re(renamed(expected, "point", "vector"));
+                c.push(Value::Vec4(glam::DVec4::new(v.x, v.y, v.z, 0.0)));
+                c
+            }
+            // inverse(n) read as conj(n): the answer times |n|² (|n| ≠ 1, or it is right).
+            (Diagnosis::ConjugateForInverse, Value::Quat(_)) if has_inverse(expected) => {
+                re(renamed(expected, "inverse", "conj"))
+            }
+            (Diagnosis::RotationTransposed, Value::Mat3(m)) if is_rotation(*m) => {
+                vec![Value::Mat3(m.transpose())]
+            }
+            (Diagnosis::RotationTransposed, Value::Mat4(m))
+                if is_rotation(glam::DMat3::from_mat4(*m))
+                    && m.w_axis == glam::DVec4::W
+                    && m.row(3) == glam::DVec4::W =>
+            {
+                vec![Value::Mat4(m.transpose())]
+            }
+            (Diagnosis::ReversedVector, Value::Vec3(v)) => vec![Value::Vec3(-*v)],
+            (Diagnosis::ReversedVector, Value::Vec4(v)) if v.w == 0.0 => {
+                vec![Value::Vec4(-*v)]
             }
             (Diagnosis::Negated, v) if v.ty() != crate::expr::Type::Bool => {
                 vec![scaled(v, -1.0)].into_iter().flatten().collect()
@@ -172,6 +230,56 @@ impl Diagnosis {
             _ => vec![],
         }
     }
+}
+
+/// `e` with every call of `from` made a call of `to` (`x^-1` counts as `inverse(x)`).
+fn renamed(e: &Expr, from: &str, to: &str) -> Expr {
+    e.rewrite(&mut |n| {
+        let (args, span) = match &n.kind {
+            ExprKind::Call { name, args, .. } if name == from => (args.clone(), n.span),
+            ExprKind::Binary(BinOp::Pow, base, exp)
+                if from == "inverse" && is_minus_one(exp) =>
+            {
+                (vec![(**base).clone()], n.span)
+            }
+            _ => return None,
+        };
+        Some(Expr {
+            kind: ExprKind::Call {
+                name: to.into(),
+                name_span: span,
+                args: args.iter().map(|a| renamed(a, from, to)).collect(),
+            },
+            span,
+        })
+    })
+}
+
+fn is_minus_one(e: &Expr) -> bool {
+    match &e.kind {
+        ExprKind::Neg(inner) => matches!(inner.kind, ExprKind::Number { value, .. } if value == 1.0),
+        ExprKind::Number { value, .. } => *value == -1.0,
+        _ => false,
+    }
+}
+
+/// Whether `e` takes an inverse anywhere.
+fn has_inverse(e: &Expr) -> bool {
+    let mut found = false;
+    e.walk(&mut |n| {
+        found |= match &n.kind {
+            ExprKind::Call { name, .. } => lookup(name).is_some_and(|f| f.name == "inverse"),
+            ExprKind::Binary(BinOp::Pow, _, exp) => is_minus_one(exp),
+            _ => false,
+        };
+    });
+    found
+}
+
+/// Whether `m` is a rotation: orthonormal columns, determinant 1.
+fn is_rotation(m: glam::DMat3) -> bool {
+    let gap = m.transpose() * m - glam::DMat3::IDENTITY;
+    gap.to_cols_array().iter().all(|x| x.abs() < 1e-9) && (m.determinant() - 1.0).abs() < 1e-9
 }
 
 fn scaled(v: &Value, k: f64) -> Option<Value> {

@@ -78,6 +78,16 @@ crate::text::catalogue! {
     // --- Diagnoses: the mistake an answer makes ---
     /// `<w, x, y, z>` for `<x, y, z, w>`.
     SCALAR_FIRST = "The components are in the order w, x, y, z; gimbal writes quaternions <x, y, z, w>, scalar last." / "성분이 w, x, y, z 순서입니다. gimbal은 사원수를 스칼라부가 마지막인 <x, y, z, w>로 씁니다.";
+    /// A point where a direction is asked.
+    POINT_FOR_DIRECTION = "This has w = 1, a point, where a direction is asked: a direction (a difference of two points, an axis, a velocity) has w = 0, so that translations leave it alone." / "방향을 묻는데 w = 1인 점을 썼습니다. 방향(두 점의 차, 축, 속도)은 w = 0이어서 이동 변환이 바꾸지 않습니다.";
+    /// A direction where a point is asked.
+    DIRECTION_FOR_POINT = "This has w = 0, a direction, where a point is asked: a point has w = 1 (a point plus a direction is a point), and only then does a translation move it." / "점을 묻는데 w = 0인 방향을 썼습니다. 점은 w = 1이며(점에 방향을 더하면 점), 그래야 이동 변환이 점을 옮깁니다.";
+    /// q* for q⁻¹ of a non-unit quaternion.
+    CONJUGATE_FOR_INVERSE = "This is the conjugate where the inverse is asked: q⁻¹ = q*/|q|², and this q is not a unit quaternion, so q* is |q|² times too long." / "역원을 묻는데 켤레 사원수를 썼습니다. q⁻¹ = q*/|q|²이고 이 q는 단위 사원수가 아니므로, q*는 |q|²배만큼 깁니다.";
+    /// Rᵀ for R.
+    ROTATION_TRANSPOSED = "This turns the other way: it is the rotation transposed (Rᵀ = R⁻¹), as if its angle had the wrong sign; each sine is on the wrong side of the diagonal." / "반대 방향으로 돕니다. 회전 행렬을 전치한 것(Rᵀ = R⁻¹)으로, 각의 부호가 틀린 것과 같습니다. 사인 성분이 대각선의 반대쪽에 있습니다.";
+    /// −v for a vector.
+    REVERSED_VECTOR = "This vector points the opposite way: a difference taken as start − end instead of end − start, or a cross product with its factors swapped (b × a = −(a × b))." / "이 벡터는 반대 방향을 가리킵니다. 차를 끝 − 시작 대신 시작 − 끝으로 했거나, 벡터곱의 두 인수를 바꾸었습니다(b × a = −(a × b)).";
     /// −answer.
     NEGATED = "This is the negative of the answer: every sign is flipped." / "답에 −1을 곱한 값입니다: 모든 부호가 반대입니다.";
     /// q*.
