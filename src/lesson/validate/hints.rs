@@ -124,20 +124,38 @@ impl Checker<'_> {
             &self.data
         };
         for t in text.all() {
-            for data in variants {
-                let rendered = data.render(t, Written::Source);
-                let env = data.env(&Env::new());
-                for (src, e) in formulas_in(&rendered, &known) {
-                    if !forbidden_uses(&e, &banned).is_empty() {
-                        continue;
-                    }
-                    let Ok(e) = self.defs.expand(&e) else {
-                        continue;
-                    };
-                    if let Some(r) = relation_to_answer(l, &self.defs, step, &e, &env, relations)
-                    {
-                        return Some((src, r));
-                    }
+            // What each variant's text writes, and how it relates to that variant's answer.
+            let read: Vec<Vec<(String, Option<Relation>)>> = variants
+                .iter()
+                .map(|data| {
+                    let rendered = data.render(t, Written::Source);
+                    let env = data.env(&Env::new());
+                    formulas_in(&rendered, &known)
+                        .into_iter()
+                        .map(|(src, e)| {
+                            let r = if forbidden_uses(&e, &banned).is_empty() {
+                                self.defs.expand(&e).ok().and_then(|e| {
+                                    relation_to_answer(l, &self.defs, step, &e, &env, relations)
+                                })
+                            } else {
+                                None
+                            };
+                            (src, r)
+                        })
+                        .collect()
+                })
+                .collect();
+            // A formula every student reads the same gives the answer away when it does in
+            // every variant (a constant equal to one student's answer is a coincidence); one
+            // written from the data, when it does in any.
+            for (src, r) in read.iter().flatten() {
+                let Some(r) = r else { continue };
+                let everywhere = read.iter().all(|v| v.iter().any(|(s, _)| s == src));
+                let always = read
+                    .iter()
+                    .all(|v| v.iter().any(|(s, q)| s == src && q.is_some()));
+                if !everywhere || always {
+                    return Some((src.clone(), *r));
                 }
             }
         }
