@@ -115,25 +115,29 @@ pub fn relation_to_answer(
         seed: JUDGE_SEED,
         ..JudgeOptions::default()
     };
-    // One random point first: a formula that differs from the relation there (or is
-    // undefined there) is not it; only the ones that agree are judged at every sample.
+    // One random point first: a formula that differs from the relation there is not it;
+    // only the ones that agree are judged at every sample.
+    // A formula undefined at four random points (a type error) is no value at all.
     let mut rng = fastrand::Rng::with_seed(JUDGE_SEED);
-    let mut probe = data.clone();
-    for v in &options.vars {
-        probe.set(v.name.clone(), v.domain.sample(&mut rng));
-    }
-    let here = eval(shown, &probe);
+    let (probe, here) = (0..4)
+        .map(|_| {
+            let mut probe = data.clone();
+            for v in &options.vars {
+                probe.set(v.name.clone(), v.domain.sample(&mut rng));
+            }
+            let here = eval(shown, &probe);
+            (probe, here)
+        })
+        .find(|(_, h)| h.is_ok())?;
     // The printed tree reads back as the same tree (see tests/notation_roundtrip.rs).
     let typed = print(shown);
     relations.iter().copied().find(|r| {
         let related = r.apply(&expected);
-        // The relation undefined at the point (the transpose of a number) does not apply;
-        // the shown formula undefined there is judged where it is defined.
-        let Ok(b) = eval(&related, &probe) else {
+        // The relation undefined at the point (the transpose of a number) does not apply.
+        let (Ok(a), Ok(b)) = (&here, eval(&related, &probe)) else {
             return false;
         };
-        here.as_ref()
-            .map_or(true, |a| may_agree(a, &b, options.kind, period))
+        may_agree(a, &b, options.kind, period)
             && judge(&typed, &related, &options).is_ok_and(|v| v.status == Status::Correct)
     })
 }

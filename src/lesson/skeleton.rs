@@ -57,7 +57,7 @@ id = "first-exercise"
 prompt = "Where does Rx(θ) take the direction (1, 0, 0)?"
 kind = "value"               # value | formula | rotation
 answer = "R * vector(1, 0, 0)"
-hints = ["The x axis is the axis of the turn.", "It stays where it is: vector(1, 0, 0)."]
+hints = ["The x axis is the axis of the turn.", "What does a turn do to the directions along its own axis?"]
 feedback = [{ when = "vector(0, 1, 0)", message = "That is where a turn about z would take it." }]
 tests = [
   { input = "vector(1, 0, 0)", expect = "correct" },

@@ -125,12 +125,22 @@ impl Checker<'_> {
         };
         for t in text.all() {
             // What each variant's text writes, and how it relates to that variant's answer.
+            // (Texts without templates are read once.)
+            let mut cache: Vec<(String, Vec<(String, crate::expr::Expr)>)> = Vec::new();
             let read: Vec<Vec<(String, Option<Relation>)>> = variants
                 .iter()
                 .map(|data| {
                     let rendered = data.render(t, Written::Source);
                     let env = data.env(&Env::new());
-                    formulas_in(&rendered, &known)
+                    let formulas = match cache.iter().find(|(r, _)| *r == rendered) {
+                        Some((_, f)) => f.clone(),
+                        None => {
+                            let f = formulas_in(&rendered, &known);
+                            cache.push((rendered, f.clone()));
+                            f
+                        }
+                    };
+                    formulas
                         .into_iter()
                         .map(|(src, e)| {
                             let r = if forbidden_uses(&e, &banned).is_empty() {
