@@ -220,3 +220,27 @@ fn sliders_turned_to_the_students_own_numbers_do_not_show_the_answer() {
     );
     assert!(common::screen(&a, 100, 30).contains(&format!("{label} = ?")));
 }
+
+/// A value marked `until_solved` (SLERP's q1·q2 and θ = acos(q1·q2), which the sliders
+/// set to the student's own keys would give away) is `?` until the exercise is solved.
+#[test]
+fn a_value_marked_until_solved_is_hidden_while_the_exercise_is_open() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = app(&dir);
+    common::keys(&mut a, "<open slerp/formula>");
+    let at = |a: &App, label: &str| {
+        let view = a.lesson().unwrap();
+        let i = view.live.values.iter().position(|v| v.label.en() == label);
+        view.hides(i.unwrap())
+    };
+    assert!(at(&a, "q1·q2") && at(&a, "θ = acos(q1·q2)"));
+    assert!(!at(&a, "slerp(q1, q2, t)"), "the other values are shown");
+    let screen = common::screen(&a, 100, 30);
+    assert!(screen.contains("q1·q2 = ?"), "{screen}");
+    let (k1, k2) = (given_degrees(&a, "k1"), given_degrees(&a, "k2"));
+    common::keys(
+        &mut a,
+        &format!("\"acos(cos({k1}deg/2)*cos({k2}deg/2))\" Enter"),
+    );
+    assert!(!at(&a, "q1·q2") && !at(&a, "θ = acos(q1·q2)"), "solved: shown again");
+}

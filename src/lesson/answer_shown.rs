@@ -159,14 +159,17 @@ fn may_agree(a: &Value, b: &Value, kind: AnswerKind, period: Option<f64>) -> boo
     }
 }
 
-/// The indices of `step`'s live values that show its exercise's answer.
+/// The indices of `step`'s live values that show its exercise's answer, and those the
+/// lesson marks `until_solved`.
 pub fn answer_shows(lesson: &Lesson, defs: &Defs, step: &Step) -> Vec<usize> {
     step.show
         .iter()
         .enumerate()
         .filter(|(_, s)| {
-            defs.formula(&s.expr)
-                .is_ok_and(|e| equals_answer(lesson, defs, step, &e))
+            (s.until_solved && step.exercise.is_some())
+                || defs
+                    .formula(&s.expr)
+                    .is_ok_and(|e| equals_answer(lesson, defs, step, &e))
         })
         .map(|(i, _)| i)
         .collect()

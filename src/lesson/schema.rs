@@ -187,6 +187,11 @@ pub struct Show {
     /// The symbolic form, shown when the student toggles numbers off.
     #[serde(default)]
     pub symbolic: Option<String>,
+    /// The value gives the step's exercise away though it is not its answer as a formula
+    /// (the asked quantity for the numbers the sliders can be set to, or one move from
+    /// it): shown as `?` until the exercise is solved or its solution shown.
+    #[serde(default)]
+    pub until_solved: bool,
 }
 
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
