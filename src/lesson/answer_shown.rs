@@ -194,3 +194,76 @@ pub fn answer_in_text<'a>(lesson: &Lesson, defs: &Defs, step: &'a Step) -> Optio
                     .is_ok_and(|e| equals_answer(lesson, defs, step, &e))
         })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::parse;
+
+    /// A lesson with one param θ and one exercise whose answer is `answer` (of `kind`).
+    fn lesson(answer: &str, kind: &str, period: &str) -> Lesson {
+        toml::from_str(&format!(
+            r#"
+format_version = 1
+id = "l"
+title = "L"
+order = 1
+[[params]]
+name = "theta"
+value = 30
+min = -180
+max = 180
+step = 15
+unit = "deg"
+[[steps]]
+id = "s"
+title = "S"
+text = "T"
+[steps.exercise]
+id = "e"
+prompt = "P"
+kind = "{kind}"
+answer = "{answer}"
+{period}
+"#
+        ))
+        .unwrap()
+    }
+
+    fn relation(l: &Lesson, shown: &str) -> Option<Relation> {
+        let defs = Defs::new(&l.defs).unwrap();
+        let e = parse(shown).unwrap();
+        relation_to_answer(l, &defs, &l.steps[0], &e, &Env::new(), &Relation::ALL)
+    }
+
+    #[test]
+    fn a_formula_one_move_from_the_answer_is_named_by_its_move() {
+        let m = lesson("rot_z(theta) * scale(1, 2, 3)", "value", "");
+        assert_eq!(relation(&m, "rot_z(theta) * scale(1, 2, 3)"), Some(Relation::Answer));
+        assert_eq!(relation(&m, "-(rot_z(theta) * scale(1, 2, 3))"), Some(Relation::Negative));
+        assert_eq!(relation(&m, "scale(1, 2, 3) * rot_z(-theta)"), Some(Relation::Transpose));
+        assert_eq!(
+            relation(&m, "scale(1, 1/2, 1/3) * rot_z(-theta)"),
+            Some(Relation::Inverse)
+        );
+        assert_eq!(relation(&m, "rot_z(theta)"), None, "a factor is not the answer");
+        let q = lesson("quat(sin(theta), 0, 0, 2)", "value", "");
+        assert_eq!(relation(&q, "quat(-sin(theta), 0, 0, 2)"), Some(Relation::Conjugate));
+        // Equal only at θ = 0 is a coincidence, not the answer.
+        assert_eq!(relation(&q, "quat(0, 0, 0, 2)"), None);
+    }
+
+    #[test]
+    fn the_period_counts_and_a_rotation_is_the_same_in_any_form() {
+        let angle = lesson("2*pi - theta", "value", "period = \"2*pi\"");
+        assert_eq!(relation(&angle, "-theta"), Some(Relation::Answer));
+        let turn = lesson("rot_x(theta)", "rotation", "");
+        assert_eq!(
+            relation(&turn, "quat_axis_angle([1, 0, 0], theta)"),
+            Some(Relation::Answer)
+        );
+        assert_eq!(relation(&turn, "rot_x(-theta)"), Some(Relation::Transpose));
+        // A type error is no value at all.
+        assert_eq!(relation(&turn, "[1, 2] + 3"), None);
+    }
+}
