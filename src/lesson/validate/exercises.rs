@@ -32,6 +32,7 @@ impl Checker<'_> {
         self.given = ex.given.keys().cloned().collect();
         self.data = data;
         self.exercise_checks(step, ex);
+        self.hints_stop_short(step, ex);
         self.given.clear();
         self.data.clear();
     }

@@ -10,6 +10,7 @@ mod answers;
 mod claims;
 mod exercises;
 mod explorer;
+mod hints;
 mod languages;
 mod literals;
 mod live;
