@@ -72,7 +72,7 @@ fn every_broken_lesson_gets_its_diagnostic() {
         (
             "forbidden_in_solution.toml",
             vec![
-                "tests/broken_lessons/forbidden_in_solution.toml:27:11: step 'first' exercise 'build-rz' forbid: 'rotz_by_hand' is not a function of the expression language",
+                "tests/broken_lessons/forbidden_in_solution.toml:27:11: step 'first' exercise 'build-rz' forbid: 'rotz_by_hand' is not a function of the expression language (an operation is written by its operand types, as \"quat * quat\" or \"mat * mat\")",
                 "tests/broken_lessons/forbidden_in_solution.toml:31:13: step 'first' exercise 'build-rz' solution: $rot_z(theta)$ uses rot_z, which the exercise does not take in an answer; write the solution without it",
                 "tests/broken_lessons/forbidden_in_solution.toml:30:10: step 'first' exercise 'build-rz': forbids rot_z, rotz_by_hand but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
             ],

@@ -1,10 +1,16 @@
-//! Functions an exercise does not take in its answer: the ones it asks the student to
-//! build (STACK's "forbidden words"). A name is matched after resolution, so an alias
-//! (`H_xy` for `shear_xy`) and the notation that stands for a function (`M⁻¹` and `M^-1`
-//! for `inverse`, `Mᵀ` for `transpose`, `√x` for `sqrt`, `|v|` for `abs`) count as it.
+//! Functions and operations an exercise does not take in its answer: the ones it asks the
+//! student to build (STACK's "forbidden words"). A name is matched after resolution, so an
+//! alias (`H_xy` for `shear_xy`) and the notation that stands for a function (`M⁻¹` and
+//! `M^-1` for `inverse`, `Mᵀ` for `transpose`, `√x` for `sqrt`, `|v|` for `abs`) count as
+//! it; an operation (`"quat * quat"`, see [`super::operation`]) is matched on the parsed
+//! operator and the types its operands have, however the product is written.
+//!
+//! [`forbidden_uses`] is the one question every tool of the student asks (the answer box,
+//! the grid, the scratchpad): "does this expression use what the exercise refuses?".
 
+use super::operation::{self, OPERATIONS};
 use crate::expr::functions::lookup;
-use crate::expr::{BinOp, Expr, ExprKind};
+use crate::expr::{BinOp, Env, Expr, ExprKind};
 use crate::text::Said;
 
 /// The canonical name of a function of the table, for one named by an alias or itself.
@@ -12,24 +18,60 @@ pub fn canonical(name: &str) -> Option<&'static str> {
     lookup(name).map(|f| f.name)
 }
 
-/// The forbidden functions `e` uses, by canonical name, each once, in order of appearance.
-/// `forbidden` holds canonical names.
-pub fn forbidden_uses(e: &Expr, forbidden: &[String]) -> Vec<&'static str> {
+/// What a `forbid`, `allow` or `teaches` entry names, canonically: a function (by its
+/// canonical name) or the operations it names (`"mat * mat"` is both matrix products);
+/// `None` when it names nothing the language has.
+pub fn entry_names(entry: &str) -> Option<Vec<&'static str>> {
+    canonical(entry)
+        .map(|f| vec![f])
+        .or_else(|| operation::named(entry))
+}
+
+/// The forbidden functions and operations `e` uses, by canonical name, each once, outer
+/// ones first (in the order of [`Expr::walk`]). `forbidden` holds canonical names (see [`entry_names`]); `env` gives every
+/// name `e` may read a value of its type (the exercise's fixed names and one sample of its
+/// variables), from which a product's operand types are read. Without an operation among
+/// `forbidden` nothing is evaluated.
+pub fn forbidden_uses(e: &Expr, forbidden: &[String], env: &Env) -> Vec<&'static str> {
+    let typed = forbidden.iter().any(|f| operation::by_name(f).is_some());
     let mut found: Vec<&'static str> = Vec::new();
+    for name in uses_in(e, typed.then_some(env)) {
+        if forbidden.iter().any(|f| f == name) {
+            found.push(name);
+        }
+    }
+    found
+}
+
+/// Every function (by canonical name) and operation (see [`OPERATIONS`]) `e` uses, each once,
+/// outer ones first, with operand types read in `env`.
+pub fn uses(e: &Expr, env: &Env) -> Vec<&'static str> {
+    uses_in(e, Some(env))
+}
+
+/// [`uses`]; without an environment, functions only.
+fn uses_in(e: &Expr, env: Option<&Env>) -> Vec<&'static str> {
+    let mut found: Vec<&'static str> = Vec::new();
+    let mut add = |name: &'static str| {
+        if !found.contains(&name) {
+            found.push(name);
+        }
+    };
     e.walk(&mut |node| {
-        let used = match &node.kind {
-            ExprKind::Call { name, .. } => canonical(name),
+        match &node.kind {
+            ExprKind::Call { name, .. } => {
+                if let Some(f) = canonical(name) {
+                    add(f);
+                }
+            }
             // `x^-1` is the inverse too.
             ExprKind::Binary(BinOp::Pow, _, exponent) if is_minus_one(exponent) => {
-                canonical("inverse")
+                add("inverse");
             }
-            _ => None,
-        };
-        if let Some(name) = used
-            && forbidden.iter().any(|f| f == name)
-            && !found.contains(&name)
-        {
-            found.push(name);
+            _ => {}
+        }
+        if let Some(op) = env.and_then(|env| operation::of_node(node, env)) {
+            add(op.name);
         }
     });
     found
@@ -51,10 +93,13 @@ pub fn not_graded(names: &[&str]) -> Said {
     let each = Said::from_fn(|lang| {
         names
             .iter()
-            .map(|n| match lookup(n) {
-                Some(f) => format!("{n} ({})", f.doc.get(lang)),
-                None => (*n).to_string(),
-            })
+            .map(
+                |n| match (lookup(n), OPERATIONS.iter().find(|o| o.name == *n)) {
+                    (Some(f), _) => format!("{n} ({})", f.doc.get(lang)),
+                    (None, Some(o)) => format!("{n} ({})", o.doc.get(lang)),
+                    (None, None) => (*n).to_string(),
+                },
+            )
             .collect::<Vec<_>>()
             .join(", ")
     });
@@ -68,7 +113,55 @@ mod tests {
 
     fn uses(s: &str, forbidden: &[&str]) -> Vec<&'static str> {
         let f: Vec<String> = forbidden.iter().map(|s| s.to_string()).collect();
-        forbidden_uses(&parse(s).unwrap(), &f)
+        forbidden_uses(&parse(s).unwrap(), &f, &Env::new())
+    }
+
+    #[test]
+    fn operations_are_matched_by_operand_types_however_written() {
+        use crate::expr::Value;
+        use glam::{DMat4, DQuat, DVec3};
+        let env = Env::new()
+            .with("p", Value::Quat(DQuat::IDENTITY))
+            .with("q", Value::Quat(DQuat::from_xyzw(0.0, 0.0, 0.6, 0.8)))
+            .with("m", Value::Vec3(DVec3::new(1.0, 2.0, 3.0)))
+            .with("A", Value::Mat4(DMat4::IDENTITY));
+        let forbid = |s: &str, f: &[&str]| {
+            let f: Vec<String> = f
+                .iter()
+                .flat_map(|e| entry_names(e).unwrap())
+                .map(str::to_string)
+                .collect();
+            forbidden_uses(&parse(s).unwrap(), &f, &env)
+        };
+        for product in [
+            "p * q",
+            "2i * 3j",
+            "quat(m, 0) * quat(m, 0)",
+            "(2i)*j",
+            "q^2",
+            "2 * (p * q)",
+        ] {
+            assert_eq!(
+                forbid(product, &["quat * quat"]),
+                ["quat * quat"],
+                "{product}"
+            );
+        }
+        for fine in ["2 * q", "q / 2", "p + q", "-q", "q.w * q.x", "cross(m, m)"] {
+            assert!(forbid(fine, &["quat * quat"]).is_empty(), "{fine}");
+        }
+        assert_eq!(forbid("A * rot_x(1)", &["mat * mat"]), ["mat4 * mat4"]);
+        assert_eq!(
+            forbid("A * point(1, 2, 3)", &["mat4 * vec4"]),
+            ["mat4 * vec4"]
+        );
+        assert!(forbid("A * point(1, 2, 3)", &["mat * mat"]).is_empty());
+        // Functions still by name, beside operations.
+        assert_eq!(
+            forbid("conj(p) * q", &["conj", "quat * quat"]),
+            ["quat * quat", "conj"]
+        );
+        assert!(entry_names("quaternion product").is_none());
     }
 
     #[test]
@@ -96,6 +189,15 @@ mod tests {
             "{ko}"
         );
         assert!(m.contains("shear_xy (H_xy(θ): x' = x + y·cot θ)"), "{m}");
+        let product = not_graded(&["quat * quat"]);
+        assert!(
+            product
+                .en()
+                .contains("quat * quat (the Hamilton product of two quaternions)"),
+            "{}",
+            product.en()
+        );
+        assert!(product.get(crate::text::Lang::Ko).contains("해밀턴 곱"));
         let inverse = not_graded(&["inverse"]);
         let ko = inverse.get(crate::text::Lang::Ko);
         assert!(ko.contains("inverse (행렬의 역행렬 M⁻¹"), "{ko}");

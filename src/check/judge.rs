@@ -9,7 +9,7 @@ use crate::text::check as t;
 
 use super::compare::{Comparison, compare, describe_entries, more_exactly};
 use super::diagnose::ALL;
-use super::forbid::{forbidden_uses, not_graded};
+use super::forbid::not_graded;
 use super::options::{AnswerKind, JudgeOptions, MIN_POINTS, Tolerance};
 use super::precision::{Literal, propagated, typed_literals};
 use super::sample::{beside, describe_point, describe_point_in, points};
@@ -31,7 +31,7 @@ pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdic
     };
     let shown = Some(print(&ast));
     let invalid = |msg: Said| Ok(Verdict::new(Status::Invalid, shown.clone(), msg));
-    let banned = forbidden_uses(&ast, &opts.forbidden);
+    let banned = opts.refused(&ast);
     if !banned.is_empty() {
         return invalid(not_graded(&banned));
     }

@@ -7,6 +7,7 @@ pub mod compare;
 pub mod diagnose;
 pub mod forbid;
 pub mod judge;
+pub mod operation;
 pub mod options;
 pub mod precision;
 pub mod sample;

@@ -68,3 +68,25 @@ pub struct JudgeOptions {
 
 /// Fewest random points a formula is compared at.
 pub const MIN_POINTS: usize = 12;
+
+impl JudgeOptions {
+    /// Every name an answer may read, with a value of its type: the fixed names and one
+    /// sample of the formula variables. Operand types of `forbid`'s operations are read here.
+    pub fn type_env(&self) -> Env {
+        let mut rng = fastrand::Rng::with_seed(self.seed);
+        let mut env = self.env.clone();
+        for v in &self.vars {
+            env.set(v.name.clone(), v.domain.sample(&mut rng));
+        }
+        env
+    }
+
+    /// The forbidden functions and operations `e` uses (see [`super::forbid`]): what every
+    /// tool that evaluates a student's input asks before it computes anything.
+    pub fn refused(&self, e: &Expr) -> Vec<&'static str> {
+        if self.forbidden.is_empty() {
+            return Vec::new();
+        }
+        super::forbid::forbidden_uses(e, &self.forbidden, &self.type_env())
+    }
+}

@@ -9,7 +9,7 @@ use crate::check::forbid::forbidden_uses;
 use crate::check::{AnswerKind, JudgeOptions, Status, judge};
 use crate::expr::{Expr, print};
 
-use super::context::{Defs, all_variables};
+use super::context::{Defs, all_variables, sample_env};
 use super::exercise::{JUDGE_SEED, forbidden};
 use super::schema::{Kind, Lesson, Step};
 
@@ -61,6 +61,7 @@ pub fn answer_shows(lesson: &Lesson, defs: &Defs, step: &Step) -> Vec<usize> {
 pub fn answer_in_text<'a>(lesson: &Lesson, defs: &Defs, step: &'a Step) -> Option<&'a str> {
     let ex = step.exercise.as_ref()?;
     let banned = forbidden(lesson, step, ex);
+    let env = sample_env(lesson, &Default::default());
     let texts = step.text.all().into_iter().chain(ex.prompt.all());
     texts
         .flat_map(|t| super::text::formula_spans(t).unwrap_or_default())
@@ -69,7 +70,7 @@ pub fn answer_in_text<'a>(lesson: &Lesson, defs: &Defs, step: &'a Step) -> Optio
             let Ok(parsed) = crate::expr::parse(src) else {
                 return false;
             };
-            forbidden_uses(&parsed, &banned).is_empty()
+            forbidden_uses(&parsed, &banned, &env).is_empty()
                 && defs
                     .expand(&parsed)
                     .is_ok_and(|e| equals_answer(lesson, defs, step, &e))

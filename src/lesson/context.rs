@@ -187,6 +187,20 @@ pub fn var_domain(v: &VarDef) -> Domain {
     }
 }
 
+/// Every name a lesson's expressions may read, with a value of its type: the params at
+/// their starting values, each var sampled once (with the judge's seed) and the exercise's
+/// data `data`. `forbid`'s operations read operand types here.
+pub fn sample_env(lesson: &Lesson, data: &super::given::Instance) -> Env {
+    let mut rng = fastrand::Rng::with_seed(super::exercise::JUDGE_SEED);
+    let mut env = param_env(&lesson.params, &default_values(lesson));
+    for v in all_variables(lesson) {
+        if !lesson.params.iter().any(|p| p.name == v.name) {
+            env.set(v.name, v.domain.sample(&mut rng));
+        }
+    }
+    data.env(&env)
+}
+
 /// Every param and var as a sampled variable.
 pub fn all_variables(lesson: &Lesson) -> Vec<VarSpec> {
     let params = lesson.params.iter().map(|p| VarSpec {

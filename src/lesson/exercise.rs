@@ -7,7 +7,7 @@ use crate::expr::{Env, Expr, ExprError, Value, eval};
 use super::context::{Defs, variables_named};
 use super::given::{DrawError, Instance, Seed, Written, draw};
 use super::schema::{Exercise, Kind, Lesson, Step};
-use crate::check::forbid::canonical;
+use crate::check::forbid::entry_names;
 use crate::text::Said;
 use crate::text::check as t;
 
@@ -53,18 +53,24 @@ fn kind(k: Kind) -> AnswerKind {
     }
 }
 
-/// The functions `ex` (of `step`) does not take in an answer, by canonical name: what the
-/// lesson and the step teach and what the exercise forbids, less what it allows.
+/// The functions and operations `ex` (of `step`) does not take in an answer, by canonical
+/// name: what the lesson and the step teach and what the exercise forbids, less what it
+/// allows (`"mat * mat"` stands for both matrix products).
 pub fn forbidden(lesson: &Lesson, step: &Step, ex: &Exercise) -> Vec<String> {
-    let canon = |n: &String| canonical(n).map_or_else(|| n.clone(), str::to_string);
-    let allowed: Vec<String> = ex.allow.iter().map(canon).collect();
+    let canon = |n: &String| -> Vec<String> {
+        entry_names(n).map_or_else(
+            || vec![n.clone()],
+            |names| names.into_iter().map(str::to_string).collect(),
+        )
+    };
+    let allowed: Vec<String> = ex.allow.iter().flat_map(canon).collect();
     let mut out: Vec<String> = Vec::new();
     for name in lesson
         .teaches
         .iter()
         .chain(&step.teaches)
         .chain(&ex.forbid)
-        .map(canon)
+        .flat_map(canon)
     {
         if !allowed.contains(&name) && !out.contains(&name) {
             out.push(name);

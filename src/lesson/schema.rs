@@ -310,13 +310,21 @@ pub struct Exercise {
     /// every one holds.
     #[serde(default, rename = "where")]
     pub constraints: Vec<Formula>,
-    /// Functions the answer may not use, besides the ones the lesson and step teach (an
-    /// answer that uses one is not graded, with a message naming it).
+    /// Functions and operations the answer may not use, besides the ones the lesson and step
+    /// teach (an answer that uses one is not graded, with a message naming it). An operation
+    /// is written by its operand types and matched however the student writes it:
+    /// `"quat * quat"`, `"mat4 * mat4"`, `"mat * mat"` (both sizes), `"mat4 * vec4"`.
     #[serde(default)]
     pub forbid: Vec<String>,
-    /// Taught functions this exercise takes after all (e.g. a later step that uses them).
+    /// Taught functions and operations this exercise takes after all (e.g. a later step that
+    /// uses them); for the shortcut search (`gimbal check --shortcuts`) also what the
+    /// exercise declares fair to use (an accepted candidate using only these and the
+    /// elementary vocabulary is not a shortcut).
     #[serde(default)]
     pub allow: Vec<String>,
+    /// Candidates of the shortcut search this exercise accepts on purpose, each with why.
+    #[serde(default)]
+    pub shortcut_ok: Vec<ShortcutOk>,
     /// Significant digits a typed decimal needs (default 3).
     #[serde(default)]
     pub digits: Option<u32>,
@@ -338,6 +346,16 @@ pub struct Exercise {
     pub feedback: Vec<FeedbackRule>,
     #[serde(default)]
     pub tests: Vec<TestCase>,
+}
+
+/// One accepted answer that uses a library function on purpose: `input` is written like a
+/// test's (a template over the exercise's data, `rot_x(-{phi})`), `why` says why knowing
+/// to use it is the point (for authors; never shown to the student).
+#[derive(Debug, Clone, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ShortcutOk {
+    pub input: String,
+    pub why: String,
 }
 
 #[derive(Debug, Clone, Deserialize, JsonSchema)]

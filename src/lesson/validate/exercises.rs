@@ -1,7 +1,7 @@
 //! Exercises and their scripted tests.
 
 use super::*;
-use crate::check::forbid::{canonical, forbidden_uses};
+use crate::check::forbid::{entry_names, forbidden_uses};
 use crate::check::{Diagnosis, Status};
 use crate::expr::functions::all_names;
 use crate::expr::suggest::closest;
@@ -12,15 +12,16 @@ use crate::lesson::text::formula_spans;
 use crate::text::Lang;
 
 impl Checker<'_> {
-    /// A name in `teaches`, `forbid` or `allow` must be a function of the language.
+    /// A name in `teaches`, `forbid` or `allow` must be a function of the language or an
+    /// operation on operand types (`"quat * quat"`, `"mat * mat"`).
     pub(super) fn function_name(&mut self, name: &str, what: &str) {
-        if canonical(name).is_none() {
+        if entry_names(name).is_none() {
             let hint = closest(name, all_names())
                 .map(|c| format!(" — did you mean {c}?"))
                 .unwrap_or_default();
             self.text_error(
                 &format!("\"{name}\""),
-                format!("{what}: '{name}' is not a function of the expression language{hint}"),
+                format!("{what}: '{name}' is not a function of the expression language{hint} (an operation is written by its operand types, as \"quat * quat\" or \"mat * mat\")"),
             );
         }
     }
@@ -115,12 +116,16 @@ impl Checker<'_> {
             self.text(s, &format!("{what} solution"));
             // The solution is written in the language the answer may use.
             let banned = forbidden(self.lesson, step, ex);
+            let env = crate::lesson::context::sample_env(
+                self.lesson,
+                &self.data.first().cloned().unwrap_or_default(),
+            );
             for text in s.all() {
                 for (_, f) in formula_spans(text).unwrap_or_default() {
                     let Ok(e) = crate::expr::parse(f) else {
                         continue;
                     };
-                    let uses = forbidden_uses(&e, &banned);
+                    let uses = forbidden_uses(&e, &banned, &env);
                     if !uses.is_empty() {
                         self.text_error(
                             text,
@@ -181,10 +186,12 @@ impl Checker<'_> {
         // function and expects "not graded" (invalid).
         let banned = forbidden(self.lesson, step, ex);
         let data = self.data.first().cloned().unwrap_or_default();
+        let env = crate::lesson::context::sample_env(self.lesson, &data);
         let shows_refusal = ex.tests.iter().any(|t| {
             let input = data.render(&t.input, crate::lesson::given::Written::Source);
             t.expect == crate::lesson::schema::Expect::Invalid
-                && crate::expr::parse(&input).is_ok_and(|e| !forbidden_uses(&e, &banned).is_empty())
+                && crate::expr::parse(&input)
+                    .is_ok_and(|e| !forbidden_uses(&e, &banned, &env).is_empty())
         });
         if !banned.is_empty() && !shows_refusal {
             self.formula_error(

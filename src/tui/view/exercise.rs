@@ -386,7 +386,7 @@ fn answer_shown(inp: &Input<'_>, theme: &Theme) -> String {
     ));
     match (inp.exercise.kind, crate::expr::eval(&e, &env)) {
         (crate::lesson::schema::Kind::Formula, _) | (_, Err(_))
-            if crate::check::forbid::forbidden_uses(&e, &banned).is_empty() =>
+            if crate::check::forbid::forbidden_uses(&e, &banned, &env).is_empty() =>
         {
             inline(&e, Glyphs::Unicode)
         }
