@@ -98,12 +98,72 @@ fn exit(report: &Report) -> ExitCode {
     }
 }
 
+/// `gimbal check --shortcuts`: which exercises to search (all, or one `LESSON/EXERCISE`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Search<'a> {
+    pub exercise: Option<&'a str>,
+}
+
+/// The shortcut search over the lessons of `paths`/`dir`, its findings added to `report`
+/// file by file; the summary line (exercises, candidates, graded, time) on stderr. An
+/// `--exercise` that names no exercise is an error.
+fn shortcuts(report: &mut Report, paths: &[PathBuf], dir: Option<&Path>, search: Search<'_>) -> Result<(), String> {
+    let start = std::time::Instant::now();
+    let (lesson_id, exercise_id) = match search.exercise {
+        Some(s) => match s.split_once('/') {
+            Some((l, e)) if !l.is_empty() && !e.is_empty() => (Some(l), Some(e)),
+            _ => return Err(format!("gimbal check: --exercise takes LESSON/EXERCISE, got {s:?}")),
+        },
+        None => (None, None),
+    };
+    let (sources, _) = sources(paths, dir)?;
+    let (loaded, _) = parse_all(sources);
+    let mut found = crate::lesson::shortcuts::Found::default();
+    for l in loaded.iter().filter(|l| lesson_id.is_none_or(|id| id == l.lesson.id)) {
+        let one = crate::lesson::shortcuts::search(l, exercise_id);
+        if let Some(file) = report.files.iter_mut().find(|f| f.path == l.source.path) {
+            file.problems.extend(one.problems.iter().map(|d| report::Problem {
+                stage: report::Stage::Shortcut,
+                diagnostic: d.clone(),
+            }));
+        }
+        found.add(one);
+    }
+    if found.exercises == 0 {
+        return Err(format!(
+            "gimbal check: no exercise {} to search for shortcuts",
+            search.exercise.unwrap_or("at all")
+        ));
+    }
+    warn(format!(
+        "shortcut search: {} in {}, {} candidates built, {} graded in every variant, in {:.1} s",
+        plural(found.problems.len(), "finding", "findings"),
+        plural(found.exercises, "exercise", "exercises"),
+        found.candidates,
+        found.graded,
+        start.elapsed().as_secs_f64()
+    ));
+    Ok(())
+}
+
 /// `gimbal check`: the lessons validated, and their texts in each of the `required`
-/// languages.
-pub fn check(paths: &[PathBuf], dir: Option<&Path>, format: Format, required: &[Lang]) -> ExitCode {
-    let Some(report) = report(paths, dir, Mode::Check, required, Lang::En) else {
+/// languages; with `search`, the shortcut search too.
+pub fn check(
+    paths: &[PathBuf],
+    dir: Option<&Path>,
+    format: Format,
+    required: &[Lang],
+    search: Option<Search<'_>>,
+) -> ExitCode {
+    let Some(mut report) = report(paths, dir, Mode::Check, required, Lang::En) else {
         return ExitCode::FAILURE;
     };
+    if let Some(search) = search
+        && let Err(e) = shortcuts(&mut report, paths, dir, search)
+    {
+        warn(e);
+        return ExitCode::FAILURE;
+    }
     if format != Format::Text {
         put_document(&report, format);
         return exit(&report);

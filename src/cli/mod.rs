@@ -91,6 +91,14 @@ pub enum Command {
         /// in it: for `ko`, Hangul and no English words outside formulas and `code`).
         #[arg(long, value_name = "LANG")]
         require_lang: Vec<args::LangArg>,
+        /// Also search every exercise for shortcuts: answers built from the library's
+        /// functions over the exercise's data that its own grader accepts, in every variant
+        /// `gimbal test` runs (slow: about a minute for the shipped lessons in a release build).
+        #[arg(long)]
+        shortcuts: bool,
+        /// Search only this exercise: LESSON/EXERCISE (ids), with --shortcuts.
+        #[arg(long, value_name = "LESSON/EXERCISE", requires = "shortcuts")]
+        exercise: Option<String>,
         #[command(flatten)]
         lessons: LessonsArg,
     },
@@ -270,10 +278,15 @@ pub fn run(cli: Cli) -> ExitCode {
             paths,
             format,
             require_lang,
+            shortcuts,
+            exercise,
             lessons,
         }) => {
             let required: Vec<_> = require_lang.into_iter().map(args::LangArg::lang).collect();
-            lessons::check(&paths, lessons.or(top.0).as_deref(), format, &required)
+            let search = shortcuts.then_some(lessons::Search {
+                exercise: exercise.as_deref(),
+            });
+            lessons::check(&paths, lessons.or(top.0).as_deref(), format, &required, search)
         }
         Some(Command::Test {
             paths,

@@ -14,6 +14,7 @@ pub mod locate;
 pub mod report;
 pub mod runner;
 pub mod schema;
+pub mod shortcuts;
 pub mod skeleton;
 pub mod suite;
 pub mod text;

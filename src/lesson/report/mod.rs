@@ -15,11 +15,13 @@ use std::time::Duration;
 use super::diagnostic::Diagnostic;
 use super::runner::Outcome;
 
-/// Where a problem was found: reading or parsing the file, or validating the lesson.
+/// Where a problem was found: reading or parsing the file, validating the lesson, or the
+/// shortcut search (`gimbal check --shortcuts`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stage {
     Load,
     Check,
+    Shortcut,
 }
 
 impl Stage {
@@ -27,6 +29,7 @@ impl Stage {
         match self {
             Stage::Load => "load",
             Stage::Check => "check",
+            Stage::Shortcut => "shortcut",
         }
     }
 }
