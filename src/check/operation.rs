@@ -118,15 +118,22 @@ fn type_in(e: &Expr, env: &Env) -> Option<Type> {
 }
 
 /// The operation node `e` performs, with the types its operands have in `env`: a product
-/// by its operand types, and a whole power of a quaternion or matrix (`q^2` is `q q`) as
-/// the product of its type (`M^-1` is the inverse: see `forbid`). `None` for anything else,
-/// and for operands that have no value in `env`.
+/// by its operand types, and a power of a quaternion or matrix beyond ±1 (`q^2` is `q q`)
+/// as the product of its type (`M^-1` is the inverse: see `forbid`). `None` for anything
+/// else, and for operands that have no value in `env`.
 pub fn of_node(e: &Expr, env: &Env) -> Option<&'static Operation> {
     let ExprKind::Binary(op, a, b) = &e.kind else {
         return None;
     };
     match op {
         BinOp::Pow => {
+            let n = match eval(b, env) {
+                Ok(crate::expr::Value::Scalar(n)) => n,
+                _ => return None,
+            };
+            if n.abs() <= 1.0 {
+                return None;
+            }
             let t = type_in(a, env)?;
             OPERATIONS
                 .iter()
@@ -169,6 +176,7 @@ mod tests {
         let op = |s: &str| of_node(&parse(s).unwrap(), &env).map(|o| o.name);
         assert_eq!(op("q * i"), Some("quat * quat"));
         assert_eq!(op("q^2"), Some("quat * quat"));
+        assert_eq!(op("q^-1"), None, "the inverse, not a product");
         assert_eq!(op("2 * q"), None);
         assert_eq!(op("rot_x(1) * rot_y(2)"), Some("mat4 * mat4"));
         assert_eq!(op("rot_x(1) * point(1, 2, 3)"), Some("mat4 * vec4"));

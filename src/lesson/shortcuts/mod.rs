@@ -3,8 +3,9 @@
 //! [`candidates`]) are valued at the first variant `gimbal test` runs; the ones equal to
 //! the answer there that use something non-elementary the exercise does not declare (see
 //! [`vocabulary`]) are graded with the exercise's own grader in every variant, and each one
-//! it accepts is a shortcut: its text (a template over the data, as a test's input), the
-//! variants, and the exercise's place in the lesson file.
+//! it accepts in every variant is a shortcut (one accepted in only some equals the answer by
+//! a coincidence of those numbers): its text (a template over the data, as a test's input),
+//! the variants, and the exercise's place in the lesson file.
 //!
 //! Declared is what the exercise `allow`s, each `shortcut_ok` input (with its reason), and
 //! for a formula exercise every function and operation of its own answer.
@@ -265,15 +266,20 @@ fn search_exercise(lesson: &Lesson, defs: &Defs, step: &Step, ex: &Exercise) -> 
             .filter(|(_, p)| p.judge(&text).is_ok_and(|v| v.status == Status::Correct))
             .map(|(i, _)| i.to_string())
             .collect();
-        if accepted.is_empty() {
+        // Accepted in only some variants, it equals the answer by a coincidence of those
+        // numbers, which no student can count on.
+        if accepted.len() < prepared.len() {
             continue;
         }
         out.messages.push(format!(
-            "shortcut `{}` ({}) is accepted in variant {} of {}: it uses {}, which the exercise neither forbids nor declares; forbid it, ask a question the library does not answer in one call, or declare it in `shortcut_ok` with why",
+            "shortcut `{}` ({}) is accepted in {}: it uses {}, which the exercise neither forbids nor declares; forbid it, ask a question the library does not answer in one call, or declare it in `shortcut_ok` with why",
             template(&c.expr, &given),
             c.origin.said(),
-            accepted.join(", "),
-            prepared.len(),
+            if prepared.len() == 1 {
+                "its one variant".to_string()
+            } else {
+                format!("every variant (0 to {})", prepared.len() - 1)
+            },
             undeclared.join(", "),
         ));
     }
