@@ -107,25 +107,38 @@ pub struct Search<'a> {
 /// The shortcut search over the lessons of `paths`/`dir`, its findings added to `report`
 /// file by file; the summary line (exercises, candidates, graded, time) on stderr. An
 /// `--exercise` that names no exercise is an error.
-fn shortcuts(report: &mut Report, paths: &[PathBuf], dir: Option<&Path>, search: Search<'_>) -> Result<(), String> {
+fn shortcuts(
+    report: &mut Report,
+    paths: &[PathBuf],
+    dir: Option<&Path>,
+    search: Search<'_>,
+) -> Result<(), String> {
     let start = std::time::Instant::now();
     let (lesson_id, exercise_id) = match search.exercise {
         Some(s) => match s.split_once('/') {
             Some((l, e)) if !l.is_empty() && !e.is_empty() => (Some(l), Some(e)),
-            _ => return Err(format!("gimbal check: --exercise takes LESSON/EXERCISE, got {s:?}")),
+            _ => {
+                return Err(format!(
+                    "gimbal check: --exercise takes LESSON/EXERCISE, got {s:?}"
+                ));
+            }
         },
         None => (None, None),
     };
     let (sources, _) = sources(paths, dir)?;
     let (loaded, _) = parse_all(sources);
     let mut found = crate::lesson::shortcuts::Found::default();
-    for l in loaded.iter().filter(|l| lesson_id.is_none_or(|id| id == l.lesson.id)) {
+    for l in loaded
+        .iter()
+        .filter(|l| lesson_id.is_none_or(|id| id == l.lesson.id))
+    {
         let one = crate::lesson::shortcuts::search(l, exercise_id);
         if let Some(file) = report.files.iter_mut().find(|f| f.path == l.source.path) {
-            file.problems.extend(one.problems.iter().map(|d| report::Problem {
-                stage: report::Stage::Shortcut,
-                diagnostic: d.clone(),
-            }));
+            file.problems
+                .extend(one.problems.iter().map(|d| report::Problem {
+                    stage: report::Stage::Shortcut,
+                    diagnostic: d.clone(),
+                }));
         }
         found.add(one);
     }

@@ -286,7 +286,13 @@ pub fn run(cli: Cli) -> ExitCode {
             let search = shortcuts.then_some(lessons::Search {
                 exercise: exercise.as_deref(),
             });
-            lessons::check(&paths, lessons.or(top.0).as_deref(), format, &required, search)
+            lessons::check(
+                &paths,
+                lessons.or(top.0).as_deref(),
+                format,
+                &required,
+                search,
+            )
         }
         Some(Command::Test {
             paths,

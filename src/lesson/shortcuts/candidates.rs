@@ -52,7 +52,7 @@ pub struct Candidate {
 }
 
 /// Most argument tuples tried for one overload (sampled beyond this, with a fixed seed).
-pub const TUPLES_PER_OVERLOAD: usize = 400;
+pub const TUPLES_PER_OVERLOAD: usize = 1000;
 
 /// Candidates deduplicated by value, and the ones equal to the answer.
 pub struct Pool<'a> {
@@ -221,10 +221,7 @@ impl<'a> Pool<'a> {
             }
         }
         for _ in 0..TUPLES_PER_OVERLOAD {
-            let t: Vec<usize> = lists
-                .iter()
-                .map(|l| l[self.rng.usize(..l.len())])
-                .collect();
+            let t: Vec<usize> = lists.iter().map(|l| l[self.rng.usize(..l.len())]).collect();
             if has_fresh(&t) {
                 out.push(t);
             }
@@ -246,7 +243,11 @@ mod tests {
         let mut pool = Pool::new(&env, &matches);
         pool.offer(var("u"), Origin::Data, None);
         pool.apply_all(&[0], &|_| true, None, Origin::Function);
-        let texts: Vec<String> = pool.hits.iter().map(|c| crate::expr::print(&c.expr)).collect();
+        let texts: Vec<String> = pool
+            .hits
+            .iter()
+            .map(|c| crate::expr::print(&c.expr))
+            .collect();
         // |u| = 7 three ways; kept as hits each, as an item once.
         assert!(texts.contains(&"norm(u)".to_string()), "{texts:?}");
         assert!(texts.contains(&"abs(u)".to_string()), "{texts:?}");

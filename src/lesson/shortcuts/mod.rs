@@ -15,8 +15,8 @@ pub mod vocabulary;
 
 use std::collections::HashSet;
 
-use crate::check::forbid::{entry_names, uses};
 use crate::check::Status;
+use crate::check::forbid::{entry_names, uses};
 use crate::expr::{Env, Expr, ExprKind, Value, eval, parse, print};
 use crate::math::{quat, rotation};
 
@@ -88,9 +88,11 @@ pub fn search(loaded: &Loaded, exercise: Option<&str>) -> Found {
         found.exercises += 1;
         found.candidates += one.candidates;
         found.graded += one.graded;
-        found
-            .problems
-            .extend(one.messages.drain(..).map(|m| place(format!("step '{}' exercise '{}': {m}", step.id, ex.id))));
+        found.problems.extend(
+            one.messages
+                .drain(..)
+                .map(|m| place(format!("step '{}' exercise '{}': {m}", step.id, ex.id))),
+        );
     }
     found
 }
@@ -104,9 +106,19 @@ struct Searched {
 
 /// The exercise prepared in every variant `gimbal test` runs, with the defs the step shows
 /// by name bound to their values (a student reads them off the screen and may type them).
-fn variants(lesson: &Lesson, defs: &Defs, step: &Step, ex: &Exercise, shown: &[&str]) -> Vec<Prepared> {
+fn variants(
+    lesson: &Lesson,
+    defs: &Defs,
+    step: &Step,
+    ex: &Exercise,
+    shown: &[&str],
+) -> Vec<Prepared> {
     let env = param_env(&lesson.params, &default_values(lesson));
-    let count = if ex.given.is_empty() { 1 } else { VARIANTS_TESTED };
+    let count = if ex.given.is_empty() {
+        1
+    } else {
+        VARIANTS_TESTED
+    };
     let whom = Student {
         id: SCRIPT_STUDENT,
         secret: b"",
@@ -153,7 +165,10 @@ fn shown_defs<'a>(lesson: &Lesson, defs: &Defs, step: &'a Step) -> Vec<&'a str> 
 fn close(v: &Value, expected: &Value, kind: Kind, period: Option<f64>) -> bool {
     let near = |a: &[f64], b: &[f64]| {
         let scale = a.iter().chain(b).fold(0.0f64, |m, x| m.max(x.abs()));
-        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-6 * scale + 1e-9)
+        a.len() == b.len()
+            && a.iter()
+                .zip(b)
+                .all(|(x, y)| (x - y).abs() <= 1e-6 * scale + 1e-9)
     };
     match (v, expected) {
         (Value::Scalar(a), Value::Scalar(b)) if period.is_some() => {
@@ -256,7 +271,8 @@ fn search_exercise(lesson: &Lesson, defs: &Defs, step: &Step, ex: &Exercise) -> 
             .into_iter()
             .filter(|n| !declared.contains(n))
             .collect();
-        if undeclared.is_empty() || !first.options.refused(&c.expr).is_empty() || ok.contains(&text) {
+        if undeclared.is_empty() || !first.options.refused(&c.expr).is_empty() || ok.contains(&text)
+        {
             continue;
         }
         out.graded += 1;
@@ -286,7 +302,10 @@ fn search_exercise(lesson: &Lesson, defs: &Defs, step: &Step, ex: &Exercise) -> 
     // A declaration the grader no longer accepts is stale.
     for s in &ex.shortcut_ok {
         let text = with_names(&s.input, &given);
-        if !first.judge(&text).is_ok_and(|v| v.status == Status::Correct) {
+        if !first
+            .judge(&text)
+            .is_ok_and(|v| v.status == Status::Correct)
+        {
             out.messages.push(format!(
                 "shortcut_ok `{}` is not accepted by the grader (any more): remove it",
                 s.input
@@ -331,7 +350,12 @@ fn build(
     pool.apply_all(&atoms, &|_| true, None, Origin::Function);
     let functions: Vec<usize> = (atoms.len()..pool.items.len()).collect();
     // A step of the derivation skipped: the inverse, transpose or conjugate of one of them.
-    pool.apply_all(&functions, &|n| SKIPPING.contains(&n), None, Origin::Skipped);
+    pool.apply_all(
+        &functions,
+        &|n| SKIPPING.contains(&n),
+        None,
+        Origin::Skipped,
+    );
 
     // Compositions two deep of what the prompt, the title and the answer name.
     let mut named: Vec<&'static str> = named_in(ex.prompt.en());
@@ -348,8 +372,17 @@ fn build(
             c.origin == Origin::Data || c.head.is_some_and(|h| named.contains(h))
         })
         .collect();
-    let fresh: HashSet<usize> = inner.iter().copied().filter(|i| !atoms.contains(i)).collect();
-    pool.apply_all(&inner, &|n| named.contains(n), Some(&fresh), Origin::Composition);
+    let fresh: HashSet<usize> = inner
+        .iter()
+        .copied()
+        .filter(|i| !atoms.contains(i))
+        .collect();
+    pool.apply_all(
+        &inner,
+        &|n| named.contains(n),
+        Some(&fresh),
+        Origin::Composition,
+    );
 
     // What the step shows: its values, labels and symbolic forms, the formulas of its text,
     // the prompt, the hints and the feedback.
