@@ -127,12 +127,36 @@ fn shortcuts(
     };
     let (sources, _) = sources(paths, dir)?;
     let (loaded, _) = parse_all(sources);
-    let mut found = crate::lesson::shortcuts::Found::default();
-    for l in loaded
+    let chosen: Vec<&crate::lesson::Loaded> = loaded
         .iter()
         .filter(|l| lesson_id.is_none_or(|id| id == l.lesson.id))
-    {
-        let one = crate::lesson::shortcuts::search(l, exercise_id);
+        .collect();
+    // Lessons are searched on every core, each taking the next lesson; reported in order.
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let mut results: Vec<(usize, crate::lesson::shortcuts::Found)> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads.min(chosen.len()).max(1))
+            .map(|_| {
+                s.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(l) = chosen.get(i) else { break };
+                        mine.push((i, crate::lesson::shortcuts::search(l, exercise_id)));
+                    }
+                    mine
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    results.sort_by_key(|(i, _)| *i);
+    let mut found = crate::lesson::shortcuts::Found::default();
+    for (i, one) in results {
+        let l = chosen[i];
         if let Some(file) = report.files.iter_mut().find(|f| f.path == l.source.path) {
             file.problems
                 .extend(one.problems.iter().map(|d| report::Problem {

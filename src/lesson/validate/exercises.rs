@@ -193,6 +193,26 @@ impl Checker<'_> {
                 && crate::expr::parse(&input)
                     .is_ok_and(|e| !forbidden_uses(&e, &banned, &env).is_empty())
         });
+        // A declared shortcut is an answer written like a test's input, with its reason.
+        for ok in &ex.shortcut_ok {
+            let input = data.render(&ok.input, crate::lesson::given::Written::Source);
+            let anchor = format!("{:?}", ok.input);
+            if let Err(e) = crate::expr::parse(&input) {
+                self.text_error(
+                    &anchor,
+                    format!("{what} shortcut_ok `{}`: {}", ok.input, e.message.en()),
+                );
+            }
+            if ok.why.trim().is_empty() {
+                self.text_error(
+                    &anchor,
+                    format!(
+                        "{what} shortcut_ok `{}`: say why using it is the point (`why`)",
+                        ok.input
+                    ),
+                );
+            }
+        }
         if !banned.is_empty() && !shows_refusal {
             self.formula_error(
                 &ex.answer,
