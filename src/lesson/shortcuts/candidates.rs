@@ -116,7 +116,7 @@ impl<'a> Pool<'a> {
             items: Vec::new(),
             hits: Vec::new(),
             built: 0,
-            rng: fastrand::Rng::with_seed(0x5c0f_fee),
+            rng: fastrand::Rng::with_seed(0x05c0_ffee),
         }
     }
 
