@@ -15,6 +15,7 @@ pub mod prose_formulas;
 pub mod report;
 pub mod runner;
 pub mod schema;
+pub mod shortcuts;
 pub mod skeleton;
 pub mod suite;
 pub mod text;

@@ -1,7 +1,7 @@
 //! Exercises and their scripted tests.
 
 use super::*;
-use crate::check::forbid::{canonical, forbidden_uses};
+use crate::check::forbid::{entry_names, forbidden_uses};
 use crate::check::{Diagnosis, Status};
 use crate::expr::functions::all_names;
 use crate::expr::suggest::closest;
@@ -13,16 +13,17 @@ use crate::lesson::text::formula_spans;
 use crate::text::Lang;
 
 impl Checker<'_> {
-    /// A name in `teaches`, `forbid` or `allow` must be a function of the language.
+    /// A name in `teaches`, `forbid` or `allow` must be a function of the language or an
+    /// operation on operand types (`"quat * quat"`, `"mat * mat"`).
     pub(super) fn function_name(&mut self, name: &str, what: &str, path: &[Key<'_>]) {
-        if canonical(name).is_none() {
+        if entry_names(name).is_none() {
             let hint = closest(name, all_names())
                 .map(|c| format!(" — did you mean {c}?"))
                 .unwrap_or_default();
             self.path_error(
                 path,
                 &format!("\"{name}\""),
-                format!("{what}: '{name}' is not a function of the expression language{hint}"),
+                format!("{what}: '{name}' is not a function of the expression language{hint} (an operation is written by its operand types, as \"quat * quat\" or \"mat * mat\")"),
             );
         }
     }
@@ -158,12 +159,16 @@ impl Checker<'_> {
             self.text(s, &format!("{what} solution"), &at, Templates::Filled);
             // The solution is written in the language the answer may use.
             let banned = forbidden(self.lesson, step, ex);
+            let env = crate::lesson::context::sample_env(
+                self.lesson,
+                &self.data.first().cloned().unwrap_or_default(),
+            );
             for text in s.all() {
                 for (_, f) in formula_spans(text).unwrap_or_default() {
                     let Ok(e) = crate::expr::parse(f) else {
                         continue;
                     };
-                    let uses = forbidden_uses(&e, &banned);
+                    let uses = forbidden_uses(&e, &banned, &env);
                     if !uses.is_empty() {
                         self.text_error(
                             text,
@@ -238,11 +243,33 @@ impl Checker<'_> {
         // function and expects "not graded" (invalid).
         let banned = forbidden(self.lesson, step, ex);
         let data = self.data.first().cloned().unwrap_or_default();
+        let env = crate::lesson::context::sample_env(self.lesson, &data);
         let shows_refusal = ex.tests.iter().any(|t| {
             let input = data.render(&t.input, crate::lesson::given::Written::Source);
             t.expect == crate::lesson::schema::Expect::Invalid
-                && crate::expr::parse(&input).is_ok_and(|e| !forbidden_uses(&e, &banned).is_empty())
+                && crate::expr::parse(&input)
+                    .is_ok_and(|e| !forbidden_uses(&e, &banned, &env).is_empty())
         });
+        // A declared shortcut is an answer written like a test's input, with its reason.
+        for ok in &ex.shortcut_ok {
+            let input = data.render(&ok.input, crate::lesson::given::Written::Source);
+            let anchor = format!("{:?}", ok.input);
+            if let Err(e) = crate::expr::parse(&input) {
+                self.text_error(
+                    &anchor,
+                    format!("{what} shortcut_ok `{}`: {}", ok.input, e.message.en()),
+                );
+            }
+            if ok.why.trim().is_empty() {
+                self.text_error(
+                    &anchor,
+                    format!(
+                        "{what} shortcut_ok `{}`: say why using it is the point (`why`)",
+                        ok.input
+                    ),
+                );
+            }
+        }
         if !banned.is_empty() && !shows_refusal {
             self.formula_error(
                 &ex.answer,
