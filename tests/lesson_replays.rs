@@ -77,3 +77,59 @@ fn every_lesson_is_solved_by_its_replay_script() {
         }
     }
 }
+
+/// The screen `gimbal replay` ends on after `script`, at 80x24, in `lang`, on `progress`.
+fn replay_screen(script: &str, progress: &Path, lang: &str) -> String {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(["replay", "--size", "80x24", "--keys", "-", "--lang", lang])
+        .arg("--progress")
+        .arg(progress)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Runs `tests/replays/issue22/NAME.keys` up to each `# expect: TEXT` line (on a fresh
+/// progress file each time) and requires TEXT on the screen it ends on.
+fn replay_expecting(name: &str) {
+    let path = Path::new("tests/replays/issue22").join(format!("{name}.keys"));
+    let script = std::fs::read_to_string(&path).unwrap();
+    let mut upto = String::new();
+    let mut checked = 0;
+    for line in script.lines() {
+        if let Some(expected) = line.trim().strip_prefix("# expect:") {
+            let dir = tempfile::tempdir().unwrap();
+            let screen = replay_screen(&upto, &dir.path().join("p.toml"), "en");
+            let flat: String = screen.split_whitespace().collect::<Vec<_>>().join(" ");
+            let want: String = expected.split_whitespace().collect::<Vec<_>>().join(" ");
+            assert!(
+                flat.contains(&want),
+                "{name}: after\n{upto}\nexpected {want:?} on\n{screen}"
+            );
+            checked += 1;
+        }
+        upto.push_str(line);
+        upto.push('\n');
+    }
+    assert!(checked > 0, "{name} expects nothing");
+}
+
+#[test]
+fn the_scratchpad_refuses_what_the_open_exercise_builds_until_it_is_solved() {
+    replay_expecting("scratchpad");
+}

@@ -11,6 +11,7 @@ pub mod invariants;
 pub mod json_schema;
 pub mod load;
 pub mod locate;
+pub mod open_rule;
 pub mod report;
 pub mod runner;
 pub mod schema;

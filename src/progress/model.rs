@@ -316,6 +316,14 @@ impl Progress {
     }
 }
 
+impl ExerciseRecord {
+    /// Whether the student's tools (answer box, grid, scratchpad) must still refuse what
+    /// the exercise asks to build: it is neither solved nor its solution shown.
+    pub fn open_for_tools(&self) -> bool {
+        !self.solved && !self.revealed
+    }
+}
+
 impl LessonRecord {
     /// Exercises solved out of `total_exercises` (the lesson definition's count).
     /// Exercise ids the definition no longer has cannot push it above the total.

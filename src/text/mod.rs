@@ -212,6 +212,7 @@ pub mod cli;
 pub mod expr;
 pub mod keys;
 pub mod notice;
+pub mod open;
 pub mod serve;
 pub mod ui;
 
@@ -226,6 +227,7 @@ fn every_message() -> Vec<(&'static str, Msg)> {
         expr::all(),
         keys::all(),
         notice::all(),
+        open::all(),
         serve::all(),
         ui::all(),
     ]

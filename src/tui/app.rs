@@ -96,6 +96,10 @@ pub struct Scratch {
     pub editor: Editor,
     /// Each evaluated line and its result lines (or the error).
     pub log: Vec<(String, Result<Vec<String>, String>)>,
+    /// What the open exercises refuse (functions and names), listed while it is open.
+    pub refused: Vec<String>,
+    /// How many exercises are open (see `tui::open`).
+    pub open: usize,
 }
 
 /// Which panel of the lesson view takes the arrow keys.

@@ -3,7 +3,7 @@
 //! camera), each lesson's parameter values (an explorer's keys come from them), and the
 //! free explorer. Kept in memory only: a new session starts afresh.
 
-use std::collections::HashMap;
+use std::collections::{BTreeSet, HashMap};
 
 use super::app::LessonView;
 use super::course::Course;
@@ -19,6 +19,9 @@ pub struct Memory {
     values: HashMap<String, Vec<f64>>,
     /// The free explorer, as left.
     pub free: Option<Box<FreeView>>,
+    /// The exercises (lesson id, exercise id) whose step was opened this session: open
+    /// for the student's tools until solved, wherever the student goes (`tui::open`).
+    opened: BTreeSet<(String, String)>,
 }
 
 impl Memory {
@@ -36,6 +39,21 @@ impl Memory {
     pub fn forget(&mut self, lesson: &str) {
         self.explorers.retain(|(l, _), _| l != lesson);
         self.values.remove(lesson);
+        self.opened.retain(|(l, _)| l != lesson);
+    }
+
+    /// The student opened the step of exercise `exercise` of `lesson`.
+    pub fn opened_exercise(&mut self, lesson: &str, exercise: &str) {
+        if !self.was_opened(lesson, exercise) {
+            self.opened
+                .insert((lesson.to_string(), exercise.to_string()));
+        }
+    }
+
+    /// Whether the step of exercise `exercise` of `lesson` was opened this session.
+    pub fn was_opened(&self, lesson: &str, exercise: &str) -> bool {
+        self.opened
+            .contains(&(lesson.to_string(), exercise.to_string()))
     }
 
     /// The explorer of step `step` of `course` as it was left, if it was.

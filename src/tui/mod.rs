@@ -23,6 +23,7 @@ pub mod keysyntax;
 pub mod live;
 pub mod matrix_view;
 pub mod memory;
+pub mod open;
 pub mod prereqs;
 pub mod reach;
 pub mod replay;

@@ -48,7 +48,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             map::open(app, lesson, step, &mut fx);
         }
         Action::Scratchpad if app.overlay.is_none() => {
-            app.overlay = Some(Overlay::Scratch(Default::default()));
+            app.overlay = Some(Overlay::Scratch(overlay::opened_scratchpad(app)));
         }
         action => match (&app.overlay, &app.screen) {
             (Some(Overlay::Help { .. }), _) => overlay::help(app, action),
@@ -58,7 +58,19 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             (None, Screen::Explorer(_)) => explorer::update(app, action),
         },
     }
+    note_opened(app);
     fx
+}
+
+/// The exercise on screen is one the student opened: it stays open for their tools (see
+/// `tui::open`) until it is solved.
+fn note_opened(app: &mut App) {
+    if let Screen::Lesson(view) = &app.screen
+        && let Some(course) = app.courses.get(view.course)
+        && let Some(ex) = view.step_of(course).and_then(|s| s.exercise.as_ref())
+    {
+        app.memory.opened_exercise(&course.lesson.id, &ex.id);
+    }
 }
 
 /// Sets the status line.

@@ -5,11 +5,13 @@ use super::tell;
 use crate::check::{Status, Verdict};
 use crate::lesson::context::param_env;
 use crate::lesson::exercise::prepare;
+use crate::lesson::open_rule::{Tool, refusal};
 use crate::progress::Attempt;
 use crate::text::Said;
 use crate::text::answer as t;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, GRADED_KEPT, Graded, Screen, reveal_after};
+use crate::tui::open::on_screen;
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let glyphs = app.config.glyphs;
@@ -76,6 +78,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
 /// Judges what is typed; records a graded attempt (and the step done when right).
 fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     let now = app.now();
+    let refused = refused(app);
     let App {
         courses,
         screen,
@@ -106,6 +109,10 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
         .exercise(&course.lesson.id, &ex.id)
         .map_or(&[][..], |r| &r.log[..]);
     answers.of(&course.lesson.id, &ex.id, log).push(&text);
+    if let Some(verdict) = refused {
+        answer.verdict = Some(verdict);
+        return;
+    }
     let env = param_env(&course.lesson.params, &view.values);
     let judged = match &course.defs {
         Ok(defs) => prepare(
@@ -158,6 +165,23 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
         fx.push(Effect::Save);
     }
     answer.verdict = Some(verdict);
+}
+
+/// The verdict on what is typed when the one rule of the student's tools refuses it (see
+/// `lesson::open_rule`): not graded, not counted.
+fn refused(app: &App) -> Option<Verdict> {
+    let Screen::Lesson(view) = &app.screen else {
+        return None;
+    };
+    let typed = view.answer.as_ref()?.submission().ok()?;
+    let parsed = crate::expr::parse(&typed).ok()?;
+    let open: Vec<_> = on_screen(app).into_iter().collect();
+    let why = refusal(&open, None, &parsed, Tool::Answer)?;
+    Some(Verdict::new(
+        Status::Invalid,
+        Some(crate::expr::print(&parsed)),
+        why,
+    ))
 }
 
 /// Shows the next hint and records it.

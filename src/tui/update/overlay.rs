@@ -4,11 +4,13 @@ use super::moved;
 use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, eval, parse};
 use crate::lesson::context::param_env;
+use crate::lesson::open_rule::{Tool, refusal, refused_names};
 use crate::text::{Lang, notice};
 use crate::tui::action::Action;
-use crate::tui::app::{App, Overlay, Screen};
+use crate::tui::app::{App, Overlay, Scratch, Screen};
 use crate::tui::ascii::ascii;
 use crate::tui::formula::Glyphs;
+use crate::tui::open::{known_defs, open_exercises};
 
 /// The most help rows that can be scrolled.
 const MAX_HELP_SCROLL: usize = 200;
@@ -26,9 +28,27 @@ pub(super) fn help(app: &mut App, action: Action) {
     }
 }
 
+/// The scratchpad as it opens: with what the open exercises refuse, to list.
+pub(super) fn opened_scratchpad(app: &App) -> Scratch {
+    let open = open_exercises(app);
+    Scratch {
+        refused: refused_names(&open, known_defs(app)),
+        open: open.len(),
+        ..Scratch::default()
+    }
+}
+
 pub(super) fn scratch(app: &mut App, action: Action) {
     let (glyphs, lang) = (app.config.glyphs, app.lang());
     let env = matches!(action, Action::Submit).then(|| lesson_env(app));
+    // Asked of the one rule, before anything is computed (see `lesson::open_rule`).
+    let refused = match &action {
+        Action::Submit => match &app.overlay {
+            Some(Overlay::Scratch(s)) => refused_line(app, s.editor.value().trim()),
+            _ => None,
+        },
+        _ => None,
+    };
     let App {
         overlay,
         calculations,
@@ -59,7 +79,11 @@ pub(super) fn scratch(app: &mut App, action: Action) {
                 return;
             }
             calculations.push(&line);
-            let result = calculate(&line, env, lang).map(|(v, notes)| {
+            let result = match refused {
+                Some(why) => Err(why.get(lang).to_string()),
+                None => calculate(&line, env, lang),
+            };
+            let result = result.map(|(v, notes)| {
                 let text = v.pretty();
                 let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
                 lines.extend(
@@ -80,6 +104,17 @@ pub(super) fn scratch(app: &mut App, action: Action) {
         }
         _ => {}
     }
+}
+
+/// Why `line` is not computed while exercises are open, if it is not.
+fn refused_line(app: &App, line: &str) -> Option<crate::text::Said> {
+    let parsed = parse(line).ok()?;
+    refusal(
+        &open_exercises(app),
+        known_defs(app),
+        &parsed,
+        Tool::Scratchpad,
+    )
 }
 
 /// The names a calculation can use: the open lesson's params (at their values) and defs.

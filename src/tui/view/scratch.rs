@@ -44,6 +44,16 @@ pub fn render(
         },
         theme.dim(),
     )];
+    if !s.refused.is_empty() {
+        let names = s.refused.join(", ");
+        let text =
+            crate::text::open::SCRATCH_REFUSES.fill(theme.lang, s.open, &[("names", &names)]);
+        lines.extend(super::wrap::wrap_plain(
+            &theme.text(&text),
+            theme.caution(),
+            usize::from(inner.width),
+        ));
+    }
     for (input, result) in &s.log {
         lines.push(Line::from(vec![
             Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
@@ -54,10 +64,23 @@ pub fn render(
                 rows.iter()
                     .map(|r| Line::styled(format!("  {r}"), theme.formula())),
             ),
-            Err(e) => lines.extend(
-                e.lines()
-                    .map(|r| Line::styled(format!("  {}", theme.text(r)), theme.caution())),
-            ),
+            // A long error is a sentence (a refusal says why): wrapped, not cut. A short
+            // line stays as it is (a caret under the typed line keeps its column).
+            Err(e) => {
+                let room = usize::from(inner.width).saturating_sub(2).max(1);
+                for r in e.lines() {
+                    let r = theme.text(r);
+                    if Span::raw(r.as_ref()).width() <= room {
+                        lines.push(Line::styled(format!("  {r}"), theme.caution()));
+                        continue;
+                    }
+                    let wrapped = super::wrap::wrap_plain(&r, theme.caution(), room);
+                    lines.extend(wrapped.into_iter().map(|mut l| {
+                        l.spans.insert(0, Span::raw("  "));
+                        l
+                    }));
+                }
+            }
         }
     }
     // The input line stays at the bottom; the log scrolls up above it.
