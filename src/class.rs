@@ -11,7 +11,8 @@ use std::path::{Path, PathBuf};
 use serde::Serialize;
 
 use crate::progress::{
-    ExerciseRecord, LessonOutline, LessonStatus, Progress, Timestamp, read_many, summarize,
+    ExerciseRecord, ExerciseStatus, LessonOutline, LessonStatus, Progress, Timestamp, read_many,
+    summarize,
 };
 
 /// Gaps between a student's events longer than this are not counted as active time.
@@ -30,6 +31,8 @@ pub struct StudentLesson {
     pub solved_alone: u32,
     pub solved_with_hints: u32,
     pub solved_after_solution: u32,
+    /// Exercises of the lesson solved neither way.
+    pub open: u32,
     pub exercises: u32,
     pub tries: u32,
     /// Seconds between logged events, gaps over [`IDLE_GAP`] left out.
@@ -171,6 +174,7 @@ pub fn report(
                 solved_alone: 0,
                 solved_with_hints: 0,
                 solved_after_solution: 0,
+                open: 0,
                 exercises: u32::try_from(o.exercises.len()).unwrap_or(u32::MAX),
                 tries: 0,
                 active_seconds: 0,
@@ -181,11 +185,17 @@ pub fn report(
             for (id, e) in &exercises {
                 let Some(e) = e else { continue };
                 row.tries += e.attempts;
-                match (e.solved, e.revealed, e.hints > 0) {
-                    (true, true, _) => row.solved_after_solution += 1,
-                    (true, false, true) => row.solved_with_hints += 1,
-                    (true, false, false) => row.solved_alone += 1,
-                    _ => {}
+                // Solved on fresh numbers after another variant's solution is solved; a
+                // file written before variants were told apart keeps its old reading.
+                let legacy_after = e.revealed && e.revealed_variant.is_none();
+                match (e.status(), legacy_after, e.hints > 0) {
+                    (ExerciseStatus::SolvedAfterSolution, ..)
+                    | (ExerciseStatus::Solved, true, _) => {
+                        row.solved_after_solution += 1;
+                    }
+                    (ExerciseStatus::Solved, false, true) => row.solved_with_hints += 1,
+                    (ExerciseStatus::Solved, false, false) => row.solved_alone += 1,
+                    (ExerciseStatus::Open, ..) => {}
                 }
                 times.extend(e.log.iter().map(|a| a.at));
                 times.extend(e.last_attempt);
@@ -193,7 +203,7 @@ pub fn report(
                     .entry((o.id.to_string(), id.to_string()))
                     .or_default();
                 t.0 += 1;
-                if e.solved {
+                if e.status() == ExerciseStatus::Solved {
                     t.1 += 1;
                     t.2.push(e.attempts);
                 }
@@ -209,6 +219,9 @@ pub fn report(
                     *t.3.entry(key).or_default() += 1;
                 }
             }
+            row.open = row.exercises.saturating_sub(
+                row.solved_alone + row.solved_with_hints + row.solved_after_solution,
+            );
             times.sort_unstable();
             times.dedup();
             row.active_seconds = active(&times);
@@ -350,7 +363,8 @@ mod tests {
             Some(&wrong(50, Some("transpose"), None)),
         );
         lee.record_logged("l", "e", false, 60, Some(&wrong(60, None, Some(2))));
-        lee.record_reveal("l", "e", 70);
+        // Shown (an exercise without numbers of its own: it completes), then typed.
+        lee.record_solution_shown("l", "e", 70, 0, true);
         lee.record_logged("l", "e", true, 80, None);
         let files = vec![
             ("kim.toml".to_string(), Ok(kim)),
@@ -381,8 +395,10 @@ mod tests {
         let lee = &r.students[1];
         assert_eq!(lee.student, "lee.toml", "no id in the file: its name");
         assert_eq!((lee.solved_after_solution, lee.tries), (1, 3));
+        assert_eq!((kim.open, lee.open), (0, 1), "lee never tried f");
         let e = &r.exercises[0];
-        assert_eq!((e.students, e.solved, e.median_tries), (2, 2, Some(2.5)));
+        // Solved after the solution is not solved: only kim's counts, and her tries.
+        assert_eq!((e.students, e.solved, e.median_tries), (2, 1, Some(2.0)));
         assert_eq!(
             e.mistakes[0],
             Mistake {

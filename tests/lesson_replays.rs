@@ -78,10 +78,17 @@ fn every_lesson_is_solved_by_its_replay_script() {
     }
 }
 
-/// The screen `gimbal replay` ends on after `script`, at 80x24, in `lang`, on `progress`.
+/// The screen `gimbal replay` ends on after `script`, at 80x24 (or the size its first line
+/// asks for), in `lang`, on `progress`.
 fn replay_screen(script: &str, progress: &Path, lang: &str) -> String {
+    // A script may ask for another size on its first line (`# size: 120x40`).
+    let size = script
+        .lines()
+        .next()
+        .and_then(|l| l.strip_prefix("# size:"))
+        .map_or("80x24", str::trim);
     let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
-        .args(["replay", "--size", "80x24", "--keys", "-", "--lang", lang])
+        .args(["replay", "--size", size, "--keys", "-", "--lang", lang])
         .arg("--progress")
         .arg(progress)
         .stdin(Stdio::piped())
@@ -132,4 +139,79 @@ fn replay_expecting(name: &str) {
 #[test]
 fn the_scratchpad_refuses_what_the_open_exercise_builds_until_it_is_solved() {
     replay_expecting("scratchpad");
+}
+
+/// The progress `tests/replays/issue22/NAME.keys` leaves, run whole on a fresh file.
+fn progress_after(name: &str) -> gimbal::progress::Progress {
+    let path = Path::new("tests/replays/issue22").join(format!("{name}.keys"));
+    let script = std::fs::read_to_string(&path).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("p.toml");
+    replay_screen(&script, &file, "en");
+    let (store, warning) = Store::open(&file).unwrap();
+    assert!(warning.is_none(), "{warning:?}");
+    store.progress().clone()
+}
+
+#[test]
+fn a_shown_solution_counts_once_fresh_numbers_are_solved() {
+    use gimbal::progress::ExerciseStatus;
+    replay_expecting("mastery");
+    let p = progress_after("mastery");
+    let e = p.exercise("shear", "h-matrix").unwrap();
+    assert_eq!(e.status(), ExerciseStatus::Solved);
+    assert_eq!(e.variant, 1, "solved on the fresh variant");
+    let log: Vec<(u32, &str)> = e
+        .log
+        .iter()
+        .map(|a| (a.variant, a.verdict.as_str()))
+        .collect();
+    assert_eq!(
+        log,
+        [
+            (0, "incorrect"),
+            (0, "incorrect"),
+            (0, "incorrect"),
+            (0, "correct"),
+            (1, "correct")
+        ],
+        "the attempt log keeps both variants"
+    );
+    assert!(p.lesson("shear").unwrap().steps_done.contains("matrix"));
+}
+
+#[test]
+fn a_shown_solution_without_fresh_numbers_is_solved_after_the_solution() {
+    use gimbal::progress::ExerciseStatus;
+    replay_expecting("after-solution");
+    let p = progress_after("after-solution");
+    let e = p.exercise("shear", "shift-formula").unwrap();
+    assert_eq!(e.status(), ExerciseStatus::SolvedAfterSolution);
+    assert!(
+        p.lesson("shear").unwrap().steps_done.contains("angle"),
+        "it completes its step"
+    );
+    let r = p.lesson("shear").unwrap();
+    assert_eq!((r.score(5).solved, r.after_solution()), (0, 1));
+}
+
+#[test]
+fn the_end_of_a_lesson_not_done_says_what_is_left() {
+    replay_expecting("lesson-end");
+    let p = progress_after("lesson-end");
+    let steps: Vec<&str> = [
+        "layers",
+        "angle",
+        "matrix",
+        "upright",
+        "flat",
+        "inverse",
+        "other-planes",
+    ]
+    .to_vec();
+    assert_eq!(
+        p.status("shear", &steps),
+        gimbal::progress::LessonStatus::InProgress,
+        "visiting is not enough"
+    );
 }

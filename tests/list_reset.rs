@@ -198,7 +198,7 @@ fn json_lists_each_lesson_and_the_warnings() {
             "title": "Rotation about z",
             "status": "in_progress",
             "steps": {"done": 0, "total": 5},
-            "score": {"solved": 0, "total": 4},
+            "score": {"solved": 0, "after_solution": 0, "total": 4},
             "solutions_shown": 0,
             "resume_step": {"number": 2, "id": "matrix"},
             "last": true,
@@ -424,4 +424,47 @@ fn reset_of_all_at_a_terminal_asks_first() {
     );
     let report = json(&gimbal(&path, &["list", "--format", "json"]));
     assert_eq!(report["lessons"][0]["status"], "not_started");
+}
+
+#[test]
+fn list_tells_solved_from_solved_after_the_solution_and_keeps_old_statuses() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let path = dir.path().join("p.toml");
+    // An old file's right answer after a shown solution (rz-matrix) stays solved; an
+    // exercise solved after the solution (rz-angle) is not in the score.
+    let body = r#"[lessons.rotation-z]
+step = 1
+started = 1767225600
+
+[lessons.rotation-z.exercises.rz-matrix]
+attempts = 4
+solved = true
+revealed = true
+
+[lessons.rotation-z.exercises.rz-angle]
+attempts = 3
+revealed = true
+revealed_variant = 0
+solved_after_solution = true
+"#;
+    std::fs::write(&path, progress_file(body)).expect("written");
+    let out = gimbal(&path, &["list"]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let listed = text(&out.stdout);
+    assert!(
+        listed.contains("score 1/4  1 solved after the solution, 2 solutions shown"),
+        "{listed}"
+    );
+    let out = gimbal(&path, &["list", "--format", "json"]);
+    let report = json(&out);
+    assert_eq!(
+        report["lessons"][0]["score"],
+        serde_json::json!({"solved": 1, "after_solution": 1, "total": 4})
+    );
+    let ko = gimbal(&path, &["list", "--lang", "ko"]);
+    assert!(
+        text(&ko.stdout).contains("해답을 본 뒤 1개 해결"),
+        "{}",
+        text(&ko.stdout)
+    );
 }

@@ -511,28 +511,37 @@ fn op() -> impl Strategy<Value = Op> {
 }
 
 /// What the file must hold: per (lesson, exercise) attempts, hints, solved, revealed,
-/// built from each session's events in the order the sessions saved them.
+/// built from each session's events (at their times) in the order the sessions saved them.
+/// A right attempt solves unless the solution was shown at its time or before.
 #[derive(Debug, Default, Clone, PartialEq)]
 struct Expected {
     exercises: std::collections::BTreeMap<(usize, usize), (u32, u32, bool, bool)>,
+    /// When each exercise's solution was first shown.
+    shown: std::collections::BTreeMap<(usize, usize), i64>,
     steps: std::collections::BTreeSet<(usize, usize)>,
 }
 
 impl Expected {
-    fn apply(&mut self, op: &Op) {
+    fn apply(&mut self, op: &Op, at: i64) {
         match *op {
             Op::Attempt(_, l, e, c) => {
+                let shown = self.shown.get(&(l, e)).is_some_and(|t| *t <= at);
                 let entry = self.exercises.entry((l, e)).or_default();
                 entry.0 += 1;
-                entry.2 |= c;
+                entry.2 |= c && !shown;
             }
             Op::Hint(_, l, e) => self.exercises.entry((l, e)).or_default().1 += 1,
-            Op::Reveal(_, l, e) => self.exercises.entry((l, e)).or_default().3 = true,
+            Op::Reveal(_, l, e) => {
+                self.exercises.entry((l, e)).or_default().3 = true;
+                let t = self.shown.entry((l, e)).or_insert(at);
+                *t = (*t).min(at);
+            }
             Op::StepDone(_, l, st) => {
                 self.steps.insert((l, st));
             }
             Op::ResetLesson(_, l) => {
                 self.exercises.retain(|&(lesson, _), _| lesson != l);
+                self.shown.retain(|&(lesson, _), _| lesson != l);
                 self.steps.retain(|&(lesson, _)| lesson != l);
             }
             Op::Position(..) | Op::Save(_) => {}
@@ -583,15 +592,15 @@ proptest! {
     fn two_interleaved_sessions_add_up(ops in proptest::collection::vec(op(), 1..40)) {
         let (dir, path) = temp();
         let mut stores = [open_clean(&path), open_clean(&path)];
-        let mut pending: [Vec<Op>; 2] = [Vec::new(), Vec::new()];
+        let mut pending: [Vec<(i64, Op)>; 2] = [Vec::new(), Vec::new()];
         let mut expected = Expected::default();
         let all_saves = [Op::Save(0), Op::Save(1)];
         for (at, op) in ops.iter().chain(&all_saves).enumerate() {
             let at = i64::try_from(at).unwrap_or(i64::MAX);
             match *op {
                 Op::Save(s) => {
-                    for done in pending[s].drain(..) {
-                        expected.apply(&done);
+                    for (when, done) in pending[s].drain(..) {
+                        expected.apply(&done, when);
                     }
                     let warnings = stores[s].save();
                     prop_assert_eq!(warnings.ok(), Some(Vec::new()));
@@ -604,7 +613,7 @@ proptest! {
                 Op::Attempt(s, ..) | Op::Hint(s, ..) | Op::Reveal(s, ..) | Op::StepDone(s, ..)
                 | Op::Position(s, ..) | Op::ResetLesson(s, _) => {
                     record(&mut stores[s], op, at);
-                    pending[s].push(op.clone());
+                    pending[s].push((at, op.clone()));
                 }
             }
         }

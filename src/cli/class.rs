@@ -82,6 +82,7 @@ fn table(r: &Report, lang: Lang) -> Vec<String> {
         Cell::Right(t(cli::CLASS_ALONE).into(), 5),
         Cell::Right(t(cli::CLASS_HINTS).into(), 5),
         Cell::Right(t(cli::CLASS_SOLUTION).into(), 8),
+        Cell::Right(t(crate::text::open::CLASS_OPEN).into(), 5),
         Cell::Right(t(cli::CLASS_TRIES).into(), 5),
         Cell::Right(t(cli::CLASS_ACTIVE).into(), 7),
     ])];
@@ -101,6 +102,7 @@ fn table(r: &Report, lang: Lang) -> Vec<String> {
                 Cell::Right(s.solved_alone.to_string(), 5),
                 Cell::Right(s.solved_with_hints.to_string(), 5),
                 Cell::Right(s.solved_after_solution.to_string(), 8),
+                Cell::Right(s.open.to_string(), 5),
                 Cell::Right(s.tries.to_string(), 5),
                 Cell::Right(minutes, 7),
             ]))
@@ -174,7 +176,7 @@ mod tests {
         assert_eq!(
             table(&empty, Lang::En),
             [
-                "student              lesson                        status       alone hints solution tries  active",
+                "student              lesson                        status       alone hints solution  open tries  active",
                 "",
                 "exercise                                  solved  median tries  most common mistakes",
             ]

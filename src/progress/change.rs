@@ -33,6 +33,13 @@ pub(super) enum Change {
         lesson: String,
         exercise: String,
         at: Timestamp,
+        /// The variant whose solution was shown (absent in a journal written before it
+        /// was kept: the variant the record is on).
+        #[serde(default)]
+        variant: Option<u32>,
+        /// The exercise has no fresh numbers: showing its solution completes it.
+        #[serde(default)]
+        completes: bool,
     },
     Position {
         lesson: String,
@@ -92,7 +99,12 @@ impl Change {
                 lesson,
                 exercise,
                 at,
-            } => progress.record_reveal(lesson, exercise, *at),
+                variant,
+                completes,
+            } => {
+                let variant = variant.unwrap_or_else(|| progress.variant(lesson, exercise));
+                progress.record_solution_shown(lesson, exercise, *at, variant, *completes);
+            }
             Self::Position { lesson, step, at } => progress.set_position(lesson, *step, *at),
             Self::StepDone { lesson, step, at } => progress.mark_step_done(lesson, step, *at),
             Self::Finish { lesson, at } => progress.finish_lesson(lesson, *at),
@@ -197,6 +209,8 @@ mod tests {
                 lesson: "l".into(),
                 exercise: "e".into(),
                 at: 62,
+                variant: None,
+                completes: false,
             },
         ];
         for file in [

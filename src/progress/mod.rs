@@ -93,8 +93,8 @@ pub use codec::FORMAT_VERSION;
 pub use error::{Error, Warning};
 pub use load::{MAX_PROGRESS_BYTES, read};
 pub use model::{
-    Attempt, ExerciseRecord, LessonRecord, LessonStatus, MAX_LOGGED, MAX_TYPED_CHARS, Progress,
-    Score,
+    Attempt, ExerciseRecord, ExerciseStatus, LessonRecord, LessonStatus, MAX_LOGGED,
+    MAX_TYPED_CHARS, Progress, Score,
 };
 pub use path::{ENV_VAR, default_path, locate, resolve_path};
 pub use read_many::read_many;

@@ -66,12 +66,26 @@ pub struct ExerciseRecord {
     /// Hints shown.
     #[serde(default)]
     pub hints: u32,
-    /// Some graded attempt was right.
+    /// Some graded attempt was right on numbers whose solution was not shown: solved on
+    /// the student's own (what counts; files written before kept any right attempt here).
     #[serde(default)]
     pub solved: bool,
-    /// The solution was shown.
+    /// The solution was shown (of some variant).
     #[serde(default)]
     pub revealed: bool,
+    /// The variant whose solution was shown last (format 2; absent in files written before
+    /// it was kept: the solution then counts as shown for the variant the record is on,
+    /// until a fresh variant is asked for).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub revealed_variant: Option<u32>,
+    /// When the solution of `revealed_variant` was first shown (format 2): a right
+    /// attempt before it, replayed from another session, still solves.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub revealed_at: Option<Timestamp>,
+    /// Solved after its solution was shown: an exercise without data of its own has no
+    /// fresh numbers to offer, so showing its solution completes it this way (format 2).
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub solved_after_solution: bool,
     /// Time of the earliest graded attempt.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub first_attempt: Option<Timestamp>,
@@ -119,6 +133,22 @@ pub struct Attempt {
 
 fn is_zero(n: &u32) -> bool {
     *n == 0
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
+}
+
+/// Where an exercise stands: what the map, `gimbal list` and `gimbal class` tell apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExerciseStatus {
+    /// Not solved (yet): no record, or only wrong tries, or right ones after the solution
+    /// of those numbers was shown.
+    Open,
+    /// Solved on numbers whose solution was not shown.
+    Solved,
+    /// Its solution was shown and it has no fresh numbers to offer (no `given`).
+    SolvedAfterSolution,
 }
 
 /// Where a student stands in a lesson, as `gimbal list` shows it.
@@ -180,9 +210,13 @@ impl Progress {
         self.exercise(lesson, exercise).map_or(0, |r| r.variant)
     }
 
-    /// A fresh variant of an exercise's data: the next one (the solved state stays).
+    /// A fresh variant of an exercise's data: the next one (the solved state stays). A
+    /// solution shown before it was kept which variant stays shown for the old one.
     pub fn new_variant(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
         let record = self.exercise_mut(lesson, exercise, now);
+        if record.revealed && record.revealed_variant.is_none() {
+            record.revealed_variant = Some(record.variant);
+        }
         record.variant = record.variant.saturating_add(1);
     }
 
@@ -240,6 +274,9 @@ impl Progress {
         attempt: Option<&Attempt>,
     ) {
         let record = self.exercise_mut(lesson, exercise, now);
+        // Right on numbers whose solution was shown is a right answer, not a solve.
+        let variant = attempt.map_or(record.variant, |a| a.variant);
+        let counts = correct && !record.solution_shown_before(variant, now);
         if let Some(a) = attempt {
             let mut a = a.clone();
             a.typed = a.typed.chars().take(MAX_TYPED_CHARS).collect();
@@ -248,7 +285,7 @@ impl Progress {
             record.log.drain(..extra);
         }
         record.attempts = record.attempts.saturating_add(1);
-        record.solved |= correct;
+        record.solved |= counts;
         record.first_attempt = Some(record.first_attempt.map_or(now, |t| t.min(now)));
         record.last_attempt = Some(record.last_attempt.map_or(now, |t| t.max(now)));
     }
@@ -259,9 +296,37 @@ impl Progress {
         record.hints = record.hints.saturating_add(1);
     }
 
-    /// The solution shown: marks the exercise revealed (for good).
+    /// The solution shown, of the variant the record is on: marks the exercise revealed
+    /// (for good).
     pub fn record_reveal(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
-        self.exercise_mut(lesson, exercise, now).revealed = true;
+        let variant = self.variant(lesson, exercise);
+        self.record_solution_shown(lesson, exercise, now, variant, false);
+    }
+
+    /// The solution of variant `variant` shown: the exercise is revealed (for good), and
+    /// right answers to those numbers do not solve it. With `completes` (an exercise that
+    /// cannot offer fresh numbers) it is solved after the solution.
+    pub fn record_solution_shown(
+        &mut self,
+        lesson: &str,
+        exercise: &str,
+        now: Timestamp,
+        variant: u32,
+        completes: bool,
+    ) {
+        let record = self.exercise_mut(lesson, exercise, now);
+        record.revealed = true;
+        match record.revealed_variant {
+            Some(v) if v > variant => {}
+            Some(v) if v == variant => {
+                record.revealed_at = Some(record.revealed_at.map_or(now, |t| t.min(now)));
+            }
+            _ => {
+                record.revealed_variant = Some(variant);
+                record.revealed_at = Some(now);
+            }
+        }
+        record.solved_after_solution |= completes;
     }
 
     /// The student is at step index `step` of `lesson`: that is where the lesson
@@ -317,10 +382,34 @@ impl Progress {
 }
 
 impl ExerciseRecord {
+    /// Solved on its own, solved after the solution, or open. A file written before the
+    /// distinction keeps what it said: a right attempt there stays solved.
+    pub fn status(&self) -> ExerciseStatus {
+        if self.solved {
+            ExerciseStatus::Solved
+        } else if self.solved_after_solution {
+            ExerciseStatus::SolvedAfterSolution
+        } else {
+            ExerciseStatus::Open
+        }
+    }
+
+    /// Whether the solution of variant `variant` was shown.
+    pub fn solution_shown_for(&self, variant: u32) -> bool {
+        self.revealed && self.revealed_variant.unwrap_or(self.variant) == variant
+    }
+
+    /// Whether the solution of variant `variant` was shown at `at` or before (a file
+    /// that does not say when: before anything).
+    fn solution_shown_before(&self, variant: u32, at: Timestamp) -> bool {
+        self.solution_shown_for(variant) && self.revealed_at.is_none_or(|t| t <= at)
+    }
+
     /// Whether the student's tools (answer box, grid, scratchpad) must still refuse what
-    /// the exercise asks to build: it is neither solved nor its solution shown.
+    /// the exercise asks to build: it is open and the solution of the numbers it is on was
+    /// not shown.
     pub fn open_for_tools(&self) -> bool {
-        !self.solved && !self.revealed
+        self.status() == ExerciseStatus::Open && !self.solution_shown_for(self.variant)
     }
 }
 
@@ -338,6 +427,15 @@ impl LessonRecord {
     /// Exercises whose solution was shown.
     pub fn revealed(&self) -> u32 {
         count(self.exercises.values().filter(|e| e.revealed))
+    }
+
+    /// Exercises solved after their solution was shown (not in the score).
+    pub fn after_solution(&self) -> u32 {
+        count(
+            self.exercises
+                .values()
+                .filter(|e| e.status() == ExerciseStatus::SolvedAfterSolution),
+        )
     }
 }
 
@@ -379,6 +477,95 @@ mod tests {
         assert!(e.solved);
         assert_eq!((e.first_attempt, e.last_attempt), (Some(10), Some(30)));
         assert_eq!(p.lesson("l").and_then(|l| l.started), Some(10));
+    }
+
+    fn right(p: &mut Progress, at: Timestamp, variant: u32) {
+        let a = Attempt {
+            at,
+            typed: "x".into(),
+            verdict: "correct".into(),
+            variant,
+            ..Attempt::default()
+        };
+        p.record_logged("l", "e", true, at, Some(&a));
+    }
+
+    #[test]
+    fn solved_counts_only_without_the_solution_of_those_numbers() {
+        let mut p = Progress::default();
+        p.record_solution_shown("l", "e", 10, 0, false);
+        right(&mut p, 11, 0);
+        let e = p.exercise("l", "e").cloned().unwrap_or_default();
+        assert_eq!(e.status(), ExerciseStatus::Open, "the shown answer typed");
+        assert!(
+            !e.open_for_tools(),
+            "the scratchpad is free while it is shown"
+        );
+        // Fresh numbers: open again, for the tools too, until solved.
+        p.new_variant("l", "e", 12);
+        let e = p.exercise("l", "e").cloned().unwrap_or_default();
+        assert!(!e.solution_shown_for(1) && e.open_for_tools());
+        right(&mut p, 13, 1);
+        let e = p.exercise("l", "e").cloned().unwrap_or_default();
+        assert_eq!(e.status(), ExerciseStatus::Solved);
+        assert_eq!(
+            e.log.iter().map(|a| a.variant).collect::<Vec<_>>(),
+            [0, 1],
+            "the log keeps both"
+        );
+        // A right attempt made before the solution was shown (replayed after it from
+        // another session) still solves.
+        let mut q = Progress::default();
+        q.record_solution_shown("l", "e", 20, 0, false);
+        right(&mut q, 15, 0);
+        assert_eq!(
+            q.exercise("l", "e").map(ExerciseRecord::status),
+            Some(ExerciseStatus::Solved)
+        );
+    }
+
+    #[test]
+    fn an_exercise_without_fresh_numbers_is_solved_after_the_solution() {
+        let mut p = Progress::default();
+        p.record_solution_shown("l", "e", 10, 0, true);
+        let e = p.exercise("l", "e").cloned().unwrap_or_default();
+        assert_eq!(e.status(), ExerciseStatus::SolvedAfterSolution);
+        assert!(!e.open_for_tools());
+        let r = p.lesson("l").cloned().unwrap_or_default();
+        assert_eq!((r.score(1).solved, r.after_solution()), (0, 1));
+    }
+
+    #[test]
+    fn a_file_written_before_keeps_its_statuses() {
+        // Solved and revealed, without saying which variant was shown: solved it stays.
+        let old = ExerciseRecord {
+            attempts: 4,
+            solved: true,
+            revealed: true,
+            ..ExerciseRecord::default()
+        };
+        assert_eq!(old.status(), ExerciseStatus::Solved);
+        // Revealed, not solved: the solution counts as shown for the numbers it is on, and
+        // a fresh variant frees them.
+        let mut p = Progress::default();
+        p.lessons.entry("l".into()).or_default().exercises.insert(
+            "e".into(),
+            ExerciseRecord {
+                revealed: true,
+                ..ExerciseRecord::default()
+            },
+        );
+        right(&mut p, 5, 0);
+        assert_eq!(
+            p.exercise("l", "e").map(ExerciseRecord::status),
+            Some(ExerciseStatus::Open)
+        );
+        p.new_variant("l", "e", 6);
+        right(&mut p, 7, 1);
+        assert_eq!(
+            p.exercise("l", "e").map(ExerciseRecord::status),
+            Some(ExerciseStatus::Solved)
+        );
     }
 
     #[test]

@@ -155,12 +155,34 @@ impl Store {
         }
     }
 
-    /// Records a solution shown (see [`Progress::record_reveal`]).
+    /// Records a solution shown, of the variant the record is on (see
+    /// [`Progress::record_reveal`]).
     pub fn record_reveal(&mut self, lesson: &str, exercise: &str, now: Timestamp) {
         self.record(Change::Reveal {
             lesson: lesson.into(),
             exercise: exercise.into(),
             at: now,
+            variant: None,
+            completes: false,
+        });
+    }
+
+    /// Records the solution of variant `variant` shown; `completes` when the exercise has
+    /// no fresh numbers to offer (see [`Progress::record_solution_shown`]).
+    pub fn record_solution_shown(
+        &mut self,
+        lesson: &str,
+        exercise: &str,
+        now: Timestamp,
+        variant: u32,
+        completes: bool,
+    ) {
+        self.record(Change::Reveal {
+            lesson: lesson.into(),
+            exercise: exercise.into(),
+            at: now,
+            variant: Some(variant),
+            completes,
         });
     }
 

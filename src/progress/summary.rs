@@ -7,7 +7,7 @@ use std::collections::BTreeSet;
 use serde::{Serialize, Serializer};
 use unicode_width::UnicodeWidthStr;
 
-use super::model::{ExerciseRecord, LessonRecord, LessonStatus, Progress};
+use super::model::{ExerciseRecord, ExerciseStatus, LessonRecord, LessonStatus, Progress};
 use crate::text::{Lang, cli};
 
 /// What the caller knows about a lesson from its definition, in the order to list.
@@ -38,8 +38,10 @@ pub struct StepCount {
 /// Exercises of the lesson solved, out of the exercises it has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct ScoreCount {
-    /// Exercises of the lesson solved.
+    /// Exercises of the lesson solved (on numbers whose solution was not shown).
     pub solved: u32,
+    /// Exercises of the lesson solved after their solution was shown (not in the score).
+    pub after_solution: u32,
     /// Exercises the lesson has (0: the lesson has none, and no score).
     pub total: u32,
 }
@@ -149,7 +151,8 @@ fn lesson_summary(
         status,
         steps,
         score: ScoreCount {
-            solved: exercises(|e| e.solved),
+            solved: exercises(|e| e.status() == ExerciseStatus::Solved),
+            after_solution: exercises(|e| e.status() == ExerciseStatus::SolvedAfterSolution),
             total: count(lesson.exercises.iter()),
         },
         solutions_shown: exercises(|e| e.revealed),
@@ -220,11 +223,15 @@ pub fn summary_lines_in(summary: &Summary, lang: Lang) -> Vec<String> {
 fn row(lesson: &LessonSummary, lang: Lang) -> [String; 6] {
     let score = match lesson.score {
         ScoreCount { total: 0, .. } => cli::NO_SCORE.get(lang).to_owned(),
-        ScoreCount { solved, total } => {
+        ScoreCount { solved, total, .. } => {
             cli::SCORE.fill(lang, &[("solved", &solved), ("total", &total)])
         }
     };
     let mut notes = Vec::new();
+    if lesson.score.after_solution > 0 {
+        let n = lesson.score.after_solution as usize;
+        notes.push(crate::text::open::MAP_AFTER_SOLUTION.fill(lang, n, &[]));
+    }
     if lesson.solutions_shown > 0 {
         let n = lesson.solutions_shown as usize;
         notes.push(cli::SOLUTIONS_SHOWN.fill(lang, n, &[]));
@@ -334,6 +341,7 @@ mod tests {
             affine.score,
             ScoreCount {
                 solved: 0,
+                after_solution: 0,
                 total: 2
             }
         );
@@ -412,7 +420,7 @@ mod tests {
                     "title": "Quaternions",
                     "status": "in_progress",
                     "steps": {"done": 0, "total": 4},
-                    "score": {"solved": 1, "total": 4},
+                    "score": {"solved": 1, "after_solution": 0, "total": 4},
                     "solutions_shown": 0,
                     "resume_step": {"number": 2, "id": "r"},
                     "last": true,

@@ -42,8 +42,6 @@ crate::text::catalogue! {
     MAP_REVEALED = "{n} solution shown" / "풀이 {n}개 봄" | "{n} solutions shown" / "풀이 {n}개 봄";
     /// Map: the step the lesson opens at.
     MAP_RESUME = "resume here" / "여기서 이어 하기";
-    /// Map: a step with an exercise.
-    MAP_EXERCISE = "(exercise)" / "(문제)";
     /// Map: the lesson's prerequisites.
     MAP_FIRST = "First: {names}" / "먼저: {names}";
     /// Map: after the prerequisites, when the class takes lessons in order.

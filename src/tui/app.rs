@@ -459,8 +459,10 @@ impl LessonView {
                 let record = store.progress().exercise(&course.lesson.id, &ex.id);
                 let hints = record.map_or(0, |r| r.hints as usize);
                 answer.hints_shown = hints.min(ex.hints.len());
-                answer.solution_shown = record.is_some_and(|r| r.revealed);
-                answer.solved = record.is_some_and(|r| r.solved);
+                // The solution shown for the numbers on screen (a fresh variant's is not).
+                answer.solution_shown = record.is_some_and(|r| r.solution_shown_for(r.variant));
+                answer.solved =
+                    record.is_some_and(|r| r.status() != crate::progress::ExerciseStatus::Open);
                 unsolved = !answer.solved;
                 answer
             });

@@ -135,9 +135,13 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             crate::expr::say::say(t::CANNOT_JUDGE, &[], &[("why", &e)]),
         )
     });
+    let mut verdict = verdict;
     if verdict.status != Status::Invalid {
         let correct = verdict.status == Status::Correct;
         let record = store.progress().exercise(&course.lesson.id, &ex.id);
+        // Solved counts only on numbers whose solution was not shown (see
+        // `Progress::record_logged`, which decides the same).
+        let counts = correct && !record.is_some_and(|r| r.solution_shown_for(r.variant));
         let logged = Attempt {
             at: now,
             typed: text.clone(),
@@ -157,10 +161,14 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             attempt: logged.clone(),
         });
         store.record_logged(&course.lesson.id, &ex.id, correct, logged);
-        if correct {
+        if counts {
             // The box keeps the keys: what is typed next is text, never a command.
             store.mark_step_done(&course.lesson.id, &step.id, now);
             answer.solved = true;
+        } else if correct && !ex.given.is_empty() {
+            verdict
+                .notes
+                .push(crate::text::open::NOT_COUNTED_SHOWN.said());
         }
         fx.push(Effect::Save);
     }
@@ -252,6 +260,25 @@ pub(super) fn reveal(app: &mut App, fx: &mut Vec<Effect>) {
         return;
     }
     answer.solution_shown = true;
-    app.store.record_reveal(&course.lesson.id, &ex.id, now);
+    // Shown, the exercise counts once fresh numbers are solved; one without numbers of its
+    // own has none to offer, and is solved after the solution (its step done).
+    let variant = record.map_or(0, |r| r.variant);
+    let open = !solved && !record.is_some_and(|r| r.solved_after_solution);
+    let completes = ex.given.is_empty();
+    let step = view.step_of(course).map(|s| s.id.clone());
+    app.store
+        .record_solution_shown(&course.lesson.id, &ex.id, now, variant, completes);
+    if let (true, Some(step)) = (completes, step) {
+        app.store.mark_step_done(&course.lesson.id, &step, now);
+    }
     fx.push(Effect::Save);
+    if open {
+        let said = if completes {
+            crate::text::open::SHOWN_COMPLETES
+        } else {
+            crate::text::open::SHOWN_OFFERS
+        };
+        let text = said.get(app.lang());
+        tell(app, text);
+    }
 }

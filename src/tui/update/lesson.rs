@@ -1,7 +1,7 @@
 //! The lesson view: steps, parameters, camera, panels.
 
 use super::{answer, moved, say, tell, warn};
-use crate::text::{Lang, notice};
+use crate::text::{Lang, notice, open as notice_open};
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, Focus, Opening, Screen, param_text};
 
@@ -193,6 +193,39 @@ fn turn(app: &mut App, dir: i32, fine: bool) {
     }
 }
 
+/// What is left of lesson `index` (titled `title`) at its end, when it is not done: its
+/// open exercises, else its steps not done; the first of them is selected on the map, so
+/// that `Enter` opens it.
+fn not_done(app: &mut App, index: usize, title: &str) -> Option<String> {
+    let course = app.courses.get(index)?;
+    let record = app.store.progress().lesson(&course.lesson.id);
+    let done =
+        |s: &crate::lesson::schema::Step| record.is_some_and(|r| r.steps_done.contains(&s.id));
+    let steps = &course.lesson.steps;
+    let open: Vec<usize> = (0..steps.len())
+        .filter(|&i| {
+            steps[i].exercise.as_ref().is_some_and(|e| {
+                !done(&steps[i])
+                    && record
+                        .and_then(|r| r.exercises.get(&e.id))
+                        .is_none_or(|r| r.status() == crate::progress::ExerciseStatus::Open)
+            })
+        })
+        .collect();
+    let left: Vec<usize> = (0..steps.len()).filter(|&i| !done(&steps[i])).collect();
+    let (msg, list) = if open.is_empty() {
+        (notice_open::LESSON_STEPS_LEFT, left)
+    } else {
+        (notice_open::LESSON_EXERCISES_OPEN, open)
+    };
+    let first = *list.first()?;
+    let said = msg.fill(app.lang(), list.len(), &[("title", &title)]);
+    app.map.selected = index;
+    app.map.in_steps = true;
+    app.map.step = first;
+    Some(said)
+}
+
 /// Moves `by` steps; past the last step the lesson is finished and the map shows again.
 fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
     let now = app.now();
@@ -225,6 +258,12 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
             app.memory.keep(course, view);
             app.screen = Screen::Map;
             app.map.in_steps = false;
+            // "Well done" only for a lesson that is done; else what is left, the first
+            // of it selected on the map.
+            if let Some(said) = not_done(app, course_index, &title) {
+                tell(app, said);
+                return;
+            }
             let said = match next {
                 Some(next) => {
                     app.map.selected = course_index + 1;

@@ -15,7 +15,7 @@ use crate::check::{Status, Verdict};
 use crate::expr::parse;
 use crate::lesson::given::{Instance, Written};
 use crate::lesson::schema::{Exercise, Step};
-use crate::progress::ExerciseRecord;
+use crate::progress::{ExerciseRecord, ExerciseStatus};
 use crate::text::answer as t;
 use crate::tui::answer::{Answer, Grid, Interpretation};
 use crate::tui::app::{Focus, LessonView, reveal_after};
@@ -151,8 +151,13 @@ fn note(inp: &Input<'_>, theme: &Theme) -> String {
     let attempts = inp.record.map_or(0, |r| r.attempts);
     let mut parts = Vec::new();
     let lang = theme.lang;
-    if inp.record.is_some_and(|r| r.solved) {
-        parts.push(t::SOLVED.fill(lang, &[("mark", &theme.check())]));
+    match inp.record.map(ExerciseRecord::status) {
+        Some(ExerciseStatus::Solved) => {
+            parts.push(t::SOLVED.fill(lang, &[("mark", &theme.check())]));
+        }
+        Some(ExerciseStatus::SolvedAfterSolution) => parts
+            .push(crate::text::open::SOLVED_AFTER.fill(lang, &[("mark", &theme.pick("◑", "~"))])),
+        Some(ExerciseStatus::Open) | None => {}
     }
     parts.push(t::TRIES.fill(lang, count(attempts), &[]));
     if !inp.exercise.hints.is_empty() {
@@ -404,11 +409,23 @@ fn solution(inp: &Input<'_>, theme: &Theme, width: usize) -> Vec<Line<'static>> 
             inp.data.render(s.get(inp.lang), Written::Shown)
         ));
     }
-    wrap_plain(
+    let mut lines = wrap_plain(
         &theme.text(&text),
         theme.hint().add_modifier(Modifier::BOLD),
         width,
-    )
+    );
+    // Shown, it counts once fresh numbers are solved: say so while it is open.
+    let open = inp
+        .record
+        .is_none_or(|r| r.status() == ExerciseStatus::Open);
+    if open && !inp.exercise.given.is_empty() {
+        lines.extend(wrap_plain(
+            theme.say(crate::text::open::FRESH_OFFER),
+            theme.caution(),
+            width,
+        ));
+    }
+    lines
 }
 
 /// Draws the panel in `area`; returns the cursor position when typing.

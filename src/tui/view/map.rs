@@ -10,8 +10,8 @@ use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use super::wrap::wrap_plain;
-use crate::progress::LessonStatus;
-use crate::text::ui;
+use crate::progress::{ExerciseRecord, ExerciseStatus, LessonStatus};
+use crate::text::{open, ui};
 use crate::tui::app::App;
 use crate::tui::prereqs;
 
@@ -193,18 +193,33 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         let score = ui::MAP_SCORE.fill(theme.lang, &[("score", &score)]);
         state.push(Span::raw(format!(" {} {score}", theme.pick("·", "-"))));
     }
+    if let Some(r) = record.filter(|r| r.after_solution() > 0) {
+        let after = open::MAP_AFTER_SOLUTION.fill(theme.lang, r.after_solution() as usize, &[]);
+        state.push(Span::raw(format!(" {} {after}", theme.pick("·", "-"))));
+    }
     if let Some(r) = record.filter(|r| r.revealed() > 0) {
         let shown = ui::MAP_REVEALED.fill(theme.lang, r.revealed() as usize, &[]);
         state.push(Span::raw(format!(" {} {shown}", theme.pick("·", "-"))));
     }
     lines.push(Line::from(""));
-    lines.push(Line::from(state));
+    // Wrapped: the counts of solved, solved after the solution and solutions shown read
+    // whole at 80 columns.
+    lines.extend(super::wrap::wrap(&state, w));
     lines.extend(before_this(app, theme, w));
     lines.push(Line::from(""));
     let steps_top = lines.len();
     for (i, s) in c.lesson.steps.iter().enumerate() {
         let done = record.is_some_and(|r| r.steps_done.contains(&s.id));
-        let mark = if done {
+        // An exercise's step says how it stands: solved, solved after the solution, open.
+        let status = s.exercise.as_ref().map(|e| {
+            record
+                .and_then(|r| r.exercises.get(&e.id))
+                .map_or(ExerciseStatus::Open, ExerciseRecord::status)
+        });
+        let after = status == Some(ExerciseStatus::SolvedAfterSolution);
+        let mark = if after {
+            theme.pick("◑", "~")
+        } else if done {
             theme.check()
         } else {
             theme.pick("·", ".")
@@ -214,10 +229,13 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         } else {
             String::new()
         };
-        let ex = if s.exercise.is_some() {
-            format!(" {}", theme.say(ui::MAP_EXERCISE))
-        } else {
-            String::new()
+        let ex = match status {
+            Some(ExerciseStatus::Solved) => format!(" {}", theme.say(open::MAP_EXERCISE_SOLVED)),
+            Some(ExerciseStatus::SolvedAfterSolution) => {
+                format!(" {}", theme.say(open::MAP_EXERCISE_AFTER))
+            }
+            Some(ExerciseStatus::Open) => format!(" {}", theme.say(open::MAP_EXERCISE_OPEN)),
+            None => String::new(),
         };
         let chosen = app.map.in_steps && i == app.map.step;
         let pointer = if chosen { theme.pointer() } else { " " };
@@ -225,7 +243,13 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             Span::raw(format!("{pointer} ")),
             Span::styled(
                 format!("{mark} "),
-                if done { theme.good() } else { theme.dim() },
+                if after {
+                    theme.caution()
+                } else if done {
+                    theme.good()
+                } else {
+                    theme.dim()
+                },
             ),
             Span::raw(format!("{}. {}", i + 1, theme.text(s.title.get(lang)))),
             Span::styled(format!("{ex}{here}"), theme.dim()),
