@@ -77,3 +77,141 @@ fn every_lesson_is_solved_by_its_replay_script() {
         }
     }
 }
+
+/// The screen `gimbal replay` ends on after `script`, at 80x24 (or the size its first line
+/// asks for), in `lang`, on `progress`.
+fn replay_screen(script: &str, progress: &Path, lang: &str) -> String {
+    // A script may ask for another size on its first line (`# size: 120x40`).
+    let size = script
+        .lines()
+        .next()
+        .and_then(|l| l.strip_prefix("# size:"))
+        .map_or("80x24", str::trim);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_gimbal"))
+        .args(["replay", "--size", size, "--keys", "-", "--lang", lang])
+        .arg("--progress")
+        .arg(progress)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(script.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Runs `tests/replays/issue22/NAME.keys` up to each `# expect: TEXT` line (on a fresh
+/// progress file each time) and requires TEXT on the screen it ends on.
+fn replay_expecting(name: &str) {
+    let path = Path::new("tests/replays/issue22").join(format!("{name}.keys"));
+    let script = std::fs::read_to_string(&path).unwrap();
+    let mut upto = String::new();
+    let mut checked = 0;
+    for line in script.lines() {
+        if let Some(expected) = line.trim().strip_prefix("# expect:") {
+            let dir = tempfile::tempdir().unwrap();
+            let screen = replay_screen(&upto, &dir.path().join("p.toml"), "en");
+            let flat: String = screen.split_whitespace().collect::<Vec<_>>().join(" ");
+            let want: String = expected.split_whitespace().collect::<Vec<_>>().join(" ");
+            assert!(
+                flat.contains(&want),
+                "{name}: after\n{upto}\nexpected {want:?} on\n{screen}"
+            );
+            checked += 1;
+        }
+        upto.push_str(line);
+        upto.push('\n');
+    }
+    assert!(checked > 0, "{name} expects nothing");
+}
+
+#[test]
+fn the_scratchpad_refuses_what_the_open_exercise_builds_until_it_is_solved() {
+    replay_expecting("scratchpad");
+}
+
+/// The progress `tests/replays/issue22/NAME.keys` leaves, run whole on a fresh file.
+fn progress_after(name: &str) -> gimbal::progress::Progress {
+    let path = Path::new("tests/replays/issue22").join(format!("{name}.keys"));
+    let script = std::fs::read_to_string(&path).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("p.toml");
+    replay_screen(&script, &file, "en");
+    let (store, warning) = Store::open(&file).unwrap();
+    assert!(warning.is_none(), "{warning:?}");
+    store.progress().clone()
+}
+
+#[test]
+fn a_shown_solution_counts_once_fresh_numbers_are_solved() {
+    use gimbal::progress::ExerciseStatus;
+    replay_expecting("mastery");
+    let p = progress_after("mastery");
+    let e = p.exercise("shear", "h-matrix").unwrap();
+    assert_eq!(e.status(), ExerciseStatus::Solved);
+    assert_eq!(e.variant, 1, "solved on the fresh variant");
+    let log: Vec<(u32, &str)> = e
+        .log
+        .iter()
+        .map(|a| (a.variant, a.verdict.as_str()))
+        .collect();
+    assert_eq!(
+        log,
+        [
+            (0, "incorrect"),
+            (0, "incorrect"),
+            (0, "incorrect"),
+            (0, "correct"),
+            (1, "correct")
+        ],
+        "the attempt log keeps both variants"
+    );
+    assert!(p.lesson("shear").unwrap().steps_done.contains("matrix"));
+}
+
+#[test]
+fn a_shown_solution_without_fresh_numbers_is_solved_after_the_solution() {
+    use gimbal::progress::ExerciseStatus;
+    replay_expecting("after-solution");
+    let p = progress_after("after-solution");
+    let e = p.exercise("shear", "shift-formula").unwrap();
+    assert_eq!(e.status(), ExerciseStatus::SolvedAfterSolution);
+    assert!(
+        p.lesson("shear").unwrap().steps_done.contains("angle"),
+        "it completes its step"
+    );
+    let r = p.lesson("shear").unwrap();
+    assert_eq!((r.score(5).solved, r.after_solution()), (0, 1));
+}
+
+#[test]
+fn the_end_of_a_lesson_not_done_says_what_is_left() {
+    replay_expecting("lesson-end");
+    let p = progress_after("lesson-end");
+    let steps: Vec<&str> = [
+        "layers",
+        "angle",
+        "matrix",
+        "upright",
+        "flat",
+        "inverse",
+        "other-planes",
+    ]
+    .to_vec();
+    assert_eq!(
+        p.status("shear", &steps),
+        gimbal::progress::LessonStatus::InProgress,
+        "visiting is not enough"
+    );
+}

@@ -5,11 +5,13 @@ use super::tell;
 use crate::check::{Status, Verdict};
 use crate::lesson::context::param_env;
 use crate::lesson::exercise::prepare;
+use crate::lesson::open_rule::{Tool, refusal};
 use crate::progress::Attempt;
 use crate::text::Said;
 use crate::text::answer as t;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, GRADED_KEPT, Graded, Screen, reveal_after};
+use crate::tui::open::on_screen;
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let glyphs = app.config.glyphs;
@@ -76,6 +78,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
 /// Judges what is typed; records a graded attempt (and the step done when right).
 fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     let now = app.now();
+    let refused = refused(app);
     let App {
         courses,
         screen,
@@ -106,6 +109,10 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
         .exercise(&course.lesson.id, &ex.id)
         .map_or(&[][..], |r| &r.log[..]);
     answers.of(&course.lesson.id, &ex.id, log).push(&text);
+    if let Some(verdict) = refused {
+        answer.verdict = Some(verdict);
+        return;
+    }
     let env = param_env(&course.lesson.params, &view.values);
     let judged = match &course.defs {
         Ok(defs) => prepare(
@@ -128,9 +135,13 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             crate::expr::say::say(t::CANNOT_JUDGE, &[], &[("why", &e)]),
         )
     });
+    let mut verdict = verdict;
     if verdict.status != Status::Invalid {
         let correct = verdict.status == Status::Correct;
         let record = store.progress().exercise(&course.lesson.id, &ex.id);
+        // Solved counts only on numbers whose solution was not shown (see
+        // `Progress::record_logged`, which decides the same).
+        let counts = correct && !record.is_some_and(|r| r.solution_shown_for(r.variant));
         let logged = Attempt {
             at: now,
             typed: text.clone(),
@@ -154,14 +165,35 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
             attempt: logged.clone(),
         });
         store.record_logged(&course.lesson.id, &ex.id, correct, logged);
-        if correct {
+        if counts {
             // The box keeps the keys: what is typed next is text, never a command.
             store.mark_step_done(&course.lesson.id, &step.id, now);
             answer.solved = true;
+        } else if correct && !ex.given.is_empty() {
+            verdict
+                .notes
+                .push(crate::text::open::NOT_COUNTED_SHOWN.said());
         }
         fx.push(Effect::Save);
     }
     answer.verdict = Some(verdict);
+}
+
+/// The verdict on what is typed when the one rule of the student's tools refuses it (see
+/// `lesson::open_rule`): not graded, not counted.
+fn refused(app: &App) -> Option<Verdict> {
+    let Screen::Lesson(view) = &app.screen else {
+        return None;
+    };
+    let typed = view.answer.as_ref()?.submission().ok()?;
+    let parsed = crate::expr::parse(&typed).ok()?;
+    let open: Vec<_> = on_screen(app).into_iter().collect();
+    let why = refusal(&open, None, &parsed, Tool::Answer)?;
+    Some(Verdict::new(
+        Status::Invalid,
+        Some(crate::expr::print(&parsed)),
+        why,
+    ))
 }
 
 /// Shows the next hint and records it.
@@ -232,6 +264,25 @@ pub(super) fn reveal(app: &mut App, fx: &mut Vec<Effect>) {
         return;
     }
     answer.solution_shown = true;
-    app.store.record_reveal(&course.lesson.id, &ex.id, now);
+    // Shown, the exercise counts once fresh numbers are solved; one without numbers of its
+    // own has none to offer, and is solved after the solution (its step done).
+    let variant = record.map_or(0, |r| r.variant);
+    let open = !solved && !record.is_some_and(|r| r.solved_after_solution);
+    let completes = ex.given.is_empty();
+    let step = view.step_of(course).map(|s| s.id.clone());
+    app.store
+        .record_solution_shown(&course.lesson.id, &ex.id, now, variant, completes);
+    if let (true, Some(step)) = (completes, step) {
+        app.store.mark_step_done(&course.lesson.id, &step, now);
+    }
     fx.push(Effect::Save);
+    if open {
+        let said = if completes {
+            crate::text::open::SHOWN_COMPLETES
+        } else {
+            crate::text::open::SHOWN_OFFERS
+        };
+        let text = said.get(app.lang());
+        tell(app, text);
+    }
 }
