@@ -12,9 +12,20 @@ use gimbal::lesson::text::formula_spans;
 use gimbal::tui::formula::{Glyphs, echo_inline, inline};
 use proptest::prelude::*;
 
-/// The tree with every `b^-1` written as `inverse(b)`.
+/// The tree with every `b^-1` written as `inverse(b)`, and every `dot(a, b)` as `a·b`
+/// (`cross(a, b)` as `a×b`): ASCII writes the products as the calls.
 fn normal(e: &Expr) -> Expr {
     let kind = match &e.kind {
+        ExprKind::Call { name, args, .. }
+            if args.len() == 2 && (name == "dot" || name == "cross") =>
+        {
+            let op = if name == "dot" {
+                BinOp::Dot
+            } else {
+                BinOp::Cross
+            };
+            ExprKind::Binary(op, Box::new(normal(&args[0])), Box::new(normal(&args[1])))
+        }
         ExprKind::Binary(BinOp::Pow, b, x)
             if matches!(&x.kind, ExprKind::Neg(one)
                 if matches!(&one.kind, ExprKind::Number { text, degrees: false, .. } if text == "1")) =>
@@ -188,6 +199,16 @@ fn scalar() -> impl Strategy<Value = Expr> {
             (inner.clone(), inner.clone()).prop_map(|(a, b)| call("atan2", vec![a, b])),
             (prop::sample::select(vec!["norm", "abs"]), vector.clone())
                 .prop_map(|(f, v)| call(f, vec![v])),
+            // The dot product `a·b` and the length of a cross product `‖a×b‖`.
+            (vector.clone(), vector.clone(), any::<bool>()).prop_map(|(a, b, cross)| {
+                let op = if cross { BinOp::Cross } else { BinOp::Dot };
+                let product = node(ExprKind::Binary(op, Box::new(a), Box::new(b)));
+                if cross {
+                    call("norm", vec![product])
+                } else {
+                    product
+                }
+            }),
             (vector, prop::sample::select(vec!["x", "y", "z"]))
                 .prop_map(|(v, f)| node(ExprKind::Field(Box::new(v), f.into()))),
             matrix(inner).prop_map(|m| call("det", vec![m])),

@@ -1,5 +1,6 @@
 //! `judge`: one typed answer against the expected expression.
 
+use crate::expr::names::resolve;
 use crate::expr::say::{say, say_n};
 use crate::expr::value::{ABS_TOL, REL_TOL};
 use crate::expr::{Env, Expr, ExprError, Value, eval, parse, print};
@@ -24,11 +25,31 @@ struct Pair {
 
 /// Judge `typed` against `expected`. `Err` means the *expected* answer could not be
 /// evaluated — a fault of the exercise, not of the student.
+/// A name the step does not define but reads as one of its names (`θx` as `θ_x`, `xz` as
+/// `x·z`, see `expr::names`) is judged so, with a note that says so.
 pub fn judge(typed: &str, expected: &Expr, opts: &JudgeOptions) -> Result<Verdict, ExprError> {
     let ast = match parse(typed) {
         Ok(a) => a,
         Err(e) => return Ok(Verdict::new(Status::Invalid, None, e.render(typed))),
     };
+    let known: Vec<&str> = opts
+        .env
+        .names()
+        .chain(opts.vars.iter().map(|v| v.name.as_str()))
+        .collect();
+    let (ast, read) = resolve(typed, &ast, &known);
+    let mut verdict = judge_tree(typed, ast, expected, opts)?;
+    verdict.notes.splice(0..0, read);
+    Ok(verdict)
+}
+
+/// [`judge`] of the tree `ast` read from `typed`.
+fn judge_tree(
+    typed: &str,
+    ast: Expr,
+    expected: &Expr,
+    opts: &JudgeOptions,
+) -> Result<Verdict, ExprError> {
     let shown = Some(print(&ast));
     let invalid = |msg: Said| Ok(Verdict::new(Status::Invalid, shown.clone(), msg));
     let banned = forbidden_uses(&ast, &opts.forbidden);

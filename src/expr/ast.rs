@@ -6,7 +6,16 @@ use super::error::Span;
 pub enum BinOp {
     Add,
     Sub,
+    /// `*`: the product of numbers, matrices, a matrix and a vector, or the Hamilton
+    /// product of two quaternions.
     Mul,
+    /// `a·b` where neither side is surely a number (see [`super::product`]): the dot
+    /// product of two vectors or two quaternions; with a number on either side (known only
+    /// when evaluated, `t·v`), the product. `2·v`, `cos(θ)·v` parse as [`BinOp::Mul`].
+    Dot,
+    /// `a×b` where neither side is surely a number: the cross product of two 3-vectors; with
+    /// a number on either side, the product. `3×x` parses as [`BinOp::Mul`].
+    Cross,
     Div,
     Pow,
     /// `==`: equal within tolerance.
@@ -40,6 +49,8 @@ impl BinOp {
             BinOp::Add => "+",
             BinOp::Sub => "-",
             BinOp::Mul => "*",
+            BinOp::Dot => "·",
+            BinOp::Cross => "×",
             BinOp::Div => "/",
             BinOp::Pow => "^",
             BinOp::Eq => "==",

@@ -472,6 +472,18 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, Said> {
             (Quat(_), Vec3(_)) => Err(t::QUAT_TIMES_VECTOR.said()),
             _ => Err(two(t::CANNOT_MULTIPLY)),
         },
+        BinOp::Dot => match (a, b) {
+            (Vec3(x), Vec3(y)) => Ok(Scalar(x.dot(y))),
+            (Vec4(x), Vec4(y)) => Ok(Scalar(x.dot(y))),
+            (Quat(p), Quat(q)) => Ok(Scalar(quat::dot(p, q))),
+            (Scalar(_), _) | (_, Scalar(_)) => binary(BinOp::Mul, a, b),
+            _ => Err(two(t::DOT_OPERANDS)),
+        },
+        BinOp::Cross => match (a, b) {
+            (Vec3(x), Vec3(y)) => Ok(Vec3(x.cross(y))),
+            (Scalar(_), _) | (_, Scalar(_)) => binary(BinOp::Mul, a, b),
+            _ => Err(two(t::CROSS_OPERANDS)),
+        },
         BinOp::Div => match b {
             Scalar(0.0) => Err(t::DIVISION_BY_ZERO.said()),
             Scalar(k) => divide(a, k).ok_or_else(|| t::DIVIDE_BOOL.said()),
@@ -508,9 +520,26 @@ fn binary(op: BinOp, a: Value, b: Value) -> Result<Value, Said> {
 /// Largest integer power of a matrix or quaternion.
 const MAX_POWER: f64 = 64.0;
 
+/// How many units in the last place an exponent may be off a whole number and still be
+/// read as it: `det(R)^-1` of a rotation is 1 ± 1 ulp, and `(-1)^(1 + 1 ulp)` must be −1
+/// (not "a negative number to a fractional power"), in every form of the same formula.
+const WHOLE_ULPS: f64 = 4.0;
+
+/// The whole number `n` is, up to [`WHOLE_ULPS`] of rounding.
+pub fn whole_up_to_rounding(n: f64) -> Option<f64> {
+    let r = n.round();
+    (n.is_finite() && (n - r).abs() <= WHOLE_ULPS * f64::EPSILON * n.abs().max(1.0)).then_some(r)
+}
+
 fn power(a: Value, b: Value) -> Result<Value, Said> {
     let Value::Scalar(n) = b else {
         return Err(say(t::EXPONENT_TYPE, &[], &[("ty", &b.ty().said())]));
+    };
+    // A negative base, a matrix or a quaternion takes whole powers only: an exponent a few
+    // ulps off a whole number is that number.
+    let n = match a {
+        Value::Scalar(x) if x >= 0.0 => n,
+        _ => whole_up_to_rounding(n).unwrap_or(n),
     };
     if let Value::Scalar(x) = a {
         let r = x.powf(n);
@@ -553,5 +582,39 @@ fn power(a: Value, b: Value) -> Result<Value, Said> {
             ))
         }
         other => Err(say(t::CANNOT_RAISE, &[], &[("ty", &other.ty().said())])),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::expr::parse;
+
+    fn value(s: &str) -> Result<Value, String> {
+        eval(&parse(s).unwrap(), &Env::new()).map_err(|e| e.message.en().to_string())
+    }
+
+    #[test]
+    fn an_exponent_whole_up_to_rounding_is_whole() {
+        let one_up = 1.0 + f64::EPSILON;
+        assert_eq!(whole_up_to_rounding(one_up), Some(1.0));
+        assert_eq!(whole_up_to_rounding(1.0 - f64::EPSILON / 2.0), Some(1.0));
+        assert_eq!(whole_up_to_rounding(1.0 + 1e-9), None);
+        assert_eq!(whole_up_to_rounding(f64::NAN), None);
+        // The seed-35 case: det(rot_x(5)ᵀ)⁻¹ is 1 ± 1 ulp, and both forms agree.
+        let a = value("((-1)^5)^(det(rot_x(5)^T)^-1)");
+        let b = value("((-1)^5)^(inverse(det(rot_x(5)^T)))");
+        assert_eq!(a, Ok(Value::Scalar(-1.0)));
+        assert_eq!(a, b);
+        assert_eq!(
+            power(Value::Scalar(-2.0), Value::Scalar(3.0 - 2.0 * f64::EPSILON)),
+            Ok(Value::Scalar(-8.0))
+        );
+        assert!(value("(-1)^0.5").unwrap_err().contains("fractional"));
+        let q = power(
+            Value::Quat(DQuat::from_rotation_z(0.3)),
+            Value::Scalar(2.0 + 4.0 * f64::EPSILON),
+        );
+        assert!(q.is_ok(), "{q:?}");
     }
 }

@@ -22,6 +22,10 @@ pub enum Tok {
     Plus,
     Minus,
     Star,
+    /// `·`: the dot product of two vectors or two quaternions, a product next to a number.
+    MidDot,
+    /// `×`: the cross product of two 3-vectors, a product next to a number.
+    Times,
     Slash,
     Caret,
     LParen,
@@ -59,6 +63,8 @@ impl Tok {
             Tok::Plus => "'+'".into(),
             Tok::Minus => "'-'".into(),
             Tok::Star => "'*'".into(),
+            Tok::MidDot => "'·'".into(),
+            Tok::Times => "'×'".into(),
             Tok::Slash => "'/'".into(),
             Tok::Caret => "'^'".into(),
             Tok::LParen => "'('".into(),
@@ -107,6 +113,13 @@ const GREEK: &[(char, &str)] = &[
 /// The Greek letter for an ASCII name, for pretty-printing (`theta` → `θ`).
 pub fn greek_for(name: &str) -> Option<char> {
     GREEK.iter().find(|(_, n)| *n == name).map(|(c, _)| *c)
+}
+
+/// A name as the lexer spells it: Greek letters written out (`θ_x` → `theta_x`).
+pub fn spelled(name: &str) -> String {
+    name.chars()
+        .map(|c| greek_name(c).map_or_else(|| c.to_string(), str::to_string))
+        .collect()
 }
 
 /// The ASCII name of a Greek letter students type (`θ` → `theta`).
@@ -194,7 +207,9 @@ pub fn lex(src: &str) -> Result<Vec<Token>, ExprError> {
         let tok = match c {
             '+' => single(Tok::Plus),
             '-' | '−' => single(Tok::Minus),
-            '*' | '·' | '×' => single(Tok::Star),
+            '*' => single(Tok::Star),
+            '·' => single(Tok::MidDot),
+            '×' => single(Tok::Times),
             '/' => single(Tok::Slash),
             '^' => single(Tok::Caret),
             '(' => single(Tok::LParen),

@@ -3,8 +3,9 @@
 //! ```text
 //! expr    := sum (('==' | '=' | '!=' | '<' | …) sum)?
 //! sum     := product (('+' | '-') product)*
-//! product := unary (('*' | '/') unary | unary)*   (the second: a number right before a
-//!                                                   name, '(' or '√': 2x, 3π/4, 2(x+1))
+//! product := unary (('*' | '·' | '×' | '/') unary | unary)*   (the second: a number right
+//!            before a name, '(' or '√': 2x, 3π/4, 2(x+1); a call before a name or a call:
+//!            cos(a)cos(b), sin(θ) x)
 //! unary   := '-' unary | power
 //! power   := root ('^' unary | '^T' | superscript)?  (right-associative; -x^2 = -(x^2))
 //! root    := '√' primary ('.' name)* | postfix
@@ -14,9 +15,11 @@
 //! ```
 //! This reads what the formula printer writes: `√x` is `sqrt(x)`, `Rᵀ` and `R^T` are
 //! `transpose(R)`, `R⁻¹` is `inverse(R)`, `x²` is `x^2`, `|x|` is `abs(x)` (the length of a
-//! vector or quaternion), `‖v‖` is `norm(v)`. Names are never split (`2xz` is `2·xz`). Other
-//! operands side by side (`x y`, `x cos(t)`, `2 x`) are an error that asks "missing `*`?";
-//! so is `√x²`, which reads two ways.
+//! vector or quaternion), `‖v‖` is `norm(v)`. `a·b` and `a×b` are read by
+//! [`super::product`]: a dot or cross product, or a product next to a number. The parser
+//! never splits a name (`2xz` is `2·xz`; `expr::names` reads it against the step's names).
+//! Other operands side by side (`x y`, `x cos(t)`, `2 x`) are an error that asks "missing
+//! `*`?"; so is `√x²`, which reads two ways.
 //!
 //! The syntax tree is at most [`MAX_DEPTH`] levels deep: every bracket, call, unary minus
 //! and `^` is a level, and so is every operator of a chain (`a + b + c` is `(a + b) + c`)
@@ -27,6 +30,7 @@ use super::ast::{BinOp, Expr, ExprKind};
 use super::error::{ExprError, Span, quote};
 use super::functions::lookup;
 use super::lexer::{Tok, Token, lex};
+use super::product::product;
 use super::say::say;
 use crate::text::expr as t;
 
@@ -251,6 +255,8 @@ impl Parser<'_> {
                         | Tok::GreaterEq
                         | Tok::Plus
                         | Tok::Star
+                        | Tok::MidDot
+                        | Tok::Times
                         | Tok::Slash
                         | Tok::Caret
                 )
@@ -296,15 +302,30 @@ impl Parser<'_> {
     fn product(&mut self) -> Result<Expr, ExprError> {
         let mut lhs = self.unary()?;
         let mut chain = 0;
+        // The operand just read ends a call `f(…)`: a name or a call after it is a product.
+        let mut after_call = self.ends_call(&lhs);
         loop {
+            if after_call && matches!(self.peek_tok(), Some(Tok::Ident(_))) {
+                let span = self.peek().map_or(self.end_span(), |t| t.span);
+                self.enter_chain(span)?;
+                chain += 1;
+                let rhs = self.unary()?;
+                after_call = self.ends_call(&rhs);
+                lhs = binary(BinOp::Mul, lhs, rhs);
+                continue;
+            }
             let op = match self.peek_tok() {
                 Some(Tok::Star) => BinOp::Mul,
+                // Decided with the right operand: `2·v` is a product, `a·x` a dot product.
+                Some(Tok::MidDot) => BinOp::Dot,
+                Some(Tok::Times) => BinOp::Cross,
                 Some(Tok::Slash) => BinOp::Div,
                 _ if self.implicit_product() => {
                     let span = self.peek().map_or(self.end_span(), |t| t.span);
                     self.enter_chain(span)?;
                     chain += 1;
                     let rhs = self.unary()?;
+                    after_call = self.ends_call(&rhs);
                     lhs = binary(BinOp::Mul, lhs, rhs);
                     continue;
                 }
@@ -314,10 +335,29 @@ impl Parser<'_> {
             self.enter_chain(t.as_ref().map_or(self.end_span(), |t| t.span))?;
             chain += 1;
             let rhs = self.operand_after(t, Self::unary)?;
+            after_call = self.ends_call(&rhs);
+            let op = match op {
+                BinOp::Dot | BinOp::Cross => product(op == BinOp::Cross, &lhs, &rhs),
+                _ => op,
+            };
             lhs = binary(op, lhs, rhs);
         }
         self.depth -= chain;
         Ok(lhs)
+    }
+
+    /// Whether `e` is a call written `f(…)` (not a mark such as `Rᵀ` or `|x|`), so that a
+    /// name or a call right after it is a product: `cos(a)cos(b)`, `sin(θ) x`.
+    fn ends_call(&self, e: &Expr) -> bool {
+        let ExprKind::Call {
+            name, name_span, ..
+        } = &e.kind
+        else {
+            return false;
+        };
+        let written = self.src.get(name_span.start..name_span.end);
+        written.is_some_and(|w| crate::expr::lexer::spelled(w) == *name)
+            && self.src[..e.span.end].ends_with(')')
     }
 
     /// A number literal followed with no space by a name, `(` or `√` (`2x`, `3π`,
@@ -926,9 +966,15 @@ mod tests {
             ("3π/4", "3 * π / 4"),
             ("2x", "2 * x"),
             ("2xz", "2 * xz"),
+            ("cos(a)cos(b)", "cos(a) * cos(b)"),
+            ("cos(a) cos(b) x", "cos(a) * cos(b) * x"),
+            ("Rx(a)Ry(b)", "Rx(a) * Ry(b)"),
+            ("2sin(θ)cos(θ)", "2 * sin(θ) * cos(θ)"),
             ("2(x + 1)", "2 * (x + 1)"),
             ("-2x", "-2 * x"),
-            ("2x·z", "2 * x * z"),
+            ("2x·z", "2 * x · z"),
+            ("2·x", "2 * x"),
+            ("a×b·c", "a × b · c"),
             ("30°x", "30° * x"),
             ("2e", "2 * e"),
             ("a = b", "a == b"),
@@ -948,6 +994,8 @@ mod tests {
         assert_eq!(err("|x + |"), "missing operand after '+'");
         assert_eq!(err("‖v"), "unclosed '‖': missing its closing '‖'");
         assert!(err("|x|y").starts_with("missing `*`?"));
+        assert!(err("Rᵀx").starts_with("missing `*`?"));
+        assert!(err("cos(a)(b)").starts_with("missing `*`?"));
         assert_eq!(err("ᵀ"), "missing operand before 'ᵀ'");
         // A missing `*` points at the operand after the gap, wherever it is.
         let e = parse("a + b*c d").unwrap_err();

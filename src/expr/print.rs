@@ -10,7 +10,7 @@ pub fn precedence(e: &Expr) -> u8 {
     match &e.kind {
         ExprKind::Binary(op, ..) if op.is_comparison() => 1,
         ExprKind::Binary(BinOp::Add | BinOp::Sub, ..) => 2,
-        ExprKind::Binary(BinOp::Mul | BinOp::Div, ..) => 3,
+        ExprKind::Binary(BinOp::Mul | BinOp::Dot | BinOp::Cross | BinOp::Div, ..) => 3,
         ExprKind::Neg(_) => 4,
         ExprKind::Binary(BinOp::Pow, ..) => 5,
         _ => 6,

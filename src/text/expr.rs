@@ -166,6 +166,13 @@ crate::text::catalogue! {
     TWO_VECTORS = "cannot multiply two vectors: use dot(a, b) or cross(a, b)" / "두 벡터는 곱할 수 없습니다: `dot(a, b)`나 `cross(a, b)`를 쓰십시오";
     /// `q * v`.
     QUAT_TIMES_VECTOR = "to turn a vector by a quaternion, write rotate(q, v)" / "사원수로 벡터를 회전하려면 `rotate(q, v)`로 씁니다";
+    /// An undefined name read as a defined one with its subscript (`θx` → θ_x) or as a
+    /// product of single-letter names (`xz` → x·z), shown with the echo.
+    NAME_READ_AS = "'{typed}' is read as {read}" / "'{typed}'은(는) {read}(으)로 읽습니다";
+    /// `a·b` of two things that have no dot product, neither of them a number.
+    DOT_OPERANDS = "'·' is the dot product of two vectors or two quaternions (or a product with a number), not of {a} and {b}; for another product write *" / "'·'는 두 벡터나 두 사원수의 내적(또는 수와의 곱)입니다. {a}와(과) {b}의 내적은 없습니다. 다른 곱은 *로 씁니다";
+    /// `a×b` of two things that have no cross product, neither of them a number.
+    CROSS_OPERANDS = "'×' is the cross product of two 3-vectors (or a product with a number), not of {a} and {b}; for another product write *" / "'×'는 두 3차원 벡터의 벡터곱(또는 수와의 곱)입니다. {a}와(과) {b}의 벡터곱은 없습니다. 다른 곱은 *로 씁니다";
     /// Any other product that is not defined.
     CANNOT_MULTIPLY = "cannot multiply {a} by {b}" / "{a}에 {b}을(를) 곱할 수 없습니다";
     /// `x / 0`.

@@ -4,6 +4,7 @@
 use super::editor::{EditOp, Editor};
 use super::formula::{Glyphs, bracket_rows, echo, echo_inline};
 use crate::check::Verdict;
+use crate::expr::names::resolve;
 use crate::expr::say::say;
 use crate::expr::{ExprKind, parse};
 use crate::text::Said;
@@ -135,6 +136,11 @@ pub struct Answer {
     pub solution_shown: bool,
     /// The exercise is solved (now or in an earlier session).
     pub solved: bool,
+    /// The names the step defines (params, defs, given data, the answer's variables): the
+    /// echo reads `θx` as `θ_x` and `xz` as `x·z` against them, as the judge does.
+    pub names: Vec<String>,
+    /// How names of the line were read against [`Answer::names`] ("'θx' is read as θ_x").
+    pub read_as: Vec<Said>,
 }
 
 impl Answer {
@@ -150,6 +156,8 @@ impl Answer {
             hints_shown: 0,
             solution_shown: false,
             solved: false,
+            names: Vec::new(),
+            read_as: Vec::new(),
         }
     }
 
@@ -281,12 +289,18 @@ impl Answer {
             }
             _ => {
                 self.cell_errors.clear();
+                self.read_as.clear();
                 let text = self.line.value();
                 self.interpretation = if text.trim().is_empty() {
                     Interpretation::Empty
                 } else {
                     match parse(text) {
-                        Ok(e) => Interpretation::Parsed(echo(&e, glyphs)),
+                        Ok(e) => {
+                            let names: Vec<&str> = self.names.iter().map(String::as_str).collect();
+                            let (e, read) = resolve(text, &e, &names);
+                            self.read_as = read;
+                            Interpretation::Parsed(echo(&e, glyphs))
+                        }
                         Err(e) => {
                             let at = text.get(..e.span.start).map_or(0, |s| s.chars().count()) + 1;
                             Interpretation::Error(say(
@@ -374,6 +388,15 @@ mod tests {
             b.interpretation,
             Interpretation::Parsed(vec!["2·xz + 3·π/4".into()])
         );
+        let mut c = Answer::new(None);
+        c.names = vec!["theta_x".into(), "x".into(), "z".into()];
+        typed(&mut c, "2θx + xz");
+        assert_eq!(
+            c.interpretation,
+            Interpretation::Parsed(vec!["2·θ_x + x*z".into()])
+        );
+        let read: Vec<&str> = c.read_as.iter().map(Said::en).collect();
+        assert_eq!(read, ["'θx' is read as θ_x", "'xz' is read as x·z"]);
         typed(&mut a, " +");
         assert!(
             matches!(&a.interpretation, Interpretation::Error(m) if m.en().contains("at character")

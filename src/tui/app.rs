@@ -486,6 +486,10 @@ impl LessonView {
             answer.grid = shape.map(|(r, c)| super::answer::Grid::new(r, c));
             answer.use_grid = shape.is_some();
         }
+        let names = self.answer_names(course);
+        if let Some(answer) = &mut self.answer {
+            answer.names = names;
+        }
         self.answer_shows = match (&course.defs, self.step_of(course)) {
             (Ok(defs), Some(s)) => answer_shows(&course.lesson, defs, s),
             _ => Vec::new(),
@@ -514,6 +518,28 @@ impl LessonView {
         if unsolved {
             self.focus = Focus::Answer;
         }
+    }
+
+    /// The names the open exercise's answer may read (its judge's fixed names and
+    /// variables), for the echo's reading of `θx` and `xz`.
+    fn answer_names(&self, course: &Course) -> Vec<String> {
+        let (Some(step), Ok(defs)) = (self.step_of(course), &course.defs) else {
+            return Vec::new();
+        };
+        let Some(ex) = &step.exercise else {
+            return Vec::new();
+        };
+        let env = crate::lesson::context::param_env(&course.lesson.params, &self.values);
+        let data = self.data.with_params(&course.lesson.params, &self.values);
+        let Ok(prepared) = prepare(&course.lesson, step, defs, ex, &env, &data) else {
+            return Vec::new();
+        };
+        let o = &prepared.options;
+        o.env
+            .names()
+            .map(str::to_string)
+            .chain(o.vars.iter().map(|v| v.name.clone()))
+            .collect()
     }
 
     /// The live values that are, at the current parameters, the answer of the exercise's

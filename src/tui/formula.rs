@@ -1,7 +1,9 @@
 //! The Unicode formula printer: an expression's syntax tree as a reader would write it.
 //!
 //! `theta` is `θ`, `x^2` is `x²`, `inverse(R)` is `R⁻¹`, `transpose(R)` is `Rᵀ`,
-//! `sqrt(x)` is `√x`, `a * b` is `a·b` (`2θ` for a number times a name), `a - b` is
+//! `sqrt(x)` is `√x`, `2 * b` is `2·b` (`2θ` for a number times a name; a product of two
+//! names keeps its `*`, as `a·b` is their dot product), `dot(a, b)` is `a·b` and
+//! `cross(a, b)` `a×b` when typed so (ASCII writes them `dot(a, b)`, `cross(a, b)`), `a - b` is
 //! `a − b`, `a / b` is `a/b`, `30deg` is `30°`, and a matrix literal prints on several
 //! lines in aligned brackets ([`block`]). With [`Glyphs::Ascii`] the same trees print in
 //! plain ASCII (`theta`, `x^2`, `sqrt(x)`, `*`), for terminals without Unicode.
@@ -9,6 +11,7 @@
 use std::cell::Cell;
 
 use crate::expr::print::display_name;
+use crate::expr::product::surely_number;
 use crate::expr::{BinOp, Expr, ExprKind};
 
 /// Which characters formulas are written with.
@@ -223,7 +226,10 @@ impl Printer {
     }
 
     fn wrap(&self, child: &Expr, min: u8) -> String {
-        if precedence(child) < min {
+        // In ASCII a dot or cross product is a call, `dot(a, b)`: it needs no parentheses.
+        let call = self.glyphs == Glyphs::Ascii
+            && matches!(child.kind, ExprKind::Binary(BinOp::Dot | BinOp::Cross, ..));
+        if precedence(child) < min && !call {
             format!("({})", self.unbarred(|| self.expr(child)))
         } else {
             self.expr(child)
@@ -311,10 +317,29 @@ impl Printer {
                     && matches!(a.kind, ExprKind::Number { degrees: false, .. })
                     && is_name_or_power_of_one(b)
                     && self.glyphs == Glyphs::Unicode;
+                // `·` next to a surely-number side only: `q1·q2` would read as a dot product.
+                let dot = surely_number(a) || surely_number(b);
                 if juxtapose {
                     format!("{left}{right}")
-                } else {
+                } else if dot {
                     format!("{left}{}{right}", self.pick("·", "*"))
+                } else {
+                    format!("{left}*{right}")
+                }
+            }
+            BinOp::Dot | BinOp::Cross => {
+                let (mark, call) = match op {
+                    BinOp::Dot => ("·", "dot"),
+                    _ => ("×", "cross"),
+                };
+                match self.glyphs {
+                    Glyphs::Unicode => {
+                        format!("{}{mark}{}", self.wrap(a, p), self.wrap(b, p + 1))
+                    }
+                    Glyphs::Ascii => {
+                        let args = self.unbarred(|| format!("{}, {}", self.expr(a), self.expr(b)));
+                        format!("{call}({args})")
+                    }
                 }
             }
             BinOp::Div => format!("{}/{}", self.wrap(a, p), self.wrap(b, p + 1)),
@@ -399,7 +424,12 @@ mod tests {
         assert_eq!(uni("-theta"), "−θ");
         assert_eq!(uni("rot_z(30deg)"), "rot_z(30°)");
         assert_eq!(uni("inverse(rot_z(theta))"), "rot_z(θ)⁻¹");
-        assert_eq!(uni("transpose(R) * R"), "Rᵀ·R");
+        // A product of two names keeps its `*`: `Rᵀ·R` and `p·q` would read as dot products.
+        assert_eq!(uni("transpose(R) * R"), "Rᵀ*R");
+        assert_eq!(uni("q1·q2 + norm(a×x)"), "q1·q2 + ‖a×x‖");
+        assert_eq!(uni("a×x.x"), "a·x.x", "a product with a number");
+        assert_eq!(ascii("q1·q2 + 2·(a×x)"), "dot(q1, q2) + 2*cross(a, x)");
+        assert_eq!(uni("cos(t)*v + 2*(a*b)"), "cos(t)·v + 2·(a*b)");
         assert_eq!(uni("norm(v) + abs(x)"), "‖v‖ + |x|");
         // A pair of bars inside the same bars is put in parentheses (it reads back one way).
         assert_eq!(uni("abs(a - abs(b))"), "|a − (|b|)|");
@@ -408,7 +438,7 @@ mod tests {
         assert_eq!(uni("norm(v - abs(x) * w)"), "‖v − |x|·w‖");
         assert_eq!(ascii("abs(a - abs(b))"), "|a - (|b|)|");
         assert_eq!(uni("a == b"), "a = b");
-        assert_eq!(uni("p*q != q*p"), "p·q ≠ q·p");
+        assert_eq!(uni("p*q != q*p"), "p*q ≠ q*p");
         assert_eq!(uni("a <= b"), "a ≤ b");
         assert_eq!(uni("a - (b - c)"), "a − (b − c)");
         assert_eq!(uni("x^n"), "xⁿ");

@@ -319,6 +319,13 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
                     ]));
                 }
             }
+            for read in &a.read_as {
+                out.extend(wrap_plain(
+                    &theme.text(read.get(theme.lang)),
+                    theme.dim(),
+                    width,
+                ));
+            }
             out
         }
     }
