@@ -131,6 +131,11 @@ impl Defs {
     pub fn contains(&self, name: &str) -> bool {
         self.expanded.contains_key(name)
     }
+
+    /// The defs' names.
+    pub fn names(&self) -> impl Iterator<Item = &str> {
+        self.expanded.keys().map(String::as_str)
+    }
 }
 
 /// A node count for a message: exact up to a million, then like `2.8e14`.

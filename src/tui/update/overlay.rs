@@ -1,6 +1,7 @@
 //! The help window and the scratchpad.
 
 use super::moved;
+use crate::expr::names::resolve;
 use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, eval, parse};
 use crate::lesson::context::param_env;
@@ -91,10 +92,22 @@ struct LessonEnv {
 fn lesson_env(app: &App) -> LessonEnv {
     match &app.screen {
         Screen::Lesson(view) => match app.courses.get(view.course) {
-            Some(c) => LessonEnv {
-                env: param_env(&c.lesson.params, &view.values),
-                defs: c.defs.as_ref().ok().cloned(),
-            },
+            Some(c) => {
+                let mut env = param_env(&c.lesson.params, &view.values);
+                // The explorer's keys as its screen names them, q1, q2, … (a lesson's own
+                // name of that spelling wins): ordinary entries, like the params.
+                let keys = view.explorer.as_ref().and_then(|x| x.keys.as_ref().ok());
+                for (i, k) in keys.into_iter().flatten().enumerate() {
+                    let name = format!("q{}", i + 1);
+                    if env.get(&name).is_none() {
+                        env.set(name, crate::expr::Value::Quat(*k));
+                    }
+                }
+                LessonEnv {
+                    env,
+                    defs: c.defs.as_ref().ok().cloned(),
+                }
+            }
             None => LessonEnv {
                 env: Env::new(),
                 defs: None,
@@ -124,8 +137,17 @@ fn calculate(
 ) -> Result<(crate::expr::Value, Vec<String>), String> {
     let render = |e: ExprError| e.render(line).get(lang).to_string();
     let parsed = parse(line).map_err(render)?;
-    let notes = radian_notes(&parsed)
+    let names: Vec<String> = env
+        .env
+        .names()
+        .map(str::to_string)
+        .chain(env.defs.iter().flat_map(|d| d.names().map(str::to_string)))
+        .collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let (parsed, read) = resolve(line, &parsed, &names);
+    let notes = read
         .iter()
+        .chain(&radian_notes(&parsed))
         .map(|n| n.get(lang).to_string())
         .collect();
     let (expanded, uses_defs) = match &env.defs {

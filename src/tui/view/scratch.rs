@@ -7,6 +7,7 @@ use ratatui::text::{Line, Span};
 use super::clip;
 use super::theme::Theme;
 use super::window::window;
+use super::wrap::wrap_plain;
 use crate::text::ui;
 use crate::tui::app::Scratch;
 
@@ -30,20 +31,19 @@ pub fn render(
     if inner.is_empty() {
         return None;
     }
-    let mut lines: Vec<Line> = vec![Line::styled(
-        if in_lesson {
-            ui::SCRATCH_IN_LESSON.fill(theme.lang, &[("example", &"R * point(1, 0, 0)")])
-        } else {
-            ui::SCRATCH_ANYWHERE.fill(
-                theme.lang,
-                &[
-                    ("example", &"rot_z(30deg) * point(1, 0, 0)"),
-                    ("other", &"quat_axis_angle([0, 0, 1], pi/2)"),
-                ],
-            )
-        },
-        theme.dim(),
-    )];
+    // The first line says what is known: wrapped, never cut.
+    let known = if in_lesson {
+        ui::SCRATCH_IN_LESSON.fill(theme.lang, &[("example", &"R * point(1, 0, 0)")])
+    } else {
+        ui::SCRATCH_ANYWHERE.fill(
+            theme.lang,
+            &[
+                ("example", &"rot_z(30deg) * point(1, 0, 0)"),
+                ("other", &"quat_axis_angle([0, 0, 1], pi/2)"),
+            ],
+        )
+    };
+    let mut lines: Vec<Line> = wrap_plain(&known, theme.dim(), usize::from(inner.width));
     for (input, result) in &s.log {
         lines.push(Line::from(vec![
             Span::styled(format!("{} ", theme.pick("›", ">")), theme.key()),
