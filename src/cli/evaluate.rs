@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use serde_json::json;
 
+use crate::expr::names::resolve;
 use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, evaluate};
 
@@ -28,6 +29,13 @@ pub fn bindings(lets: &[String]) -> Result<Env, String> {
     Ok(env)
 }
 
+/// `src` evaluated, its names read against the `--let` names (`thetax` as `theta_x`).
+fn read(src: &str, env: &Env) -> Result<crate::expr::Value, ExprError> {
+    let parsed = crate::expr::parse(src)?;
+    let (parsed, _) = resolve(src, &parsed, &env.names().collect::<Vec<_>>());
+    crate::expr::eval(&parsed, env)
+}
+
 fn error_json(e: &ExprError) -> serde_json::Value {
     json!({ "error": e.message.en(), "span": [e.span.start, e.span.end] })
 }
@@ -44,11 +52,12 @@ pub fn run(expr: &str, lets: &[String], as_json: bool) -> ExitCode {
         return run_lines(&env, as_json);
     }
     if let Ok(parsed) = crate::expr::parse(expr) {
-        for note in radian_notes(&parsed) {
+        let (parsed, read) = resolve(expr, &parsed, &env.names().collect::<Vec<_>>());
+        for note in read.iter().chain(&radian_notes(&parsed)) {
             warn(format!("note: {}", note.en()));
         }
     }
-    match evaluate(expr, &env) {
+    match read(expr, &env) {
         Ok(v) if as_json => {
             say(v.to_json());
             ExitCode::SUCCESS
@@ -79,7 +88,7 @@ fn run_lines(env: &Env, as_json: bool) -> ExitCode {
                 return ExitCode::FAILURE;
             }
         };
-        let result = evaluate(&line, env);
+        let result = read(&line, env);
         failed |= result.is_err();
         match (result, as_json) {
             (Ok(v), true) => say(v.to_json()),

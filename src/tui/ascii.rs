@@ -165,6 +165,8 @@ pub fn spell(s: &str) -> Spelling {
             i += n;
         } else if let Some(n) = arrow_keys(&chars[i..], &mut out.text) {
             i += n;
+        } else if let Some(n) = product(&chars[i..], &mut out.text) {
+            i += n;
         } else {
             let at = |back: usize| i.checked_sub(back).map(|j| chars[j]);
             let n = in_context(at(2), at(1), &chars[i..], &mut out.text).unwrap_or_else(|| {
@@ -232,6 +234,98 @@ fn arrow_keys(rest: &[char], out: &mut String) -> Option<usize> {
     }
 }
 
+/// A character of a name as the prose writes it (`q1`, `x⊥`, `θ_x`, `uᵢ`).
+fn in_name(c: char) -> bool {
+    c.is_ascii_alphanumeric()
+        || c == '_'
+        || greek_name(c).is_some()
+        || matches!(c, '⊥' | '∥' | '\u{302}')
+        || SUBSCRIPTS.iter().any(|(s, _)| *s == c)
+}
+
+/// The operand at the start of `rest`: a name or a group in parentheses; its length.
+fn operand_after(rest: &[char]) -> usize {
+    if rest.first() == Some(&'(') {
+        let mut depth = 0;
+        for (k, c) in rest.iter().enumerate() {
+            match c {
+                '(' => depth += 1,
+                ')' if depth == 1 => return k + 1,
+                ')' => depth -= 1,
+                _ => {}
+            }
+        }
+        return 0;
+    }
+    rest.iter().take_while(|c| in_name(**c)).count()
+}
+
+/// The operand at the end of the ASCII `out`: a name or a group in parentheses; its byte
+/// length.
+fn operand_before(out: &str) -> usize {
+    if out.ends_with(')') {
+        let mut depth = 0;
+        for (k, c) in out.char_indices().rev() {
+            match c {
+                ')' => depth += 1,
+                '(' if depth == 1 => return out.len() - k,
+                '(' => depth -= 1,
+                _ => {}
+            }
+        }
+        return 0;
+    }
+    out.len()
+        - out
+            .trim_end_matches(|c: char| c.is_ascii_alphanumeric() || c == '_')
+            .len()
+}
+
+/// `·` and `×` as the lecture means them, spelled so that they cannot be read as a product:
+/// between two names (or a name and a group) `a·x` is `dot(a, x)` and `a × x`
+/// `cross(a, x)`; next to a number, or after a group (`(1 − t)·a2`), they multiply (`*`;
+/// `3×3` is a size, `3x3`); a spaced `·` whose left operand is more than a name
+/// (`R x⊥ · x⊥`) is the word `dot`. Written to `out`; the characters taken.
+fn product(rest: &[char], out: &mut String) -> Option<usize> {
+    let c = *rest.first()?;
+    let call = match c {
+        '·' => "dot",
+        '×' => "cross",
+        _ => return None,
+    };
+    let spaced_left = out.ends_with(' ');
+    let spaced_right = rest.get(1) == Some(&' ');
+    let left_end = out.trim_end_matches(' ').len();
+    let left_len = operand_before(&out[..left_end]);
+    let left = out[left_end - left_len..left_end].to_string();
+    let skip = 1 + usize::from(spaced_right);
+    let right_len = operand_after(rest.get(skip..).unwrap_or_default());
+    let right: String = rest[skip..skip + right_len].iter().collect();
+    let number = |s: &str| !s.is_empty() && s.chars().all(|c| c.is_ascii_digit() || c == '.');
+    if left.is_empty() || right.is_empty() || number(&left) || number(&right) {
+        let sized = c == '×' && !spaced_left && !spaced_right && number(&left) && number(&right);
+        out.push(if sized { 'x' } else { '*' });
+        return Some(1);
+    }
+    if c == '·' && left.starts_with('(') && !right.starts_with('(') {
+        out.push('*');
+        return Some(1);
+    }
+    let before_left = out[..left_end - left_len].trim_end();
+    let more_than_a_name = spaced_left
+        && before_left
+            .chars()
+            .last()
+            .is_some_and(|b| b.is_ascii_alphanumeric() || b == ')');
+    if c == '·' && more_than_a_name {
+        out.push_str("dot");
+        return Some(1);
+    }
+    out.truncate(left_end - left_len);
+    out.push_str(&format!("{call}({left}, {})", spell(&right).text));
+    Some(skip + right_len)
+}
+
 /// The characters whose spelling depends on the ones around them, written to `out`;
 /// the number of characters taken, or `None` when the first of `rest` is not one of
 /// them. `before` is the character before `rest`, `before2` the one before that.
@@ -262,12 +356,6 @@ fn in_context(
         // `x⊥` and `x∥` are the parts of x; standing alone the signs read as words.
         '⊥' => out.push_str(if word_before { "_perp" } else { "perp" }),
         '∥' => out.push_str(if word_before { "_par" } else { "||" }),
-        // `3×3` is a size; elsewhere `×` is the cross product (an `x` would read as the
-        // variable in `a × x`).
-        '×' => {
-            let sized = digit_before && after.is_some_and(|a| a.is_ascii_digit());
-            out.push(if sized { 'x' } else { 'X' });
-        }
         // `1½` must not read as `11/2`.
         _ if digit_before && FRACTIONS.iter().any(|(f, _)| *f == c) => {
             out.push(' ');
@@ -305,6 +393,21 @@ mod tests {
             "Rz(theta)^T = Rz(-theta), r_10"
         );
         assert_eq!(ascii("30° ≈ π/6 · 2"), "30deg ~ pi/6 * 2");
+        // The dot and the cross product cannot be read as a product.
+        assert_eq!(ascii("x∥ = (a·x) a"), "x_par = (dot(a, x)) a");
+        assert_eq!(
+            ascii("q1·q2 = −0.5, q2·(−q3) < 0"),
+            "dot(q1, q2) = -0.5, dot(q2, (-q3)) < 0"
+        );
+        assert_eq!(
+            ascii("w = a × x⊥ − a × x∥"),
+            "w = cross(a, x_perp) - cross(a, x_par)"
+        );
+        assert_eq!(
+            ascii("(1 − t)·a2, 2·θ, θ·2"),
+            "(1 - t)*a2, 2*theta, theta*2"
+        );
+        assert_eq!(ascii("(R x⊥ · x⊥) x⊥"), "(R x_perp dot x_perp) x_perp");
         assert_eq!(ascii("plus 2 uᵢ uⱼ from sym"), "plus 2 u_i u_j from sym");
         assert_eq!(ascii("x∥ + x⊥, u ⊥ q1"), "x_par + x_perp, u perp q1");
         assert_eq!(ascii("θy = ±90°, w = ±1"), "theta_y = +-90deg, w = +-1");
@@ -314,7 +417,7 @@ mod tests {
             ascii("√3/2, √θ, √(1 + t)"),
             "sqrt(3)/2, sqrt(theta), sqrt(1 + t)"
         );
-        assert_eq!(ascii("a × x, a 3×3 block"), "a X x, a 3x3 block");
+        assert_eq!(ascii("a × x, a 3×3 block"), "cross(a, x), a 3x3 block");
         assert_eq!(
             ascii("dθ/ds, sin(tθ), odθ"),
             "dtheta/ds, sin(t theta), od theta"

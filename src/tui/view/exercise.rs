@@ -338,7 +338,10 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
         Status::Correct => {
             let text = t::CORRECT_NEXT.fill(
                 theme.lang,
-                &[("mark", &theme.check()), ("message", &theme.text(message))],
+                &[
+                    ("mark", &theme.correct()),
+                    ("message", &theme.text(message)),
+                ],
             );
             out.extend(wrap_plain(&text, theme.good(), width));
         }

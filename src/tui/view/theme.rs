@@ -190,9 +190,14 @@ impl Theme {
         self.pick("▶", ">")
     }
 
-    /// Right / done: `✓` / `+`.
+    /// Done (a lesson, a step, a solved exercise): `✓` / `+`.
     pub fn check(&self) -> &'static str {
         self.pick("✓", "+")
+    }
+
+    /// A correct answer: `✓` / `OK` (in ASCII not the `+` of "done").
+    pub fn correct(&self) -> &'static str {
+        self.pick("✓", "OK")
     }
 
     /// Wrong: `✗` / `x`.
@@ -227,6 +232,17 @@ mod tests {
             lang: Lang::En,
         };
         assert_eq!(unicode.typed("2θ", 1), ("2θ".into(), 1));
+    }
+
+    #[test]
+    fn in_ascii_done_and_correct_have_their_own_marks() {
+        let ascii = Theme {
+            colors: false,
+            glyphs: Glyphs::Ascii,
+            lang: Lang::En,
+        };
+        assert_ne!(ascii.check(), ascii.correct());
+        assert!(ascii.correct().is_ascii() && ascii.check().is_ascii());
     }
 
     #[test]
