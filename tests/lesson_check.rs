@@ -87,6 +87,14 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/literal_data.toml:14:21: step 'first' claim 1: claim does not hold: left = 0.5, right = 0.866025",
             ],
         ),
+        (
+            // Issue 27: labels the answer box reads as something else, or not at all.
+            "label_reads_otherwise.toml",
+            vec![
+                "tests/broken_lessons/label_reads_otherwise.toml:28:29: step 'first' show label 'q1·q2': the answer box reads the label as 0.933013, but the value shown is <0.25, 0.066987, 0.25, 0.933013>: write the label as the box reads it (· is the dot product of two vectors or quaternions, * their product)",
+                "tests/broken_lessons/label_reads_otherwise.toml:29:31: step 'first' show label 'q1 × q2': the answer box does not read the label: '×' is the cross product of two 3-vectors (or a product with a number), not of a quat and a quat; for another product write *; write it as the box reads it",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

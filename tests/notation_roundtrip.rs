@@ -291,6 +291,17 @@ fn every_formula_of_the_shipped_lessons_reads_back() {
     for l in &loaded {
         for step in &l.lesson.steps {
             let answers = step.exercise.iter().map(|x| &x.answer);
+            // A label written as a formula (`Rz(θ)`, `a · x`) reads back as it is printed.
+            for label in step.show.iter().flat_map(|s| s.label.all()) {
+                let Ok(e) = parse(label) else { continue };
+                checked += 1;
+                if let Err(why) = reads_back(&e) {
+                    failures.push(format!(
+                        "{} {}: label `{label}`: {why}",
+                        l.lesson.id, step.id
+                    ));
+                }
+            }
             for f in step.show.iter().map(|s| &s.expr).chain(answers) {
                 let Ok(e) = &f.parsed else { continue };
                 checked += 1;
@@ -315,4 +326,21 @@ fn the_normalisation_only_merges_inverse_and_minus_one_powers() {
     assert_eq!(p("x^-1"), p("inverse(x)"));
     assert_ne!(p("x^-2"), p("inverse(x)^2"));
     assert_ne!(p("x^1"), p("x"));
+}
+
+/// The notation the prompts write reads in the answer box as they mean it: SQUAD's
+/// `q3 = q_x({bd}) q_z(2·{sp})`, a product of two turns; `a·x`, the dot product.
+#[test]
+fn the_prompts_notation_reads_as_it_means() {
+    let env = Env::new();
+    let v = |s: &str| eval(&parse(s).unwrap(), &env).unwrap();
+    assert_eq!(
+        v("q_x(60°) q_z(2·45°)"),
+        v("quat_axis_angle([1, 0, 0], 60deg) * quat_axis_angle([0, 0, 1], 90deg)")
+    );
+    assert_eq!(v("[1, 2, 3]·[0, 1, 0]"), Value::Scalar(2.0));
+    assert_eq!(
+        v("cos(0.5)cos(0.25)"),
+        Value::Scalar(0.5f64.cos() * 0.25f64.cos())
+    );
 }

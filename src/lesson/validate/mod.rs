@@ -13,6 +13,7 @@ mod languages;
 mod literals;
 mod live;
 mod names;
+mod readable;
 
 use super::context::Defs;
 use super::diagnostic::Diagnostic;
@@ -209,6 +210,7 @@ impl Checker<'_> {
                 );
             }
             c.step(step);
+            c.readable(step);
         }
         if lesson.steps.is_empty() {
             c.text_error("steps", "a lesson needs at least one step".into());
