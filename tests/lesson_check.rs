@@ -179,6 +179,14 @@ fn every_broken_lesson_gets_its_diagnostic() {
                 "tests/broken_lessons/hint_gives_answer.toml:54:18: step 'second' exercise 'sum': hint 1 writes 105deg + 75deg, which is the answer; leave the last move to the student: say what to do, or why, not the result",
             ],
         ),
+        (
+            // Issue 27: labels the answer box reads as something else, or not at all.
+            "label_reads_otherwise.toml",
+            vec![
+                "tests/broken_lessons/label_reads_otherwise.toml:28:29: step 'first' show label 'q1·q2': the answer box reads the label as 0.933013, but the value shown is <0.25, 0.066987, 0.25, 0.933013>: write the label as the box reads it (· is the dot product of two vectors or quaternions, * their product)",
+                "tests/broken_lessons/label_reads_otherwise.toml:29:31: step 'first' show label 'q1 × q2': the answer box does not read the label: '×' is the cross product of two 3-vectors (or a product with a number), not of a quat and a quat; for another product write *; write it as the box reads it",
+            ],
+        ),
     ];
     for (file, expected) in &several {
         assert_eq!(diagnostics(file), *expected, "{file}");

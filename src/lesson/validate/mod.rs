@@ -17,6 +17,7 @@ mod live;
 mod names;
 mod numbers;
 mod prose;
+mod readable;
 
 use super::context::Defs;
 use super::diagnostic::Diagnostic;
@@ -263,6 +264,7 @@ impl Checker<'_> {
                 );
             }
             c.step(step);
+            c.readable(step);
         }
         if lesson.steps.is_empty() {
             c.text_error("steps", "a lesson needs at least one step".into());

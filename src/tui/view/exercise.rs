@@ -324,6 +324,13 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
                     ]));
                 }
             }
+            for read in &a.read_as {
+                out.extend(wrap_plain(
+                    &theme.text(read.get(theme.lang)),
+                    theme.dim(),
+                    width,
+                ));
+            }
             out
         }
     }
@@ -336,7 +343,10 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
         Status::Correct => {
             let text = t::CORRECT_NEXT.fill(
                 theme.lang,
-                &[("mark", &theme.check()), ("message", &theme.text(message))],
+                &[
+                    ("mark", &theme.correct()),
+                    ("message", &theme.text(message)),
+                ],
             );
             out.extend(wrap_plain(&text, theme.good(), width));
         }
