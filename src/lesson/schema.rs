@@ -208,6 +208,21 @@ pub struct Wireframe {
     pub rotation_axis: Option<[Formula; 2]>,
     #[serde(default)]
     pub pivot: Option<Formula>,
+    /// Where the camera starts: `three_quarter` (the default) or `front`, looking along
+    /// −z with a slight turn, for a step whose point lies in the xy plane (a shear).
+    #[serde(default)]
+    pub view: View,
+}
+
+/// A wireframe's starting view.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum View {
+    /// From the front right, above: every axis reads.
+    #[default]
+    ThreeQuarter,
+    /// Nearly along −z: the xy plane undistorted, depth barely showing.
+    Front,
 }
 
 /// The interpolation explorer: an object turned through a chain of key orientations by

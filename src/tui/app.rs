@@ -182,6 +182,9 @@ pub struct LessonView {
     pub values_scroll: usize,
     /// Pages of prose scrolled (a page is the text panel's height less one line).
     pub prose_scroll: usize,
+    /// The world points the step's wireframe reaches over the parameters' ranges, sampled
+    /// when the step opened (see `live::reach`): its frame is fitted to them.
+    pub scene_reach: std::sync::Arc<[glam::DVec3]>,
 }
 
 /// A line for the status bar.
@@ -382,7 +385,7 @@ impl LessonView {
             values,
             param: 0,
             focus: Focus::Params,
-            camera: default_camera(),
+            camera: step_camera(course.lesson.steps.get(step)),
             symbolic: false,
             live: Live {
                 values: Vec::new(),
@@ -398,6 +401,7 @@ impl LessonView {
             data_error: None,
             values_scroll: 0,
             prose_scroll: 0,
+            scene_reach: std::sync::Arc::new([]),
         };
         view.enter_step(course, step, at);
         view
@@ -413,6 +417,12 @@ impl LessonView {
             glyphs,
             memory,
         } = at;
+        // A step with another starting view than the last one starts with its camera;
+        // within steps of one view the camera stays where the student turned it.
+        let steps = &course.lesson.steps;
+        if step_view(steps.get(self.step)) != step_view(steps.get(step)) {
+            self.camera = step_camera(steps.get(step));
+        }
         self.step = step;
         self.param = 0;
         self.focus = Focus::Params;
@@ -420,9 +430,14 @@ impl LessonView {
         self.prose_scroll = 0;
         // The previous step's data do not apply here; this step's are drawn below.
         self.data = Instance::default();
-        self.recompute(course);
         let turned = self.step_params(course);
         let points = reach::points(&course.lesson.params, &self.values, &turned);
+        self.scene_reach = self
+            .step_of(course)
+            .map_or_else(|| std::sync::Arc::new([]) as _, |s| {
+                crate::tui::live::reach(course, s, &points)
+            });
+        self.recompute(course);
         self.reach = self
             .step_of(course)
             .map(|s| reach::widths(course, s, &points))
@@ -595,6 +610,9 @@ impl LessonView {
     pub fn recompute(&mut self, course: &Course) {
         if let Some(step) = course.lesson.steps.get(self.step) {
             self.live = compute(course, step, &self.values);
+            if let Some(Ok(scene)) = &mut self.live.scene {
+                scene.reach = self.scene_reach.clone();
+            }
             self.equal_to_answer = self.values_equal_to_answer(course);
             if let (Some(x), Some(ex)) = (&step.explorer, &mut self.explorer) {
                 ex.set_inputs(
@@ -639,6 +657,23 @@ impl LessonView {
 /// unit-sized models and the axes to fill the panel.
 pub fn default_camera() -> OrbitCamera {
     OrbitCamera::new(30f64.to_radians(), 20f64.to_radians(), 4.0)
+}
+
+/// The camera a step's wireframe starts with: [`default_camera`], or for a front view a
+/// slight turn off −z, so that the xy plane reads undistorted and the depth still shows.
+pub fn step_camera(step: Option<&crate::lesson::schema::Step>) -> OrbitCamera {
+    use crate::lesson::schema::View;
+    match step.and_then(|s| s.wireframe.as_ref()).map(|w| w.view) {
+        Some(View::Front) => OrbitCamera::new(6f64.to_radians(), 4f64.to_radians(), 4.0),
+        _ => default_camera(),
+    }
+}
+
+/// A step's wireframe view, [`View::ThreeQuarter`](crate::lesson::schema::View) without one.
+fn step_view(step: Option<&crate::lesson::schema::Step>) -> crate::lesson::schema::View {
+    step.and_then(|s| s.wireframe.as_ref())
+        .map(|w| w.view)
+        .unwrap_or_default()
 }
 
 /// The grid shape of an exercise's expected answer at `values` and the student's drawn

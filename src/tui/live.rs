@@ -1,9 +1,12 @@
 //! What a step shows at the current parameter values: its `show` values and its
 //! wireframe scene, computed through the lesson's defs and the expression language.
 
-use glam::DMat4;
+use std::sync::Arc;
+
+use glam::{DMat4, DVec3};
 
 use super::course::Course;
+use super::wireframe::scene::rotation_axis_of;
 use super::wireframe::{Model, Scene};
 use crate::expr::{Value, eval};
 use crate::lesson::context::param_env;
@@ -94,11 +97,13 @@ fn scene(course: &Course, w: &Wireframe, values: &[f64]) -> Result<Scene, String
     let model =
         Model::by_name(&w.model).ok_or_else(|| format!("there is no model '{}'", w.model))?;
     let transform = transform_matrix(evaluate(course, &w.transform, values)?)?;
+    // Without one given, a rotation from where the ghost stands shows its own axis.
     let rotation_axis = match &w.rotation_axis {
         Some([a, b]) => Some((
             point(course, a, values, "rotation axis point")?,
             point(course, b, values, "rotation axis point")?,
         )),
+        None if w.ghost_at.is_none() => rotation_axis_of(&transform),
         None => None,
     };
     let pivot = match &w.pivot {
@@ -118,6 +123,35 @@ fn scene(course: &Course, w: &Wireframe, values: &[f64]) -> Result<Scene, String
         pivot,
         ..Scene::new(model)
     })
+}
+
+/// The world points the step's scene reaches at each of `points` (values of every lesson
+/// param): the placed model's vertices, the ghost's and the pivot. The step's frame is
+/// fitted to them once (see `Scene::reach`), so that it does not zoom as a slider moves.
+pub fn reach(course: &Course, step: &Step, points: &[Vec<f64>]) -> Arc<[DVec3]> {
+    let Some(w) = &step.wireframe else {
+        return Arc::new([]);
+    };
+    let mut out = Vec::new();
+    for values in points {
+        let Ok(s) = scene(course, w, values) else {
+            continue;
+        };
+        let placed = |m: &DMat4| {
+            s.model
+                .vertices
+                .iter()
+                .map(|&v| m.project_point3(v))
+                .collect::<Vec<_>>()
+        };
+        out.extend(placed(&s.transform));
+        if s.ghost {
+            out.extend(placed(&s.ghost_transform));
+        }
+        out.extend(s.pivot);
+    }
+    out.retain(|p| p.is_finite());
+    out.into()
 }
 
 #[cfg(test)]

@@ -53,7 +53,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         }),
         Action::ResetCamera => match &mut view.explorer {
             Some(x) => x.camera = crate::tui::explorer::state::default_camera(),
-            None => view.camera = crate::tui::app::default_camera(),
+            None => view.camera = crate::tui::app::step_camera(view.step_of(course)),
         },
         Action::ToggleSymbolic => {
             if view.live.values.iter().any(|v| v.symbolic.is_some()) {

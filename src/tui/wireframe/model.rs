@@ -45,39 +45,28 @@ const CUBE_EDGES: [(usize, usize); 12] = [
     (3, 7),
 ];
 
-/// A paper airplane: nose along `+x`, wings flat in the `xz` plane, a fin up `+y` at the tail.
-/// No proper rotation but the identity maps it onto itself. Besides its outline, a grid on
-/// the wings (two chords across, one line along each wing) shows them as a flat surface
-/// even in a small Braille drawing.
-const PLANE_VERTICES: [[f64; 3]; 13] = [
-    [1.0, 0.0, 0.0],     // 0 nose
-    [-0.6, 0.0, -0.7],   // 1 wing tip, -z side
-    [-0.6, 0.0, 0.7],    // 2 wing tip, +z side
-    [-0.6, 0.0, 0.0],    // 3 tail
-    [-0.7, 0.45, 0.0],   // 4 fin top
-    [-0.25, 0.0, 0.0],   // 5 fin root
-    [-0.6, -0.15, 0.0],  // 6 keel below the tail
-    [0.2, 0.0, -0.35],   // 7 front chord, on the -z leading edge
-    [0.2, 0.0, 0.35],    // 8 front chord, on the +z leading edge
-    [-0.2, 0.0, -0.525], // 9 back chord, on the -z leading edge
-    [-0.2, 0.0, 0.525],  // 10 back chord, on the +z leading edge
-    [-0.6, 0.0, -0.35],  // 11 trailing edge, below 7
-    [-0.6, 0.0, 0.35],   // 12 trailing edge, below 8
+/// A paper airplane: nose along `+x`, a swept wing flat in the `xz` plane and a tall fin
+/// up `+y` at the tail. Few edges, so that at 80x24 it reads as a dart with a fin rather
+/// than a knot of dots: the fin says which way is up, the nose which way is ahead, and no
+/// proper rotation but the identity maps it onto itself.
+const PLANE_VERTICES: [[f64; 3]; 7] = [
+    [1.0, 0.0, 0.0],    // 0 nose
+    [-0.7, 0.0, -0.75], // 1 wing tip, -z side
+    [-0.7, 0.0, 0.75],  // 2 wing tip, +z side
+    [-0.45, 0.0, 0.0],  // 3 tail notch
+    [-0.8, 0.7, 0.0],   // 4 fin top, swept back
+    [-0.1, 0.0, 0.0],   // 5 fin root, ahead of the tail
+    [-0.7, 0.0, 0.0],   // 6 fin's trailing foot
 ];
-const PLANE_EDGES: [(usize, usize); 13] = [
+const PLANE_EDGES: [(usize, usize); 8] = [
     (0, 1),
-    (0, 2),
     (1, 3),
-    (2, 3),
-    (0, 3),
-    (3, 4),
-    (4, 5),
-    (0, 6),
-    (3, 6),
-    (7, 8),
-    (9, 10),
-    (7, 11),
-    (8, 12),
+    (3, 2),
+    (2, 0),
+    (5, 4),
+    (4, 6),
+    (6, 5),
+    (0, 5),
 ];
 
 /// The outline of a capital F in the `xy` plane (counter-clockwise), on a grid of

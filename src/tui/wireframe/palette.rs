@@ -1,9 +1,9 @@
 //! The pens of each part of a scene, with and without colours.
 //!
 //! The parts differ by shape first, so that they read without colour: the ghost is
-//! dotted, the rotation axis long-dashed, and the object's edges show their depth — the
-//! near ones doubled (Braille) and BOLD, the middle ones solid, the far ones in short
-//! dashes and DIM. With colours: x red, y green, z blue, ghost dark gray, rotation axis
+//! dotted (the only part broken into single dots), the rotation axis long-dashed, and the
+//! object's edges unbroken lines that show their depth — the near ones doubled (Braille)
+//! and BOLD, the middle ones solid, the far ones thin and DIM (dashed in ASCII). With colours: x red, y green, z blue, ghost dark gray, rotation axis
 //! magenta, pivot yellow, the object in the terminal's own foreground. Without colours
 //! (NO_COLOR) no foreground is set; the ghost is DIM, labels BOLD, and the axes carry
 //! their letters `x y z` at the tips.
@@ -110,7 +110,7 @@ impl Part {
             Part::Ghost => Stroke::Dotted,
             Part::RotationAxis => Stroke::LongDash,
             Part::Object(Depth::Near) => Stroke::Thick,
-            Part::Object(Depth::Far) => Stroke::Dashed,
+            Part::Object(Depth::Far) => Stroke::Thin,
             Part::Axis(_) | Part::AxisLabel(_) | Part::Object(Depth::Middle) | Part::Pivot => {
                 Stroke::Solid
             }

@@ -63,11 +63,12 @@ pub enum Stroke {
     Solid,
     /// Every sample, doubled beside the line in Braille (two dots thick); solid in ASCII.
     Thick,
-    /// Short dashes: three samples on, two off in Braille; every other cell in ASCII.
-    Dashed,
+    /// Thin: every sample in Braille (single dots beside the doubled near edges, and never
+    /// broken, so that only the ghost is dotted); every other cell in ASCII.
+    Thin,
     /// Long dashes: five samples on, three off in Braille; three cells on, one off in ASCII.
     LongDash,
-    /// Single dots, one sample in four in Braille; `.` in every cell in ASCII.
+    /// Single dots, one sample in three in Braille; `.` in every cell in ASCII.
     Dotted,
 }
 
@@ -75,12 +76,12 @@ impl Stroke {
     /// Whether step `k` along a line of this stroke is inked.
     fn keeps(self, k: u64, mode: Mode) -> bool {
         match (self, mode) {
-            (Stroke::Solid | Stroke::Thick, _) | (Stroke::Dotted, Mode::Ascii) => true,
-            (Stroke::Dashed, Mode::Braille) => k % 5 < 3,
-            (Stroke::Dashed, Mode::Ascii) => k.is_multiple_of(2),
+            (Stroke::Solid | Stroke::Thick | Stroke::Thin, Mode::Braille)
+            | (Stroke::Solid | Stroke::Thick | Stroke::Dotted, Mode::Ascii) => true,
+            (Stroke::Thin, Mode::Ascii) => k.is_multiple_of(2),
             (Stroke::LongDash, Mode::Braille) => k % 8 < 5,
             (Stroke::LongDash, Mode::Ascii) => k % 4 < 3,
-            (Stroke::Dotted, Mode::Braille) => k.is_multiple_of(4),
+            (Stroke::Dotted, Mode::Braille) => k.is_multiple_of(3),
         }
     }
 }
@@ -497,14 +498,14 @@ mod tests {
         );
         // dots 1 and 5 (0x01 | 0x10), then 3 and 8 (0x04 | 0x80)
         assert_eq!(text(&c), ["\u{2811}\u{2884}"]);
-        // Dotted lines: one sample in four (dot 1 of the first and of the third cell).
+        // Dotted lines: one sample in three (samples 0 and 3: dot 1, then dot 4).
         let mut c = Canvas::new(3, 1, Mode::Braille);
         c.line(
             DVec2::new(0.0, 0.5),
             DVec2::new(5.9, 0.5),
             pen(Layer::Ghost),
         );
-        assert_eq!(text(&c), ["\u{2801} \u{2801}"]);
+        assert_eq!(text(&c), ["\u{2801}\u{2808} "]);
         // A doubled stroke: the top row and the row below it (dots 1, 2, 4, 5).
         let mut c = Canvas::new(1, 1, Mode::Braille);
         let thick = Pen {
@@ -513,14 +514,14 @@ mod tests {
         };
         c.line(DVec2::new(0.0, 0.5), DVec2::new(1.9, 0.5), thick);
         assert_eq!(text(&c), ["\u{281B}"]);
-        // Short dashes: three samples on, two off.
+        // Thin lines are unbroken in Braille: only the ghost is dotted.
         let mut c = Canvas::new(4, 1, Mode::Braille);
-        let dashed = Pen {
-            stroke: Stroke::Dashed,
+        let thin = Pen {
+            stroke: Stroke::Thin,
             ..pen(Layer::ObjectFar)
         };
-        c.line(DVec2::new(0.0, 0.5), DVec2::new(7.9, 0.5), dashed);
-        assert_eq!(text(&c), ["\u{2809}\u{2801}\u{2808}\u{2809}"]);
+        c.line(DVec2::new(0.0, 0.5), DVec2::new(7.9, 0.5), thin);
+        assert_eq!(text(&c), ["\u{2809}\u{2809}\u{2809}\u{2809}"]);
     }
 
     #[test]

@@ -5,10 +5,15 @@
 //! `w` if the matrix is projective). The ghost is the model at its own transform (the
 //! identity unless the lesson places it).
 //!
-//! The picture is framed to fill its canvas (see [`Scene::frame`]), and the object's
-//! edges are drawn by their depth (see [`Depth`]), so its orientation reads without colour.
+//! The picture is framed once for the step (see [`Scene::frame`]): over everything the
+//! scene reaches as its parameters turn, so that it does not zoom while a slider moves,
+//! within a limit set by the axes and the ghost, so that the object never shrinks to a
+//! smear. The object's edges are drawn by their depth (see [`Depth`]), so its orientation
+//! reads without colour.
 
-use glam::{DMat4, DVec2, DVec3};
+use std::sync::Arc;
+
+use glam::{DMat3, DMat4, DQuat, DVec2, DVec3};
 
 use super::{
     camera::{FOV, OrbitCamera, Viewport},
@@ -25,6 +30,13 @@ pub const ROTATION_AXIS_OVERHANG: f64 = 3.0;
 /// The camera distance a scene is framed at (the lesson camera's starting distance):
 /// zooming in or out from there still makes the picture larger or smaller.
 pub const FRAME_DISTANCE: f64 = 4.0;
+/// How much wider and taller than its core (the axes and the ghost) a step's frame may
+/// grow to take in what the scene reaches: beyond, the picture is cut at the panel's
+/// edge (a pivot out there is marked by an arrow on the edge), and the ghost keeps
+/// about a third of the panel whatever the parameters do.
+pub const FRAME_GROWTH: f64 = 1.75;
+/// A rotation whose angle is below this (radians) has no axis worth drawing.
+const MIN_AXIS_ANGLE: f64 = 1e-3;
 
 /// The contents of a wireframe view.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,8 +53,103 @@ pub struct Scene {
     pub ghost_transform: DMat4,
     /// A rotation axis through two world points, drawn long and dashed.
     pub rotation_axis: Option<(DVec3, DVec3)>,
-    /// A pivot point in world space, drawn as a marker glyph.
+    /// A pivot point in world space, drawn as a marker glyph (an arrow on the panel's
+    /// edge when it lies outside the frame).
     pub pivot: Option<DVec3>,
+    /// The world points the scene reaches over its parameters' ranges (the placed model,
+    /// the ghost and the pivot at sampled values, see `tui::frame`): the frame covers them
+    /// all, up to [`FRAME_GROWTH`], and so stays put while a parameter turns. Empty: the
+    /// frame follows the scene as it is.
+    pub reach: Arc<[DVec3]>,
+}
+
+/// The smallest rectangle of the normalised plane holding some points.
+#[derive(Debug, Clone, Copy)]
+struct Bounds {
+    lo: DVec2,
+    hi: DVec2,
+}
+
+impl Bounds {
+    const EMPTY: Bounds = Bounds {
+        lo: DVec2::INFINITY,
+        hi: DVec2::NEG_INFINITY,
+    };
+
+    fn add(&mut self, uv: DVec2) {
+        (self.lo, self.hi) = (self.lo.min(uv), self.hi.max(uv));
+    }
+
+    fn is_empty(&self) -> bool {
+        !(self.lo.x <= self.hi.x && self.lo.y <= self.hi.y)
+    }
+
+    /// The rectangle grown about its centre by `factor` in each direction.
+    fn grown(self, factor: f64) -> Bounds {
+        let (mid, half) = ((self.lo + self.hi) / 2.0, (self.hi - self.lo) / 2.0 * factor);
+        Bounds {
+            lo: mid - half,
+            hi: mid + half,
+        }
+    }
+
+    fn intersect(self, other: Bounds) -> Bounds {
+        Bounds {
+            lo: self.lo.max(other.lo),
+            hi: self.hi.min(other.hi),
+        }
+    }
+
+    /// Adds the outline of the sphere about `centre` through the farthest of `points`, as
+    /// `framer` sees it (only when the eye is outside it).
+    fn add_sphere(&mut self, framer: &OrbitCamera, centre: DVec3, points: &[DVec3]) {
+        let radius = points.iter().map(|p| (*p - centre).length()).fold(0.0, f64::max);
+        let depth = -framer.view().transform_point3(centre).z;
+        if let Some(uv) = framer.project(centre)
+            && depth > 1.05 * radius
+        {
+            let r = radius / (depth * depth - radius * radius).sqrt() / (FOV / 2.0).tan();
+            self.add(uv - r);
+            self.add(uv + r);
+        }
+    }
+}
+
+/// The axis of a rigid rotation `m` (no scale, shear or slide along the axis) as two
+/// points on it, a unit apart; `None` for anything else or a turn too small to have one.
+/// The point is the one nearest the origin: with `m p = R p + t`, it solves
+/// `(I − R) p = t` with `p ⟂ n`, i.e. `(I − R + n nᵀ) p = t`.
+pub fn rotation_axis_of(m: &DMat4) -> Option<(DVec3, DVec3)> {
+    let r = DMat3::from_mat4(*m);
+    let t = m.w_axis.truncate();
+    let rigid = m.row(3).abs_diff_eq(glam::DVec4::W, 1e-9)
+        && (r.transpose() * r).abs_diff_eq(DMat3::IDENTITY, 1e-6)
+        && (r.determinant() - 1.0).abs() < 1e-6;
+    if !rigid || !t.is_finite() {
+        return None;
+    }
+    let (n, angle) = DQuat::from_mat3(&r).normalize().to_axis_angle();
+    let turn = angle.rem_euclid(std::f64::consts::TAU);
+    if !(turn > MIN_AXIS_ANGLE && turn < std::f64::consts::TAU - MIN_AXIS_ANGLE)
+        || !n.is_finite()
+        || t.dot(n).abs() > 1e-6
+    {
+        return None;
+    }
+    let a = DMat3::IDENTITY - r + DMat3::from_cols(n * n.x, n * n.y, n * n.z);
+    let p = a.inverse() * t;
+    p.is_finite().then_some((p, p + n))
+}
+
+/// The arrow that points from the edge of the panel toward a point beyond it, `d` being
+/// the way to it in samples (`y` down).
+fn arrow(d: DVec2, mode: Mode) -> char {
+    let deg = (-d.y).atan2(d.x).to_degrees().rem_euclid(360.0);
+    let octant = ((deg + 22.5) / 45.0) as usize % 8;
+    match mode {
+        Mode::Braille => ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'][octant],
+        Mode::Ascii => ['>', '>', '^', '<', '<', '<', 'v', '>'][octant],
+    }
 }
 
 /// `M p` for a point, divided by `w`; `None` if that is not a finite point.
@@ -71,59 +178,73 @@ impl Scene {
             ghost_transform: DMat4::IDENTITY,
             rotation_axis: None,
             pivot: None,
+            reach: Arc::new([]),
         }
     }
 
     /// The rectangle `(lo, hi)` of the normalised plane the picture is framed by, as the
-    /// camera turned as `camera` at [`FRAME_DISTANCE`] sees it: the origin, the axes, the
-    /// ghost, the object, and the sphere about the object's own origin through its
-    /// farthest vertex — so that turning the object about the origin, or a parameter that
-    /// does, barely moves the frame, while a scaled or moved object stays in view.
+    /// camera turned as `camera` at [`FRAME_DISTANCE`] sees it. Its core: the origin, the
+    /// axes, the ghost (or the model where it starts) and the sphere about its origin
+    /// through its farthest vertex. With a [`Scene::reach`], the core and every point
+    /// reached, cut to the core grown by [`FRAME_GROWTH`]: the same rectangle whatever
+    /// the parameters. Without one, the core and the object as it is, with its own
+    /// sphere — so that turning the object about its origin barely moves the frame.
     /// `None` if there is nothing.
     pub fn frame(&self, camera: &OrbitCamera) -> Option<(DVec2, DVec2)> {
         let framer = OrbitCamera::new(camera.yaw(), camera.pitch(), FRAME_DISTANCE);
-        let mut points: Vec<DVec3> = Vec::new();
+        let mut core = Bounds::EMPTY;
+        core.add(DVec2::ZERO);
+        let add = |b: &mut Bounds, p: DVec3| {
+            if let Some(uv) = framer.project(p) {
+                b.add(uv);
+            }
+        };
         if self.axes {
-            points.extend(Axis::ALL.map(|a| a.unit() * AXIS_LENGTH));
-        }
-        if self.ghost {
-            points.extend(
-                self.model
-                    .vertices
-                    .iter()
-                    .filter_map(|&v| apply(&self.ghost_transform, v)),
-            );
-        }
-        // The object: its vertices, and the sphere about its own origin through its
-        // farthest vertex, which turning it about that origin never changes.
-        let placed: Vec<DVec3> = self
-            .model
-            .vertices
-            .iter()
-            .filter_map(|&v| apply(&self.transform, v))
-            .collect();
-        let centre = apply(&self.transform, DVec3::ZERO).filter(|_| !placed.is_empty());
-        points.extend(&placed);
-        if points.is_empty() {
-            return None;
-        }
-        let (mut lo, mut hi) = (DVec2::ZERO, DVec2::ZERO);
-        for uv in points.into_iter().filter_map(|p| framer.project(p)) {
-            (lo, hi) = (lo.min(uv), hi.max(uv));
-        }
-        if let Some(c) = centre {
-            let radius = placed.iter().map(|p| (*p - c).length()).fold(0.0, f64::max);
-            let depth = -framer.view().transform_point3(c).z;
-            // The sphere's outline, seen from the eye: only when the eye is outside it.
-            if let Some(uv) = framer.project(c)
-                && depth > 1.05 * radius
-            {
-                let r = radius / (depth * depth - radius * radius).sqrt() / (FOV / 2.0).tan();
-                lo = lo.min(uv - r);
-                hi = hi.max(uv + r);
+            add(&mut core, DVec3::ZERO);
+            for a in Axis::ALL {
+                add(&mut core, a.unit() * AXIS_LENGTH);
             }
         }
-        Some((lo, hi))
+        let placed = |m: &DMat4| -> Vec<DVec3> {
+            self.model
+                .vertices
+                .iter()
+                .filter_map(|&v| apply(m, v))
+                .collect()
+        };
+        if self.reach.is_empty() {
+            if self.ghost {
+                for p in placed(&self.ghost_transform) {
+                    add(&mut core, p);
+                }
+            }
+            let object = placed(&self.transform);
+            for &p in &object {
+                add(&mut core, p);
+            }
+            if let Some(c) = apply(&self.transform, DVec3::ZERO).filter(|_| !object.is_empty()) {
+                core.add_sphere(&framer, c, &object);
+            }
+            return (!core.is_empty()).then_some((core.lo, core.hi));
+        }
+        let start = if self.ghost {
+            self.ghost_transform
+        } else {
+            DMat4::IDENTITY
+        };
+        for p in placed(&start) {
+            add(&mut core, p);
+        }
+        let mut all = core;
+        for &p in self.reach.iter() {
+            add(&mut all, p);
+        }
+        let shown = if core.is_empty() {
+            all
+        } else {
+            all.intersect(core.grown(FRAME_GROWTH))
+        };
+        (!shown.is_empty()).then_some((shown.lo, shown.hi))
     }
 
     /// The mapping onto `canvas` that shows [`Scene::frame`] as large as it fits.
@@ -155,14 +276,22 @@ impl Scene {
             canvas.line(viewport.to_samples(p), viewport.to_samples(q), pen)
         };
 
+        let inside = DVec2::new(f64::from(w) - 0.5, f64::from(h) - 0.5).max(DVec2::ZERO);
         if self.axes {
             for axis in Axis::ALL {
                 let tip = axis.unit() * AXIS_LENGTH;
-                if let Some((_, end)) = segment(canvas, DVec3::ZERO, tip, Part::Axis(axis)) {
+                let label = Part::AxisLabel(axis).pen(colors);
+                // An axis the rotation axis runs along is left to it (its label stays), so
+                // that the rotation axis is never hidden under it.
+                if self.rotation_axis_along(axis) {
+                    if let Some((_, end)) = camera.project_segment(DVec3::ZERO, tip) {
+                        canvas.glyph(viewport.to_samples(end), axis.label(), label);
+                    }
+                } else if let Some((_, end)) =
+                    segment(canvas, DVec3::ZERO, tip, Part::Axis(axis))
+                {
                     // The clipped end lies on the canvas edge at worst: keep it inside.
-                    let inside = DVec2::new(f64::from(w) - 0.5, f64::from(h) - 0.5);
-                    let at = end.clamp(DVec2::ZERO, inside.max(DVec2::ZERO));
-                    canvas.glyph(at, axis.label(), Part::AxisLabel(axis).pen(colors));
+                    canvas.glyph(end.clamp(DVec2::ZERO, inside), axis.label(), label);
                 }
             }
         }
@@ -203,9 +332,23 @@ impl Scene {
             }
         }
         if let Some(uv) = self.pivot.and_then(|p| camera.project(p)) {
-            let glyph = pivot_glyph(canvas.mode());
-            canvas.glyph(viewport.to_samples(uv), glyph, Part::Pivot.pen(colors));
+            let at = viewport.to_samples(uv);
+            let edge = at.clamp(DVec2::ZERO, inside);
+            let glyph = if at.is_finite() && (at - edge).length() > 0.5 {
+                arrow(at - edge, canvas.mode())
+            } else {
+                pivot_glyph(canvas.mode())
+            };
+            canvas.glyph(edge, glyph, Part::Pivot.pen(colors));
         }
+    }
+
+    /// Whether the rotation axis runs along the world axis `axis` (through the origin).
+    fn rotation_axis_along(&self, axis: Axis) -> bool {
+        self.rotation_axis.is_some_and(|(p0, p1)| {
+            let d = (p1 - p0).normalize_or_zero();
+            d.cross(axis.unit()).length() < 1e-6 && p0.cross(d).length() < 1e-6
+        })
     }
 }
 
@@ -241,6 +384,111 @@ mod tests {
         projective.w_axis.w = 0.0;
         assert_eq!(apply(&projective, DVec3::ONE), None);
         assert_eq!(apply(&DMat4::NAN, DVec3::ONE), None);
+    }
+
+    fn sheared(cot: f64) -> DMat4 {
+        let mut m = DMat4::IDENTITY;
+        m.y_axis.x = cot;
+        m
+    }
+
+    #[test]
+    fn with_a_reach_the_frame_stays_put_and_the_ghost_keeps_its_size() {
+        let cube = Model::by_name("cube").unwrap();
+        // The cube sheared over θ ∈ [10°, 170°]: the top slides up to cot 10° ≈ 5.7.
+        let reach: Vec<DVec3> = [-5.67, -2.0, 0.0, 2.0, 5.67]
+            .iter()
+            .flat_map(|&c| cube.vertices.iter().map(move |&v| sheared(c).transform_point3(v)))
+            .collect();
+        let scene = |cot: f64| Scene {
+            transform: sheared(cot),
+            axes: true,
+            ghost: true,
+            reach: reach.clone().into(),
+            ..Scene::new(cube.clone())
+        };
+        let camera = OrbitCamera::default();
+        let frames: Vec<_> = [0.58, 5.67, -1.0].map(|c| scene(c).frame(&camera).unwrap()).into();
+        assert!(frames.iter().all(|f| *f == frames[0]), "{frames:?}");
+        // Without a reach the frame follows the slide and grows far wider.
+        let loose = Scene {
+            reach: Arc::new([]),
+            ..scene(5.67)
+        };
+        let (lo, hi) = loose.frame(&camera).unwrap();
+        let (flo, fhi) = frames[0];
+        assert!((hi - lo).x > 1.5 * (fhi - flo).x);
+    }
+
+    #[test]
+    fn a_pivot_beyond_the_frame_is_an_arrow_on_its_edge() {
+        let scene = Scene {
+            axes: true,
+            pivot: Some(DVec3::new(40.0, 0.0, 0.0)),
+            reach: Arc::new([DVec3::ZERO]),
+            ..Scene::new(Model::by_name("cube").unwrap())
+        };
+        let camera = OrbitCamera::new(0.0, 0.0, 4.0);
+        for (mode, arrow) in [(Mode::Braille, "→"), (Mode::Ascii, ">")] {
+            let mut canvas = Canvas::new(40, 12, mode);
+            let viewport = scene.viewport(&camera, &canvas);
+            scene.draw_in(&camera, viewport, &mut canvas, false);
+            let mut buf = ratatui::buffer::Buffer::empty(ratatui::layout::Rect::new(0, 0, 40, 12));
+            canvas.render(buf.area, &mut buf);
+            let at = buf.content().iter().position(|c| c.symbol() == arrow);
+            assert_eq!(at.map(|i| i % 40), Some(39), "{mode:?}");
+        }
+    }
+
+    #[test]
+    fn the_axis_of_a_rigid_rotation_is_found_and_nothing_else_has_one() {
+        let (p, q) = rotation_axis_of(&DMat4::from_rotation_y(0.7)).unwrap();
+        assert!(p.length() < 1e-9 && ((q - p) - DVec3::Y).length() < 1e-9);
+        // A turn about z through (1, 0, 0): m = T(1,0,0) Rz T(-1,0,0).
+        let about = DMat4::from_translation(DVec3::X)
+            * DMat4::from_rotation_z(1.0)
+            * DMat4::from_translation(-DVec3::X);
+        let (p, q) = rotation_axis_of(&about).unwrap();
+        assert!((p - DVec3::X).length() < 1e-9 && ((q - p).cross(DVec3::Z)).length() < 1e-9);
+        for m in [
+            DMat4::IDENTITY,
+            DMat4::from_scale(DVec3::new(1.0, 2.0, 1.0)),
+            sheared(0.5),
+            DMat4::from_translation(DVec3::Z) * DMat4::from_rotation_z(1.0),
+            DMat4::NAN,
+        ] {
+            assert!(rotation_axis_of(&m).is_none(), "{m:?}");
+        }
+    }
+
+    #[test]
+    fn a_world_axis_under_the_rotation_axis_gives_way_to_it() {
+        let draw = |rotation_axis| {
+            let scene = Scene {
+                axes: true,
+                rotation_axis,
+                ..Scene::new(Model::by_name("axes_only").unwrap())
+            };
+            let mut canvas = Canvas::new(40, 20, Mode::Ascii);
+            scene.draw(&OrbitCamera::default(), &mut canvas, true);
+            let mut buf = ratatui::buffer::Buffer::empty(ratatui::layout::Rect::new(0, 0, 40, 20));
+            canvas.render(buf.area, &mut buf);
+            buf
+        };
+        let along_y = draw(Some((DVec3::ZERO, DVec3::Y)));
+        let magenta = |buf: &ratatui::buffer::Buffer| {
+            buf.content()
+                .iter()
+                .filter(|c| c.fg == ratatui::style::Color::Magenta)
+                .count()
+        };
+        let green_line = along_y
+            .content()
+            .iter()
+            .any(|c| c.fg == ratatui::style::Color::Green && c.symbol() != "y");
+        assert!(!green_line, "the y axis is not drawn under the rotation axis");
+        assert!(along_y.content().iter().any(|c| c.symbol() == "y"));
+        assert!(magenta(&along_y) > 5);
     }
 
     #[test]
