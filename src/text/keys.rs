@@ -105,6 +105,9 @@ crate::text::catalogue! {
     PROSE_DOWN = "scroll the text down" / "본문을 아래로";
     /// Help: {.
     PROSE_UP = "scroll the text up" / "본문을 위로";
+    /// Help: F2 (and v) in a lesson.
+    SWAP_PAGE = "the step's text alone, or its picture alone on a small screen, and back"
+        / "단계의 본문만 크게, 작은 화면에서는 그림만 크게 보고 되돌아오기";
     /// Help: Esc in a lesson or the free explorer.
     BACK_TO_MAP = "back to the lesson map" / "단원 목록으로 돌아가기";
     /// Help: ↑ among the parameters.
@@ -304,6 +307,8 @@ crate::text::catalogue! {
     SHORT_SUBMIT = "submit" / "제출";
     /// Hint: Ctrl-T in an answer.
     SHORT_HINT = "hint" / "힌트";
+    /// Hint: F2, which swaps the text and the picture.
+    SHORT_PAGE = "text/picture" / "본문/그림";
     /// Hint: Esc in an answer.
     SHORT_COMMANDS = "commands" / "명령";
     /// Hint: Tab in the grid.

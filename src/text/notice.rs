@@ -3,6 +3,9 @@
 //! it stops.
 
 crate::text::catalogue! {
+    /// F2 on a step without a wireframe or an explorer.
+    NO_PICTURE = "This step has no picture: its text is all there is."
+        / "이 단계에는 그림이 없습니다. 본문만 있습니다.";
     /// `s` on a step whose values have no symbolic form.
     NO_SYMBOLIC = "This step gives no symbolic form: the numbers are all there is."
         / "이 단계에는 기호 형태가 없습니다. 수치만 볼 수 있습니다.";

@@ -72,6 +72,9 @@ pub enum Action {
     ScrollValues(i32),
     /// Scroll the prose by pages.
     ScrollProse(i32),
+    /// Show the step's text alone (its picture alone where the screen is too narrow for
+    /// both side by side), or go back.
+    SwapPage,
     /// Edit the text being typed.
     Edit(EditOp),
     /// Insert pasted text.

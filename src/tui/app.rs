@@ -185,6 +185,9 @@ pub struct LessonView {
     /// The world points the step's wireframe reaches over the parameters' ranges, sampled
     /// when the step opened (see `live::reach`): its frame is fitted to them.
     pub scene_reach: std::sync::Arc<[glam::DVec3]>,
+    /// The other page is shown (F2): the text alone where text and picture fit side by
+    /// side, the picture alone where they do not. Kept from step to step.
+    pub page_swapped: bool,
 }
 
 /// A line for the status bar.
@@ -402,6 +405,7 @@ impl LessonView {
             values_scroll: 0,
             prose_scroll: 0,
             scene_reach: std::sync::Arc::new([]),
+            page_swapped: false,
         };
         view.enter_step(course, step, at);
         view

@@ -332,6 +332,12 @@ const LESSON: &[Binding] = &[
     bind(&[ch('[')], Action::ScrollValues(-1), K::VALUES_UP),
     bind(&[ch('}')], Action::ScrollProse(1), K::PROSE_DOWN),
     bind(&[ch('{')], Action::ScrollProse(-1), K::PROSE_UP),
+    hint(
+        &[key(F(2)), ch('v')],
+        Action::SwapPage,
+        K::SWAP_PAGE,
+        K::SHORT_PAGE,
+    ),
     bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
     hint(
         &[ch('?'), key(F(1))],
@@ -556,6 +562,7 @@ const KEY_ENTRY: &[Binding] = &[
 
 const ANSWER: &[Binding] = &[
     hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
+    hint(&[key(F(2))], Action::SwapPage, K::SWAP_PAGE, K::SHORT_PAGE),
     hint(&[key(Enter)], Action::Submit, K::SUBMIT, K::SHORT_SUBMIT),
     bind(&[key(Up)], Action::History(-1), K::OLDER_ANSWER),
     bind(&[key(Down)], Action::History(1), K::NEWER_ANSWER),
@@ -592,6 +599,7 @@ const ANSWER: &[Binding] = &[
 
 const GRID: &[Binding] = &[
     hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
+    hint(&[key(F(2))], Action::SwapPage, K::SWAP_PAGE, K::SHORT_PAGE),
     hint(
         &[key(Enter)],
         Action::Submit,

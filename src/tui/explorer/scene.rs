@@ -1,7 +1,9 @@
 //! The explorer's wireframe: the object turned by the selected method at the current s,
 //! the world axes, each method's path of the marked point (its glyph at equal steps of s,
 //! so crowded glyphs mean slow and sparse ones fast), the keys' numbers where the marked
-//! point is at each key, and each method's letter where its point is now.
+//! point is at each key, and each method's letter where its point is now. The selected
+//! method's path is drawn on top; in a small panel it is the only path drawn (`m` shows
+//! the next), so that `~ o *` never overwrite each other into noise.
 
 use glam::{DMat4, DVec3};
 use ratatui::{buffer::Buffer, layout::Rect, style::Style, widgets::Widget};
@@ -13,6 +15,9 @@ use crate::math::quat::{rotate, to_mat3};
 use crate::math::rotation::homogeneous;
 use crate::tui::wireframe::raster::canvas_area;
 use crate::tui::wireframe::{Canvas, Layer, Mode, Model, OrbitCamera, Pen, Scene, Stroke};
+
+/// Below this many columns or rows only the selected method's path is drawn.
+pub const ALL_PATHS_FROM: (u16, u16) = (40, 12);
 
 /// The explorer's wireframe at one s.
 #[derive(Debug, Clone, Copy)]
@@ -80,9 +85,16 @@ impl Widget for &ExplorerScene<'_> {
                 canvas.glyph(viewport.to_samples(uv), ch, marker(style));
             }
         };
-        // In the methods' order: LERP's path is SLERP's arc walked at another pace, so
-        // where their points share a cell SLERP's glyph shows; SQUAD's own path is on top.
-        for track in &self.tracks.tracks {
+        // The selected method's path last, on top of the others'; in a small panel alone.
+        let all = area.width >= ALL_PATHS_FROM.0 && area.height >= ALL_PATHS_FROM.1;
+        let mut tracks: Vec<_> = self
+            .tracks
+            .tracks
+            .iter()
+            .filter(|t| all || t.method == self.selected)
+            .collect();
+        tracks.sort_by_key(|t| t.method == self.selected);
+        for track in tracks {
             if let Ok(sampled) = &track.sampled {
                 let st = style::line(track.method, self.colors);
                 for &(_, p) in &sampled.path {
@@ -152,6 +164,18 @@ mod tests {
                 for c in ['~', 'o', '*', '1', '2', '3', '4', letter] {
                     assert!(t.contains(c), "{mode:?}: no {c:?} in {t}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn a_small_panel_draws_the_selected_path_alone_on_top() {
+        let tracks = Tracks::compute(&keys(), &Method::ALL, true, DVec3::new(1.0, 0.2, 0.0));
+        for selected in Method::ALL {
+            let t = text(&render(&tracks, 1.2, selected, Mode::Braille, (30, 10)));
+            for m in Method::ALL {
+                let glyph = style::glyph(m);
+                assert_eq!(t.contains(glyph), m == selected, "{selected:?}: {glyph} in {t}");
             }
         }
     }

@@ -22,6 +22,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             Action::Step(by) => step(app, by, fx),
             Action::NewVariant => new_variant(app, fx),
             Action::Focus(forward) => cycle_focus(app, forward),
+            Action::SwapPage => swap_page(app),
             action => answer::update(app, action, fx),
         }
         return;
@@ -83,11 +84,25 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::ScrollProse(by) => {
             view.prose_scroll = moved(view.prose_scroll, by, MAX_PROSE_SCROLL + 1);
         }
+        Action::SwapPage => swap_page(app),
         action => {
             if let Some(x) = &mut view.explorer {
                 x.act(&action, app.config.fps);
             }
         }
+    }
+}
+
+/// The step's text alone, or its picture alone, and back (see `LessonView::page_swapped`);
+/// a step without a picture says so.
+fn swap_page(app: &mut App) {
+    let Screen::Lesson(view) = &mut app.screen else {
+        return;
+    };
+    if view.live.scene.is_some() || view.explorer.is_some() {
+        view.page_swapped = !view.page_swapped;
+    } else {
+        say(app, notice::NO_PICTURE);
     }
 }
 

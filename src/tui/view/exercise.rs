@@ -346,12 +346,16 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
                 t::NOT_GRADED_HEADING.fill(theme.lang, &[("mark", &theme.warning())]),
                 theme.caution(),
             ));
-            // A parse error's message is a caret display: keep its lines as they are.
+            // A parse error's message is a caret display: its lines are kept as they are
+            // where they fit; a reason wider than the panel (a forbidden name's) wraps.
+            let style = theme.caution().remove_modifier(Modifier::BOLD);
             for line in message.lines() {
-                out.push(Line::styled(
-                    format!("  {}", theme.text(line)),
-                    theme.caution().remove_modifier(Modifier::BOLD),
-                ));
+                let text = format!("  {}", theme.text(line));
+                if text.width() <= width {
+                    out.push(Line::styled(text, style));
+                } else {
+                    out.extend(wrap_plain(&text, style, width));
+                }
             }
         }
     }

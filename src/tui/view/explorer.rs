@@ -23,22 +23,40 @@ const PLOT_ROWS: u16 = 10;
 /// Rows the wireframe keeps above the plot.
 const MIN_SCENE_ROWS: u16 = 7;
 
-/// The legend: each method's glyph and name in its style, and LERP's |q|.
-fn legend(x: &Explorer, theme: &Theme) -> Vec<Span<'static>> {
-    let mut spans = Vec::new();
+/// The legend: the plot's name, each method's glyph and name in its style, and LERP's
+/// |q| — in as many lines of `width` as it needs, never cutting an entry.
+fn legend(x: &Explorer, theme: &Theme, width: u16) -> Vec<Line<'static>> {
+    let mut entries = vec![Span::styled(
+        theme.text("dθ/ds:").into_owned(),
+        theme.heading(),
+    )];
     for &m in &x.methods {
-        spans.push(Span::styled(
-            format!("{} {}  ", style::glyph(m), m.name()),
+        entries.push(Span::styled(
+            format!("{} {}", style::glyph(m), m.name()),
             style::line(m, theme.colors),
         ));
     }
     if x.methods.contains(&crate::math::interp_path::Method::Lerp) {
-        spans.push(Span::styled(
+        entries.push(Span::styled(
             format!("{} {}", style::NORM_GLYPH, theme.say(ui::NORM_OF_LERP)),
             style::norm(theme.colors),
         ));
     }
-    spans
+    let mut lines: Vec<Vec<Span<'static>>> = vec![Vec::new()];
+    let mut used = 0;
+    for entry in entries {
+        let w = entry.width();
+        let gap = if used == 0 { 0 } else { 2 };
+        if used > 0 && used + gap + w > usize::from(width) {
+            lines.push(Vec::new());
+            used = 0;
+        } else if gap > 0 {
+            lines.last_mut().expect("a line").push(Span::raw("  "));
+        }
+        used += if used == 0 { w } else { gap + w };
+        lines.last_mut().expect("a line").push(entry);
+    }
+    lines.into_iter().map(Line::from).collect()
 }
 
 /// How the panel takes the keys.
@@ -99,19 +117,14 @@ pub fn render(
     };
     (&scene).render(scene_area, buf);
     if let Some(plot) = plot_area {
-        let mut spans = vec![Span::styled(
-            theme.text("dθ/ds: ").into_owned(),
-            theme.heading(),
-        )];
-        spans.extend(legend(x, theme));
-        clip::put(
-            buf,
-            plot.x,
-            plot.y,
-            &Line::from(spans),
-            plot.width,
-            theme.glyphs,
-        );
+        // The legend's lines, leaving the chart at least four rows.
+        let lines = legend(x, theme, plot.width);
+        let rows = u16::try_from(lines.len())
+            .unwrap_or(u16::MAX)
+            .min(plot.height.saturating_sub(4).max(1));
+        for (y, line) in (plot.y..plot.y + rows).zip(&lines) {
+            clip::put(buf, plot.x, y, line, plot.width, theme.glyphs);
+        }
         let chart = SpeedChart {
             tracks: &x.tracks,
             s: x.clock.s,
@@ -120,8 +133,8 @@ pub fn render(
             ascii: theme.glyphs == crate::tui::formula::Glyphs::Ascii,
         };
         let rest = Rect {
-            y: plot.y + 1,
-            height: plot.height - 1,
+            y: plot.y + rows,
+            height: plot.height - rows,
             ..plot
         };
         (&chart).render(rest, buf);

@@ -1,6 +1,8 @@
 //! The lesson view's layout: prose, live values and parameters on the left, the
-//! wireframe on the right, the exercise across the bottom. It adapts to the size: the
-//! wireframe gives way below a width, the prose scrolls when it does not fit.
+//! wireframe on the right, the exercise across the bottom. It adapts to the size: below
+//! a width the picture gets its own page (F2 swaps it with the text) rather than a
+//! sliver, where both fit F2 shows the text alone, and the prose scrolls when it does
+//! not fit.
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
@@ -16,8 +18,9 @@ use crate::text::ui;
 use crate::tui::app::{App, Focus, LessonView};
 use crate::tui::course::Course;
 
-/// The narrowest wireframe worth drawing beside the text.
-const MIN_WIREFRAME_WIDTH: u16 = 20;
+/// The narrowest wireframe worth drawing beside the text: narrower, a turned plane or a
+/// sheared cube no longer reads, and the picture gets its own page instead (F2).
+pub const MIN_WIREFRAME_WIDTH: u16 = 28;
 /// The narrowest explorer worth drawing beside the text.
 const MIN_EXPLORER_WIDTH: u16 = 30;
 /// The narrowest text column.
@@ -97,7 +100,9 @@ pub fn render(
     } else {
         MIN_WIREFRAME_WIDTH
     };
-    let left_w = if has_scene && fits {
+    // F2: the text alone where text and picture fit side by side, else the picture alone.
+    let swapped = view.page_swapped && has_scene;
+    let left_w = if has_scene && fits && !swapped {
         Some(wanted.min(area.width - min_right))
     } else {
         None
@@ -141,6 +146,17 @@ pub fn render(
             (top, None, bottom)
         }
     };
+
+    if swapped && !fits {
+        draw_picture(app, view, theme, left, buf);
+        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+    }
+    if swapped {
+        let width = left.width.min(MAX_TEXT_WIDTH);
+        let lines = wrap(&prose::spans(step.text.get(lang), theme), usize::from(width));
+        draw_prose(view, &lines, theme, left, buf);
+        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+    }
 
     // Left column: prose, then values, then parameters.
     let prose_lines = wrap(
@@ -187,8 +203,16 @@ pub fn render(
         ..left
     };
     params::render(view, course, theme, params_area, buf);
-    match (right, &view.explorer) {
-        (Some(r), Some(x)) => {
+    if let Some(r) = right {
+        draw_picture(app, view, theme, r, buf);
+    }
+    ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf))
+}
+
+/// The step's picture in `area`: its explorer, else its wireframe.
+fn draw_picture(app: &App, view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
+    match &view.explorer {
+        Some(x) => {
             let away = presses_to(view, Focus::Explorer, theme.glyphs)
                 .map(|keys| ui::EXPLORER_TAB.fill(theme.lang, &[("keys", &keys)]))
                 .unwrap_or_default();
@@ -197,12 +221,10 @@ pub fn render(
                 Focus::Camera => PanelFocus::Camera,
                 Focus::Params | Focus::Answer => PanelFocus::None(&away),
             };
-            explorer::render(x, focus, app.config.wireframe, theme, r, buf);
+            explorer::render(x, focus, app.config.wireframe, theme, area, buf);
         }
-        (Some(r), None) => scene::render(view, app.config.wireframe, theme, r, buf),
-        (None, _) => {}
+        None => scene::render(view, app.config.wireframe, theme, area, buf),
     }
-    ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf))
 }
 
 /// `area` cut after `rows` rows: the part above and the part below.

@@ -14,7 +14,8 @@ use crate::tui::formula::Glyphs;
 use crate::tui::keys::{self, Context, Key};
 
 /// What the status bar offers per context, in its order: a few actions, the full list
-/// being one `?` away. The keys and the words come from the key tables.
+/// being one `?` away. The keys and the words come from the key tables. Where the bar is
+/// too narrow for all, the hints before the last (help) give way from the end, whole.
 fn offered(ctx: Context) -> &'static [Action] {
     use Action as A;
     const TURN_DOWN: Action = A::Turn {
@@ -53,6 +54,7 @@ fn offered(ctx: Context) -> &'static [Action] {
             A::Step(-1),
             A::Answer,
             A::Focus(true),
+            A::SwapPage,
             A::Help,
             A::Back,
         ],
@@ -63,6 +65,7 @@ fn offered(ctx: Context) -> &'static [Action] {
             A::ToggleShortest,
             A::NextMethod,
             A::Focus(true),
+            A::SwapPage,
             A::Help,
         ],
         Context::FreeKeys => &[
@@ -88,24 +91,27 @@ fn offered(ctx: Context) -> &'static [Action] {
             A::Step(1),
             A::Step(-1),
             A::Focus(true),
+            A::SwapPage,
             A::Help,
         ],
         Context::Answer => &[
             A::Submit,
+            A::SwapPage,
             A::Hint,
+            A::Back,
             A::Focus(true),
             A::Step(-1),
             A::Step(1),
-            A::Back,
             A::Help,
         ],
         Context::Grid => &[
             A::Cell(1),
             A::Submit,
+            A::SwapPage,
             A::Hint,
+            A::Back,
             A::Step(-1),
             A::Step(1),
-            A::Back,
             A::Help,
         ],
         Context::Help => &[A::Select(-1), A::Select(1), A::Back],
@@ -205,16 +211,29 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
                     theme.heading(),
                 ));
             }
-            for (i, hint) in hints(ctx).iter().enumerate() {
+            let mut shown: Vec<[Span; 2]> = hints(ctx)
+                .iter()
+                .map(|hint| {
+                    let k = key_text(&hint.keys);
+                    [
+                        Span::styled(theme.key_name(&k).into_owned(), theme.key()),
+                        Span::styled(format!(" {}", theme.say(hint.label)), theme.dim()),
+                    ]
+                })
+                .collect();
+            let width = |shown: &[[Span; 2]]| {
+                let mode: usize = spans.iter().map(Span::width).sum();
+                let hints: usize = shown.iter().flatten().map(Span::width).sum();
+                mode + hints + 2 * shown.len().saturating_sub(1)
+            };
+            while shown.len() > 2 && width(&shown) > usize::from(area.width) {
+                shown.remove(shown.len() - 2);
+            }
+            for (i, hint) in shown.into_iter().enumerate() {
                 if i > 0 {
                     spans.push(Span::raw("  "));
                 }
-                let k = key_text(&hint.keys);
-                spans.push(Span::styled(theme.key_name(&k).into_owned(), theme.key()));
-                spans.push(Span::styled(
-                    format!(" {}", theme.say(hint.label)),
-                    theme.dim(),
-                ));
+                spans.extend(hint);
             }
             Line::from(spans)
         }

@@ -145,10 +145,10 @@ pub fn rotation_axis_of(m: &DMat4) -> Option<(DVec3, DVec3)> {
 /// the way to it in samples (`y` down).
 fn arrow(d: DVec2, mode: Mode) -> char {
     let deg = (-d.y).atan2(d.x).to_degrees().rem_euclid(360.0);
-    let octant = ((deg + 22.5) / 45.0) as usize % 8;
+    let quadrant = ((deg + 45.0) / 90.0) as usize % 4;
     match mode {
-        Mode::Braille => ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'][octant],
-        Mode::Ascii => ['>', '>', '^', '<', '<', '<', 'v', '>'][octant],
+        Mode::Braille => ['→', '↑', '←', '↓'][quadrant],
+        Mode::Ascii => ['>', '^', '<', 'v'][quadrant],
     }
 }
 
