@@ -46,7 +46,7 @@ fn plot_rows(screen: &str) -> usize {
     let lines: Vec<&str> = screen.lines().collect();
     let legend = lines
         .iter()
-        .rposition(|l| l.contains("dθ/ds: ~ LERP"))
+        .rposition(|l| l.contains("dθ/ds: ~ LERP") || l.contains("~LERP oSLERP"))
         .expect("the plot's legend");
     let axis = lines
         .iter()

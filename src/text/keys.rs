@@ -308,7 +308,7 @@ crate::text::catalogue! {
     /// Hint: Ctrl-T in an answer.
     SHORT_HINT = "hint" / "힌트";
     /// Hint: F2, which swaps the text and the picture.
-    SHORT_PAGE = "text/picture" / "본문/그림";
+    SHORT_PAGE = "page" / "본문/그림";
     /// Hint: Esc in an answer.
     SHORT_COMMANDS = "commands" / "명령";
     /// Hint: Tab in the grid.

@@ -31,9 +31,11 @@ pub fn english_words(screen: &str) -> Vec<String> {
         let letters = word.chars().filter(char::is_ascii_alphabetic).count();
         // A kept name cut or overlapped in a plot or a picture (`SQU`) is that name.
         let kept = KEPT_WORDS.iter().any(|k| k.contains(word.as_str()));
-        // The explorer's points are lettered L, S, Q, P in the picture (and SLERP's line is
-        // `o`s); letters that meet there are marks, not a word.
-        let marks = word.chars().all(|c| "LSQPo".contains(c));
+        // The explorer's points are lettered L, S, Q, P in the picture (SLERP's line is
+        // `o`s, the keys are numbered `1 2 3 …`); letters that meet there are marks, not a word.
+        let marks = word
+            .chars()
+            .all(|c| "LSQPo".contains(c) || c.is_ascii_digit());
         if letters >= 3 && !code && !kept && !marks && !MATH.contains(&word.as_str()) {
             words.push(word);
         }

@@ -24,36 +24,77 @@ const PLOT_ROWS: u16 = 10;
 const MIN_SCENE_ROWS: u16 = 7;
 
 /// The legend: the plot's name, each method's glyph and name in its style, and LERP's
-/// |q| — in as many lines of `width` as it needs, never cutting an entry.
+/// |q|, on one line of `width` — in a narrow panel without the name and the spaces after
+/// the glyphs (`~LERP oSLERP`), and where even that does not fit in as many lines as it
+/// needs, never cutting an entry.
 fn legend(x: &Explorer, theme: &Theme, width: u16) -> Vec<Line<'static>> {
-    let mut entries = vec![Span::styled(
-        theme.text("dθ/ds:").into_owned(),
-        theme.heading(),
-    )];
-    for &m in &x.methods {
-        entries.push(Span::styled(
-            format!("{} {}", style::glyph(m), m.name()),
-            style::line(m, theme.colors),
-        ));
+    let entries = |compact: bool| {
+        let sep = if compact { "" } else { " " };
+        let mut out = Vec::new();
+        if !compact {
+            out.push(Span::styled(
+                theme.text("dθ/ds:").into_owned(),
+                theme.heading(),
+            ));
+        }
+        for &m in &x.methods {
+            out.push(Span::styled(
+                format!("{}{sep}{}", style::glyph(m), m.name()),
+                style::line(m, theme.colors),
+            ));
+        }
+        if x.methods.contains(&crate::math::interp_path::Method::Lerp) {
+            let name = if compact {
+                "|q|".to_string()
+            } else {
+                theme.say(ui::NORM_OF_LERP).to_string()
+            };
+            out.push(Span::styled(
+                format!("{}{sep}{name}", style::NORM_GLYPH),
+                style::norm(theme.colors),
+            ));
+        }
+        out
+    };
+    let one_line = |entries: Vec<Span<'static>>, gap: &'static str| {
+        let mut spans = Vec::new();
+        for (i, e) in entries.into_iter().enumerate() {
+            if i > 0 {
+                spans.push(Span::raw(if i == 1 { " " } else { gap }));
+            }
+            spans.push(e);
+        }
+        Line::from(spans)
+    };
+    let width = usize::from(width);
+    let full = one_line(entries(false), "  ");
+    if full.width() <= width {
+        return vec![full];
     }
-    if x.methods.contains(&crate::math::interp_path::Method::Lerp) {
-        entries.push(Span::styled(
-            format!("{} {}", style::NORM_GLYPH, theme.say(ui::NORM_OF_LERP)),
-            style::norm(theme.colors),
-        ));
+    let compact = entries(true);
+    let short = one_line(compact.clone(), " ");
+    if short.width() <= width {
+        // No name first: every gap is one space.
+        return vec![Line::from(
+            compact
+                .into_iter()
+                .enumerate()
+                .flat_map(|(i, e)| (i > 0).then(|| Span::raw(" ")).into_iter().chain([e]))
+                .collect::<Vec<_>>(),
+        )];
     }
     let mut lines: Vec<Vec<Span<'static>>> = vec![Vec::new()];
     let mut used = 0;
-    for entry in entries {
+    for entry in entries(false) {
         let w = entry.width();
-        let gap = if used == 0 { 0 } else { 2 };
-        if used > 0 && used + gap + w > usize::from(width) {
+        if used > 0 && used + 2 + w > width {
             lines.push(Vec::new());
             used = 0;
-        } else if gap > 0 {
+        } else if used > 0 {
             lines.last_mut().expect("a line").push(Span::raw("  "));
+            used += 2;
         }
-        used += if used == 0 { w } else { gap + w };
+        used += w;
         lines.last_mut().expect("a line").push(entry);
     }
     lines.into_iter().map(Line::from).collect()

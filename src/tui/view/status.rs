@@ -15,7 +15,8 @@ use crate::tui::keys::{self, Context, Key};
 
 /// What the status bar offers per context, in its order: a few actions, the full list
 /// being one `?` away. The keys and the words come from the key tables. Where the bar is
-/// too narrow for all, the hints before the last (help) give way from the end, whole.
+/// too narrow for all, hints give way from the end, whole — but never help, the way back
+/// and the page key, without which a picture on its own page could not be found.
 fn offered(ctx: Context) -> &'static [Action] {
     use Action as A;
     const TURN_DOWN: Action = A::Turn {
@@ -97,9 +98,9 @@ fn offered(ctx: Context) -> &'static [Action] {
         Context::Answer => &[
             A::Submit,
             A::SwapPage,
-            A::Hint,
-            A::Back,
             A::Focus(true),
+            A::Back,
+            A::Hint,
             A::Step(-1),
             A::Step(1),
             A::Help,
@@ -108,8 +109,8 @@ fn offered(ctx: Context) -> &'static [Action] {
             A::Cell(1),
             A::Submit,
             A::SwapPage,
-            A::Hint,
             A::Back,
+            A::Hint,
             A::Step(-1),
             A::Step(1),
             A::Help,
@@ -211,25 +212,33 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
                     theme.heading(),
                 ));
             }
-            let mut shown: Vec<[Span; 2]> = hints(ctx)
+            let mut shown: Vec<(bool, [Span; 2])> = hints(ctx)
                 .iter()
                 .map(|hint| {
                     let k = key_text(&hint.keys);
-                    [
+                    let kept = hint
+                        .actions
+                        .iter()
+                        .any(|a| matches!(a, Action::Help | Action::Back | Action::SwapPage));
+                    let spans = [
                         Span::styled(theme.key_name(&k).into_owned(), theme.key()),
                         Span::styled(format!(" {}", theme.say(hint.label)), theme.dim()),
-                    ]
+                    ];
+                    (kept, spans)
                 })
                 .collect();
-            let width = |shown: &[[Span; 2]]| {
+            let width = |shown: &[(bool, [Span; 2])]| {
                 let mode: usize = spans.iter().map(Span::width).sum();
-                let hints: usize = shown.iter().flatten().map(Span::width).sum();
+                let hints: usize = shown.iter().flat_map(|(_, h)| h).map(Span::width).sum();
                 mode + hints + 2 * shown.len().saturating_sub(1)
             };
-            while shown.len() > 2 && width(&shown) > usize::from(area.width) {
-                shown.remove(shown.len() - 2);
+            while width(&shown) > usize::from(area.width) {
+                let Some(last) = shown.iter().rposition(|(kept, _)| !kept) else {
+                    break;
+                };
+                shown.remove(last);
             }
-            for (i, hint) in shown.into_iter().enumerate() {
+            for (i, (_, hint)) in shown.into_iter().enumerate() {
                 if i > 0 {
                     spans.push(Span::raw("  "));
                 }
