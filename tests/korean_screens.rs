@@ -135,3 +135,26 @@ fn every_korean_title_bar_keeps_the_help_key_at_60_columns() {
         );
     }
 }
+
+/// The screens of issue 27 (see `common::student_screens`) in Korean, none with an
+/// English word left on it.
+#[test]
+fn student_screens_in_korean() {
+    use common::student_screens::{SCREENS, SIZES};
+    for (name, script) in SCREENS {
+        for (w, h) in SIZES {
+            let dir = tempfile::tempdir().expect("a temporary directory");
+            let mut a = common::student_screens::app(dir.path(), korean());
+            keys(&mut a, script);
+            let shot = screen(&a, w, h);
+            // Names of the expression language (`vec3` in a prompt) are code, not English.
+            let names: Vec<&str> = gimbal::expr::functions::all_names().collect();
+            let words: Vec<String> = english_words(&shot)
+                .into_iter()
+                .filter(|w| !names.iter().any(|n| n.contains(w.as_str())))
+                .collect();
+            assert!(words.is_empty(), "{name} at {w}x{h}: {words:?}\n{shot}");
+            insta::assert_snapshot!(format!("student_{name}_ko_{w}x{h}"), shot);
+        }
+    }
+}

@@ -105,3 +105,32 @@ fn a_light_background_gets_colours_that_read_on_it() {
     }
     assert!(seen.contains(&format!("{:?}", Color::Blue)), "{seen:?}");
 }
+
+/// The screens of issue 27 (see `common::student_screens`) in English and in ASCII mode
+/// (`--ascii`: ASCII glyphs and wireframe, no colours).
+#[test]
+fn student_screens_in_english_and_ascii() {
+    use common::student_screens::{SCREENS, SIZES, app};
+    use gimbal::tui::formula::Glyphs;
+    use gimbal::tui::wireframe::Mode;
+    let ascii = gimbal::tui::app::Config {
+        glyphs: Glyphs::Ascii,
+        wireframe: Mode::Ascii,
+        colors: false,
+        ..common::config()
+    };
+    for (mode, config) in [("en", common::config()), ("ascii", ascii)] {
+        for (name, script) in SCREENS {
+            for (w, h) in SIZES {
+                let dir = tempfile::tempdir().expect("a temporary directory");
+                let mut a = app(dir.path(), config.clone());
+                keys(&mut a, script);
+                let shot = screen(&a, w, h);
+                if mode == "ascii" {
+                    assert!(shot.is_ascii(), "{name} at {w}x{h}:\n{shot}");
+                }
+                insta::assert_snapshot!(format!("student_{name}_{mode}_{w}x{h}"), shot);
+            }
+        }
+    }
+}

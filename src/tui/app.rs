@@ -436,11 +436,10 @@ impl LessonView {
         self.data = Instance::default();
         let turned = self.step_params(course);
         let points = reach::points(&course.lesson.params, &self.values, &turned);
-        self.scene_reach = self
-            .step_of(course)
-            .map_or_else(|| std::sync::Arc::new([]) as _, |s| {
-                crate::tui::live::reach(course, s, &points)
-            });
+        self.scene_reach = self.step_of(course).map_or_else(
+            || std::sync::Arc::new([]) as _,
+            |s| crate::tui::live::reach(course, s, &points),
+        );
         self.recompute(course);
         self.reach = self
             .step_of(course)

@@ -5,6 +5,7 @@
 #![allow(dead_code)]
 
 pub mod english;
+pub mod student_screens;
 
 use std::path::{Path, PathBuf};
 

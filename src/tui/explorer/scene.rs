@@ -175,7 +175,11 @@ mod tests {
             let t = text(&render(&tracks, 1.2, selected, Mode::Braille, (30, 10)));
             for m in Method::ALL {
                 let glyph = style::glyph(m);
-                assert_eq!(t.contains(glyph), m == selected, "{selected:?}: {glyph} in {t}");
+                assert_eq!(
+                    t.contains(glyph),
+                    m == selected,
+                    "{selected:?}: {glyph} in {t}"
+                );
             }
         }
     }

@@ -153,7 +153,10 @@ pub fn render(
     }
     if swapped {
         let width = left.width.min(MAX_TEXT_WIDTH);
-        let lines = wrap(&prose::spans(step.text.get(lang), theme), usize::from(width));
+        let lines = wrap(
+            &prose::spans(step.text.get(lang), theme),
+            usize::from(width),
+        );
         draw_prose(view, &lines, theme, left, buf);
         return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
     }

@@ -176,14 +176,30 @@ pub fn lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
         .and_then(|t| t.sampled.as_ref().ok())
         .and_then(|s| s.spline.terms(x.clock.s).ok());
     if let Some(terms) = terms {
+        // A line wider than the readout wraps at its spaces, the rest indented under it.
         for l in formula_lines(x.selected, &terms, theme) {
-            out.push(Line::styled(l, theme.formula()));
+            if Line::raw(l.as_str()).width() <= width {
+                out.push(Line::styled(l, theme.formula()));
+                continue;
+            }
+            let indent = l.len() - l.trim_start().len();
+            let room = width.saturating_sub(indent + 4).max(8);
+            for (i, mut piece) in wrap_plain(&l, theme.formula(), room)
+                .into_iter()
+                .enumerate()
+            {
+                let pad = if i == 0 { indent } else { indent + 4 };
+                piece
+                    .spans
+                    .insert(0, ratatui::text::Span::raw(" ".repeat(pad)));
+                out.push(piece);
+            }
         }
     }
     out
 }
 
-/// The widest of the clock, method and speed lines (the formula's lines may be cut).
+/// The widest of the clock, method and speed lines (the formula's lines wrap).
 pub fn width(x: &Explorer, theme: &Theme) -> u16 {
     let widest = lines(x, theme, usize::MAX)
         .iter()

@@ -86,7 +86,10 @@ impl Bounds {
 
     /// The rectangle grown about its centre by `factor` in each direction.
     fn grown(self, factor: f64) -> Bounds {
-        let (mid, half) = ((self.lo + self.hi) / 2.0, (self.hi - self.lo) / 2.0 * factor);
+        let (mid, half) = (
+            (self.lo + self.hi) / 2.0,
+            (self.hi - self.lo) / 2.0 * factor,
+        );
         Bounds {
             lo: mid - half,
             hi: mid + half,
@@ -103,7 +106,10 @@ impl Bounds {
     /// Adds the outline of the sphere about `centre` through the farthest of `points`, as
     /// `framer` sees it (only when the eye is outside it).
     fn add_sphere(&mut self, framer: &OrbitCamera, centre: DVec3, points: &[DVec3]) {
-        let radius = points.iter().map(|p| (*p - centre).length()).fold(0.0, f64::max);
+        let radius = points
+            .iter()
+            .map(|p| (*p - centre).length())
+            .fold(0.0, f64::max);
         let depth = -framer.view().transform_point3(centre).z;
         if let Some(uv) = framer.project(centre)
             && depth > 1.05 * radius
@@ -287,9 +293,7 @@ impl Scene {
                     if let Some((_, end)) = camera.project_segment(DVec3::ZERO, tip) {
                         canvas.glyph(viewport.to_samples(end), axis.label(), label);
                     }
-                } else if let Some((_, end)) =
-                    segment(canvas, DVec3::ZERO, tip, Part::Axis(axis))
-                {
+                } else if let Some((_, end)) = segment(canvas, DVec3::ZERO, tip, Part::Axis(axis)) {
                     // The clipped end lies on the canvas edge at worst: keep it inside.
                     canvas.glyph(end.clamp(DVec2::ZERO, inside), axis.label(), label);
                 }
@@ -398,7 +402,11 @@ mod tests {
         // The cube sheared over θ ∈ [10°, 170°]: the top slides up to cot 10° ≈ 5.7.
         let reach: Vec<DVec3> = [-5.67, -2.0, 0.0, 2.0, 5.67]
             .iter()
-            .flat_map(|&c| cube.vertices.iter().map(move |&v| sheared(c).transform_point3(v)))
+            .flat_map(|&c| {
+                cube.vertices
+                    .iter()
+                    .map(move |&v| sheared(c).transform_point3(v))
+            })
             .collect();
         let scene = |cot: f64| Scene {
             transform: sheared(cot),
@@ -408,7 +416,9 @@ mod tests {
             ..Scene::new(cube.clone())
         };
         let camera = OrbitCamera::default();
-        let frames: Vec<_> = [0.58, 5.67, -1.0].map(|c| scene(c).frame(&camera).unwrap()).into();
+        let frames: Vec<_> = [0.58, 5.67, -1.0]
+            .map(|c| scene(c).frame(&camera).unwrap())
+            .into();
         assert!(frames.iter().all(|f| *f == frames[0]), "{frames:?}");
         // Without a reach the frame follows the slide and grows far wider.
         let loose = Scene {
@@ -486,7 +496,10 @@ mod tests {
             .content()
             .iter()
             .any(|c| c.fg == ratatui::style::Color::Green && c.symbol() != "y");
-        assert!(!green_line, "the y axis is not drawn under the rotation axis");
+        assert!(
+            !green_line,
+            "the y axis is not drawn under the rotation axis"
+        );
         assert!(along_y.content().iter().any(|c| c.symbol() == "y"));
         assert!(magenta(&along_y) > 5);
     }
