@@ -133,3 +133,76 @@ fn ghost_and_model_differ_in_their_cells_without_colour() {
         }
     }
 }
+
+/// The columns of `rows` (from `col`, within `range`) that hold Braille dots.
+fn drawn_columns(rows: &[Vec<char>], range: std::ops::Range<usize>, col: usize) -> usize {
+    let width = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let drawn: Vec<usize> = (col..width)
+        .filter(|&x| {
+            range
+                .clone()
+                .any(|y| rows[y].get(x).is_some_and(|&c| is_braille(c)))
+        })
+        .collect();
+    match (drawn.first(), drawn.last()) {
+        (Some(a), Some(b)) => b - a + 1,
+        _ => 0,
+    }
+}
+
+/// At 60x18 every step with a wireframe shows a picture of at least 20x8 cells: beside
+/// the text, or on its own page after F2 (which the key bar names); and something of
+/// at least 10x5 cells is drawn in it.
+#[test]
+fn every_wireframe_is_at_least_20x8_at_60x18() {
+    let (courses, errors) = gimbal::tui::course::load(None);
+    assert!(errors.is_empty(), "{errors:?}");
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut a = common::app_with(
+        courses.clone(),
+        &dir.path().join("p.toml"),
+        common::config(),
+    );
+    for c in &courses {
+        for s in c.lesson.steps.iter().filter(|s| s.wireframe.is_some()) {
+            keys(&mut a, &format!("<open {}/{}>", c.lesson.id, s.id));
+            if a.lesson()
+                .is_some_and(|v| v.focus == gimbal::tui::app::Focus::Answer)
+            {
+                keys(&mut a, "Esc");
+            }
+            let mut text = screen(&a, 60, 18);
+            if !text.contains("─ Wireframe") {
+                let bar = text.lines().last().unwrap_or_default().to_string();
+                assert!(bar.contains("F2 page"), "{}/{}: {bar}", c.lesson.id, s.id);
+                keys(&mut a, "<F2>");
+                text = screen(&a, 60, 18);
+            }
+            let rows: Vec<Vec<char>> = text.lines().map(|l| l.chars().collect()).collect();
+            let (heading, col) = rows
+                .iter()
+                .enumerate()
+                .find_map(|(y, r)| {
+                    let line: String = r.iter().collect();
+                    let at = line.find("─ Wireframe")?;
+                    Some((y, line[..at].chars().count()))
+                })
+                .unwrap_or_else(|| panic!("{}/{}: no wireframe:\n{text}", c.lesson.id, s.id));
+            let range = panel_rows(&rows, heading, col);
+            let (panel_w, panel_h) = (60 - col, range.len());
+            let (h, w) = (
+                drawn_span(&rows, range.clone(), col),
+                drawn_columns(&rows, range, col),
+            );
+            assert!(
+                panel_w >= 20 && panel_h >= 8 && h >= 5 && w >= 10,
+                "{}/{}: a {w}x{h} drawing in a {panel_w}x{panel_h} panel:\n{text}",
+                c.lesson.id,
+                s.id
+            );
+            if a.lesson().is_some_and(|v| v.page_swapped) {
+                keys(&mut a, "<F2>");
+            }
+        }
+    }
+}

@@ -347,14 +347,21 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
                 theme.caution(),
             ));
             // A parse error's message is a caret display: its lines are kept as they are
-            // where they fit; a reason wider than the panel (a forbidden name's) wraps.
+            // where they fit; a line wider than the panel (a forbidden name's reason, the
+            // caret's explanation) wraps under its own indent, so the caret stays put.
             let style = theme.caution().remove_modifier(Modifier::BOLD);
             for line in message.lines() {
                 let text = format!("  {}", theme.text(line));
                 if text.width() <= width {
                     out.push(Line::styled(text, style));
-                } else {
-                    out.extend(wrap_plain(&text, style, width));
+                    continue;
+                }
+                let indent = text.len() - text.trim_start().len();
+                let room = width.saturating_sub(indent).max(width / 2).max(1);
+                let pad = " ".repeat(width.saturating_sub(room).min(indent));
+                for mut piece in wrap_plain(text.trim_start(), style, room) {
+                    piece.spans.insert(0, Span::raw(pad.clone()));
+                    out.push(piece);
                 }
             }
         }

@@ -68,7 +68,8 @@ pub enum Stroke {
     Thin,
     /// Long dashes: five samples on, three off in Braille; three cells on, one off in ASCII.
     LongDash,
-    /// Single dots, one sample in three in Braille; `.` in every cell in ASCII.
+    /// Single dots, one sample in three in Braille; `.` in every other cell in ASCII, so
+    /// that a row of them reads as dotted rather than as a line of its own.
     Dotted,
 }
 
@@ -77,8 +78,8 @@ impl Stroke {
     fn keeps(self, k: u64, mode: Mode) -> bool {
         match (self, mode) {
             (Stroke::Solid | Stroke::Thick | Stroke::Thin, Mode::Braille)
-            | (Stroke::Solid | Stroke::Thick | Stroke::Dotted, Mode::Ascii) => true,
-            (Stroke::Thin, Mode::Ascii) => k.is_multiple_of(2),
+            | (Stroke::Solid | Stroke::Thick, Mode::Ascii) => true,
+            (Stroke::Thin | Stroke::Dotted, Mode::Ascii) => k.is_multiple_of(2),
             (Stroke::LongDash, Mode::Braille) => k % 8 < 5,
             (Stroke::LongDash, Mode::Ascii) => k % 4 < 3,
             (Stroke::Dotted, Mode::Braille) => k.is_multiple_of(3),
