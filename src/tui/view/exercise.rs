@@ -361,12 +361,23 @@ fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
                 t::NOT_GRADED_HEADING.fill(theme.lang, &[("mark", &theme.warning())]),
                 theme.caution(),
             ));
-            // A parse error's message is a caret display: keep its lines as they are.
+            // A parse error's message is a caret display: its lines are kept as they are
+            // where they fit; a line wider than the panel (a forbidden name's reason, the
+            // caret's explanation) wraps under its own indent, so the caret stays put.
+            let style = theme.caution().remove_modifier(Modifier::BOLD);
             for line in message.lines() {
-                out.push(Line::styled(
-                    format!("  {}", theme.text(line)),
-                    theme.caution().remove_modifier(Modifier::BOLD),
-                ));
+                let text = format!("  {}", theme.text(line));
+                if text.width() <= width {
+                    out.push(Line::styled(text, style));
+                    continue;
+                }
+                let indent = text.len() - text.trim_start().len();
+                let room = width.saturating_sub(indent).max(width / 2).max(1);
+                let pad = " ".repeat(width.saturating_sub(room).min(indent));
+                for mut piece in wrap_plain(text.trim_start(), style, room) {
+                    piece.spans.insert(0, Span::raw(pad.clone()));
+                    out.push(piece);
+                }
             }
         }
     }

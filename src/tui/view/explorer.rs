@@ -23,22 +23,81 @@ const PLOT_ROWS: u16 = 10;
 /// Rows the wireframe keeps above the plot.
 const MIN_SCENE_ROWS: u16 = 7;
 
-/// The legend: each method's glyph and name in its style, and LERP's |q|.
-fn legend(x: &Explorer, theme: &Theme) -> Vec<Span<'static>> {
-    let mut spans = Vec::new();
-    for &m in &x.methods {
-        spans.push(Span::styled(
-            format!("{} {}  ", style::glyph(m), m.name()),
-            style::line(m, theme.colors),
-        ));
+/// The legend: the plot's name, each method's glyph and name in its style, and LERP's
+/// |q|, on one line of `width` — in a narrow panel without the name and the spaces after
+/// the glyphs (`~LERP oSLERP`), and where even that does not fit in as many lines as it
+/// needs, never cutting an entry.
+fn legend(x: &Explorer, theme: &Theme, width: u16) -> Vec<Line<'static>> {
+    let entries = |compact: bool| {
+        let sep = if compact { "" } else { " " };
+        let mut out = Vec::new();
+        if !compact {
+            out.push(Span::styled(
+                theme.text("dθ/ds:").into_owned(),
+                theme.heading(),
+            ));
+        }
+        for &m in &x.methods {
+            out.push(Span::styled(
+                format!("{}{sep}{}", style::glyph(m), m.name()),
+                style::line(m, theme.colors),
+            ));
+        }
+        if x.methods.contains(&crate::math::interp_path::Method::Lerp) {
+            let name = if compact {
+                "|q|".to_string()
+            } else {
+                theme.say(ui::NORM_OF_LERP).to_string()
+            };
+            out.push(Span::styled(
+                format!("{}{sep}{name}", style::NORM_GLYPH),
+                style::norm(theme.colors),
+            ));
+        }
+        out
+    };
+    let one_line = |entries: Vec<Span<'static>>, gap: &'static str| {
+        let mut spans = Vec::new();
+        for (i, e) in entries.into_iter().enumerate() {
+            if i > 0 {
+                spans.push(Span::raw(if i == 1 { " " } else { gap }));
+            }
+            spans.push(e);
+        }
+        Line::from(spans)
+    };
+    let width = usize::from(width);
+    let full = one_line(entries(false), "  ");
+    if full.width() <= width {
+        return vec![full];
     }
-    if x.methods.contains(&crate::math::interp_path::Method::Lerp) {
-        spans.push(Span::styled(
-            format!("{} {}", style::NORM_GLYPH, theme.say(ui::NORM_OF_LERP)),
-            style::norm(theme.colors),
-        ));
+    let compact = entries(true);
+    let short = one_line(compact.clone(), " ");
+    if short.width() <= width {
+        // No name first: every gap is one space.
+        return vec![Line::from(
+            compact
+                .into_iter()
+                .enumerate()
+                .flat_map(|(i, e)| (i > 0).then(|| Span::raw(" ")).into_iter().chain([e]))
+                .collect::<Vec<_>>(),
+        )];
     }
-    spans
+    let mut lines: Vec<Vec<Span<'static>>> = vec![Vec::new()];
+    let mut used = 0;
+    for entry in entries(false) {
+        let w = entry.width();
+        if used > 0 && used + 2 + w > width {
+            lines.push(Vec::new());
+            used = 0;
+        } else if used > 0 {
+            lines.last_mut().expect("a line").push(Span::raw("  "));
+            used += 2;
+        }
+        used += w;
+        lines.last_mut().expect("a line").push(entry);
+    }
+    lines.into_iter().map(Line::from).collect()
 }
 
 /// How the panel takes the keys.
@@ -99,19 +158,14 @@ pub fn render(
     };
     (&scene).render(scene_area, buf);
     if let Some(plot) = plot_area {
-        let mut spans = vec![Span::styled(
-            theme.text("dθ/ds: ").into_owned(),
-            theme.heading(),
-        )];
-        spans.extend(legend(x, theme));
-        clip::put(
-            buf,
-            plot.x,
-            plot.y,
-            &Line::from(spans),
-            plot.width,
-            theme.glyphs,
-        );
+        // The legend's lines, leaving the chart at least four rows.
+        let lines = legend(x, theme, plot.width);
+        let rows = u16::try_from(lines.len())
+            .unwrap_or(u16::MAX)
+            .min(plot.height.saturating_sub(4).max(1));
+        for (y, line) in (plot.y..plot.y + rows).zip(&lines) {
+            clip::put(buf, plot.x, y, line, plot.width, theme.glyphs);
+        }
         let chart = SpeedChart {
             tracks: &x.tracks,
             s: x.clock.s,
@@ -120,8 +174,8 @@ pub fn render(
             ascii: theme.glyphs == crate::tui::formula::Glyphs::Ascii,
         };
         let rest = Rect {
-            y: plot.y + 1,
-            height: plot.height - 1,
+            y: plot.y + rows,
+            height: plot.height - rows,
             ..plot
         };
         (&chart).render(rest, buf);

@@ -14,7 +14,9 @@ use crate::tui::formula::Glyphs;
 use crate::tui::keys::{self, Context, Key};
 
 /// What the status bar offers per context, in its order: a few actions, the full list
-/// being one `?` away. The keys and the words come from the key tables.
+/// being one `?` away. The keys and the words come from the key tables. Where the bar is
+/// too narrow for all, hints give way from the end, whole — but never help, the way back
+/// and the page key, without which a picture on its own page could not be found.
 fn offered(ctx: Context) -> &'static [Action] {
     use Action as A;
     const TURN_DOWN: Action = A::Turn {
@@ -53,6 +55,7 @@ fn offered(ctx: Context) -> &'static [Action] {
             A::Step(-1),
             A::Answer,
             A::Focus(true),
+            A::SwapPage,
             A::Help,
             A::Back,
         ],
@@ -63,6 +66,7 @@ fn offered(ctx: Context) -> &'static [Action] {
             A::ToggleShortest,
             A::NextMethod,
             A::Focus(true),
+            A::SwapPage,
             A::Help,
         ],
         Context::FreeKeys => &[
@@ -88,24 +92,27 @@ fn offered(ctx: Context) -> &'static [Action] {
             A::Step(1),
             A::Step(-1),
             A::Focus(true),
+            A::SwapPage,
             A::Help,
         ],
         Context::Answer => &[
             A::Submit,
-            A::Hint,
+            A::SwapPage,
             A::Focus(true),
+            A::Back,
+            A::Hint,
             A::Step(-1),
             A::Step(1),
-            A::Back,
             A::Help,
         ],
         Context::Grid => &[
             A::Cell(1),
             A::Submit,
+            A::SwapPage,
+            A::Back,
             A::Hint,
             A::Step(-1),
             A::Step(1),
-            A::Back,
             A::Help,
         ],
         Context::Help => &[A::Select(-1), A::Select(1), A::Back],
@@ -205,16 +212,37 @@ pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buff
                     theme.heading(),
                 ));
             }
-            for (i, hint) in hints(ctx).iter().enumerate() {
+            let mut shown: Vec<(bool, [Span; 2])> = hints(ctx)
+                .iter()
+                .map(|hint| {
+                    let k = key_text(&hint.keys);
+                    let kept = hint
+                        .actions
+                        .iter()
+                        .any(|a| matches!(a, Action::Help | Action::Back | Action::SwapPage));
+                    let spans = [
+                        Span::styled(theme.key_name(&k).into_owned(), theme.key()),
+                        Span::styled(format!(" {}", theme.say(hint.label)), theme.dim()),
+                    ];
+                    (kept, spans)
+                })
+                .collect();
+            let width = |shown: &[(bool, [Span; 2])]| {
+                let mode: usize = spans.iter().map(Span::width).sum();
+                let hints: usize = shown.iter().flat_map(|(_, h)| h).map(Span::width).sum();
+                mode + hints + 2 * shown.len().saturating_sub(1)
+            };
+            while width(&shown) > usize::from(area.width) {
+                let Some(last) = shown.iter().rposition(|(kept, _)| !kept) else {
+                    break;
+                };
+                shown.remove(last);
+            }
+            for (i, (_, hint)) in shown.into_iter().enumerate() {
                 if i > 0 {
                     spans.push(Span::raw("  "));
                 }
-                let k = key_text(&hint.keys);
-                spans.push(Span::styled(theme.key_name(&k).into_owned(), theme.key()));
-                spans.push(Span::styled(
-                    format!(" {}", theme.say(hint.label)),
-                    theme.dim(),
-                ));
+                spans.extend(hint);
             }
             Line::from(spans)
         }
