@@ -73,6 +73,13 @@ pub struct Lesson {
     /// exercise `allow`s one), so that building H_xy is not answered by `shear_xy(θ)`.
     #[serde(default)]
     pub teaches: Vec<String>,
+    /// What the lesson defines and justifies first: function names (`conj`; `inverse(quat)`
+    /// for a function's calls on a quaternion only), or `"quat * quat"` for the product of
+    /// two quaternions. It refuses nothing, unlike `teaches`: `gimbal check`
+    /// refuses a lesson whose step formulas use what only a lesson outside its transitive
+    /// prerequisites introduces (unless the use is marked `forward`).
+    #[serde(default)]
+    pub introduces: Vec<String>,
     pub steps: Vec<Step>,
 }
 
@@ -172,6 +179,10 @@ pub struct Step {
     /// Functions this step teaches, forbidden in its exercise's answer like the lesson's.
     #[serde(default)]
     pub teaches: Vec<String>,
+    /// Why this step's formulas may use what a later lesson introduces (see the lesson's
+    /// `introduces`): a deliberate forward reference, said to the author.
+    #[serde(default)]
+    pub forward: Option<String>,
     #[serde(default)]
     pub exercise: Option<Exercise>,
 }
@@ -187,6 +198,9 @@ pub struct Show {
     /// The symbolic form, shown when the student toggles numbers off.
     #[serde(default)]
     pub symbolic: Option<String>,
+    /// Why this value may use what a later lesson introduces (a deliberate forward use).
+    #[serde(default)]
+    pub forward: Option<String>,
 }
 
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
@@ -277,6 +291,9 @@ pub struct Claim {
     /// Why it holds, shown with the claim.
     #[serde(default)]
     pub because: Option<Text>,
+    /// Why this claim may use what a later lesson introduces (a deliberate forward use).
+    #[serde(default)]
+    pub forward: Option<String>,
 }
 
 /// What kind of answer is asked for.

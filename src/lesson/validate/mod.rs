@@ -9,6 +9,7 @@ use crate::expr::parse;
 mod claims;
 mod exercises;
 mod explorer;
+mod introduces;
 mod languages;
 mod literals;
 mod live;
@@ -81,6 +82,7 @@ pub fn check_set(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
             }
         }
     }
+    out.extend(introduces::check(lessons));
     out
 }
 
