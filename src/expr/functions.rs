@@ -237,10 +237,10 @@ pub static FUNCTIONS: &[Function] = &[
     func!("squad_tangent_printed", [], "the lecture's printed tangent q exp((−log(q⁻¹ q_prev) + log(q⁻¹ q_next))/4) (erratum E6)" / "강의에 인쇄된 접선 q exp((−log(q⁻¹ q_prev) + log(q⁻¹ q_next))/4) (정오표 E6)", [QUAT, QUAT, QUAT] => |a| {
         Ok(Value::Quat(interp::squad_tangent_printed(a.q(0)?, a.q(1)?, a.q(2)?)?))
     }),
-    func!("squad_velocity", [], "q(t)⁻¹ q'(t) of squad(q1, q2, a1, a2, t): its velocity seen from the orientation" / "squad(q1, q2, a1, a2, t)의 q(t)⁻¹ q'(t): 방향에서 본 속도", [QUAT, QUAT, QUAT, QUAT, NUM] => |a| {
+    func!("squad_velocity", [], "q(t)⁻¹ q'(t) of squad(q1, q2, a1, a2, t): its velocity seen from the orientation" / "squad(q1, q2, a1, a2, t)의 q(t)⁻¹ q'(t): 자세에서 본 속도", [QUAT, QUAT, QUAT, QUAT, NUM] => |a| {
         Ok(Value::Quat(interp_sample::squad_velocity(a.q(0)?, a.q(1)?, a.q(2)?, a.q(3)?, a.num(4)?)?))
     }),
-    func!("lerp_speed", [], "dθ/dt of LERP's orientation lerp/|lerp| at t ∈ [0, 1] (keys as given): sin θ / |lerp|²" / "t ∈ [0, 1]에서 LERP 방향 lerp/|lerp|의 dθ/dt (키는 주어진 그대로): sin θ / |lerp|²", [QUAT, QUAT, NUM] => |a| {
+    func!("lerp_speed", [], "dθ/dt of LERP's orientation lerp/|lerp| at t ∈ [0, 1] (keys as given): sin θ / |lerp|²" / "t ∈ [0, 1]에서 LERP 자세 lerp/|lerp|의 dθ/dt (키는 주어진 그대로): sin θ / |lerp|²", [QUAT, QUAT, NUM] => |a| {
         let spline = Spline::new(&[a.q(0)?, a.q(1)?], Method::Lerp, false)?;
         s(interp_sample::angular_speed(&spline, a.num(2)?)?)
     }),

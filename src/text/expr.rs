@@ -243,13 +243,13 @@ crate::text::catalogue! {
     /// SLERP of q and −q.
     MATH_ANTIPODAL_KEYS = "the keys are antipodal (q1·q2 = {dot}): SLERP has no unique path; negate one key or use slerp_short" / "두 키가 정반대입니다(q1·q2 = {dot}): SLERP 경로가 하나로 정해지지 않습니다. 키 하나의 부호를 바꾸거나 `slerp_short`를 쓰십시오";
     /// Too few keys for a method.
-    MATH_TOO_FEW_KEYS = "{method} needs at least {needed} key orientations, but there are {got}" / "{method}에는 키 방향이 {needed}개 이상 필요한데 {got}개뿐입니다";
+    MATH_TOO_FEW_KEYS = "{method} needs at least {needed} key orientations, but there are {got}" / "{method}에는 키 자세가 {needed}개 이상 필요한데 {got}개뿐입니다";
     /// Neighbouring keys q and −q.
     MATH_ANTIPODAL_NEIGHBOURS = "keys {index} and {next} are antipodal (q·q' = {dot}): the same rotation, with no shorter way between them (LERP passes through zero, SLERP has no unique arc); negate one or enforce the shortest path" / "{index}번 키와 {next}번 키가 정반대입니다(q·q' = {dot}): 같은 회전이라 둘 사이에 더 짧은 길이 없습니다(LERP는 0을 지나고 SLERP는 호가 하나로 정해지지 않습니다). 하나의 부호를 바꾸거나 최단 경로를 강제하십시오";
     /// A NaN or infinity.
     MATH_NOT_FINITE = "{what} is not a finite number" / "{what}: 유한한 수가 아닙니다";
     /// No keys at all.
-    MATH_NO_KEYS = "an interpolation needs at least one key orientation" / "보간에는 키 방향이 하나 이상 필요합니다";
+    MATH_NO_KEYS = "an interpolation needs at least one key orientation" / "보간에는 키 자세가 하나 이상 필요합니다";
     /// The shear at a pole of cot.
     MATH_SHEAR_UNDEFINED = "H_xy(θ) is undefined at θ = {deg}° (cot θ has a pole where sin θ = 0): the shear is infinite" / "H_xy(θ)는 θ = {deg}°에서 정의되지 않습니다(`sin θ = 0`인 곳에서 `cot θ`는 극을 가집니다): 밀림이 무한대입니다";
     /// tan or cot at a pole.
@@ -273,9 +273,9 @@ crate::text::catalogue! {
     /// The parameter of an interpolation.
     NOUN_INTERPOLATION_PARAMETER = "the interpolation parameter" / "보간 매개변수";
     /// A key of an interpolation.
-    NOUN_KEY_ORIENTATION = "a key orientation" / "키 방향";
+    NOUN_KEY_ORIENTATION = "a key orientation" / "키 자세";
     /// An orientation.
-    NOUN_ORIENTATION = "orientation" / "방향";
+    NOUN_ORIENTATION = "orientation" / "자세";
     /// A vector.
     NOUN_THE_VECTOR = "the vector" / "벡터";
     /// An axis direction.
