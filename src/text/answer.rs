@@ -12,13 +12,13 @@ crate::text::catalogue! {
     /// The heading's note: hints shown of all.
     HINTS_SHOWN = "hints {shown}/{all}" / "힌트 {shown}/{all}";
     /// The heading's note: tries before the solution may be shown.
-    SOLUTION_AFTER = "solution after {n} try" / "{n}번 시도 후 해답" | "solution after {n} tries" / "{n}번 시도 후 해답";
+    SOLUTION_AFTER = "solution after {n} try" / "{n}번 시도 후 풀이" | "solution after {n} tries" / "{n}번 시도 후 풀이";
     /// The heading's note: the key that shows the solution.
-    SOLUTION_KEY = "S: solution" / "S: 해답";
+    SOLUTION_KEY = "S: solution" / "S: 풀이";
 
     // --- The answer and its echo ---
     /// Before anything is typed.
-    START = "Enter: type your answer {dot} t: a hint {dot} ? all keys" / "Enter: 답 입력 {dot} t: 힌트 {dot} ?: 모든 키";
+    START = "Enter: type your answer {dot} t: a hint {dot} ? all keys" / "Enter: 답 입력 {dot} t: 힌트 {dot} ?: 모든 단축키";
     /// Before the echo of what is typed.
     INTERPRETED_AS = "interpreted as " / "해석: ";
     /// The echo of an empty line.
@@ -46,7 +46,7 @@ crate::text::catalogue! {
     /// A hint, `{i}` of `{n}`.
     HINT = "Hint {i}/{n}: {text}" / "힌트 {i}/{n}: {text}";
     /// The solution.
-    SOLUTION = "Solution: {answer}" / "해답: {answer}";
+    SOLUTION = "Solution: {answer}" / "풀이: {answer}";
     /// The solution when its value cannot be shown.
     SEE_DERIVATION = "(see the lesson's derivation)" / "(레슨의 유도 과정을 보십시오)";
 
@@ -64,8 +64,8 @@ crate::text::catalogue! {
     /// The solution asked on a step without an exercise.
     NO_EXERCISE = "This step has no exercise." / "이 단계에는 문제가 없습니다.";
     /// The solution asked too early; `{hint}` is [`GIVES_A_HINT`] or nothing.
-    SOLUTION_LATER = "Solution after {needed} graded tries: {left} more try first{hint}." / "해답은 채점된 시도 {needed}번 뒤에 볼 수 있습니다: 먼저 {left}번 더 시도하십시오{hint}."
-        | "Solution after {needed} graded tries: {left} more tries first{hint}." / "해답은 채점된 시도 {needed}번 뒤에 볼 수 있습니다: 먼저 {left}번 더 시도하십시오{hint}.";
+    SOLUTION_LATER = "Solution after {needed} graded tries: {left} more try first{hint}." / "풀이는 채점된 시도 {needed}번 뒤에 볼 수 있습니다: 먼저 {left}번 더 시도하십시오{hint}."
+        | "Solution after {needed} graded tries: {left} more tries first{hint}." / "풀이는 채점된 시도 {needed}번 뒤에 볼 수 있습니다: 먼저 {left}번 더 시도하십시오{hint}.";
     /// The key that gives a hint, in [`SOLUTION_LATER`].
     GIVES_A_HINT = " ({key} gives a hint)" / "({key}: 힌트)";
     /// Under the last answer shown again when a student comes back to an exercise.

@@ -137,7 +137,7 @@ crate::text::catalogue! {
     // Windows.
 
     /// Help window: its title.
-    HELP_TITLE = "Keys: {context}" / "키: {context}";
+    HELP_TITLE = "Keys: {context}" / "단축키: {context}";
     /// Help window: the lines below the window.
     HELP_MORE = "{n} more lines: ↓ or j" / "{n}줄 더: ↓ 또는 j";
     /// Scratchpad: its title.
