@@ -53,7 +53,7 @@ fn the_exercise_panel_in_korean() {
 fn the_verdict_is_korean_and_names_the_conjugate() {
     let text = shot(SCREENS[0].1, (120, 40));
     assert!(text.contains("답의 켤레 사원수 q*입니다"), "{text}");
-    assert!(text.contains("─ ▶ 문제 · 1번 시도"), "{text}");
+    assert!(text.contains("─ ▶ 문제 · 시도 1회"), "{text}");
     assert!(
         !text.contains("Not right") && !text.contains("conjugate q*"),
         "{text}"

@@ -305,6 +305,7 @@ impl Instance {
 
     /// `template` with each `{name}` of a drawn value written out (`{{`, `}}` are braces);
     /// `{name}` of anything else is kept as it is, so texts without data need no escaping.
+    /// Shown, a Korean particle pair after a value (`{u}와(과)`) takes the value's form.
     pub fn render(&self, template: &str, how: Written) -> String {
         let mut out = String::with_capacity(template.len());
         let mut rest = template;
@@ -348,7 +349,11 @@ impl Instance {
             }
         }
         out.push_str(rest);
-        out
+        // A Korean particle pair after a value (`{u}와(과)`) takes the value's form.
+        match how {
+            Written::Shown => crate::text::particle::resolve(&out),
+            Written::Source => out,
+        }
     }
 }
 

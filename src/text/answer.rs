@@ -8,11 +8,11 @@ crate::text::catalogue! {
     /// The heading's note once solved; `{mark}` is a check mark.
     SOLVED = "solved {mark}" / "해결 {mark}";
     /// The heading's note: graded tries so far.
-    TRIES = "{n} try" / "{n}번 시도" | "{n} tries" / "{n}번 시도";
+    TRIES = "{n} try" / "시도 {n}회" | "{n} tries" / "시도 {n}회";
     /// The heading's note: hints shown of all.
     HINTS_SHOWN = "hints {shown}/{all}" / "힌트 {shown}/{all}";
     /// The heading's note: tries before the solution may be shown.
-    SOLUTION_AFTER = "solution after {n} try" / "{n}번 시도 후 풀이" | "solution after {n} tries" / "{n}번 시도 후 풀이";
+    SOLUTION_AFTER = "solution after {n} try" / "시도 {n}회 후 풀이" | "solution after {n} tries" / "시도 {n}회 후 풀이";
     /// The heading's note: the key that shows the solution.
     SOLUTION_KEY = "S: solution" / "S: 풀이";
 

@@ -17,7 +17,7 @@ crate::text::catalogue! {
     /// The score of a lesson without exercises.
     NO_SCORE = "score -" / "점수 -";
     /// Solutions the student has seen in a lesson.
-    SOLUTIONS_SHOWN = "{n} solution shown" / "풀이 {n}번 봄" | "{n} solutions shown" / "풀이 {n}번 봄";
+    SOLUTIONS_SHOWN = "{n} solution shown" / "풀이 {n}회 봄" | "{n} solutions shown" / "풀이 {n}회 봄";
     /// The lesson `c` on the map continues.
     RESUME_HERE = "resume here" / "여기서 이어서";
     /// `gimbal class`: the heading of the students' table's columns, in order.

@@ -14,6 +14,7 @@
 //! English rules of number and article live here, not in the code that calls: a count is
 //! said with a [`Plural`], whose forms each language writes whole.
 
+pub mod particle;
 mod said;
 
 pub use said::Said;
@@ -110,9 +111,14 @@ impl Msg {
         Said::from_fn(|lang| self.get(lang).to_string())
     }
 
-    /// The text in `lang` with each `{name}` replaced by its value.
+    /// The text in `lang` with each `{name}` replaced by its value; in Korean a particle pair
+    /// after it (`{path}은(는)`) takes the value's form ([`particle::resolve`]).
     pub fn fill(self, lang: Lang, args: &[(&str, &dyn std::fmt::Display)]) -> String {
-        fill(self.get(lang), args)
+        let filled = fill(self.get(lang), args);
+        match lang {
+            Lang::Ko => particle::resolve(&filled),
+            Lang::En => filled,
+        }
     }
 
     /// [`Msg::fill`] in every language.

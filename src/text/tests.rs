@@ -100,6 +100,42 @@ fn every_korean_text_is_korean_with_the_english_placeholders() {
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
 
+/// Values a placeholder may take on screen: numbers, angles, names, Hangul, formulas.
+const SAMPLE_VALUES: [&str; 9] = ["90", "30°", "2", "0.5", "cos", "q", "회전", "각", "quat(1, 0, 0, 0)"];
+
+#[test]
+fn every_korean_particle_after_a_value_takes_the_value_s_form() {
+    let mut problems = Vec::new();
+    for (name, msg) in every_message() {
+        let names: Vec<&str> = placeholders(msg.ko).into_iter().collect();
+        for value in SAMPLE_VALUES {
+            let args: Vec<(&str, &dyn std::fmt::Display)> = names
+                .iter()
+                .map(|n| (*n, &value as &dyn std::fmt::Display))
+                .collect();
+            let shown = msg.fill(Lang::Ko, &args);
+            if let Some(pair) = ["은(는)", "이(가)", "을(를)", "와(과)", "과(와)", "(으)로"]
+                .into_iter()
+                .find(|p| shown.contains(p))
+            {
+                problems.push(format!("{name}: {pair} left on screen with {value:?}: {shown:?}"));
+            }
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn a_particle_pair_is_resolved_when_a_message_is_filled() {
+    let m = Msg {
+        en: "{text} is not a number",
+        ko: "{text}은(는) 수가 아닙니다",
+    };
+    assert_eq!(m.fill(Lang::Ko, &[("text", &"90")]), "90은 수가 아닙니다");
+    assert_eq!(m.fill(Lang::Ko, &[("text", &"2")]), "2는 수가 아닙니다");
+    assert_eq!(m.fill(Lang::En, &[("text", &"2")]), "2 is not a number");
+}
+
 #[test]
 fn a_particle_after_a_placeholder_is_found() {
     assert_eq!(

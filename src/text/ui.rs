@@ -39,7 +39,7 @@ crate::text::catalogue! {
     /// Map: the lesson's score.
     MAP_SCORE = "score {score}" / "점수 {score}";
     /// Map: solutions the student has looked at.
-    MAP_REVEALED = "{n} solution shown" / "풀이 {n}개 봄" | "{n} solutions shown" / "풀이 {n}개 봄";
+    MAP_REVEALED = "{n} solution shown" / "풀이 {n}회 봄" | "{n} solutions shown" / "풀이 {n}회 봄";
     /// Map: the step the lesson opens at.
     MAP_RESUME = "resume here" / "여기서 이어 하기";
     /// Map: a step with an exercise.
