@@ -21,7 +21,10 @@ fn table(heading: &str) -> Vec<(String, String)> {
         .skip(2)
         .map(|l| {
             let cells: Vec<&str> = l.trim_matches('|').split('|').map(str::trim).collect();
-            (cells[0].to_string(), cells.get(1).unwrap_or(&"").to_string())
+            (
+                cells[0].to_string(),
+                cells.get(1).unwrap_or(&"").to_string(),
+            )
         })
         .collect();
     assert!(rows.len() >= 5, "too few rows under {heading:?}: {rows:?}");
@@ -95,7 +98,11 @@ fn pairs() -> Vec<(String, String, String, String)> {
 #[test]
 fn an_english_term_of_the_glossary_has_its_korean_term_beside_it() {
     let terms = table("## Checked terms");
-    assert!(terms.iter().any(|(en, ko)| en == "orientation" && ko == "자세"));
+    assert!(
+        terms
+            .iter()
+            .any(|(en, ko)| en == "orientation" && ko == "자세")
+    );
     let mut wrong = Vec::new();
     for (lesson, at, en, ko) in pairs() {
         for (term, korean) in &terms {

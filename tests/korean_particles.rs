@@ -66,12 +66,18 @@ fn no_particle_in_a_lesson_depends_on_a_value_it_does_not_see() {
             let Some(ko) = m.get("ko") else { continue };
             texts += 1;
             if let Some(p) = bare_particle(ko) {
-                problems.push(format!("{}, {at}: '{p}' right after a template: {ko}", l.lesson.id));
+                problems.push(format!(
+                    "{}, {at}: '{p}' right after a template: {ko}",
+                    l.lesson.id
+                ));
             }
             for v in VALUES {
                 let shown = resolve(&filled(ko, v));
                 if let Some(pair) = PAIRS.into_iter().find(|p| shown.contains(p)) {
-                    problems.push(format!("{}, {at}: {pair} left with {v}: {shown}", l.lesson.id));
+                    problems.push(format!(
+                        "{}, {at}: {pair} left with {v}: {shown}",
+                        l.lesson.id
+                    ));
                 }
             }
         }

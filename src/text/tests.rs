@@ -101,7 +101,17 @@ fn every_korean_text_is_korean_with_the_english_placeholders() {
 }
 
 /// Values a placeholder may take on screen: numbers, angles, names, Hangul, formulas.
-const SAMPLE_VALUES: [&str; 9] = ["90", "30°", "2", "0.5", "cos", "q", "회전", "각", "quat(1, 0, 0, 0)"];
+const SAMPLE_VALUES: [&str; 9] = [
+    "90",
+    "30°",
+    "2",
+    "0.5",
+    "cos",
+    "q",
+    "회전",
+    "각",
+    "quat(1, 0, 0, 0)",
+];
 
 #[test]
 fn every_korean_particle_after_a_value_takes_the_value_s_form() {
@@ -118,7 +128,9 @@ fn every_korean_particle_after_a_value_takes_the_value_s_form() {
                 .into_iter()
                 .find(|p| shown.contains(p))
             {
-                problems.push(format!("{name}: {pair} left on screen with {value:?}: {shown:?}"));
+                problems.push(format!(
+                    "{name}: {pair} left on screen with {value:?}: {shown:?}"
+                ));
             }
         }
     }

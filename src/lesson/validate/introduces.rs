@@ -44,7 +44,12 @@ pub fn check(lessons: &[Loaded]) -> Vec<Diagnostic> {
         // What another lesson introduces and this one may not use: feature → lesson id.
         let later: Vec<(String, &str)> = lessons
             .iter()
-            .flat_map(|o| o.lesson.introduces.iter().map(|f| (canonical(f), o.lesson.id.as_str())))
+            .flat_map(|o| {
+                o.lesson
+                    .introduces
+                    .iter()
+                    .map(|f| (canonical(f), o.lesson.id.as_str()))
+            })
             .filter(|(f, _)| !known.contains(f))
             .collect();
         if later.is_empty() {
@@ -140,7 +145,12 @@ fn step_formulas(step: &Step, defs: Option<&Defs>) -> Vec<(String, Expr, String)
     }
     if let Some(w) = &step.wireframe {
         formula("the wireframe".into(), &w.transform);
-        for f in w.ghost_at.iter().chain(w.rotation_axis.iter().flatten()).chain(&w.pivot) {
+        for f in w
+            .ghost_at
+            .iter()
+            .chain(w.rotation_axis.iter().flatten())
+            .chain(&w.pivot)
+        {
             formula("the wireframe".into(), f);
         }
     }
@@ -238,7 +248,11 @@ mod tests {
         let messages: Vec<&str> = found.iter().map(|d| d.message.as_str()).collect();
         assert_eq!(found.len(), 2, "{messages:?}");
         assert!(messages.iter().any(|m| m.contains("uses 'quat * quat'")));
-        assert!(messages.iter().any(|m| m.contains("uses 'conj' (introduced by 'base')")));
+        assert!(
+            messages
+                .iter()
+                .any(|m| m.contains("uses 'conj' (introduced by 'base')"))
+        );
     }
 
     #[test]
@@ -272,7 +286,12 @@ mod tests {
             "text = \"x\"\nclaims = [{ claim = \"conj(conj(q)) == q\", forward = \"previewed\" }]",
         );
         assert_eq!(check(&[base(), early.clone()]), vec![]);
-        let whole_step = lesson("early", 0, "", "forward = \"a preview\"\ntext = \"$conj(q)$\"");
+        let whole_step = lesson(
+            "early",
+            0,
+            "",
+            "forward = \"a preview\"\ntext = \"$conj(q)$\"",
+        );
         assert_eq!(check(&[base(), whole_step]), vec![]);
     }
 

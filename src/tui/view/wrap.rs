@@ -1,5 +1,7 @@
 //! Word wrapping of styled text to a width, breaking only at spaces (a word longer than
-//! the width is cut), so that a formula and the punctuation after it stay together.
+//! the width is cut), so that a formula and the punctuation after it stay together. Nor
+//! does it break between a function name and its argument (`tan θ`, `cos² θ`) or inside a
+//! bracket (`(1, 0, 0)`, `<v, 0>`, `[x, y]`), as long as that group fits on one line.
 
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
@@ -75,31 +77,158 @@ fn split_long(word: Word, width: usize) -> Vec<Word> {
     out
 }
 
+/// The names written before their argument with a space (`sin θ`, `det S`), which a line
+/// break must not part from it.
+const FUNCTION_NAMES: [&str; 13] = [
+    "sin", "cos", "tan", "cot", "sec", "csc", "log", "exp", "det", "acos", "asin", "atan", "ln",
+];
+
+fn text_of(word: &Word) -> String {
+    word.iter().map(|(t, _)| t.as_str()).collect()
+}
+
+/// True when `word` is a function name waiting for its argument (`cos`, `(sin²`, `2·tan`).
+fn ends_in_function_name(word: &str) -> bool {
+    let name = word.trim_end_matches(['²', '³']);
+    let letters: String = name
+        .chars()
+        .rev()
+        .take_while(|c| c.is_ascii_alphabetic())
+        .collect::<Vec<_>>()
+        .into_iter()
+        .rev()
+        .collect();
+    let before = name[..name.len() - letters.len()].chars().next_back();
+    FUNCTION_NAMES.contains(&letters.as_str()) && before.is_none_or(|c| !c.is_alphabetic())
+}
+
+/// How many brackets `word` opens and leaves open: `(`, `[`, and `<` written against what
+/// follows it (`<v,`), less their closings (`)`, `]`, `>` against what precedes it).
+fn brackets_opened(word: &str) -> i32 {
+    let chars: Vec<char> = word.chars().collect();
+    let mut depth = 0;
+    for (i, c) in chars.iter().enumerate() {
+        match c {
+            '(' | '[' => depth += 1,
+            ')' | ']' => depth -= 1,
+            '<' if i + 1 < chars.len() => depth += 1,
+            '>' if i > 0 => depth -= 1,
+            _ => {}
+        }
+    }
+    depth
+}
+
+/// A paragraph's words in units that stay together: a function name with its argument
+/// (`tan θ`, `cos θy cos θz`).
+fn units(para: Vec<Word>) -> Vec<Vec<Word>> {
+    let mut out: Vec<Vec<Word>> = Vec::new();
+    let mut glue = false;
+    for word in para {
+        let text = text_of(&word);
+        match out.last_mut() {
+            Some(unit) if glue => unit.push(word),
+            _ => out.push(vec![word]),
+        }
+        glue = ends_in_function_name(&text);
+    }
+    out
+}
+
+/// Units in groups that stay on one line when they fit: an open bracket up to its closing.
+fn groups(units: Vec<Vec<Word>>) -> Vec<Vec<Vec<Word>>> {
+    let mut out: Vec<Vec<Vec<Word>>> = Vec::new();
+    let mut depth = 0;
+    for unit in units {
+        let opened: i32 = unit.iter().map(|w| brackets_opened(&text_of(w))).sum();
+        match out.last_mut() {
+            Some(group) if depth > 0 => group.push(unit),
+            _ => out.push(vec![unit]),
+        }
+        depth = (depth + opened).max(0);
+    }
+    out
+}
+
+/// The width of words set with one space between them.
+fn together(words: &[&Word]) -> usize {
+    words.iter().map(|w| width_of(w)).sum::<usize>() + words.len().saturating_sub(1)
+}
+
+/// Lines being filled to a width.
+struct Filler {
+    width: usize,
+    lines: Vec<Line<'static>>,
+    line: Vec<Span<'static>>,
+    used: usize,
+}
+
+impl Filler {
+    /// Starts a new line when `w` more cells (after a space) would not fit on this one.
+    fn room_for(&mut self, w: usize) {
+        if self.used > 0 && self.used + 1 + w > self.width {
+            self.lines.push(Line::from(std::mem::take(&mut self.line)));
+            self.used = 0;
+        }
+    }
+
+    fn word(&mut self, word: Word) {
+        for piece in split_long(word, self.width) {
+            let w = width_of(&piece);
+            self.room_for(w);
+            if self.used > 0 {
+                self.line.push(Span::raw(" "));
+                self.used += 1;
+            }
+            self.used += w;
+            self.line
+                .extend(piece.into_iter().map(|(t, s)| Span::styled(t, s)));
+        }
+    }
+
+    /// Words kept on one line when they fit on one, else set one by one, each function name
+    /// still on the line of the word after it when the two fit.
+    fn together(&mut self, words: Vec<Word>) {
+        let w = together(&words.iter().collect::<Vec<_>>());
+        if words.len() > 1 && w <= self.width {
+            self.room_for(w);
+        }
+        let widths: Vec<usize> = words.iter().map(width_of).collect();
+        for (i, word) in words.into_iter().enumerate() {
+            if let Some(next) = widths.get(i + 1)
+                && ends_in_function_name(&text_of(&word))
+                && widths[i] + 1 + next <= self.width
+            {
+                self.room_for(widths[i] + 1 + next);
+            }
+            self.word(word);
+        }
+    }
+}
+
 /// `spans` wrapped to `width` cells; each `\n` breaks the line.
 pub fn wrap(spans: &[Span<'_>], width: usize) -> Vec<Line<'static>> {
-    let width = width.max(1);
-    let mut lines = Vec::new();
+    let mut f = Filler {
+        width: width.max(1),
+        lines: Vec::new(),
+        line: Vec::new(),
+        used: 0,
+    };
     for para in paragraphs(spans) {
-        let mut line: Vec<Span<'static>> = Vec::new();
-        let mut used = 0;
-        for word in para {
-            for piece in split_long(word, width) {
-                let w = width_of(&piece);
-                if used > 0 && used + 1 + w > width {
-                    lines.push(Line::from(std::mem::take(&mut line)));
-                    used = 0;
+        for group in groups(units(para)) {
+            let all: Vec<&Word> = group.iter().flatten().collect();
+            if group.len() > 1 && together(&all) <= f.width {
+                f.together(group.into_iter().flatten().collect());
+            } else {
+                for unit in group {
+                    f.together(unit);
                 }
-                if used > 0 {
-                    line.push(Span::raw(" "));
-                    used += 1;
-                }
-                used += w;
-                line.extend(piece.into_iter().map(|(t, s)| Span::styled(t, s)));
             }
         }
-        lines.push(Line::from(line));
+        f.lines.push(Line::from(std::mem::take(&mut f.line)));
+        f.used = 0;
     }
-    lines
+    f.lines
 }
 
 /// Plain text wrapped to `width`.
@@ -134,5 +263,67 @@ mod tests {
         assert_eq!(texts(&wrap(&[Span::raw("a\n\nb")], 4)), ["a", "", "b"]);
         assert_eq!(texts(&wrap(&[Span::raw("")], 0)), [""]);
         assert_eq!(texts(&wrap(&[Span::raw("θθθ")], 1)), ["θ", "θ", "θ"]);
+    }
+
+    #[test]
+    fn never_parts_a_function_name_from_its_argument() {
+        let spans = [Span::raw("이므로 tan θ = y / (x' − x)입니다")];
+        assert_eq!(
+            texts(&wrap(&spans, 10)),
+            ["이므로", "tan θ = y", "/ (x' −", "x)입니다"]
+        );
+        assert_eq!(texts(&wrap(&[Span::raw("so sin² θ")], 6)), ["so", "sin² θ"]);
+        assert_eq!(
+            texts(&wrap(&[Span::raw("a cosine θ")], 8)),
+            ["a cosine", "θ"]
+        );
+    }
+
+    #[test]
+    fn keeps_a_bracket_on_one_line_when_it_fits() {
+        assert_eq!(
+            texts(&wrap(&[Span::raw("the point (1, 0, 0) moves")], 14)),
+            ["the point", "(1, 0, 0)", "moves"]
+        );
+        assert_eq!(
+            texts(&wrap(&[Span::raw("q = <v, 0> and a < b")], 8)),
+            ["q =", "<v, 0>", "and a <", "b"]
+        );
+        // Longer than the width: it breaks at its spaces after all.
+        assert_eq!(
+            texts(&wrap(&[Span::raw("(1, 2, 3, 4)")], 6)),
+            ["(1, 2,", "3, 4)"]
+        );
+    }
+
+    /// Every prose text of every shipped lesson, wrapped at widths from 20 to 70: no line
+    /// ends with a function name whose argument begins the next line (where the two fit on
+    /// one line).
+    #[test]
+    fn no_lesson_line_ends_in_a_function_name() {
+        let (lessons, _) = crate::lesson::load::parse_all(crate::lesson::load::embedded());
+        let mut bad = Vec::new();
+        for l in &lessons {
+            for s in &l.lesson.steps {
+                for lang in ["en", "ko"] {
+                    let text = s.text.get(lang);
+                    for width in (20..=70).step_by(5) {
+                        let lines = texts(&wrap(&[Span::raw(text.to_string())], width));
+                        for pair in lines.windows(2) {
+                            let last = pair[0].split(' ').next_back().unwrap_or_default();
+                            let next = pair[1].split(' ').next().unwrap_or_default();
+                            let fits = last.width() + 1 + next.width() <= width;
+                            if ends_in_function_name(last) && !next.is_empty() && fits {
+                                bad.push(format!(
+                                    "{} {} at {width}: {:?}",
+                                    l.lesson.id, s.id, pair
+                                ));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(bad.is_empty(), "{}", bad.join("\n"));
     }
 }
