@@ -1,7 +1,8 @@
 //! Word wrapping of styled text to a width, breaking only at spaces (a word longer than
 //! the width is cut), so that a formula and the punctuation after it stay together. Nor
 //! does it break between a function name and its argument (`tan θ`, `cos² θ`) or inside a
-//! bracket (`(1, 0, 0)`, `<v, 0>`, `[x, y]`), as long as that group fits on one line.
+//! bracket of a formula (`(1, 0, 0)`, `<v, 0>`, `[x, y]`; not prose in brackets), as long
+//! as that group fits on one line.
 
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
@@ -150,6 +151,22 @@ fn groups(units: Vec<Vec<Word>>) -> Vec<Vec<Vec<Word>>> {
     out
 }
 
+/// True for a word of a formula (`(1,`, `θ)`, `<v,`, `x'`), not of prose in brackets: no
+/// Hangul and no run of four or more letters (`(it builds`, `(강의 자료에는`).
+fn looks_like_formula(word: &str) -> bool {
+    let mut letters = 0;
+    for c in word.chars() {
+        if ('\u{AC00}'..='\u{D7A3}').contains(&c) {
+            return false;
+        }
+        letters = if c.is_ascii_alphabetic() { letters + 1 } else { 0 };
+        if letters >= 4 {
+            return false;
+        }
+    }
+    true
+}
+
 /// The width of words set with one space between them.
 fn together(words: &[&Word]) -> usize {
     words.iter().map(|w| width_of(w)).sum::<usize>() + words.len().saturating_sub(1)
@@ -217,7 +234,8 @@ pub fn wrap(spans: &[Span<'_>], width: usize) -> Vec<Line<'static>> {
     for para in paragraphs(spans) {
         for group in groups(units(para)) {
             let all: Vec<&Word> = group.iter().flatten().collect();
-            if group.len() > 1 && together(&all) <= f.width {
+            let formula = all.iter().all(|w| looks_like_formula(&text_of(w)));
+            if group.len() > 1 && formula && together(&all) <= f.width {
                 f.together(group.into_iter().flatten().collect());
             } else {
                 for unit in group {
@@ -288,6 +306,11 @@ mod tests {
         assert_eq!(
             texts(&wrap(&[Span::raw("q = <v, 0> and a < b")], 8)),
             ["q =", "<v, 0>", "and a <", "b"]
+        );
+        // Prose in brackets breaks as prose.
+        assert_eq!(
+            texts(&wrap(&[Span::raw("a (see the next step) b")], 12)),
+            ["a (see the", "next step) b"]
         );
         // Longer than the width: it breaks at its spaces after all.
         assert_eq!(
