@@ -21,7 +21,7 @@ crate::text::catalogue! {
     /// Help title: the free explorer, playing.
     CTX_FREE_CLOCK = "Explorer: playing" / "탐색기: 재생";
     /// Help title: the free explorer, typing a quaternion for a key.
-    CTX_KEY_ENTRY = "Explorer: typing a key" / "탐색기: 키 입력";
+    CTX_KEY_ENTRY = "Explorer: typing a key" / "탐색기: 키의 사원수 입력";
     /// Help title: typing an answer on one line.
     CTX_ANSWER = "Answer" / "답";
     /// Help title: typing a matrix answer cell by cell.

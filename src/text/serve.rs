@@ -20,10 +20,10 @@ crate::text::catalogue! {
         / "gimbal: 서버에서 진도 파일을 열 수 없습니다. 담당 교수자에게 알려 주십시오.";
     /// A minute before an idle session ends.
     IDLE_WARNING = "No key for a while: this session ends in {left} s unless you press one (your progress is saved)."
-        / "한동안 입력이 없습니다: 키를 누르지 않으면 {left}초 뒤에 접속이 끝납니다(진도는 저장되어 있습니다).";
+        / "한동안 입력이 없습니다: 아무것도 누르지 않으면 {left}초 뒤에 접속이 끝납니다(진도는 저장되어 있습니다).";
     /// Input above the session's rate was dropped.
     TOO_FAST = "Typing too fast: some keys were dropped (paste less at a time)."
-        / "입력이 너무 빠릅니다: 키 몇 개가 버려졌습니다(한 번에 조금씩 붙여 넣으십시오).";
+        / "입력이 너무 빠릅니다: 입력 일부가 버려졌습니다(한 번에 조금씩 붙여 넣으십시오).";
     /// The farewell's part about progress: saved.
     SAVED = "your progress is saved" / "진도는 저장되었습니다";
     /// The farewell's part about progress: journalled, for the next session.

@@ -159,7 +159,11 @@ fn looks_like_formula(word: &str) -> bool {
         if ('\u{AC00}'..='\u{D7A3}').contains(&c) {
             return false;
         }
-        letters = if c.is_ascii_alphabetic() { letters + 1 } else { 0 };
+        letters = if c.is_ascii_alphabetic() {
+            letters + 1
+        } else {
+            0
+        };
         if letters >= 4 {
             return false;
         }
