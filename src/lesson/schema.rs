@@ -73,6 +73,13 @@ pub struct Lesson {
     /// exercise `allow`s one), so that building H_xy is not answered by `shear_xy(θ)`.
     #[serde(default)]
     pub teaches: Vec<String>,
+    /// What the lesson defines and justifies first: function names (`conj`; `inverse(quat)`
+    /// for a function's calls on a quaternion only), or `"quat * quat"` for the product of
+    /// two quaternions. It refuses nothing, unlike `teaches`: `gimbal check`
+    /// refuses a lesson whose step formulas use what only a lesson outside its transitive
+    /// prerequisites introduces (unless the use is marked `forward`).
+    #[serde(default)]
+    pub introduces: Vec<String>,
     pub steps: Vec<Step>,
 }
 
@@ -176,6 +183,10 @@ pub struct Step {
     /// Functions this step teaches, forbidden in its exercise's answer like the lesson's.
     #[serde(default)]
     pub teaches: Vec<String>,
+    /// Why this step's formulas may use what a later lesson introduces (see the lesson's
+    /// `introduces`): a deliberate forward reference, said to the author.
+    #[serde(default)]
+    pub forward: Option<String>,
     #[serde(default)]
     pub exercise: Option<Exercise>,
 }
@@ -196,6 +207,9 @@ pub struct Show {
     /// it): shown as `?` until the exercise is solved or its solution shown.
     #[serde(default)]
     pub until_solved: bool,
+    /// Why this value may use what a later lesson introduces (a deliberate forward use).
+    #[serde(default)]
+    pub forward: Option<String>,
 }
 
 #[derive(Debug, Clone, Deserialize, JsonSchema)]
@@ -301,6 +315,9 @@ pub struct Claim {
     /// Why it holds, for the author and the reviewer (not shown to students).
     #[serde(default)]
     pub because: Option<Text>,
+    /// Why this claim may use what a later lesson introduces (a deliberate forward use).
+    #[serde(default)]
+    pub forward: Option<String>,
 }
 
 /// What kind of answer is asked for.

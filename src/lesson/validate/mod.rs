@@ -11,6 +11,7 @@ mod claims;
 mod exercises;
 mod explorer;
 mod hints;
+mod introduces;
 mod languages;
 mod literals;
 mod live;
@@ -103,6 +104,7 @@ pub fn check_set(lessons: &[Loaded], also_known: &[String]) -> Vec<Diagnostic> {
             }
         }
     }
+    out.extend(introduces::check(lessons));
     out
 }
 
