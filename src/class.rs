@@ -296,6 +296,7 @@ pub fn add_absent(r: &mut Report, roster: &[(String, Option<String>)], lessons: 
                 solved_alone: 0,
                 solved_with_hints: 0,
                 solved_after_solution: 0,
+                open: 0,
                 exercises: 0,
                 tries: 0,
                 active_seconds: 0,

@@ -20,7 +20,9 @@ use crate::text::open as t;
 use crate::text::{Plural, Said};
 
 use super::answer_shown::equals_answer;
-use super::context::Defs;
+use super::context::{Defs, sample_env};
+use super::given::{Instance, Seed, draw};
+use crate::expr::Env;
 use super::exercise::forbidden;
 use super::schema::{Exercise, Lesson, Step};
 
@@ -73,7 +75,8 @@ fn refusal_of(
     tool: Tool,
 ) -> Option<Said> {
     let banned = forbidden(o.lesson, o.step, o.exercise);
-    let used = uses(typed, &banned);
+    let env = type_env(o);
+    let used = uses(typed, &banned, &env);
     if !used.is_empty() {
         return Some(match tool {
             Tool::Answer => crate::check::forbid::not_graded(&used),
@@ -91,7 +94,7 @@ fn refusal_of(
             let Ok(expanded) = defs.expand(&var(name)) else {
                 continue;
             };
-            let through = uses(&expanded, &banned);
+            let through = uses(&expanded, &banned, &env);
             if !through.is_empty() {
                 let list = code_list(&through);
                 return Some(say(
@@ -103,6 +106,17 @@ fn refusal_of(
             if !answers.contains(&name.as_str()) && equals_answer(o.lesson, defs, o.step, &expanded)
             {
                 answers.push(name);
+            }
+        }
+        // An operation between defs (`q1 * q2`, two quaternion defs) shows only once they
+        // are expanded.
+        if let Ok(whole) = defs.expand(typed) {
+            let used = uses(&whole, &banned, &env);
+            if !used.is_empty() {
+                return Some(match tool {
+                    Tool::Answer => crate::check::forbid::not_graded(&used),
+                    Tool::Scratchpad => listed(t::SCRATCH_BUILDS, &used, o),
+                });
             }
         }
     }
@@ -123,10 +137,28 @@ fn var(name: &str) -> Expr {
     }
 }
 
-/// The functions of `banned` that `e` uses: the one call of the checker's match, so that
-/// what it learns to match (operations) every tool refuses.
-fn uses(e: &Expr, banned: &[String]) -> Vec<&'static str> {
-    forbidden_uses(e, banned)
+/// The functions and operations of `banned` that `e` uses: the one call of the checker's
+/// match, so that what it learns to match every tool refuses. `env` gives each name a value
+/// of its type, from which a product's operand types are read.
+fn uses(e: &Expr, banned: &[String], env: &Env) -> Vec<&'static str> {
+    forbidden_uses(e, banned, env)
+}
+
+/// Every name the exercise's answer may read, with a value of its type: the lesson's
+/// params and vars (as the judge samples them) and one draw of the exercise's data (any
+/// draw has the types of every other).
+fn type_env(o: &OpenExercise<'_>) -> Env {
+    let base = sample_env(o.lesson, &Instance::default());
+    let seed = Seed {
+        secret: &[],
+        student: "",
+        lesson: &o.lesson.id,
+        exercise: &o.exercise.id,
+        variant: 0,
+    };
+    draw(&o.exercise.given, &[], &base, &seed)
+        .unwrap_or_default()
+        .env(&base)
 }
 
 /// `` `a`, `b` ``.
@@ -176,6 +208,7 @@ pub fn refused_names(open: &[OpenExercise<'_>], defs: Option<KnownDefs<'_>>) -> 
     };
     for o in open {
         let banned = forbidden(o.lesson, o.step, o.exercise);
+        let env = type_env(o);
         for f in &banned {
             add(f);
         }
@@ -184,7 +217,7 @@ pub fn refused_names(open: &[OpenExercise<'_>], defs: Option<KnownDefs<'_>>) -> 
                 let Ok(expanded) = d.defs.expand(&var(name)) else {
                     continue;
                 };
-                if !uses(&expanded, &banned).is_empty()
+                if !uses(&expanded, &banned, &env).is_empty()
                     || equals_answer(o.lesson, d.defs, o.step, &expanded)
                 {
                     add(name);
