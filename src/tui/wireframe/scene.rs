@@ -136,10 +136,8 @@ pub fn rotation_axis_of(m: &DMat4) -> Option<(DVec3, DVec3)> {
     }
     let (n, angle) = DQuat::from_mat3(&r).normalize().to_axis_angle();
     let turn = angle.rem_euclid(std::f64::consts::TAU);
-    if !(turn > MIN_AXIS_ANGLE && turn < std::f64::consts::TAU - MIN_AXIS_ANGLE)
-        || !n.is_finite()
-        || t.dot(n).abs() > 1e-6
-    {
+    let turns = turn > MIN_AXIS_ANGLE && turn < std::f64::consts::TAU - MIN_AXIS_ANGLE;
+    if !(turns && n.is_finite()) || t.dot(n).abs() > 1e-6 {
         return None;
     }
     let a = DMat3::IDENTITY - r + DMat3::from_cols(n * n.x, n * n.y, n * n.z);
