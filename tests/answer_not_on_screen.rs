@@ -242,5 +242,8 @@ fn a_value_marked_until_solved_is_hidden_while_the_exercise_is_open() {
         &mut a,
         &format!("\"acos(cos({k1}deg/2)*cos({k2}deg/2))\" Enter"),
     );
-    assert!(!at(&a, "q1·q2") && !at(&a, "θ = acos(q1·q2)"), "solved: shown again");
+    assert!(
+        !at(&a, "q1·q2") && !at(&a, "θ = acos(q1·q2)"),
+        "solved: shown again"
+    );
 }

@@ -499,9 +499,26 @@ fn every_built_in_diagnosis() {
         Some("negated")
     );
     assert_eq!(diag("-[1, 2, 3]", "[1, 2, 3]", &v), Some("reversed_vector"));
-    assert_eq!(diag("-[[1, 2, 3], [3, 4, 5], [0, 0, 1]]", "[[1, 2, 3], [3, 4, 5], [0, 0, 1]]", &v), Some("negated"));
-    assert_eq!(diag("rot_z(-30deg)", "rot_z(30deg)", &v), Some("rotation_transposed"));
-    assert_eq!(diag("scale(2, 1, 1) * rot_z(-30deg)", "scale(2, 1, 1) * rot_z(30deg)", &v), Some("sign"));
+    assert_eq!(
+        diag(
+            "-[[1, 2, 3], [3, 4, 5], [0, 0, 1]]",
+            "[[1, 2, 3], [3, 4, 5], [0, 0, 1]]",
+            &v
+        ),
+        Some("negated")
+    );
+    assert_eq!(
+        diag("rot_z(-30deg)", "rot_z(30deg)", &v),
+        Some("rotation_transposed")
+    );
+    assert_eq!(
+        diag(
+            "scale(2, 1, 1) * rot_z(-30deg)",
+            "scale(2, 1, 1) * rot_z(30deg)",
+            &v
+        ),
+        Some("sign")
+    );
     assert_eq!(
         diag(
             "about([1, 2, 0], rot_z(-0.5))",
@@ -573,12 +590,23 @@ fn core_mistakes_are_named() {
     let r = opts(AnswerKind::Rotation);
     // A point where a direction is asked, and the other way (the w entry).
     assert_eq!(
-        diag("translate(1, 2, 3) * point(1, 0, 0)", "translate(1, 2, 3) * vector(1, 0, 0)", &v),
+        diag(
+            "translate(1, 2, 3) * point(1, 0, 0)",
+            "translate(1, 2, 3) * vector(1, 0, 0)",
+            &v
+        ),
         Some("point_for_direction")
     );
-    assert_eq!(diag("point(1, 0, 0)", "vector(1, 0, 0)", &v), Some("point_for_direction"));
     assert_eq!(
-        diag("rot_z(1) * vector(1, 2, 0)", "translate(1, 0, 0) * rot_z(1) * point(1, 2, 0)", &v),
+        diag("point(1, 0, 0)", "vector(1, 0, 0)", &v),
+        Some("point_for_direction")
+    );
+    assert_eq!(
+        diag(
+            "rot_z(1) * vector(1, 2, 0)",
+            "translate(1, 0, 0) * rot_z(1) * point(1, 2, 0)",
+            &v
+        ),
         Some("direction_for_point"),
         "a direction, which the move leaves alone"
     );
@@ -589,15 +617,27 @@ fn core_mistakes_are_named() {
     // The quaternion product in the wrong order: q p for p q, also for pure quaternions
     // (where q p is the conjugate of p q), and the matrix product.
     assert_eq!(
-        diag("quat(0, 1, 0, 0) * quat(1, 0, 0, 0)", "quat(1, 0, 0, 0) * quat(0, 1, 0, 0)", &v),
+        diag(
+            "quat(0, 1, 0, 0) * quat(1, 0, 0, 0)",
+            "quat(1, 0, 0, 0) * quat(0, 1, 0, 0)",
+            &v
+        ),
         Some("reversed_order")
     );
     assert_eq!(
-        diag("quat(4, 5, 6, 2) * quat(1, 2, 3, 1)", "quat(1, 2, 3, 1) * quat(4, 5, 6, 2)", &v),
+        diag(
+            "quat(4, 5, 6, 2) * quat(1, 2, 3, 1)",
+            "quat(1, 2, 3, 1) * quat(4, 5, 6, 2)",
+            &v
+        ),
         Some("reversed_order")
     );
     assert_eq!(
-        diag("rot_x(1) * translate(1, 2, 3)", "translate(1, 2, 3) * rot_x(1)", &v),
+        diag(
+            "rot_x(1) * translate(1, 2, 3)",
+            "translate(1, 2, 3) * rot_x(1)",
+            &v
+        ),
         Some("reversed_order")
     );
     // The conjugate where the inverse of a non-unit quaternion is asked.
@@ -612,25 +652,53 @@ fn core_mistakes_are_named() {
     );
     // For a unit quaternion the conjugate is the inverse: right, nothing to diagnose.
     let u = "quat_axis_angle([0, 0, 1], 1)";
-    assert_eq!(run(&format!("conj({u})"), &format!("inverse({u})"), &v).status, Status::Correct);
+    assert_eq!(
+        run(&format!("conj({u})"), &format!("inverse({u})"), &v).status,
+        Status::Correct
+    );
     // The transpose of a rotation, typed as entries or as the turn the other way.
     assert_eq!(
-        diag("[[0, 1, 0], [-1, 0, 0], [0, 0, 1]]", "[[0, -1, 0], [1, 0, 0], [0, 0, 1]]", &v),
+        diag(
+            "[[0, 1, 0], [-1, 0, 0], [0, 0, 1]]",
+            "[[0, -1, 0], [1, 0, 0], [0, 0, 1]]",
+            &v
+        ),
         Some("rotation_transposed")
     );
-    assert_eq!(diag("transpose(rot_y(0.4))", "rot_y(0.4)", &r), Some("rotation_transposed"));
+    assert_eq!(
+        diag("transpose(rot_y(0.4))", "rot_y(0.4)", &r),
+        Some("rotation_transposed")
+    );
     // Not for a matrix that is no rotation, nor one with a translation.
-    assert_eq!(diag("transpose(scale(1, 2, 3) * rot_z(1))", "scale(1, 2, 3) * rot_z(1)", &v), Some("transpose"));
+    assert_eq!(
+        diag(
+            "transpose(scale(1, 2, 3) * rot_z(1))",
+            "scale(1, 2, 3) * rot_z(1)",
+            &v
+        ),
+        Some("transpose")
+    );
     assert_ne!(
-        diag("transpose(translate(1, 0, 0) * rot_z(1))", "translate(1, 0, 0) * rot_z(1)", &v),
+        diag(
+            "transpose(translate(1, 0, 0) * rot_z(1))",
+            "translate(1, 0, 0) * rot_z(1)",
+            &v
+        ),
         Some("rotation_transposed")
     );
     // The reversed vector (a difference or cross product the wrong way round).
     assert_eq!(
-        diag("cross([0, 1, 0], [1, 0, 0])", "cross([1, 0, 0], [0, 1, 0])", &v),
+        diag(
+            "cross([0, 1, 0], [1, 0, 0])",
+            "cross([1, 0, 0], [0, 1, 0])",
+            &v
+        ),
         Some("reversed_vector")
     );
-    assert_eq!(diag("vector(-1, 2, -3)", "vector(1, -2, 3)", &v), Some("reversed_vector"));
+    assert_eq!(
+        diag("vector(-1, 2, -3)", "vector(1, -2, 3)", &v),
+        Some("reversed_vector")
+    );
     assert_eq!(diag("-2", "2", &v), Some("negated"));
     // Each message says the mistake and why in both languages, without an answer's value.
     for code in [
@@ -643,15 +711,28 @@ fn core_mistakes_are_named() {
         let d = gimbal::check::Diagnosis::from_code(code).unwrap();
         let m = d.message();
         assert!(m.en.contains(':') || m.en.contains(','), "{code}: a reason");
-        assert!(m.ko.chars().any(|c| ('가'..='힣').contains(&c)), "{code}: Korean");
+        assert!(
+            m.ko.chars().any(|c| ('가'..='힣').contains(&c)),
+            "{code}: Korean"
+        );
     }
 }
 
 #[test]
 fn diagnoses_work_on_formulas_too() {
     let o = formula(&[("theta", ANGLE)]);
-    assert_eq!(diag("rot_z(-theta)", "rot_z(theta)", &o), Some("rotation_transposed"));
-    assert_eq!(diag("point(cos(theta), -sin(theta), 0)", "rot_z(theta) * point(1, 0, 0)", &o), Some("sign"));
+    assert_eq!(
+        diag("rot_z(-theta)", "rot_z(theta)", &o),
+        Some("rotation_transposed")
+    );
+    assert_eq!(
+        diag(
+            "point(cos(theta), -sin(theta), 0)",
+            "rot_z(theta) * point(1, 0, 0)",
+            &o
+        ),
+        Some("sign")
+    );
     assert_eq!(
         diag(
             "rot_y(theta) * rot_x(theta)",

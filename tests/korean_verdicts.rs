@@ -77,7 +77,12 @@ fn every_diagnosis_is_said_in_korean() {
             "sign",
         ),
         ("rot_z(-30deg)", "rot_z(30deg)", &v, "rotation_transposed"),
-        ("point(1, 0, 0)", "vector(1, 0, 0)", &v, "point_for_direction"),
+        (
+            "point(1, 0, 0)",
+            "vector(1, 0, 0)",
+            &v,
+            "point_for_direction",
+        ),
         (
             "vector(2, 2, 3)",
             "translate(1, 0, 0) * point(1, 2, 3)",

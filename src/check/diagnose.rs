@@ -237,9 +237,7 @@ fn renamed(e: &Expr, from: &str, to: &str) -> Expr {
     e.rewrite(&mut |n| {
         let (args, span) = match &n.kind {
             ExprKind::Call { name, args, .. } if name == from => (args.clone(), n.span),
-            ExprKind::Binary(BinOp::Pow, base, exp)
-                if from == "inverse" && is_minus_one(exp) =>
-            {
+            ExprKind::Binary(BinOp::Pow, base, exp) if from == "inverse" && is_minus_one(exp) => {
                 (vec![(**base).clone()], n.span)
             }
             _ => return None,
@@ -257,7 +255,9 @@ fn renamed(e: &Expr, from: &str, to: &str) -> Expr {
 
 fn is_minus_one(e: &Expr) -> bool {
     match &e.kind {
-        ExprKind::Neg(inner) => matches!(inner.kind, ExprKind::Number { value, .. } if value == 1.0),
+        ExprKind::Neg(inner) => {
+            matches!(inner.kind, ExprKind::Number { value, .. } if value == 1.0)
+        }
         ExprKind::Number { value, .. } => *value == -1.0,
         _ => false,
     }

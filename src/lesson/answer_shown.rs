@@ -239,16 +239,32 @@ answer = "{answer}"
     #[test]
     fn a_formula_one_move_from_the_answer_is_named_by_its_move() {
         let m = lesson("rot_z(theta) * scale(1, 2, 3)", "value", "");
-        assert_eq!(relation(&m, "rot_z(theta) * scale(1, 2, 3)"), Some(Relation::Answer));
-        assert_eq!(relation(&m, "-(rot_z(theta) * scale(1, 2, 3))"), Some(Relation::Negative));
-        assert_eq!(relation(&m, "scale(1, 2, 3) * rot_z(-theta)"), Some(Relation::Transpose));
+        assert_eq!(
+            relation(&m, "rot_z(theta) * scale(1, 2, 3)"),
+            Some(Relation::Answer)
+        );
+        assert_eq!(
+            relation(&m, "-(rot_z(theta) * scale(1, 2, 3))"),
+            Some(Relation::Negative)
+        );
+        assert_eq!(
+            relation(&m, "scale(1, 2, 3) * rot_z(-theta)"),
+            Some(Relation::Transpose)
+        );
         assert_eq!(
             relation(&m, "scale(1, 1/2, 1/3) * rot_z(-theta)"),
             Some(Relation::Inverse)
         );
-        assert_eq!(relation(&m, "rot_z(theta)"), None, "a factor is not the answer");
+        assert_eq!(
+            relation(&m, "rot_z(theta)"),
+            None,
+            "a factor is not the answer"
+        );
         let q = lesson("quat(sin(theta), 0, 0, 2)", "value", "");
-        assert_eq!(relation(&q, "quat(-sin(theta), 0, 0, 2)"), Some(Relation::Conjugate));
+        assert_eq!(
+            relation(&q, "quat(-sin(theta), 0, 0, 2)"),
+            Some(Relation::Conjugate)
+        );
         // Equal only at θ = 0 is a coincidence, not the answer.
         assert_eq!(relation(&q, "quat(0, 0, 0, 2)"), None);
     }

@@ -285,17 +285,18 @@ mod tests {
             vec!["translate(dx + ex, 0, 0)"]
         );
         assert_eq!(read("Its second entry: so it is sin θ."), vec!["sin(θ)"]);
-        assert_eq!(read("Then point(cos(θ), sin(θ), 0) is it"), vec![
-            "point(cos(θ), sin(θ), 0)"
-        ]);
+        assert_eq!(
+            read("Then point(cos(θ), sin(θ), 0) is it"),
+            vec!["point(cos(θ), sin(θ), 0)"]
+        );
     }
 
     #[test]
     fn a_label_of_several_formulas_and_letters_written_together() {
-        assert_eq!(read("2xz + 2wy, 2xz − 2wy"), vec![
-            "2 * (x * z) + 2 * (w * y)",
-            "2 * (x * z) - 2 * (w * y)"
-        ]);
+        assert_eq!(
+            read("2xz + 2wy, 2xz − 2wy"),
+            vec!["2 * (x * z) + 2 * (w * y)", "2 * (x * z) - 2 * (w * y)"]
+        );
         // A matrix gives its entries too.
         assert_eq!(read("[[x, 2xy], [0, 1]]").len(), 5);
     }

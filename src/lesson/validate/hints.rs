@@ -92,7 +92,10 @@ impl Checker<'_> {
                 };
                 self.text_error(
                     &needle,
-                    format!("{what}: {which} writes {src}, which is {}; {advice}", r.describe()),
+                    format!(
+                        "{what}: {which} writes {src}, which is {}; {advice}",
+                        r.describe()
+                    ),
                 );
             }
         }
