@@ -95,7 +95,7 @@ fn judge_reports_verdict_interpretation_and_diagnosis() {
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["status"], "incorrect");
     assert_eq!(v["interpreted"], "rot_z(-30°)");
-    assert_eq!(v["diagnosis"], "sign");
+    assert_eq!(v["diagnosis"], "rotation_transposed");
     assert_eq!(v["wrong_entries"], serde_json::json!([[0, 1], [1, 0]]));
     let o = gimbal(&[
         "judge",
@@ -166,7 +166,7 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 13 lessons")
+            .ends_with("problems in 14 lessons")
     );
     // Forbidden functions: a name that is no function, a solution that uses what the answer
     // may not, and no test showing the refusal.
