@@ -215,3 +215,8 @@ fn the_end_of_a_lesson_not_done_says_what_is_left() {
         "visiting is not enough"
     );
 }
+
+#[test]
+fn the_flow_names_the_key_that_works_and_never_appends_to_an_old_answer() {
+    replay_expecting("flow");
+}

@@ -40,7 +40,7 @@ crate::text::catalogue! {
 
     // --- The verdict's frame ---
     /// A right answer; `{mark}` is a check mark.
-    CORRECT_NEXT = "{mark} {message} (n: next step)" / "{mark} {message} (n: 다음 단계)";
+    CORRECT_NEXT = "{mark} {message} ({key}: next step)" / "{mark} {message} ({key}: 다음 단계)";
     /// Above an answer that is not graded; `{mark}` is a warning sign.
     NOT_GRADED_HEADING = "{mark} Not graded, not counted:" / "{mark} 채점하지 않음, 시도로 세지 않음:";
     /// A hint, `{i}` of `{n}`.
@@ -69,5 +69,5 @@ crate::text::catalogue! {
     /// The key that gives a hint, in [`SOLUTION_LATER`].
     GIVES_A_HINT = " ({key} gives a hint)" / "({key}: 힌트)";
     /// Under the last answer shown again when a student comes back to an exercise.
-    FROM_BEFORE = "Your last answer, from before (↑ shows the earlier ones)." / "지난번에 마지막으로 입력한 답입니다(↑를 누르면 그 전의 답도 볼 수 있습니다).";
+    FROM_BEFORE = "About your last answer, from before: {answer} (↑ puts it back in the box, and the earlier ones)." / "지난번에 마지막으로 입력한 답에 대한 판정입니다: {answer} (↑를 누르면 그 답과 그 전의 답을 입력 칸에 다시 불러옵니다).";
 }

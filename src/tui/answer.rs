@@ -135,6 +135,10 @@ pub struct Answer {
     pub solution_shown: bool,
     /// The exercise is solved (now or in an earlier session).
     pub solved: bool,
+    /// What is typed was graded: the line, then each cell. Typing into a graded line or
+    /// cell starts it afresh (the old answer stays under ↑), so that nothing typed is
+    /// appended to an old answer; a move or a deletion there edits it instead.
+    graded: Vec<bool>,
 }
 
 impl Answer {
@@ -150,6 +154,34 @@ impl Answer {
             hints_shown: 0,
             solution_shown: false,
             solved: false,
+            graded: Vec::new(),
+        }
+    }
+
+    /// What is typed was just graded: the next text typed into the line, or into a cell,
+    /// replaces it there.
+    pub fn mark_graded(&mut self) {
+        let cells = self.grid.as_ref().map_or(0, |g| g.cells.len());
+        self.graded = vec![true; 1 + cells];
+    }
+
+    /// The index into `graded` of the editor keys go to: 0 the line, 1 + i cell i.
+    fn graded_index(&self) -> usize {
+        match (&self.grid, self.use_grid) {
+            (Some(g), true) if !g.cells.is_empty() => 1 + g.current.min(g.cells.len() - 1),
+            _ => 0,
+        }
+    }
+
+    /// Before an edit at the keys' editor: text typed into a graded line or cell replaces
+    /// it; any edit there ends its graded state.
+    fn before_edit(&mut self, inserts: bool) {
+        let i = self.graded_index();
+        if self.graded.get(i).copied().unwrap_or(false) {
+            if inserts {
+                self.editor_mut().clear();
+            }
+            self.graded[i] = false;
         }
     }
 
@@ -177,6 +209,7 @@ impl Answer {
     /// starts a whole matrix on one line instead (a cell holds a number, never a list).
     pub fn edit(&mut self, op: EditOp, glyphs: Glyphs) {
         let before = self.snapshot();
+        self.before_edit(matches!(op, EditOp::Insert(_)));
         if op == EditOp::Insert('[') && self.grid_is_empty() {
             self.use_grid = false;
         }
@@ -189,6 +222,7 @@ impl Answer {
     /// its cells; other text starting with `[` pasted into an empty grid goes on one line.
     pub fn paste(&mut self, text: &str, glyphs: Glyphs) {
         let before = self.snapshot();
+        self.before_edit(true);
         self.paste_text(text, glyphs);
         self.forget_if_changed(&before);
     }
@@ -210,6 +244,7 @@ impl Answer {
 
     /// Switches between the grid and the line, carrying what was typed across when it fits.
     pub fn toggle_grid(&mut self, glyphs: Glyphs) {
+        self.graded.clear();
         let Some(grid) = &mut self.grid else { return };
         if self.use_grid {
             if let Ok(text) = grid.text() {
@@ -266,6 +301,10 @@ impl Answer {
     /// Puts an entry of the history on the line.
     pub fn recall(&mut self, text: &str, glyphs: Glyphs) {
         let before = self.snapshot();
+        // Recalled to be edited: typing goes into it.
+        if let Some(g) = self.graded.first_mut() {
+            *g = false;
+        }
         self.line.set(text);
         self.refresh(glyphs);
         self.forget_if_changed(&before);
@@ -444,6 +483,36 @@ mod tests {
         let mut a = Answer::new(Some((2, 2)));
         a.paste("[[1, 2, 3]]", Glyphs::Unicode);
         assert!(!a.use_grid, "a matrix of another shape goes on one line");
+    }
+
+    #[test]
+    fn typing_after_a_graded_answer_starts_a_new_one_and_moves_edit_the_old() {
+        let mut a = Answer::new(None);
+        typed(&mut a, "2*x");
+        a.mark_graded();
+        typed(&mut a, "3*x");
+        assert_eq!(a.line.value(), "3*x", "typed text is never appended");
+        a.mark_graded();
+        a.edit(EditOp::Backspace, Glyphs::Unicode);
+        typed(&mut a, "y");
+        assert_eq!(a.line.value(), "3*y", "a deletion edits the old answer");
+        a.mark_graded();
+        a.paste("4*x", Glyphs::Unicode);
+        assert_eq!(a.line.value(), "4*x", "a paste too starts afresh");
+        a.mark_graded();
+        a.recall("5*x", Glyphs::Unicode);
+        typed(&mut a, "+1");
+        assert_eq!(a.line.value(), "5*x+1", "an answer put back is edited");
+        // In a grid, cell by cell: typing into a graded cell replaces that cell only.
+        let mut g = Answer::new(Some((1, 2)));
+        typed(&mut g, "1");
+        if let Some(grid) = &mut g.grid {
+            grid.step(1);
+        }
+        typed(&mut g, "2");
+        g.mark_graded();
+        typed(&mut g, "7");
+        assert_eq!(g.submission(), Ok("[[1, 7]]".into()));
     }
 
     #[test]

@@ -605,6 +605,7 @@ const GRID: &[Binding] = &[
     bind(&[ctrl('g')], Action::ToggleGrid, K::ONE_LINE),
     hint(&[ctrl('t')], Action::Hint, K::NEXT_HINT, K::SHORT_HINT),
     bind(&[ctrl('s')], Action::Reveal, K::REVEAL),
+    bind(&[ctrl('n')], Action::NewVariant, K::NEW_VARIANT),
     hint(
         &[key(PageDown)],
         Action::Step(1),

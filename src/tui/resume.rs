@@ -1,6 +1,7 @@
-//! An exercise opened again shows its last graded answer and the feedback it got: the
-//! progress file logs what was typed and the verdict, and the feedback's sentences are
-//! judged again from the text, once, when the step opens (never on a frame).
+//! An exercise opened again shows the feedback its last graded answer got, with that answer
+//! named, and an empty box (the answer is under ↑): the progress file logs what was typed
+//! and the verdict, and the feedback's sentences are judged again from the text, once, when
+//! the step opens (never on a frame).
 
 use super::answer::Answer;
 use super::course::Course;
@@ -12,8 +13,8 @@ use crate::lesson::given::Instance;
 use crate::lesson::schema::{Exercise, Step};
 use crate::progress::Attempt;
 
-/// Puts `last` (the exercise's latest logged attempt) back on the answer's line with its
-/// verdict, judged again on `data` at `values`. Another variant's attempt is not this
+/// Shows the verdict on `last` (the exercise's latest logged attempt) under an empty box,
+/// judged again on `data` at `values`. Another variant's attempt is not this
 /// exercise's any more and is left out; where judging again gives another verdict than
 /// the logged one (the sliders moved, the lesson changed), the logged verdict is shown.
 #[allow(clippy::too_many_arguments)]
@@ -54,9 +55,17 @@ pub fn restore(
             },
         ),
     };
-    verdict.notes.push(crate::text::answer::FROM_BEFORE.said());
-    answer.use_grid = false;
-    answer.line.set(&last.typed);
+    // The box starts empty (typing never continues an old answer); the verdict says which
+    // answer it was about, and ↑ puts it back.
+    let shown = match crate::expr::parse(&last.typed) {
+        Ok(e) => crate::tui::formula::inline(&e, glyphs),
+        Err(_) => last.typed.clone(),
+    };
+    verdict
+        .notes
+        .push(crate::text::answer::FROM_BEFORE.with(&[("answer", &shown)]));
+    // Its wrong entries were those of a grid no longer filled in.
+    verdict.wrong_entries.clear();
     answer.refresh(glyphs);
     answer.verdict = Some(verdict);
 }

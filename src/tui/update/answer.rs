@@ -171,6 +171,7 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
                 .push(crate::text::open::NOT_COUNTED_SHOWN.said());
         }
         fx.push(Effect::Save);
+        answer.mark_graded();
     }
     answer.verdict = Some(verdict);
 }

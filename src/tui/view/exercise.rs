@@ -17,11 +17,13 @@ use crate::lesson::given::{Instance, Written};
 use crate::lesson::schema::{Exercise, Step};
 use crate::progress::{ExerciseRecord, ExerciseStatus};
 use crate::text::answer as t;
+use crate::tui::action::Action;
 use crate::tui::answer::{Answer, Grid, Interpretation};
 use crate::tui::app::{Focus, LessonView, reveal_after};
 use crate::tui::course::Course;
 use crate::tui::editor::Editor;
 use crate::tui::formula::{Glyphs, bracket_pieces, inline};
+use crate::tui::keys::{Context, key_for};
 
 /// The panel's lines for a width, and where the text cursor goes (column, line).
 pub struct Panel {
@@ -121,7 +123,15 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         ));
     }
     if let Some(v) = &a.verdict {
-        lines.extend(verdict(v, theme, w));
+        // The key that moves on where the keys are: `PgDn` while typing (a letter would be
+        // typed into the box), `n` once the keys are commands.
+        let ctx = match (inp.focused, a.use_grid && a.grid.is_some()) {
+            (true, true) => Context::Grid,
+            (true, false) => Context::Answer,
+            (false, _) => Context::Params,
+        };
+        let next = key_for(ctx, &Action::Step(1), theme.glyphs).unwrap_or_default();
+        lines.extend(verdict(v, &next, theme, w));
     }
     for (i, hint) in inp.exercise.hints.iter().take(a.hints_shown).enumerate() {
         let text = t::HINT.fill(
@@ -329,14 +339,18 @@ fn interpretation(a: &Answer, theme: &Theme, width: usize) -> Vec<Line<'static>>
     }
 }
 
-fn verdict(v: &Verdict, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+fn verdict(v: &Verdict, next: &str, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     let mut out = Vec::new();
     let message = v.message.get(theme.lang);
     match v.status {
         Status::Correct => {
             let text = t::CORRECT_NEXT.fill(
                 theme.lang,
-                &[("mark", &theme.check()), ("message", &theme.text(message))],
+                &[
+                    ("mark", &theme.check()),
+                    ("message", &theme.text(message)),
+                    ("key", &next),
+                ],
             );
             out.extend(wrap_plain(&text, theme.good(), width));
         }
