@@ -181,8 +181,9 @@ fn answering_wrong_then_right_records_attempts_hints_and_the_reveal() {
         (3, true, false)
     );
 
-    // On one line, an exact form is right: the step is done, and the box keeps the keys (what
-    // is typed next is text, not a command).
+    // On one line, an exact form is right, and the box keeps the keys (what is typed next
+    // is text, not a command). Its solution was shown, and the exercise has no numbers of
+    // its own to vary: it is solved after the solution (which did its step), not solved.
     act(&mut app, &[Action::ToggleGrid]);
     let clear: Vec<Action> = vec![
         Action::Edit(EditOp::End),
@@ -194,10 +195,9 @@ fn answering_wrong_then_right_records_attempts_hints_and_the_reveal() {
     assert_eq!(verdict(&app), Status::Correct);
     assert_eq!(view(&app).focus, Focus::Answer);
     let p = on_disk(&path);
-    assert!(
-        p.exercise(LESSON, "rz-matrix")
-            .is_some_and(|e| e.solved && e.attempts == 4)
-    );
+    assert!(p.exercise(LESSON, "rz-matrix").is_some_and(|e| !e.solved
+        && e.status() == gimbal::progress::ExerciseStatus::SolvedAfterSolution
+        && e.attempts == 4));
     assert!(
         p.lesson(LESSON)
             .is_some_and(|l| l.steps_done.contains("matrix"))

@@ -111,6 +111,7 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     answers.of(&course.lesson.id, &ex.id, log).push(&text);
     if let Some(verdict) = refused {
         answer.verdict = Some(verdict);
+        answer.mark_graded();
         return;
     }
     let env = param_env(&course.lesson.params, &view.values);
@@ -171,6 +172,10 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
                 .push(crate::text::open::NOT_COUNTED_SHOWN.said());
         }
         fx.push(Effect::Save);
+    }
+    // A whole answer was read (graded, or refused): what is typed next is a new one. Text
+    // that does not parse is still being written, and typing goes on into it.
+    if verdict.interpreted.is_some() {
         answer.mark_graded();
     }
     answer.verdict = Some(verdict);

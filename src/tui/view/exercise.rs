@@ -365,12 +365,18 @@ fn verdict(v: &Verdict, next: &str, theme: &Theme, width: usize) -> Vec<Line<'st
                 t::NOT_GRADED_HEADING.fill(theme.lang, &[("mark", &theme.warning())]),
                 theme.caution(),
             ));
-            // A parse error's message is a caret display: keep its lines as they are.
-            for line in message.lines() {
-                out.push(Line::styled(
-                    format!("  {}", theme.text(line)),
-                    theme.caution().remove_modifier(Modifier::BOLD),
-                ));
+            // A parse error's message is a caret display: keep its lines as they are. A
+            // message of one line is a sentence (why it is not graded): wrapped, not cut.
+            let style = theme.caution().remove_modifier(Modifier::BOLD);
+            if message.lines().count() == 1 {
+                for mut l in wrap_plain(&theme.text(message), style, width.saturating_sub(2)) {
+                    l.spans.insert(0, Span::raw("  "));
+                    out.push(l);
+                }
+            } else {
+                for line in message.lines() {
+                    out.push(Line::styled(format!("  {}", theme.text(line)), style));
+                }
             }
         }
     }
