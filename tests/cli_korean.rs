@@ -98,7 +98,7 @@ fn class_writes_its_table_in_the_language_and_csv_keeps_its_columns() {
     let lines: Vec<&str> = table.lines().collect();
     assert_eq!(
         lines[0],
-        "학생                 단원                          상태          혼자  힌트     풀이  시도    학습"
+        "학생                 단원                          상태          혼자  힌트     풀이 미해결  시도    학습"
     );
     assert!(
         lines[1].starts_with("replay               homogeneous                   진행 중"),

@@ -151,10 +151,17 @@ fn history_and_feedback_survive_a_restart() {
     drop(app);
     let mut app = shipped(&progress);
     common::keys(&mut app, "<open slerp/short-speed>");
+    // The box starts empty; the verdict names the answer it was about, and ↑ puts it back.
     let screen = common::screen(&app, 80, 24);
-    assert!(screen.contains("› 2"), "{screen}");
+    assert!(!screen.contains("› 2"), "{screen}");
     assert!(screen.contains("✗ Not right."), "{screen}");
-    assert!(screen.contains("Your last answer, from before"), "{screen}");
+    assert!(
+        screen.contains("About your last answer, from before: 2"),
+        "{screen}"
+    );
+    common::keys(&mut app, "Up");
+    let last = common::screen(&app, 80, 24);
+    assert!(last.contains("› 2"), "{last}");
     common::keys(&mut app, "Up");
     let older = common::screen(&app, 80, 24);
     assert!(older.contains("› 1"), "{older}");
