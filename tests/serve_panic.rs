@@ -160,7 +160,7 @@ async fn a_panicking_session_ends_alone_saved_and_the_server_goes_on() {
     kim.send(b"pi/6").await;
     assert!(kim.wait_for("pi/6").await, "{}", kim.screen());
     kim.send(b"\r").await;
-    assert!(kim.wait_for("(n: next step)").await, "{}", kim.screen());
+    assert!(kim.wait_for("(PgDn: next step)").await, "{}", kim.screen());
     assert!(
         !lab.log().contains("session end: kim"),
         "kim's session is still open: {}",

@@ -224,5 +224,5 @@ pub async fn answer_the_angle(tty: &Tty) {
     tty.send(b"pi/6").await;
     assert!(tty.wait_for("pi/6").await, "{}", tty.screen());
     tty.send(b"\r").await;
-    assert!(tty.wait_for("(n: next step)").await, "{}", tty.screen());
+    assert!(tty.wait_for("(PgDn: next step)").await, "{}", tty.screen());
 }
