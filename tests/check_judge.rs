@@ -53,6 +53,8 @@ fn numbers_to_the_digits_typed() {
         v.notes.iter().map(|n| n.en()).collect::<Vec<_>>(),
         ["right to the digits you typed; more exactly 0.866025"]
     );
+    // Typed as far as the value is shown: "more exactly" would repeat what was typed.
+    assert_eq!(run("0.866025", "cos(30deg)", &o).notes, Vec::new());
     assert_eq!(run("sqrt(3)/2", "cos(30deg)", &o).status, Status::Correct);
     assert_eq!(run("cos(pi/6)", "cos(30deg)", &o).notes, Vec::new());
     let few = run("0.87", "cos(30deg)", &o);

@@ -440,3 +440,23 @@ fn ctrl_l_redraws_the_same_screen() {
         assert_eq!(common::screen(&app, 80, 24), before, "after {script:?}");
     }
 }
+
+/// Issue 27: at 60x18 the map says that lessons are below the last row it shows, and stops
+/// saying so at the end of the list.
+#[test]
+fn the_small_map_says_lessons_are_below() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let (courses, errors) = gimbal::tui::course::load(None);
+    assert!(errors.is_empty(), "{errors:?}");
+    let n = courses.len();
+    let mut app = common::app_with(courses, &dir.path().join("p.toml"), common::config());
+    let top = common::screen(&app, 60, 18);
+    assert!(top.contains("more below"), "{top}");
+    for _ in 0..n {
+        act(&mut app, &[Action::Select(1)]);
+    }
+    let bottom = common::screen(&app, 60, 18);
+    assert!(!bottom.contains("more below"), "{bottom}");
+    let big = common::screen(&app, 120, 40);
+    assert!(!big.contains("more below"), "{big}");
+}

@@ -150,6 +150,7 @@ fn judge_tree(
         ));
     };
     let first_expected = first.expected;
+    let first_typed = first.typed;
     // A decimal typed inside an expression is judged to its digits too: where a component
     // is not a literal, the precision the decimals carry through the expression applies.
     let literals = match (sampled, pairs.as_slice()) {
@@ -194,7 +195,8 @@ fn judge_tree(
         if negated {
             v.notes.push(t::NEGATED_QUATERNION.said());
         }
-        if rounded {
+        // "More exactly" only when the more exact value shows more than was typed.
+        if rounded && more_exactly(&first_expected) != more_exactly(&first_typed) {
             v.notes.push(more_exactly(&first_expected));
         }
         if let Some((last, init)) = isolated.split_last() {

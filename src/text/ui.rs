@@ -34,6 +34,8 @@ crate::text::catalogue! {
         | "{n} lesson files could not be loaded (gimbal check shows why):" / "단원 파일 {n}개를 불러오지 못했습니다 (까닭은 `gimbal check`가 보여 줍니다):";
     /// Map: the load errors not listed.
     MAP_AND_MORE = "and {n} more" / "외 {n}개";
+    /// Below the last lesson the map shows when more are below it: `↓ 3 more`.
+    MAP_MORE_BELOW = "{arrow} {n} more below" / "{arrow} 아래에 {n}개 더";
     /// Map: no lesson loaded.
     MAP_NO_LESSONS = "There are no lessons to show." / "보여 줄 단원이 없습니다.";
     /// Map: the lesson's score.

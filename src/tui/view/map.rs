@@ -99,9 +99,16 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
             usize::from(inner.width),
         ));
     }
-    // Scroll so the selection shows, leaving room for the notes below.
-    let rows = usize::from(inner.height).saturating_sub(notes.len()).max(1);
-    let first = app.map.selected.saturating_sub(rows - 1);
+    // Scroll so the selection shows, leaving room for the notes below, and for a sign
+    // "↓ 3 more" when lessons are below the last row shown.
+    let mut rows = usize::from(inner.height).saturating_sub(notes.len()).max(1);
+    let mut first = app.map.selected.saturating_sub(rows - 1);
+    let mut below = app.courses.len().saturating_sub(first + rows);
+    if below > 0 && rows > 1 {
+        rows -= 1;
+        first = app.map.selected.saturating_sub(rows - 1);
+        below = app.courses.len().saturating_sub(first + rows);
+    }
     for (i, c) in app.courses.iter().enumerate().skip(first).take(rows) {
         if y >= inner.bottom() {
             break;
@@ -150,6 +157,15 @@ fn lessons(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
         } else {
             line
         };
+        clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
+        y += 1;
+    }
+    if below > 0 && y < inner.bottom() {
+        let more = ui::MAP_MORE_BELOW.fill(
+            theme.lang,
+            &[("arrow", &theme.pick("↓", "v")), ("n", &below)],
+        );
+        let line = Line::styled(format!("  {more}"), theme.dim());
         clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
         y += 1;
     }
