@@ -248,7 +248,7 @@ fn a_reset_lesson_opens_as_new() {
 /// the step's params (a1, a2), and its first line is whole.
 #[test]
 fn the_scratchpad_knows_the_explorers_names() {
-    let (_d, mut app) = at("<open slerp/explore> Esc : q 1 Enter a 2 Enter");
+    let (_d, app) = at("<open slerp/explore> Esc : q 1 Enter a 2 Enter");
     let screen = common::screen(&app, 80, 24);
     let Some(gimbal::tui::app::Overlay::Scratch(s)) = &app.overlay else {
         panic!("the scratchpad is open: {screen}")
