@@ -166,7 +166,7 @@ fn check_fails_with_compiler_style_output_on_broken_lessons() {
         err.lines()
             .last()
             .unwrap()
-            .ends_with("problems in 13 lessons")
+            .ends_with("problems in 14 lessons")
     );
     // Forbidden functions: a name that is no function, a solution that uses what the answer
     // may not, and no test showing the refusal.
@@ -362,8 +362,12 @@ fn eval_messages_name_the_likely_mistake() {
     // A variable named e (lessons 14, 16 and 17 have one) shadows Euler's number.
     let o = gimbal(&["eval", "--let", "e=2", "3e"]);
     assert_eq!(stdout(&o), "6\n");
+    // Single letters written together are their product when each is a name (issue 27).
     let o = gimbal(&["eval", "--let", "x=1", "--let", "z=2", "2xz"]);
-    assert!(stderr(&o).contains("did you mean 2*x*z?"), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "4\n");
+    assert!(stderr(&o).contains("'xz' is read as x·z"), "{}", stderr(&o));
+    let o = gimbal(&["eval", "--let", "x=1", "--let", "xy=2", "2xz"]);
+    assert!(stderr(&o).contains("is not defined"), "xy is one edit away: {}", stderr(&o));
     // A bare whole number as an angle: the result, and a note on stderr.
     let o = gimbal(&["eval", "rot_z(90) * point(1, 0, 0)"]);
     assert!(o.status.success());
