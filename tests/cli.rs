@@ -367,7 +367,11 @@ fn eval_messages_name_the_likely_mistake() {
     assert_eq!(stdout(&o), "4\n");
     assert!(stderr(&o).contains("'xz' is read as x·z"), "{}", stderr(&o));
     let o = gimbal(&["eval", "--let", "x=1", "--let", "xy=2", "2xz"]);
-    assert!(stderr(&o).contains("is not defined"), "xy is one edit away: {}", stderr(&o));
+    assert!(
+        stderr(&o).contains("is not defined"),
+        "xy is one edit away: {}",
+        stderr(&o)
+    );
     // A bare whole number as an angle: the result, and a note on stderr.
     let o = gimbal(&["eval", "rot_z(90) * point(1, 0, 0)"]);
     assert!(o.status.success());
