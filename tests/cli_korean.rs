@@ -172,7 +172,7 @@ fn another_students_file_is_refused_in_the_language() {
     assert_eq!(refused.status.code(), Some(1));
     let said = String::from_utf8_lossy(&refused.stderr);
     assert!(
-        said.contains("은(는) 'lee' 학생이 아니라 'kim' 학생의 진행 기록입니다."),
+        said.contains("kim.toml은 'lee' 학생이 아니라 'kim' 학생의 진행 기록입니다."),
         "{said}"
     );
     let english = String::from_utf8_lossy(&run("lee", "en").stderr).into_owned();

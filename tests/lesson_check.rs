@@ -29,7 +29,7 @@ fn every_broken_lesson_gets_its_diagnostic() {
         ),
         (
             "unknown_key.toml",
-            "tests/broken_lessons/unknown_key.toml:8:1: unknown key `sumary` — did you mean `summary`? (expected one of format_version, id, title, order, summary, prerequisites, params, vars, defs, teaches, steps)",
+            "tests/broken_lessons/unknown_key.toml:8:1: unknown key `sumary` — did you mean `summary`? (expected one of format_version, id, title, order, summary, prerequisites, params, vars, defs, teaches, introduces, steps)",
         ),
         (
             "wrong_type.toml",

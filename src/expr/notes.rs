@@ -79,7 +79,7 @@ mod tests {
         let ko = radian_notes(&parse("rot_z(90)").unwrap());
         assert_eq!(
             ko[0].get(crate::text::Lang::Ko),
-            "90은(는) 라디안으로 읽습니다. 90deg를 뜻했습니까?"
+            "90은 라디안으로 읽습니다. 90deg를 뜻했습니까?"
         );
         // Radians, degrees, small or fractional numbers, and non-angle arguments: no note.
         for quiet in [

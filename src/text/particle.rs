@@ -60,7 +60,7 @@ pub fn resolve(s: &str) -> String {
 
 /// How the text before a particle ends (`None` when it cannot be read).
 pub fn ending(before: &str) -> Option<Ending> {
-    let word = before.trim_end_matches(['\'', '"', '’', '”', ')', ']', '`', '»']);
+    let word = before.trim_end_matches(['\'', '"', '’', '”', ')', ']', '`']);
     let last = word.chars().next_back()?;
     match last {
         '가'..='힣' => Some(match (last as u32 - 0xAC00) % 28 {
