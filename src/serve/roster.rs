@@ -320,6 +320,19 @@ mod tests {
     }
 
     #[test]
+    fn a_key_type_the_server_cannot_verify_is_refused_with_its_line() {
+        use russh::keys::ssh_key::public::{Ed25519PublicKey, SkEd25519};
+        let sk = SkEd25519::new(Ed25519PublicKey([7; 32]), "ssh:");
+        let line = PublicKey::from(KeyData::SkEd25519(sk))
+            .to_openssh()
+            .unwrap();
+        let text = format!("# a security key\n[[student]]\nid = \"kim\"\nkeys = [\"{line}\"]\n");
+        let bad = Roster::parse(&text).unwrap_err();
+        assert_eq!(bad.at, (4, 9));
+        assert!(bad.what.contains("cannot verify"), "{}", bad.what);
+    }
+
+    #[test]
     fn lines_and_columns() {
         assert_eq!(line_col("ab\ncd", 0), (1, 1));
         assert_eq!(line_col("ab\ncd", 4), (2, 2));
