@@ -233,7 +233,7 @@ fn a_value_marked_until_solved_is_hidden_while_the_exercise_is_open() {
         let i = view.live.values.iter().position(|v| v.label.en() == label);
         view.hides(i.unwrap())
     };
-    assert!(at(&a, "q1·q2") && at(&a, "θ = acos(q1·q2)"));
+    assert!(at(&a, "q1·q2") && at(&a, "acos(q1·q2)"));
     assert!(!at(&a, "slerp(q1, q2, t)"), "the other values are shown");
     let screen = common::screen(&a, 100, 30);
     assert!(screen.contains("q1·q2 = ?"), "{screen}");
@@ -243,7 +243,7 @@ fn a_value_marked_until_solved_is_hidden_while_the_exercise_is_open() {
         &format!("\"acos(cos({k1}deg/2)*cos({k2}deg/2))\" Enter"),
     );
     assert!(
-        !at(&a, "q1·q2") && !at(&a, "θ = acos(q1·q2)"),
+        !at(&a, "q1·q2") && !at(&a, "acos(q1·q2)"),
         "solved: shown again"
     );
 }

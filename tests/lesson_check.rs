@@ -163,7 +163,7 @@ fn every_broken_lesson_gets_its_diagnostic() {
             vec![
                 "tests/broken_lessons/locations.toml:15:1: 'k' is already a function or constant of the expression language (`gimbal functions` lists them); choose another name",
                 "tests/broken_lessons/locations.toml:18:1: 'S' is already a function or constant of the expression language (`gimbal functions` lists them); choose another name",
-                "tests/broken_lessons/locations.toml:30:11: step 'first' exercise 'turned' forbid: 'rot_zz' is not a function of the expression language — did you mean rot_z?",
+                "tests/broken_lessons/locations.toml:30:11: step 'first' exercise 'turned' forbid: 'rot_zz' is not a function of the expression language — did you mean rot_z? (an operation is written by its operand types, as \"quat * quat\" or \"mat * mat\")",
                 "tests/broken_lessons/locations.toml:29:88: step 'first' exercise 'turned': given 'psi' is an angle in degrees, but its range [0.5, 2.5] lies within ±2π, as radians would: students would get 0.5°…2.5°; in degrees that is [28.6, 143.2] (or set small_angles = true if a few degrees are meant)",
                 "tests/broken_lessons/locations.toml:32:10: step 'first' exercise 'turned': forbids rot_zz but no test shows it: add a test that uses one and expects invalid (\"Not graded\")",
             ],

@@ -63,9 +63,9 @@ fn defs_that_multiply_are_refused_under_a_memory_limit() {
     let progress = dir.path().join("progress.toml").display().to_string();
 
     // The limit leaves gimbal room for its ordinary work.
-    let skeleton = dir.path().join("ok");
-    std::fs::create_dir(&skeleton).expect("a directory");
-    let ok = skeleton.join("ok.toml");
+    // (In a folder of its own: `--lessons` reads subfolders too.)
+    let skeleton = tempfile::tempdir().expect("a temporary directory");
+    let ok = skeleton.path().join("ok.toml");
     std::fs::write(&ok, gimbal::lesson::skeleton::lesson("ok")).expect("written");
     let o = limited(&["check", &ok.display().to_string()], "");
     assert!(o.status.success(), "{}", stderr(&o));

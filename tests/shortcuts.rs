@@ -174,7 +174,7 @@ fn the_shipped_exercises_have_none_and_junit_names_the_stage() {
     ]);
     let xml = text(&o.stdout);
     assert!(
-        xml.contains("<testcase classname=\"quaternions\" name=\"shortcut "),
+        xml.contains("<testcase classname=\"quaternions\" name=\"shortcut: "),
         "{xml}"
     );
     assert!(xml.contains("<error type=\"shortcut\""), "{xml}");

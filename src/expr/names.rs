@@ -149,9 +149,6 @@ mod tests {
         // A function's name is not a product of letters.
         assert_eq!(read("cos", &["c", "o", "s"]).0, "cos");
         let ko = resolve("xz", &parse("xz").unwrap(), &["x", "z"]).1;
-        assert_eq!(
-            ko[0].get(crate::text::Lang::Ko),
-            "'xz'은(는) x·z(으)로 읽습니다"
-        );
+        assert_eq!(ko[0].get(crate::text::Lang::Ko), "'xz'는 x·z로 읽습니다");
     }
 }

@@ -21,10 +21,10 @@ use crate::text::{Plural, Said};
 
 use super::answer_shown::equals_answer;
 use super::context::{Defs, sample_env};
-use super::given::{Instance, Seed, draw};
-use crate::expr::Env;
 use super::exercise::forbidden;
+use super::given::{Instance, Seed, draw};
 use super::schema::{Exercise, Lesson, Step};
+use crate::expr::Env;
 
 /// An exercise that is open, as the rule needs it.
 #[derive(Debug, Clone)]

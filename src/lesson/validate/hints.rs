@@ -146,8 +146,12 @@ impl Checker<'_> {
                     formulas
                         .into_iter()
                         .map(|(src, e)| {
-                            let r = if forbidden_uses(&e, &banned, &crate::lesson::context::sample_env(l, data))
-                                .is_empty()
+                            let r = if forbidden_uses(
+                                &e,
+                                &banned,
+                                &crate::lesson::context::sample_env(l, data),
+                            )
+                            .is_empty()
                             {
                                 self.defs.expand(&e).ok().and_then(|e| {
                                     relation_to_answer(l, &self.defs, step, &e, &env, relations)
