@@ -40,7 +40,14 @@ pub fn progress(shared: &Shared, id: &str) -> String {
 /// escaped as the local `gimbal class` prints it. Blocking.
 pub fn class(shared: &Shared) -> String {
     let outlines: Vec<_> = shared.courses.iter().map(|c| c.outline("en")).collect();
-    let files = gather(&[shared.data.progress_dir()]);
+    // Before any student has saved, the folder does not exist: no files, not a phantom
+    // student named after it.
+    let dir = shared.data.progress_dir();
+    let files = if dir.is_dir() {
+        gather(&[dir])
+    } else {
+        Vec::new()
+    };
     let mut r = report(&files, &outlines, None);
     let lessons: Vec<&str> = outlines.iter().map(|o| o.id).collect();
     add_absent(&mut r, &shared.roster().class_list(), &lessons);
