@@ -27,7 +27,9 @@ pub fn english_words(screen: &str) -> Vec<String> {
         // A plot's `o` marks may run into a word (`ooS`): they are not letters of it.
         let word: String = chars[start..i].iter().collect();
         let word = word.trim_matches('o').to_string();
-        let code = word.contains('_') || chars.get(i) == Some(&'(');
+        // A name in backticks is code (`shear`, as a refusal lists it).
+        let quoted = start > 0 && chars[start - 1] == '`';
+        let code = word.contains('_') || chars.get(i) == Some(&'(') || quoted;
         let letters = word.chars().filter(char::is_ascii_alphabetic).count();
         // A kept name cut or overlapped in a plot or a picture (`SQU`) is that name.
         let kept = KEPT_WORDS.iter().any(|k| k.contains(word.as_str()));

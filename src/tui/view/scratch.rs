@@ -45,7 +45,13 @@ pub fn render(
     };
     let mut lines: Vec<Line> = wrap_plain(&known, theme.dim(), usize::from(inner.width));
     if !s.refused.is_empty() {
-        let names = s.refused.join(", ");
+        // In backticks, as the refusals write them: names of code, never words.
+        let names = s
+            .refused
+            .iter()
+            .map(|n| format!("`{n}`"))
+            .collect::<Vec<_>>()
+            .join(", ");
         let text =
             crate::text::open::SCRATCH_REFUSES.fill(theme.lang, s.open, &[("names", &names)]);
         lines.extend(wrap_plain(
