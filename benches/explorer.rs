@@ -9,7 +9,7 @@ use std::hint::black_box;
 
 #[path = "support/bytes.rs"]
 mod bytes;
-#[path = "../tests/common/mod.rs"]
+#[path = "../tests/it/common/mod.rs"]
 mod common;
 
 use bytes::{Measured, byte_terminal, draw_bytes, plain_byte_terminal};

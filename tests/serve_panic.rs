@@ -6,14 +6,15 @@
 //! screens, the answer is saved); lee reads the short message and their progress is
 //! saved; the server logs the panic and takes the next connection.
 //!
-//! One test in this file: the server takes the process's panic hook over.
+//! A binary of its own (not a module of `tests/it`): the server takes the process's
+//! panic hook over, which would turn every other test's panic into a session's.
 
 use std::net::SocketAddr;
 use std::sync::{Arc, Mutex};
-use std::time::Instant;
 
 use gimbal::serve::{Hooks, Limits, Log, Options, Typing};
 
+#[path = "it/common/ssh.rs"]
 mod ssh;
 use ssh::*;
 
@@ -71,14 +72,7 @@ impl InProcess {
             log,
         };
         assert!(lab.wait_log("listening on 127.0.0.1:", 1), "{}", lab.log());
-        // "listening on 127.0.0.1:PORT: ..."
-        let port = lab
-            .log()
-            .split("listening on 127.0.0.1:")
-            .nth(1)
-            .and_then(|rest| rest.split(':').next())
-            .and_then(|p| p.parse::<u16>().ok())
-            .expect("the port in the log");
+        let port = listening_port(&lab.log()).expect("the port in the log");
         lab.addr.set_port(port);
         lab
     }
@@ -89,14 +83,7 @@ impl InProcess {
 
     /// Waits until the log has `text` `times` times.
     fn wait_log(&self, text: &str, times: usize) -> bool {
-        let began = Instant::now();
-        while began.elapsed() < PATIENCE {
-            if self.log().matches(text).count() >= times {
-                return true;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(20));
-        }
-        false
+        wait_log(&self.log, text, times)
     }
 
     /// The progress file of student `id`.

@@ -129,7 +129,7 @@ pub fn relation_to_answer(
             (probe, here)
         })
         .find(|(_, h)| h.is_ok())?;
-    // The printed tree reads back as the same tree (see tests/notation_roundtrip.rs).
+    // The printed tree reads back as the same tree (see tests/it/expr/notation.rs).
     let typed = print(shown);
     relations.iter().copied().find(|r| {
         let related = r.apply(&expected);

@@ -171,7 +171,7 @@ mod tests {
     #[test]
     fn scale_inverse_rejects_factors_whose_reciprocal_overflows() {
         // Regression: only exact zero was rejected, so a subnormal factor gave an infinite
-        // entry. Found by tests/math_properties (degenerate).
+        // entry. Found by tests/it/math (degenerate).
         assert_eq!(
             scale_inverse(DVec3::new(1.0, -1e-310, 1.0)),
             Err(MathError::ZeroScale { axis: 'y' })

@@ -131,7 +131,7 @@ mod tests {
     fn align_is_exact_for_directions_within_1e12_of_the_x_axis() {
         // Regression: θx used to be forced to 0 for d < 1e-12, leaving v at z = −d instead of
         // +d after Rx, so align(v) v̂ missed +z by 2d (1.2e-12 here) and rot_axis disagreed with
-        // Rodrigues by as much. Found by tests/math_properties (arbitrary_axis).
+        // Rodrigues by as much. Found by tests/it/math (arbitrary_axis).
         for v in [
             DVec3::new(1.0, 0.0, -6.047904584060596e-13),
             DVec3::new(-1.0, 3e-13, -4e-13),

@@ -402,7 +402,7 @@ mod tests {
     fn log_near_minus_one_keeps_the_angle_near_pi() {
         // Regression: log used θ/|v| ≈ 1 whenever |v| < 1e-8, which is only right near +1;
         // near −1 (θ ≈ π) it returned v itself, and exp(log q) came back as ≈ +1.
-        // Found by tests/math_properties (exp_log).
+        // Found by tests/it/math (exp_log).
         for q in [
             quat(0.0, 0.0, -1.0106430996148604e-15, -1.0),
             exp(quat(0.0, 0.0, PI - 1.1e-11, 0.0)),

@@ -131,7 +131,7 @@ mod tests {
     fn to_euler_reproduces_matrices_just_past_gimbal_lock() {
         // Regression: with the lock threshold at cos θy < 1e-12, θy = 90° + 5.8e-13 (cos θy < 0)
         // was forced to θx = 0 and came back as θy = 90° − 5.8e-13, so euler(to_euler(R))
-        // missed R by 2 |cos θy| ≈ 1.2e-12. Found by tests/math_properties (euler).
+        // missed R by 2 |cos θy| ≈ 1.2e-12. Found by tests/it/math (euler).
         for y in [
             FRAC_PI_2 + 5.8e-13,
             FRAC_PI_2 - 5e-13,

@@ -1,0 +1,4 @@
+//! The checker (`gimbal::check`): verdicts, diagnoses, and their Korean texts.
+
+mod judge;
+mod korean;
