@@ -2,6 +2,11 @@
 //! (so that `gimbal list --help` shows `--progress` but not `--fps`). The tutor's own
 //! options also stand before a subcommand (`gimbal --lessons DIR list`); one given after
 //! the subcommand wins.
+//!
+//! Not clap's `global = true`: a global option is listed in, and accepted by, every
+//! subcommand, so `gimbal eval --help` would offer `--lessons` and `gimbal new --lessons
+//! DIR` would take it and ignore it; flattened, each command lists and takes only what
+//! it reads, at the price of one `or` per command (`LessonsArg::or`).
 
 use std::path::PathBuf;
 

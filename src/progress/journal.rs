@@ -35,7 +35,8 @@ pub(super) fn write(path: &Path, changes: &[Change]) -> std::io::Result<PathBuf>
     #[cfg(unix)]
     {
         use std::os::unix::fs::OpenOptionsExt;
-        options.mode(0o600).custom_flags(libc::O_NOFOLLOW);
+        let nofollow = rustix::fs::OFlags::NOFOLLOW.bits() as i32;
+        options.mode(0o600).custom_flags(nofollow);
     }
     let mut file = options.open(&journal)?;
     let text = serde_json::to_string(changes).map_err(std::io::Error::other)?;

@@ -70,6 +70,7 @@ pub(super) fn acquire(path: &Path, timeout: Duration) -> Result<Guard, Error> {
 /// without blocking on a FIFO.
 #[cfg(unix)]
 fn open(lock_path: &Path) -> io::Result<File> {
+    use rustix::fs::OFlags;
     use std::os::unix::fs::OpenOptionsExt;
     OpenOptions::new()
         .read(true)
@@ -77,7 +78,7 @@ fn open(lock_path: &Path) -> io::Result<File> {
         .create(true)
         .truncate(false)
         .mode(0o600)
-        .custom_flags(libc::O_NOFOLLOW | libc::O_NONBLOCK)
+        .custom_flags((OFlags::NOFOLLOW | OFlags::NONBLOCK).bits() as i32)
         .open(lock_path)
 }
 

@@ -7,6 +7,13 @@
 //! limits count per student: sign-ins a minute, and sessions at once (in `shared`).
 //! Pure bookkeeping over the times the server passes in, so that it can be tested without
 //! a clock.
+//!
+//! Hand-written rather than `governor`'s keyed limiter: only the sign-ins a minute are a
+//! rate, and there the refusal says how many sign-ins the last minute had (a sliding
+//! window, exact), where governor's GCRA knows a steady rate with a burst and no count;
+//! connections open at once are a count up and down, and the failures' door a doubling
+//! wait: no rate limiter's job. Governor would also bring its own clock and about ten
+//! crates into every clean build for one `VecDeque` per student.
 
 use std::collections::{HashMap, VecDeque};
 use std::net::IpAddr;

@@ -6,6 +6,15 @@
 //! only queues a line, so a slow or paused terminal (the instructor pressed Ctrl-S, or
 //! scrolls back) never blocks the async threads, and with them every session. A program
 //! that runs the server can give its own sink instead ([`Log::to`]).
+//!
+//! Hand-written rather than `tracing` with `tracing-appender`'s non-blocking writer:
+//! that writer drops lines once its queue is full (or, set not to, blocks the logging
+//! thread), and writes what is left only when its guard is dropped, where [`Log::flush`]
+//! waits a bounded time at any moment; a program's own sink ([`Log::to`], which the
+//! panic test reads) would be a `Layer` of its own; and `tracing-subscriber`,
+//! `tracing-appender` and theirs (`time`, `crossbeam-channel`, `sharded-slab`, a second
+//! `thiserror`) would be compiled in every clean CI run for one line format and one
+//! thread that this file writes in forty lines.
 
 use std::io::Write;
 use std::sync::Arc;

@@ -2,6 +2,13 @@
 //! client flooding its channel costs the server no more than a fast typist does. What
 //! it drops is not dropped silently: the bucket tells when a burst of dropped input
 //! begins (for the log, once a burst) and while it lasts (for the student's notice).
+//!
+//! Hand-written rather than `governor`'s limiter: its `check_n` takes or refuses a whole
+//! batch, while a read from a channel is a batch whose first bytes must pass and only the
+//! rest be dropped; it has no notion of a burst of drops; and it reads its own clock
+//! (quanta) where this bucket takes the time it is given, as the tests do. The formula is
+//! a few lines: tokens = min(rate, tokens + elapsed · rate), then the first
+//! ⌊tokens⌋ bytes pass.
 
 use std::time::{Duration, Instant};
 

@@ -3,6 +3,14 @@
 //! does it break between a function name and its argument (`tan θ`, `cos² θ`) or inside a
 //! bracket of a formula (`(1, 0, 0)`, `<v, 0>`, `[x, y]`; not prose in brackets), as long
 //! as that group fits on one line.
+//!
+//! Hand-written rather than `textwrap`: textwrap wraps plain strings, and its words break
+//! at every space, so a function name and its argument or a bracket of a formula would
+//! need words of our own (its `Fragment` trait) made by the grouping below, which is the
+//! bulk of this file, and styled pieces (a formula's colours) carried through each
+//! word; textwrap would then only replace the first-fit loop of [`wrap`], while
+//! bringing `smawk` and, with its default features, `unicode-linebreak` (whose rules
+//! allow a break after the `-` of `a-b`) into every build.
 
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
