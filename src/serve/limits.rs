@@ -12,8 +12,9 @@
 //! rate, and there the refusal says how many sign-ins the last minute had (a sliding
 //! window, exact), where governor's GCRA knows a steady rate with a burst and no count;
 //! connections open at once are a count up and down, and the failures' door a doubling
-//! wait: no rate limiter's job. Governor would also bring its own clock and about ten
-//! crates into every clean build for one `VecDeque` per student.
+//! wait: no rate limiter's job. Governor would also bring its own clock and four crates
+//! new to the build (with its default features also `dashmap`, `quanta` and `rand`) for
+//! one `VecDeque` per student.
 
 use std::collections::{HashMap, VecDeque};
 use std::net::IpAddr;

@@ -11,10 +11,11 @@
 //! that writer drops lines once its queue is full (or, set not to, blocks the logging
 //! thread), and writes what is left only when its guard is dropped, where [`Log::flush`]
 //! waits a bounded time at any moment; a program's own sink ([`Log::to`], which the
-//! panic test reads) would be a `Layer` of its own; and `tracing-subscriber`,
-//! `tracing-appender` and theirs (`time`, `crossbeam-channel`, `sharded-slab`, a second
-//! `thiserror`) would be compiled in every clean CI run for one line format and one
-//! thread that this file writes in forty lines.
+//! panic test reads) would be a `Layer` of its own; and eleven crates new to the build
+//! (`tracing`, its core, attributes, subscriber, log bridge and appender,
+//! `crossbeam-channel`, `sharded-slab`, `thread_local`, `nu-ansi-term`, `symlink`) would
+//! be compiled in every clean CI run for one line format and one thread that this file
+//! writes in forty lines.
 
 use std::io::Write;
 use std::sync::Arc;

@@ -8,9 +8,9 @@
 //! at every space, so a function name and its argument or a bracket of a formula would
 //! need words of our own (its `Fragment` trait) made by the grouping below, which is the
 //! bulk of this file, and styled pieces (a formula's colours) carried through each
-//! word; textwrap would then only replace the first-fit loop of [`wrap`], while
-//! bringing `smawk` and, with its default features, `unicode-linebreak` (whose rules
-//! allow a break after the `-` of `a-b`) into every build.
+//! word; textwrap would then only replace the first-fit loop of [`wrap`], while bringing
+//! 25 crates new to the build with its default features (`smawk`, and ICU's line
+//! segmenter with its data, whose rules allow a break after the `-` of `a-b`).
 
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};

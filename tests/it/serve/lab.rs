@@ -38,8 +38,7 @@ impl Lab {
     /// A server whose roster has `students` (id, key seed), with `extra` options.
     fn start(students: &[(&str, u8)], extra: &[&str]) -> Lab {
         let mut lab = Lab::spawn(&roster(students), extra);
-        assert!(lab.wait_log("listening on", 1), "{}", lab.log());
-        lab.port = listening_port(&lab.log()).expect("the port in the log");
+        lab.listen();
         lab
     }
 
@@ -60,7 +59,7 @@ impl Lab {
 
     /// A server started with `roster` as its roster file (an `@NAME` option is a path
     /// in the test's directory), not waited for: it listens on a port the system
-    /// chooses, which its log tells (the port is 0 until [`Lab::start`] reads it).
+    /// chooses, which its log tells (the port is 0 until [`Lab::listen`] reads it).
     fn spawn(roster: &str, extra: &[&str]) -> Lab {
         let dir = tempfile::tempdir().expect("a temporary directory");
         let data = dir.path().join("lab");
@@ -105,11 +104,18 @@ impl Lab {
         }
     }
 
+    /// Waits until the server listens, and takes its port from its log.
+    fn listen(&mut self) {
+        assert!(self.wait_log("listening on", 1), "{}", self.log());
+        self.port = listening_port(&self.log()).expect("the port in the log");
+    }
+
     fn data(&self) -> PathBuf {
         self.dir.path().join("lab")
     }
 
     fn addr(&self) -> SocketAddr {
+        assert_ne!(self.port, 0, "the server's port is known once it listens");
         SocketAddr::from(([127, 0, 0, 1], self.port))
     }
 
@@ -1060,7 +1066,14 @@ fn openssh_reaches_the_tutor_too() {
         std::fs::set_permissions(&key_file, std::fs::Permissions::from_mode(0o600)).unwrap();
     }
     let mut ssh = Command::new("ssh")
-        .args(["-tt", "-F", "/dev/null", "-p", &lab.port.to_string(), "-i"])
+        .args([
+            "-tt",
+            "-F",
+            "/dev/null",
+            "-p",
+            &lab.addr().port().to_string(),
+            "-i",
+        ])
         .arg(&key_file)
         .args([
             "-o",
@@ -1205,7 +1218,7 @@ async fn a_bad_roster_stops_the_start_with_its_place_and_a_bad_edit_keeps_the_la
 #[test]
 fn loose_modes_of_the_secrets_stop_the_start_with_the_chmod() {
     let mut lab = Lab::spawn(&roster(&[("kim", 1)]), &[]);
-    assert!(lab.wait_log("listening on", 1));
+    lab.listen();
     lab.signal(Signal::TERM);
     lab.wait_exit();
     let data = lab.data();
@@ -1281,7 +1294,7 @@ fn keygen(dir: &std::path::Path, kind: &str, bits: &str) -> (PathBuf, String) {
 /// `ssh … HOST command` with OpenSSH, offering `keys` in order: exit code and output.
 fn openssh(lab: &Lab, keys: &[&PathBuf], extra: &[&str], command: &str) -> (Option<i32>, String) {
     let mut ssh = Command::new("ssh");
-    ssh.args(["-F", "/dev/null", "-p", &lab.port.to_string()])
+    ssh.args(["-F", "/dev/null", "-p", &lab.addr().port().to_string()])
         .args([
             "-o",
             "StrictHostKeyChecking=no",
@@ -1341,8 +1354,8 @@ fn rsa_and_ecdsa_keys_made_by_ssh_keygen_sign_in_and_ssh_rsa_with_sha1_does_not(
             "[[student]]\nid = \"{id}\"\nkeys = [\"{line}\"]\n\n"
         ));
     }
-    let lab = Lab::spawn(&text, &[]);
-    assert!(lab.wait_log("listening on", 1), "{}", lab.log());
+    let mut lab = Lab::spawn(&text, &[]);
+    lab.listen();
     for (id, path, _) in &made {
         let (code, out) = openssh(&lab, &[path], &[], "progress");
         assert_eq!(code, Some(0), "{id}: {out}\n{}", lab.log());
@@ -1363,8 +1376,8 @@ fn rsa_and_ecdsa_keys_made_by_ssh_keygen_sign_in_and_ssh_rsa_with_sha1_does_not(
     assert_ne!(code, Some(0), "{out}");
     // The key order: an unknown key first, then an enrolled one (with enrolment on).
     let (unknown, _) = keygen(keys.path(), "ed25519", "255");
-    let lab = Lab::spawn(&text, &["--enrol-file", "@code"]);
-    assert!(lab.wait_log("listening on", 1), "{}", lab.log());
+    let mut lab = Lab::spawn(&text, &["--enrol-file", "@code"]);
+    lab.listen();
     let (code, out) = openssh(&lab, &[&unknown, &made[1].1], &[], "progress");
     assert_eq!(code, Some(0), "{out}\n{}", lab.log());
     assert!(out.contains("progress of s1"), "{out}");
