@@ -36,15 +36,15 @@ crate::text::catalogue! {
     /// A roster's student with no progress file (`gimbal class --roster`, `ssh HOST class`).
     CLASS_NEVER_CONNECTED = "never connected" / "접속한 적 없음";
     /// `gimbal roster add-key`: done.
-    ROSTER_ADDED = "key {fingerprint} added to '{id}' in {path}" / "'{id}' 학생에게 키를 더했습니다: {fingerprint} ({path})";
+    ROSTER_ADDED = "key {fingerprint} added to '{id}' in {path}" / "'{id}' 학생에게 SSH 키를 더했습니다: {fingerprint} ({path})";
     /// `gimbal roster remove-key`: done.
-    ROSTER_REMOVED = "key {fingerprint} removed from '{id}' in {path}" / "'{id}' 학생에게서 키를 뺐습니다: {fingerprint} ({path})";
+    ROSTER_REMOVED = "key {fingerprint} removed from '{id}' in {path}" / "'{id}' 학생에게서 SSH 키를 뺐습니다: {fingerprint} ({path})";
     /// `gimbal roster`: an edit refused (the file is as it was).
     ROSTER_UNCHANGED = "{path} is not changed: {why}" / "{path} 파일은 바꾸지 않았습니다: {why}";
     /// `gimbal roster list`: the instructor's mark.
     ROSTER_INSTRUCTOR = "instructor" / "교수자";
     /// `gimbal roster list`: how many keys a student has.
-    ROSTER_KEYS = "{n} keys" / "키 {n}개";
+    ROSTER_KEYS = "{n} keys" / "SSH 키 {n}개";
     /// `gimbal class --roster`: the roster cannot be used.
     CLASS_BAD_ROSTER = "the roster cannot be used: {why}" / "명단을 쓸 수 없습니다: {why}";
     /// A student's active time in the table, in minutes.

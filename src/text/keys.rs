@@ -82,7 +82,7 @@ crate::text::catalogue! {
     /// Help: the lesson's t.
     NEXT_HINT_TIP = "next hint (tip)" / "다음 힌트";
     /// Help: Ctrl-N.
-    NEW_VARIANT = "new numbers (once solved or solution shown)" / "새 숫자 (푼 뒤·해답 본 뒤)";
+    NEW_VARIANT = "new numbers (once solved or solution shown)" / "새 숫자 (푼 뒤·풀이 본 뒤)";
     /// Help: S, Ctrl-S.
     REVEAL = "show the solution (after enough tries)" / "풀이 보기 (충분히 시도한 뒤에)";
     /// Help: s.

@@ -24,23 +24,23 @@ crate::text::catalogue! {
 
     // --- What counts as solved (the exercise panel, the status line) ---
     /// The exercise heading's note for an exercise solved after its solution was shown.
-    SOLVED_AFTER = "solved after the solution {mark}" / "해답을 본 뒤 해결 {mark}";
+    SOLVED_AFTER = "solved after the solution {mark}" / "풀이를 본 뒤 해결 {mark}";
     /// Under a shown solution of an exercise with its own numbers, while it is open.
-    FRESH_OFFER = "Ctrl-N: fresh numbers. This exercise counts as solved once you solve them without the solution." / "Ctrl-N: 새 수치. 해답을 보지 않고 새 수치로 풀면 이 문제를 푼 것으로 셉니다.";
+    FRESH_OFFER = "Ctrl-N: fresh numbers. This exercise counts as solved once you solve them without the solution." / "Ctrl-N: 새 수치. 풀이를 보지 않고 새 수치로 풀면 이 문제를 푼 것으로 셉니다.";
     /// A note on a right answer to numbers whose solution was shown.
-    NOT_COUNTED_SHOWN = "Right, but the solution of these numbers was shown, so it is not counted: Ctrl-N gives fresh numbers to solve on your own." / "맞았지만 이 수치의 해답을 보았으므로 푼 것으로 세지 않습니다: Ctrl-N을 누르면 스스로 풀 새 수치가 나옵니다.";
+    NOT_COUNTED_SHOWN = "Right, but the solution of these numbers was shown, so it is not counted: Ctrl-N gives fresh numbers to solve on your own." / "맞았지만 이 수치의 풀이를 보았으므로 푼 것으로 세지 않습니다: Ctrl-N을 누르면 스스로 풀 새 수치가 나옵니다.";
     /// The status line once the solution of an exercise without numbers of its own is shown.
-    SHOWN_COMPLETES = "Solution shown. This exercise has no other numbers to try, so it now counts as solved after the solution." / "해답을 보았습니다. 이 문제는 바꿔 풀 수치가 없으므로 이제 '해답을 본 뒤 해결'로 셉니다.";
+    SHOWN_COMPLETES = "Solution shown. This exercise has no other numbers to try, so it now counts as solved after the solution." / "풀이를 보았습니다. 이 문제는 바꿔 풀 수치가 없으므로 이제 '풀이를 본 뒤 해결'로 셉니다.";
     /// The status line once the solution of an exercise with numbers of its own is shown.
-    SHOWN_OFFERS = "Solution shown. To count this exercise, solve fresh numbers: Ctrl-N." / "해답을 보았습니다. 이 문제를 푼 것으로 세려면 새 수치로 푸십시오: Ctrl-N.";
+    SHOWN_OFFERS = "Solution shown. To count this exercise, solve fresh numbers: Ctrl-N." / "풀이를 보았습니다. 이 문제를 푼 것으로 세려면 새 수치로 푸십시오: Ctrl-N.";
 
     // --- The map and the end of a lesson ---
     /// The map's detail: how many exercises were solved after their solution.
-    MAP_AFTER_SOLUTION = "{n} solved after the solution" / "해답을 본 뒤 {n}개 해결" | "{n} solved after the solution" / "해답을 본 뒤 {n}개 해결";
+    MAP_AFTER_SOLUTION = "{n} solved after the solution" / "풀이를 본 뒤 {n}개 해결" | "{n} solved after the solution" / "풀이를 본 뒤 {n}개 해결";
     /// The map's step list: a step whose exercise is solved.
     MAP_EXERCISE_SOLVED = "(solved)" / "(해결)";
     /// The map's step list: a step whose exercise was solved after its solution.
-    MAP_EXERCISE_AFTER = "(after the solution)" / "(해답 본 뒤 해결)";
+    MAP_EXERCISE_AFTER = "(after the solution)" / "(풀이 본 뒤 해결)";
     /// The map's step list: a step whose exercise is open.
     MAP_EXERCISE_OPEN = "(exercise)" / "(문제)";
     /// The end of a lesson reached with exercises still open (the map selects the first).

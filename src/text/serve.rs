@@ -22,14 +22,14 @@ crate::text::catalogue! {
         / "gimbal: 이 네트워크에서 로그인 실패가 너무 많습니다. {secs}초 뒤에 다시 등록할 수 있습니다.";
     /// Enrolment: the key is bound to `id`.
     ENROLLED = "This key is now {id}'s: next time it goes straight in."
-        / "이제 이 키는 학번 {id}의 키입니다. 다음부터는 바로 들어갑니다.";
+        / "이제 이 SSH 키는 학번 {id}의 키입니다. 다음부터는 바로 들어갑니다.";
     /// Sign-in: none of the client's keys is on the roster (`first` is the first one's
     /// fingerprint, `example` a public key file's usual path).
     NO_KEY = "gimbal: none of your SSH keys is on this class's roster (the first was {first}). Send your instructor your public key (the .pub file, e.g. {example}) to be added."
-        / "gimbal: 보내 준 SSH 키가 하나도 수업 명단에 없습니다(첫 키 {first}). 공개 키 파일(예: {example})을 담당 교수자에게 보내 명단에 올려 달라고 하십시오.";
+        / "gimbal: 보내 준 SSH 키가 하나도 수업 명단에 없습니다(첫 SSH 키 {first}). 공개 키 파일(예: {example})을 담당 교수자에게 보내 명단에 올려 달라고 하십시오.";
     /// Sign-in: the client offered no key at all (`command` makes one).
     NO_KEY_AT_ALL = "gimbal: your SSH client offered no key. Make one ({command}) and send your instructor the public key file ({example}) to be added."
-        / "gimbal: SSH 클라이언트가 키를 하나도 보내지 않았습니다. 키를 만들고({command}) 공개 키 파일({example})을 담당 교수자에게 보내 명단에 올려 달라고 하십시오.";
+        / "gimbal: SSH 클라이언트가 SSH 키를 하나도 보내지 않았습니다. SSH 키를 만들고({command}) 공개 키 파일({example})을 담당 교수자에게 보내 명단에 올려 달라고 하십시오.";
     /// The student has every session allowed open already.
     SESSIONS_OPEN = "gimbal: you have {open} sessions open already (at most {most}); close one first."
         / "gimbal: 이미 접속이 {open}개 열려 있습니다(최대 {most}개). 하나를 닫고 다시 접속하십시오.";

@@ -201,3 +201,30 @@ fn language_codes_and_locales_name_the_language() {
     assert_eq!(Lang::of(""), Lang::En);
     assert_eq!(Lang::Ko.code(), "ko");
 }
+
+/// The glossary's (docs/GLOSSARY-ko.md) one word for one thing, in the interface's texts as
+/// in the lessons': the worked solution is 풀이 (never 해답); a 키 alone is a key frame, so a
+/// key a student signs in with is an "SSH 키"; no text opens with the calque "그것은".
+#[test]
+fn every_korean_text_keeps_the_glossary_s_one_word_for_one_thing() {
+    let mut problems = Vec::new();
+    for (name, Msg { en, ko }) in every_message() {
+        if ko.contains("해답") {
+            problems.push(format!(
+                "{name}: 해답 for the solution (the glossary's term is 풀이): {ko:?}"
+            ));
+        }
+        if ko.contains("그것은") {
+            problems.push(format!("{name}: the calque 그것은: {ko:?}"));
+        }
+        let about_ssh_keys = en.contains("SSH key")
+            || en.contains("key {fingerprint}")
+            || en.contains("{n} keys") && name.starts_with("ROSTER");
+        if about_ssh_keys && ko.contains('키') && !ko.contains("SSH 키") {
+            problems.push(format!(
+                "{name}: an SSH key is an SSH 키 (키 alone is a key frame): {ko:?}"
+            ));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}

@@ -132,7 +132,7 @@ crate::text::catalogue! {
     /// Free explorer: a typed key of zero length.
     FREE_ZERO = "the zero quaternion is no rotation" / "영 사원수는 회전이 아닙니다";
     /// Free explorer: a typed key that is not a quaternion.
-    FREE_NOT_QUAT = "that is a {kind}; a key is a quaternion, e.g. {example} or {other}" / "그것은 {kind}입니다. 키는 사원수입니다. 예: {example} 또는 {other}";
+    FREE_NOT_QUAT = "that is a {kind}; a key is a quaternion, e.g. {example} or {other}" / "입력한 것은 {kind}입니다. 키는 사원수입니다. 예: {example} 또는 {other}";
 
     // Windows.
 
