@@ -157,8 +157,8 @@ mod random {
 
     use super::*;
     use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+    use gimbal::session::replay::frame_text;
     use gimbal::tui::driver::{handle, tick};
-    use gimbal::tui::replay::frame_text;
     use proptest::prelude::*;
     use ratatui::Terminal;
     use ratatui::backend::TestBackend;

@@ -10,7 +10,7 @@ fn child_that_panics() {
         return;
     };
     let lang = gimbal::text::Lang::of(&lang);
-    gimbal::tui::runtime::install_panic_hook("/home/student/progress.toml".into(), lang);
+    gimbal::session::runtime::install_panic_hook("/home/student/progress.toml".into(), lang);
     panic!("a bug on purpose");
 }
 

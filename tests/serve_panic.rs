@@ -48,7 +48,7 @@ impl InProcess {
                 log.push('\n');
             }),
             typing: Typing::new(|session, bytes, now| {
-                if session.app().config.student == "lee" && bytes.contains(&BUG_KEY) {
+                if session.screen().config.student == "lee" && bytes.contains(&BUG_KEY) {
                     panic!("a bug on purpose: lee typed '!'");
                 }
                 session.bytes(bytes, now)

@@ -10,10 +10,11 @@ use std::num::NonZeroU16;
 use std::time::{Duration, Instant};
 
 use crossterm::event::Event;
-use gimbal::tui::decode::PASTE_TIMEOUT;
-use gimbal::tui::keysyntax::{self, Input};
-use gimbal::tui::replay;
-use gimbal::tui::session::{DRAWN_MAX, Session};
+use gimbal::session::decode::PASTE_TIMEOUT;
+use gimbal::session::host::{DRAWN_MAX, Session};
+use gimbal::session::keysyntax::{self, Input};
+use gimbal::session::replay;
+use gimbal::tui::app::App;
 
 fn nonzero(n: u16) -> NonZeroU16 {
     NonZeroU16::new(n).expect("a terminal of at least 1x1")
@@ -21,7 +22,7 @@ fn nonzero(n: u16) -> NonZeroU16 {
 
 /// A session over a `Vec<u8>`, and the emulator its bytes go to.
 struct Remote {
-    session: Session<Vec<u8>>,
+    session: Session<App, Vec<u8>>,
     screen: vt100::Parser,
 }
 

@@ -8,8 +8,8 @@ use std::path::Path;
 use std::time::{Duration, Instant};
 
 use crossterm::event::Event;
-use gimbal::tui::decode::{Decoder, PASTE_MAX};
-use gimbal::tui::keysyntax::{self, Input};
+use gimbal::session::decode::{Decoder, PASTE_MAX};
+use gimbal::session::keysyntax::{self, Input};
 use proptest::prelude::*;
 
 /// The bytes of a fixture's escaped notation: `\e`, `\r`, `\t`, `\\`, `\xNN`.

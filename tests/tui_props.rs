@@ -7,9 +7,9 @@ use std::path::PathBuf;
 
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
 use gimbal::progress::Store;
+use gimbal::session::replay::frame_text;
 use gimbal::tui::course::Course;
 use gimbal::tui::driver::handle;
-use gimbal::tui::replay::frame_text;
 use proptest::prelude::*;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;

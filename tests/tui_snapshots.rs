@@ -69,7 +69,7 @@ fn too_small() {
 /// it, and the screen says the same as on a dark one.
 #[test]
 fn a_light_background_gets_colours_that_read_on_it() {
-    use gimbal::tui::caps::Background;
+    use gimbal::session::caps::Background;
     use ratatui::style::Color;
 
     let dir = tempfile::tempdir().expect("a temporary directory");

@@ -8,11 +8,11 @@ use std::rc::Rc;
 
 use crossterm::terminal::{BeginSynchronizedUpdate, EndSynchronizedUpdate};
 use crossterm::{execute, queue};
+use gimbal::session::backend::gap_fill::GapFilling;
+use gimbal::session::backend::short_codes::ShortCodes;
 use gimbal::tui::action::Action;
 use gimbal::tui::app::App;
 use gimbal::tui::driver::apply;
-use gimbal::tui::gap_fill::GapFilling;
-use gimbal::tui::short_codes::ShortCodes;
 use gimbal::tui::update::update;
 use gimbal::tui::view::draw;
 use ratatui::backend::{Backend, CrosstermBackend};

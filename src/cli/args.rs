@@ -7,8 +7,8 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 
+use crate::session::caps::{Background, chosen_language, script_language};
 use crate::text::Lang;
-use crate::tui::caps::{Background, chosen_language, script_language};
 use crate::tui::explorer::clock::{DEFAULT_FPS, FPS_RANGE};
 
 /// Where the lessons come from.

@@ -13,11 +13,12 @@ use super::output::{say, warn};
 use crate::expr::suggest::closest;
 use crate::printable;
 use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines_in};
+use crate::session::caps::{Background, Caps, chosen_language, script_language};
+use crate::session::{keysyntax, replay, runtime};
 use crate::text::{Lang, cli};
 use crate::tui::app::Config;
-use crate::tui::caps::{Background, Caps, chosen_language, script_language};
+use crate::tui::assemble;
 use crate::tui::course::load;
-use crate::tui::{assemble, keysyntax, replay, runtime};
 
 use super::args::{Drawing, Whom, login_name};
 
@@ -64,7 +65,8 @@ pub fn tutor(
             if drawing.lang.is_none() {
                 app.use_saved_language();
             }
-            ExitCode::from(runtime::run(app))
+            let path = app.store.path().display().to_string();
+            ExitCode::from(runtime::run(app, path))
         }
         Err(e) => {
             warn(format!("gimbal: {e}"));

@@ -1,270 +1,73 @@
-//! The instructor's session: the live dashboard instead of the tutor, for a key the
-//! roster marks `instructor = true`. Read-only: it draws the hub's [`Board`] and has no
-//! key that changes anything (↑↓ select a student, Enter shows their recent attempts,
-//! Esc goes back, q leaves, Ctrl-L redraws).
-//!
-//! [`Desk`] is the screen over any terminal size, fed bytes and boards (what tests drive);
-//! [`run`] is its loop on a session thread: it blocks on its inbox and wakes when the hub
-//! says the lab changed, when a stuck mark runs out, when the durations shown move on,
-//! or when an escape sequence is waiting. It has no idle timeout (an instructor watches
-//! without typing); keep-alives end it when the connection is gone.
+//! The instructor's session: the live dashboard (`tui::desk`) instead of the tutor, for
+//! a key the roster marks `instructor = true`, on the same host and loop (`drive`) as the
+//! tutor's. It wakes when the hub says the lab changed, when a stuck mark runs out, when
+//! the durations shown move on, or when an escape sequence is waiting. It has no idle
+//! timeout (an instructor watches without typing); keep-alives end it when the
+//! connection is gone.
 
 use std::io;
-use std::sync::Arc;
-use std::sync::mpsc::{Receiver, RecvTimeoutError};
+use std::sync::atomic::AtomicBool;
+use std::sync::mpsc::Receiver;
 use std::time::{Duration, Instant};
 
-use crossterm::event::{Event, KeyCode, KeyEventKind, KeyModifiers};
-use crossterm::terminal::{
-    BeginSynchronizedUpdate, EndSynchronizedUpdate, EnterAlternateScreen, LeaveAlternateScreen,
-};
-use crossterm::{cursor, execute, queue};
-use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
-use ratatui::{Terminal, TerminalOptions, Viewport};
-
-use super::board::View;
-use super::hub::{Board, Hub};
-use super::seat::{Msg, Out, Start};
+use super::channel::{Msg, Out, Start};
+use super::drive::{Role, drive};
+use super::hub::Hub;
 use super::shared::Shared;
-use super::window::{Pacer, Window};
-use crate::tui::caps::Background;
-use crate::tui::course::Course;
-use crate::tui::decode::Decoder;
-use crate::tui::gap_fill::GapFilling;
-use crate::tui::given_size::GivenSize;
-use crate::tui::session::DRAWN_MAX;
-use crate::tui::short_codes::ShortCodes;
-use crate::tui::view::theme::{Theme, on_light};
+use crate::session::Screen;
+use crate::session::host::Session;
+use crate::tui::desk::Desk;
 
 /// How often the durations shown are brought up to date with no event.
 const TICK: Duration = Duration::from_secs(30);
 
-/// The dashboard's terminal, over the bytes to send.
-type Screen = Terminal<GivenSize<GapFilling<ShortCodes<Vec<u8>>>>>;
-
-/// The area drawn on a terminal of `size`.
-fn drawn(size: (u16, u16)) -> Rect {
-    Rect::new(0, 0, size.0.min(DRAWN_MAX.0), size.1.min(DRAWN_MAX.1))
+/// The dashboard in a seat: the hub's board, read again when it changed.
+struct Watch<'a> {
+    hub: &'a Hub,
+    /// Whether a wake-up from the hub waits in the inbox.
+    waiting: &'a AtomicBool,
 }
 
-/// The dashboard's screen and selection.
-pub struct Desk {
-    terminal: Screen,
-    size: (u16, u16),
-    decoder: Decoder,
-    theme: Theme,
-    light: bool,
-    lang: String,
-    courses: Arc<[Course]>,
-    board: Board,
-    /// The selected student's session (kept when rows come and go).
-    chosen: Option<u64>,
-    detail: bool,
-    quit: bool,
-    clear: bool,
-}
+impl Role for Watch<'_> {
+    type Screen = Desk;
+    const IDLE: bool = false;
 
-impl Desk {
-    /// A dashboard on a terminal of `size` drawn with `theme` (on a light background
-    /// when `light`), titles in `lang`.
-    pub fn new(
-        courses: Arc<[Course]>,
-        theme: Theme,
-        light: bool,
-        lang: String,
-        size: (u16, u16),
-    ) -> io::Result<Self> {
-        let area = drawn(size);
-        let backend = GivenSize::new(GapFilling::new(ShortCodes::new(Vec::new())), area.as_size());
-        let terminal = Terminal::with_options(
-            backend,
-            TerminalOptions {
-                viewport: Viewport::Fixed(area),
-            },
-        )?;
-        Ok(Desk {
-            terminal,
-            size,
-            decoder: Decoder::new(),
-            theme,
-            light,
-            lang,
-            courses,
-            board: Board::default(),
-            chosen: None,
-            detail: false,
-            quit: false,
-            clear: false,
-        })
+    fn typed(
+        &mut self,
+        session: &mut Session<Desk, Vec<u8>>,
+        bytes: &[u8],
+        now: Instant,
+    ) -> io::Result<()> {
+        session.bytes(bytes, now)?;
+        session.change(|desk| desk.at(now));
+        Ok(())
     }
 
-    /// Takes the terminal over (the alternate screen).
-    pub fn start(&mut self) -> io::Result<()> {
-        execute!(self.terminal.backend_mut(), EnterAlternateScreen)
+    fn due(&self, session: &Session<Desk, Vec<u8>>, now: Instant) -> Option<Instant> {
+        let tick = now + TICK;
+        Some(session.screen().expires().map_or(tick, |e| e.min(tick)))
     }
 
-    /// Gives the terminal back.
-    pub fn stop(&mut self) -> io::Result<()> {
-        execute!(
-            self.terminal.backend_mut(),
-            LeaveAlternateScreen,
-            cursor::Show
-        )
+    fn board(&mut self, session: &mut Session<Desk, Vec<u8>>) {
+        Hub::seen(self.waiting);
+        let now = Instant::now();
+        session.change(|desk| desk.show(self.hub.board(now), now));
     }
 
-    /// Whether the instructor left.
-    pub fn quit(&self) -> bool {
-        self.quit
+    // The log has it; the dashboard's keys only move its view.
+    fn dropped(&mut self, _: &mut Session<Desk, Vec<u8>>) {}
+
+    fn woke(&mut self, session: &mut Session<Desk, Vec<u8>>, now: Instant) {
+        session.change(|desk| desk.show(self.hub.board(now), now));
     }
 
-    /// The lab's state is now `board`.
-    pub fn show(&mut self, board: Board) {
-        let index = self.selected();
-        self.board = board;
-        if !self.board.rows.iter().any(|r| Some(r.seat) == self.chosen) {
-            // The student left: the row now at that place, or the last one, and the
-            // list (not another student's attempts under the first one's title).
-            self.detail = false;
-            let i = index.min(self.board.rows.len().saturating_sub(1));
-            self.chosen = self.board.rows.get(i).map(|r| r.seat);
-        }
-    }
-
-    /// When the board changes with no event (a stuck mark ends).
-    pub fn expires(&self) -> Option<Instant> {
-        self.board.expires
-    }
-
-    /// The index of the selected row.
-    fn selected(&self) -> usize {
-        self.board
-            .rows
-            .iter()
-            .position(|r| Some(r.seat) == self.chosen)
-            .unwrap_or(0)
-    }
-
-    /// Bytes from the terminal, received at `now`.
-    pub fn bytes(&mut self, data: &[u8], now: Instant) {
-        for event in self.decoder.feed(data, now) {
-            self.event(event);
-        }
-    }
-
-    /// When a waiting escape sequence should be taken as typed.
-    pub fn deadline(&self) -> Option<Instant> {
-        self.decoder.deadline()
-    }
-
-    /// What is due at `now` (an escape sequence that waited long enough).
-    pub fn wake(&mut self, now: Instant) {
-        for event in self.decoder.expire(now) {
-            self.event(event);
-        }
-    }
-
-    /// The terminal is now `size` (columns, rows).
-    pub fn resize(&mut self, size: (u16, u16)) -> io::Result<()> {
-        self.size = size;
-        let area = drawn(size);
-        self.terminal.backend_mut().set_size(area.as_size());
-        self.terminal.resize(area)
-    }
-
-    fn event(&mut self, event: Event) {
-        let Event::Key(key) = event else { return };
-        if key.kind == KeyEventKind::Release {
-            return;
-        }
-        let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
-        match key.code {
-            KeyCode::Char('c') if ctrl => self.quit = true,
-            KeyCode::Char('l') if ctrl => self.clear = true,
-            KeyCode::Char('q') => self.quit = true,
-            KeyCode::Up | KeyCode::Char('k') if !self.detail => self.step(-1),
-            KeyCode::Down | KeyCode::Char('j') if !self.detail => self.step(1),
-            KeyCode::Enter if !self.board.rows.is_empty() => self.detail = !self.detail,
-            KeyCode::Esc => self.detail = false,
-            _ => {}
-        }
-    }
-
-    /// Moves the selection by `by` rows (within the list).
-    fn step(&mut self, by: isize) {
-        let last = self.board.rows.len().saturating_sub(1);
-        let i = self.selected().saturating_add_signed(by).min(last);
-        self.chosen = self.board.rows.get(i).map(|r| r.seat);
-    }
-
-    /// Draws the screen as of `now`, and gives what was drawn to `read`.
-    pub fn draw_then<T>(&mut self, now: Instant, read: impl FnOnce(&Buffer) -> T) -> io::Result<T> {
-        queue!(self.terminal.backend_mut(), BeginSynchronizedUpdate)?;
-        if std::mem::take(&mut self.clear) {
-            self.terminal.clear()?;
-        }
-        let view = View {
-            board: &self.board,
-            courses: &self.courses,
-            lang: &self.lang,
-            theme: self.theme,
-            selected: self.selected(),
-            detail: self.detail,
-            now,
-        };
-        let (theme, light) = (self.theme, self.light);
-        let frame = self.terminal.draw(|f| {
-            let area = f.area();
-            view.render(area, f.buffer_mut());
-            if theme.colors && light {
-                for p in area.positions() {
-                    if let Some(cell) = f.buffer_mut().cell_mut(p) {
-                        cell.fg = on_light(cell.fg);
-                    }
-                }
-            }
-        })?;
-        let seen = read(frame.buffer);
-        execute!(self.terminal.backend_mut(), EndSynchronizedUpdate)?;
-        Ok(seen)
-    }
-
-    /// The bytes to send.
-    pub fn output(&mut self) -> Vec<u8> {
-        std::mem::take(
-            self.terminal
-                .backend_mut()
-                .inner_mut()
-                .inner_mut()
-                .writer_mut(),
-        )
-    }
-}
-
-/// Why a dashboard ended.
-#[derive(Debug)]
-enum End {
-    Quit,
-    Gone,
-    Stopping,
+    fn after(&mut self, _: &mut Session<Desk, Vec<u8>>) {}
 }
 
 /// The dashboard's session for instructor `id`, until it ends.
 pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver<Msg>) {
-    let theme = Theme {
-        colors: start.caps.colors,
-        glyphs: start.caps.glyphs(),
-        lang: crate::text::Lang::of(&start.caps.lang),
-    };
-    let light = start.caps.background == Background::Light;
-    let desk = Desk::new(
-        shared.courses.clone(),
-        theme,
-        light,
-        start.caps.lang.clone(),
-        start.terminal.size,
-    );
-    let Ok(mut desk) = desk else {
+    let desk = Desk::new(shared.courses.clone(), &start.caps);
+    let Ok(mut session) = Session::new(desk, Vec::new(), start.terminal.size) else {
         return out.close(1);
     };
     let Some(waiting) = shared.watch(start.number) else {
@@ -275,11 +78,16 @@ pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver
         "#{} dashboard start: {id} (instructor) from {}",
         start.number, start.peer
     ));
-    let paced = (start.window.as_ref(), super::seat::frame(shared));
-    let end = drive(&mut desk, &shared.hub, &waiting, paced, out, inbox);
+    let now = Instant::now();
+    session.change(|desk| desk.show(shared.hub.board(now), now));
+    let mut role = Watch {
+        hub: &shared.hub,
+        waiting: &waiting,
+    };
+    let end = drive(&mut session, &mut role, shared, &start.window, out, inbox);
     shared.hub.unwatch(start.number);
-    if desk.stop().is_ok() && out.send(desk.output()) {
-        out.say(crate::text::board::CLOSED.get(crate::text::Lang::of(&start.caps.lang)));
+    if session.stop().is_ok() && out.send(std::mem::take(session.writer_mut())) {
+        out.say(crate::text::board::CLOSED.get(session.screen().lang()));
     }
     shared.log.line(format_args!(
         "#{} dashboard end: {id} from {} after {}s ({end:?})",
@@ -290,61 +98,6 @@ pub fn run(shared: &Shared, start: &Start, id: &str, out: &Out, inbox: &Receiver
     out.close(0);
 }
 
-/// The dashboard's loop.
-fn drive(
-    desk: &mut Desk,
-    hub: &Hub,
-    waiting: &std::sync::atomic::AtomicBool,
-    (window, frame): (&Window, Duration),
-    out: &Out,
-    inbox: &Receiver<Msg>,
-) -> End {
-    desk.show(hub.board(Instant::now()));
-    if desk.start().is_err() {
-        return End::Gone;
-    }
-    let mut pacer = Pacer::new(frame);
-    loop {
-        if desk.quit() {
-            return End::Quit;
-        }
-        let now = Instant::now();
-        if pacer.ready(now) && desk.resize(window.take()).is_err() {
-            return End::Gone;
-        }
-        if desk.draw_then(now, |_| ()).is_err() || !out.send(desk.output()) {
-            return End::Gone;
-        }
-        let due = [
-            desk.deadline(),
-            desk.expires(),
-            pacer.due(),
-            Some(now + TICK),
-        ]
-        .into_iter()
-        .flatten()
-        .min()
-        .unwrap_or(now + TICK);
-        match inbox.recv_timeout(due.saturating_duration_since(now)) {
-            Ok(Msg::Bytes(b)) => desk.bytes(&b, Instant::now()),
-            Ok(Msg::Resize) => pacer.want(),
-            Ok(Msg::Board) => {
-                Hub::seen(waiting);
-                desk.show(hub.board(Instant::now()));
-            }
-            // The log has it; the dashboard's keys only move its view.
-            Ok(Msg::Dropped) => {}
-            Ok(Msg::Stop) => return End::Stopping,
-            Ok(Msg::Gone) | Err(RecvTimeoutError::Disconnected) => return End::Gone,
-            Err(RecvTimeoutError::Timeout) => {
-                let now = Instant::now();
-                desk.wake(now);
-                desk.show(hub.board(now));
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     //! Replays: two students' tutor sessions (the real tutor, fed keys) report to a hub
@@ -352,15 +105,19 @@ mod tests {
 
     use std::net::SocketAddr;
     use std::path::Path;
+    use std::sync::Arc;
+
+    use crossterm::event::Event as Key;
 
     use super::*;
+    use crate::lab::Place;
     use crate::serve::hub::Event;
-    use crate::serve::seat::Report;
-    use crate::tui::app::Config;
+    use crate::serve::tutor::Report;
+    use crate::session::caps::Caps;
+    use crate::session::keysyntax::Input;
+    use crate::tui::app::{App, Config};
     use crate::tui::assemble;
-    use crate::tui::caps::Caps;
-    use crate::tui::formula::Glyphs;
-    use crate::tui::session::Session;
+    use crate::tui::course::Course;
 
     const PAGE_DOWN: &[u8] = b"\x1b[6~";
 
@@ -370,7 +127,7 @@ mod tests {
     }
 
     /// A student's tutor over `courses`, its progress in `dir`.
-    fn tutor(courses: &Arc<[Course]>, dir: &Path, id: &str) -> Session<Vec<u8>> {
+    fn tutor(courses: &Arc<[Course]>, dir: &Path, id: &str) -> Session<App, Vec<u8>> {
         let caps = Caps::decide(false, None, Some("en_US.UTF-8"));
         let config = Config {
             student: id.into(),
@@ -386,9 +143,9 @@ mod tests {
 
     /// A student session and what it last reported.
     struct Student<'a> {
-        session: Session<Vec<u8>>,
+        session: Session<App, Vec<u8>>,
         report: Report<'a>,
-        place: Option<Option<super::super::hub::Place>>,
+        place: Option<Option<Place>>,
     }
 
     impl Student<'_> {
@@ -419,13 +176,22 @@ mod tests {
         );
     }
 
-    fn desk(courses: &Arc<[Course]>, glyphs: Glyphs) -> Desk {
-        let theme = Theme {
-            colors: true,
-            glyphs,
-            lang: crate::text::Lang::En,
-        };
-        Desk::new(courses.clone(), theme, false, "en".into(), (130, 30)).unwrap()
+    /// A dashboard on a 130x30 terminal, in ASCII when `ascii`.
+    fn desk(courses: &Arc<[Course]>, ascii: bool) -> Session<Desk, Vec<u8>> {
+        let caps = Caps::decide(ascii, None, Some("en_US.UTF-8"));
+        Session::new(Desk::new(courses.clone(), &caps), Vec::new(), (130, 30)).unwrap()
+    }
+
+    /// The dashboard shows the hub's board as of now.
+    fn show(desk: &mut Session<Desk, Vec<u8>>, hub: &Hub) {
+        let now = Instant::now();
+        desk.change(|d| d.show(hub.board(now), now));
+    }
+
+    /// The dashboard's terminal is now `size`.
+    fn resize(desk: &mut Session<Desk, Vec<u8>>, size: (u16, u16)) {
+        desk.feed(Input::Event(Key::Resize(size.0, size.1)))
+            .unwrap();
     }
 
     /// The dashboard in Korean, for an instructor whose client sends a Korean `LANG`.
@@ -434,13 +200,10 @@ mod tests {
         let courses = courses();
         let hub = Hub::default();
         connect(&hub, 1, "kim", Some("김민준"));
-        let theme = Theme {
-            colors: true,
-            glyphs: Glyphs::Unicode,
-            lang: crate::text::Lang::Ko,
-        };
-        let mut desk = Desk::new(courses.clone(), theme, false, "ko".into(), (100, 30)).unwrap();
-        desk.show(hub.board(Instant::now()));
+        let caps = Caps::decide(false, None, Some("ko_KR.UTF-8"));
+        let mut desk =
+            Session::new(Desk::new(courses.clone(), &caps), Vec::new(), (100, 30)).unwrap();
+        show(&mut desk, &hub);
         let s = screen(&mut desk);
         // A wide character's second cell reads as a blank here: compare without blanks.
         let tight = s.replace(' ', "");
@@ -456,8 +219,8 @@ mod tests {
     }
 
     /// The dashboard's screen as text, one line per row.
-    fn screen(desk: &mut Desk) -> String {
-        desk.draw_then(Instant::now(), |buf| {
+    fn screen(desk: &mut Session<Desk, Vec<u8>>) -> String {
+        desk.draw_then(|buf| {
             let mut text = String::new();
             for y in 0..buf.area.height {
                 for x in 0..buf.area.width {
@@ -489,8 +252,8 @@ mod tests {
             report: Report { hub: &hub, seat: 2 },
             place: None,
         };
-        let mut desk = desk(&courses, Glyphs::Unicode);
-        desk.show(hub.board(Instant::now()));
+        let mut desk = desk(&courses, false);
+        show(&mut desk, &hub);
         let s = screen(&mut desk);
         assert!(s.contains("2 connected · 0 stuck"), "{s}");
         assert!(
@@ -508,7 +271,7 @@ mod tests {
         // The hub woke the dashboard (once: a wake-up waits in its inbox at most once).
         assert_eq!(inbox.try_iter().count(), 1);
         Hub::seen(&waiting);
-        desk.show(hub.board(Instant::now()));
+        show(&mut desk, &hub);
         let s = screen(&mut desk);
         assert!(
             s.contains("Rotation about z · step 5/5 Reading the angle back"),
@@ -523,11 +286,11 @@ mod tests {
         // Three wrong answers: kim is stuck, with the last answer and its diagnosis.
         kim.answer("1/6");
         kim.answer("-pi/6");
-        desk.show(hub.board(Instant::now()));
+        show(&mut desk, &hub);
         assert!(!screen(&mut desk).contains("Stuck"));
         kim.answer("30");
         assert_eq!(inbox.try_iter().count(), 1);
-        desk.show(hub.board(Instant::now()));
+        show(&mut desk, &hub);
         let s = screen(&mut desk);
         assert!(s.contains("1 stuck"), "{s}");
         let line = s
@@ -547,14 +310,14 @@ mod tests {
 
         // At 80 columns every line fits, the place and the stuck line shortened with
         // “…”; Enter shows the mistake in full.
-        desk.resize((80, 24)).unwrap();
+        resize(&mut desk, (80, 24));
         let s = screen(&mut desk);
         use unicode_width::UnicodeWidthStr;
         assert!(s.lines().all(|l| l.trim_end().width() <= 80), "{s}");
         let short = s.lines().find(|l| l.contains("3 wrong")).unwrap();
         assert!(short.trim_end().ends_with('…'), "{short}");
         assert!(s.contains("kim         Kim Min-jun"), "{s}");
-        desk.bytes(b"\r", Instant::now());
+        desk.bytes(b"\r", Instant::now()).unwrap();
         let s = screen(&mut desk);
         assert!(
             s.contains("Stuck: 3 wrong tries, at Rotation about z"),
@@ -568,38 +331,38 @@ mod tests {
             ),
             "{s}"
         );
-        desk.bytes(b"\x1b", Instant::now());
-        desk.wake(Instant::now() + Duration::from_secs(1));
-        desk.resize((130, 30)).unwrap();
+        desk.bytes(b"\x1b", Instant::now()).unwrap();
+        desk.wake(Instant::now() + Duration::from_secs(1)).unwrap();
+        resize(&mut desk, (130, 30));
 
         // Enter: kim's attempts, newest first; Esc back; ↓ Enter: lee has none.
-        desk.bytes(b"\r", Instant::now());
+        desk.bytes(b"\r", Instant::now()).unwrap();
         let s = screen(&mut desk);
         assert!(s.contains("Recent attempts of kim (Kim Min-jun)"), "{s}");
         let rows: Vec<&str> = s.lines().filter(|l| l.contains(" ago · ")).collect();
         assert_eq!(rows.len(), 3, "{s}");
         assert!(rows[0].contains("“30”") && rows[2].contains("“1/6”"), "{s}");
-        desk.bytes(b"\x1b", Instant::now());
-        desk.wake(Instant::now() + Duration::from_secs(1));
-        desk.bytes(b"\x1b[B\r", Instant::now());
+        desk.bytes(b"\x1b", Instant::now()).unwrap();
+        desk.wake(Instant::now() + Duration::from_secs(1)).unwrap();
+        desk.bytes(b"\x1b[B\r", Instant::now()).unwrap();
         let s = screen(&mut desk);
         assert!(
             s.contains("Recent attempts of lee") && s.contains("No graded attempt yet."),
             "{s}"
         );
-        desk.bytes(b"\r", Instant::now());
+        desk.bytes(b"\r", Instant::now()).unwrap();
 
         // A right answer ends the stuck mark.
         kim.answer("pi/6");
-        desk.show(hub.board(Instant::now()));
+        show(&mut desk, &hub);
         assert!(screen(&mut desk).contains("0 stuck"));
 
         // lee leaves: the row goes, and the selection falls back on kim.
         hub.publish(Event::Disconnected { seat: 2 }, Instant::now());
-        desk.show(hub.board(Instant::now()));
+        show(&mut desk, &hub);
         let s = screen(&mut desk);
         assert!(s.contains("1 connected") && !s.contains("lee"), "{s}");
-        desk.bytes(b"q", Instant::now());
+        desk.bytes(b"q", Instant::now()).unwrap();
         assert!(desk.quit());
     }
 
@@ -608,16 +371,16 @@ mod tests {
         let courses = courses();
         let hub = Hub::default();
         connect(&hub, 1, "kim", Some("\x1b[2J김"));
-        let mut desk = desk(&courses, Glyphs::Ascii);
-        desk.show(hub.board(Instant::now()));
+        let mut desk = desk(&courses, true);
+        show(&mut desk, &hub);
         let s = screen(&mut desk);
         assert!(s.is_ascii(), "{s}");
         assert!(!s.contains('\x1b') && s.contains("?[2J<U+AE40>"), "{s}");
         assert!(s.contains("1 connected - 0 stuck"), "{s}");
         for size in [(20, 5), (1, 1), (60, 3)] {
-            desk.resize(size).unwrap();
+            resize(&mut desk, size);
             let _ = screen(&mut desk);
         }
-        let _ = desk.output();
+        assert!(!desk.writer_mut().is_empty());
     }
 }

@@ -33,11 +33,12 @@ use russh::server::{
 };
 use russh::{Channel, ChannelId, ChannelOpenFailure, MethodKind, MethodSet, Pty};
 
+use super::channel::{Msg, Out, Start};
 use super::commands;
 use super::log::client;
 use super::rate::Bucket;
 use super::roster::{Roster, Student, verifiable};
-use super::seat::{self, Msg, Out, Start};
+use super::seat;
 use super::shared::Shared;
 use super::terminal::{self, Terminal};
 use super::window::Window;

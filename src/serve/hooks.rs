@@ -9,7 +9,8 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use super::log::Log;
-use crate::tui::session::Session;
+use crate::session::host::Session;
+use crate::tui::app::App;
 
 /// How a student's session takes the bytes their client typed, at the time they came: by
 /// default the tutor's own [`Session::bytes`]. It runs on the session's thread, inside
@@ -18,12 +19,15 @@ use crate::tui::session::Session;
 pub struct Typing(Arc<TypingFn>);
 
 /// The function of a [`Typing`].
-type TypingFn = dyn Fn(&mut Session<Vec<u8>>, &[u8], Instant) -> io::Result<()> + Send + Sync;
+type TypingFn = dyn Fn(&mut Session<App, Vec<u8>>, &[u8], Instant) -> io::Result<()> + Send + Sync;
 
 impl Typing {
     /// Typing through `take`, which gets the session, the bytes and when they came.
     pub fn new(
-        take: impl Fn(&mut Session<Vec<u8>>, &[u8], Instant) -> io::Result<()> + Send + Sync + 'static,
+        take: impl Fn(&mut Session<App, Vec<u8>>, &[u8], Instant) -> io::Result<()>
+        + Send
+        + Sync
+        + 'static,
     ) -> Typing {
         Typing(Arc::new(take))
     }
@@ -31,7 +35,7 @@ impl Typing {
     /// Gives `session` the `bytes` that came at `now`.
     pub fn take(
         &self,
-        session: &mut Session<Vec<u8>>,
+        session: &mut Session<App, Vec<u8>>,
         bytes: &[u8],
         now: Instant,
     ) -> io::Result<()> {

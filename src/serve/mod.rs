@@ -2,23 +2,26 @@
 //! `ssh -p 2222 HOST` and get the tutor at their terminal's size, TERM and locale, with
 //! their own progress; no accounts on the host, no shell. Built on russh (with ring).
 //!
-//! The adapter of `tui::session` for an SSH channel, in small parts:
+//! The adapter of `session::host` for an SSH channel, in small parts:
 //! - `data`: the data directory (host key, class secret, roster, progress files);
 //! - `roster`: `students.toml`, the keys and ids; `edit`: the roster edited in place;
 //!   `enrol`: the class code (the enrolment door is in `handler`);
 //! - `handler`: one connection (sign-in, channel requests, what is refused);
-//! - `seat`: one session's thread driving the tutor; `terminal`: the client's terminal;
+//! - `channel`: what the handler and a session's thread pass (`Msg`, `Out`, `Start`);
+//! - `seat`: one session's thread; `drive`: its loop, for either screen; `tutor`: the
+//!   tutor's session; `terminal`: the client's terminal;
 //! - `listen`: accepting, the sign-in timeout, stopping on a signal;
 //! - `limits`, `rate`: the per-address limits and the input rate; `guard`: panics;
 //! - `shared`: what the connections share; `commands`: `ssh HOST progress` (and `class`,
 //!   for instructors); `log`; `hooks`: what a program running the server may replace;
 //! - `hub`: the lab's live state from the sessions' events; `desk`: the instructor's
-//!   dashboard session, drawn by `board`; `window`: window changes, coalesced.
+//!   dashboard session (the screen is `tui::desk`); `window`: window changes, coalesced.
 
-mod board;
+mod channel;
 mod commands;
 mod data;
 mod desk;
+mod drive;
 mod edit;
 mod enrol;
 mod guard;
@@ -33,6 +36,7 @@ pub(crate) mod roster;
 mod seat;
 mod shared;
 mod terminal;
+mod tutor;
 mod window;
 
 use std::net::SocketAddr;

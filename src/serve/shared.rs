@@ -13,6 +13,7 @@ use std::time::{Instant, SystemTime};
 
 use russh::keys::PublicKey;
 
+use super::channel::Msg;
 use super::data::DataDir;
 use super::enrol::CodeSource;
 use super::hooks::{Hooks, Typing};
@@ -20,7 +21,6 @@ use super::hub::Hub;
 use super::limits::{AddressBook, Limits, Refusal, StudentBook};
 use super::log::Log;
 use super::roster::{self, Roster, Student, valid_id};
-use super::seat::Msg;
 use crate::progress::{now, replace_file, rfc3339};
 use crate::tui::course::Course;
 

@@ -4,8 +4,8 @@
 //! one difference: a client that sends no locale at all (many do not) is taken to be
 //! UTF-8, as every current terminal is; one that sends a non-UTF-8 `LANG` draws in ASCII.
 
-use crate::tui::caps::{Caps, DUMB, is_dumb, refusal};
-use crate::tui::runtime::SIZE_LIMIT;
+use crate::session::caps::{Caps, DUMB, is_dumb, refusal};
+use crate::session::runtime::SIZE_LIMIT;
 
 /// The environment variables a client may set (the others are refused).
 pub const ACCEPTED_ENV: [&str; 5] = ["LANG", "LC_ALL", "LC_CTYPE", "NO_COLOR", "COLORFGBG"];

@@ -4,7 +4,6 @@ use std::collections::VecDeque;
 use std::sync::Arc;
 
 use super::answer::Answer;
-use super::caps::Background;
 use super::course::Course;
 use super::editor::Editor;
 use super::explorer::free::FreeView;
@@ -24,6 +23,7 @@ use crate::lesson::exercise::{Student, instance, prepare};
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
 use crate::progress::{Attempt, Store, Timestamp, Warning};
+use crate::session::caps::Background;
 use crate::text::Lang;
 
 /// How the tutor draws and what it counts time with.
@@ -258,7 +258,7 @@ pub struct App {
 
 impl App {
     /// The language of the interface: the lessons' language (English in ASCII mode, which
-    /// [`Caps`](super::caps::Caps) and the map's language key already hold to).
+    /// [`Caps`](crate::session::caps::Caps) and the map's language key already hold to).
     pub fn lang(&self) -> Lang {
         Lang::of(&self.config.lang)
     }

@@ -4,18 +4,24 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::app::{App, Config};
-use super::caps::Caps;
 use super::course::{Course, load};
 use super::explorer::clock::clamp_fps;
+use super::formula::Glyphs;
+use super::wireframe::Mode;
 use crate::lesson::exercise::SCRIPT_STUDENT;
 use crate::progress::{Store, now};
+use crate::session::caps::Caps;
 
 /// The configuration for drawing with `caps`, stamping events with the system clock,
 /// animating at `fps` frames per second.
 pub fn config(caps: &Caps, fps: u32) -> Config {
     Config {
-        glyphs: caps.glyphs(),
-        wireframe: caps.wireframe(),
+        glyphs: glyphs(caps),
+        wireframe: if caps.unicode {
+            Mode::Braille
+        } else {
+            Mode::Ascii
+        },
         colors: caps.colors,
         lang: caps.lang.clone(),
         clock: now,
@@ -24,6 +30,15 @@ pub fn config(caps: &Caps, fps: u32) -> Config {
         student: SCRIPT_STUDENT.to_string(),
         secret: Vec::new(),
         require_prereqs: false,
+    }
+}
+
+/// The glyphs for text with `caps`: Unicode, or ASCII only.
+pub fn glyphs(caps: &Caps) -> Glyphs {
+    if caps.unicode {
+        Glyphs::Unicode
+    } else {
+        Glyphs::Ascii
     }
 }
 

@@ -1,14 +1,78 @@
-//! From terminal events to actions, and from effects to I/O: the part of the loop that
-//! the real terminal, the headless replay and the tests share.
+//! From terminal events to actions, and from effects to I/O: the tutor as a [`Screen`]
+//! of the session layer, the part of the loop that the real terminal, the headless replay,
+//! the SSH server and the tests share.
+
+use std::path::PathBuf;
+use std::time::Duration;
 
 use crossterm::event::{Event, KeyCode, KeyModifiers};
+use ratatui::Frame;
 
 use super::action::{Action, Effect};
-use super::app::{App, Notice};
+use super::app::{App, Graded, Notice};
 use super::keys::{action, context};
-use super::keysyntax::{Input, press};
 use super::update::update;
+use super::view::draw;
 use crate::lesson::given::Written;
+use crate::session::Screen;
+use crate::session::keysyntax::{Input, press};
+use crate::text::Lang;
+
+/// The tutor on a session's terminal.
+impl Screen for App {
+    const PASTE: bool = true;
+
+    fn input(&mut self, input: Input) -> Result<bool, String> {
+        feed(self, input)
+    }
+
+    fn draw(&self, frame: &mut Frame) {
+        draw(self, frame);
+    }
+
+    /// The explorer's frame, at `--fps`, while it plays.
+    fn clock(&self) -> Option<Duration> {
+        self.playing()
+            .then(|| Duration::from_secs(1) / self.config.fps.max(1))
+    }
+
+    fn ended(&self) -> bool {
+        self.quit
+    }
+
+    fn take_redraw(&mut self) -> bool {
+        std::mem::take(&mut self.full_redraw)
+    }
+
+    fn notify(&mut self, text: String, warning: bool) {
+        self.notice = Some(Notice { text, warning });
+    }
+
+    fn lang(&self) -> Lang {
+        App::lang(self)
+    }
+
+    fn save(&mut self) -> Option<PathBuf> {
+        final_save(self)
+    }
+
+    fn is_saved(&self) -> bool {
+        self.store.is_saved()
+    }
+}
+
+impl App {
+    /// The attempts graded since the last call, oldest first (for an adapter that passes
+    /// them on; the app keeps at most `GRADED_KEPT` untaken).
+    pub fn take_graded(&mut self) -> Vec<Graded> {
+        self.graded.drain(..).collect()
+    }
+
+    /// The text of the notice the status line shows, if any.
+    pub fn notice_text(&self) -> Option<&str> {
+        self.notice.as_ref().map(|n| n.text.as_str())
+    }
+}
 
 /// Handles one terminal event; true when the screen should be drawn again.
 pub fn handle(app: &mut App, event: Event) -> bool {

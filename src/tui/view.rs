@@ -35,8 +35,8 @@ use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
 use super::app::{App, Overlay, Screen};
-use super::caps::Background;
 use super::keys::context;
+use crate::session::caps::Background;
 use crate::text::ui;
 
 /// The smallest terminal the tutor draws in; below it a message says so.

@@ -10,13 +10,14 @@ pub mod student_screens;
 use std::path::{Path, PathBuf};
 
 use gimbal::progress::Store;
+use gimbal::session::caps::Background;
+use gimbal::session::keysyntax;
+use gimbal::session::replay::frame_text;
 use gimbal::tui::app::{App, Config};
-use gimbal::tui::caps::Background;
 use gimbal::tui::course::{Course, load};
+use gimbal::tui::driver;
 use gimbal::tui::formula::Glyphs;
-use gimbal::tui::replay::frame_text;
 use gimbal::tui::wireframe::Mode;
-use gimbal::tui::{driver, keysyntax};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 

@@ -12,7 +12,7 @@ use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
-use super::hub::{Board, Place, Row, STUCK_TRIES, STUCK_WINDOW, Try};
+use crate::lab::{Board, Place, Row, STUCK_TRIES, STUCK_WINDOW, Try};
 use crate::tui::course::Course;
 use crate::tui::view::clip;
 use crate::tui::view::section::heading;

@@ -1,5 +1,6 @@
-//! `gimbal replay`: the real app in a session (see `session`) whose bytes go nowhere, fed
-//! a key script (see `keysyntax`), printing the final screen (or every screen) as text.
+//! `gimbal replay`: a screen (the real tutor) in a session (see `host`) whose bytes go
+//! nowhere, fed a key script (see `keysyntax`), printing the final screen (or every
+//! screen) as text.
 //! Also the screen-as-text helpers that tests draw with on ratatui's `TestBackend`.
 
 use std::io::{self, Write};
@@ -8,10 +9,9 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::buffer::Buffer;
 
-use super::app::App;
+use super::Screen;
+use super::host::Session;
 use super::keysyntax::Script;
-use super::session::Session;
-use super::view::draw;
 
 /// The screen as text: one line per row, trailing spaces removed. A wide character
 /// (Hangul, most CJK) takes two cells on a terminal; the cell it covers is not written
@@ -37,16 +37,16 @@ pub fn screen_text(buf: &Buffer) -> String {
     out
 }
 
-/// Draws the app and returns the screen as text.
-pub fn frame_text(terminal: &mut Terminal<TestBackend>, app: &App) -> String {
-    match terminal.draw(|f| draw(app, f)) {
+/// Draws `screen` and returns what it drew as text.
+pub fn frame_text(terminal: &mut Terminal<TestBackend>, screen: &impl Screen) -> String {
+    match terminal.draw(|f| screen.draw(f)) {
         Ok(frame) => screen_text(frame.buffer),
         Err(never) => match never {},
     }
 }
 
 /// The screen of a terminal `rows` high whose top-left `buf` is: the rows below the
-/// drawn area (see `session::DRAWN_MAX`) are blank.
+/// drawn area (see `host::DRAWN_MAX`) are blank.
 fn terminal_text(buf: &Buffer, rows: u16) -> String {
     let mut text = screen_text(buf);
     let below = rows.saturating_sub(buf.area.height);
@@ -64,19 +64,19 @@ pub struct Ended {
     pub saved: bool,
 }
 
-/// Runs `script` through a session of `app` on a `width x height` terminal whose bytes
+/// Runs `script` through a session of `screen` on a `width x height` terminal whose bytes
 /// are dropped, writing the final screen to `out` (each screen, after the key that led
-/// to it, with `every`). Stops early when the app quits. The session is then stopped as
+/// to it, with `every`). Stops early when the screen ends. The session is then stopped as
 /// the tutor's is (the final save, or the journal).
-pub fn run(
-    app: App,
+pub fn run<S: Screen>(
+    screen: S,
     script: &Script,
     size: (u16, u16),
     every: bool,
     out: &mut impl Write,
 ) -> io::Result<Ended> {
-    let mut session = Session::new(app, io::sink(), size)?;
-    let screen = |s: &mut Session<io::Sink>| {
+    let mut session = Session::new(screen, io::sink(), size)?;
+    let screen = |s: &mut Session<S, io::Sink>| {
         let rows = s.size().1;
         s.draw_then(|buf| terminal_text(buf, rows))
     };
@@ -102,6 +102,6 @@ pub fn run(
     session.stop()?;
     Ok(Ended {
         journal: session.journal().map(std::path::Path::to_path_buf),
-        saved: session.app().store.is_saved(),
+        saved: session.screen().is_saved(),
     })
 }

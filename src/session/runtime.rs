@@ -1,4 +1,4 @@
-//! The tutor in the process's own terminal: the adapter that gives a `Session` the
+//! A screen (the tutor) in the process's own terminal: the adapter that gives a `Session` the
 //! terminal's bytes, size and time. It checks the size before anything else, enters raw
 //! mode, restores the terminal (also on a panic), and runs a loop that blocks on one
 //! channel fed by an input thread (raw bytes from standard input) and a signal thread.
@@ -17,10 +17,10 @@ use crossterm::{cursor, execute};
 use signal_hook::consts::{SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGWINCH};
 use signal_hook::iterator::Signals;
 
-use super::app::App;
+use super::Screen;
 use super::caps::{is_dumb, refusal_in};
+use super::host::Session;
 use super::keysyntax::Input;
-use super::session::Session;
 use crate::text::{Lang, notice};
 
 /// A terminal wider or higher than this is refused at start: no screen has that many
@@ -109,12 +109,12 @@ fn read_input(tx: mpsc::Sender<Msg>) {
     }
 }
 
-/// Runs the tutor until the student quits, a signal arrives or the terminal goes away.
-/// Returns the exit code: 0, or 128 + the signal's number (SIGHUP's when the terminal
-/// went away without one); 2 when the terminal's size is unusable.
-pub fn run(app: App) -> u8 {
-    let path = app.store.path().display().to_string();
-    let lang = app.lang();
+/// Runs `screen` (whose progress is kept at `path`) until the user quits, a signal
+/// arrives or the terminal goes away. Returns the exit code: 0, or 128 + the signal's
+/// number (SIGHUP's when the terminal went away without one); 2 when the terminal's size
+/// is unusable.
+pub fn run<S: Screen>(screen: S, path: String) -> u8 {
+    let lang = screen.lang();
     let size = match terminal_size(lang) {
         Ok(s) => s,
         Err(why) => {
@@ -123,7 +123,7 @@ pub fn run(app: App) -> u8 {
         }
     };
     install_panic_hook(path.clone(), lang);
-    let mut session = match Session::new(app, io::stdout(), size) {
+    let mut session = match Session::new(screen, io::stdout(), size) {
         Ok(s) => s,
         Err(e) => {
             let said = notice::CANNOT_USE_TERMINAL.fill(lang, &[("error", &e)]);
@@ -201,8 +201,8 @@ pub fn run(app: App) -> u8 {
     let _ = disable_raw_mode();
     let _ = std::panic::take_hook();
     if !gone {
-        let lang = session.app().lang();
-        let unsaved = match (session.journal(), session.app().store.is_saved()) {
+        let lang = session.screen().lang();
+        let unsaved = match (session.journal(), session.screen().is_saved()) {
             (Some(j), _) => notice::LOCKED_FILE.fill(lang, &[("journal", &j.display())]),
             (None, true) => String::new(),
             (None, false) => notice::PARTLY_UNSAVED.get(lang).to_string(),

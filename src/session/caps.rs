@@ -1,8 +1,6 @@
 //! What the terminal and the environment allow, decided from plain values so that it
 //! can be tested: UTF-8 or not, colours or not, a usable terminal or not.
 
-use super::formula::Glyphs;
-use super::wireframe::Mode;
 use crate::text::{Lang, notice};
 
 /// How the tutor should draw, from the environment.
@@ -168,24 +166,6 @@ impl Caps {
             ..decided
         }
     }
-
-    /// The glyphs for text.
-    pub fn glyphs(&self) -> Glyphs {
-        if self.unicode {
-            Glyphs::Unicode
-        } else {
-            Glyphs::Ascii
-        }
-    }
-
-    /// The wireframe renderer.
-    pub fn wireframe(&self) -> Mode {
-        if self.unicode {
-            Mode::Braille
-        } else {
-            Mode::Ascii
-        }
-    }
 }
 
 #[cfg(test)]
@@ -206,10 +186,8 @@ mod tests {
             (caps.unicode, caps.colors, caps.lang.as_str()),
             (true, true, "ko")
         );
-        assert_eq!(caps.wireframe(), Mode::Braille);
         let caps = Caps::decide(true, Some("1"), Some("en_US.UTF-8"));
         assert!(!caps.unicode && !caps.colors);
-        assert_eq!(caps.glyphs(), Glyphs::Ascii);
         // ASCII mode shows the English texts, whatever the locale's language.
         assert_eq!(Caps::decide(true, None, Some("ko_KR.UTF-8")).lang, "en");
         assert_eq!(Caps::decide(false, None, Some("ko_KR.eucKR")).lang, "en");
