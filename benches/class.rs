@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use gimbal::class::report;
-use gimbal::progress::{Attempt, Store, read, read_many};
-use gimbal::tui::course::{Course, load};
+use gimbal::lesson::course::{Course, load};
+use gimbal::progress::{Attempt, LessonOutline, Store, read, read_many};
 
 const STUDENTS: usize = 500;
 
@@ -69,7 +69,10 @@ fn class(c: &mut Criterion) {
         "{STUDENTS} progress files, {} lessons, {bytes} bytes in all",
         courses.len()
     );
-    let outlines: Vec<_> = courses.iter().map(|c| c.outline("en")).collect();
+    let outlines: Vec<_> = courses
+        .iter()
+        .map(|c| LessonOutline::of(&c.lesson, "en"))
+        .collect();
     let files: Vec<(String, Result<_, String>)> = paths
         .iter()
         .map(|p| (p.display().to_string(), read(p).map_err(|e| e.to_string())))

@@ -1,5 +1,6 @@
 //! The lab as the instructor's dashboard shows it: the rows of the students connected
-//! now, where each is, their recent graded attempts and who is stuck. Plain data: the
+//! now, where each is, their recent graded attempts and who is stuck; and the attempts a
+//! tutor grades, as it passes them on to the server. Plain data: the
 //! server's hub (`serve::hub`) keeps it from the events the student sessions publish, and
 //! the dashboard (`tui::desk`) draws a copy.
 
@@ -7,6 +8,7 @@ use std::collections::HashMap;
 use std::net::SocketAddr;
 use std::time::{Duration, Instant};
 
+use crate::progress::Attempt;
 use crate::text::Said;
 
 /// Wrong tries on one exercise, within [`STUCK_WINDOW`], that make a student stuck.
@@ -81,4 +83,18 @@ pub struct Board {
     /// When a stuck mark runs out of wrong tries in the window (the board changes then
     /// without an event).
     pub expires: Option<Instant>,
+}
+
+/// A graded attempt as the tutor recorded it, kept for an adapter that passes attempts
+/// on (the lab server's dashboard): where it was answered, and the attempt as logged.
+#[derive(Debug, Clone)]
+pub struct Graded {
+    /// The course's index in `App::courses`.
+    pub course: usize,
+    /// The step's index in the lesson.
+    pub step: usize,
+    /// The exercise's id.
+    pub exercise: String,
+    /// The attempt, as the progress log keeps it.
+    pub attempt: Attempt,
 }

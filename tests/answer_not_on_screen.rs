@@ -7,11 +7,11 @@ mod common;
 
 use gimbal::expr::{Value, eval};
 use gimbal::lesson::context::param_env;
+use gimbal::lesson::course::load;
 use gimbal::lesson::exercise::prepare;
 use gimbal::lesson::schema::Kind;
 use gimbal::math::quat;
 use gimbal::tui::app::App;
-use gimbal::tui::course::load;
 
 fn app(dir: &tempfile::TempDir) -> App {
     let (courses, errors) = load(None);

@@ -12,12 +12,12 @@ mod common;
 
 use std::path::Path;
 
+use gimbal::lesson::course::{Course, load};
 use gimbal::lesson::schema::{Expect, Lesson};
 use gimbal::session::caps::Caps;
 use gimbal::tui::app::{App, Config, Focus};
 use gimbal::tui::ascii::spell;
 use gimbal::tui::assemble;
-use gimbal::tui::course::{Course, load};
 use gimbal::tui::formula::Glyphs;
 
 /// The sizes every screen is drawn at.

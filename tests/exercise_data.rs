@@ -155,7 +155,7 @@ fn the_tutor_grades_the_students_own_numbers_and_ctrl_n_gives_new_ones() {
     assert!(refused.contains("student 'kim', not 'lee'"), "{refused}");
 }
 
-fn course_of(a: &App) -> &gimbal::tui::course::Course {
+fn course_of(a: &App) -> &gimbal::lesson::course::Course {
     &a.courses[a.lesson().unwrap().course]
 }
 
@@ -248,7 +248,7 @@ fn answer_text(
 #[test]
 fn most_value_and_rotation_exercises_give_thirty_students_at_least_five_answers() {
     use gimbal::lesson::schema::Kind;
-    let (courses, errors) = gimbal::tui::course::load(None);
+    let (courses, errors) = gimbal::lesson::course::load(None);
     assert!(errors.is_empty(), "{errors:?}");
     let mut varied = 0;
     let mut same = Vec::new();

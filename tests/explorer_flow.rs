@@ -5,8 +5,8 @@
 
 mod common;
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::{App, Screen};
-use gimbal::tui::course::load;
 use gimbal::tui::keys::{Context, context};
 use std::path::Path;
 

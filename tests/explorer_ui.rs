@@ -8,8 +8,8 @@ mod common;
 use std::path::{Path, PathBuf};
 
 use common::{app_with, config, keys, screen};
+use gimbal::lesson::course::{Course, load};
 use gimbal::tui::app::{App, Config, Screen};
-use gimbal::tui::course::{Course, load};
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::wireframe::Mode;
 

@@ -9,12 +9,12 @@ use std::cell::RefCell;
 use std::io::Write;
 use std::rc::Rc;
 
+use gimbal::lesson::course::load;
 use gimbal::progress::Store;
 use gimbal::session::backend::gap_fill::GapFilling;
 use gimbal::session::backend::short_codes::ShortCodes;
 use gimbal::tui::action::Action;
 use gimbal::tui::app::App;
-use gimbal::tui::course::load;
 use gimbal::tui::driver::apply;
 use gimbal::tui::update::update;
 use gimbal::tui::view::draw;

@@ -5,8 +5,8 @@
 
 mod common;
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::{App, Focus, Screen};
-use gimbal::tui::course::load;
 
 fn fresh(script: &str) -> (tempfile::TempDir, App) {
     let dir = tempfile::tempdir().expect("a temporary directory");

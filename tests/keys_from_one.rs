@@ -4,8 +4,8 @@
 
 mod common;
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::Screen;
-use gimbal::tui::course::load;
 
 #[test]
 fn the_free_explorer_numbers_its_keys_from_one() {

@@ -6,8 +6,8 @@
 mod common;
 
 use common::{app_with, config, keys, screen};
+use gimbal::lesson::course::load;
 use gimbal::tui::app::Config;
-use gimbal::tui::course::load;
 
 /// Each screen: a name and the keys that lead to it from the map.
 const SCREENS: &[(&str, &str)] = &[

@@ -4,8 +4,8 @@
 
 mod common;
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::Config;
-use gimbal::tui::course::load;
 use unicode_width::UnicodeWidthStr;
 
 use common::{app_with, keys, screen};

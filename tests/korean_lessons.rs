@@ -168,7 +168,7 @@ fn the_template_and_formula_readers_see_what_the_lessons_write() {
 fn l_on_the_map_switches_the_lessons_to_korean_and_the_file_keeps_it() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("p.toml");
-    let courses = gimbal::tui::course::load(None).0;
+    let courses = gimbal::lesson::course::load(None).0;
     let mut a = common::app_with(courses.clone(), &path, common::config());
     assert!(common::screen(&a, 80, 24).contains("Homogeneous coordinates"));
     common::keys(&mut a, "L");

@@ -29,7 +29,7 @@ const SCREENS: &[(&str, bool, &str)] = &[
 ];
 
 fn check(size: (u16, u16)) {
-    let courses = gimbal::tui::course::load(None).0;
+    let courses = gimbal::lesson::course::load(None).0;
     for (name, prereqs, script) in SCREENS {
         let dir = tempfile::tempdir().expect("a temporary directory");
         let path = dir.path().join("progress.toml");
@@ -52,7 +52,7 @@ fn notices_and_labels_at_120x40() {
 
 #[test]
 fn the_notices_follow_the_language_and_english_stays_as_it_was() {
-    let courses = gimbal::tui::course::load(None).0;
+    let courses = gimbal::lesson::course::load(None).0;
     let dir = tempfile::tempdir().expect("a temporary directory");
     let notice = |config: Config, script: &str| {
         let path = common::numbered(dir.path()).join("p.toml");

@@ -7,8 +7,8 @@ mod common;
 
 use common::english::english_words;
 use common::{keys, screen};
+use gimbal::lesson::course::load;
 use gimbal::tui::app::{App, Config};
-use gimbal::tui::course::load;
 use gimbal::tui::keys::{Context, context};
 
 /// Korean, otherwise the tests' usual configuration.

@@ -6,9 +6,9 @@ mod common;
 
 use std::path::PathBuf;
 
+use gimbal::lesson::course::load;
 use gimbal::lesson::load::{Source, embedded, from_paths, parse_all};
 use gimbal::lesson::validate::check_all;
-use gimbal::tui::course::load;
 use proptest::prelude::*;
 
 fn diagnostics(file: &str) -> Vec<String> {

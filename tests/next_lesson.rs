@@ -3,8 +3,8 @@
 
 mod common;
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::Screen;
-use gimbal::tui::course::load;
 
 #[test]
 fn the_end_of_a_lesson_selects_the_next_and_says_so() {

@@ -19,9 +19,9 @@ use gimbal::lesson::validate::{lesson_names, student_texts};
 
 use std::path::Path;
 
+use gimbal::lesson::course::{Course, load};
 use gimbal::lesson::schema::Expect;
 use gimbal::tui::app::{App, Config, Focus};
-use gimbal::tui::course::{Course, load};
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::view::clip::{Mark, audit, ellipsis};
 use gimbal::tui::view::render;

@@ -3,8 +3,8 @@
 
 mod common;
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::{App, Screen};
-use gimbal::tui::course::load;
 
 fn app(dir: &tempfile::TempDir, require: bool) -> App {
     let config = gimbal::tui::app::Config {

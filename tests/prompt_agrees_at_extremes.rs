@@ -9,9 +9,9 @@ mod common;
 use std::process::Command;
 
 use gimbal::check::Status;
+use gimbal::lesson::course::load;
 use gimbal::lesson::schema::{Kind, Param};
 use gimbal::tui::app::{App, Screen};
-use gimbal::tui::course::load;
 
 /// The answer key's answer at `set`, as text the expression language reads, or the key's
 /// error when there is no answer there.

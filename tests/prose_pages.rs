@@ -3,7 +3,7 @@
 
 mod common;
 
-use gimbal::tui::course::load;
+use gimbal::lesson::course::load;
 
 /// The first 30 characters of each screen row, where the text panel is at 80x24.
 fn left(screen: &str) -> Vec<String> {

@@ -6,9 +6,9 @@ mod common;
 use std::path::PathBuf;
 
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+use gimbal::lesson::course::Course;
 use gimbal::progress::Store;
 use gimbal::session::replay::frame_text;
-use gimbal::tui::course::Course;
 use gimbal::tui::driver::handle;
 use proptest::prelude::*;
 use ratatui::Terminal;

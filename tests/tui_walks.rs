@@ -367,7 +367,7 @@ fn next_step(app: &mut App, step: usize) -> bool {
 #[test]
 fn turning_a_parameter_never_moves_the_panels() {
     let dir = tempfile::tempdir().expect("a temporary directory");
-    let (courses, errors) = gimbal::tui::course::load(None);
+    let (courses, errors) = gimbal::lesson::course::load(None);
     assert!(errors.is_empty(), "{errors:?}");
     let mut steps_turned = 0;
     for course in courses {
@@ -446,7 +446,7 @@ fn ctrl_l_redraws_the_same_screen() {
 #[test]
 fn the_small_map_says_lessons_are_below() {
     let dir = tempfile::tempdir().expect("a temporary directory");
-    let (courses, errors) = gimbal::tui::course::load(None);
+    let (courses, errors) = gimbal::lesson::course::load(None);
     assert!(errors.is_empty(), "{errors:?}");
     let n = courses.len();
     let mut app = common::app_with(courses, &dir.path().join("p.toml"), common::config());

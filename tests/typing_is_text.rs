@@ -6,8 +6,8 @@
 
 mod common;
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::{App, Focus};
-use gimbal::tui::course::load;
 
 /// The shipped lessons, with progress in a fresh file.
 fn app(dir: &tempfile::TempDir) -> App {

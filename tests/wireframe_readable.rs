@@ -155,7 +155,7 @@ fn drawn_columns(rows: &[Vec<char>], range: std::ops::Range<usize>, col: usize) 
 /// at least 10x5 cells is drawn in it.
 #[test]
 fn every_wireframe_is_at_least_20x8_at_60x18() {
-    let (courses, errors) = gimbal::tui::course::load(None);
+    let (courses, errors) = gimbal::lesson::course::load(None);
     assert!(errors.is_empty(), "{errors:?}");
     let dir = tempfile::tempdir().expect("a temporary directory");
     let mut a = common::app_with(

@@ -11,10 +11,10 @@ use super::args::Whom;
 use super::output::{say, warn};
 use crate::expr::{Value, eval, print};
 use crate::lesson::context::{default_values, param_env};
+use crate::lesson::course::load;
 use crate::lesson::exercise::{SCRIPT_STUDENT, Student, instance, prepare};
 use crate::lesson::given::Written;
 use crate::lesson::schema::Kind;
-use crate::tui::course::load;
 
 /// What to print the key of.
 pub struct KeyArgs<'a> {

@@ -8,8 +8,8 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 
 use crate::session::caps::{Background, chosen_language, script_language};
+use crate::session::host::{DEFAULT_FPS, FPS_RANGE};
 use crate::text::Lang;
-use crate::tui::explorer::clock::{DEFAULT_FPS, FPS_RANGE};
 
 /// Where the lessons come from.
 #[derive(Args, Debug, Clone, Default)]

@@ -7,9 +7,10 @@ use std::process::ExitCode;
 
 use super::output::{put, say, warn};
 use crate::class::{NEVER_CONNECTED, Report, add_absent, csv, gather, report};
+use crate::lesson::course::load;
 use crate::printable;
+use crate::progress::LessonOutline;
 use crate::text::{Lang, Msg, cli};
-use crate::tui::course::load;
 use unicode_width::UnicodeWidthStr;
 
 /// How the report is written.
@@ -33,7 +34,10 @@ pub fn run(
     for e in &errors {
         warn(format!("gimbal class: {e}"));
     }
-    let outlines: Vec<_> = courses.iter().map(|c| c.outline("en")).collect();
+    let outlines: Vec<_> = courses
+        .iter()
+        .map(|c| LessonOutline::of(&c.lesson, "en"))
+        .collect();
     if let Some(l) = lesson
         && !outlines.iter().any(|o| o.id == l)
     {

@@ -10,7 +10,7 @@ use clap::Args;
 use super::args::LessonsArg;
 use super::output::warn;
 use crate::serve::{self, Limits, Options};
-use crate::tui::explorer::clock::DEFAULT_FPS;
+use crate::session::host::DEFAULT_FPS;
 
 /// The options of `gimbal serve`.
 #[derive(Args, Debug, Clone)]

@@ -10,15 +10,16 @@ use serde::Serialize;
 use super::ListFormat;
 use super::confirm::{self, Answer};
 use super::output::{say, warn};
+use crate::class::list::summary_lines_in;
 use crate::expr::suggest::closest;
+use crate::lesson::course::load;
 use crate::printable;
-use crate::progress::{LessonSummary, Store, back_up, locate, read, summarize, summary_lines_in};
+use crate::progress::{LessonOutline, LessonSummary, Store, back_up, locate, read, summarize};
 use crate::session::caps::{Background, Caps, chosen_language, script_language};
 use crate::session::{keysyntax, replay, runtime};
 use crate::text::{Lang, cli};
 use crate::tui::app::Config;
 use crate::tui::assemble;
-use crate::tui::course::load;
 
 use super::args::{Drawing, Whom, login_name};
 
@@ -113,7 +114,10 @@ pub fn list(
             return ExitCode::FAILURE;
         }
     };
-    let outlines: Vec<_> = courses.iter().map(|c| c.outline("en")).collect();
+    let outlines: Vec<_> = courses
+        .iter()
+        .map(|c| LessonOutline::of(&c.lesson, "en"))
+        .collect();
     let summary = summarize(&progress, &outlines);
     match format {
         ListFormat::Text => {
@@ -122,7 +126,10 @@ pub fn list(
             }
             say(cli::LIST_FILE.fill(lang, &[("path", &path.display())]));
             // The titles in the reader's language (JSON keeps the English ones).
-            let outlines: Vec<_> = courses.iter().map(|c| c.outline(lang.code())).collect();
+            let outlines: Vec<_> = courses
+                .iter()
+                .map(|c| LessonOutline::of(&c.lesson, lang.code()))
+                .collect();
             let shown = summarize(&progress, &outlines);
             // One row per lesson: a line break in a title cannot forge another row.
             for line in summary_lines_in(&shown, lang) {

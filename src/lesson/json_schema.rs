@@ -9,14 +9,14 @@
 //!   tamasfe/taplo#298, inside `[steps.exercise]` where most keys are optional);
 //! - a text by language takes only `en` and `ko` (one schema of two types, so that `kr`
 //!   is named as the bad key);
-//! - a model is one of [`MODELS`].
+//! - a model is one of [`MODEL_NAMES`].
 //!
 //! What compares fields (a value outside `min..max`) stays `gimbal check`'s.
 
 use serde_json::{Value, json};
 
+use super::model::MODEL_NAMES;
 use super::schema::Lesson;
-use super::validate::MODELS;
 
 /// The schema as pretty-printed JSON.
 pub fn lesson_schema() -> String {
@@ -43,7 +43,7 @@ pub fn lesson_schema() -> String {
                 .and_then(|p| p.get_mut("model"))
                 .and_then(Value::as_object_mut)
             {
-                model.insert("enum".into(), json!(MODELS));
+                model.insert("enum".into(), json!(MODEL_NAMES));
             }
         }
     }
@@ -130,7 +130,7 @@ mod tests {
         assert!(by["properties"]["ko"].is_object());
         assert_eq!(
             s["$defs"]["Wireframe"]["properties"]["model"]["enum"],
-            json!(MODELS)
+            json!(MODEL_NAMES)
         );
     }
 }

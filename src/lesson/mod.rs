@@ -1,16 +1,21 @@
 //! Lessons as TOML data: the schema, loading (embedded or from disk), validation
-//! (`gimbal check`) and the lessons' scripted tests (`gimbal test`).
+//! (`gimbal check`) and the lessons' scripted tests (`gimbal test`); and the lesson
+//! runtime every front end shares: the loaded lessons (`course`), what a step shows at
+//! the current parameter values (`live`) and the wireframe models (`model`).
 
 pub mod answer_shown;
 pub mod context;
+pub mod course;
 pub mod diagnostic;
 pub mod exercise;
 pub mod formula;
 pub mod given;
 pub mod invariants;
 pub mod json_schema;
+pub mod live;
 pub mod load;
 pub mod locate;
+pub mod model;
 pub mod open_rule;
 pub mod prose_formulas;
 pub mod report;

@@ -101,5 +101,4 @@ pub use read_many::read_many;
 pub use store::Store;
 pub use summary::{
     LessonOutline, LessonSummary, ResumeStep, ScoreCount, StepCount, Summary, summarize,
-    summary_lines, summary_lines_in,
 };

@@ -4,9 +4,10 @@
 //! report of `gimbal class` over every student's progress, as CSV.
 
 use super::shared::Shared;
+use crate::class::list::summary_lines;
 use crate::class::{add_absent, csv, gather, report};
 use crate::printable;
-use crate::progress::{read, summarize, summary_lines};
+use crate::progress::{LessonOutline, read, summarize};
 
 /// The student's own progress.
 pub const PROGRESS: &str = "progress";
@@ -25,7 +26,11 @@ pub fn progress(shared: &Shared, id: &str) -> String {
         Ok(p) => p,
         Err(e) => return format!("gimbal: your progress cannot be read: {e}\n"),
     };
-    let outlines: Vec<_> = shared.courses.iter().map(|c| c.outline("en")).collect();
+    let outlines: Vec<_> = shared
+        .courses
+        .iter()
+        .map(|c| LessonOutline::of(&c.lesson, "en"))
+        .collect();
     let summary = summarize(&progress, &outlines);
     let mut text = format!("progress of {id} on the lab server\n");
     for line in summary_lines(&summary) {
@@ -39,7 +44,11 @@ pub fn progress(shared: &Shared, id: &str) -> String {
 /// with a progress file) and lesson, a roster's student without one `never_connected`;
 /// escaped as the local `gimbal class` prints it. Blocking.
 pub fn class(shared: &Shared) -> String {
-    let outlines: Vec<_> = shared.courses.iter().map(|c| c.outline("en")).collect();
+    let outlines: Vec<_> = shared
+        .courses
+        .iter()
+        .map(|c| LessonOutline::of(&c.lesson, "en"))
+        .collect();
     // Before any student has saved, the folder does not exist: no files, not a phantom
     // student named after it.
     let dir = shared.data.progress_dir();

@@ -111,19 +111,19 @@ mod tests {
 
     use super::*;
     use crate::lab::Place;
+    use crate::lesson::course::Course;
     use crate::serve::hub::Event;
     use crate::serve::tutor::Report;
     use crate::session::caps::Caps;
     use crate::session::keysyntax::Input;
     use crate::tui::app::{App, Config};
     use crate::tui::assemble;
-    use crate::tui::course::Course;
 
     const PAGE_DOWN: &[u8] = b"\x1b[6~";
 
     fn courses() -> Arc<[Course]> {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/rotation-z.toml");
-        crate::tui::course::load(Some(&path)).0.into()
+        crate::lesson::course::load(Some(&path)).0.into()
     }
 
     /// A student's tutor over `courses`, its progress in `dir`.

@@ -161,7 +161,7 @@ async fn start(options: Options, hooks: Hooks) -> Result<(), Stop> {
         };
         let roster = roster::Roster::read(&data.roster())
             .map_err(|e| (2, format!("the roster is bad: {e}")))?;
-        let loaded = crate::tui::course::load(lessons.as_deref());
+        let loaded = crate::lesson::course::load(lessons.as_deref());
         Ok::<_, Stop>((data, key, secret, made, roster, loaded))
     })
     .await

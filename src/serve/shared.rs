@@ -21,8 +21,8 @@ use super::hub::Hub;
 use super::limits::{AddressBook, Limits, Refusal, StudentBook};
 use super::log::Log;
 use super::roster::{self, Roster, Student, valid_id};
+use crate::lesson::course::Course;
 use crate::progress::{now, replace_file, rfc3339};
-use crate::tui::course::Course;
 
 /// The server's settings.
 #[derive(Debug, Clone)]

@@ -21,12 +21,12 @@ use super::hooks::Typing;
 use super::hub::{Event, Hub};
 use super::shared::Shared;
 use crate::check::diagnose::Diagnosis;
-use crate::lab::{Place, Try};
+use crate::lab::{Graded, Place, Try};
+use crate::lesson::course::Course;
 use crate::session::host::Session;
 use crate::text::{Lang, Said, serve};
 use crate::tui::app::{App, Config};
 use crate::tui::assemble;
-use crate::tui::course::Course;
 
 /// The tutor of `student`, until it ends.
 pub(super) fn run(
@@ -217,7 +217,7 @@ const RULE_WORDS: usize = 10;
 /// What the tutor said of graded attempt `g` (of a step of `course`), in words: the
 /// built-in diagnosis's text from the catalogue, or the first words of the lesson's
 /// feedback rule's message; never a bare code.
-fn said_of(course: Option<&Course>, g: &crate::tui::app::Graded) -> Option<Said> {
+fn said_of(course: Option<&Course>, g: &Graded) -> Option<Said> {
     if let Some(code) = &g.attempt.diagnosis {
         return Some(match Diagnosis::from_code(code) {
             Some(d) => Said::from_fn(|lang| d.message().get(lang).to_string()),

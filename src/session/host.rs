@@ -36,6 +36,16 @@ use super::backend::short_codes::ShortCodes;
 use super::decode::Decoder;
 use super::keysyntax::Input;
 
+/// The frame rate of a screen's clock (the explorer's) when none is given (`--fps`).
+pub const DEFAULT_FPS: u32 = 30;
+/// The frame rates `--fps` accepts.
+pub const FPS_RANGE: std::ops::RangeInclusive<u32> = 1..=120;
+
+/// `fps` within [`FPS_RANGE`].
+pub fn clamp_fps(fps: u32) -> u32 {
+    fps.clamp(*FPS_RANGE.start(), *FPS_RANGE.end())
+}
+
 /// The largest area drawn, in columns and rows; the rest of a larger terminal stays blank.
 pub const DRAWN_MAX: (u16, u16) = (500, 200);
 

@@ -4,25 +4,26 @@ use std::collections::VecDeque;
 use std::sync::Arc;
 
 use super::answer::Answer;
-use super::course::Course;
 use super::editor::Editor;
 use super::explorer::free::FreeView;
 use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
 use super::history::{Answers, History};
-use super::live::{Live, compute};
 use super::memory::Memory;
 use super::reach;
+use super::stage::{Live, compute};
 use super::wireframe::{Mode, OrbitCamera};
 use crate::check::judge::shows_answer;
 use crate::expr::Value;
 use crate::expr::suggest::closest;
+use crate::lab::Graded;
 use crate::lesson::answer_shown::answer_shows;
 use crate::lesson::context::default_values;
+use crate::lesson::course::Course;
 use crate::lesson::exercise::{Student, instance, prepare};
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
-use crate::progress::{Attempt, Store, Timestamp, Warning};
+use crate::progress::{Store, Timestamp, Warning};
 use crate::session::caps::Background;
 use crate::text::Lang;
 
@@ -201,20 +202,6 @@ pub struct Notice {
     pub text: String,
     /// A problem (shown with a warning mark) rather than information.
     pub warning: bool,
-}
-
-/// A graded attempt as the tutor recorded it, kept for an adapter that passes attempts
-/// on (the lab server's dashboard): where it was answered, and the attempt as logged.
-#[derive(Debug, Clone)]
-pub struct Graded {
-    /// The course's index in `App::courses`.
-    pub course: usize,
-    /// The step's index in the lesson.
-    pub step: usize,
-    /// The exercise's id.
-    pub exercise: String,
-    /// The attempt, as the progress log keeps it.
-    pub attempt: Attempt,
 }
 
 /// The most graded attempts an app keeps for an adapter that does not take them (the
@@ -442,7 +429,7 @@ impl LessonView {
         let points = reach::points(&course.lesson.params, &self.values, &turned);
         self.scene_reach = self.step_of(course).map_or_else(
             || std::sync::Arc::new([]) as _,
-            |s| crate::tui::live::reach(course, s, &points),
+            |s| super::stage::reach(course, s, &points),
         );
         self.recompute(course);
         self.reach = self

@@ -4,13 +4,13 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use super::app::{App, Config};
-use super::course::{Course, load};
-use super::explorer::clock::clamp_fps;
 use super::formula::Glyphs;
 use super::wireframe::Mode;
+use crate::lesson::course::{Course, load};
 use crate::lesson::exercise::SCRIPT_STUDENT;
 use crate::progress::{Store, now};
 use crate::session::caps::Caps;
+use crate::session::host::clamp_fps;
 
 /// The configuration for drawing with `caps`, stamping events with the system clock,
 /// animating at `fps` frames per second.

@@ -9,10 +9,11 @@ use crossterm::event::{Event, KeyCode, KeyModifiers};
 use ratatui::Frame;
 
 use super::action::{Action, Effect};
-use super::app::{App, Graded, Notice};
+use super::app::{App, Notice};
 use super::keys::{action, context};
 use super::update::update;
 use super::view::draw;
+use crate::lab::Graded;
 use crate::lesson::given::Written;
 use crate::session::Screen;
 use crate::session::keysyntax::{Input, press};

@@ -6,9 +6,9 @@
 use std::collections::{BTreeSet, HashMap};
 
 use super::app::LessonView;
-use super::course::Course;
 use super::explorer::Explorer;
 use super::explorer::free::FreeView;
+use crate::lesson::course::Course;
 
 /// The screens left this session.
 #[derive(Debug, Clone, Default)]

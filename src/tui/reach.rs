@@ -2,10 +2,10 @@
 //! opens, so that the layout is sized for the widest of them: `-90.000` appearing where
 //! `-9.000` stood never widens the values panel and moves the wireframe beside it.
 
-use super::course::Course;
 use super::matrix_view::text_widths;
 use crate::expr::eval;
 use crate::lesson::context::param_env;
+use crate::lesson::course::Course;
 use crate::lesson::schema::{Param, Step};
 
 /// Parameters beyond which the corners of their ranges are not all tried (2^6 = 64).

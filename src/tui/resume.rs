@@ -4,10 +4,10 @@
 //! the step opens (never on a frame).
 
 use super::answer::Answer;
-use super::course::Course;
 use super::formula::Glyphs;
 use crate::check::{Status, Verdict};
 use crate::lesson::context::param_env;
+use crate::lesson::course::Course;
 use crate::lesson::exercise::prepare;
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{Exercise, Step};

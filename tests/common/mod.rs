@@ -9,12 +9,12 @@ pub mod student_screens;
 
 use std::path::{Path, PathBuf};
 
+use gimbal::lesson::course::{Course, load};
 use gimbal::progress::Store;
 use gimbal::session::caps::Background;
 use gimbal::session::keysyntax;
 use gimbal::session::replay::frame_text;
 use gimbal::tui::app::{App, Config};
-use gimbal::tui::course::{Course, load};
 use gimbal::tui::driver;
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::wireframe::Mode;

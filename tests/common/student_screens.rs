@@ -3,8 +3,8 @@
 //! a refused answer is refused, and the explorer — each at 60x18, 80x24 and 120x40, in
 //! English, in Korean and in ASCII (tests/tui_snapshots.rs, tests/korean_screens.rs).
 
+use gimbal::lesson::course::load;
 use gimbal::tui::app::{App, Config};
-use gimbal::tui::course::load;
 
 /// Each screen: a name and the keys that lead to it from the start.
 pub const SCREENS: &[(&str, &str)] = &[

@@ -6,6 +6,7 @@ use super::*;
 use crate::check::sample::describe_point;
 use crate::expr::{Value, eval};
 use crate::lesson::context::all_variables;
+use crate::lesson::model::MODEL_NAMES;
 use crate::lesson::schema::Explorer;
 use crate::math::interp_path::{Method, Spline, unit_key};
 use crate::math::interp_sample::parameters;
@@ -18,13 +19,13 @@ impl Checker<'_> {
     pub(super) fn explorer(&mut self, sid: &str, x: &Explorer) {
         use crate::expr::Type;
         let what = format!("step '{sid}' explorer");
-        if !MODELS.contains(&x.model.as_str()) {
+        if !MODEL_NAMES.contains(&x.model.as_str()) {
             self.text_error(
                 &format!("\"{}\"", x.model),
                 format!(
                     "{what}: unknown model '{}' (models: {})",
                     x.model,
-                    MODELS.join(", ")
+                    MODEL_NAMES.join(", ")
                 ),
             );
         }

@@ -5,6 +5,7 @@ use crate::check::sample::{describe_point, points};
 use crate::expr::{Env, eval};
 use crate::lesson::context::{all_variables, extremes, param_domain};
 use crate::lesson::formula::Formula;
+use crate::lesson::model::MODEL_NAMES;
 use crate::lesson::schema::Step;
 
 impl Checker<'_> {
@@ -129,7 +130,7 @@ impl Checker<'_> {
             );
         }
         if let Some(w) = &step.wireframe {
-            if !MODELS.contains(&w.model.as_str()) {
+            if !MODEL_NAMES.contains(&w.model.as_str()) {
                 let path = self.in_step(&[Key::Name("wireframe"), Key::Name("model")]);
                 self.path_error(
                     &path,
@@ -137,7 +138,7 @@ impl Checker<'_> {
                     format!(
                         "step '{sid}': unknown model '{}' (models: {})",
                         w.model,
-                        MODELS.join(", ")
+                        MODEL_NAMES.join(", ")
                     ),
                 );
             }

@@ -42,9 +42,6 @@ const SEED: u64 = 0x636c_6169_6d73;
 /// Values of s at which every explorer method is sampled, per param sample.
 const EXPLORER_SAMPLES: usize = 33;
 
-/// The models a wireframe may name (the tutor draws exactly these).
-pub const MODELS: &[&str] = &["cube", "plane", "letter_f", "axes_only"];
-
 /// Check every lesson, and the set as a whole (unique ids and orders, prerequisites).
 /// A prerequisite may name one of `lessons` or one of `also_known` (lessons not checked
 /// now, such as the shipped ones or the other files of the directory a file is in).

@@ -13,7 +13,7 @@ use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
 use crate::lab::{Board, Place, Row, STUCK_TRIES, STUCK_WINDOW, Try};
-use crate::tui::course::Course;
+use crate::lesson::course::Course;
 use crate::tui::view::clip;
 use crate::tui::view::section::heading;
 use crate::tui::view::theme::Theme;

@@ -18,12 +18,12 @@ use crossterm::event::{Event, KeyCode, KeyEventKind, KeyModifiers};
 use ratatui::Frame;
 
 use crate::lab::Board;
+use crate::lesson::course::Course;
 use crate::session::Screen;
 use crate::session::caps::{Background, Caps};
 use crate::session::keysyntax::Input;
 use crate::text::Lang;
 use crate::tui::assemble::glyphs;
-use crate::tui::course::Course;
 use crate::tui::view::theme::{Theme, on_light};
 use board::View;
 

@@ -8,10 +8,8 @@ pub const SPEEDS: [f64; 7] = [0.0625, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0];
 pub const DEFAULT_SPEED: usize = 3;
 /// How far one scrub moves s: a fiftieth of a segment.
 pub const SCRUB_STEP: f64 = 0.02;
-/// The frame rate when none is given (`--fps`).
-pub const DEFAULT_FPS: u32 = 30;
-/// The frame rates `--fps` accepts.
-pub const FPS_RANGE: std::ops::RangeInclusive<u32> = 1..=120;
+
+use crate::session::host::clamp_fps;
 
 /// Where the animation is and how it moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,11 +22,6 @@ pub struct Clock {
     pub playing: bool,
     /// Index into [`SPEEDS`].
     pub speed: usize,
-}
-
-/// `fps` within [`FPS_RANGE`].
-pub fn clamp_fps(fps: u32) -> u32 {
-    fps.clamp(*FPS_RANGE.start(), *FPS_RANGE.end())
 }
 
 impl Clock {

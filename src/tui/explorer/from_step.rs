@@ -5,11 +5,11 @@ use glam::{DQuat, DVec3};
 
 use super::state::Explorer;
 use crate::expr::Value;
+use crate::lesson::course::Course;
+use crate::lesson::live::evaluate;
 use crate::lesson::schema;
 use crate::math::interp_path::Method;
 use crate::text::{Said, ui};
-use crate::tui::course::Course;
-use crate::tui::live::evaluate;
 use crate::tui::wireframe::Model;
 
 /// The keys at `values`, or the first reason one cannot be computed.
@@ -59,7 +59,7 @@ pub fn open(course: &Course, x: &schema::Explorer, values: &[f64]) -> Explorer {
 mod tests {
     use super::*;
     use crate::lesson::context::default_values;
-    use crate::tui::course::load;
+    use crate::lesson::course::load;
 
     #[test]
     fn every_shipped_explorer_step_runs_every_method() {

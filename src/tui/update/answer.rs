@@ -3,6 +3,7 @@
 
 use super::tell;
 use crate::check::{Status, Verdict};
+use crate::lab::Graded;
 use crate::lesson::context::param_env;
 use crate::lesson::exercise::prepare;
 use crate::lesson::open_rule::{Tool, refusal};
@@ -10,7 +11,7 @@ use crate::progress::Attempt;
 use crate::text::Said;
 use crate::text::answer as t;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, GRADED_KEPT, Graded, Screen, reveal_after};
+use crate::tui::app::{App, GRADED_KEPT, Screen, reveal_after};
 use crate::tui::open::on_screen;
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {

@@ -14,9 +14,9 @@ use super::focus_keys::presses_to;
 use super::theme::Theme;
 use super::wrap::wrap;
 use super::{exercise, explorer, params, prose, readout, scene, values};
+use crate::lesson::course::Course;
 use crate::text::ui;
 use crate::tui::app::{App, Focus, LessonView};
-use crate::tui::course::Course;
 
 /// The narrowest wireframe worth drawing beside the text: narrower, a turned plane or a
 /// sheared cube no longer reads, and the picture gets its own page instead (F2).

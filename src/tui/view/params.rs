@@ -9,10 +9,10 @@ use super::clip;
 use super::focus_keys::presses_to;
 use super::section::heading;
 use super::theme::Theme;
+use crate::lesson::course::Course;
 use crate::lesson::schema::Param;
 use crate::text::ui;
 use crate::tui::app::{Focus, LessonView, param_text};
-use crate::tui::course::Course;
 
 /// Cells of the range slider.
 const SLIDER: usize = 9;

@@ -9,10 +9,10 @@ use super::clip;
 use super::section::heading;
 use super::theme::Theme;
 use crate::expr::Value;
+use crate::lesson::live::LiveValue;
 use crate::text::ui;
 use crate::tui::app::LessonView;
 use crate::tui::formula::Glyphs;
-use crate::tui::live::LiveValue;
 use crate::tui::matrix_view::{Brackets, MatrixView};
 use crate::tui::symbolic;
 

@@ -17,10 +17,10 @@ use glam::{DMat3, DMat4, DQuat, DVec2, DVec3};
 
 use super::{
     camera::{FOV, OrbitCamera, Viewport},
-    model::Model,
     palette::{Axis, Depth, Part},
     raster::{Canvas, Mode},
 };
+use crate::lesson::model::Model;
 use crate::math::axis::unit;
 
 /// Length of each drawn world axis, from the origin to its labelled tip.

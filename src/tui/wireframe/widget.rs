@@ -39,8 +39,8 @@ mod tests {
     use ratatui::style::{Color, Modifier};
 
     use super::*;
+    use crate::lesson::model::{MODEL_NAMES, Model};
     use crate::math::rotation::{euler, rot_y};
-    use crate::tui::wireframe::model::{MODEL_NAMES, Model};
 
     fn full_scene(name: &str, transform: DMat4) -> Scene {
         Scene {

@@ -5,7 +5,6 @@ use std::path::Path;
 use crate::lesson::context::Defs;
 use crate::lesson::load::{embedded, from_paths, parse_all};
 use crate::lesson::{Lesson, Loaded};
-use crate::progress::LessonOutline;
 
 /// One lesson as the tutor uses it.
 #[derive(Debug, Clone)]
@@ -41,29 +40,6 @@ impl Course {
     /// The lesson's title in `lang` (English when it has none in `lang`).
     pub fn title(&self, lang: &str) -> &str {
         self.lesson.title.get(lang)
-    }
-
-    /// What `gimbal list` needs to know of the lesson.
-    pub fn outline(&self, lang: &str) -> LessonOutline<'_> {
-        LessonOutline {
-            id: &self.lesson.id,
-            title: self.title(lang),
-            steps: self.lesson.steps.iter().map(|s| s.id.as_str()).collect(),
-            exercises: (self.lesson.steps.iter())
-                .filter_map(|s| Some(s.exercise.as_ref()?.id.as_str()))
-                .collect(),
-            same_data: (self.lesson.steps.iter())
-                .filter_map(|s| s.exercise.as_ref().filter(|e| e.given.is_empty()))
-                .map(|e| e.id.as_str())
-                .collect(),
-            rules: (self.lesson.steps.iter())
-                .filter_map(|s| s.exercise.as_ref())
-                .map(|e| {
-                    let names = e.feedback.iter().map(|r| r.name()).collect();
-                    (e.id.as_str(), names)
-                })
-                .collect(),
-        }
     }
 }
 
@@ -108,7 +84,7 @@ mod tests {
             .find(|c| c.lesson.id == "axis-rotations")
             .expect("axis-rotations ships");
         assert_eq!(z.exercises(), 6);
-        assert_eq!(z.outline("ko").title, "x, y, z축 회전");
+        assert_eq!(z.title("ko"), "x, y, z축 회전");
     }
 
     #[test]

@@ -3,7 +3,10 @@
 //! active time and when the student was last seen; per exercise, how many solved it, the
 //! median tries to solve, and the most common mistakes — by the checker's diagnosis and by
 //! the lesson's feedback rule — which is what tells an instructor the class's misconceptions.
-//! Pure, except [`gather`], which reads the files (and never changes them).
+//! Pure, except [`gather`], which reads the files (and never changes them). One student's
+//! own table (`gimbal list`) is `list`.
+
+pub mod list;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
