@@ -9,8 +9,9 @@ use crate::check::forbid::forbidden_uses;
 use crate::check::{AnswerKind, JudgeOptions, Status, judge};
 use crate::expr::{Env, Expr, ExprKind, Value, eval, print};
 
+use super::context::JUDGE_SEED;
 use super::context::{Defs, all_variables, sample_env};
-use super::exercise::{JUDGE_SEED, forbidden};
+use super::exercise::forbidden;
 use super::schema::{Kind, Lesson, Step};
 
 /// Whether `shown` equals the answer of `step`'s exercise as a formula over every param

@@ -7,10 +7,14 @@ use crate::check::{Domain, VarSpec};
 use crate::expr::{Env, Expr, ExprError, ExprKind, Value};
 
 use super::formula::Formula;
-use super::schema::{Lesson, Param, VarDef, VarKind};
+use super::given::{Drawn, Instance, number_text};
+use super::schema::{Lesson, Param, Unit, VarDef, VarKind};
 
 /// Longest chain of defs referring to defs.
 const MAX_DEF_DEPTH: usize = 16;
+
+/// The seed formula answers are sampled with: fixed, so a verdict never depends on luck.
+pub const JUDGE_SEED: u64 = 0x6a6d_6261_6c21;
 
 /// Most syntax-tree nodes the expanded defs may have together, and any one expression
 /// after expansion. Each use of a def copies its expansion, so defs that use other defs
@@ -196,7 +200,7 @@ pub fn var_domain(v: &VarDef) -> Domain {
 /// their starting values, each var sampled once (with the judge's seed) and the exercise's
 /// data `data`. `forbid`'s operations read operand types here.
 pub fn sample_env(lesson: &Lesson, data: &super::given::Instance) -> Env {
-    let mut rng = fastrand::Rng::with_seed(super::exercise::JUDGE_SEED);
+    let mut rng = fastrand::Rng::with_seed(JUDGE_SEED);
     let mut env = param_env(&lesson.params, &default_values(lesson));
     for v in all_variables(lesson) {
         if !lesson.params.iter().any(|p| p.name == v.name) {
@@ -239,6 +243,37 @@ pub fn extremes(lesson: &Lesson) -> Vec<Env> {
         }
     }
     out
+}
+
+/// The params' values as drawn data (the lesson's params beside an exercise's own).
+impl Instance {
+    /// These data and the lesson's params at the values `shown` (in the params' units), so
+    /// that a text about the live parameters writes their current values (`{theta}` is
+    /// `60°`); a drawn value of the same name wins.
+    pub fn with_params(&self, params: &[Param], shown: &[f64]) -> Instance {
+        let mut values: BTreeMap<String, Drawn> = params
+            .iter()
+            .zip(shown)
+            .map(|(p, &v)| {
+                let deg = p.unit == Unit::Deg;
+                let text = number_text((v * 1e6).round() / 1e6);
+                (
+                    p.name.clone(),
+                    Drawn {
+                        value: Value::Scalar(p.to_expr_value(v)),
+                        shown: if deg {
+                            format!("{text}°")
+                        } else {
+                            text.clone()
+                        },
+                        source: if deg { format!("{text}deg") } else { text },
+                    },
+                )
+            })
+            .collect();
+        values.extend(self.values.clone());
+        Instance { values }
+    }
 }
 
 #[cfg(test)]

@@ -4,15 +4,12 @@
 use crate::check::{AnswerKind, FeedbackRule, JudgeOptions, Tolerance, Verdict, judge};
 use crate::expr::{Env, Expr, ExprError, Value, eval};
 
-use super::context::{Defs, variables_named};
+use super::context::{Defs, JUDGE_SEED, variables_named};
 use super::given::{DrawError, Instance, Seed, Written, draw};
 use super::schema::{Exercise, Kind, Lesson, Step};
 use crate::check::forbid::entry_names;
 use crate::text::Said;
 use crate::text::check as t;
-
-/// The seed formula answers are sampled with: fixed, so a verdict never depends on luck.
-pub const JUDGE_SEED: u64 = 0x6a6d_6261_6c21;
 
 /// An exercise ready to judge answers: its expected expression (defs expanded) and options.
 #[derive(Debug, Clone)]

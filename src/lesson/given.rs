@@ -104,7 +104,7 @@ impl Seed<'_> {
 }
 
 /// A number as short text: whole numbers without a point, others to 6 decimals, trimmed.
-fn number_text(x: f64) -> String {
+pub(super) fn number_text(x: f64) -> String {
     if x == x.round() && x.abs() < 1e15 {
         format!("{}", x as i64)
     } else {
@@ -270,34 +270,6 @@ pub enum Written {
 }
 
 impl Instance {
-    /// These data and the lesson's params at the values `shown` (in the params' units), so
-    /// that a text about the live parameters writes their current values (`{theta}` is
-    /// `60°`); a drawn value of the same name wins.
-    pub fn with_params(&self, params: &[crate::lesson::schema::Param], shown: &[f64]) -> Instance {
-        let mut values: BTreeMap<String, Drawn> = params
-            .iter()
-            .zip(shown)
-            .map(|(p, &v)| {
-                let deg = p.unit == crate::lesson::schema::Unit::Deg;
-                let text = number_text((v * 1e6).round() / 1e6);
-                (
-                    p.name.clone(),
-                    Drawn {
-                        value: Value::Scalar(p.to_expr_value(v)),
-                        shown: if deg {
-                            format!("{text}°")
-                        } else {
-                            text.clone()
-                        },
-                        source: if deg { format!("{text}deg") } else { text },
-                    },
-                )
-            })
-            .collect();
-        values.extend(self.values.clone());
-        Instance { values }
-    }
-
     /// `base` with the drawn values set.
     pub fn env(&self, base: &Env) -> Env {
         let mut env = base.clone();

@@ -6,9 +6,9 @@
 
 use super::context::Defs;
 use super::diagnostic::Diagnostic;
-use super::load::Source;
 use super::locate::{Key, span};
 use super::schema::Lesson;
+use super::source::Source;
 use crate::math::error::short;
 
 /// The first thing the tutor could not rely on, at its place in the file.

@@ -5,15 +5,9 @@ use std::path::{Path, PathBuf};
 use super::diagnostic::Diagnostic;
 use super::invariants;
 use super::schema::{FORMAT_VERSION, Lesson};
+pub use super::source::Source;
 use crate::expr::suggest::closest;
 use crate::files::read_capped;
-
-/// A lesson file's text and the name messages use for it.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Source {
-    pub path: String,
-    pub text: String,
-}
 
 /// A parsed lesson with the source it came from.
 #[derive(Debug, Clone)]

@@ -23,6 +23,7 @@ pub mod runner;
 pub mod schema;
 pub mod shortcuts;
 pub mod skeleton;
+pub mod source;
 pub mod suite;
 pub mod text;
 pub mod validate;

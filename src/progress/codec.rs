@@ -11,11 +11,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 
 use super::error::Error;
-use super::model::{LessonRecord, Progress};
-
-/// The newest `format_version` this build reads and the one it writes. A file with a
-/// higher one is kept aside, never overwritten.
-pub const FORMAT_VERSION: u32 = 2;
+use super::model::{FORMAT_VERSION, LessonRecord, Progress};
 
 const HEADER: &str = "\
 # gimbal progress: where you are and how you did in each lesson.

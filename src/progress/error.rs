@@ -8,7 +8,7 @@ use std::time::Duration;
 
 use thiserror::Error;
 
-use super::codec::FORMAT_VERSION;
+use super::model::FORMAT_VERSION;
 use crate::files::ReadError;
 
 /// Why progress could not be located, read or saved. Each message names the file and

@@ -8,8 +8,9 @@ use std::path::Path;
 
 use super::aside::keep_aside;
 use super::clock;
-use super::codec::{Decoded, FORMAT_VERSION, decode};
+use super::codec::{Decoded, decode};
 use super::error::{Error, Warning};
+use super::model::FORMAT_VERSION;
 use super::model::Progress;
 use super::owner;
 use crate::files::{ReadError, open_regular};

@@ -89,12 +89,11 @@ mod summary;
 pub use atomic::replace as replace_file;
 pub use backup::back_up;
 pub use clock::{Timestamp, now, rfc3339};
-pub use codec::FORMAT_VERSION;
 pub use error::{Error, Warning};
 pub use load::{MAX_PROGRESS_BYTES, read};
 pub use model::{
-    Attempt, ExerciseRecord, ExerciseStatus, LessonRecord, LessonStatus, MAX_LOGGED,
-    MAX_TYPED_CHARS, Progress, Score,
+    Attempt, ExerciseRecord, ExerciseStatus, FORMAT_VERSION, LessonRecord, LessonStatus,
+    MAX_LOGGED, MAX_TYPED_CHARS, Progress, Score,
 };
 pub use path::{ENV_VAR, default_path, locate, resolve_path};
 pub use read_many::read_many;

@@ -11,6 +11,10 @@ use serde::{Deserialize, Serialize};
 
 use super::clock::Timestamp;
 
+/// The newest `format_version` this build reads and the one it writes. A file with a
+/// higher one is kept aside, never overwritten.
+pub const FORMAT_VERSION: u32 = 2;
+
 /// All progress of one student: one record per lesson id, and the lesson to resume.
 /// (The file adds `format_version`; reading it is the codec's business.)
 #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]

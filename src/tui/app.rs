@@ -82,7 +82,7 @@ pub enum Overlay {
     /// The keys of the context it was opened from.
     Help {
         /// The context whose keys are listed.
-        context: super::keys::Context,
+        context: super::context::Context,
         /// Rows scrolled.
         scroll: usize,
     },

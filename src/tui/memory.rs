@@ -5,10 +5,10 @@
 
 use std::collections::{BTreeSet, HashMap};
 
-use super::app::LessonView;
 use super::explorer::Explorer;
 use super::explorer::free::FreeView;
 use crate::lesson::course::Course;
+use crate::lesson::schema::Step;
 
 /// The screens left this session.
 #[derive(Debug, Clone, Default)]
@@ -25,14 +25,21 @@ pub struct Memory {
 }
 
 impl Memory {
-    /// Remembers `view` (a step of `course`) as it is now.
-    pub fn keep(&mut self, course: &Course, view: &LessonView) {
+    /// Remembers a lesson view of `course` as it is now: its step, its explorer, its
+    /// params' values.
+    pub fn keep(
+        &mut self,
+        course: &Course,
+        step: Option<&Step>,
+        explorer: Option<&Explorer>,
+        values: &[f64],
+    ) {
         let lesson = course.lesson.id.clone();
-        if let (Some(x), Some(step)) = (&view.explorer, view.step_of(course)) {
+        if let (Some(x), Some(step)) = (explorer, step) {
             self.explorers
                 .insert((lesson.clone(), step.id.clone()), x.clone());
         }
-        self.values.insert(lesson, view.values.clone());
+        self.values.insert(lesson, values.to_vec());
     }
 
     /// Forgets lesson `lesson` (its progress was reset): it opens as new.

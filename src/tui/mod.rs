@@ -8,6 +8,7 @@ pub mod answer;
 pub mod app;
 pub mod ascii;
 pub mod assemble;
+pub mod context;
 pub mod desk;
 pub mod driver;
 pub mod editor;

@@ -32,7 +32,12 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     };
     match action {
         Action::Back => {
-            app.memory.keep(course, view);
+            app.memory.keep(
+                course,
+                view.step_of(course),
+                view.explorer.as_ref(),
+                &view.values,
+            );
             app.map.selected = view.course;
             app.map.step = view.step;
             app.screen = Screen::Map;
@@ -270,7 +275,12 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
                 .get(view.course + 1)
                 .map(|c| c.title(&app.config.lang).to_string());
             let (course_index, step_index) = (view.course, view.step);
-            app.memory.keep(course, view);
+            app.memory.keep(
+                course,
+                view.step_of(course),
+                view.explorer.as_ref(),
+                &view.values,
+            );
             app.screen = Screen::Map;
             app.map.in_steps = false;
             // "Well done" only for a lesson that is done; else what is left, the first
@@ -299,7 +309,12 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
         return;
     }
     let target = moved(view.step, by, steps);
-    app.memory.keep(course, view);
+    app.memory.keep(
+        course,
+        view.step_of(course),
+        view.explorer.as_ref(),
+        &view.values,
+    );
     let at = Opening::of(&app.store, &app.config, &app.memory);
     view.enter_step(course, target, at);
     app.store

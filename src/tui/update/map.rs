@@ -99,7 +99,8 @@ pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect
     if let Screen::Lesson(v) = &app.screen
         && let Some(c) = app.courses.get(v.course)
     {
-        app.memory.keep(c, v);
+        app.memory
+            .keep(c, v.step_of(c), v.explorer.as_ref(), &v.values);
     }
     let Some(course) = app.courses.get(index) else {
         return;
