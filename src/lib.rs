@@ -14,6 +14,8 @@ pub mod cli;
 pub mod expr;
 pub mod files;
 pub mod lab;
+#[cfg(test)]
+mod layers;
 pub mod lesson;
 pub mod math;
 pub mod printable;
