@@ -7,6 +7,7 @@ use std::hint::black_box;
 use std::path::{Path, PathBuf};
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use gimbal::check::Status;
 use gimbal::class::report;
 use gimbal::lesson::course::{Course, load};
 use gimbal::progress::{Attempt, LessonOutline, Store, read, read_many};
@@ -25,25 +26,25 @@ fn write_student(path: &Path, student: usize, courses: &[Course]) {
             store.mark_step_done(&l.id, &s.id, at);
             let Some(ex) = &s.exercise else { continue };
             for (typed, verdict, diagnosis) in [
-                ("[[1, 0], [0, 1]]", "incorrect", Some("transpose")),
-                ("[1, 2, 3]", "incorrect", None),
-                ("[[0, 1], [1, 0]]", "correct", None),
+                ("[[1, 0], [0, 1]]", Status::Incorrect, Some("transpose")),
+                ("[1, 2, 3]", Status::Incorrect, None),
+                ("[[0, 1], [1, 0]]", Status::Correct, None),
             ] {
                 at += 30;
-                if verdict == "correct" {
+                if verdict == Status::Correct {
                     store.record_hint(&l.id, &ex.id, at - 10);
                 }
                 let attempt = Attempt {
                     at,
                     typed: typed.into(),
-                    verdict: verdict.into(),
+                    verdict,
                     diagnosis: diagnosis.map(str::to_string),
                     rule: None,
                     rule_name: None,
                     hints: 0,
                     variant: 0,
                 };
-                store.record_logged(&l.id, &ex.id, verdict == "correct", attempt);
+                store.record_logged(&l.id, &ex.id, verdict == Status::Correct, attempt);
             }
         }
     }

@@ -200,7 +200,7 @@ fn every_graded_attempt_is_logged_with_what_was_typed_and_said() {
     );
     assert_eq!(log[0].typed, format!("[0, -2*{u}.z, 2*{u}.y] / norm({u})"));
     assert_eq!(
-        (log[0].verdict.as_str(), log[0].diagnosis.as_deref()),
+        (log[0].verdict.name(), log[0].diagnosis.as_deref()),
         ("incorrect", Some("opposite_multiple"))
     );
     assert_eq!(log[0].hints, 1, "the hint came before");
@@ -209,7 +209,7 @@ fn every_graded_attempt_is_logged_with_what_was_typed_and_said() {
         Some(1),
         "the lesson's first feedback rule fired"
     );
-    assert_eq!(log[2].verdict, "correct");
+    assert_eq!(log[2].verdict.name(), "correct");
     assert!(log.iter().all(|e| e.variant == 0));
     assert_eq!(record.attempts, 3);
 }

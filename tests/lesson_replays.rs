@@ -164,7 +164,7 @@ fn a_shown_solution_counts_once_fresh_numbers_are_solved() {
     let log: Vec<(u32, &str)> = e
         .log
         .iter()
-        .map(|a| (a.variant, a.verdict.as_str()))
+        .map(|a| (a.variant, a.verdict.name()))
         .collect();
     assert_eq!(
         log,

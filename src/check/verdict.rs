@@ -1,13 +1,18 @@
 //! The outcome of judging one answer.
 
+use serde::{Deserialize, Serialize};
 use serde_json::json;
 
 use super::diagnose::Diagnosis;
 use crate::text::Said;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Whether an answer is right: what the tutor shows and the progress file logs (as
+/// `"correct"`, `"incorrect"`, the words [`Status::name`] gives).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Status {
     Correct,
+    #[default]
     Incorrect,
     /// Not gradable (cannot be parsed, wrong type, too few digits): never counted as an attempt.
     Invalid,

@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
+use crate::check::Status;
 use crate::progress::{
     ExerciseRecord, ExerciseStatus, LessonOutline, LessonStatus, Progress, Timestamp, read_many,
     summarize,
@@ -211,7 +212,7 @@ pub fn report(
                     t.1 += 1;
                     t.2.push(e.attempts);
                 }
-                for a in e.log.iter().filter(|a| a.verdict != "correct") {
+                for a in e.log.iter().filter(|a| a.verdict != Status::Correct) {
                     if o.same_data.contains(id) {
                         *t.4.entry(normalised(&a.typed)).or_default() += 1;
                     }
@@ -386,7 +387,7 @@ mod tests {
         Attempt {
             at,
             typed: "x".into(),
-            verdict: "incorrect".into(),
+            verdict: Status::Incorrect,
             diagnosis: diagnosis.map(str::to_string),
             rule,
             ..Attempt::default()
@@ -412,7 +413,7 @@ mod tests {
             160,
             Some(&Attempt {
                 at: 160,
-                verdict: "correct".into(),
+                verdict: Status::Correct,
                 ..Attempt::default()
             }),
         );

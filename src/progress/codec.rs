@@ -253,4 +253,53 @@ mod tests {
             prop_assert_eq!(decode(text.as_bytes()), Decoded::Progress(p));
         }
     }
+
+    /// A file with graded attempts as gimbal wrote it before the verdict was typed (a
+    /// string then): it reads as the verdicts it names, and is written back the same.
+    #[test]
+    fn a_log_written_before_reads_and_writes_the_same() {
+        use crate::check::Status;
+        let old = "\
+# gimbal progress: where you are and how you did in each lesson.
+# gimbal rewrites this file after every change; times are UNIX seconds (UTC).
+# Keep the last line: without it the file is taken as cut short and kept aside.
+format_version = 2
+[lessons.rotation-z]
+step = 0
+started = 10
+
+[lessons.rotation-z.exercises.angle]
+attempts = 2
+hints = 0
+solved = true
+revealed = false
+first_attempt = 10
+last_attempt = 20
+
+[[lessons.rotation-z.exercises.angle.log]]
+at = 10
+typed = \"[1, 2]\"
+verdict = \"incorrect\"
+diagnosis = \"transpose\"
+hints = 0
+variant = 0
+
+[[lessons.rotation-z.exercises.angle.log]]
+at = 20
+typed = \"[1, 2]\"
+verdict = \"correct\"
+hints = 0
+variant = 0
+# end of gimbal progress
+";
+        let Decoded::Progress(p) = decode(old.as_bytes()) else {
+            panic!("the old file reads");
+        };
+        let log = &p.exercise("rotation-z", "angle").expect("the exercise").log;
+        let verdicts: Vec<Status> = log.iter().map(|a| a.verdict).collect();
+        assert_eq!(verdicts, [Status::Incorrect, Status::Correct]);
+        assert_eq!(encode(&p).unwrap(), old);
+        let unknown = old.replace("verdict = \"correct\"", "verdict = \"right\"");
+        assert!(matches!(decode(unknown.as_bytes()), Decoded::Unreadable(_)));
+    }
 }

@@ -10,6 +10,7 @@ use std::fmt;
 use serde::{Deserialize, Serialize};
 
 use super::clock::Timestamp;
+use crate::check::Status;
 
 /// The newest `format_version` this build reads and the one it writes. A file with a
 /// higher one is kept aside, never overwritten.
@@ -119,8 +120,8 @@ pub struct Attempt {
     pub at: Timestamp,
     /// What was typed (cut at [`MAX_TYPED_CHARS`] characters).
     pub typed: String,
-    /// `"correct"` or `"incorrect"`.
-    pub verdict: String,
+    /// Right or wrong (`"correct"` or `"incorrect"` in the file).
+    pub verdict: Status,
     /// The built-in diagnosis's code, when one fired.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub diagnosis: Option<String>,
@@ -496,7 +497,7 @@ mod tests {
             let a = Attempt {
                 at,
                 typed: "x".repeat(1000),
-                verdict: "incorrect".into(),
+                verdict: Status::Incorrect,
                 ..Attempt::default()
             };
             p.record_logged("l", "e", false, at, Some(&a));
@@ -526,7 +527,7 @@ mod tests {
         let a = Attempt {
             at,
             typed: "x".into(),
-            verdict: "correct".into(),
+            verdict: Status::Correct,
             variant,
             ..Attempt::default()
         };

@@ -20,6 +20,7 @@ use super::guard::guarded;
 use super::hooks::Typing;
 use super::hub::{Event, Hub};
 use super::shared::Shared;
+use crate::check::Status;
 use crate::check::diagnose::Diagnosis;
 use crate::lab::{Graded, Place, Try};
 use crate::lesson::course::Course;
@@ -195,7 +196,7 @@ impl Report<'_> {
                     course: g.course,
                     step: g.step,
                 },
-                correct: g.attempt.verdict == "correct",
+                correct: g.attempt.verdict == Status::Correct,
                 typed: g.attempt.typed,
                 said,
                 at: now,

@@ -32,10 +32,9 @@ pub fn restore(
     if last.variant != variant || last.typed.trim().is_empty() {
         return;
     }
-    let logged = match last.verdict.as_str() {
-        "correct" => Status::Correct,
-        "incorrect" => Status::Incorrect,
-        _ => return,
+    let logged = match last.verdict {
+        Status::Invalid => return,
+        graded => graded,
     };
     let judged = course.defs.as_ref().ok().and_then(|defs| {
         let env = param_env(&course.lesson.params, values);

@@ -147,7 +147,7 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
         let logged = Attempt {
             at: now,
             typed: text.clone(),
-            verdict: verdict.status.name().to_string(),
+            verdict: verdict.status,
             diagnosis: verdict.diagnosis.map(|d| d.code().to_string()),
             rule: verdict.rule.and_then(|r| u32::try_from(r + 1).ok()),
             rule_name: verdict
