@@ -9,6 +9,7 @@ use super::explorer::free::FreeView;
 use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
 use super::history::{Answers, History};
+use super::map::MapState;
 use super::memory::Memory;
 use super::reach;
 use super::stage::{Live, compute};
@@ -61,19 +62,6 @@ pub enum Screen {
     Lesson(Box<LessonView>),
     /// The free interpolation explorer.
     Explorer(Box<FreeView>),
-}
-
-/// The lesson map's selection.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct MapState {
-    /// The selected lesson.
-    pub selected: usize,
-    /// The keys move in the selected lesson's steps (else in the lessons).
-    pub in_steps: bool,
-    /// The selected step of the selected lesson.
-    pub step: usize,
-    /// Asking whether to reset the selected lesson.
-    pub confirm_reset: bool,
 }
 
 /// A window over the current screen.

@@ -5,10 +5,13 @@ use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use super::action::Action;
 use super::app::{App, Focus, LessonView, Overlay, Screen};
+pub use super::binding::{Binding, Key};
+use super::binding::{alt, bind, ch, ctrl, hint, key, shift};
 pub use super::context::Context;
 use super::editor::EditOp;
 use super::explorer::free::FreeFocus;
 use super::formula::Glyphs;
+use super::map::keys::{CONFIRM, MAP, MAP_STEPS};
 use crate::text::Msg;
 use crate::text::keys as K;
 
@@ -45,81 +48,6 @@ pub fn lesson_context(l: &LessonView) -> Context {
     }
 }
 
-/// A key with its modifiers (Shift is part of the character for letters).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Key {
-    /// The key.
-    pub code: KeyCode,
-    /// Ctrl, Alt, Shift (for keys other than characters).
-    pub mods: KeyModifiers,
-}
-
-const fn key(code: KeyCode) -> Key {
-    Key {
-        code,
-        mods: KeyModifiers::NONE,
-    }
-}
-
-const fn ch(c: char) -> Key {
-    key(KeyCode::Char(c))
-}
-
-const fn ctrl(c: char) -> Key {
-    Key {
-        code: KeyCode::Char(c),
-        mods: KeyModifiers::CONTROL,
-    }
-}
-
-const fn shift(code: KeyCode) -> Key {
-    Key {
-        code,
-        mods: KeyModifiers::SHIFT,
-    }
-}
-
-const fn alt(code: KeyCode) -> Key {
-    Key {
-        code,
-        mods: KeyModifiers::ALT,
-    }
-}
-
-/// Keys, what they do, the help text, and the status bar's short label, if the status
-/// bar shows them.
-#[derive(Debug)]
-pub struct Binding {
-    /// The keys (any of them).
-    pub keys: &'static [Key],
-    /// What they do.
-    pub action: Action,
-    /// The help line.
-    pub help: Msg,
-    /// A word or two for the status bar (`choose`, `step`); the status bar writes
-    /// neighbouring bindings with the same label as one hint (`↑↓ choose`).
-    pub short: Option<Msg>,
-}
-
-const fn bind(keys: &'static [Key], action: Action, help: Msg) -> Binding {
-    Binding {
-        keys,
-        action,
-        help,
-        short: None,
-    }
-}
-
-/// A binding the status bar shows, with its label `short`.
-const fn hint(keys: &'static [Key], action: Action, help: Msg, short: Msg) -> Binding {
-    Binding {
-        keys,
-        action,
-        help,
-        short: Some(short),
-    }
-}
-
 use KeyCode::{
     BackTab, Backspace, Delete, Down, End, Enter, Esc, F, Home, Left, PageDown, PageUp, Right, Tab,
     Up,
@@ -128,97 +56,6 @@ use KeyCode::{
 const GLOBAL: &[Binding] = &[
     bind(&[ctrl('c')], Action::Quit, K::SAVE_AND_QUIT),
     bind(&[ctrl('l')], Action::Redraw, K::REDRAW),
-];
-
-const MAP: &[Binding] = &[
-    hint(
-        &[key(Up), ch('k')],
-        Action::Select(-1),
-        K::PREVIOUS_LESSON,
-        K::SHORT_CHOOSE,
-    ),
-    hint(
-        &[key(Down), ch('j')],
-        Action::Select(1),
-        K::NEXT_LESSON,
-        K::SHORT_CHOOSE,
-    ),
-    hint(&[key(Enter)], Action::Open, K::OPEN_LESSON, K::SHORT_OPEN),
-    hint(
-        &[key(Right), ch('l'), key(Tab)],
-        Action::StepList(true),
-        K::CHOOSE_STEP,
-        K::SHORT_STEPS,
-    ),
-    bind(&[ch('c')], Action::Continue, K::CONTINUE),
-    hint(&[ch('r')], Action::AskReset, K::ASK_RESET, K::SHORT_RESET),
-    hint(
-        &[ch('x')],
-        Action::FreeExplorer,
-        K::FREE_EXPLORER,
-        K::SHORT_EXPLORER,
-    ),
-    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
-    bind(&[ch('L')], Action::SwitchLanguage, K::SWITCH_LANGUAGE),
-    hint(
-        &[ch('?'), key(F(1))],
-        Action::Help,
-        K::THIS_HELP,
-        K::SHORT_HELP,
-    ),
-    // Not Esc: Esc leaves the lessons and the explorer for the map, and pressed once too
-    // often it must not end the tutor.
-    hint(&[ch('q')], Action::Quit, K::SAVE_AND_QUIT, K::SHORT_QUIT),
-];
-
-const MAP_STEPS: &[Binding] = &[
-    hint(
-        &[key(Up), ch('k')],
-        Action::Select(-1),
-        K::PREVIOUS_STEP,
-        K::SHORT_CHOOSE,
-    ),
-    hint(
-        &[key(Down), ch('j')],
-        Action::Select(1),
-        K::NEXT_STEP,
-        K::SHORT_CHOOSE,
-    ),
-    hint(
-        &[key(Enter), key(Right), ch('l')],
-        Action::Open,
-        K::OPEN_AT_STEP,
-        K::SHORT_OPEN_AT_STEP,
-    ),
-    hint(
-        &[key(Left), ch('h'), key(Esc), key(BackTab), key(Tab)],
-        Action::StepList(false),
-        K::BACK_TO_LESSONS,
-        K::SHORT_LESSONS,
-    ),
-    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
-    hint(
-        &[ch('?'), key(F(1))],
-        Action::Help,
-        K::THIS_HELP,
-        K::SHORT_HELP,
-    ),
-    hint(&[ch('q')], Action::Quit, K::SAVE_AND_QUIT, K::SHORT_QUIT),
-];
-
-const CONFIRM: &[Binding] = &[
-    hint(
-        &[ch('y')],
-        Action::ConfirmReset(true),
-        K::CONFIRM_YES,
-        K::SHORT_RESET,
-    ),
-    hint(
-        &[ch('n'), key(Esc), ch('q')],
-        Action::ConfirmReset(false),
-        K::CONFIRM_NO,
-        K::SHORT_KEEP,
-    ),
 ];
 
 const LESSON: &[Binding] = &[

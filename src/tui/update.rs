@@ -3,15 +3,16 @@
 //! no I/O itself, so tests drive it with plain lists of actions.
 
 mod answer;
+pub mod common;
 mod explorer;
 mod lesson;
-mod map;
 mod overlay;
 
 use super::action::{Action, Effect};
-use super::app::{App, Notice, Overlay, Screen};
+use super::app::{App, Overlay, Screen};
 use super::keys;
-use crate::text::Msg;
+use super::map::update as map;
+use common::{moved, say, tell, warn};
 
 /// Applies `action`; the effects say what to do next (in order).
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
@@ -71,32 +72,4 @@ fn note_opened(app: &mut App) {
     {
         app.memory.opened_exercise(&course.lesson.id, &ex.id);
     }
-}
-
-/// Sets the status line.
-fn tell(app: &mut App, text: impl Into<String>) {
-    app.notice = Some(Notice {
-        text: text.into(),
-        warning: false,
-    });
-}
-
-/// Sets the status line to `msg` in the student's language.
-fn say(app: &mut App, msg: Msg) {
-    let text = msg.get(app.lang());
-    tell(app, text);
-}
-
-/// Sets the status line to a problem.
-fn warn(app: &mut App, text: impl Into<String>) {
-    app.notice = Some(Notice {
-        text: text.into(),
-        warning: true,
-    });
-}
-
-/// `index + by`, kept in `0..len` (0 when empty).
-fn moved(index: usize, by: i32, len: usize) -> usize {
-    let target = index as i64 + i64::from(by);
-    target.clamp(0, len.saturating_sub(1) as i64) as usize
 }

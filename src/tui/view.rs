@@ -9,7 +9,6 @@ mod focus_keys;
 mod free;
 mod help;
 mod lesson;
-mod map;
 mod params;
 mod prose;
 mod readout;
@@ -22,7 +21,7 @@ pub mod theme;
 mod too_small;
 mod values;
 mod window;
-mod wrap;
+pub mod wrap;
 
 /// Rows the wireframe panel keeps, its heading included, while an exercise is open.
 pub use lesson::MIN_SCENE_ROWS;
@@ -36,6 +35,7 @@ use ratatui::text::{Line, Span};
 
 use super::app::{App, Overlay, Screen};
 use super::keys::context;
+use super::map::view as map;
 use crate::session::caps::Background;
 use crate::text::ui;
 

@@ -292,7 +292,7 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
             let said = match next {
                 Some(next) => {
                     app.map.selected = course_index + 1;
-                    app.map.step = super::map::resume_step(app, app.map.selected);
+                    app.map.step = crate::tui::map::update::resume_step(app, app.map.selected);
                     notice::LESSON_DONE.fill(lang, &[("title", &title), ("next", &next)])
                 }
                 None => {

@@ -6,14 +6,14 @@ use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
-use super::clip;
-use super::section::heading;
-use super::theme::Theme;
-use super::wrap::wrap_plain;
 use crate::progress::{ExerciseRecord, ExerciseStatus, LessonStatus};
 use crate::text::{open, ui};
 use crate::tui::app::App;
 use crate::tui::prereqs;
+use crate::tui::view::clip;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::wrap::wrap_plain;
 
 /// The mark and the word of a status.
 fn status(s: LessonStatus, theme: &Theme) -> (&'static str, &'static str, Style) {
@@ -220,7 +220,7 @@ fn details(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) {
     lines.push(Line::from(""));
     // Wrapped: the counts of solved, solved after the solution and solutions shown read
     // whole at 80 columns.
-    lines.extend(super::wrap::wrap(&state, w));
+    lines.extend(crate::tui::view::wrap::wrap(&state, w));
     lines.extend(before_this(app, theme, w));
     lines.push(Line::from(""));
     let steps_top = lines.len();

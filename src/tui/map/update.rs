@@ -1,12 +1,12 @@
 //! The lesson map: choosing, opening and resetting lessons.
 
-use super::{moved, say, tell};
 use crate::text::notice;
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, LessonView, Opening, Screen};
 use crate::tui::prereqs;
+use crate::tui::update::common::{moved, say, tell};
 
-pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
+pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let count = app.courses.len();
     match action {
         Action::Select(by) if app.map.in_steps => {
@@ -64,7 +64,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
 }
 
 /// Where lesson `index` resumes.
-pub(super) fn resume_step(app: &App, index: usize) -> usize {
+pub fn resume_step(app: &App, index: usize) -> usize {
     app.courses.get(index).map_or(0, |c| {
         let step = app.store.progress().resume_step(&c.lesson.id) as usize;
         step.min(c.lesson.steps.len().saturating_sub(1))
@@ -72,7 +72,7 @@ pub(super) fn resume_step(app: &App, index: usize) -> usize {
 }
 
 /// Opens lesson `index` at `step` and records the position.
-pub(super) fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect>) {
+pub fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect>) {
     let Some(course) = app.courses.get(index) else {
         return;
     };
