@@ -4,26 +4,28 @@ use std::collections::VecDeque;
 use std::sync::Arc;
 
 use super::answer::Answer;
-use super::caps::Background;
-use super::course::Course;
 use super::editor::Editor;
 use super::explorer::free::FreeView;
 use super::explorer::{Explorer, from_step};
 use super::formula::Glyphs;
 use super::history::{Answers, History};
-use super::live::{Live, compute};
+use super::map::MapState;
 use super::memory::Memory;
 use super::reach;
+use super::stage::{Live, compute};
 use super::wireframe::{Mode, OrbitCamera};
 use crate::check::judge::shows_answer;
 use crate::expr::Value;
 use crate::expr::suggest::closest;
+use crate::lab::Graded;
 use crate::lesson::answer_shown::answer_shows;
 use crate::lesson::context::default_values;
+use crate::lesson::course::Course;
 use crate::lesson::exercise::{Student, instance, prepare};
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
-use crate::progress::{Attempt, Store, Timestamp, Warning};
+use crate::progress::{Store, Timestamp, Warning};
+use crate::session::caps::Background;
 use crate::text::Lang;
 
 /// How the tutor draws and what it counts time with.
@@ -62,26 +64,13 @@ pub enum Screen {
     Explorer(Box<FreeView>),
 }
 
-/// The lesson map's selection.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct MapState {
-    /// The selected lesson.
-    pub selected: usize,
-    /// The keys move in the selected lesson's steps (else in the lessons).
-    pub in_steps: bool,
-    /// The selected step of the selected lesson.
-    pub step: usize,
-    /// Asking whether to reset the selected lesson.
-    pub confirm_reset: bool,
-}
-
 /// A window over the current screen.
 #[derive(Debug, Clone)]
 pub enum Overlay {
     /// The keys of the context it was opened from.
     Help {
         /// The context whose keys are listed.
-        context: super::keys::Context,
+        context: super::context::Context,
         /// Rows scrolled.
         scroll: usize,
     },
@@ -203,20 +192,6 @@ pub struct Notice {
     pub warning: bool,
 }
 
-/// A graded attempt as the tutor recorded it, kept for an adapter that passes attempts
-/// on (the lab server's dashboard): where it was answered, and the attempt as logged.
-#[derive(Debug, Clone)]
-pub struct Graded {
-    /// The course's index in `App::courses`.
-    pub course: usize,
-    /// The step's index in the lesson.
-    pub step: usize,
-    /// The exercise's id.
-    pub exercise: String,
-    /// The attempt, as the progress log keeps it.
-    pub attempt: Attempt,
-}
-
 /// The most graded attempts an app keeps for an adapter that does not take them (the
 /// oldest go first), so that a tutor no adapter reads from stays small.
 pub const GRADED_KEPT: usize = 16;
@@ -258,7 +233,7 @@ pub struct App {
 
 impl App {
     /// The language of the interface: the lessons' language (English in ASCII mode, which
-    /// [`Caps`](super::caps::Caps) and the map's language key already hold to).
+    /// [`Caps`](crate::session::caps::Caps) and the map's language key already hold to).
     pub fn lang(&self) -> Lang {
         Lang::of(&self.config.lang)
     }
@@ -442,7 +417,7 @@ impl LessonView {
         let points = reach::points(&course.lesson.params, &self.values, &turned);
         self.scene_reach = self.step_of(course).map_or_else(
             || std::sync::Arc::new([]) as _,
-            |s| crate::tui::live::reach(course, s, &points),
+            |s| super::stage::reach(course, s, &points),
         );
         self.recompute(course);
         self.reach = self

@@ -4,10 +4,10 @@
 //! the step opens (never on a frame).
 
 use super::answer::Answer;
-use super::course::Course;
 use super::formula::Glyphs;
 use crate::check::{Status, Verdict};
 use crate::lesson::context::param_env;
+use crate::lesson::course::Course;
 use crate::lesson::exercise::prepare;
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{Exercise, Step};
@@ -32,10 +32,9 @@ pub fn restore(
     if last.variant != variant || last.typed.trim().is_empty() {
         return;
     }
-    let logged = match last.verdict.as_str() {
-        "correct" => Status::Correct,
-        "incorrect" => Status::Incorrect,
-        _ => return,
+    let logged = match last.verdict {
+        Status::Invalid => return,
+        graded => graded,
     };
     let judged = course.defs.as_ref().ok().and_then(|defs| {
         let env = param_env(&course.lesson.params, values);

@@ -155,7 +155,7 @@ fn the_tutor_grades_the_students_own_numbers_and_ctrl_n_gives_new_ones() {
     assert!(refused.contains("student 'kim', not 'lee'"), "{refused}");
 }
 
-fn course_of(a: &App) -> &gimbal::tui::course::Course {
+fn course_of(a: &App) -> &gimbal::lesson::course::Course {
     &a.courses[a.lesson().unwrap().course]
 }
 
@@ -200,7 +200,7 @@ fn every_graded_attempt_is_logged_with_what_was_typed_and_said() {
     );
     assert_eq!(log[0].typed, format!("[0, -2*{u}.z, 2*{u}.y] / norm({u})"));
     assert_eq!(
-        (log[0].verdict.as_str(), log[0].diagnosis.as_deref()),
+        (log[0].verdict.name(), log[0].diagnosis.as_deref()),
         ("incorrect", Some("opposite_multiple"))
     );
     assert_eq!(log[0].hints, 1, "the hint came before");
@@ -209,7 +209,7 @@ fn every_graded_attempt_is_logged_with_what_was_typed_and_said() {
         Some(1),
         "the lesson's first feedback rule fired"
     );
-    assert_eq!(log[2].verdict, "correct");
+    assert_eq!(log[2].verdict.name(), "correct");
     assert!(log.iter().all(|e| e.variant == 0));
     assert_eq!(record.attempts, 3);
 }
@@ -248,7 +248,7 @@ fn answer_text(
 #[test]
 fn most_value_and_rotation_exercises_give_thirty_students_at_least_five_answers() {
     use gimbal::lesson::schema::Kind;
-    let (courses, errors) = gimbal::tui::course::load(None);
+    let (courses, errors) = gimbal::lesson::course::load(None);
     assert!(errors.is_empty(), "{errors:?}");
     let mut varied = 0;
     let mut same = Vec::new();

@@ -8,8 +8,8 @@ use crate::common;
 use std::path::{Path, PathBuf};
 
 use common::{app_with, config, keys, screen};
+use gimbal::lesson::course::{Course, load};
 use gimbal::tui::app::{App, Config, Screen};
-use gimbal::tui::course::{Course, load};
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::wireframe::Mode;
 
@@ -157,8 +157,8 @@ mod random {
 
     use super::*;
     use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+    use gimbal::session::replay::frame_text;
     use gimbal::tui::driver::{handle, tick};
-    use gimbal::tui::replay::frame_text;
     use proptest::prelude::*;
     use ratatui::Terminal;
     use ratatui::backend::TestBackend;

@@ -6,10 +6,10 @@ use crate::common;
 use std::path::PathBuf;
 
 use crossterm::event::{Event, KeyCode, KeyEvent, KeyModifiers};
+use gimbal::lesson::course::Course;
 use gimbal::progress::Store;
-use gimbal::tui::course::Course;
+use gimbal::session::replay::frame_text;
 use gimbal::tui::driver::handle;
-use gimbal::tui::replay::frame_text;
 use proptest::prelude::*;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;

@@ -3,13 +3,17 @@
 //! active time and when the student was last seen; per exercise, how many solved it, the
 //! median tries to solve, and the most common mistakes — by the checker's diagnosis and by
 //! the lesson's feedback rule — which is what tells an instructor the class's misconceptions.
-//! Pure, except [`gather`], which reads the files (and never changes them).
+//! Pure, except [`gather`], which reads the files (and never changes them). One student's
+//! own table (`gimbal list`) is `list`.
+
+pub mod list;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
+use crate::check::Status;
 use crate::progress::{
     ExerciseRecord, ExerciseStatus, LessonOutline, LessonStatus, Progress, Timestamp, read_many,
     summarize,
@@ -208,7 +212,7 @@ pub fn report(
                     t.1 += 1;
                     t.2.push(e.attempts);
                 }
-                for a in e.log.iter().filter(|a| a.verdict != "correct") {
+                for a in e.log.iter().filter(|a| a.verdict != Status::Correct) {
                     if o.same_data.contains(id) {
                         *t.4.entry(normalised(&a.typed)).or_default() += 1;
                     }
@@ -383,7 +387,7 @@ mod tests {
         Attempt {
             at,
             typed: "x".into(),
-            verdict: "incorrect".into(),
+            verdict: Status::Incorrect,
             diagnosis: diagnosis.map(str::to_string),
             rule,
             ..Attempt::default()
@@ -409,7 +413,7 @@ mod tests {
             160,
             Some(&Attempt {
                 at: 160,
-                verdict: "correct".into(),
+                verdict: Status::Correct,
                 ..Attempt::default()
             }),
         );
