@@ -165,6 +165,41 @@ fn a_hidden_value_comes_back_once_the_exercise_is_solved() {
     assert!(!common::screen(&b, 80, 24).contains("H_xy(θ) = ?"));
 }
 
+/// The open exercise as prepared (its formulas expanded) when its step opened.
+fn prepared(a: &App) -> std::sync::Arc<gimbal::lesson::exercise::Prepared> {
+    let view = a.lesson().expect("a lesson is open");
+    view.prepared.clone().expect("the exercise is prepared")
+}
+
+#[test]
+fn the_exercise_is_prepared_once_per_step_and_variant_not_per_slider_turn() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut a = app(&dir);
+    common::keys(&mut a, "<open shear/matrix>");
+    let opened = prepared(&a);
+    let phi = given_degrees(&a, "phi");
+    // Turned by the keys and set straight to the student's own φ: the answer is hidden, by
+    // the exercise prepared when the step opened.
+    common::keys(&mut a, "<Tab> Right Right Left");
+    set_param(&mut a, "theta", phi);
+    assert!(common::screen(&a, 80, 24).contains("H_xy(θ) = ?"));
+    assert!(
+        std::sync::Arc::ptr_eq(&opened, &prepared(&a)),
+        "a slider turn prepared the exercise again"
+    );
+    // The step opened again, and new numbers (Ctrl-N once solved): prepared anew.
+    common::keys(&mut a, "<open shear/matrix>");
+    let reopened = prepared(&a);
+    assert!(!std::sync::Arc::ptr_eq(&opened, &reopened));
+    common::keys(
+        &mut a,
+        &format!(
+            "\"[[1, cot({phi}deg), 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\" Enter <C-n>"
+        ),
+    );
+    assert!(!std::sync::Arc::ptr_eq(&reopened, &prepared(&a)));
+}
+
 #[test]
 fn the_solution_shows_the_value_not_the_function_the_exercise_asks_to_build() {
     let dir = tempfile::tempdir().unwrap();

@@ -1,7 +1,7 @@
 //! From an exercise in a lesson to the checker's options, and judging one typed answer —
 //! the one path used by the tutor, `gimbal test` and `gimbal check`.
 
-use crate::check::{AnswerKind, FeedbackRule, JudgeOptions, Tolerance, Verdict, judge};
+use crate::check::{AnswerKind, FeedbackRule, JudgeOptions, Tolerance, VarSpec, Verdict, judge};
 use crate::expr::{Env, Expr, ExprError, Value, eval};
 
 use super::context::{Defs, variables_named};
@@ -187,18 +187,8 @@ pub fn prepare(
         (None, Some(d)) => Tolerance::Digits { min_significant: d },
         (None, None) => Tolerance::default(),
     };
-    let mut env = env.clone();
     let vars = variables_named(lesson, &ex.variables);
-    // A formula's variables are sampled; they must not also be fixed.
-    let mut fixed = Env::new();
-    for name in env.names().map(str::to_string).collect::<Vec<_>>() {
-        if !vars.iter().any(|v| v.name == name)
-            && let Some(v) = env.get(&name)
-        {
-            fixed.set(name, v);
-        }
-    }
-    env = fixed;
+    let env = fixed_names(env, &vars);
     Ok(Prepared {
         expected,
         options: JudgeOptions {
@@ -221,7 +211,28 @@ pub fn prepare(
     })
 }
 
+/// The names of `env` an answer is judged with: all but the formula's variables `vars`,
+/// which are sampled and must not also be fixed.
+fn fixed_names(env: &Env, vars: &[VarSpec]) -> Env {
+    let mut fixed = Env::new();
+    for name in env.names() {
+        if !vars.iter().any(|v| v.name == name)
+            && let Some(v) = env.get(name)
+        {
+            fixed.set(name, v);
+        }
+    }
+    fixed
+}
+
 impl Prepared {
+    /// The fixed names [`prepare`] would have given `options.env` with the params as in
+    /// `env` and the data `data`: what `expected` is evaluated in after a slider turn,
+    /// without preparing (expanding the formulas of) the exercise again.
+    pub fn env_at(&self, env: &Env, data: &Instance) -> Env {
+        fixed_names(&data.env(env), &self.options.vars)
+    }
+
     /// Judge one typed answer. `Err` is a fault of the exercise (its answer is undefined here).
     pub fn judge(&self, typed: &str) -> Result<Verdict, ExerciseError> {
         judge(typed, &self.expected, &self.options).map_err(|error| ExerciseError::Formula {

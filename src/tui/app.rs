@@ -20,7 +20,7 @@ use crate::expr::Value;
 use crate::expr::suggest::closest;
 use crate::lesson::answer_shown::answer_shows;
 use crate::lesson::context::default_values;
-use crate::lesson::exercise::{Student, instance, prepare};
+use crate::lesson::exercise::{Prepared, Student, instance, prepare};
 use crate::lesson::given::Instance;
 use crate::lesson::schema::{DEFAULT_REVEAL_AFTER, Exercise, Param, Step};
 use crate::progress::{Attempt, Store, Timestamp, Warning};
@@ -182,6 +182,11 @@ pub struct LessonView {
     /// hidden too while it is open. Only for exercises with `given` data, whose answer is
     /// fixed; a coincidence with an answer over the parameters (θ = 0) does not count.
     pub equal_to_answer: Vec<usize>,
+    /// The open exercise prepared (its formulas expanded) for the drawn `data`, once when
+    /// the step opens or its data are drawn anew (Ctrl-N), never on a slider turn: what
+    /// `equal_to_answer` and the answer's names are read from. `None` without an exercise
+    /// or when it cannot be prepared.
+    pub prepared: Option<Arc<Prepared>>,
     /// First value shown in the value panel.
     pub values_scroll: usize,
     /// Pages of prose scrolled (a page is the text panel's height less one line).
@@ -404,6 +409,7 @@ impl LessonView {
             answer: None,
             answer_shows: Vec::new(),
             equal_to_answer: Vec::new(),
+            prepared: None,
             data: Instance::default(),
             data_error: None,
             values_scroll: 0,
@@ -436,8 +442,10 @@ impl LessonView {
         self.focus = Focus::Params;
         self.values_scroll = 0;
         self.prose_scroll = 0;
-        // The previous step's data do not apply here; this step's are drawn below.
+        // The previous step's data do not apply here; this step's are drawn below, and its
+        // exercise is prepared for them.
         self.data = Instance::default();
+        self.prepared = None;
         let turned = self.step_params(course);
         let points = reach::points(&course.lesson.params, &self.values, &turned);
         self.scene_reach = self.step_of(course).map_or_else(
@@ -510,7 +518,8 @@ impl LessonView {
             answer.grid = shape.map(|(r, c)| super::answer::Grid::new(r, c));
             answer.use_grid = shape.is_some();
         }
-        let names = self.answer_names(course);
+        self.prepared = self.prepare(course).map(Arc::new);
+        let names = self.answer_names();
         if let Some(answer) = &mut self.answer {
             answer.names = names;
         }
@@ -544,18 +553,21 @@ impl LessonView {
         }
     }
 
-    /// The names the open exercise's answer may read (its judge's fixed names and
-    /// variables), for the echo's reading of `θx` and `xz`.
-    fn answer_names(&self, course: &Course) -> Vec<String> {
+    /// The open exercise prepared at the current params for the drawn data.
+    fn prepare(&self, course: &Course) -> Option<Prepared> {
         let (Some(step), Ok(defs)) = (self.step_of(course), &course.defs) else {
-            return Vec::new();
+            return None;
         };
-        let Some(ex) = &step.exercise else {
-            return Vec::new();
-        };
+        let ex = step.exercise.as_ref()?;
         let env = crate::lesson::context::param_env(&course.lesson.params, &self.values);
         let data = self.data.with_params(&course.lesson.params, &self.values);
-        let Ok(prepared) = prepare(&course.lesson, step, defs, ex, &env, &data) else {
+        prepare(&course.lesson, step, defs, ex, &env, &data).ok()
+    }
+
+    /// The names the open exercise's answer may read (its judge's fixed names and
+    /// variables), for the echo's reading of `θx` and `xz`.
+    fn answer_names(&self) -> Vec<String> {
+        let Some(prepared) = &self.prepared else {
             return Vec::new();
         };
         let o = &prepared.options;
@@ -567,23 +579,20 @@ impl LessonView {
     }
 
     /// The live values that are, at the current parameters, the answer of the exercise's
-    /// drawn data (see `equal_to_answer`).
+    /// drawn data (see `equal_to_answer`): its prepared answer evaluated at them.
     fn values_equal_to_answer(&self, course: &Course) -> Vec<usize> {
-        let (Some(step), Ok(defs)) = (self.step_of(course), &course.defs) else {
-            return Vec::new();
-        };
-        let Some(ex) = &step.exercise else {
+        let Some(prepared) = &self.prepared else {
             return Vec::new();
         };
         if self.data.values.is_empty() {
             return Vec::new();
         }
-        let env = crate::lesson::context::param_env(&course.lesson.params, &self.values);
-        let data = self.data.with_params(&course.lesson.params, &self.values);
-        let Ok(prepared) = prepare(&course.lesson, step, defs, ex, &env, &data) else {
-            return Vec::new();
-        };
-        let Ok(expected) = crate::expr::eval(&prepared.expected, &prepared.options.env) else {
+        let params = &course.lesson.params;
+        let env = prepared.env_at(
+            &crate::lesson::context::param_env(params, &self.values),
+            &self.data.with_params(params, &self.values),
+        );
+        let Ok(expected) = crate::expr::eval(&prepared.expected, &env) else {
             return Vec::new();
         };
         self.live
