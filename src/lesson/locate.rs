@@ -23,8 +23,9 @@ impl<'a> Document<'a> {
         DeTable::parse(text).ok().map(Document)
     }
 
-    /// The byte span of the value at `path` (`None` when there is no such value).
-    pub fn span(&self, path: &[Key<'_>]) -> Option<Range<usize>> {
+    /// The value at `path` (`None` when there is no such value): its byte span, and the
+    /// table it is, when it is one.
+    fn value_at(&self, path: &[Key<'_>]) -> Option<(Range<usize>, Option<&DeTable<'a>>)> {
         let mut at = self.0.span();
         let mut table = Some(self.0.get_ref());
         let mut array: Option<&[Spanned<DeValue<'_>>]> = None;
@@ -44,7 +45,12 @@ impl<'a> Document<'a> {
                 _ => (None, None),
             };
         }
-        Some(at)
+        Some((at, table))
+    }
+
+    /// The byte span of the value at `path` (`None` when there is no such value).
+    pub fn span(&self, path: &[Key<'_>]) -> Option<Range<usize>> {
+        self.value_at(path).map(|(at, _)| at)
     }
 
     /// The byte span of the last key of `path` (`vars.t` → the `t` before `=`), for
@@ -53,29 +59,8 @@ impl<'a> Document<'a> {
         let (Key::Name(last), parent) = path.split_last()? else {
             return None;
         };
-        let table = if parent.is_empty() {
-            self.0.get_ref()
-        } else {
-            let mut table = Some(self.0.get_ref());
-            let mut array: Option<&[Spanned<DeValue<'_>>]> = None;
-            for key in parent {
-                let found = match (*key, table, array) {
-                    (Key::Name(name), Some(t), _) => t
-                        .iter()
-                        .find(|(k, _)| &**k.get_ref() == name)
-                        .map(|(_, v)| v),
-                    (Key::Index(i), _, Some(a)) => a.get(i),
-                    _ => None,
-                }?;
-                (table, array) = match found.get_ref() {
-                    DeValue::Table(t) => (Some(t), None),
-                    DeValue::Array(a) => (None, Some(&a[..])),
-                    _ => (None, None),
-                };
-            }
-            table?
-        };
-        table
+        let (_, table) = self.value_at(parent)?;
+        table?
             .iter()
             .find(|(k, _)| &**k.get_ref() == *last)
             .map(|(k, _)| k.span())

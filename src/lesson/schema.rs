@@ -421,15 +421,19 @@ impl FeedbackRule {
         if let Some(id) = &self.id {
             return id.clone();
         }
-        first_words(self.message.en())
+        first_words(self.message.en(), RULE_NAME_WORDS)
     }
 }
 
-/// The first five words of `text` (with "…" when there are more), for naming a rule.
-pub fn first_words(text: &str) -> String {
+/// Words a report names a rule without an id by (see [`FeedbackRule::name`]).
+pub const RULE_NAME_WORDS: usize = 5;
+
+/// The first `n` words of `text` (with "…" when there are more), for naming a rule: in a
+/// report ([`RULE_NAME_WORDS`]) or on the instructor's dashboard.
+pub fn first_words(text: &str, n: usize) -> String {
     let words: Vec<&str> = text.split_whitespace().collect();
-    let mut out = words[..words.len().min(5)].join(" ");
-    if words.len() > 5 {
+    let mut out = words[..words.len().min(n)].join(" ");
+    if words.len() > n {
         out.push('…');
     }
     out
@@ -464,6 +468,12 @@ pub const DEFAULT_REVEAL_AFTER: u32 = 3;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn first_words_counts_words_and_marks_the_cut() {
+        assert_eq!(first_words("a b  c", 5), "a b c");
+        assert_eq!(first_words("one two three", 2), "one two…");
+    }
 
     #[test]
     fn a_rule_is_named_by_its_id_else_its_first_words_never_its_number() {

@@ -365,18 +365,8 @@ fn said_of(course: Option<&Course>, g: &Graded) -> Option<Said> {
         return Some(Said::same(id.clone()));
     }
     Some(Said::from_fn(|lang| {
-        first_words(rule.message.get(lang.code()), RULE_WORDS)
+        crate::lesson::schema::first_words(rule.message.get(lang.code()), RULE_WORDS)
     }))
-}
-
-/// The first `n` words of `text`, with `…` when there are more.
-fn first_words(text: &str, n: usize) -> String {
-    let words: Vec<&str> = text.split_whitespace().collect();
-    let mut shown = words[..words.len().min(n)].join(" ");
-    if words.len() > n {
-        shown.push('…');
-    }
-    shown
 }
 
 /// The tutor's loop until it ends.
@@ -493,12 +483,6 @@ fn farewell(end: &End, idle: Duration, saved: bool, journal: bool, lang: Lang) -
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_rule_is_shown_by_its_first_words() {
-        assert_eq!(first_words("a b  c", 5), "a b c");
-        assert_eq!(first_words("one two three", 2), "one two…");
-    }
 
     #[test]
     fn farewells_say_why_and_whether_progress_is_saved() {
