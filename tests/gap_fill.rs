@@ -286,3 +286,48 @@ fn the_tutor_draws_the_same_screens_in_fewer_bytes() {
         );
     }
 }
+
+/// A θ keystroke on the reference lesson's first step (the plane turning, with its ghost,
+/// the axes, the pivot and the rotation axis) writes a small part of a full repaint of the
+/// same screen (issues 6 and 26): the mean of twelve 15° turns against the first screen
+/// drawn on a cleared terminal, both through the tutor's backend. Byte counts are
+/// deterministic, so the ratio is held here; `cargo bench --bench tui -- zzz` prints it with
+/// the largest keystroke and the plain backend's (see BENCHMARKS.md). At 200x60 the goal
+/// of 25 % is not met with the wireframe filling its panel (BENCHMARKS.md says why); the
+/// bound there keeps it from growing further.
+#[test]
+fn a_parameter_keystroke_writes_a_fraction_of_a_repaint() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    for (i, ((w, h), most)) in [((80, 24), 0.25), ((200, 60), 0.32)]
+        .into_iter()
+        .enumerate()
+    {
+        let (store, _) = Store::open(dir.path().join(format!("p{i}.toml"))).expect("opens");
+        let mut app = App::new(common::courses(), Vec::new(), store, None, common::config());
+        let fx = update(&mut app, Action::Open);
+        apply(&mut app, &fx);
+        let mut t = Emulated::new(|sink| GapFilling::new(ShortCodes::new(sink)), w, h);
+        t.draw(|f| draw(&app, f));
+        let repaint = t.last.len();
+        let turns = 12;
+        let mut sent = 0;
+        for _ in 0..turns {
+            let turn = Action::Turn {
+                dir: 1,
+                fine: false,
+            };
+            let fx = update(&mut app, turn);
+            apply(&mut app, &fx);
+            t.draw(|f| draw(&app, f));
+            sent += t.last.len();
+        }
+        let ratio = sent as f64 / f64::from(turns) / repaint as f64;
+        assert!(
+            ratio <= most,
+            "{w}x{h}: a keystroke writes {:.1} % of a repaint ({} of {repaint} B), over {:.0} %",
+            100.0 * ratio,
+            sent / turns as usize,
+            100.0 * most
+        );
+    }
+}
