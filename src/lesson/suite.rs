@@ -1,6 +1,9 @@
 //! `gimbal check` and `gimbal test` over a set of lesson files: each loaded and validated
-//! (and, for `test`, its scripted tests run), timed, into a [`Report`].
+//! (and, for `test`, its scripted tests run), timed, into a [`Report`]. The lessons are
+//! validated and tested on every core, one lesson at a time per core, and reported in
+//! their order.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use super::diagnostic::Diagnostic;
@@ -63,7 +66,7 @@ pub fn run(
         file.time = t.elapsed();
         files.push(file);
     }
-    for (i, l) in &loaded {
+    let examined = on_every_core(&loaded, |(_, l)| {
         let t = Instant::now();
         let mut found = match mode {
             Mode::Check => check_lesson(l),
@@ -72,13 +75,19 @@ pub fn run(
         for lang in required {
             found.extend(require_language(l, *lang));
         }
+        let time = t.elapsed();
+        let tests = match mode {
+            Mode::Test => runner::run(l, lang),
+            Mode::Check => Vec::new(),
+        };
+        (found, time, tests)
+    });
+    for ((i, _), (found, time, tests)) in loaded.iter().zip(examined) {
         let file = &mut files[*i];
         file.problems
             .extend(found.into_iter().map(|d| problem(Stage::Check, d)));
-        file.time += t.elapsed();
-        if mode == Mode::Test {
-            file.tests = runner::run(l, lang);
-        }
+        file.time += time;
+        file.tests = tests;
     }
     let lessons: Vec<Loaded> = loaded.into_iter().map(|(_, l)| l).collect();
     for d in check_set(&lessons, also_known) {
@@ -89,5 +98,55 @@ pub fn run(
     Report {
         files,
         time: start.elapsed(),
+    }
+}
+
+/// `f` of each of `items`, in their order, the items taken one at a time by a thread per
+/// core (lessons differ in cost: each thread takes the next one when it is done).
+fn on_every_core<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, std::num::NonZeroUsize::get)
+        .min(items.len());
+    if threads <= 1 {
+        return items.iter().map(f).collect();
+    }
+    let next = AtomicUsize::new(0);
+    let mut done: Vec<(usize, R)> = std::thread::scope(|s| {
+        let workers: Vec<_> = (0..threads)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(item) = items.get(i) else { break };
+                        mine.push((i, f(item)));
+                    }
+                    mine
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| w.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    done.sort_by_key(|(i, _)| *i);
+    done.into_iter().map(|(_, r)| r).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_item_is_done_once_in_order() {
+        let items: Vec<u64> = (0..37).collect();
+        let done = on_every_core(&items, |n| {
+            // Items of unequal cost, as lessons are.
+            std::thread::sleep(std::time::Duration::from_micros(50 * (n % 5)));
+            n * n
+        });
+        assert_eq!(done, items.iter().map(|n| n * n).collect::<Vec<_>>());
+        assert!(on_every_core(&[] as &[u64], |n| *n).is_empty());
     }
 }
