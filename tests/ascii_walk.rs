@@ -12,6 +12,7 @@ mod common;
 
 use std::path::Path;
 
+use gimbal::lesson::load::{embedded, parse_all};
 use gimbal::lesson::schema::{Expect, Lesson};
 use gimbal::tui::app::{App, Config, Focus};
 use gimbal::tui::ascii::spell;
@@ -105,12 +106,14 @@ fn texts(l: &Lesson) -> Vec<(String, String)> {
 fn every_text_of_every_shipped_lesson_has_an_ascii_spelling() {
     let mut missing = Vec::new();
     let mut spelled = 0;
-    for c in shipped() {
-        for (at, text) in texts(&c.lesson) {
+    // The lessons as their files have them: claims and scripted tests included.
+    assert_eq!(shipped().len(), parse_all(embedded()).0.len());
+    for l in parse_all(embedded()).0 {
+        for (at, text) in texts(&l.lesson) {
             let s = spell(&text);
-            assert!(s.text.is_ascii(), "{}: {at}: {:?}", c.lesson.id, s.text);
+            assert!(s.text.is_ascii(), "{}: {at}: {:?}", l.lesson.id, s.text);
             if !s.unknown.is_empty() {
-                missing.push(format!("{} {at}: {:?} in {text:?}", c.lesson.id, s.unknown));
+                missing.push(format!("{} {at}: {:?} in {text:?}", l.lesson.id, s.unknown));
             }
             spelled += usize::from(!text.is_ascii());
         }
@@ -280,13 +283,13 @@ fn walk_step(walk: &mut Walk, course: &Course, step: usize) {
     walk.keys("Esc");
     walk.keys("<C-u> \"sqrt(θ·\" ");
     walk.look("an answer being typed, with Unicode in it");
-    for t in &ex.tests {
+    let tests = common::scripted(&lesson.id, &ex.id);
+    for t in &tests {
         walk.submit(&t.input);
         walk.look(&format!("the verdict on {:?}", t.input));
     }
     // Wrong answers until the solution may be shown.
-    let wrong: Vec<&str> = ex
-        .tests
+    let wrong: Vec<&str> = tests
         .iter()
         .filter(|t| t.expect == Expect::Incorrect)
         .map(|t| t.input.as_str())

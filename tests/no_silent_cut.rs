@@ -298,12 +298,12 @@ fn walk_step(walk: &mut Walk, course: &Course, step: usize) {
     }
     walk.keys("Esc <C-u> \"sqrt(θ·\" ");
     walk.look("an answer being typed");
-    for t in &ex.tests {
+    let tests = common::scripted(&lesson.id, &ex.id);
+    for t in &tests {
         walk.submit(&t.input);
         walk.look(&format!("the verdict on {:?}", t.input));
     }
-    let wrong: Vec<&str> = ex
-        .tests
+    let wrong: Vec<&str> = tests
         .iter()
         .filter(|t| t.expect == Expect::Incorrect)
         .map(|t| t.input.as_str())

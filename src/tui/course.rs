@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use crate::lesson::context::Defs;
-use crate::lesson::load::{embedded, from_paths, parse_all};
+use crate::lesson::load::{embedded, from_paths, parse};
 use crate::lesson::{Lesson, Loaded};
 use crate::progress::LessonOutline;
 
@@ -19,12 +19,18 @@ pub struct Course {
 impl Course {
     /// A loaded lesson, its defs expanded.
     pub fn new(loaded: Loaded) -> Self {
-        let defs =
-            Defs::new(&loaded.lesson.defs).map_err(|(name, msg)| format!("def '{name}': {msg}"));
-        Course {
-            lesson: loaded.lesson,
-            defs,
+        let mut lesson = loaded.lesson;
+        let defs = Defs::new(&lesson.defs).map_err(|(name, msg)| format!("def '{name}': {msg}"));
+        // What only `gimbal check` and `gimbal test` read — the steps' claims, the
+        // exercises' scripted tests — is not kept: the tutor never shows it, and every tutor
+        // would hold it (about a fifth of the parsed lessons).
+        for step in &mut lesson.steps {
+            step.claims = Vec::new();
+            if let Some(ex) = &mut step.exercise {
+                ex.tests = Vec::new();
+            }
         }
+        Course { lesson, defs }
     }
 
     /// How many steps have an exercise: the score's denominator.
@@ -76,18 +82,27 @@ pub fn load(path: Option<&Path>) -> (Vec<Course>, Vec<String>) {
         Some(d) => from_paths(&[d.to_path_buf()]),
         None => (embedded(), Vec::new()),
     };
-    let (loaded, problems) = parse_all(sources);
-    let mut errors: Vec<String> = unreadable
-        .iter()
-        .chain(&problems)
-        .map(ToString::to_string)
-        .collect();
+    let mut errors: Vec<String> = unreadable.iter().map(ToString::to_string).collect();
+    // Each lesson becomes a course as soon as it is parsed (as `parse_all` would parse it,
+    // in the same order), so that no more than one file's text and one lesson's claims and
+    // tests are held at a time.
+    let mut parsed = Vec::new();
+    for source in sources {
+        match parse(&source) {
+            Ok(lesson) if lesson.steps.is_empty() => parsed.push((
+                lesson.order,
+                Err(format!("{}: the lesson has no steps", source.path)),
+            )),
+            Ok(lesson) => parsed.push((lesson.order, Ok(Course::new(Loaded { source, lesson })))),
+            Err(d) => errors.push(d.to_string()),
+        }
+    }
+    parsed.sort_by_key(|(order, _)| *order);
     let mut courses = Vec::new();
-    for l in loaded {
-        if l.lesson.steps.is_empty() {
-            errors.push(format!("{}: the lesson has no steps", l.source.path));
-        } else {
-            courses.push(Course::new(l));
+    for (_, course) in parsed {
+        match course {
+            Ok(c) => courses.push(c),
+            Err(e) => errors.push(e),
         }
     }
     (courses, errors)

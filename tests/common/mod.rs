@@ -20,6 +20,22 @@ use gimbal::tui::{driver, keysyntax};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 
+/// The scripted tests of exercise `exercise` of the shipped lesson `lesson`, as its file
+/// has them (the tutor's courses do not keep them: only `check` and `test` read them).
+pub fn scripted(lesson: &str, exercise: &str) -> Vec<gimbal::lesson::schema::TestCase> {
+    static SHIPPED: std::sync::OnceLock<Vec<gimbal::lesson::Loaded>> = std::sync::OnceLock::new();
+    let shipped =
+        SHIPPED.get_or_init(|| gimbal::lesson::load::parse_all(gimbal::lesson::load::embedded()).0);
+    shipped
+        .iter()
+        .filter(|l| l.lesson.id == lesson)
+        .flat_map(|l| &l.lesson.steps)
+        .filter_map(|s| s.exercise.as_ref())
+        .find(|e| e.id == exercise)
+        .map(|e| e.tests.clone())
+        .unwrap_or_default()
+}
+
 /// The reference lesson file.
 pub fn reference_lesson() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/rotation-z.toml")
