@@ -121,4 +121,36 @@ mod tests {
         assert_eq!(none.end, 0.0);
         assert!(none.tracks[0].sampled.is_err());
     }
+
+    /// The plot's curves are sampled at every key exactly, from both sides: SLERP's speed
+    /// steps there (a jump between two values at one s) and SQUAD's only bends (C¹: the
+    /// same value from both sides, so the plot shows a corner, not a step).
+    #[test]
+    fn the_curves_are_sampled_at_each_key_from_both_sides() {
+        let keys = [z(0.0), z(0.6), z(2.1), z(2.5)];
+        let t = Tracks::compute(&keys, &[Method::Slerp, Method::Squad], true, DVec3::X);
+        let at_key = |m: Method, k: f64| -> Vec<f64> {
+            let sampled = t.get(m).unwrap().sampled.as_ref().unwrap();
+            sampled
+                .speed
+                .iter()
+                .filter(|(s, _)| *s == k)
+                .map(|p| p.1)
+                .collect()
+        };
+        for k in [1.0, 2.0] {
+            let slerp = at_key(Method::Slerp, k);
+            assert_eq!(slerp.len(), 2, "SLERP at s = {k}");
+            assert!(
+                (slerp[0] - slerp[1]).abs() > 0.1,
+                "SLERP steps at s = {k}: {slerp:?}"
+            );
+            let squad = at_key(Method::Squad, k);
+            assert_eq!(squad.len(), 2, "SQUAD at s = {k}");
+            assert!(
+                (squad[0] - squad[1]).abs() < 1e-6,
+                "SQUAD is C¹ at s = {k}: {squad:?}"
+            );
+        }
+    }
 }

@@ -48,15 +48,17 @@ const CUBE_EDGES: [(usize, usize); 12] = [
 /// A paper airplane: nose along `+x`, a swept wing flat in the `xz` plane and a tall fin
 /// up `+y` at the tail. Few edges, so that at 80x24 it reads as a dart with a fin rather
 /// than a knot of dots: the fin says which way is up, the nose which way is ahead, and no
-/// proper rotation but the identity maps it onto itself.
+/// proper rotation but the identity maps it onto itself. It is a little larger than the
+/// other models (2.3 long, the fin as tall as the wing is wide): beside axes 1.5 long it
+/// is the largest thing in the picture, so its shape reads first.
 const PLANE_VERTICES: [[f64; 3]; 7] = [
-    [1.0, 0.0, 0.0],    // 0 nose
-    [-0.7, 0.0, -0.75], // 1 wing tip, -z side
-    [-0.7, 0.0, 0.75],  // 2 wing tip, +z side
-    [-0.45, 0.0, 0.0],  // 3 tail notch
-    [-0.8, 0.7, 0.0],   // 4 fin top, swept back
-    [-0.1, 0.0, 0.0],   // 5 fin root, ahead of the tail
-    [-0.7, 0.0, 0.0],   // 6 fin's trailing foot
+    [1.25, 0.0, 0.0],   // 0 nose
+    [-0.9, 0.0, -0.95], // 1 wing tip, -z side
+    [-0.9, 0.0, 0.95],  // 2 wing tip, +z side
+    [-0.55, 0.0, 0.0],  // 3 tail notch
+    [-1.05, 0.95, 0.0], // 4 fin top, swept back
+    [-0.15, 0.0, 0.0],  // 5 fin root, ahead of the tail
+    [-0.9, 0.0, 0.0],   // 6 fin's trailing foot
 ];
 const PLANE_EDGES: [(usize, usize); 8] = [
     (0, 1),

@@ -3,7 +3,8 @@
 //! The parts differ by shape first, so that they read without colour: the ghost is
 //! dotted (the only part broken into single dots), the rotation axis long-dashed, and the
 //! object's edges unbroken lines that show their depth — the near ones doubled (Braille)
-//! and BOLD, the middle ones solid, the far ones thin and DIM (dashed in ASCII). With colours: x red, y green, z blue, ghost dark gray, rotation axis
+//! and BOLD, the middle ones solid, the far ones thin and DIM (unbroken in ASCII too, so that only the ghost is dotted).
+//! With colours: x red, y green, z blue, ghost dark gray, rotation axis
 //! magenta, pivot yellow, the object in the terminal's own foreground. Without colours
 //! (NO_COLOR) no foreground is set; the ghost is DIM, labels BOLD, and the axes carry
 //! their letters `x y z` at the tips.

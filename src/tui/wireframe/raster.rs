@@ -63,8 +63,9 @@ pub enum Stroke {
     Solid,
     /// Every sample, doubled beside the line in Braille (two dots thick); solid in ASCII.
     Thick,
-    /// Thin: every sample in Braille (single dots beside the doubled near edges, and never
-    /// broken, so that only the ghost is dotted); every other cell in ASCII.
+    /// Thin: every sample (single dots beside the doubled near edges in Braille), never
+    /// broken, so that only the ghost is dotted: in ASCII a far edge broken into every
+    /// other cell read as `-.-.` where it crossed the ghost, a mix of edges and dots.
     Thin,
     /// Long dashes: five samples on, three off in Braille; three cells on, one off in ASCII.
     LongDash,
@@ -77,9 +78,8 @@ impl Stroke {
     /// Whether step `k` along a line of this stroke is inked.
     fn keeps(self, k: u64, mode: Mode) -> bool {
         match (self, mode) {
-            (Stroke::Solid | Stroke::Thick | Stroke::Thin, Mode::Braille)
-            | (Stroke::Solid | Stroke::Thick, Mode::Ascii) => true,
-            (Stroke::Thin | Stroke::Dotted, Mode::Ascii) => k.is_multiple_of(2),
+            (Stroke::Solid | Stroke::Thick | Stroke::Thin, _) => true,
+            (Stroke::Dotted, Mode::Ascii) => k.is_multiple_of(2),
             (Stroke::LongDash, Mode::Braille) => k % 8 < 5,
             (Stroke::LongDash, Mode::Ascii) => k % 4 < 3,
             (Stroke::Dotted, Mode::Braille) => k.is_multiple_of(3),

@@ -19,7 +19,7 @@ use super::{
     camera::{FOV, OrbitCamera, Viewport},
     model::Model,
     palette::{Axis, Depth, Part},
-    raster::{Canvas, Mode},
+    raster::{Canvas, Mode, Stroke},
 };
 use crate::math::axis::unit;
 
@@ -35,6 +35,10 @@ pub const FRAME_DISTANCE: f64 = 4.0;
 /// edge (a pivot out there is marked by an arrow on the edge), and the ghost keeps
 /// about a third of the panel whatever the parameters do.
 pub const FRAME_GROWTH: f64 = 1.75;
+/// The near edges are doubled only when the object covers at least this many samples
+/// across and down (a Braille cell is 2x4): smaller, two-dot lines merge into a blob
+/// and the object's shape is lost, so all its edges are single lines.
+pub const MIN_THICK_SPAN: f64 = 24.0;
 /// A rotation whose angle is below this (radians) has no axis worth drawing.
 const MIN_AXIS_ANGLE: f64 = 1e-3;
 
@@ -327,10 +331,19 @@ impl Scene {
         let (nearest, farthest) = depths.fold((f64::INFINITY, f64::NEG_INFINITY), |(n, f), z| {
             (n.min(z), f.max(z))
         });
+        // Doubled near edges only where the object is drawn large enough for two dots of
+        // thickness to read as a nearer edge, not as a blob (see [`MIN_THICK_SPAN`]).
+        let thick = self.drawn_span(camera, &viewport) >= MIN_THICK_SPAN;
         for (a, b) in self.model.segments() {
             if let (Some(a), Some(b)) = (apply(&self.transform, a), apply(&self.transform, b)) {
-                let band = Depth::of(depth((a + b) / 2.0), nearest, farthest);
-                segment(canvas, a, b, Part::Object(band));
+                let part = Part::Object(Depth::of(depth((a + b) / 2.0), nearest, farthest));
+                let mut pen = part.pen(colors);
+                if !thick && pen.stroke == Stroke::Thick {
+                    pen.stroke = Stroke::Solid;
+                }
+                if let Some((p, q)) = camera.project_segment(a, b) {
+                    canvas.line(viewport.to_samples(p), viewport.to_samples(q), pen);
+                }
             }
         }
         if let Some(uv) = self.pivot.and_then(|p| camera.project(p)) {
@@ -343,6 +356,22 @@ impl Scene {
             };
             canvas.glyph(edge, glyph, Part::Pivot.pen(colors));
         }
+    }
+
+    /// The smaller side, in samples, of the rectangle the placed object covers through
+    /// `viewport` (0 if nothing of it projects).
+    fn drawn_span(&self, camera: &OrbitCamera, viewport: &Viewport) -> f64 {
+        let mut b = Bounds::EMPTY;
+        for v in &self.model.vertices {
+            if let Some(uv) = apply(&self.transform, *v).and_then(|p| camera.project(p)) {
+                b.add(viewport.to_samples(uv));
+            }
+        }
+        if b.is_empty() {
+            return 0.0;
+        }
+        let span = b.hi - b.lo;
+        span.x.min(span.y)
     }
 
     /// Whether the rotation axis runs along the world axis `axis` (through the origin).
