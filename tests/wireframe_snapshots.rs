@@ -88,3 +88,8 @@ fn plane_turned_braille() {
 fn letter_f_turned_braille_at_80x24() {
     insta::assert_snapshot!(model_lines("letter_f", Mode::Braille));
 }
+
+#[test]
+fn plane_turned_ascii() {
+    insta::assert_snapshot!(model_lines("plane", Mode::Ascii));
+}

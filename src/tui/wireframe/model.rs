@@ -48,17 +48,15 @@ const CUBE_EDGES: [(usize, usize); 12] = [
 /// A paper airplane: nose along `+x`, a swept wing flat in the `xz` plane and a tall fin
 /// up `+y` at the tail. Few edges, so that at 80x24 it reads as a dart with a fin rather
 /// than a knot of dots: the fin says which way is up, the nose which way is ahead, and no
-/// proper rotation but the identity maps it onto itself. It is a little larger than the
-/// other models (2.3 long, the fin as tall as the wing is wide): beside axes 1.5 long it
-/// is the largest thing in the picture, so its shape reads first.
+/// proper rotation but the identity maps it onto itself.
 const PLANE_VERTICES: [[f64; 3]; 7] = [
-    [1.25, 0.0, 0.0],   // 0 nose
-    [-0.9, 0.0, -0.95], // 1 wing tip, -z side
-    [-0.9, 0.0, 0.95],  // 2 wing tip, +z side
-    [-0.55, 0.0, 0.0],  // 3 tail notch
-    [-1.05, 0.95, 0.0], // 4 fin top, swept back
-    [-0.15, 0.0, 0.0],  // 5 fin root, ahead of the tail
-    [-0.9, 0.0, 0.0],   // 6 fin's trailing foot
+    [1.0, 0.0, 0.0],    // 0 nose
+    [-0.7, 0.0, -0.75], // 1 wing tip, -z side
+    [-0.7, 0.0, 0.75],  // 2 wing tip, +z side
+    [-0.45, 0.0, 0.0],  // 3 tail notch
+    [-0.8, 0.7, 0.0],   // 4 fin top, swept back
+    [-0.1, 0.0, 0.0],   // 5 fin root, ahead of the tail
+    [-0.7, 0.0, 0.0],   // 6 fin's trailing foot
 ];
 const PLANE_EDGES: [(usize, usize); 8] = [
     (0, 1),
@@ -72,7 +70,7 @@ const PLANE_EDGES: [(usize, usize); 8] = [
 ];
 
 /// The outline of a capital F in the `xy` plane (counter-clockwise), on a grid of
-/// quarter units; [`letter_f`] centres it and extrudes it along `z`.
+/// quarter units; [`letter_f`] centres it.
 const F_OUTLINE: [[f64; 2]; 10] = [
     [0.0, 0.0],
     [1.0, 0.0],
@@ -90,10 +88,6 @@ const F_OUTLINE: [[f64; 2]; 10] = [
 /// beside the axes in a small Braille drawing.
 const F_STEP: f64 = 0.35;
 const F_CENTRE: [f64; 2] = [1.5, 2.5];
-/// Half the thickness of the extruded F along `z`: thin, so that its front and back
-/// outlines stay close and the letter's outline reads first.
-const F_HALF_DEPTH: f64 = 0.08;
-
 fn from_table(name: &'static str, vertices: &[[f64; 3]], edges: &[(usize, usize)]) -> Model {
     Model {
         name,
@@ -102,23 +96,18 @@ fn from_table(name: &'static str, vertices: &[[f64; 3]], edges: &[(usize, usize)
     }
 }
 
-/// The F: front outline at `z = +F_HALF_DEPTH` (vertices `0..n`), back outline at
-/// `z = -F_HALF_DEPTH` (`n..2n`), and one edge joining each front vertex to its back twin.
+/// The F: its outline alone, flat in the `xy` plane at `z = 0`. Not extruded: a front
+/// and a back outline with edges between them drew two offset Fs and ten short strokes,
+/// a knot at 80x24; one outline reads as a letter, and seen from behind it reads as a
+/// mirrored F, which says which side is facing.
 fn letter_f() -> Model {
     let n = F_OUTLINE.len();
-    let at = |[x, y]: [f64; 2], z: f64| {
-        DVec3::new((x - F_CENTRE[0]) * F_STEP, (y - F_CENTRE[1]) * F_STEP, z)
-    };
-    let front = F_OUTLINE.iter().map(|&p| at(p, F_HALF_DEPTH));
-    let back = F_OUTLINE.iter().map(|&p| at(p, -F_HALF_DEPTH));
-    let ring = |offset: usize| (0..n).map(move |i| (offset + i, offset + (i + 1) % n));
+    let at =
+        |[x, y]: [f64; 2]| DVec3::new((x - F_CENTRE[0]) * F_STEP, (y - F_CENTRE[1]) * F_STEP, 0.0);
     Model {
         name: "letter_f",
-        vertices: front.chain(back).collect(),
-        edges: ring(0)
-            .chain(ring(n))
-            .chain((0..n).map(|i| (i, i + n)))
-            .collect(),
+        vertices: F_OUTLINE.iter().map(|&p| at(p)).collect(),
+        edges: (0..n).map(|i| (i, (i + 1) % n)).collect(),
     }
 }
 
@@ -176,10 +165,11 @@ mod tests {
     }
 
     #[test]
-    fn letter_f_is_extruded_and_not_mirror_symmetric() {
+    fn letter_f_is_one_flat_outline_and_not_mirror_symmetric() {
         let f = Model::by_name("letter_f").unwrap();
-        assert_eq!(f.vertices.len(), 20);
-        assert_eq!(f.edges.len(), 30);
+        assert_eq!(f.vertices.len(), 10);
+        assert_eq!(f.edges.len(), 10);
+        assert!(f.vertices.iter().all(|v| v.z == 0.0));
         // The arms point to +x: mirroring x would not map the vertex set onto itself.
         let mirrored_has_all = f.vertices.iter().all(|v| {
             let m = DVec3::new(-v.x, v.y, v.z);

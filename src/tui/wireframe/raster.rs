@@ -9,8 +9,10 @@
 //! dotted), so that the parts of a scene differ in shape, not only in colour.
 //!
 //! Layering: every cell remembers the [`Pen`] of the most important [`Layer`] that inked
-//! it, and that pen's style is the cell's style. In Braille mode the dots of all layers are
-//! merged; in ASCII mode the character of the winning layer is kept. Glyphs (labels,
+//! it, and that pen's style is the cell's style. In Braille mode a cell shows the dots of
+//! the most important part that inked it (the object's three depths merged), so that an
+//! edge crossing the axes or the ghost stays a clean line rather than a knot of dots; in
+//! ASCII mode the character of the winning layer is kept. Glyphs (labels,
 //! markers) replace a cell's dots or character when their layer is at least as important.
 
 use glam::DVec2;
@@ -54,6 +56,22 @@ pub enum Layer {
     ObjectNear,
     /// Labels and markers: single glyphs on top of everything.
     Marker,
+}
+
+impl Layer {
+    /// Which part of the picture the layer draws, least important first: the dots of a
+    /// less important part are hidden under a more important one's in a Braille cell.
+    /// The three depths of the object are one part (its edges meet at its corners), and
+    /// the axes and the ghost are one (the ghost's dots lie along the axes wherever the
+    /// untransformed model does; hidden, they would break the axis into a dotted line).
+    fn part(self) -> u8 {
+        match self {
+            Layer::Axes | Layer::Ghost => 0,
+            Layer::RotationAxis => 1,
+            Layer::ObjectFar | Layer::Object | Layer::ObjectNear => 2,
+            Layer::Marker => 3,
+        }
+    }
 }
 
 /// How a line is inked along its length.
@@ -237,9 +255,33 @@ impl Canvas {
         match mode {
             Mode::Braille => {
                 // Both coordinates are non-negative here, so the remainders fit.
-                ink.dots |= braille_bit((x % i64::from(sx)) as u16, (y % i64::from(sy)) as u16);
+                let bit = braille_bit((x % i64::from(sx)) as u16, (y % i64::from(sy)) as u16);
+                let (new, old) = (pen.layer.part(), ink.pen.map(|p| p.layer.part()));
+                match old.map(|old| new.cmp(&old)) {
+                    // A more important part hides the dots of the parts under it in the
+                    // cell, so that its line stays a clean line where it crosses them.
+                    None | Some(std::cmp::Ordering::Greater) => ink.dots = bit,
+                    Some(std::cmp::Ordering::Equal) => ink.dots |= bit,
+                    Some(std::cmp::Ordering::Less) => {}
+                }
             }
             Mode::Ascii => {
+                // The ghost's `.` never replaces an axis's line, nor the other way round
+                // (an axis with ghost dots on every other cell read as `-.-.-`).
+                let ghost_on_axis = ch == '.'
+                    && pen.layer == Layer::Ghost
+                    && ink.pen.is_some_and(|p| p.layer == Layer::Axes);
+                if ghost_on_axis {
+                    return;
+                }
+                let axis_on_ghost = pen.layer == Layer::Axes
+                    && ink.pen.is_some_and(|p| p.layer == Layer::Ghost)
+                    && ink.ch == Some('.');
+                if axis_on_ghost {
+                    ink.ch = Some(ch);
+                    ink.pen = Some(pen);
+                    return;
+                }
                 if above {
                     ink.ch = Some(ch);
                 } else if ink.pen.is_some_and(|p| p.layer == pen.layer)
@@ -470,6 +512,47 @@ mod tests {
                 assert_eq!(text(&second), ["|"]);
             }
         }
+    }
+
+    #[test]
+    fn in_ascii_the_ghost_dots_never_break_an_axis() {
+        let (a, b) = (DVec2::new(0.5, 0.5), DVec2::new(7.5, 0.5));
+        for ghost_first in [false, true] {
+            let mut c = Canvas::new(8, 1, Mode::Ascii);
+            if ghost_first {
+                c.line(a, b, pen(Layer::Ghost));
+            }
+            c.line(a, b, pen(Layer::Axes));
+            if !ghost_first {
+                c.line(a, b, pen(Layer::Ghost));
+            }
+            assert_eq!(text(&c), ["--------"], "ghost first: {ghost_first}");
+        }
+    }
+
+    #[test]
+    fn in_braille_a_part_hides_the_dots_of_the_parts_under_it() {
+        let h = DVec2::new(0.0, 0.5);
+        let v = DVec2::new(0.5, 0.0);
+        for order in [false, true] {
+            let mut c = Canvas::new(1, 1, Mode::Braille);
+            let mut draw = |c: &mut Canvas, first: bool| {
+                if first {
+                    c.line(h, h + DVec2::new(1.9, 0.0), pen(Layer::Axes));
+                } else {
+                    c.line(v, v + DVec2::new(0.0, 3.9), pen(Layer::Object));
+                }
+            };
+            draw(&mut c, order);
+            draw(&mut c, !order);
+            // The object's column of dots (1, 2, 3, 7) alone, not the axis's row.
+            assert_eq!(text(&c), ["⡇"], "axis drawn first: {order}");
+        }
+        // The object's depths are one part: a near and a far edge meeting merge.
+        let mut c = Canvas::new(1, 1, Mode::Braille);
+        c.line(h, h + DVec2::new(1.9, 0.0), pen(Layer::ObjectFar));
+        c.line(v, v + DVec2::new(0.0, 3.9), pen(Layer::ObjectNear));
+        assert_eq!(text(&c), ["⡏"]);
     }
 
     #[test]

@@ -38,7 +38,7 @@ pub const FRAME_GROWTH: f64 = 1.75;
 /// The near edges are doubled only when the object covers at least this many samples
 /// across and down (a Braille cell is 2x4): smaller, two-dot lines merge into a blob
 /// and the object's shape is lost, so all its edges are single lines.
-pub const MIN_THICK_SPAN: f64 = 24.0;
+pub const MIN_THICK_SPAN: f64 = 40.0;
 /// A rotation whose angle is below this (radians) has no axis worth drawing.
 const MIN_AXIS_ANGLE: f64 = 1e-3;
 
