@@ -36,6 +36,8 @@ crate::text::catalogue! {
     MAP_AND_MORE = "and {n} more" / "외 {n}개";
     /// Below the last lesson the map shows when more are below it: `↓ 3 more`.
     MAP_MORE_BELOW = "{arrow} {n} more below" / "{arrow} 아래에 {n}개 더";
+    /// The last row of the explorer's readout when its lines do not all fit: `↓ 4 more lines`.
+    READOUT_MORE_BELOW = "{arrow} {n} more lines below" / "{arrow} 아래에 {n}줄 더";
     /// Map: no lesson loaded.
     MAP_NO_LESSONS = "There are no lessons to show." / "보여 줄 단원이 없습니다.";
     /// Map: the lesson's score.

@@ -12,7 +12,7 @@ use super::clip;
 use super::room::room;
 use super::section::heading;
 use super::theme::Theme;
-use super::wrap::wrap_plain;
+use super::wrap::{wrap, wrap_plain};
 use crate::math::interp_path::{Method, Terms};
 use crate::math::interp_sample::angular_speed;
 use crate::text::{Said, ui};
@@ -48,9 +48,19 @@ fn clock_line(x: &Explorer, theme: &Theme) -> Line<'static> {
     Line::from(vec![Span::styled(text, theme.heading())])
 }
 
-/// One method's line: its glyph and name and `q(s)`, or why it cannot run on the keys.
-fn method_line(x: &Explorer, m: Method, theme: &Theme) -> Line<'static> {
-    let name = format!("{} {:<5} ", style::glyph(m), m.name());
+/// `q` as `<x,y,z,w>`, without the spaces, for a narrow readout.
+fn quat_narrow(q: DQuat) -> String {
+    format!("<{},{},{},{}>", num(q.x), num(q.y), num(q.z), num(q.w))
+}
+
+/// One method's line: its glyph and name and `q(s)`, or why it cannot run on the keys;
+/// `narrow`: the glyph alone (the plot's legend names it) and `q(s)` without spaces.
+fn method_line(x: &Explorer, m: Method, theme: &Theme, narrow: bool) -> Line<'static> {
+    let name = if narrow {
+        format!("{} ", style::glyph(m))
+    } else {
+        format!("{} {:<5} ", style::glyph(m), m.name())
+    };
     let mark = Span::styled(name, style::line(m, theme.colors));
     let text = match x.tracks.get(m).map(|t| &t.sampled) {
         None => String::new(),
@@ -66,7 +76,7 @@ fn method_line(x: &Explorer, m: Method, theme: &Theme) -> Line<'static> {
         Some(Ok(sampled)) => sampled
             .spline
             .value(x.clock.s)
-            .map(quat)
+            .map(if narrow { quat_narrow } else { quat })
             .unwrap_or_default(),
     };
     Line::from(vec![mark, Span::raw(text)])
@@ -155,9 +165,57 @@ fn error_lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> 
         .collect()
 }
 
+/// `line` as it is when it fits in `width`, else wrapped at its spaces with its first
+/// `keep` spans (a method's glyph and name) in front and the rest of the lines indented
+/// under what follows them: `~ LERP  <0.000, 0.000,` / `        0.000, 1.000>`.
+fn hung(line: Line<'static>, keep: usize, width: usize) -> Vec<Line<'static>> {
+    if line.width() <= width {
+        return vec![line];
+    }
+    let (head, rest) = line.spans.split_at(keep.min(line.spans.len()));
+    let head_width: usize = head.iter().map(Span::width).sum();
+    let mut out = Vec::new();
+    // A head that leaves too little room beside it gets a line of its own.
+    let indent = if head_width + 8 > width {
+        out.push(Line::from(head.to_vec()));
+        2
+    } else {
+        head_width
+    };
+    let pieces = wrap(rest, width.saturating_sub(indent).max(8));
+    for (i, mut piece) in pieces.into_iter().enumerate() {
+        let front = if i == 0 && out.is_empty() {
+            head.to_vec()
+        } else {
+            vec![Span::raw(" ".repeat(indent))]
+        };
+        piece.spans.splice(0..0, front);
+        out.push(piece);
+    }
+    out
+}
+
+/// The clock line, a line per method and the speeds, each wrapped to `width`.
+fn compact(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
+    let mut out = hung(clock_line(x, theme), 0, width);
+    if x.keys.is_err() {
+        return out;
+    }
+    for &m in &x.methods {
+        let full = method_line(x, m, theme, false);
+        if full.width() <= width {
+            out.push(full);
+        } else {
+            out.extend(hung(method_line(x, m, theme, true), 1, width));
+        }
+    }
+    out.extend(hung(speed_line(x, theme), 1, width));
+    out
+}
+
 /// Every line of the readout at `width`, most important first.
 pub fn lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
-    let mut out = vec![clock_line(x, theme)];
+    let mut out = compact(x, theme, width);
     if let Err(e) = &x.keys {
         out.push(Line::styled(
             format!("{} {}", theme.warning(), theme.text(e.get(theme.lang))),
@@ -165,10 +223,6 @@ pub fn lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
         ));
         return out;
     }
-    for &m in &x.methods {
-        out.push(method_line(x, m, theme));
-    }
-    out.push(speed_line(x, theme));
     out.extend(error_lines(x, theme, width));
     let terms = x
         .tracks
@@ -199,30 +253,24 @@ pub fn lines(x: &Explorer, theme: &Theme, width: usize) -> Vec<Line<'static>> {
     out
 }
 
-/// The widest of the clock, method and speed lines (the formula's lines wrap).
+/// The widest of the clock, method and speed lines unwrapped (the formula's lines wrap).
 pub fn width(x: &Explorer, theme: &Theme) -> u16 {
-    let widest = lines(x, theme, usize::MAX)
-        .iter()
-        .take(compact_lines(x))
-        .map(room)
-        .max();
+    let widest = compact(x, theme, usize::MAX).iter().map(room).max();
     u16::try_from(widest.unwrap_or(0)).unwrap_or(u16::MAX)
 }
 
-/// The clock line, a line per method and the speeds: what the readout shows at least.
-fn compact_lines(x: &Explorer) -> usize {
-    2 + x.methods.len()
-}
-
-/// Rows the readout needs at `width`, its heading included: `(at least, everything)`.
+/// Rows the readout needs at `width`, its heading included: `(at least, everything)`:
+/// at least the clock, a line per method and the speeds, as wrapped at `width`.
 pub fn height(x: &Explorer, theme: &Theme, width: u16) -> (u16, u16) {
     let rows = |n: usize| u16::try_from(n + 1).unwrap_or(u16::MAX);
-    let all = rows(lines(x, theme, usize::from(width)).len());
+    let width = usize::from(width);
+    let all = rows(lines(x, theme, width).len());
     // An explorer whose keys do not evaluate shows its error, in fewer lines.
-    (rows(compact_lines(x)).min(all), all)
+    (rows(compact(x, theme, width).len()).min(all), all)
 }
 
-/// Draws the readout under a heading; lines that do not fit are left out.
+/// Draws the readout under a heading; when its lines do not all fit, the last row says
+/// how many are left out (`↓ 4 more lines below`), so that nothing goes silently.
 pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
     if area.is_empty() {
         return;
@@ -234,7 +282,18 @@ pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
     });
     let inner = heading(buf, area, theme.say(ui::INTERPOLATION), note, false, theme);
     let width = usize::from(inner.width);
-    for (y, line) in (inner.y..inner.bottom()).zip(lines(x, theme, width)) {
+    let mut all = lines(x, theme, width);
+    let rows = usize::from(inner.height);
+    if all.len() > rows && rows >= 2 {
+        let left_out = all.len() - (rows - 1);
+        all.truncate(rows - 1);
+        let more = ui::READOUT_MORE_BELOW.fill(
+            theme.lang,
+            &[("arrow", &theme.pick("↓", "v")), ("n", &left_out)],
+        );
+        all.push(Line::styled(more, theme.dim()));
+    }
+    for (y, line) in (inner.y..inner.bottom()).zip(all) {
         clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
     }
 }
