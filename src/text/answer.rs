@@ -43,6 +43,9 @@ crate::text::catalogue! {
     CORRECT_NEXT = "{mark} {message} ({key}: next step)" / "{mark} {message} ({key}: 다음 단계)";
     /// Above an answer that is not graded; `{mark}` is a warning sign.
     NOT_GRADED_HEADING = "{mark} Not graded, not counted:" / "{mark} 채점하지 않음, 시도로 세지 않음:";
+    /// The words a reason for not grading begins with (`Not graded: this exercise asks…`),
+    /// left out under [`NOT_GRADED_HEADING`], which already says them.
+    NOT_GRADED_OPENING = "Not graded:" / "채점하지 않음:";
     /// A hint, `{i}` of `{n}`.
     HINT = "Hint {i}/{n}: {text}" / "힌트 {i}/{n}: {text}";
     /// The solution.

@@ -376,6 +376,11 @@ fn verdict(v: &Verdict, next: &str, theme: &Theme, width: usize) -> Vec<Line<'st
             // where they fit; a line wider than the panel (a forbidden name's reason, the
             // caret's explanation) wraps under its own indent, so the caret stays put.
             let style = theme.caution().remove_modifier(Modifier::BOLD);
+            // `Not graded: …` under the heading `⚠ Not graded, not counted:` said it twice.
+            let opening = theme.say(t::NOT_GRADED_OPENING);
+            let message = message
+                .strip_prefix(opening)
+                .map_or(message, str::trim_start);
             for line in message.lines() {
                 let text = format!("  {}", theme.text(line));
                 if text.width() <= width {
