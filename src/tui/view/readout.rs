@@ -173,11 +173,16 @@ fn hung(line: Line<'static>, keep: usize, width: usize) -> Vec<Line<'static>> {
         return vec![line];
     }
     let (head, rest) = line.spans.split_at(keep.min(line.spans.len()));
+    // The space between the head and the rest, which wrapping the rest would drop.
+    let mut head = head.to_vec();
+    if rest.first().is_some_and(|s| s.content.starts_with(' ')) {
+        head.push(Span::raw(" "));
+    }
     let head_width: usize = head.iter().map(Span::width).sum();
     let mut out = Vec::new();
     // A head that leaves too little room beside it gets a line of its own.
     let indent = if head_width + 8 > width {
-        out.push(Line::from(head.to_vec()));
+        out.push(Line::from(head.clone()));
         2
     } else {
         head_width
@@ -185,7 +190,7 @@ fn hung(line: Line<'static>, keep: usize, width: usize) -> Vec<Line<'static>> {
     let pieces = wrap(rest, width.saturating_sub(indent).max(8));
     for (i, mut piece) in pieces.into_iter().enumerate() {
         let front = if i == 0 && out.is_empty() {
-            head.to_vec()
+            head.clone()
         } else {
             vec![Span::raw(" ".repeat(indent))]
         };
