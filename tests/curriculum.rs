@@ -86,3 +86,42 @@ fn every_lesson_meets_the_curriculum_bar() {
         }
     }
 }
+
+/// Two values are shown as two values: a shown 3-vector written `[a, b, 0]` is two
+/// numbers padded with a `0.000` that means nothing (issue 27), and reads as a third
+/// component of something. A 3-vector whose last entry is 0 is written as a vector
+/// (`vec3(…)`, a product, a name), never as a literal list ending in `0`.
+#[test]
+fn no_shown_value_pads_two_numbers_with_a_zero() {
+    let (loaded, errors) = parse_all(embedded());
+    assert_eq!(errors, vec![]);
+    let mut padded = Vec::new();
+    for l in &loaded {
+        for step in &l.lesson.steps {
+            for show in &step.show {
+                let text = show.expr.text.replace(' ', "");
+                let top_level_commas = text
+                    .strip_prefix('[')
+                    .and_then(|t| t.strip_suffix(']'))
+                    .map(|inner| {
+                        let mut depth = 0i32;
+                        inner
+                            .chars()
+                            .filter(|&c| {
+                                match c {
+                                    '(' | '[' => depth += 1,
+                                    ')' | ']' => depth -= 1,
+                                    _ => {}
+                                }
+                                c == ',' && depth == 0
+                            })
+                            .count()
+                    });
+                if top_level_commas == Some(2) && text.ends_with(",0]") {
+                    padded.push(format!("{}/{}: {}", l.lesson.id, step.id, show.expr.text));
+                }
+            }
+        }
+    }
+    assert!(padded.is_empty(), "{padded:#?}");
+}

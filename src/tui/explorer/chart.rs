@@ -47,7 +47,7 @@ fn ascii_axes(area: Rect, buf: &mut Buffer) {
                 let plain = match cell.symbol() {
                     "│" => "|",
                     "─" => "-",
-                    "└" => "+",
+                    "└" | "┴" => "+",
                     _ => continue,
                 };
                 cell.set_symbol(plain);
@@ -73,7 +73,8 @@ impl SpeedChart<'_> {
 
 impl SpeedChart<'_> {
     /// The x labels between the ends, each centred on the column of its s (the graph
-    /// starts right of the axes' corner and spans the rest of the area).
+    /// starts right of the axes' corner and spans the rest of the area), and a tick `┴`
+    /// on the axis at every key.
     fn inner_labels(&self, area: Rect, keys: usize, every: usize, buf: &mut Buffer) {
         let corner = area
             .positions()
@@ -89,6 +90,15 @@ impl SpeedChart<'_> {
         } else {
             Glyphs::Unicode
         };
+        for k in 1..keys {
+            // A tick on the s axis at every key, where SLERP steps and SQUAD bends.
+            let at = (k as f64 / keys as f64 * f64::from(width - 1)).round() as u16;
+            if let Some(cell) = buf.cell_mut((left + at, corner.y))
+                && cell.symbol() == "─"
+            {
+                cell.set_symbol("┴");
+            }
+        }
         for k in (every..keys).step_by(every) {
             let label = Line::from(k.to_string());
             let w = u16::try_from(label.width()).unwrap_or(u16::MAX);
@@ -360,6 +370,7 @@ mod tests {
                 };
                 let cursor = column(0, CURSOR_GLYPH).expect("the cursor line");
                 assert_eq!(column(7, label), Some(cursor), "s = {k} at width {width}");
+                assert_eq!(column(6, '┴'), column(7, '1'), "the tick at key 1");
             }
         }
     }

@@ -2,8 +2,10 @@
 //! the world axes, each method's path of the marked point (its glyph at equal steps of s,
 //! so crowded glyphs mean slow and sparse ones fast), the keys' numbers where the marked
 //! point is at each key, and each method's letter where its point is now. The selected
-//! method's path is drawn on top; in a small panel it is the only path drawn (`m` shows
-//! the next), so that `~ o *` never overwrite each other into noise.
+//! method's path is drawn on top (where paths share cells it has two in three, the others
+//! the third in turn, so that a path running under it still shows); in a small panel it
+//! is the only path drawn (`m` shows the next), so that `~ o *` never overwrite each
+//! other into noise.
 
 use glam::{DMat4, DVec3};
 use ratatui::{buffer::Buffer, layout::Rect, style::Style, widgets::Widget};
@@ -94,13 +96,44 @@ impl Widget for &ExplorerScene<'_> {
             .filter(|t| all || t.method == self.selected)
             .collect();
         tracks.sort_by_key(|t| t.method == self.selected);
-        for track in tracks {
-            if let Ok(sampled) = &track.sampled {
-                let st = style::line(track.method, self.colors);
-                for &(_, p) in &sampled.path {
-                    put(&mut canvas, p, style::glyph(track.method), st);
+        // Where paths share a cell (LERP and SLERP draw the same arcs) the selected one
+        // has it two times in three along the path, the others take the third in turn,
+        // so that the selected path reads on top and no other is wiped out under it.
+        let (sx, sy) = self.mode.samples_per_cell();
+        let cell_of = |p: DVec3| {
+            let at = viewport.to_samples(self.camera.project(p)?);
+            at.is_finite().then(|| {
+                (
+                    (at.x / f64::from(sx)).floor() as i64,
+                    (at.y / f64::from(sy)).floor() as i64,
+                )
+            })
+        };
+        let mut cells: std::collections::BTreeMap<(i64, i64), Vec<(Method, DVec3)>> =
+            std::collections::BTreeMap::new();
+        for track in &tracks {
+            let Ok(sampled) = &track.sampled else {
+                continue;
+            };
+            for &(_, p) in &sampled.path {
+                if let Some(cell) = cell_of(p) {
+                    let here = cells.entry(cell).or_default();
+                    if here.iter().all(|(m, _)| *m != track.method) {
+                        here.push((track.method, p));
+                    }
                 }
             }
+        }
+        for ((cx, cy), here) in &cells {
+            let turn = (cx + cy).rem_euclid(3 * here.len() as i64) as usize;
+            let (selected, others): (Vec<_>, Vec<_>) =
+                here.iter().partition(|(m, _)| *m == self.selected);
+            let (m, p) = match (selected.first(), others.is_empty()) {
+                (Some(&&s), true) => s,
+                (Some(&&s), false) if !turn.is_multiple_of(3) => s,
+                _ => *others[turn / 3 % others.len().max(1)],
+            };
+            put(&mut canvas, p, style::glyph(m), style::line(m, self.colors));
         }
         for (i, p) in self.tracks.key_points.iter().enumerate() {
             if let Some(p) = p {

@@ -3,7 +3,7 @@
 //! - [`Mode::Braille`]: 2x4 samples per cell, drawn as the dots of U+2800..U+28FF.
 //! - [`Mode::Ascii`]: one sample per cell, drawn as `-`, `|`, `/` or `\` by the slope of
 //!   the line on screen (corrected for [`CELL_ASPECT`]), `+` where two lines of the same
-//!   layer cross, `.` for dotted lines.
+//!   layer cross (`-` over `|`, `/` over `\`), `.` for dotted lines.
 //!
 //! A [`Stroke`] says how a line is inked along its length (solid, doubled, dashed,
 //! dotted), so that the parts of a scene differ in shape, not only in colour.
@@ -148,8 +148,12 @@ fn braille_bit(cx: u16, cy: u16) -> u8 {
     }
 }
 
-fn is_line_char(c: char) -> bool {
-    matches!(c, '-' | '|' | '/' | '\\' | '+')
+/// Whether two lines drawn `a` and `b` in one cell cross there (`-` and `|`, `/` and
+/// `\`): only those become `+`. Lines of neighbouring slopes (`-` and `/`) meeting or
+/// running together keep the first one's character, so that two edges leaving a
+/// corner, or nearly parallel edges, do not read as a run of `+++`.
+fn crosses(a: char, b: char) -> bool {
+    matches!((a, b), ('-', '|') | ('|', '-') | ('/', '\\') | ('\\', '/'))
 }
 
 /// The ASCII character for a line whose direction on screen is `d` in samples of `mode`.
@@ -285,8 +289,7 @@ impl Canvas {
                 if above {
                     ink.ch = Some(ch);
                 } else if ink.pen.is_some_and(|p| p.layer == pen.layer)
-                    && ink.ch.is_some_and(|old| old != ch && is_line_char(old))
-                    && is_line_char(ch)
+                    && ink.ch.is_some_and(|old| crosses(old, ch))
                 {
                     ink.ch = Some('+');
                 }
@@ -515,6 +518,20 @@ mod tests {
     }
 
     #[test]
+    fn ascii_edges_meeting_at_a_corner_make_no_plus() {
+        // Two edges leaving one corner at neighbouring slopes (`-` and `/`).
+        let mut c = Canvas::new(6, 3, Mode::Ascii);
+        let corner = DVec2::new(0.5, 2.5);
+        c.line(corner, DVec2::new(5.5, 2.5), pen(Layer::Object));
+        c.line(corner, DVec2::new(2.5, 0.5), pen(Layer::Object));
+        assert!(
+            text(&c).iter().all(|row| !row.contains('+')),
+            "{:?}",
+            text(&c)
+        );
+    }
+
+    #[test]
     fn in_ascii_the_ghost_dots_never_break_an_axis() {
         let (a, b) = (DVec2::new(0.5, 0.5), DVec2::new(7.5, 0.5));
         for ghost_first in [false, true] {
@@ -536,7 +553,7 @@ mod tests {
         let v = DVec2::new(0.5, 0.0);
         for order in [false, true] {
             let mut c = Canvas::new(1, 1, Mode::Braille);
-            let mut draw = |c: &mut Canvas, first: bool| {
+            let draw = |c: &mut Canvas, first: bool| {
                 if first {
                     c.line(h, h + DVec2::new(1.9, 0.0), pen(Layer::Axes));
                 } else {
