@@ -266,3 +266,20 @@ fn the_scratchpad_knows_the_explorers_names() {
         s.log
     );
 }
+
+/// Issue 27: SQUAD's formula writes `r = slerp(a1, a2, t)`; the scratchpad knows those
+/// tangents too, as the explorer computes them.
+#[test]
+fn the_scratchpad_knows_squads_tangents() {
+    let (_d, app) = at("<open squad/explore> Esc : a 2 Enter a 4 Enter");
+    let screen = common::screen(&app, 80, 24);
+    let Some(gimbal::tui::app::Overlay::Scratch(s)) = &app.overlay else {
+        panic!("the scratchpad is open: {screen}")
+    };
+    assert_eq!(s.log.len(), 2, "{:?}", s.log);
+    assert!(
+        s.log.iter().all(|(_, r)| r.is_ok()),
+        "{:?}\n{screen}",
+        s.log
+    );
+}

@@ -118,6 +118,25 @@ fn refused_line(app: &App, line: &str) -> Option<crate::text::Said> {
     )
 }
 
+/// SQUAD's tangents as the explorer's formula names them, a1, a2, … (the selected
+/// method's, else the first SQUAD's shown), where no name of that spelling is set.
+fn set_tangents(env: &mut Env, x: &crate::tui::explorer::Explorer) {
+    let tangents = |m| {
+        x.tracks
+            .get(m)
+            .and_then(|t| t.sampled.as_ref().ok())
+            .map(|s| s.spline.tangents())
+            .filter(|a| !a.is_empty())
+    };
+    let shown = tangents(x.selected).or_else(|| x.methods.iter().find_map(|&m| tangents(m)));
+    for (i, a) in shown.into_iter().flatten().enumerate() {
+        let name = format!("a{}", i + 1);
+        if env.get(&name).is_none() {
+            env.set(name, crate::expr::Value::Quat(*a));
+        }
+    }
+}
+
 /// The names a calculation can use: the open lesson's params (at their values) and defs.
 struct LessonEnv {
     env: Env,
@@ -138,6 +157,9 @@ fn lesson_env(app: &App) -> LessonEnv {
                         env.set(name, crate::expr::Value::Quat(*k));
                     }
                 }
+                if let Some(x) = &view.explorer {
+                    set_tangents(&mut env, x);
+                }
                 LessonEnv {
                     env,
                     defs: c.defs.as_ref().ok().cloned(),
@@ -154,6 +176,7 @@ fn lesson_env(app: &App) -> LessonEnv {
             for (i, k) in f.keys.iter().enumerate() {
                 env.set(format!("q{}", i + 1), crate::expr::Value::Quat(k.quat()));
             }
+            set_tangents(&mut env, &f.explorer);
             LessonEnv { env, defs: None }
         }
         Screen::Map => LessonEnv {
