@@ -70,7 +70,7 @@ const PLANE_EDGES: [(usize, usize); 8] = [
 ];
 
 /// The outline of a capital F in the `xy` plane (counter-clockwise), on a grid of
-/// quarter units; [`letter_f`] centres it and extrudes it along `z`.
+/// quarter units; [`letter_f`] centres it.
 const F_OUTLINE: [[f64; 2]; 10] = [
     [0.0, 0.0],
     [1.0, 0.0],
@@ -88,10 +88,6 @@ const F_OUTLINE: [[f64; 2]; 10] = [
 /// beside the axes in a small Braille drawing.
 const F_STEP: f64 = 0.35;
 const F_CENTRE: [f64; 2] = [1.5, 2.5];
-/// Half the thickness of the extruded F along `z`: thin, so that its front and back
-/// outlines stay close and the letter's outline reads first.
-const F_HALF_DEPTH: f64 = 0.08;
-
 fn from_table(name: &'static str, vertices: &[[f64; 3]], edges: &[(usize, usize)]) -> Model {
     Model {
         name,
@@ -100,23 +96,18 @@ fn from_table(name: &'static str, vertices: &[[f64; 3]], edges: &[(usize, usize)
     }
 }
 
-/// The F: front outline at `z = +F_HALF_DEPTH` (vertices `0..n`), back outline at
-/// `z = -F_HALF_DEPTH` (`n..2n`), and one edge joining each front vertex to its back twin.
+/// The F: its outline alone, flat in the `xy` plane at `z = 0`. Not extruded: a front
+/// and a back outline with edges between them drew two offset Fs and ten short strokes,
+/// a knot at 80x24; one outline reads as a letter, and seen from behind it reads as a
+/// mirrored F, which says which side is facing.
 fn letter_f() -> Model {
     let n = F_OUTLINE.len();
-    let at = |[x, y]: [f64; 2], z: f64| {
-        DVec3::new((x - F_CENTRE[0]) * F_STEP, (y - F_CENTRE[1]) * F_STEP, z)
-    };
-    let front = F_OUTLINE.iter().map(|&p| at(p, F_HALF_DEPTH));
-    let back = F_OUTLINE.iter().map(|&p| at(p, -F_HALF_DEPTH));
-    let ring = |offset: usize| (0..n).map(move |i| (offset + i, offset + (i + 1) % n));
+    let at =
+        |[x, y]: [f64; 2]| DVec3::new((x - F_CENTRE[0]) * F_STEP, (y - F_CENTRE[1]) * F_STEP, 0.0);
     Model {
         name: "letter_f",
-        vertices: front.chain(back).collect(),
-        edges: ring(0)
-            .chain(ring(n))
-            .chain((0..n).map(|i| (i, i + n)))
-            .collect(),
+        vertices: F_OUTLINE.iter().map(|&p| at(p)).collect(),
+        edges: (0..n).map(|i| (i, (i + 1) % n)).collect(),
     }
 }
 
@@ -174,10 +165,11 @@ mod tests {
     }
 
     #[test]
-    fn letter_f_is_extruded_and_not_mirror_symmetric() {
+    fn letter_f_is_one_flat_outline_and_not_mirror_symmetric() {
         let f = Model::by_name("letter_f").unwrap();
-        assert_eq!(f.vertices.len(), 20);
-        assert_eq!(f.edges.len(), 30);
+        assert_eq!(f.vertices.len(), 10);
+        assert_eq!(f.edges.len(), 10);
+        assert!(f.vertices.iter().all(|v| v.z == 0.0));
         // The arms point to +x: mirroring x would not map the vertex set onto itself.
         let mirrored_has_all = f.vertices.iter().all(|v| {
             let m = DVec3::new(-v.x, v.y, v.z);

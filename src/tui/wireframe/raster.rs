@@ -3,14 +3,16 @@
 //! - [`Mode::Braille`]: 2x4 samples per cell, drawn as the dots of U+2800..U+28FF.
 //! - [`Mode::Ascii`]: one sample per cell, drawn as `-`, `|`, `/` or `\` by the slope of
 //!   the line on screen (corrected for [`CELL_ASPECT`]), `+` where two lines of the same
-//!   layer cross, `.` for dotted lines.
+//!   layer cross (`-` over `|`, `/` over `\`), `.` for dotted lines.
 //!
 //! A [`Stroke`] says how a line is inked along its length (solid, doubled, dashed,
 //! dotted), so that the parts of a scene differ in shape, not only in colour.
 //!
 //! Layering: every cell remembers the [`Pen`] of the most important [`Layer`] that inked
-//! it, and that pen's style is the cell's style. In Braille mode the dots of all layers are
-//! merged; in ASCII mode the character of the winning layer is kept. Glyphs (labels,
+//! it, and that pen's style is the cell's style. In Braille mode a cell shows the dots of
+//! the most important part that inked it (the object's three depths merged), so that an
+//! edge crossing the axes or the ghost stays a clean line rather than a knot of dots; in
+//! ASCII mode the character of the winning layer is kept. Glyphs (labels,
 //! markers) replace a cell's dots or character when their layer is at least as important.
 
 use glam::DVec2;
@@ -56,6 +58,22 @@ pub enum Layer {
     Marker,
 }
 
+impl Layer {
+    /// Which part of the picture the layer draws, least important first: the dots of a
+    /// less important part are hidden under a more important one's in a Braille cell.
+    /// The three depths of the object are one part (its edges meet at its corners), and
+    /// the axes and the ghost are one (the ghost's dots lie along the axes wherever the
+    /// untransformed model does; hidden, they would break the axis into a dotted line).
+    fn part(self) -> u8 {
+        match self {
+            Layer::Axes | Layer::Ghost => 0,
+            Layer::RotationAxis => 1,
+            Layer::ObjectFar | Layer::Object | Layer::ObjectNear => 2,
+            Layer::Marker => 3,
+        }
+    }
+}
+
 /// How a line is inked along its length.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Stroke {
@@ -63,8 +81,9 @@ pub enum Stroke {
     Solid,
     /// Every sample, doubled beside the line in Braille (two dots thick); solid in ASCII.
     Thick,
-    /// Thin: every sample in Braille (single dots beside the doubled near edges, and never
-    /// broken, so that only the ghost is dotted); every other cell in ASCII.
+    /// Thin: every sample (single dots beside the doubled near edges in Braille), never
+    /// broken, so that only the ghost is dotted: in ASCII a far edge broken into every
+    /// other cell read as `-.-.` where it crossed the ghost, a mix of edges and dots.
     Thin,
     /// Long dashes: five samples on, three off in Braille; three cells on, one off in ASCII.
     LongDash,
@@ -77,9 +96,8 @@ impl Stroke {
     /// Whether step `k` along a line of this stroke is inked.
     fn keeps(self, k: u64, mode: Mode) -> bool {
         match (self, mode) {
-            (Stroke::Solid | Stroke::Thick | Stroke::Thin, Mode::Braille)
-            | (Stroke::Solid | Stroke::Thick, Mode::Ascii) => true,
-            (Stroke::Thin | Stroke::Dotted, Mode::Ascii) => k.is_multiple_of(2),
+            (Stroke::Solid | Stroke::Thick | Stroke::Thin, _) => true,
+            (Stroke::Dotted, Mode::Ascii) => k.is_multiple_of(2),
             (Stroke::LongDash, Mode::Braille) => k % 8 < 5,
             (Stroke::LongDash, Mode::Ascii) => k % 4 < 3,
             (Stroke::Dotted, Mode::Braille) => k.is_multiple_of(3),
@@ -130,8 +148,12 @@ fn braille_bit(cx: u16, cy: u16) -> u8 {
     }
 }
 
-fn is_line_char(c: char) -> bool {
-    matches!(c, '-' | '|' | '/' | '\\' | '+')
+/// Whether two lines drawn `a` and `b` in one cell cross there (`-` and `|`, `/` and
+/// `\`): only those become `+`. Lines of neighbouring slopes (`-` and `/`) meeting or
+/// running together keep the first one's character, so that two edges leaving a
+/// corner, or nearly parallel edges, do not read as a run of `+++`.
+fn crosses(a: char, b: char) -> bool {
+    matches!((a, b), ('-', '|') | ('|', '-') | ('/', '\\') | ('\\', '/'))
 }
 
 /// The ASCII character for a line whose direction on screen is `d` in samples of `mode`.
@@ -237,14 +259,37 @@ impl Canvas {
         match mode {
             Mode::Braille => {
                 // Both coordinates are non-negative here, so the remainders fit.
-                ink.dots |= braille_bit((x % i64::from(sx)) as u16, (y % i64::from(sy)) as u16);
+                let bit = braille_bit((x % i64::from(sx)) as u16, (y % i64::from(sy)) as u16);
+                let (new, old) = (pen.layer.part(), ink.pen.map(|p| p.layer.part()));
+                match old.map(|old| new.cmp(&old)) {
+                    // A more important part hides the dots of the parts under it in the
+                    // cell, so that its line stays a clean line where it crosses them.
+                    None | Some(std::cmp::Ordering::Greater) => ink.dots = bit,
+                    Some(std::cmp::Ordering::Equal) => ink.dots |= bit,
+                    Some(std::cmp::Ordering::Less) => {}
+                }
             }
             Mode::Ascii => {
+                // The ghost's `.` never replaces an axis's line, nor the other way round
+                // (an axis with ghost dots on every other cell read as `-.-.-`).
+                let ghost_on_axis = ch == '.'
+                    && pen.layer == Layer::Ghost
+                    && ink.pen.is_some_and(|p| p.layer == Layer::Axes);
+                if ghost_on_axis {
+                    return;
+                }
+                let axis_on_ghost = pen.layer == Layer::Axes
+                    && ink.pen.is_some_and(|p| p.layer == Layer::Ghost)
+                    && ink.ch == Some('.');
+                if axis_on_ghost {
+                    ink.ch = Some(ch);
+                    ink.pen = Some(pen);
+                    return;
+                }
                 if above {
                     ink.ch = Some(ch);
                 } else if ink.pen.is_some_and(|p| p.layer == pen.layer)
-                    && ink.ch.is_some_and(|old| old != ch && is_line_char(old))
-                    && is_line_char(ch)
+                    && ink.ch.is_some_and(|old| crosses(old, ch))
                 {
                     ink.ch = Some('+');
                 }
@@ -470,6 +515,61 @@ mod tests {
                 assert_eq!(text(&second), ["|"]);
             }
         }
+    }
+
+    #[test]
+    fn ascii_edges_meeting_at_a_corner_make_no_plus() {
+        // Two edges leaving one corner at neighbouring slopes (`-` and `/`).
+        let mut c = Canvas::new(6, 3, Mode::Ascii);
+        let corner = DVec2::new(0.5, 2.5);
+        c.line(corner, DVec2::new(5.5, 2.5), pen(Layer::Object));
+        c.line(corner, DVec2::new(2.5, 0.5), pen(Layer::Object));
+        assert!(
+            text(&c).iter().all(|row| !row.contains('+')),
+            "{:?}",
+            text(&c)
+        );
+    }
+
+    #[test]
+    fn in_ascii_the_ghost_dots_never_break_an_axis() {
+        let (a, b) = (DVec2::new(0.5, 0.5), DVec2::new(7.5, 0.5));
+        for ghost_first in [false, true] {
+            let mut c = Canvas::new(8, 1, Mode::Ascii);
+            if ghost_first {
+                c.line(a, b, pen(Layer::Ghost));
+            }
+            c.line(a, b, pen(Layer::Axes));
+            if !ghost_first {
+                c.line(a, b, pen(Layer::Ghost));
+            }
+            assert_eq!(text(&c), ["--------"], "ghost first: {ghost_first}");
+        }
+    }
+
+    #[test]
+    fn in_braille_a_part_hides_the_dots_of_the_parts_under_it() {
+        let h = DVec2::new(0.0, 0.5);
+        let v = DVec2::new(0.5, 0.0);
+        for order in [false, true] {
+            let mut c = Canvas::new(1, 1, Mode::Braille);
+            let draw = |c: &mut Canvas, first: bool| {
+                if first {
+                    c.line(h, h + DVec2::new(1.9, 0.0), pen(Layer::Axes));
+                } else {
+                    c.line(v, v + DVec2::new(0.0, 3.9), pen(Layer::Object));
+                }
+            };
+            draw(&mut c, order);
+            draw(&mut c, !order);
+            // The object's column of dots (1, 2, 3, 7) alone, not the axis's row.
+            assert_eq!(text(&c), ["⡇"], "axis drawn first: {order}");
+        }
+        // The object's depths are one part: a near and a far edge meeting merge.
+        let mut c = Canvas::new(1, 1, Mode::Braille);
+        c.line(h, h + DVec2::new(1.9, 0.0), pen(Layer::ObjectFar));
+        c.line(v, v + DVec2::new(0.0, 3.9), pen(Layer::ObjectNear));
+        assert_eq!(text(&c), ["⡏"]);
     }
 
     #[test]
