@@ -118,6 +118,40 @@ fn the_planted_shortcuts_are_found_with_their_place() {
     );
 }
 
+/// A component read off the product of a builder and the data, three deep: with its
+/// `forbid` taken out, shear/shift-formula accepts the shift read off H_xy(θ) applied to a
+/// point at height py (found by hand as a student before the search built such candidates).
+#[test]
+fn a_component_of_a_builder_applied_to_the_data_is_found() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = planted(
+        &dir,
+        "04-shear.toml",
+        "# The matrix this step leads to would read the shift off for the student.\nforbid = [\"shear_xy\", \"shear\"]\n",
+        "",
+    );
+    let o = gimbal(&[
+        "check",
+        "--shortcuts",
+        "--exercise",
+        "shear/shift-formula",
+        "--format",
+        "json",
+        path.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success(), "a shortcut fails the check");
+    let found = shortcuts(&o);
+    assert!(
+        found.iter().any(|(_, m)| m
+            .contains("shortcut `(shear_xy(θ) * point(0, py, 0)).x` (a component read off a function of the data)")
+            && m.contains("it uses mat4 * vec4, shear_xy")),
+        "{found:?}"
+    );
+    // The shipped exercise forbids the builder: nothing to read it off.
+    let o = gimbal(&["check", "--shortcuts", "--exercise", "shear/shift-formula"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}
+
 #[test]
 fn a_declared_shortcut_is_not_reported_and_a_stale_declaration_is() {
     let dir = tempfile::tempdir().unwrap();

@@ -24,6 +24,9 @@ pub enum Origin {
     Composition,
     /// A value, label or formula the step shows (its text, hints, feedback).
     Screen,
+    /// One component or entry read off a function of the data, or off its product with a
+    /// point, direction or quaternion of the data: `(shear_xy(θ) * point(0, py, 0)).x`.
+    Component,
     /// The answer formula or one of its sub-expressions.
     Answer,
 }
@@ -36,6 +39,7 @@ impl Origin {
             Origin::Skipped => "a derivation step skipped",
             Origin::Composition => "a composition of the functions the exercise names",
             Origin::Screen => "shown on the step",
+            Origin::Component => "a component read off a function of the data",
             Origin::Answer => "the answer formula",
         }
     }
@@ -185,6 +189,71 @@ impl<'a> Pool<'a> {
         }
     }
 
+    /// Component and entry access three deep, for a number asked: every component
+    /// (`.x` … `.w`) or entry (`entry(M, i, j)`) of each item of `of`, and of each product
+    /// `B * v` of an item `B` of `of` with a point, direction or quaternion `v` of `with`.
+    /// Products are computed on the two values alone (see [`product`]); only a component
+    /// equal to the answer is built as an expression, valued again and kept as a hit.
+    pub fn read_parts(&mut self, of: &[usize], with: &[usize], origin: Origin) {
+        for &i in of {
+            let left = self.items[i].value;
+            let head = self.items[i].head;
+            let e = self.items[i].expr.clone();
+            self.read_off(&e, left, origin, head);
+            for &j in with {
+                let Some((op, value)) = product(left, self.items[j].value) else {
+                    continue;
+                };
+                self.built += 1;
+                let (parts, n) = parts(&value);
+                if !parts[..n]
+                    .iter()
+                    .any(|c| (self.matches)(&Value::Scalar(*c)))
+                {
+                    continue;
+                }
+                let e = Expr {
+                    kind: ExprKind::Binary(
+                        op.op,
+                        Box::new(self.items[i].expr.clone()),
+                        Box::new(self.items[j].expr.clone()),
+                    ),
+                    span: span(),
+                };
+                self.read_off(&e, value, origin, Some(op.name));
+            }
+        }
+    }
+
+    /// Offer each component of `value` (the value of `e`) that equals the answer, as
+    /// `e.x` … `e.w` or `entry(e, i, j)` (counted from 1).
+    fn read_off(&mut self, e: &Expr, value: Value, origin: Origin, head: Option<&'static str>) {
+        let parts = value.components();
+        let cols = value.shape().1;
+        for (n, c) in parts.iter().enumerate() {
+            self.built += 1;
+            if !(self.matches)(&Value::Scalar(*c)) {
+                continue;
+            }
+            let read = match value {
+                Value::Vec3(_) | Value::Vec4(_) | Value::Quat(_) => Expr {
+                    kind: ExprKind::Field(Box::new(e.clone()), ["x", "y", "z", "w"][n].into()),
+                    span: span(),
+                },
+                Value::Mat3(_) | Value::Mat4(_) if cols > 1 => call(
+                    "entry",
+                    vec![
+                        e.clone(),
+                        number((n / cols + 1) as f64),
+                        number((n % cols + 1) as f64),
+                    ],
+                ),
+                _ => continue,
+            };
+            self.offer(read, origin, head);
+        }
+    }
+
     /// The argument tuples over `lists` (one list per parameter): all of them for one
     /// parameter or up to [`TUPLES_PER_OVERLOAD`], else that many drawn; with `fresh`, only
     /// tuples using one.
@@ -228,6 +297,46 @@ impl<'a> Pool<'a> {
         }
         out
     }
+}
+
+/// `l * r` for the products whose result has components to read (a matrix applied to a
+/// vector, the Hamilton product), with the operation it is; as the language computes them.
+fn product(l: Value, r: Value) -> Option<(&'static crate::check::operation::Operation, Value)> {
+    let value = match (l, r) {
+        (Value::Quat(a), Value::Quat(b)) => Value::Quat(a * b),
+        (Value::Mat3(m), Value::Vec3(v)) => Value::Vec3(m * v),
+        (Value::Mat4(m), Value::Vec4(v)) => Value::Vec4(m * v),
+        _ => return None,
+    };
+    let op = OPERATIONS
+        .iter()
+        .find(|o| o.left == l.ty() && o.right == r.ty())?;
+    value.is_finite().then_some((op, value))
+}
+
+/// A value's components without allocating: the array and how many are used.
+fn parts(v: &Value) -> ([f64; 16], usize) {
+    let mut out = [0.0; 16];
+    let n = match v {
+        Value::Vec3(x) => {
+            out[..3].copy_from_slice(&x.to_array());
+            3
+        }
+        Value::Vec4(x) => {
+            out[..4].copy_from_slice(&x.to_array());
+            4
+        }
+        Value::Quat(q) => {
+            out[..4].copy_from_slice(&q.to_array());
+            4
+        }
+        _ => {
+            let c = v.components();
+            out[..c.len().min(16)].copy_from_slice(&c[..c.len().min(16)]);
+            c.len().min(16)
+        }
+    };
+    (out, n)
 }
 
 #[cfg(test)]

@@ -17,7 +17,7 @@ use std::collections::HashSet;
 
 use crate::check::Status;
 use crate::check::forbid::{entry_names, uses};
-use crate::expr::{Env, Expr, ExprKind, Value, eval, parse, print};
+use crate::expr::{Env, Expr, ExprKind, Type, Value, eval, parse, print};
 use crate::math::{quat, rotation};
 
 use super::answer_shown::answer_shows;
@@ -30,7 +30,7 @@ use super::runner::VARIANTS_TESTED;
 use super::schema::{Exercise, Kind, Lesson, Step};
 use super::text::formula_spans;
 use candidates::{Candidate, Origin, Pool, number, var};
-use vocabulary::non_elementary;
+use vocabulary::{ELEMENTARY, non_elementary};
 
 /// The wrappers that skip a step of a derivation: undoing what a function of the data did.
 const SKIPPING: &[&str] = &["inverse", "transpose", "conj"];
@@ -171,6 +171,9 @@ fn close(v: &Value, expected: &Value, kind: Kind, period: Option<f64>) -> bool {
                 .all(|(x, y)| (x - y).abs() <= 1e-6 * scale + 1e-9)
     };
     match (v, expected) {
+        (Value::Scalar(a), Value::Scalar(b)) if period.is_none() => {
+            (a - b).abs() <= 1e-6 * a.abs().max(b.abs()) + 1e-9
+        }
         (Value::Scalar(a), Value::Scalar(b)) if period.is_some() => {
             let p = period.unwrap_or(1.0);
             let d = (a - b).rem_euclid(p);
@@ -196,6 +199,30 @@ fn rotation_of(v: &Value) -> Option<glam::DMat3> {
         Value::Mat4(m) => Some(rotation::linear(*m)),
         _ => None,
     }
+}
+
+/// The builders whose entries are their arguments (or their negatives), and the
+/// operations that only move entries: a component read off them is the data's arithmetic.
+const ARITHMETIC: &[&str] = &[
+    "translate",
+    "scale",
+    "shear",
+    "conj",
+    "transpose",
+    "mat3",
+    "mat4",
+];
+
+/// Whether every function `e` calls is elementary or only arranges its arguments.
+fn arithmetic(e: &Expr) -> bool {
+    let mut only = true;
+    e.walk(&mut |n| {
+        if let ExprKind::Call { name, .. } = &n.kind {
+            let f = crate::check::forbid::canonical(name);
+            only &= f.is_some_and(|f| ELEMENTARY.contains(&f) || ARITHMETIC.contains(&f));
+        }
+    });
+    only
 }
 
 /// The function names a text mentions (its English words that are functions of the language).
@@ -242,7 +269,18 @@ fn search_exercise(lesson: &Lesson, defs: &Defs, step: &Step, ex: &Exercise) -> 
     let matches = |v: &Value| close(v, &expected, ex.kind, first.options.period);
     let given: Vec<&String> = ex.given.keys().collect();
     let mut pool = Pool::new(&env, &matches);
-    build(&mut pool, lesson, defs, step, ex, &shown, &given, &env);
+    let number_asked = expected.ty() == Type::Scalar;
+    build(
+        &mut pool,
+        lesson,
+        defs,
+        step,
+        ex,
+        &shown,
+        &given,
+        &env,
+        number_asked,
+    );
     out.candidates = pool.built;
 
     // What the exercise declares: `allow`, and a formula's own vocabulary.
@@ -326,6 +364,7 @@ fn build(
     shown: &[&str],
     given: &[&String],
     env: &Env,
+    number_asked: bool,
 ) {
     // The data: given values, the step's params, the formula's variables, shown defs, 0 and 1.
     let params: Vec<&str> = match &step.params {
@@ -383,6 +422,34 @@ fn build(
         Some(&fresh),
         Origin::Composition,
     );
+
+    // A number asked: a component or entry read off a function of the data, or off its
+    // product with a point, direction or quaternion built from the data, three deep
+    // (`(shear_xy(θ) * point(0, py, 0)).x`).
+    // Only where a coincidence can be ruled out (drawn data in several variants, or a
+    // formula graded at random points), and only off builders that compute something: the
+    // entries of `translate(a, b, c)` or of a Hamilton product of literals are the data's own
+    // sums and products, which a student has to know to write.
+    if number_asked && (!ex.given.is_empty() || ex.kind == Kind::Formula) {
+        let library = |c: &Candidate| c.head.is_some_and(|h| !ELEMENTARY.contains(&h));
+        let of: Vec<usize> = (0..pool.items.len())
+            .filter(|i| {
+                let c = &pool.items[*i];
+                matches!(c.origin, Origin::Function | Origin::Skipped)
+                    && library(c)
+                    && c.value.ty() != Type::Scalar
+                    && !arithmetic(&c.expr)
+            })
+            .collect();
+        let with: Vec<usize> = (0..pool.items.len())
+            .filter(|i| {
+                let c = &pool.items[*i];
+                matches!(c.value.ty(), Type::Vec3 | Type::Vec4 | Type::Quat)
+                    && (c.origin == Origin::Data || (c.origin == Origin::Function && !library(c)))
+            })
+            .collect();
+        pool.read_parts(&of, &with, Origin::Component);
+    }
 
     // What the step shows: its values, labels and symbolic forms, the formulas of its text,
     // the prompt, the hints and the feedback.
