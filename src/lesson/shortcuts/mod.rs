@@ -430,7 +430,8 @@ fn build(
     // formula graded at random points), and only off builders that compute something: the
     // entries of `translate(a, b, c)` or of a Hamilton product of literals are the data's own
     // sums and products, which a student has to know to write.
-    if number_asked && (!ex.given.is_empty() || ex.kind == Kind::Formula) {
+    let read_components = number_asked && (!ex.given.is_empty() || ex.kind == Kind::Formula);
+    if read_components {
         let library = |c: &Candidate| c.head.is_some_and(|h| !ELEMENTARY.contains(&h));
         let of: Vec<usize> = (0..pool.items.len())
             .filter(|i| {
@@ -476,6 +477,7 @@ fn build(
             texts.push(f.to_string());
         }
     }
+    let before = pool.items.len();
     for t in texts {
         if let Some(e) = parse(&with_names(&t, given))
             .ok()
@@ -483,6 +485,17 @@ fn build(
         {
             pool.offer(e, Origin::Screen, None);
         }
+    }
+    // A number asked: a component of a vector or matrix the step shows, such as the x of
+    // the text's `p − Rz(θ) p` where entry (1, 4) is asked.
+    if read_components {
+        let shown: Vec<usize> = (before..pool.items.len())
+            .filter(|i| {
+                let c = &pool.items[*i];
+                c.value.ty() != Type::Scalar && !arithmetic(&c.expr)
+            })
+            .collect();
+        pool.read_parts(&shown, &[], Origin::Screen);
     }
 
     // The answer formula and its sub-expressions, as written and with its defs expanded.
