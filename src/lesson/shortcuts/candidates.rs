@@ -364,4 +364,36 @@ mod tests {
         assert_eq!(sevens, 1);
         assert!(pool.items.iter().any(|c| c.head == Some("normalize")));
     }
+
+    #[test]
+    fn components_are_read_off_a_builder_applied_to_a_literal() {
+        // x' − x of H_xy(θ) applied to a point at height py is py·cot θ.
+        let (theta, py) = (0.7f64, 1.5f64);
+        let env = Env::new()
+            .with("theta", Value::Scalar(theta))
+            .with("py", Value::Scalar(py));
+        let target = Value::Scalar(py / theta.tan());
+        let matches = |v: &Value| v.approx_eq(&target, 1e-9, 1e-12);
+        let mut pool = Pool::new(&env, &matches);
+        pool.offer(
+            call("shear_xy", vec![var("theta")]),
+            Origin::Function,
+            Some("shear_xy"),
+        );
+        pool.offer(
+            call("point", vec![number(0.0), var("py"), number(0.0)]),
+            Origin::Function,
+            Some("point"),
+        );
+        pool.read_parts(&[0], &[1], Origin::Component);
+        let texts: Vec<String> = pool
+            .hits
+            .iter()
+            .map(|c| crate::expr::print(&c.expr))
+            .collect();
+        assert_eq!(texts, ["(shear_xy(θ) * point(0, py, 0)).x"]);
+        assert_eq!(pool.hits[0].head, Some("mat4 * vec4"));
+        // The entry itself is cot θ, not the answer: nothing read off the matrix alone.
+        assert!(!texts.iter().any(|t| t.starts_with("entry")));
+    }
 }
