@@ -366,7 +366,8 @@ fn build(
     env: &Env,
     number_asked: bool,
 ) {
-    // The data: given values, the step's params, the formula's variables, shown defs, 0 and 1.
+    // The data: given values, the step's params, the formula's variables, shown defs, 0, 1
+    // and the coordinate axes.
     let params: Vec<&str> = match &step.params {
         Some(names) => names.iter().map(String::as_str).collect(),
         None => lesson.params.iter().map(|p| p.name.as_str()).collect(),
@@ -383,6 +384,14 @@ fn build(
     }
     pool.offer(number(0.0), Origin::Data, None);
     pool.offer(number(1.0), Origin::Data, None);
+    // The coordinate axes, which every prompt of a turn "about z" lets a student type.
+    for axis in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
+        let e = Expr {
+            kind: ExprKind::List(axis.iter().map(|x| number(*x)).collect()),
+            span: candidates::span(),
+        };
+        pool.offer(e, Origin::Data, None);
+    }
     let atoms: Vec<usize> = (0..pool.items.len()).collect();
 
     // Every function of the language (and every product) applied to the data.
