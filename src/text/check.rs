@@ -89,7 +89,7 @@ crate::text::catalogue! {
     /// −v for a vector.
     REVERSED_VECTOR = "This vector points the opposite way: a difference taken as start − end instead of end − start, or a cross product with its factors swapped (b × a = −(a × b))." / "이 벡터는 반대 방향을 가리킵니다. 차를 끝 − 시작 대신 시작 − 끝으로 했거나, 벡터곱의 두 인수를 바꾸었습니다(b × a = −(a × b)).";
     /// −answer.
-    NEGATED = "This is the negative of the answer: every sign is flipped." / "답에 −1을 곱한 값입니다: 모든 부호가 반대입니다.";
+    NEGATED = "Every sign is off: something in the work runs the other way (a difference taken the wrong way round, a factor with the wrong sign, a turn by −θ for θ)." / "모든 부호가 틀렸습니다. 계산 어딘가가 반대로 되어 있습니다(차를 거꾸로 구했거나, 부호가 틀린 인수가 있거나, θ 대신 −θ만큼 돌렸습니다).";
     /// q*.
     CONJUGATE = "This is the conjugate q* of the answer: the vector part has the wrong sign." / "답의 켤레 사원수 q*입니다: 벡터부의 부호가 반대입니다.";
     /// θ → −θ.
