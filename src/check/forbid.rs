@@ -1,8 +1,8 @@
 //! Functions and operations an exercise does not take in its answer: the ones it asks the
 //! student to build (STACK's "forbidden words"). A name is matched after resolution, so an
 //! alias (`H_xy` for `shear_xy`) and the notation that stands for a function (`M⁻¹` and
-//! `M^-1` for `inverse`, `Mᵀ` for `transpose`, `√x` for `sqrt`, `|v|` for `abs`) count as
-//! it; an operation (`"quat * quat"`, see [`super::operation`]) is matched on the parsed
+//! `M^-1` for `inverse`, `Mᵀ` for `transpose`, `√x` for `sqrt`, `|v|` for `abs`, and `abs`
+//! of a vector or quaternion for `norm`) count as it; an operation (`"quat * quat"`, see [`super::operation`]) is matched on the parsed
 //! operator and the types its operands have, however the product is written.
 //!
 //! [`forbidden_uses`] is the one question every tool of the student asks (the answer box,
@@ -10,7 +10,7 @@
 
 use super::operation::{self, OPERATIONS};
 use crate::expr::functions::lookup;
-use crate::expr::{BinOp, Env, Expr, ExprKind};
+use crate::expr::{BinOp, Env, Expr, ExprKind, Type, eval};
 use crate::text::Said;
 
 /// The canonical name of a function of the table, for one named by an alias or itself.
@@ -33,7 +33,10 @@ pub fn entry_names(entry: &str) -> Option<Vec<&'static str>> {
 /// variables), from which a product's operand types are read. Without an operation among
 /// `forbidden` nothing is evaluated.
 pub fn forbidden_uses(e: &Expr, forbidden: &[String], env: &Env) -> Vec<&'static str> {
-    let typed = forbidden.iter().any(|f| operation::by_name(f).is_some());
+    // Operations, and `norm` (which `abs` of a vector computes), need the operand types.
+    let typed = forbidden
+        .iter()
+        .any(|f| operation::by_name(f).is_some() || f == "norm");
     let mut found: Vec<&'static str> = Vec::new();
     for name in uses_in(e, typed.then_some(env)) {
         if forbidden.iter().any(|f| f == name) {
@@ -59,9 +62,16 @@ fn uses_in(e: &Expr, env: Option<&Env>) -> Vec<&'static str> {
     };
     e.walk(&mut |node| {
         match &node.kind {
-            ExprKind::Call { name, .. } => {
+            ExprKind::Call { name, args, .. } => {
                 if let Some(f) = canonical(name) {
                     add(f);
+                }
+                // `abs` of a vector or quaternion (`|v|`) is its length: `norm` however written.
+                if canonical(name) == Some("abs")
+                    && let (Some(env), [arg]) = (env, args.as_slice())
+                    && eval(arg, env).is_ok_and(|v| v.ty() != Type::Scalar)
+                {
+                    add("norm");
                 }
             }
             // `x^-1` is the inverse too.
@@ -156,6 +166,14 @@ mod tests {
             ["mat4 * vec4"]
         );
         assert!(forbid("A * point(1, 2, 3)", &["mat * mat"]).is_empty());
+        // The length of a vector or quaternion is `norm`, also written as `abs` or |…|.
+        for length in ["abs(q)", "abs(p + q) / 2", "|m|", "norm(m)"] {
+            assert_eq!(forbid(length, &["norm"]), ["norm"], "{length}");
+        }
+        assert!(
+            forbid("abs(q.w)", &["norm"]).is_empty(),
+            "|x| of a number is fine"
+        );
         // Functions still by name, beside operations.
         assert_eq!(
             forbid("conj(p) * q", &["conj", "quat * quat"]),
