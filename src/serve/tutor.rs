@@ -242,7 +242,6 @@ fn said_of(course: Option<&Course>, g: &Graded) -> Option<Said> {
     }))
 }
 
-
 /// The tutor in a seat: what the student types goes through the server's typing hook,
 /// where the student is and what they answered goes to the hub after each step.
 struct Tutor<'a> {
@@ -307,7 +306,6 @@ fn farewell(end: &End, idle: Duration, saved: bool, journal: bool, lang: Lang) -
 #[cfg(test)]
 mod tests {
     use super::*;
-
 
     #[test]
     fn farewells_say_why_and_whether_progress_is_saved() {
