@@ -463,7 +463,7 @@ solved_after_solution = true
     );
     let ko = gimbal(&path, &["list", "--lang", "ko"]);
     assert!(
-        text(&ko.stdout).contains("해답을 본 뒤 1개 해결"),
+        text(&ko.stdout).contains("풀이를 본 뒤 1개 해결"),
         "{}",
         text(&ko.stdout)
     );
