@@ -77,14 +77,16 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
         return None;
     }
     let title_area = Rect { height: 1, ..area };
+    // A notice wider than the screen takes the rows it needs above the last one.
+    let status_rows = status::rows(app, &theme, area.width);
     let body = Rect {
         y: area.y + 1,
-        height: area.height - 2,
+        height: area.height - 1 - status_rows,
         ..area
     };
     let status_area = Rect {
-        y: area.bottom() - 1,
-        height: 1,
+        y: area.bottom() - status_rows,
+        height: status_rows,
         ..area
     };
     let (title, mut cursor) = match &app.screen {

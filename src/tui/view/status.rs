@@ -2,10 +2,12 @@
 
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
+use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 
 use super::clip;
 use super::theme::Theme;
+use super::wrap::wrap_plain;
 use crate::text::keys as K;
 use crate::text::{Msg, ui};
 use crate::tui::action::Action;
@@ -189,64 +191,105 @@ fn mode(ctx: Context) -> Option<Msg> {
     }
 }
 
-/// Draws the status bar on `area`'s first row.
+/// The most rows a notice takes above the screen's last row: an explanation wraps whole
+/// rather than being cut at the edge (a longer one is cut on its last row, with `…`).
+pub const MAX_NOTICE_ROWS: u16 = 3;
+
+/// The notice, as its mark and text and the style it is drawn in.
+fn notice(app: &App, theme: &Theme) -> Option<(String, Style)> {
+    app.notice.as_ref().map(|n| {
+        if n.warning {
+            (
+                format!("{} {}", theme.warning(), theme.text(&n.text)),
+                theme.caution(),
+            )
+        } else {
+            (
+                format!("{} {}", theme.pick("•", "*"), theme.text(&n.text)),
+                theme.heading(),
+            )
+        }
+    })
+}
+
+/// How many rows the status bar takes at `width`: one, or as many as the notice needs
+/// to be read whole (at most [`MAX_NOTICE_ROWS`]).
+pub fn rows(app: &App, theme: &Theme, width: u16) -> u16 {
+    notice(app, theme).map_or(1, |(text, style)| {
+        let lines = wrap_plain(&text, style, usize::from(width).max(1)).len();
+        u16::try_from(lines)
+            .unwrap_or(MAX_NOTICE_ROWS)
+            .clamp(1, MAX_NOTICE_ROWS)
+    })
+}
+
+/// Draws the status bar on `area` (its rows: see [`rows`]).
 pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buffer) {
     if area.is_empty() {
         return;
     }
-    let line = match &app.notice {
-        Some(n) if n.warning => Line::styled(
-            format!("{} {}", theme.warning(), theme.text(&n.text)),
-            theme.caution(),
-        ),
-        Some(n) => Line::styled(
-            format!("{} {}", theme.pick("•", "*"), theme.text(&n.text)),
-            theme.heading(),
-        ),
-        None => {
-            let mut spans = Vec::new();
-            // Which way letters go, said plainly: typed into the answer, or taken as commands.
-            if let Some(mode) = mode(ctx) {
-                spans.push(Span::styled(
-                    format!("{} ", theme.say(mode)),
-                    theme.heading(),
-                ));
-            }
-            let mut shown: Vec<(bool, [Span; 2])> = hints(ctx)
-                .iter()
-                .map(|hint| {
-                    let k = key_text(&hint.keys);
-                    let kept = hint
-                        .actions
-                        .iter()
-                        .any(|a| matches!(a, Action::Help | Action::Back | Action::SwapPage));
-                    let spans = [
-                        Span::styled(theme.key_name(&k).into_owned(), theme.key()),
-                        Span::styled(format!(" {}", theme.say(hint.label)), theme.dim()),
-                    ];
-                    (kept, spans)
+    if let Some((text, style)) = notice(app, theme) {
+        let mut lines = wrap_plain(&text, style, usize::from(area.width).max(1));
+        let room = usize::from(area.height).max(1);
+        if lines.len() > room {
+            // The rest joined on the last row, which `clip::put` ends with `…`.
+            let rest: Vec<Span<'static>> = lines
+                .drain(room - 1..)
+                .flat_map(|l| {
+                    let mut spans = l.spans;
+                    spans.push(Span::raw(" "));
+                    spans
                 })
                 .collect();
-            let width = |shown: &[(bool, [Span; 2])]| {
-                let mode: usize = spans.iter().map(Span::width).sum();
-                let hints: usize = shown.iter().flat_map(|(_, h)| h).map(Span::width).sum();
-                mode + hints + 2 * shown.len().saturating_sub(1)
-            };
-            while width(&shown) > usize::from(area.width) {
-                let Some(last) = shown.iter().rposition(|(kept, _)| !kept) else {
-                    break;
-                };
-                shown.remove(last);
-            }
-            for (i, (_, hint)) in shown.into_iter().enumerate() {
-                if i > 0 {
-                    spans.push(Span::raw("  "));
-                }
-                spans.extend(hint);
-            }
-            Line::from(spans)
+            lines.push(Line::from(rest));
         }
+        for (row, line) in lines.iter().enumerate() {
+            let y = area.y + u16::try_from(row).unwrap_or(u16::MAX);
+            clip::put(buf, area.x, y, line, area.width, theme.glyphs);
+        }
+        return;
+    }
+    let mut spans = Vec::new();
+    // Which way letters go, said plainly: typed into the answer, or taken as commands.
+    if let Some(mode) = mode(ctx) {
+        spans.push(Span::styled(
+            format!("{} ", theme.say(mode)),
+            theme.heading(),
+        ));
+    }
+    let mut shown: Vec<(bool, [Span; 2])> = hints(ctx)
+        .iter()
+        .map(|hint| {
+            let k = key_text(&hint.keys);
+            let kept = hint
+                .actions
+                .iter()
+                .any(|a| matches!(a, Action::Help | Action::Back | Action::SwapPage));
+            let spans = [
+                Span::styled(theme.key_name(&k).into_owned(), theme.key()),
+                Span::styled(format!(" {}", theme.say(hint.label)), theme.dim()),
+            ];
+            (kept, spans)
+        })
+        .collect();
+    let width = |shown: &[(bool, [Span; 2])]| {
+        let mode: usize = spans.iter().map(Span::width).sum();
+        let hints: usize = shown.iter().flat_map(|(_, h)| h).map(Span::width).sum();
+        mode + hints + 2 * shown.len().saturating_sub(1)
     };
+    while width(&shown) > usize::from(area.width) {
+        let Some(last) = shown.iter().rposition(|(kept, _)| !kept) else {
+            break;
+        };
+        shown.remove(last);
+    }
+    for (i, (_, hint)) in shown.into_iter().enumerate() {
+        if i > 0 {
+            spans.push(Span::raw("  "));
+        }
+        spans.extend(hint);
+    }
+    let line = Line::from(spans);
     clip::put(buf, area.x, area.y, &line, area.width, theme.glyphs);
 }
 

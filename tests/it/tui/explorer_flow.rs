@@ -283,3 +283,26 @@ fn the_scratchpad_knows_squads_tangents() {
         s.log
     );
 }
+
+#[test]
+fn a_notice_wider_than_the_screen_is_read_whole_above_the_last_row() {
+    // Three wrong tries, then the solution: the notice says what now counts, in full.
+    let (_d, app) =
+        at("<open shear/angle> \"py*tan(theta)\" Enter \"px\" Enter \"py\" Enter <C-s>");
+    for (w, h) in [(80, 24), (60, 18)] {
+        let screen = common::screen(&app, w, h);
+        let rows: Vec<&str> = screen.lines().collect();
+        let last = rows.len() - 1;
+        let notice: String = rows[last - 2..]
+            .iter()
+            .map(|r| r.trim())
+            .collect::<Vec<_>>()
+            .join(" ");
+        assert!(notice.contains("• Solution shown."), "{w}x{h}:\n{screen}");
+        assert!(
+            notice.contains("counts as solved after the solution.") && !notice.contains('…'),
+            "{w}x{h}:\n{screen}"
+        );
+        assert_eq!(rows.len(), usize::from(h), "{screen}");
+    }
+}
