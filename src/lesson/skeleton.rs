@@ -1,4 +1,5 @@
-//! `gimbal new ID`: a commented lesson skeleton that passes `gimbal check` as written.
+//! `gimbal new ID`: a commented lesson skeleton that passes `gimbal check`, its shortcut
+//! search and `gimbal test` as written.
 
 /// The skeleton text for a lesson with this id.
 pub fn lesson(id: &str) -> String {
@@ -41,7 +42,9 @@ id = "first"
 title = "A first step"
 # Prose; $…$ marks a formula in the expression language, rendered in Unicode.
 text = "The matrix $rot_x(theta)$ turns about the x axis."
-show = [{ label = "Rx(θ)", expr = "R" }]
+# Live values beside the text. None may show the exercise's answer (`gimbal check` refuses one
+# that does): here the turned z axis, not the turned y axis the exercise asks for.
+show = [{ label = "Rx(θ) (0, 0, 1)", expr = "R * vector(0, 0, 1)" }]
 # Each claim is `lhs == rhs` and must hold at 32 random samples of the params and vars.
 claims = [{ claim = "rot_x(t) * vector(1, 0, 0) == vector(1, 0, 0)", because = "the axis does not move" }]
 # Models: cube, plane, letter_f, axes_only. `ghost_at = "…"` places the ghost (default: the
@@ -54,14 +57,21 @@ wireframe = { model = "plane", transform = "R", axes = true, ghost = true }
 
 [steps.exercise]
 id = "first-exercise"
-prompt = "Where does Rx(θ) take the direction (1, 0, 0)?"
-kind = "value"               # value | formula | rotation
-answer = "R * vector(1, 0, 0)"
-hints = ["The x axis is the axis of the turn.", "What does a turn do to the directions along its own axis?"]
-feedback = [{ when = "vector(0, 1, 0)", message = "That is where a turn about z would take it." }]
+prompt = "Where does Rx(θ) take the direction (0, 1, 0)? Write it as a formula in θ."
+kind = "formula"             # value | formula | rotation
+answer = "vector(0, cos(theta), sin(theta))"
+variables = ["theta"]        # what a formula answer is sampled over
+# The exercise asks the student to work the turn out, so every builder of it is refused, in
+# the answer box and the scratchpad alike; `gimbal check --shortcuts` searches for any other
+# function of the library that would answer it in one call.
+forbid = ["rot_x", "rot_axis", "rodrigues", "euler", "quat_axis_angle", "quat_euler", "rotate", "to_matrix", "to_matrix4", "mat4 * vec4"]
+# Hints stop before the answer: `gimbal check` refuses one whose formula is the answer.
+hints = ["A turn about x keeps x and turns the yz-plane: (0, 1, 0) stays in that plane.", "Which point of the unit circle in the yz-plane is at angle θ from the y axis?"]
+feedback = [{ when = "vector(0, cos(theta), -sin(theta))", message = "That turns the other way: a positive θ about x takes y towards z." }]
 tests = [
-  { input = "vector(1, 0, 0)", expect = "correct" },
-  { input = "vector(0, 1, 0)", expect = "incorrect", message = "turn about z" },
+  { input = "vector(0, cos(theta), sin(theta))", expect = "correct" },
+  { input = "vector(0, cos(theta), -sin(theta))", expect = "incorrect", message = "the other way" },
+  { input = "rot_x(theta) * vector(0, 1, 0)", expect = "invalid" },
   { input = "1", expect = "invalid" },
 ]
 "#;
@@ -73,7 +83,7 @@ mod tests {
     use crate::lesson::validate::check_all;
 
     #[test]
-    fn the_skeleton_passes_check() {
+    fn the_skeleton_passes_check_and_its_shortcut_search() {
         let src = Source {
             path: "new.toml".into(),
             text: lesson("my-lesson"),
@@ -82,5 +92,8 @@ mod tests {
         assert_eq!(errors, vec![]);
         assert_eq!(loaded[0].lesson.id, "my-lesson");
         assert_eq!(check_all(&loaded, &[]), vec![]);
+        let found = crate::lesson::shortcuts::search(&loaded[0], None);
+        assert_eq!(found.exercises, 1);
+        assert!(found.problems.is_empty(), "{:?}", found.problems);
     }
 }

@@ -144,6 +144,8 @@ crate::text::catalogue! {
     HELP_MORE = "{n} more lines: ↓ or j" / "{n}줄 더: ↓ 또는 j";
     /// Scratchpad: its title.
     SCRATCH_TITLE = "Scratchpad" / "계산 메모장";
+    /// Scratchpad: the lines that scrolled off its top (the list of refused names among them).
+    SCRATCH_EARLIER = "{n} earlier line above" / "위로 지나간 줄 {n}개" | "{n} earlier lines above" / "위로 지나간 줄 {n}개";
     /// Scratchpad in a lesson: what it takes.
     SCRATCH_IN_LESSON = "Any expression; the lesson's parameters and defs are known, e.g. {example}." / "어떤 식이든 됩니다. 단원의 매개변수와 정의도 씁니다. 예: {example}";
     /// Scratchpad on the map: what it takes.

@@ -89,10 +89,21 @@ pub fn render(
             }
         }
     }
-    // The input line stays at the bottom; the log scrolls up above it.
+    // The input line stays at the bottom; the log scrolls up above it, and once it has,
+    // the top row says how many lines went by (never a silent cut).
     let log_rows = usize::from(inner.height - 1);
-    let first = lines.len().saturating_sub(log_rows);
-    for (y, line) in (inner.y..inner.bottom() - 1).zip(lines.iter().skip(first)) {
+    let mut top = inner.y;
+    let first = if lines.len() > log_rows && log_rows > 1 {
+        let first = lines.len() - (log_rows - 1);
+        let said = ui::SCRATCH_EARLIER.fill(theme.lang, first, &[("n", &first)]);
+        let marker = Line::styled(format!("{} {said}", theme.pick("↑", "^")), theme.dim());
+        clip::put(buf, inner.x, top, &marker, inner.width, theme.glyphs);
+        top += 1;
+        first
+    } else {
+        lines.len().saturating_sub(log_rows)
+    };
+    for (y, line) in (top..inner.bottom() - 1).zip(lines.iter().skip(first)) {
         clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
     let y = inner.bottom() - 1;

@@ -55,7 +55,7 @@ fn broken_dir(dir: &Path) -> (String, String, String) {
     let bad = copy("bad_toml.toml", "a-bad-toml.toml");
     let claim = copy("false_claim.toml", "b-false-claim.toml");
     let text = gimbal::lesson::skeleton::lesson("wrong-message")
-        .replace("message = \"turn about z\"", "message = \"turn about y\"")
+        .replace("message = \"the other way\"", "message = \"turn about y\"")
         .replace("order = 1000", "order = 1001");
     let message = dir.join("c-wrong-message.toml");
     std::fs::write(&message, text).expect("written");
@@ -89,7 +89,7 @@ fn test_reports_broken_lessons_as_errors_in_every_format() {
     assert!(x.contains(&format!(">{claim}:39:21: step")), "{x}");
     assert!(
         x.contains(&format!(
-            "expected: incorrect, a message containing &quot;turn about y&quot;\ngot: incorrect, the message &quot;Not right: components 1 and 2 are wrong. That is where a turn about z would take it.&quot;\nat {message}:57</failure>"
+            "expected: incorrect, a message containing &quot;turn about y&quot;\ngot: incorrect, the message &quot;Your formula differs from the answer at θ = -29.07°: yours gives [0, 0.873986, 0.485951, 0] there (component 3 is wrong). That turns the other way: a positive θ about x takes y towards z.&quot;\nat {message}:65</failure>"
         )),
         "{x}"
     );
@@ -131,7 +131,7 @@ fn test_reports_broken_lessons_as_errors_in_every_format() {
     let failed: Vec<_> = tests.iter().filter(|t| t["status"] == "fail").collect();
     assert_eq!(failed.len(), 1);
     assert_ne!(failed[0]["expected"], failed[0]["got"]);
-    assert_eq!(failed[0]["line"], 57);
+    assert_eq!(failed[0]["line"], 65);
 
     // Text: file:line:col for problems, file:line for failed tests, and the counts.
     let o = gimbal(&["test", &d]);
@@ -147,7 +147,7 @@ fn test_reports_broken_lessons_as_errors_in_every_format() {
     );
     assert!(
         out.contains(&format!(
-            "{message}:57: wrong-message/first/first-exercise: input `vector(0, 1, 0)`: expected the message to contain \"turn about y\""
+            "{message}:65: wrong-message/first/first-exercise: input `vector(0, cos(theta), -sin(theta))`: expected the message to contain \"turn about y\""
         )),
         "{out}"
     );
@@ -168,7 +168,7 @@ fn check_reports_in_text_json_and_junit() {
     assert!(x.contains(&format!(">{bad}:7:14: ")), "{x}");
     assert!(x.contains(&format!(">{claim}:39:21: ")), "{x}");
     // In `check`, a failing scripted test is a problem of its lesson.
-    assert!(x.contains(&format!(">{message}:57:")), "{x}");
+    assert!(x.contains(&format!(">{message}:65:")), "{x}");
     assert!(x.contains(" failures=\"0\" errors=\"3\""), "{x}");
 
     let o = gimbal(&["check", "--format", "json", &d]);

@@ -42,7 +42,7 @@ fn write_lessons(dir: &Path) -> String {
     let text = gimbal::lesson::skeleton::lesson("defs-multiply")
         .replace("[defs]\nR = \"rot_x(theta)\"\n", &defs);
     assert!(text.contains("d15 = "), "the defs are in place");
-    assert!(text.len() < 4096, "a small lesson: {} bytes", text.len());
+    assert!(text.len() < 8192, "a small lesson: {} bytes", text.len());
     let path = dir.join("defs-multiply.toml");
     std::fs::write(&path, text).expect("the lesson is written");
     path.display().to_string()

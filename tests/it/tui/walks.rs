@@ -460,3 +460,24 @@ fn the_small_map_says_lessons_are_below() {
     let big = common::screen(&app, 120, 40);
     assert!(!big.contains("more below"), "{big}");
 }
+
+#[test]
+fn the_scratchpad_says_how_many_lines_scrolled_off_its_top() {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    let mut app = common::app(&dir.path().join("p.toml"));
+    act(&mut app, &[Action::Open, Action::Scratchpad]);
+    let first = common::screen(&app, 60, 18);
+    assert!(!first.contains("earlier line"), "{first}");
+    for i in 0..6 {
+        act(&mut app, &typed(&format!("R * point({i}, 0, 0)")));
+        act(&mut app, &[Action::Submit]);
+    }
+    let screen = common::screen(&app, 60, 18);
+    let marker = screen
+        .lines()
+        .find(|l| l.contains("earlier lines above"))
+        .unwrap_or_else(|| panic!("no sign of the lines above:\n{screen}"));
+    assert!(marker.contains('↑'), "{screen}");
+    // The last answer is still there, under the marker.
+    assert!(screen.contains("R * point(5, 0, 0)"), "{screen}");
+}
