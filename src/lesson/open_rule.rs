@@ -242,10 +242,20 @@ mod tests {
     /// The skeleton lesson (def `R = rot_x(theta)`) with its exercise's answer `answer`
     /// and `extra` lines added to the exercise.
     fn lesson(answer: &str, extra: &str) -> (Lesson, Defs) {
-        let text = skeleton::lesson("x").replacen(
-            "answer = \"R * vector(1, 0, 0)\"",
+        // The skeleton without its own forbids: each test says what its exercise refuses.
+        let base: String = skeleton::lesson("x")
+            .lines()
+            .filter(|l| !l.starts_with("forbid = "))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        let text = base.replacen(
+            "answer = \"vector(0, cos(theta), sin(theta))\"",
             &format!("answer = \"{answer}\"\n{extra}"),
             1,
+        );
+        assert_ne!(
+            text, base,
+            "the skeleton's answer is where each test puts its own"
         );
         let lesson = load(&Source {
             path: "x.toml".into(),
