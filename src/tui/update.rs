@@ -2,17 +2,15 @@
 //! the effects the outside world must carry out (save the progress file, quit, redraw). It does
 //! no I/O itself, so tests drive it with plain lists of actions.
 
-mod answer;
 pub mod common;
-mod explorer;
-mod lesson;
-mod overlay;
 
 use super::action::{Action, Effect};
 use super::app::{App, Overlay, Screen};
+use super::explorer::update as explorer;
 use super::keys;
+use super::lesson::update as lesson;
 use super::map::update as map;
-use common::{moved, say, tell, warn};
+use super::scratch::update as overlay;
 
 /// Applies `action`; the effects say what to do next (in order).
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {

@@ -2,29 +2,16 @@
 //! the status bar. Views only read the state; one widget per file below.
 
 pub mod clip;
-mod confirm;
-mod exercise;
-mod explorer;
-mod focus_keys;
-mod free;
-mod help;
-mod lesson;
-mod params;
-mod prose;
-mod readout;
-mod room;
-mod scene;
-mod scratch;
+pub mod room;
 pub mod section;
 mod status;
 pub mod theme;
 mod too_small;
-mod values;
-mod window;
+pub mod window;
 pub mod wrap;
 
 /// Rows the wireframe panel keeps, its heading included, while an exercise is open.
-pub use lesson::MIN_SCENE_ROWS;
+pub use super::lesson::view::MIN_SCENE_ROWS;
 
 pub use theme::Theme;
 
@@ -34,8 +21,13 @@ use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
 use super::app::{App, Overlay, Screen};
+use super::explorer::view as free;
+use super::help::view as help;
 use super::keys::context;
+use super::lesson::view as lesson;
+use super::map::confirm;
 use super::map::view as map;
+use super::scratch::view as scratch;
 use crate::session::caps::Background;
 use crate::text::ui;
 

@@ -8,7 +8,7 @@
 //! which wakes it when the hub says the lab changed, when a stuck mark runs out and when
 //! the durations shown move on).
 
-pub mod board;
+pub mod view;
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -25,7 +25,7 @@ use crate::session::keysyntax::Input;
 use crate::text::Lang;
 use crate::tui::assemble::glyphs;
 use crate::tui::view::theme::{Theme, on_light};
-use board::View;
+use view::View;
 
 /// The dashboard's selection over the last board it was given.
 pub struct Desk {

@@ -7,9 +7,13 @@ pub mod chart;
 pub mod clock;
 pub mod free;
 pub mod from_step;
+pub mod panel;
+pub mod readout;
 pub mod scene;
 pub mod state;
 pub mod style;
 pub mod tracks;
+pub mod update;
+pub mod view;
 
 pub use state::Explorer;

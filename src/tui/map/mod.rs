@@ -1,6 +1,7 @@
 //! The lesson map, one screen in one folder: its state (the selection, here), its keys
 //! (`keys`), what its actions do (`update`) and how it is drawn (`view`).
 
+pub mod confirm;
 pub mod keys;
 pub mod update;
 pub mod view;

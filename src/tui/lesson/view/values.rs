@@ -5,9 +5,6 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
-use super::clip;
-use super::section::heading;
-use super::theme::Theme;
 use crate::expr::Value;
 use crate::lesson::live::LiveValue;
 use crate::text::ui;
@@ -15,6 +12,9 @@ use crate::tui::app::LessonView;
 use crate::tui::formula::Glyphs;
 use crate::tui::matrix_view::{Brackets, MatrixView};
 use crate::tui::symbolic;
+use crate::tui::view::clip;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
 
 /// The lines of one value: numbers (with changes since `previous` highlighted, each entry
 /// as wide as it gets in `reached`), the symbolic form when asked and given, or why it

@@ -4,12 +4,12 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
-use super::clip;
-use super::theme::Theme;
-use super::window::window;
-use super::wrap::wrap_plain;
 use crate::text::ui;
 use crate::tui::app::Scratch;
+use crate::tui::view::clip;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::window::window;
+use crate::tui::view::wrap::wrap_plain;
 
 /// Draws the scratchpad over the lower part of `area`; returns the cursor position.
 pub fn render(
@@ -80,7 +80,7 @@ pub fn render(
                         lines.push(Line::styled(format!("  {r}"), theme.caution()));
                         continue;
                     }
-                    let wrapped = super::wrap::wrap_plain(&r, theme.caution(), room);
+                    let wrapped = crate::tui::view::wrap::wrap_plain(&r, theme.caution(), room);
                     lines.extend(wrapped.into_iter().map(|mut l| {
                         l.spans.insert(0, Span::raw("  "));
                         l

@@ -6,13 +6,13 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::Widget;
 
-use super::clip;
-use super::section::heading;
-use super::theme::Theme;
 use crate::text::ui;
 use crate::tui::explorer::chart::SpeedChart;
 use crate::tui::explorer::scene::ExplorerScene;
 use crate::tui::explorer::{Explorer, style};
+use crate::tui::view::clip;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
 use crate::tui::wireframe::Mode;
 
 /// Rows below which the plot is left out (the wireframe keeps them).

@@ -4,19 +4,26 @@
 //! sliver, where both fit F2 shows the text alone, and the prose scrolls when it does
 //! not fit.
 
+mod exercise;
+mod focus_keys;
+mod params;
+mod prose;
+mod scene;
+mod values;
+
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
-use super::clip;
-use super::explorer::PanelFocus;
-use super::focus_keys::presses_to;
-use super::theme::Theme;
-use super::wrap::wrap;
-use super::{exercise, explorer, params, prose, readout, scene, values};
 use crate::lesson::course::Course;
 use crate::text::ui;
 use crate::tui::app::{App, Focus, LessonView};
+use crate::tui::explorer::panel::PanelFocus;
+use crate::tui::explorer::{panel as explorer, readout};
+use crate::tui::view::clip;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::wrap::wrap;
+use focus_keys::presses_to;
 
 /// The narrowest wireframe worth drawing beside the text: narrower, a turned plane or a
 /// sheared cube no longer reads, and the picture gets its own page instead (F2).

@@ -4,11 +4,11 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
-use super::clip;
-use super::theme::Theme;
-use super::window::window;
 use crate::text::ui;
 use crate::tui::keys::{Context, help};
+use crate::tui::view::clip;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::window::window;
 
 /// The help's lines for `ctx`.
 pub fn lines(ctx: Context, theme: &Theme) -> Vec<Line<'static>> {

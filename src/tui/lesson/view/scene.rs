@@ -4,13 +4,13 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 
-use super::clip;
 use super::focus_keys::presses_to;
-use super::section::heading;
-use super::theme::Theme;
-use super::wrap::wrap_plain;
 use crate::text::ui;
 use crate::tui::app::{Focus, LessonView};
+use crate::tui::view::clip;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::wrap::wrap_plain;
 use crate::tui::wireframe::{Mode, Wireframe};
 
 /// Draws the panel, or why the scene cannot be drawn.

@@ -7,10 +7,6 @@ use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use unicode_width::UnicodeWidthStr;
 
-use super::clip;
-use super::section::heading;
-use super::theme::Theme;
-use super::wrap::wrap_plain;
 use crate::check::{Status, Verdict};
 use crate::expr::parse;
 use crate::lesson::course::Course;
@@ -24,6 +20,10 @@ use crate::tui::app::{Focus, LessonView, reveal_after};
 use crate::tui::editor::Editor;
 use crate::tui::formula::{Glyphs, bracket_pieces, inline};
 use crate::tui::keys::{Context, key_for};
+use crate::tui::view::clip;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::wrap::wrap_plain;
 
 /// The panel's lines for a width, and where the text cursor goes (column, line).
 pub struct Panel {

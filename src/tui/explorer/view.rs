@@ -5,13 +5,13 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
-use super::clip;
-use super::explorer::PanelFocus;
-use super::section::heading;
-use super::theme::Theme;
-use super::{explorer, readout};
+use super::panel::PanelFocus;
+use super::{panel as explorer, readout};
 use crate::text::ui;
 use crate::tui::explorer::free::{FreeFocus, FreeKey, FreeView, MAX_KEYS};
+use crate::tui::view::clip;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
 use crate::tui::wireframe::Mode;
 
 /// The left column's width: wide enough for the readout's lines, leaving the explorer

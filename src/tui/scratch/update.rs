@@ -1,6 +1,5 @@
 //! The help window and the scratchpad.
 
-use super::moved;
 use crate::expr::names::resolve;
 use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, eval, parse};
@@ -12,13 +11,14 @@ use crate::tui::app::{App, Overlay, Scratch, Screen};
 use crate::tui::ascii::ascii;
 use crate::tui::formula::Glyphs;
 use crate::tui::open::{known_defs, open_exercises};
+use crate::tui::update::common::moved;
 
 /// The most help rows that can be scrolled.
 const MAX_HELP_SCROLL: usize = 200;
 /// Calculator results kept.
 const LOG_LIMIT: usize = 50;
 
-pub(super) fn help(app: &mut App, action: Action) {
+pub fn help(app: &mut App, action: Action) {
     let Some(Overlay::Help { scroll, .. }) = &mut app.overlay else {
         return;
     };
@@ -30,7 +30,7 @@ pub(super) fn help(app: &mut App, action: Action) {
 }
 
 /// The scratchpad as it opens: with what the open exercises refuse, to list.
-pub(super) fn opened_scratchpad(app: &App) -> Scratch {
+pub fn opened_scratchpad(app: &App) -> Scratch {
     let open = open_exercises(app);
     Scratch {
         refused: refused_names(&open, known_defs(app)),
@@ -39,7 +39,7 @@ pub(super) fn opened_scratchpad(app: &App) -> Scratch {
     }
 }
 
-pub(super) fn scratch(app: &mut App, action: Action) {
+pub fn scratch(app: &mut App, action: Action) {
     let (glyphs, lang) = (app.config.glyphs, app.lang());
     let env = matches!(action, Action::Submit).then(|| lesson_env(app));
     // Asked of the one rule, before anything is computed (see `lesson::open_rule`).

@@ -6,7 +6,7 @@ use crate::tui::app::{App, Screen};
 use crate::tui::explorer::free::FreeFocus;
 
 /// One frame of whichever explorer is on screen.
-pub(super) fn tick(app: &mut App) {
+pub fn tick(app: &mut App) {
     let fps = app.config.fps;
     match &mut app.screen {
         Screen::Lesson(view) => {
@@ -22,7 +22,7 @@ pub(super) fn tick(app: &mut App) {
 }
 
 /// The free explorer: typing a key, turning keys, or playing.
-pub(super) fn update(app: &mut App, action: Action) {
+pub fn update(app: &mut App, action: Action) {
     let fps = app.config.fps;
     let Screen::Explorer(free) = &mut app.screen else {
         return;

@@ -8,16 +8,16 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
-use super::clip;
-use super::room::room;
-use super::section::heading;
-use super::theme::Theme;
-use super::wrap::{wrap, wrap_plain};
 use crate::math::interp_path::{Method, Terms};
 use crate::math::interp_sample::angular_speed;
 use crate::text::{Said, ui};
 use crate::tui::explorer::{Explorer, style};
 use crate::tui::matrix_view::format_number as num;
+use crate::tui::view::clip;
+use crate::tui::view::room::room;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::wrap::{wrap, wrap_plain};
 
 fn quat(q: DQuat) -> String {
     format!("<{}, {}, {}, {}>", num(q.x), num(q.y), num(q.z), num(q.w))

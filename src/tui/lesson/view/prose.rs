@@ -3,12 +3,12 @@
 
 use ratatui::text::Span;
 
-use super::theme::Theme;
 use crate::expr::parse;
 use crate::lesson::text::formula_spans;
 use crate::tui::formula::inline;
+use crate::tui::view::theme::Theme;
 
-/// The spans of `text`, ready for [`super::wrap::wrap`].
+/// The spans of `text`, ready for [`crate::tui::view::wrap::wrap`].
 pub fn spans(text: &str, theme: &Theme) -> Vec<Span<'static>> {
     let text = reflow(text);
     let plain = |s: &str| Span::styled(theme.text(s).into_owned(), theme.plain());

@@ -5,14 +5,14 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 
-use super::clip;
 use super::focus_keys::presses_to;
-use super::section::heading;
-use super::theme::Theme;
 use crate::lesson::course::Course;
 use crate::lesson::schema::Param;
 use crate::text::ui;
 use crate::tui::app::{Focus, LessonView, param_text};
+use crate::tui::view::clip;
+use crate::tui::view::section::heading;
+use crate::tui::view::theme::Theme;
 
 /// Cells of the range slider.
 const SLIDER: usize = 9;

@@ -4,11 +4,11 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::text::Line;
 
-use super::clip;
-use super::theme::Theme;
-use super::window::window;
-use super::wrap::wrap_plain;
 use crate::text::ui;
+use crate::tui::view::clip;
+use crate::tui::view::theme::Theme;
+use crate::tui::view::window::window;
+use crate::tui::view::wrap::wrap_plain;
 
 /// Draws the question about resetting the lesson titled `title`.
 pub fn render(title: &str, theme: &Theme, area: Rect, buf: &mut Buffer) {

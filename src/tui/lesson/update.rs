@@ -1,9 +1,11 @@
 //! The lesson view: steps, parameters, camera, panels.
 
-use super::{answer, moved, say, tell, warn};
+mod answer;
+
 use crate::text::{Lang, notice, open as notice_open};
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, Focus, Opening, Screen, param_text};
+use crate::tui::update::common::{moved, say, tell, warn};
 
 /// Camera turn per key, in radians.
 const ORBIT_STEP: f64 = 15.0 * std::f64::consts::PI / 180.0;
@@ -12,7 +14,7 @@ const ZOOM_FACTOR: f64 = 1.25;
 /// The most lines the prose can be scrolled.
 const MAX_PROSE_SCROLL: usize = 500;
 
-pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
+pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let Screen::Lesson(view) = &mut app.screen else {
         return;
     };
