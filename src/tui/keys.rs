@@ -4,21 +4,26 @@
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use super::action::Action;
-use super::app::{App, Focus, LessonView, Overlay, Screen};
+use super::app::{App, Overlay, Screen};
 pub use super::binding::{Binding, Key};
-use super::binding::{alt, bind, ch, ctrl, hint, key, shift};
+use super::binding::{alt, bind, ctrl, key};
 pub use super::context::Context;
 use super::editor::EditOp;
 use super::explorer::free::FreeFocus;
+use super::explorer::keys::{EXPLORER, FREE, FREE_KEYS, KEY_ENTRY};
 use super::formula::Glyphs;
+use super::help::keys::HELP;
+use super::lesson::keys::lesson_context;
+use super::lesson::keys::{ANSWER, CAMERA, GRID, LESSON, PARAMS};
 use super::map::keys::{CONFIRM, MAP, MAP_STEPS};
+use super::scratch::keys::SCRATCH;
 use crate::text::Msg;
 use crate::text::keys as K;
 
 /// The context the app is in.
 pub fn context(app: &App) -> Context {
     match &app.overlay {
-        Some(Overlay::Help { .. }) => return Context::Help,
+        Some(Overlay::Help(_)) => return Context::Help,
         Some(Overlay::Scratch(_)) => return Context::Scratch,
         None => {}
     }
@@ -35,19 +40,6 @@ pub fn context(app: &App) -> Context {
     }
 }
 
-/// Where the keys of a lesson step go, by the panel that has the focus.
-pub fn lesson_context(l: &LessonView) -> Context {
-    match l.focus {
-        Focus::Params => Context::Params,
-        Focus::Explorer => Context::Explorer,
-        Focus::Camera => Context::Camera,
-        Focus::Answer => match &l.answer {
-            Some(a) if a.use_grid && a.grid.is_some() => Context::Grid,
-            _ => Context::Answer,
-        },
-    }
-}
-
 use KeyCode::{
     BackTab, Backspace, Delete, Down, End, Enter, Esc, F, Home, Left, PageDown, PageUp, Right, Tab,
     Up,
@@ -56,360 +48,6 @@ use KeyCode::{
 const GLOBAL: &[Binding] = &[
     bind(&[ctrl('c')], Action::Quit, K::SAVE_AND_QUIT),
     bind(&[ctrl('l')], Action::Redraw, K::REDRAW),
-];
-
-const LESSON: &[Binding] = &[
-    hint(
-        &[ch('n'), key(PageDown), ch(' ')],
-        Action::Step(1),
-        K::NEXT_STEP,
-        K::SHORT_STEP,
-    ),
-    hint(
-        &[ch('p'), key(PageUp)],
-        Action::Step(-1),
-        K::PREVIOUS_STEP,
-        K::SHORT_STEP,
-    ),
-    hint(
-        &[key(Enter), ch('a')],
-        Action::Answer,
-        K::ANSWER_EXERCISE,
-        K::SHORT_ANSWER,
-    ),
-    bind(&[ch('t')], Action::Hint, K::NEXT_HINT_TIP),
-    bind(&[ctrl('n')], Action::NewVariant, K::NEW_VARIANT),
-    bind(&[ch('S')], Action::Reveal, K::REVEAL),
-    bind(&[ch('s')], Action::ToggleSymbolic, K::TOGGLE_SYMBOLIC),
-    hint(
-        &[key(Tab)],
-        Action::Focus(true),
-        K::NEXT_PANEL_ALL,
-        K::SHORT_PANEL,
-    ),
-    bind(&[key(BackTab)], Action::Focus(false), K::PREVIOUS_PANEL),
-    hint(
-        &[ch('+'), ch('=')],
-        Action::Zoom(true),
-        K::CAMERA_CLOSER,
-        K::SHORT_ZOOM,
-    ),
-    hint(
-        &[ch('-')],
-        Action::Zoom(false),
-        K::CAMERA_FARTHER,
-        K::SHORT_ZOOM,
-    ),
-    hint(
-        &[ch('0')],
-        Action::ResetCamera,
-        K::CAMERA_RESET,
-        K::SHORT_RESET,
-    ),
-    bind(&[ch(']')], Action::ScrollValues(1), K::VALUES_DOWN),
-    bind(&[ch('[')], Action::ScrollValues(-1), K::VALUES_UP),
-    bind(&[ch('}')], Action::ScrollProse(1), K::PROSE_DOWN),
-    bind(&[ch('{')], Action::ScrollProse(-1), K::PROSE_UP),
-    hint(
-        &[key(F(2)), ch('v')],
-        Action::SwapPage,
-        K::SWAP_PAGE,
-        K::SHORT_PAGE,
-    ),
-    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
-    hint(
-        &[ch('?'), key(F(1))],
-        Action::Help,
-        K::THIS_HELP,
-        K::SHORT_HELP,
-    ),
-    hint(
-        &[key(Esc), ch('q')],
-        Action::Back,
-        K::BACK_TO_MAP,
-        K::SHORT_MAP,
-    ),
-];
-
-const PARAMS: &[Binding] = &[
-    hint(
-        &[key(Up), ch('k')],
-        Action::SelectParam(-1),
-        K::PREVIOUS_PARAM,
-        K::SHORT_PARAM,
-    ),
-    hint(
-        &[key(Down), ch('j')],
-        Action::SelectParam(1),
-        K::NEXT_PARAM,
-        K::SHORT_PARAM,
-    ),
-    hint(
-        &[key(Left), ch('h')],
-        Action::Turn {
-            dir: -1,
-            fine: false,
-        },
-        K::TURN_DOWN,
-        K::SHORT_TURN,
-    ),
-    hint(
-        &[key(Right), ch('l')],
-        Action::Turn {
-            dir: 1,
-            fine: false,
-        },
-        K::TURN_UP,
-        K::SHORT_TURN,
-    ),
-    bind(
-        &[shift(Left), ch('H'), ch(',')],
-        Action::Turn {
-            dir: -1,
-            fine: true,
-        },
-        K::TURN_DOWN_FINE,
-    ),
-    bind(
-        &[shift(Right), ch('L'), ch('.')],
-        Action::Turn { dir: 1, fine: true },
-        K::TURN_UP_FINE,
-    ),
-];
-
-const CAMERA: &[Binding] = &[
-    hint(
-        &[key(Left), ch('h')],
-        Action::Orbit { yaw: -1, pitch: 0 },
-        K::ORBIT_LEFT,
-        K::SHORT_ORBIT,
-    ),
-    hint(
-        &[key(Right), ch('l')],
-        Action::Orbit { yaw: 1, pitch: 0 },
-        K::ORBIT_RIGHT,
-        K::SHORT_ORBIT,
-    ),
-    hint(
-        &[key(Up), ch('k')],
-        Action::Orbit { yaw: 0, pitch: 1 },
-        K::ORBIT_UP,
-        K::SHORT_ORBIT,
-    ),
-    hint(
-        &[key(Down), ch('j')],
-        Action::Orbit { yaw: 0, pitch: -1 },
-        K::ORBIT_DOWN,
-        K::SHORT_ORBIT,
-    ),
-];
-
-const EXPLORER: &[Binding] = &[
-    hint(&[ch(' ')], Action::Play, K::PLAY_PAUSE, K::SHORT_PLAY),
-    hint(
-        &[key(Left), ch('h')],
-        Action::Scrub(-1),
-        K::SCRUB_BACK,
-        K::SHORT_SCRUB,
-    ),
-    hint(
-        &[key(Right), ch('l')],
-        Action::Scrub(1),
-        K::SCRUB_FORWARD,
-        K::SHORT_SCRUB,
-    ),
-    bind(
-        &[shift(Left), ch('H'), ch(',')],
-        Action::Frame(-1),
-        K::FRAME_BACK,
-    ),
-    bind(
-        &[shift(Right), ch('L'), ch('.')],
-        Action::Frame(1),
-        K::FRAME_FORWARD,
-    ),
-    bind(&[key(Up), ch('k')], Action::Speed(1), K::FASTER),
-    bind(&[key(Down), ch('j')], Action::Speed(-1), K::SLOWER),
-    bind(&[key(Home)], Action::Jump(false), K::FIRST_KEY),
-    bind(&[key(End)], Action::Jump(true), K::LAST_KEY),
-    hint(
-        &[ch('f')],
-        Action::ToggleShortest,
-        K::SHORTEST,
-        K::SHORT_SHORTEST,
-    ),
-    hint(
-        &[ch('m')],
-        Action::NextMethod,
-        K::NEXT_METHOD,
-        K::SHORT_METHOD,
-    ),
-];
-
-const FREE_KEYS: &[Binding] = &[
-    hint(
-        &[key(Up), ch('k')],
-        Action::SelectParam(-1),
-        K::PREVIOUS_ANGLE,
-        K::SHORT_ANGLE,
-    ),
-    hint(
-        &[key(Down), ch('j')],
-        Action::SelectParam(1),
-        K::NEXT_ANGLE,
-        K::SHORT_ANGLE,
-    ),
-    hint(
-        &[key(Left), ch('h')],
-        Action::Turn {
-            dir: -1,
-            fine: false,
-        },
-        K::ANGLE_DOWN,
-        K::SHORT_TURN,
-    ),
-    hint(
-        &[key(Right), ch('l')],
-        Action::Turn {
-            dir: 1,
-            fine: false,
-        },
-        K::ANGLE_UP,
-        K::SHORT_TURN,
-    ),
-    bind(
-        &[shift(Left), ch('H'), ch(',')],
-        Action::Turn {
-            dir: -1,
-            fine: true,
-        },
-        K::ANGLE_DOWN_FINE,
-    ),
-    bind(
-        &[shift(Right), ch('L'), ch('.')],
-        Action::Turn { dir: 1, fine: true },
-        K::ANGLE_UP_FINE,
-    ),
-    hint(
-        &[key(Enter), ch('=')],
-        Action::TypeKey,
-        K::TYPE_KEY,
-        K::SHORT_TYPE_Q,
-    ),
-];
-
-const FREE: &[Binding] = &[
-    hint(
-        &[key(Tab), key(BackTab)],
-        Action::Focus(true),
-        K::KEYS_OR_PLAYING,
-        K::SHORT_PANEL,
-    ),
-    hint(
-        &[ch('a')],
-        Action::AddKey(true),
-        K::ADD_KEY,
-        K::SHORT_ADD_DROP,
-    ),
-    hint(
-        &[ch('d')],
-        Action::AddKey(false),
-        K::DROP_KEY,
-        K::SHORT_ADD_DROP,
-    ),
-    bind(&[ch(':')], Action::Scratchpad, K::SCRATCHPAD),
-    hint(
-        &[ch('?'), key(F(1))],
-        Action::Help,
-        K::THIS_HELP,
-        K::SHORT_HELP,
-    ),
-    hint(
-        &[key(Esc), ch('q')],
-        Action::Back,
-        K::BACK_TO_MAP,
-        K::SHORT_MAP,
-    ),
-];
-
-const KEY_ENTRY: &[Binding] = &[
-    hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
-    hint(&[key(Enter)], Action::Submit, K::TAKE_KEY, K::SHORT_TAKE),
-    hint(&[key(Esc)], Action::Back, K::STOP_KEY, K::SHORT_CANCEL),
-];
-
-const ANSWER: &[Binding] = &[
-    hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
-    hint(&[key(F(2))], Action::SwapPage, K::SWAP_PAGE, K::SHORT_PAGE),
-    hint(&[key(Enter)], Action::Submit, K::SUBMIT, K::SHORT_SUBMIT),
-    bind(&[key(Up)], Action::History(-1), K::OLDER_ANSWER),
-    bind(&[key(Down)], Action::History(1), K::NEWER_ANSWER),
-    bind(&[ctrl('g')], Action::ToggleGrid, K::GRID_OR_LINE),
-    hint(&[ctrl('t')], Action::Hint, K::NEXT_HINT, K::SHORT_HINT),
-    bind(&[ctrl('s')], Action::Reveal, K::REVEAL),
-    bind(&[ctrl('n')], Action::NewVariant, K::NEW_VARIANT),
-    hint(
-        &[key(PageDown)],
-        Action::Step(1),
-        K::NEXT_STEP_TEXT_KEPT,
-        K::SHORT_STEP,
-    ),
-    hint(
-        &[key(PageUp)],
-        Action::Step(-1),
-        K::PREVIOUS_STEP,
-        K::SHORT_STEP,
-    ),
-    hint(
-        &[key(Tab)],
-        Action::Focus(true),
-        K::NEXT_PANEL,
-        K::SHORT_PANEL,
-    ),
-    bind(&[key(BackTab)], Action::Focus(false), K::PREVIOUS_PANEL),
-    hint(
-        &[key(Esc)],
-        Action::Back,
-        K::STOP_TYPING_TEXT_KEPT,
-        K::SHORT_COMMANDS,
-    ),
-];
-
-const GRID: &[Binding] = &[
-    hint(&[key(F(1))], Action::Help, K::HELP_TYPING, K::SHORT_HELP),
-    hint(&[key(F(2))], Action::SwapPage, K::SWAP_PAGE, K::SHORT_PAGE),
-    hint(
-        &[key(Enter)],
-        Action::Submit,
-        K::SUBMIT_MATRIX,
-        K::SHORT_SUBMIT,
-    ),
-    hint(&[key(Tab)], Action::Cell(1), K::NEXT_CELL, K::SHORT_CELL),
-    bind(&[key(BackTab)], Action::Cell(-1), K::PREVIOUS_CELL),
-    bind(&[key(Up)], Action::CellRow(-1), K::CELL_ABOVE),
-    bind(&[key(Down)], Action::CellRow(1), K::CELL_BELOW),
-    bind(&[ctrl('g')], Action::ToggleGrid, K::ONE_LINE),
-    hint(&[ctrl('t')], Action::Hint, K::NEXT_HINT, K::SHORT_HINT),
-    bind(&[ctrl('s')], Action::Reveal, K::REVEAL),
-    bind(&[ctrl('n')], Action::NewVariant, K::NEW_VARIANT),
-    hint(
-        &[key(PageDown)],
-        Action::Step(1),
-        K::NEXT_STEP_CELLS_KEPT,
-        K::SHORT_STEP,
-    ),
-    hint(
-        &[key(PageUp)],
-        Action::Step(-1),
-        K::PREVIOUS_STEP,
-        K::SHORT_STEP,
-    ),
-    hint(
-        &[key(Esc)],
-        Action::Back,
-        K::STOP_TYPING_CELLS_KEPT,
-        K::SHORT_COMMANDS,
-    ),
 ];
 
 const EDITING: &[Binding] = &[
@@ -459,54 +97,6 @@ const EDITING: &[Binding] = &[
         &[ctrl('k')],
         Action::Edit(EditOp::DeleteToEnd),
         K::DELETE_TO_END,
-    ),
-];
-
-const HELP: &[Binding] = &[
-    hint(
-        &[key(Up), ch('k')],
-        Action::Select(-1),
-        K::SCROLL_UP,
-        K::SHORT_SCROLL,
-    ),
-    hint(
-        &[key(Down), ch('j')],
-        Action::Select(1),
-        K::SCROLL_DOWN,
-        K::SHORT_SCROLL,
-    ),
-    hint(
-        &[key(Esc), ch('q'), ch('?'), key(F(1))],
-        Action::Back,
-        K::CLOSE_HELP,
-        K::SHORT_CLOSE,
-    ),
-];
-
-const SCRATCH: &[Binding] = &[
-    hint(
-        &[key(Enter)],
-        Action::Submit,
-        K::EVALUATE,
-        K::SHORT_EVALUATE,
-    ),
-    hint(
-        &[key(Up)],
-        Action::History(-1),
-        K::OLDER_LINE,
-        K::SHORT_HISTORY,
-    ),
-    hint(
-        &[key(Down)],
-        Action::History(1),
-        K::NEWER_LINE,
-        K::SHORT_HISTORY,
-    ),
-    hint(
-        &[key(Esc)],
-        Action::Back,
-        K::CLOSE_SCRATCHPAD,
-        K::SHORT_CLOSE,
     ),
 ];
 
@@ -696,6 +286,7 @@ pub(crate) const CONTEXTS: [Context; 13] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tui::binding::ch;
 
     fn press(code: KeyCode, mods: KeyModifiers) -> KeyEvent {
         KeyEvent::new(code, mods)

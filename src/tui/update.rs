@@ -7,10 +7,12 @@ pub mod common;
 use super::action::{Action, Effect};
 use super::app::{App, Overlay, Screen};
 use super::explorer::update as explorer;
+use super::help::Help;
+use super::help::update as help;
 use super::keys;
 use super::lesson::update as lesson;
 use super::map::update as map;
-use super::scratch::update as overlay;
+use super::scratch::update as scratch;
 
 /// Applies `action`; the effects say what to do next (in order).
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
@@ -36,10 +38,10 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             fx.push(Effect::Quit);
         }
         Action::Help if app.overlay.is_none() => {
-            app.overlay = Some(Overlay::Help {
+            app.overlay = Some(Overlay::Help(Help {
                 context: keys::context(app),
                 scroll: 0,
-            });
+            }));
         }
         Action::OpenAt { lesson, step } => {
             app.overlay = None;
@@ -47,11 +49,11 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             map::open(app, lesson, step, &mut fx);
         }
         Action::Scratchpad if app.overlay.is_none() => {
-            app.overlay = Some(Overlay::Scratch(overlay::opened_scratchpad(app)));
+            app.overlay = Some(Overlay::Scratch(scratch::opened_scratchpad(app)));
         }
         action => match (&app.overlay, &app.screen) {
-            (Some(Overlay::Help { .. }), _) => overlay::help(app, action),
-            (Some(Overlay::Scratch(_)), _) => overlay::scratch(app, action),
+            (Some(Overlay::Help(_)), _) => help::update(app, action),
+            (Some(Overlay::Scratch(_)), _) => scratch::update(app, action),
             (None, Screen::Map) => map::update(app, action, &mut fx),
             (None, Screen::Lesson(_)) => lesson::update(app, action, &mut fx),
             (None, Screen::Explorer(_)) => explorer::update(app, action),

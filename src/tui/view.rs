@@ -22,6 +22,7 @@ use ratatui::text::{Line, Span};
 
 use super::app::{App, Overlay, Screen};
 use super::explorer::view as free;
+use super::help::Help;
 use super::help::view as help;
 use super::keys::context;
 use super::lesson::view as lesson;
@@ -109,7 +110,7 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
     };
     title_bar(&title.0, &title.1, &theme, title_area, buf);
     match &app.overlay {
-        Some(Overlay::Help { context, scroll }) => {
+        Some(Overlay::Help(Help { context, scroll })) => {
             help::render(*context, *scroll, &theme, body, buf);
             cursor = None;
         }

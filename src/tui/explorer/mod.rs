@@ -7,6 +7,7 @@ pub mod chart;
 pub mod clock;
 pub mod free;
 pub mod from_step;
+pub mod keys;
 pub mod panel;
 pub mod readout;
 pub mod scene;

@@ -4,7 +4,8 @@ mod answer;
 
 use crate::text::{Lang, notice, open as notice_open};
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, Focus, Opening, Screen, param_text};
+use crate::tui::app::{App, Screen};
+use crate::tui::lesson::{Focus, Opening, param_text};
 use crate::tui::update::common::{moved, say, tell, warn};
 
 /// Camera turn per key, in radians.
@@ -61,7 +62,7 @@ pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         }),
         Action::ResetCamera => match &mut view.explorer {
             Some(x) => x.camera = crate::tui::explorer::state::default_camera(),
-            None => view.camera = crate::tui::app::step_camera(view.step_of(course)),
+            None => view.camera = crate::tui::lesson::step_camera(view.step_of(course)),
         },
         Action::ToggleSymbolic => {
             if view.live.values.iter().any(|v| v.symbolic.is_some()) {

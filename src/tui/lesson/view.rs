@@ -17,9 +17,10 @@ use ratatui::text::{Line, Span};
 
 use crate::lesson::course::Course;
 use crate::text::ui;
-use crate::tui::app::{App, Focus, LessonView};
+use crate::tui::app::App;
 use crate::tui::explorer::panel::PanelFocus;
 use crate::tui::explorer::{panel as explorer, readout};
+use crate::tui::lesson::{Focus, LessonView};
 use crate::tui::view::clip;
 use crate::tui::view::theme::Theme;
 use crate::tui::view::wrap::wrap;

@@ -2,7 +2,8 @@
 
 use crate::text::notice;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, LessonView, Opening, Screen};
+use crate::tui::app::{App, Screen};
+use crate::tui::lesson::{LessonView, Opening};
 use crate::tui::prereqs;
 use crate::tui::update::common::{moved, say, tell};
 

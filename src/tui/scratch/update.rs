@@ -1,5 +1,7 @@
-//! The help window and the scratchpad.
+//! The scratchpad: typing, the history of lines, and evaluating a line with the open
+//! lesson's names (what the open exercises refuse is refused here too).
 
+use super::Scratch;
 use crate::expr::names::resolve;
 use crate::expr::notes::radian_notes;
 use crate::expr::{Env, ExprError, eval, parse};
@@ -7,27 +9,13 @@ use crate::lesson::context::param_env;
 use crate::lesson::open_rule::{Tool, refusal, refused_names};
 use crate::text::{Lang, notice};
 use crate::tui::action::Action;
-use crate::tui::app::{App, Overlay, Scratch, Screen};
+use crate::tui::app::{App, Overlay, Screen};
 use crate::tui::ascii::ascii;
 use crate::tui::formula::Glyphs;
 use crate::tui::open::{known_defs, open_exercises};
-use crate::tui::update::common::moved;
 
-/// The most help rows that can be scrolled.
-const MAX_HELP_SCROLL: usize = 200;
 /// Calculator results kept.
 const LOG_LIMIT: usize = 50;
-
-pub fn help(app: &mut App, action: Action) {
-    let Some(Overlay::Help { scroll, .. }) = &mut app.overlay else {
-        return;
-    };
-    match action {
-        Action::Select(by) => *scroll = moved(*scroll, by, MAX_HELP_SCROLL + 1),
-        Action::Back => app.overlay = None,
-        _ => {}
-    }
-}
 
 /// The scratchpad as it opens: with what the open exercises refuse, to list.
 pub fn opened_scratchpad(app: &App) -> Scratch {
@@ -39,7 +27,7 @@ pub fn opened_scratchpad(app: &App) -> Scratch {
     }
 }
 
-pub fn scratch(app: &mut App, action: Action) {
+pub fn update(app: &mut App, action: Action) {
     let (glyphs, lang) = (app.config.glyphs, app.lang());
     let env = matches!(action, Action::Submit).then(|| lesson_env(app));
     // Asked of the one rule, before anything is computed (see `lesson::open_rule`).

@@ -5,7 +5,7 @@ use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
 use crate::text::ui;
-use crate::tui::app::Scratch;
+use crate::tui::scratch::Scratch;
 use crate::tui::view::clip;
 use crate::tui::view::theme::Theme;
 use crate::tui::view::window::window;

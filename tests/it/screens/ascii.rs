@@ -16,10 +16,11 @@ use gimbal::lesson::course::{Course, load};
 use gimbal::lesson::load::{embedded, parse_all};
 use gimbal::lesson::schema::{Expect, Lesson};
 use gimbal::session::caps::Caps;
-use gimbal::tui::app::{App, Config, Focus};
+use gimbal::tui::app::{App, Config};
 use gimbal::tui::ascii::spell;
 use gimbal::tui::assemble;
 use gimbal::tui::formula::Glyphs;
+use gimbal::tui::lesson::Focus;
 
 /// The sizes every screen is drawn at.
 const SIZES: [(u16, u16); 2] = [(80, 24), (120, 40)];

@@ -21,8 +21,9 @@ use std::path::Path;
 
 use gimbal::lesson::course::{Course, load};
 use gimbal::lesson::schema::Expect;
-use gimbal::tui::app::{App, Config, Focus};
+use gimbal::tui::app::{App, Config};
 use gimbal::tui::formula::Glyphs;
+use gimbal::tui::lesson::Focus;
 use gimbal::tui::view::clip::{Mark, audit, ellipsis};
 use gimbal::tui::view::render;
 use gimbal::tui::wireframe::Mode;

@@ -167,7 +167,7 @@ fn every_wireframe_is_at_least_20x8_at_60x18() {
         for s in c.lesson.steps.iter().filter(|s| s.wireframe.is_some()) {
             keys(&mut a, &format!("<open {}/{}>", c.lesson.id, s.id));
             if a.lesson()
-                .is_some_and(|v| v.focus == gimbal::tui::app::Focus::Answer)
+                .is_some_and(|v| v.focus == gimbal::tui::lesson::Focus::Answer)
             {
                 keys(&mut a, "Esc");
             }

@@ -6,7 +6,8 @@
 use crate::common;
 
 use gimbal::lesson::course::load;
-use gimbal::tui::app::{App, Focus, Screen};
+use gimbal::tui::app::{App, Screen};
+use gimbal::tui::lesson::Focus;
 
 fn fresh(script: &str) -> (tempfile::TempDir, App) {
     let dir = tempfile::tempdir().expect("a temporary directory");

@@ -7,7 +7,8 @@
 use crate::common;
 
 use gimbal::lesson::course::load;
-use gimbal::tui::app::{App, Focus};
+use gimbal::tui::app::App;
+use gimbal::tui::lesson::Focus;
 
 /// The shipped lessons, with progress in a fresh file.
 fn app(dir: &tempfile::TempDir) -> App {

@@ -9,9 +9,10 @@ use gimbal::check::Status;
 use gimbal::expr::Value;
 use gimbal::progress::{LessonStatus, Store};
 use gimbal::tui::action::{Action, Effect};
-use gimbal::tui::app::{App, Focus, Overlay, Screen};
+use gimbal::tui::app::{App, Overlay, Screen};
 use gimbal::tui::driver::apply;
 use gimbal::tui::editor::EditOp;
+use gimbal::tui::lesson::Focus;
 use gimbal::tui::matrix_view::Layout;
 use gimbal::tui::update::update;
 
@@ -44,7 +45,7 @@ fn on_disk(path: &Path) -> gimbal::progress::Progress {
     store.progress().clone()
 }
 
-fn view(app: &App) -> &gimbal::tui::app::LessonView {
+fn view(app: &App) -> &gimbal::tui::lesson::LessonView {
     app.lesson().expect("a lesson is open")
 }
 

@@ -11,7 +11,8 @@ use crate::progress::Attempt;
 use crate::text::Said;
 use crate::text::answer as t;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, GRADED_KEPT, Screen, reveal_after};
+use crate::tui::app::{App, GRADED_KEPT, Screen};
+use crate::tui::lesson::reveal_after;
 use crate::tui::open::on_screen;
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
@@ -24,7 +25,7 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Some((c.lesson.id.clone(), ex.id.clone()))
     });
     let Some(answer) = &mut view.answer else {
-        view.focus = crate::tui::app::Focus::Params;
+        view.focus = crate::tui::lesson::Focus::Params;
         return;
     };
     match action {

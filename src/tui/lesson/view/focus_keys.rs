@@ -2,9 +2,10 @@
 //! named as the key table names them, so a heading's "Tab: …" is true wherever it shows.
 
 use crate::tui::action::Action;
-use crate::tui::app::{Focus, LessonView};
 use crate::tui::formula::Glyphs;
-use crate::tui::keys::{key_for, lesson_context};
+use crate::tui::keys::key_for;
+use crate::tui::lesson::keys::lesson_context;
+use crate::tui::lesson::{Focus, LessonView};
 
 /// The presses that move the focus to `target`: `Tab` or `Shift-Tab` (the fewer of forward
 /// and backward, `Tab Tab` for two), or `Esc` from the answer when it leads there in one

@@ -9,7 +9,7 @@ use super::focus_keys::presses_to;
 use crate::lesson::course::Course;
 use crate::lesson::schema::Param;
 use crate::text::ui;
-use crate::tui::app::{Focus, LessonView, param_text};
+use crate::tui::lesson::{Focus, LessonView, param_text};
 use crate::tui::view::clip;
 use crate::tui::view::section::heading;
 use crate::tui::view::theme::Theme;

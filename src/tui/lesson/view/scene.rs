@@ -6,7 +6,7 @@ use ratatui::widgets::Widget;
 
 use super::focus_keys::presses_to;
 use crate::text::ui;
-use crate::tui::app::{Focus, LessonView};
+use crate::tui::lesson::{Focus, LessonView};
 use crate::tui::view::clip;
 use crate::tui::view::section::heading;
 use crate::tui::view::theme::Theme;
