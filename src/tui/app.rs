@@ -46,9 +46,10 @@ pub struct Config {
     pub require_prereqs: bool,
 }
 
-/// The screen under any overlay.
+/// Which sheet of the tutor is up, under any overlay: the map, a lesson, the explorer. (The
+/// whole tutor is one [`Screen`](crate::session::Screen) of the session layer.)
 #[derive(Debug, Clone)]
-pub enum Screen {
+pub enum Sheet {
     /// The list of lessons.
     Map,
     /// A lesson, at one step.
@@ -107,8 +108,8 @@ pub struct App {
     pub load_errors: Vec<String>,
     /// The student's progress and its file.
     pub store: Store,
-    /// What is on screen.
-    pub screen: Screen,
+    /// The sheet on screen.
+    pub sheet: Sheet,
     /// The map's selection (kept while a lesson is open).
     pub map: MapState,
     /// A window over the screen.
@@ -164,7 +165,7 @@ impl App {
             courses,
             load_errors,
             store,
-            screen: Screen::Map,
+            sheet: Sheet::Map,
             map: MapState {
                 selected,
                 ..MapState::default()
@@ -188,18 +189,18 @@ impl App {
 
     /// The open lesson, if one is open.
     pub fn lesson(&self) -> Option<&LessonView> {
-        match &self.screen {
-            Screen::Lesson(l) => Some(l),
-            Screen::Map | Screen::Explorer(_) => None,
+        match &self.sheet {
+            Sheet::Lesson(l) => Some(l),
+            Sheet::Map | Sheet::Explorer(_) => None,
         }
     }
 
     /// The explorer on screen, a lesson step's or the free one.
     pub fn explorer(&self) -> Option<&Explorer> {
-        match &self.screen {
-            Screen::Lesson(l) => l.explorer.as_ref(),
-            Screen::Explorer(f) => Some(&f.explorer),
-            Screen::Map => None,
+        match &self.sheet {
+            Sheet::Lesson(l) => l.explorer.as_ref(),
+            Sheet::Explorer(f) => Some(&f.explorer),
+            Sheet::Map => None,
         }
     }
 

@@ -4,7 +4,7 @@
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 use super::action::Action;
-use super::app::{App, Overlay, Screen};
+use super::app::{App, Overlay, Sheet};
 pub use super::binding::{Binding, Key};
 use super::binding::{alt, bind, ctrl, key};
 pub use super::context::Context;
@@ -27,16 +27,16 @@ pub fn context(app: &App) -> Context {
         Some(Overlay::Scratch(_)) => return Context::Scratch,
         None => {}
     }
-    match &app.screen {
-        Screen::Map if app.map.confirm_reset => Context::ConfirmReset,
-        Screen::Map if app.map.in_steps => Context::MapSteps,
-        Screen::Map => Context::Map,
-        Screen::Explorer(f) => match f.focus {
+    match &app.sheet {
+        Sheet::Map if app.map.confirm_reset => Context::ConfirmReset,
+        Sheet::Map if app.map.in_steps => Context::MapSteps,
+        Sheet::Map => Context::Map,
+        Sheet::Explorer(f) => match f.focus {
             FreeFocus::Keys => Context::FreeKeys,
             FreeFocus::Clock => Context::FreeClock,
             FreeFocus::Typing => Context::KeyEntry,
         },
-        Screen::Lesson(l) => lesson_context(l),
+        Sheet::Lesson(l) => lesson_context(l),
     }
 }
 

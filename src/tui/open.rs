@@ -3,16 +3,16 @@
 //! student has opened (this session, or touched in an earlier one: tried, hinted) that is
 //! still open — leaving an exercise's step does not free the scratchpad.
 
-use super::app::{App, Screen};
+use super::app::{App, Sheet};
 use crate::expr::ExprKind;
 use crate::lesson::open_rule::{KnownDefs, OpenExercise};
 
 /// The open exercises, the one on screen first.
 pub fn open_exercises(app: &App) -> Vec<OpenExercise<'_>> {
     let progress = app.store.progress();
-    let here = match &app.screen {
-        Screen::Lesson(view) => Some((view.course, view.step)),
-        Screen::Map | Screen::Explorer(_) => None,
+    let here = match &app.sheet {
+        Sheet::Lesson(view) => Some((view.course, view.step)),
+        Sheet::Map | Sheet::Explorer(_) => None,
     };
     let mut open: Vec<OpenExercise<'_>> = on_screen(app).into_iter().collect();
     for (ci, course) in app.courses.iter().enumerate() {
@@ -42,7 +42,7 @@ pub fn open_exercises(app: &App) -> Vec<OpenExercise<'_>> {
 /// The exercise on screen, if it is open: what the answer box refuses (another
 /// exercise's numbers are not computed by grading this one).
 pub fn on_screen(app: &App) -> Option<OpenExercise<'_>> {
-    let Screen::Lesson(view) = &app.screen else {
+    let Sheet::Lesson(view) = &app.sheet else {
         return None;
     };
     let course = app.courses.get(view.course)?;
@@ -77,7 +77,7 @@ pub fn on_screen(app: &App) -> Option<OpenExercise<'_>> {
 
 /// The defs the scratchpad knows: the open lesson's.
 pub fn known_defs(app: &App) -> Option<KnownDefs<'_>> {
-    let Screen::Lesson(view) = &app.screen else {
+    let Sheet::Lesson(view) = &app.sheet else {
         return None;
     };
     let course = app.courses.get(view.course)?;

@@ -5,7 +5,7 @@
 pub mod common;
 
 use super::action::{Action, Effect};
-use super::app::{App, Overlay, Screen};
+use super::app::{App, Overlay, Sheet};
 use super::explorer::update as explorer;
 use super::help::Help;
 use super::help::update as help;
@@ -28,7 +28,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         return fx;
     }
     app.notice = None;
-    if let Screen::Lesson(l) = &mut app.screen {
+    if let Sheet::Lesson(l) = &mut app.sheet {
         // Highlights show what the last keystroke changed, so each key starts afresh.
         l.previous = l.current_shown();
     }
@@ -51,12 +51,12 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         Action::Scratchpad if app.overlay.is_none() => {
             app.overlay = Some(Overlay::Scratch(scratch::opened_scratchpad(app)));
         }
-        action => match (&app.overlay, &app.screen) {
+        action => match (&app.overlay, &app.sheet) {
             (Some(Overlay::Help(_)), _) => help::update(app, action),
             (Some(Overlay::Scratch(_)), _) => scratch::update(app, action),
-            (None, Screen::Map) => map::update(app, action, &mut fx),
-            (None, Screen::Lesson(_)) => lesson::update(app, action, &mut fx),
-            (None, Screen::Explorer(_)) => explorer::update(app, action),
+            (None, Sheet::Map) => map::update(app, action, &mut fx),
+            (None, Sheet::Lesson(_)) => lesson::update(app, action, &mut fx),
+            (None, Sheet::Explorer(_)) => explorer::update(app, action),
         },
     }
     note_opened(app);
@@ -66,7 +66,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
 /// The exercise on screen is one the student opened: it stays open for their tools (see
 /// `tui::open`) until it is solved.
 fn note_opened(app: &mut App) {
-    if let Screen::Lesson(view) = &app.screen
+    if let Sheet::Lesson(view) = &app.sheet
         && let Some(course) = app.courses.get(view.course)
         && let Some(ex) = view.step_of(course).and_then(|s| s.exercise.as_ref())
     {

@@ -20,7 +20,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
-use super::app::{App, Overlay, Screen};
+use super::app::{App, Overlay, Sheet};
 use super::explorer::view as free;
 use super::help::Help;
 use super::help::view as help;
@@ -82,8 +82,8 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
         height: status_rows,
         ..area
     };
-    let (title, mut cursor) = match &app.screen {
-        Screen::Map => {
+    let (title, mut cursor) = match &app.sheet {
+        Sheet::Map => {
             map::render(app, &theme, body, buf);
             if app.map.confirm_reset
                 && let Some(c) = app.courses.get(app.map.selected)
@@ -92,14 +92,14 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
             }
             ((theme.say(ui::TITLE_MAP).to_string(), String::new()), None)
         }
-        Screen::Explorer(f) => {
+        Sheet::Explorer(f) => {
             let cursor = free::render(f, app.config.wireframe, &theme, body, buf);
             (
                 (theme.say(ui::TITLE_EXPLORER).to_string(), String::new()),
                 cursor,
             )
         }
-        Screen::Lesson(view) => {
+        Sheet::Lesson(view) => {
             let cursor = lesson::render(app, view, &theme, body, buf);
             let title = app
                 .courses
@@ -115,13 +115,7 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
             cursor = None;
         }
         Some(Overlay::Scratch(s)) => {
-            cursor = scratch::render(
-                s,
-                matches!(app.screen, Screen::Lesson(_)),
-                &theme,
-                body,
-                buf,
-            );
+            cursor = scratch::render(s, matches!(app.sheet, Sheet::Lesson(_)), &theme, body, buf);
         }
         None => {}
     }

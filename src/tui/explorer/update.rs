@@ -2,29 +2,29 @@
 //! and the free explorer's own keys, focus and typed quaternions.
 
 use crate::tui::action::Action;
-use crate::tui::app::{App, Screen};
+use crate::tui::app::{App, Sheet};
 use crate::tui::explorer::free::FreeFocus;
 
 /// One frame of whichever explorer is on screen.
 pub fn tick(app: &mut App) {
     let fps = app.config.fps;
-    match &mut app.screen {
-        Screen::Lesson(view) => {
+    match &mut app.sheet {
+        Sheet::Lesson(view) => {
             if let Some(x) = &mut view.explorer {
                 x.act(&Action::Tick, fps);
             }
         }
-        Screen::Explorer(free) => {
+        Sheet::Explorer(free) => {
             free.explorer.act(&Action::Tick, fps);
         }
-        Screen::Map => {}
+        Sheet::Map => {}
     }
 }
 
 /// The free explorer: typing a key, turning keys, or playing.
 pub fn update(app: &mut App, action: Action) {
     let fps = app.config.fps;
-    let Screen::Explorer(free) = &mut app.screen else {
+    let Sheet::Explorer(free) = &mut app.sheet else {
         return;
     };
     if free.focus == FreeFocus::Typing {
@@ -42,8 +42,8 @@ pub fn update(app: &mut App, action: Action) {
     }
     match action {
         Action::Back => {
-            let left = std::mem::replace(&mut app.screen, Screen::Map);
-            if let Screen::Explorer(free) = left {
+            let left = std::mem::replace(&mut app.sheet, Sheet::Map);
+            if let Sheet::Explorer(free) = left {
                 app.memory.free = Some(free);
             }
         }

@@ -4,7 +4,7 @@ mod answer;
 
 use crate::text::{Lang, notice, open as notice_open};
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, Screen};
+use crate::tui::app::{App, Sheet};
 use crate::tui::lesson::{Focus, Opening, param_text};
 use crate::tui::update::common::{moved, say, tell, warn};
 
@@ -16,7 +16,7 @@ const ZOOM_FACTOR: f64 = 1.25;
 const MAX_PROSE_SCROLL: usize = 500;
 
 pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     // Typing: only the keys that cannot be text leave the answer (steps, panels).
@@ -43,7 +43,7 @@ pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
             );
             app.map.selected = view.course;
             app.map.step = view.step;
-            app.screen = Screen::Map;
+            app.sheet = Sheet::Map;
         }
         Action::Step(by) => step(app, by, fx),
         Action::SelectParam(by) => {
@@ -104,7 +104,7 @@ pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
 /// The step's text alone, or its picture alone, and back (see `LessonView::page_swapped`);
 /// a step without a picture says so.
 fn swap_page(app: &mut App) {
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     if view.live.scene.is_some() || view.explorer.is_some() {
@@ -118,7 +118,7 @@ fn swap_page(app: &mut App) {
 /// variant, recorded (the solved state stays), with the answer box cleared.
 fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
     let now = app.now();
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     let Some(course) = app.courses.get(view.course) else {
@@ -158,7 +158,7 @@ fn new_variant(app: &mut App, fx: &mut Vec<Effect>) {
 
 /// The next (or previous) panel to take the keys: answer → parameters → explorer → camera.
 fn cycle_focus(app: &mut App, forward: bool) {
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     let order = view.focus_order();
@@ -174,7 +174,7 @@ fn cycle_focus(app: &mut App, forward: bool) {
 
 /// Turns the selected parameter by one step (or fine step) in `dir`, within its range.
 fn turn(app: &mut App, dir: i32, fine: bool) {
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     let Some(course) = app.courses.get(view.course) else {
@@ -252,7 +252,7 @@ fn not_done(app: &mut App, index: usize, title: &str) -> Option<String> {
 /// Moves `by` steps; past the last step the lesson is finished and the map shows again.
 fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
     let now = app.now();
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     let Some(course) = app.courses.get(view.course) else {
@@ -284,7 +284,7 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
                 view.explorer.as_ref(),
                 &view.values,
             );
-            app.screen = Screen::Map;
+            app.sheet = Sheet::Map;
             app.map.in_steps = false;
             // "Well done" only for a lesson that is done; else what is left, the first
             // of it selected on the map.
@@ -323,7 +323,7 @@ fn step(app: &mut App, by: i32, fx: &mut Vec<Effect>) {
     app.store
         .set_position(&id, u32::try_from(target).unwrap_or(0), now);
     fx.push(Effect::Save);
-    if let Screen::Lesson(view) = &app.screen
+    if let Sheet::Lesson(view) = &app.sheet
         && view.live.values.iter().any(|v| v.value.is_err())
     {
         let said = notice::VALUES_BROKEN.get(app.lang());

@@ -2,7 +2,7 @@
 
 use crate::text::notice;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, Screen};
+use crate::tui::app::{App, Sheet};
 use crate::tui::lesson::{LessonView, Opening};
 use crate::tui::prereqs;
 use crate::tui::update::common::{moved, say, tell};
@@ -44,7 +44,7 @@ pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::SwitchLanguage => switch_language(app, fx),
         Action::FreeExplorer => {
             app.startup_warning = None;
-            app.screen = Screen::Explorer(app.memory.free.take().unwrap_or_default());
+            app.sheet = Sheet::Explorer(app.memory.free.take().unwrap_or_default());
         }
         Action::ConfirmReset(yes) => {
             app.map.confirm_reset = false;
@@ -97,7 +97,7 @@ pub fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect>) {
         return;
     }
     // The lesson on screen now (an `<open>` from inside one) is left as it is.
-    if let Screen::Lesson(v) = &app.screen
+    if let Sheet::Lesson(v) = &app.sheet
         && let Some(c) = app.courses.get(v.course)
     {
         app.memory
@@ -116,7 +116,7 @@ pub fn open(app: &mut App, index: usize, step: usize, fx: &mut Vec<Effect>) {
     app.map.selected = index;
     app.map.in_steps = false;
     app.startup_warning = None;
-    app.screen = Screen::Lesson(Box::new(view));
+    app.sheet = Sheet::Lesson(Box::new(view));
 }
 
 /// The languages the lessons are written in, in the order `L` cycles through them.

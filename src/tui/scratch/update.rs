@@ -9,7 +9,7 @@ use crate::lesson::context::param_env;
 use crate::lesson::open_rule::{Tool, refusal, refused_names};
 use crate::text::{Lang, notice};
 use crate::tui::action::Action;
-use crate::tui::app::{App, Overlay, Screen};
+use crate::tui::app::{App, Overlay, Sheet};
 use crate::tui::ascii::ascii;
 use crate::tui::formula::Glyphs;
 use crate::tui::open::{known_defs, open_exercises};
@@ -132,8 +132,8 @@ struct LessonEnv {
 }
 
 fn lesson_env(app: &App) -> LessonEnv {
-    match &app.screen {
-        Screen::Lesson(view) => match app.courses.get(view.course) {
+    match &app.sheet {
+        Sheet::Lesson(view) => match app.courses.get(view.course) {
             Some(c) => {
                 let mut env = param_env(&c.lesson.params, &view.values);
                 // The explorer's keys as its screen names them, q1, q2, … (a lesson's own
@@ -158,7 +158,7 @@ fn lesson_env(app: &App) -> LessonEnv {
                 defs: None,
             },
         },
-        Screen::Explorer(f) => {
+        Sheet::Explorer(f) => {
             // The free explorer's keys, as q1, q2, … (as on screen and in the lessons)
             let mut env = Env::new();
             for (i, k) in f.keys.iter().enumerate() {
@@ -167,7 +167,7 @@ fn lesson_env(app: &App) -> LessonEnv {
             set_tangents(&mut env, &f.explorer);
             LessonEnv { env, defs: None }
         }
-        Screen::Map => LessonEnv {
+        Sheet::Map => LessonEnv {
             env: Env::new(),
             defs: None,
         },

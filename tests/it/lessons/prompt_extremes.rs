@@ -11,7 +11,7 @@ use std::process::Command;
 use gimbal::check::Status;
 use gimbal::lesson::course::load;
 use gimbal::lesson::schema::{Kind, Param};
-use gimbal::tui::app::{App, Screen};
+use gimbal::tui::app::{App, Sheet};
 
 /// The answer key's answer at `set`, as text the expression language reads, or the key's
 /// error when there is no answer there.
@@ -80,10 +80,8 @@ fn extremes(params: &[&Param]) -> Vec<Setting> {
 
 /// Sets the open step's sliders to `at` (in the params' units) and recomputes it.
 fn turn(app: &mut App, at: &[(String, f64)]) {
-    let App {
-        screen, courses, ..
-    } = app;
-    let Screen::Lesson(view) = screen else {
+    let App { sheet, courses, .. } = app;
+    let Sheet::Lesson(view) = sheet else {
         panic!("not in a lesson")
     };
     let course = &courses[view.course];

@@ -117,10 +117,8 @@ fn no_drawn_value_is_the_answer_of_an_open_exercise() {
 
 /// Sets the open step's param `name` to `x` (in its unit) and recomputes the step.
 fn set_param(a: &mut App, name: &str, x: f64) {
-    let App {
-        screen, courses, ..
-    } = a;
-    let gimbal::tui::app::Screen::Lesson(view) = screen else {
+    let App { sheet, courses, .. } = a;
+    let gimbal::tui::app::Sheet::Lesson(view) = sheet else {
         panic!("not in a lesson")
     };
     let course = &courses[view.course];

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use common::{app_with, config, keys, screen};
 use gimbal::lesson::course::{Course, load};
-use gimbal::tui::app::{App, Config, Screen};
+use gimbal::tui::app::{App, Config, Sheet};
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::wireframe::Mode;
 
@@ -83,7 +83,7 @@ fn only_ticks_while_playing_move_the_clock() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let mut a = app_in(dir.path(), config());
     keys(&mut a, "Enter");
-    assert!(matches!(a.screen, Screen::Lesson(_)));
+    assert!(matches!(a.sheet, Sheet::Lesson(_)));
     let before = screen(&a, 120, 40);
     keys(&mut a, "<tick 30>");
     assert_eq!(screen(&a, 120, 40), before, "paused: ticks change nothing");
@@ -118,7 +118,7 @@ fn ticks_leave_notices_and_other_screens_alone() {
     let dir = tempfile::tempdir().expect("a temporary directory");
     let mut a = app_in(dir.path(), config());
     keys(&mut a, "<tick 5>");
-    assert!(matches!(a.screen, Screen::Map));
+    assert!(matches!(a.sheet, Sheet::Map));
     // The bend at its highest value says so; a playing explorer's ticks keep the notice.
     keys(&mut a, "Enter Space <S-Tab> l l l l <tick 3>");
     assert!(
@@ -137,7 +137,7 @@ fn the_free_explorer_takes_typed_keys() {
         &mut a,
         r#"x Tab j j j Enter "-quat_euler(0, 0, 90deg)" Enter"#,
     );
-    let Screen::Explorer(f) = &a.screen else {
+    let Sheet::Explorer(f) = &a.sheet else {
         panic!("the free explorer")
     };
     assert!(matches!(
@@ -149,7 +149,7 @@ fn the_free_explorer_takes_typed_keys() {
     keys(&mut a, r#"Enter <C-u> "[1, 2, 3]" Enter"#);
     assert!(screen(&a, 120, 40).contains("a vec3"));
     keys(&mut a, "Esc Esc");
-    assert!(matches!(a.screen, Screen::Map));
+    assert!(matches!(a.sheet, Sheet::Map));
 }
 
 mod random {

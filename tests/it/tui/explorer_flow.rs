@@ -6,7 +6,7 @@
 use crate::common;
 
 use gimbal::lesson::course::load;
-use gimbal::tui::app::{App, Screen};
+use gimbal::tui::app::{App, Sheet};
 use gimbal::tui::keys::{Context, context};
 use std::path::Path;
 
@@ -103,15 +103,15 @@ fn the_free_explorer_is_kept_and_esc_never_quits() {
         common::keys(&mut app, "Tab");
     }
     common::keys(&mut app, "Right Right Right");
-    let Screen::Explorer(f) = &app.screen else {
+    let Sheet::Explorer(f) = &app.sheet else {
         panic!("the free explorer")
     };
     let s = f.explorer.clock.s;
     assert!(s > 0.0);
     common::keys(&mut app, "Esc Esc Esc");
-    assert!(!app.quit && matches!(app.screen, Screen::Map));
+    assert!(!app.quit && matches!(app.sheet, Sheet::Map));
     common::keys(&mut app, "x");
-    let Screen::Explorer(f) = &app.screen else {
+    let Sheet::Explorer(f) = &app.sheet else {
         panic!("the free explorer")
     };
     assert_eq!(f.explorer.clock.s, s);

@@ -6,7 +6,7 @@
 use crate::common;
 
 use gimbal::lesson::course::load;
-use gimbal::tui::app::{App, Screen};
+use gimbal::tui::app::{App, Sheet};
 use gimbal::tui::lesson::Focus;
 
 fn fresh(script: &str) -> (tempfile::TempDir, App) {
@@ -19,8 +19,8 @@ fn fresh(script: &str) -> (tempfile::TempDir, App) {
 }
 
 fn focus(app: &App) -> Focus {
-    match &app.screen {
-        Screen::Lesson(l) => l.focus,
+    match &app.sheet {
+        Sheet::Lesson(l) => l.focus,
         _ => panic!("not in a lesson"),
     }
 }

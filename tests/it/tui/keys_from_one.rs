@@ -5,7 +5,7 @@
 use crate::common;
 
 use gimbal::lesson::course::load;
-use gimbal::tui::app::Screen;
+use gimbal::tui::app::Sheet;
 
 #[test]
 fn the_free_explorer_numbers_its_keys_from_one() {
@@ -53,10 +53,10 @@ fn esc_from_the_free_explorer_never_quits() {
         .to_string();
     assert!(footer.contains("Tab explorer"), "{footer}");
     common::keys(&mut app, "Esc Esc Esc");
-    assert!(matches!(app.screen, Screen::Map));
+    assert!(matches!(app.sheet, Sheet::Map));
     assert!(!app.quit, "Esc on the map quit the tutor");
     common::keys(&mut app, "<open translation> Esc Esc Esc");
-    assert!(matches!(app.screen, Screen::Map) && !app.quit);
+    assert!(matches!(app.sheet, Sheet::Map) && !app.quit);
     common::keys(&mut app, "q");
     assert!(app.quit, "q quits from the map");
 }

@@ -4,7 +4,7 @@
 use crate::common;
 
 use gimbal::lesson::course::load;
-use gimbal::tui::app::Screen;
+use gimbal::tui::app::Sheet;
 
 #[test]
 fn the_end_of_a_lesson_selects_the_next_and_says_so() {
@@ -46,7 +46,7 @@ fn the_end_of_a_lesson_selects_the_next_and_says_so() {
         &mut app,
         &format!("<open translation> {}", "PgDn ".repeat(8)),
     );
-    assert!(matches!(app.screen, Screen::Map));
+    assert!(matches!(app.sheet, Sheet::Map));
     let screen = common::screen(&app, 80, 24);
     assert!(
         screen.contains("“Translation” is not done: 5 exercises open (Enter opens the first)."),
@@ -72,7 +72,7 @@ fn the_end_of_a_lesson_selects_the_next_and_says_so() {
         &mut app,
         &format!("<open translation> {}", "PgDn ".repeat(8)),
     );
-    assert!(matches!(app.screen, Screen::Map));
+    assert!(matches!(app.sheet, Sheet::Map));
     assert_eq!(app.map.selected, scale);
     let screen = common::screen(&app, 80, 24);
     assert!(
@@ -87,7 +87,7 @@ fn the_end_of_a_lesson_selects_the_next_and_says_so() {
         &mut app,
         &format!("<open {last_id}> {}", "PgDn ".repeat(20)),
     );
-    assert!(matches!(app.screen, Screen::Map));
+    assert!(matches!(app.sheet, Sheet::Map));
     assert_eq!(app.map.selected, last);
     let screen = common::screen(&app, 80, 24);
     assert!(screen.contains("the last lesson. Well done!"), "{screen}");

@@ -4,7 +4,7 @@
 use crate::common;
 
 use gimbal::lesson::course::load;
-use gimbal::tui::app::{App, Screen};
+use gimbal::tui::app::{App, Sheet};
 
 fn app(dir: &tempfile::TempDir, require: bool) -> App {
     let config = gimbal::tui::app::Config {
@@ -39,7 +39,7 @@ fn the_map_names_a_lessons_prerequisites_and_whether_they_are_done() {
     assert!(screen.contains("Scale ✓"), "{screen}");
     // Without the lock the lesson opens anyway.
     common::keys(&mut a, "Enter");
-    assert!(matches!(a.screen, Screen::Lesson(_)));
+    assert!(matches!(a.sheet, Sheet::Lesson(_)));
 }
 
 #[test]
@@ -54,7 +54,7 @@ fn with_the_lock_a_lesson_opens_once_its_prerequisites_are_done() {
         "the list marks it closed:\n{screen}"
     );
     common::keys(&mut a, "Enter");
-    assert!(matches!(a.screen, Screen::Map), "it stays closed");
+    assert!(matches!(a.sheet, Sheet::Map), "it stays closed");
     let said = a
         .notice
         .as_ref()
@@ -65,7 +65,7 @@ fn with_the_lock_a_lesson_opens_once_its_prerequisites_are_done() {
     // The first lesson has none and opens.
     select(&mut a, "homogeneous");
     common::keys(&mut a, "Enter");
-    assert!(matches!(a.screen, Screen::Lesson(_)));
+    assert!(matches!(a.sheet, Sheet::Lesson(_)));
     common::keys(&mut a, "Esc");
     for id in ["homogeneous", "translation", "scale"] {
         finish(&mut a, id);
@@ -73,7 +73,7 @@ fn with_the_lock_a_lesson_opens_once_its_prerequisites_are_done() {
     select(&mut a, "shear");
     common::keys(&mut a, "Enter");
     assert!(
-        matches!(a.screen, Screen::Lesson(_)),
+        matches!(a.sheet, Sheet::Lesson(_)),
         "open once they are done"
     );
 }

@@ -9,7 +9,7 @@ use gimbal::check::Status;
 use gimbal::expr::Value;
 use gimbal::progress::{LessonStatus, Store};
 use gimbal::tui::action::{Action, Effect};
-use gimbal::tui::app::{App, Overlay, Screen};
+use gimbal::tui::app::{App, Overlay, Sheet};
 use gimbal::tui::driver::apply;
 use gimbal::tui::editor::EditOp;
 use gimbal::tui::lesson::Focus;
@@ -267,7 +267,7 @@ fn walking_to_the_end_finishes_the_lesson_and_resume_returns_to_it() {
             Action::Step(1),
         ],
     );
-    assert!(matches!(app.screen, Screen::Map));
+    assert!(matches!(app.sheet, Sheet::Map));
     let p = on_disk(&path);
     // Walked to the end, but its exercises unsolved: finished, not done (done is every step).
     assert!(p.lesson(LESSON).is_some_and(|l| l.finished.is_some()));

@@ -11,13 +11,13 @@ use crate::progress::Attempt;
 use crate::text::Said;
 use crate::text::answer as t;
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, GRADED_KEPT, Screen};
+use crate::tui::app::{App, GRADED_KEPT, Sheet};
 use crate::tui::lesson::reveal_after;
 use crate::tui::open::on_screen;
 
 pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     let glyphs = app.config.glyphs;
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     let ids = app.courses.get(view.course).and_then(|c| {
@@ -83,13 +83,13 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
     let refused = refused(app);
     let App {
         courses,
-        screen,
+        sheet,
         store,
         answers,
         graded,
         ..
     } = app;
-    let Screen::Lesson(view) = screen else { return };
+    let Sheet::Lesson(view) = sheet else { return };
     let Some(course) = courses.get(view.course) else {
         return;
     };
@@ -190,7 +190,7 @@ fn submit(app: &mut App, fx: &mut Vec<Effect>) {
 /// The verdict on what is typed when the one rule of the student's tools refuses it (see
 /// `lesson::open_rule`): not graded, not counted.
 fn refused(app: &App) -> Option<Verdict> {
-    let Screen::Lesson(view) = &app.screen else {
+    let Sheet::Lesson(view) = &app.sheet else {
         return None;
     };
     let typed = view.answer.as_ref()?.submission().ok()?;
@@ -207,7 +207,7 @@ fn refused(app: &App) -> Option<Verdict> {
 /// Shows the next hint and records it.
 pub(super) fn hint(app: &mut App, fx: &mut Vec<Effect>) {
     let now = app.now();
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     let Some(course) = app.courses.get(view.course) else {
@@ -237,7 +237,7 @@ pub(super) fn hint(app: &mut App, fx: &mut Vec<Effect>) {
 /// Shows the solution when the lesson allows it, and records that it was shown.
 pub(super) fn reveal(app: &mut App, fx: &mut Vec<Effect>) {
     let now = app.now();
-    let Screen::Lesson(view) = &mut app.screen else {
+    let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     let Some(course) = app.courses.get(view.course) else {
