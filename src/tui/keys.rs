@@ -1,5 +1,8 @@
 //! Which key does what, per context. One table serves both the key handling and the
-//! help screen, so the help always tells the truth.
+//! help screen, so the help always tells the truth. Each screen's tables are in its
+//! component (`map::keys`, `lesson::keys`, `explorer::keys`, `help::keys`, `scratch::keys`);
+//! here are the keys that work everywhere, the editing keys every typing context shares,
+//! and which tables a context reads.
 
 use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 

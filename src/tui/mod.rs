@@ -2,6 +2,11 @@
 //! views, widgets; a [`crate::session::Screen`] in `driver`) and the instructor's
 //! dashboard (`desk`). It computes no mathematics itself: it asks `expr`, `check` and
 //! `lesson`, and shows what they computed.
+//!
+//! Each sheet and window of the tutor is a component in one folder — its state, its key
+//! tables (`keys`), what its actions do (`update`) and how it is drawn (`view`): `map`,
+//! `lesson`, `explorer`, `help`, `scratch`. `app`, `update`, `view` and `keys` put them
+//! together; `view/` and `update/common` are what they share.
 
 pub mod action;
 pub mod answer;

@@ -1,6 +1,8 @@
 //! The one place the state changes: `update(app, action)` applies an action and returns
 //! the effects the outside world must carry out (save the progress file, quit, redraw). It does
-//! no I/O itself, so tests drive it with plain lists of actions.
+//! no I/O itself, so tests drive it with plain lists of actions. Each screen's own actions are
+//! its component's `update` (`map`, `lesson`, `explorer`, `help`, `scratch`); `common` is
+//! what they share.
 
 pub mod common;
 

@@ -1,5 +1,7 @@
-//! Drawing the app: a title bar, the screen (map or lesson), any window over it, and
-//! the status bar. Views only read the state; one widget per file below.
+//! Drawing the app: a title bar, the sheet (the map, a lesson or the explorer, each drawn by
+//! its component's `view`), any window over it (the help, the scratchpad, the map's
+//! question), and the status bar. Views only read the state. The files below are what every
+//! screen draws with, one widget or helper per file.
 
 pub mod clip;
 pub mod room;
@@ -9,9 +11,6 @@ pub mod theme;
 mod too_small;
 pub mod window;
 pub mod wrap;
-
-/// Rows the wireframe panel keeps, its heading included, while an exercise is open.
-pub use super::lesson::view::MIN_SCENE_ROWS;
 
 pub use theme::Theme;
 

@@ -6,15 +6,16 @@
 //!
 //! [`Desk`] is the screen, given boards and the time by its adapter (the server's seat,
 //! which wakes it when the hub says the lab changed, when a stuck mark runs out and when
-//! the durations shown move on).
+//! the durations shown move on). One screen in one folder, as the tutor's are: its state
+//! (here), its keys and what they do (`update`), and how it is drawn (`view`).
 
+pub mod update;
 pub mod view;
 
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crossterm::event::{Event, KeyCode, KeyEventKind, KeyModifiers};
 use ratatui::Frame;
 
 use crate::lab::Board;
@@ -96,31 +97,6 @@ impl Desk {
             .iter()
             .position(|r| Some(r.seat) == self.chosen)
             .unwrap_or(0)
-    }
-
-    fn event(&mut self, event: Event) {
-        let Event::Key(key) = event else { return };
-        if key.kind == KeyEventKind::Release {
-            return;
-        }
-        let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
-        match key.code {
-            KeyCode::Char('c') if ctrl => self.quit = true,
-            KeyCode::Char('l') if ctrl => self.clear = true,
-            KeyCode::Char('q') => self.quit = true,
-            KeyCode::Up | KeyCode::Char('k') if !self.detail => self.step(-1),
-            KeyCode::Down | KeyCode::Char('j') if !self.detail => self.step(1),
-            KeyCode::Enter if !self.board.rows.is_empty() => self.detail = !self.detail,
-            KeyCode::Esc => self.detail = false,
-            _ => {}
-        }
-    }
-
-    /// Moves the selection by `by` rows (within the list).
-    fn step(&mut self, by: isize) {
-        let last = self.board.rows.len().saturating_sub(1);
-        let i = self.selected().saturating_add_signed(by).min(last);
-        self.chosen = self.board.rows.get(i).map(|r| r.seat);
     }
 }
 

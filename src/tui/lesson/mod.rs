@@ -1,6 +1,7 @@
 //! A lesson open at one step, one screen in one folder: the step's text, values, parameters,
-//! wireframe and exercise with its answer box; what its actions do (`update`) and how it is
-//! drawn (`view`).
+//! wireframe and exercise with its answer box. Its state (`LessonView`, here), its keys
+//! (`keys`), what its actions do (`update`, the answer's in `update/answer.rs`) and how it
+//! is drawn (`view`, one panel per file under `view/`).
 
 pub mod keys;
 pub mod update;

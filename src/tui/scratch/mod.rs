@@ -1,5 +1,5 @@
-//! The scratchpad, one overlay in one folder: what its actions do (`update`) and how it is
-//! drawn (`view`).
+//! The scratchpad, one overlay in one folder: its state (the calculator, here), its keys
+//! (`keys`), what its actions do (`update`) and how it is drawn (`view`).
 
 pub mod keys;
 pub mod update;

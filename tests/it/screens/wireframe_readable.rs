@@ -66,7 +66,7 @@ fn the_drawing_keeps_its_rows_with_the_answer_open_at_80x24() {
     let range = panel_rows(&rows, heading, col);
     // The panel runs from its heading to the status line; the exercise sits under the text.
     assert!(
-        range.len() + 1 >= usize::from(gimbal::tui::view::MIN_SCENE_ROWS),
+        range.len() + 1 >= usize::from(gimbal::tui::lesson::view::MIN_SCENE_ROWS),
         "{} rows:\n{screen}",
         range.len()
     );
