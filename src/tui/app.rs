@@ -1,4 +1,6 @@
-//! The tutor's whole state. `update` changes it, the views only read it.
+//! The tutor's whole state. `update` changes it, the views only read it. The state of each
+//! sheet and window is its component's (`map::MapState`, `lesson::LessonView`,
+//! `explorer::free::FreeView`, `help::Help`, `scratch::Scratch`); here is what holds them.
 
 use std::collections::VecDeque;
 use std::sync::Arc;
