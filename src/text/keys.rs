@@ -98,16 +98,16 @@ crate::text::catalogue! {
     /// Help: 0.
     CAMERA_RESET = "camera to its starting view" / "카메라를 처음 시점으로";
     /// Help: ].
-    VALUES_DOWN = "scroll the values down" / "값 목록을 아래로";
+    VALUES_DOWN = "scroll the values (the explorer's numbers) down" / "값 목록(탐색기의 수치)을 아래로";
     /// Help: [.
-    VALUES_UP = "scroll the values up" / "값 목록을 위로";
+    VALUES_UP = "scroll the values (the explorer's numbers) up" / "값 목록(탐색기의 수치)을 위로";
     /// Help: }.
     PROSE_DOWN = "scroll the text down" / "본문을 아래로";
     /// Help: {.
     PROSE_UP = "scroll the text up" / "본문을 위로";
     /// Help: F2 (and v) in a lesson.
-    SWAP_PAGE = "the step's text alone, or its picture alone on a small screen, and back"
-        / "단계의 본문만 크게, 작은 화면에서는 그림만 크게 보고 되돌아오기";
+    SWAP_PAGE = "the step's text alone, or its picture alone on a small screen, and back; in an explorer step first the explorer's numbers and plot whole"
+        / "단계의 본문만 크게, 작은 화면에서는 그림만 크게 보고 되돌아오기. 탐색기 단계에서는 먼저 탐색기의 수치와 그래프를 모두 보기";
     /// Help: Esc in a lesson or the free explorer.
     BACK_TO_MAP = "back to the lesson map" / "단원 목록으로 돌아가기";
     /// Help: ↑ among the parameters.

@@ -38,6 +38,12 @@ crate::text::catalogue! {
     MAP_MORE_BELOW = "{arrow} {n} more below" / "{arrow} 아래에 {n}개 더";
     /// The last row of the explorer's readout when its lines do not all fit: `↓ 4 more lines`.
     READOUT_MORE_BELOW = "{arrow} {n} more lines below" / "{arrow} 아래에 {n}줄 더";
+    /// The last row of a lesson's explorer readout cut short: F2 shows the explorer's page.
+    READOUT_MORE_PAGE = "{arrow} {n} more lines: F2" / "{arrow} {n}줄 더: F2";
+    /// The last row of the readout on the explorer's page, still cut short.
+    READOUT_MORE_SCROLL = "{arrow} {n} more lines: ] scrolls" / "{arrow} {n}줄 더: ] 넘기기";
+    /// The first row of the explorer's readout scrolled down (`]`).
+    READOUT_MORE_ABOVE = "{arrow} {n} more lines above: [" / "{arrow} 위에 {n}줄 더: [";
     /// Map: no lesson loaded.
     MAP_NO_LESSONS = "There are no lessons to show." / "보여 줄 단원이 없습니다.";
     /// Map: the lesson's score.

@@ -186,6 +186,10 @@ pub struct LessonView {
     /// The other page is shown (F2): the text alone where text and picture fit side by
     /// side, the picture alone where they do not. Kept from step to step.
     pub page_swapped: bool,
+    /// In an explorer step, the explorer's own page (F2 once; again, the text alone): its readout
+    /// whole (scrolled by `[` `]` where even that is short) beside the panel, which shows
+    /// the speed plot and its legend where it has no rows for both it and the wireframe.
+    pub explorer_page: bool,
 }
 
 /// A line for the status bar.
@@ -391,6 +395,7 @@ impl LessonView {
             prose_scroll: 0,
             scene_reach: std::sync::Arc::new([]),
             page_swapped: false,
+            explorer_page: false,
         };
         view.enter_step(course, step, at);
         view

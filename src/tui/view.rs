@@ -11,7 +11,7 @@ mod help;
 mod lesson;
 mod params;
 mod prose;
-mod readout;
+pub(crate) mod readout;
 mod room;
 mod scene;
 mod scratch;

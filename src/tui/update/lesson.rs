@@ -4,6 +4,7 @@ use super::{answer, moved, say, tell, warn};
 use crate::text::{Lang, notice, open as notice_open};
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, Focus, Opening, Screen, param_text};
+use crate::tui::view::readout;
 
 /// Camera turn per key, in radians.
 const ORBIT_STEP: f64 = 15.0 * std::f64::consts::PI / 180.0;
@@ -84,7 +85,19 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::NewVariant => new_variant(app, fx),
         Action::Reveal => answer::reveal(app, fx),
         Action::ScrollValues(by) => {
-            view.values_scroll = moved(view.values_scroll, by, view.live.values.len());
+            // An explorer step's readout: as many lines as it has at its narrowest.
+            let count = match &view.explorer {
+                Some(x) => {
+                    let theme = crate::tui::view::Theme {
+                        colors: app.config.colors,
+                        glyphs: app.config.glyphs,
+                        lang: Lang::of(&app.config.lang),
+                    };
+                    readout::lines(x, &theme, usize::from(readout::NARROWEST)).len()
+                }
+                None => view.live.values.len(),
+            };
+            view.values_scroll = moved(view.values_scroll, by, count);
         }
         Action::ScrollProse(by) => {
             view.prose_scroll = moved(view.prose_scroll, by, MAX_PROSE_SCROLL + 1);
@@ -99,12 +112,19 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
 }
 
 /// The step's text alone, or its picture alone, and back (see `LessonView::page_swapped`);
-/// a step without a picture says so.
+/// in an explorer step the explorer's own page, then the text alone, then back (see
+/// `LessonView::explorer_page`); a step without a picture says so.
 fn swap_page(app: &mut App) {
     let Screen::Lesson(view) = &mut app.screen else {
         return;
     };
-    if view.live.scene.is_some() || view.explorer.is_some() {
+    if view.explorer.is_some() {
+        (view.page_swapped, view.explorer_page) = match (view.page_swapped, view.explorer_page) {
+            (false, false) => (false, true),
+            (false, true) => (true, false),
+            (true, _) => (false, false),
+        };
+    } else if view.live.scene.is_some() {
         view.page_swapped = !view.page_swapped;
     } else {
         say(app, notice::NO_PICTURE);

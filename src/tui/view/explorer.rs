@@ -158,26 +158,59 @@ pub fn render(
     };
     (&scene).render(scene_area, buf);
     if let Some(plot) = plot_area {
-        // The legend's lines, leaving the chart at least four rows.
-        let lines = legend(x, theme, plot.width);
-        let rows = u16::try_from(lines.len())
-            .unwrap_or(u16::MAX)
-            .min(plot.height.saturating_sub(4).max(1));
-        for (y, line) in (plot.y..plot.y + rows).zip(&lines) {
-            clip::put(buf, plot.x, y, line, plot.width, theme.glyphs);
-        }
-        let chart = SpeedChart {
-            tracks: &x.tracks,
-            s: x.clock.s,
-            selected: x.selected,
-            colors: theme.colors,
-            ascii: theme.glyphs == crate::tui::formula::Glyphs::Ascii,
-        };
-        let rest = Rect {
-            y: plot.y + rows,
-            height: plot.height - rows,
-            ..plot
-        };
-        (&chart).render(rest, buf);
+        draw_plot(x, theme, plot, buf);
     }
+}
+
+/// Draws the panel on the explorer's own page (F2 in an explorer step): as [`render`]
+/// where the panel has the rows for the wireframe and the plot, else the plot alone with
+/// its legend — the curves and the glyphs' names that the step's questions read, which
+/// the lesson's page leaves out at small sizes (its wireframe is there).
+pub fn render_page(
+    x: &Explorer,
+    focus: PanelFocus<'_>,
+    mode: Mode,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    if area.height > MIN_ROWS_FOR_PLOT || area.is_empty() {
+        return render(x, focus, mode, theme, area, buf);
+    }
+    let note = match focus {
+        PanelFocus::Clock => theme.say(ui::EXPLORER_KEYS),
+        PanelFocus::Camera => theme.say(ui::CAMERA_KEYS),
+        PanelFocus::None(away) => away,
+    };
+    let focused = !matches!(focus, PanelFocus::None(_));
+    let inner = heading(buf, area, theme.say(ui::EXPLORER), note, focused, theme);
+    draw_plot(x, theme, inner, buf);
+}
+
+/// The legend and, under it, the plot of angular speed in `plot`.
+fn draw_plot(x: &Explorer, theme: &Theme, plot: Rect, buf: &mut Buffer) {
+    if plot.is_empty() {
+        return;
+    }
+    // The legend's lines, leaving the chart at least four rows.
+    let lines = legend(x, theme, plot.width);
+    let rows = u16::try_from(lines.len())
+        .unwrap_or(u16::MAX)
+        .min(plot.height.saturating_sub(4).max(1));
+    for (y, line) in (plot.y..plot.y + rows).zip(&lines) {
+        clip::put(buf, plot.x, y, line, plot.width, theme.glyphs);
+    }
+    let chart = SpeedChart {
+        tracks: &x.tracks,
+        s: x.clock.s,
+        selected: x.selected,
+        colors: theme.colors,
+        ascii: theme.glyphs == crate::tui::formula::Glyphs::Ascii,
+    };
+    let rest = Rect {
+        y: plot.y + rows,
+        height: plot.height - rows,
+        ..plot
+    };
+    (&chart).render(rest, buf);
 }

@@ -143,7 +143,7 @@ pub fn render(
             height: inner.bottom() - y,
             ..inner
         };
-        readout::render(&f.explorer, theme, rest, buf);
+        readout::render(&f.explorer, theme, (0, ui::READOUT_MORE_BELOW), rest, buf);
     }
     if !right.is_empty() {
         let away = ui::EXPLORER_TAB.fill(theme.lang, &[("keys", &"Tab")]);

@@ -23,8 +23,8 @@ use crate::tui::app::{App, Focus, LessonView};
 pub const MIN_WIREFRAME_WIDTH: u16 = 28;
 /// The narrowest explorer worth drawing beside the text.
 const MIN_EXPLORER_WIDTH: u16 = 30;
-/// The narrowest text column.
-const MIN_TEXT_WIDTH: u16 = 30;
+/// The narrowest text column (where the explorer's readout is, as narrow as it is laid out).
+const MIN_TEXT_WIDTH: u16 = readout::NARROWEST;
 /// The widest text column: longer lines are hard to read.
 const MAX_TEXT_WIDTH: u16 = 80;
 /// Rows always left above the exercise panel.
@@ -147,6 +147,15 @@ pub fn render(
         }
     };
 
+    if let Some(x) = view
+        .explorer
+        .as_ref()
+        .filter(|_| view.explorer_page && !swapped)
+    {
+        let (top, bottom) = split_rows(area, area.height - across);
+        explorer_page(app, view, x, theme, top, buf);
+        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+    }
     if swapped && !fits {
         draw_picture(app, view, theme, left, buf);
         return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
@@ -197,7 +206,10 @@ pub fn render(
         ..left
     };
     match &view.explorer {
-        Some(x) => readout::render(x, theme, values_area, buf),
+        Some(x) => {
+            let scroll = (view.values_scroll, ui::READOUT_MORE_PAGE);
+            readout::render(x, theme, scroll, values_area, buf);
+        }
         None => values::render(view, theme, values_area, buf),
     }
     let params_area = Rect {
@@ -210,6 +222,59 @@ pub fn render(
         draw_picture(app, view, theme, r, buf);
     }
     ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf))
+}
+
+/// The explorer's own page in `area` (F2 in an explorer step): its readout whole on
+/// the left, as wide as its lines want (scrolled by `[` `]` where it is still too long), the
+/// parameters under it where rows are left, and the panel on the right, with the speed
+/// plot and its legend where it has too few rows for the wireframe as well.
+fn explorer_page(
+    app: &App,
+    view: &LessonView,
+    x: &crate::tui::explorer::Explorer,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    let left_w = readout::width(x, theme)
+        .saturating_add(1)
+        .max(MIN_TEXT_WIDTH)
+        .min(area.width.saturating_sub(MIN_EXPLORER_WIDTH + 1));
+    let left = Rect {
+        width: left_w,
+        ..area
+    };
+    let (_, all) = readout::height(x, theme, left_w);
+    let params_h = params::height(view, course);
+    let readout_h = all.min(left.height);
+    let params_h = if readout_h + params_h <= left.height {
+        params_h
+    } else {
+        0
+    };
+    let (readout_area, rest) = split_rows(left, left.height - params_h);
+    let scroll = (view.values_scroll, ui::READOUT_MORE_SCROLL);
+    readout::render(x, theme, scroll, readout_area, buf);
+    params::render(view, course, theme, rest, buf);
+    let away = presses_to(view, Focus::Explorer, theme.glyphs)
+        .map(|keys| ui::EXPLORER_TAB.fill(theme.lang, &[("keys", &keys)]))
+        .unwrap_or_default();
+    let focus = match view.focus {
+        Focus::Explorer => PanelFocus::Clock,
+        Focus::Camera => PanelFocus::Camera,
+        Focus::Params | Focus::Answer => PanelFocus::None(&away),
+    };
+    explorer::render_page(
+        x,
+        focus,
+        app.config.wireframe,
+        theme,
+        right_of(area, left_w),
+        buf,
+    );
 }
 
 /// The step's picture in `area`: its explorer, else its wireframe.

@@ -19,6 +19,10 @@ use crate::text::{Said, ui};
 use crate::tui::explorer::{Explorer, style};
 use crate::tui::matrix_view::format_number as num;
 
+/// The narrowest the lesson lays the readout out (its text column's least width): the
+/// width at which it has the most lines, which bounds how far `]` scrolls it.
+pub const NARROWEST: u16 = 30;
+
 fn quat(q: DQuat) -> String {
     format!("<{}, {}, {}, {}>", num(q.x), num(q.y), num(q.z), num(q.w))
 }
@@ -274,9 +278,18 @@ pub fn height(x: &Explorer, theme: &Theme, width: u16) -> (u16, u16) {
     (rows(compact(x, theme, width).len()).min(all), all)
 }
 
-/// Draws the readout under a heading; when its lines do not all fit, the last row says
-/// how many are left out (`↓ 4 more lines below`), so that nothing goes silently.
-pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
+/// Draws the readout under a heading, from its line `scroll` on (`[` `]`, kept inside
+/// the lines); when its lines do not all fit, the first row says how many are above
+/// (`↑ 3 more lines above: [`) and the last how many are left out below, in the words of
+/// `below` (`↓ 4 more lines below`, or the key that shows them), so that nothing goes
+/// silently.
+pub fn render(
+    x: &Explorer,
+    theme: &Theme,
+    (scroll, below): (usize, crate::text::Msg),
+    area: Rect,
+    buf: &mut Buffer,
+) {
     if area.is_empty() {
         return;
     }
@@ -287,18 +300,38 @@ pub fn render(x: &Explorer, theme: &Theme, area: Rect, buf: &mut Buffer) {
     });
     let inner = heading(buf, area, theme.say(ui::INTERPOLATION), note, false, theme);
     let width = usize::from(inner.width);
-    let mut all = lines(x, theme, width);
+    let all = lines(x, theme, width);
     let rows = usize::from(inner.height);
-    if all.len() > rows && rows >= 2 {
-        let left_out = all.len() - (rows - 1);
-        all.truncate(rows - 1);
-        let more = ui::READOUT_MORE_BELOW.fill(
+    let notice = |key: crate::text::Msg, arrow: (&'static str, &'static str), n: usize| {
+        let more = key.fill(
             theme.lang,
-            &[("arrow", &theme.pick("↓", "v")), ("n", &left_out)],
+            &[("arrow", &theme.pick(arrow.0, arrow.1)), ("n", &n)],
         );
-        all.push(Line::styled(more, theme.dim()));
+        Line::styled(more, theme.dim())
+    };
+    let mut shown = Vec::new();
+    if all.len() > rows && rows >= 3 {
+        // The first line shown, so that the last page ends with the last line.
+        let first = scroll.min(all.len() - (rows - 1));
+        if first > 0 {
+            shown.push(notice(ui::READOUT_MORE_ABOVE, ("↑", "^"), first));
+        }
+        let room = rows - shown.len();
+        let rest = all.len() - first;
+        if rest > room {
+            shown.extend(all[first..first + room - 1].iter().cloned());
+            shown.push(notice(below, ("↓", "v"), rest - (room - 1)));
+        } else {
+            shown.extend(all[first..].iter().cloned());
+        }
+    } else if all.len() > rows && rows >= 2 {
+        let left_out = all.len() - (rows - 1);
+        shown.extend(all.into_iter().take(rows - 1));
+        shown.push(notice(below, ("↓", "v"), left_out));
+    } else {
+        shown = all;
     }
-    for (y, line) in (inner.y..inner.bottom()).zip(all) {
+    for (y, line) in (inner.y..inner.bottom()).zip(shown) {
         clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
     }
 }
