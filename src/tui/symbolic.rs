@@ -1,15 +1,49 @@
 //! A lesson's `symbolic` form of a shown value: free text, laid out as a matrix when it
-//! is written like one (`[[cos θ, −sin θ], [sin θ, cos θ]]`).
+//! is written like one (`[[cos θ, −sin θ], [sin θ, cos θ]]`), or as a scalar times a
+//! matrix (`(1 − cos θ) [[ax², ax ay, ax az], …]`, Rodrigues' third term).
 
 use super::formula::{Glyphs, bracket_rows};
 
-/// The lines to show for `text`: aligned rows in brackets when it is a list of two or
-/// more equally long bracketed rows, else the text itself on one line.
-pub fn lines(text: &str, glyphs: Glyphs) -> Vec<String> {
-    match grid(text) {
-        Some(cells) => bracket_rows(&cells, glyphs),
-        None => vec![text.trim().to_string()],
+/// A symbolic form laid out: a factor written before a matrix, if any, and the rows.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Form {
+    /// `(1 − cos θ)` in `(1 − cos θ) [[…]]`: the values panel puts it left of the matrix's
+    /// first row, in the room the label leaves there, else on a line above.
+    pub factor: Option<String>,
+    /// Aligned rows in brackets, or the text on one line.
+    pub rows: Vec<String>,
+}
+
+/// The layout of `text`: aligned rows in brackets when it is a list of two or more
+/// equally long bracketed rows, with the factor written before such a matrix apart (so
+/// that the form is as wide as the matrix: `sym(a)(1 − cos θ) =` beside a 3x3 fits the
+/// text column at 80x24); else the text itself on one line.
+pub fn lines(text: &str, glyphs: Glyphs) -> Form {
+    let text = text.trim();
+    if let Some(cells) = grid(text) {
+        return Form {
+            factor: None,
+            rows: bracket_rows(&cells, glyphs),
+        };
     }
+    if let Some((factor, cells)) = scaled(text) {
+        return Form {
+            factor: Some(factor.to_string()),
+            rows: bracket_rows(&cells, glyphs),
+        };
+    }
+    Form {
+        factor: None,
+        rows: vec![text.to_string()],
+    }
+}
+
+/// `factor [[…], …]`: the factor (no bracket in it) and the matrix's cells.
+fn scaled(text: &str) -> Option<(&str, Vec<Vec<String>>)> {
+    let start = text.find('[')?;
+    let factor = text[..start].trim();
+    (!factor.is_empty()).then_some(())?;
+    Some((factor, grid(text[start..].trim())?))
 }
 
 /// The cells of `[[a, b], [c, d]]`, split at the commas that are not inside brackets or
@@ -62,7 +96,7 @@ mod tests {
     #[test]
     fn matrices_are_aligned_and_other_text_is_kept() {
         assert_eq!(
-            lines("[[cos θ, −sin θ], [sin θ, cos θ]]", Glyphs::Unicode),
+            lines("[[cos θ, −sin θ], [sin θ, cos θ]]", Glyphs::Unicode).rows,
             ["⎡ cos θ  −sin θ ⎤", "⎣ sin θ   cos θ ⎦"]
         );
         assert_eq!(
@@ -72,9 +106,45 @@ mod tests {
                 vec!["2".into(), "3".into()]
             ])
         );
-        assert_eq!(lines("  x cos θ ", Glyphs::Unicode), ["x cos θ"]);
+        assert_eq!(
+            lines("  x cos θ ", Glyphs::Unicode),
+            Form {
+                factor: None,
+                rows: vec!["x cos θ".into()]
+            }
+        );
+        // A text that only starts like a matrix stays one line.
+        assert_eq!(lines("[1, 2] x", Glyphs::Unicode).rows, ["[1, 2] x"]);
         assert_eq!(grid("[[1, 2], [3]]"), None);
         assert_eq!(grid("[1, 2]"), None);
         assert_eq!(grid("[[1, 2], [3, 4]"), None);
+    }
+
+    #[test]
+    fn a_factor_before_a_matrix_is_kept_apart() {
+        let text = "(1 − cos θ) [[ax², ax ay, ax az], [ax ay, ay², ay az], [ax az, ay az, az²]]";
+        let form = lines(text, Glyphs::Unicode);
+        assert_eq!(form.factor.as_deref(), Some("(1 − cos θ)"));
+        assert_eq!(
+            form.rows,
+            [
+                "⎡   ax²  ax ay  ax az ⎤",
+                "⎢ ax ay    ay²  ay az ⎥",
+                "⎣ ax az  ay az    az² ⎦",
+            ]
+        );
+        let ascii = lines("k [[1, 2], [3, 4]]", Glyphs::Ascii);
+        assert_eq!(ascii.factor.as_deref(), Some("k"));
+        assert_eq!(ascii.rows.len(), 2);
+        // No factor, or a factor with a matrix that is not one: the text as it is.
+        assert_eq!(
+            lines(" [[1, 2], [3]]", Glyphs::Unicode).rows,
+            ["[[1, 2], [3]]"]
+        );
+        let odd = lines("k [[1, 2], [3]]", Glyphs::Unicode);
+        assert_eq!(
+            (odd.factor, odd.rows),
+            (None, vec!["k [[1, 2], [3]]".into()])
+        );
     }
 }

@@ -28,22 +28,35 @@ pub fn value_lines(
 ) -> Vec<Line<'static>> {
     let label = theme.text(v.label(theme.lang)).into_owned();
     if let (true, Some(sym)) = (symbolic_form, &v.symbolic) {
-        let rows = symbolic::lines(&theme.text(sym), theme.glyphs);
+        let form = symbolic::lines(&theme.text(sym), theme.glyphs);
         let prefix = format!("{label} = ");
-        let indent = " ".repeat(Span::raw(prefix.as_str()).width());
-        let middle = rows.len().saturating_sub(1) / 2;
-        return rows
-            .into_iter()
-            .enumerate()
-            .map(|(i, r)| {
-                let lead = if i == middle {
-                    prefix.clone()
-                } else {
-                    indent.clone()
-                };
-                Line::from(vec![Span::raw(lead), Span::styled(r, theme.formula())])
-            })
-            .collect();
+        let width = |s: &str| Span::raw(s).width();
+        let indent = " ".repeat(width(&prefix));
+        let middle = form.rows.len().saturating_sub(1) / 2;
+        // A factor goes left of the matrix's first row where the label leaves it room
+        // (`(1 − cos θ) ⎡ ax² …`), else on a line of its own above the matrix.
+        let mut first_lead = None;
+        let mut above = None;
+        if let Some(f) = form.factor {
+            if middle > 0 && width(&f) < indent.len() {
+                let pad = " ".repeat(indent.len() - 1 - width(&f));
+                first_lead = Some(format!("{pad}{f} "));
+            } else {
+                above = Some(Line::from(vec![
+                    Span::raw(indent.clone()),
+                    Span::styled(f, theme.formula()),
+                ]));
+            }
+        }
+        let rows = form.rows.into_iter().enumerate().map(|(i, r)| {
+            let lead = match (i, &first_lead) {
+                (i, _) if i == middle => Span::raw(prefix.clone()),
+                (0, Some(f)) => Span::styled(f.clone(), theme.formula()),
+                _ => Span::raw(indent.clone()),
+            };
+            Line::from(vec![lead, Span::styled(r, theme.formula())])
+        });
+        return above.into_iter().chain(rows).collect();
     }
     match &v.value {
         Ok(shown) => matrix_view(&label, shown, previous, theme).lines_in(reached),
