@@ -143,64 +143,84 @@ pub fn height(view: &LessonView, theme: &Theme) -> u16 {
     u16::try_from(1 + rows + view.live.values.len() - 1).unwrap_or(u16::MAX)
 }
 
-/// Draws the panel in `area`, from the value scrolled to; what does not fit is announced.
+/// Draws the panel in `area`, from the value scrolled to; what does not fit is announced:
+/// on the row under the last value drawn, or, where the values drawn fill the panel (a
+/// 3x3 in a panel of three rows, at 60x18), in the heading instead of its `s` note.
 pub fn render(view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
     if view.live.values.is_empty() || area.is_empty() {
         return;
     }
+    let total = view.live.values.len();
+    let first = view.values_scroll.min(total.saturating_sub(1));
+    let blocks: Vec<Vec<Line<'static>>> = (first..total)
+        .map(|i| {
+            let v = &view.live.values[i];
+            if view.hides(i) {
+                hidden_lines(v, theme)
+            } else {
+                value_lines(
+                    v,
+                    view.previous.get(i).and_then(Option::as_ref),
+                    view.reach.get(i).map_or(&[][..], Vec::as_slice),
+                    view.symbolic,
+                    theme,
+                )
+            }
+        })
+        .collect();
+    // How many values are drawn whole: each but the last keeps a row for the notice.
+    let rows = usize::from(area.height.saturating_sub(1));
+    let mut y = 0;
+    let mut drawn = 0;
+    for (k, lines) in blocks.iter().enumerate() {
+        let reserve = usize::from(first + k + 1 < total);
+        if k > 0 && y + lines.len() + reserve > rows {
+            break;
+        }
+        y += lines.len() + 1;
+        drawn += 1;
+    }
+    // The first value cut, or the next not announced on a row of its own.
+    let first_cut = blocks.first().is_some_and(|l| l.len() > rows);
+    let below = total - first - drawn + usize::from(first_cut);
+    // After the gap under the last value drawn, else on that gap.
+    let notice_row = match y {
+        _ if first_cut => None,
+        y if y < rows => Some(y),
+        y if y > 0 && y - 1 < rows => Some(y - 1),
+        _ => None,
+    };
+    let below_text = (below > 0).then(|| {
+        let more = ui::VALUES_BELOW.fill(theme.lang, &[("n", &below)]);
+        format!("{} {more}", theme.pick("↓", "v"))
+    });
     let any_symbolic = view.live.values.iter().any(|v| v.symbolic.is_some());
-    let note = match (any_symbolic, view.symbolic) {
-        (false, _) => "",
-        (true, false) => theme.say(ui::VALUES_NUMBERS),
-        (true, true) => theme.say(ui::VALUES_SYMBOLIC),
+    let note = match (&below_text, notice_row, any_symbolic, view.symbolic) {
+        (Some(text), None, _, _) => text.as_str(),
+        (_, _, false, _) => "",
+        (_, _, true, false) => theme.say(ui::VALUES_NUMBERS),
+        (_, _, true, true) => theme.say(ui::VALUES_SYMBOLIC),
     };
     let inner = heading(buf, area, theme.say(ui::VALUES), note, false, theme);
     let mut y = inner.y;
     let bottom = inner.bottom();
-    let total = view.live.values.len();
-    let first = view.values_scroll.min(total.saturating_sub(1));
-    for (i, v) in view.live.values.iter().enumerate().skip(first) {
-        let lines = if view.hides(i) {
-            hidden_lines(v, theme)
-        } else {
-            value_lines(
-                v,
-                view.previous.get(i).and_then(Option::as_ref),
-                view.reach.get(i).map_or(&[][..], Vec::as_slice),
-                view.symbolic,
-                theme,
-            )
-        };
-        let needed = u16::try_from(lines.len()).unwrap_or(u16::MAX);
-        let more_after = total - i - 1;
-        // Keep a row for the "more" notice unless this is the last value.
-        let reserve = u16::from(more_after > 0);
-        if y + needed + reserve > bottom && i > first {
-            let hidden = total - i;
-            let more = ui::VALUES_BELOW.fill(theme.lang, &[("n", &hidden)]);
-            let msg = format!("{} {more}", theme.pick("↓", "v"));
-            if y < bottom {
-                clip::put(
-                    buf,
-                    inner.x,
-                    y,
-                    &Line::styled(msg, theme.dim()),
-                    inner.width,
-                    theme.glyphs,
-                );
-            }
-            return;
-        }
+    for lines in blocks.iter().take(drawn) {
         for line in lines {
             if y >= bottom {
-                return;
+                break;
             }
-            clip::put(buf, inner.x, y, &line, inner.width, theme.glyphs);
+            clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
             y += 1;
         }
         y += 1;
     }
-    if first > 0 && y < bottom {
+    if let (Some(text), Some(row)) = (below_text, notice_row) {
+        let line = Line::styled(text, theme.dim());
+        let row = inner.y + u16::try_from(row).unwrap_or(u16::MAX);
+        clip::put(buf, inner.x, row, &line, inner.width, theme.glyphs);
+        return;
+    }
+    if first > 0 && y <= bottom {
         let more = ui::VALUES_ABOVE.fill(theme.lang, &[("n", &first)]);
         let msg = format!("{} {more}", theme.pick("↑", "^"));
         clip::put(
