@@ -5,6 +5,9 @@ crate::text::catalogue! {
     // --- The panel's heading ---
     /// The panel's title.
     EXERCISE = "Exercise" / "문제";
+    /// The exercise panel taller than its rows: the answer line stays on top, the latest
+    /// parts under this, and this says how many lines between were left out.
+    EARLIER_LEFT_OUT = "{arrow} {n} earlier lines left out (the latest below)" / "{arrow} 앞의 {n}줄 생략 (최근 것은 아래)";
     /// The heading's note once solved; `{mark}` is a check mark.
     SOLVED = "solved {mark}" / "해결 {mark}";
     /// The heading's note: graded tries so far.

@@ -106,8 +106,8 @@ crate::text::catalogue! {
     /// Help: {.
     PROSE_UP = "scroll the text up" / "본문을 위로";
     /// Help: F2 (and v) in a lesson.
-    SWAP_PAGE = "the step's text alone, or its picture alone on a small screen, and back; in an explorer step first the explorer's numbers and plot whole"
-        / "단계의 본문만 크게, 작은 화면에서는 그림만 크게 보고 되돌아오기. 탐색기 단계에서는 먼저 탐색기의 수치와 그래프를 모두 보기";
+    SWAP_PAGE = "the step's other pages in turn, then back: the text alone (the derivation whole), and before it the picture alone where it does not fit beside the text, or in an explorer step the explorer's numbers and plot whole"
+        / "단계의 다른 화면을 차례로 보고 되돌아오기: 본문만 크게(유도 전체), 그 앞에 그림이 본문 옆에 들어가지 않으면 그림만, 탐색기 단계에서는 탐색기의 수치와 그래프 전체";
     /// Help: Esc in a lesson or the free explorer.
     BACK_TO_MAP = "back to the lesson map" / "단원 목록으로 돌아가기";
     /// Help: ↑ among the parameters.

@@ -183,14 +183,17 @@ pub struct LessonView {
     /// The world points the step's wireframe reaches over the parameters' ranges, sampled
     /// when the step opened (see `live::reach`): its frame is fitted to them.
     pub scene_reach: std::sync::Arc<[glam::DVec3]>,
-    /// The other page is shown (F2): the text alone where text and picture fit side by
-    /// side, the picture alone where they do not. Kept from step to step.
-    pub page_swapped: bool,
-    /// In an explorer step, the explorer's own page (F2 once; again, the text alone): its readout
-    /// whole (scrolled by `[` `]` where even that is short) beside the panel, which shows
-    /// the speed plot and its legend where it has no rows for both it and the wireframe.
-    pub explorer_page: bool,
+    /// F2 presses, modulo [`PAGE_CYCLE`]: the page shown is this modulo the number of
+    /// pages the step has at the screen's size (see `view::lesson::Page`): where text and
+    /// picture fit side by side, both and the text alone; where they do not, the text with
+    /// its values, the picture alone and the text alone; in an explorer step, both, the
+    /// explorer's own page and the text alone. Kept from step to step.
+    pub page: usize,
 }
+
+/// A multiple of every step's number of pages (2 or 3), so that F2 counted modulo it
+/// cycles each step's pages in turn.
+pub const PAGE_CYCLE: usize = 6;
 
 /// A line for the status bar.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -394,8 +397,7 @@ impl LessonView {
             values_scroll: 0,
             prose_scroll: 0,
             scene_reach: std::sync::Arc::new([]),
-            page_swapped: false,
-            explorer_page: false,
+            page: 0,
         };
         view.enter_step(course, step, at);
         view

@@ -3,7 +3,7 @@
 use super::{answer, moved, say, tell, warn};
 use crate::text::{Lang, notice, open as notice_open};
 use crate::tui::action::{Action, Effect};
-use crate::tui::app::{App, Focus, Opening, Screen, param_text};
+use crate::tui::app::{App, Focus, Opening, PAGE_CYCLE, Screen, param_text};
 use crate::tui::view::readout;
 
 /// Camera turn per key, in radians.
@@ -111,21 +111,13 @@ pub(super) fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     }
 }
 
-/// The step's text alone, or its picture alone, and back (see `LessonView::page_swapped`);
-/// in an explorer step the explorer's own page, then the text alone, then back (see
-/// `LessonView::explorer_page`); a step without a picture says so.
+/// The step's next page (see `LessonView::page`); a step without a picture says so.
 fn swap_page(app: &mut App) {
     let Screen::Lesson(view) = &mut app.screen else {
         return;
     };
-    if view.explorer.is_some() {
-        (view.page_swapped, view.explorer_page) = match (view.page_swapped, view.explorer_page) {
-            (false, false) => (false, true),
-            (false, true) => (true, false),
-            (true, _) => (false, false),
-        };
-    } else if view.live.scene.is_some() {
-        view.page_swapped = !view.page_swapped;
+    if view.live.scene.is_some() || view.explorer.is_some() {
+        view.page = (view.page + 1) % PAGE_CYCLE;
     } else {
         say(app, notice::NO_PICTURE);
     }

@@ -33,6 +33,9 @@ pub struct Panel {
     pub cursor: Option<(u16, usize)>,
     /// The heading's note: attempts, hints, solved.
     pub note: String,
+    /// Where each part after the answer line begins (the reading of the answer, the
+    /// verdict, each hint, the solution): a panel too tall leaves out whole parts.
+    pub starts: Vec<usize>,
 }
 
 /// Everything the panel draws from.
@@ -114,7 +117,9 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
         }
         _ => {}
     }
+    let mut starts = Vec::new();
     if inp.focused || typed {
+        starts.push(lines.len());
         lines.extend(interpretation(a, theme, w));
     } else if a.verdict.is_none() {
         lines.push(Line::styled(
@@ -131,6 +136,7 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
             (false, _) => Context::Params,
         };
         let next = key_for(ctx, &Action::Step(1), theme.glyphs).unwrap_or_default();
+        starts.push(lines.len());
         lines.extend(verdict(v, &next, theme, w));
     }
     for (i, hint) in inp.exercise.hints.iter().take(a.hints_shown).enumerate() {
@@ -145,15 +151,18 @@ pub fn panel(inp: &Input<'_>, theme: &Theme, width: u16) -> Panel {
                 ),
             ],
         );
+        starts.push(lines.len());
         lines.extend(wrap_plain(&text, theme.hint(), w));
     }
     if a.solution_shown {
+        starts.push(lines.len());
         lines.extend(solution(inp, theme, w));
     }
     Panel {
         lines,
         cursor,
         note: note(inp, theme),
+        starts,
     }
 }
 
@@ -479,12 +488,42 @@ pub fn render(inp: &Input<'_>, theme: &Theme, area: Rect, buf: &mut Buffer) -> O
         inp.focused,
         theme,
     );
-    // When the panel does not fit, the prompt's first lines give way to the answer.
-    let overflow = p.lines.len().saturating_sub(usize::from(inner.height));
-    for (y, line) in (inner.y..inner.bottom()).zip(p.lines.iter().skip(overflow)) {
+    // When the panel does not fit, the prompt's first lines give way to the answer; where
+    // even that would scroll the answer line away (a verdict and hints at 60x18), the
+    // answer line stays on the first row, the latest lines fill the last ones, and a row
+    // between says how many lines were left out.
+    let rows = usize::from(inner.height);
+    let mut overflow = p.lines.len().saturating_sub(rows);
+    let mut shown: Vec<Line<'static>> = Vec::new();
+    let mut cursor_row = p.cursor.map(|(_, r)| r);
+    match cursor_row {
+        Some(row) if row < overflow && rows >= 4 => {
+            // The latest whole parts that fit, else the last part's end.
+            let room = rows - 2;
+            let from = p
+                .starts
+                .iter()
+                .copied()
+                .find(|&b| b > row && p.lines.len() - b <= room)
+                .unwrap_or(p.lines.len() - room);
+            let left_out = from - (row + 1);
+            let text = t::EARLIER_LEFT_OUT.fill(
+                theme.lang,
+                &[("arrow", &theme.pick("⋮", ":")), ("n", &left_out)],
+            );
+            shown.push(p.lines[row].clone());
+            shown.push(Line::styled(text, theme.dim()));
+            shown.extend(p.lines[from..].iter().cloned());
+            overflow = 0;
+            cursor_row = Some(0);
+        }
+        _ => shown.extend(p.lines.iter().skip(overflow).cloned()),
+    }
+    for (y, line) in (inner.y..inner.bottom()).zip(&shown) {
         clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
-    let (x, row) = p.cursor?;
+    let x = p.cursor?.0;
+    let row = cursor_row?;
     let y = inner.y + u16::try_from(row.checked_sub(overflow)?).ok()?;
     let x = inner
         .x

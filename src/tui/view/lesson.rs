@@ -53,6 +53,33 @@ pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> (S
     )
 }
 
+/// A lesson step's pages, which F2 turns (`LessonView::page`, counted modulo the pages
+/// the step has at the screen's size).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Page {
+    /// The text, values and parameters, with the picture beside them where it fits.
+    Both,
+    /// The step's text alone across the screen: the derivation whole with the exercise open.
+    Text,
+    /// The picture alone, where it does not fit beside the text.
+    Picture,
+    /// An explorer step's readout whole beside its panel (see `explorer_page`).
+    Explorer,
+}
+
+/// The page shown: where text and picture fit side by side, both, then the text alone;
+/// where they do not, the text with its values, the picture, then the text alone; in an
+/// explorer step, both, the explorer's page, then the text alone.
+fn page(view: &LessonView, has_scene: bool, fits: bool) -> Page {
+    let pages: &[Page] = match (has_scene, view.explorer.is_some(), fits) {
+        (false, _, _) => &[Page::Both],
+        (true, true, _) => &[Page::Both, Page::Explorer, Page::Text],
+        (true, false, true) => &[Page::Both, Page::Text],
+        (true, false, false) => &[Page::Both, Page::Picture, Page::Text],
+    };
+    pages[view.page % pages.len()]
+}
+
 /// Draws the lesson in `area`; returns where the text cursor goes when typing.
 pub fn render(
     app: &App,
@@ -100,9 +127,9 @@ pub fn render(
     } else {
         MIN_WIREFRAME_WIDTH
     };
-    // F2: the text alone where text and picture fit side by side, else the picture alone.
-    let swapped = view.page_swapped && has_scene;
-    let left_w = if has_scene && fits && !swapped {
+    // F2: the step's other pages (see `Page`).
+    let shown = page(view, has_scene, fits);
+    let left_w = if has_scene && fits && shown == Page::Both {
         Some(wanted.min(area.width - min_right))
     } else {
         None
@@ -147,27 +174,25 @@ pub fn render(
         }
     };
 
-    if let Some(x) = view
-        .explorer
-        .as_ref()
-        .filter(|_| view.explorer_page && !swapped)
-    {
-        let (top, bottom) = split_rows(area, area.height - across);
-        explorer_page(app, view, x, theme, top, buf);
-        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
-    }
-    if swapped && !fits {
-        draw_picture(app, view, theme, left, buf);
-        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
-    }
-    if swapped {
-        let width = left.width.min(MAX_TEXT_WIDTH);
-        let lines = wrap(
-            &prose::spans(step.text.get(lang), theme),
-            usize::from(width),
-        );
-        draw_prose(view, &lines, theme, left, buf);
-        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+    match (shown, &view.explorer) {
+        (Page::Explorer, Some(x)) => {
+            explorer_page(app, view, x, theme, left, buf);
+            return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+        }
+        (Page::Picture, _) => {
+            draw_picture(app, view, theme, left, buf);
+            return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+        }
+        (Page::Text, _) => {
+            let width = left.width.min(MAX_TEXT_WIDTH);
+            let lines = wrap(
+                &prose::spans(step.text.get(lang), theme),
+                usize::from(width),
+            );
+            draw_prose(view, &lines, theme, left, buf);
+            return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+        }
+        _ => {}
     }
 
     // Left column: prose, then values, then parameters.

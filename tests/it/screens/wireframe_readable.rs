@@ -200,7 +200,8 @@ fn every_wireframe_is_at_least_20x8_at_60x18() {
                 c.lesson.id,
                 s.id
             );
-            if a.lesson().is_some_and(|v| v.page_swapped) {
+            // Back to the first page for the next step (F2 is counted modulo PAGE_CYCLE).
+            while a.lesson().is_some_and(|v| v.page != 0) {
                 keys(&mut a, "<F2>");
             }
         }
