@@ -10,6 +10,7 @@ mod korean_centrepieces;
 mod korean_exercise;
 mod korean_notices;
 mod no_silent_cut;
+mod pages;
 mod tutor;
 mod wireframe;
 mod wireframe_readable;
