@@ -98,16 +98,16 @@ crate::text::catalogue! {
     /// Help: 0.
     CAMERA_RESET = "camera to its starting view" / "카메라를 처음 시점으로";
     /// Help: ].
-    VALUES_DOWN = "scroll the values (the explorer's numbers) down" / "값 목록(탐색기의 수치)을 아래로";
+    VALUES_DOWN = "scroll the values (or the explorer's) down" / "값 목록(탐색기 수치)을 아래로";
     /// Help: [.
-    VALUES_UP = "scroll the values (the explorer's numbers) up" / "값 목록(탐색기의 수치)을 위로";
+    VALUES_UP = "scroll the values (or the explorer's) up" / "값 목록(탐색기 수치)을 위로";
     /// Help: }.
     PROSE_DOWN = "scroll the text down" / "본문을 아래로";
     /// Help: {.
     PROSE_UP = "scroll the text up" / "본문을 위로";
     /// Help: F2 (and v) in a lesson.
-    SWAP_PAGE = "the step's other pages in turn, then back: the text alone (the derivation whole), and before it the picture alone where it does not fit beside the text, or in an explorer step the explorer's numbers and plot whole"
-        / "단계의 다른 화면을 차례로 보고 되돌아오기: 본문만 크게(유도 전체), 그 앞에 그림이 본문 옆에 들어가지 않으면 그림만, 탐색기 단계에서는 탐색기의 수치와 그래프 전체";
+    SWAP_PAGE = "other pages in turn: text alone, picture, explorer"
+        / "다른 화면을 차례로: 본문만, 그림만, 탐색기";
     /// Help: Esc in a lesson or the free explorer.
     BACK_TO_MAP = "back to the lesson map" / "단원 목록으로 돌아가기";
     /// Help: ↑ among the parameters.

@@ -92,6 +92,8 @@ crate::text::catalogue! {
     PARAMS_KEYS = "←→ turn, ↑↓ choose" / "←→ 조절, ↑↓ 선택";
     /// Parameters panel: how to reach it.
     PARAMS_TAB = "{keys}: turn them" / "{keys}: 조절하기";
+    /// Parameters panel with fewer rows than parameters: which are shown (↑↓ choose others).
+    PARAMS_SHOWN = "{from}–{to} of {n}" / "{n}개 중 {from}–{to}";
     /// Wireframe panel: its heading.
     WIREFRAME = "Wireframe" / "와이어프레임";
     /// Wireframe and explorer panels: the camera's keys, when focused.

@@ -509,7 +509,7 @@ pub fn render(inp: &Input<'_>, theme: &Theme, area: Rect, buf: &mut Buffer) -> O
             let left_out = from - (row + 1);
             let text = t::EARLIER_LEFT_OUT.fill(
                 theme.lang,
-                &[("arrow", &theme.pick("⋮", ":")), ("n", &left_out)],
+                &[("arrow", &theme.pick("↑", "^")), ("n", &left_out)],
             );
             shown.push(p.lines[row].clone());
             shown.push(Line::styled(text, theme.dim()));

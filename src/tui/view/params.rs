@@ -100,20 +100,37 @@ pub fn width(view: &LessonView, course: &Course, theme: &Theme) -> u16 {
     u16::try_from(widest).unwrap_or(u16::MAX)
 }
 
-/// Draws the panel.
+/// Draws the panel; where its rows are fewer than the parameters, the rows around the
+/// chosen one, and the heading says which are shown (`1–5 of 7`).
 pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf: &mut Buffer) {
     let rows = lines(view, course, theme);
     if rows.is_empty() || area.is_empty() {
         return;
     }
     let focused = view.focus == Focus::Params;
-    let note = if focused {
+    let mut note = if focused {
         theme.say(ui::PARAMS_KEYS).to_string()
     } else {
         presses_to(view, Focus::Params, theme.glyphs)
             .map(|keys| ui::PARAMS_TAB.fill(theme.lang, &[("keys", &keys)]))
             .unwrap_or_default()
     };
+    let room = usize::from(area.height.saturating_sub(1)).max(1);
+    let first = view
+        .param
+        .saturating_sub(room - 1)
+        .min(rows.len().saturating_sub(room));
+    if rows.len() > room {
+        let shown = ui::PARAMS_SHOWN.fill(
+            theme.lang,
+            &[
+                ("from", &(first + 1)),
+                ("to", &(first + room)),
+                ("n", &rows.len()),
+            ],
+        );
+        note = format!("{shown} {} {note}", theme.dot());
+    }
     let inner = heading(
         buf,
         area,
@@ -122,7 +139,7 @@ pub fn render(view: &LessonView, course: &Course, theme: &Theme, area: Rect, buf
         focused,
         theme,
     );
-    for (y, line) in (inner.y..inner.bottom()).zip(&rows) {
+    for (y, line) in (inner.y..inner.bottom()).zip(rows.iter().skip(first)) {
         clip::put(buf, inner.x, y, line, inner.width, theme.glyphs);
     }
 }
