@@ -7,6 +7,8 @@ use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, Sheet};
 use crate::tui::lesson::{Focus, Opening, param_text};
 use crate::tui::update::common::{moved, say, tell, warn};
+use crate::tui::explorer::readout;
+use crate::tui::lesson::PAGE_CYCLE;
 
 /// Camera turn per key, in radians.
 const ORBIT_STEP: f64 = 15.0 * std::f64::consts::PI / 180.0;
@@ -87,7 +89,19 @@ pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
         Action::NewVariant => new_variant(app, fx),
         Action::Reveal => answer::reveal(app, fx),
         Action::ScrollValues(by) => {
-            view.values_scroll = moved(view.values_scroll, by, view.live.values.len());
+            // An explorer step's readout: as many lines as it has at its narrowest.
+            let count = match &view.explorer {
+                Some(x) => {
+                    let theme = crate::tui::view::Theme {
+                        colors: app.config.colors,
+                        glyphs: app.config.glyphs,
+                        lang: Lang::of(&app.config.lang),
+                    };
+                    readout::lines(x, &theme, usize::from(readout::NARROWEST)).len()
+                }
+                None => view.live.values.len(),
+            };
+            view.values_scroll = moved(view.values_scroll, by, count);
         }
         Action::ScrollProse(by) => {
             view.prose_scroll = moved(view.prose_scroll, by, MAX_PROSE_SCROLL + 1);
@@ -101,14 +115,13 @@ pub fn update(app: &mut App, action: Action, fx: &mut Vec<Effect>) {
     }
 }
 
-/// The step's text alone, or its picture alone, and back (see `LessonView::page_swapped`);
-/// a step without a picture says so.
+/// The step's next page (see `LessonView::page`); a step without a picture says so.
 fn swap_page(app: &mut App) {
     let Sheet::Lesson(view) = &mut app.sheet else {
         return;
     };
     if view.live.scene.is_some() || view.explorer.is_some() {
-        view.page_swapped = !view.page_swapped;
+        view.page = (view.page + 1) % PAGE_CYCLE;
     } else {
         say(app, notice::NO_PICTURE);
     }

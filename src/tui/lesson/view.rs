@@ -31,8 +31,8 @@ use focus_keys::presses_to;
 pub const MIN_WIREFRAME_WIDTH: u16 = 28;
 /// The narrowest explorer worth drawing beside the text.
 const MIN_EXPLORER_WIDTH: u16 = 30;
-/// The narrowest text column.
-const MIN_TEXT_WIDTH: u16 = 30;
+/// The narrowest text column (where the explorer's readout is, as narrow as it is laid out).
+const MIN_TEXT_WIDTH: u16 = readout::NARROWEST;
 /// The widest text column: longer lines are hard to read.
 const MAX_TEXT_WIDTH: u16 = 80;
 /// Rows always left above the exercise panel.
@@ -59,6 +59,33 @@ pub fn title(view: &LessonView, course: &Course, app: &App, theme: &Theme) -> (S
             ))
             .into_owned(),
     )
+}
+
+/// A lesson step's pages, which F2 turns (`LessonView::page`, counted modulo the pages
+/// the step has at the screen's size).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Page {
+    /// The text, values and parameters, with the picture beside them where it fits.
+    Both,
+    /// The step's text alone across the screen: the derivation whole with the exercise open.
+    Text,
+    /// The picture alone, where it does not fit beside the text.
+    Picture,
+    /// An explorer step's readout whole beside its panel (see `explorer_page`).
+    Explorer,
+}
+
+/// The page shown: where text and picture fit side by side, both, then the text alone;
+/// where they do not, the text with its values, the picture, then the text alone; in an
+/// explorer step, both, the explorer's page, then the text alone.
+fn page(view: &LessonView, has_scene: bool, fits: bool) -> Page {
+    let pages: &[Page] = match (has_scene, view.explorer.is_some(), fits) {
+        (false, _, _) => &[Page::Both],
+        (true, true, _) => &[Page::Both, Page::Explorer, Page::Text],
+        (true, false, true) => &[Page::Both, Page::Text],
+        (true, false, false) => &[Page::Both, Page::Picture, Page::Text],
+    };
+    pages[view.page % pages.len()]
 }
 
 /// Draws the lesson in `area`; returns where the text cursor goes when typing.
@@ -108,9 +135,9 @@ pub fn render(
     } else {
         MIN_WIREFRAME_WIDTH
     };
-    // F2: the text alone where text and picture fit side by side, else the picture alone.
-    let swapped = view.page_swapped && has_scene;
-    let left_w = if has_scene && fits && !swapped {
+    // F2: the step's other pages (see `Page`).
+    let shown = page(view, has_scene, fits);
+    let left_w = if has_scene && fits && shown == Page::Both {
         Some(wanted.min(area.width - min_right))
     } else {
         None
@@ -155,18 +182,25 @@ pub fn render(
         }
     };
 
-    if swapped && !fits {
-        draw_picture(app, view, theme, left, buf);
-        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
-    }
-    if swapped {
-        let width = left.width.min(MAX_TEXT_WIDTH);
-        let lines = wrap(
-            &prose::spans(step.text.get(lang), theme),
-            usize::from(width),
-        );
-        draw_prose(view, &lines, theme, left, buf);
-        return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+    match (shown, &view.explorer) {
+        (Page::Explorer, Some(x)) => {
+            explorer_page(app, view, x, theme, left, buf);
+            return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+        }
+        (Page::Picture, _) => {
+            draw_picture(app, view, theme, left, buf);
+            return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+        }
+        (Page::Text, _) => {
+            let width = left.width.min(MAX_TEXT_WIDTH);
+            let lines = wrap(
+                &prose::spans(step.text.get(lang), theme),
+                usize::from(width),
+            );
+            draw_prose(view, &lines, theme, left, buf);
+            return ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf));
+        }
+        _ => {}
     }
 
     // Left column: prose, then values, then parameters.
@@ -205,7 +239,10 @@ pub fn render(
         ..left
     };
     match &view.explorer {
-        Some(x) => readout::render(x, theme, values_area, buf),
+        Some(x) => {
+            let scroll = (view.values_scroll, ui::READOUT_MORE_PAGE);
+            readout::render(x, theme, scroll, values_area, buf);
+        }
         None => values::render(view, theme, values_area, buf),
     }
     let params_area = Rect {
@@ -218,6 +255,59 @@ pub fn render(
         draw_picture(app, view, theme, r, buf);
     }
     ex.and_then(|inp| exercise::render(&inp, theme, bottom, buf))
+}
+
+/// The explorer's own page in `area` (F2 in an explorer step): its readout whole on
+/// the left, as wide as its lines want (scrolled by `[` `]` where it is still too long), the
+/// parameters under it where rows are left, and the panel on the right, with the speed
+/// plot and its legend where it has too few rows for the wireframe as well.
+fn explorer_page(
+    app: &App,
+    view: &LessonView,
+    x: &crate::tui::explorer::Explorer,
+    theme: &Theme,
+    area: Rect,
+    buf: &mut Buffer,
+) {
+    let Some(course) = app.courses.get(view.course) else {
+        return;
+    };
+    let left_w = readout::width(x, theme)
+        .saturating_add(1)
+        .max(MIN_TEXT_WIDTH)
+        .min(area.width.saturating_sub(MIN_EXPLORER_WIDTH + 1));
+    let left = Rect {
+        width: left_w,
+        ..area
+    };
+    let (_, all) = readout::height(x, theme, left_w);
+    let params_h = params::height(view, course);
+    let readout_h = all.min(left.height);
+    let params_h = if readout_h + params_h <= left.height {
+        params_h
+    } else {
+        0
+    };
+    let (readout_area, rest) = split_rows(left, left.height - params_h);
+    let scroll = (view.values_scroll, ui::READOUT_MORE_SCROLL);
+    readout::render(x, theme, scroll, readout_area, buf);
+    params::render(view, course, theme, rest, buf);
+    let away = presses_to(view, Focus::Explorer, theme.glyphs)
+        .map(|keys| ui::EXPLORER_TAB.fill(theme.lang, &[("keys", &keys)]))
+        .unwrap_or_default();
+    let focus = match view.focus {
+        Focus::Explorer => PanelFocus::Clock,
+        Focus::Camera => PanelFocus::Camera,
+        Focus::Params | Focus::Answer => PanelFocus::None(&away),
+    };
+    explorer::render_page(
+        x,
+        focus,
+        app.config.wireframe,
+        theme,
+        right_of(area, left_w),
+        buf,
+    );
 }
 
 /// The step's picture in `area`: its explorer, else its wireframe.
