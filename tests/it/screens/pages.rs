@@ -9,7 +9,8 @@ use crate::common;
 
 use common::{app_with, config, keys, screen};
 use gimbal::lesson::course::load;
-use gimbal::tui::app::{App, Config, Focus};
+use gimbal::tui::app::{App, Config};
+use gimbal::tui::lesson::Focus;
 use gimbal::tui::formula::Glyphs;
 use gimbal::tui::wireframe::Mode;
 
