@@ -1,7 +1,8 @@
 //! What the tutor relies on in a lesson, refused when the lesson loads (so that every
 //! command sees the same lessons, and the tutor lists a refused one with its error
 //! instead of opening it): params with finite numbers, `min ≤ value ≤ max` and positive
-//! steps; var ranges `[lo, hi]` of finite numbers with `lo < hi`; defs that parse, have
+//! steps; var ranges `[lo, hi]` of finite numbers with `lo < hi`; a step's `ranges` of
+//! finite numbers with `min < max`, inside the range of a param the step turns; defs that parse, have
 //! no cycle and expand within [`MAX_EXPANDED_NODES`](super::context::MAX_EXPANDED_NODES).
 
 use super::context::Defs;
@@ -87,6 +88,37 @@ pub fn check(source: &Source, lesson: &Lesson) -> Result<(), Diagnostic> {
             ));
         }
     }
+    for (i, step) in lesson.steps.iter().enumerate() {
+        for (name, &[lo, hi]) in &step.ranges {
+            let path = [
+                Key::Name("steps"),
+                Key::Index(i),
+                Key::Name("ranges"),
+                Key::Name(name),
+            ];
+            let turned = step.params.as_ref().is_none_or(|ps| ps.contains(name));
+            let message = match lesson.params.iter().find(|p| &p.name == name) {
+                None => Some(format!("the lesson has no param '{name}'")),
+                Some(_) if !turned => Some(format!("the step does not turn '{name}'")),
+                Some(_) if !(lo.is_finite() && hi.is_finite() && lo < hi) => Some(format!(
+                    "the range [{}, {}] needs finite min < max",
+                    short(lo),
+                    short(hi)
+                )),
+                Some(p) if lo < p.min || hi > p.max => Some(format!(
+                    "the range [{}, {}] leaves the param's {}..{}",
+                    short(lo),
+                    short(hi),
+                    short(p.min),
+                    short(p.max)
+                )),
+                Some(_) => None,
+            };
+            if let Some(m) = message {
+                return Err(at(&path, format!("step '{}': ranges.{name}: {m}", step.id)));
+            }
+        }
+    }
     if let Err((name, message)) = Defs::new(&lesson.defs) {
         return Err(at(
             &[Key::Name("defs"), Key::Name(&name)],
@@ -140,6 +172,35 @@ mod tests {
             refused("fine_step = 1", "fine_step = -1"),
             "20:13: param 'theta': fine_step must be positive, not -1"
         );
+    }
+
+    #[test]
+    fn step_ranges_outside_their_params_are_refused_where_they_are_written() {
+        let step = "title = \"A first step\"";
+        let with = |r: &str| refused(step, &format!("{step}\nranges = {{ {r} }}"));
+        assert_eq!(
+            with("theta = [-90, 200]"),
+            "42:12: step 'first': ranges.theta: the range [-90, 200] leaves the param's -180..180"
+        );
+        assert_eq!(
+            with("theta = [30, 30]"),
+            "42:12: step 'first': ranges.theta: the range [30, 30] needs finite min < max"
+        );
+        assert_eq!(
+            with("phi = [0, 1]"),
+            "42:12: step 'first': ranges.phi: the lesson has no param 'phi'"
+        );
+        let quiet = refused(step, &format!("{step}\nparams = []\nranges = {{ theta = [0, 90] }}"));
+        assert!(quiet.ends_with("the step does not turn 'theta'"), "{quiet}");
+        // A range inside the param's loads, and the step turns the param within it.
+        let text = skeleton::lesson("x").replacen(step, &format!("{step}\nranges = {{ theta = [0, 90] }}"), 1);
+        let lesson = parse(&Source {
+            path: "x.toml".into(),
+            text,
+        })
+        .expect("loads");
+        let within = lesson.steps[0].within(&lesson.params);
+        assert_eq!((within[0].min, within[0].max, within[0].value), (0.0, 90.0, 45.0));
     }
 
     #[test]

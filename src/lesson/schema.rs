@@ -172,6 +172,13 @@ pub struct Step {
     /// Params this step lets the student turn (default: all).
     #[serde(default)]
     pub params: Option<Vec<String>>,
+    /// Narrower ranges `[min, max]` (in the param's unit) some of the step's params turn in,
+    /// inside the lesson's: `ranges = { theta = [40, 140] }`. The step's picture is framed
+    /// over everything it reaches within them (see `Step::within`), so that the slide of a
+    /// shear stays on the panel at one readable scale; entering the step brings a value
+    /// outside back to the nearest end.
+    #[serde(default)]
+    pub ranges: BTreeMap<String, [f64; 2]>,
     #[serde(default)]
     pub show: Vec<Show>,
     #[serde(default)]
@@ -189,6 +196,25 @@ pub struct Step {
     pub forward: Option<String>,
     #[serde(default)]
     pub exercise: Option<Exercise>,
+}
+
+impl Step {
+    /// The lesson's `params` as this step turns them: each one named in [`Step::ranges`]
+    /// with its `min` and `max` from there (its value brought inside), the rest as they are.
+    pub fn within(&self, params: &[Param]) -> Vec<Param> {
+        params
+            .iter()
+            .map(|p| match self.ranges.get(&p.name) {
+                Some(&[lo, hi]) => Param {
+                    min: lo,
+                    max: hi,
+                    value: p.value.clamp(lo.min(hi), hi.max(lo)),
+                    ..p.clone()
+                },
+                None => p.clone(),
+            })
+            .collect()
+    }
 }
 
 /// A live value shown beside the prose.

@@ -421,8 +421,13 @@ impl LessonView {
         // exercise is prepared for them.
         self.data = Instance::default();
         self.prepared = None;
+        // A value outside this step's narrower range comes back to its nearest end.
+        let ranges = self.step_ranges(course);
+        for (v, p) in self.values.iter_mut().zip(&ranges) {
+            *v = v.clamp(p.min, p.max);
+        }
         let turned = self.step_params(course);
-        let points = reach::points(&course.lesson.params, &self.values, &turned);
+        let points = reach::points(&ranges, &self.values, &turned);
         self.scene_reach = self.step_of(course).map_or_else(
             || std::sync::Arc::new([]) as _,
             |s| super::stage::reach(course, s, &points),
@@ -660,6 +665,13 @@ impl LessonView {
     }
 
     /// The indices into the lesson's params of those this step lets the student turn.
+    /// The lesson's params with the ranges this step turns them in (see `Step::within`).
+    pub fn step_ranges(&self, course: &Course) -> Vec<crate::lesson::schema::Param> {
+        let all = &course.lesson.params;
+        self.step_of(course)
+            .map_or_else(|| all.clone(), |s| s.within(all))
+    }
+
     pub fn step_params(&self, course: &Course) -> Vec<usize> {
         let all = &course.lesson.params;
         match self.step_of(course).and_then(|s| s.params.as_ref()) {

@@ -24,7 +24,13 @@ pub struct Live {
 pub fn compute(course: &Course, step: &Step, values: &[f64]) -> Live {
     Live {
         values: shown(course, step, values),
-        scene: step.wireframe.as_ref().map(|w| scene(course, w, values)),
+        scene: step.wireframe.as_ref().map(|w| {
+            // A step that narrows its ranges does so to be framed whole at one scale.
+            scene(course, w, values).map(|s| Scene {
+                whole_reach: !step.ranges.is_empty(),
+                ..s
+            })
+        }),
     }
 }
 

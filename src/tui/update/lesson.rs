@@ -181,10 +181,8 @@ fn turn(app: &mut App, dir: i32, fine: bool) {
         say(app, notice::NO_PARAMS);
         return;
     };
-    let (Some(p), Some(value)) = (
-        course.lesson.params.get(index),
-        view.values.get(index).copied(),
-    ) else {
+    let ranges = view.step_ranges(course);
+    let (Some(p), Some(value)) = (ranges.get(index), view.values.get(index).copied()) else {
         return;
     };
     let by = if fine { p.fine() } else { p.step };

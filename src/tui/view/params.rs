@@ -45,9 +45,10 @@ fn slider(p: &Param, value: f64, theme: &Theme) -> String {
 /// The panel's rows, one per parameter the step turns.
 fn lines(view: &LessonView, course: &Course, theme: &Theme) -> Vec<Line<'static>> {
     let indices = view.step_params(course);
+    let params = view.step_ranges(course);
     let labels: Vec<String> = indices
         .iter()
-        .filter_map(|&i| course.lesson.params.get(i))
+        .filter_map(|&i| params.get(i))
         .map(|p| theme.text(p.label(theme.lang)).into_owned())
         .collect();
     let width = |s: &str| Span::raw(s).width();
@@ -56,7 +57,7 @@ fn lines(view: &LessonView, course: &Course, theme: &Theme) -> Vec<Line<'static>
     // inside them), not only the current one: turning never moves the layout.
     let value_width = indices
         .iter()
-        .filter_map(|&i| Some((course.lesson.params.get(i)?, *view.values.get(i)?)))
+        .filter_map(|&i| Some((params.get(i)?, *view.values.get(i)?)))
         .flat_map(|(p, v)| {
             [v, p.min, p.max, p.min + p.step, p.max - p.step].map(|x| param_text(p, x))
         })
@@ -65,7 +66,7 @@ fn lines(view: &LessonView, course: &Course, theme: &Theme) -> Vec<Line<'static>
         .unwrap_or(0);
     let mut out = Vec::new();
     for (row, (&i, label)) in indices.iter().zip(&labels).enumerate() {
-        let (Some(p), Some(&v)) = (course.lesson.params.get(i), view.values.get(i)) else {
+        let (Some(p), Some(&v)) = (params.get(i), view.values.get(i)) else {
             continue;
         };
         let chosen = row == view.param;

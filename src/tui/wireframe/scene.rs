@@ -65,6 +65,10 @@ pub struct Scene {
     /// all, up to [`FRAME_GROWTH`], and so stays put while a parameter turns. Empty: the
     /// frame follows the scene as it is.
     pub reach: Arc<[DVec3]>,
+    /// The frame covers all of `reach`, not cut at [`FRAME_GROWTH`]: for a step whose
+    /// ranges were narrowed so that everything it reaches reads at one scale (a shear's
+    /// slid top and marked point stay on the panel beside the ghost at every θ).
+    pub whole_reach: bool,
 }
 
 /// The smallest rectangle of the normalised plane holding some points.
@@ -187,6 +191,7 @@ impl Scene {
             rotation_axis: None,
             pivot: None,
             reach: Arc::new([]),
+            whole_reach: false,
         }
     }
 
@@ -194,8 +199,8 @@ impl Scene {
     /// camera turned as `camera` at [`FRAME_DISTANCE`] sees it. Its core: the origin, the
     /// axes, the ghost (or the model where it starts) and the sphere about its origin
     /// through its farthest vertex. With a [`Scene::reach`], the core and every point
-    /// reached, cut to the core grown by [`FRAME_GROWTH`]: the same rectangle whatever
-    /// the parameters. Without one, the core and the object as it is, with its own
+    /// reached, cut to the core grown by [`FRAME_GROWTH`] (uncut with
+    /// [`Scene::whole_reach`]): the same rectangle whatever the parameters. Without one, the core and the object as it is, with its own
     /// sphere — so that turning the object about its origin barely moves the frame.
     /// `None` if there is nothing.
     pub fn frame(&self, camera: &OrbitCamera) -> Option<(DVec2, DVec2)> {
@@ -247,7 +252,7 @@ impl Scene {
         for &p in self.reach.iter() {
             add(&mut all, p);
         }
-        let shown = if core.is_empty() {
+        let shown = if core.is_empty() || self.whole_reach {
             all
         } else {
             all.intersect(core.grown(FRAME_GROWTH))
