@@ -45,28 +45,30 @@ const CUBE_EDGES: [(usize, usize); 12] = [
     (3, 7),
 ];
 
-/// A paper airplane: nose along `+x`, a swept wing flat in the `xz` plane and a tall fin
-/// up `+y` at the tail. Few edges, so that at 80x24 it reads as a dart with a fin rather
-/// than a knot of dots: the fin says which way is up, the nose which way is ahead, and no
-/// proper rotation but the identity maps it onto itself.
+/// A glider, about as long as the axes are drawn (every turn of it stays as large beside
+/// them as the frame allows): a body along `x` to the nose at `+x`, a delta wing flat in the `xz` plane
+/// ahead of the middle, and a tall fin up `+y` at the tail, its trailing edge upright.
+/// Six edges and no two alike: at 80x24 the body is the line the nose ends, the wing the
+/// arrowhead that says which way is ahead, the fin the right triangle that says which way
+/// is up (its top is the point a lesson follows, `[-1, 1, 0]`), and no proper
+/// rotation but the identity maps it onto itself. The wing and fin meet only at the body,
+/// so that turned about any axis they do not fold into one knot of dots.
 const PLANE_VERTICES: [[f64; 3]; 7] = [
-    [1.0, 0.0, 0.0],    // 0 nose
-    [-0.7, 0.0, -0.75], // 1 wing tip, -z side
-    [-0.7, 0.0, 0.75],  // 2 wing tip, +z side
-    [-0.45, 0.0, 0.0],  // 3 tail notch
-    [-0.8, 0.7, 0.0],   // 4 fin top, swept back
-    [-0.1, 0.0, 0.0],   // 5 fin root, ahead of the tail
-    [-0.7, 0.0, 0.0],   // 6 fin's trailing foot
+    [1.3, 0.0, 0.0],    // 0 nose
+    [-1.0, 0.0, 0.0],   // 1 tail
+    [0.45, 0.0, 0.0],   // 2 wing root, on the body
+    [-0.4, 0.0, -0.85], // 3 wing tip, -z side
+    [-0.4, 0.0, 0.85],  // 4 wing tip, +z side
+    [-1.0, 1.0, 0.0],   // 5 fin top, above the tail
+    [-0.45, 0.0, 0.0],  // 6 fin's leading foot, on the body
 ];
-const PLANE_EDGES: [(usize, usize); 8] = [
-    (0, 1),
-    (1, 3),
-    (3, 2),
-    (2, 0),
-    (5, 4),
-    (4, 6),
-    (6, 5),
-    (0, 5),
+const PLANE_EDGES: [(usize, usize); 6] = [
+    (1, 0), // the body, tail to nose
+    (2, 3), // the wing's leading edges
+    (2, 4),
+    (3, 4), // the wing's trailing edge, across the body
+    (1, 5), // the fin's trailing edge, upright
+    (5, 6), // the fin's leading edge
 ];
 
 /// The outline of a capital F in the `xy` plane (counter-clockwise), on a grid of
@@ -176,6 +178,25 @@ mod tests {
             f.vertices.iter().any(|w| (*w - m).length() < 1e-12)
         });
         assert!(!mirrored_has_all);
+    }
+
+    #[test]
+    fn plane_has_its_nose_ahead_its_fin_up_and_no_mirror() {
+        let plane = Model::by_name("plane").unwrap();
+        let top = plane.vertices.iter().copied().fold(DVec3::NEG_INFINITY, DVec3::max);
+        assert_eq!(top.x, 1.3, "the nose is the farthest point along +x");
+        assert_eq!(top.y, 1.0, "the fin stands up +y");
+        assert!(plane.vertices.iter().all(|v| v.y >= 0.0));
+        let fin_top = DVec3::new(-1.0, 1.0, 0.0);
+        assert!(plane.vertices.contains(&fin_top));
+        // Mirroring x or y would not map it onto itself (z is the wing's own mirror).
+        for m in [DVec3::new(-1.0, 1.0, 1.0), DVec3::new(1.0, -1.0, 1.0)] {
+            let all = plane
+                .vertices
+                .iter()
+                .all(|v| plane.vertices.iter().any(|w| (*w - *v * m).length() < 1e-12));
+            assert!(!all, "{m}");
+        }
     }
 
     #[test]

@@ -3,7 +3,8 @@
 //! - [`Mode::Braille`]: 2x4 samples per cell, drawn as the dots of U+2800..U+28FF.
 //! - [`Mode::Ascii`]: one sample per cell, drawn as `-`, `|`, `/` or `\` by the slope of
 //!   the line on screen (corrected for [`CELL_ASPECT`]), `+` where two lines of the same
-//!   layer cross (`-` over `|`, `/` over `\`), `.` for dotted lines.
+//!   layer cross in the middle of both (`-` over `|`, `/` over `\`), `.` for dotted lines
+//!   and `*` for long-dashed ones.
 //!
 //! A [`Stroke`] says how a line is inked along its length (solid, doubled, dashed,
 //! dotted), so that the parts of a scene differ in shape, not only in colour.
@@ -85,7 +86,8 @@ pub enum Stroke {
     /// broken, so that only the ghost is dotted: in ASCII a far edge broken into every
     /// other cell read as `-.-.` where it crossed the ghost, a mix of edges and dots.
     Thin,
-    /// Long dashes: five samples on, three off in Braille; three cells on, one off in ASCII.
+    /// Long dashes: five samples on, three off in Braille; three cells on, one off in
+    /// ASCII, drawn `*` whatever the slope, so that it never reads as an edge.
     LongDash,
     /// Single dots, one sample in three in Braille; `.` in every other cell in ASCII, so
     /// that a row of them reads as dotted rather than as a line of its own.
@@ -119,6 +121,9 @@ struct Ink {
     dots: u8,
     /// The ASCII line character.
     ch: Option<char>,
+    /// `ch` was drawn by a line's first or last sample: a corner or a line ending on
+    /// another, where a second line is no crossing (see [`Canvas::plot`]).
+    end: bool,
     /// A label or marker shown instead of dots or `ch`.
     glyph: Option<char>,
     /// The pen of the most important layer so far.
@@ -251,7 +256,12 @@ impl Canvas {
         self.cells.get_mut(row * usize::from(self.cols) + col)
     }
 
-    fn plot(&mut self, x: i64, y: i64, ch: char, pen: Pen) {
+    /// Inks sample `(x, y)` with `pen`; `end` says it is a line's first or last sample.
+    /// In ASCII, `+` marks only where two lines of one layer cross in the middle of both:
+    /// where one ends (a corner of the F turned about a diagonal, an edge meeting another)
+    /// the first line's character stays, so that a turned outline reads as its edges'
+    /// slopes rather than as a row of `+`.
+    fn plot(&mut self, x: i64, y: i64, ch: char, pen: Pen, end: bool) {
         let mode = self.mode;
         let (sx, sy) = mode.samples_per_cell();
         let Some(ink) = self.ink(x, y) else { return };
@@ -288,8 +298,10 @@ impl Canvas {
                 }
                 if above {
                     ink.ch = Some(ch);
+                    ink.end = end;
                 } else if ink.pen.is_some_and(|p| p.layer == pen.layer)
                     && ink.ch.is_some_and(|old| crosses(old, ch))
+                    && !(end || ink.end)
                 {
                     ink.ch = Some('+');
                 }
@@ -307,6 +319,8 @@ impl Canvas {
         let (p, q) = clip_box(a, b, f64::from(w), f64::from(h))?;
         let ch = match pen.stroke {
             Stroke::Dotted => '.',
+            // A dashed slope character read as one more edge of the object beside it.
+            Stroke::LongDash => '*',
             _ => slope_char(b - a, self.mode),
         };
         let ((mut x, mut y), (x1, y1)) = (self.sample_of(p), self.sample_of(q));
@@ -322,9 +336,10 @@ impl Canvas {
         };
         for k in 0.. {
             if pen.stroke.keeps(k, self.mode) {
-                self.plot(x, y, ch, pen);
+                let end = k == 0 || (x == x1 && y == y1);
+                self.plot(x, y, ch, pen, end);
                 if let Some((bx, by)) = beside {
-                    self.plot(x + bx, y + by, ch, pen);
+                    self.plot(x + bx, y + by, ch, pen, end);
                 }
             }
             if x == x1 && y == y1 {
@@ -361,6 +376,30 @@ impl Canvas {
         }
     }
 
+    /// Whether cell `(col, row)` is inked by the object (any depth).
+    fn object_at(&self, col: i32, row: i32) -> bool {
+        let (Ok(c), Ok(r)) = (u16::try_from(col), u16::try_from(row)) else {
+            return false;
+        };
+        c < self.cols
+            && r < self.rows
+            && self.cells[usize::from(r) * usize::from(self.cols) + usize::from(c)]
+                .pen
+                .is_some_and(|p| (Layer::ObjectFar..=Layer::ObjectNear).contains(&p.layer))
+    }
+
+    /// In ASCII, a ghost's `.` right beside the object's line (left or right of it) is
+    /// left out: there it read as a `.` fill along the edge (`/.` `\.`), and the
+    /// ghost's outline still shows where it stands apart from the object.
+    fn hidden_ghost_dot(&self, ink: &Ink, col: u16, row: u16) -> bool {
+        let (c, r) = (i32::from(col), i32::from(row));
+        self.mode == Mode::Ascii
+            && ink.glyph.is_none()
+            && ink.ch == Some('.')
+            && ink.pen.is_some_and(|p| p.layer == Layer::Ghost)
+            && (self.object_at(c - 1, r) || self.object_at(c + 1, r))
+    }
+
     fn symbol(&self, ink: &Ink) -> Option<char> {
         ink.glyph.or(match self.mode {
             Mode::Braille => (ink.dots != 0)
@@ -380,6 +419,9 @@ impl Canvas {
                 let (Some(ch), Some(pen)) = (self.symbol(ink), ink.pen) else {
                     continue;
                 };
+                if self.hidden_ghost_dot(ink, col, row) {
+                    continue;
+                }
                 let (Some(x), Some(y)) = (area.x.checked_add(col), area.y.checked_add(row)) else {
                     continue;
                 };
