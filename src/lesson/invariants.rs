@@ -180,15 +180,15 @@ mod tests {
         let with = |r: &str| refused(step, &format!("{step}\nranges = {{ {r} }}"));
         assert_eq!(
             with("theta = [-90, 200]"),
-            "42:12: step 'first': ranges.theta: the range [-90, 200] leaves the param's -180..180"
+            "35:20: step 'first': ranges.theta: the range [-90, 200] leaves the param's -180..180"
         );
         assert_eq!(
             with("theta = [30, 30]"),
-            "42:12: step 'first': ranges.theta: the range [30, 30] needs finite min < max"
+            "35:20: step 'first': ranges.theta: the range [30, 30] needs finite min < max"
         );
         assert_eq!(
             with("phi = [0, 1]"),
-            "42:12: step 'first': ranges.phi: the lesson has no param 'phi'"
+            "35:18: step 'first': ranges.phi: the lesson has no param 'phi'"
         );
         let quiet = refused(step, &format!("{step}\nparams = []\nranges = {{ theta = [0, 90] }}"));
         assert!(quiet.ends_with("the step does not turn 'theta'"), "{quiet}");

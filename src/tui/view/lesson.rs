@@ -90,15 +90,20 @@ pub fn render(
     let half = (area.width.saturating_mul(9) / 20).min(MAX_TEXT_WIDTH);
     let wanted = values_width.max(half).max(MIN_TEXT_WIDTH);
     let has_scene = view.live.scene.is_some() || view.explorer.is_some();
+    // A frame far wider than tall needs a wider panel for its height to read.
+    let min_wireframe = match &view.live.scene {
+        Some(Ok(scene)) => scene.min_width(&view.camera).max(MIN_WIREFRAME_WIDTH),
+        _ => MIN_WIREFRAME_WIDTH,
+    };
     // The explorer is the point of its step: it keeps its width, and the text is cut.
     let fits = match view.explorer {
         Some(_) => area.width >= MIN_TEXT_WIDTH + MIN_EXPLORER_WIDTH,
-        None => area.width >= wanted.min(area.width) + MIN_WIREFRAME_WIDTH,
+        None => area.width >= wanted.min(area.width).saturating_add(min_wireframe),
     };
     let min_right = if view.explorer.is_some() {
         MIN_EXPLORER_WIDTH
     } else {
-        MIN_WIREFRAME_WIDTH
+        min_wireframe
     };
     // F2: the text alone where text and picture fit side by side, else the picture alone.
     let swapped = view.page_swapped && has_scene;

@@ -574,6 +574,36 @@ mod tests {
     }
 
     #[test]
+    fn ascii_diagonals_meeting_at_a_corner_keep_their_slopes() {
+        // `/` and `\` meeting at their ends (a turned F's corner) make no `+`; two that
+        // cross in the middle of both still do.
+        let mut c = Canvas::new(5, 3, Mode::Ascii);
+        c.line(DVec2::new(0.5, 2.5), DVec2::new(2.5, 0.5), pen(Layer::Object));
+        c.line(DVec2::new(2.5, 0.5), DVec2::new(4.5, 2.5), pen(Layer::Object));
+        assert!(text(&c).iter().all(|r| !r.contains('+')), "{:?}", text(&c));
+        let mut c = Canvas::new(5, 5, Mode::Ascii);
+        c.line(DVec2::new(0.5, 4.5), DVec2::new(4.5, 0.5), pen(Layer::Object));
+        c.line(DVec2::new(0.5, 0.5), DVec2::new(4.5, 4.5), pen(Layer::Object));
+        assert_eq!(text(&c)[2], "  +  ");
+    }
+
+    #[test]
+    fn in_ascii_the_rotation_axis_is_starred_and_the_ghost_keeps_off_the_object() {
+        let dashed = Pen {
+            stroke: Stroke::LongDash,
+            ..pen(Layer::RotationAxis)
+        };
+        let mut c = Canvas::new(8, 1, Mode::Ascii);
+        c.line(DVec2::new(0.5, 0.5), DVec2::new(7.5, 0.5), dashed);
+        assert_eq!(text(&c), ["*** *** "]);
+        // A ghost running one cell beside the object's edge loses the dots next to it.
+        let mut c = Canvas::new(7, 2, Mode::Ascii);
+        c.line(DVec2::new(0.5, 0.5), DVec2::new(6.5, 0.5), pen(Layer::Ghost));
+        c.line(DVec2::new(3.5, 0.5), DVec2::new(3.5, 1.5), pen(Layer::Object));
+        assert_eq!(text(&c), [".  |  .", "   |   "]);
+    }
+
+    #[test]
     fn in_ascii_the_ghost_dots_never_break_an_axis() {
         let (a, b) = (DVec2::new(0.5, 0.5), DVec2::new(7.5, 0.5));
         for ghost_first in [false, true] {

@@ -39,6 +39,10 @@ pub const FRAME_GROWTH: f64 = 1.75;
 /// across and down (a Braille cell is 2x4): smaller, two-dot lines merge into a blob
 /// and the object's shape is lost, so all its edges are single lines.
 pub const MIN_THICK_SPAN: f64 = 40.0;
+/// The rows a step's frame should get across its height at the least: a panel too
+/// narrow to give them (a frame far wider than tall, as a shear's slide towards 0°) is
+/// no place for the picture, which then gets a page of its own (see [`Scene::min_width`]).
+pub const MIN_FRAME_ROWS: f64 = 6.0;
 /// A rotation whose angle is below this (radians) has no axis worth drawing.
 const MIN_AXIS_ANGLE: f64 = 1e-3;
 
@@ -260,6 +264,23 @@ impl Scene {
         (!shown.is_empty()).then_some((shown.lo, shown.hi))
     }
 
+    /// The narrowest panel (in cells) in which [`Scene::frame`] gets [`MIN_FRAME_ROWS`]
+    /// rows across its height, as `camera` sees it: `2 + a · MIN_FRAME_ROWS ·
+    /// CELL_ASPECT` for a frame `a` times as wide as tall (the viewport keeps a cell of
+    /// margin on each side and one scale across and down). 0 without a frame.
+    pub fn min_width(&self, camera: &OrbitCamera) -> u16 {
+        let Some((lo, hi)) = self.frame(camera) else {
+            return 0;
+        };
+        let span = hi - lo;
+        let cols = 2.0 + span.x / span.y * MIN_FRAME_ROWS * super::camera::CELL_ASPECT;
+        if cols.is_finite() && span.y > 1e-9 {
+            cols.ceil().min(f64::from(u16::MAX)) as u16
+        } else {
+            0
+        }
+    }
+
     /// The mapping onto `canvas` that shows [`Scene::frame`] as large as it fits.
     pub fn viewport(&self, camera: &OrbitCamera, canvas: &Canvas) -> Viewport {
         self.frame(camera).map_or(canvas.viewport(), |(lo, hi)| {
@@ -460,6 +481,38 @@ mod tests {
         let (lo, hi) = loose.frame(&camera).unwrap();
         let (flo, fhi) = frames[0];
         assert!((hi - lo).x > 1.5 * (fhi - flo).x);
+    }
+
+    #[test]
+    fn a_whole_reach_is_framed_uncut() {
+        // The cube on the floor sheared down to 10°, its top and marked point 5.7 along.
+        let cube = Model::by_name("cube").unwrap();
+        let floor = DMat4::from_translation(DVec3::new(0.0, 0.5, 0.0));
+        let reach: Vec<DVec3> = [0.0, 2.0, 5.67]
+            .iter()
+            .flat_map(|&c| {
+                let m = sheared(c) * floor;
+                cube.vertices.iter().map(move |&v| m.transform_point3(v))
+            })
+            .chain([DVec3::new(5.67, 1.0, 0.0)])
+            .collect();
+        let scene = |whole_reach| Scene {
+            transform: sheared(5.67) * floor,
+            axes: true,
+            ghost: true,
+            ghost_transform: floor,
+            reach: reach.clone().into(),
+            whole_reach,
+            ..Scene::new(cube.clone())
+        };
+        let camera = OrbitCamera::new(0.1, 0.1, 4.0);
+        let far = camera.project(DVec3::new(5.67, 1.0, 0.0)).unwrap();
+        let (_, capped) = scene(false).frame(&camera).unwrap();
+        assert!(capped.x < far.x, "capped at FRAME_GROWTH: the point lies beyond");
+        let (lo, hi) = scene(true).frame(&camera).unwrap();
+        assert!(lo.x <= far.x && far.x <= hi.x && lo.y <= far.y && far.y <= hi.y);
+        let ghost = camera.project(DVec3::new(-0.5, 0.0, 0.5)).unwrap();
+        assert!(lo.x <= ghost.x, "the ghost stays in the frame");
     }
 
     #[test]
