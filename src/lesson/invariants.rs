@@ -190,17 +190,27 @@ mod tests {
             with("phi = [0, 1]"),
             "35:18: step 'first': ranges.phi: the lesson has no param 'phi'"
         );
-        let quiet = refused(step, &format!("{step}\nparams = []\nranges = {{ theta = [0, 90] }}"));
+        let quiet = refused(
+            step,
+            &format!("{step}\nparams = []\nranges = {{ theta = [0, 90] }}"),
+        );
         assert!(quiet.ends_with("the step does not turn 'theta'"), "{quiet}");
         // A range inside the param's loads, and the step turns the param within it.
-        let text = skeleton::lesson("x").replacen(step, &format!("{step}\nranges = {{ theta = [0, 90] }}"), 1);
+        let text = skeleton::lesson("x").replacen(
+            step,
+            &format!("{step}\nranges = {{ theta = [0, 90] }}"),
+            1,
+        );
         let lesson = parse(&Source {
             path: "x.toml".into(),
             text,
         })
         .expect("loads");
         let within = lesson.steps[0].within(&lesson.params);
-        assert_eq!((within[0].min, within[0].max, within[0].value), (0.0, 90.0, 45.0));
+        assert_eq!(
+            (within[0].min, within[0].max, within[0].value),
+            (0.0, 90.0, 45.0)
+        );
     }
 
     #[test]

@@ -45,14 +45,14 @@ const CUBE_EDGES: [(usize, usize); 12] = [
     (3, 7),
 ];
 
-/// A glider, about as long as the axes are drawn (every turn of it stays as large beside
-/// them as the frame allows): a body along `x` to the nose at `+x`, a delta wing flat in the `xz` plane
-/// ahead of the middle, and a tall fin up `+y` at the tail, its trailing edge upright.
-/// Six edges and no two alike: at 80x24 the body is the line the nose ends, the wing the
-/// arrowhead that says which way is ahead, the fin the right triangle that says which way
-/// is up (its top is the point a lesson follows, `[-1, 1, 0]`), and no proper
-/// rotation but the identity maps it onto itself. The wing and fin meet only at the body,
-/// so that turned about any axis they do not fold into one knot of dots.
+/// A glider, about as long as the axes are drawn: a body along `x` to the nose at `+x`,
+/// a delta wing flat in the `xz` plane ahead of the middle, and a tall fin up `+y` at the
+/// tail, its trailing edge upright. Six edges and no two alike: at 80x24 the body is the
+/// line the nose ends, the wing the arrowhead that says which way is ahead, the fin the
+/// right triangle that says which way is up (the explorer's lessons follow the point
+/// `[-0.7, 0.45, 0]` halfway up its leading edge), and no proper rotation but the identity
+/// maps it onto itself. The wing and fin meet only at the body, so that turned about any
+/// axis they do not fold into one knot of dots.
 const PLANE_VERTICES: [[f64; 3]; 7] = [
     [1.3, 0.0, 0.0],    // 0 nose
     [-1.0, 0.0, 0.0],   // 1 tail
@@ -183,18 +183,29 @@ mod tests {
     #[test]
     fn plane_has_its_nose_ahead_its_fin_up_and_no_mirror() {
         let plane = Model::by_name("plane").unwrap();
-        let top = plane.vertices.iter().copied().fold(DVec3::NEG_INFINITY, DVec3::max);
+        let top = plane
+            .vertices
+            .iter()
+            .copied()
+            .fold(DVec3::NEG_INFINITY, DVec3::max);
         assert_eq!(top.x, 1.3, "the nose is the farthest point along +x");
         assert_eq!(top.y, 1.0, "the fin stands up +y");
         assert!(plane.vertices.iter().all(|v| v.y >= 0.0));
         let fin_top = DVec3::new(-1.0, 1.0, 0.0);
         assert!(plane.vertices.contains(&fin_top));
+        // The explorer's marked point lies on the fin's leading edge (top to foot).
+        let (foot, marked) = (DVec3::new(-0.45, 0.0, 0.0), DVec3::new(-0.7, 0.45, 0.0));
+        let along = (marked - fin_top).dot(foot - fin_top) / (foot - fin_top).length_squared();
+        let off = (fin_top + (foot - fin_top) * along - marked).length();
+        assert!((0.0..=1.0).contains(&along) && off < 0.01, "{along} {off}");
         // Mirroring x or y would not map it onto itself (z is the wing's own mirror).
         for m in [DVec3::new(-1.0, 1.0, 1.0), DVec3::new(1.0, -1.0, 1.0)] {
-            let all = plane
-                .vertices
-                .iter()
-                .all(|v| plane.vertices.iter().any(|w| (*w - *v * m).length() < 1e-12));
+            let all = plane.vertices.iter().all(|v| {
+                plane
+                    .vertices
+                    .iter()
+                    .any(|w| (*w - *v * m).length() < 1e-12)
+            });
             assert!(!all, "{m}");
         }
     }

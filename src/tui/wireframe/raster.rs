@@ -578,12 +578,28 @@ mod tests {
         // `/` and `\` meeting at their ends (a turned F's corner) make no `+`; two that
         // cross in the middle of both still do.
         let mut c = Canvas::new(5, 3, Mode::Ascii);
-        c.line(DVec2::new(0.5, 2.5), DVec2::new(2.5, 0.5), pen(Layer::Object));
-        c.line(DVec2::new(2.5, 0.5), DVec2::new(4.5, 2.5), pen(Layer::Object));
+        c.line(
+            DVec2::new(0.5, 2.5),
+            DVec2::new(2.5, 0.5),
+            pen(Layer::Object),
+        );
+        c.line(
+            DVec2::new(2.5, 0.5),
+            DVec2::new(4.5, 2.5),
+            pen(Layer::Object),
+        );
         assert!(text(&c).iter().all(|r| !r.contains('+')), "{:?}", text(&c));
         let mut c = Canvas::new(5, 5, Mode::Ascii);
-        c.line(DVec2::new(0.5, 4.5), DVec2::new(4.5, 0.5), pen(Layer::Object));
-        c.line(DVec2::new(0.5, 0.5), DVec2::new(4.5, 4.5), pen(Layer::Object));
+        c.line(
+            DVec2::new(0.5, 4.5),
+            DVec2::new(4.5, 0.5),
+            pen(Layer::Object),
+        );
+        c.line(
+            DVec2::new(0.5, 0.5),
+            DVec2::new(4.5, 4.5),
+            pen(Layer::Object),
+        );
         assert_eq!(text(&c)[2], "  +  ");
     }
 
@@ -598,8 +614,16 @@ mod tests {
         assert_eq!(text(&c), ["*** *** "]);
         // A ghost running one cell beside the object's edge loses the dots next to it.
         let mut c = Canvas::new(7, 2, Mode::Ascii);
-        c.line(DVec2::new(0.5, 0.5), DVec2::new(6.5, 0.5), pen(Layer::Ghost));
-        c.line(DVec2::new(3.5, 0.5), DVec2::new(3.5, 1.5), pen(Layer::Object));
+        c.line(
+            DVec2::new(0.5, 0.5),
+            DVec2::new(6.5, 0.5),
+            pen(Layer::Ghost),
+        );
+        c.line(
+            DVec2::new(3.5, 0.5),
+            DVec2::new(3.5, 1.5),
+            pen(Layer::Object),
+        );
         assert_eq!(text(&c), [".  |  .", "   |   "]);
     }
 

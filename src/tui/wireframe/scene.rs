@@ -508,7 +508,10 @@ mod tests {
         let camera = OrbitCamera::new(0.1, 0.1, 4.0);
         let far = camera.project(DVec3::new(5.67, 1.0, 0.0)).unwrap();
         let (_, capped) = scene(false).frame(&camera).unwrap();
-        assert!(capped.x < far.x, "capped at FRAME_GROWTH: the point lies beyond");
+        assert!(
+            capped.x < far.x,
+            "capped at FRAME_GROWTH: the point lies beyond"
+        );
         let (lo, hi) = scene(true).frame(&camera).unwrap();
         assert!(lo.x <= far.x && far.x <= hi.x && lo.y <= far.y && far.y <= hi.y);
         let ghost = camera.project(DVec3::new(-0.5, 0.0, 0.5)).unwrap();

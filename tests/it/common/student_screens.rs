@@ -8,11 +8,18 @@ use gimbal::tui::app::{App, Config};
 
 /// Each screen: a name and the keys that lead to it from the start.
 pub const SCREENS: &[(&str, &str)] = &[
-    // The shear at θ = 10°: the top slides against the ghost, the marked point past the
-    // panel's edge is an arrow on it.
+    // The shear at the lowest θ of the triangle's step (40°): the slid top and the marked
+    // point on the panel beside the ghost, at the scale of every other θ.
     (
-        "shear_at_10deg",
+        "shear_at_lowest",
         "<open shear/angle> Esc h h h h h h h h h h h h h h h h h h h h h h h h h h h h h h",
+    ),
+    // Towards 0°, at its lowest θ (20°): the slab slid 2.7 heights, still beside the ghost
+    // (at 60x18 the key bar offers the picture's own page).
+    ("shear_flat_lowest", "<open shear/flat> h h h h h h h h h h"),
+    (
+        "shear_flat_picture_page",
+        "<open shear/flat> h h h h h h h h h h <F2>",
     ),
     // A turn about y: the rotation axis is drawn where the y axis would hide it.
     ("rodrigues_axis_on_y", "<open rodrigues/special-cases> Esc"),
