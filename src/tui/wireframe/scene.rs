@@ -519,6 +519,27 @@ mod tests {
     }
 
     #[test]
+    fn a_frame_wider_than_tall_asks_for_a_wider_panel() {
+        let cube = Model::by_name("cube").unwrap();
+        let camera = OrbitCamera::new(0.1, 0.1, 4.0);
+        let scene = |reach: Vec<DVec3>| Scene {
+            axes: true,
+            ghost: true,
+            reach: reach.into(),
+            whole_reach: true,
+            ..Scene::new(cube.clone())
+        };
+        let square = scene(vec![DVec3::ZERO]).min_width(&camera);
+        let wide = scene(vec![DVec3::new(6.0, 0.0, 0.0)]).min_width(&camera);
+        assert!(square > 2 && square < 28, "{square}");
+        assert!(wide > 2 * square, "{wide} against {square}");
+        assert_eq!(
+            Scene::new(Model::by_name("axes_only").unwrap()).min_width(&camera),
+            0
+        );
+    }
+
+    #[test]
     fn a_pivot_beyond_the_frame_is_an_arrow_on_its_edge() {
         let scene = Scene {
             axes: true,

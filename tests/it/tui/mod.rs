@@ -12,6 +12,7 @@ mod props;
 mod prose_pages;
 mod real_terminal;
 mod session;
+mod step_ranges;
 mod terminal_keys;
 mod typing_is_text;
 mod walks;
