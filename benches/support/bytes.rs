@@ -54,9 +54,13 @@ fn terminal<B: Backend>(w: u16, h: u16, make: impl FnOnce(Sink) -> B) -> ByteTer
     (t, written)
 }
 
-/// A terminal in memory drawing as the tutor does.
+/// A terminal in memory drawing as the tutor does (told its width, as the session does).
 pub fn byte_terminal(w: u16, h: u16) -> ByteTerminal {
-    terminal(w, h, |sink| GapFilling::new(ShortCodes::new(sink)))
+    terminal(w, h, |sink| {
+        let mut codes = ShortCodes::new(sink);
+        codes.set_columns(w);
+        GapFilling::new(codes)
+    })
 }
 
 /// A terminal in memory drawing through plain `CrosstermBackend`.

@@ -69,24 +69,31 @@ pub struct JudgeOptions {
 /// Fewest random points a formula is compared at.
 pub const MIN_POINTS: usize = 12;
 
-impl JudgeOptions {
-    /// Every name an answer may read, with a value of its type: the fixed names and one
-    /// sample of the formula variables. Operand types of `forbid`'s operations are read here.
-    pub fn type_env(&self) -> Env {
-        let mut rng = fastrand::Rng::with_seed(self.seed);
-        let mut env = self.env.clone();
-        for v in &self.vars {
-            env.set(v.name.clone(), v.domain.sample(&mut rng));
-        }
-        env
+/// Every name an answer may read, with a value of its type, from which `forbid` reads
+/// the operand types of an operation: `fixed` as they are, then each of `vars` sampled
+/// once (in order, from one generator seeded with `seed`). The one type environment of
+/// every tool: the judge passes its fixed names and its formula variables (`type_env(&o.env,
+/// &o.vars, o.seed)`); the tools that see a whole lesson (the scratchpad, through
+/// `lesson::context::sample_env`) pass the params at their starting values and every var
+/// of the lesson, which the judge's environment lacks when the exercise does not ask for
+/// a formula in them.
+pub fn type_env(fixed: &Env, vars: &[VarSpec], seed: u64) -> Env {
+    let mut rng = fastrand::Rng::with_seed(seed);
+    let mut env = fixed.clone();
+    for v in vars {
+        env.set(v.name.clone(), v.domain.sample(&mut rng));
     }
+    env
+}
 
+impl JudgeOptions {
     /// The forbidden functions and operations `e` uses (see [`super::forbid`]): what every
     /// tool that evaluates a student's input asks before it computes anything.
     pub fn refused(&self, e: &Expr) -> Vec<&'static str> {
         if self.forbidden.is_empty() {
             return Vec::new();
         }
-        super::forbid::forbidden_uses(e, &self.forbidden, &self.type_env())
+        let env = type_env(&self.env, &self.vars, self.seed);
+        super::forbid::forbidden_uses(e, &self.forbidden, &env)
     }
 }

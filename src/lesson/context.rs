@@ -198,16 +198,15 @@ pub fn var_domain(v: &VarDef) -> Domain {
 
 /// Every name a lesson's expressions may read, with a value of its type: the params at
 /// their starting values, each var sampled once (with the judge's seed) and the exercise's
-/// data `data`. `forbid`'s operations read operand types here.
+/// data `data`. `forbid`'s operations read operand types here (see
+/// `check::options::type_env`, which the judge calls with its own names).
 pub fn sample_env(lesson: &Lesson, data: &super::given::Instance) -> Env {
-    let mut rng = fastrand::Rng::with_seed(JUDGE_SEED);
-    let mut env = param_env(&lesson.params, &default_values(lesson));
-    for v in all_variables(lesson) {
-        if !lesson.params.iter().any(|p| p.name == v.name) {
-            env.set(v.name, v.domain.sample(&mut rng));
-        }
-    }
-    data.env(&env)
+    let params = param_env(&lesson.params, &default_values(lesson));
+    let vars: Vec<VarSpec> = all_variables(lesson)
+        .into_iter()
+        .filter(|v| !lesson.params.iter().any(|p| p.name == v.name))
+        .collect();
+    data.env(&crate::check::options::type_env(&params, &vars, JUDGE_SEED))
 }
 
 /// Every param and var as a sampled variable.

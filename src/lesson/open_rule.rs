@@ -22,7 +22,7 @@ use crate::text::{Plural, Said};
 use super::answer_shown::equals_answer;
 use super::context::{Defs, sample_env};
 use super::exercise::forbidden;
-use super::given::{Instance, Seed, draw};
+use super::given::{Seed, draw};
 use super::schema::{Exercise, Lesson, Step};
 use crate::expr::Env;
 
@@ -75,7 +75,7 @@ fn refusal_of(
     tool: Tool,
 ) -> Option<Said> {
     let banned = forbidden(o.lesson, o.step, o.exercise);
-    let env = type_env(o);
+    let env = open_env(o);
     let used = uses(typed, &banned, &env);
     if !used.is_empty() {
         return Some(match tool {
@@ -144,11 +144,11 @@ fn uses(e: &Expr, banned: &[String], env: &Env) -> Vec<&'static str> {
     forbidden_uses(e, banned, env)
 }
 
-/// Every name the exercise's answer may read, with a value of its type: the lesson's
-/// params and vars (as the judge samples them) and one draw of the exercise's data (any
-/// draw has the types of every other).
-fn type_env(o: &OpenExercise<'_>) -> Env {
-    let base = sample_env(o.lesson, &Instance::default());
+/// Every name a tool may read while `o` is open, with a value of its type: the lesson's
+/// params and every var, and one draw of the exercise's data (any draw has the types of
+/// every other) — `check::options::type_env` through `sample_env`, the lesson's every
+/// var being what the scratchpad knows beyond the judge's names.
+fn open_env(o: &OpenExercise<'_>) -> Env {
     let seed = Seed {
         secret: &[],
         student: "",
@@ -156,9 +156,9 @@ fn type_env(o: &OpenExercise<'_>) -> Env {
         exercise: &o.exercise.id,
         variant: 0,
     };
-    draw(&o.exercise.given, &[], &base, &seed)
-        .unwrap_or_default()
-        .env(&base)
+    // No constraints: the draw reads no name.
+    let data = draw(&o.exercise.given, &[], &Env::new(), &seed).unwrap_or_default();
+    sample_env(o.lesson, &data)
 }
 
 /// `` `a`, `b` ``.
@@ -208,7 +208,7 @@ pub fn refused_names(open: &[OpenExercise<'_>], defs: Option<KnownDefs<'_>>) -> 
     };
     for o in open {
         let banned = forbidden(o.lesson, o.step, o.exercise);
-        let env = type_env(o);
+        let env = open_env(o);
         for f in &banned {
             add(f);
         }

@@ -76,7 +76,9 @@ impl<S: Screen, W: Write> Session<S, W> {
     /// to. Nothing is written until `start`.
     pub fn new(screen: S, writer: W, size: (u16, u16)) -> io::Result<Self> {
         let area = drawn(size);
-        let backend = GivenSize::new(GapFilling::new(ShortCodes::new(writer)), area.as_size());
+        let mut codes = ShortCodes::new(writer);
+        codes.set_columns(area.width);
+        let backend = GivenSize::new(GapFilling::new(codes), area.as_size());
         let options = TerminalOptions {
             viewport: Viewport::Fixed(area),
         };
@@ -204,7 +206,9 @@ impl<S: Screen, W: Write> Session<S, W> {
     fn resize(&mut self, size: (u16, u16)) -> io::Result<()> {
         self.size = size;
         let area = drawn(size);
-        self.terminal.backend_mut().set_size(area.as_size());
+        let backend = self.terminal.backend_mut();
+        backend.set_size(area.as_size());
+        backend.inner_mut().inner_mut().set_columns(area.width);
         self.terminal.resize(area)?;
         self.dirty = true;
         Ok(())

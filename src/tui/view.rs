@@ -78,7 +78,8 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
     }
     let title_area = Rect { height: 1, ..area };
     // A notice wider than the screen takes the rows it needs above the last one.
-    let status_rows = status::rows(app, &theme, area.width);
+    let notice = status::Notice::wrap(app, &theme, area.width);
+    let status_rows = notice.rows();
     let body = Rect {
         y: area.y + 1,
         height: area.height - 1 - status_rows,
@@ -132,7 +133,7 @@ fn render_screen(app: &App, theme: &Theme, area: Rect, buf: &mut Buffer) -> Opti
         }
         None => {}
     }
-    status::render(app, context(app), &theme, status_area, buf);
+    status::render(notice, context(app), &theme, status_area, buf);
     cursor
 }
 

@@ -262,7 +262,8 @@ fn search_exercise(lesson: &Lesson, defs: &Defs, step: &Step, ex: &Exercise) -> 
         // An exercise that cannot be prepared is `gimbal check`'s to report.
         return out;
     };
-    let env = first.options.type_env();
+    let o = &first.options;
+    let env = crate::check::options::type_env(&o.env, &o.vars, o.seed);
     let Ok(expected) = eval(&first.expected, &env) else {
         return out;
     };

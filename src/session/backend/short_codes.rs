@@ -5,10 +5,19 @@
 //! before every colour change (`ESC[38;5;1;49m`), moves the cursor to an absolute
 //! position (`ESC[12;45H`) and ends every draw with four resets. This backend writes:
 //! - the sixteen basic colours as `30–37`, `90–97` (`40–47`, `100–107` for backgrounds),
-//!   which 16-colour terminals know too, and only what changed, in one `ESC[…m`;
-//! - a move along the row as `ESC[nC`, to the start of a row as `ESC[rH`, else `ESC[r;cH`,
-//!   whichever is shortest;
-//! - one `ESC[0m` at the end of a draw, and only when something is left set.
+//!   which 16-colour terminals know too, and only what changed, in one `ESC[…m` — or a
+//!   reset and what the next cell has (`ESC[0;1m`, `ESC[m`) when that is shorter;
+//! - the shortest move that lands on the next cell: absolute (`ESC[r;cH`, `ESC[rH`), or a
+//!   move up or down (`ESC[B`, `ESC[nA`) and then along the row (`ESC[nC`, `ESC[nD`), to a
+//!   column (`ESC[cG`) or to its start (`CR`);
+//! - one `ESC[m` at the end of a draw, and only when something is left set.
+//!
+//! A relative move needs the cursor's exact place, and after a cell written in the
+//! terminal's last column the cursor waits there (deferred wrap) instead of standing one
+//! to its right. So the backend is told the width (`set_columns`): after a cell in the
+//! last column, or a wide symbol (whose width terminals disagree on), the next cell is
+//! placed absolutely. Not told the width, it moves relatively only to the right along the
+//! row it just wrote on (no cell lies right of the last column).
 //!
 //! Everything else (the cursor, clearing, the size) is `CrosstermBackend`'s.
 
@@ -99,8 +108,9 @@ const ATTRIBUTES: [(Modifier, u8, u8); 9] = [
     (Modifier::CROSSED_OUT, 9, 29),
 ];
 
-/// `ESC[…m` taking the terminal from `from` to `to`, or nothing when they are the same.
-fn style_change(from: Pen, to: Pen, out: &mut Vec<u8>) {
+/// The SGR parameters taking the terminal from `from` to `to`: each attribute unset and
+/// set, each colour that differs.
+fn change_params(from: Pen, to: Pen) -> Vec<String> {
     let mut params: Vec<String> = Vec::new();
     let removed = from.modifier - to.modifier;
     let mut unset: Vec<u8> = Vec::new();
@@ -133,52 +143,108 @@ fn style_change(from: Pen, to: Pen, out: &mut Vec<u8>) {
     if from.underline != to.underline {
         color_params(to.underline, 50, &mut params);
     }
-    if !params.is_empty() {
-        out.extend_from_slice(format!("\x1b[{}m", params.join(";")).as_bytes());
+    params
+}
+
+/// `ESC[…m` taking the terminal from `from` to `to`, or nothing when they are the same:
+/// the changes, or a reset (`0`) and what `to` sets, whichever is shorter (`ESC[m` when
+/// `to` sets nothing).
+fn style_change(from: Pen, to: Pen, out: &mut Vec<u8>) {
+    let changes = change_params(from, to);
+    if changes.is_empty() {
+        return;
+    }
+    let fresh = change_params(Pen::RESET, to);
+    let sequence = |params: &[String]| format!("\x1b[{}m", params.join(";"));
+    let changed = sequence(&changes);
+    let reset = if fresh.is_empty() {
+        "\x1b[m".to_string()
+    } else {
+        format!("\x1b[0;{}m", fresh.join(";"))
+    };
+    let shortest = if reset.len() < changed.len() {
+        reset
+    } else {
+        changed
+    };
+    out.extend_from_slice(shortest.as_bytes());
+}
+
+/// `ESC[` `n` `letter`, `n` left out when it is 1.
+fn relative(n: u16, letter: char) -> String {
+    if n == 1 {
+        format!("\x1b[{letter}")
+    } else {
+        format!("\x1b[{n}{letter}")
     }
 }
 
-/// The shortest sequence moving the cursor from `from` (if known) to `(x, y)`.
-fn cursor_move(from: Option<(u16, u16)>, x: u16, y: u16, out: &mut Vec<u8>) {
+/// The shortest sequence moving the cursor to `(x, y)` from `from`: where it is, when
+/// known (`exact`: its column too; else only that no cell lies right of it on its row).
+fn cursor_move(from: Option<(u16, u16)>, exact: bool, x: u16, y: u16, out: &mut Vec<u8>) {
     let absolute = if x == 0 {
         format!("\x1b[{}H", u32::from(y) + 1)
     } else {
         format!("\x1b[{};{}H", u32::from(y) + 1, u32::from(x) + 1)
     };
-    let along = match from {
-        Some((fx, fy)) if fy == y && x > fx => Some(match x - fx {
-            1 => "\x1b[C".to_string(),
-            n => format!("\x1b[{n}C"),
-        }),
-        _ => None,
+    let mut shortest = absolute;
+    let mut consider = |candidate: String| {
+        if candidate.len() < shortest.len() {
+            shortest = candidate;
+        }
     };
-    let shortest = match along {
-        Some(a) if a.len() < absolute.len() => a,
-        _ => absolute,
-    };
+    match from {
+        Some((fx, fy)) if exact => {
+            let vertical = match y.cmp(&fy) {
+                std::cmp::Ordering::Equal => String::new(),
+                std::cmp::Ordering::Greater => relative(y - fy, 'B'),
+                std::cmp::Ordering::Less => relative(fy - y, 'A'),
+            };
+            let along = match x.cmp(&fx) {
+                std::cmp::Ordering::Equal => String::new(),
+                std::cmp::Ordering::Greater => relative(x - fx, 'C'),
+                std::cmp::Ordering::Less => relative(fx - x, 'D'),
+            };
+            let to_column = if x == 0 {
+                "\r".to_string()
+            } else {
+                format!("\x1b[{}G", u32::from(x) + 1)
+            };
+            consider(format!("{vertical}{along}"));
+            consider(format!("{vertical}{to_column}"));
+        }
+        Some((fx, fy)) if fy == y && x > fx => consider(relative(x - fx, 'C')),
+        _ => {}
+    }
     out.extend_from_slice(shortest.as_bytes());
 }
 
-/// The bytes drawing `cells` (in order) on a terminal whose pen is reset.
-fn encode<'a>(cells: impl Iterator<Item = (u16, u16, &'a Cell)>) -> Vec<u8> {
+/// The bytes drawing `cells` (in order) on a terminal `columns` wide (when known) whose
+/// pen is reset.
+fn encode<'a>(cells: impl Iterator<Item = (u16, u16, &'a Cell)>, columns: Option<u16>) -> Vec<u8> {
     let mut out = Vec::new();
     let mut pen = Pen::RESET;
     let mut cursor: Option<(u16, u16)> = None;
+    let mut exact = false;
     for (x, y, cell) in cells {
         if cursor != Some((x, y)) {
-            cursor_move(cursor, x, y, &mut out);
+            cursor_move(cursor, exact, x, y, &mut out);
         }
         let next = Pen::of(cell);
         style_change(pen, next, &mut out);
         pen = next;
         let symbol = cell.symbol();
         out.extend_from_slice(symbol.as_bytes());
-        // After a wide symbol, or at the right edge, the terminal's idea of the cursor
-        // may differ from ours: the next cell moves there absolutely.
-        cursor = (symbol.width() == 1).then(|| (x.saturating_add(1), y));
+        // After a wide symbol the terminal's idea of the cursor may differ from ours, and
+        // after the last column it waits there: the next cell moves there absolutely.
+        let after = x.saturating_add(1);
+        let narrow = symbol.width() == 1;
+        exact = narrow && columns.is_some_and(|c| after < c);
+        let in_row = columns.is_none_or(|c| after < c);
+        cursor = (narrow && in_row).then_some((after, y));
     }
     if pen != Pen::RESET {
-        out.extend_from_slice(b"\x1b[0m");
+        out.extend_from_slice(b"\x1b[m");
     }
     out
 }
@@ -186,13 +252,23 @@ fn encode<'a>(cells: impl Iterator<Item = (u16, u16, &'a Cell)>) -> Vec<u8> {
 /// Crossterm's terminal on `W`, cells drawn with the shortest sequences.
 pub struct ShortCodes<W: Write> {
     inner: CrosstermBackend<W>,
+    /// The terminal's width, when told.
+    columns: Option<u16>,
 }
 
 impl<W: Write> ShortCodes<W> {
+    /// Drawing on `writer`, a terminal of unknown width.
     pub fn new(writer: W) -> Self {
         ShortCodes {
             inner: CrosstermBackend::new(writer),
+            columns: None,
         }
+    }
+
+    /// From now on the terminal is `columns` wide (at least; the cells right of it are
+    /// never drawn): relative moves may start from any column left of the last.
+    pub fn set_columns(&mut self, columns: u16) {
+        self.columns = Some(columns);
     }
 
     /// The writer the bytes go to.
@@ -208,7 +284,7 @@ impl<W: Write> Backend for ShortCodes<W> {
     where
         I: Iterator<Item = (u16, u16, &'a Cell)>,
     {
-        let bytes = encode(content);
+        let bytes = encode(content, self.columns);
         self.inner.write_all(&bytes)
     }
 
@@ -276,7 +352,11 @@ mod tests {
     }
 
     fn text(cells: &[(u16, u16, Cell)]) -> String {
-        String::from_utf8(encode(cells.iter().map(|(x, y, c)| (*x, *y, c)))).unwrap()
+        text_on(cells, None)
+    }
+
+    fn text_on(cells: &[(u16, u16, Cell)], columns: Option<u16>) -> String {
+        String::from_utf8(encode(cells.iter().map(|(x, y, c)| (*x, *y, c)), columns)).unwrap()
     }
 
     #[test]
@@ -284,13 +364,13 @@ mod tests {
         let red = styled("a", Style::new().fg(Color::Red));
         let bright = styled("b", Style::new().fg(Color::LightCyan).bg(Color::Blue));
         let cells = [(0, 0, red), (1, 0, bright)];
-        assert_eq!(text(&cells), "\x1b[1H\x1b[31ma\x1b[96;44mb\x1b[0m");
+        assert_eq!(text(&cells), "\x1b[1H\x1b[31ma\x1b[96;44mb\x1b[m");
         let indexed = styled("c", Style::new().fg(Color::Indexed(200)));
-        assert_eq!(text(&[(4, 2, indexed)]), "\x1b[3;5H\x1b[38;5;200mc\x1b[0m");
+        assert_eq!(text(&[(4, 2, indexed)]), "\x1b[3;5H\x1b[38;5;200mc\x1b[m");
     }
 
     #[test]
-    fn bold_off_keeps_dim() {
+    fn bold_off_keeps_dim_and_a_reset_is_taken_when_shorter() {
         let both = styled(
             "a",
             Style::new().add_modifier(Modifier::BOLD | Modifier::DIM),
@@ -298,7 +378,20 @@ mod tests {
         let dim = styled("b", Style::new().add_modifier(Modifier::DIM));
         let plain = styled("c", Style::new());
         let cells = [(0, 0, both), (1, 0, dim), (2, 0, plain)];
-        assert_eq!(text(&cells), "\x1b[1H\x1b[1;2ma\x1b[22;2mb\x1b[22mc");
+        // `0;2` rather than `22;2`, `ESC[m` rather than `ESC[22m`.
+        assert_eq!(text(&cells), "\x1b[1H\x1b[1;2ma\x1b[0;2mb\x1b[mc");
+        let bold_red = styled(
+            "d",
+            Style::new()
+                .fg(Color::Red)
+                .bg(Color::Blue)
+                .add_modifier(Modifier::BOLD),
+        );
+        let red = styled("e", Style::new().fg(Color::Red).bg(Color::Blue));
+        assert_eq!(
+            text(&[(0, 0, bold_red), (1, 0, red)]),
+            "\x1b[1H\x1b[1;31;44md\x1b[22me\x1b[m"
+        );
     }
 
     #[test]
@@ -310,5 +403,28 @@ mod tests {
         let wide = styled("界", Style::new());
         let cells = [(0, 0, wide), (2, 0, styled("x", Style::new()))];
         assert_eq!(text(&cells), "\x1b[1H界\x1b[1;3Hx");
+    }
+
+    #[test]
+    fn on_a_terminal_of_known_width_moves_between_rows_are_relative() {
+        let a = || styled("a", Style::new());
+        let cells = [
+            (130, 40, a()),
+            (125, 41, a()),
+            (128, 39, a()),
+            (4, 39, a()),
+            (0, 40, a()),
+        ];
+        // Down and 6 left; up 2 and 2 right; back to column 5 (`ESC[125D` would be three
+        // bytes longer); down and to the row's start.
+        assert_eq!(
+            text_on(&cells, Some(200)),
+            "\x1b[41;131Ha\x1b[B\x1b[6Da\x1b[2A\x1b[2Ca\x1b[5Ga\x1b[B\ra"
+        );
+        // Unknown width: the cursor may be waiting in the last column.
+        assert_eq!(text(&cells[..2]), "\x1b[41;131Ha\x1b[42;126Ha");
+        // After the last column the next cell is placed absolutely.
+        let cells = [(199, 40, a()), (190, 41, a())];
+        assert_eq!(text_on(&cells, Some(200)), "\x1b[41;200Ha\x1b[42;191Ha");
     }
 }

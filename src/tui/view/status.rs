@@ -212,24 +212,38 @@ fn notice(app: &App, theme: &Theme) -> Option<(String, Style)> {
     })
 }
 
-/// How many rows the status bar takes at `width`: one, or as many as the notice needs
-/// to be read whole (at most [`MAX_NOTICE_ROWS`]).
-pub fn rows(app: &App, theme: &Theme, width: u16) -> u16 {
-    notice(app, theme).map_or(1, |(text, style)| {
-        let lines = wrap_plain(&text, style, usize::from(width).max(1)).len();
-        u16::try_from(lines)
-            .unwrap_or(MAX_NOTICE_ROWS)
-            .clamp(1, MAX_NOTICE_ROWS)
-    })
+/// The notice wrapped at the screen's width, once per frame: [`Notice::rows`] sizes the
+/// bar, [`render`] draws the same lines.
+#[derive(Debug)]
+pub struct Notice(Option<Vec<Line<'static>>>);
+
+impl Notice {
+    /// The app's notice (if any) wrapped at `width`.
+    pub fn wrap(app: &App, theme: &Theme, width: u16) -> Notice {
+        Notice(
+            notice(app, theme)
+                .map(|(text, style)| wrap_plain(&text, style, usize::from(width).max(1))),
+        )
+    }
+
+    /// How many rows the status bar takes: one, or as many as the notice needs to be read
+    /// whole (at most [`MAX_NOTICE_ROWS`]).
+    pub fn rows(&self) -> u16 {
+        self.0.as_ref().map_or(1, |lines| {
+            u16::try_from(lines.len())
+                .unwrap_or(MAX_NOTICE_ROWS)
+                .clamp(1, MAX_NOTICE_ROWS)
+        })
+    }
 }
 
-/// Draws the status bar on `area` (its rows: see [`rows`]).
-pub fn render(app: &App, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buffer) {
+/// Draws the status bar on `area` (its rows: see [`Notice::rows`]; `notice` wrapped at
+/// its width): the notice, else the context's hints.
+pub fn render(notice: Notice, ctx: Context, theme: &Theme, area: Rect, buf: &mut Buffer) {
     if area.is_empty() {
         return;
     }
-    if let Some((text, style)) = notice(app, theme) {
-        let mut lines = wrap_plain(&text, style, usize::from(area.width).max(1));
+    if let Some(mut lines) = notice.0 {
         let room = usize::from(area.height).max(1);
         if lines.len() > room {
             // The rest joined on the last row, which `clip::put` ends with `…`.

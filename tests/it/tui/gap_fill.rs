@@ -163,10 +163,17 @@ fn same_screen(
 type Plain = Emulated<CrosstermBackend<Sink>>;
 type Filled = Emulated<GapFilling<ShortCodes<Sink>>>;
 
+/// The tutor's backend on a terminal `w` wide, as the session builds it.
+fn tutor_backend(sink: Sink, w: u16) -> GapFilling<ShortCodes<Sink>> {
+    let mut codes = ShortCodes::new(sink);
+    codes.set_columns(w);
+    GapFilling::new(codes)
+}
+
 fn pair(w: u16, h: u16) -> (Plain, Filled) {
     (
         Emulated::new(CrosstermBackend::new, w, h),
-        Emulated::new(|sink| GapFilling::new(ShortCodes::new(sink)), w, h),
+        Emulated::new(|sink| tutor_backend(sink, w), w, h),
     )
 }
 
@@ -306,7 +313,7 @@ fn a_parameter_keystroke_writes_a_fraction_of_a_repaint() {
         let mut app = App::new(common::courses(), Vec::new(), store, None, common::config());
         let fx = update(&mut app, Action::Open);
         apply(&mut app, &fx);
-        let mut t = Emulated::new(|sink| GapFilling::new(ShortCodes::new(sink)), w, h);
+        let mut t = Emulated::new(|sink| tutor_backend(sink, w), w, h);
         t.draw(|f| draw(&app, f));
         let repaint = t.last.len();
         let turns = 12;
