@@ -300,12 +300,13 @@ fn the_tutor_draws_the_same_screens_in_fewer_bytes() {
 /// drawn on a cleared terminal, both through the tutor's backend. Byte counts are
 /// deterministic, so the ratio is held here; `cargo bench --bench tui -- zzz` prints it with
 /// the largest keystroke and the plain backend's (see BENCHMARKS.md). At 200x60 the goal
-/// of 25 % is not met with the wireframe filling its panel (BENCHMARKS.md says why); the
-/// bound there keeps it from growing further.
+/// of 25 % is not met with the wireframe filling its panel: the symbols that change are
+/// 24.4 % of the repaint's symbols before any escape sequence (BENCHMARKS.md); the bound
+/// there (31.1 % today) keeps it from growing further.
 #[test]
 fn a_parameter_keystroke_writes_a_fraction_of_a_repaint() {
     let dir = tempfile::tempdir().expect("a temporary directory");
-    for (i, ((w, h), most)) in [((80, 24), 0.25), ((200, 60), 0.32)]
+    for (i, ((w, h), most)) in [((80, 24), 0.25), ((200, 60), 0.315)]
         .into_iter()
         .enumerate()
     {
