@@ -1,16 +1,86 @@
 //! Text fields that are a plain string or a table by language (`{ en = "…", ko = "…" }`).
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
-use schemars::JsonSchema;
-use serde::Deserialize;
+use schemars::{JsonSchema, Schema, SchemaGenerator};
+use serde::{Deserialize, Deserializer};
 
 /// Prose in one or more languages; English is required (the validator checks it).
 #[derive(Debug, Clone, PartialEq, Deserialize, JsonSchema)]
 #[serde(untagged)]
 pub enum Text {
     Plain(String),
-    ByLanguage(BTreeMap<String, String>),
+    ByLanguage(Languages),
+}
+
+/// A text's languages and their texts, sorted by language, read like a map (`get`,
+/// `iter`) and written in a lesson as a table. A short list rather than a `BTreeMap`,
+/// whose smallest node holds eleven entries (544 bytes for the two a text has): the
+/// tutor keeps every lesson's texts, about a thousand of them.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Languages(Vec<(String, String)>);
+
+impl Languages {
+    /// The text in `lang`.
+    pub fn get(&self, lang: &str) -> Option<&String> {
+        self.0.iter().find(|(l, _)| l == lang).map(|(_, t)| t)
+    }
+
+    /// Whether there is a text in `lang`.
+    pub fn contains_key(&self, lang: &str) -> bool {
+        self.get(lang).is_some()
+    }
+
+    /// Each language and its text, in the order of the languages.
+    pub fn iter(&self) -> impl Iterator<Item = (&String, &String)> {
+        self.0.iter().map(|(l, t)| (l, t))
+    }
+
+    /// The texts, in the order of their languages.
+    pub fn values(&self) -> impl Iterator<Item = &String> {
+        self.0.iter().map(|(_, t)| t)
+    }
+}
+
+/// As a map collects: sorted by language, a language given twice keeping its last text.
+impl FromIterator<(String, String)> for Languages {
+    fn from_iter<I: IntoIterator<Item = (String, String)>>(iter: I) -> Self {
+        let map: BTreeMap<String, String> = iter.into_iter().collect();
+        Languages(map.into_iter().collect())
+    }
+}
+
+impl<const N: usize> From<[(String, String); N]> for Languages {
+    fn from(entries: [(String, String); N]) -> Self {
+        entries.into_iter().collect()
+    }
+}
+
+/// Read as the table it is written as (a language given twice is the TOML parser's error).
+impl<'de> Deserialize<'de> for Languages {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        BTreeMap::<String, String>::deserialize(d).map(|m| Languages(m.into_iter().collect()))
+    }
+}
+
+/// The schema of the table (`lesson.schema.json` is unchanged).
+impl JsonSchema for Languages {
+    fn inline_schema() -> bool {
+        <BTreeMap<String, String>>::inline_schema()
+    }
+
+    fn schema_name() -> Cow<'static, str> {
+        <BTreeMap<String, String>>::schema_name()
+    }
+
+    fn schema_id() -> Cow<'static, str> {
+        <BTreeMap<String, String>>::schema_id()
+    }
+
+    fn json_schema(generator: &mut SchemaGenerator) -> Schema {
+        <BTreeMap<String, String>>::json_schema(generator)
+    }
 }
 
 impl Default for Text {
@@ -82,7 +152,7 @@ mod tests {
         assert_eq!(t.get("ko"), "안녕");
         assert_eq!(t.get("fr"), "hi");
         assert!(t.has_english());
-        assert!(!Text::ByLanguage(BTreeMap::from([("ko".into(), "x".into())])).has_english());
+        assert!(!Text::ByLanguage(Languages::from([("ko".into(), "x".into())])).has_english());
     }
 
     #[test]
