@@ -163,10 +163,17 @@ fn same_screen(
 type Plain = Emulated<CrosstermBackend<Sink>>;
 type Filled = Emulated<GapFilling<ShortCodes<Sink>>>;
 
+/// The tutor's backend on a terminal `w` wide, as the session builds it.
+fn tutor_backend(sink: Sink, w: u16) -> GapFilling<ShortCodes<Sink>> {
+    let mut codes = ShortCodes::new(sink);
+    codes.set_columns(w);
+    GapFilling::new(codes)
+}
+
 fn pair(w: u16, h: u16) -> (Plain, Filled) {
     (
         Emulated::new(CrosstermBackend::new, w, h),
-        Emulated::new(|sink| GapFilling::new(ShortCodes::new(sink)), w, h),
+        Emulated::new(|sink| tutor_backend(sink, w), w, h),
     )
 }
 
@@ -293,12 +300,13 @@ fn the_tutor_draws_the_same_screens_in_fewer_bytes() {
 /// drawn on a cleared terminal, both through the tutor's backend. Byte counts are
 /// deterministic, so the ratio is held here; `cargo bench --bench tui -- zzz` prints it with
 /// the largest keystroke and the plain backend's (see BENCHMARKS.md). At 200x60 the goal
-/// of 25 % is not met with the wireframe filling its panel (BENCHMARKS.md says why); the
-/// bound there keeps it from growing further.
+/// of 25 % is not met with the wireframe filling its panel: the symbols that change are
+/// 24.4 % of the repaint's symbols before any escape sequence (BENCHMARKS.md); the bound
+/// there (31.1 % today) keeps it from growing further.
 #[test]
 fn a_parameter_keystroke_writes_a_fraction_of_a_repaint() {
     let dir = tempfile::tempdir().expect("a temporary directory");
-    for (i, ((w, h), most)) in [((80, 24), 0.25), ((200, 60), 0.32)]
+    for (i, ((w, h), most)) in [((80, 24), 0.25), ((200, 60), 0.315)]
         .into_iter()
         .enumerate()
     {
@@ -306,7 +314,7 @@ fn a_parameter_keystroke_writes_a_fraction_of_a_repaint() {
         let mut app = App::new(common::courses(), Vec::new(), store, None, common::config());
         let fx = update(&mut app, Action::Open);
         apply(&mut app, &fx);
-        let mut t = Emulated::new(|sink| GapFilling::new(ShortCodes::new(sink)), w, h);
+        let mut t = Emulated::new(|sink| tutor_backend(sink, w), w, h);
         t.draw(|f| draw(&app, f));
         let repaint = t.last.len();
         let turns = 12;
