@@ -128,7 +128,11 @@ fn judge_reports_verdict_interpretation_and_diagnosis() {
 
 #[test]
 fn check_and_test_pass_on_the_shipped_lessons() {
-    let o = gimbal(&["check"]);
+    // With `--require-lang ko` (everything `check` does, and every text a student sees in
+    // Korean too): CI's one run of it (`.ci/run` no longer repeats it, nor `gimbal test`),
+    // and one full check fewer (4–5 s of CPU in the debug build) than a plain `check` here
+    // and the Korean one in the test below.
+    let o = gimbal(&["check", "--require-lang", "ko"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(
         stdout(&o).trim(),
@@ -217,10 +221,7 @@ fn check_require_lang_ko_refuses_a_text_without_korean_or_copied_from_the_englis
         !err.contains("title"),
         "the title is in Korean, the θ label needs none: {err}"
     );
-    // The shipped lessons are in Korean throughout.
-    let o = gimbal(&["check", "--require-lang", "ko"]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(stdout(&o), "18 lessons in 1 folder checked, no problems\n");
+    // The shipped lessons are in Korean throughout: check_and_test_pass_on_the_shipped_lessons.
 }
 
 #[test]
@@ -311,8 +312,22 @@ fn lessons_can_come_from_a_directory() {
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(1));
-    let o = gimbal(&["--lessons", "lessons", "check"]);
-    assert!(o.status.success());
+    // One shipped lesson in a folder of its own: the option is what is tested, and a
+    // `check` of all 18 lessons costs 4–5 s of CPU in the debug build (`gimbal check` and
+    // `gimbal test` on the whole course run in `check_and_test_pass_on_the_shipped_lessons`).
+    let dir = one_lesson();
+    let o = gimbal(&["--lessons", &dir.path().display().to_string(), "check"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "1 lesson in 1 folder checked, no problems\n");
+}
+
+/// A temporary folder holding one shipped lesson (03-scale), for tests of where lessons
+/// come from: a folder `check` reads in a tenth of a second where the whole course takes
+/// seconds in the debug build.
+fn one_lesson() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    std::fs::copy("lessons/03-scale.toml", dir.path().join("03-scale.toml")).unwrap();
+    dir
 }
 
 #[test]
@@ -476,7 +491,11 @@ fn each_subcommand_help_shows_only_its_own_options() {
             "{cmd}"
         );
     }
-    // The tutor's options still stand before a subcommand, and one after it wins.
-    let o = gimbal(&["--lessons", "no-such-dir", "check", "--lessons", "lessons"]);
+    // The tutor's options still stand before a subcommand, and one after it wins (a folder
+    // of one lesson: the whole course would cost 4–5 s of CPU for the same answer).
+    let dir = one_lesson();
+    let one = dir.path().display().to_string();
+    let o = gimbal(&["--lessons", "no-such-dir", "check", "--lessons", &one]);
     assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), "1 lesson in 1 folder checked, no problems\n");
 }
