@@ -155,8 +155,8 @@ fn the_answer_key_at_the_sliders_extremes_is_what_the_tutor_grades_correct() {
             let mut app = common::app_with(
                 // A copy of the courses parsed above: the same lessons as a fresh
                 // `load(None)`, without parsing the 18 lessons again for each of the ~200
-                // settings (issue 26: the test took 44 s of CPU in the debug build, the
-                // TOML parsing and deserialising alone 10 % of its perf samples).
+                // settings (issue 26: the test alone took 44 s of CPU in the debug build,
+                // 27 s with the one parse).
                 courses.clone(),
                 // A fresh file: the exercise is unsolved, and opens on its answer box.
                 &dir.path().join(format!("{lesson}-{exercise}-{n}.toml")),
