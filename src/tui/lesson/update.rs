@@ -5,10 +5,9 @@ mod answer;
 use crate::text::{Lang, notice, open as notice_open};
 use crate::tui::action::{Action, Effect};
 use crate::tui::app::{App, Sheet};
-use crate::tui::lesson::{Focus, Opening, param_text};
-use crate::tui::update::common::{moved, say, tell, warn};
 use crate::tui::explorer::readout;
-use crate::tui::lesson::PAGE_CYCLE;
+use crate::tui::lesson::{Focus, Opening, PAGE_CYCLE, param_text};
+use crate::tui::update::common::{moved, say, tell, warn};
 
 /// Camera turn per key, in radians.
 const ORBIT_STEP: f64 = 15.0 * std::f64::consts::PI / 180.0;

@@ -10,8 +10,8 @@ use crate::common;
 use common::{app_with, config, keys, screen};
 use gimbal::lesson::course::load;
 use gimbal::tui::app::{App, Config};
-use gimbal::tui::lesson::Focus;
 use gimbal::tui::formula::Glyphs;
+use gimbal::tui::lesson::Focus;
 use gimbal::tui::wireframe::Mode;
 
 const SIZES: [(u16, u16); 3] = [(60, 18), (80, 24), (120, 40)];
