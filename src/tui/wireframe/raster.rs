@@ -433,13 +433,10 @@ impl Canvas {
     }
 }
 
-/// The largest canvas, in cells (a square in Braille dots: 2 dots per column, 4 per row:
-/// 168x168 dots, more than a model's few edges need). A larger one shows no more detail,
-/// and every parameter keystroke or animation frame rewrites more of it, bytes a slow SSH
-/// link has to carry: at 200x60 (a 125x58 panel) a θ keystroke writes 23.3 % of a full
-/// repaint with this cap and 31.1 % with the picture filling its panel (issue 26's goal is
-/// 25 %; `tests/it/tui/gap_fill.rs` holds it, BENCHMARKS.md has the numbers).
-pub const MAX_CANVAS: (u16, u16) = (84, 42);
+/// The largest canvas, in cells (a square in Braille dots: 2 dots per column, 4 per row),
+/// enough for the panel of a 200x60 terminal. A larger one shows no more detail, and on a big terminal every parameter keystroke or
+/// animation frame would rewrite more of it — bytes a slow SSH link has to carry.
+pub const MAX_CANVAS: (u16, u16) = (128, 64);
 
 /// The part of `area` a canvas is drawn in: at most [`MAX_CANVAS`], centred.
 pub fn canvas_area(area: Rect) -> Rect {
