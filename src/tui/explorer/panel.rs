@@ -123,13 +123,7 @@ pub fn render(
     if area.is_empty() {
         return;
     }
-    let note = match focus {
-        PanelFocus::Clock => theme.say(ui::EXPLORER_KEYS),
-        PanelFocus::Camera => theme.say(ui::CAMERA_KEYS),
-        PanelFocus::None(away) => away,
-    };
-    let focused = !matches!(focus, PanelFocus::None(_));
-    let inner = heading(buf, area, theme.say(ui::EXPLORER), note, focused, theme);
+    let inner = framed(focus, theme, area, buf);
     let (scene_area, plot_area) = if inner.height >= MIN_ROWS_FOR_PLOT {
         let plot = (inner.height * 2 / 5)
             .max(PLOT_ROWS.min(inner.height - MIN_SCENE_ROWS))
@@ -162,6 +156,18 @@ pub fn render(
     }
 }
 
+/// The panel's heading, naming the keys it takes (or those that lead to it), drawn over
+/// `area`; the area under it.
+fn framed(focus: PanelFocus<'_>, theme: &Theme, area: Rect, buf: &mut Buffer) -> Rect {
+    let note = match focus {
+        PanelFocus::Clock => theme.say(ui::EXPLORER_KEYS),
+        PanelFocus::Camera => theme.say(ui::CAMERA_KEYS),
+        PanelFocus::None(away) => away,
+    };
+    let focused = !matches!(focus, PanelFocus::None(_));
+    heading(buf, area, theme.say(ui::EXPLORER), note, focused, theme)
+}
+
 /// Draws the panel on the explorer's own page (F2 in an explorer step): as [`render`]
 /// where the panel has the rows for the wireframe and the plot, else the plot alone with
 /// its legend — the curves and the glyphs' names that the step's questions read, which
@@ -177,13 +183,7 @@ pub fn render_page(
     if area.height > MIN_ROWS_FOR_PLOT || area.is_empty() {
         return render(x, focus, mode, theme, area, buf);
     }
-    let note = match focus {
-        PanelFocus::Clock => theme.say(ui::EXPLORER_KEYS),
-        PanelFocus::Camera => theme.say(ui::CAMERA_KEYS),
-        PanelFocus::None(away) => away,
-    };
-    let focused = !matches!(focus, PanelFocus::None(_));
-    let inner = heading(buf, area, theme.say(ui::EXPLORER), note, focused, theme);
+    let inner = framed(focus, theme, area, buf);
     draw_plot(x, theme, inner, buf);
 }
 

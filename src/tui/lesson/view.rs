@@ -297,17 +297,10 @@ fn explorer_page(
     let scroll = (view.values_scroll, ui::READOUT_MORE_SCROLL);
     readout::render(x, theme, scroll, readout_area, buf);
     params::render(view, course, theme, rest, buf);
-    let away = presses_to(view, Focus::Explorer, theme.glyphs)
-        .map(|keys| ui::EXPLORER_TAB.fill(theme.lang, &[("keys", &keys)]))
-        .unwrap_or_default();
-    let focus = match view.focus {
-        Focus::Explorer => PanelFocus::Clock,
-        Focus::Camera => PanelFocus::Camera,
-        Focus::Params | Focus::Answer => PanelFocus::None(&away),
-    };
+    let away = keys_to_explorer(view, theme);
     explorer::render_page(
         x,
-        focus,
+        panel_focus(view, &away),
         app.config.wireframe,
         theme,
         right_of(area, left_w),
@@ -319,17 +312,29 @@ fn explorer_page(
 fn draw_picture(app: &App, view: &LessonView, theme: &Theme, area: Rect, buf: &mut Buffer) {
     match &view.explorer {
         Some(x) => {
-            let away = presses_to(view, Focus::Explorer, theme.glyphs)
-                .map(|keys| ui::EXPLORER_TAB.fill(theme.lang, &[("keys", &keys)]))
-                .unwrap_or_default();
-            let focus = match view.focus {
-                Focus::Explorer => PanelFocus::Clock,
-                Focus::Camera => PanelFocus::Camera,
-                Focus::Params | Focus::Answer => PanelFocus::None(&away),
-            };
+            let away = keys_to_explorer(view, theme);
+            let focus = panel_focus(view, &away);
             explorer::render(x, focus, app.config.wireframe, theme, area, buf);
         }
         None => scene::render(view, app.config.wireframe, theme, area, buf),
+    }
+}
+
+/// The keys that bring the focus to the explorer's panel, as its heading says them
+/// (`Tab: explorer`); empty when no keys do.
+fn keys_to_explorer(view: &LessonView, theme: &Theme) -> String {
+    presses_to(view, Focus::Explorer, theme.glyphs)
+        .map(|keys| ui::EXPLORER_TAB.fill(theme.lang, &[("keys", &keys)]))
+        .unwrap_or_default()
+}
+
+/// How the explorer's panel takes the keys with the lesson's focus; `away` is what its
+/// heading says when it does not ([`keys_to_explorer`]).
+fn panel_focus<'a>(view: &LessonView, away: &'a str) -> PanelFocus<'a> {
+    match view.focus {
+        Focus::Explorer => PanelFocus::Clock,
+        Focus::Camera => PanelFocus::Camera,
+        Focus::Params | Focus::Answer => PanelFocus::None(away),
     }
 }
 
