@@ -6,7 +6,7 @@ use ratatui::layout::{Position, Rect};
 use ratatui::text::{Line, Span};
 
 use super::panel::PanelFocus;
-use super::{panel as explorer, readout};
+use super::{panel, readout};
 use crate::text::ui;
 use crate::tui::explorer::free::{FreeFocus, FreeKey, FreeView, MAX_KEYS};
 use crate::tui::view::clip;
@@ -152,7 +152,7 @@ pub fn render(
         } else {
             PanelFocus::None(&away)
         };
-        explorer::render(&f.explorer, focus, mode, theme, right, buf);
+        panel::render(&f.explorer, focus, mode, theme, right, buf);
     }
     cursor
 }

@@ -102,6 +102,9 @@ pub struct LessonView {
     /// The world points the step's wireframe reaches over the parameters' ranges, sampled
     /// when the step opened (see `live::reach`): its frame is fitted to them.
     pub scene_reach: std::sync::Arc<[glam::DVec3]>,
+    /// The lesson's params with the ranges this step turns them in (see `Step::within`),
+    /// taken when the step opened: what the sliders show and the keys turn within.
+    pub ranged: Vec<crate::lesson::schema::Param>,
     /// F2 presses, modulo [`PAGE_CYCLE`]: the page shown is this modulo the number of
     /// pages the step has at the screen's size (see `view::lesson::Page`): where text and
     /// picture fit side by side, both and the text alone; where they do not, the text with
@@ -147,6 +150,7 @@ impl LessonView {
             values_scroll: 0,
             prose_scroll: 0,
             scene_reach: std::sync::Arc::new([]),
+            ranged: Vec::new(),
             page: 0,
         };
         view.enter_step(course, step, at);
@@ -179,12 +183,12 @@ impl LessonView {
         self.data = Instance::default();
         self.prepared = None;
         // A value outside this step's narrower range comes back to its nearest end.
-        let ranges = self.step_ranges(course);
-        for (v, p) in self.values.iter_mut().zip(&ranges) {
+        self.ranged = self.step_ranges(course);
+        for (v, p) in self.values.iter_mut().zip(&self.ranged) {
             *v = v.clamp(p.min, p.max);
         }
         let turned = self.step_params(course);
-        let points = reach::points(&ranges, &self.values, &turned);
+        let points = reach::points(&self.ranged, &self.values, &turned);
         self.scene_reach = self.step_of(course).map_or_else(
             || std::sync::Arc::new([]) as _,
             |s| super::stage::reach(course, s, &points),
@@ -422,7 +426,7 @@ impl LessonView {
     }
 
     /// The lesson's params with the ranges this step turns them in (see `Step::within`).
-    pub fn step_ranges(&self, course: &Course) -> Vec<crate::lesson::schema::Param> {
+    fn step_ranges(&self, course: &Course) -> Vec<crate::lesson::schema::Param> {
         let all = &course.lesson.params;
         self.step_of(course)
             .map_or_else(|| all.clone(), |s| s.within(all))

@@ -196,8 +196,7 @@ fn turn(app: &mut App, dir: i32, fine: bool) {
         say(app, notice::NO_PARAMS);
         return;
     };
-    let ranges = view.step_ranges(course);
-    let (Some(p), Some(value)) = (ranges.get(index), view.values.get(index).copied()) else {
+    let (Some(p), Some(value)) = (view.ranged.get(index), view.values.get(index).copied()) else {
         return;
     };
     let by = if fine { p.fine() } else { p.step };

@@ -18,8 +18,8 @@ use ratatui::text::{Line, Span};
 use crate::lesson::course::Course;
 use crate::text::ui;
 use crate::tui::app::App;
-use crate::tui::explorer::panel::PanelFocus;
-use crate::tui::explorer::{panel as explorer, readout};
+use crate::tui::explorer::panel::{self, PanelFocus};
+use crate::tui::explorer::readout;
 use crate::tui::lesson::{Focus, LessonView};
 use crate::tui::view::clip;
 use crate::tui::view::theme::Theme;
@@ -298,7 +298,7 @@ fn explorer_page(
     readout::render(x, theme, scroll, readout_area, buf);
     params::render(view, course, theme, rest, buf);
     let away = keys_to_explorer(view, theme);
-    explorer::render_page(
+    panel::render_page(
         x,
         panel_focus(view, &away),
         app.config.wireframe,
@@ -314,7 +314,7 @@ fn draw_picture(app: &App, view: &LessonView, theme: &Theme, area: Rect, buf: &m
         Some(x) => {
             let away = keys_to_explorer(view, theme);
             let focus = panel_focus(view, &away);
-            explorer::render(x, focus, app.config.wireframe, theme, area, buf);
+            panel::render(x, focus, app.config.wireframe, theme, area, buf);
         }
         None => scene::render(view, app.config.wireframe, theme, area, buf),
     }

@@ -45,7 +45,7 @@ fn slider(p: &Param, value: f64, theme: &Theme) -> String {
 /// The panel's rows, one per parameter the step turns.
 fn lines(view: &LessonView, course: &Course, theme: &Theme) -> Vec<Line<'static>> {
     let indices = view.step_params(course);
-    let params = view.step_ranges(course);
+    let params = &view.ranged;
     let labels: Vec<String> = indices
         .iter()
         .filter_map(|&i| params.get(i))
